@@ -1,0 +1,149 @@
+"""Stud-grid geometry shared by every layer: footprints, lattice cells, layers.
+
+Bricks are axis-aligned boxes (yaw a multiple of 90 degrees). A brick's stud
+rectangle is n*pitch wide; its body is ``body_gap`` smaller so that neighbours
+on adjacent cells do not touch. Lattice cell (i, j) spans
+``x in [ox + i*p, ox + (i+1)*p]``, ``y in [oy + j*p, oy + (j+1)*p]``.
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+from typing import Sequence
+
+from .profile import Rect, WorkspaceProfile
+from .task import Brick
+
+Cell = tuple[int, int]
+
+
+def quarter_turns(yaw: float) -> int:
+    """Yaw in degrees -> nearest number of quarter turns, 0..3."""
+    return int(round(yaw / 90.0)) % 4
+
+
+def studs_world(brick: Brick, profile: WorkspaceProfile) -> tuple[int, int]:
+    """Stud counts (nx, ny) along world x and y, after the brick's yaw."""
+    nx, ny = profile.brick_types[brick.type].studs
+    return (ny, nx) if quarter_turns(brick.yaw) % 2 else (nx, ny)
+
+
+def stud_rect(brick: Brick, profile: WorkspaceProfile) -> Rect:
+    """The n*pitch rectangle the brick's studs occupy (no body gap)."""
+    nx, ny = studs_world(brick, profile)
+    hx, hy = nx * profile.stud_pitch / 2, ny * profile.stud_pitch / 2
+    x, y = brick.pos[0], brick.pos[1]
+    return Rect(x - hx, y - hy, x + hx, y + hy)
+
+
+def footprint(brick: Brick, profile: WorkspaceProfile) -> Rect:
+    """The brick body's footprint (stud rectangle shrunk by half the body gap per side)."""
+    r = stud_rect(brick, profile)
+    g = profile.body_gap / 2
+    return Rect(r.xmin + g, r.ymin + g, r.xmax - g, r.ymax - g)
+
+
+def body_box(brick: Brick, profile: WorkspaceProfile) -> tuple[float, float, float, float, float, float]:
+    """Body box (xmin, ymin, zmin, xmax, ymax, zmax); height is one layer, studs excluded."""
+    f = footprint(brick, profile)
+    z = brick.pos[2]
+    return (f.xmin, f.ymin, z, f.xmax, f.ymax, z + profile.layer_height)
+
+
+def layer_of(z: float, profile: WorkspaceProfile) -> int:
+    """Nearest layer index of a bottom-face height z."""
+    return int(round((z - profile.assembly_z) / profile.layer_height))
+
+
+def layer_offset(z: float, profile: WorkspaceProfile) -> float:
+    """Distance (m) of z from its nearest layer height."""
+    return abs((z - profile.assembly_z) - layer_of(z, profile) * profile.layer_height)
+
+
+def lattice_offsets(brick: Brick, profile: WorkspaceProfile) -> tuple[float, float]:
+    """How far (m) the stud rectangle's lower-left corner is off the lattice, in x and y."""
+    r = stud_rect(brick, profile)
+    p = profile.stud_pitch
+    ox, oy = profile.lattice_origin
+    fx = (r.xmin - ox) / p
+    fy = (r.ymin - oy) / p
+    return abs(fx - round(fx)) * p, abs(fy - round(fy)) * p
+
+
+def cells(brick: Brick, profile: WorkspaceProfile) -> list[Cell]:
+    """Lattice cells (i, j) under the brick's studs, snapped to the nearest lattice position."""
+    r = stud_rect(brick, profile)
+    nx, ny = studs_world(brick, profile)
+    p = profile.stud_pitch
+    ox, oy = profile.lattice_origin
+    i0 = int(round((r.xmin - ox) / p))
+    j0 = int(round((r.ymin - oy) / p))
+    return [(i0 + a, j0 + b) for a in range(nx) for b in range(ny)]
+
+
+def cell_center(cell: Cell, profile: WorkspaceProfile) -> tuple[float, float]:
+    """World (x, y) of a lattice cell's centre."""
+    p = profile.stud_pitch
+    ox, oy = profile.lattice_origin
+    return ox + (cell[0] + 0.5) * p, oy + (cell[1] + 0.5) * p
+
+
+def overlap_1d(a0: float, a1: float, b0: float, b1: float) -> float:
+    """Length of the overlap of [a0, a1] and [b0, b1] (negative: the gap between them)."""
+    return min(a1, b1) - max(a0, b0)
+
+
+def rect_gap(a: Rect, b: Rect) -> float:
+    """Euclidean edge-to-edge distance of two rectangles (0 when they touch or overlap)."""
+    dx = max(0.0, max(a.xmin, b.xmin) - min(a.xmax, b.xmax))
+    dy = max(0.0, max(a.ymin, b.ymin) - min(a.ymax, b.ymax))
+    return math.hypot(dx, dy)
+
+
+def penetration(a: Sequence[float], b: Sequence[float]) -> float:
+    """Smallest per-axis overlap of two boxes (xmin, ymin, zmin, xmax, ymax, zmax); <= 0 means apart or touching."""
+    return min(overlap_1d(a[k], a[k + 3], b[k], b[k + 3]) for k in range(3))
+
+
+@dataclass(frozen=True)
+class GridLayout:
+    """The target on the stud grid: per brick its layer and cells, and a cell map.
+
+    Attributes:
+        layers: Layer index per brick, shape (n,).
+        cells: Lattice cells per brick.
+        occupancy: (i, j, layer) -> brick index (the first brick, if several overlap).
+    """
+
+    layers: tuple[int, ...]
+    cells: tuple[tuple[Cell, ...], ...]
+    occupancy: dict[tuple[int, int, int], int]
+
+    @classmethod
+    def of(cls, bricks: Sequence[Brick], profile: WorkspaceProfile) -> "GridLayout":
+        layers = tuple(layer_of(b.pos[2], profile) for b in bricks)
+        cs = tuple(tuple(cells(b, profile)) for b in bricks)
+        occ: dict[tuple[int, int, int], int] = {}
+        for idx, (k, cc) in enumerate(zip(layers, cs)):
+            for (i, j) in cc:
+                occ.setdefault((i, j, k), idx)
+        return cls(layers, cs, occ)
+
+    def supporters(self, idx: int) -> dict[int, int]:
+        """Bricks directly under brick ``idx``: supporter index -> number of shared studs."""
+        k = self.layers[idx]
+        out: dict[int, int] = {}
+        for (i, j) in self.cells[idx]:
+            u = self.occupancy.get((i, j, k - 1))
+            if u is not None and u != idx:
+                out[u] = out.get(u, 0) + 1
+        return out
+
+    def supported_fraction(self, idx: int) -> float:
+        """Fraction of brick ``idx``'s studs with a brick directly below (1.0 on layer 0)."""
+        if self.layers[idx] <= 0:
+            return 1.0
+        k = self.layers[idx]
+        n = sum(1 for (i, j) in self.cells[idx] if (i, j, k - 1) in self.occupancy)
+        return n / len(self.cells[idx])
