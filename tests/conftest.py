@@ -1,0 +1,45 @@
+"""Shared fixtures: the released set, reached through WBM_DATASET only."""
+
+from __future__ import annotations
+
+import os
+from pathlib import Path
+
+import pytest
+
+ROOT = Path(__file__).resolve().parents[1]
+DATA = Path(__file__).resolve().parent / "data"
+
+
+def dataset_root() -> Path | None:
+    """The released WorkBenchMark set: $WBM_DATASET, else ../shared/workbenchmark-dataset if it exists."""
+    env = os.environ.get("WBM_DATASET")
+    if env:
+        return Path(env)
+    default = ROOT.parent / "shared" / "workbenchmark-dataset"
+    return default if default.exists() else None
+
+
+@pytest.fixture(scope="session")
+def dataset() -> Path:
+    """Path of the released set. In CI (CI=true) its absence is a failure, never a skip."""
+    root = dataset_root()
+    if root is None or not (root / "benchmark_tasks").is_dir():
+        if os.environ.get("CI"):
+            pytest.fail(f"released set not found (WBM_DATASET={os.environ.get('WBM_DATASET')!r})")
+        pytest.skip("released set not available; set WBM_DATASET")
+    return root
+
+
+@pytest.fixture(scope="session")
+def released_files(dataset: Path) -> list[Path]:
+    files = sorted(dataset.glob("*/tier*/task_*.yaml"))
+    assert len(files) == 800
+    return files
+
+
+@pytest.fixture(scope="session")
+def profile():
+    from wbm_gen.model import load_profile
+
+    return load_profile()
