@@ -76,10 +76,11 @@ def _walk_nodes(root: yaml.Node, source: str) -> dict[str, int]:
     """Check the node graph (aliases, duplicates, size) and map JSON paths to lines."""
     lines: dict[str, int] = {}
     seen: set[int] = set()
-    stack: list[tuple[yaml.Node, str, int]] = [(root, "$", 0)]
+    # for a mapping value the key's line is the one a reader looks for (``pos:``, not its first item)
+    stack: list[tuple[yaml.Node, str, int, int]] = [(root, "$", 0, root.start_mark.line + 1)]
     count = 0
     while stack:
-        node, path, depth = stack.pop()
+        node, path, depth, line = stack.pop()
         if id(node) in seen:
             raise LoadError("YAML anchors/aliases are not allowed in task files", file=source,
                             path=path, line=node.start_mark.line + 1,
@@ -89,7 +90,7 @@ def _walk_nodes(root: yaml.Node, source: str) -> dict[str, int]:
         if count > MAX_NODES or depth > MAX_DEPTH:
             raise LoadError(f"document too large or too deeply nested (> {MAX_NODES} nodes or depth {MAX_DEPTH})",
                             file=source, path=path, line=node.start_mark.line + 1)
-        lines[path] = node.start_mark.line + 1
+        lines[path] = line
         if isinstance(node, yaml.MappingNode):
             keys: dict[Any, int] = {}
             for knode, vnode in node.value:
@@ -106,10 +107,10 @@ def _walk_nodes(root: yaml.Node, source: str) -> dict[str, int]:
                                     path=child_path(path, key), line=knode.start_mark.line + 1,
                                     hint="keep one of the two")
                 keys[key] = knode.start_mark.line + 1
-                stack.append((vnode, child_path(path, key), depth + 1))
+                stack.append((vnode, child_path(path, key), depth + 1, knode.start_mark.line + 1))
         elif isinstance(node, yaml.SequenceNode):
             for i, item in enumerate(node.value):
-                stack.append((item, child_path(path, i), depth + 1))
+                stack.append((item, child_path(path, i), depth + 1, item.start_mark.line + 1))
     return lines
 
 

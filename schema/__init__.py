@@ -1,0 +1,1 @@
+"""JSON Schemas of wbm-gen files, shipped as package data."""
