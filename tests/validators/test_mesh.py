@@ -214,7 +214,7 @@ def test_face_placements(axis, sign, gap, a_kind, b_kind, yaw):
 
 OFFSETS = (0.0, 1e-4, -1e-4, 2e-4, -2e-4, 5e-4, -5e-4, 1e-3, 0.5 * P)  # 2e-4 = body gap: neighbours touch
 Z_OFFSETS = (0.0, 1e-4, -1e-4, 5e-4, -5e-4, 0.5 * LH)
-FACE_GAPS = (0.0, 1e-4, -5e-4, -1e-4, 2e-4, -1e-3, 0.0)
+FACE_GAPS = (1e-4, 0.0, -5e-4, 1e-4, 0.0, -1e-4, 2e-4, -1e-3)  # 0.1 mm near-miss, touching, overlaps
 
 
 @st.composite
