@@ -67,3 +67,18 @@ def test_findings_are_invariant_under_lattice_translation(dataset, profile, dx, 
         return sorted((f.check, f.bricks, f.value) for f in validate_task(t, profile) if f.check in keep)
 
     assert sig(moved) == sig(make_task(task.blocks))
+
+
+@settings(max_examples=60, deadline=None)
+@given(st.lists(st.tuples(st.floats(0.25, 0.40), st.floats(-0.25, -0.15), st.sampled_from(["brick_4x2", "brick_2x2"]),
+                          st.sampled_from([0, 90, 180])), min_size=2, max_size=4))
+def test_pick_clearance_fast_path_equals_shapely(profile, items):
+    """Axis-aligned pick layouts give the same findings with rectangle arithmetic as with shapely polygons."""
+    init = [Brick(f"b{i}", t, "red", (x, y, 0.0495), (0, 0, yaw)) for i, (x, y, t, yaw) in enumerate(items)]
+    task = make_task([_b("b0", "brick_2x2", 0.0, 0.148, 0)], init)
+    nudged = make_task(task.blocks, [Brick(b.name, b.type, b.color, b.pos, (0, 0, b.yaw + 360 + 1e-5)) for b in init])
+    # the nudge (1e-5 deg) forces the shapely path; positions move by < 1e-8 m
+    fast = check_pick_clearance(task, profile)
+    slow = check_pick_clearance(nudged, profile)
+    assert [f.bricks for f in fast] == [f.bricks for f in slow]
+    assert all(abs(a.value - b.value) < 1e-7 for a, b in zip(fast, slow))

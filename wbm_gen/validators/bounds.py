@@ -2,7 +2,7 @@
 
 from __future__ import annotations
 
-from ..model.geometry import lattice_offsets, layer_of, layer_offset, stud_rect
+from ..model.geometry import footprint, lattice_offsets, layer_of, layer_offset, stud_rect
 from ..model.profile import Limits, Rect, WorkspaceProfile
 from ..model.task import INITIAL, Task
 from .base import Finding, error, mm, where
@@ -65,12 +65,17 @@ def check_bounds(task: Task, profile: WorkspaceProfile, limits: Limits | None = 
                                     f"(x {plate.xmin:.3f}..{plate.xmax:.3f}, y {plate.ymin:.3f}..{plate.ymax:.3f})",
                              bricks=[b.name], value=past, limit=0.0, location=pos))
     if task.initial_blocks:
-        from shapely.geometry import Point, box
-        from shapely.ops import unary_union
-
-        area = unary_union([box(r.xmin, r.ymin, r.xmax, r.ymax) for r in profile.pick_plates])
-        grown = area.buffer(tol.lattice)
+        area = grown = None
         for i, b in enumerate(task.initial_blocks):
+            if _angle_off(b.yaw, 90.0) <= tol.angle and any(r.contains(footprint(b, profile), tol.lattice)
+                                                           for r in profile.pick_plates):
+                continue  # the common case, decided without shapely
+            if area is None:
+                from shapely.geometry import Point, box
+                from shapely.ops import unary_union
+
+                area = unary_union([box(r.xmin, r.ymin, r.xmax, r.ymax) for r in profile.pick_plates])
+                grown = area.buffer(tol.lattice)
             poly = _rotated_footprint(b, profile)
             if not grown.covers(poly):
                 reach = max(area.distance(Point(c)) for c in poly.exterior.coords)

@@ -5,7 +5,8 @@ from __future__ import annotations
 from ..model.profile import Limits, WorkspaceProfile
 from ..model.task import INITIAL, Task
 from .base import Finding, error, mm, where
-from .bounds import _rotated_footprint
+from ..model.geometry import footprint, overlap_1d, rect_gap
+from .bounds import _angle_off, _rotated_footprint
 
 CHECK = "pick_clearance"
 
@@ -31,14 +32,22 @@ def check_pick_clearance(task: Task, profile: WorkspaceProfile, limits: Limits |
             out.append(error(CHECK, f"{b.name}: initial brick at z = {b.pos[2]:g} m, not on the pick area "
                                     f"(z = {profile.pick_z:g} m)", bricks=[b.name], value=b.pos[2],
                              limit=profile.pick_z, location=where(task, i, INITIAL, "pos")))
-    polys = [_rotated_footprint(b, profile) for b in bricks]
+    square = all(_angle_off(b.yaw, 90.0) <= tol.angle for b in bricks)
+    # axis-aligned bricks (the release) get exact rectangle arithmetic; any other yaw goes through shapely
+    shapes = [footprint(b, profile) for b in bricks] if square else [_rotated_footprint(b, profile) for b in bricks]
     for i in range(len(bricks)):
         for j in range(i + 1, len(bricks)):
-            gap = polys[i].distance(polys[j])
+            if square:
+                gap = rect_gap(shapes[i], shapes[j])
+                overlapping = gap == 0.0 and min(
+                    overlap_1d(shapes[i].xmin, shapes[i].xmax, shapes[j].xmin, shapes[j].xmax),
+                    overlap_1d(shapes[i].ymin, shapes[i].ymax, shapes[j].ymin, shapes[j].ymax)) > tol.contact
+            else:
+                gap = shapes[i].distance(shapes[j])
+                overlapping = shapes[i].intersection(shapes[j]).area > tol.contact ** 2
             if gap < limits.min_pick_gap - 1e-12:
                 a, b = bricks[i], bricks[j]
-                what = "overlap" if polys[i].intersection(polys[j]).area > tol.contact ** 2 else (
-                    "touch" if gap <= tol.contact else f"are {mm(gap)} apart")
+                what = "overlap" if overlapping else ("touch" if gap <= tol.contact else f"are {mm(gap)} apart")
                 out.append(error(CHECK, f"{a.name} and {b.name} {what}; initial bricks need an edge-to-edge gap of "
                                         f"at least {mm(limits.min_pick_gap)}", bricks=[a.name, b.name],
                                  value=gap, limit=limits.min_pick_gap, location=where(task, j, INITIAL, "pos")))

@@ -12,6 +12,7 @@ from __future__ import annotations
 import copy
 import json
 import math
+import re
 from functools import lru_cache
 from importlib import resources
 from pathlib import PurePath
@@ -88,6 +89,46 @@ def _brick_name(data: Any, parts: list) -> tuple[str, ...]:
     return ()
 
 
+_NAME = re.compile(load_schema("task")["$defs"]["brick"]["properties"]["name"]["pattern"])
+_BRICK_KEYS = frozenset(load_schema("task")["$defs"]["brick"]["required"])
+_SECTIONS = {"task": (frozenset({"blocks"}), frozenset({"blocks"})),
+             "ground_truth": (frozenset({"blocks", "initial_blocks"}), frozenset({"blocks", "initial_blocks"}))}
+
+
+def _is_number(v: Any) -> bool:
+    return (type(v) is float and math.isfinite(v)) or type(v) is int
+
+
+def conforms(data: Any, name: str, types: frozenset[str] | set[str], colors: frozenset[str] | set[str]) -> bool:
+    """Fast exact test of "no schema error and no unknown key" for the shipped schemas.
+
+    Validating the 800 released files with jsonschema costs more than every
+    geometric check together; this plain-Python walk answers the common case
+    (a conforming file) and jsonschema runs only to locate what is wrong.
+    A property test holds it equal to jsonschema's verdict.
+    """
+    required, allowed = _SECTIONS[name]
+    if type(data) is not dict or not required <= data.keys() or not data.keys() <= allowed:
+        return False
+    for section in data:
+        items = data[section]
+        if type(items) is not list or not 1 <= len(items) <= 1000:
+            return False
+        for b in items:
+            if type(b) is not dict or b.keys() != _BRICK_KEYS:
+                return False
+            n, t, c, pos, rot = b["name"], b["type"], b["color"], b["pos"], b["rotation"]
+            if type(n) is not str or not _NAME.search(n):
+                return False
+            if type(t) is not str or t not in types or type(c) is not str or c not in colors:
+                return False
+            if type(pos) is not list or len(pos) != 3 or not all(_is_number(v) for v in pos):
+                return False
+            if type(rot) is not list or len(rot) != 3 or not all(_is_number(v) for v in rot):
+                return False
+    return True
+
+
 def check_schema(doc: Document, profile: WorkspaceProfile) -> list[Finding]:
     """Validate a parsed document against the task or ground-truth JSON Schema.
 
@@ -98,10 +139,12 @@ def check_schema(doc: Document, profile: WorkspaceProfile) -> list[Finding]:
     Returns:
         Findings: errors for schema violations and non-JSON values, warnings for unknown keys.
     """
+    name = schema_name_for(doc)
+    if conforms(doc.data, name, profile.brick_types.keys(), set(profile.colors)):
+        return []
     findings = [error(CHECK, msg, location=p) for p, msg in _non_json(doc.data, "$")]
     if findings:
         return findings
-    name = schema_name_for(doc)
     validator = _validator(name, tuple(profile.brick_types), tuple(profile.colors))
     for e in sorted(validator.iter_errors(doc.data), key=lambda e: (list(map(str, e.absolute_path)), e.message)):
         parts = list(e.absolute_path)
