@@ -110,3 +110,16 @@ def test_console_script_runs_without_traceback(tmp_path):
 def test_broken_files_give_one_line(capsys, name):
     code, out, err = run(capsys, "validate", "-q", str(DATA / "invalid" / name))
     assert code == 1 and len(out.strip().splitlines()) == 1 and err == ""
+
+
+def test_json_output_matches_its_schema(capsys):
+    from jsonschema import Draft202012Validator
+
+    from wbm_gen.model.findings import CHECKS
+    from wbm_gen.validators.schema import load_schema
+
+    schema = load_schema("validation_report")
+    assert schema["$defs"]["check"]["enum"] == list(CHECKS)
+    code, out, _ = run(capsys, "validate", "--format", "json", str(DATA / "invalid"), str(DATA / "valid"))
+    assert code == 1
+    Draft202012Validator(schema).validate(json.loads(out))
