@@ -10,7 +10,7 @@ from hypothesis import HealthCheck, given, settings, strategies as st
 from wbm_gen.cli.main import main
 from wbm_gen.model.io import dump_yaml
 
-scalars = st.one_of(st.none(), st.booleans(), st.integers(-10**20, 10**20), st.floats(allow_nan=True),
+scalars = st.one_of(st.none(), st.booleans(), st.integers(-10**20, 10**20), st.integers(-10**400, 10**400), st.floats(allow_nan=True),
                     st.text(max_size=12), st.sampled_from(["brick_4x2", "brick_2x2", "red", "blue", "blocks"]))
 values = st.recursive(scalars, lambda c: st.one_of(st.lists(c, max_size=5),
                                                    st.dictionaries(st.one_of(st.text(max_size=8), st.sampled_from(

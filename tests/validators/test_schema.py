@@ -10,7 +10,7 @@ from jsonschema import Draft202012Validator
 from wbm_gen.model import load_yaml_text
 from wbm_gen.validators.schema import check_schema, conforms, load_schema, schema_name_for
 
-NUM = st.one_of(st.integers(-5, 5), st.floats(-1, 1), st.booleans(), st.none(), st.text(max_size=2),
+NUM = st.one_of(st.integers(-5, 5), st.floats(-1, 1), st.integers(-10**500, 10**500), st.floats(-1e5, 1e5), st.booleans(), st.none(), st.text(max_size=2),
                 st.floats(allow_nan=True, allow_infinity=True))
 VEC = st.one_of(st.lists(NUM, min_size=2, max_size=4), st.just([0.0, 0.1, 0.0]), st.text(max_size=2))
 BRICK = st.fixed_dictionaries(

@@ -255,5 +255,7 @@ def write_atomic(path: str | Path, text: str, *, force: bool = False) -> None:
 
 
 def is_finite_number(v: Any) -> bool:
-    """True for an int or float (not bool) that is finite."""
-    return isinstance(v, (int, float)) and not isinstance(v, bool) and math.isfinite(v)
+    """True for an int or float (not bool) that is finite and fits a float."""
+    if isinstance(v, bool) or not isinstance(v, (int, float)):
+        return False
+    return math.isfinite(v) if isinstance(v, float) else abs(v) <= 1e300

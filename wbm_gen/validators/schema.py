@@ -95,8 +95,14 @@ _SECTIONS = {"task": (frozenset({"blocks"}), frozenset({"blocks"})),
              "ground_truth": (frozenset({"blocks", "initial_blocks"}), frozenset({"blocks", "initial_blocks"}))}
 
 
-def _is_number(v: Any) -> bool:
-    return (type(v) is float and math.isfinite(v)) or type(v) is int
+_BRICK_PROPS = load_schema("task")["$defs"]["brick"]["properties"]
+_POS_MAX = _BRICK_PROPS["pos"]["items"]["maximum"]
+_ROT_MAX = _BRICK_PROPS["rotation"]["items"]["maximum"]
+
+
+def _in_range(v: Any, bound: float) -> bool:
+    # ints are compared exactly (a 400-digit int never becomes a float)
+    return (type(v) is float or type(v) is int) and -bound <= v <= bound
 
 
 def conforms(data: Any, name: str, types: frozenset[str] | set[str], colors: frozenset[str] | set[str]) -> bool:
@@ -122,9 +128,9 @@ def conforms(data: Any, name: str, types: frozenset[str] | set[str], colors: fro
                 return False
             if type(t) is not str or t not in types or type(c) is not str or c not in colors:
                 return False
-            if type(pos) is not list or len(pos) != 3 or not all(_is_number(v) for v in pos):
+            if type(pos) is not list or len(pos) != 3 or not all(_in_range(v, _POS_MAX) for v in pos):
                 return False
-            if type(rot) is not list or len(rot) != 3 or not all(_is_number(v) for v in rot):
+            if type(rot) is not list or len(rot) != 3 or not all(_in_range(v, _ROT_MAX) for v in rot):
                 return False
     return True
 
@@ -157,8 +163,10 @@ def check_schema(doc: Document, profile: WorkspaceProfile) -> list[Finding]:
                                         bricks=bricks, location=child_path(loc, key)))
             continue
         msg = e.message
-        if len(msg) > 200:
-            msg = msg[:197] + "..."
+        if len(msg) > 200:  # e.g. a 400-digit number: keep the rule, shorten the value
+            shown = repr(e.instance)
+            shown = shown if len(shown) <= 40 else shown[:18] + "..." + shown[-18:]
+            msg = f"{shown} fails {e.validator} {json.dumps(e.validator_value)[:80]}"
         if e.validator == "required" and name == "ground_truth" and "initial_blocks" in msg:
             msg += " (a ground_truth file needs the initial pick-area layout)"
         findings.append(error(CHECK, f"{msg} [{name}.schema.json: {e.validator}]", bricks=bricks, location=loc))
