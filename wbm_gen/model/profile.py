@@ -211,6 +211,8 @@ class TierRules:
     max_center_offset: float | None = None
     centered_on: tuple[float, float] | None = None
     min_overhanging_bricks: int | None = None
+    base_type: str | None = None
+    within_base: bool = False
 
 
 @dataclass(frozen=True)
@@ -256,7 +258,9 @@ def load_tier_profile(name_or_path: str | Path = "released") -> TierProfile:
                     kw[k] = (int(v[0]), int(v[1]))
                 elif k in ("centered_at", "centered_on"):
                     kw[k] = (float(v[0]), float(v[1]))
-                elif k in ("same_type", "same_yaw", "single_column"):
+                elif k == "base_type":
+                    kw[k] = str(v)
+                elif k in ("same_type", "same_yaw", "single_column", "within_base"):
                     kw[k] = bool(v)
                 elif k == "max_center_offset":
                     kw[k] = float(v)

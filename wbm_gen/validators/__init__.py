@@ -37,6 +37,12 @@ __all__ = ["CHECKS", "ValidationReport", "check_bounds", "check_connectivity", "
 TASK_SUFFIXES = (".yaml", ".yml", ".json")
 
 
+def is_artefact(path: Path) -> bool:
+    """Files wbm-gen writes beside tasks that are not tasks: plans and generation manifests."""
+    name = path.name.lower()
+    return ".plan." in name or (name.startswith("manifest") and name.endswith(".json"))
+
+
 def validate_task(task: Task, profile: WorkspaceProfile | None = None, limits: Limits | None = None, *,
                   tier: int | None = None, tier_profile: TierProfile | None = None) -> list[Finding]:
     """Run every geometric check on a well-formed task.
@@ -107,12 +113,15 @@ def validate_file(path: str | Path, profile: WorkspaceProfile | None = None, lim
 def expand_paths(paths: Iterable[str | Path]) -> list[Path]:
     """Files and folders -> sorted task files (folders searched recursively for .yaml/.yml/.json).
 
-    A path that does not exist is kept, so that validating it reports it.
+    Inside folders, hidden files and wbm-gen's own artefacts (``*.plan.yaml``,
+    ``manifest*.json``) are skipped. A path that does not exist is kept, so
+    that validating it reports it.
     """
     out: list[Path] = []
     for p in map(Path, paths):
         if p.is_dir():
             out += sorted(q for q in p.rglob("*") if q.suffix.lower() in TASK_SUFFIXES and q.is_file()
+                          and not is_artefact(q)
                           and not any(part.startswith(".") for part in q.relative_to(p).parts))
         else:
             out.append(p)

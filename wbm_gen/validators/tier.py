@@ -78,6 +78,27 @@ def check_tier(task: Task, profile: WorkspaceProfile, limits: Limits | None = No
                 out.append(error(CHECK, f"{bricks[i].name}: rests on {len(s)} bricks; in {tag} each brick rests on "
                                         "exactly one", bricks=[bricks[i].name], value=len(s), limit=1,
                                  location=where(task, i)))
+    ground = [i for i in range(n) if layout.layers[i] == 0]
+    if rules.base_type is not None and ground:
+        base = ground[0]
+        if len(ground) != 1 or bricks[base].type != rules.base_type:
+            out.append(error(CHECK, f"stands on {', '.join(bricks[i].type for i in ground)}; {tag} stands on one "
+                                    f"{rules.base_type}", bricks=[bricks[i].name for i in ground],
+                             location=where(task, base)))
+        elif rules.centered_on is not None:
+            cx, cy = rules.centered_on
+            d = max(abs(bricks[base].pos[0] - cx), abs(bricks[base].pos[1] - cy))
+            if d > profile.tolerances.lattice:
+                out.append(error(CHECK, f"{bricks[base].name}: the base is {d * 1000:.1f} mm off ({cx:g}, {cy:g}); "
+                                        f"{tag} centres it there", bricks=[bricks[base].name], value=d, limit=0.0,
+                                 location=where(task, base, key="pos")))
+    if rules.within_base and len(ground) == 1:
+        base_cells = set(layout.cells[ground[0]])
+        for i in range(n):
+            if layout.layers[i] > 0 and not set(layout.cells[i]) <= base_cells:
+                out.append(error(CHECK, f"{bricks[i].name}: reaches outside the base's footprint "
+                                        f"({bricks[ground[0]].name}); in {tag} every brick stays above it",
+                                 bricks=[bricks[i].name], location=where(task, i, key="pos")))
     if rules.min_overhanging_bricks is not None:
         over = sum(1 for i in range(n) if layout.layers[i] > 0 and layout.supported_fraction(i) < 1.0)
         if over < rules.min_overhanging_bricks:

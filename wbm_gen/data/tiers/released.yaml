@@ -12,6 +12,8 @@ tiers:
     bricks: [2, 4]
     layers: [2, 4]
     single_column: true         # one brick per layer, each resting on exactly one brick
+    base_type: brick_4x2        # the column stands on a 4x2 centred on centered_on ...
+    within_base: true           # ... and every brick above stays inside its footprint
     max_center_offset: 0.016    # every centre within one stud of centered_on
     centered_on: [0.0, 0.148]
   3:
