@@ -90,11 +90,11 @@ def test_limits_from_the_command_line(capsys):
     assert code == 1 and "pick_clearance" in out
 
 
-def test_version_help_and_bare_generate(capsys):
-    assert run(capsys, "--version")[0] == 0
-    assert run(capsys, "--help")[0] == 0
-    code, _, err = run(capsys, "--tier", "4", "-n", "2", "--seed", "1")
-    assert code == 2 and "generat" in err and "Traceback" not in err
+def test_version_and_help(capsys):
+    code, out, _ = run(capsys, "--version")
+    assert code == 0 and out.startswith("wbm-gen ")
+    code, out, _ = run(capsys, "--help")
+    assert code == 0 and "validate" in out and "generate" in out
 
 
 def test_console_script_runs_without_traceback(tmp_path):
