@@ -81,6 +81,7 @@ class Checker:
         self._hulls: dict[int, BaseGeometry] = {}
         self._press: dict[tuple[int, int], bool] = {}
         self._regions: dict[int, BaseGeometry] = {}
+        self._parts: dict[int, list[BaseGeometry]] = {}
         s = structure
         self._rects = []
         for cc in s.cells:
@@ -109,11 +110,23 @@ class Checker:
             self._hulls[ground] = h
         return h
 
+    def region_parts(self, p: int) -> list[BaseGeometry]:
+        """The press region of ``p`` as rectangles: its stud rectangle cut with each supporter's."""
+        r = self._parts.get(p)
+        if r is None:
+            x0, y0, x1, y1 = self._rects[p]
+            r = []
+            for q in bits(self.structure.supporters[p]):
+                a0, b0, a1, b1 = self._rects[q]
+                r.append(box(max(x0, a0), max(y0, b0), min(x1, a1), min(y1, b1)))
+            self._parts[p] = r
+        return r
+
     def region(self, p: int) -> BaseGeometry:
         """Union of the stud cells of ``p`` that sit on a brick below (its press region)."""
         r = self._regions.get(p)
         if r is None:
-            r = unary_union([box(i, j, i + 1, j + 1) for (i, j) in self.structure.engaged[p]])
+            r = unary_union(self.region_parts(p))
             self._regions[p] = r
         return r
 
@@ -160,7 +173,8 @@ class Checker:
             if self.press_model == "center":
                 ok = Point(self.centre(p)).distance(hull) <= self.tol
             else:
-                ok = self.region(p).distance(hull) <= self.tol
+                # the union of rectangles meets the hull iff one of them does; no union needed
+                ok = any(part.distance(hull) <= self.tol for part in self.region_parts(p))
             self._press[key] = ok
         return ok
 
@@ -223,10 +237,12 @@ class Checker:
         hull = self.hull(ground) if ground else None
         if hull is None:
             return c
-        region = self.region(p)
+        on_studs = any(part.bounds[0] <= c[0] <= part.bounds[2] and part.bounds[1] <= c[1] <= part.bounds[3]
+                       for part in self.region_parts(p))
         cp = Point(c)
-        if cp.distance(region) <= self.tol and cp.distance(hull) <= self.tol:
+        if on_studs and cp.distance(hull) <= self.tol:
             return c
+        region = self.region(p)
         inter = region.intersection(hull)
         # touching within the tolerance but not exactly: take the region point nearest the polygon
         pt = nearest_points(region, hull)[0] if inter.is_empty else nearest_points(inter, cp)[0]

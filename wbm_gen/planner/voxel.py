@@ -132,19 +132,20 @@ class Structure:
 
         # Relations are read off the voxel columns. An overlapping target keeps only the first brick
         # of a shared voxel; the solver rejects such a target before searching (see ``overlaps``).
+        vox = voxels.tolist()  # nested lists: element access is ~20x faster than on the array
         supporters, above, engaged = [], [], []
         for p in range(n):
             k = layers[p] - k0
             sup = col = 0
             eng = []
             for (i, j) in cells[p]:
-                column = voxels[i - i0, j - j0]
+                column = vox[i - i0][j - j0]
                 if k >= 1 and column[k - 1] >= 0:
-                    sup |= 1 << int(column[k - 1])
+                    sup |= 1 << column[k - 1]
                     eng.append((i, j))
                 for q in column[k + 1:]:
                     if q >= 0:
-                        col |= 1 << int(q)
+                        col |= 1 << q
             supporters.append(sup)
             engaged.append(tuple(eng))
             above.append(col)
@@ -157,11 +158,16 @@ class Structure:
         tol = profile.tolerances.contact
         gmasks = []
         for p, b in enumerate(bricks):
-            others = [(q, boxes[q]) for q in range(n) if q != p]
             row = []
             for g in grasps(b, profile):
+                # cheap bounds pre-filter, then the model's exact blockers() on the few survivors
+                near = []
+                for q, bx in enumerate(boxes):
+                    if q != p and any(f[0] < bx[3] and bx[0] < f[3] and f[1] < bx[4] and bx[1] < f[4]
+                                      and f[2] < bx[5] and bx[2] < f[5] for f in g.fingers):
+                        near.append((q, bx))
                 m = 0
-                for q in blockers(g, others, tol):
+                for q in blockers(g, near, tol):
                     m |= 1 << q
                 row.append((g, m))
             gmasks.append(tuple(row))

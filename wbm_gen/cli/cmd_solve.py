@@ -1,0 +1,84 @@
+"""``wbm-gen solve``: certify task files with the ABD solver and write their plans.
+
+Text output: one line per task (status, plan length, orders, time), then one
+row per tier with counts and medians. ``--format json`` prints one object:
+``{"press_model", "count_orders", "tasks": [{"path", "tier", "status"
+(certified | infeasible | error), "error", "plan_file", "bricks", "steps",
+"planning_ms", "orders", "orders_log10", "mean_branching", "orders_per_brick",
+"states_explored", "note", "reason"}], "tiers": [{"tier" (int | null |
+"total"), "tasks", "certified", "infeasible", "errors", "median_orders",
+"median_planning_ms", "median_steps"}]}`` (see
+:meth:`wbm_gen.planner.batch.BatchResult.to_dict`).
+
+Exit codes: 0 every task certified, 1 any infeasible or unreadable, 2 usage.
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+
+from ..model.plan import PRESS_MODELS
+from ..planner.batch import BatchResult, solve_files
+from ..planner.checks import DEFAULT_PRESS_MODEL
+from .common import EXIT_FAIL, EXIT_OK, add_format_arg, add_profile_arg, out, profile_from_args
+
+
+def _fmt(v, spec: str = "") -> str:
+    return "-" if v is None else format(v, spec)
+
+
+def render_text(batch: BatchResult) -> str:
+    """The human-readable report of a batch."""
+    lines = []
+    for o in batch.outcomes:
+        p = o.plan
+        name = str(o.input.path)
+        if p is None:
+            lines.append(f"{name}  error  {o.error}")
+            continue
+        orders = p.stats.orders if p.stats.orders is not None else (p.stats.note and "n/a") or "-"
+        line = f"{name}  {p.status}  {len(p.steps)}/{p.n_bricks} steps  orders {orders}  {p.planning_ms:.2f} ms"
+        if p.reason is not None:
+            line += f"  -- {p.reason.message}"
+        lines.append(line)
+    lines.append("")
+    lines.append(f"press model: {batch.press_model}")
+    lines.append(f"{'tier':>6} {'tasks':>6} {'certified':>9} {'infeasible':>10} {'errors':>6} "
+                 f"{'med.orders':>10} {'med.ms':>8} {'med.steps':>9}")
+    for r in batch.summary():
+        tier = "-" if r["tier"] is None else str(r["tier"])
+        lines.append(f"{tier:>6} {r['tasks']:>6} {r['certified']:>9} {r['infeasible']:>10} {r['errors']:>6} "
+                     f"{_fmt(r['median_orders'], 'g'):>10} {_fmt(r['median_planning_ms'], '.2f'):>8} "
+                     f"{_fmt(r['median_steps'], 'g'):>9}")
+    return "\n".join(lines)
+
+
+def run(args: argparse.Namespace) -> int:
+    profile_from_args(args)  # a bad --profile is a usage error, reported before any work
+    batch = solve_files(args.paths, out_dir=args.output, press_model=args.press_model,
+                        count_orders=args.count_orders, workers=args.workers, force=args.force,
+                        profile_path=args.profile)
+    if args.format == "json":
+        out(json.dumps(batch.to_dict(), indent=2))
+    else:
+        out(render_text(batch))
+    return EXIT_OK if batch.all_certified else EXIT_FAIL
+
+
+def register(subparsers) -> None:
+    p = subparsers.add_parser("solve", help="certify tasks with the ABD solver and write plans",
+                              description="Certify that each task can be built (exhaustive ABD search) "
+                                          "and write its plan. Exit 0 if every task is certified, 1 if any "
+                                          "is infeasible or unreadable, 2 on usage errors.")
+    p.add_argument("paths", nargs="+", metavar="PATH", help="task files or folders (recursive *.yaml/*.yml/*.json)")
+    p.add_argument("-o", "--output", metavar="DIR", help="write plans here, mirroring the input layout")
+    p.add_argument("--press-model", choices=PRESS_MODELS, default=DEFAULT_PRESS_MODEL,
+                   help="press stability model (default: %(default)s)")
+    p.add_argument("--count-orders", action="store_true",
+                   help="count feasible assembly orders exactly (tasks up to 20 bricks)")
+    p.add_argument("--workers", type=int, default=1, metavar="N", help="worker processes (default: 1)")
+    p.add_argument("--force", action="store_true", help="overwrite existing plan files")
+    add_format_arg(p)
+    add_profile_arg(p)
+    p.set_defaults(func=run)

@@ -1,0 +1,220 @@
+"""Solve many task files: discovery, parallel solving in input order, plan files, per-tier summaries."""
+
+from __future__ import annotations
+
+import re
+import statistics
+from concurrent.futures import ProcessPoolExecutor
+from dataclasses import dataclass, field
+from pathlib import Path
+from typing import Any, Iterable, Sequence
+
+from ..model.errors import OutputExistsError, UsageError, WbmError
+from ..model.io import write_atomic
+from ..model.plan import CERTIFIED, Plan
+from ..model.profile import load_profile
+from ..model.task import load_task
+from .checks import DEFAULT_PRESS_MODEL, check_press_model
+from .search import MAX_COUNT_BRICKS, solve
+
+#: File name endings taken as task files when walking folders.
+TASK_SUFFIXES = (".yaml", ".yml", ".json")
+#: Plan files are written as ``<task stem>.plan.yaml``; folder walks skip them.
+PLAN_SUFFIX = ".plan.yaml"
+_TIER = re.compile(r"^tier[_-]?(\d+)$", re.IGNORECASE)
+
+
+@dataclass(frozen=True)
+class TaskInput:
+    """One task file to solve.
+
+    Attributes:
+        path: The file.
+        rel: Its path relative to the PATH argument it was found under (for mirroring).
+        tier: Tier number from a ``tierN`` folder in its path, else None.
+    """
+
+    path: Path
+    rel: Path
+    tier: int | None
+
+
+@dataclass
+class TaskOutcome:
+    """The result for one task file: a plan, or the error that kept it from being solved."""
+
+    input: TaskInput
+    plan: Plan | None = None
+    error: str | None = None
+    plan_file: Path | None = None
+
+    @property
+    def status(self) -> str:
+        return "error" if self.plan is None else self.plan.status
+
+    def to_dict(self) -> dict[str, Any]:
+        p = self.plan
+        d: dict[str, Any] = {"path": str(self.input.path), "tier": self.input.tier, "status": self.status,
+                             "error": self.error, "plan_file": None if self.plan_file is None else str(self.plan_file)}
+        if p is not None:
+            d.update({"bricks": p.n_bricks, "steps": len(p.steps), "planning_ms": p.planning_ms,
+                      "orders": p.stats.orders, "orders_log10": p.stats.orders_log10,
+                      "mean_branching": p.stats.mean_branching, "orders_per_brick": p.stats.orders_per_brick,
+                      "states_explored": p.stats.states_explored, "note": p.stats.note,
+                      "reason": None if p.reason is None else p.reason.to_dict()})
+        return d
+
+
+@dataclass
+class BatchResult:
+    """All outcomes, in input order, with the settings used."""
+
+    press_model: str
+    count_orders: bool
+    outcomes: list[TaskOutcome] = field(default_factory=list)
+
+    @property
+    def all_certified(self) -> bool:
+        return all(o.status == CERTIFIED for o in self.outcomes)
+
+    def summary(self) -> list[dict[str, Any]]:
+        """Per tier (None = untiered) and a final ``total`` row: counts and medians."""
+        groups: dict[Any, list[TaskOutcome]] = {}
+        for o in self.outcomes:
+            groups.setdefault(o.input.tier, []).append(o)
+        keys = sorted((k for k in groups if k is not None)) + ([None] if None in groups else [])
+        rows = [_row(k, groups[k]) for k in keys]
+        rows.append(_row("total", self.outcomes))
+        return rows
+
+    def to_dict(self) -> dict[str, Any]:
+        return {"press_model": self.press_model, "count_orders": self.count_orders,
+                "tasks": [o.to_dict() for o in self.outcomes], "tiers": self.summary()}
+
+
+def _median(values: Iterable[float]) -> float | None:
+    v = list(values)
+    return statistics.median(v) if v else None
+
+
+def _row(tier: Any, outs: Sequence[TaskOutcome]) -> dict[str, Any]:
+    plans = [o.plan for o in outs if o.plan is not None]
+    return {"tier": tier, "tasks": len(outs), "certified": sum(p.status == CERTIFIED for p in plans),
+            "infeasible": sum(p.status != CERTIFIED for p in plans), "errors": len(outs) - len(plans),
+            "median_orders": _median(p.stats.orders for p in plans if p.stats.orders is not None),
+            "median_planning_ms": _median(p.planning_ms for p in plans),
+            "median_steps": _median(len(p.steps) for p in plans if p.status == CERTIFIED)}
+
+
+def tier_of(path: Path) -> int | None:
+    """Tier number from the nearest ``tierN`` folder in ``path``, else None."""
+    for part in reversed(path.parent.parts):
+        m = _TIER.match(part)
+        if m:
+            return int(m.group(1))
+    return None
+
+
+def discover(paths: Sequence[str | Path]) -> list[TaskInput]:
+    """Task files under ``paths``: files as given; folders walked recursively (sorted).
+
+    Folder walks take ``*.yaml``, ``*.yml`` and ``*.json`` files, skipping hidden
+    entries and plan files (``*.plan.*``).
+
+    Raises:
+        UsageError: a path does not exist.
+    """
+    out: list[TaskInput] = []
+    for raw in paths:
+        root = Path(raw)
+        if not root.exists():
+            raise UsageError(f"{raw}: no such file or folder")
+        if root.is_dir():
+            for f in sorted(root.rglob("*")):
+                rel = f.relative_to(root)
+                if (f.is_file() and f.suffix.lower() in TASK_SUFFIXES and ".plan." not in f.name
+                        and not any(part.startswith(".") for part in rel.parts)):
+                    out.append(TaskInput(f, rel, tier_of(f)))
+        else:
+            out.append(TaskInput(root, Path(root.name), tier_of(root.resolve())))
+    return out
+
+
+def plan_path_for(inp: TaskInput, out_dir: Path) -> Path:
+    """Where the plan of ``inp`` goes: ``out_dir`` mirrored on the input layout, ``<stem>.plan.yaml``."""
+    return out_dir / inp.rel.parent / (inp.rel.stem + PLAN_SUFFIX)
+
+
+_PROFILES: dict[str | None, Any] = {}
+
+
+def _solve_file(job: tuple[str, str | None, str, bool, int]) -> tuple[Plan | None, str | None]:
+    """Worker: load and solve one file; user errors come back as text, never as exceptions."""
+    path, profile_path, press_model, count, max_count = job
+    try:
+        prof = _PROFILES.get(profile_path)
+        if prof is None:
+            prof = _PROFILES[profile_path] = load_profile(profile_path)
+        task = load_task(path)
+        return solve(task, prof, press_model, count_orders=count, max_count_bricks=max_count,
+                     task_path=path), None
+    except WbmError as exc:
+        return None, str(exc)
+
+
+def solve_files(paths: Sequence[str | Path], out_dir: str | Path | None = None,
+                press_model: str = DEFAULT_PRESS_MODEL, count_orders: bool = False, workers: int = 1,
+                force: bool = False, profile_path: str | None = None,
+                max_count_bricks: int = MAX_COUNT_BRICKS) -> BatchResult:
+    """Solve every task file under ``paths`` and optionally write the plans.
+
+    Results come back in input order and do not depend on ``workers``.
+
+    Args:
+        paths: Task files and/or folders (walked recursively, see :func:`discover`).
+        out_dir: Folder for plan files mirroring the input layout; None writes nothing.
+        press_model: ``center`` | ``supported`` | ``none``.
+        count_orders: Count feasible orders (tasks up to ``max_count_bricks`` bricks).
+        workers: Worker processes (1 = in this process).
+        force: Overwrite existing plan files.
+        profile_path: Workspace profile file (None: the shipped one).
+        max_count_bricks: Order-counting limit.
+
+    Raises:
+        UsageError: bad arguments, missing paths, or two inputs mapping to one plan file.
+        OutputExistsError: a plan file exists and ``force`` is False (checked before solving).
+        ProfileError, LoadError: the profile cannot be used.
+    """
+    try:
+        check_press_model(press_model)
+    except ValueError as exc:
+        raise UsageError(str(exc)) from None
+    if workers < 1:
+        raise UsageError(f"--workers must be at least 1, got {workers}")
+    load_profile(profile_path)  # fail once, up front, on a bad profile
+    inputs = discover(paths)
+    targets: list[Path | None] = [None] * len(inputs)
+    if out_dir is not None:
+        seen: dict[Path, Path] = {}
+        for k, inp in enumerate(inputs):
+            t = plan_path_for(inp, Path(out_dir))
+            if t in seen:
+                raise UsageError(f"{seen[t]} and {inp.path} would both write {t}; solve them into different -o folders")
+            seen[t] = inp.path
+            targets[k] = t
+            if t.exists() and not force:
+                raise OutputExistsError("exists; not overwritten", file=str(t), hint="pass --force to overwrite")
+    jobs = [(str(i.path), profile_path, press_model, count_orders, max_count_bricks) for i in inputs]
+    if workers == 1 or len(jobs) <= 1:
+        results = [_solve_file(j) for j in jobs]
+    else:
+        with ProcessPoolExecutor(max_workers=workers) as ex:
+            results = list(ex.map(_solve_file, jobs, chunksize=max(1, len(jobs) // (workers * 8))))
+    batch = BatchResult(press_model, count_orders)
+    for inp, target, (plan, error) in zip(inputs, targets, results):
+        o = TaskOutcome(inp, plan, error)
+        if plan is not None and target is not None:
+            write_atomic(target, plan.dumps(), force=force)
+            o.plan_file = target
+        batch.outcomes.append(o)
+    return batch
