@@ -63,7 +63,7 @@ def generate_task(tier: int, seed: int, index: int, profile: WorkspaceProfile | 
     Raises:
         UsageError: unknown tier, or no valid task within :data:`MAX_ATTEMPTS` draws.
     """
-    from ..planner.search import solve  # the solver pulls in shapely; keep `import wbm_gen.generators` light
+    from ..planner import solve  # the solver pulls in shapely; keep `import wbm_gen.generators` light
     from ..validators import validate_task
 
     profile = profile or load_profile()
@@ -85,7 +85,8 @@ def generate_task(tier: int, seed: int, index: int, profile: WorkspaceProfile | 
         task = Task(tuple(blocks), tuple(initial))
         if any(f.severity == ERROR for f in validate_task(task, profile, tier=tier, tier_profile=tiers)):
             continue
-        plan = solve(task.target_only(), profile, count_orders=count_orders, **kwargs)
+        # only the verdict matters for a draw; explaining a rejected one would be wasted work
+        plan = solve(task.target_only(), profile, count_orders=count_orders, witness_budget=0, **kwargs)
         if not plan.certified:
             continue
         return GeneratedTask(tier, index, task, attempt, plan.stats.orders if count_orders else None)

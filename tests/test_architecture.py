@@ -1,0 +1,76 @@
+"""The package's shape: imports point down the layers, and light commands stay light."""
+
+from __future__ import annotations
+
+import ast
+import subprocess
+import sys
+from pathlib import Path
+
+PKG = Path(__file__).resolve().parents[1] / "wbm_gen"
+
+#: Which wbm_gen sub-packages each layer may import (architecture.md: imports point down only).
+ALLOWED = {
+    "model": {"model"},
+    "validators": {"model", "validators"},
+    "planner": {"model", "planner"},
+    "scoring": {"model", "scoring"},
+    "analysis": {"model", "analysis"},
+    "generators": {"model", "validators", "planner", "generators"},
+    "sim": {"model", "planner", "scoring", "sim"},
+    "cli": {"model", "validators", "planner", "scoring", "analysis", "generators", "sim", "cli"},
+}
+
+
+def _imports(path: Path) -> set[str]:
+    """wbm_gen sub-packages imported by a module (absolute or relative)."""
+    tree = ast.parse(path.read_text())
+    rel = path.relative_to(PKG).parts
+    out = set()
+    for node in ast.walk(tree):
+        if isinstance(node, ast.ImportFrom):
+            if node.level:
+                base = list(rel[:-1])[: len(rel) - node.level]
+                mod = [*base, *(node.module.split(".") if node.module else [])]
+                if mod:
+                    out.add(mod[0])
+                elif node.names:
+                    out.update(a.name for a in node.names)
+            elif node.module and node.module.startswith("wbm_gen."):
+                out.add(node.module.split(".")[1])
+        elif isinstance(node, ast.Import):
+            out.update(a.name.split(".")[1] for a in node.names if a.name.startswith("wbm_gen."))
+    return out
+
+
+def test_imports_point_down_the_layers():
+    bad = []
+    for layer, allowed in ALLOWED.items():
+        for path in (PKG / layer).rglob("*.py"):
+            extra = {m for m in _imports(path) if m in ALLOWED} - allowed
+            if extra:
+                bad.append((path.relative_to(PKG).as_posix(), sorted(extra)))
+    assert bad == []
+
+
+def test_only_sim_imports_mujoco():
+    offenders = [p.relative_to(PKG).as_posix() for p in PKG.rglob("*.py")
+                 if "sim" not in p.relative_to(PKG).parts and "import mujoco" in p.read_text()]
+    assert offenders == []
+
+
+def test_validate_stays_light():
+    code = ("import sys, wbm_gen, wbm_gen.validators, wbm_gen.cli.main; wbm_gen.cli.main.build_parser();"
+            "heavy = [m for m in ('mujoco', 'fcl', 'manifold3d', 'trimesh') if m in sys.modules]; print(heavy)")
+    out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, check=True).stdout
+    assert out.strip() == "[]"
+
+
+def test_every_subpackage_is_shipped():
+    import pytest
+
+    tomllib = pytest.importorskip("tomllib")  # Python >= 3.11
+    listed = set(tomllib.loads((PKG.parent / "pyproject.toml").read_text())["tool"]["setuptools"]["packages"])
+    found = {"wbm_gen." + p.parent.relative_to(PKG).as_posix().replace("/", ".") if p.parent != PKG else "wbm_gen"
+             for p in PKG.rglob("__init__.py")}
+    assert found | {"wbm_gen.schema"} == listed
