@@ -61,7 +61,7 @@ SOLVER_NAME = "wbm-gen-abd"
 MAX_COUNT_BRICKS = 20
 #: States the infeasibility-witness exploration may visit (about 50 us each); beyond it the witness
 #: falls back on the relaxed closure and is marked ``exhaustive: false``. The verdict never depends on it.
-WITNESS_BUDGET = 20_000
+WITNESS_BUDGET = 5_000
 #: States the branching statistics may enumerate.
 BRANCHING_BUDGET = 200_000
 #: Larger targets are refused: the recursive search would need a deep stack.
