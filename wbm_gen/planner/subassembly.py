@@ -20,7 +20,7 @@ a sub-assembly is processed as a group, and the rest is solved separately.
 
 from __future__ import annotations
 
-from .voxel import Structure, bits
+from .voxel import Structure, bits, flood
 
 
 def interaction_masks(structure: Structure) -> tuple[int, ...]:
@@ -43,18 +43,7 @@ def subassemblies(state: int, interactions: tuple[int, ...]) -> list[int]:
     out = []
     rest = state
     while rest:
-        low = rest & -rest
-        comp = frontier = low
-        while frontier:
-            nb = 0
-            f = frontier
-            while f:
-                b = f & -f
-                nb |= interactions[b.bit_length() - 1]
-                f ^= b
-            nb &= rest & ~comp
-            comp |= nb
-            frontier = nb
+        comp = flood(rest & -rest, rest, interactions)
         out.append(comp)
         rest &= ~comp
     return out

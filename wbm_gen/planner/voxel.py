@@ -41,6 +41,21 @@ def bits(mask: int) -> Iterator[int]:
         mask ^= low
 
 
+def flood(seed: int, within: int, adjacency: Sequence[int]) -> int:
+    """Mask of the bricks of ``within`` reachable from ``seed`` through ``adjacency`` (brick -> neighbour mask)."""
+    comp = frontier = seed
+    while frontier:
+        nb = 0
+        f = frontier
+        while f:
+            low = f & -f
+            nb |= adjacency[low.bit_length() - 1]
+            f ^= low
+        frontier = nb & within & ~comp
+        comp |= frontier
+    return comp
+
+
 def names_of(mask: int, names: Sequence[str]) -> tuple[str, ...]:
     """Brick names of the bits of ``mask``, in brick-index order."""
     return tuple(names[i] for i in bits(mask))
@@ -182,20 +197,7 @@ class Structure:
 
     def component(self, start: int, within: int) -> int:
         """Mask of the bricks of ``within`` stud-connected to any brick of ``start``."""
-        comp = start & within
-        frontier = comp
-        linked = self.linked
-        while frontier:
-            nb = 0
-            f = frontier
-            while f:
-                low = f & -f
-                nb |= linked[low.bit_length() - 1]
-                f ^= low
-            nb &= within & ~comp
-            comp |= nb
-            frontier = nb
-        return comp
+        return flood(start & within, within, self.linked)
 
 
 class VoxelState:
