@@ -123,3 +123,10 @@ def test_json_output_matches_its_schema(capsys):
     code, out, _ = run(capsys, "validate", "--format", "json", str(DATA / "invalid"), str(DATA / "valid"))
     assert code == 1
     Draft202012Validator(schema).validate(json.loads(out))
+
+
+def test_control_characters_give_one_line(capsys, tmp_path):
+    p = tmp_path / "nul.yaml"
+    p.write_bytes(b"blocks:\x00\n")
+    code, out, _ = run(capsys, "validate", "-q", str(p))
+    assert code == 1 and len(out.strip().splitlines()) == 1 and "not valid YAML" in out

@@ -6,7 +6,7 @@ import argparse
 
 from ..model import assembly_graph, graph_to_dict, graph_to_dot, load_task
 from ..model.io import dump_json
-from .common import EXIT_OK, add_format_arg, add_profile_arg, out, profile_from_args
+from .common import EXIT_OK, add_format_arg, add_profile_arg, existing_paths, out, profile_from_args
 
 HELP = "print the assembly graph (v rests on u, with relative pose and shared studs)"
 
@@ -21,7 +21,8 @@ def register(sub: argparse._SubParsersAction) -> None:
 
 def run(args: argparse.Namespace) -> int:
     profile = profile_from_args(args)
-    task = load_task(args.task)
+    (path,) = existing_paths([args.task])
+    task = load_task(path)
     g = assembly_graph(task, profile)
     if args.format == "dot":
         out(graph_to_dot(g, title=args.task))

@@ -10,7 +10,7 @@ def finding_line(path: str, f: Finding) -> str:
     """``path:line: check: message`` (``warning:`` before the message of a warning)."""
     where = f"{path}:{f.line}" if f.line else path
     sev = "warning: " if f.severity == WARNING else ""
-    return f"{where}: {f.check}: {sev}{f.message}"
+    return f"{where}: {f.check}: {sev}{' '.join(f.message.split())}"  # always one line
 
 
 def summary_line(summary: dict) -> str:

@@ -133,8 +133,11 @@ def load_yaml_text(text: str, source: str = "<text>") -> Document:
         line = mark.line + 1 if mark is not None else None
         problem = exc.problem or exc.context or "invalid YAML"
         raise LoadError(f"not valid YAML: {problem}", file=source, line=line) from None
+    except yaml.reader.ReaderError as exc:
+        raise LoadError(f"not valid YAML: character {exc.character!r} at offset {exc.position} is not allowed "
+                        "(control characters and NUL bytes cannot appear in YAML)", file=source) from None
     except yaml.YAMLError as exc:
-        raise LoadError(f"not valid YAML: {exc}", file=source) from None
+        raise LoadError(f"not valid YAML: {' '.join(str(exc).split())}", file=source) from None
     except (ValueError, TypeError, OverflowError, RecursionError) as exc:
         # e.g. a timestamp like 2024-13-45 or an unhashable key the constructor rejects
         raise LoadError(f"not valid YAML: {exc}", file=source) from None
