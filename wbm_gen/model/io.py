@@ -134,7 +134,8 @@ def load_yaml_text(text: str, source: str = "<text>") -> Document:
         problem = exc.problem or exc.context or "invalid YAML"
         raise LoadError(f"not valid YAML: {problem}", file=source, line=line) from None
     except yaml.reader.ReaderError as exc:
-        raise LoadError(f"not valid YAML: character {exc.character!r} at offset {exc.position} is not allowed "
+        code = exc.character if isinstance(exc.character, int) else ord(str(exc.character)[:1] or "\0")
+        raise LoadError(f"not valid YAML: character U+{code:04X} at offset {exc.position} is not allowed "
                         "(control characters and NUL bytes cannot appear in YAML)", file=source) from None
     except yaml.YAMLError as exc:
         raise LoadError(f"not valid YAML: {' '.join(str(exc).split())}", file=source) from None
