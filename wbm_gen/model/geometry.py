@@ -89,6 +89,28 @@ def cell_center(cell: Cell, profile: WorkspaceProfile) -> tuple[float, float]:
     return ox + (cell[0] + 0.5) * p, oy + (cell[1] + 0.5) * p
 
 
+def grid_error(brick: Brick, profile: WorkspaceProfile) -> str | None:
+    """Why a target brick is not on the stud grid (upright, yaw k*90, on a layer, on the lattice), or None.
+
+    The ``bounds`` validator reports the same conditions as located findings; the
+    solver refuses such bricks instead of snapping them.
+    """
+    tol = profile.tolerances
+    roll, pitch, yaw = brick.rotation
+    if abs(roll) > tol.angle or abs(pitch) > tol.angle:
+        return f"is tilted (roll {roll:g}, pitch {pitch:g} deg)"
+    off = yaw % 90.0
+    if min(off, 90.0 - off) > tol.angle:
+        return f"has yaw {yaw:g} deg, not a multiple of 90"
+    dz = layer_offset(brick.pos[2], profile)
+    if dz > tol.layer:
+        return f"is {dz * 1000:.1f} mm off its layer"
+    ex, ey = lattice_offsets(brick, profile)
+    if max(ex, ey) > tol.lattice:
+        return f"is off the stud lattice by {ex * 1000:.1f} mm in x, {ey * 1000:.1f} mm in y"
+    return None
+
+
 def overlap_1d(a0: float, a1: float, b0: float, b1: float) -> float:
     """Length of the overlap of [a0, a1] and [b0, b1] (negative: the gap between them)."""
     return min(a1, b1) - max(a0, b0)

@@ -25,7 +25,7 @@ from typing import Iterator, Sequence
 import numpy as np
 
 from ..model.errors import TaskError
-from ..model.geometry import GridLayout, body_box
+from ..model.geometry import GridLayout, body_box, grid_error
 from ..model.grasp import Grasp, blockers, grasps
 from ..model.profile import WorkspaceProfile
 from ..model.task import Brick, Task
@@ -114,7 +114,8 @@ class Structure:
         """Rasterise a task's ``blocks`` (or a brick list) and derive its relations.
 
         Raises:
-            TaskError: a brick has a type the profile's catalog does not know.
+            TaskError: a brick has a type the profile's catalog does not know, or is off the stud
+                grid (the search would silently snap it).
         """
         bricks = tuple(task.blocks if isinstance(task, Task) else task)
         for idx, b in enumerate(bricks):
@@ -122,6 +123,11 @@ class Structure:
                 raise TaskError(f"brick {b.name!r} has type {b.type!r}, not in the profile's catalog "
                                 f"{sorted(profile.brick_types)}", file=getattr(task, "path", None),
                                 path=f"$.blocks[{idx}].type")
+            why = grid_error(b, profile)
+            if why:
+                raise TaskError(f"brick {b.name!r} {why}; the solver needs every brick on the stud grid",
+                                file=getattr(task, "path", None), path=f"$.blocks[{idx}]",
+                                hint="'wbm-gen validate' lists every problem of the file")
         n = len(bricks)
         layout = GridLayout.of(bricks, profile)
         layers, cells = layout.layers, layout.cells
