@@ -7,7 +7,8 @@
 #   span_studs   largest x/y extent of the structure in studs (with limit_span: drawn per task as a maximum)
 #   yaw_weights  yaw mod 180
 #   types        brick type per layer group: 0 ground, 1 first layer up, 2 everything above
-#   support      per layer group, "<support ratio> <number of supporters>" of the bricks placed there
+#                (upper bricks draw their type jointly with their support, below)
+#   support      per layer group, "<type> <support ratio> <number of supporters>" of the bricks placed there
 pick_slots:
   # Released initial layouts fill the first n of 12 slots, row by row, in a
   # random brick order: 4 columns x 3 rows, jittered uniformly, 4 decimals.
@@ -33,7 +34,7 @@ tiers:
         0: {"brick_2x2": 48, "brick_4x2": 52}
         1: {"brick_2x2": 48, "brick_4x2": 52}
       support:
-        1: {"1.0 1": 100}
+        1: {"brick_2x2 1.0 1": 48, "brick_4x2 1.0 1": 52}
   2:
     rules:
       base_type: brick_4x2     # every released column stands on a 4x2 centred on the plate
@@ -49,8 +50,8 @@ tiers:
         1: {"brick_2x2": 100}
         2: {"brick_2x2": 80, "brick_4x2": 20}
       support:
-        1: {"1.0 1": 100}
-        2: {"0.5 1": 71, "1.0 1": 29}
+        1: {"brick_2x2 1.0 1": 100}
+        2: {"brick_2x2 0.5 1": 51, "brick_2x2 1.0 1": 29, "brick_4x2 0.5 1": 20}
   3:
     rules:
       start_offset_studs: 2    # the first ground brick's centre within +-2 studs of the plate centre
@@ -65,8 +66,8 @@ tiers:
         1: {"brick_2x2": 119, "brick_4x2": 90}
         2: {"brick_2x2": 107, "brick_4x2": 71}
       support:
-        1: {"0.5 1": 64, "0.5 2": 2, "0.625 2": 8, "0.75 1": 4, "0.75 2": 46, "0.75 3": 5, "0.875 2": 7, "0.875 3": 6, "1.0 1": 36, "1.0 2": 30, "1.0 3": 1}
-        2: {"0.5 1": 49, "0.5 2": 4, "0.625 2": 1, "0.625 3": 1, "0.75 1": 2, "0.75 2": 16, "0.75 3": 1, "0.875 2": 1, "0.875 3": 7, "1.0 1": 65, "1.0 2": 23, "1.0 3": 7, "1.0 4": 1}
+        1: {"brick_2x2 0.5 1": 41, "brick_2x2 0.75 2": 31, "brick_2x2 1.0 1": 30, "brick_2x2 1.0 2": 17, "brick_4x2 0.5 1": 23, "brick_4x2 0.5 2": 2, "brick_4x2 0.625 2": 8, "brick_4x2 0.75 1": 4, "brick_4x2 0.75 2": 15, "brick_4x2 0.75 3": 5, "brick_4x2 0.875 2": 7, "brick_4x2 0.875 3": 6, "brick_4x2 1.0 1": 6, "brick_4x2 1.0 2": 13, "brick_4x2 1.0 3": 1}
+        2: {"brick_2x2 0.5 1": 28, "brick_2x2 0.5 2": 1, "brick_2x2 0.75 2": 8, "brick_2x2 1.0 1": 53, "brick_2x2 1.0 2": 15, "brick_2x2 1.0 3": 2, "brick_4x2 0.5 1": 21, "brick_4x2 0.5 2": 3, "brick_4x2 0.625 2": 1, "brick_4x2 0.625 3": 1, "brick_4x2 0.75 1": 2, "brick_4x2 0.75 2": 8, "brick_4x2 0.75 3": 1, "brick_4x2 0.875 2": 1, "brick_4x2 0.875 3": 7, "brick_4x2 1.0 1": 12, "brick_4x2 1.0 2": 8, "brick_4x2 1.0 3": 5, "brick_4x2 1.0 4": 1}
   4:
     rules:
       start_offset_studs: 3
@@ -81,5 +82,5 @@ tiers:
         1: {"brick_2x2": 184, "brick_4x2": 134}
         2: {"brick_2x2": 149, "brick_4x2": 145}
       support:
-        1: {"0.5 1": 158, "0.5 2": 38, "0.625 2": 8, "0.625 3": 2, "0.75 1": 4, "0.75 2": 44, "0.75 3": 14, "0.875 2": 2, "0.875 3": 10, "1.0 1": 12, "1.0 2": 20, "1.0 3": 6}
-        2: {"0.5 1": 109, "0.5 2": 12, "0.5 3": 1, "0.625 2": 4, "0.625 3": 1, "0.75 1": 2, "0.75 2": 32, "0.75 3": 9, "0.75 4": 1, "0.875 2": 3, "0.875 3": 4, "0.875 4": 1, "1.0 1": 60, "1.0 2": 36, "1.0 3": 17, "1.0 4": 1, "1.0 5": 1}
+        1: {"brick_2x2 0.5 1": 109, "brick_2x2 0.5 2": 10, "brick_2x2 0.75 2": 29, "brick_2x2 0.75 3": 2, "brick_2x2 1.0 1": 12, "brick_2x2 1.0 2": 19, "brick_2x2 1.0 3": 3, "brick_4x2 0.5 1": 49, "brick_4x2 0.5 2": 28, "brick_4x2 0.625 2": 8, "brick_4x2 0.625 3": 2, "brick_4x2 0.75 1": 4, "brick_4x2 0.75 2": 15, "brick_4x2 0.75 3": 12, "brick_4x2 0.875 2": 2, "brick_4x2 0.875 3": 10, "brick_4x2 1.0 2": 1, "brick_4x2 1.0 3": 3}
+        2: {"brick_2x2 0.5 1": 56, "brick_2x2 0.5 2": 4, "brick_2x2 0.75 2": 13, "brick_2x2 1.0 1": 49, "brick_2x2 1.0 2": 22, "brick_2x2 1.0 3": 5, "brick_4x2 0.5 1": 53, "brick_4x2 0.5 2": 8, "brick_4x2 0.5 3": 1, "brick_4x2 0.625 2": 4, "brick_4x2 0.625 3": 1, "brick_4x2 0.75 1": 2, "brick_4x2 0.75 2": 19, "brick_4x2 0.75 3": 9, "brick_4x2 0.75 4": 1, "brick_4x2 0.875 2": 3, "brick_4x2 0.875 3": 4, "brick_4x2 0.875 4": 1, "brick_4x2 1.0 1": 11, "brick_4x2 1.0 2": 14, "brick_4x2 1.0 3": 12, "brick_4x2 1.0 4": 1, "brick_4x2 1.0 5": 1}

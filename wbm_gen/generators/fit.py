@@ -48,7 +48,7 @@ def measure_tier(files: list[Path], profile: WorkspaceProfile) -> dict[str, Any]
             yaws[int(b.yaw) % 180] += 1
             types[g][b.type] += 1
             if g > 0:
-                support[g][f"{_ratio(lay.supported_fraction(i))} {len(lay.supporters(i))}"] += 1
+                support[g][f"{b.type} {_ratio(lay.supported_fraction(i))} {len(lay.supporters(i))}"] += 1
     return {"shapes": dict(sorted(shapes.items())), "span_studs": dict(sorted(spans.items())),
             "yaw_weights": dict(sorted(yaws.items())),
             "types": {g: dict(sorted(types[g].items())) for g in GROUPS if types[g]},

@@ -47,7 +47,7 @@ class TierSpec:
         span: Distribution of the largest extent in studs (a per-task maximum), or None.
         yaw: Distribution of yaw (0 or 90).
         types: Per layer group (0 ground, 1, 2 = above) the brick-type distribution.
-        support: Per layer group (1, 2) the distribution of (support ratio, supporters).
+        support: Per layer group (1, 2) the distribution of (type, support ratio, supporters).
         same_type, same_yaw: Every brick has the ground brick's type / yaw.
         centered: Every brick centred on the plate centre (tier 1) or the ground brick is (tier 2).
         base_type: Type of the (single) ground brick.
@@ -114,7 +114,7 @@ def _tier(t: Any, spec: Mapping[str, Any]) -> TierSpec:
     shapes = {tuple(int(x) for x in str(k).split()): v for k, v in m["shapes"].items()}
     if any(not s or min(s) < 1 for s in shapes):
         raise ValueError(f"tier {t}: shapes need a positive brick count on every layer")
-    support = {int(g): Dist.of({(float(k.split()[0]), int(k.split()[1])): v for k, v in d.items()})
+    support = {int(g): Dist.of({(k.split()[0], float(k.split()[1]), int(k.split()[2])): v for k, v in d.items()})
                for g, d in m.get("support", {}).items()}
     rules = {}
     for k, v in (spec.get("rules") or {}).items():

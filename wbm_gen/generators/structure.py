@@ -147,7 +147,7 @@ def _choose(rng: np.random.Generator, seq):
 
 def _candidates(g: Grid, spec: TierSpec, btype: str, yaw: int, layer: int, min_support: float,
                 span: int | None) -> dict[tuple[float, int], list[Slot]]:
-    """Valid placements on ``layer`` (>= 1), keyed by (support ratio, number of supporters)."""
+    """Valid placements on ``layer`` (>= 1), keyed by (type, support ratio, number of supporters)."""
     below = g.occ.get(layer - 1, {})
     probe = g.make(btype, yaw, layer, 0, 0)
     xs = [c[0] for c in below]
@@ -169,12 +169,12 @@ def _candidates(g: Grid, spec: TierSpec, btype: str, yaw: int, layer: int, min_s
             n_sup = len(g.supporters(s))
             if spec.single_supporter and n_sup != 1:
                 continue
-            out.setdefault((round(r, 6), n_sup), []).append(s)
+            out.setdefault((btype, round(r, 6), n_sup), []).append(s)
     return out
 
 
 def _pick(rng: np.random.Generator, spec: TierSpec, layer: int, cands: dict, g: Grid) -> Slot | None:
-    """Draw (support ratio, supporters) among the available pairs, then a type, then a placement."""
+    """Draw (type, support ratio, supporters) among the available keys, then a placement."""
     if not cands:
         return None
     if g.components() > 1 and rng.random() < BRIDGE_PROBABILITY:
@@ -184,13 +184,11 @@ def _pick(rng: np.random.Generator, spec: TierSpec, layer: int, cands: dict, g: 
             cands = bridging
     dist = spec.support_at(layer)
     key = dist.draw(rng, allowed=set(cands)) if dist is not None else None
-    if key is None:  # none of the measured (ratio, supporters) pairs is possible here: any valid placement
+    if key is None:  # none of the measured keys is possible here: any valid placement
         key = _choose(rng, sorted(cands))
     pool = cands[key]
-    btype = spec.types_at(layer).draw(rng, allowed={s.type for s in pool})
-    if btype is not None:
-        pool = [s for s in pool if s.type == btype]
-    return _choose(rng, pool)
+    yaw = spec.yaw.draw(rng, allowed={s.yaw for s in pool})
+    return _choose(rng, [s for s in pool if s.yaw == yaw])
 
 
 def sample_structure(rng: np.random.Generator, spec: TierSpec, profile: WorkspaceProfile,
@@ -222,14 +220,15 @@ def sample_structure(rng: np.random.Generator, spec: TierSpec, profile: Workspac
         g.add(s)
     for layer, count in enumerate(counts[1:], start=1):
         types = [g.slots[0].type] if spec.same_type else list(profile.brick_types)
+        yaws = [g.slots[0].yaw] if spec.same_yaw else list(spec.yaw.values)
         for _ in range(count):
-            # yaw is drawn first (its distribution is flat per layer); type and position are chosen
-            # jointly with the support draw, which the grid constrains most
-            yaw = g.slots[0].yaw if spec.same_yaw else spec.yaw.draw(rng)
+            # type, support and supporters are drawn jointly (the grid constrains them most), then a
+            # yaw among those that realise the draw, then a position
             cands: dict = {}
             for btype in types:
-                for key, ss in _candidates(g, spec, btype, yaw, layer, min_support, span).items():
-                    cands.setdefault(key, []).extend(ss)
+                for yaw in yaws:
+                    for key, ss in _candidates(g, spec, btype, yaw, layer, min_support, span).items():
+                        cands.setdefault(key, []).extend(ss)
             s = _pick(rng, spec, layer, cands, g)
             if s is None:
                 return None
