@@ -14,6 +14,7 @@ import hashlib
 import json
 from concurrent.futures import ProcessPoolExecutor
 from dataclasses import dataclass, field
+from functools import lru_cache
 from pathlib import Path
 from typing import Any
 
@@ -34,7 +35,17 @@ __all__ = ["GeneratedTask", "GenerationResult", "generate", "generate_task", "lo
 #: Draws per task before giving up (the release's tiers need a handful at most).
 MAX_ATTEMPTS = 2000
 #: Draws with one (bricks, layers, ground bricks) shape before another shape is drawn.
-SHAPE_ATTEMPTS = 400
+SHAPE_ATTEMPTS = 40
+
+
+@lru_cache(maxsize=1)
+def _default_params() -> GeneratorParams:
+    return load_generator_params()
+
+
+@lru_cache(maxsize=1)
+def _released_tiers():
+    return load_tier_profile("released")
 
 
 @dataclass(frozen=True)
@@ -67,10 +78,10 @@ def generate_task(tier: int, seed: int, index: int, profile: WorkspaceProfile | 
     from ..validators import validate_task
 
     profile = profile or load_profile()
-    params = params or load_generator_params()
+    params = params or _default_params()
     if tier not in params.tiers:
         raise UsageError(f"no generator for tier {tier}; known tiers: {', '.join(map(str, sorted(params.tiers)))}")
-    tiers = load_tier_profile("released")
+    tiers = _released_tiers()
     rng = np.random.default_rng(np.random.SeedSequence([int(seed), int(tier), int(index)]))
     kwargs = {} if press_model is None else {"press_model": press_model}
     shape = draw_shape(rng, params.tiers[tier])

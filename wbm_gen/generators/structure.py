@@ -53,6 +53,14 @@ class Grid:
         self.occ: dict[int, dict[tuple[int, int], int]] = {}
         self.parent: list[int] = []  # union-find over slots: stud-connected components
         self.bbox: tuple[int, int, int, int] | None = None  # cells [i0, i1) x [j0, j1) of the structure
+        # per layer, brick index + 1 in every plate cell (0: empty); array index = cell - (imin, jmin)
+        self.labels: dict[int, np.ndarray] = {}
+
+    def label(self, layer: int) -> np.ndarray:
+        got = self.labels.get(layer)
+        if got is None:
+            got = self.labels[layer] = np.zeros((self.imax - self.imin, self.jmax - self.jmin), dtype=np.int16)
+        return got
 
     def make(self, btype: str, yaw: int, layer: int, i0: int, j0: int) -> Slot:
         nx, ny = self.profile.brick_types[btype].studs
@@ -113,6 +121,7 @@ class Grid:
         layer = self.occ.setdefault(s.layer, {})
         for c in s.cells:
             layer[c] = idx
+        self.label(s.layer)[s.i0 - self.imin:s.i0 - self.imin + s.nx, s.j0 - self.jmin:s.j0 - self.jmin + s.ny] = idx + 1
 
     def bricks(self, rng: np.random.Generator, colors, decimals: int) -> list[Brick]:
         """The structure as released-style bricks: ``<dims>_brick_<i>``, centres rounded to ``decimals``."""
@@ -145,50 +154,102 @@ def _choose(rng: np.random.Generator, seq):
     return seq[int(rng.integers(len(seq)))]
 
 
-def _candidates(g: Grid, spec: TierSpec, btype: str, yaw: int, layer: int, min_support: float,
-                span: int | None) -> dict[tuple[float, int], list[Slot]]:
-    """Valid placements on ``layer`` (>= 1), keyed by (type, support ratio, number of supporters)."""
-    below = g.occ.get(layer - 1, {})
-    probe = g.make(btype, yaw, layer, 0, 0)
-    xs = [c[0] for c in below]
-    ys = [c[1] for c in below]
-    base = g.slots[0] if g.slots else None
-    out: dict[tuple[float, int], list[Slot]] = {}
-    for i0 in range(min(xs) - probe.nx + 1, max(xs) + 1):
-        for j0 in range(min(ys) - probe.ny + 1, max(ys) + 1):
-            s = g.make(btype, yaw, layer, i0, j0)
-            if spec.within_base and not s.cells <= base.cells:
+def _integral(a: np.ndarray) -> np.ndarray:
+    """Summed-area table of ``a`` with a zero border: window sums become four lookups."""
+    c = np.zeros((a.shape[0] + 1, a.shape[1] + 1), dtype=np.int32)
+    np.cumsum(np.cumsum(a, axis=0), axis=1, out=c[1:, 1:])
+    return c
+
+
+def _window(c: np.ndarray, nx: int, ny: int) -> np.ndarray:
+    """Sums over every nx x ny window of the table ``c``; result[i, j] is the window with corner (i, j)."""
+    return c[nx:, ny:] - c[:-nx, ny:] - c[nx:, :-ny] + c[:-nx, :-ny]
+
+
+@dataclass
+class Candidates:
+    """Valid placements on one layer, grouped by (type, support ratio, number of supporters).
+
+    ``groups[key]`` lists (type, yaw, i0, j0); ``bridging[key]`` says, per entry, whether the
+    placement rests on bricks of more than one component.
+    """
+
+    groups: dict[tuple[str, float, int], list[tuple[str, int, int, int]]]
+    bridging: dict[tuple[str, float, int], list[bool]]
+
+
+def _candidates(g: Grid, spec: TierSpec, types, yaws, layer: int, min_support: float,
+                span: int | None) -> Candidates:
+    """Every valid placement on ``layer`` (>= 1), computed with summed-area tables over the plate's cells."""
+    below = g.labels.get(layer - 1)
+    out = Candidates({}, {})
+    if below is None or not below.any():
+        return out
+    base = g.slots[0]
+    under = [int(u) for u in np.unique(below[below > 0]) - 1]
+    roots: dict[int, list[int]] = {}
+    for u in under:
+        roots.setdefault(g.root(u), []).append(u)
+    t_below = _integral(below > 0)
+    t_here = _integral(g.label(layer) > 0)
+    t_under = [_integral(below == u + 1) for u in under]
+    t_roots = [_integral(np.isin(below, [u + 1 for u in us])) for us in roots.values()] if len(roots) > 1 else []
+    t_base = _integral(g.label(0) == 1) if spec.within_base else None
+    for btype in types:
+        for yaw in yaws:
+            nx, ny = g.profile.brick_types[btype].studs
+            if yaw % 180 == 90:
+                nx, ny = ny, nx
+            area = nx * ny
+            if nx > below.shape[0] or ny > below.shape[1]:
                 continue
-            if spec.centered and spec.same_type and s.cells != base.cells:
+            sup = _window(t_below, nx, ny)
+            ok = (_window(t_here, nx, ny) == 0) & (sup > 0) & (sup + 1e-9 >= min_support * area)
+            if span is not None and g.bbox is not None:
+                i0, j0, i1, j1 = g.bbox
+                ii = np.arange(ok.shape[0])[:, None] + g.imin
+                jj = np.arange(ok.shape[1])[None, :] + g.jmin
+                ok &= (np.maximum(i1, ii + nx) - np.minimum(i0, ii) <= span)
+                ok &= (np.maximum(j1, jj + ny) - np.minimum(j0, jj) <= span)
+            if t_base is not None:
+                ok &= _window(t_base, nx, ny) == area
+            if spec.centered and spec.same_type:
+                mask = np.zeros_like(ok)
+                a, b = base.i0 - g.imin, base.j0 - g.jmin
+                if a < mask.shape[0] and b < mask.shape[1] and (nx, ny) == (base.nx, base.ny):
+                    mask[a, b] = True
+                ok &= mask
+            if not ok.any():
                 continue
-            if not g.fits(s, span):
-                continue
-            r = g.support(s)
-            if r + 1e-9 < min_support:
-                continue
-            n_sup = len(g.supporters(s))
-            if spec.single_supporter and n_sup != 1:
-                continue
-            out.setdefault((btype, round(r, 6), n_sup), []).append(s)
+            n_sup = sum((_window(t, nx, ny) > 0).astype(np.int32) for t in t_under)
+            if spec.single_supporter:
+                ok &= n_sup == 1
+            n_comp = sum((_window(t, nx, ny) > 0).astype(np.int32) for t in t_roots) if t_roots else None
+            for a, b in zip(*np.nonzero(ok)):
+                key = (btype, round(float(sup[a, b]) / area, 6), int(n_sup[a, b]))
+                out.groups.setdefault(key, []).append((btype, yaw, int(a) + g.imin, int(b) + g.jmin))
+                out.bridging.setdefault(key, []).append(n_comp is not None and bool(n_comp[a, b] > 1))
     return out
 
 
-def _pick(rng: np.random.Generator, spec: TierSpec, layer: int, cands: dict, g: Grid) -> Slot | None:
-    """Draw (type, support ratio, supporters) among the available keys, then a placement."""
-    if not cands:
+def _pick(rng: np.random.Generator, spec: TierSpec, layer: int, cands: Candidates, g: Grid) -> Slot | None:
+    """Draw (type, support ratio, supporters) among the available keys, then a yaw, then a placement."""
+    groups = cands.groups
+    if not groups:
         return None
     if g.components() > 1 and rng.random() < BRIDGE_PROBABILITY:
-        bridging = {k: [s for s in ss if len({g.root(u) for u in g.supporters(s)}) > 1] for k, ss in cands.items()}
-        bridging = {k: ss for k, ss in bridging.items() if ss}
+        bridging = {k: [e for e, br in zip(v, cands.bridging[k]) if br] for k, v in groups.items()}
+        bridging = {k: v for k, v in bridging.items() if v}
         if bridging:
-            cands = bridging
+            groups = bridging
     dist = spec.support_at(layer)
-    key = dist.draw(rng, allowed=set(cands)) if dist is not None else None
+    key = dist.draw(rng, allowed=set(groups)) if dist is not None else None
     if key is None:  # none of the measured keys is possible here: any valid placement
-        key = _choose(rng, sorted(cands))
-    pool = cands[key]
-    yaw = spec.yaw.draw(rng, allowed={s.yaw for s in pool})
-    return _choose(rng, [s for s in pool if s.yaw == yaw])
+        key = _choose(rng, sorted(groups))
+    pool = groups[key]
+    yaw = spec.yaw.draw(rng, allowed={e[1] for e in pool})
+    btype, yaw, i0, j0 = _choose(rng, [e for e in pool if e[1] == yaw])
+    return g.make(btype, yaw, layer, i0, j0)
 
 
 def sample_structure(rng: np.random.Generator, spec: TierSpec, profile: WorkspaceProfile,
@@ -224,12 +285,7 @@ def sample_structure(rng: np.random.Generator, spec: TierSpec, profile: Workspac
         for _ in range(count):
             # type, support and supporters are drawn jointly (the grid constrains them most), then a
             # yaw among those that realise the draw, then a position
-            cands: dict = {}
-            for btype in types:
-                for yaw in yaws:
-                    for key, ss in _candidates(g, spec, btype, yaw, layer, min_support, span).items():
-                        cands.setdefault(key, []).extend(ss)
-            s = _pick(rng, spec, layer, cands, g)
+            s = _pick(rng, spec, layer, _candidates(g, spec, types, yaws, layer, min_support, span), g)
             if s is None:
                 return None
             g.add(s)
