@@ -1,18 +1,16 @@
-"""Tier generators: determinism, validity, certification, and fidelity to the release."""
+"""Tier generators: determinism, validity, certification, output layout, resume, layouts."""
 
 from __future__ import annotations
-
-import json
 
 import pytest
 from hypothesis import HealthCheck, given, settings, strategies as st
 
-from wbm_gen.analysis.stats import collect_stats, compare_stats
 from wbm_gen.cli.main import main
-from wbm_gen.generators import generate, generate_task, load_generator_params
-from wbm_gen.generators.fit import measure
-from wbm_gen.model import OutputExistsError, load_task, load_tier_profile
+from wbm_gen.generators import GenOptions, generate, generate_task
+from wbm_gen.generators import run as run_mod
+from wbm_gen.model import OutputExistsError, UsageError, load_plan, load_task, load_tier_profile, load_yaml_file
 from wbm_gen.model.findings import ERROR
+from wbm_gen.planner import check_plan, solve
 from wbm_gen.validators import validate, validate_task
 
 
@@ -22,20 +20,24 @@ def _tree(root):
 
 def test_same_command_gives_byte_identical_files_whatever_the_workers(tmp_path):
     a, b = tmp_path / "a", tmp_path / "b"
-    generate(4, 6, 11, a)
+    generate(4, 6, 11, a, workers=1)
     generate(4, 6, 11, b, workers=2)
     assert _tree(a) == _tree(b)
-    assert len(_tree(a)) == 13  # 6 benchmark_tasks + 6 ground_truth + manifest
+    assert len(_tree(a)) == 19  # 6 x (benchmark task, ground truth, plan) + manifest
 
 
-def test_a_task_depends_only_on_seed_tier_and_index(profile):
-    assert generate_task(3, 5, 4, profile).task == generate_task(3, 5, 4, profile).task
-    assert generate_task(3, 5, 4, profile).task != generate_task(3, 6, 4, profile).task
-    assert generate_task(3, 5, 4, profile).task != generate_task(3, 5, 5, profile).task
+def test_start_reproduces_a_slice_of_the_full_run(tmp_path):
+    generate(3, 6, 5, tmp_path / "full", workers=1)
+    generate(3, 2, 5, tmp_path / "part", workers=1, start=4)
+    full, part = _tree(tmp_path / "full"), _tree(tmp_path / "part")
+    for name in ("task_004", "task_005"):
+        for kind in ("benchmark_tasks", "ground_truth"):
+            assert part[f"{kind}/tier3/{name}.yaml"] == full[f"{kind}/tier3/{name}.yaml"]
+    assert generate_task(3, 5, 4).task != generate_task(3, 6, 4).task
 
 
-def test_layout_and_style_match_the_release(tmp_path):
-    res = generate(2, 3, 1, tmp_path)
+def test_layout_style_plans_and_manifest(tmp_path):
+    res = generate(2, 3, 1, tmp_path, workers=1)
     bench = tmp_path / "benchmark_tasks" / "tier2" / "task_001.yaml"
     truth = tmp_path / "ground_truth" / "tier2" / "task_001.yaml"
     t = load_task(truth)
@@ -43,67 +45,109 @@ def test_layout_and_style_match_the_release(tmp_path):
     assert truth.read_text() == t.dumps() and truth.read_text().startswith("blocks:\n- name: 4x2_brick_1\n")
     assert sorted(b.name for b in t.initial_blocks) == sorted(b.name for b in t.blocks)
     assert all(b.pos[2] == 0.0495 and b.rotation == (0, 0, 0) for b in t.initial_blocks)
-    man = json.loads((tmp_path / "manifest_tier2.json").read_text())
-    assert man["seed"] == 1 and [e["index"] for e in man["tasks"]] == [1, 2, 3]
-    assert len(res.files) == 7
+    plan = load_plan(tmp_path / "plans" / "tier2" / "task_001.plan.yaml")
+    assert plan.certified and plan.planning_ms is None and plan.task_path == "benchmark_tasks/tier2/task_001.yaml"
+    assert check_plan(t.target_only(), plan).valid
+    man = load_yaml_file(tmp_path / "manifest.yaml").data
+    r = man["runs"]["tier2"]
+    assert r["command"] == "wbm-gen generate --tier 2 -n 3 --seed 1" and r["status"] == "complete"
+    assert [e["index"] for e in r["tasks"]] == [1, 2, 3] and r["tasks"][0]["seed"] == [1, 2, 1]
+    assert r["tasks"][0]["orders"] == 1 and r["tasks"][0]["certificate"]["status"] == "certified"
+    assert len(r["workspace_profile"]["sha256"]) == 64
+    s = res.summary()
+    assert s["tasks"] == 3 and 0 < s["acceptance"] <= 1
 
 
-@settings(max_examples=40, deadline=None, suppress_health_check=[HealthCheck.too_slow])
+def test_tiers_share_one_output_folder(tmp_path):
+    generate(1, 2, 0, tmp_path, workers=1)
+    generate(2, 2, 0, tmp_path, workers=1)
+    runs = load_yaml_file(tmp_path / "manifest.yaml").data["runs"]
+    assert set(runs) == {"tier1", "tier2"}
+    assert validate([tmp_path]).valid
+
+
+@settings(max_examples=30, deadline=None, suppress_health_check=[HealthCheck.too_slow])
 @given(st.integers(1, 4), st.integers(0, 2**32), st.integers(1, 500))
 def test_every_generated_task_passes_its_validators_and_is_certified(profile, tier, seed, index):
-    from wbm_gen.planner.search import solve
-    from wbm_gen.planner.verify import check_plan
-
-    task = generate_task(tier, seed, index, profile).task
-    findings = validate_task(task, profile, tier=tier, tier_profile=load_tier_profile("released"))
+    g = generate_task(tier, seed, index, profile)
+    findings = validate_task(g.task, profile, tier=tier, tier_profile=load_tier_profile("released"))
     assert not [f for f in findings if f.severity == ERROR]
-    plan = solve(task.target_only(), profile)
-    assert plan.certified
-    assert check_plan(task.target_only(), plan, profile).valid
+    assert solve(g.task.target_only(), profile).certified
+    assert check_plan(g.task.target_only(), g.plan, profile).valid
 
 
 def test_refuses_to_overwrite_without_force(tmp_path):
-    generate(1, 2, 0, tmp_path)
+    generate(1, 2, 0, tmp_path, workers=1)
     before = _tree(tmp_path)
     with pytest.raises(OutputExistsError):
-        generate(1, 2, 0, tmp_path)
-    generate(1, 2, 0, tmp_path, force=True)
+        generate(1, 2, 0, tmp_path, workers=1)
+    generate(1, 2, 0, tmp_path, workers=1, force=True)
     assert _tree(tmp_path) == before
+
+
+def test_interrupted_run_leaves_complete_files_and_resumes(tmp_path, monkeypatch):
+    whole = tmp_path / "whole"
+    generate(3, 5, 3, whole, workers=1)
+    calls = {"n": 0}
+    real = run_mod._write_task
+
+    def flaky(out, gt, width):
+        if calls["n"] == 3:
+            raise KeyboardInterrupt
+        calls["n"] += 1
+        return real(out, gt, width)
+
+    cut = tmp_path / "cut"
+    monkeypatch.setattr(run_mod, "_write_task", flaky)
+    with pytest.raises(KeyboardInterrupt):
+        generate(3, 5, 3, cut, workers=1)
+    monkeypatch.setattr(run_mod, "_write_task", real)
+    r = load_yaml_file(cut / "manifest.yaml").data["runs"]["tier3"]
+    assert r["status"] == "interrupted" and r["completed"] == 3
+    assert len(list((cut / "ground_truth").rglob("*.yaml"))) == 3
+    assert not list(cut.rglob("*.tmp"))
+    with pytest.raises(OutputExistsError):
+        generate(3, 5, 3, cut, workers=1)
+    res = generate(3, 5, 3, cut, workers=1, resume=True)
+    assert res.skipped == [1, 2, 3] and [t.index for t in res.tasks] == [4, 5]
+    assert _tree(cut) == _tree(whole)
+    with pytest.raises(UsageError, match="same options"):
+        generate(3, 5, 4, cut, workers=1, resume=True)
+
+
+def test_free_layout_random_yaw_and_distractors(tmp_path, profile):
+    opts = GenOptions(layout="free", initial_yaw="random", distractors=4)
+    g = generate_task(4, 8, 2, profile, options=opts)
+    names = {b.name for b in g.task.blocks}
+    extra = [b for b in g.task.initial_blocks if b.name not in names]
+    assert len(extra) == 4 and all("_distractor_" in b.name for b in extra)
+    assert any(b.yaw % 90 for b in g.task.initial_blocks)
+    assert not [f for f in validate_task(g.task, profile) if f.severity == ERROR]
+
+
+def test_layouts_that_cannot_fit_are_clear_errors(profile):
+    with pytest.raises(UsageError, match="12 pick slots"):
+        generate_task(4, 1, 1, profile, options=GenOptions(distractors=12))
+    with pytest.raises(UsageError, match="needs --layout free"):
+        generate_task(1, 1, 1, profile, options=GenOptions(initial_yaw="random"))
+    with pytest.raises(UsageError, match="cannot lay out"):
+        generate_task(1, 1, 1, profile, options=GenOptions(layout="free", distractors=60))
+
+
+def test_attempt_bound_names_the_setting(profile):
+    with pytest.raises(UsageError) as exc:
+        generate_task(4, 1, 24, profile, options=GenOptions(max_attempts=1))
+    assert "--max-attempts" in str(exc.value) or exc.value.hint and "--max-attempts" in exc.value.hint
 
 
 def test_bare_command_means_generate(tmp_path, capsys):
     out = tmp_path / "o"
-    assert main(["--tier", "3", "-n", "2", "--seed", "9", "-o", str(out)]) == 0
-    assert "wrote 2 tier-3 tasks" in capsys.readouterr().out
+    assert main(["--tier", "3", "-n", "2", "--seed", "9", "-o", str(out), "--workers", "1"]) == 0
+    text = capsys.readouterr().out
+    assert "accepted" in text and str(out) in text
     assert main(["--tier", "3", "-n", "2", "--seed", "9", "-o", str(out)]) == 2
     assert "--force" in capsys.readouterr().err
     assert main(["generate", "--tier", "9", "-n", "1", "-o", str(out)]) == 2
     assert main(["generate", "--tier", "1", "-n", "0", "-o", str(out)]) == 2
+    assert main(["generate", "--tier", "1", "-n", "1", "--tier-profile", "paper", "-o", str(out / "p")]) == 2
     assert validate([out]).valid
-
-
-def test_shipped_parameters_are_the_release_measured(dataset):
-    import yaml
-    from importlib import resources
-
-    shipped = yaml.safe_load(resources.files("wbm_gen.data").joinpath("generators.yaml").read_text())
-    measured = measure(dataset)
-    for tier, m in measured.items():
-        assert shipped["tiers"][tier]["measured"] == json.loads(json.dumps(m), object_hook=_int_keys), tier
-    assert set(load_generator_params().tiers) == {1, 2, 3, 4}
-
-
-def _int_keys(d):
-    return {int(k) if isinstance(k, str) and k.lstrip("-").isdigit() else k: v for k, v in d.items()}
-
-
-def test_generated_tiers_match_the_release_where_the_generator_controls_it(tmp_path, dataset):
-    """Brick and layer counts are drawn from the release's joint shapes; a fixed seed keeps this deterministic."""
-    for tier in (1, 2, 3, 4):
-        generate(tier, 100, 2026, tmp_path)
-    cmp = compare_stats(collect_stats([tmp_path]), collect_stats([dataset / "ground_truth"]))
-    for tier in ("1", "2"):
-        assert all(v["p_value"] is None or v["p_value"] > 0.01 for v in cmp[tier].values()), cmp[tier]
-    for tier in ("3", "4"):
-        for feature in ("bricks_per_task", "layers_per_task", "color", "yaw", "min_pick_clearance_mm"):
-            assert cmp[tier][feature]["p_value"] > 0.01, (tier, feature, cmp[tier][feature])

@@ -115,6 +115,7 @@ from typing import Any, Iterable, Mapping, Sequence
 
 from ..model.errors import UsageError, WbmError
 from ..model.geometry import GridLayout, footprint, rect_gap, stud_rect
+from ..model.io import walk_task_files
 from ..model.profile import WorkspaceProfile, load_profile
 from ..model.task import Task, load_task
 
@@ -130,7 +131,6 @@ COMPARE_BIN_WIDTH = {"min_pick_clearance_mm": 5}
 #: Significance level used only by the text renderer's verdict column.
 ALPHA = 0.05
 UNKNOWN_TIER = "unknown"
-SUFFIXES = (".yaml", ".yml", ".json")
 
 _TIER_DIR = re.compile(r"^tier(\d+)$", re.IGNORECASE)
 _BENCH, _GT = "benchmark_tasks", "ground_truth"
@@ -371,12 +371,8 @@ def find_task_files(paths: Iterable[str | Path]) -> list[Path]:
         if root.is_file():
             found.setdefault(root.resolve(), root)
             continue
-        for f in sorted(root.rglob("*")):
-            rel = f.relative_to(root).parts
-            if any(part.startswith(".") for part in rel):
-                continue
-            if f.suffix.lower() in SUFFIXES and f.is_file():
-                found.setdefault(f.resolve(), f)
+        for f in walk_task_files(root):
+            found.setdefault(f.resolve(), f)
     return sorted(found.values(), key=lambda q: str(q))
 
 

@@ -1,40 +1,66 @@
-"""``wbm-gen generate`` (also a bare ``wbm-gen --tier N -n K --seed S``): write new tasks of a tier."""
+"""``wbm-gen generate`` (also a bare ``wbm-gen --tier N -n K --seed S``): write new certified tasks of a tier."""
 
 from __future__ import annotations
 
 import argparse
-import time
+import sys
 
-from ..generators import generate
+from ..generators import GenOptions, default_out_dir, generate
+from ..generators.pick import INITIAL_YAWS, LAYOUTS
+from ..generators.run import progress_bar
+from ..generators.task import MAX_ATTEMPTS
+from ..model.plan import PRESS_MODELS
 from .common import EXIT_OK, out
 
-HELP = "generate new, validated and certified tasks of a tier in the released layout"
+HELP = "generate new tasks of a tier like the release, each validated and certified buildable"
 
 
 def register(sub: argparse._SubParsersAction) -> None:
     p = sub.add_parser("generate", help=HELP + " (a bare 'wbm-gen --tier N ...' means this)",
-                       description=HELP + ". Writes DIR/benchmark_tasks/tierN/task_NNN.yaml, "
-                                          "DIR/ground_truth/tierN/task_NNN.yaml and DIR/manifest_tierN.json; "
-                                          "the same arguments give byte-identical files for any --workers.")
+                       description=HELP + ". Writes OUT/benchmark_tasks/tierN/task_NNN.yaml, "
+                                          "OUT/ground_truth/tierN/task_NNN.yaml, OUT/plans/tierN/task_NNN.plan.yaml "
+                                          "and OUT/manifest.yaml; the same options give byte-identical files for "
+                                          "any --workers.")
     p.add_argument("--tier", type=int, required=True, metavar="N", help="tier 1-4")
     p.add_argument("-n", type=int, default=100, metavar="K", help="number of tasks (default: %(default)s)")
     p.add_argument("--seed", type=int, default=0, metavar="S", help="random seed, >= 0 (default: %(default)s)")
-    p.add_argument("-o", "--out", default="generated", metavar="DIR", help="output folder (default: %(default)s)")
+    p.add_argument("-o", "--out", metavar="DIR", help="output folder (default: generated/tier<N>-seed<S>)")
     p.add_argument("--start", type=int, default=1, metavar="I", help="index of the first task (default: 1)")
-    p.add_argument("--workers", type=int, default=1, metavar="N", help="processes (default: 1)")
-    p.add_argument("--count-orders", action="store_true", help="record each task's number of assembly orders")
+    p.add_argument("--layout", choices=LAYOUTS, default="release",
+                   help="pick area: the release's 12 jittered slots, or free placement (default: %(default)s)")
+    p.add_argument("--initial-yaw", choices=INITIAL_YAWS, default="zero",
+                   help="yaw of the initial bricks (random needs --layout free; default: %(default)s)")
+    p.add_argument("--distractors", type=int, default=0, metavar="K", help="extra pick-area bricks (default: 0)")
+    p.add_argument("--press-model", choices=PRESS_MODELS, default=None,
+                   help="press model the solver certifies under (default: the solver's)")
+    p.add_argument("--max-attempts", type=int, default=MAX_ATTEMPTS, metavar="N",
+                   help="draws per task before giving up (default: %(default)s)")
+    p.add_argument("--workers", type=int, metavar="N", help="processes (default: CPU count, at most 4)")
     p.add_argument("--profile", metavar="FILE", help="workspace profile YAML (default: the shipped one)")
+    p.add_argument("--tier-profile", default="released", metavar="NAME|FILE",
+                   help="tier rules and generator settings (default: %(default)s)")
     p.add_argument("--force", action="store_true", help="overwrite existing files")
+    p.add_argument("--resume", action="store_true", help="continue an interrupted run in OUT")
+    p.add_argument("-q", "--quiet", action="store_true", help="no progress bar and no summary")
     p.set_defaults(func=run)
 
 
 def run(args: argparse.Namespace) -> int:
-    t0 = time.perf_counter()
-    res = generate(args.tier, args.n, args.seed, args.out, profile_path=args.profile, workers=args.workers,
-                   force=args.force, count_orders=args.count_orders, start=args.start)
-    sizes = sorted(len(t.task.blocks) for t in res.tasks)
-    out(f"wrote {len(res.tasks)} tier-{args.tier} tasks ({sizes[0]}-{sizes[-1]} bricks, median "
-        f"{sizes[len(sizes) // 2]}) to {res.out_dir}/benchmark_tasks/tier{args.tier} and "
-        f"{res.out_dir}/ground_truth/tier{args.tier} in {time.perf_counter() - t0:.1f} s; "
-        f"every task passes 'wbm-gen validate' and is certified by the ABD solver")
+    options = GenOptions(layout=args.layout, initial_yaw=args.initial_yaw, distractors=args.distractors,
+                         press_model=args.press_model, max_attempts=args.max_attempts)
+    show = progress_bar() if not args.quiet and sys.stderr.isatty() else None
+    res = generate(args.tier, args.n, args.seed, args.out, profile_path=args.profile, tier_profile=args.tier_profile,
+                   options=options, workers=args.workers, force=args.force, start=args.start, resume=args.resume,
+                   progress=show)
+    if not args.quiet:
+        s = res.summary()
+        acc = f"{s['acceptance']:.0%}" if s["acceptance"] is not None else "-"
+        lines = [f"{'tasks':>6} {'resumed':>8} {'attempts':>9} {'accepted':>9} {'med.bricks':>11} "
+                 f"{'med.orders':>11} {'time':>8}",
+                 f"{s['tasks']:>6} {s['resumed']:>8} {s['attempts']:>9} {acc:>9} "
+                 f"{s['median_bricks'] if s['median_bricks'] is not None else '-':>11} "
+                 f"{s['median_orders'] if s['median_orders'] is not None else '-':>11} {s['seconds']:>7.1f}s",
+                 f"tier {args.tier}: every task passes 'wbm-gen validate' and is certified by the ABD solver; "
+                 f"written to {res.out_dir}"]
+        out("\n".join(lines))
     return EXIT_OK

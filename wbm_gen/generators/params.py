@@ -3,12 +3,11 @@
 from __future__ import annotations
 
 from dataclasses import dataclass, field
-from importlib import resources
 from pathlib import Path
 from typing import Any, Mapping
 
 from ..model.errors import ProfileError
-from ..model.io import load_yaml_file, load_yaml_text
+from ..model.profile import TierProfile, load_tier_profile
 
 
 @dataclass(frozen=True)
@@ -43,6 +42,7 @@ class TierSpec:
     """How one tier is sampled.
 
     Attributes:
+        family: Name of the sampler (see :mod:`wbm_gen.generators.families`).
         shapes: Distribution of per-layer brick counts (bottom first).
         span: Distribution of the largest extent in studs (a per-task maximum), or None.
         yaw: Distribution of yaw (0 or 90).
@@ -59,6 +59,7 @@ class TierSpec:
     """
 
     tier: int
+    family: str
     shapes: Dist
     yaw: Dist
     types: Mapping[int, Dist]
@@ -121,32 +122,37 @@ def _tier(t: Any, spec: Mapping[str, Any]) -> TierSpec:
         if k not in _RULES:
             raise ValueError(f"tier {t}: unknown rule {k!r} (known: {', '.join(_RULES)})")
         rules[k] = _RULES[k](v)
-    return TierSpec(tier=int(t), shapes=Dist.of(shapes),
+    return TierSpec(tier=int(t), family=str(spec.get("family", "multicolumn")), shapes=Dist.of(shapes),
                     yaw=Dist.of({int(k): v for k, v in m["yaw_weights"].items()}),
                     types={int(g): Dist.of(dict(d)) for g, d in m["types"].items()}, support=support,
                     span=Dist.of({int(k): v for k, v in m["span_studs"].items()}) if "span_studs" in m else None,
                     **rules)
 
 
-def load_generator_params(path: str | Path | None = None) -> GeneratorParams:
-    """Load generator parameters (default: the shipped ``wbm_gen/data/generators.yaml``).
+def load_generator_params(tier_profile: str | Path | TierProfile = "released") -> GeneratorParams:
+    """The generator settings of a tier profile (``generator`` sections of its YAML).
+
+    Args:
+        tier_profile: A :class:`TierProfile`, a shipped name (``released``) or a YAML path.
 
     Raises:
-        LoadError: unreadable or not YAML. ProfileError: malformed.
+        LoadError: unreadable or not YAML. ProfileError: malformed, or no generator settings.
     """
-    if path is None:
-        src = "wbm_gen/data/generators.yaml"
-        doc = load_yaml_text(resources.files("wbm_gen.data").joinpath("generators.yaml").read_text("utf-8"), src)
-    else:
-        src = str(path)
-        doc = load_yaml_file(path)
-    d = doc.data
+    tp = tier_profile if isinstance(tier_profile, TierProfile) else load_tier_profile(tier_profile)
+    d = tp.data
+    src = tp.source
+    shared = d.get("generator")
+    if not isinstance(shared, dict):
+        raise ProfileError(f"tier profile {tp.name!r} has no 'generator' settings", file=src, path="$.generator",
+                           hint="generate with the 'released' tier profile, or add a generator section")
     try:
-        ps = d["pick_slots"]
+        ps = shared["pick_slots"]
         pick = PickSlots((float(ps["origin"][0]), float(ps["origin"][1])), (float(ps["step"][0]), float(ps["step"][1])),
                          (int(ps["grid"][0]), int(ps["grid"][1])), float(ps["jitter"]), int(ps["decimals"]),
                          int(ps.get("yaw", 0)))
-        tiers = {int(t): _tier(t, spec) for t, spec in d["tiers"].items()}
-        return GeneratorParams(tiers, pick, (float(d["center"][0]), float(d["center"][1])), int(d["decimals"]), src)
+        tiers = {int(t): _tier(t, spec["generator"]) for t, spec in d["tiers"].items()
+                 if isinstance(spec, dict) and "generator" in spec}
+        return GeneratorParams(tiers, pick, (float(shared["center"][0]), float(shared["center"][1])),
+                               int(shared["decimals"]), src)
     except (KeyError, TypeError, ValueError, IndexError, AttributeError) as exc:
-        raise ProfileError(f"malformed generator parameters: {exc}", file=src) from None
+        raise ProfileError(f"malformed generator settings: {exc}", file=src, path="$.generator") from None

@@ -258,6 +258,23 @@ def write_atomic(path: str | Path, text: str, *, force: bool = False) -> None:
         raise LoadError(f"cannot write: {exc.strerror}", file=str(p)) from None
 
 
+#: Suffixes of files that may hold a task.
+TASK_SUFFIXES = (".yaml", ".yml", ".json")
+
+
+def is_artefact(path: Path) -> bool:
+    """Files wbm-gen writes beside tasks that are not tasks: plans and generation manifests."""
+    name = path.name.lower()
+    return ".plan." in name or (name.startswith("manifest") and path.suffix.lower() in TASK_SUFFIXES)
+
+
+def walk_task_files(folder: Path) -> list[Path]:
+    """Task files in ``folder``, recursively and sorted: ``*.yaml``, ``*.yml``, ``*.json``, skipping
+    hidden entries and wbm-gen's own artefacts (plans, manifests)."""
+    return sorted(q for q in folder.rglob("*") if q.suffix.lower() in TASK_SUFFIXES and q.is_file()
+                  and not is_artefact(q) and not any(part.startswith(".") for part in q.relative_to(folder).parts))
+
+
 def is_finite_number(v: Any) -> bool:
     """True for an int or float (not bool) that is finite and fits a float."""
     if isinstance(v, bool) or not isinstance(v, (int, float)):

@@ -175,7 +175,8 @@ class Plan:
         profile: Workspace profile name.
         press_model: One of :data:`PRESS_MODELS`.
         status: ``certified`` | ``infeasible``.
-        planning_ms: Wall time of the solve (ms).
+        planning_ms: Wall time of the solve (ms); None where left out so that a file is reproducible
+            byte for byte (the generators' plans).
         steps: Assembly steps (certified only).
         reason: Why no order exists (infeasible only).
         stats: Difficulty measures.
@@ -189,7 +190,7 @@ class Plan:
     profile: str
     press_model: str
     status: str
-    planning_ms: float
+    planning_ms: float | None
     steps: tuple[PlanStep, ...] = ()
     reason: InfeasibleReason | None = None
     stats: OrderStats = field(default_factory=OrderStats)
@@ -361,7 +362,7 @@ def plan_from_dict(data: Any, source: str | None = None) -> Plan:
                 solver=r.string(r.key(solver, "name", "$.solver"), "$.solver.name"),
                 solver_version=r.string(r.key(solver, "version", "$.solver"), "$.solver.version"),
                 profile=r.string(r.key(m, "profile", "$"), "$.profile"), press_model=press, status=status,
-                planning_ms=r.number(r.key(m, "planning_ms", "$"), "$.planning_ms"),
+                planning_ms=r.number(r.key(m, "planning_ms", "$"), "$.planning_ms", optional=True),
                 steps=steps, reason=reason, stats=stats)
 
 

@@ -222,6 +222,7 @@ class TierProfile:
     name: str
     tiers: Mapping[int, TierRules]
     source: str | None = field(default=None, compare=False)
+    data: Mapping[str, Any] = field(default_factory=dict, compare=False, repr=False)
 
 
 TIER_PROFILES = ("released", "paper")
@@ -247,6 +248,8 @@ def load_tier_profile(name_or_path: str | Path = "released") -> TierProfile:
         where = f"$.tiers.{key}"
         if not isinstance(key, int) or not isinstance(rules, dict):
             raise ProfileError("tier keys must be integers mapping to rule mappings", file=src, path=where)
+        # the generator's knobs share the file (wbm_gen.generators.params reads them)
+        rules = {k: v for k, v in rules.items() if k != "generator"}
         unknown = set(rules) - _RULE_KEYS
         if unknown:
             raise ProfileError(f"unknown tier rule(s) {sorted(unknown)}", file=src, path=where,
@@ -269,4 +272,5 @@ def load_tier_profile(name_or_path: str | Path = "released") -> TierProfile:
         except (TypeError, ValueError, IndexError) as exc:
             raise ProfileError(f"malformed tier rule: {exc}", file=src, path=where) from None
         tiers[key] = TierRules(tier=key, **kw)
-    return TierProfile(name=str(data.get("name", Path(str(name_or_path)).stem)), tiers=tiers, source=src)
+    return TierProfile(name=str(data.get("name", Path(str(name_or_path)).stem)), tiers=tiers, source=src,
+                       data=data)

@@ -10,7 +10,7 @@ from pathlib import Path
 from typing import Any, Iterable, Sequence
 
 from ..model.errors import OutputExistsError, UsageError, WbmError
-from ..model.io import write_atomic
+from ..model.io import walk_task_files, write_atomic
 from ..model.plan import CERTIFIED, Plan
 from ..model.profile import load_profile
 from ..model.task import load_task
@@ -18,7 +18,6 @@ from .checks import DEFAULT_PRESS_MODEL, check_press_model
 from .search import MAX_COUNT_BRICKS, solve
 
 #: File name endings taken as task files when walking folders.
-TASK_SUFFIXES = (".yaml", ".yml", ".json")
 #: Plan files are written as ``<task stem>.plan.yaml``; folder walks skip them.
 PLAN_SUFFIX = ".plan.yaml"
 _TIER = re.compile(r"^tier[_-]?(\d+)$", re.IGNORECASE)
@@ -102,7 +101,7 @@ def _row(tier: Any, outs: Sequence[TaskOutcome]) -> dict[str, Any]:
     return {"tier": tier, "tasks": len(outs), "certified": sum(p.status == CERTIFIED for p in plans),
             "infeasible": sum(p.status != CERTIFIED for p in plans), "errors": len(outs) - len(plans),
             "median_orders": _median(p.stats.orders for p in plans if p.stats.orders is not None),
-            "median_planning_ms": _median(p.planning_ms for p in plans),
+            "median_planning_ms": _median(p.planning_ms for p in plans if p.planning_ms is not None),
             "median_steps": _median(len(p.steps) for p in plans if p.status == CERTIFIED)}
 
 
@@ -119,7 +118,7 @@ def discover(paths: Sequence[str | Path]) -> list[TaskInput]:
     """Task files under ``paths``: files as given; folders walked recursively (sorted).
 
     Folder walks take ``*.yaml``, ``*.yml`` and ``*.json`` files, skipping hidden
-    entries and plan files (``*.plan.*``).
+    entries and wbm-gen's artefacts (plans, manifests).
 
     Raises:
         UsageError: a path does not exist.
@@ -130,11 +129,7 @@ def discover(paths: Sequence[str | Path]) -> list[TaskInput]:
         if not root.exists():
             raise UsageError(f"{raw}: no such file or folder")
         if root.is_dir():
-            for f in sorted(root.rglob("*")):
-                rel = f.relative_to(root)
-                if (f.is_file() and f.suffix.lower() in TASK_SUFFIXES and ".plan." not in f.name
-                        and not any(part.startswith(".") for part in rel.parts)):
-                    out.append(TaskInput(f, rel, tier_of(f)))
+            out += [TaskInput(f, f.relative_to(root), tier_of(f)) for f in walk_task_files(root)]
         else:
             out.append(TaskInput(root, Path(root.name), tier_of(root.resolve())))
     return out

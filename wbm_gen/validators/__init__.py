@@ -15,7 +15,7 @@ from typing import Iterable
 from ..model.errors import WbmError
 from ..model.findings import CHECKS, ERROR, WARNING, FileReport, Finding
 from ..model.geometry import GridLayout
-from ..model.io import Document, load_yaml_file
+from ..model.io import Document, load_yaml_file, walk_task_files
 from ..model.profile import Limits, TierProfile, WorkspaceProfile, load_profile, load_tier_profile
 from ..model.task import Task, task_from_document
 from .base import error, warning
@@ -33,15 +33,6 @@ __all__ = ["CHECKS", "ValidationReport", "check_bounds", "check_connectivity", "
            "check_overlap", "check_pick_clearance", "check_scene_goal", "check_schema", "check_support",
            "check_tier", "expand_paths", "overlapping_pairs", "tier_from_path", "validate", "validate_document",
            "validate_file", "validate_task"]
-
-TASK_SUFFIXES = (".yaml", ".yml", ".json")
-
-
-def is_artefact(path: Path) -> bool:
-    """Files wbm-gen writes beside tasks that are not tasks: plans and generation manifests."""
-    name = path.name.lower()
-    return ".plan." in name or (name.startswith("manifest") and name.endswith(".json"))
-
 
 def validate_task(task: Task, profile: WorkspaceProfile | None = None, limits: Limits | None = None, *,
                   tier: int | None = None, tier_profile: TierProfile | None = None) -> list[Finding]:
@@ -113,16 +104,13 @@ def validate_file(path: str | Path, profile: WorkspaceProfile | None = None, lim
 def expand_paths(paths: Iterable[str | Path]) -> list[Path]:
     """Files and folders -> sorted task files (folders searched recursively for .yaml/.yml/.json).
 
-    Inside folders, hidden files and wbm-gen's own artefacts (``*.plan.yaml``,
-    ``manifest*.json``) are skipped. A path that does not exist is kept, so
-    that validating it reports it.
+    Inside folders, hidden files and wbm-gen's own artefacts (plans, manifests)
+    are skipped. A path that does not exist is kept, so that validating it reports it.
     """
     out: list[Path] = []
     for p in map(Path, paths):
         if p.is_dir():
-            out += sorted(q for q in p.rglob("*") if q.suffix.lower() in TASK_SUFFIXES and q.is_file()
-                          and not is_artefact(q)
-                          and not any(part.startswith(".") for part in q.relative_to(p).parts))
+            out += walk_task_files(p)
         else:
             out.append(p)
     return out

@@ -1,0 +1,37 @@
+"""The registry of tier-family samplers, by name (a tier profile's ``generator.family``)."""
+
+from __future__ import annotations
+
+from typing import Callable
+
+from ..model.errors import ProfileError
+
+#: A sampler: (rng, spec, profile, params, shape) -> Grid, or None when a draw gets stuck.
+Sampler = Callable[..., object]
+
+FAMILIES: dict[str, Sampler] = {}
+
+
+def register(name: str) -> Callable[[Sampler], Sampler]:
+    """Decorator: register a sampler under ``name``."""
+
+    def deco(fn: Sampler) -> Sampler:
+        FAMILIES[name] = fn
+        return fn
+
+    return deco
+
+
+def sampler(name: str) -> Sampler:
+    """The sampler registered as ``name``.
+
+    Raises:
+        ProfileError: no such family.
+    """
+    from . import column, multicolumn, overhang, stack  # noqa: F401  (they register themselves)
+
+    try:
+        return FAMILIES[name]
+    except KeyError:
+        raise ProfileError(f"unknown generator family {name!r}; known: {', '.join(sorted(FAMILIES))}",
+                           hint="set generator.family in the tier profile") from None
