@@ -50,6 +50,10 @@ class PlanError(WbmError):
     """A plan file is malformed."""
 
 
+class FinalStateError(WbmError):
+    """A final-state (or results) document is malformed; names the file and the field."""
+
+
 class UsageError(WbmError):
     """The command line or API was called wrongly (exit code 2)."""
 

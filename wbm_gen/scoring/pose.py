@@ -1,0 +1,60 @@
+"""Pose arithmetic of observed bricks: tilt, heading, yaw modulo symmetry."""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+
+from ..model.profile import WorkspaceProfile
+from ..model.task import Brick
+
+
+def symmetry(brick_type: str, profile: WorkspaceProfile) -> float:
+    """Yaw period (deg) under which the brick looks the same: 90 for square bricks, else 180."""
+    nx, ny = profile.brick_types[brick_type].studs
+    return 90.0 if nx == ny else 180.0
+
+
+def wrap(angle: float, period: float) -> float:
+    """``angle`` reduced to [-period/2, period/2)."""
+    return (angle + period / 2) % period - period / 2
+
+
+@dataclass(frozen=True)
+class Observed:
+    """An observed brick with its orientation reduced to what scoring needs.
+
+    Attributes:
+        brick: The brick as reported.
+        yaw: Heading (deg) of the brick's own x axis projected on the plane.
+        tilt: Angle (deg) between the brick's up axis and world z.
+        sym: Yaw symmetry period of its type (deg).
+    """
+
+    brick: Brick
+    yaw: float
+    tilt: float
+    sym: float
+
+    @property
+    def pos(self):
+        return self.brick.pos
+
+    @classmethod
+    def of(cls, brick: Brick, profile: WorkspaceProfile) -> "Observed":
+        # R = Rz(yaw) Ry(pitch) Rx(roll): R[2][2] = cos(p) cos(r); heading from R[0][0], R[1][0]
+        r, p, y = (math.radians(a) for a in brick.rotation)
+        cz = max(-1.0, min(1.0, math.cos(p) * math.cos(r)))
+        tilt = math.degrees(math.acos(cz))
+        r00, r10 = math.cos(y) * math.cos(p), math.sin(y) * math.cos(p)
+        heading = math.degrees(math.atan2(r10, r00)) if abs(math.cos(p)) > 1e-9 else math.degrees(y)
+        return cls(brick, heading, tilt, symmetry(brick.type, profile))
+
+
+def yaw_residual(observed_yaw: float, target_yaw: float, sym: float) -> float:
+    """Signed yaw error (deg) of an observation against a target, modulo the symmetry period."""
+    return wrap(observed_yaw - target_yaw, sym)
+
+
+def planar_distance(a, b) -> float:
+    return math.hypot(a[0] - b[0], a[1] - b[1])
