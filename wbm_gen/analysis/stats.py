@@ -474,6 +474,33 @@ def _coarsen(c: Mapping[Any, int], width: int | None) -> dict[Any, int]:
     return out
 
 
+#: Smallest expected count per bin the chi-square test is run with.
+MIN_EXPECTED = 5
+
+
+def _merge_for_expected(ra: list[int], rb: list[int]) -> list[list[int]]:
+    """Merge neighbouring bins of a 2 x k table until every expected count is >= MIN_EXPECTED."""
+    na, nb = sum(ra), sum(rb)
+    need = MIN_EXPECTED * (na + nb) / min(na, nb)  # column total that gives the smaller row expected >= 5
+    out_a: list[int] = []
+    out_b: list[int] = []
+    ca = cb = 0
+    for x, y in zip(ra, rb):
+        ca, cb = ca + x, cb + y
+        if ca + cb >= need:
+            out_a.append(ca)
+            out_b.append(cb)
+            ca = cb = 0
+    if ca or cb:  # a short tail joins the last bin
+        if out_a:
+            out_a[-1] += ca
+            out_b[-1] += cb
+        else:
+            out_a.append(ca)
+            out_b.append(cb)
+    return [out_a, out_b]
+
+
 def compare_counts(a: Mapping[Any, int], b: Mapping[Any, int], bin_width: int | None = None) -> dict[str, Any]:
     """Total-variation distance and chi-square p-value of two histograms.
 
@@ -482,9 +509,12 @@ def compare_counts(a: Mapping[Any, int], b: Mapping[Any, int], bin_width: int | 
         bin_width: Merge numeric values into bins ``[k*w, (k+1)*w)`` first (labelled ``"lo-hi"``).
 
     Returns:
-        ``{"tvd", "p_value", "chi2", "dof", "n": [na, nb], "bins": {label: [ca, cb]}}``;
+        ``{"tvd", "p_value", "chi2", "dof", "n": [na, nb], "bins": {label: [ca, cb]}, "test_bins"}``;
         ``tvd``/``p_value``/``chi2``/``dof`` are None when a side is empty, and a
-        single non-empty bin gives ``p_value`` 1.0.
+        single non-empty bin gives ``p_value`` 1.0. The tvd is over the bins as
+        listed; the chi-square test first merges neighbouring bins until every
+        expected count is >= 5 (the test's usual validity condition), and
+        ``test_bins`` says how many bins it used.
     """
     from scipy.stats import chi2_contingency
 
@@ -493,15 +523,17 @@ def compare_counts(a: Mapping[Any, int], b: Mapping[Any, int], bin_width: int | 
     rows = [[int(a2.get(k, 0)) for k in keys], [int(b2.get(k, 0)) for k in keys]]
     na, nb = sum(rows[0]), sum(rows[1])
     label = (lambda k: f"{k}-{k + bin_width}") if bin_width else value_label
-    out: dict[str, Any] = {"tvd": None, "p_value": None, "chi2": None, "dof": None, "n": [na, nb],
+    out: dict[str, Any] = {"tvd": None, "p_value": None, "chi2": None, "dof": None, "n": [na, nb], "test_bins": 0,
                            "bins": {label(k): [ca, cb] for k, ca, cb in zip(keys, rows[0], rows[1])}}
     if na == 0 or nb == 0:
         return out
     out["tvd"] = 0.5 * sum(abs(ca / na - cb / nb) for ca, cb in zip(rows[0], rows[1]))
-    if len(keys) < 2:
+    merged = _merge_for_expected(rows[0], rows[1])
+    out["test_bins"] = len(merged[0])
+    if len(merged[0]) < 2:
         out.update(p_value=1.0, chi2=0.0, dof=0)
         return out
-    res = chi2_contingency(rows)
+    res = chi2_contingency(merged)
     chi2, p, dof = float(res[0]), float(res[1]), int(res[2])
     if not math.isfinite(p):  # pragma: no cover - cannot happen with non-zero margins
         p = 1.0

@@ -7,6 +7,7 @@ number in it is tuned by hand.
 
 from __future__ import annotations
 
+import math
 import sys
 from collections import Counter, defaultdict
 from pathlib import Path
@@ -26,6 +27,55 @@ def _group(layer: int) -> int:
 
 def _ratio(r: float) -> str:
     return f"{r:.3f}".rstrip("0").rstrip(".") if r < 1 else "1.0"
+
+
+def brick_keys(task, profile: WorkspaceProfile) -> list[str]:
+    """Per brick of a task's target, its calibration key: ``"<group> <type>"`` on the ground,
+    ``"<group> <type> <support ratio> <supporters>"`` above (the measured ``support`` keys)."""
+    lay = GridLayout.of(task.blocks, profile)
+    keys = []
+    for i, b in enumerate(task.blocks):
+        g = _group(lay.layers[i])
+        if g == 0:
+            keys.append(f"0 {b.type}")
+        else:
+            keys.append(f"{g} {b.type} {_ratio(lay.supported_fraction(i))} {len(lay.supporters(i))}")
+    return keys
+
+
+def calibrate(tier: int, dataset: str | Path, n: int = 400, seed: int = 0, rounds: int = 1,
+              profile: WorkspaceProfile | None = None) -> dict[str, Any]:
+    """Derive calibration weights for a tier: generate ``n`` tasks with the current weights,
+    compare per-brick key frequencies with the release, and scale each weight by
+    release / generated (add-one smoothed, clipped to [0.25, 4]). Returns the
+    ``calibration`` and ``calibration_cap`` (the 80th percentile of task weights) to paste.
+    """
+    import statistics
+    from dataclasses import replace
+
+    from .params import load_generator_params
+    from .task import generate_task
+
+    profile = profile or load_profile()
+    params = load_generator_params()
+    release = Counter(k for f in sorted((Path(dataset) / "benchmark_tasks" / f"tier{tier}").glob("*.yaml"))
+                      for k in brick_keys(load_task(f), profile))
+    spec = params.tiers[tier]
+    weights = dict(spec.calibration)
+    cap = spec.calibration_cap
+    for _ in range(rounds):
+        p = replace(params, tiers={**params.tiers, tier: replace(spec, calibration=weights, calibration_cap=cap)})
+        tasks = [generate_task(tier, seed, i, profile, params=p).task for i in range(1, n + 1)]
+        gen = Counter(k for t in tasks for k in brick_keys(t, profile))
+        keys = set(gen) | set(release)
+        nr, ng = sum(release.values()), sum(gen.values())
+        for k in keys:
+            ratio = ((release[k] + 1) / (nr + len(keys))) / ((gen[k] + 1) / (ng + len(keys)))
+            weights[k] = round(min(4.0, max(0.25, weights.get(k, 1.0) * ratio)), 3)
+        products = sorted(math.prod(weights.get(k, 1.0) for k in brick_keys(t, profile)) for t in tasks)
+        cap = round(products[int(0.8 * (len(products) - 1))], 3)
+    return {"calibration": dict(sorted(weights.items())), "calibration_cap": cap,
+            "generated_median_weight": statistics.median(products)}
 
 
 def measure_tier(files: list[Path], profile: WorkspaceProfile) -> dict[str, Any]:
@@ -69,6 +119,10 @@ def main(argv: list[str] | None = None) -> int:  # pragma: no cover - a maintena
     import json
 
     args = sys.argv[1:] if argv is None else argv
+    if args and args[0] == "--calibrate":
+        tier, dataset = int(args[1]), args[2]
+        print(json.dumps(calibrate(tier, dataset, rounds=int(args[3]) if len(args) > 3 else 1), indent=1))
+        return 0
     print(json.dumps(measure(args[0] if args else "../shared/workbenchmark-dataset"), indent=1))
     return 0
 

@@ -56,6 +56,9 @@ class TierSpec:
         start_offset_studs: The first ground brick's centre offset range (+-) from the plate centre.
         ground_touching: Later ground bricks touch an earlier one edge to edge.
         limit_span: Draw a per-task largest extent from ``span``.
+        calibration: Per brick key (see :func:`wbm_gen.generators.fit.brick_keys`) a weight; a drawn
+            structure is kept with probability min(1, product of its bricks' weights / calibration_cap),
+            which pulls the per-brick distributions onto the release's (``fit --calibrate`` derives them).
     """
 
     tier: int
@@ -74,6 +77,8 @@ class TierSpec:
     start_offset_studs: int = 0
     ground_touching: bool = False
     limit_span: bool = False
+    calibration: Mapping[str, float] = field(default_factory=dict)
+    calibration_cap: float = 1.0
 
     def types_at(self, layer: int) -> Dist:
         return self.types.get(min(layer, 2)) or self.types[max(self.types)]
@@ -126,7 +131,8 @@ def _tier(t: Any, spec: Mapping[str, Any]) -> TierSpec:
                     yaw=Dist.of({int(k): v for k, v in m["yaw_weights"].items()}),
                     types={int(g): Dist.of(dict(d)) for g, d in m["types"].items()}, support=support,
                     span=Dist.of({int(k): v for k, v in m["span_studs"].items()}) if "span_studs" in m else None,
-                    **rules)
+                    calibration={str(k): float(v) for k, v in (spec.get("calibration") or {}).items()},
+                    calibration_cap=float(spec.get("calibration_cap", 1.0)), **rules)
 
 
 def load_generator_params(tier_profile: str | Path | TierProfile = "released") -> GeneratorParams:

@@ -123,6 +123,19 @@ class Grid:
             layer[c] = idx
         self.label(s.layer)[s.i0 - self.imin:s.i0 - self.imin + s.nx, s.j0 - self.jmin:s.j0 - self.jmin + s.ny] = idx + 1
 
+    def keys(self) -> list[str]:
+        """Per brick its calibration key (as :func:`wbm_gen.generators.fit.brick_keys` computes it)."""
+        out = []
+        for s in self.slots:
+            g = min(s.layer, 2)
+            if g == 0:
+                out.append(f"0 {s.type}")
+            else:
+                r = self.support(s)
+                ratio = f"{r:.3f}".rstrip("0").rstrip(".") if r < 1 else "1.0"
+                out.append(f"{g} {s.type} {ratio} {len(self.supporters(s))}")
+        return out
+
     def bricks(self, rng: np.random.Generator, colors, decimals: int) -> list[Brick]:
         """The structure as released-style bricks: ``<dims>_brick_<i>``, centres rounded to ``decimals``."""
         p = self.profile.stud_pitch

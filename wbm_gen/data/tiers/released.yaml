@@ -77,6 +77,10 @@ tiers:
     layers: [2, 5]
     generator:
       family: multicolumn
+      # calibration: weights that pull per-brick keys onto the release (python -m
+      # wbm_gen.generators.fit --calibrate 3 $WBM_DATASET 2)
+      calibration_cap: 1.283
+      calibration: {"0 brick_2x2": 0.796, "0 brick_4x2": 1.019, "1 brick_2x2 0.5 1": 1.183, "1 brick_2x2 0.75 2": 0.567, "1 brick_2x2 1.0 1": 1.206, "1 brick_2x2 1.0 2": 0.764, "1 brick_4x2 0.5 1": 2.113, "1 brick_4x2 0.5 2": 0.355, "1 brick_4x2 0.625 2": 0.636, "1 brick_4x2 0.75 1": 4.0, "1 brick_4x2 0.75 2": 0.466, "1 brick_4x2 0.75 3": 3.649, "1 brick_4x2 0.875 2": 2.577, "1 brick_4x2 0.875 3": 4.0, "1 brick_4x2 1.0 1": 4.0, "1 brick_4x2 1.0 2": 0.779, "1 brick_4x2 1.0 3": 4.0, "2 brick_2x2 0.5 1": 0.387, "2 brick_2x2 0.5 2": 4.0, "2 brick_2x2 0.75 2": 1.748, "2 brick_2x2 1.0 1": 0.641, "2 brick_2x2 1.0 2": 2.697, "2 brick_2x2 1.0 3": 4.0, "2 brick_4x2 0.5 1": 0.626, "2 brick_4x2 0.5 2": 0.527, "2 brick_4x2 0.625 2": 4.0, "2 brick_4x2 0.625 3": 4.0, "2 brick_4x2 0.75 1": 4.0, "2 brick_4x2 0.75 2": 1.328, "2 brick_4x2 0.75 3": 4.0, "2 brick_4x2 0.875 2": 4.0, "2 brick_4x2 0.875 3": 4.0, "2 brick_4x2 1.0 1": 2.879, "2 brick_4x2 1.0 2": 4.0, "2 brick_4x2 1.0 3": 4.0, "2 brick_4x2 1.0 4": 4.0}
       rules:
         start_offset_studs: 2    # the first ground brick's centre within +-2 studs of the plate centre
         limit_span: true         # draw the largest extent from span_studs (tiers 1-2: set by the types)
@@ -98,6 +102,10 @@ tiers:
     min_overhanging_bricks: 1   # every released tier-4 task has a brick < 100 % supported
     generator:
       family: overhang
+      # calibration: weights that pull per-brick keys onto the release (python -m
+      # wbm_gen.generators.fit --calibrate 4 $WBM_DATASET 2)
+      calibration_cap: 1.137
+      calibration: {"0 brick_2x2": 1.027, "0 brick_4x2": 0.858, "1 brick_2x2 0.5 1": 0.704, "1 brick_2x2 0.5 2": 1.309, "1 brick_2x2 0.75 2": 0.604, "1 brick_2x2 0.75 3": 4.0, "1 brick_2x2 1.0 1": 1.76, "1 brick_2x2 1.0 2": 1.098, "1 brick_2x2 1.0 3": 4.0, "1 brick_4x2 0.5 1": 1.635, "1 brick_4x2 0.5 2": 0.557, "1 brick_4x2 0.625 2": 0.532, "1 brick_4x2 0.625 3": 3.33, "1 brick_4x2 0.75 1": 4.0, "1 brick_4x2 0.75 2": 0.721, "1 brick_4x2 0.75 3": 4.0, "1 brick_4x2 0.875 2": 4.0, "1 brick_4x2 0.875 3": 4.0, "1 brick_4x2 1.0 2": 4.0, "1 brick_4x2 1.0 3": 4.0, "2 brick_2x2 0.5 1": 0.477, "2 brick_2x2 0.5 2": 1.713, "2 brick_2x2 0.75 2": 1.459, "2 brick_2x2 1.0 1": 0.79, "2 brick_2x2 1.0 2": 1.697, "2 brick_2x2 1.0 3": 4.0, "2 brick_4x2 0.5 1": 0.801, "2 brick_4x2 0.5 2": 0.623, "2 brick_4x2 0.5 3": 4.0, "2 brick_4x2 0.625 2": 1.028, "2 brick_4x2 0.625 3": 4.0, "2 brick_4x2 0.75 1": 2.018, "2 brick_4x2 0.75 2": 0.882, "2 brick_4x2 0.75 3": 4.0, "2 brick_4x2 0.75 4": 4.0, "2 brick_4x2 0.875 2": 4.0, "2 brick_4x2 0.875 3": 4.0, "2 brick_4x2 0.875 4": 4.0, "2 brick_4x2 1.0 1": 1.971, "2 brick_4x2 1.0 2": 2.51, "2 brick_4x2 1.0 3": 4.0, "2 brick_4x2 1.0 4": 4.0, "2 brick_4x2 1.0 5": 4.0}
       rules:
         start_offset_studs: 3
         limit_span: true
