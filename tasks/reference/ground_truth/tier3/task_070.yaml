@@ -1,0 +1,112 @@
+blocks:
+- name: 4x2_brick_1
+  type: brick_4x2
+  color: green
+  pos:
+  - 0.0
+  - 0.148
+  - 0.0
+  rotation:
+  - 0
+  - 0
+  - 90
+- name: 4x2_brick_2
+  type: brick_4x2
+  color: yellow
+  pos:
+  - -0.032
+  - 0.148
+  - 0.0
+  rotation:
+  - 0
+  - 0
+  - 90
+- name: 4x2_brick_3
+  type: brick_4x2
+  color: blue
+  pos:
+  - -0.016
+  - 0.164
+  - 0.0191
+  rotation:
+  - 0
+  - 0
+  - 90
+- name: 2x2_brick_4
+  type: brick_2x2
+  color: blue
+  pos:
+  - -0.016
+  - 0.164
+  - 0.0382
+  rotation:
+  - 0
+  - 0
+  - 90
+- name: 2x2_brick_5
+  type: brick_2x2
+  color: red
+  pos:
+  - -0.016
+  - 0.164
+  - 0.0573
+  rotation:
+  - 0
+  - 0
+  - 90
+initial_blocks:
+- name: 2x2_brick_5
+  type: brick_2x2
+  color: red
+  pos:
+  - 0.259
+  - -0.1308
+  - 0.0495
+  rotation:
+  - 0
+  - 0
+  - 0
+- name: 4x2_brick_1
+  type: brick_4x2
+  color: green
+  pos:
+  - 0.3731
+  - -0.1237
+  - 0.0495
+  rotation:
+  - 0
+  - 0
+  - 0
+- name: 2x2_brick_4
+  type: brick_2x2
+  color: blue
+  pos:
+  - 0.4963
+  - -0.1097
+  - 0.0495
+  rotation:
+  - 0
+  - 0
+  - 0
+- name: 4x2_brick_2
+  type: brick_4x2
+  color: yellow
+  pos:
+  - 0.6085
+  - -0.113
+  - 0.0495
+  rotation:
+  - 0
+  - 0
+  - 0
+- name: 4x2_brick_3
+  type: brick_4x2
+  color: blue
+  pos:
+  - 0.2556
+  - -0.2159
+  - 0.0495
+  rotation:
+  - 0
+  - 0
+  - 0

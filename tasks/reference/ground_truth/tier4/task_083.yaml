@@ -1,0 +1,134 @@
+blocks:
+- name: 2x2_brick_1
+  type: brick_2x2
+  color: blue
+  pos:
+  - -0.048
+  - 0.116
+  - 0.0
+  rotation:
+  - 0
+  - 0
+  - 90
+- name: 4x2_brick_2
+  type: brick_4x2
+  color: blue
+  pos:
+  - -0.08
+  - 0.148
+  - 0.0
+  rotation:
+  - 0
+  - 0
+  - 0
+- name: 4x2_brick_3
+  type: brick_4x2
+  color: blue
+  pos:
+  - -0.064
+  - 0.132
+  - 0.0191
+  rotation:
+  - 0
+  - 0
+  - 90
+- name: 2x2_brick_4
+  type: brick_2x2
+  color: red
+  pos:
+  - -0.096
+  - 0.148
+  - 0.0191
+  rotation:
+  - 0
+  - 0
+  - 90
+- name: 2x2_brick_5
+  type: brick_2x2
+  color: red
+  pos:
+  - -0.064
+  - 0.148
+  - 0.0382
+  rotation:
+  - 0
+  - 0
+  - 90
+- name: 2x2_brick_6
+  type: brick_2x2
+  color: blue
+  pos:
+  - -0.064
+  - 0.1
+  - 0.0382
+  rotation:
+  - 0
+  - 0
+  - 0
+initial_blocks:
+- name: 2x2_brick_4
+  type: brick_2x2
+  color: red
+  pos:
+  - 0.2545
+  - -0.1161
+  - 0.0495
+  rotation:
+  - 0
+  - 0
+  - 0
+- name: 4x2_brick_2
+  type: brick_4x2
+  color: blue
+  pos:
+  - 0.3769
+  - -0.118
+  - 0.0495
+  rotation:
+  - 0
+  - 0
+  - 0
+- name: 2x2_brick_1
+  type: brick_2x2
+  color: blue
+  pos:
+  - 0.4968
+  - -0.1141
+  - 0.0495
+  rotation:
+  - 0
+  - 0
+  - 0
+- name: 4x2_brick_3
+  type: brick_4x2
+  color: blue
+  pos:
+  - 0.624
+  - -0.126
+  - 0.0495
+  rotation:
+  - 0
+  - 0
+  - 0
+- name: 2x2_brick_6
+  type: brick_2x2
+  color: blue
+  pos:
+  - 0.2685
+  - -0.2046
+  - 0.0495
+  rotation:
+  - 0
+  - 0
+  - 0
+- name: 2x2_brick_5
+  type: brick_2x2
+  color: red
+  pos:
+  - 0.3849
+  - -0.2194
+  - 0.0495
+  rotation:
+  - 0
+  - 0
+  - 0

@@ -1,0 +1,151 @@
+format: wbm-plan/1
+task:
+  path: benchmark_tasks/tier3/task_013.yaml
+  blocks_sha256: d1d81434a967fdad87029ada5bbedf72d013a20cfb03811c1c99ac31cf27c6f6
+  bricks: 5
+solver:
+  name: wbm-gen-abd
+  version: 0.1.0
+profile: workbenchmark-release
+press_model: supported
+status: certified
+planning_ms: null
+stats:
+  states_explored: 5
+  orders: 5
+  orders_log10: 0.69897
+  mean_branching: 1.375
+  orders_per_brick: 1.37973
+  note: null
+steps:
+- step: 1
+  name: 2x2_brick_2
+  type: brick_2x2
+  color: green
+  pos:
+  - -0.016
+  - 0.116
+  - 0.0
+  rotation:
+  - 0
+  - 0
+  - 90
+  layer: 0
+  grasp:
+    axis: x
+    opening: 0.0358
+    approach:
+    - 0.0
+    - 0.0
+    - -1.0
+  press_location:
+  - -0.016
+  - 0.116
+  - 0.0191
+  depends_on: []
+- step: 2
+  name: 2x2_brick_1
+  type: brick_2x2
+  color: yellow
+  pos:
+  - 0.0
+  - 0.148
+  - 0.0
+  rotation:
+  - 0
+  - 0
+  - 0
+  layer: 0
+  grasp:
+    axis: x
+    opening: 0.0358
+    approach:
+    - 0.0
+    - 0.0
+    - -1.0
+  press_location:
+  - 0.0
+  - 0.148
+  - 0.0191
+  depends_on: []
+- step: 3
+  name: 2x2_brick_4
+  type: brick_2x2
+  color: green
+  pos:
+  - -0.016
+  - 0.1
+  - 0.0191
+  rotation:
+  - 0
+  - 0
+  - 0
+  layer: 1
+  grasp:
+    axis: x
+    opening: 0.0358
+    approach:
+    - 0.0
+    - 0.0
+    - -1.0
+  press_location:
+  - -0.016
+  - 0.1
+  - 0.0382
+  depends_on:
+  - 2x2_brick_2
+- step: 4
+  name: 2x2_brick_3
+  type: brick_2x2
+  color: yellow
+  pos:
+  - -0.016
+  - 0.132
+  - 0.0191
+  rotation:
+  - 0
+  - 0
+  - 90
+  layer: 1
+  grasp:
+    axis: x
+    opening: 0.0358
+    approach:
+    - 0.0
+    - 0.0
+    - -1.0
+  press_location:
+  - -0.016
+  - 0.132
+  - 0.0382
+  depends_on:
+  - 2x2_brick_1
+  - 2x2_brick_2
+- step: 5
+  name: 2x2_brick_5
+  type: brick_2x2
+  color: yellow
+  pos:
+  - -0.016
+  - 0.116
+  - 0.0382
+  rotation:
+  - 0
+  - 0
+  - 0
+  layer: 2
+  grasp:
+    axis: x
+    opening: 0.0358
+    approach:
+    - 0.0
+    - 0.0
+    - -1.0
+  press_location:
+  - -0.016
+  - 0.116
+  - 0.0573
+  depends_on:
+  - 2x2_brick_3
+  - 2x2_brick_4
+reason: null

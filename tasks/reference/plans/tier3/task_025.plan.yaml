@@ -1,0 +1,255 @@
+format: wbm-plan/1
+task:
+  path: benchmark_tasks/tier3/task_025.yaml
+  blocks_sha256: 2d5bfdc963e2bbf1a4158f3106ff1fadde120bb5337540e090562b7663708eb4
+  bricks: 9
+solver:
+  name: wbm-gen-abd
+  version: 0.1.0
+profile: workbenchmark-release
+press_model: supported
+status: certified
+planning_ms: null
+stats:
+  states_explored: 9
+  orders: 90
+  orders_log10: 1.954243
+  mean_branching: 1.695652
+  orders_per_brick: 1.648686
+  note: null
+steps:
+- step: 1
+  name: 4x2_brick_3
+  type: brick_4x2
+  color: green
+  pos:
+  - -0.016
+  - 0.068
+  - 0.0
+  rotation:
+  - 0
+  - 0
+  - 90
+  layer: 0
+  grasp:
+    axis: x
+    opening: 0.0358
+    approach:
+    - 0.0
+    - 0.0
+    - -1.0
+  press_location:
+  - -0.016
+  - 0.068
+  - 0.0191
+  depends_on: []
+- step: 2
+  name: 4x2_brick_1
+  type: brick_4x2
+  color: yellow
+  pos:
+  - -0.032
+  - 0.116
+  - 0.0
+  rotation:
+  - 0
+  - 0
+  - 0
+  layer: 0
+  grasp:
+    axis: x
+    opening: 0.0678
+    approach:
+    - 0.0
+    - 0.0
+    - -1.0
+  press_location:
+  - -0.032
+  - 0.116
+  - 0.0191
+  depends_on: []
+- step: 3
+  name: 4x2_brick_2
+  type: brick_4x2
+  color: red
+  pos:
+  - -0.08
+  - 0.084
+  - 0.0
+  rotation:
+  - 0
+  - 0
+  - 90
+  layer: 0
+  grasp:
+    axis: x
+    opening: 0.0358
+    approach:
+    - 0.0
+    - 0.0
+    - -1.0
+  press_location:
+  - -0.08
+  - 0.084
+  - 0.0191
+  depends_on: []
+- step: 4
+  name: 2x2_brick_6
+  type: brick_2x2
+  color: blue
+  pos:
+  - -0.08
+  - 0.084
+  - 0.0191
+  rotation:
+  - 0
+  - 0
+  - 0
+  layer: 1
+  grasp:
+    axis: x
+    opening: 0.0358
+    approach:
+    - 0.0
+    - 0.0
+    - -1.0
+  press_location:
+  - -0.08
+  - 0.084
+  - 0.0382
+  depends_on:
+  - 4x2_brick_2
+- step: 5
+  name: 4x2_brick_5
+  type: brick_4x2
+  color: green
+  pos:
+  - -0.032
+  - 0.068
+  - 0.0191
+  rotation:
+  - 0
+  - 0
+  - 90
+  layer: 1
+  grasp:
+    axis: x
+    opening: 0.0358
+    approach:
+    - 0.0
+    - 0.0
+    - -1.0
+  press_location:
+  - -0.032
+  - 0.068
+  - 0.0382
+  depends_on:
+  - 4x2_brick_3
+- step: 6
+  name: 4x2_brick_4
+  type: brick_4x2
+  color: yellow
+  pos:
+  - -0.048
+  - 0.116
+  - 0.0191
+  rotation:
+  - 0
+  - 0
+  - 0
+  layer: 1
+  grasp:
+    axis: x
+    opening: 0.0678
+    approach:
+    - 0.0
+    - 0.0
+    - -1.0
+  press_location:
+  - -0.048
+  - 0.116
+  - 0.0382
+  depends_on:
+  - 4x2_brick_1
+  - 4x2_brick_2
+- step: 7
+  name: 4x2_brick_7
+  type: brick_4x2
+  color: yellow
+  pos:
+  - -0.048
+  - 0.1
+  - 0.0382
+  rotation:
+  - 0
+  - 0
+  - 0
+  layer: 2
+  grasp:
+    axis: x
+    opening: 0.0678
+    approach:
+    - 0.0
+    - 0.0
+    - -1.0
+  press_location:
+  - -0.048
+  - 0.1
+  - 0.0573
+  depends_on:
+  - 4x2_brick_4
+  - 4x2_brick_5
+  - 2x2_brick_6
+- step: 8
+  name: 2x2_brick_9
+  type: brick_2x2
+  color: blue
+  pos:
+  - -0.032
+  - 0.084
+  - 0.0573
+  rotation:
+  - 0
+  - 0
+  - 90
+  layer: 3
+  grasp:
+    axis: x
+    opening: 0.0358
+    approach:
+    - 0.0
+    - 0.0
+    - -1.0
+  press_location:
+  - -0.032
+  - 0.084
+  - 0.0764
+  depends_on:
+  - 4x2_brick_7
+- step: 9
+  name: 2x2_brick_8
+  type: brick_2x2
+  color: red
+  pos:
+  - -0.048
+  - 0.116
+  - 0.0573
+  rotation:
+  - 0
+  - 0
+  - 0
+  layer: 3
+  grasp:
+    axis: x
+    opening: 0.0358
+    approach:
+    - 0.0
+    - 0.0
+    - -1.0
+  press_location:
+  - -0.048
+  - 0.116
+  - 0.0764
+  depends_on:
+  - 4x2_brick_7
+reason: null

@@ -1,0 +1,150 @@
+format: wbm-plan/1
+task:
+  path: benchmark_tasks/tier3/task_067.yaml
+  blocks_sha256: 712d69a3ec0370f4a8b7f1f9e5b68215cc9c4ddd20be1a4391c91a3666863d35
+  bricks: 5
+solver:
+  name: wbm-gen-abd
+  version: 0.1.0
+profile: workbenchmark-release
+press_model: supported
+status: certified
+planning_ms: null
+stats:
+  states_explored: 5
+  orders: 6
+  orders_log10: 0.778151
+  mean_branching: 1.444444
+  orders_per_brick: 1.430969
+  note: null
+steps:
+- step: 1
+  name: 4x2_brick_2
+  type: brick_4x2
+  color: yellow
+  pos:
+  - 0.0
+  - 0.18
+  - 0.0
+  rotation:
+  - 0
+  - 0
+  - 90
+  layer: 0
+  grasp:
+    axis: x
+    opening: 0.0358
+    approach:
+    - 0.0
+    - 0.0
+    - -1.0
+  press_location:
+  - 0.0
+  - 0.18
+  - 0.0191
+  depends_on: []
+- step: 2
+  name: 4x2_brick_1
+  type: brick_4x2
+  color: yellow
+  pos:
+  - -0.032
+  - 0.18
+  - 0.0
+  rotation:
+  - 0
+  - 0
+  - 90
+  layer: 0
+  grasp:
+    axis: y
+    opening: 0.0678
+    approach:
+    - 0.0
+    - 0.0
+    - -1.0
+  press_location:
+  - -0.032
+  - 0.18
+  - 0.0191
+  depends_on: []
+- step: 3
+  name: 2x2_brick_5
+  type: brick_2x2
+  color: green
+  pos:
+  - 0.0
+  - 0.164
+  - 0.0191
+  rotation:
+  - 0
+  - 0
+  - 0
+  layer: 1
+  grasp:
+    axis: x
+    opening: 0.0358
+    approach:
+    - 0.0
+    - 0.0
+    - -1.0
+  press_location:
+  - 0.0
+  - 0.164
+  - 0.0382
+  depends_on:
+  - 4x2_brick_2
+- step: 4
+  name: 2x2_brick_4
+  type: brick_2x2
+  color: green
+  pos:
+  - -0.032
+  - 0.164
+  - 0.0191
+  rotation:
+  - 0
+  - 0
+  - 0
+  layer: 1
+  grasp:
+    axis: y
+    opening: 0.0358
+    approach:
+    - 0.0
+    - 0.0
+    - -1.0
+  press_location:
+  - -0.032
+  - 0.164
+  - 0.0382
+  depends_on:
+  - 4x2_brick_1
+- step: 5
+  name: 2x2_brick_3
+  type: brick_2x2
+  color: blue
+  pos:
+  - -0.016
+  - 0.196
+  - 0.0191
+  rotation:
+  - 0
+  - 0
+  - 90
+  layer: 1
+  grasp:
+    axis: x
+    opening: 0.0358
+    approach:
+    - 0.0
+    - 0.0
+    - -1.0
+  press_location:
+  - -0.016
+  - 0.196
+  - 0.0382
+  depends_on:
+  - 4x2_brick_1
+  - 4x2_brick_2
+reason: null

@@ -1,0 +1,150 @@
+format: wbm-plan/1
+task:
+  path: benchmark_tasks/tier3/task_083.yaml
+  blocks_sha256: fb2b909b0b42bf0719c838ea809fe79a3af18d74d51180d1675cf1c797f87b2e
+  bricks: 5
+solver:
+  name: wbm-gen-abd
+  version: 0.1.0
+profile: workbenchmark-release
+press_model: supported
+status: certified
+planning_ms: null
+stats:
+  states_explored: 5
+  orders: 10
+  orders_log10: 1.0
+  mean_branching: 1.545455
+  orders_per_brick: 1.584893
+  note: null
+steps:
+- step: 1
+  name: 2x2_brick_2
+  type: brick_2x2
+  color: yellow
+  pos:
+  - -0.032
+  - 0.164
+  - 0.0
+  rotation:
+  - 0
+  - 0
+  - 0
+  layer: 0
+  grasp:
+    axis: x
+    opening: 0.0358
+    approach:
+    - 0.0
+    - 0.0
+    - -1.0
+  press_location:
+  - -0.032
+  - 0.164
+  - 0.0191
+  depends_on: []
+- step: 2
+  name: 4x2_brick_1
+  type: brick_4x2
+  color: red
+  pos:
+  - 0.016
+  - 0.18
+  - 0.0
+  rotation:
+  - 0
+  - 0
+  - 0
+  layer: 0
+  grasp:
+    axis: y
+    opening: 0.0358
+    approach:
+    - 0.0
+    - 0.0
+    - -1.0
+  press_location:
+  - 0.016
+  - 0.18
+  - 0.0191
+  depends_on: []
+- step: 3
+  name: 2x2_brick_5
+  type: brick_2x2
+  color: red
+  pos:
+  - -0.032
+  - 0.148
+  - 0.0191
+  rotation:
+  - 0
+  - 0
+  - 0
+  layer: 1
+  grasp:
+    axis: x
+    opening: 0.0358
+    approach:
+    - 0.0
+    - 0.0
+    - -1.0
+  press_location:
+  - -0.032
+  - 0.148
+  - 0.0382
+  depends_on:
+  - 2x2_brick_2
+- step: 4
+  name: 4x2_brick_3
+  type: brick_4x2
+  color: red
+  pos:
+  - -0.016
+  - 0.18
+  - 0.0191
+  rotation:
+  - 0
+  - 0
+  - 0
+  layer: 1
+  grasp:
+    axis: x
+    opening: 0.0678
+    approach:
+    - 0.0
+    - 0.0
+    - -1.0
+  press_location:
+  - -0.016
+  - 0.18
+  - 0.0382
+  depends_on:
+  - 4x2_brick_1
+  - 2x2_brick_2
+- step: 5
+  name: 2x2_brick_4
+  type: brick_2x2
+  color: red
+  pos:
+  - 0.032
+  - 0.196
+  - 0.0191
+  rotation:
+  - 0
+  - 0
+  - 0
+  layer: 1
+  grasp:
+    axis: y
+    opening: 0.0358
+    approach:
+    - 0.0
+    - 0.0
+    - -1.0
+  press_location:
+  - 0.032
+  - 0.196
+  - 0.0382
+  depends_on:
+  - 4x2_brick_1
+reason: null

@@ -1,0 +1,178 @@
+format: wbm-plan/1
+task:
+  path: benchmark_tasks/tier4/task_094.yaml
+  blocks_sha256: 519f96e3ef8e203482b6d063b0015325f8ee28196c69dc152a9c49a851f91804
+  bricks: 6
+solver:
+  name: wbm-gen-abd
+  version: 0.1.0
+profile: workbenchmark-release
+press_model: supported
+status: certified
+planning_ms: null
+stats:
+  states_explored: 6
+  orders: 13
+  orders_log10: 1.113943
+  mean_branching: 1.5
+  orders_per_brick: 1.533406
+  note: null
+steps:
+- step: 1
+  name: 4x2_brick_2
+  type: brick_4x2
+  color: blue
+  pos:
+  - 0.064
+  - 0.052
+  - 0.0
+  rotation:
+  - 0
+  - 0
+  - 90
+  layer: 0
+  grasp:
+    axis: x
+    opening: 0.0358
+    approach:
+    - 0.0
+    - 0.0
+    - -1.0
+  press_location:
+  - 0.064
+  - 0.052
+  - 0.0191
+  depends_on: []
+- step: 2
+  name: 4x2_brick_1
+  type: brick_4x2
+  color: blue
+  pos:
+  - 0.048
+  - 0.1
+  - 0.0
+  rotation:
+  - 0
+  - 0
+  - 0
+  layer: 0
+  grasp:
+    axis: x
+    opening: 0.0678
+    approach:
+    - 0.0
+    - 0.0
+    - -1.0
+  press_location:
+  - 0.048
+  - 0.1
+  - 0.0191
+  depends_on: []
+- step: 3
+  name: 2x2_brick_5
+  type: brick_2x2
+  color: yellow
+  pos:
+  - 0.08
+  - 0.084
+  - 0.0191
+  rotation:
+  - 0
+  - 0
+  - 0
+  layer: 1
+  grasp:
+    axis: x
+    opening: 0.0358
+    approach:
+    - 0.0
+    - 0.0
+    - -1.0
+  press_location:
+  - 0.08
+  - 0.084
+  - 0.0382
+  depends_on:
+  - 4x2_brick_1
+  - 4x2_brick_2
+- step: 4
+  name: 2x2_brick_4
+  type: brick_2x2
+  color: blue
+  pos:
+  - 0.048
+  - 0.084
+  - 0.0191
+  rotation:
+  - 0
+  - 0
+  - 90
+  layer: 1
+  grasp:
+    axis: y
+    opening: 0.0358
+    approach:
+    - 0.0
+    - 0.0
+    - -1.0
+  press_location:
+  - 0.048
+  - 0.084
+  - 0.0382
+  depends_on:
+  - 4x2_brick_1
+  - 4x2_brick_2
+- step: 5
+  name: 2x2_brick_3
+  type: brick_2x2
+  color: green
+  pos:
+  - 0.048
+  - 0.116
+  - 0.0191
+  rotation:
+  - 0
+  - 0
+  - 0
+  layer: 1
+  grasp:
+    axis: x
+    opening: 0.0358
+    approach:
+    - 0.0
+    - 0.0
+    - -1.0
+  press_location:
+  - 0.048
+  - 0.116
+  - 0.0382
+  depends_on:
+  - 4x2_brick_1
+- step: 6
+  name: 4x2_brick_6
+  type: brick_4x2
+  color: yellow
+  pos:
+  - 0.08
+  - 0.084
+  - 0.0382
+  rotation:
+  - 0
+  - 0
+  - 0
+  layer: 2
+  grasp:
+    axis: x
+    opening: 0.0678
+    approach:
+    - 0.0
+    - 0.0
+    - -1.0
+  press_location:
+  - 0.08
+  - 0.084
+  - 0.0573
+  depends_on:
+  - 2x2_brick_4
+  - 2x2_brick_5
+reason: null
