@@ -1,1 +1,35 @@
-"""sim"""
+"""Bundled MuJoCo runner: physical Duplo scenes, a mocap parallel gripper, a plan executor, scored runs.
+
+The only package that imports mujoco (lazily, inside functions; ``MUJOCO_GL``
+defaults to ``egl`` so pictures work without a display). Bricks hold by stud
+physics alone: no teleporting, snapping, welds or kinematic attachment.
+
+Driving the scene with your own executor or policy::
+
+    from wbm_gen.model import load_task
+    from wbm_gen.sim import GripperControl, build_scene
+
+    scene = build_scene(load_task("ground_truth/tier1/task_001.yaml"))   # bricks on the pick plates
+    hand = GripperControl(scene)            # mocap-driven Franka-Hand-like gripper
+    pos, quat = scene.brick_pose("4x2_brick_1")   # ground truth; use your own perception instead
+    hand.move_to((pos[0], pos[1], 0.15), yaw=0.0)  # hand origin = fingertips' lower end, centred
+    hand.open(0.068); hand.move_to((pos[0], pos[1], pos[2] + 0.0191 - 0.012))
+    hand.grip(0.0638)                       # spring grip of ``gripper.grip_force`` N per finger
+    ...; scene.run_for(1.0)                 # let it settle
+    final = [scene.brick_observed(n) for n in scene.bricks]   # Brick poses for a FinalState
+
+Modules: :mod:`.params` (``wbm_gen/data/sim.yaml``), :mod:`.scene` (MJCF from the
+catalog), :mod:`.gripper`, :mod:`.executor` (the paper's state machine),
+:mod:`.runner` (run, final state, score, tables), :mod:`.render`, :mod:`.physics`
+(clutch force, drift, speed).
+"""
+
+from .executor import PERCEPTION, Executor, StepOutcome
+from .gripper import GripperControl
+from .params import SimParams, load_sim_params
+from .runner import RunRecord, final_state_of, render_table, run_files, run_task, summary_rows
+from .scene import Scene, build_scene, scene_xml
+
+__all__ = ["Executor", "GripperControl", "PERCEPTION", "RunRecord", "Scene", "SimParams", "StepOutcome",
+           "build_scene", "final_state_of", "load_sim_params", "render_table", "run_files", "run_task",
+           "scene_xml", "summary_rows"]
