@@ -19,6 +19,7 @@ from statistics import fmean
 from typing import Iterable, Sequence
 
 from .. import __version__
+from ..model.io import walk_task_files
 from ..model.errors import UsageError, WbmError
 from ..model.final_state import (ERROR, MISSING, SCORED, SUMMARY_METRICS, MetricSummary, Results, TaskScore,
                                  load_final_state)
@@ -44,11 +45,19 @@ def _root(path: Path, sub: str) -> Path:
     return path / sub if (path / sub).is_dir() else path
 
 
+def _key(path: Path, folder: Path) -> str:
+    """``tierN/task_NNN`` when the file sits in a ``tierN`` folder (even the root itself),
+    so ``ground_truth/tier1`` pairs with ``final_states/tier1``; else the path under ``folder``."""
+    parent = path.resolve().parent.name
+    if _TIER.match(parent):
+        return f"{parent}/{path.stem}"
+    return path.relative_to(folder).with_suffix("").as_posix()
+
+
 def _collect(folder: Path) -> dict[str, Path]:
     out: dict[str, Path] = {}
-    for p in sorted(folder.rglob("*")):
-        if p.is_file() and p.suffix.lower() in SUFFIXES and not p.name.startswith("."):
-            out.setdefault(p.relative_to(folder).with_suffix("").as_posix(), p)
+    for p in walk_task_files(folder):
+        out.setdefault(_key(p, folder), p)
     return out
 
 
