@@ -1,0 +1,68 @@
+"""Benchmark: clutch (pull-apart) forces, drift of every released Tier-4 target spawned assembled, steps per second.
+
+Run: ``python benchmarks/brick_physics.py [--dataset DIR] [--seconds 5] [--limit N]``.
+
+Prints the force (N) to pull a 2x2 and a 4x2 straight up off the plate and
+off a brick of their own type (empirical Duplo range 6-18 N, median ~12 N;
+dm_control's calibrated Duplo), then, for each released Tier-4 target spawned
+assembled on the plate, the largest brick drift after ``--seconds`` of
+simulation (bound 1 mm) and the physics steps per second. Parameters come from
+``wbm_gen/data/sim.yaml``; nothing is welded, snapped or teleported.
+
+Measured on the 2-core dev machine (2026-12-13, shared with a 2-worker run):
+pull-apart 2x2/plate 10.9 N, 2x2/2x2 6.2 N, 4x2/plate 17.9 N, 4x2/4x2 10.6 N
+(median 10.8 N); Tier-4 drift after 5 s: median 0.26 mm, 98 of 100 <= 1 mm,
+over: task_066 3.24 mm, task_099 1.30 mm; 100-1200 steps/s (median 303 under
+load; ~550 steps/s for a 12-brick target alone).
+"""
+
+from __future__ import annotations
+
+import argparse
+import os
+import statistics
+import sys
+from pathlib import Path
+
+from wbm_gen.model import load_profile, load_task
+from wbm_gen.sim.physics import pull_apart_force, spawned_drift
+
+
+def main() -> int:
+    here = Path(__file__).resolve().parents[1]
+    ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    ap.add_argument("--dataset", default=os.environ.get("WBM_DATASET", str(here.parent / "shared" / "workbenchmark-dataset")))
+    ap.add_argument("--seconds", type=float, default=5.0)
+    ap.add_argument("--limit", type=int, default=None, help="only the first N Tier-4 tasks")
+    a = ap.parse_args()
+    prof = load_profile()
+    forces = []
+    print("pull-apart force (empirical Duplo 6-18 N, median ~12 N):")
+    for top in ("brick_2x2", "brick_4x2"):
+        for on in ("plate", top):
+            f = pull_apart_force(top, on, prof)
+            forces.append(f)
+            ok = "ok" if 6.0 <= f <= 18.0 else "OUT OF RANGE"
+            print(f"  {top} on {on:9s}: {f:6.2f} N  {ok}")
+    print(f"  median {statistics.median(forces):.2f} N")
+    files = sorted((Path(a.dataset) / "ground_truth" / "tier4").glob("task_*.yaml"))[: a.limit]
+    print(f"\ndrift after {a.seconds:g} s, {len(files)} Tier-4 targets spawned assembled (bound 1 mm):")
+    drifts, speeds, over = [], [], []
+    for f in files:
+        task = load_task(f)
+        r = spawned_drift(task, a.seconds, prof)
+        drifts.append(r.max_drift)
+        speeds.append(r.steps_per_s)
+        if r.max_drift > 1e-3:
+            over.append(f"{f.stem} ({r.worst}: {r.max_drift * 1000:.2f} mm)")
+        print(f"  {f.stem}: {len(task.blocks):2d} bricks  max drift {r.max_drift * 1000:6.3f} mm ({r.worst})  "
+              f"{r.steps_per_s:6.0f} steps/s  {r.contacts} contacts", flush=True)
+    print(f"\nmax drift {max(drifts) * 1000:.3f} mm, median {statistics.median(drifts) * 1000:.3f} mm; "
+          f"{len(over)} over 1 mm{': ' + ', '.join(over) if over else ''}")
+    print(f"steps/s: median {statistics.median(speeds):.0f}, min {min(speeds):.0f} "
+          f"(timestep 2 ms: median real-time factor {statistics.median(speeds) * 0.002:.2f}x)")
+    return 0 if not over and all(6.0 <= f <= 18.0 for f in forces) else 1
+
+
+if __name__ == "__main__":
+    sys.exit(main())

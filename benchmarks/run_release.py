@@ -1,0 +1,72 @@
+"""Benchmark: the bundled MuJoCo runner over the whole release (oracle perception), per tier, with timing.
+
+Run: ``MUJOCO_GL=egl python benchmarks/run_release.py [--dataset DIR] [--workers 2] [-o DIR] [--tiers 1,2,3,4]
+[--limit N]``.
+
+Prints the per-tier table (success, accuracy, violations over the tasks that
+ran; certified-infeasible tasks are reported, not run), every failure with its
+first bad step, the total wall time (target <= 30 min for 400 tasks on 2
+cores) and the real-time factor (simulated / wall seconds) of a 12-brick task
+run alone (target >= 3x). Records go to ``-o`` (default a temp folder) as
+``<tier>/<task>.final.yaml`` and ``.run.json``; ``summary.json`` holds all of them.
+
+Measured (2026-12-13, ``--limit 10``, 40 tasks, 2 workers): 12.8 min wall;
+success 100 % tiers 1-3, 8/9 certified Tier-4 (task_005: step 11 not seated);
+12-brick real-time factor alone 0.90x. The whole release (~15,000 s simulated)
+does not fit 30 min at this speed: see the report in the issue.
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+import os
+import sys
+import tempfile
+import time
+from pathlib import Path
+
+os.environ.setdefault("MUJOCO_GL", "egl")
+
+from wbm_gen.model import load_task  # noqa: E402
+from wbm_gen.sim.runner import render_table, run_files, run_task  # noqa: E402
+
+
+def main() -> int:
+    here = Path(__file__).resolve().parents[1]
+    ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    ap.add_argument("--dataset", default=os.environ.get("WBM_DATASET", str(here.parent / "shared" / "workbenchmark-dataset")))
+    ap.add_argument("--workers", type=int, default=2)
+    ap.add_argument("-o", "--output", default=None)
+    ap.add_argument("--tiers", default="1,2,3,4")
+    ap.add_argument("--limit", type=int, default=None, help="first N tasks per tier")
+    ap.add_argument("--skip-rtf", action="store_true")
+    a = ap.parse_args()
+    out = Path(a.output or tempfile.mkdtemp(prefix="wbm-run-"))
+    files = []
+    for t in a.tiers.split(","):
+        fs = sorted((Path(a.dataset) / "ground_truth" / f"tier{t}").glob("task_*.yaml"))
+        files += fs[: a.limit] if a.limit else fs
+    t0 = time.perf_counter()
+    records = run_files(files, workers=a.workers, out_dir=out,
+                        progress=lambda d, n: print(f"\r{d}/{n}", end="", file=sys.stderr, flush=True))
+    wall = time.perf_counter() - t0
+    print(file=sys.stderr)
+    (out / "summary.json").write_text(json.dumps(records, indent=1))
+    print(render_table(records))
+    print(f"\n{len(files)} tasks, {a.workers} workers: {wall / 60:.1f} min wall (target <= 30 min for 400); "
+          f"records in {out}")
+    if not a.skip_rtf:
+        big = [f for f in sorted((Path(a.dataset) / "ground_truth").glob("tier*/task_*.yaml"))
+               if len(load_task(f).blocks) == 12]
+        for f in big:
+            r = run_task(f, score=False)
+            if r.status == "ran":
+                print(f"real-time factor, 12-brick {r.task} alone: {r.sim_s:.1f} s simulated in {r.wall_s:.1f} s "
+                      f"wall = {r.sim_s / r.wall_s:.2f}x (target >= 3x)")
+                break
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())

@@ -1,0 +1,43 @@
+"""``wbm-gen run`` and ``wbm-gen render`` from the command line."""
+
+from __future__ import annotations
+
+import json
+
+from wbm_gen.cli.main import main
+
+
+def test_run_prints_the_tier_table_and_exits_0(gt, tmp_path, capsys):
+    rc = main(["run", str(gt(1, "task_001")), "-o", str(tmp_path), "--format", "json", "-q"])
+    assert rc == 0
+    doc = json.loads(capsys.readouterr().out)
+    assert doc["tasks"][0]["status"] == "ran" and doc["tiers"][0]["success"] == 1.0
+    assert (tmp_path / "tier1" / "task_001.final.yaml").is_file()
+
+
+def test_run_with_a_corrupt_plan_exits_1_with_the_error(gt, tmp_path, capsys):
+    plans = tmp_path / "plans" / "tier1"
+    plans.mkdir(parents=True)
+    (plans / "task_001.plan.yaml").write_text(": not a plan")
+    rc = main(["run", str(gt(1, "task_001")), "--plans", str(tmp_path / "plans"), "-q"])
+    out = capsys.readouterr().out
+    assert rc == 1 and "tier1/task_001: error:" in out
+
+
+def test_run_missing_path_or_render_without_output_is_a_usage_error(gt, tmp_path):
+    assert main(["run", str(tmp_path / "nope.yaml")]) == 2
+    assert main(["run", str(gt(1, "task_001")), "--render"]) == 2
+
+
+def test_render_writes_a_png(gt, tmp_path):
+    out = tmp_path / "t.png"
+    rc = main(["render", str(gt(1, "task_001")), "-o", str(out), "--view", "both", "--width", "160", "--height", "120"])
+    assert rc in (0, 1)  # 1 only when no GL backend exists
+    if rc == 0:
+        assert out.read_bytes().startswith(b"\x89PNG")
+
+
+def test_infeasible_task_is_reported_not_run_and_exits_0(gt, capsys):
+    rc = main(["run", str(gt(4, "task_001")), "-q"])
+    out = capsys.readouterr().out
+    assert rc == 0 and "tier4/task_001: certified infeasible, not run" in out

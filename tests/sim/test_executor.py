@@ -1,0 +1,78 @@
+"""Executor and runner: the state machine places bricks, bad plans are diagnosed, files are written and scored."""
+
+from __future__ import annotations
+
+import json
+from dataclasses import replace
+
+import yaml
+
+from wbm_gen.model import load_task
+from wbm_gen.model.final_state import load_final_state
+from wbm_gen.planner import solve
+from wbm_gen.sim import run_task
+
+STATES = ["pregrasp", "open", "descend", "grasp", "lift", "move", "press", "release"]
+
+
+def test_tier1_task_runs_end_to_end_and_every_brick_is_at_its_target(gt, profile, tmp_path):
+    path = gt(1, "task_001")
+    rec = run_task(path, out_dir=tmp_path, profile=profile)
+    assert rec.status == "ran" and rec.plan_source == "solved"
+    assert [s.status for s in rec.steps] == ["placed", "placed"]
+    assert all(s.states[:8] == STATES for s in rec.steps)
+    task = load_task(path)
+    final = load_final_state(rec.final_state)
+    by_name = {b.name: b for b in final.blocks}
+    for b in task.blocks:
+        o = by_name[b.name]
+        assert abs(o.pos[0] - b.pos[0]) < 1e-3 and abs(o.pos[1] - b.pos[1]) < 1e-3
+        assert abs(o.pos[2] - b.pos[2]) < 5e-4  # seated, not resting on stud tops (+4.5 mm)
+    assert rec.score["success"] is True and rec.score["accuracy"] == 1.0
+    assert final.timing.wall_s > 0 and final.robot_contact is False
+    from wbm_gen.scoring import validate_final_state
+
+    assert validate_final_state(yaml.safe_load(open(rec.final_state))) == []
+    run = json.loads((tmp_path / "tier1" / "task_001.run.json").read_text())
+    assert run["perception"].startswith("oracle") and run["sim_s"] > 5
+
+
+def test_plan_placing_a_brick_before_its_support_scores_low_and_names_the_step(gt, profile):
+    path = gt(1, "task_001")
+    plan = solve(load_task(path), profile)
+    bad = replace(plan, steps=tuple(reversed(plan.steps)))
+    rec = run_task(path, bad, profile=profile)
+    assert rec.status == "ran"
+    first = rec.first_failed_step()
+    assert first is not None and first.step == plan.steps[-1].step and first.name == plan.steps[-1].name
+    assert first.status in ("not_seated", "misplaced") and first.detail
+    assert rec.score["success"] is False and rec.score["accuracy"] < 1.0
+
+
+def test_corrupt_plan_file_is_one_clear_error(gt, profile, tmp_path):
+    bad = tmp_path / "task_001.plan.yaml"
+    bad.write_text("format: wbm-plan/1\nsteps: [1, 2\n")
+    rec = run_task(gt(1, "task_001"), bad, profile=profile)
+    assert rec.status == "error" and str(bad) in rec.error and rec.steps == []
+
+
+def test_plan_for_another_task_is_refused(gt, profile, tmp_path):
+    other = solve(load_task(gt(2, "task_004")), profile)
+    rec = run_task(gt(1, "task_001"), other, profile=profile)
+    assert rec.status == "error" and "blocks_sha256" in rec.error
+
+
+def test_certified_infeasible_task_is_reported_not_run(gt, profile):
+    rec = run_task(gt(4, "task_001"), profile=profile)
+    assert rec.status == "infeasible" and rec.steps == [] and rec.error
+
+
+def test_seed_jitters_the_initial_layout_reproducibly_and_none_leaves_it(gt, profile):
+    from wbm_gen.sim.runner import jitter_initial
+
+    task = load_task(gt(1, "task_001"))
+    assert jitter_initial(task, None, profile) is task
+    a, b = jitter_initial(task, 3, profile), jitter_initial(task, 3, profile)
+    assert a.initial_blocks == b.initial_blocks != task.initial_blocks
+    moved = [abs(x.pos[0] - y.pos[0]) for x, y in zip(a.initial_blocks, task.initial_blocks)]
+    assert 0 < max(moved) <= 1e-3

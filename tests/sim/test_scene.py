@@ -1,0 +1,89 @@
+"""Scene builder: catalog-generated hollow bricks, plates, cameras, parameters with sources, pictures."""
+
+from __future__ import annotations
+
+import re
+from importlib import resources
+
+import numpy as np
+import pytest
+
+from wbm_gen.model import Brick, load_task, make_task
+from wbm_gen.sim import build_scene, load_sim_params, scene_xml
+from wbm_gen.sim.scene import TARGET
+
+
+def test_scene_compiles_for_a_released_task_with_bricks_in_their_poses(gt, profile):
+    task = load_task(gt(4, "task_001"))
+    scene = build_scene(task, profile, spawn=TARGET)
+    m = scene.model
+    assert len(scene.bricks) == len(task.blocks) == 12
+    for b in task.blocks:
+        obs = scene.brick_observed(b.name)
+        assert np.allclose(obs.pos, b.pos, atol=1e-6)
+        assert abs((obs.rotation[2] - b.rotation[2] + 180) % 360 - 180) < 1e-3
+    for cam in ("external", "wrist", "top"):
+        assert m.camera(cam).id >= 0
+    assert m.body("hand_target").mocapid[0] >= 0 and m.nu == 2
+
+
+def test_bricks_are_hollow_with_studs_walls_and_tubes_from_the_catalog(profile):
+    task = make_task([Brick("a", "brick_2x2", "red", (0.008, 0.156, 0.0), (0, 0, 0)),
+                      Brick("b", "brick_4x2", "blue", (0.1, 0.156, 0.0), (0, 0, 90))])
+    scene = build_scene(task, profile, spawn=TARGET)
+    m = scene.model
+    names = [m.geom(g).name for g in range(m.ngeom)]
+    for brick, studs, tubes in (("a", 4, 1), ("b", 8, 3)):
+        own = [n for n in names if n.startswith(brick + ":")]
+        assert sum(":stud" in n for n in own) == studs
+        assert sum(":tube" in n for n in own) == tubes
+        assert sum(":box" in n for n in own) == 5  # top slab + 4 walls: hollow underneath
+    # ABS over the solid-walled collision volume: 24 g for a 4x2 (sim.yaml), the 2x2 about half;
+    # the finger hulls and visual geoms add no mass
+    mass = {k: m.body_mass[v] for k, v in scene.bricks.items()}
+    assert 0.020 < mass["b"] < 0.028 and 0.4 < mass["a"] / mass["b"] < 0.7
+
+
+def test_plate_studs_have_collision_only_under_the_target(profile):
+    task = make_task([Brick("a", "brick_2x2", "red", (0.008, 0.156, 0.0), (0, 0, 0))])
+    xml = scene_xml(task, profile, spawn=TARGET)
+    live = xml.count('class="static" type="mesh" mesh="stud"')
+    visual = xml.count('class="visual" type="mesh" mesh="stud"')
+    assert live == 16 and live + visual == 24 * 24  # 2x2 cells plus a one-stud margin
+
+
+def test_spawn_initial_needs_initial_blocks(profile):
+    with pytest.raises(ValueError, match="initial_blocks"):
+        scene_xml(make_task([Brick("a", "brick_2x2", "red", (0.008, 0.156, 0.0), (0, 0, 0))]), profile)
+
+
+def test_every_simulation_parameter_names_its_source():
+    text = resources.files("wbm_gen.data").joinpath("sim.yaml").read_text()
+    params = load_sim_params()
+    undocumented = []
+    lines = text.splitlines()
+    for k, line in enumerate(lines):
+        m = re.match(r"^\s+(\w+):\s*(\S.*)$", line)
+        if not m or m.group(2).startswith("#"):
+            continue
+        # a value line is documented by a comment on it, or by a comment block right above it
+        if "#" not in line and not lines[k - 1].strip().startswith("#"):
+            undocumented.append(m.group(1))
+    assert undocumented == []
+    assert params.solver["cone"] == "elliptic" and params.contact["condim"] == 4
+
+
+def test_rendered_image_is_not_blank(gt, profile):
+    from wbm_gen.sim.render import png_bytes, render_image
+
+    scene = build_scene(load_task(gt(1, "task_001")), profile, spawn=TARGET)
+    try:
+        img = render_image(scene, "top", width=320, height=240)
+    except RuntimeError as exc:  # only when no GL backend can be created at all
+        pytest.skip(str(exc))
+    assert img.shape == (240, 320, 3) and img.dtype == np.uint8
+    assert img.std() > 10  # not one flat colour
+    # the tier-1 target's top brick is yellow: from above, a patch of yellow pixels is in view
+    r, g, b = (img[..., k].astype(int) for k in range(3))
+    assert ((np.minimum(r, g) - b) > 60).sum() > 100
+    assert png_bytes(img).startswith(b"\x89PNG")

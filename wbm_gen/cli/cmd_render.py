@@ -1,0 +1,46 @@
+"""``wbm-gen render``: a picture of a task (target assembled, initial layout, or both) from the fixed camera.
+
+MuJoCo renders offscreen; without a display set ``MUJOCO_GL=egl`` (default
+here when unset) or ``MUJOCO_GL=osmesa`` (``apt-get install libosmesa6``).
+Exit codes: 0 written, 1 unreadable task or no OpenGL backend, 2 usage.
+"""
+
+from __future__ import annotations
+
+import argparse
+
+from .common import EXIT_FAIL, EXIT_OK, add_profile_arg, err, profile_from_args
+
+
+def run(args: argparse.Namespace) -> int:
+    from ..model import load_task
+    from ..model.errors import UsageError
+    from ..sim.render import render_image, side_by_side, write_png
+    from ..sim.scene import INITIAL, TARGET, build_scene
+
+    prof = profile_from_args(args)
+    task = load_task(args.task)
+    views = {"target": [TARGET], "initial": [INITIAL], "both": [INITIAL, TARGET]}[args.view]
+    if INITIAL in views and task.initial_blocks is None:
+        raise UsageError(f"{args.task}: has no initial_blocks; use --view target")
+    try:
+        images = [render_image(build_scene(task, prof, spawn=v), args.camera, args.width, args.height) for v in views]
+    except RuntimeError as exc:
+        err(f"wbm-gen: error: {exc}")
+        return EXIT_FAIL
+    write_png(args.output, side_by_side(images), force=True)
+    return EXIT_OK
+
+
+def register(subparsers) -> None:
+    p = subparsers.add_parser("render", help="render a task's scene to a PNG (MuJoCo offscreen)",
+                              description="Render a task: the target spawned assembled, the initial pick layout, "
+                                          "or both side by side. Needs MUJOCO_GL=egl or osmesa without a display.")
+    p.add_argument("task", metavar="TASK", help="task file")
+    p.add_argument("-o", "--output", required=True, metavar="PNG", help="image file to write")
+    p.add_argument("--view", choices=("target", "initial", "both"), default="target", help="what to show")
+    p.add_argument("--camera", choices=("external", "top"), default="external", help="camera (default: external)")
+    p.add_argument("--width", type=int, default=None, help="pixels (default: sim.yaml render.width)")
+    p.add_argument("--height", type=int, default=None, help="pixels (default: sim.yaml render.height)")
+    add_profile_arg(p)
+    p.set_defaults(func=run)

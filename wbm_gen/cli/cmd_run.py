@@ -1,0 +1,71 @@
+"""``wbm-gen run``: execute tasks in the bundled MuJoCo runner, write final states, score them per tier.
+
+Each ground-truth task (with ``initial_blocks``) is built as a physical scene,
+its plan (from ``--plans``, else solved on the fly) is executed by the mocap
+gripper with oracle perception (pick poses from the simulator), the scene
+settles, and ``<out>/<tierN>/<task>.final.yaml`` (scoring format) and
+``<task>.run.json`` (per-step outcomes, sim/planning/wall time) are written and
+scored. Tasks certified infeasible are reported, not run.
+
+``--format json`` prints ``{"tasks": [RunRecord.to_dict() ...], "tiers": [row ...]}``
+(see :func:`wbm_gen.sim.runner.summary_rows`).
+
+Exit codes: 0 every task ran (whatever its score) or was certified infeasible
+(reported in the table, not run), 1 any task could not run (unreadable task,
+corrupt, missing or mismatched plan), 2 usage.
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+import sys
+
+from .common import EXIT_FAIL, EXIT_OK, add_profile_arg, existing_paths, out, profile_from_args
+
+
+def run(args: argparse.Namespace) -> int:
+    from ..model.errors import UsageError
+    from ..sim.runner import ERROR, render_table, run_files, summary_rows
+
+    profile_from_args(args)
+    existing_paths(args.paths)
+    if args.plans is not None:
+        existing_paths([args.plans])
+    if args.workers < 1:
+        raise UsageError("--workers must be at least 1")
+    if args.render and not args.output:
+        raise UsageError("--render writes pictures next to the final states: give -o DIR")
+    show = None
+    if not args.quiet and sys.stderr.isatty():
+        from ..generators.run import progress_bar
+
+        show = progress_bar()
+    records = run_files(args.paths, args.plans, workers=args.workers, out_dir=args.output, render=args.render,
+                        seed=args.seed, profile_path=args.profile, force=True, progress=show)
+    if args.format == "json":
+        out(json.dumps({"tasks": records, "tiers": summary_rows(records)}, indent=2))
+    else:
+        out(render_table(records, args.format))
+    return EXIT_FAIL if any(r["status"] == ERROR for r in records) else EXIT_OK
+
+
+def register(subparsers) -> None:
+    p = subparsers.add_parser("run", help="execute tasks in the MuJoCo runner and score them per tier",
+                              description="Build each task's physical scene, execute its plan with the simulated "
+                                          "gripper (oracle perception), write final states and score them. "
+                                          "Rendering needs MUJOCO_GL=egl (or osmesa) without a display. "
+                                          "Exit 0 when every task ran or was certified infeasible, 1 if any "
+                                          "could not run, 2 on usage errors.")
+    p.add_argument("paths", nargs="+", metavar="PATH", help="ground-truth task files or folders")
+    p.add_argument("--plans", metavar="DIR", help="plan files as written by 'wbm-gen solve -o DIR' (default: solve)")
+    p.add_argument("--workers", type=int, default=1, metavar="N", help="worker processes (default: 1)")
+    p.add_argument("-o", "--output", metavar="DIR", help="write final states, run records and pictures here")
+    p.add_argument("--render", action="store_true", help="with -o, a before|after picture per task")
+    p.add_argument("--seed", type=int, default=None, metavar="S",
+                   help="jitter the initial layout by up to 1 mm / 1 deg (default: no randomness)")
+    p.add_argument("--format", choices=("text", "json", "markdown"), default="text",
+                   help="output format (default: %(default)s)")
+    p.add_argument("-q", "--quiet", action="store_true", help="no progress bar")
+    add_profile_arg(p)
+    p.set_defaults(func=run)

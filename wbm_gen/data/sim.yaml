@@ -1,0 +1,94 @@
+# Physical parameters of wbm-gen's MuJoCo runner (wbm_gen/sim/): the one place
+# that holds them. Geometry of the stud grid (pitch, layer height, stud radius
+# and height, body gap, plate poses, gripper stroke) comes from the workspace
+# profile (workspace.yaml); this file holds only what the simulation adds.
+# Every value names its source. Units: SI (m, kg, s, N), degrees.
+# "notes" = /work/shared/design/simulation-notes.md (measured on this machine);
+# "tuned" = chosen with benchmarks/brick_physics.py, figures in its docstring.
+
+solver:
+  timestep: 0.002            # notes: steps/s do not depend on the timestep; 2 ms gives 4-6x real time
+  cone: elliptic             # notes: held a 12-brick, 4-layer structure with cantilevers to < 1 mm
+  impratio: 10               # notes: same probe
+  iterations: 50             # half MuJoCo's default 100; the Newton solver ended in ~3 iterations on a 12-brick target
+  ls_iterations: 20          # below MuJoCo's default 50; not compared separately (the solver converges in ~3 iterations)
+  sleep: false               # MuJoCo 4 island sleeping: resting bricks stop being integrated until touched
+  sleep_tolerance: 0.0001    # m/s-scale velocity below which an island may sleep (MuJoCo default 1e-3, stricter here)
+  gravity: [0.0, 0.0, -9.81]  # standard gravity, z up (workspace.yaml frame)
+
+contact:
+  condim: 4                  # notes: torsional friction stops seated bricks spinning on one stud
+  solref: [0.004, 1.0]       # notes: timeconst 4 ms (2x timestep, MuJoCo's stability floor), critical damping
+  solimp: [0.95, 0.99, 0.0005, 0.5, 2.0]  # notes; width 0.5 mm so a 0.1 mm squeeze reaches most of dmax
+  friction: [0.35, 0.005, 0.0001]  # dm_control Duplo 2x4 (Apache-2.0): sliding 0.35; torsional/rolling MuJoCo-like
+
+brick:
+  density: 1050.0            # ABS (Duplo material) ~1.04-1.06 g/cm3 over the collision volume. The walls are solid
+                             # (real ones are thinner, ribbed), so a 4x2 weighs 24 g, about twice a real one; the
+                             # clutch below was tuned at this mass (MuJoCo contact force scales with it)
+  top_thickness: 0.0015      # assumed ~1.5 mm, a typical moulded ABS wall (not measured here)
+  wall_interference: -0.0001 # notes: 0.1 mm stud-to-wall clearance; walls only locate a brick whose tubes are off-centre
+  # Each tube squeezes the (up to 4) studs around it; the symmetric squeeze,
+  # times friction, is the clutch. MuJoCo's soft contact force grows with the
+  # contact's effective mass and with the number of tubes, so the squeeze is
+  # tuned per type to land both types in the empirical 6-18 N (median ~12 N)
+  # on the plate and on a brick (benchmarks/brick_physics.py).
+  tube_interference: {brick_2x2: 0.00016, brick_4x2: 0.000045}
+  tube_lift: 0.0005          # tubes end 0.5 mm above the bottom face so only walls rest on the brick below (fewer contacts)
+  stud_chamfer: [0.0008, 0.0012]  # notes: convex chamfer 0.8 mm radial x 1.2 mm tall self-centres up to ~1 mm error
+  stud_segments: 16          # polygon sides of the convex stud mesh; 8 measured 25 % faster with the same drift
+                             # on a 12-brick target, kept at 16 for rounder studs (untested in pick-and-place)
+
+plate:
+  thickness: 0.004           # assumed ~4 mm base-plate body (not measured here); top face at assembly_plate.z
+  collision_margin_studs: 1  # studs with collision only under the target footprint and this many cells around it
+  color: [0.55, 0.62, 0.55, 1.0]  # grey-green base plate (visual only)
+
+pick_plate:
+  color: [0.62, 0.62, 0.66, 1.0]   # visual only; top face at pick_area.z (a raised, flat pick area)
+
+table:
+  size: [1.6, 1.2, 0.02]     # half extents; large enough for both pick plates and the assembly plate
+  color: [0.45, 0.35, 0.25, 1.0]  # wood-like, visual only
+
+gripper:
+  # Franka Emika Hand (datasheet): 0.73 kg, 80 mm stroke, 70 N continuous grasp
+  # force; fingertip ~20 mm wide (workspace.yaml). Mocap-driven: the hand is a
+  # free body welded (softly) to a mocap target; a later arm replaces the mocap.
+  hand_mass: 0.73            # Franka Hand datasheet
+  finger_mass: 0.015         # approx. a Franka finger (franka_ros hand description, ~15 g)
+  finger_length: 0.054       # approx. Franka finger length (~54 mm); only its reach below the palm matters here
+  grip_force: 20.0           # N per finger, below the 70 N rating. tuned: 35 N makes MuJoCo's soft pad contact on a
+                             # 12 g brick oscillate; 20 N holds (48 N of friction) with a 0.45 mm squeeze
+  finger_kp: 2000.0          # N/m: the grip is a spring, target = brick width - 2*grip_force/kp (tuned: a force-
+                             # saturated actuator pushing a constant force into the contact limit-cycles)
+  finger_damping: 30.0       # N s/m (tuned with finger_kp: the grip settles in ~60 ms without chatter)
+  finger_armature: 0.0       # kg reflected drive inertia; tuned: any armature makes the pad contact stiffer-looking and less stable
+  pad_friction: [1.2, 0.01, 0.0001]  # rubber-like pads (Franka fingertips are rubber-coated)
+  # pads win contact mixing (priority 1) and use MuJoCo's default impedance: the stiffer
+  # brick setting (dmax 0.99+) makes a pad squeezing a 12 g brick chatter (tuned)
+  pad_solimp: [0.9, 0.95, 0.001, 0.5, 2.0]
+  pad_solref: [0.004, 1.0]  # as the brick contacts (notes)
+  weld_solref: [0.02, 1.0]   # tuned: hand follows the mocap within ~1 mm when moving; a press is a bounded spring push
+  palm_height: 0.03          # palm box height above the finger roots (Franka Hand body ~0.06 m, halved)
+
+executor:
+  speed: 0.4                 # m/s transport speed (Franka cartesian max 1.7 m/s; tuned: the 20 N grip holds)
+  vertical_speed: 0.08       # m/s in the last 1-3 cm above a grasp or a seat
+  clearance_z: 0.06          # m above the highest brick for transport
+  pregrasp_z: 0.03           # m above the brick top before descending
+  press_depth: 0.004         # m the mocap target goes below the seat: weld spring gives the press force
+  press_time: 0.3            # s held while pressing
+  grip_time: 0.3             # s to close / open the fingers (34 mm per finger at ~0.13 m/s)
+  settle_time: 1.0           # s simulated after the last step before reading the final state
+  retries: 2                 # grasp retries after a failed grasp (issue 6: retry a failed grasp)
+  grasp_check_lift: 0.01     # m lifted before checking the brick came along
+  grasp_check_tol: 0.004     # m a held brick may lag the hand and still count as grasped
+  seated_tol: 0.001          # m: a brick higher than this above its seat is pressed again at press_location
+
+render:
+  width: 640                 # notes: 640x480 frames measured at ~150 ms
+  height: 480                # 4:3 as above
+  camera_pos: [0.75, -0.75, 0.65]  # fixed external camera, looking at the assembly plate centre
+  camera_target: [0.2, 0.0, 0.0]  # between the assembly plate and the pick plates
+  fovy: 45                   # degrees, MuJoCo's default camera field of view

@@ -1,0 +1,138 @@
+"""Mocap-driven parallel-jaw gripper: move the hand, open and close the fingers, stepping the physics."""
+
+from __future__ import annotations
+
+import math
+from typing import Callable, Sequence
+
+import numpy as np
+
+from .scene import Scene, import_mujoco
+
+
+def yaw_quat(yaw_deg: float) -> np.ndarray:
+    """Quaternion (w, x, y, z) of a rotation by ``yaw_deg`` about z."""
+    h = math.radians(yaw_deg) / 2
+    return np.array([math.cos(h), 0.0, 0.0, math.sin(h)])
+
+
+class GripperControl:
+    """Commands for the scene's floating Franka-Hand-like gripper.
+
+    The hand is a free body welded (softly) to a mocap target; moving the
+    target drags the hand, so contact forces on the hand stay bounded and a
+    press is a spring push, not a kinematic shove. The hand origin lies midway
+    between the fingertips at their lower end; the fingers close along the
+    hand's x axis, which is world x at yaw 0.
+
+    Args:
+        scene: The scene to drive.
+        on_step: Called after every physics step (e.g. to record frames).
+    """
+
+    def __init__(self, scene: Scene, on_step: Callable[[], None] | None = None):
+        self.scene = scene
+        m = scene.model
+        self._mocap = int(m.body_mocapid[m.body("hand_target").id])
+        self._hand = m.body("hand").id
+        self._jl = m.joint("finger_left").qposadr[0]
+        self._jr = m.joint("finger_right").qposadr[0]
+        self._al = m.actuator("finger_left").id
+        self._ar = m.actuator("finger_right").id
+        self.max_opening = float(m.actuator_ctrlrange[self._al][1]) * 2
+        self.on_step = on_step
+        self.yaw = 0.0
+
+    # ------------------------------------------------------------------ state
+    @property
+    def target(self) -> np.ndarray:
+        """Mocap target position (m)."""
+        return self.scene.data.mocap_pos[self._mocap].copy()
+
+    @property
+    def hand_pos(self) -> np.ndarray:
+        """Actual hand position (m)."""
+        return self.scene.data.xpos[self._hand].copy()
+
+    @property
+    def opening(self) -> float:
+        """Current finger-to-finger distance (m)."""
+        d = self.scene.data
+        return float(d.qpos[self._jl] + d.qpos[self._jr])
+
+    # --------------------------------------------------------------- commands
+    def _step(self, n: int = 1) -> None:
+        mj = import_mujoco()
+        for _ in range(n):
+            mj.mj_step(self.scene.model, self.scene.data)
+            if self.on_step is not None:
+                self.on_step()
+
+    def wait(self, seconds: float) -> None:
+        """Hold the current commands for ``seconds`` of simulated time."""
+        self._step(max(1, int(round(seconds / self.scene.model.opt.timestep))))
+
+    def set_target(self, pos: Sequence[float], yaw: float | None = None) -> None:
+        """Place the mocap target at once (the hand follows through the weld)."""
+        d = self.scene.data
+        d.mocap_pos[self._mocap] = pos
+        if yaw is not None:
+            self.yaw = float(yaw)
+            d.mocap_quat[self._mocap] = yaw_quat(yaw)
+
+    def move_to(self, pos: Sequence[float], yaw: float | None = None, speed: float = 0.25,
+                settle_tol: float = 0.001, max_settle: float = 0.4) -> float:
+        """Move the target in a straight line at ``speed`` (m/s), turning the yaw along, then let the hand catch up.
+
+        Returns:
+            Remaining hand-to-target distance (m) when done.
+        """
+        dt = self.scene.model.opt.timestep
+        start = self.target
+        goal = np.asarray(pos, float)
+        y0 = self.yaw
+        y1 = y0 if yaw is None else float(yaw)
+        dist = float(np.linalg.norm(goal - start))
+        # a quarter turn takes as long as moving 0.1 m, so a held brick does not swing out
+        turn_as_m = abs(y1 - y0) / 90.0 * 0.1
+        n = max(1, int(math.ceil(max(dist, turn_as_m) / speed / dt)))
+        for k in range(1, n + 1):
+            a = k / n
+            self.set_target(start + a * (goal - start), y0 + a * (y1 - y0))
+            self._step()
+        left = float(np.linalg.norm(self.hand_pos - goal))
+        t = 0.0
+        while left > settle_tol and t < max_settle:
+            self._step(5)
+            t += 5 * dt
+            left = float(np.linalg.norm(self.hand_pos - goal))
+        return left
+
+    def command_opening(self, width: float) -> None:
+        """Drive the fingers towards a finger-to-finger ``width`` (m); force-limited by the actuators."""
+        half = max(0.0, min(self.max_opening, width)) / 2
+        self.scene.data.ctrl[self._al] = half
+        self.scene.data.ctrl[self._ar] = half
+
+    def open(self, width: float | None = None, seconds: float = 0.25) -> None:
+        """Open to ``width`` (default fully) and wait."""
+        self.command_opening(self.max_opening if width is None else width)
+        self.wait(seconds)
+
+    def grip(self, width: float, force: float | None = None, seconds: float = 0.3) -> float:
+        """Close on an object ``width`` wide with ``force`` per finger (default ``gripper.grip_force``); returns the opening.
+
+        The fingers aim ``2 * force / kp`` inside the object, so the position servo
+        acts as a spring that presses with about ``force`` once the pads touch.
+        """
+        gp = self.scene.params.gripper
+        f = float(gp["grip_force"]) if force is None else float(force)
+        self.command_opening(max(0.0, width - 2 * f / float(gp["finger_kp"])))
+        self.wait(seconds)
+        return self.opening
+
+    def close(self, seconds: float = 0.25) -> float:
+        """Close fully (the actuators' force limit is the grip force) and wait; returns the resulting opening."""
+        self.command_opening(0.0)
+        self.wait(seconds)
+        return self.opening

@@ -1,0 +1,315 @@
+"""Run tasks end to end: build the scene, execute the plan, settle, write the final state, score it."""
+
+from __future__ import annotations
+
+import time
+import zlib
+from dataclasses import dataclass, field
+from pathlib import Path
+from typing import Any, Callable, Sequence
+
+import numpy as np
+
+from ..model.errors import WbmError
+from ..model.final_state import FinalState
+from ..model.io import dump_json, write_atomic
+from ..model.plan import Plan, load_plan
+from ..model.profile import WorkspaceProfile, load_profile
+from ..model.task import Brick, Task, load_task
+from .executor import PERCEPTION, Executor, StepOutcome
+from .params import SimParams, load_sim_params
+
+SYSTEM = "wbm-gen mujoco runner (mocap Franka-Hand gripper, oracle perception)"
+RAN, INFEASIBLE, ERROR = "ran", "infeasible", "error"
+
+
+@dataclass
+class RunRecord:
+    """One task's run.
+
+    Attributes:
+        task: Task key (``tierN/task_NNN``).
+        tier: Tier number, or None.
+        path: Task file.
+        status: ``ran`` | ``infeasible`` (certified infeasible: reported, not run) | ``error``.
+        plan_source: ``solved`` or the plan file used.
+        steps: Per-step outcomes.
+        sim_s: Simulated time (s).
+        wall_s: Wall time of the whole task (s).
+        planning_s: Planning time (s): the solve, or the plan file's ``planning_ms``.
+        final_state: Final-state file written, if any.
+        score: The scorer's ``TaskScore`` as a dict, when scored.
+        images: Pictures written.
+        error: What went wrong, for ``error`` / ``infeasible``.
+        perception: How pick poses were obtained.
+    """
+
+    task: str
+    tier: int | None
+    path: str
+    status: str
+    plan_source: str = ""
+    steps: list[StepOutcome] = field(default_factory=list)
+    sim_s: float = 0.0
+    wall_s: float = 0.0
+    planning_s: float = 0.0
+    final_state: str | None = None
+    score: dict[str, Any] | None = None
+    images: list[str] = field(default_factory=list)
+    error: str | None = None
+    perception: str = PERCEPTION
+
+    def first_failed_step(self) -> StepOutcome | None:
+        return next((s for s in self.steps if s.status != "placed"), None)
+
+    def to_dict(self) -> dict[str, Any]:
+        return {"task": self.task, "tier": self.tier, "path": self.path, "status": self.status,
+                "plan_source": self.plan_source, "perception": self.perception,
+                "sim_s": round(self.sim_s, 3), "wall_s": round(self.wall_s, 3),
+                "planning_s": round(self.planning_s, 6), "real_time_factor":
+                    round(self.sim_s / self.wall_s, 2) if self.wall_s else None,
+                "steps": [s.to_dict() for s in self.steps], "final_state": self.final_state,
+                "score": self.score, "images": self.images, "error": self.error}
+
+
+def task_key(path: Path) -> str:
+    """``tierN/stem`` when the path has a ``tierN`` folder, else the stem (the scorer's task key)."""
+    for part in reversed(path.parent.parts):
+        if part.lower().startswith("tier") and part[4:].isdigit():
+            return f"{part}/{path.stem}"
+    return path.stem
+
+
+def _tier(path: Path) -> int | None:
+    k = task_key(path)
+    return int(k.split("/")[0][4:]) if "/" in k else None
+
+
+def find_plan(task_path: Path, plans_dir: Path) -> Path | None:
+    """The plan file for a task under ``plans_dir`` (``solve -o`` layout: ``[tierN/]<stem>.plan.yaml|json``)."""
+    key = task_key(task_path)
+    for rel in (key, task_path.stem):
+        for suffix in (".plan.yaml", ".plan.json", ".plan.yml"):
+            p = plans_dir / (rel + suffix)
+            if p.is_file():
+                return p
+    hits = sorted(plans_dir.rglob(task_path.stem + ".plan.*"))
+    return hits[0] if len(hits) == 1 else None
+
+
+def jitter_initial(task: Task, seed: int | None, profile: WorkspaceProfile) -> Task:
+    """The task with its initial bricks moved by up to 1 mm and 1 deg (seeded); unchanged for seed None."""
+    if seed is None or task.initial_blocks is None:
+        return task
+    # crc32, not hash(): str hashes change between processes
+    rng = np.random.default_rng(np.random.SeedSequence([seed, zlib.crc32((task.path or "").encode("utf-8"))]))
+    moved = []
+    for b in task.initial_blocks:
+        dx, dy = rng.uniform(-0.001, 0.001, 2)
+        dyaw = float(rng.uniform(-1.0, 1.0))
+        moved.append(Brick(b.name, b.type, b.color, (b.pos[0] + dx, b.pos[1] + dy, b.pos[2]),
+                           (b.rotation[0], b.rotation[1], b.rotation[2] + dyaw)))
+    return Task(task.blocks, tuple(moved), task.path, task.document)
+
+
+def final_state_of(scene, record: RunRecord) -> FinalState:
+    """The observed end state: every brick's simulated pose, the times, and whether the hand touches a brick."""
+    blocks = [scene.brick_observed(n) for n in scene.bricks]
+    return FinalState.from_bricks(record.task, blocks, planning_s=round(record.planning_s, 6),
+                                  wall_s=round(record.wall_s, 3), robot_contact=bool(scene.hand_touches()),
+                                  system=f"{SYSTEM}; sim {scene.time:.2f} s")
+
+
+def run_task(path: str | Path, plan: Plan | str | Path | None = None, *, profile: WorkspaceProfile | None = None,
+             params: SimParams | None = None, out_dir: str | Path | None = None, render: bool = False,
+             seed: int | None = None, score: bool = True, force: bool = True,
+             on_step: Callable[[StepOutcome], None] | None = None) -> RunRecord:
+    """Run one ground-truth task in simulation and score it.
+
+    Args:
+        path: A task file with ``initial_blocks`` (the release's ``ground_truth`` files).
+        plan: A :class:`Plan`, a plan file, or None to solve on the fly.
+        profile: Workspace profile.
+        params: Simulation parameters.
+        out_dir: Where ``<key>.final.yaml``, ``<key>.run.json`` (and pictures) go; None writes nothing.
+        render: Also write ``<key>.png`` (before | after, external camera).
+        seed: Jitter the initial layout (see :func:`jitter_initial`); None: none.
+        score: Score the final state with :func:`wbm_gen.scoring.score_task`.
+        force: Overwrite outputs.
+        on_step: Called with each step's outcome.
+
+    Returns:
+        The run record; user-caused problems (unreadable task, corrupt plan, a plan for another
+        task) come back as ``status='error'`` with one message, never as exceptions.
+    """
+    t0 = time.perf_counter()
+    p = Path(path)
+    rec = RunRecord(task_key(p), _tier(p), str(p), ERROR)
+    prof = profile or load_profile()
+    prm = params or load_sim_params()
+    try:
+        task = load_task(p)
+        if task.initial_blocks is None:
+            raise WbmError("has no initial_blocks; run the ground_truth file, not the solver input", file=str(p))
+        if plan is None:
+            from ..planner import solve
+
+            plan_obj = solve(task, prof, task_path=str(p))
+            rec.plan_source = "solved"
+        elif isinstance(plan, Plan):
+            plan_obj, rec.plan_source = plan, "given"
+        else:
+            plan_obj, rec.plan_source = load_plan(plan), str(plan)
+        if plan_obj.blocks_sha256 != task.blocks_sha256():
+            raise WbmError(f"plan {rec.plan_source} is for another target (blocks_sha256 differs)", file=str(p))
+        rec.planning_s = plan_obj.planning_ms / 1000.0
+        if not plan_obj.certified:
+            rec.status = INFEASIBLE
+            rec.error = plan_obj.reason.message if plan_obj.reason else "certified infeasible"
+            rec.wall_s = time.perf_counter() - t0
+            return rec
+    except WbmError as exc:
+        rec.error = str(exc)
+        rec.wall_s = time.perf_counter() - t0
+        return rec
+    from .scene import build_scene
+
+    scene = build_scene(jitter_initial(task, seed, prof), prof, prm)
+    images = []
+    if render:
+        from .render import render_image
+
+        images.append(render_image(scene))
+    ex = Executor(scene)
+    rec.steps = ex.run_plan(plan_obj, on_step)
+    rec.sim_s = scene.time
+    rec.status = RAN
+    rec.wall_s = time.perf_counter() - t0
+    final = final_state_of(scene, rec)
+    if score:
+        from ..scoring import score_task
+
+        try:
+            rec.score = score_task(task, final, prof, task=rec.task, tier=rec.tier).to_dict()
+        except WbmError as exc:
+            rec.error = f"scoring failed: {exc}"
+    if out_dir is not None:
+        out = Path(out_dir)
+        fpath = out / (rec.task + ".final.yaml")
+        rec.final_state = str(fpath)
+        if rec.score is not None:
+            rec.score["final_state"] = str(fpath)
+        write_atomic(fpath, final.dumps(), force=force)
+        if render:
+            from .render import render_image, side_by_side, write_png
+
+            images.append(render_image(scene))
+            ipath = out / (rec.task + ".png")
+            write_png(ipath, side_by_side(images), force=force)
+            rec.images.append(str(ipath))
+        write_atomic(out / (rec.task + ".run.json"), dump_json(rec.to_dict()), force=force)
+    return rec
+
+
+def _worker(job: tuple) -> dict[str, Any]:
+    path, plan, out_dir, render, seed, profile_path, force = job
+    prof = load_profile(profile_path) if profile_path else None
+    rec = run_task(path, plan, profile=prof, out_dir=out_dir, render=render, seed=seed, force=force)
+    return rec.to_dict()
+
+
+def run_files(paths: Sequence[str | Path], plans_dir: str | Path | None = None, *, workers: int = 1,
+              out_dir: str | Path | None = None, render: bool = False, seed: int | None = None,
+              profile_path: str | None = None, force: bool = True,
+              progress: Callable[[int, int], None] | None = None) -> list[dict[str, Any]]:
+    """Run many task files (folders walked recursively), in ``workers`` processes; records in input order.
+
+    A task whose plan file is missing from ``plans_dir`` is an ``error`` record, not a silent solve.
+    """
+    from ..planner.batch import discover
+
+    inputs = discover(paths)
+    jobs = []
+    for inp in inputs:
+        plan = None
+        if plans_dir is not None:
+            plan = find_plan(inp.path, Path(plans_dir))
+            if plan is None:
+                plan = Path(plans_dir) / (task_key(inp.path) + ".plan.yaml")  # reported as missing by run_task
+        jobs.append((str(inp.path), None if plan is None else str(plan), None if out_dir is None else str(out_dir),
+                     render, seed, profile_path, force))
+    out: list[dict[str, Any] | None] = [None] * len(jobs)
+    done = 0
+    if workers <= 1 or len(jobs) <= 1:
+        for k, job in enumerate(jobs):
+            out[k] = _worker(job)
+            done += 1
+            if progress:
+                progress(done, len(jobs))
+    else:
+        import multiprocessing as mp
+
+        # big tasks first so the last worker is not left with a 12-brick task alone
+        order = sorted(range(len(jobs)), key=lambda k: -Path(jobs[k][0]).stat().st_size)
+        with mp.get_context("spawn").Pool(workers) as pool:
+            for k, res in zip(order, pool.imap(_worker, [jobs[k] for k in order])):
+                out[k] = res
+                done += 1
+                if progress:
+                    progress(done, len(jobs))
+    return [r for r in out if r is not None]
+
+
+def summary_rows(records: Sequence[dict[str, Any]]) -> list[dict[str, Any]]:
+    """Per-tier rows: tasks, ran, infeasible, errors, success rate and mean accuracy / violations over run tasks."""
+    groups: dict[Any, list[dict[str, Any]]] = {}
+    for r in records:
+        groups.setdefault(r["tier"], []).append(r)
+    rows = []
+    for tier in sorted(groups, key=lambda t: (t is None, t or 0)):
+        rows.append(_row(tier, groups[tier]))
+    rows.append(_row("total", list(records)))
+    return rows
+
+
+def _row(tier, rs):
+    scored = [r["score"] for r in rs if r["status"] == RAN and r["score"]]
+    mean = (lambda xs: (sum(xs) / len(xs)) if xs else None)
+    return {"tier": tier, "tasks": len(rs), "ran": sum(r["status"] == RAN for r in rs),
+            "infeasible": sum(r["status"] == INFEASIBLE for r in rs), "errors": sum(r["status"] == ERROR for r in rs),
+            "success": mean([1.0 if s["success"] else 0.0 for s in scored]),
+            "accuracy": mean([s["accuracy"] for s in scored]),
+            "violations": mean([s["stability_violation_rate"] for s in scored]),
+            "sim_s": sum(r["sim_s"] for r in rs), "wall_s": sum(r["wall_s"] for r in rs)}
+
+
+def render_table(records: Sequence[dict[str, Any]], fmt: str = "text") -> str:
+    """The per-tier table (``text`` | ``markdown``), then one line per task that did not succeed."""
+    rows = summary_rows(records)
+    pct = (lambda v: "-" if v is None else f"{100 * v:.1f}%")
+    num = (lambda v: "-" if v is None else f"{v:.3f}")
+    head = ["tier", "tasks", "ran", "infeasible", "errors", "success", "accuracy", "violations", "sim s", "wall s"]
+    body = [[str(r["tier"]), str(r["tasks"]), str(r["ran"]), str(r["infeasible"]), str(r["errors"]),
+             pct(r["success"]), num(r["accuracy"]), num(r["violations"]), f"{r['sim_s']:.1f}", f"{r['wall_s']:.1f}"]
+            for r in rows]
+    if fmt == "markdown":
+        lines = ["| " + " | ".join(head) + " |", "|" + "---|" * len(head)]
+        lines += ["| " + " | ".join(b) + " |" for b in body]
+    else:
+        lines = ["  ".join(f"{h:>10}" for h in head)] + ["  ".join(f"{c:>10}" for c in b) for b in body]
+    notes = []
+    for r in records:
+        if r["status"] == ERROR:
+            notes.append(f"{r['task']}: error: {r['error']}")
+        elif r["status"] == INFEASIBLE:
+            notes.append(f"{r['task']}: certified infeasible, not run: {r['error']}")
+        elif r["score"] and not r["score"]["success"]:
+            bad = next((s for s in r["steps"] if s["status"] != "placed"), None)
+            where = f"step {bad['step']} ({bad['name']}): {bad['status']}: {bad['detail']}" if bad else \
+                "every step placed; the structure moved afterwards"
+            notes.append(f"{r['task']}: failed (accuracy {r['score']['accuracy']:.2f}); first bad {where}")
+    if notes:
+        lines += ["", *notes]
+    lines.append("")
+    lines.append(f"perception: {PERCEPTION}")
+    return "\n".join(lines)
