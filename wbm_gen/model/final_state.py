@@ -77,13 +77,18 @@ class Timing:
     Attributes:
         planning_s: Perception, reasoning and motion planning, without robot motion.
         wall_s: The whole instance, start to finish.
+        sim_s: Simulated time, for a simulator (written only when set).
     """
 
     planning_s: float | None = None
     wall_s: float | None = None
+    sim_s: float | None = None
 
     def to_dict(self) -> dict[str, Any]:
-        return {"planning_s": self.planning_s, "wall_s": self.wall_s}
+        out = {"planning_s": self.planning_s, "wall_s": self.wall_s}
+        if self.sim_s is not None:
+            out["sim_s"] = self.sim_s
+        return out
 
 
 def _bricks(items: Iterable[Brick] | None) -> tuple[Brick, ...] | None:
@@ -131,9 +136,11 @@ class FinalState:
     @classmethod
     def from_bricks(cls, task: str, bricks: Iterable[Brick], *, planning_s: float | None = None,
                     wall_s: float | None = None, robot_contact: bool | None = None,
-                    perceived_initial: Iterable[Brick] | None = None, system: str | None = None) -> "FinalState":
+                    perceived_initial: Iterable[Brick] | None = None, system: str | None = None,
+                    sim_s: float | None = None) -> "FinalState":
         """A final state from observed bricks (convenience for runners and tests)."""
-        timing = None if planning_s is None and wall_s is None else Timing(planning_s, wall_s)
+        timing = (None if planning_s is None and wall_s is None and sim_s is None
+                  else Timing(planning_s, wall_s, sim_s))
         return cls(task=task, blocks=tuple(bricks), timing=timing, perceived_initial=perceived_initial,
                    robot_contact=robot_contact, system=system)
 
@@ -237,9 +244,9 @@ def final_state_from_document(doc: Document) -> FinalState:
     if data.get("timing") is not None:
         t = data["timing"]
         if not isinstance(t, dict):
-            raise _fail(doc, "'timing' must be a mapping with planning_s and/or wall_s", "$.timing")
+            raise _fail(doc, "'timing' must be a mapping with planning_s, wall_s and/or sim_s", "$.timing")
         vals = {}
-        for key in ("planning_s", "wall_s"):
+        for key in ("planning_s", "wall_s", "sim_s"):
             v = t.get(key)
             if v is not None and not (is_finite_number(v) and v >= 0):
                 raise _fail(doc, "must be a non-negative number of seconds", child_path("$.timing", key))

@@ -117,7 +117,7 @@ def final_state_of(scene, record: RunRecord) -> FinalState:
     blocks = [scene.brick_observed(n) for n in scene.bricks]
     return FinalState.from_bricks(record.task, blocks, planning_s=round(record.planning_s, 6),
                                   wall_s=round(record.wall_s, 3), robot_contact=bool(scene.hand_touches()),
-                                  system=f"{SYSTEM}; sim {scene.time:.2f} s")
+                                  system=SYSTEM, sim_s=round(float(scene.time), 3))
 
 
 def run_task(path: str | Path, plan: Plan | str | Path | None = None, *, profile: WorkspaceProfile | None = None,
