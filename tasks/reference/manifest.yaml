@@ -18,7 +18,7 @@ runs:
       sha256: bafa6e21671172d7dae8c6184db31115ef0df49b5b39c9c3da94725dfca0a5bf
     tier_profile:
       name: released
-      sha256: 252f367acaf5df71ab2a05c31b28587031d96dcd3fedea5e468fe37bfe6a6679
+      sha256: cd75428956ab7b2819f86a287ff5eb1ad755ca33e65b68e48d80c95efc7ec1a4
     status: complete
     completed: 100
     tasks:
@@ -2139,7 +2139,7 @@ runs:
       sha256: bafa6e21671172d7dae8c6184db31115ef0df49b5b39c9c3da94725dfca0a5bf
     tier_profile:
       name: released
-      sha256: 252f367acaf5df71ab2a05c31b28587031d96dcd3fedea5e468fe37bfe6a6679
+      sha256: cd75428956ab7b2819f86a287ff5eb1ad755ca33e65b68e48d80c95efc7ec1a4
     status: complete
     completed: 100
     tasks:
@@ -4260,7 +4260,7 @@ runs:
       sha256: bafa6e21671172d7dae8c6184db31115ef0df49b5b39c9c3da94725dfca0a5bf
     tier_profile:
       name: released
-      sha256: 252f367acaf5df71ab2a05c31b28587031d96dcd3fedea5e468fe37bfe6a6679
+      sha256: cd75428956ab7b2819f86a287ff5eb1ad755ca33e65b68e48d80c95efc7ec1a4
     status: complete
     completed: 100
     tasks:
@@ -4273,12 +4273,12 @@ runs:
       ground_truth: ground_truth/tier3/task_001.yaml
       plan: plans/tier3/task_001.plan.yaml
       sha256:
-        benchmark_task: a7b274afbb77bd38d3cfac6542c2d6b54ef6f194677d5fca7b821d3e93658013
-        ground_truth: 02c8c44d210f182267654dadce25892f9a3d21323f5b0168480a3c6a333f01a2
-        plan: a7d9d285875d3855de45675a33efe5742640cae7011a2861b4435c892790d0e8
+        benchmark_task: e57cddfe5197b7ef38f3a0177fcdacf6acdf1d60f185e4f475a6f95ec2cd3171
+        ground_truth: 60e90fc79ca27d1c6418213cfed9e4da3a7e88640b55f76f12c4f7baeb4554b0
+        plan: a0cded350fe1edf3b6121568f6f24cd637c9678be43ac1d7b7d289794c950302
       bricks: 4
       distractors: 0
-      attempts: 10
+      attempts: 2
       orders: 2
       certificate:
         status: certified
@@ -4294,9 +4294,9 @@ runs:
       ground_truth: ground_truth/tier3/task_002.yaml
       plan: plans/tier3/task_002.plan.yaml
       sha256:
-        benchmark_task: 899e065bf9f3305835fc2b677309909da6c2dde4ec6178b784fd619b42e1db17
-        ground_truth: 4897c82abe1e5a248b197058081e715fd1b44fd89d7db900a1775db06f0351d6
-        plan: 79b8a15adab9fbbaace739638d544c2058750e7d8697ed3788309d9a7e927ee8
+        benchmark_task: 79ecac3bf164ed8ba1e9ccbe0cd1605edf3c2308f4f9db794dc9b1ddcb41c434
+        ground_truth: ce8f59244f093b39c96e448653eea784d35c992a5593e893f2ee0033611e0aed
+        plan: bb129a56c9bdaf7f4fea37dcd3c1a86d6962d9623e395a7ec681e03b5ba9a1cb
       bricks: 8
       distractors: 0
       attempts: 1
@@ -4315,12 +4315,12 @@ runs:
       ground_truth: ground_truth/tier3/task_003.yaml
       plan: plans/tier3/task_003.plan.yaml
       sha256:
-        benchmark_task: c094ceb94dedc50c1f68de58e156d49f2674e66f3ba46d6de0039cf8f38302aa
-        ground_truth: c37e0f8c3b1179a1173d3484f4dd4a18a77a94c1a521d550b521c51f4305d697
-        plan: 3b04baaef782479f3acf754e1fce58128111bd7bd3b79e9f2fd1ea752b890312
+        benchmark_task: bc09d195cae6189b02afda92f68f5caca6f4de1de8df388b2324195d7ff6ee1d
+        ground_truth: 93e16afb6e3eaaac5abfdfd8d5a7b1b3acba597e56889ca59932e3f495591cec
+        plan: 567755bae517068b0ffd1a1a49b6de151752c3b9228320d96da318f028de2314
       bricks: 4
       distractors: 0
-      attempts: 2
+      attempts: 1
       orders: 2
       certificate:
         status: certified
@@ -4336,12 +4336,12 @@ runs:
       ground_truth: ground_truth/tier3/task_004.yaml
       plan: plans/tier3/task_004.plan.yaml
       sha256:
-        benchmark_task: a53cc95d286ef42e9328c7c53dc4c0ab96ddbfdff12aa0daa20ca228257ad5cf
-        ground_truth: 724718d053d165813c6a24e57b1eddefeabea050299b0e8160e5fffe1e045508
-        plan: 9a2aec79c933d98f2287759452a7c0eec2f783f171f7008ef06c893cba14bedc
+        benchmark_task: 5cd1c374f9fb28786132ed6bcf3d4ce9c9e4a160dc9542fc54e7e1127981b882
+        ground_truth: 8d18aaa3cb5ff024ba5b6a1b4a687cba7ae255b48f69b979ea8e0d7fdcd32bc2
+        plan: 1c160d9ef8a0202e303c6b7cbdedc6c0024e8741e3318a973123f6133ab40173
       bricks: 4
       distractors: 0
-      attempts: 5
+      attempts: 1
       orders: 2
       certificate:
         status: certified
@@ -4357,13 +4357,13 @@ runs:
       ground_truth: ground_truth/tier3/task_005.yaml
       plan: plans/tier3/task_005.plan.yaml
       sha256:
-        benchmark_task: 2c5fbe42b638c037b6c54e9e92834ee0f9d831b66d449bdde8f618f742459d2c
-        ground_truth: c653f7b04ca615491009f372b7d9cae56abe5eb6789bd5399ac32f880676c199
-        plan: 25967d5ebd85ac8783eedea9e7bc7da7a9fef607a56a54436c6479dcc4123dec
+        benchmark_task: 62867547a6dc700a48ebb9200cdae97dbd8eb0003b2e739f15fcf87c7a77018c
+        ground_truth: 266cbe0a4f4b80b15a29660cdc2f0e84d02feb8957e66d0f46123bbd9aec9578
+        plan: 23f236d280799a9a9514ca52ddd53b23e6deade71bd5f3efdd1f79399c58752e
       bricks: 7
       distractors: 0
       attempts: 1
-      orders: 50
+      orders: 39
       certificate:
         status: certified
         press_model: supported
@@ -4378,13 +4378,13 @@ runs:
       ground_truth: ground_truth/tier3/task_006.yaml
       plan: plans/tier3/task_006.plan.yaml
       sha256:
-        benchmark_task: 3b091ada00f9d3b07ce5eadeef1f679f908a9aa76ed488c1f4cbcc7fbbe30f70
-        ground_truth: 08f9ea3e98288b3b9beb519195ba0c9eabc800e0f07f3f2a971270d9ab1cc998
-        plan: 62dfa4d28262bc79c34d839a0e8023b220ee3412093b8fe74efef1ece711ce29
+        benchmark_task: 5043489d82064e8d8407592f6797274df51cdf1bc1d1bbe45f6772946b12be6f
+        ground_truth: ac96306ad1c0a31cfe4047edd72f1c3ddfb1751e33e604edb03212f5dcc6d4d1
+        plan: cfbc89d3170b2daf560db33054728c0d64a267bcec14b00adcec11be820f2d4a
       bricks: 8
       distractors: 0
-      attempts: 6
-      orders: 70
+      attempts: 2
+      orders: 72
       certificate:
         status: certified
         press_model: supported
@@ -4399,13 +4399,13 @@ runs:
       ground_truth: ground_truth/tier3/task_007.yaml
       plan: plans/tier3/task_007.plan.yaml
       sha256:
-        benchmark_task: 60dfac3621dc08e660f5a6c6085b2eefa404d7bcc3211352b5528e9ca1f5afe6
-        ground_truth: f1edf328815495a7742185eb9a955a48d825915661bc5589ebfac865fcdbd366
-        plan: f8d1de40d1ba09005548b56f2c12d215d25876d0fb7d4b85b09ec3fa9244a53e
+        benchmark_task: 913cc99a8f8be759b0707a08e98bf6be4e68cf63c7f70034e83878999871c732
+        ground_truth: f127eef888eb4bec86b17e84dcb6d82c9064618ce95af1cd0c2ad30cc8175119
+        plan: 1032cccd4936b7cdb759ea9d6b2c4a9653b2abcb83b8d858ea6b1592816da999
       bricks: 9
       distractors: 0
-      attempts: 7
-      orders: 168
+      attempts: 4
+      orders: 496
       certificate:
         status: certified
         press_model: supported
@@ -4420,18 +4420,18 @@ runs:
       ground_truth: ground_truth/tier3/task_008.yaml
       plan: plans/tier3/task_008.plan.yaml
       sha256:
-        benchmark_task: e052584a17ac2158a187904368ffb0f623687e17119489585b7d6bb0839799d8
-        ground_truth: 2218fcafdee7a27dc281f2ae60ff2f8e70502a7d8e890df74fe5004c05a633d2
-        plan: 49032e0055cec783bffc19d704c886c952be70db1b28dcec37650f4b49700ce5
+        benchmark_task: 9d5df989582102086f960de45e7cddb0bc32b4a65b25d6dcc5ece80ecc074c81
+        ground_truth: 6e92f48691b5d2d59b75dd2644ecf6b94a71febbc021bb4c31fc608d82e02398
+        plan: 5ac7c863bc5e9fd91ab851614f72cab0f5260d64c19b44a7cc5962a0916903c1
       bricks: 8
       distractors: 0
-      attempts: 1
-      orders: 282
+      attempts: 3
+      orders: 168
       certificate:
         status: certified
         press_model: supported
         steps: 8
-        states_explored: 9
+        states_explored: 8
     - index: 9
       seed:
       - 2026
@@ -4441,13 +4441,13 @@ runs:
       ground_truth: ground_truth/tier3/task_009.yaml
       plan: plans/tier3/task_009.plan.yaml
       sha256:
-        benchmark_task: 87fb30a22d79496f773124ac010ac669976738744aeaa0bb6f8243bbbaccb97d
-        ground_truth: f57de3f12787fab6e92bfb411dd71d086801adcf7c71e75a031b1c357a974f5c
-        plan: 282bf3d100d4ebb5bd319a7be72698a149d5479d536dfbe0a30063f73bff9535
+        benchmark_task: bc41f068f7e9ab54cc93953cec9a7de8a0607932d67af39e9f09db0410366562
+        ground_truth: 1f93f79fef709d08eab99113455168d9c084cfcdbe757e0983eac623ca259d98
+        plan: fb7dcf91fd33a11ed9a044524921a9f362fbcbcbf59725a31663dc05e78bb72a
       bricks: 6
       distractors: 0
       attempts: 1
-      orders: 14
+      orders: 5
       certificate:
         status: certified
         press_model: supported
@@ -4462,13 +4462,13 @@ runs:
       ground_truth: ground_truth/tier3/task_010.yaml
       plan: plans/tier3/task_010.plan.yaml
       sha256:
-        benchmark_task: 22b55942dacca02b872e6ed6ea41113d3876034a8d3c08c5d7b538800bc4c2e5
-        ground_truth: bcb44c55359a643754808b3acb9a06ae30fa6c1b37a40973527c1714958fa385
-        plan: 332129956e1370f9f229a9ce7a5e6e62f5643fd379e68eb9ca8f5f4e5f41bd79
+        benchmark_task: eae40c3adee41a29bba0b312bba2b4308382af6f1faffde6addff9dbdf0829de
+        ground_truth: 8b071a47e9e7a505ce1c61d6f8e69f04189055f9e295189bb86f831d53de1c2c
+        plan: dbd3af226cb86f88d6a1c14086a9c1281b10e3b2c7d4c034ff0d9e09bdd9182c
       bricks: 7
       distractors: 0
       attempts: 1
-      orders: 10
+      orders: 18
       certificate:
         status: certified
         press_model: supported
@@ -4483,13 +4483,13 @@ runs:
       ground_truth: ground_truth/tier3/task_011.yaml
       plan: plans/tier3/task_011.plan.yaml
       sha256:
-        benchmark_task: bdf6d8e3fe33cdfd54fefb9d9bf66ba7a4d0cee49c4578480f123e8651f9ad1b
-        ground_truth: 459971a0788bf3bf7395e51da6b1df066ac4a30f94c49eb565a3d1e2a2610286
-        plan: 267a76af531668a0649d706358ef417d8678d3fe1cedc5341644cd803d9ce401
+        benchmark_task: 98b7a7a9e65e478dfcb9787c2d0ae706a37fa01cfbab9ca04b41ed028f1cfb2d
+        ground_truth: 3c4850019514f021ba368c294612970724cd55d8f4baf4453601d94f5b03b2dc
+        plan: 1cb4fdcf6924f5e95e338f2ea44ff68a70b93cddf91495997d43f0013f82fa18
       bricks: 11
       distractors: 0
-      attempts: 9
-      orders: 247
+      attempts: 2
+      orders: 322
       certificate:
         status: certified
         press_model: supported
@@ -4504,13 +4504,13 @@ runs:
       ground_truth: ground_truth/tier3/task_012.yaml
       plan: plans/tier3/task_012.plan.yaml
       sha256:
-        benchmark_task: 0a5531d45ee6c99b99e22abb6d037c30dd7a014aab6c7bad9b5b36991f7b16d7
-        ground_truth: 9af0627e6b13e8757a86dccfdef154200dd2f505870c8249cdb2f9ab383ab681
-        plan: c9e9fd2af11d418051704f77471066bca95306925b38ff3173729b4017835caa
+        benchmark_task: a3e24908b5d2601feca520d1b9c92bb6a16361b3969d74f87906264615d12054
+        ground_truth: f07b2f2a8a108102263bd6efb1e936800eb53ea80fa4040f0f2f4d3eab42ce87
+        plan: d39782aedff1a074d65cb2af243419b324ce7a9fc86bf1583a553f65cbfbc84b
       bricks: 7
       distractors: 0
-      attempts: 10
-      orders: 14
+      attempts: 12
+      orders: 8
       certificate:
         status: certified
         press_model: supported
@@ -4525,13 +4525,13 @@ runs:
       ground_truth: ground_truth/tier3/task_013.yaml
       plan: plans/tier3/task_013.plan.yaml
       sha256:
-        benchmark_task: 25ab22426218c7a708f2796f3ea3fab6c08501cb4c23d1d1ccf82fcb464ca6c5
-        ground_truth: aff644f3aae7ca506ac36f6802e12ad78471c6a016ea558d49b30e1da4014bb3
-        plan: 46c9daac7f3f1fb734e6b2edc6b5f639b04a7aebbe0d6af62851d285d80c9931
+        benchmark_task: 967efef8db5f094ef193c620153de0253d9395add506ebd7be59d8719090cca0
+        ground_truth: 148d8e724949a0d2b9aed6b624433c6d2cec1482350ffee523b9e9fefaaf9c97
+        plan: f7454376d452f7b4e06379c000e8840bcda2f91007e143b33a62bf43331e152d
       bricks: 5
       distractors: 0
-      attempts: 3
-      orders: 5
+      attempts: 1
+      orders: 9
       certificate:
         status: certified
         press_model: supported
@@ -4546,12 +4546,12 @@ runs:
       ground_truth: ground_truth/tier3/task_014.yaml
       plan: plans/tier3/task_014.plan.yaml
       sha256:
-        benchmark_task: 472e5398a37caf23dacec065349f649d5cda0e85a619b20b0451a2d2c2c2e759
-        ground_truth: 72cfea7025563f5bef21b55edcfe42686129f32d2eb25e36a1813bf853597176
-        plan: 28cbf5f846fee9a28a5132edfa4d59844d34e320f65aef077ea988ba23d8c37c
+        benchmark_task: dce3dbce09ce58dcb8979830ad522633bac818c0de4894792002a653f7207e0a
+        ground_truth: 290dc5df5930a9718f216cc4773c0ba408511a36858dfd14c22e1733bb51a321
+        plan: bd24604d57b9c9b3255f75c4117a681e647a2fc433bb0ee1e7c0246d6b3145f4
       bricks: 5
       distractors: 0
-      attempts: 2
+      attempts: 3
       orders: 2
       certificate:
         status: certified
@@ -4567,13 +4567,13 @@ runs:
       ground_truth: ground_truth/tier3/task_015.yaml
       plan: plans/tier3/task_015.plan.yaml
       sha256:
-        benchmark_task: ccbe2e2b0e3a1bf7a239ab61db6bed4b4d1d60debc366591cd98e7a2f83cdac3
-        ground_truth: a250c3dfa2aaf566650c9b5b1ef2cfe5f7c96538a6a14d9e2ad0eea8ad69e67b
-        plan: ffd99d23a891c900fc63f8c189817a2b6b87726e5e34ae9ded1b035dff57e26a
+        benchmark_task: 7d5c348c0f3559f8d1cf0607fbfc1267a6040460e4ff187761d5346ecfd0239c
+        ground_truth: 4e0518470e880694b5744c27bef59c843635e8399ca5a7207f2cdff0215d6fef
+        plan: 3a4a16bddf445178cd13b51284327df7b9c24a772b773531453432a26c3cdd1a
       bricks: 5
       distractors: 0
       attempts: 1
-      orders: 9
+      orders: 7
       certificate:
         status: certified
         press_model: supported
@@ -4588,12 +4588,12 @@ runs:
       ground_truth: ground_truth/tier3/task_016.yaml
       plan: plans/tier3/task_016.plan.yaml
       sha256:
-        benchmark_task: 1552e0e3081f81c5639b07d1e831ece19c20c28110994a449384a73a4028d1e8
-        ground_truth: d6d71bff0fe47a1e3935c97d49c225c3f2fbfd8fd78ea4524208ec56c9313dd9
-        plan: 287b651334f5c844b913bbe24dae80f62b58b290777197caa63d307951ef853a
+        benchmark_task: 685163d423c260de6827b0ee89b1dec12d5a48be21ae09542f5ca6987ed93217
+        ground_truth: 79959e820a0ebafc2758e4ab9dee370acdaa0f755350d7cff2a76bb03b936478
+        plan: 1c2f48498137c062c23b574ea9eab2b50d6852e2279b169aac1703dd61a375e9
       bricks: 4
       distractors: 0
-      attempts: 2
+      attempts: 1
       orders: 2
       certificate:
         status: certified
@@ -4609,13 +4609,13 @@ runs:
       ground_truth: ground_truth/tier3/task_017.yaml
       plan: plans/tier3/task_017.plan.yaml
       sha256:
-        benchmark_task: a5ae580b381347d57d588edc28bba8162802dbf760a7949235f1214937ffcb2b
-        ground_truth: 13e7434bc23708af854deba2518f8bba5646949dc6fb9af18fea25e182fc24ba
-        plan: 40f79fb6398d434cf82104b5c9965b28d09774b6e2db7e66ac47a2ab86dfbb61
+        benchmark_task: 3d65e635920ead8c2df8192dc2a9bebd599f67ec65e0fe898cce2e21e714dce0
+        ground_truth: 3547078fbc62baf6e48f3bc403fc173f54f38bae0f6659056f4cc4fd4b2b7c14
+        plan: f0195bf65f1f93c4771a02952869482283013aed861b537f179a999e96bc47bf
       bricks: 8
       distractors: 0
-      attempts: 7
-      orders: 90
+      attempts: 1
+      orders: 52
       certificate:
         status: certified
         press_model: supported
@@ -4630,9 +4630,9 @@ runs:
       ground_truth: ground_truth/tier3/task_018.yaml
       plan: plans/tier3/task_018.plan.yaml
       sha256:
-        benchmark_task: ecf576c81af45838ff6c68349f9be5e99395b326cb3484f89b9ea7a7e58f17ad
-        ground_truth: 033a9100f616599b28b0b887f02a968f53bd2796ade699ed9e81d8e2dcf51ed3
-        plan: f34a84bd8b563a9859aff12f9ab871742b3c8a9f4e91aee38c325f363c82681c
+        benchmark_task: c16ec1857c0643c71c87e154e2ec48ec06c521df0028529d592e47ee6b63bdde
+        ground_truth: eb66db8cb4dcb3fa95f89377f46a2e841edf8d85bf7fbe33cd32d168b97a30de
+        plan: 3a907691347d921f85f1454e33bbd944092764e95c5563bdce7e9834fbfaf1c7
       bricks: 4
       distractors: 0
       attempts: 1
@@ -4651,13 +4651,13 @@ runs:
       ground_truth: ground_truth/tier3/task_019.yaml
       plan: plans/tier3/task_019.plan.yaml
       sha256:
-        benchmark_task: 16403b0f21c4b1dfdb26803ca998deb555f09d153ec81672a6101b7bc8aaddb8
-        ground_truth: ab09d50bbc4ca3da0ac7d820cb6e25bf9b949dc34e3a221b9452d0d09f1ed0dc
-        plan: f101f186f6aabae632b1d9bcc98bdad9fc8a2ea4936b13f0ec7c2e5e8d197a12
+        benchmark_task: 607d1a3172118fd3e72bc6e06b035e4aedb9d1104a440ae938275a15e4bb2bfb
+        ground_truth: 6b49cc2b0b5f242b83e69eba9ffb0e3aafa510e272fc0b00f522bcd40afc8ffb
+        plan: e0eabc33b976b26535e665dd6e0758d902a1a57b1afa623a980afb0f9267be73
       bricks: 8
       distractors: 0
       attempts: 1
-      orders: 34
+      orders: 234
       certificate:
         status: certified
         press_model: supported
@@ -4672,12 +4672,12 @@ runs:
       ground_truth: ground_truth/tier3/task_020.yaml
       plan: plans/tier3/task_020.plan.yaml
       sha256:
-        benchmark_task: c93dcbb8da077a9ab48905b1203945d18f3498231321d7649da774a0c21e200f
-        ground_truth: 604a53fe2e2e7f4671d304972e96dee09d2c15ab04865fc11bbe8761f0f412db
-        plan: b053887a4c0235511f82ed52f62540315c4c9b22fb747269e2747e4df25b0283
+        benchmark_task: dcea91175275bd0b03e0d7fb9911e0b15309c582d20e90617eb3d9fe5b4d3978
+        ground_truth: dd0b0a8ef961f8ff0db3a593286a7c8ae2383c4eae41489539f711edec3b0443
+        plan: 846917967fd69d3559007d85cc79014b377a2ec96780b13bdbf72ee271b1b824
       bricks: 5
       distractors: 0
-      attempts: 2
+      attempts: 1
       orders: 2
       certificate:
         status: certified
@@ -4693,12 +4693,12 @@ runs:
       ground_truth: ground_truth/tier3/task_021.yaml
       plan: plans/tier3/task_021.plan.yaml
       sha256:
-        benchmark_task: 0e6b10bbbd291afa122948b7fcee26c10e638c025354137caa00b96681952d37
-        ground_truth: 851b306782947d35c99ac92c99e3c1a8afdc7f5b468b87d5dbc2e837583d9280
-        plan: 4f2734864759ba80d01ec502a6a30fe60706c9420fc271e8471504f2810e67af
+        benchmark_task: d9fb040757c8d511631fcfd6bd27233fe6afb5fa0f7cd9c27d76bd3b500686d7
+        ground_truth: 4464473962a3fa53db0dc8d7682ccbf3cffe9b321ad0fd72a85a44edcaf0f602
+        plan: 1d223f6d87a6b3602b569cff3fa5b2989ac88f91377e98f10dc293f1e3f169fb
       bricks: 4
       distractors: 0
-      attempts: 11
+      attempts: 4
       orders: 5
       certificate:
         status: certified
@@ -4714,18 +4714,18 @@ runs:
       ground_truth: ground_truth/tier3/task_022.yaml
       plan: plans/tier3/task_022.plan.yaml
       sha256:
-        benchmark_task: 874e55bf40b5ce566aa891a953a49cd7d87b765a52f60e9a0c08f3e460f1ebfe
-        ground_truth: 3064c807f00be199744f095d5196cafa63ff1aca0d346e3edfff4c3f5fdbeb9b
-        plan: cfb72332bc52718536f0144229238d4eb7264005b361089c6e268366916b2a0f
-      bricks: 4
+        benchmark_task: 777dbe9ab955bb4af221beb59547f815e9938df5c54786eaca9c2b34c99f0594
+        ground_truth: a995e1f989fd8943b93fcfbfa497fdd12ade203bf33a3ed991d2049cb21f21bb
+        plan: 13c052779edde1ebc6f045b6d4139022d45b208108b11f0c175e0eb80297bc70
+      bricks: 6
       distractors: 0
-      attempts: 43
-      orders: 5
+      attempts: 9
+      orders: 4
       certificate:
         status: certified
         press_model: supported
-        steps: 4
-        states_explored: 4
+        steps: 6
+        states_explored: 6
     - index: 23
       seed:
       - 2026
@@ -4735,13 +4735,13 @@ runs:
       ground_truth: ground_truth/tier3/task_023.yaml
       plan: plans/tier3/task_023.plan.yaml
       sha256:
-        benchmark_task: 888d68d0f818b1170bb597e1e7508cd943bfa83d68c9f99b13686242ab242037
-        ground_truth: fdd5a9f8b145a06af5d682ae7f0efba1b813c6f4ec8545549eeb73e5426f167e
-        plan: 2ee0f587fce0e01580d72ee1375b24a7382ba943b095af160d658f0976e55e1f
+        benchmark_task: 27f7160cb4df17b21633c9a94cd2d3d089d8969ab7ee18ef5fbe95422fba2e45
+        ground_truth: aa232ebfc45787fcdbda68a89c26782278680514f6f8544af80605ea8d2a326c
+        plan: e4de22e97fcc2cad1c533498a639581a55eccaa4295a68832fb10bfa5125e3dd
       bricks: 7
       distractors: 0
-      attempts: 7
-      orders: 11
+      attempts: 2
+      orders: 96
       certificate:
         status: certified
         press_model: supported
@@ -4756,18 +4756,18 @@ runs:
       ground_truth: ground_truth/tier3/task_024.yaml
       plan: plans/tier3/task_024.plan.yaml
       sha256:
-        benchmark_task: d63ad66d2a8a7bc7183c04942668619c6071cbecdb378c7f9de35835f686e0eb
-        ground_truth: 44483b9bc7e05425908226c1a3568dddb9c89bc5f304ec97f7824aac76386868
-        plan: 767851637d57017e52d026037031f87d4c5d9a745debe6f056a4fdaf659f6efe
+        benchmark_task: ce271dd4611a0d1e8f21012a71868ed2655a2a0542391da418bfca458c2226db
+        ground_truth: c93e4c2a606ce0b19937bd201de27f02a6331119ec71f0d4ba928bfa3ada25ba
+        plan: 8363682827f7a5eccb22fdb88420f30c1942317f3c1c4517e67411f536ce020c
       bricks: 9
       distractors: 0
       attempts: 2
-      orders: 40
+      orders: 216
       certificate:
         status: certified
         press_model: supported
         steps: 9
-        states_explored: 9
+        states_explored: 10
     - index: 25
       seed:
       - 2026
@@ -4777,13 +4777,13 @@ runs:
       ground_truth: ground_truth/tier3/task_025.yaml
       plan: plans/tier3/task_025.plan.yaml
       sha256:
-        benchmark_task: c2e18a51abb5deeed683894e9d87d6c782d47943a58b3bca5ab0576657b1b49c
-        ground_truth: f5e086a9f2dd21f909d7433887ec8e3b81555084eb55f82b645f63a33269a875
-        plan: 9e17c816587b4b6cfaed3dbf311e0f3f48b3dd9d4737e78b422de1d3ccf55688
+        benchmark_task: 9c4cf93e5abf2f7ef0dbb5653e62e0093244570d45770585f07ce172d36d6f15
+        ground_truth: b7398d963e8495e38c06de9a14d881739dde584f3270adc496c719f02277147b
+        plan: 428262f70e19e3f860381ff8579b8b25dc11c1d1c3f37067674c54006db35e73
       bricks: 9
       distractors: 0
-      attempts: 8
-      orders: 90
+      attempts: 2
+      orders: 327
       certificate:
         status: certified
         press_model: supported
@@ -4798,12 +4798,12 @@ runs:
       ground_truth: ground_truth/tier3/task_026.yaml
       plan: plans/tier3/task_026.plan.yaml
       sha256:
-        benchmark_task: f4054427ff5d63fafef83c3451d678b7bb71e012f1459df8384c601efbea32b6
-        ground_truth: f08233167b3d0de0db9fd35bc77d32cab9d6bc771afc21c331b324398ff68f16
-        plan: 0392b947dd641f4814cabf0ed595db5ad6a821e24d265a11541f66206040fc38
+        benchmark_task: ddb9c1e9ca42c6951416671169e5dc51e4d59c0a8ad9ad8e78426a1399c193f7
+        ground_truth: 1ac7fa8df8a127a5abb88cbdc5f732073035ad501af4427a8c304ff12215b0d1
+        plan: 587944ca4993358ae0fa61c19ad4f5cc042cb0263a545a8d88e37bd5cbe032e0
       bricks: 5
       distractors: 0
-      attempts: 2
+      attempts: 1
       orders: 2
       certificate:
         status: certified
@@ -4819,18 +4819,18 @@ runs:
       ground_truth: ground_truth/tier3/task_027.yaml
       plan: plans/tier3/task_027.plan.yaml
       sha256:
-        benchmark_task: f3fcdacfb9397194f8c3d8f96e75b45efb29704d3bc12da58e59404b50086397
-        ground_truth: 9bc40118ade92f9ed72591135173af9472800d205b856c9f17577cfd3e772d27
-        plan: 20a149e104295608a46292d9dfc167d32c7252634710ef8b0d02598b5e070861
+        benchmark_task: f499b10765b29dd041343d9ff9a39540e29570bd735280ed4e2c43da237af3ca
+        ground_truth: 7b5c16ad6313b000b3ba3aeb3a446b38728623b93fe27ad98958803b8c330355
+        plan: dc3cdc3ceaca3a0fea396f15eb078d1d20f78bb696da0198720e2a9b7eab5a7d
       bricks: 9
       distractors: 0
-      attempts: 4
-      orders: 70
+      attempts: 1
+      orders: 52
       certificate:
         status: certified
         press_model: supported
         steps: 9
-        states_explored: 9
+        states_explored: 10
     - index: 28
       seed:
       - 2026
@@ -4840,13 +4840,13 @@ runs:
       ground_truth: ground_truth/tier3/task_028.yaml
       plan: plans/tier3/task_028.plan.yaml
       sha256:
-        benchmark_task: fc25ab680f4e518d4117177e8229af7968a64033f2e53770457c8da314650ba8
-        ground_truth: d2d1abae28abf9db7df5e41d34902e4cbdf3e474fc9d164a96351a4c2b1408e6
-        plan: eff6482ffd5b37a60d055015746fa5dbf1787f90ca2a4065d799cebd3c0a09c1
+        benchmark_task: 9c76f577d2bcec3f37bb35b73188094620338133760fbcc27599519592dfa0fa
+        ground_truth: da4f8b26eaaa265deb1b11360141f373c4a15d27d24a2aea12d7cb3b9c80fdf9
+        plan: 065093017f1840f11cc86989f93215953ccd8619a5ab22bdc3bb6c9831e674b1
       bricks: 7
       distractors: 0
-      attempts: 2
-      orders: 22
+      attempts: 1
+      orders: 21
       certificate:
         status: certified
         press_model: supported
@@ -4861,18 +4861,18 @@ runs:
       ground_truth: ground_truth/tier3/task_029.yaml
       plan: plans/tier3/task_029.plan.yaml
       sha256:
-        benchmark_task: f988c165fa213f037f3fdda5d3df766fbc3e0630e3c6ec9fffc6bfc8d2620b81
-        ground_truth: f9fe915662aa80fecd93e54988722b636fc8c7c6e68b01148254ae42911e30b3
-        plan: 03a3482ae197246ed31b0cbade0f165a19c5675938f823a852d7e9170a7183b5
+        benchmark_task: 43e591fc253418dd9c15b52c2d3989870ed77a525655f78377cf8b6c2de4bd86
+        ground_truth: a35bb3badf8b33d8e9a30f0d9429e2f728445a8a1c80a629256dccea116958fc
+        plan: 5c88273169129f1771fee909d7e063635007ea4aac9a012e9afb4c6644abb272
       bricks: 8
       distractors: 0
-      attempts: 2
-      orders: 228
+      attempts: 1
+      orders: 64
       certificate:
         status: certified
         press_model: supported
         steps: 8
-        states_explored: 9
+        states_explored: 8
     - index: 30
       seed:
       - 2026
@@ -4882,13 +4882,13 @@ runs:
       ground_truth: ground_truth/tier3/task_030.yaml
       plan: plans/tier3/task_030.plan.yaml
       sha256:
-        benchmark_task: 69a9af53f20ccd042d6f55ca22691c785498d2ee02a3346fe2b2b683bf27a6d8
-        ground_truth: e9367b9fbccb916d72d062ad939dce5e35c94a425d44000dc0f37ac246c8567e
-        plan: 27e98b545111102c3d8132e7b963d0ee9a79c59e311bbc94f518ef6ae59899e0
+        benchmark_task: 18a7618843b8e30cf4adf6c23a93a94edd560f30eca553acdd9477d0b4aca186
+        ground_truth: 33d33d2a2f21461fd921cef8efc2132efb8dcc3c468cc4e0ca36e58202a157a4
+        plan: 05b4b53819cf261ec39a99dbd2ad7e316994086849bad577a040dc326c71c0c3
       bricks: 8
       distractors: 0
       attempts: 1
-      orders: 12
+      orders: 10
       certificate:
         status: certified
         press_model: supported
@@ -4903,18 +4903,18 @@ runs:
       ground_truth: ground_truth/tier3/task_031.yaml
       plan: plans/tier3/task_031.plan.yaml
       sha256:
-        benchmark_task: 5b743351f4c49baaf42f3d02f00ceae7dd55ba71a88592aa1d7ea58ea31cf244
-        ground_truth: 178539f7f0c6beba8f77e53d7b8edd424b4b8b3d1ee5fe8a9290b26ed18643c0
-        plan: ae019bac9f107e850b893ef5f203d2a8c6fc9be6ed6e5a4480ca438bf35fd642
-      bricks: 6
+        benchmark_task: fb7a43aa2e890f7e3d17bd91514493782959f0e4d71fe6ef56b870f66435b0b0
+        ground_truth: ce5bed62d8d86560f861b0b3690f495018bf2ee6a63f98980c860f97ad8018f0
+        plan: 1ef55900a6f0345933cb6ae7882a5d16378a896f58b58727bdf95c5b7daada16
+      bricks: 8
       distractors: 0
-      attempts: 16
-      orders: 4
+      attempts: 40
+      orders: 32
       certificate:
         status: certified
         press_model: supported
-        steps: 6
-        states_explored: 6
+        steps: 8
+        states_explored: 8
     - index: 32
       seed:
       - 2026
@@ -4924,13 +4924,13 @@ runs:
       ground_truth: ground_truth/tier3/task_032.yaml
       plan: plans/tier3/task_032.plan.yaml
       sha256:
-        benchmark_task: 470fb9df6fdc709bc13052dbfa6a086a44efd2e8cb5ec73511bc1de18a82eeae
-        ground_truth: 954c91cf665c69688888460a36b4eeb1af0e1734a5bd88327d8971e026d0ce2c
-        plan: 992f501b1b2d95974c5803e1a7bdbcde95f1ca725d65ff21769b8db5fb89f73c
+        benchmark_task: 4467b1e2b8e888737b3b84de9f9807a25e9190cfbd200022d4bf1b046a575624
+        ground_truth: 0c7d666e9b5b3d2faebb20ad8f137dc3ad5fb0dd1fc7586e69ef3497dd71722a
+        plan: be081c8c87137be5d2190514b0e3f59d303d1625a087a9612ec046d3d19b568c
       bricks: 8
       distractors: 0
       attempts: 1
-      orders: 38
+      orders: 36
       certificate:
         status: certified
         press_model: supported
@@ -4945,9 +4945,9 @@ runs:
       ground_truth: ground_truth/tier3/task_033.yaml
       plan: plans/tier3/task_033.plan.yaml
       sha256:
-        benchmark_task: e78cd62d62b4fd28d5b7d14500c19615a9e94fbf5442e8e15055a4faa5ddc56a
-        ground_truth: 5d87e4593ca4676fc14e82fbdbee97cecdc47a5799146bd81286236a1eee2e2b
-        plan: 07454bcb408f295848f50790a0283494dd8b992fd21010c6f3b8f467b43e0713
+        benchmark_task: 6d559236f5ec1170cf9b5eccbb2509b12fb88c45dd10fbf72ff32ee2dd4ae639
+        ground_truth: 59bfda4717897455a560adb1e630f2d11bdb85aefc21ddeab0170c60be152f90
+        plan: 00da307ea945c9815674a6c3187d1615b0fb594829df17876bcc76989b207b3c
       bricks: 4
       distractors: 0
       attempts: 1
@@ -4966,12 +4966,12 @@ runs:
       ground_truth: ground_truth/tier3/task_034.yaml
       plan: plans/tier3/task_034.plan.yaml
       sha256:
-        benchmark_task: 298d212d78e9c710797766b8a7eaea3e5bbb20994e26e770725330d838342b34
-        ground_truth: a094db662008da0ada5786b3aa927b6496f792d21b607c7b996c3fbcd80fe63d
-        plan: 72d4bbcbb9c2ada6ee555df3305c538b63bbf5e0e32b41d1f1c0e6ed68aab7de
+        benchmark_task: e9fae20b6c13b3b2cf029f419f006e5c4d3ce176ca3db0b9570d54bb7e1080db
+        ground_truth: e3b880de1c3def5eb9d4663dfb7bad8f1d6df064b5375ef119084b3959d24796
+        plan: 0393b4174e045af9b4927543cc5776f8978596c922c79c8b9b439927a6c426df
       bricks: 4
       distractors: 0
-      attempts: 3
+      attempts: 4
       orders: 2
       certificate:
         status: certified
@@ -4987,13 +4987,13 @@ runs:
       ground_truth: ground_truth/tier3/task_035.yaml
       plan: plans/tier3/task_035.plan.yaml
       sha256:
-        benchmark_task: 3fbf311a17551e5dbd3dcb13bb2fb8b28abb6e30abf23f8ac483f18f9fc99ebc
-        ground_truth: aef2145250c76f7b0d6c4ce36f9a4787864086744490ab97fa09bb4a4ed30c5b
-        plan: c3974c3670ef9947cf673394d0b27c265d5e36fd98e94983adbca5c5a00c3ad5
+        benchmark_task: 8feb2f664213c415eaa0190a3f860e3f8d5f9030b47424e6b0002af27acdc2fd
+        ground_truth: 246832cdf0ce752c59405c9bc0d5a6bb859b3610e6aac1238790e6862f7f656b
+        plan: 4a22f6c318c27fe85e676c4d09ded8be91d57dcfb6c20fb67c7b51d6fe4bb627
       bricks: 8
       distractors: 0
-      attempts: 5
-      orders: 68
+      attempts: 1
+      orders: 189
       certificate:
         status: certified
         press_model: supported
@@ -5008,18 +5008,18 @@ runs:
       ground_truth: ground_truth/tier3/task_036.yaml
       plan: plans/tier3/task_036.plan.yaml
       sha256:
-        benchmark_task: 9667fdacbd39b780f8c42b312cf176a3e2b5e3a80ae02db2ba1c32b9f31535ce
-        ground_truth: a14075a9518bd5c02ce186e5477b1b59f9cd67e9885be378cc9f4cbbc668dbfb
-        plan: 90ea3d84f49acd8f25df58bcbf8e6392d0d1dbcd0bafe7f6685f4cdf0ed30c16
+        benchmark_task: d58beb650e23136e818711f6b5fdd63971710feb53b8050cc185785755ec60d4
+        ground_truth: d803dcba6554c9c9b27b26d42b5ce72eb2360eaf063f524d2ccc26b9e3b97a54
+        plan: a1df8521de6426fb7cf56082c16e0c32eb34508a574ae8be3e0c22d149ef983a
       bricks: 7
       distractors: 0
-      attempts: 1
-      orders: 10
+      attempts: 2
+      orders: 67
       certificate:
         status: certified
         press_model: supported
         steps: 7
-        states_explored: 7
+        states_explored: 8
     - index: 37
       seed:
       - 2026
@@ -5029,13 +5029,13 @@ runs:
       ground_truth: ground_truth/tier3/task_037.yaml
       plan: plans/tier3/task_037.plan.yaml
       sha256:
-        benchmark_task: 9054acded22c0bfae085db60be2fc6b9524c5bfad6853adc42f82633b8948483
-        ground_truth: 77656b53e2ac8a6e9373ce332ed77278fac625798018cdc23944679a9eaa50a9
-        plan: 2a226de7591c76d242545c3abbc6a271c3e97f605b752550d9dda4a66b044673
+        benchmark_task: 263122c30c9e41286647f1063ca0a9792642bf9a6d4c4ae93d887264d50e5f6f
+        ground_truth: 313c682896bec7cf0f83dc3992406f1534ceec5653ef90b830f181861f509853
+        plan: c13fee3aedf91a93db7bdb8fe6b063023fdcd6665a4b6d67f2e7c8f3df08a8a8
       bricks: 8
       distractors: 0
-      attempts: 3
-      orders: 342
+      attempts: 1
+      orders: 176
       certificate:
         status: certified
         press_model: supported
@@ -5050,13 +5050,13 @@ runs:
       ground_truth: ground_truth/tier3/task_038.yaml
       plan: plans/tier3/task_038.plan.yaml
       sha256:
-        benchmark_task: 83e5caf2df2f4de8b9683eb395d4dcc117223396e75abb3f396b2e6844129ecd
-        ground_truth: c10c65620dda335a98d84355d302109a3b62a78439f0a0a97a1573482c052e0c
-        plan: 07c5423e72eaefab048a09e10418899aded6cf4a9d6c217735ea706d5d70a82f
+        benchmark_task: e84fee61a6e8c7680fa3e807ee99d090e63a852ebdfc435210281e89c8cefd91
+        ground_truth: e638be932d46f5fb929ba705ae2e4bf9d22e3ea7e1373401e3eeabe201b7357a
+        plan: e25bb6caecf270f793f81817f42b773dc8be6835c31d223b1eaf92132bfb0ea6
       bricks: 7
       distractors: 0
-      attempts: 7
-      orders: 37
+      attempts: 1
+      orders: 42
       certificate:
         status: certified
         press_model: supported
@@ -5071,13 +5071,13 @@ runs:
       ground_truth: ground_truth/tier3/task_039.yaml
       plan: plans/tier3/task_039.plan.yaml
       sha256:
-        benchmark_task: e7677567c6b3bf95aafa3e9f3f0702bb59a226e68be59c1f541801ba9b3cf4da
-        ground_truth: 7f6d68b358a6aa8e9e0ea5295fc5760975256c3412ba9653c922625f728fec96
-        plan: 6e7d0e75625688cf71681e57cc43c45e58f5b65b3c5aeaa838e48916976d7fe7
+        benchmark_task: c320a77bd38a2eb3c594eb070061d07f38281069b754d56060cf3792ef54a5ae
+        ground_truth: 2830aa498dfe8e1edec61a454c4c8f9213c17826996a24dec12b52b99135c555
+        plan: 9f170069ad4ffb04228ee3cc3e803eac822791fd75b8d7653c23c85c86500d58
       bricks: 8
       distractors: 0
-      attempts: 81
-      orders: 47
+      attempts: 36
+      orders: 30
       certificate:
         status: certified
         press_model: supported
@@ -5092,12 +5092,12 @@ runs:
       ground_truth: ground_truth/tier3/task_040.yaml
       plan: plans/tier3/task_040.plan.yaml
       sha256:
-        benchmark_task: ba53e9e0e8d2b000fcad3894ef169739353d2d121a8734bc33f06e0cea57a1b8
-        ground_truth: fd7e97d58b77a69160e82c782b8f41b6bce6689dcb3456570ed6ebd81ace0e60
-        plan: a6f1586c0dde210f8b4666d8d4dc1ceebfbac6fcd47c9455930927e1547204d0
+        benchmark_task: d8ed4927f68d83fd081aaae341278797b318539bd480d322b3a35a993f3c9f0f
+        ground_truth: 6bd9e6f07cddf0fdb8150f193c059e74e0e110ef28655b32de58339aad59544e
+        plan: 81b44146b730afb352274d372e38ea4491dde01a13af365880f48090fb31c1da
       bricks: 8
       distractors: 0
-      attempts: 1
+      attempts: 23
       orders: 21
       certificate:
         status: certified
@@ -5113,13 +5113,13 @@ runs:
       ground_truth: ground_truth/tier3/task_041.yaml
       plan: plans/tier3/task_041.plan.yaml
       sha256:
-        benchmark_task: 3ec894281a02c01c8ade4b51ba464f7e8ded3226158ec4fc3feeea6c27da413d
-        ground_truth: 459408ace1c0621911f5badf58a3f39351ad56ee39a7ef35b5a96e1a3c5b6998
-        plan: 67db126b27dbc4ce7a136d592d78698734ea7e44559901dac15c9920d208a5f1
+        benchmark_task: 716403c46e205dc5a07355b86b14c828a932b5691c575068a38dc8bbbd2dc5df
+        ground_truth: 7e37b2785c949a88691236535707e8ed538f9e6178feda5fa2169b73380c2ba5
+        plan: eeef8d5b6aa1e25b976c2b6cdc39b33142dc845d1e86e1e90618068bd61d336c
       bricks: 9
       distractors: 0
-      attempts: 2
-      orders: 64
+      attempts: 3
+      orders: 416
       certificate:
         status: certified
         press_model: supported
@@ -5134,12 +5134,12 @@ runs:
       ground_truth: ground_truth/tier3/task_042.yaml
       plan: plans/tier3/task_042.plan.yaml
       sha256:
-        benchmark_task: 615b9729fd8fe12e31f285d7bfecf718ba3b9b2467451fa91ed784ddf04c42a5
-        ground_truth: ec43056cbedba011a0eb4db7f7405e20b683b7820631067d2df5909551b6d302
-        plan: 6345373042dde17de7a6a2a67ccea45f78399b45c572861576ec8d44e65083dc
+        benchmark_task: 6db07c02201bef7a656c9c96bd064bfd383077ecac0c5993f4cca5005d90921b
+        ground_truth: 9de8d85e9d9a5631b98faca250327fbbbe715b3b7dc9eeafd9f3efeb83fb447c
+        plan: 1eeaf639f270b1b054043e52ac3f17714b19ee5290ba0707fafb445d780e43a0
       bricks: 5
       distractors: 0
-      attempts: 2
+      attempts: 1
       orders: 2
       certificate:
         status: certified
@@ -5155,13 +5155,13 @@ runs:
       ground_truth: ground_truth/tier3/task_043.yaml
       plan: plans/tier3/task_043.plan.yaml
       sha256:
-        benchmark_task: 6ba05ccc902b9e91ae0097b91786f70beed0325e3900c44c466332bb1a3b101e
-        ground_truth: 3697b790266a3d978da33e53bb09b8b6b0875c0e60e7f13f4277ff79d7b6ff61
-        plan: 59f2105cd6445b9ac1c284c9e99690c9b1d8b245d755c4744d26b0d0f91f3567
+        benchmark_task: 5878bcf2f93951844036872a7ded7d5803e6a1cf2bc6441d66a58318cfdd2ae0
+        ground_truth: 3b573db6e6dbfe16f592201416d14837c64a94887ea488affd4d1e6a76b2d855
+        plan: 2179b21664f6e73f719dcd0b50c00a3d72bc008af88f5fa458bcf150ae9a040a
       bricks: 8
       distractors: 0
-      attempts: 9
-      orders: 32
+      attempts: 11
+      orders: 56
       certificate:
         status: certified
         press_model: supported
@@ -5176,18 +5176,18 @@ runs:
       ground_truth: ground_truth/tier3/task_044.yaml
       plan: plans/tier3/task_044.plan.yaml
       sha256:
-        benchmark_task: da790e045455be9878f7c73543df8d99380c5665d9c1394c5a95c47a76e8bfeb
-        ground_truth: d20db47c751e40ed133c2e78b51a27fb7c90682ced540ff805cf6ac3f065a88d
-        plan: b3fc3b4ede2a556bc08ad91ca0d28579961b39f04c6ef7777752762dab6d0ac7
+        benchmark_task: 341f5b4a30ceeb4de1d6af3e92a0749f2723c2e81bc8d6384c24929a2bb83e79
+        ground_truth: a31d4dd7602c944ffa5580ba96ea7734e9901bb6cf0f7a117804f06c0c8e8217
+        plan: a6447c03d39e6f08a5921a1bbdab6f356311ba5d2590f4890228f19a16cd03b9
       bricks: 8
       distractors: 0
-      attempts: 5
-      orders: 214
+      attempts: 2
+      orders: 96
       certificate:
         status: certified
         press_model: supported
         steps: 8
-        states_explored: 9
+        states_explored: 8
     - index: 45
       seed:
       - 2026
@@ -5197,9 +5197,9 @@ runs:
       ground_truth: ground_truth/tier3/task_045.yaml
       plan: plans/tier3/task_045.plan.yaml
       sha256:
-        benchmark_task: 1c2b41d314086f6f2b8589dbb909e41f1fc47e04706ff79d85755e761e343aa2
-        ground_truth: 5a3b27672af0582322030b3bd2b3fa39de08a468693baa217c7b39d7cc3ea691
-        plan: 84b205d0e78e2c6e2c7ec600af8f8459fecdff7da57baefccbb30953964e6b02
+        benchmark_task: 4107383750de5c5b2f5dd6b3ff7b3353d205663539f745d69afafae61d424775
+        ground_truth: 786fe3a8567a69a03e60232d9ae21efdba5ca793ec3e9bb45732d8943f0b7510
+        plan: e798443f73f5132fc4a8592e72986b1cefc6722c989fe567d559f01ab06e593b
       bricks: 4
       distractors: 0
       attempts: 1
@@ -5218,12 +5218,12 @@ runs:
       ground_truth: ground_truth/tier3/task_046.yaml
       plan: plans/tier3/task_046.plan.yaml
       sha256:
-        benchmark_task: eb84243b2a595832fc5ee0b1d963200c29f71e67e953dfc4aa5f8fe7271b5bf2
-        ground_truth: 7d90da998dde1459c342d957a7eced1701f61aa3698d9a024cbcc948908d2307
-        plan: 3b47e6fc9b40ccb9bc21cf03a4b2dba3023ab0c8bc4bd59d12051846f265c9f5
+        benchmark_task: f372d4c2d120349d1afb532cd8f98852f3f93cb1d88a7e87f5a9df55494155d1
+        ground_truth: cb4f554c28b19f4e8a37ab72569847654603c2f1a7e8e4fd8839dce53d5dc118
+        plan: a931811aea1310c00b69e805c1d4686a85bd4d04b27533987c1e7d9f7724b150
       bricks: 4
       distractors: 0
-      attempts: 2
+      attempts: 1
       orders: 2
       certificate:
         status: certified
@@ -5239,18 +5239,18 @@ runs:
       ground_truth: ground_truth/tier3/task_047.yaml
       plan: plans/tier3/task_047.plan.yaml
       sha256:
-        benchmark_task: 50dadf5aa34920188cddd0888e41511e80e7f96464664661372003b487c71249
-        ground_truth: eda8c963fc49d9414abe4b9d26f34d4b7cdd9d07e37d33da2c01cbe3b7a769e1
-        plan: 323d8244b522f57edd4c97a9f80b6bd54740cf4c5300d3513a438355b2ce3e64
+        benchmark_task: c547786bfc6da3b2b5ae5e627ae176c6723395ae1906f2211ebb0661c4638ed2
+        ground_truth: 79eec5b98c047258f857cd104b2e877014729ea9bb189df61ffbae8d464fa5f6
+        plan: 977ad8c65d0ec19b8055644ee5b86d8fab38db5cb906ec8c5c1e8677587e759d
       bricks: 11
       distractors: 0
-      attempts: 23
-      orders: 3006
+      attempts: 5
+      orders: 30
       certificate:
         status: certified
         press_model: supported
         steps: 11
-        states_explored: 12
+        states_explored: 11
     - index: 48
       seed:
       - 2026
@@ -5260,12 +5260,12 @@ runs:
       ground_truth: ground_truth/tier3/task_048.yaml
       plan: plans/tier3/task_048.plan.yaml
       sha256:
-        benchmark_task: 0f249a0efd17a9ad77253be2f19dfe1bc35078ff1d98c0e513c91d62312ad751
-        ground_truth: fc17acf6c158b65f4a1eabb7b8ae1c444b5ff7de7c819a0b8fab2428e76a70d2
-        plan: b7007579cfd5dd53bbdb96210b4d19ad8d815d46d73bae8a07b54db1031c68ff
+        benchmark_task: 80d547fda3efb6d25b2e416c6c16c72103b7f4e5fa8e73247b1ca530bebec326
+        ground_truth: 9fb2e798d07dcaa81e6eeb1e275ea93b1a95f18f6b88048a5781271ee382ab2c
+        plan: 944d2fdb2b902287d4702ead8891fd0e6c3da9a9c5d7cab8705bc7a4d38a46d8
       bricks: 4
       distractors: 0
-      attempts: 3
+      attempts: 1
       orders: 2
       certificate:
         status: certified
@@ -5281,18 +5281,18 @@ runs:
       ground_truth: ground_truth/tier3/task_049.yaml
       plan: plans/tier3/task_049.plan.yaml
       sha256:
-        benchmark_task: ad1e3f149f812ecf264baa98fbb11f0bdfb15ca56e3457b90560e7b714f44d00
-        ground_truth: 306871b38825848a9af6f28e971d7cafe87b60d482d9e95054462cec8ebf375f
-        plan: 266e8245e9a5dc3cefb38e1ae95f1ae16b86ed8f4085a5adc34c34274c67ad30
-      bricks: 7
+        benchmark_task: 5fdfc17d6275c17d6af7013ead4d55e9c24ceb1cc156a3af5e87d0a8ff1bb2cf
+        ground_truth: e7046fdf05269153896e93b3760fdd3ba68aef73614101cb757508f2a0ea1c61
+        plan: e00076390d4f75aae5d1e6372235ad335fd22963fb79d065ec83b1147456ad15
+      bricks: 11
       distractors: 0
-      attempts: 80
-      orders: 10
+      attempts: 10
+      orders: 138
       certificate:
         status: certified
         press_model: supported
-        steps: 7
-        states_explored: 7
+        steps: 11
+        states_explored: 11
     - index: 50
       seed:
       - 2026
@@ -5302,9 +5302,9 @@ runs:
       ground_truth: ground_truth/tier3/task_050.yaml
       plan: plans/tier3/task_050.plan.yaml
       sha256:
-        benchmark_task: 4c4c5032320dbe1e01c77398822f11bcd7ad0b5c94b8ffee8ac7cc54191acd81
-        ground_truth: fda44dbcf6b121f951af75c30ac336723bab046d9203ce0018f64975cc322f16
-        plan: b62b041595851983ea1d1754185404f7b87ffd477343e880a508c5f812bda42c
+        benchmark_task: 42f7b761bf3e5bf3e4c5dc6064e317f299d51cfdc6b29c5e68fe69243c239936
+        ground_truth: 1a4c0e320d672342d19fd3f54de43e2af428a1e393767ff1afa4226532e51873
+        plan: ee9d11ce1d5a9d25c78d63646eddba4fe087d791a8e76fb3b74e1aceedf91dce
       bricks: 8
       distractors: 0
       attempts: 2
@@ -5323,13 +5323,13 @@ runs:
       ground_truth: ground_truth/tier3/task_051.yaml
       plan: plans/tier3/task_051.plan.yaml
       sha256:
-        benchmark_task: 1d177837496ba51b28c96fcf098d2c0001a5ad58871d7d025a44dea44c97ad9e
-        ground_truth: c614793228d3393aeb918812abcf977e525114cd67d855dc6295bb42f1886d00
-        plan: 283007ec42bc7c28645a537ad23efb6492a07cc958d8c8f7bdf9c3ea150fc322
+        benchmark_task: b9483513f93529b6094a5726d153d218304e0b6e00d811d2c974a7bdc95c44a6
+        ground_truth: 6aa28d6c85923d99159538514ba3993d42741f9d1aab1c395b06f783629f54f4
+        plan: 2ba77de969fcd49df2acdf67e993ad7e2a9a753547058963695705398e81e9f9
       bricks: 5
       distractors: 0
       attempts: 1
-      orders: 6
+      orders: 4
       certificate:
         status: certified
         press_model: supported
@@ -5344,13 +5344,13 @@ runs:
       ground_truth: ground_truth/tier3/task_052.yaml
       plan: plans/tier3/task_052.plan.yaml
       sha256:
-        benchmark_task: 5617497ef09267d3436c4463f3151e251ef3574343ec00e6ae72cb7b23008660
-        ground_truth: 49dad2ff45564a8755d609033b755e65305c118223537f5cbcc341d369bf679e
-        plan: 2f18bafb8e0996fda93a4e1db90c108b368d6603b89302452f73dfd10b9f533d
+        benchmark_task: e70d5483e1bb9f770625bebee8ccb0e343301f460de54332a9a7934c1d38f450
+        ground_truth: f0fddd51d9784006a032e8765a82cf15ddc0ca67cd1ac1fd6912e6d7fd7450a0
+        plan: 62daa0640cc38106e7eec20eb6f46ec8ab270b7be32c28ca40187e97742eac23
       bricks: 6
       distractors: 0
-      attempts: 3
-      orders: 14
+      attempts: 2
+      orders: 5
       certificate:
         status: certified
         press_model: supported
@@ -5365,13 +5365,13 @@ runs:
       ground_truth: ground_truth/tier3/task_053.yaml
       plan: plans/tier3/task_053.plan.yaml
       sha256:
-        benchmark_task: 656dbb4adf23dec93300eaa35de7b6b2653f12954b2cedaa8f23273c04e3dc1a
-        ground_truth: f259b0d5208e95f0df404ccfd97f20f0e6f075846eadb4fbb6ad8ad0061332fd
-        plan: c2a3863f1a97f11123142e52c8de1d0b6c45cd71bfb3e1efa9e52b3f327b092b
+        benchmark_task: dc2c63e3769beb48502d04c79d65957c4f070fe8fe8b58b6b3cf6b906f6984fb
+        ground_truth: c1c01503c9d04260f6acd67ff1eaed697869331b2515cc87ed67aae11300e6f7
+        plan: 17df1cbf3668192765f070f7da33d333b365ce78295566290641acf26e3ef370
       bricks: 9
       distractors: 0
-      attempts: 7
-      orders: 112
+      attempts: 1
+      orders: 411
       certificate:
         status: certified
         press_model: supported
@@ -5386,13 +5386,13 @@ runs:
       ground_truth: ground_truth/tier3/task_054.yaml
       plan: plans/tier3/task_054.plan.yaml
       sha256:
-        benchmark_task: 2d6ecf5fa5f50b46670ac09c08f67526bc4512404febe350d7ed476b06d8e2ff
-        ground_truth: f1943967220e188da76e6963bb5f85212f492c7b8f56ae3aab6ef232696c418f
-        plan: 3d9787b382e747ab62793a2733d5f309c529750face0bf01c8baa50de62abd56
+        benchmark_task: eb9ce6a5cc54ce2a25adeb31a7dbf6ff280e414aceccd7cbe6ecb17605afd0ad
+        ground_truth: cde1ede3fd2640b14bea2a23fe567a36cb16e708bd304ecd85a82776202732e1
+        plan: 554a5e2f2efcbbd23e233ecb22ef508d1dd2b75132c749c4235559eb92edfec9
       bricks: 6
       distractors: 0
       attempts: 5
-      orders: 8
+      orders: 21
       certificate:
         status: certified
         press_model: supported
@@ -5407,13 +5407,13 @@ runs:
       ground_truth: ground_truth/tier3/task_055.yaml
       plan: plans/tier3/task_055.plan.yaml
       sha256:
-        benchmark_task: 16fe58d6289e183641c33b8e668d2d3b1e10b6ed8129ea3037a84e080633f036
-        ground_truth: 669ac4a984dbb3079b14150cfc5045f32266525fcb600b080252c628a556ae45
-        plan: 755429f801c76dbf798daa8246438fef2fe96ff9d7b82c868324fb93f8b22b0e
+        benchmark_task: 1eb6b487df5dbbddb388973428f9eac47ff1d48c19135469069da9ba5175872a
+        ground_truth: b829382bc83f1bbc40aeeaa48db95a0a06db38051f4e95df2da5082c126b2a9f
+        plan: 190ebe05611df3a8c657e540b91b76afab1336086b480a0b17ac4b177aa6bfa9
       bricks: 8
       distractors: 0
-      attempts: 35
-      orders: 30
+      attempts: 2
+      orders: 83
       certificate:
         status: certified
         press_model: supported
@@ -5428,18 +5428,18 @@ runs:
       ground_truth: ground_truth/tier3/task_056.yaml
       plan: plans/tier3/task_056.plan.yaml
       sha256:
-        benchmark_task: 2bdce5be1ed0e3f1b1c8a446b9a47c3cdfb6f105affd2534341c8c741f2568ec
-        ground_truth: bf8e9bdf750646738bfbd54fefa3eb56c7d68a6dab27bf77c46f1f916260a1ee
-        plan: 9e65249910dc82b53c0024c226de4e0280de4d522e7cbe32c3c6e0e3cee27394
-      bricks: 7
+        benchmark_task: 48b7f52ec48d58754939c47253c0f099dec9612d5fee574391bbf662a74e8b5f
+        ground_truth: cb4b7b6d76fd6f5dd4b7f6ba96dc4f258df168a38ae98d8f113accda1c553035
+        plan: 0bc43065214cc05d9f10351d0e9c5af28b820ee1485b30969a295bb95fa84f13
+      bricks: 5
       distractors: 0
-      attempts: 40
-      orders: 42
+      attempts: 43
+      orders: 2
       certificate:
         status: certified
         press_model: supported
-        steps: 7
-        states_explored: 7
+        steps: 5
+        states_explored: 5
     - index: 57
       seed:
       - 2026
@@ -5449,12 +5449,12 @@ runs:
       ground_truth: ground_truth/tier3/task_057.yaml
       plan: plans/tier3/task_057.plan.yaml
       sha256:
-        benchmark_task: fe9ceea3fda2fb32a9d4e3796280ce92dff18317b977acf771a1215c9105c46f
-        ground_truth: 8829a8ea5b9ab1e0475ee98104ccd46ffd22b03df97fa179acfdc633c84b0021
-        plan: 7de0cd8e4d82bc98475f2026a327109182d76db3ebc729e523ac5775d30bdc0d
+        benchmark_task: 5c7bbe30b62364b91c88d82da9ab1363fa7ab16b95e8c72311f34e107114609c
+        ground_truth: 7304e48c7585bdf2ef5f7008e732df6e5f879c80ed3840d41c5963273797e655
+        plan: 6a46269412670e79a655d6cc370ce1430b9736415de408933e2b0181e4b9ad0f
       bricks: 4
       distractors: 0
-      attempts: 7
+      attempts: 3
       orders: 2
       certificate:
         status: certified
@@ -5470,18 +5470,18 @@ runs:
       ground_truth: ground_truth/tier3/task_058.yaml
       plan: plans/tier3/task_058.plan.yaml
       sha256:
-        benchmark_task: 271a1d43ad4894920b27666a161924fd3128aa379eaed8121f22552049eae7d6
-        ground_truth: f2252464532fdd3d4ace1d570450194d7bd97031043490ba940d51e5a1f76dac
-        plan: 5b2f63691d2d7adbbe2ca1ec2ebee2cc9234976652b6072a3057d6936fb2e8ba
+        benchmark_task: 79ece297505d9c11531cd79e65940af7f967a55e3d3ee9c428dae0a4032284ee
+        ground_truth: 44126dee3ed711e5937e2dc14d6cbee29c24e1e5ff42b1e45114f10191ad5a57
+        plan: 1c3311b99c92cfc1adc0aa45df6b0042bbc86ae671f3304d65cd334b5591300d
       bricks: 5
       distractors: 0
-      attempts: 7
+      attempts: 1
       orders: 9
       certificate:
         status: certified
         press_model: supported
         steps: 5
-        states_explored: 6
+        states_explored: 5
     - index: 59
       seed:
       - 2026
@@ -5491,9 +5491,9 @@ runs:
       ground_truth: ground_truth/tier3/task_059.yaml
       plan: plans/tier3/task_059.plan.yaml
       sha256:
-        benchmark_task: 0bd9a189d04f4f1baf50684bf9414c89a3b6624ec8a72e1b063f8e03dfde973d
-        ground_truth: 46bae62acf8fb2cb86fc6226fb78b50f1a370d1663d577c9806bcabd470fd9ab
-        plan: 86b8e5baf88e8f231d07a94b68b17a135cf030c7a0dff7552a165af9b0c826c6
+        benchmark_task: f84862f641a40a80618acd3fabe77b8bd7aabcf1febb7b70e5d1a7994c368070
+        ground_truth: cabf1abb23c0a747f5b47f7285769204e35abfeff7047adc62ba79fe6c48ad20
+        plan: ecf829bdc93f598aff61d469820558f05fd0a6caebd85459f7c45a2431f7add5
       bricks: 4
       distractors: 0
       attempts: 4
@@ -5512,13 +5512,13 @@ runs:
       ground_truth: ground_truth/tier3/task_060.yaml
       plan: plans/tier3/task_060.plan.yaml
       sha256:
-        benchmark_task: 940164f7d0a9bcd9189bb93ab3fbaab9da2af467610fdf19dc73519275e031c6
-        ground_truth: 72f6466ca0beed43a0958c29b6fbf8332e7353fca67885ff36a56c21fc2139a8
-        plan: 65ebc2dcddaa971b5219324ce0aa988765f4a6d944236307eb665dd98f17ee64
+        benchmark_task: ff71ace6e5887af8971bf6b6183e213fecf465bd723060af4152a385c9e54d6d
+        ground_truth: e6cc3294232f1148fb7408453a5f6f40d708bba4dbf5fafe98e4ebe0e10a3e6c
+        plan: e7b77717331df81fc9b12eaef63e76b041f436563d074f9797bf86b4849ccf42
       bricks: 7
       distractors: 0
-      attempts: 5
-      orders: 50
+      attempts: 1
+      orders: 33
       certificate:
         status: certified
         press_model: supported
@@ -5533,18 +5533,18 @@ runs:
       ground_truth: ground_truth/tier3/task_061.yaml
       plan: plans/tier3/task_061.plan.yaml
       sha256:
-        benchmark_task: d1a7d6dddace301e7a74523349e1741748a9c77d6c6d22d4f1d66ec4ae14e5f3
-        ground_truth: 43f9416ea6cce78c70767111cd8d4f8363a5ffe2692007549f2892f362d3cb28
-        plan: 8d3bd46db0e52b377c558c92083f191daa5b0820ba909d534aa12e8ef600301a
-      bricks: 8
+        benchmark_task: eab9798bb3bc81ba9363153567e35fe214da876c13486d21c07f8fe5b4b54a1e
+        ground_truth: 32de1a5394cbeeafa9401193261a95341b0e85ccaf92872ff3d5cb7ea09134f0
+        plan: 3683462bfe429501721217a5dbe6f8bb85097547fd2a19745d224b576aa0f7ec
+      bricks: 5
       distractors: 0
-      attempts: 6
-      orders: 20
+      attempts: 41
+      orders: 2
       certificate:
         status: certified
         press_model: supported
-        steps: 8
-        states_explored: 8
+        steps: 5
+        states_explored: 5
     - index: 62
       seed:
       - 2026
@@ -5554,12 +5554,12 @@ runs:
       ground_truth: ground_truth/tier3/task_062.yaml
       plan: plans/tier3/task_062.plan.yaml
       sha256:
-        benchmark_task: 449f0b9f57ab5269f94ccb56b46dac8c9dc359a2627fc99510e764fcb04b905f
-        ground_truth: 6b6ec21bd1f8b5a082171795670d49420aed112d006441e6bb410ee8574a07e4
-        plan: 76368f590de021efc4864286441399f6513c38436547dca863e5d340c098a887
+        benchmark_task: 08dac8be75bbdbc9cdded5fb954d2ebc8c6d4941e31aaae6a2877d9808313d1b
+        ground_truth: 8259d99ab90be0789886599bc4a896f20150445521f2c98764ff4ba359ef2665
+        plan: eff33bce488cc981eee6bc27a63aeced889b92b3c42f0c1ebd22b5f0aee9f213
       bricks: 4
       distractors: 0
-      attempts: 1
+      attempts: 2
       orders: 2
       certificate:
         status: certified
@@ -5575,13 +5575,13 @@ runs:
       ground_truth: ground_truth/tier3/task_063.yaml
       plan: plans/tier3/task_063.plan.yaml
       sha256:
-        benchmark_task: 1f4fe5aa90e68418588009787b456074c5539a8d617842dcbd42864eafeb68e1
-        ground_truth: ae63f75eff0a1759a66339ec9be55f5795672f24b350af411074bb83d60598da
-        plan: cc8279c95d6315b5ac7ecd786ee5ec44d6163d6e3e42a884173613ae8aeb4d80
+        benchmark_task: 0604f37bc659ac07b4ca20b80052f5b976b13d545ee4f224c78d167ae60ce543
+        ground_truth: b23165996a6c00d6c210ca2c28b59d81995cafe145ce6f20e6baf2b933b681be
+        plan: ce659fc4390ce3a0065152fdb82c1972ee0f7220ce3827d2462c724159c2fa10
       bricks: 5
       distractors: 0
-      attempts: 15
-      orders: 7
+      attempts: 2
+      orders: 5
       certificate:
         status: certified
         press_model: supported
@@ -5596,13 +5596,13 @@ runs:
       ground_truth: ground_truth/tier3/task_064.yaml
       plan: plans/tier3/task_064.plan.yaml
       sha256:
-        benchmark_task: 5b5fea93d28355650a891e50f4dd931a84fcc7ed48736da0a139ea73864f59f9
-        ground_truth: af5662e8416f3acad8a9f3e6ba27c16a57606e5a8fa3a799a3b09f2e9dbbd09f
-        plan: d0d5042026d3cea07ae10e11dd994ab3b269d42dddc429ad372377566973bdc6
+        benchmark_task: a84a71b710695cab9097032f4970dba131351b30051b31b17892c4bcf204af2b
+        ground_truth: 071929a3d8cb57bb39ac9d8aa1246f812b8cc92b7fc26e96e35c1f532c53ae76
+        plan: b1a1923e285f74bd50dcff94a9cc4b04f144179a1342e18aff6bdd5346037e4f
       bricks: 9
       distractors: 0
-      attempts: 1
-      orders: 123
+      attempts: 3
+      orders: 162
       certificate:
         status: certified
         press_model: supported
@@ -5617,12 +5617,12 @@ runs:
       ground_truth: ground_truth/tier3/task_065.yaml
       plan: plans/tier3/task_065.plan.yaml
       sha256:
-        benchmark_task: f09d3deb7c19c7b2f070b5cfbbf710f3b0bc4ccdbeeb9a5bc939b0199e714a71
-        ground_truth: da03f51040b6880299d6f63971fe7169c295d0978d1fef254acd6b0a85ac3f4f
-        plan: 8b465b32bf38eb9877add3e6f914dc9c70baf9d85f4520941db16077956ec497
+        benchmark_task: 0fed5d15f5a157e6da7691c876ea80cac9dbd1fc6e14bc1048134b6e3f507738
+        ground_truth: b4a77ce5f5594d9114699579b717faf7b2342728e241e2686fe5a5624c96390b
+        plan: a29e660b3da2d4f477b52ab759c07dc5754d03fbc10e5807f9b3501ba6978739
       bricks: 6
       distractors: 0
-      attempts: 16
+      attempts: 3
       orders: 4
       certificate:
         status: certified
@@ -5638,18 +5638,18 @@ runs:
       ground_truth: ground_truth/tier3/task_066.yaml
       plan: plans/tier3/task_066.plan.yaml
       sha256:
-        benchmark_task: 9991c0731006f1019305f27289a54de9a8cfd8de8408d7146d54a57bd90812ac
-        ground_truth: 14a879e9cbcd7573c4801e2dcc1953c9e188326077ce8b1f1d841603402e2cd2
-        plan: d405d7051fe60270eac77e1f4674e6a26bd73cdc8450b7af05ca0cffddd31515
+        benchmark_task: 16c522d9c1cdbee920d5ee720f8419408b197f64734bc8dfdb6a186e5b8a230d
+        ground_truth: f23e812afa2a8749f3067d49b347b01b97ad56467f553720002f5c57a3ea1fc0
+        plan: cb15db0390bba57c49597abd4fa99b9b9bee2ecb8a17c20818aaa2fb113de5d6
       bricks: 7
       distractors: 0
-      attempts: 5
-      orders: 30
+      attempts: 1
+      orders: 134
       certificate:
         status: certified
         press_model: supported
         steps: 7
-        states_explored: 7
+        states_explored: 8
     - index: 67
       seed:
       - 2026
@@ -5659,18 +5659,18 @@ runs:
       ground_truth: ground_truth/tier3/task_067.yaml
       plan: plans/tier3/task_067.plan.yaml
       sha256:
-        benchmark_task: cad433c9688245f6c78db224945a9f54108498e2a9eaaec8469b66d720338d28
-        ground_truth: a8aa2b9df6847ef4fa958ba906b7f93ab319c70fd90c734f7be41c158f09a4cd
-        plan: 5b30989427a500a9c26aa20bc61da158350a53254d11ea8e68a3afc0e37fc772
-      bricks: 5
+        benchmark_task: f964192752f180d6a60023407952e151f35ae2e0db9fca08daec3a024a129c19
+        ground_truth: b05f4a1ef48eb11bfb1bb8db8c717a54af422961e57ad9ba0401dc8da6d5b0f2
+        plan: ae08dc847ef2d74cf1f7806706035f74f02201ee714208afa0594f842f23f9ac
+      bricks: 6
       distractors: 0
-      attempts: 106
-      orders: 6
+      attempts: 1
+      orders: 4
       certificate:
         status: certified
         press_model: supported
-        steps: 5
-        states_explored: 5
+        steps: 6
+        states_explored: 6
     - index: 68
       seed:
       - 2026
@@ -5680,13 +5680,13 @@ runs:
       ground_truth: ground_truth/tier3/task_068.yaml
       plan: plans/tier3/task_068.plan.yaml
       sha256:
-        benchmark_task: f7ac0efa9ac8ff236578e1fb22277e021fc336ad3e3b6835e0e0d51abe2baf56
-        ground_truth: c66c43abcebaa9f66eeba49b84e9b1413dd7dbb3449e9f79c28a2f851545f4b1
-        plan: 7220b6ed7288a7faac7a20aaac434c0a189d7b098ecd3764dd4e9bf30d462e36
+        benchmark_task: 571a60d66b78a87acb9c505952789b09cbc8239ee1bc7248e8d23f0d821d0492
+        ground_truth: c631a388b55c684fa8c40045cecf095fa188259fbb4425ee48e4091b03c4e1cb
+        plan: bedee25efa44fe19aabd881621cb7e10016cb2954a788549d152b3a2d82a1512
       bricks: 4
       distractors: 0
-      attempts: 4
-      orders: 5
+      attempts: 1
+      orders: 4
       certificate:
         status: certified
         press_model: supported
@@ -5701,13 +5701,13 @@ runs:
       ground_truth: ground_truth/tier3/task_069.yaml
       plan: plans/tier3/task_069.plan.yaml
       sha256:
-        benchmark_task: ea64a77c65d51e8c2cb2fe701c0490bdd8883cd3b1b741deebc6ef7b80f72620
-        ground_truth: 241baa3f339dffbb92901189f837a999e100581044edde2abb2b0b004ccb4b2d
-        plan: 07e4a0f75db7414eef4d340c66dbd4a91170cd5e6c56796937c9cdb53c0c7395
+        benchmark_task: 89d92a02b65f046aebee00f3a33b0ed210b736a3fb9787759c5e8fd4f90cb177
+        ground_truth: 0e683563ed25754fac42ffee4bc263dad2bb5c2fae4de8034f98c1e17f8871ba
+        plan: bc1f7e2ba37ccaa08e479d049492f2c60f9aa15f3e58f629a2993b09184aa2dc
       bricks: 7
       distractors: 0
-      attempts: 5
-      orders: 32
+      attempts: 1
+      orders: 14
       certificate:
         status: certified
         press_model: supported
@@ -5722,9 +5722,9 @@ runs:
       ground_truth: ground_truth/tier3/task_070.yaml
       plan: plans/tier3/task_070.plan.yaml
       sha256:
-        benchmark_task: 44f3dbc66a715125b797e971f2e9e0e6702879035827bd29ad53cadeb8632f49
-        ground_truth: a7069b9c7c70103802dce017a020740afe5e872280d63a4b67bcda8a201ed7cc
-        plan: 81b9749468e655727c7d613ff91cb593b7d19e6254600e8636a23b9a9b639cfe
+        benchmark_task: 233f72c7272b12fa91f957964c7dcb3263de2a0dce0bbdb151926cc8d35ecd77
+        ground_truth: 57585489a0d751c6707cdff4bb9d295f184b4052f9085e1e1afd2468c979e359
+        plan: 903c66a4b7603f4e7ec1831d4f65a289bc28fc90ec2b710f32102e5222e6183d
       bricks: 5
       distractors: 0
       attempts: 5
@@ -5743,12 +5743,12 @@ runs:
       ground_truth: ground_truth/tier3/task_071.yaml
       plan: plans/tier3/task_071.plan.yaml
       sha256:
-        benchmark_task: ec56824c2a550110eb9d0f1daded2414d1e1ff7f7f8b8659a0a504489375e6f6
-        ground_truth: 5e26d22549bcc75b70c667b81c47563512ee16b38320aa5f446627d62c695586
-        plan: 6442aec9f4301f80eabea77421bc4c798a1d1980a829bd90827e309ee3f965b4
+        benchmark_task: e2e5c8f365361e2d7ac934b291e75a1ed3e1a25d6c32808b59093e1487ff4142
+        ground_truth: b0cf23e260beec9e2474f0fc41e8ad2cf47224ecfd5a694651697d9539f141ac
+        plan: fafdf59ac3ef5706cfdff0da98822d9aaeeb1cf24f94c9bb464210b789af6be5
       bricks: 4
       distractors: 0
-      attempts: 3
+      attempts: 5
       orders: 2
       certificate:
         status: certified
@@ -5764,12 +5764,12 @@ runs:
       ground_truth: ground_truth/tier3/task_072.yaml
       plan: plans/tier3/task_072.plan.yaml
       sha256:
-        benchmark_task: 0c89da5f4f5f0e459431bcf6a15177face5217d53d89c661f5070a1115de807b
-        ground_truth: 02919a2b42fa1e31c9f9cc4a1d2693e19418c6b104d1d8d12a71556f34f26faf
-        plan: c7b407a2f2cf108a1be922c4c661994f0d1c0a0c2284e24327b0222742557a96
+        benchmark_task: 9d81f477dd2be8af13ea36573337af3a0181cccbfa92f4a875cdb32eca5b0875
+        ground_truth: 90834f0469a7d17e0163aa6fe36d54031f864e7526a9014ece964b625eba53e4
+        plan: b83e9e7903feadc345273698b197c079fd763df942b5445d38adfe472d2f051d
       bricks: 5
       distractors: 0
-      attempts: 3
+      attempts: 1
       orders: 2
       certificate:
         status: certified
@@ -5785,9 +5785,9 @@ runs:
       ground_truth: ground_truth/tier3/task_073.yaml
       plan: plans/tier3/task_073.plan.yaml
       sha256:
-        benchmark_task: 5cbf2b284ae196160888138f6ab33359dcc8c81c74ea5fd5b15e3541e0ecb883
-        ground_truth: 512b644c0dc551295794678f80440e77990b56828908232d67567637e05f2180
-        plan: 46605d7097bd538424a8d3528d964d62491a368ba54310411a314b08bfd3537c
+        benchmark_task: 6b109fe9a03de2993721557c0f4bcefbd4542154c254e03c310898a2746e6a5b
+        ground_truth: 981ad12fbd1d199b9fbbe2a439dfefd90b488af02c04797b19a75734390b14b6
+        plan: c01e8d5c1ace240e131c348d822178cd32fd251009e5971aacec758e00d92a43
       bricks: 7
       distractors: 0
       attempts: 1
@@ -5806,13 +5806,13 @@ runs:
       ground_truth: ground_truth/tier3/task_074.yaml
       plan: plans/tier3/task_074.plan.yaml
       sha256:
-        benchmark_task: ef7f3ecdf01df94a8adef075a74b781bf43e8286b7674b8059e3a49b3fc02859
-        ground_truth: 5fb2658d29ca525524c551003acc3c627c5199028a745cceae212fa1bc1ca729
-        plan: 8f7be12d7d5c7a00f6e7ad9ce101922ed20e585b2d861418e816188371018ed9
+        benchmark_task: 006d704dc74e6b724f11f41edf66b785e1c7b2d5e881205bd41bd6e0f519c404
+        ground_truth: b710226fb6fc76cacdfcd0b1c72a1615f8dd4fa4373728013e0fa0cd85e6d68a
+        plan: c3393e068473363a5c41789c97180cf49ed5f87f187351568898cb832b364f68
       bricks: 8
       distractors: 0
       attempts: 4
-      orders: 198
+      orders: 62
       certificate:
         status: certified
         press_model: supported
@@ -5827,13 +5827,13 @@ runs:
       ground_truth: ground_truth/tier3/task_075.yaml
       plan: plans/tier3/task_075.plan.yaml
       sha256:
-        benchmark_task: 049eed27d274ff9b9701a146155306752cded295349e11e6072bad26f9162fe5
-        ground_truth: 03b8da0719414399bd471c811797f097dea5e5401739b08badd64962cb59ef9c
-        plan: f23eddc5b04662f8494cfb1c26ab8371099eeef60a9e2f5581d93e331596ad3d
+        benchmark_task: 1b8e54b80cd9d6db0c6e54126f16c320e71b71e091a903fbe443dd8315c4ff40
+        ground_truth: a760ed8aebe72aad5728372ecbc8567663d31afb39cc396865f6ff420d5a2373
+        plan: f621276ba0a897a6f0482ecf347edd7f47711db0fbaf28d1f562354d089df8ff
       bricks: 9
       distractors: 0
-      attempts: 1
-      orders: 68
+      attempts: 2
+      orders: 330
       certificate:
         status: certified
         press_model: supported
@@ -5848,13 +5848,13 @@ runs:
       ground_truth: ground_truth/tier3/task_076.yaml
       plan: plans/tier3/task_076.plan.yaml
       sha256:
-        benchmark_task: d71ff7421d25e85a21dc0bb1b282f628887342de8e2bab57030d4a4415a3ec74
-        ground_truth: 886b9283ab02998b94a2eac297809916ed158606b61d14bde443dc5b7cdf3500
-        plan: 2863c70198db89452d903a44d5a3ff3b238228c647a7de20307ed9d02163dfad
+        benchmark_task: 662596bad2d0906963dc700d7bc9f6db6656b53a0b1e994d47f8bb0d4e49426a
+        ground_truth: e6c261c07b29ae92e5ea3a56f045897a316468e86ef212d69f0623410bd2b1be
+        plan: 0ff46f1f70f3f42ab090485387e329657983e127f289f28643d8254932992c5f
       bricks: 7
       distractors: 0
       attempts: 1
-      orders: 50
+      orders: 31
       certificate:
         status: certified
         press_model: supported
@@ -5869,12 +5869,12 @@ runs:
       ground_truth: ground_truth/tier3/task_077.yaml
       plan: plans/tier3/task_077.plan.yaml
       sha256:
-        benchmark_task: ba17ab6b9243d8dc1c4d87bc1852ee16917ccc56b394e68b19509089e7d3a5dc
-        ground_truth: 9397ba87d88c94d1e98112551daf1df8a7ab10b42c71da384058bef00d243e68
-        plan: f8fb874c90f33cf63db26895c667deaf7f633197047eb9be50cc6ea49a172230
+        benchmark_task: d448bc8028d5f3a20c333f354f4af718402293e98ef30b57d3d56507ac28b141
+        ground_truth: bf9ab1155bf6f04488318090fd8bbfb89af04afbc3aec6d2077150ec62c44a7b
+        plan: a8bf8ca8d5a0ba413de08f3e13675662b4decabbbb3e155bc63eee726ff94953
       bricks: 4
       distractors: 0
-      attempts: 9
+      attempts: 3
       orders: 2
       certificate:
         status: certified
@@ -5890,18 +5890,18 @@ runs:
       ground_truth: ground_truth/tier3/task_078.yaml
       plan: plans/tier3/task_078.plan.yaml
       sha256:
-        benchmark_task: 7e81e9c173446a4d89ceefb400835d6bf1b98eee22b5301ca198c6ba3a0af8e5
-        ground_truth: 5c23ed26c326b1d188ee1cb48e59555a3317f48a609cbf3cab719c207da9e836
-        plan: 524a2b2b8684183b922d43f14572dc292072e2655e20e18e718560ce0498fab8
-      bricks: 6
+        benchmark_task: fc2ce75ee97addd43b01ad3d747c2523752e41ab06de256a233e8aa8587b92bb
+        ground_truth: 651d17a762824492a11741695df4091e22bdce46b694490f4cab0a30eefdb1a7
+        plan: 5d0412212e00df9f202efe1880362bfdbe14ad6e3c6736102f6b876e3e3a98a0
+      bricks: 10
       distractors: 0
-      attempts: 43
-      orders: 4
+      attempts: 2
+      orders: 220
       certificate:
         status: certified
         press_model: supported
-        steps: 6
-        states_explored: 6
+        steps: 10
+        states_explored: 10
     - index: 79
       seed:
       - 2026
@@ -5911,12 +5911,12 @@ runs:
       ground_truth: ground_truth/tier3/task_079.yaml
       plan: plans/tier3/task_079.plan.yaml
       sha256:
-        benchmark_task: ae021c275db39e159b6bea23cd82c3311736d25265f462c1bd90d3038a7ad42d
-        ground_truth: c628b6e052b781af77b3b780412267ffdeace9b898142111f9775e72e9f40ef4
-        plan: 2e342eca7147afc3f3faaea47a90e3ee6f7238c3b2d487ecc2202feb86039b31
+        benchmark_task: f146e09a0368cb541ead1b7707259e05eba4ad69fa0a05f9fdc5ab5b426a51cb
+        ground_truth: f050e276b9f2212475511bc69317bee8c3ea2eba6baec865228dfde966264f0a
+        plan: 58c8b4590d2abf52125600ca4bcb64bf814727c10952a629a55cada15c9b601c
       bricks: 4
       distractors: 0
-      attempts: 12
+      attempts: 5
       orders: 2
       certificate:
         status: certified
@@ -5932,13 +5932,13 @@ runs:
       ground_truth: ground_truth/tier3/task_080.yaml
       plan: plans/tier3/task_080.plan.yaml
       sha256:
-        benchmark_task: 788cae05247c6dd2325eb875493ad5afb1f04cb48f44316be0f25efa17766b72
-        ground_truth: ba760afa2662e34d9bc288e1b6324f9d9b844316b6fd6d74ea7ff31fca25049e
-        plan: 987241777230b8615cd67655827253428e60a893b8e70888c3fa1b40b06050ca
+        benchmark_task: 6febe643afc13505155ca60d576b4b647550f3527109e35f106973ac42598e04
+        ground_truth: 982ec4a31407aed747b090f2985a506c8d9ff5d8db9c74c9b40c9f3a796f3af5
+        plan: 6ec49436f16c9311264a43cf720a051b063330be8623e3b3ff739179ae41f3cc
       bricks: 8
       distractors: 0
       attempts: 4
-      orders: 109
+      orders: 46
       certificate:
         status: certified
         press_model: supported
@@ -5953,13 +5953,13 @@ runs:
       ground_truth: ground_truth/tier3/task_081.yaml
       plan: plans/tier3/task_081.plan.yaml
       sha256:
-        benchmark_task: e86e32488f0fdf9d914e1c21b24c46b25b66bb31f417f6fec397b856b62f1a51
-        ground_truth: 10ec77f25f290ecdeb6d40044505c234c592db887cc2c4f190791af19bc833e9
-        plan: 5e363f4713bc796ffe11ef9af2c99f65bd3b14340366adcb3248997dd482318b
+        benchmark_task: ed01bd229a3914a29a24835488ef596a242530b45babdd5faa289f590d979b48
+        ground_truth: 2a1127c70d0e711a4a41e1d474d22dffdeadd65810e8caea40950c98cebc7dda
+        plan: be2dcd14c5cd57f9c0758434c68c1c2cab0e5056728be6d852c1d31abd350b74
       bricks: 6
       distractors: 0
-      attempts: 64
-      orders: 6
+      attempts: 13
+      orders: 4
       certificate:
         status: certified
         press_model: supported
@@ -5974,13 +5974,13 @@ runs:
       ground_truth: ground_truth/tier3/task_082.yaml
       plan: plans/tier3/task_082.plan.yaml
       sha256:
-        benchmark_task: a37800eafdb0ec6c7f7d21e8c557b4dbe1594b188fec0704b24de6bcfcf26827
-        ground_truth: fe73833fac24c9a9ab530ba7d5e34d7049dd8b698a17c27954d779564c4a516c
-        plan: a2e9c67acfacc917814f5a66dfb94c2027740585d8fc9c5d8148808f4d93e1f1
+        benchmark_task: fc2dea9f3a52b49962b06e618f5186217d1130942427294048fd325ba798e36f
+        ground_truth: e9d70317b2dc4f3ca9a10cd30af7db711a4754309f50b087229be9d9c27ae7a7
+        plan: c1ec04cd78452b7195fd461e522bdadd27aee8289a6d192ec88c68f5986051e1
       bricks: 10
       distractors: 0
-      attempts: 26
-      orders: 80
+      attempts: 1
+      orders: 404
       certificate:
         status: certified
         press_model: supported
@@ -5995,13 +5995,13 @@ runs:
       ground_truth: ground_truth/tier3/task_083.yaml
       plan: plans/tier3/task_083.plan.yaml
       sha256:
-        benchmark_task: 19bde562e15a26ead340e278a6dc190dc54cebbb134668e09332a0dcda4f1a9b
-        ground_truth: 77f9cae33e301b038c011b88ef3f2d4220e72d7bf24161d281691b0727b39a04
-        plan: e05a8dda78826c0aba1e34b840db81c7380803ecb8d17b2842d30faedfd65a63
+        benchmark_task: 2e118c3517a71d95be4e2e02247fe67353411b5ffec3e12fbc2fca839a00d063
+        ground_truth: 35a4ed69a6bd71f2ffe3c67b167f2c64835495cb1725d262fa6ff41014b42460
+        plan: 4132f7e9f6577dbb3747150eb55c9d46fda6fbfad00265e18056eec78e107525
       bricks: 5
       distractors: 0
       attempts: 1
-      orders: 10
+      orders: 16
       certificate:
         status: certified
         press_model: supported
@@ -6016,13 +6016,13 @@ runs:
       ground_truth: ground_truth/tier3/task_084.yaml
       plan: plans/tier3/task_084.plan.yaml
       sha256:
-        benchmark_task: a67dd0824afb074df5dfc24cf6962b0a5075c8ebdf9d49c93cdaa65d426a8bac
-        ground_truth: 30931c222b5d201000c26837ea6424f057333cf915cb4be66b3b267f812c3f2b
-        plan: f6cbccc08a466ab4b418dba5a1c0d25c6949343823f614515f0ae7c4ce517be4
+        benchmark_task: 189431822755736b4880dd23bbca85e5f0e42c0f5ebec8023e17bf5f5d427868
+        ground_truth: e800d5a213ba8959f40997bcfb82e6b040cb6478e08273d63a2724f30970721c
+        plan: 49debe4cf08ed4d9fc3481479baf5e4044dd6b7925378411e1d5749e5631fc29
       bricks: 8
       distractors: 0
-      attempts: 4
-      orders: 32
+      attempts: 1
+      orders: 42
       certificate:
         status: certified
         press_model: supported
@@ -6037,13 +6037,13 @@ runs:
       ground_truth: ground_truth/tier3/task_085.yaml
       plan: plans/tier3/task_085.plan.yaml
       sha256:
-        benchmark_task: ea719aaea3966916020a23f085d4c69f7a6a5b1313e75dbeeebe92129ca14d52
-        ground_truth: 27d2eafa2867f10bda115d5396eb5e2785533d3717613e859a81a682ee2e39f8
-        plan: 905fd2a6e1f98f762c1383cf9f532b9690d3f64e08fc0c452466effd86895fee
+        benchmark_task: ad13614d3e7aebb483b70eb4504d9b7f58e0ad96507d26426cc0058236675d16
+        ground_truth: 18e4dcb9e8e6aff14d5a88a8f1fb0a39889f3db55ca6753120d3e7b9b0705681
+        plan: bebb5083366912de4de1ad3121503adab173c69c506840dc67c3a38e0624fd92
       bricks: 7
       distractors: 0
-      attempts: 8
-      orders: 60
+      attempts: 1
+      orders: 11
       certificate:
         status: certified
         press_model: supported
@@ -6058,18 +6058,18 @@ runs:
       ground_truth: ground_truth/tier3/task_086.yaml
       plan: plans/tier3/task_086.plan.yaml
       sha256:
-        benchmark_task: 6de78e826720f2c5e98cf8b8dddd99b78c4e98103275b91eaf2aacb012c54b4a
-        ground_truth: 886055377f0953aeee3ed2c0fae53ac53fc643745fb5f03756fb563fdeee77d3
-        plan: eb187a82c8a7152f6f03c1c957fbd6100b9c8bc82889d17734a4a31c11bbfc80
-      bricks: 4
+        benchmark_task: 56bebda5be485b61cf2a746a3b6598e775d78aaa9c07b1bfaa077fa5db2c6245
+        ground_truth: 2871a22dbdb33842f5cd18ae55c3daa54e8df5af943c51447adecce08963d2e3
+        plan: 849637d18bed2977e144b1e6badbeb79f4679f7e6f046118e6521ae38ad23430
+      bricks: 8
       distractors: 0
-      attempts: 49
-      orders: 2
+      attempts: 72
+      orders: 4
       certificate:
         status: certified
         press_model: supported
-        steps: 4
-        states_explored: 4
+        steps: 8
+        states_explored: 8
     - index: 87
       seed:
       - 2026
@@ -6079,12 +6079,12 @@ runs:
       ground_truth: ground_truth/tier3/task_087.yaml
       plan: plans/tier3/task_087.plan.yaml
       sha256:
-        benchmark_task: 7d38e8d6d7c1e1ae3663a2ccc05550eea00e2e8547695738e47e7a0b863df748
-        ground_truth: f3884f61ae9f2e869a313e38d4224710b0b1ffa2b37edc9452df9b3a97354be0
-        plan: 469ba1ec6c9999514ab00f7a8d10575818be9aa44e4adf3281a2001403cd9799
+        benchmark_task: 073b2de4db24ad370fc7cfc78eed75998c0272b99d184b3e0cfa17ca392939ef
+        ground_truth: e02605e7d0ba7cabac1ace1d3a192e3dbee831fd933a9a45e3dad06d7b261df2
+        plan: 5cc6f4aa0e90d48ba59107b717721a2f066e622e900bc4608888552d5105c72a
       bricks: 7
       distractors: 0
-      attempts: 3
+      attempts: 2
       orders: 20
       certificate:
         status: certified
@@ -6100,13 +6100,13 @@ runs:
       ground_truth: ground_truth/tier3/task_088.yaml
       plan: plans/tier3/task_088.plan.yaml
       sha256:
-        benchmark_task: 6cdad5273e30f98656ebf8c2e647a8b51e6a50b7ef83cfd2ed55cba297b3a0a5
-        ground_truth: 647ca5eff1a5ed5039bb559cfd8abdc412b329cabcb6b82ba60a4e55d602679a
-        plan: 20bb3ce4ff6bcc077cd17f7b2a142606b9431c11aaba838d943602a097a6635e
+        benchmark_task: 2ba451c6cec19946cf82aa5fd9e9f312c57c9393f80d99854b497ad2993ab365
+        ground_truth: 78cfc246d939640f1bfc9a967557a7f7b5711a5f765f7f1e8af613d7b13f9d06
+        plan: 7daaf3663d820ec092a15dfef6e9275c3cd4f40e575652ab627d5a2cad747145
       bricks: 7
       distractors: 0
-      attempts: 13
-      orders: 45
+      attempts: 11
+      orders: 40
       certificate:
         status: certified
         press_model: supported
@@ -6121,12 +6121,12 @@ runs:
       ground_truth: ground_truth/tier3/task_089.yaml
       plan: plans/tier3/task_089.plan.yaml
       sha256:
-        benchmark_task: c4257d038bdb690ef19dd7f4f58e761cd47f558737a6c7f54509e71a9d9598f1
-        ground_truth: a67d24b454a144ff3c7f86ac687e891366ca981b64c7f2e44d28d1d95b592dd7
-        plan: d59f143fe9018b4f9de0d5b293cff8b8ab0d532bfc53fba39ffa85e72a571cdd
+        benchmark_task: bea06e70726205ed528a43d8a75717d9f25b3ffbe85c23704fcdc008a81fc86f
+        ground_truth: 3b7e50a07a0edf23a5f908a64e443f903adc79229c643b13508f6ec154fd8230
+        plan: 11b2893690859dff89a60844bbe263e648548b230c7ec383afbabed57be82440
       bricks: 4
       distractors: 0
-      attempts: 8
+      attempts: 1
       orders: 2
       certificate:
         status: certified
@@ -6142,12 +6142,12 @@ runs:
       ground_truth: ground_truth/tier3/task_090.yaml
       plan: plans/tier3/task_090.plan.yaml
       sha256:
-        benchmark_task: 9388320921b33876393f16d18ce67829d178777206c6fe575657f10599eeeccf
-        ground_truth: cc6d1662e38a45178e6b96d8669969680acf479e0f0bcdf873b766ae098afe27
-        plan: 55c3c9ac1df6fa453dc51eb380d230fdea52bac26b02172b084d06bdc40d27d0
+        benchmark_task: 91a38b73662c0d01fe9cf22a73a31f90b2ef50e688f17820652b62ed3acfb01d
+        ground_truth: b3e4641a795f5b47d54f3b0e8cbee75ab9ce2febf7ae4b1512375e767987401a
+        plan: 32f1228257f62a93e3835dba65aedcdeb73127a1e8da2fd6895aba7da30920d8
       bricks: 6
       distractors: 0
-      attempts: 26
+      attempts: 4
       orders: 4
       certificate:
         status: certified
@@ -6163,12 +6163,12 @@ runs:
       ground_truth: ground_truth/tier3/task_091.yaml
       plan: plans/tier3/task_091.plan.yaml
       sha256:
-        benchmark_task: 7b612cf860b4c8fde348903c284573149d0f321afed4df079849c178f6ac4f3b
-        ground_truth: 5bad56c9862ae1675dddd026c9093506e9b71f1d89c79efcf413e1adbaf85055
-        plan: 15726595e6b6bfd2d109c0703fcd487d0385e4971bcb16878ccdae61e99daa80
+        benchmark_task: ade71f4121477ea125c0b667da58bc2ad82518d4fc73d90d766747c785190962
+        ground_truth: 0dd5097aacba7e17b8cf98d7afc56cb713328f0dc620a24dc1a3b1ff6b258f6c
+        plan: 62ee4076e79f8e20cbf201266ed75c2196e40ca972462158a208a185037d5275
       bricks: 5
       distractors: 0
-      attempts: 4
+      attempts: 1
       orders: 7
       certificate:
         status: certified
@@ -6184,13 +6184,13 @@ runs:
       ground_truth: ground_truth/tier3/task_092.yaml
       plan: plans/tier3/task_092.plan.yaml
       sha256:
-        benchmark_task: 8bf8a874583d9f4eb49ca686bb619321398db8b67dbad112f9fe70d0cd4d9710
-        ground_truth: 782d1a6bcf6b77d984231b543043900ad9a19381e5534dd2a08c3171d6da7904
-        plan: a2335417608012531640e0dc2c563579162e9e510ecd9831a3c397123c4e5306
+        benchmark_task: 7f2d47ac3ec41c90f0b89d771a2fc988ef634efd4d357ce33ed263bb6b87b43f
+        ground_truth: 4504138934d51b03e77e5f3c6408a511c3c0974b1ccbcaef7916d9be66e96138
+        plan: 5f4abf4c2f9ae73d36ed6da9d68e85a3e8acca4992c0c8b06d12c8a30e5c787a
       bricks: 6
       distractors: 0
-      attempts: 2
-      orders: 19
+      attempts: 3
+      orders: 24
       certificate:
         status: certified
         press_model: supported
@@ -6205,9 +6205,9 @@ runs:
       ground_truth: ground_truth/tier3/task_093.yaml
       plan: plans/tier3/task_093.plan.yaml
       sha256:
-        benchmark_task: ad30fd724d686122363e0df173f39ee1c6088498b3537c4400ffe0af231527b0
-        ground_truth: 067785b0f353346b338e19fa68ee46ab8315c62f25fa08b5ff55ba38d941cdef
-        plan: fa654b566efd61044b3fd97c2dc663238c684d47367dd9e4a63f9ad05c8ca595
+        benchmark_task: a43450a47aeedcf93c430548d66cfdddd3e1e5f9b6d6c60f791c8f7d88a87330
+        ground_truth: 791821a757ecdffee375deb964e5279010644e3388d7f1abfa3f43da75d97116
+        plan: bb9b41a245cb8c88833e3843afacdb2202540206bec1566d4cfd9dbdb722f90c
       bricks: 4
       distractors: 0
       attempts: 1
@@ -6226,18 +6226,18 @@ runs:
       ground_truth: ground_truth/tier3/task_094.yaml
       plan: plans/tier3/task_094.plan.yaml
       sha256:
-        benchmark_task: 1e685bbc8888baa1ce7f3d8abf47d7114ed503ebfd867a8501f3c7ef3b159888
-        ground_truth: c8c65e76cd12ff65d771a67a902701a613ea00404c6b62246eee31d9fd795947
-        plan: 30766237b32ac69f582fd9302f9623d067ce9d06e47f5dbf5d067d9cacd53a86
-      bricks: 7
+        benchmark_task: bbcdafaf9adce37e023bffdcff7ce90709b2459325aef022ada9218e98b9dd7e
+        ground_truth: c7e81d6c3229dbe2e651f9de14fa1c33bd6a9cda4af011f8f4f6c13d8ad8be23
+        plan: d2a6502cb3667d3e6ccf352d0434a905c6843f071505f35bdd3a2e73085c85d9
+      bricks: 5
       distractors: 0
-      attempts: 10
-      orders: 4
+      attempts: 40
+      orders: 7
       certificate:
         status: certified
         press_model: supported
-        steps: 7
-        states_explored: 7
+        steps: 5
+        states_explored: 5
     - index: 95
       seed:
       - 2026
@@ -6247,13 +6247,13 @@ runs:
       ground_truth: ground_truth/tier3/task_095.yaml
       plan: plans/tier3/task_095.plan.yaml
       sha256:
-        benchmark_task: 6e3d7d007a4c3f997a909f0ebe49017770e2a8377f4dfeb4bad03e8db4d3deb1
-        ground_truth: 215c582f95046ea579b9b1b380da4cdf88e4f3bf2edfb7497cba96fd2e99d4d6
-        plan: d9bcdc2b5413aadbd301645ceaa0b03d6c710684a2e07c6d7454370fe62c3039
+        benchmark_task: ab34d24bebddbe02b4d5d2d6d0992283c1dc832f037af38be811470cc4fa5acd
+        ground_truth: 04507fca34df4921d46edb4b23cb7d678d8746ca8092fafc884327530b32c663
+        plan: 01ace3e94a967e503d5bf87437943cc16246666c24818692844a758f887f863a
       bricks: 8
       distractors: 0
-      attempts: 45
-      orders: 112
+      attempts: 40
+      orders: 20
       certificate:
         status: certified
         press_model: supported
@@ -6268,18 +6268,18 @@ runs:
       ground_truth: ground_truth/tier3/task_096.yaml
       plan: plans/tier3/task_096.plan.yaml
       sha256:
-        benchmark_task: f9742ea0dada926da856ebaf86bc5cac51413df885090048e25e24e37d6f3aa7
-        ground_truth: 4fc7331872a720f747c75b151f2bbf6a7ac7634d380053dfb5bcd85867476d76
-        plan: 4d9032032d8fbc0df16d82eb206f697c9b705372ffa01407fe37adcb749d0370
-      bricks: 5
+        benchmark_task: 661834f2a30dd0ac1532d1e20a3a3b63ba5e11f10ba1799908e0bb4b55c92c78
+        ground_truth: 6580e00e842ee9074cd01d8cfd0668e2222e9edd0d84f1c0d0bb391a15595bf0
+        plan: e4437a4131f4e999185e6fb731c23a8f3b40f98ec9bdeb9461442391d654e9fb
+      bricks: 9
       distractors: 0
-      attempts: 41
-      orders: 7
+      attempts: 120
+      orders: 215
       certificate:
         status: certified
         press_model: supported
-        steps: 5
-        states_explored: 5
+        steps: 9
+        states_explored: 9
     - index: 97
       seed:
       - 2026
@@ -6289,18 +6289,18 @@ runs:
       ground_truth: ground_truth/tier3/task_097.yaml
       plan: plans/tier3/task_097.plan.yaml
       sha256:
-        benchmark_task: 856a816108772051a04dfcc79c2cfba1bede7938a2472b412620c2d1be79dda2
-        ground_truth: 8649e4eef2bdebdc496e9bb15cfef3e16335e730184412dea9b9c9425318378a
-        plan: 5b63a2a40cafbfe045ce81ce9114bd7460c2412031c5f481b257ea032bd61ad6
-      bricks: 5
+        benchmark_task: 97fa8c9ac81e0d24fba3dd94090eb60847efa02a087f120a28800dee310e354f
+        ground_truth: 6294027fa9d16ed9e6470ea803f799b6217cc23ef6fd576f49720fbfb3e98830
+        plan: 04cd9d06f37e91a739391b3783acf8548f2a828b0f82c7b43e1c3728a82ce558
+      bricks: 8
       distractors: 0
-      attempts: 40
-      orders: 2
+      attempts: 41
+      orders: 73
       certificate:
         status: certified
         press_model: supported
-        steps: 5
-        states_explored: 5
+        steps: 8
+        states_explored: 8
     - index: 98
       seed:
       - 2026
@@ -6310,13 +6310,13 @@ runs:
       ground_truth: ground_truth/tier3/task_098.yaml
       plan: plans/tier3/task_098.plan.yaml
       sha256:
-        benchmark_task: e4550499537f42360a89bdf484b0eab7bda42da4a9605ede3486b306ed7fef42
-        ground_truth: 95bbb91fdae5e547042dcfbc7f2e95f07c7bebcb09cab8a2647b7e1f77e4db1e
-        plan: 00e0f15e32aae1e83f3c5b82186b3c011382239a3487c6cbfbde10afb1d806d1
+        benchmark_task: 9c7c87462461aeb66f4691fa7ee33295cba144787855681655502d78efbc2bd8
+        ground_truth: 47ff1d50a196546439d79b7df3b6e03bbb691384aad042852bd1bca06feb625d
+        plan: 460ba2610777c73df03e81af320d4c2c41fa723bbd0a1493c8f5dd86f58c448f
       bricks: 8
       distractors: 0
       attempts: 1
-      orders: 48
+      orders: 98
       certificate:
         status: certified
         press_model: supported
@@ -6331,13 +6331,13 @@ runs:
       ground_truth: ground_truth/tier3/task_099.yaml
       plan: plans/tier3/task_099.plan.yaml
       sha256:
-        benchmark_task: dfd36df8ac72cea0ce972877354ec4c23323c4dd5003afef80197789ce8e5429
-        ground_truth: 9f7d38dc45e7bd2ab551d5ccd6f5a600ae6701be52d614d7d24d51db9bcb756f
-        plan: 0e39ca2d52970aceb7d30dc7d343c7c67e05050146f97ba5492bda04862322d3
+        benchmark_task: b2a57fc3a2dfcc6045f381e1bba9d7539b1f2a00199bef21e777376b0d6fc8f3
+        ground_truth: 1be17934149a3b0492b146727485c6b9006d01e12ac27eccfc3e5658b8fb3daf
+        plan: 5bbb0a8f4a11fc2998d2a5caea7674a5e15a079ea77a23db22650f75f2c7ba4e
       bricks: 8
       distractors: 0
       attempts: 1
-      orders: 196
+      orders: 80
       certificate:
         status: certified
         press_model: supported
@@ -6352,13 +6352,13 @@ runs:
       ground_truth: ground_truth/tier3/task_100.yaml
       plan: plans/tier3/task_100.plan.yaml
       sha256:
-        benchmark_task: 8423a02dcce67066a24837b9545a696d3ba509f7ef58199684a098c24332aa0b
-        ground_truth: 0836e836806010c3150457bc12eb8f80ec7aff643b5976738af999366da2d5ad
-        plan: 165a603a8dd11945c06bcb5532066fe1dbc1aa99420bf304e43c588aeb6ddb35
+        benchmark_task: 97a824f798fbe3e8d71d032588b1fdd90b630d8fbf166c8c9ff6355325926df6
+        ground_truth: 44a2cb37f20e38e8f37527264196a3b459c89f785bc3c80d4c3517c14ce09179
+        plan: 40c8a135389b7e6ff448bd33f2f3dd733fec5176ae8f452ac56198889dcd6f89
       bricks: 5
       distractors: 0
       attempts: 2
-      orders: 7
+      orders: 5
       certificate:
         status: certified
         press_model: supported
@@ -6381,7 +6381,7 @@ runs:
       sha256: bafa6e21671172d7dae8c6184db31115ef0df49b5b39c9c3da94725dfca0a5bf
     tier_profile:
       name: released
-      sha256: 252f367acaf5df71ab2a05c31b28587031d96dcd3fedea5e468fe37bfe6a6679
+      sha256: cd75428956ab7b2819f86a287ff5eb1ad755ca33e65b68e48d80c95efc7ec1a4
     status: complete
     completed: 100
     tasks:
@@ -6394,12 +6394,12 @@ runs:
       ground_truth: ground_truth/tier4/task_001.yaml
       plan: plans/tier4/task_001.plan.yaml
       sha256:
-        benchmark_task: 972573f0d9b8d8db21f40e8c3b8a27f1ec48d550af10155b3be9dd405fcc1b9b
-        ground_truth: f3226553c7106802b9056222920c82c04c82b6774726829b7e04ebdd3fd3caa0
-        plan: abba0595b46cec8dc7b1a5b375034361e04307d5f68be90a6513e63c883946a2
+        benchmark_task: 692c963737acb36979121cf727bae4878b2a0346fc6361de8e2fdc3eb3a70d71
+        ground_truth: e3f8467a1e47d8cc8ac5f99507cfbfa372934b71ae95ef9939271e25b314f74c
+        plan: e37d844c4be09fa05b5bd4017e795ffe753797709971727a44843a8683977983
       bricks: 6
       distractors: 0
-      attempts: 6
+      attempts: 1
       orders: 16
       certificate:
         status: certified
@@ -6415,18 +6415,18 @@ runs:
       ground_truth: ground_truth/tier4/task_002.yaml
       plan: plans/tier4/task_002.plan.yaml
       sha256:
-        benchmark_task: a27bebaf61920b08f5c49540ed3034adb2d541dda6c9d376dbb84802b8b9a360
-        ground_truth: c4726c3e5171ceb14da7d275a03e4a56519afbe066b8b968b75845045dfe0c15
-        plan: b223447030e69452a3887f4bfd5347eb307ef1796257911180dd85bb2f38483f
-      bricks: 6
+        benchmark_task: 666b702c01bc795ba3f5445c7cf511851ec74fd2da8ebe313171f81935fb5d6a
+        ground_truth: 6459a7bfaed2e947e37feeea8b4c7ddacb4c911e686de7c12e0dcce5e82592e5
+        plan: 26f808d097bf1087e372e981d40b2777cf88fd847466c125279f194d8dc695af
+      bricks: 12
       distractors: 0
-      attempts: 43
-      orders: 32
+      attempts: 6
+      orders: 5974
       certificate:
         status: certified
         press_model: supported
-        steps: 6
-        states_explored: 6
+        steps: 12
+        states_explored: 12
     - index: 3
       seed:
       - 2026
@@ -6436,12 +6436,12 @@ runs:
       ground_truth: ground_truth/tier4/task_003.yaml
       plan: plans/tier4/task_003.plan.yaml
       sha256:
-        benchmark_task: b3aac36446193e88cbcb8f1a46c1ce21f53d0546ae50f8c5336491dec850b5e5
-        ground_truth: 74cbea3cf3ac1cb34dd6cd2efb96d6ba5423e33ea9ef04620b0474dd5313be3f
-        plan: 94ee93159cca48ba345b43f8648a84276426935c137db0e9371aa8b5b0de0ed7
+        benchmark_task: 8631b652a89acf1553f94a5251411cae65c97f313e736cab46315b1cd277773e
+        ground_truth: 6420a7bb152cd1ac55ead3d9c68b6f04dcea20964cdad6231f6f1cb746fcb01b
+        plan: 0561455d7646a150da5f1c403bb88fbc4583d9532941cbaac3e2d33f70b63c9e
       bricks: 6
       distractors: 0
-      attempts: 2
+      attempts: 1
       orders: 16
       certificate:
         status: certified
@@ -6457,12 +6457,12 @@ runs:
       ground_truth: ground_truth/tier4/task_004.yaml
       plan: plans/tier4/task_004.plan.yaml
       sha256:
-        benchmark_task: 410e21508670a1645289618751d42f14bba9373d82d95b7fac126f1af616a156
-        ground_truth: b25133646d85f3fe2c13dc9c44e52af45f41e741e8813d5ec109370423c40f80
-        plan: e38bb1a7a340de32d0238b08ec663a9a47888b90f887c4f6aff091539b4b0846
+        benchmark_task: 8577969d46909997c0d26d9316fbbfdb03fb17e591c7f581b8ebd58f030f4f4f
+        ground_truth: 0cf3abfa986a1f7872f24e5bb62980df7710c728ae467b16624f2291bd9e20c3
+        plan: de1075e2b83b40d0a2fc6eb473658da4147f41d6f69c4c1a521153ef10510dfa
       bricks: 6
       distractors: 0
-      attempts: 5
+      attempts: 1
       orders: 35
       certificate:
         status: certified
@@ -6478,13 +6478,13 @@ runs:
       ground_truth: ground_truth/tier4/task_005.yaml
       plan: plans/tier4/task_005.plan.yaml
       sha256:
-        benchmark_task: de25827831f35c5ddbd9ee45565612d4a6acac98d01dcee2207beea7efb522e3
-        ground_truth: 760600d1ff06a26c6be87593becfa526fb505f5356946e0dddc74db7b39d48f7
-        plan: 99d516c13b1a7c89a5829790f7fb34aa698bded07d800a1f645507fe4dc00ba2
+        benchmark_task: cfe27eea9d1a4b1ac015ee6f5eb674aa372a74a19f91c4c1a446565168fb4948
+        ground_truth: 28e6b3bf5d9ca6566b2d60c15aac7f9670fb34df52d9778327dced0610e14746
+        plan: 95a453c9ff66ea3757beae5b40a7654a11599c54bee65536a4b95bf913fe665c
       bricks: 6
       distractors: 0
-      attempts: 10
-      orders: 5
+      attempts: 1
+      orders: 14
       certificate:
         status: certified
         press_model: supported
@@ -6499,18 +6499,18 @@ runs:
       ground_truth: ground_truth/tier4/task_006.yaml
       plan: plans/tier4/task_006.plan.yaml
       sha256:
-        benchmark_task: 6b39c4b724c8c9f0a5a8b5745d8a633ba006b82422de8eb278343d1fb8cc8692
-        ground_truth: 05ed509dbf67e9dd19bfcbd00873eff40cdf0028085a7cc491a3f0d1cf423caa
-        plan: 93579b0217eb059359185cbf7fdcef2f65f759be91c6157f750843681924756f
-      bricks: 11
+        benchmark_task: 85ed51f41efb25ac1b5eab2327988410af6d78de115af115fc2ece650f925beb
+        ground_truth: 0d8e1cc7862f21a5b26ddf2520f65db73cd79bb63b90b32f238c97e7d630f400
+        plan: 142f105ef606e873d7b98b37f3a62a72416ac1a1e9160820caec61309dd5cc13
+      bricks: 9
       distractors: 0
-      attempts: 50
-      orders: 70
+      attempts: 40
+      orders: 1072
       certificate:
         status: certified
         press_model: supported
-        steps: 11
-        states_explored: 11
+        steps: 9
+        states_explored: 10
     - index: 7
       seed:
       - 2026
@@ -6520,13 +6520,13 @@ runs:
       ground_truth: ground_truth/tier4/task_007.yaml
       plan: plans/tier4/task_007.plan.yaml
       sha256:
-        benchmark_task: 0828f7be5a1c3ceb563540411cb19b347a4062478276e468730a976db2b982d4
-        ground_truth: 90baabf959b436e34ba0577efbd8dab829af8aa88ffcbd1e115097d6a82f51d2
-        plan: ec139c21b6af34deff769296d61b5a43d7ed8dfbc3f884e518ebb94768da10bb
+        benchmark_task: 2d788e50c3330a175e24e31a249e749a85cd1d89f9808fc96c2ea6dcecb408ee
+        ground_truth: 1a238815fb3b8b8312edc613d62c3d98bda934f815bc6195d13450ebdb9e0555
+        plan: b6ff062485ab963e116eafc9c15db2c7cf01257aa0377aa626c1fa1037ff28cc
       bricks: 12
       distractors: 0
-      attempts: 6
-      orders: 53970
+      attempts: 3
+      orders: 890
       certificate:
         status: certified
         press_model: supported
@@ -6541,13 +6541,13 @@ runs:
       ground_truth: ground_truth/tier4/task_008.yaml
       plan: plans/tier4/task_008.plan.yaml
       sha256:
-        benchmark_task: eaa704391b9be0c7d5a0c9d78c342b92071ad392bae4dd046b065f88b7af47ac
-        ground_truth: baf77a6a4416aa7f0e7027e100d54bdf8c8d00c92a20bc8b9811fdbc333ecf73
-        plan: 2639802c9381442c25d671454879d2a31ee35628d24cc67debaaf191039bf922
+        benchmark_task: 3305dd5187fbf376dee32ec6f5e8a73778b56d406b436338c11b301bc1bf0817
+        ground_truth: 662d11dd41bf504496ac324cb1cd68288ba48e79496fc47e3b5e3b8170b9be85
+        plan: 732b849f1b4659cab5d5a6aa90a744086d15767a4d0690487c7da49106c78efd
       bricks: 11
       distractors: 0
-      attempts: 8
-      orders: 538
+      attempts: 1
+      orders: 2042
       certificate:
         status: certified
         press_model: supported
@@ -6562,13 +6562,13 @@ runs:
       ground_truth: ground_truth/tier4/task_009.yaml
       plan: plans/tier4/task_009.plan.yaml
       sha256:
-        benchmark_task: 0a020bba86d2be8822e4ef75c6606934532ab5eab8c423c1969f2d6531893955
-        ground_truth: 7a449fba38fd372948220ab7baa7c799a32a7e47142b8075713311c249216fd2
-        plan: fd0c7a59d5152a4e1157dc105469db5ef9692acf3179556216705934f065ec68
+        benchmark_task: b845def64983b0cbc433d55ac959d04a71a65ae5926b64291848117a11cad312
+        ground_truth: 39be9f7f469ed748bd80e953fe5606f34fa3258ca94aa0c1877d200e099fcc2d
+        plan: 08b6e836379c2e71d977e9192d1c76e7e48a390d40326a706a9888f1ee7fa652
       bricks: 6
       distractors: 0
-      attempts: 2
-      orders: 24
+      attempts: 1
+      orders: 4
       certificate:
         status: certified
         press_model: supported
@@ -6583,12 +6583,12 @@ runs:
       ground_truth: ground_truth/tier4/task_010.yaml
       plan: plans/tier4/task_010.plan.yaml
       sha256:
-        benchmark_task: befb47f0cf0f883f73a8671b96aace3d21b74fa59ce63c099f0262a2a390745e
-        ground_truth: 16111ea2f55ca672d98cf705825b51899cf563fbbae6c74de5de511fc6e53efe
-        plan: 27266431934f64938505304bdc6afe8fca89d588a1a94db69ac9a722072e0fea
+        benchmark_task: 6ce6c9b5f416e0ba6c6d604567ac96955717ab3cf8025e3ec6486fd790e69db8
+        ground_truth: 8546b4fb742c717a0640806f56f60c3576e8c6b569942f1d9adca7b388a8237f
+        plan: 63a29fd7d3a7f9075cdf3f9f158f73ae4e30b3eeab15adefeaf93bd696884cfc
       bricks: 6
       distractors: 0
-      attempts: 8
+      attempts: 1
       orders: 16
       certificate:
         status: certified
@@ -6604,9 +6604,9 @@ runs:
       ground_truth: ground_truth/tier4/task_011.yaml
       plan: plans/tier4/task_011.plan.yaml
       sha256:
-        benchmark_task: ee5cd7e423e8e571136946c3eb2bb80737fd69d88a6bf1ffa8694396eecac600
-        ground_truth: 45f970c11c95d863270da39d31678fdda2087f10e7ff5cb18817a2c20db79e8d
-        plan: 6b7794c89d8b73a62bc75432588f0e1e89d14e1695e51d9bb291d99d00e6cfdf
+        benchmark_task: 4f8d380c652ac9b378c12ceabb4007a67d64d82284a3e183aead1adc508c3f5b
+        ground_truth: b1b436eeb9456031ff71243bd445954a6393d5e4c03729ca47a0ba5e9eda9904
+        plan: 4caa9f215c11075dc2bb7cab01b42a5cc1b7fea093a5325d8a378019ea1f93ca
       bricks: 6
       distractors: 0
       attempts: 1
@@ -6625,18 +6625,18 @@ runs:
       ground_truth: ground_truth/tier4/task_012.yaml
       plan: plans/tier4/task_012.plan.yaml
       sha256:
-        benchmark_task: 9f93ce9f36bcb165a511a7b862414271222c7465b45a1dd7910f9f33024c44bf
-        ground_truth: cb51bacfd1f40ce31cd20d25c659c3b901e9d626625c70397b95f633567f14bd
-        plan: 17db1665d7b21ac286e2c9cda99636915bcd88927801f7e48e0f0a65a9ce4ad5
+        benchmark_task: fd1027dc7087f5570e930f6ec93670b94fd17161f9ea4ba361b359f333a2868c
+        ground_truth: 3cd227cfcaf107ddffa40d6fe8b677b43e92485499bcc42fa9a41c3c3be34195
+        plan: 47f3511e51b0681f58997502d034cd72437ce9987a428fe768a0a507f772deae
       bricks: 11
       distractors: 0
-      attempts: 3
-      orders: 3447
+      attempts: 1
+      orders: 1560
       certificate:
         status: certified
         press_model: supported
         steps: 11
-        states_explored: 11
+        states_explored: 12
     - index: 13
       seed:
       - 2026
@@ -6646,13 +6646,13 @@ runs:
       ground_truth: ground_truth/tier4/task_013.yaml
       plan: plans/tier4/task_013.plan.yaml
       sha256:
-        benchmark_task: 5e4830b11a35ba80f286cf7bc8c7f04b365729ac3cb9ba4bcbe67228ca4c5be4
-        ground_truth: e7fbf80907157f463c03f50b0ad4567fd97b0093653d2287dca8f7c7f7a85cca
-        plan: 724da522a4b3f98681dcf0855450fe7c64c60d645ff2b2a93adb6bbe632ab436
+        benchmark_task: 473e10d844d77cdc844dd4559cec80b4efcf5c5f10b68c92331ef496d5dab833
+        ground_truth: 66df0903af88ad25dcf3d767993ec4cba4809526612a6bb8b0a96430b0db85c5
+        plan: 9e04481b3fa9c41e5bce559d53523eae19ed6c91d566947596275f00323cccf7
       bricks: 6
       distractors: 0
-      attempts: 4
-      orders: 19
+      attempts: 1
+      orders: 15
       certificate:
         status: certified
         press_model: supported
@@ -6667,12 +6667,12 @@ runs:
       ground_truth: ground_truth/tier4/task_014.yaml
       plan: plans/tier4/task_014.plan.yaml
       sha256:
-        benchmark_task: faac88a8f2878d0df4ba609c06642f24bc18a18e996f57c8d3cfe1fd73cdd4fe
-        ground_truth: 03998418fb55f6db0ed4035daa23b63be438ae7d9dd99a267825d75a4c22c174
-        plan: f79b1a91bf4d4c97fc70c0e46162825ecf66abd54f4de0f7ddca839bfa59295c
+        benchmark_task: 4c3e1ffb0b1ca90f3cce66797691667352dab967aeca46780df6db3780746333
+        ground_truth: ccafd5c9f35f26edf5f4172557842459fb5653f10e29e539a90ca2c98d9be069
+        plan: 763751608a6e7ffaa4ebe454c63685a6c1a027cb76b21fd256c368db47ad380c
       bricks: 6
       distractors: 0
-      attempts: 2
+      attempts: 1
       orders: 16
       certificate:
         status: certified
@@ -6688,13 +6688,13 @@ runs:
       ground_truth: ground_truth/tier4/task_015.yaml
       plan: plans/tier4/task_015.plan.yaml
       sha256:
-        benchmark_task: 0b4e2e78dc43e1840c1ab9c18e8762623c138782b771faf4551059464f1a38a2
-        ground_truth: 20fe69d277dcfe6fbe8223812c14a888bee1f782d3aa8290243e3f9cbf40c7d4
-        plan: 5675fa5ca4816b1ccd18ff3fd3d5f707bf1643627524f66f5a98e0df2ba72cc3
+        benchmark_task: f041cc84fc69a8ecca5e7b016b1245c4699d58c694bc3f3d45a2d87d68ff726f
+        ground_truth: a28b508e356b1982a9f32db203e07d15b30ac4de1ef4ceff3685726fc71d785e
+        plan: 018d5380d74582743e46bc590c61072c1971d45b31e19326ab87eb5bb2cff186
       bricks: 6
       distractors: 0
-      attempts: 3
-      orders: 19
+      attempts: 1
+      orders: 21
       certificate:
         status: certified
         press_model: supported
@@ -6709,13 +6709,13 @@ runs:
       ground_truth: ground_truth/tier4/task_016.yaml
       plan: plans/tier4/task_016.plan.yaml
       sha256:
-        benchmark_task: 09a9fe07338de1ee2d8856961fc75e014fc24c0a283328f44528e2bd45d7e79b
-        ground_truth: 5fd09246fd20afa38e6e553cadc8024deadabf25129037288a70fd224f1b0936
-        plan: 413fc1a0e79a57098b10be69d319484f04d6bfa72c3422ea25e8075c59da1530
+        benchmark_task: fdbf237e61f4489d28baf69142472916c2e41788f26d77d0a8276dea19fe27c1
+        ground_truth: d64aed06922968994b7e65f427c3978c38a628d4d2e024140f716c4033474b15
+        plan: 619f7b1497506f5fb188a9784e3823fa46dbf345e778832890fdc1ea7ca3bc40
       bricks: 11
       distractors: 0
       attempts: 1
-      orders: 974
+      orders: 1840
       certificate:
         status: certified
         press_model: supported
@@ -6730,13 +6730,13 @@ runs:
       ground_truth: ground_truth/tier4/task_017.yaml
       plan: plans/tier4/task_017.plan.yaml
       sha256:
-        benchmark_task: 2f63623936ce2a20a2d0bcd5eb0507b88b9972cafda3944f634ab46178d9eb80
-        ground_truth: ba83a2b9d43129ca79192b3c3a3a527a7dd457e7d4feae2f19d593492316333b
-        plan: 8ed7a9e7c04bece5075a17edc60b5e731c6879422181c4c1b88253ef3bebdbd2
+        benchmark_task: 4ddc8b48fc21014c7badc3debe63c8ba5771a2d6e538ba579896d760a53d19a7
+        ground_truth: daa69683ce600fa475bb8202f8d0bf77c03485dc3968fd2c8cbb891d4ce025ac
+        plan: 25d93789387f8bd68d57e0c36a40a1f9043ba8c248411dac6ab3b0b6f6ab5e54
       bricks: 6
       distractors: 0
       attempts: 1
-      orders: 16
+      orders: 12
       certificate:
         status: certified
         press_model: supported
@@ -6751,18 +6751,18 @@ runs:
       ground_truth: ground_truth/tier4/task_018.yaml
       plan: plans/tier4/task_018.plan.yaml
       sha256:
-        benchmark_task: 5a28c6c51493306235c67484a1c668cda10166e0b3e8a2f9753d70594f9670ca
-        ground_truth: 7858d487f4ff934347e0ac42a034515426b1849349063aaf59361aa301fc1d19
-        plan: d676cf5368476edeeb7b21dcccc48938c322cbe9fa1c669fb139891a7dd15105
-      bricks: 6
+        benchmark_task: d730599191356b0f4fe62b9ac08b910d9c198fa33d062a565ec1aeec15aa7294
+        ground_truth: 4f6b7c983c53ff288fc49392653921f7068fdb5a82e3d771e96d4fc19d9f83f1
+        plan: b0ee8378e63a070a0008472a4c3ab79951b496442b60cb25cfae16b10ee88a7f
+      bricks: 12
       distractors: 0
-      attempts: 40
-      orders: 8
+      attempts: 10
+      orders: 3888
       certificate:
         status: certified
         press_model: supported
-        steps: 6
-        states_explored: 6
+        steps: 12
+        states_explored: 13
     - index: 19
       seed:
       - 2026
@@ -6772,13 +6772,13 @@ runs:
       ground_truth: ground_truth/tier4/task_019.yaml
       plan: plans/tier4/task_019.plan.yaml
       sha256:
-        benchmark_task: 694e9760fe4e611f5ab2f362d7dfefe5ceed1f49333c99e28fefd48c0ced8c43
-        ground_truth: 9b80b137dfbcaf32cc00a94b277194bf8b2aece3de20a4185cd39fef17bb8333
-        plan: 4533270b6a1080d4465fb990855c7e567e69e11d10c0f04e0332abcc1fe8d8cf
+        benchmark_task: b395ab4fc68a4bf04c3dca0c79f6619fe42ab2efdec5a870831f2e159d22414f
+        ground_truth: f74cb372bf4f8eefa1b0a89b5ea064d6ced411d98f9a3d036186780cdd0cf4e2
+        plan: c45822b0d2018838365601156b7e81ee62a135ef44f66ebf0ae1d81ca1787405
       bricks: 6
       distractors: 0
       attempts: 1
-      orders: 5
+      orders: 9
       certificate:
         status: certified
         press_model: supported
@@ -6793,13 +6793,13 @@ runs:
       ground_truth: ground_truth/tier4/task_020.yaml
       plan: plans/tier4/task_020.plan.yaml
       sha256:
-        benchmark_task: c464522bb723edeb86d7014df61a07b566782b3a38a0633be2c11effbd6c4217
-        ground_truth: f101d7c073cd950b1b53c4c32ffa0e8ed73038ba6251d8742715a32ab3d711d3
-        plan: 616dfad96491ba584d53b5226a72b50aa5f2b4c3b993fbcca3c3435066804a19
+        benchmark_task: 42b36f99d55f3b9adc5b1de349b30ddaf0b09965c51157aa4150f0c27554f424
+        ground_truth: f7906238096d44f9d9a99a4f529d63696d92cd586ec328452cb4b6e520b18818
+        plan: 8f6c67037bfb9ad00b8c0a72f7d72c89e14b77151bd772d64874f1263422451c
       bricks: 6
       distractors: 0
-      attempts: 4
-      orders: 30
+      attempts: 3
+      orders: 20
       certificate:
         status: certified
         press_model: supported
@@ -6814,13 +6814,13 @@ runs:
       ground_truth: ground_truth/tier4/task_021.yaml
       plan: plans/tier4/task_021.plan.yaml
       sha256:
-        benchmark_task: f568453edfaad19fd15a7bed6523904e04e386da42f5c0145700cd13d3ae6a28
-        ground_truth: 0a65c58d0a9f72de65e4e8c1ade5d01bf78c32a0c6707d51d5b6a6a708617e1c
-        plan: 55b851dcc1af83099b6cb28c3abe36e072f121a075001d3b35e457edc80405f5
+        benchmark_task: f2492c6c4c6134179389313f61db870070d02602138135af39d821854c5433a5
+        ground_truth: c0efa1ef35a2829f9f7eacf91fbdeb4ece7b8c4b89da02574e0c3af70f41b06c
+        plan: 2eb252caa11173a1931cc090506d1c01f784a8ffb9cbdd5f49cfff8572946210
       bricks: 7
       distractors: 0
-      attempts: 2
-      orders: 84
+      attempts: 1
+      orders: 13
       certificate:
         status: certified
         press_model: supported
@@ -6835,13 +6835,13 @@ runs:
       ground_truth: ground_truth/tier4/task_022.yaml
       plan: plans/tier4/task_022.plan.yaml
       sha256:
-        benchmark_task: 60dacc2e4909c6efe2b99c250456d74a0494fa0b98bed6ea1b56a30f38669a18
-        ground_truth: 9fc9da5244d2625ef360fcd8eefa8e704b0dfa41e40a0eb4de286c7a43f3740c
-        plan: 9aa13e091572e8bc58b79782eba1a589d6f233a99fdf07c20457b48160d8929b
+        benchmark_task: 707dc5bafdeb755049f46e242d02ee1c43b2eb2d8b9f15f9f691ae4311eb2e5b
+        ground_truth: 4f9ceae277f3be66002f3cd8c64fd2dccf1d428d6d72ec345ae80fbf8fc23929
+        plan: eb2687f76c3f7298301cee4063489036d71b5f71ebb1a7ed4497d85816846da3
       bricks: 11
       distractors: 0
-      attempts: 6
-      orders: 200
+      attempts: 1
+      orders: 1124
       certificate:
         status: certified
         press_model: supported
@@ -6856,9 +6856,9 @@ runs:
       ground_truth: ground_truth/tier4/task_023.yaml
       plan: plans/tier4/task_023.plan.yaml
       sha256:
-        benchmark_task: a477d2675238cd03b4e3791cfb6dbb4a7a4d6b12e835c7c9efd9652c558ba098
-        ground_truth: 877e219d18535ece92ef9a66c9aad12012948f3e8971f3c969356b8600b87efb
-        plan: 8a89ef7fdcdc1f59619113a7eef62e1eff10a94d82a2ce1f5ab494b46d0c9c8e
+        benchmark_task: afe41684c7b841633506aafc6d3d83458b775de8c074c4b79dde7bd3ab959623
+        ground_truth: 7922c2275fff0b66e874a1abd12c226a626472867d6e488226f505eb91c60834
+        plan: b74f15cebc87a742f8cfbcd76229c4818c375fbf1d08bf466504965c4ffac8fd
       bricks: 6
       distractors: 0
       attempts: 1
@@ -6877,13 +6877,13 @@ runs:
       ground_truth: ground_truth/tier4/task_024.yaml
       plan: plans/tier4/task_024.plan.yaml
       sha256:
-        benchmark_task: 74b1ff2c9b1bc85a4eb3f3e701744635697e2d9c9c8c1adcffb39b11c41bd686
-        ground_truth: c28e83e0ee96d60702b1f358855b4a0c7649669db9f0b7e333b4ff8204569826
-        plan: c8c5957df782127a73587e3e78689ae46c39f51a356c58238d011d7509897020
+        benchmark_task: fbcd0a863f833ad52fef9a5b81b7f5df58009be5d8efe5dc64861a454224895a
+        ground_truth: e964749103222de5cf129db85f1dca0d9b418c3fddfd444c84e3623b4f1f458d
+        plan: 96284313763ee8b900e8b858f581f287f1bcf08290724d9c43cdba56b5964756
       bricks: 11
       distractors: 0
-      attempts: 3
-      orders: 785
+      attempts: 1
+      orders: 50
       certificate:
         status: certified
         press_model: supported
@@ -6898,18 +6898,18 @@ runs:
       ground_truth: ground_truth/tier4/task_025.yaml
       plan: plans/tier4/task_025.plan.yaml
       sha256:
-        benchmark_task: 7b1e0c1bc1377302f5d6e5516d68c37956a8a9e19789eebb9641479ad263f6ab
-        ground_truth: bdd60c861eadf1b11ccf268236c9cc25167eae15143ca756aaa87dd80cca3ba1
-        plan: 69c436da58d42d4521df87242cedc156098563fe44c8f39effc63c5353233cd9
+        benchmark_task: 2400cc11f672f4f9921706e285aa2c7248b153908c506e2e3dc105042c022533
+        ground_truth: 80f63d2478ffa39771504319159b57028eaf1739789c7fb178f7f148a570cfea
+        plan: 9f8ea61565a44cbf3911c939f1d96a20040df5ff785ec1494f4f4261e789ef99
       bricks: 12
       distractors: 0
-      attempts: 3
-      orders: 20025
+      attempts: 1
+      orders: 9514
       certificate:
         status: certified
         press_model: supported
         steps: 12
-        states_explored: 13
+        states_explored: 12
     - index: 26
       seed:
       - 2026
@@ -6919,13 +6919,13 @@ runs:
       ground_truth: ground_truth/tier4/task_026.yaml
       plan: plans/tier4/task_026.plan.yaml
       sha256:
-        benchmark_task: 12e0b2a0c2b84cae32be411c664f2fd9a6d33a623e1c9db98c7655ab3eae9d5a
-        ground_truth: 54b6d56d9a8dcb2dea15e6a9282e6c05799f22ff4a8d4341a4fdc4453563854c
-        plan: a781476da867017256d6e466a865c6c0f937f92d6b7a100d7ba8ed56fe489fc3
+        benchmark_task: 5fdf7d04f9e6682ebc60140064e93454f3dfa6a152ba1dcbb81bdaa660df3298
+        ground_truth: 0a028832669c05d1d245813c7c69afcef78fecc30c890fe69c69e71a9adb61a1
+        plan: ce82fafc5ca1ecde1f49f403acbe7ac9bf333fca9b148b8368e8d23f05ced44e
       bricks: 12
       distractors: 0
-      attempts: 9
-      orders: 34452
+      attempts: 1
+      orders: 4696
       certificate:
         status: certified
         press_model: supported
@@ -6940,13 +6940,13 @@ runs:
       ground_truth: ground_truth/tier4/task_027.yaml
       plan: plans/tier4/task_027.plan.yaml
       sha256:
-        benchmark_task: d2fa19e9ba3f6a3c8878099e8ecd3a38b3f83f7d28e9aeb95d62bbde7d83642a
-        ground_truth: 6427a08b4c2c845f68037c13e35436c3aa45c79f79cdbd731b49bf18d3991477
-        plan: b7c97819df3b4470acd670ce7d80970e707832ff72b54164de7bc5409a9701f4
+        benchmark_task: f9ab92d61c753c804ad72695e855aaa551d720cb5e402c822e15ac0cef52bd95
+        ground_truth: 5dce94dbead94f6a4785ace532267563094375bd121b56d77d7c5aaf93f0ab94
+        plan: dc6f6573c397a82ef097e8b1a78be086ca52a6b3206549baad90409ad53b43ef
       bricks: 9
       distractors: 0
       attempts: 2
-      orders: 260
+      orders: 141
       certificate:
         status: certified
         press_model: supported
@@ -6961,18 +6961,18 @@ runs:
       ground_truth: ground_truth/tier4/task_028.yaml
       plan: plans/tier4/task_028.plan.yaml
       sha256:
-        benchmark_task: 08f90513e29b52db532d649ded6b853398de1145a0ec25bbebc3b4e1f575ec00
-        ground_truth: fe7ec8f08028adb44e28f1e92fd41e345d7977c160061b529c8fbeda026f86b4
-        plan: 9d8363fc3c1902382a56be9a020f06d62f99ab2080cc1bfe6931dfbf4b039cab
+        benchmark_task: e0f3e9f9285549621badd0b3df81ffc9dfd2e72a2dd2da350c0c2d4afa802d69
+        ground_truth: be96b982f6fba2f4aab83c7478d5a3b384983c789c561a047b84b14ba01d7fbd
+        plan: 1b72f0110b66c453f8bcbde4d79443012fb3d0fe12c2c074249fdc2d8f50d26c
       bricks: 8
       distractors: 0
-      attempts: 3
-      orders: 96
+      attempts: 1
+      orders: 178
       certificate:
         status: certified
         press_model: supported
         steps: 8
-        states_explored: 9
+        states_explored: 8
     - index: 29
       seed:
       - 2026
@@ -6982,13 +6982,13 @@ runs:
       ground_truth: ground_truth/tier4/task_029.yaml
       plan: plans/tier4/task_029.plan.yaml
       sha256:
-        benchmark_task: b7f9ba0bcd2944a63d2eaf3b87ad57e5ee402f995a95371b4ac77886f096387b
-        ground_truth: a67bf8eeaea0a51943dea0e1813b8068060e27309faa65458fff5a37293f4b7b
-        plan: 73c14ba0ddfb220467daaefb95438751e8a9085672e2d6b065fb9c78f7b1ffe5
+        benchmark_task: 1ab9726f223d3e98a62d05b91139bada8a8da8157539c9e40ea04b8940a1b0ce
+        ground_truth: 87cc486ea1e68fcf8ddf4a003694644901bebc580e850e02b65cc58d3f725e8f
+        plan: 1a40206e1504aa16299932c5d7180b67f4ad9630f9c9168fcf25b144c58480bd
       bricks: 9
       distractors: 0
-      attempts: 24
-      orders: 528
+      attempts: 1
+      orders: 196
       certificate:
         status: certified
         press_model: supported
@@ -7003,13 +7003,13 @@ runs:
       ground_truth: ground_truth/tier4/task_030.yaml
       plan: plans/tier4/task_030.plan.yaml
       sha256:
-        benchmark_task: f098c98d907946348e8c5a2166ca5d9d08e9cf00de2b272ae79bd2117b5eee15
-        ground_truth: c8f82aa3e7214a0c8f86ff5a86b11696dede2be7cd63db67380ff52aca1d01d8
-        plan: 269e33da0188ce1b06c2e0237a2cdab99546683f6c6fe7abc1f40e9488a11b81
+        benchmark_task: 5e21b09bbc0413bb51ab07dffee4faec6927a715f73f269a763351ca16eddae0
+        ground_truth: da72eb56564139fc7a1c728b33f3b019102cf649f999c33a21979e7fca4d264e
+        plan: 007a2e48656853f4b510153dd3adbc11a54ac1fb0d0e5181f34c50d45debac2e
       bricks: 6
       distractors: 0
-      attempts: 2
-      orders: 15
+      attempts: 1
+      orders: 10
       certificate:
         status: certified
         press_model: supported
@@ -7024,18 +7024,18 @@ runs:
       ground_truth: ground_truth/tier4/task_031.yaml
       plan: plans/tier4/task_031.plan.yaml
       sha256:
-        benchmark_task: ca387050bcfd75d63f2fdbb2f2e65d90a5089f85f020f089939c1a5b30af95f2
-        ground_truth: 159c36ad5547137b2b9eda17323b82bf00294d2fdbf614d7508713d968630507
-        plan: 0d40d7c2fe5e5032c3e0e586ba10b05cb4578eec4a4d59979c21c08ddeed4cde
+        benchmark_task: 879316678f621fd67f37c77dc0ff8bd512c9f94ee748b58fad2d458c7fe4c14f
+        ground_truth: 1172ac51f8745f48e6f1385a9b8a190ca27dd1c2bc8e036584ba6d37187b1335
+        plan: 7d9e360bd3a2efc2f612a6918876e519711e4c25ef0c7cc2b8c9825611586fed
       bricks: 11
       distractors: 0
-      attempts: 36
-      orders: 2188
+      attempts: 1
+      orders: 2375
       certificate:
         status: certified
         press_model: supported
         steps: 11
-        states_explored: 11
+        states_explored: 12
     - index: 32
       seed:
       - 2026
@@ -7045,18 +7045,18 @@ runs:
       ground_truth: ground_truth/tier4/task_032.yaml
       plan: plans/tier4/task_032.plan.yaml
       sha256:
-        benchmark_task: 51a243806d322ab9f79f60b8b769c70f31d77e07bf149dbef8f858ae3d14460a
-        ground_truth: ac4a6dd983de64351a7af617d4728dd12e58c9f40834c20ca577a62546bc1902
-        plan: ec07dd1c37db9c5aae958e65bd8f6f7cce9cc5e059e959b8d8ac6ff6c12f6687
+        benchmark_task: 9e42e74375eb4be58a34dfd0630c02eeab98c3372b01d19b14a715202f8209ba
+        ground_truth: f9ba832a65ef7a52d54e140eaffa85817366f4a78521c075250bbb695789a973
+        plan: 979a5375400908095de0b3da4cbdbbf36d8f6123cac9f084f03a095a5dd9b711
       bricks: 8
       distractors: 0
-      attempts: 7
-      orders: 126
+      attempts: 2
+      orders: 289
       certificate:
         status: certified
         press_model: supported
         steps: 8
-        states_explored: 8
+        states_explored: 9
     - index: 33
       seed:
       - 2026
@@ -7066,18 +7066,18 @@ runs:
       ground_truth: ground_truth/tier4/task_033.yaml
       plan: plans/tier4/task_033.plan.yaml
       sha256:
-        benchmark_task: a8b52535ce81e7b8f88a5f7dcbcf94c83a3e77783ec80f57b7323cf25dee4c2a
-        ground_truth: ad13eeb39d634766fb9c8e33dca43f62d8e47b1b27c610dde33f09a2aeb75c01
-        plan: 3dd0a066d112c4a3027ffb72c0bce115db6b9bfc37f97c080e003ba3bf18a6c0
+        benchmark_task: cee0f1bef7e4ab5a185d614cca057cd63357dc00d4a662e56ba6baf562b61695
+        ground_truth: a9bc4597d9edc437f2f6e55701e4487ab126e62597d1b47d33bf7baab0ba212b
+        plan: e98641184b2971b0bf73709536f46f811bba607bd4fcc0017e27118a3a433009
       bricks: 11
       distractors: 0
-      attempts: 3
-      orders: 610
+      attempts: 1
+      orders: 887
       certificate:
         status: certified
         press_model: supported
         steps: 11
-        states_explored: 11
+        states_explored: 12
     - index: 34
       seed:
       - 2026
@@ -7087,13 +7087,13 @@ runs:
       ground_truth: ground_truth/tier4/task_034.yaml
       plan: plans/tier4/task_034.plan.yaml
       sha256:
-        benchmark_task: a0f9fa18fb1c74feceb5fb7d535c04a4eb7baaf25bbc61544b7acd5ea35c6ba4
-        ground_truth: 561bb13f63479a7e9f94d0f6e389ae4f65a6260c8d7a0f93b325cf8db893bd52
-        plan: f8d3bd98131f4c9fe70f6a62f1d81c12ed3c2744e43d6bde29c007ff9bb4715c
+        benchmark_task: 8f6719c9f4a32616fd21fd85edc52bc44d477337d898f5d5d4ff3b459b8e0b4f
+        ground_truth: 7ef25a97223cf611543716c67e6756d2814cd9cda2bf38479fb413f7a703bade
+        plan: 4b834787874ed446579d01ad2b02811b2ffbf365e51ae979e9f4994dd72e613a
       bricks: 11
       distractors: 0
       attempts: 1
-      orders: 4741
+      orders: 5170
       certificate:
         status: certified
         press_model: supported
@@ -7108,13 +7108,13 @@ runs:
       ground_truth: ground_truth/tier4/task_035.yaml
       plan: plans/tier4/task_035.plan.yaml
       sha256:
-        benchmark_task: a58b4186829db080f403d393b61619c13797127906f65adbe48fcaa37c038ff0
-        ground_truth: 16ac6e7912645e877f1dab6d1a80f8618aea9780cffe7cf0c9194d6d1a7556b2
-        plan: 716bb68128f9e653b7a88256fc23a0cf41d84973ce54ecfaba7d9e82fcfaee5f
+        benchmark_task: 8fcc0897df170ca1e464c9b64a5c03aa7296805ecd734eea76f5efd298f11d33
+        ground_truth: f825e9ddbe4f3783be7e2e21a6f2f96157eddf8692f498a6ee8d0266e6890087
+        plan: 91c98b1a1106e8c7f51ef98b7bf12bef95574c976d2a9dc9f70d3da74acee49d
       bricks: 9
       distractors: 0
-      attempts: 2
-      orders: 1667
+      attempts: 1
+      orders: 496
       certificate:
         status: certified
         press_model: supported
@@ -7129,13 +7129,13 @@ runs:
       ground_truth: ground_truth/tier4/task_036.yaml
       plan: plans/tier4/task_036.plan.yaml
       sha256:
-        benchmark_task: 9cfa39acc3f345f5a35f0bfb1e28d6f68b060b1a9ccab22cfe3fb0150ef01d31
-        ground_truth: 363ca709c54eb6ba0923d1635f04d15eeadbe956eaf74dbd9ed235387eb82caf
-        plan: 1e1ad2eecaa600554fc024b92253966cdaf829e81fbd64f06c63bebfbf0966db
+        benchmark_task: 353e423028de7179125f9bf2788c2ffdde46e51dced56610e2453dba6ce586b5
+        ground_truth: b6f225ff1566b3fbc94a383a6bd1738cd83e5202fa23f05af52529e4103dcb5b
+        plan: 55980543009d60962d277ac8f96e176522413af8746743bb7cb6dac19a50b28e
       bricks: 9
       distractors: 0
-      attempts: 23
-      orders: 112
+      attempts: 1
+      orders: 447
       certificate:
         status: certified
         press_model: supported
@@ -7150,9 +7150,9 @@ runs:
       ground_truth: ground_truth/tier4/task_037.yaml
       plan: plans/tier4/task_037.plan.yaml
       sha256:
-        benchmark_task: 2fcf84080bd12cea9502ebc200891cdf2b0a2ad98bb686677a0ea836d4a9ae61
-        ground_truth: df7576f4638595d177b41c97d8e57af4668635a5a38c8023ed8316538f0ad3c3
-        plan: 1a457f739e81f5cb9638f923764bc0c49921df085d6c757085b690d8cc966fd3
+        benchmark_task: aaeaa8db17c702c5181ba0d0485c403291077a4f4b114dfe0e9cce5b6ec6f90b
+        ground_truth: d1292a9db0c92e3cbb652feb749a8707f048f6b3ce31b43b6533f1ad8ca2c58d
+        plan: 41f7ea80aa3933697a4ded13e573fd55c5142ee1de55fa7faf466a69b1323489
       bricks: 9
       distractors: 0
       attempts: 1
@@ -7171,13 +7171,13 @@ runs:
       ground_truth: ground_truth/tier4/task_038.yaml
       plan: plans/tier4/task_038.plan.yaml
       sha256:
-        benchmark_task: 86dd189be038d68fc1f509c78d3ba67a59c486d8edd0e47767f81ed9cf1a6211
-        ground_truth: caecc01f997ff698844cd89c782e05199f5f319b6b776906099f75ef55c1461c
-        plan: 2eb5364ec4fb8ebe4cc24af436cb527fb125e3089a1d92d9a98581b72f1c1413
+        benchmark_task: b7f6d11c1a9f9660972d7e935d52aeaee7e979f1225a3d90263f1c471a6c347a
+        ground_truth: 042ae38710e860e4b0d2db656fc4483421fa0fe0d4894b4a6d086597daeec8a5
+        plan: 30cc12fae3b82d9c938b1096422f9569b270ed67f93dd03f8693c2c7cd5be2a7
       bricks: 6
       distractors: 0
-      attempts: 3
-      orders: 23
+      attempts: 2
+      orders: 21
       certificate:
         status: certified
         press_model: supported
@@ -7192,13 +7192,13 @@ runs:
       ground_truth: ground_truth/tier4/task_039.yaml
       plan: plans/tier4/task_039.plan.yaml
       sha256:
-        benchmark_task: 0a0622ed29b93bbeea90af22b714e109e5d81e3ed0ac677766ed448089595d0c
-        ground_truth: e121b07f47f8dc91d4312b613e3215aa9775c68269874c8161e183fe748055ef
-        plan: d12fce4875bf25224acafddece9bf7199358b747e22d4d4c172b76cc1aedb752
+        benchmark_task: 4c22b5c5e7ef2289c5b4ec5b76c2ba8b250675f3c01931d8c7af6640c821b190
+        ground_truth: 472e2b33305893f7c232ac4fbaee6d89c06d1a7b0a915b8ec4d5c18b9f6a3a9a
+        plan: cc11f89ec99f2de7d75eafae1e50e60ed5a0766651fd59d946dc4707f9cde349
       bricks: 7
       distractors: 0
       attempts: 1
-      orders: 67
+      orders: 23
       certificate:
         status: certified
         press_model: supported
@@ -7213,13 +7213,13 @@ runs:
       ground_truth: ground_truth/tier4/task_040.yaml
       plan: plans/tier4/task_040.plan.yaml
       sha256:
-        benchmark_task: 6742b142e140dff843f65dcf559d734849c1edae907f03923ef96ffc06286736
-        ground_truth: 073ef2ef637dc3220fd8748fcc3f23918f08209e55a5cbe8f1dda7cd6af38dbd
-        plan: b0599aa8d46c8d3673f7ee0b835447ce859f3a3cd7db5936cd06852743f48c5b
+        benchmark_task: 1b71478851707ab05ac60de3523e24ab786fce0b9b4f37f762a46ff4bbbdc646
+        ground_truth: c430557004562b44e18fdcf176a1fafdcb8f10e478c9ab39feabca842113bac4
+        plan: e5c4c58efacf35e0e90877acb0cc3ce89daf84a3d7cb312686130c006e422693
       bricks: 6
       distractors: 0
-      attempts: 3
-      orders: 6
+      attempts: 1
+      orders: 18
       certificate:
         status: certified
         press_model: supported
@@ -7234,13 +7234,13 @@ runs:
       ground_truth: ground_truth/tier4/task_041.yaml
       plan: plans/tier4/task_041.plan.yaml
       sha256:
-        benchmark_task: d61ff42c586ccac8b4f896581482877912dfe6ec778f18041d3f10c8ea873c23
-        ground_truth: a5941e7dcb4399e7588972d4d52cc63b255c50bdc4f1fece8a2dda28acbf2be7
-        plan: c0d080f24438b0531d8d628b2612a8ac36c974655624c0fea67eeac0d18bf60f
+        benchmark_task: 7854f7159ac395fa79e518f5a2dd27f39c5ff082aefbb13e4f644e1c81f6fe0d
+        ground_truth: 21e3834067feb1616015395a1c5a2571d9adfd9418ceaa12f38d3d3540a09c13
+        plan: 0b9787f8368fa0b74e5081af9fb3d20a2c0d6450f6da8a41d0692c6f56eb1901
       bricks: 10
       distractors: 0
-      attempts: 5
-      orders: 1377
+      attempts: 1
+      orders: 1041
       certificate:
         status: certified
         press_model: supported
@@ -7255,13 +7255,13 @@ runs:
       ground_truth: ground_truth/tier4/task_042.yaml
       plan: plans/tier4/task_042.plan.yaml
       sha256:
-        benchmark_task: 8349482a09b8032d4d50a4eb837ddd3e643b77d8f8f1e39ecd46cc08a9267851
-        ground_truth: 7c777f544b23961210def5fd2ed50992a9035fd7987318070bb650bd9fcae711
-        plan: 42be86d8a3d21d169af83b699806e64d7405d182338098e0ecbfbbf75d0d4e93
+        benchmark_task: f455cfe95a6c14106baf554540a2c5602b506671649154d069f9c159d68c3797
+        ground_truth: b80b19ba5f45c8171bfac66602b14871d69041b97cdc8d7372a808145d43ae35
+        plan: 838d8cbec892b4a9ecb35073f3e84c02abc01128cfccafd11229acab61e558f4
       bricks: 9
       distractors: 0
-      attempts: 4
-      orders: 149
+      attempts: 1
+      orders: 129
       certificate:
         status: certified
         press_model: supported
@@ -7276,13 +7276,13 @@ runs:
       ground_truth: ground_truth/tier4/task_043.yaml
       plan: plans/tier4/task_043.plan.yaml
       sha256:
-        benchmark_task: a430a8519f8489bba338cc717a83062cc3caf445caa545e423ac953bde300088
-        ground_truth: ec0d4533f3047aaf96a616e1f2a6a0d8ede183f36bdc1fb2058c5d110222279e
-        plan: a50135eb341efe59ba7994914116aee8307992e4609247920db284f44e836283
+        benchmark_task: 3967b10499b0aadc1a7a1efb3a0a983b46e8c4f12a73547523d9dbbe6a3f7b74
+        ground_truth: 03d31e7d147b6fc63acf9744c1dd634e0717d7689325bbb2965f441ab0df8b6e
+        plan: 72453dfd0df90e521951eb0f2ecd692b0cade31b15832b0650530d51afce59e2
       bricks: 7
       distractors: 0
-      attempts: 2
-      orders: 50
+      attempts: 1
+      orders: 66
       certificate:
         status: certified
         press_model: supported
@@ -7297,18 +7297,18 @@ runs:
       ground_truth: ground_truth/tier4/task_044.yaml
       plan: plans/tier4/task_044.plan.yaml
       sha256:
-        benchmark_task: a90b48bfeeb6e25896fc51cb1a1fc5761eb48525217cd923cd66cf57a5f1c308
-        ground_truth: 4eb8255643b5bf0c76c72c54192bcd7ea0fe5e19346f1353ebfa30c887c91217
-        plan: 1686046cf02c8bd4dfcaf5ef90d800308b6fa9529dcb33c9bb5cd38449acafca
-      bricks: 6
+        benchmark_task: 7f929ad383ed3f45991a1a19bfb8b122b36e9b77fda944eb8acd7e365ee66206
+        ground_truth: 1406aa750ac676a111dadb4f09511f2b073ee91df6f280a7506665f2ba90f478
+        plan: 6a566e9f46e5c409f55fc102528983a2a2176f992775b8f2532884a6fcb64b81
+      bricks: 11
       distractors: 0
-      attempts: 40
-      orders: 10
+      attempts: 6
+      orders: 194
       certificate:
         status: certified
         press_model: supported
-        steps: 6
-        states_explored: 6
+        steps: 11
+        states_explored: 11
     - index: 45
       seed:
       - 2026
@@ -7318,13 +7318,13 @@ runs:
       ground_truth: ground_truth/tier4/task_045.yaml
       plan: plans/tier4/task_045.plan.yaml
       sha256:
-        benchmark_task: 3306e4a4bd8be920f2553e65467c91b7d870ee1bd011ab4e38aad82b80b2bc79
-        ground_truth: b9fcf9cc25a682d27a49ca36fe2a5d70bd0545496ef4f27677594fde6dc144d6
-        plan: 733639ed5e7067030ac5ec4b34c70c76f17e8623c25d543cc781476f3ad070e1
+        benchmark_task: 015545d9abb4d2ec6824392682727b3fb64d8d634ac81fc35dc7b43d9ca0e81b
+        ground_truth: 77bb185a182912c0c38534c8e38dfe95fa7a36884e62af7328bbd854444a3cc0
+        plan: 34f522564583a029977a0a5f375f2b1a08f2fa6e7a50504f9afa422bc4145530
       bricks: 11
       distractors: 0
-      attempts: 1
-      orders: 1320
+      attempts: 2
+      orders: 840
       certificate:
         status: certified
         press_model: supported
@@ -7339,18 +7339,18 @@ runs:
       ground_truth: ground_truth/tier4/task_046.yaml
       plan: plans/tier4/task_046.plan.yaml
       sha256:
-        benchmark_task: 04f3afb239f6ce6bab9bd6e5cd4354cbf56611332ab8b3bbe9dfd985f56d45e2
-        ground_truth: b85d49f38b5132099c74d2c6c8f25f7a6dc14982b8ee39b4b4f8c6fecc8e4c8e
-        plan: bbf3ae521c5d935cb267f4c1605228513fbe1f4ba90ae8718b05705805ffbe34
+        benchmark_task: 1908c355be168d2864c82cf701000320d13cecb6f8bb3b1fae7c4eaf8f9c832c
+        ground_truth: b02c7d6ad9a8bfaef2e65394638229d222a616a59321d8a14f30899dee3ff473
+        plan: d540a8aa19ec2b3d5aa7d7dc6c650322045f9e5a7e7e0d85fa7fb3d35b50e82c
       bricks: 12
       distractors: 0
-      attempts: 15
-      orders: 1040
+      attempts: 1
+      orders: 66888
       certificate:
         status: certified
         press_model: supported
         steps: 12
-        states_explored: 12
+        states_explored: 13
     - index: 47
       seed:
       - 2026
@@ -7360,17 +7360,17 @@ runs:
       ground_truth: ground_truth/tier4/task_047.yaml
       plan: plans/tier4/task_047.plan.yaml
       sha256:
-        benchmark_task: b1cc3e077e38efb4db7bdc3df7a426a7fb01a59666aac590ef6e3776056aeebe
-        ground_truth: bcfb365d89b1b7ece673aad109dbc20ff1284cd12defe3fe25bc11c279947ac5
-        plan: a2b1ef312740a5e3a5fd09c4833f6d5c74c9541d512123c855e1162346df3d55
-      bricks: 12
+        benchmark_task: 5d43c2ba8a900850352095bb76c4ff81aa7cd0e574560da23ec3be226098d397
+        ground_truth: 715414cbfe2d95681c3c3c783aa7f13887bec46afa5c412083ca04578aa873da
+        plan: b95f1faa003c60d93506d1fe1ba946b7f72dc6ec0f21e8ef36ec23ffdb8945f6
+      bricks: 11
       distractors: 0
-      attempts: 45
-      orders: 4784
+      attempts: 40
+      orders: 5640
       certificate:
         status: certified
         press_model: supported
-        steps: 12
+        steps: 11
         states_explored: 12
     - index: 48
       seed:
@@ -7381,13 +7381,13 @@ runs:
       ground_truth: ground_truth/tier4/task_048.yaml
       plan: plans/tier4/task_048.plan.yaml
       sha256:
-        benchmark_task: 619567bb40ac6405e015b09543d7bd7f887a4a2717b861c907e20e4dd3cc1592
-        ground_truth: 1fe9a4e858c1051653c31f8897137bb89fc5b2dacf7744f22f3626a78331fbe1
-        plan: 7d0968db301d479abb8e04516e0be2df0483e565956c9d685de0df9e6170e3e0
+        benchmark_task: f40b1d56a645acee9486a5d46215569123349358f2587a2b9b36c94d136e73c3
+        ground_truth: 7f3f922efb3405c5205a85416d7109e289e291f1ddd4f056ccc6aebb6f62884a
+        plan: 9cb14c096ebac431130ab2420d059069cf3787de9360f2370cc4752badeac7a5
       bricks: 12
       distractors: 0
-      attempts: 9
-      orders: 819
+      attempts: 5
+      orders: 26432
       certificate:
         status: certified
         press_model: supported
@@ -7402,18 +7402,18 @@ runs:
       ground_truth: ground_truth/tier4/task_049.yaml
       plan: plans/tier4/task_049.plan.yaml
       sha256:
-        benchmark_task: 93658aa6c18573899bf0a16bb10457d9ecb2744fabd897523e53ff89fe13e247
-        ground_truth: c5d3bfdee3303876b39197db9b2a49a535c3dce269a125e00c6182289a2ae2d7
-        plan: 4d3848f9b23955e2be56a42c987f39f3a4a5d22453ff8c350ef27225abaf596a
+        benchmark_task: 3fc58bf6efe36e8469d79c44c8f16367d42bd15db6888fe8e01d02b9080c5da4
+        ground_truth: 2445ab357937d91ab3afa43b2666e7e611d8cc0f7ccf6432d336a2f3c8bbb976
+        plan: 322c63467014d64e90fab5ce2f1b24e4a79f43d72cc84038b57693d34305ec74
       bricks: 11
       distractors: 0
-      attempts: 7
-      orders: 11453
+      attempts: 8
+      orders: 8625
       certificate:
         status: certified
         press_model: supported
         steps: 11
-        states_explored: 11
+        states_explored: 12
     - index: 50
       seed:
       - 2026
@@ -7423,13 +7423,13 @@ runs:
       ground_truth: ground_truth/tier4/task_050.yaml
       plan: plans/tier4/task_050.plan.yaml
       sha256:
-        benchmark_task: 32207b6bb0a3ca8612a2022800a2e5d117c39185242eed176cf38e9966a288e9
-        ground_truth: 388d7378638d7564482c4da09f6c32ef2706e41af51b71304c71671b71b2fa78
-        plan: f5399d88d17e3f2536fc6c79ce718bda1193d5b1d1798cbb1b97111c861c7bda
+        benchmark_task: ceaaf7123bcb0bff775be9670e92604d132a8cd6cd4c52feda1ccbe9ecd9c1b2
+        ground_truth: e907d962a2a0eea846c80f71940d27ac46ba9e1e8272fea9126a2a28f8aec52e
+        plan: d07a6ee84d866973b9baf24f5af3ed27ef44698a3330accc3a51b93f2b86a564
       bricks: 6
       distractors: 0
-      attempts: 2
-      orders: 20
+      attempts: 1
+      orders: 12
       certificate:
         status: certified
         press_model: supported
@@ -7444,13 +7444,13 @@ runs:
       ground_truth: ground_truth/tier4/task_051.yaml
       plan: plans/tier4/task_051.plan.yaml
       sha256:
-        benchmark_task: 95074c81d0f673980ff5d039b40b26a5916c0b2d5d1ca51680c8774fd77e5d5f
-        ground_truth: 848badef65c4eb5ef8bfea5d77d9a450c05b37dfe4cc23e0691cbf597a036fd6
-        plan: 273a1ad4867fc6b85586e1101c03d8143c71dbb8968ab051185f0c2407b63414
+        benchmark_task: 6b3ffde53f25cba70919d3b4fcf9ec1a34b42d1e8f7f113c10b16945279822ae
+        ground_truth: 2c3e1787e5e639ba9e22e52323afffcdbf3759fbfba311cfe8f449a704031b45
+        plan: 835d42d8a92fad53dbe23103b413a302dbe75b762f97b4c153baaac3838ea00e
       bricks: 7
       distractors: 0
       attempts: 1
-      orders: 12
+      orders: 10
       certificate:
         status: certified
         press_model: supported
@@ -7465,13 +7465,13 @@ runs:
       ground_truth: ground_truth/tier4/task_052.yaml
       plan: plans/tier4/task_052.plan.yaml
       sha256:
-        benchmark_task: 7735fe9f5f37060896ee002012cb486232ae94c5355f2302b4f2869de4a4c72f
-        ground_truth: c90aaaea7491ab9051b6f0d27529af45af0d17282b7874de51861314a6a06031
-        plan: b82b72e5ccd8d03dd14ea0f977cfa9c71ff9a5a2aebafac2bef30555e29dd228
+        benchmark_task: 881a6ca7a550f8c610ca9b2cdc143dc13e893d6ae5199bc70835f370c52449b4
+        ground_truth: cb473693757f103ddf529a2d9afa389c7a39c1985f284ab22cb32db234c6e15a
+        plan: 19e911670132fdae0bab5585ad080630c5629a37059d0d973365162e9d16b464
       bricks: 6
       distractors: 0
       attempts: 40
-      orders: 21
+      orders: 10
       certificate:
         status: certified
         press_model: supported
@@ -7486,13 +7486,13 @@ runs:
       ground_truth: ground_truth/tier4/task_053.yaml
       plan: plans/tier4/task_053.plan.yaml
       sha256:
-        benchmark_task: d443223ba49885befe24d20b09abd1a5b52638c904e8e6e55d186597f427ab67
-        ground_truth: 1a8da674fac5b93edc242ee348dfcd0370840c86b8f33f0111c7888a63c5d579
-        plan: c42db45784c67eeddfc670ae7205c34a4063c2e926542130177807f27eb725fd
+        benchmark_task: d2d882c3cd9657f288d2147883a236f3cf136f6adfe211e65d7aab09cb1052b9
+        ground_truth: 7cdbec26c100a70898f81087dff2cf5739282abecf582f079d22bafc63fac2ff
+        plan: db878c667479f229ce91e1e567160dff27bdc4e311ee8e3cf2f1c23300a1c642
       bricks: 6
       distractors: 0
       attempts: 1
-      orders: 15
+      orders: 24
       certificate:
         status: certified
         press_model: supported
@@ -7507,13 +7507,13 @@ runs:
       ground_truth: ground_truth/tier4/task_054.yaml
       plan: plans/tier4/task_054.plan.yaml
       sha256:
-        benchmark_task: 275c1357c293026c4a7ffd3602ea36fcac4e4c5b28b85e1f1e5fd6cec38cd23e
-        ground_truth: e25674b19594326741a48861c7d117f5bebff6da8d857132cb81e9d11bb0f4e1
-        plan: 004b3c38beec260e7233d641c3941067304b5fc4feb7ca6623c2972860e9674d
+        benchmark_task: ef753a62df84c6dcae8fa5ff04668c50e16f0fe3f7a1dfa4f57b1cd374c08f6c
+        ground_truth: 54d88e9cdd7808ce41d0d55f123cd306e4378530a199cd4ebe564b5e000558c7
+        plan: a09813e57a08474cefed6132593cc0716b394afce4ac76d2558e48b5f1350e81
       bricks: 11
       distractors: 0
-      attempts: 4
-      orders: 1294
+      attempts: 1
+      orders: 14150
       certificate:
         status: certified
         press_model: supported
@@ -7528,13 +7528,13 @@ runs:
       ground_truth: ground_truth/tier4/task_055.yaml
       plan: plans/tier4/task_055.plan.yaml
       sha256:
-        benchmark_task: 1243b85aff91cd1b1bd9ae0145f199f03da9c7b1b3e1205d7e7e5930240ef7da
-        ground_truth: a98fe838ddefd207103715adf8aa14de0a7db9b05c092daaed389f80ca1a9c59
-        plan: 6a2844aad15f0d21bbadcfe84a5fe75d4cc57e45b334954546ea8d9057898724
+        benchmark_task: 5d8dff12024d75ecde20e86773468346f8650159980f61190a43a2ad3f219460
+        ground_truth: 97d1a7952a63221dae433763e0bccaeaea725f12fe6c5c2598f362ac4fabfb47
+        plan: 280a2bb80ed1c6623e1d9a1417a7fb3ac4be2c147d37514128cb96e460c6da90
       bricks: 6
       distractors: 0
       attempts: 1
-      orders: 30
+      orders: 11
       certificate:
         status: certified
         press_model: supported
@@ -7549,18 +7549,18 @@ runs:
       ground_truth: ground_truth/tier4/task_056.yaml
       plan: plans/tier4/task_056.plan.yaml
       sha256:
-        benchmark_task: d29c8bf982f33ebc3cd697583e59e9d57474e728ed0799ca5a361c03776d177d
-        ground_truth: e1a9f00bd840212f2146391ae8d3a99ca44dd00e0df1e159793fbf5a5d5da33e
-        plan: 85a5f5ac4a71358c926d44b21bf5b49f5740797cc0979a1d42d58212ec853ce0
+        benchmark_task: 0982751304e11bf5e8c32e426f7945262c3d5fad34a522ad778f4ef53625c935
+        ground_truth: 11b76de3e9ab82325ed7d2a8683972fe82a6b1a8a394ce0fc36a3d108f097037
+        plan: 941a0e39c85e84914cc0846e6f7307d17111160e3bc6043a37f34a68ba0de0ee
       bricks: 12
       distractors: 0
-      attempts: 14
-      orders: 556
+      attempts: 2
+      orders: 20428
       certificate:
         status: certified
         press_model: supported
         steps: 12
-        states_explored: 12
+        states_explored: 13
     - index: 57
       seed:
       - 2026
@@ -7570,13 +7570,13 @@ runs:
       ground_truth: ground_truth/tier4/task_057.yaml
       plan: plans/tier4/task_057.plan.yaml
       sha256:
-        benchmark_task: 4043bd16c1a4f7d5e59f03fd06dc285977c1f3be9d4912fe9d4c0685893c0639
-        ground_truth: 3eb9edefd9a88dec035b92e57d26d42930b9d13ef09e1c8f90350d31579185cc
-        plan: 05210a633aa196934489daeaa0fd4d19b356e9a4bf05785e14373e41b11ee035
+        benchmark_task: 6402dc541df24bf6ca6ce6811b914429f1998f1854ec9b589201f60c2b5df309
+        ground_truth: adb70363a2f769e7ca27eb319a7922ecad79892c18d7355be6c61a7a81962a3d
+        plan: 8baf011f7a64ab62b712b3444eae8d8db52c3c4582bf619850d35c139b686411
       bricks: 11
       distractors: 0
-      attempts: 7
-      orders: 3901
+      attempts: 1
+      orders: 876
       certificate:
         status: certified
         press_model: supported
@@ -7591,13 +7591,13 @@ runs:
       ground_truth: ground_truth/tier4/task_058.yaml
       plan: plans/tier4/task_058.plan.yaml
       sha256:
-        benchmark_task: 609205bc5af906d4c6eca751f92f922e06a8e1b2ed2d19cdc22d1782c4738c5b
-        ground_truth: 60b7e740de0394abe7e9ae14c9bd5963c58419d129ad08cb5230393f45e6acd2
-        plan: f10603f7488a0d58102731b325b302aa0fca1a9e48828e07c515a08788767e3d
+        benchmark_task: d11b7a3dbff0e453eb02a5be6d0fd238debbe9fd7d988e8b154a1fc902d7b26c
+        ground_truth: 709cdf09e2e550718e7f58a3b391227165695784360d90b6a8bea5f3fd7603fd
+        plan: 1f245ae5f00d048390ade3f161b973495ddae960a57f430ed01da5864470d8c6
       bricks: 10
       distractors: 0
-      attempts: 7
-      orders: 132
+      attempts: 1
+      orders: 248
       certificate:
         status: certified
         press_model: supported
@@ -7612,13 +7612,13 @@ runs:
       ground_truth: ground_truth/tier4/task_059.yaml
       plan: plans/tier4/task_059.plan.yaml
       sha256:
-        benchmark_task: 4e41b48084f86cb9bacb5b69ec07975990f99589b5f590e8d668e8ff9f1f390d
-        ground_truth: 7685201771d3feb4fe94e4337432123a7940ad2b0f51d244afe7e91e2bb7d7b5
-        plan: 3609b3ab0e66837e2c73afc367fa7759a4a7d93d24b9fdcabf122af33199d7a2
+        benchmark_task: f9068d6f4906f5c5e7fffc329effe5de5dfc357df32c15ea006ffd75a7dfe187
+        ground_truth: 6dfec1c7257c34e36bd79061711e294d7b3ab723e7d2c4b0b6c79ddeb2ebad26
+        plan: f6d47c715a6436c5fd4232ee8904324202934584739895b55b585443a342c36d
       bricks: 12
       distractors: 0
-      attempts: 2
-      orders: 2578
+      attempts: 6
+      orders: 1592
       certificate:
         status: certified
         press_model: supported
@@ -7633,13 +7633,13 @@ runs:
       ground_truth: ground_truth/tier4/task_060.yaml
       plan: plans/tier4/task_060.plan.yaml
       sha256:
-        benchmark_task: 5744dacbc71427f8d973fe2ae8eea825d737d87d6b733deb229b7c834b0f97b6
-        ground_truth: 48a0e799ddb0717f25f4f121e2f5b1819427628a14f994fca9bbecc6055ac605
-        plan: b5f79e95c59f92138364c231a91eeef84068fc8e24919e51544114a8d07a4b52
+        benchmark_task: 17cd432f4a67f1556b0e37bdc6ed2426416f79dd230f1cce594195ccd1244b6c
+        ground_truth: a6394c8e2d82c82be8db26315651c2f049c8aa8da71b78462f2ab147b64db043
+        plan: b013f1f21889f8eb7df9266910a451dc810b6bcdf34299b4c0540c36205a7fee
       bricks: 8
       distractors: 0
-      attempts: 4
-      orders: 258
+      attempts: 1
+      orders: 260
       certificate:
         status: certified
         press_model: supported
@@ -7654,13 +7654,13 @@ runs:
       ground_truth: ground_truth/tier4/task_061.yaml
       plan: plans/tier4/task_061.plan.yaml
       sha256:
-        benchmark_task: 00e06fa2884a4c70f484ef941ed32fc349d912e963353422009201babd96aaca
-        ground_truth: 0d16d03271ab0390a3e7216b624c085723761c0c2e6e98c7242c5c330555dad3
-        plan: 92098df9ab966ed3b2e3d1c0d61ce76056102b60532aa84adb6bee49cabf9368
+        benchmark_task: 74f3a2cb4614c6553f0dd50be7ed3e007fa49356cb9171426bc5788e33966b7e
+        ground_truth: 3101430a2c70883eb0e5d3ed616975787fa8af296d7e70eab4abe24dc137377a
+        plan: dfc04583f57bf4f5fc5c20582c18b5918cb4d7fe79780556db1aa3c5e2b3d61f
       bricks: 12
       distractors: 0
       attempts: 1
-      orders: 3576
+      orders: 1888
       certificate:
         status: certified
         press_model: supported
@@ -7675,13 +7675,13 @@ runs:
       ground_truth: ground_truth/tier4/task_062.yaml
       plan: plans/tier4/task_062.plan.yaml
       sha256:
-        benchmark_task: ba5c9b7708d05272218bb2134f3507e8f3b083729388dbb6f53211a51bbd4207
-        ground_truth: 49800b5ffc3c6c94aa2dedc9b4f457fee6935c14a14c0dedfe0fa9b6b5891439
-        plan: a715abd3f75d63ab718c19785b89c33cff54126f160affa47b41b3baf2472b14
+        benchmark_task: b7fbd846963cd64099a4ba6bc259c1e9b5a0f1a944b56da266af7091fd0d3b72
+        ground_truth: c60f2215f10d95d31aeddbdd7126db1338ee6f6f4880231291f83ebb718f8531
+        plan: 6181a97c460a1da0a6d6e44e9b9da2344e3256edc2d65475534653a217ddf697
       bricks: 11
       distractors: 0
-      attempts: 5
-      orders: 177
+      attempts: 1
+      orders: 672
       certificate:
         status: certified
         press_model: supported
@@ -7696,12 +7696,12 @@ runs:
       ground_truth: ground_truth/tier4/task_063.yaml
       plan: plans/tier4/task_063.plan.yaml
       sha256:
-        benchmark_task: a61a8f4188379e9cfb6cf233cd831675a3c965861a496ce888592fd15ccf4d7d
-        ground_truth: 20d88afb2cea65fcc1abd874555d4991644814e4ec0a235a589a3d90ddb24109
-        plan: fd1bd00af8f7f01514652f343a6d2fe5c481b91488581607dbe46e41bf2b526a
+        benchmark_task: 5800a168416036598e4788529f56bfd17c8e5e721015357e6fbf703dd809814f
+        ground_truth: f22753d21f72bbfce2f09a54ae6f3baf32146be38036a1278930ee449baf5add
+        plan: 7bd2d71455aeed994fdcb2335f15dcd2c8327b119d065fbc610fe7838fa1f96b
       bricks: 6
       distractors: 0
-      attempts: 5
+      attempts: 1
       orders: 16
       certificate:
         status: certified
@@ -7717,13 +7717,13 @@ runs:
       ground_truth: ground_truth/tier4/task_064.yaml
       plan: plans/tier4/task_064.plan.yaml
       sha256:
-        benchmark_task: 3b1452a4df15a9c6460273ee4b02589fbfa4850c0de90aeda5024b2233780276
-        ground_truth: edad389a0aa37a04299479df63b4e115536ef12e395686b12ad25a4c52040c09
-        plan: 7f1c75c5ec6fcd4e0bd09fa5ba841ba1b7c113ed2a17a7b8c0c351f37ecbc7fd
+        benchmark_task: 86eae64a717f5908865586889559f11a68fa5198ee576e92c1139762b7997b2c
+        ground_truth: bd22cb15da46989cf819482717c2c13d08d96a44b9f3c508ddc0c814e0f3074c
+        plan: 76e807a4e1ba9f139df95ce10c27a33fda7765b43b70260e7dfdc09613bf4bc1
       bricks: 9
       distractors: 0
       attempts: 1
-      orders: 275
+      orders: 497
       certificate:
         status: certified
         press_model: supported
@@ -7738,13 +7738,13 @@ runs:
       ground_truth: ground_truth/tier4/task_065.yaml
       plan: plans/tier4/task_065.plan.yaml
       sha256:
-        benchmark_task: fed47ad7420f1befe3e266758ce006ed75bd71796abb66919e2e9d50a31c3b8f
-        ground_truth: f2b73ef04e74a88ec66d44996405125428fad369bad57723835ad8e046773313
-        plan: 652143eb7d6241efd1071e35be35cdcc18b2ca241563ba747039f3c1b47964d5
+        benchmark_task: 29f4a3cd35c85b9cb06a9521deb4d8715918c751d7b5ffaf0037957f88db2ce6
+        ground_truth: 2c8dfd80db1eb9c67f30fc7fe1b5f21087eecc2d7e11a7e0c818517c207e494b
+        plan: d38360c9169ecb89a28a27e8bcac2269029141a2e12110883b5de9cf5af33b3d
       bricks: 12
       distractors: 0
-      attempts: 3
-      orders: 7130
+      attempts: 6
+      orders: 10626
       certificate:
         status: certified
         press_model: supported
@@ -7759,13 +7759,13 @@ runs:
       ground_truth: ground_truth/tier4/task_066.yaml
       plan: plans/tier4/task_066.plan.yaml
       sha256:
-        benchmark_task: 5e25941ffd8bb00caf3b66e9e800f8f448ffa8460fd6650e9836a46720adbace
-        ground_truth: 59208a20638b9594c6bd7fbbc2e40a5197623dee1709f79cdbad0dbaa0d22663
-        plan: 7f832363436fc559486f4df4bcf0f30a7ea68cd91d07c5826a336e52f3a31dd3
+        benchmark_task: 90d8fc3504c3d55c46b05c223f0d8355a6c8351b83711212943a978813b9ced3
+        ground_truth: 68365afc81acee978fd7d5562a21f9e8270eed8ca713383509a9305a65a4aed5
+        plan: 802b3e28dc30bb7ae41c58796af02d7672182fca4081efcc95e6393816441d4e
       bricks: 6
       distractors: 0
       attempts: 1
-      orders: 19
+      orders: 5
       certificate:
         status: certified
         press_model: supported
@@ -7780,18 +7780,18 @@ runs:
       ground_truth: ground_truth/tier4/task_067.yaml
       plan: plans/tier4/task_067.plan.yaml
       sha256:
-        benchmark_task: 782b57303044bc871266de115ca7c6b19fd07cd96d857abe79c6a6f67fe90bdf
-        ground_truth: 09a845b74fbc4b9a6c22ed8b2c1c0a0625e341ff489a9a24ec8569082f39cb08
-        plan: 12afce264093a364dfadc7a95286bb9350d094e1f5c686f2a42b45a1b2b4d40b
+        benchmark_task: 4de1490f1866d02799e22522e763e13a948e101d8e18919e2659e56c82598f23
+        ground_truth: b4cfb19a07d76de71ccaa6b08ea1d8e79410a7a702d6f44bcf2128c3fa3c2eef
+        plan: ef543ecc121168db6fc4faf0bfb0ce2b6ec5dfded0e2863570893ce379ec2dd0
       bricks: 10
       distractors: 0
-      attempts: 3
-      orders: 114
+      attempts: 1
+      orders: 96
       certificate:
         status: certified
         press_model: supported
         steps: 10
-        states_explored: 11
+        states_explored: 10
     - index: 68
       seed:
       - 2026
@@ -7801,18 +7801,18 @@ runs:
       ground_truth: ground_truth/tier4/task_068.yaml
       plan: plans/tier4/task_068.plan.yaml
       sha256:
-        benchmark_task: b01688a469b4dc677dda9452f906a866b7fc4632a87913eff5efb4ee9c212e9b
-        ground_truth: 9340423b27a00198c10044c4b9c4ecdf76a781944a9fb26fa9c654309f648440
-        plan: 1e3578f71b2690482e6bba43a170a3c5c0706cc8fa216a7f11e32381e678603a
+        benchmark_task: 2b8d22f84b90d442f371d42f8cb79fd3f6876e4c07c4ab2c4aada431e04854de
+        ground_truth: 4f9a827b0f8fd1eb1e80fec5446d1357bc5f00fb80e8bf20b621b74aea09254c
+        plan: 711822bf0fa5bbd08c76ea91ca5ed2efc6d071d590a9ab32e53aa123a43ef7ee
       bricks: 6
       distractors: 0
-      attempts: 4
-      orders: 16
+      attempts: 1
+      orders: 12
       certificate:
         status: certified
         press_model: supported
         steps: 6
-        states_explored: 7
+        states_explored: 6
     - index: 69
       seed:
       - 2026
@@ -7822,9 +7822,9 @@ runs:
       ground_truth: ground_truth/tier4/task_069.yaml
       plan: plans/tier4/task_069.plan.yaml
       sha256:
-        benchmark_task: 518306dd8c423f1729a2f046c7ec1e688e5c4beaaa03bf010de79f02d807a6b2
-        ground_truth: 2b7881ad7a1c85b08025ac4be2a681d3886aab985d53cd847578f082233ebad4
-        plan: 4afda7e5b84c1c8c34fbf6e71edb5b1c03f018793cbc6ef105b2c1f8eeaee5fd
+        benchmark_task: 69c2cf11497195e441bb6fe359075938e84f526a53d264ff95b6634ef058ae88
+        ground_truth: 3bba0fb9f2ec09fb8d8d1067871dae395f8147a7f6b54d8c712113f70eb4a454
+        plan: a7a112a8dcdfd8ab7724f2cc8412ed5b032be01eb959098cebaab50d5b5823a9
       bricks: 6
       distractors: 0
       attempts: 1
@@ -7843,9 +7843,9 @@ runs:
       ground_truth: ground_truth/tier4/task_070.yaml
       plan: plans/tier4/task_070.plan.yaml
       sha256:
-        benchmark_task: bef415fdfa3982bc5ae2f04ae535da3db7d754376435dc36eed547521fa3b467
-        ground_truth: 3824646c3d7f3064e57ccb2e128a7f5758bc52680fbd035e4a69ae9d3bcf4783
-        plan: bec4987c2658c50cf4e031e53f65712328375704d1acddd9bae5ffb165e31d30
+        benchmark_task: 7771787c28e6e312bea4c49df66a526040325c509585d6c07b72555d9d17ba17
+        ground_truth: 906cfdd2a3330bcf8b733acc0358ceb2d3465f25a5292e21b032a77a219711ac
+        plan: 56dbaf41f0664d1f49a4e627195e5ed85dd3edc3973fe0c1a66e22ef9dca3b26
       bricks: 6
       distractors: 0
       attempts: 1
@@ -7864,13 +7864,13 @@ runs:
       ground_truth: ground_truth/tier4/task_071.yaml
       plan: plans/tier4/task_071.plan.yaml
       sha256:
-        benchmark_task: a45e0bbe2b95040864783d9a1a83be7b4a1021943aca964db34476147e4c0813
-        ground_truth: 859a4a30fc1a278990069238b3f35d72a7450abca73b93d92959fff73b1eadee
-        plan: 10ee22f3aaebb07fcb3fa0f57ed122af81d0f8f314894aedfb8435438dc8cd3f
+        benchmark_task: 9dd9cadcad3584a4397484021b39dadd694d91be11abdc7343ce76d331b20d9d
+        ground_truth: 1ce8d428f36cfbccc52bf2681817031fb424c43f3c4c1794218415a3bdd1e83e
+        plan: efb4cc7529ad8906fbcca4203c69d9be63cdd439afc96d57fc4d42a7df440d09
       bricks: 6
       distractors: 0
       attempts: 1
-      orders: 28
+      orders: 16
       certificate:
         status: certified
         press_model: supported
@@ -7885,13 +7885,13 @@ runs:
       ground_truth: ground_truth/tier4/task_072.yaml
       plan: plans/tier4/task_072.plan.yaml
       sha256:
-        benchmark_task: b678170211b12ae0495e041faffeaf98153d306eefbb29c8b46f152b091ecbb3
-        ground_truth: 25eab2958ff1210872a3198b0d828d523e028f77b0e987ba937bd13679df982e
-        plan: 94154e16e559e78ce82381cee4da77f4c0ff120fb435044bc2f32c3cf7610238
+        benchmark_task: 1ed5774384edd595985ac769c2ca4db30b0fbe38a0be754e27d82b6d5a72a675
+        ground_truth: 0a03af5d9c891eef68df888a039fb2a7c82d25c4e5719256384dc9f97908f27a
+        plan: aceec0faa847c9f794f9109413ed0ebdb332542c635f89fc9bfc01789aa31c15
       bricks: 6
       distractors: 0
-      attempts: 2
-      orders: 21
+      attempts: 1
+      orders: 27
       certificate:
         status: certified
         press_model: supported
@@ -7906,13 +7906,13 @@ runs:
       ground_truth: ground_truth/tier4/task_073.yaml
       plan: plans/tier4/task_073.plan.yaml
       sha256:
-        benchmark_task: 61b0e315c84f8bf33ad8252e69d300eedfd6b74a9f6e8ef19955c06e62d2f245
-        ground_truth: c4ad39e4b39b977fe0552a8711e25bca3a9b051ac5a06b88ce5444830072ea16
-        plan: 3b89668bb282a3518ccb44b618964930d162c87ec220710f3e46e1eb83a7fdb2
+        benchmark_task: 77209ec0b3650eb4ec2079b922aa9f2c054fd2acdea13f559a92659c48290204
+        ground_truth: 82b19174ad5e2987d12bbdeb3ec702307c51ae0c9050c19b7d2a9bd7388eea85
+        plan: b0987c6ce02c473d065d79ded20d55a9b1a3483a1dfd095a028d8cd7fc3a7cec
       bricks: 6
       distractors: 0
-      attempts: 2
-      orders: 14
+      attempts: 1
+      orders: 9
       certificate:
         status: certified
         press_model: supported
@@ -7927,18 +7927,18 @@ runs:
       ground_truth: ground_truth/tier4/task_074.yaml
       plan: plans/tier4/task_074.plan.yaml
       sha256:
-        benchmark_task: d609c07fffbe183a8f9d570c03c7cdcc754635162b10005d074ca9826f26c0a8
-        ground_truth: a127b7df3f202720190a6f8c6bf00e8a4c27de1c811cd4f7991e2963dc5f2781
-        plan: 49b5b90bf14417c4376128862d5a35bd2912ed3c5ebab402a48dfe0f533af9eb
+        benchmark_task: a512902f6bbebb5bedf499cb204d65e20b64d496f75a989f96db4bf838f7516d
+        ground_truth: 16f904f0fb1d8f7cbf72304cad540568b7eafd3fabee831db75c62b4721b4d3b
+        plan: 618e5a68af039d75a420dc75af4f32e210a4e3c8b77114226754bdf0cd159f95
       bricks: 12
       distractors: 0
-      attempts: 10
-      orders: 16033
+      attempts: 2
+      orders: 42312
       certificate:
         status: certified
         press_model: supported
         steps: 12
-        states_explored: 12
+        states_explored: 13
     - index: 75
       seed:
       - 2026
@@ -7948,18 +7948,18 @@ runs:
       ground_truth: ground_truth/tier4/task_075.yaml
       plan: plans/tier4/task_075.plan.yaml
       sha256:
-        benchmark_task: 04934c9f16fe944bf387a4939e9b54df3172d144126da47a049565f76518d7ce
-        ground_truth: feeb4c2f5b80be2b7b0bf23db3fae252590b4c1b1d1b6ede0c443689006afaa0
-        plan: 98c236f70afd25c053aa52ba7a6fe87a91b2c6761a9435d87380912f959f6694
+        benchmark_task: 69ce7d873600f6e5096eb159d3d29ebfbe3f16fae56fba730425af0530a004c3
+        ground_truth: d3c68cb968ecf9087945fd1309a054d80172431c2658b02ca3de0e2e3c738252
+        plan: b395ef7ad327b1a0d579104f31a17b8cb1731ec0c39cef3a2f62a6beca9435cd
       bricks: 8
       distractors: 0
-      attempts: 24
-      orders: 32
+      attempts: 3
+      orders: 34
       certificate:
         status: certified
         press_model: supported
         steps: 8
-        states_explored: 8
+        states_explored: 9
     - index: 76
       seed:
       - 2026
@@ -7969,13 +7969,13 @@ runs:
       ground_truth: ground_truth/tier4/task_076.yaml
       plan: plans/tier4/task_076.plan.yaml
       sha256:
-        benchmark_task: a8759ca6e660867edce1000bca7d741ffc11e36074cc435ced3079adb4f77873
-        ground_truth: 553b7a341903f40c72b4adc08a8a3d42704ec9c05fd33c87d3a074a406c821f3
-        plan: 383fe6b3654b0f0d2561b1270a0a6172f9f3d356893862b378dde80006c685ff
+        benchmark_task: e17072e730d1abfedc7ec70ca8ce60ae02fc78bab4f10493c39aaffc4f56c1c9
+        ground_truth: b3c229066dc6d4a2563905739f99718162f4a05a77ba9e4db8ef09d637970519
+        plan: 0e6bafdc65325da12780f004369da7464b0f82c0dfcd5910cdb4a34a4c874735
       bricks: 6
       distractors: 0
-      attempts: 6
-      orders: 28
+      attempts: 1
+      orders: 10
       certificate:
         status: certified
         press_model: supported
@@ -7990,13 +7990,13 @@ runs:
       ground_truth: ground_truth/tier4/task_077.yaml
       plan: plans/tier4/task_077.plan.yaml
       sha256:
-        benchmark_task: 9ae2560354dbfb7f0b6304d8caab65b71c01eb51253948e202d29bd608eb3a26
-        ground_truth: 508fde1e0419528d7860ce9a32f35c145479932e1bd09a69a8f46ad43ebe24a4
-        plan: bb8514abfa7f986fd7d0900aa4769acef63bdf372f47a5c79790c28cb6c02689
+        benchmark_task: d46656e1ff649fd2f53e5c94f7e2d1010501414f643979681adbfc6b5323fb96
+        ground_truth: 40f7dc7a953acd9688f9c098b0bf37a1a473592d0ad55e6909b531a14fa86be9
+        plan: 3fc90bbf224dee44d8a9160d62326b83c8f5814760a9fc267ec6b445cbcaf9ac
       bricks: 10
       distractors: 0
       attempts: 1
-      orders: 444
+      orders: 122
       certificate:
         status: certified
         press_model: supported
@@ -8011,13 +8011,13 @@ runs:
       ground_truth: ground_truth/tier4/task_078.yaml
       plan: plans/tier4/task_078.plan.yaml
       sha256:
-        benchmark_task: fffe3ea0fc689e39e7aed95b470d3f434ed8b18266ead7dcc82cbc28900bc943
-        ground_truth: 6cd0149e93c8241031ed8c53e8925465043b283d92b4a258bcdfba25dd695ee7
-        plan: 0a30c2365b17bc22ed206f74d51ef723917540e8f5c610522deedc81f43ad242
+        benchmark_task: 830238ba4f8846e870bc6d22305f8c552e23343661240e09ffc90c6ee18c2464
+        ground_truth: f467808432f3f9eb50ccd57402c0ccc5d4deb31e5952396ca17ebcf2f8f51f90
+        plan: ebe5c73a5c26fef47fa0895555e7535384387529ca8eb47ede839ce22cd60a4c
       bricks: 6
       distractors: 0
-      attempts: 10
-      orders: 49
+      attempts: 4
+      orders: 23
       certificate:
         status: certified
         press_model: supported
@@ -8032,18 +8032,18 @@ runs:
       ground_truth: ground_truth/tier4/task_079.yaml
       plan: plans/tier4/task_079.plan.yaml
       sha256:
-        benchmark_task: 2cf1ef6b5c15fe9d870141456a8b21c87c214613a0cca44ab81713eb4d84a409
-        ground_truth: c27443eb63e1c88df98fbca9116a8f5750800e983ce441149f118cdceb6e3b2f
-        plan: a3cbf7e44aa3d56ce4019fd71aaeaaa5c611e14fd63934e1b6c0d9229e07e27a
+        benchmark_task: 7ea15b639cc3ae74cfec0f1a1b600179290a68752ecdb7f4f0504a390c056961
+        ground_truth: 9b1932ceb7702ef0fd4450ff6a7b71db18759621662ab68c3a7b45840b3517a7
+        plan: 2d83fbeef0cfc58928a6349d37acfe22d5b2220b0a719076fd2ce4781d13112c
       bricks: 12
       distractors: 0
-      attempts: 4
-      orders: 4323
+      attempts: 1
+      orders: 11444
       certificate:
         status: certified
         press_model: supported
         steps: 12
-        states_explored: 12
+        states_explored: 13
     - index: 80
       seed:
       - 2026
@@ -8053,13 +8053,13 @@ runs:
       ground_truth: ground_truth/tier4/task_080.yaml
       plan: plans/tier4/task_080.plan.yaml
       sha256:
-        benchmark_task: 5bda27c4146a5b22ff4aff70f33a03c3242aca1d009e5146e44b07541e31691c
-        ground_truth: db8ad321a418782f147500249078ba25fc25b2898d4ab35bca97345a279b347c
-        plan: 4809570df445f1b8801e2b32f5b5db73d71a231909f9b890d7699359e265872b
+        benchmark_task: 7f3a68046853511f9dc2e71480262ea4325fc3bf38d73d741f420835732211b3
+        ground_truth: 1565e166a40dcce8b23b2a8bd847013a786688680830816ad8339dfc4b26d395
+        plan: b1f8c57c477ef226acd4e4f7e0e8e5f551d3be46daa3e1cea81f745c49a9a26e
       bricks: 8
       distractors: 0
-      attempts: 7
-      orders: 46
+      attempts: 1
+      orders: 69
       certificate:
         status: certified
         press_model: supported
@@ -8074,13 +8074,13 @@ runs:
       ground_truth: ground_truth/tier4/task_081.yaml
       plan: plans/tier4/task_081.plan.yaml
       sha256:
-        benchmark_task: 6a883128ce849db18a18b077b7dee0a05a23b3796c61c1b503d633bf63b6a01c
-        ground_truth: f3e191df6702cadaecd4194afb7f159c5a9330c190a0cc2fce0fe91a67454000
-        plan: 6bb29cc26788076d2dc29b871d585fb2fc7bcd3f7fa7fe2eb8ea21360b5de7fe
+        benchmark_task: 4246dcaf24b7b41a7002e7adcada830c94f8c33778b8afc52038a1f1a1c3c779
+        ground_truth: c9a5d9f4907364a730eebc765590f629b2855a84dff0d0aeb0a931ead70fb519
+        plan: 0b53c1aad0806abf15710764894a55f7610fa5f6783d311472b895eeba44ad6d
       bricks: 8
       distractors: 0
       attempts: 2
-      orders: 18
+      orders: 45
       certificate:
         status: certified
         press_model: supported
@@ -8095,18 +8095,18 @@ runs:
       ground_truth: ground_truth/tier4/task_082.yaml
       plan: plans/tier4/task_082.plan.yaml
       sha256:
-        benchmark_task: df3cd0e0382b8e76e9b9524f7313deb30b5cdf4695b070612b5353809f0918ad
-        ground_truth: 43432ed60df72e887dad73d9cd13f54451a6f7748aa712dc4fe7c2f2603ec8da
-        plan: b7f7a4ea31a54085226839403bba9fe0e5db5016007e305170c4bc1a81949f57
+        benchmark_task: abaeca70a0c3b1d771125ae1a9255e453e288fb3d21206220da6850836527b45
+        ground_truth: 1cae0e6c6b19337df66ad57c616fcca2f2cf59b398675b703e3e2f67a310fd01
+        plan: e41f6887c58fa5badd0fc168cb7fda7a078e567a467b8916e32c37449f552926
       bricks: 9
       distractors: 0
-      attempts: 5
-      orders: 780
+      attempts: 20
+      orders: 398
       certificate:
         status: certified
         press_model: supported
         steps: 9
-        states_explored: 10
+        states_explored: 9
     - index: 83
       seed:
       - 2026
@@ -8116,13 +8116,13 @@ runs:
       ground_truth: ground_truth/tier4/task_083.yaml
       plan: plans/tier4/task_083.plan.yaml
       sha256:
-        benchmark_task: 3c808565a5b099912018b278c3b46258a36239206879f76f123a57f18f6adc77
-        ground_truth: c11c68ec87e87f075b2a4cdfdd0161dc1a48d4e18d58196a8cf0b445bfb4e28d
-        plan: 02bb5da5238899f273e4f73451347ace85f1268be4a97c3c85fe634ca411a89a
+        benchmark_task: b3d320c81f1ae97c543df9b0d9dc8003aed6166a71757e63e8d34d17021ae3a7
+        ground_truth: 4328c4431ea4f6a71d61926f45c2a3fe380a5d5acafead200f1b6ab03945503c
+        plan: 243d7cbf3ee259951d01dcaf5f7285c36e8af60337f953de29c1cf479b96aeb6
       bricks: 6
       distractors: 0
       attempts: 1
-      orders: 18
+      orders: 10
       certificate:
         status: certified
         press_model: supported
@@ -8137,13 +8137,13 @@ runs:
       ground_truth: ground_truth/tier4/task_084.yaml
       plan: plans/tier4/task_084.plan.yaml
       sha256:
-        benchmark_task: e0683643acac5759f2225a2c4b6e6435c933c37d4d0ba2f1dd828bdc0581daf0
-        ground_truth: 7c810baf40b4259b665a1dfd842f1c74da03f24786b6d9660fdefaa18a879ff4
-        plan: adba8dee150fb539d5b9cd0c700b96a8120831c360fab5feb7065cf2a6604f60
+        benchmark_task: 1aae2eabcf06d48fd0188d793fea1c5af7994ae2a5baef7dfa4598ceb67cdba8
+        ground_truth: 96eec121569fb9cb20a02e0f73ed3cacb229ac04ccd54cacfa6b3e58380bdd4f
+        plan: e1b73cfa879cb27a254713a92abdd73def86c9372ae083f6644cdad1b0d31c57
       bricks: 6
       distractors: 0
-      attempts: 2
-      orders: 30
+      attempts: 1
+      orders: 23
       certificate:
         status: certified
         press_model: supported
@@ -8158,13 +8158,13 @@ runs:
       ground_truth: ground_truth/tier4/task_085.yaml
       plan: plans/tier4/task_085.plan.yaml
       sha256:
-        benchmark_task: eff79b8353e2979f7a22f4aea0361dc1ae6bd2895d793b7c0903ee628866ed29
-        ground_truth: fe4a35c7ac27991becccde659bbb328dc33f665ca6c9c27611ecd1e1b5ffdea3
-        plan: fc22aff0dd213ebe40df8a754185a33b3fcfb605bdc5db1d6da4f10bc33efeea
+        benchmark_task: 78fb9a288dfe8f42a65a1c688777b946073062baf58c80970fb3b22b067586bb
+        ground_truth: ac63d85949d6d8e821077e24bb3e624071cc156ac762003d5e10ca99c232daea
+        plan: 3cf3afc66695f3f3570d03be83d2cbda40f61e29145e76f93543a60253d1db25
       bricks: 8
       distractors: 0
-      attempts: 4
-      orders: 92
+      attempts: 6
+      orders: 153
       certificate:
         status: certified
         press_model: supported
@@ -8179,13 +8179,13 @@ runs:
       ground_truth: ground_truth/tier4/task_086.yaml
       plan: plans/tier4/task_086.plan.yaml
       sha256:
-        benchmark_task: 0ab7b6ff1b8c3f9d168a7ef954dfe539ea7e75abf9c69ba49c40aba25af6b2c3
-        ground_truth: 579c7a1068675efc44c009c40336126246c88851d7de0eb4501a518ba63991c8
-        plan: 7cf2882b36484909351a9916782a1eddae1f4d2ab7604dc29cc461289ab3790f
+        benchmark_task: ea51b60805e44a12d3d8d3f4274028e1eaea24376c68936f3cf8a652df468e6d
+        ground_truth: 6b4e7570ea6456fb819226cc64e97b770525186a277f1f359e4aac0014c539e6
+        plan: 64c9241b5e5060ec044b6071ec112d7bc23158d6a8d109372f122ea8fa175ee9
       bricks: 10
       distractors: 0
-      attempts: 3
-      orders: 918
+      attempts: 1
+      orders: 888
       certificate:
         status: certified
         press_model: supported
@@ -8200,12 +8200,12 @@ runs:
       ground_truth: ground_truth/tier4/task_087.yaml
       plan: plans/tier4/task_087.plan.yaml
       sha256:
-        benchmark_task: d35b393498c04fe2d3f94ff72b3eb1c956e5dd512c195be4b7ea7f2f940ef335
-        ground_truth: 5cb8accf1c647236749ed055150b0f2350f64ed91c0ed57a1b1ade007977d575
-        plan: 913ab17aa2d7fd8bf29b510381ce363581a667db5386a9a367bd61d5aadede28
+        benchmark_task: 0b40b7e258231ba605bcc6fc64bab199f70372fc0d4d189ae111fa083ee6f80f
+        ground_truth: 1c3910b8e300778e6358081964d7fc2864ba5b9884775c12ee497d57583c5cd3
+        plan: 0f9b325d1af2d20889c39cd5d76ccb074b48b3fc83ef4104498a10635be4d779
       bricks: 6
       distractors: 0
-      attempts: 7
+      attempts: 1
       orders: 16
       certificate:
         status: certified
@@ -8221,13 +8221,13 @@ runs:
       ground_truth: ground_truth/tier4/task_088.yaml
       plan: plans/tier4/task_088.plan.yaml
       sha256:
-        benchmark_task: cba2868b0eb5ffb99942621d141ee88172457dd065714864fbdf335ed51db8a8
-        ground_truth: c54fec686c040f0ef5383736abe2154e97d018544af6273400b9bb5b94ff37df
-        plan: 61ec420d193c439492bcc39e9a85d35408879621c9a9fae6a5766e73863a195c
+        benchmark_task: 366687758f2b466d25430700fc40b8fa07330ca8429ce33dd489bb605ee954af
+        ground_truth: f2acc0eca022c00fd7716d6cca2a7daf36fc3728cea4b72a489f817ee550a582
+        plan: 86adab868c7da8f6cb37efcdd320335003bf262527fac117cf155baf038a4882
       bricks: 6
       distractors: 0
-      attempts: 5
-      orders: 6
+      attempts: 1
+      orders: 9
       certificate:
         status: certified
         press_model: supported
@@ -8242,9 +8242,9 @@ runs:
       ground_truth: ground_truth/tier4/task_089.yaml
       plan: plans/tier4/task_089.plan.yaml
       sha256:
-        benchmark_task: a26b4e1047d119e65b1ce48ba0a75ee31ecaf02d81e14474e89bb71afa863c97
-        ground_truth: e209684630244c6b56169feba6f46edadc32279a941070d8d3ff838e854a352d
-        plan: 114b77b7999bd9baa2c18a84330fae248ffecb4c2c81d61f1aa56da6e682354e
+        benchmark_task: 442a33e78134e58676c5b0ea35f4289d629a102e03b50385ccb1c9102229d16e
+        ground_truth: a128636e27d574774c7db96842893e7c067e25d91796861fc162dec76bbdb350
+        plan: 01d3a118d22c228080b030dfa5754e43c810aae60e3fec4d87a1f753175ba12d
       bricks: 6
       distractors: 0
       attempts: 1
@@ -8263,18 +8263,18 @@ runs:
       ground_truth: ground_truth/tier4/task_090.yaml
       plan: plans/tier4/task_090.plan.yaml
       sha256:
-        benchmark_task: dce26460db5665cdcf291b49ac05d13bd13f92bf26df0efd8b206ec103add8ed
-        ground_truth: ef50250e8bbe9331393611aa02684375c9085743300b2e73dbb4cc0bb19702c2
-        plan: 193a09da2b46ea90af68dd2eb945332e96ffd2cb96b7a944f62bfc21f4a52ce8
+        benchmark_task: 69639271c21c1cca171acc48e02c09fba6ac7764cf34faf5bfee002fbf5ac549
+        ground_truth: 2519fa146509f9f78c63a8a2064b1e331482dee292a9d0fd9e43bacff836c1c5
+        plan: 90faf2815fb0336460fd9f0a96d1af129e5e65f4483114e328f41b0e9484f47c
       bricks: 11
       distractors: 0
-      attempts: 6
-      orders: 2524
+      attempts: 1
+      orders: 1360
       certificate:
         status: certified
         press_model: supported
         steps: 11
-        states_explored: 12
+        states_explored: 11
     - index: 91
       seed:
       - 2026
@@ -8284,13 +8284,13 @@ runs:
       ground_truth: ground_truth/tier4/task_091.yaml
       plan: plans/tier4/task_091.plan.yaml
       sha256:
-        benchmark_task: 4a1fcf27957c3f216ec84fa09c05151b19102a4a20129b58603a03cc0a742775
-        ground_truth: 6fe089fef5b169998631fd9117449b2a743f78082629bc080d87b8e6cdfa7bde
-        plan: 9e150b965494657998971ef39f355e6d981e70827b0a49568dd19a7a3c7e2389
+        benchmark_task: f8055e78343ac365cad48d5b998d48e54cb4761a15a24bf466d2208ac69ee484
+        ground_truth: 2018f0197612fa09bff965e169b635e1a0b084fb30db5135b1dfc02e32890c32
+        plan: 72561f4c5a47ad0e837ae3344d7ac0ee5969f2956354b9cdab493232ed0b4c31
       bricks: 10
       distractors: 0
-      attempts: 4
-      orders: 798
+      attempts: 1
+      orders: 1620
       certificate:
         status: certified
         press_model: supported
@@ -8305,13 +8305,13 @@ runs:
       ground_truth: ground_truth/tier4/task_092.yaml
       plan: plans/tier4/task_092.plan.yaml
       sha256:
-        benchmark_task: 30ec3f85b20f7b6f4d22b129a2280c58de1a817d4efc4ed606c08114201d551d
-        ground_truth: 27ca3a85ecc04ccb9afc0862a51ebbd853560e152ec7d72a4b9f9e2e17c3487a
-        plan: 8dc1651a641624208166b3cf987155585304c5b9f93288b76ab53ed351f82dc3
+        benchmark_task: 9490767cd657fca800d09a86570404a39f6ae8466fd9ffb2258ab94538f30fbe
+        ground_truth: 0db375586e73b63f1d1b98bb30f8b7a4af2bf84586f323e0d37a2e8859aacf91
+        plan: c39c7ac56c9334c21d7f24920d00710ac8a706e79c95c11f5ef71230021c411e
       bricks: 12
       distractors: 0
-      attempts: 5
-      orders: 27302
+      attempts: 1
+      orders: 10108
       certificate:
         status: certified
         press_model: supported
@@ -8326,13 +8326,13 @@ runs:
       ground_truth: ground_truth/tier4/task_093.yaml
       plan: plans/tier4/task_093.plan.yaml
       sha256:
-        benchmark_task: a8c81085e3a87e23e1b8e7e1430ecdc82bcc8d86997a2afb2e4be6282520f4d4
-        ground_truth: 5b615eb2d2684224ea184463cbf50eafe07cb1dbf3e47de0b8650964b2395920
-        plan: c0c923e3861faee69f5d0668956ac23fbfae9b649f2e8a92a533e6b60c2040ec
+        benchmark_task: c0b952f25fe11cd37c4284cfc092fda8a074bd55f01f2f8899fda144f633f72c
+        ground_truth: d22e2f44e9276b9b39f7ad36ea955961569915a2a7884c9882447c617b3ba08a
+        plan: 3e480ff168629a83e8e7efc291927bf1b4b74027b7435be743fa722e751a3ef8
       bricks: 12
       distractors: 0
-      attempts: 5
-      orders: 6416
+      attempts: 1
+      orders: 1971
       certificate:
         status: certified
         press_model: supported
@@ -8347,13 +8347,13 @@ runs:
       ground_truth: ground_truth/tier4/task_094.yaml
       plan: plans/tier4/task_094.plan.yaml
       sha256:
-        benchmark_task: 3d54770765682f34286aa80499b308d288647556f531aaafea426c2fcb588c65
-        ground_truth: d58801402f3df8b99f82b2244ac6b53eee233096c1b86a9683c58fc1385c1e20
-        plan: 58f8ab5c1e58b5cf1e5bdefc339b4ba306d47acd675bcfdfa3ad0da46382ec03
+        benchmark_task: d4cce7f04a671b085c83ac329e10cd417930a48d4cdd814f2abdc884ff433b1e
+        ground_truth: 3aff5a1869ac2dabb9ac9405e108bdba1b424ace9450c04d375ad767c5a849ca
+        plan: 321f8c903c597fb293e7a7d33d417dd03c9bc98f054539fa9f10fe4238c8afab
       bricks: 6
       distractors: 0
-      attempts: 2
-      orders: 13
+      attempts: 1
+      orders: 19
       certificate:
         status: certified
         press_model: supported
@@ -8368,13 +8368,13 @@ runs:
       ground_truth: ground_truth/tier4/task_095.yaml
       plan: plans/tier4/task_095.plan.yaml
       sha256:
-        benchmark_task: d645048cd901cef7f00814cdc060c3f1bd4ab9b0c6398934cd715bc9168d62de
-        ground_truth: db542748c465c984627b0ac091c1f8cc4992e9757c0742ee7a79f0f70813b339
-        plan: 0885259e1852f531435ed916ef4ca062e6a4d98da0ff3a7fe98df04a6dfc7ec1
+        benchmark_task: d2eee4b4d7c2095b4379951c6254eb7003cd17db01bf100761a0eb0c614f4930
+        ground_truth: b0f136923e652a266f0e9ee79efd16cfcc145c6b809933f66f4345ed4c5bc200
+        plan: 2f40c62fb297a3fa1420abc14d3d3d927adc6ae0258966ee2d17f236ae598f96
       bricks: 6
       distractors: 0
       attempts: 2
-      orders: 21
+      orders: 8
       certificate:
         status: certified
         press_model: supported
@@ -8389,13 +8389,13 @@ runs:
       ground_truth: ground_truth/tier4/task_096.yaml
       plan: plans/tier4/task_096.plan.yaml
       sha256:
-        benchmark_task: 1e2fa2abd86d0ed2a32055ab785315409c8bae212061b098a01e238ee0adf134
-        ground_truth: e07df034df3cae9142954037ea98b15a348390fa6b15e0a66e65bcf81498cf3f
-        plan: 56ac2273a14fbee163ce09af79c78ac5c06ce81a0f307e62162db168c436e08f
+        benchmark_task: e856d4c6ca7833ebb42b03428c5ca471ac258b1ca08e3e8d6bc4fa73a85c3f88
+        ground_truth: d2d460720c105bafcc96a59abe464fcdf042c6c25ab0a81c476e29a740016707
+        plan: 428b9ff49e373259a48735b61bc707b34ea0a694c15021ee1bf7c9661c640ed0
       bricks: 8
       distractors: 0
-      attempts: 3
-      orders: 68
+      attempts: 1
+      orders: 80
       certificate:
         status: certified
         press_model: supported
@@ -8410,18 +8410,18 @@ runs:
       ground_truth: ground_truth/tier4/task_097.yaml
       plan: plans/tier4/task_097.plan.yaml
       sha256:
-        benchmark_task: 3ef0fdff9d26c1da5c7dc841edf0a4be4c56254fa6b21a8e2327a49fdd3320a8
-        ground_truth: c39e7c5577084f58550f58bef48577bc9c4af71f5473cc09a5f87db453833dc9
-        plan: 23c8b7ef0a120975b4d405279a763e4ef2deb59736452ce8802396eb289b005f
+        benchmark_task: 1c23918e789f4a9d70b8595b5829233a51ef120fbaeb15e7f3faf74189ae6427
+        ground_truth: a7504ccdba2a1cd94725afa4553c5fe9c74408cf3798c0c8f4cc2e2ceb2fa72b
+        plan: dbfb02b507253fa183666f0afbcdb615825cedc87f6b2faaebb2488abaca4571
       bricks: 9
       distractors: 0
-      attempts: 2
-      orders: 399
+      attempts: 1
+      orders: 585
       certificate:
         status: certified
         press_model: supported
         steps: 9
-        states_explored: 9
+        states_explored: 10
     - index: 98
       seed:
       - 2026
@@ -8431,18 +8431,18 @@ runs:
       ground_truth: ground_truth/tier4/task_098.yaml
       plan: plans/tier4/task_098.plan.yaml
       sha256:
-        benchmark_task: 7cbb10f017d793b581dbfdcfc1acfe1eec2824b159a9a048734fcfba5eca6645
-        ground_truth: 62265643f62b4a347f6f7a70e3c09c5901d04fd7c025927b7f2b773f205059d2
-        plan: b382ee9006454a6594ec2ed4a569eb63587b0f9f420a5e245ec845baec31a719
-      bricks: 6
+        benchmark_task: f56abd455c3ed3661d822b6a7b7b68d106986ffbe9fe2095d1c4494fb701202c
+        ground_truth: bece00f9251a28e9519a373ca896babf43cdb28ce830357112ce5a4be1bdc5ce
+        plan: e101d982567d6cd0a1edf507f0a876c7c9061d59fb21e791b80a7cde81cb0488
+      bricks: 12
       distractors: 0
-      attempts: 46
-      orders: 14
+      attempts: 17
+      orders: 223
       certificate:
         status: certified
         press_model: supported
-        steps: 6
-        states_explored: 6
+        steps: 12
+        states_explored: 12
     - index: 99
       seed:
       - 2026
@@ -8452,13 +8452,13 @@ runs:
       ground_truth: ground_truth/tier4/task_099.yaml
       plan: plans/tier4/task_099.plan.yaml
       sha256:
-        benchmark_task: ebe4fd1edc83b9b641f7c4e7831ee3818f8e5009345671e57533999072043473
-        ground_truth: f30a11474b62ed788c31d77684ddbbb95f3634cc39cb8ad1141ec7fad1a1d590
-        plan: 2a78af608ba672a7657b8547c691377451c39dc8ba7ad978f38b2189b96eec62
+        benchmark_task: 5709d3c1eda8ff461a7c6d708f7157eadc32e703776234f880f882516f57a8ea
+        ground_truth: 0f99538fb4227e7497876dd4135d82d6a54256fb7687c27d6025e83faf1e88c9
+        plan: e90831ae88d461bbc69ac8bc57a4cd68ab389cdef7547855183f3def5ce90b9f
       bricks: 6
       distractors: 0
       attempts: 1
-      orders: 14
+      orders: 16
       certificate:
         status: certified
         press_model: supported
@@ -8473,13 +8473,13 @@ runs:
       ground_truth: ground_truth/tier4/task_100.yaml
       plan: plans/tier4/task_100.plan.yaml
       sha256:
-        benchmark_task: 3f24af80c6e7be6aec1af3557da45c6ef8fef681aff7dd8afaceccc9833666ae
-        ground_truth: 56d48733213addab3807cf4179d85b33f94725c0db91402c693c995fe0a22c7f
-        plan: ea9a8e82d20afccccfa1aacb7d1f71bb8feea4a1bacf0b713300023b349fb819
+        benchmark_task: aa2b8edd22e43c624210ddaf97bb294d31ae47272d998f3cf932a9c2a33411b3
+        ground_truth: e18aef86cdab29ab74559692bbcade743e5c7fa4534fc49b72ce10e5fc472b0c
+        plan: 6d5af74ec0ce7d8f277ade420fdd46207ec3d245fe6e0a6276224ec566bd3866
       bricks: 11
       distractors: 0
-      attempts: 4
-      orders: 906
+      attempts: 1
+      orders: 980
       certificate:
         status: certified
         press_model: supported

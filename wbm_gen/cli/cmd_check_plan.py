@@ -15,7 +15,6 @@ import json
 
 from ..model.plan import PRESS_MODELS, load_plan
 from ..model.task import load_task
-from ..planner.verify import check_plan
 from .common import EXIT_FAIL, EXIT_OK, add_format_arg, add_profile_arg, existing_paths, out, profile_from_args
 
 
@@ -24,6 +23,8 @@ def run(args: argparse.Namespace) -> int:
     prof = profile_from_args(args)
     task = load_task(task_path)
     plan = load_plan(plan_path)
+    from ..planner.verify import check_plan  # shapely: only when checking
+
     res = check_plan(task, plan, prof, args.press_model)
     if args.format == "json":
         out(json.dumps({"task": str(task_path), "plan": str(plan_path), **res.to_dict()}, indent=2))

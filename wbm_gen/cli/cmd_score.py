@@ -6,7 +6,7 @@ import argparse
 
 from ..model import WbmError, write_atomic
 from ..model.errors import UsageError
-from ..scoring import FORMATS, load_tolerances, render, score_paths
+from ..scoring.report import FORMATS
 from .common import EXIT_OK, add_format_arg, add_profile_arg, err, out, profile_from_args
 
 HELP = "score final states against ground truth (success, execution accuracy, stability violations, times)"
@@ -34,6 +34,8 @@ def register(sub: argparse._SubParsersAction) -> None:
 
 
 def run(args: argparse.Namespace) -> int:
+    from ..scoring import load_tolerances, render, score_paths  # scipy: only when scoring
+
     profile = profile_from_args(args)
     try:
         tol = load_tolerances(args.tolerances)

@@ -18,9 +18,12 @@ from __future__ import annotations
 import argparse
 import json
 
-from ..model.plan import PRESS_MODELS
-from ..planner.batch import BatchResult, solve_files
-from ..planner.checks import DEFAULT_PRESS_MODEL
+from typing import TYPE_CHECKING
+
+from ..model.plan import DEFAULT_PRESS_MODEL, PRESS_MODELS
+
+if TYPE_CHECKING:
+    from ..planner.batch import BatchResult
 from .common import EXIT_FAIL, EXIT_OK, add_format_arg, add_profile_arg, out, profile_from_args
 
 
@@ -28,7 +31,7 @@ def _fmt(v, spec: str = "") -> str:
     return "-" if v is None else format(v, spec)
 
 
-def render_text(batch: BatchResult) -> str:
+def render_text(batch: "BatchResult") -> str:
     """The human-readable report of a batch."""
     lines = []
     for o in batch.outcomes:
@@ -56,6 +59,8 @@ def render_text(batch: BatchResult) -> str:
 
 def run(args: argparse.Namespace) -> int:
     profile_from_args(args)  # a bad --profile is a usage error, reported before any work
+    from ..planner.batch import solve_files  # shapely: only when solving
+
     batch = solve_files(args.paths, out_dir=args.output, press_model=args.press_model,
                         count_orders=args.count_orders, workers=args.workers, force=args.force,
                         profile_path=args.profile)

@@ -7,7 +7,6 @@ number in it is tuned by hand.
 
 from __future__ import annotations
 
-import math
 import sys
 from collections import Counter, defaultdict
 from pathlib import Path
@@ -16,6 +15,7 @@ from typing import Any
 from ..model.geometry import GridLayout, stud_rect
 from ..model.profile import WorkspaceProfile, load_profile
 from ..model.task import load_task
+from .params import ratio_label as _ratio  # one spelling of ratios in keys
 
 #: Layer groups the distributions are measured per: the ground, layer 1, and everything above.
 GROUPS = (0, 1, 2)
@@ -25,8 +25,6 @@ def _group(layer: int) -> int:
     return min(layer, 2)
 
 
-def _ratio(r: float) -> str:
-    return f"{r:.3f}".rstrip("0").rstrip(".") if r < 1 else "1.0"
 
 
 def brick_keys(task, profile: WorkspaceProfile) -> list[str]:
@@ -50,7 +48,6 @@ def calibrate(tier: int, dataset: str | Path, n: int = 400, seed: int = 0, round
     release / generated (add-one smoothed, clipped to [0.25, 4]). Returns the
     ``calibration`` and ``calibration_cap`` (the 80th percentile of task weights) to paste.
     """
-    import statistics
     from dataclasses import replace
 
     from .params import load_generator_params
@@ -62,9 +59,8 @@ def calibrate(tier: int, dataset: str | Path, n: int = 400, seed: int = 0, round
                       for k in brick_keys(load_task(f), profile))
     spec = params.tiers[tier]
     weights = dict(spec.calibration)
-    cap = spec.calibration_cap
     for _ in range(rounds):
-        p = replace(params, tiers={**params.tiers, tier: replace(spec, calibration=weights, calibration_cap=cap)})
+        p = replace(params, tiers={**params.tiers, tier: replace(spec, calibration=dict(weights))})
         tasks = [generate_task(tier, seed, i, profile, params=p).task for i in range(1, n + 1)]
         gen = Counter(k for t in tasks for k in brick_keys(t, profile))
         keys = set(gen) | set(release)
@@ -72,10 +68,8 @@ def calibrate(tier: int, dataset: str | Path, n: int = 400, seed: int = 0, round
         for k in keys:
             ratio = ((release[k] + 1) / (nr + len(keys))) / ((gen[k] + 1) / (ng + len(keys)))
             weights[k] = round(min(4.0, max(0.25, weights.get(k, 1.0) * ratio)), 3)
-        products = sorted(math.prod(weights.get(k, 1.0) for k in brick_keys(t, profile)) for t in tasks)
-        cap = round(products[int(0.8 * (len(products) - 1))], 3)
-    return {"calibration": dict(sorted(weights.items())), "calibration_cap": cap,
-            "generated_median_weight": statistics.median(products)}
+        tvd = 0.5 * sum(abs(release[k] / nr - gen[k] / ng) for k in keys)
+    return {"calibration": dict(sorted(weights.items())), "tvd_before_last_update": round(tvd, 4)}
 
 
 def measure_tier(files: list[Path], profile: WorkspaceProfile) -> dict[str, Any]:

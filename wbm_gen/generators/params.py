@@ -24,17 +24,25 @@ class Dist:
             raise ValueError(f"distribution {dict(weights)} needs non-negative weights with a positive sum")
         return cls(tuple(weights), tuple(float(w) / total for w in weights.values()))
 
-    def draw(self, rng, allowed=None):
-        """One value drawn with ``rng``, restricted to ``allowed`` (renormalised); None if none is allowed."""
+    def draw(self, rng, allowed=None, weight=None):
+        """One value drawn with ``rng``, restricted to ``allowed`` and reweighted by ``weight(value)``
+        (renormalised); None if no value is left."""
         vals, ps = self.values, self.probs
-        if allowed is not None:
-            pairs = [(v, p) for v, p in zip(vals, ps) if v in allowed and p > 0]
+        if allowed is not None or weight is not None:
+            pairs = [(v, p * (weight(v) if weight else 1.0)) for v, p in zip(vals, ps)
+                     if (allowed is None or v in allowed) and p > 0]
+            pairs = [(v, p) for v, p in pairs if p > 0]
             if not pairs:
                 return None
             vals, ps = zip(*pairs)
             s = sum(ps)
             ps = [p / s for p in ps]
         return vals[int(rng.choice(len(vals), p=ps))]
+
+
+def ratio_label(r: float) -> str:
+    """A support ratio as the keys write it: ``0.5``, ``0.625``, ``1.0``."""
+    return f"{r:.3f}".rstrip("0").rstrip(".") if r < 1 else "1.0"
 
 
 @dataclass(frozen=True)
@@ -56,9 +64,10 @@ class TierSpec:
         start_offset_studs: The first ground brick's centre offset range (+-) from the plate centre.
         ground_touching: Later ground bricks touch an earlier one edge to edge.
         limit_span: Draw a per-task largest extent from ``span``.
-        calibration: Per brick key (see :func:`wbm_gen.generators.fit.brick_keys`) a weight; a drawn
-            structure is kept with probability min(1, product of its bricks' weights / calibration_cap),
-            which pulls the per-brick distributions onto the release's (``fit --calibrate`` derives them).
+        calibration: Per brick key (see :func:`wbm_gen.generators.fit.brick_keys`) a weight that
+            multiplies the key's measured probability when it is drawn. The grid cannot always offer
+            every key, so drawing the measured distribution alone under-produces the rare ones;
+            the weights (``fit --calibrate`` derives them) pull the result onto the release.
     """
 
     tier: int
@@ -78,7 +87,15 @@ class TierSpec:
     ground_touching: bool = False
     limit_span: bool = False
     calibration: Mapping[str, float] = field(default_factory=dict)
-    calibration_cap: float = 1.0
+
+    def weight(self, group: int):
+        """The calibration weight function for keys of a layer group (None: no calibration)."""
+        if not self.calibration:
+            return None
+        cal = self.calibration
+        if group == 0:
+            return lambda t: cal.get(f"0 {t}", 1.0)
+        return lambda k: cal.get(f"{group} {k[0]} {ratio_label(k[1])} {k[2]}", 1.0)
 
     def types_at(self, layer: int) -> Dist:
         return self.types.get(min(layer, 2)) or self.types[max(self.types)]
@@ -132,7 +149,7 @@ def _tier(t: Any, spec: Mapping[str, Any]) -> TierSpec:
                     types={int(g): Dist.of(dict(d)) for g, d in m["types"].items()}, support=support,
                     span=Dist.of({int(k): v for k, v in m["span_studs"].items()}) if "span_studs" in m else None,
                     calibration={str(k): float(v) for k, v in (spec.get("calibration") or {}).items()},
-                    calibration_cap=float(spec.get("calibration_cap", 1.0)), **rules)
+                    **rules)
 
 
 def load_generator_params(tier_profile: str | Path | TierProfile = "released") -> GeneratorParams:

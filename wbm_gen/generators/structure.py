@@ -18,7 +18,7 @@ import numpy as np
 
 from ..model.profile import WorkspaceProfile
 from ..model.task import Brick
-from .params import GeneratorParams, TierSpec
+from .params import GeneratorParams, TierSpec, ratio_label
 
 Shape = tuple[tuple[int, ...], int | None]  # per-layer counts, largest span in studs
 
@@ -131,9 +131,7 @@ class Grid:
             if g == 0:
                 out.append(f"0 {s.type}")
             else:
-                r = self.support(s)
-                ratio = f"{r:.3f}".rstrip("0").rstrip(".") if r < 1 else "1.0"
-                out.append(f"{g} {s.type} {ratio} {len(self.supporters(s))}")
+                out.append(f"{g} {s.type} {ratio_label(self.support(s))} {len(self.supporters(s))}")
         return out
 
     def bricks(self, rng: np.random.Generator, colors, decimals: int) -> list[Brick]:
@@ -256,7 +254,7 @@ def _pick(rng: np.random.Generator, spec: TierSpec, layer: int, cands: Candidate
         if bridging:
             groups = bridging
     dist = spec.support_at(layer)
-    key = dist.draw(rng, allowed=set(groups)) if dist is not None else None
+    key = dist.draw(rng, allowed=set(groups), weight=spec.weight(min(layer, 2))) if dist is not None else None
     if key is None:  # none of the measured keys is possible here: any valid placement
         key = _choose(rng, sorted(groups))
     pool = groups[key]
@@ -273,7 +271,7 @@ def sample_structure(rng: np.random.Generator, spec: TierSpec, profile: Workspac
     min_support = profile.limits.min_support
     ground = spec.types_at(0)
     for c in range(counts[0]):
-        btype = spec.base_type or ground.draw(rng, allowed=set(profile.brick_types))
+        btype = spec.base_type or ground.draw(rng, allowed=set(profile.brick_types), weight=spec.weight(0))
         yaw = spec.yaw.draw(rng)
         if c == 0:
             off = spec.start_offset_studs

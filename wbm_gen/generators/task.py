@@ -66,14 +66,6 @@ def _tier_profile(name: str) -> TierProfile:
     return load_tier_profile(name)
 
 
-def _keep(rng: np.random.Generator, grid, spec) -> bool:
-    """Calibration: keep a drawn structure with probability min(1, product of brick weights / cap)."""
-    w = 1.0
-    for key in grid.keys():
-        w *= spec.calibration.get(key, 1.0)
-    return rng.random() < w / spec.calibration_cap
-
-
 def generate_task(tier: int, seed: int, index: int, profile: WorkspaceProfile | None = None,
                   tier_profile: str | TierProfile = "released", options: GenOptions = GenOptions(),
                   params: GeneratorParams | None = None) -> GeneratedTask:
@@ -110,8 +102,6 @@ def generate_task(tier: int, seed: int, index: int, profile: WorkspaceProfile | 
             shape = draw_shape(rng, spec)
         grid = sample(rng, spec, profile, params, shape)
         if grid is None:
-            continue
-        if spec.calibration and not _keep(rng, grid, spec):
             continue
         blocks = grid.bricks(rng, profile.colors, params.decimals)
         initial = layout(rng, blocks, profile, params.pick, mode=options.layout, initial_yaw=options.initial_yaw,

@@ -6,7 +6,10 @@ import math
 from dataclasses import dataclass
 from typing import Any
 
-import networkx as nx
+from typing import TYPE_CHECKING
+
+if TYPE_CHECKING:  # networkx costs ~0.2 s to import; only graph users pay it
+    import networkx as nx
 
 from .geometry import GridLayout
 from .profile import WorkspaceProfile
@@ -38,7 +41,7 @@ def relative_pose(u_pos, u_yaw: float, v_pos, v_yaw: float) -> RelativePose:
                         float((v_yaw - u_yaw) % 360))
 
 
-def assembly_graph(task: Task, profile: WorkspaceProfile) -> nx.DiGraph:
+def assembly_graph(task: Task, profile: WorkspaceProfile) -> "nx.DiGraph":
     """Derive G = (V, E) from a task's target.
 
     Nodes are brick names with attributes ``type``, ``color``, ``pos``,
@@ -50,6 +53,8 @@ def assembly_graph(task: Task, profile: WorkspaceProfile) -> nx.DiGraph:
         task: The task; only ``blocks`` is used.
         profile: The workspace profile (stud grid).
     """
+    import networkx as nx
+
     bricks = task.blocks
     layout = GridLayout.of(bricks, profile)
     g = nx.DiGraph()
@@ -64,7 +69,7 @@ def assembly_graph(task: Task, profile: WorkspaceProfile) -> nx.DiGraph:
     return g
 
 
-def graph_to_dict(g: nx.DiGraph) -> dict[str, Any]:
+def graph_to_dict(g: "nx.DiGraph") -> dict[str, Any]:
     """JSON-ready form: ``{"nodes": [...], "edges": [...]}``."""
     nodes = [{"name": n, "type": d["type"], "color": d["color"], "layer": d["layer"],
               "pos": list(d["pos"]), "rotation": list(d["rotation"])} for n, d in g.nodes(data=True)]
@@ -73,7 +78,7 @@ def graph_to_dict(g: nx.DiGraph) -> dict[str, Any]:
     return {"nodes": nodes, "edges": edges}
 
 
-def graph_to_dot(g: nx.DiGraph, title: str = "task") -> str:
+def graph_to_dot(g: "nx.DiGraph", title: str = "task") -> str:
     """Graphviz DOT text: one node per brick (coloured), one edge per rests-on relation."""
     esc = lambda s: str(s).replace("\\", "\\\\").replace('"', '\\"')  # noqa: E731
     lines = [f'digraph "{esc(title)}" {{', "  rankdir=BT;",

@@ -24,6 +24,8 @@ INFEASIBLE = "infeasible"
 STATUSES = (CERTIFIED, INFEASIBLE)
 #: Press models (see ``wbm_gen.planner.checks``): footprint centre, any point above the engaged studs, no check.
 PRESS_MODELS = ("center", "supported", "none")
+#: The solver's default press model (see wbm_gen.planner for why).
+DEFAULT_PRESS_MODEL = "supported"
 #: Checks a removal candidate can fail, in the order they are applied.
 CANDIDATE_CHECKS = ("supported", "reachable", "press_stable")
 

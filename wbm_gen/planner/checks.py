@@ -48,11 +48,10 @@ from shapely.geometry import MultiPoint, Point, box
 from shapely.geometry.base import BaseGeometry
 from shapely.ops import nearest_points, unary_union
 
-from ..model.plan import CandidateFailure, PRESS_MODELS
+from ..model.plan import DEFAULT_PRESS_MODEL, CandidateFailure, PRESS_MODELS
 from .voxel import Structure, VoxelState, bits, names_of
 
 #: The press model used when none is given; see ``wbm_gen.planner`` for why.
-DEFAULT_PRESS_MODEL = "supported"
 
 
 def check_press_model(model: str) -> str:

@@ -6,7 +6,6 @@ from collections import defaultdict
 from typing import Callable, Sequence
 
 import numpy as np
-from scipy.optimize import linear_sum_assignment
 
 from ..model.task import Brick
 
@@ -40,6 +39,8 @@ def match_bricks(targets: Sequence[Brick], observed: Sequence[Brick],
         if not oj:
             continue
         m = np.array([[cost(i, j) for j in oj] for i in ti], dtype=float)
+        from scipy.optimize import linear_sum_assignment  # scipy is slow to import: only when matching
+
         rows, cols = linear_sum_assignment(m)
         for r, c in zip(rows, cols):
             out[ti[r]] = oj[c]

@@ -2,8 +2,6 @@
 
 from __future__ import annotations
 
-import networkx as nx
-
 from ..model.geometry import GridLayout
 from ..model.profile import Limits, WorkspaceProfile
 from ..model.task import Task
@@ -23,6 +21,8 @@ def check_connectivity(task: Task, profile: WorkspaceProfile, limits: Limits | N
     bricks = task.blocks
     if not bricks:
         return []
+    import networkx as nx  # slow to import; only when there is something to connect
+
     layout = layout or GridLayout.of(bricks, profile)
     out: list[Finding] = []
     g = nx.Graph()

@@ -23,7 +23,7 @@ blocks:
   - 90
 - name: 4x2_brick_3
   type: brick_4x2
-  color: green
+  color: yellow
   pos:
   - -0.032
   - 0.084
@@ -34,7 +34,7 @@ blocks:
   - 90
 - name: 4x2_brick_4
   type: brick_4x2
-  color: blue
+  color: red
   pos:
   - 0.0
   - 0.1
@@ -56,7 +56,7 @@ blocks:
   - 0
 - name: 2x2_brick_6
   type: brick_2x2
-  color: yellow
+  color: blue
   pos:
   - -0.048
   - 0.068
@@ -78,7 +78,7 @@ blocks:
   - 0
 - name: 2x2_brick_8
   type: brick_2x2
-  color: red
+  color: yellow
   pos:
   - 0.0
   - 0.084
@@ -99,56 +99,12 @@ initial_blocks:
   - 0
   - 0
   - 0
-- name: 2x2_brick_8
-  type: brick_2x2
-  color: red
-  pos:
-  - 0.3877
-  - -0.1095
-  - 0.0495
-  rotation:
-  - 0
-  - 0
-  - 0
-- name: 4x2_brick_2
-  type: brick_4x2
-  color: red
-  pos:
-  - 0.5026
-  - -0.1103
-  - 0.0495
-  rotation:
-  - 0
-  - 0
-  - 0
 - name: 2x2_brick_5
   type: brick_2x2
   color: green
   pos:
-  - 0.6202
-  - -0.1218
-  - 0.0495
-  rotation:
-  - 0
-  - 0
-  - 0
-- name: 4x2_brick_4
-  type: brick_4x2
-  color: blue
-  pos:
-  - 0.2689
-  - -0.2081
-  - 0.0495
-  rotation:
-  - 0
-  - 0
-  - 0
-- name: 4x2_brick_3
-  type: brick_4x2
-  color: green
-  pos:
-  - 0.3782
-  - -0.204
+  - 0.3877
+  - -0.1095
   - 0.0495
   rotation:
   - 0
@@ -158,6 +114,50 @@ initial_blocks:
   type: brick_4x2
   color: green
   pos:
+  - 0.5026
+  - -0.1103
+  - 0.0495
+  rotation:
+  - 0
+  - 0
+  - 0
+- name: 4x2_brick_4
+  type: brick_4x2
+  color: red
+  pos:
+  - 0.6202
+  - -0.1218
+  - 0.0495
+  rotation:
+  - 0
+  - 0
+  - 0
+- name: 4x2_brick_3
+  type: brick_4x2
+  color: yellow
+  pos:
+  - 0.2689
+  - -0.2081
+  - 0.0495
+  rotation:
+  - 0
+  - 0
+  - 0
+- name: 2x2_brick_6
+  type: brick_2x2
+  color: blue
+  pos:
+  - 0.3782
+  - -0.204
+  - 0.0495
+  rotation:
+  - 0
+  - 0
+  - 0
+- name: 4x2_brick_2
+  type: brick_4x2
+  color: red
+  pos:
   - 0.49
   - -0.1985
   - 0.0495
@@ -165,7 +165,7 @@ initial_blocks:
   - 0
   - 0
   - 0
-- name: 2x2_brick_6
+- name: 2x2_brick_8
   type: brick_2x2
   color: yellow
   pos:

@@ -1,10 +1,10 @@
 blocks:
-- name: 2x2_brick_1
-  type: brick_2x2
-  color: yellow
+- name: 4x2_brick_1
+  type: brick_4x2
+  color: red
   pos:
   - 0.032
-  - 0.116
+  - 0.164
   - 0.0
   rotation:
   - 0
@@ -14,30 +14,30 @@ blocks:
   type: brick_4x2
   color: blue
   pos:
-  - 0.0
+  - -0.016
   - 0.148
   - 0.0
   rotation:
   - 0
   - 0
-  - 0
-- name: 2x2_brick_3
-  type: brick_2x2
+  - 90
+- name: 4x2_brick_3
+  type: brick_4x2
   color: yellow
   pos:
-  - 0.016
-  - 0.132
+  - 0.0
+  - 0.164
   - 0.0191
   rotation:
   - 0
   - 0
-  - 90
+  - 0
 - name: 2x2_brick_4
   type: brick_2x2
   color: green
   pos:
   - 0.016
-  - 0.132
+  - 0.164
   - 0.0382
   rotation:
   - 0
@@ -48,8 +48,30 @@ initial_blocks:
   type: brick_4x2
   color: blue
   pos:
-  - 0.2686
-  - -0.1083
+  - 0.2504
+  - -0.1253
+  - 0.0495
+  rotation:
+  - 0
+  - 0
+  - 0
+- name: 4x2_brick_1
+  type: brick_4x2
+  color: red
+  pos:
+  - 0.3758
+  - -0.1128
+  - 0.0495
+  rotation:
+  - 0
+  - 0
+  - 0
+- name: 4x2_brick_3
+  type: brick_4x2
+  color: yellow
+  pos:
+  - 0.5063
+  - -0.1276
   - 0.0495
   rotation:
   - 0
@@ -59,30 +81,8 @@ initial_blocks:
   type: brick_2x2
   color: green
   pos:
-  - 0.3862
-  - -0.1245
-  - 0.0495
-  rotation:
-  - 0
-  - 0
-  - 0
-- name: 2x2_brick_3
-  type: brick_2x2
-  color: yellow
-  pos:
-  - 0.5052
-  - -0.1247
-  - 0.0495
-  rotation:
-  - 0
-  - 0
-  - 0
-- name: 2x2_brick_1
-  type: brick_2x2
-  color: yellow
-  pos:
-  - 0.6091
-  - -0.1144
+  - 0.6226
+  - -0.1098
   - 0.0495
   rotation:
   - 0

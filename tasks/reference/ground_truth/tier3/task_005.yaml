@@ -1,7 +1,7 @@
 blocks:
 - name: 4x2_brick_1
   type: brick_4x2
-  color: yellow
+  color: green
   pos:
   - -0.032
   - 0.148
@@ -12,7 +12,7 @@ blocks:
   - 90
 - name: 4x2_brick_2
   type: brick_4x2
-  color: yellow
+  color: red
   pos:
   - -0.048
   - 0.1
@@ -23,7 +23,7 @@ blocks:
   - 0
 - name: 4x2_brick_3
   type: brick_4x2
-  color: green
+  color: yellow
   pos:
   - -0.08
   - 0.164
@@ -34,7 +34,7 @@ blocks:
   - 0
 - name: 4x2_brick_4
   type: brick_4x2
-  color: green
+  color: yellow
   pos:
   - -0.048
   - 0.132
@@ -45,7 +45,7 @@ blocks:
   - 90
 - name: 4x2_brick_5
   type: brick_4x2
-  color: blue
+  color: green
   pos:
   - -0.096
   - 0.148
@@ -56,7 +56,7 @@ blocks:
   - 90
 - name: 2x2_brick_6
   type: brick_2x2
-  color: red
+  color: green
   pos:
   - -0.08
   - 0.1
@@ -65,12 +65,12 @@ blocks:
   - 0
   - 0
   - 90
-- name: 2x2_brick_7
-  type: brick_2x2
+- name: 4x2_brick_7
+  type: brick_4x2
   color: blue
   pos:
   - -0.096
-  - 0.132
+  - 0.116
   - 0.0382
   rotation:
   - 0
@@ -79,32 +79,21 @@ blocks:
 initial_blocks:
 - name: 4x2_brick_2
   type: brick_4x2
-  color: yellow
-  pos:
-  - 0.2634
-  - -0.1272
-  - 0.0495
-  rotation:
-  - 0
-  - 0
-  - 0
-- name: 2x2_brick_6
-  type: brick_2x2
   color: red
   pos:
-  - 0.3788
-  - -0.1261
+  - 0.2708
+  - -0.1166
   - 0.0495
   rotation:
   - 0
   - 0
   - 0
-- name: 2x2_brick_7
-  type: brick_2x2
+- name: 4x2_brick_7
+  type: brick_4x2
   color: blue
   pos:
-  - 0.51
-  - -0.1231
+  - 0.3728
+  - -0.1212
   - 0.0495
   rotation:
   - 0
@@ -112,10 +101,10 @@ initial_blocks:
   - 0
 - name: 4x2_brick_5
   type: brick_4x2
-  color: blue
+  color: green
   pos:
-  - 0.6264
-  - -0.1288
+  - 0.4939
+  - -0.11
   - 0.0495
   rotation:
   - 0
@@ -123,10 +112,10 @@ initial_blocks:
   - 0
 - name: 4x2_brick_3
   type: brick_4x2
-  color: green
+  color: yellow
   pos:
-  - 0.2695
-  - -0.2182
+  - 0.6169
+  - -0.1136
   - 0.0495
   rotation:
   - 0
@@ -134,10 +123,10 @@ initial_blocks:
   - 0
 - name: 4x2_brick_4
   type: brick_4x2
-  color: green
+  color: yellow
   pos:
-  - 0.3696
-  - -0.2105
+  - 0.2512
+  - -0.1985
   - 0.0495
   rotation:
   - 0
@@ -145,10 +134,21 @@ initial_blocks:
   - 0
 - name: 4x2_brick_1
   type: brick_4x2
-  color: yellow
+  color: green
   pos:
-  - 0.5041
-  - -0.2081
+  - 0.3698
+  - -0.2184
+  - 0.0495
+  rotation:
+  - 0
+  - 0
+  - 0
+- name: 2x2_brick_6
+  type: brick_2x2
+  color: green
+  pos:
+  - 0.4975
+  - -0.2039
   - 0.0495
   rotation:
   - 0

@@ -1,7 +1,18 @@
 blocks:
 - name: 4x2_brick_1
   type: brick_4x2
-  color: yellow
+  color: red
+  pos:
+  - -0.032
+  - 0.164
+  - 0.0
+  rotation:
+  - 0
+  - 0
+  - 90
+- name: 4x2_brick_2
+  type: brick_4x2
+  color: green
   pos:
   - 0.0
   - 0.164
@@ -9,24 +20,13 @@ blocks:
   rotation:
   - 0
   - 0
-  - 0
-- name: 4x2_brick_2
-  type: brick_4x2
-  color: red
-  pos:
-  - 0.0
-  - 0.132
-  - 0.0
-  rotation:
-  - 0
-  - 0
-  - 0
+  - 90
 - name: 4x2_brick_3
   type: brick_4x2
-  color: yellow
+  color: green
   pos:
   - -0.032
-  - 0.196
+  - 0.212
   - 0.0
   rotation:
   - 0
@@ -34,10 +34,10 @@ blocks:
   - 0
 - name: 4x2_brick_4
   type: brick_4x2
-  color: blue
+  color: green
   pos:
-  - -0.032
-  - 0.148
+  - -0.016
+  - 0.196
   - 0.0191
   rotation:
   - 0
@@ -45,10 +45,10 @@ blocks:
   - 0
 - name: 2x2_brick_5
   type: brick_2x2
-  color: blue
+  color: red
   pos:
-  - -0.032
-  - 0.18
+  - 0.0
+  - 0.148
   - 0.0191
   rotation:
   - 0
@@ -56,55 +56,55 @@ blocks:
   - 0
 - name: 4x2_brick_6
   type: brick_4x2
-  color: red
+  color: green
   pos:
-  - 0.016
-  - 0.18
+  - -0.048
+  - 0.148
+  - 0.0191
+  rotation:
+  - 0
+  - 0
+  - 0
+- name: 2x2_brick_7
+  type: brick_2x2
+  color: green
+  pos:
+  - -0.064
+  - 0.212
   - 0.0191
   rotation:
   - 0
   - 0
   - 90
-- name: 2x2_brick_7
-  type: brick_2x2
-  color: green
+- name: 4x2_brick_8
+  type: brick_4x2
+  color: blue
   pos:
-  - 0.016
-  - 0.132
-  - 0.0191
-  rotation:
-  - 0
-  - 0
-  - 0
-- name: 2x2_brick_8
-  type: brick_2x2
-  color: red
-  pos:
-  - -0.032
-  - 0.148
+  - -0.016
+  - 0.196
   - 0.0382
   rotation:
   - 0
   - 0
-  - 0
+  - 90
 initial_blocks:
-- name: 4x2_brick_2
-  type: brick_4x2
+- name: 2x2_brick_5
+  type: brick_2x2
   color: red
   pos:
-  - 0.2684
-  - -0.1182
+  - 0.2583
+  - -0.1209
   - 0.0495
   rotation:
   - 0
   - 0
   - 0
-- name: 2x2_brick_5
-  type: brick_2x2
+- name: 4x2_brick_8
+  type: brick_4x2
   color: blue
   pos:
-  - 0.3815
-  - -0.1153
+  - 0.3682
+  - -0.1268
   - 0.0495
   rotation:
   - 0
@@ -112,21 +112,10 @@ initial_blocks:
   - 0
 - name: 4x2_brick_6
   type: brick_4x2
-  color: red
+  color: green
   pos:
-  - 0.5038
-  - -0.1089
-  - 0.0495
-  rotation:
-  - 0
-  - 0
-  - 0
-- name: 4x2_brick_3
-  type: brick_4x2
-  color: yellow
-  pos:
-  - 0.6237
-  - -0.1244
+  - 0.4908
+  - -0.1138
   - 0.0495
   rotation:
   - 0
@@ -134,32 +123,10 @@ initial_blocks:
   - 0
 - name: 4x2_brick_1
   type: brick_4x2
-  color: yellow
-  pos:
-  - 0.257
-  - -0.2137
-  - 0.0495
-  rotation:
-  - 0
-  - 0
-  - 0
-- name: 2x2_brick_8
-  type: brick_2x2
   color: red
   pos:
-  - 0.3779
-  - -0.2016
-  - 0.0495
-  rotation:
-  - 0
-  - 0
-  - 0
-- name: 4x2_brick_4
-  type: brick_4x2
-  color: blue
-  pos:
-  - 0.507
-  - -0.2023
+  - 0.6294
+  - -0.1099
   - 0.0495
   rotation:
   - 0
@@ -169,8 +136,41 @@ initial_blocks:
   type: brick_2x2
   color: green
   pos:
-  - 0.6188
-  - -0.2113
+  - 0.2663
+  - -0.2004
+  - 0.0495
+  rotation:
+  - 0
+  - 0
+  - 0
+- name: 4x2_brick_2
+  type: brick_4x2
+  color: green
+  pos:
+  - 0.3723
+  - -0.2197
+  - 0.0495
+  rotation:
+  - 0
+  - 0
+  - 0
+- name: 4x2_brick_4
+  type: brick_4x2
+  color: green
+  pos:
+  - 0.4888
+  - -0.2115
+  - 0.0495
+  rotation:
+  - 0
+  - 0
+  - 0
+- name: 4x2_brick_3
+  type: brick_4x2
+  color: green
+  pos:
+  - 0.6223
+  - -0.1993
   - 0.0495
   rotation:
   - 0

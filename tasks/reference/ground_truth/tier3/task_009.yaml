@@ -1,7 +1,7 @@
 blocks:
 - name: 4x2_brick_1
   type: brick_4x2
-  color: green
+  color: blue
   pos:
   - 0.032
   - 0.18
@@ -10,11 +10,11 @@ blocks:
   - 0
   - 0
   - 90
-- name: 2x2_brick_2
-  type: brick_2x2
-  color: blue
+- name: 4x2_brick_2
+  type: brick_4x2
+  color: green
   pos:
-  - 0.0
+  - -0.016
   - 0.148
   - 0.0
   rotation:
@@ -23,7 +23,7 @@ blocks:
   - 0
 - name: 2x2_brick_3
   type: brick_2x2
-  color: red
+  color: green
   pos:
   - 0.016
   - 0.148
@@ -34,10 +34,10 @@ blocks:
   - 0
 - name: 4x2_brick_4
   type: brick_4x2
-  color: green
+  color: blue
   pos:
-  - 0.048
-  - 0.18
+  - 0.016
+  - 0.196
   - 0.0191
   rotation:
   - 0
@@ -47,42 +47,42 @@ blocks:
   type: brick_4x2
   color: red
   pos:
-  - 0.048
-  - 0.196
+  - 0.016
+  - 0.18
   - 0.0382
   rotation:
   - 0
   - 0
-  - 0
+  - 90
 - name: 4x2_brick_6
   type: brick_4x2
   color: green
   pos:
-  - 0.032
-  - 0.196
+  - 0.016
+  - 0.18
   - 0.0573
   rotation:
   - 0
   - 0
-  - 0
+  - 90
 initial_blocks:
-- name: 4x2_brick_1
+- name: 4x2_brick_2
   type: brick_4x2
   color: green
   pos:
-  - 0.2659
-  - -0.1225
+  - 0.2655
+  - -0.1141
   - 0.0495
   rotation:
   - 0
   - 0
   - 0
-- name: 2x2_brick_2
-  type: brick_2x2
+- name: 4x2_brick_1
+  type: brick_4x2
   color: blue
   pos:
-  - 0.3692
-  - -0.1104
+  - 0.3775
+  - -0.1308
   - 0.0495
   rotation:
   - 0
@@ -90,10 +90,10 @@ initial_blocks:
   - 0
 - name: 4x2_brick_4
   type: brick_4x2
-  color: green
+  color: blue
   pos:
-  - 0.5034
-  - -0.1292
+  - 0.5096
+  - -0.1166
   - 0.0495
   rotation:
   - 0
@@ -103,8 +103,8 @@ initial_blocks:
   type: brick_4x2
   color: red
   pos:
-  - 0.619
-  - -0.1302
+  - 0.6108
+  - -0.121
   - 0.0495
   rotation:
   - 0
@@ -114,8 +114,8 @@ initial_blocks:
   type: brick_4x2
   color: green
   pos:
-  - 0.2495
-  - -0.2133
+  - 0.2498
+  - -0.2185
   - 0.0495
   rotation:
   - 0
@@ -123,10 +123,10 @@ initial_blocks:
   - 0
 - name: 2x2_brick_3
   type: brick_2x2
-  color: red
+  color: green
   pos:
-  - 0.369
-  - -0.2123
+  - 0.3747
+  - -0.219
   - 0.0495
   rotation:
   - 0

@@ -3,41 +3,41 @@ blocks:
   type: brick_2x2
   color: yellow
   pos:
+  - -0.016
+  - 0.18
   - 0.0
+  rotation:
+  - 0
+  - 0
+  - 90
+- name: 2x2_brick_2
+  type: brick_2x2
+  color: green
+  pos:
+  - -0.016
   - 0.148
   - 0.0
   rotation:
   - 0
   - 0
   - 0
-- name: 4x2_brick_2
+- name: 4x2_brick_3
   type: brick_4x2
   color: blue
   pos:
-  - 0.016
-  - 0.1
-  - 0.0
-  rotation:
-  - 0
-  - 0
-  - 90
-- name: 2x2_brick_3
-  type: brick_2x2
-  color: yellow
-  pos:
-  - 0.048
+  - 0.032
   - 0.132
   - 0.0
   rotation:
   - 0
   - 0
-  - 90
-- name: 4x2_brick_4
-  type: brick_4x2
-  color: blue
+  - 0
+- name: 2x2_brick_4
+  type: brick_2x2
+  color: green
   pos:
-  - 0.016
-  - 0.116
+  - 0.0
+  - 0.132
   - 0.0191
   rotation:
   - 0
@@ -45,43 +45,43 @@ blocks:
   - 90
 - name: 2x2_brick_5
   type: brick_2x2
-  color: red
+  color: yellow
   pos:
-  - 0.048
+  - -0.016
+  - 0.164
+  - 0.0191
+  rotation:
+  - 0
+  - 0
+  - 0
+- name: 2x2_brick_6
+  type: brick_2x2
+  color: green
+  pos:
+  - 0.032
   - 0.116
   - 0.0191
   rotation:
   - 0
   - 0
   - 90
-- name: 2x2_brick_6
-  type: brick_2x2
-  color: red
-  pos:
-  - -0.016
-  - 0.148
-  - 0.0191
-  rotation:
-  - 0
-  - 0
-  - 0
 - name: 2x2_brick_7
   type: brick_2x2
-  color: red
+  color: green
   pos:
-  - 0.048
+  - 0.032
   - 0.148
   - 0.0191
   rotation:
   - 0
   - 0
   - 0
-- name: 2x2_brick_8
-  type: brick_2x2
-  color: yellow
+- name: 4x2_brick_8
+  type: brick_4x2
+  color: red
   pos:
-  - 0.0
-  - 0.116
+  - 0.032
+  - 0.132
   - 0.0382
   rotation:
   - 0
@@ -89,88 +89,66 @@ blocks:
   - 90
 - name: 2x2_brick_9
   type: brick_2x2
-  color: red
+  color: blue
   pos:
-  - 0.032
-  - 0.116
+  - 0.0
+  - 0.132
   - 0.0382
   rotation:
   - 0
   - 0
-  - 90
-- name: 2x2_brick_10
-  type: brick_2x2
-  color: yellow
+  - 0
+- name: 4x2_brick_10
+  type: brick_4x2
+  color: red
   pos:
-  - 0.016
-  - 0.116
+  - 0.0
+  - 0.148
   - 0.0573
   rotation:
   - 0
   - 0
   - 0
-- name: 2x2_brick_11
-  type: brick_2x2
+- name: 4x2_brick_11
+  type: brick_4x2
   color: red
   pos:
   - 0.032
-  - 0.116
+  - 0.148
   - 0.0764
   rotation:
   - 0
   - 0
   - 0
 initial_blocks:
-- name: 2x2_brick_8
+- name: 2x2_brick_9
   type: brick_2x2
-  color: yellow
+  color: blue
   pos:
-  - 0.2625
-  - -0.118
+  - 0.2582
+  - -0.1117
   - 0.0495
   rotation:
   - 0
   - 0
   - 0
-- name: 2x2_brick_7
+- name: 2x2_brick_2
   type: brick_2x2
-  color: red
+  color: green
   pos:
-  - 0.3721
-  - -0.1217
+  - 0.3849
+  - -0.119
   - 0.0495
   rotation:
   - 0
   - 0
   - 0
-- name: 2x2_brick_5
-  type: brick_2x2
-  color: red
-  pos:
-  - 0.4994
-  - -0.1153
-  - 0.0495
-  rotation:
-  - 0
-  - 0
-  - 0
-- name: 4x2_brick_4
+- name: 4x2_brick_3
   type: brick_4x2
   color: blue
   pos:
-  - 0.6159
-  - -0.1111
-  - 0.0495
-  rotation:
-  - 0
-  - 0
-  - 0
-- name: 2x2_brick_10
-  type: brick_2x2
-  color: yellow
-  pos:
-  - 0.2515
-  - -0.198
+  - 0.4947
+  - -0.1181
   - 0.0495
   rotation:
   - 0
@@ -178,21 +156,10 @@ initial_blocks:
   - 0
 - name: 2x2_brick_6
   type: brick_2x2
-  color: red
+  color: green
   pos:
-  - 0.3916
-  - -0.2083
-  - 0.0495
-  rotation:
-  - 0
-  - 0
-  - 0
-- name: 2x2_brick_9
-  type: brick_2x2
-  color: red
-  pos:
-  - 0.5055
-  - -0.2097
+  - 0.6158
+  - -0.127
   - 0.0495
   rotation:
   - 0
@@ -202,41 +169,74 @@ initial_blocks:
   type: brick_2x2
   color: yellow
   pos:
-  - 0.6271
-  - -0.1981
+  - 0.2628
+  - -0.2052
   - 0.0495
   rotation:
   - 0
   - 0
   - 0
-- name: 2x2_brick_3
+- name: 4x2_brick_10
+  type: brick_4x2
+  color: red
+  pos:
+  - 0.3701
+  - -0.2008
+  - 0.0495
+  rotation:
+  - 0
+  - 0
+  - 0
+- name: 2x2_brick_5
   type: brick_2x2
   color: yellow
   pos:
-  - 0.2711
-  - -0.2939
+  - 0.4984
+  - -0.2008
   - 0.0495
   rotation:
   - 0
   - 0
   - 0
-- name: 4x2_brick_2
+- name: 4x2_brick_11
   type: brick_4x2
-  color: blue
-  pos:
-  - 0.3764
-  - -0.3056
-  - 0.0495
-  rotation:
-  - 0
-  - 0
-  - 0
-- name: 2x2_brick_11
-  type: brick_2x2
   color: red
   pos:
-  - 0.5039
-  - -0.2927
+  - 0.6308
+  - -0.2114
+  - 0.0495
+  rotation:
+  - 0
+  - 0
+  - 0
+- name: 2x2_brick_4
+  type: brick_2x2
+  color: green
+  pos:
+  - 0.2484
+  - -0.2936
+  - 0.0495
+  rotation:
+  - 0
+  - 0
+  - 0
+- name: 4x2_brick_8
+  type: brick_4x2
+  color: red
+  pos:
+  - 0.382
+  - -0.2956
+  - 0.0495
+  rotation:
+  - 0
+  - 0
+  - 0
+- name: 2x2_brick_7
+  type: brick_2x2
+  color: green
+  pos:
+  - 0.5021
+  - -0.2916
   - 0.0495
   rotation:
   - 0

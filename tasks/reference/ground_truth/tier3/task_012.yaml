@@ -3,8 +3,8 @@ blocks:
   type: brick_4x2
   color: blue
   pos:
-  - 0.016
-  - 0.132
+  - 0.0
+  - 0.18
   - 0.0
   rotation:
   - 0
@@ -14,8 +14,8 @@ blocks:
   type: brick_2x2
   color: blue
   pos:
-  - 0.032
-  - 0.1
+  - 0.0
+  - 0.148
   - 0.0
   rotation:
   - 0
@@ -23,10 +23,10 @@ blocks:
   - 90
 - name: 2x2_brick_3
   type: brick_2x2
-  color: blue
+  color: green
   pos:
-  - 0.0
-  - 0.084
+  - 0.032
+  - 0.148
   - 0.0
   rotation:
   - 0
@@ -34,52 +34,52 @@ blocks:
   - 90
 - name: 4x2_brick_4
   type: brick_4x2
-  color: green
-  pos:
-  - 0.016
-  - 0.116
-  - 0.0191
-  rotation:
-  - 0
-  - 0
-  - 0
-- name: 2x2_brick_5
-  type: brick_2x2
   color: red
   pos:
-  - 0.016
-  - 0.084
+  - 0.0
+  - 0.164
   - 0.0191
   rotation:
   - 0
   - 0
-  - 90
-- name: 4x2_brick_6
+  - 0
+- name: 4x2_brick_5
   type: brick_4x2
   color: blue
   pos:
+  - 0.0
+  - 0.196
+  - 0.0191
+  rotation:
+  - 0
+  - 0
+  - 0
+- name: 2x2_brick_6
+  type: brick_2x2
+  color: blue
+  pos:
   - 0.016
-  - 0.116
+  - 0.196
   - 0.0382
   rotation:
   - 0
   - 0
-  - 0
+  - 90
 - name: 2x2_brick_7
   type: brick_2x2
-  color: blue
+  color: yellow
   pos:
-  - 0.032
-  - 0.1
+  - 0.016
+  - 0.196
   - 0.0573
   rotation:
   - 0
   - 0
-  - 90
+  - 0
 initial_blocks:
-- name: 2x2_brick_7
+- name: 2x2_brick_3
   type: brick_2x2
-  color: blue
+  color: green
   pos:
   - 0.2563
   - -0.1114
@@ -88,9 +88,9 @@ initial_blocks:
   - 0
   - 0
   - 0
-- name: 4x2_brick_4
+- name: 4x2_brick_5
   type: brick_4x2
-  color: green
+  color: blue
   pos:
   - 0.3835
   - -0.1275
@@ -110,8 +110,8 @@ initial_blocks:
   - 0
   - 0
   - 0
-- name: 2x2_brick_5
-  type: brick_2x2
+- name: 4x2_brick_4
+  type: brick_4x2
   color: red
   pos:
   - 0.6098
@@ -121,9 +121,9 @@ initial_blocks:
   - 0
   - 0
   - 0
-- name: 2x2_brick_2
+- name: 2x2_brick_7
   type: brick_2x2
-  color: blue
+  color: yellow
   pos:
   - 0.2617
   - -0.2052
@@ -132,8 +132,8 @@ initial_blocks:
   - 0
   - 0
   - 0
-- name: 4x2_brick_6
-  type: brick_4x2
+- name: 2x2_brick_2
+  type: brick_2x2
   color: blue
   pos:
   - 0.3783
@@ -143,7 +143,7 @@ initial_blocks:
   - 0
   - 0
   - 0
-- name: 2x2_brick_3
+- name: 2x2_brick_6
   type: brick_2x2
   color: blue
   pos:

@@ -1,21 +1,21 @@
 blocks:
-- name: 2x2_brick_1
-  type: brick_2x2
-  color: yellow
+- name: 4x2_brick_1
+  type: brick_4x2
+  color: blue
   pos:
   - 0.0
-  - 0.148
+  - 0.132
   - 0.0
   rotation:
   - 0
   - 0
   - 0
-- name: 2x2_brick_2
-  type: brick_2x2
-  color: green
+- name: 4x2_brick_2
+  type: brick_4x2
+  color: red
   pos:
-  - -0.016
-  - 0.116
+  - 0.048
+  - 0.132
   - 0.0
   rotation:
   - 0
@@ -23,21 +23,21 @@ blocks:
   - 90
 - name: 2x2_brick_3
   type: brick_2x2
-  color: yellow
+  color: blue
   pos:
-  - -0.016
+  - 0.032
   - 0.132
   - 0.0191
   rotation:
   - 0
   - 0
-  - 90
+  - 0
 - name: 2x2_brick_4
   type: brick_2x2
-  color: green
+  color: red
   pos:
-  - -0.016
-  - 0.1
+  - 0.0
+  - 0.132
   - 0.0191
   rotation:
   - 0
@@ -45,55 +45,22 @@ blocks:
   - 0
 - name: 2x2_brick_5
   type: brick_2x2
-  color: yellow
+  color: green
   pos:
-  - -0.016
-  - 0.116
+  - 0.0
+  - 0.132
   - 0.0382
   rotation:
   - 0
   - 0
-  - 0
+  - 90
 initial_blocks:
-- name: 2x2_brick_4
-  type: brick_2x2
-  color: green
+- name: 4x2_brick_2
+  type: brick_4x2
+  color: red
   pos:
-  - 0.2717
-  - -0.1127
-  - 0.0495
-  rotation:
-  - 0
-  - 0
-  - 0
-- name: 2x2_brick_1
-  type: brick_2x2
-  color: yellow
-  pos:
-  - 0.3845
-  - -0.129
-  - 0.0495
-  rotation:
-  - 0
-  - 0
-  - 0
-- name: 2x2_brick_5
-  type: brick_2x2
-  color: yellow
-  pos:
-  - 0.4905
-  - -0.1214
-  - 0.0495
-  rotation:
-  - 0
-  - 0
-  - 0
-- name: 2x2_brick_2
-  type: brick_2x2
-  color: green
-  pos:
-  - 0.609
-  - -0.1297
+  - 0.2707
+  - -0.1095
   - 0.0495
   rotation:
   - 0
@@ -101,10 +68,43 @@ initial_blocks:
   - 0
 - name: 2x2_brick_3
   type: brick_2x2
-  color: yellow
+  color: blue
   pos:
-  - 0.2573
-  - -0.2103
+  - 0.3868
+  - -0.1203
+  - 0.0495
+  rotation:
+  - 0
+  - 0
+  - 0
+- name: 4x2_brick_1
+  type: brick_4x2
+  color: blue
+  pos:
+  - 0.5013
+  - -0.1272
+  - 0.0495
+  rotation:
+  - 0
+  - 0
+  - 0
+- name: 2x2_brick_4
+  type: brick_2x2
+  color: red
+  pos:
+  - 0.6268
+  - -0.1187
+  - 0.0495
+  rotation:
+  - 0
+  - 0
+  - 0
+- name: 2x2_brick_5
+  type: brick_2x2
+  color: green
+  pos:
+  - 0.2599
+  - -0.2122
   - 0.0495
   rotation:
   - 0

@@ -1,7 +1,7 @@
 blocks:
 - name: 2x2_brick_1
   type: brick_2x2
-  color: green
+  color: blue
   pos:
   - 0.016
   - 0.116
@@ -23,7 +23,7 @@ blocks:
   - 90
 - name: 4x2_brick_3
   type: brick_4x2
-  color: blue
+  color: green
   pos:
   - 0.032
   - 0.116
@@ -34,7 +34,7 @@ blocks:
   - 90
 - name: 2x2_brick_4
   type: brick_2x2
-  color: blue
+  color: red
   pos:
   - 0.048
   - 0.1
@@ -44,12 +44,23 @@ blocks:
   - 0
   - 0
 initial_blocks:
+- name: 4x2_brick_2
+  type: brick_4x2
+  color: red
+  pos:
+  - 0.2686
+  - -0.1206
+  - 0.0495
+  rotation:
+  - 0
+  - 0
+  - 0
 - name: 2x2_brick_1
   type: brick_2x2
-  color: green
+  color: blue
   pos:
-  - 0.2594
-  - -0.1311
+  - 0.3689
+  - -0.1285
   - 0.0495
   rotation:
   - 0
@@ -57,21 +68,10 @@ initial_blocks:
   - 0
 - name: 2x2_brick_4
   type: brick_2x2
-  color: blue
-  pos:
-  - 0.3715
-  - -0.1233
-  - 0.0495
-  rotation:
-  - 0
-  - 0
-  - 0
-- name: 4x2_brick_2
-  type: brick_4x2
   color: red
   pos:
-  - 0.5084
-  - -0.1311
+  - 0.4967
+  - -0.1116
   - 0.0495
   rotation:
   - 0
@@ -79,10 +79,10 @@ initial_blocks:
   - 0
 - name: 4x2_brick_3
   type: brick_4x2
-  color: blue
+  color: green
   pos:
-  - 0.6223
-  - -0.1146
+  - 0.6089
+  - -0.1177
   - 0.0495
   rotation:
   - 0

@@ -1,7 +1,7 @@
 blocks:
 - name: 4x2_brick_1
   type: brick_4x2
-  color: green
+  color: yellow
   pos:
   - 0.032
   - 0.18
@@ -10,12 +10,12 @@ blocks:
   - 0
   - 0
   - 0
-- name: 2x2_brick_2
-  type: brick_2x2
-  color: yellow
+- name: 4x2_brick_2
+  type: brick_4x2
+  color: green
   pos:
   - 0.08
-  - 0.164
+  - 0.18
   - 0.0
   rotation:
   - 0
@@ -23,10 +23,10 @@ blocks:
   - 90
 - name: 2x2_brick_3
   type: brick_2x2
-  color: green
+  color: blue
   pos:
   - 0.08
-  - 0.196
+  - 0.228
   - 0.0
   rotation:
   - 0
@@ -34,10 +34,10 @@ blocks:
   - 0
 - name: 2x2_brick_4
   type: brick_2x2
-  color: green
+  color: yellow
   pos:
-  - 0.032
-  - 0.196
+  - 0.064
+  - 0.164
   - 0.0191
   rotation:
   - 0
@@ -45,10 +45,10 @@ blocks:
   - 90
 - name: 4x2_brick_5
   type: brick_4x2
-  color: yellow
+  color: green
   pos:
   - 0.08
-  - 0.18
+  - 0.212
   - 0.0191
   rotation:
   - 0
@@ -58,30 +58,30 @@ blocks:
   type: brick_4x2
   color: yellow
   pos:
-  - 0.032
-  - 0.164
+  - 0.016
+  - 0.196
   - 0.0191
   rotation:
   - 0
   - 0
-  - 0
+  - 90
 - name: 2x2_brick_7
   type: brick_2x2
-  color: red
+  color: green
   pos:
-  - 0.064
-  - 0.18
+  - 0.08
+  - 0.228
   - 0.0382
   rotation:
   - 0
   - 0
-  - 90
-- name: 2x2_brick_8
-  type: brick_2x2
+  - 0
+- name: 4x2_brick_8
+  type: brick_4x2
   color: green
   pos:
-  - 0.032
-  - 0.164
+  - 0.016
+  - 0.18
   - 0.0382
   rotation:
   - 0
@@ -90,10 +90,10 @@ blocks:
 initial_blocks:
 - name: 2x2_brick_4
   type: brick_2x2
-  color: green
+  color: yellow
   pos:
-  - 0.2715
-  - -0.1089
+  - 0.2483
+  - -0.1085
   - 0.0495
   rotation:
   - 0
@@ -101,21 +101,10 @@ initial_blocks:
   - 0
 - name: 4x2_brick_5
   type: brick_4x2
-  color: yellow
-  pos:
-  - 0.3749
-  - -0.1301
-  - 0.0495
-  rotation:
-  - 0
-  - 0
-  - 0
-- name: 2x2_brick_8
-  type: brick_2x2
   color: green
   pos:
-  - 0.4943
-  - -0.1188
+  - 0.3911
+  - -0.1251
   - 0.0495
   rotation:
   - 0
@@ -123,43 +112,21 @@ initial_blocks:
   - 0
 - name: 2x2_brick_7
   type: brick_2x2
-  color: red
+  color: green
   pos:
-  - 0.6129
-  - -0.1125
+  - 0.4899
+  - -0.1257
   - 0.0495
   rotation:
   - 0
   - 0
   - 0
-- name: 4x2_brick_1
+- name: 4x2_brick_8
   type: brick_4x2
   color: green
   pos:
-  - 0.2535
-  - -0.2022
-  - 0.0495
-  rotation:
-  - 0
-  - 0
-  - 0
-- name: 2x2_brick_2
-  type: brick_2x2
-  color: yellow
-  pos:
-  - 0.3852
-  - -0.1988
-  - 0.0495
-  rotation:
-  - 0
-  - 0
-  - 0
-- name: 2x2_brick_3
-  type: brick_2x2
-  color: green
-  pos:
-  - 0.4891
-  - -0.2009
+  - 0.6212
+  - -0.1271
   - 0.0495
   rotation:
   - 0
@@ -169,8 +136,41 @@ initial_blocks:
   type: brick_4x2
   color: yellow
   pos:
-  - 0.6205
-  - -0.206
+  - 0.2675
+  - -0.2145
+  - 0.0495
+  rotation:
+  - 0
+  - 0
+  - 0
+- name: 2x2_brick_3
+  type: brick_2x2
+  color: blue
+  pos:
+  - 0.3858
+  - -0.2028
+  - 0.0495
+  rotation:
+  - 0
+  - 0
+  - 0
+- name: 4x2_brick_1
+  type: brick_4x2
+  color: yellow
+  pos:
+  - 0.5092
+  - -0.2189
+  - 0.0495
+  rotation:
+  - 0
+  - 0
+  - 0
+- name: 4x2_brick_2
+  type: brick_4x2
+  color: green
+  pos:
+  - 0.6271
+  - -0.2075
   - 0.0495
   rotation:
   - 0

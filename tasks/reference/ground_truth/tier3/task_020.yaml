@@ -1,10 +1,10 @@
 blocks:
 - name: 4x2_brick_1
   type: brick_4x2
-  color: yellow
+  color: blue
   pos:
-  - 0.016
-  - 0.164
+  - 0.0
+  - 0.132
   - 0.0
   rotation:
   - 0
@@ -14,75 +14,75 @@ blocks:
   type: brick_4x2
   color: yellow
   pos:
-  - -0.032
+  - 0.032
   - 0.164
   - 0.0
   rotation:
   - 0
   - 0
-  - 90
+  - 0
 - name: 2x2_brick_3
   type: brick_2x2
-  color: red
+  color: blue
   pos:
-  - -0.016
-  - 0.18
+  - 0.016
+  - 0.148
   - 0.0191
   rotation:
   - 0
   - 0
-  - 0
+  - 90
 - name: 2x2_brick_4
   type: brick_2x2
-  color: green
+  color: yellow
   pos:
-  - -0.016
-  - 0.18
+  - 0.016
+  - 0.148
   - 0.0382
   rotation:
   - 0
   - 0
   - 0
-- name: 2x2_brick_5
-  type: brick_2x2
-  color: green
+- name: 4x2_brick_5
+  type: brick_4x2
+  color: blue
   pos:
-  - 0.0
-  - 0.18
+  - 0.016
+  - 0.148
   - 0.0573
   rotation:
   - 0
   - 0
-  - 90
+  - 0
 initial_blocks:
-- name: 2x2_brick_3
-  type: brick_2x2
-  color: red
-  pos:
-  - 0.2655
-  - -0.1242
-  - 0.0495
-  rotation:
-  - 0
-  - 0
-  - 0
 - name: 2x2_brick_4
   type: brick_2x2
-  color: green
+  color: yellow
   pos:
-  - 0.3836
-  - -0.1271
+  - 0.2525
+  - -0.1259
   - 0.0495
   rotation:
   - 0
   - 0
   - 0
-- name: 2x2_brick_5
-  type: brick_2x2
-  color: green
+- name: 4x2_brick_2
+  type: brick_4x2
+  color: yellow
   pos:
-  - 0.5
-  - -0.1206
+  - 0.3746
+  - -0.1251
+  - 0.0495
+  rotation:
+  - 0
+  - 0
+  - 0
+- name: 2x2_brick_3
+  type: brick_2x2
+  color: blue
+  pos:
+  - 0.4947
+  - -0.1264
   - 0.0495
   rotation:
   - 0
@@ -90,21 +90,21 @@ initial_blocks:
   - 0
 - name: 4x2_brick_1
   type: brick_4x2
-  color: yellow
+  color: blue
   pos:
-  - 0.6128
-  - -0.1131
+  - 0.624
+  - -0.1132
   - 0.0495
   rotation:
   - 0
   - 0
   - 0
-- name: 4x2_brick_2
+- name: 4x2_brick_5
   type: brick_4x2
-  color: yellow
+  color: blue
   pos:
-  - 0.2714
-  - -0.2063
+  - 0.25
+  - -0.2183
   - 0.0495
   rotation:
   - 0

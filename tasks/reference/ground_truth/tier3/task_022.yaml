@@ -1,9 +1,9 @@
 blocks:
-- name: 2x2_brick_1
-  type: brick_2x2
-  color: green
+- name: 4x2_brick_1
+  type: brick_4x2
+  color: blue
   pos:
-  - -0.032
+  - 0.032
   - 0.132
   - 0.0
   rotation:
@@ -12,55 +12,88 @@ blocks:
   - 0
 - name: 4x2_brick_2
   type: brick_4x2
-  color: green
+  color: yellow
   pos:
-  - -0.064
-  - 0.1
+  - 0.064
+  - 0.164
   - 0.0
   rotation:
   - 0
   - 0
   - 0
-- name: 2x2_brick_3
-  type: brick_2x2
-  color: blue
+- name: 4x2_brick_3
+  type: brick_4x2
+  color: yellow
   pos:
-  - -0.048
-  - 0.116
+  - 0.064
+  - 0.164
   - 0.0191
   rotation:
   - 0
   - 0
   - 90
-- name: 2x2_brick_4
+- name: 4x2_brick_4
+  type: brick_4x2
+  color: blue
+  pos:
+  - 0.08
+  - 0.164
+  - 0.0382
+  rotation:
+  - 0
+  - 0
+  - 90
+- name: 2x2_brick_5
   type: brick_2x2
   color: red
   pos:
-  - -0.08
-  - 0.084
-  - 0.0191
+  - 0.048
+  - 0.148
+  - 0.0382
+  rotation:
+  - 0
+  - 0
+  - 90
+- name: 2x2_brick_6
+  type: brick_2x2
+  color: blue
+  pos:
+  - 0.048
+  - 0.18
+  - 0.0382
   rotation:
   - 0
   - 0
   - 90
 initial_blocks:
-- name: 2x2_brick_1
-  type: brick_2x2
-  color: green
+- name: 4x2_brick_3
+  type: brick_4x2
+  color: yellow
   pos:
-  - 0.259
-  - -0.1123
+  - 0.2596
+  - -0.1127
   - 0.0495
   rotation:
   - 0
   - 0
   - 0
-- name: 2x2_brick_4
-  type: brick_2x2
-  color: red
+- name: 4x2_brick_4
+  type: brick_4x2
+  color: blue
   pos:
-  - 0.3802
-  - -0.1209
+  - 0.3825
+  - -0.1129
+  - 0.0495
+  rotation:
+  - 0
+  - 0
+  - 0
+- name: 4x2_brick_1
+  type: brick_4x2
+  color: blue
+  pos:
+  - 0.4943
+  - -0.1303
   - 0.0495
   rotation:
   - 0
@@ -68,21 +101,32 @@ initial_blocks:
   - 0
 - name: 4x2_brick_2
   type: brick_4x2
-  color: green
+  color: yellow
   pos:
-  - 0.4911
-  - -0.1274
+  - 0.6158
+  - -0.1213
   - 0.0495
   rotation:
   - 0
   - 0
   - 0
-- name: 2x2_brick_3
+- name: 2x2_brick_5
+  type: brick_2x2
+  color: red
+  pos:
+  - 0.253
+  - -0.2151
+  - 0.0495
+  rotation:
+  - 0
+  - 0
+  - 0
+- name: 2x2_brick_6
   type: brick_2x2
   color: blue
   pos:
-  - 0.6155
-  - -0.111
+  - 0.3876
+  - -0.1981
   - 0.0495
   rotation:
   - 0

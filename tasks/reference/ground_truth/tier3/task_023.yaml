@@ -1,10 +1,10 @@
 blocks:
-- name: 2x2_brick_1
-  type: brick_2x2
-  color: red
+- name: 4x2_brick_1
+  type: brick_4x2
+  color: yellow
   pos:
-  - 0.016
-  - 0.148
+  - -0.016
+  - 0.116
   - 0.0
   rotation:
   - 0
@@ -12,10 +12,10 @@ blocks:
   - 90
 - name: 4x2_brick_2
   type: brick_4x2
-  color: blue
+  color: yellow
   pos:
-  - -0.032
-  - 0.148
+  - -0.048
+  - 0.164
   - 0.0
   rotation:
   - 0
@@ -23,10 +23,10 @@ blocks:
   - 0
 - name: 4x2_brick_3
   type: brick_4x2
-  color: green
+  color: yellow
   pos:
-  - -0.016
-  - 0.196
+  - -0.064
+  - 0.116
   - 0.0
   rotation:
   - 0
@@ -34,66 +34,99 @@ blocks:
   - 90
 - name: 2x2_brick_4
   type: brick_2x2
+  color: red
+  pos:
+  - -0.08
+  - 0.164
+  - 0.0191
+  rotation:
+  - 0
+  - 0
+  - 0
+- name: 2x2_brick_5
+  type: brick_2x2
   color: green
   pos:
-  - -0.032
-  - 0.18
+  - -0.016
+  - 0.148
   - 0.0191
   rotation:
   - 0
   - 0
   - 90
-- name: 4x2_brick_5
-  type: brick_4x2
-  color: green
+- name: 2x2_brick_6
+  type: brick_2x2
+  color: yellow
   pos:
-  - 0.0
+  - -0.048
   - 0.148
   - 0.0191
   rotation:
   - 0
   - 0
   - 0
-- name: 2x2_brick_6
-  type: brick_2x2
-  color: blue
-  pos:
-  - 0.0
-  - 0.18
-  - 0.0191
-  rotation:
-  - 0
-  - 0
-  - 90
 - name: 4x2_brick_7
   type: brick_4x2
   color: green
   pos:
-  - 0.0
+  - -0.064
   - 0.164
   - 0.0382
   rotation:
   - 0
   - 0
-  - 90
+  - 0
 initial_blocks:
-- name: 4x2_brick_3
-  type: brick_4x2
-  color: green
+- name: 2x2_brick_6
+  type: brick_2x2
+  color: yellow
   pos:
-  - 0.2571
-  - -0.1165
+  - 0.2606
+  - -0.1308
   - 0.0495
   rotation:
   - 0
   - 0
   - 0
-- name: 2x2_brick_6
-  type: brick_2x2
-  color: blue
+- name: 4x2_brick_1
+  type: brick_4x2
+  color: yellow
   pos:
-  - 0.3771
-  - -0.1247
+  - 0.3701
+  - -0.1152
+  - 0.0495
+  rotation:
+  - 0
+  - 0
+  - 0
+- name: 4x2_brick_3
+  type: brick_4x2
+  color: yellow
+  pos:
+  - 0.4958
+  - -0.1212
+  - 0.0495
+  rotation:
+  - 0
+  - 0
+  - 0
+- name: 2x2_brick_5
+  type: brick_2x2
+  color: green
+  pos:
+  - 0.6088
+  - -0.1136
+  - 0.0495
+  rotation:
+  - 0
+  - 0
+  - 0
+- name: 2x2_brick_4
+  type: brick_2x2
+  color: red
+  pos:
+  - 0.2669
+  - -0.2134
   - 0.0495
   rotation:
   - 0
@@ -101,10 +134,10 @@ initial_blocks:
   - 0
 - name: 4x2_brick_2
   type: brick_4x2
-  color: blue
+  color: yellow
   pos:
-  - 0.4928
-  - -0.1106
+  - 0.3695
+  - -0.2143
   - 0.0495
   rotation:
   - 0
@@ -114,41 +147,8 @@ initial_blocks:
   type: brick_4x2
   color: green
   pos:
-  - 0.6115
-  - -0.1143
-  - 0.0495
-  rotation:
-  - 0
-  - 0
-  - 0
-- name: 2x2_brick_4
-  type: brick_2x2
-  color: green
-  pos:
-  - 0.2686
-  - -0.2001
-  - 0.0495
-  rotation:
-  - 0
-  - 0
-  - 0
-- name: 2x2_brick_1
-  type: brick_2x2
-  color: red
-  pos:
-  - 0.3732
-  - -0.2184
-  - 0.0495
-  rotation:
-  - 0
-  - 0
-  - 0
-- name: 4x2_brick_5
-  type: brick_4x2
-  color: green
-  pos:
-  - 0.4986
-  - -0.209
+  - 0.5032
+  - -0.2142
   - 0.0495
   rotation:
   - 0

@@ -1,10 +1,10 @@
 blocks:
-- name: 4x2_brick_1
-  type: brick_4x2
-  color: yellow
+- name: 2x2_brick_1
+  type: brick_2x2
+  color: blue
   pos:
-  - -0.032
-  - 0.116
+  - 0.016
+  - 0.148
   - 0.0
   rotation:
   - 0
@@ -14,19 +14,19 @@ blocks:
   type: brick_4x2
   color: red
   pos:
-  - -0.08
-  - 0.084
+  - 0.048
+  - 0.18
   - 0.0
   rotation:
   - 0
   - 0
   - 90
-- name: 4x2_brick_3
-  type: brick_4x2
+- name: 2x2_brick_3
+  type: brick_2x2
   color: green
   pos:
-  - -0.016
-  - 0.068
+  - 0.048
+  - 0.132
   - 0.0
   rotation:
   - 0
@@ -34,10 +34,10 @@ blocks:
   - 90
 - name: 4x2_brick_4
   type: brick_4x2
-  color: yellow
+  color: blue
   pos:
-  - -0.048
-  - 0.116
+  - 0.048
+  - 0.148
   - 0.0191
   rotation:
   - 0
@@ -45,21 +45,21 @@ blocks:
   - 0
 - name: 4x2_brick_5
   type: brick_4x2
-  color: green
+  color: red
   pos:
-  - -0.032
-  - 0.068
+  - 0.032
+  - 0.196
   - 0.0191
   rotation:
   - 0
   - 0
-  - 90
+  - 0
 - name: 2x2_brick_6
   type: brick_2x2
   color: blue
   pos:
-  - -0.08
-  - 0.084
+  - 0.0
+  - 0.148
   - 0.0191
   rotation:
   - 0
@@ -67,10 +67,10 @@ blocks:
   - 0
 - name: 4x2_brick_7
   type: brick_4x2
-  color: yellow
+  color: green
   pos:
-  - -0.048
-  - 0.1
+  - 0.016
+  - 0.196
   - 0.0382
   rotation:
   - 0
@@ -80,53 +80,31 @@ blocks:
   type: brick_2x2
   color: red
   pos:
-  - -0.048
-  - 0.116
-  - 0.0573
-  rotation:
-  - 0
-  - 0
-  - 0
-- name: 2x2_brick_9
-  type: brick_2x2
-  color: blue
-  pos:
-  - -0.032
-  - 0.084
+  - 0.0
+  - 0.196
   - 0.0573
   rotation:
   - 0
   - 0
   - 90
+- name: 4x2_brick_9
+  type: brick_4x2
+  color: yellow
+  pos:
+  - 0.048
+  - 0.196
+  - 0.0573
+  rotation:
+  - 0
+  - 0
+  - 0
 initial_blocks:
-- name: 4x2_brick_5
-  type: brick_4x2
-  color: green
+- name: 2x2_brick_1
+  type: brick_2x2
+  color: blue
   pos:
-  - 0.2678
-  - -0.113
-  - 0.0495
-  rotation:
-  - 0
-  - 0
-  - 0
-- name: 4x2_brick_1
-  type: brick_4x2
-  color: yellow
-  pos:
-  - 0.3842
-  - -0.1206
-  - 0.0495
-  rotation:
-  - 0
-  - 0
-  - 0
-- name: 4x2_brick_7
-  type: brick_4x2
-  color: yellow
-  pos:
-  - 0.4937
-  - -0.1267
+  - 0.2705
+  - -0.119
   - 0.0495
   rotation:
   - 0
@@ -134,54 +112,21 @@ initial_blocks:
   - 0
 - name: 4x2_brick_4
   type: brick_4x2
-  color: yellow
-  pos:
-  - 0.6188
-  - -0.1107
-  - 0.0495
-  rotation:
-  - 0
-  - 0
-  - 0
-- name: 4x2_brick_2
-  type: brick_4x2
-  color: red
-  pos:
-  - 0.266
-  - -0.1986
-  - 0.0495
-  rotation:
-  - 0
-  - 0
-  - 0
-- name: 2x2_brick_8
-  type: brick_2x2
-  color: red
-  pos:
-  - 0.375
-  - -0.2117
-  - 0.0495
-  rotation:
-  - 0
-  - 0
-  - 0
-- name: 4x2_brick_3
-  type: brick_4x2
-  color: green
-  pos:
-  - 0.5088
-  - -0.1971
-  - 0.0495
-  rotation:
-  - 0
-  - 0
-  - 0
-- name: 2x2_brick_9
-  type: brick_2x2
   color: blue
   pos:
-  - 0.6233
-  - -0.217
+  - 0.3782
+  - -0.1263
+  - 0.0495
+  rotation:
+  - 0
+  - 0
+  - 0
+- name: 4x2_brick_9
+  type: brick_4x2
+  color: yellow
+  pos:
+  - 0.5028
+  - -0.1281
   - 0.0495
   rotation:
   - 0
@@ -191,8 +136,63 @@ initial_blocks:
   type: brick_2x2
   color: blue
   pos:
-  - 0.272
-  - -0.286
+  - 0.6122
+  - -0.1163
+  - 0.0495
+  rotation:
+  - 0
+  - 0
+  - 0
+- name: 2x2_brick_8
+  type: brick_2x2
+  color: red
+  pos:
+  - 0.2588
+  - -0.2178
+  - 0.0495
+  rotation:
+  - 0
+  - 0
+  - 0
+- name: 4x2_brick_2
+  type: brick_4x2
+  color: red
+  pos:
+  - 0.378
+  - -0.2158
+  - 0.0495
+  rotation:
+  - 0
+  - 0
+  - 0
+- name: 2x2_brick_3
+  type: brick_2x2
+  color: green
+  pos:
+  - 0.4946
+  - -0.2153
+  - 0.0495
+  rotation:
+  - 0
+  - 0
+  - 0
+- name: 4x2_brick_7
+  type: brick_4x2
+  color: green
+  pos:
+  - 0.6246
+  - -0.2012
+  - 0.0495
+  rotation:
+  - 0
+  - 0
+  - 0
+- name: 4x2_brick_5
+  type: brick_4x2
+  color: red
+  pos:
+  - 0.2499
+  - -0.2875
   - 0.0495
   rotation:
   - 0

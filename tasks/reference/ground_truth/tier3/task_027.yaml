@@ -1,43 +1,43 @@
 blocks:
 - name: 4x2_brick_1
   type: brick_4x2
-  color: yellow
+  color: green
   pos:
-  - -0.016
+  - 0.032
   - 0.132
   - 0.0
   rotation:
   - 0
   - 0
-  - 90
-- name: 4x2_brick_2
-  type: brick_4x2
-  color: yellow
+  - 0
+- name: 2x2_brick_2
+  type: brick_2x2
+  color: green
   pos:
-  - -0.048
-  - 0.164
+  - 0.064
+  - 0.1
   - 0.0
   rotation:
   - 0
   - 0
-  - 90
+  - 0
 - name: 4x2_brick_3
   type: brick_4x2
-  color: red
+  color: blue
   pos:
-  - 0.0
-  - 0.18
+  - 0.016
+  - 0.084
   - 0.0
   rotation:
   - 0
   - 0
-  - 0
-- name: 4x2_brick_4
-  type: brick_4x2
-  color: red
+  - 90
+- name: 2x2_brick_4
+  type: brick_2x2
+  color: green
   pos:
-  - -0.032
-  - 0.148
+  - 0.048
+  - 0.116
   - 0.0191
   rotation:
   - 0
@@ -45,32 +45,32 @@ blocks:
   - 90
 - name: 4x2_brick_5
   type: brick_4x2
-  color: green
+  color: yellow
   pos:
   - 0.016
-  - 0.164
+  - 0.116
   - 0.0191
   rotation:
   - 0
   - 0
   - 90
-- name: 2x2_brick_6
-  type: brick_2x2
+- name: 4x2_brick_6
+  type: brick_4x2
   color: blue
   pos:
   - 0.016
-  - 0.18
+  - 0.1
   - 0.0382
   rotation:
   - 0
   - 0
-  - 0
+  - 90
 - name: 2x2_brick_7
   type: brick_2x2
   color: blue
   pos:
-  - -0.032
-  - 0.164
+  - 0.048
+  - 0.116
   - 0.0382
   rotation:
   - 0
@@ -78,33 +78,66 @@ blocks:
   - 90
 - name: 2x2_brick_8
   type: brick_2x2
-  color: green
+  color: yellow
   pos:
-  - 0.016
-  - 0.18
+  - 0.032
+  - 0.116
   - 0.0573
   rotation:
   - 0
   - 0
   - 90
-- name: 2x2_brick_9
-  type: brick_2x2
-  color: blue
+- name: 4x2_brick_9
+  type: brick_4x2
+  color: red
   pos:
   - 0.016
-  - 0.18
+  - 0.116
   - 0.0764
   rotation:
   - 0
   - 0
-  - 90
+  - 0
 initial_blocks:
-- name: 4x2_brick_5
-  type: brick_4x2
+- name: 2x2_brick_2
+  type: brick_2x2
   color: green
   pos:
-  - 0.2688
-  - -0.1166
+  - 0.2659
+  - -0.1186
+  - 0.0495
+  rotation:
+  - 0
+  - 0
+  - 0
+- name: 4x2_brick_5
+  type: brick_4x2
+  color: yellow
+  pos:
+  - 0.3767
+  - -0.1229
+  - 0.0495
+  rotation:
+  - 0
+  - 0
+  - 0
+- name: 2x2_brick_8
+  type: brick_2x2
+  color: yellow
+  pos:
+  - 0.4912
+  - -0.1098
+  - 0.0495
+  rotation:
+  - 0
+  - 0
+  - 0
+- name: 4x2_brick_9
+  type: brick_4x2
+  color: red
+  pos:
+  - 0.6235
+  - -0.1304
   - 0.0495
   rotation:
   - 0
@@ -112,10 +145,10 @@ initial_blocks:
   - 0
 - name: 4x2_brick_1
   type: brick_4x2
-  color: yellow
+  color: green
   pos:
-  - 0.3805
-  - -0.108
+  - 0.2566
+  - -0.2135
   - 0.0495
   rotation:
   - 0
@@ -123,32 +156,10 @@ initial_blocks:
   - 0
 - name: 4x2_brick_3
   type: brick_4x2
-  color: red
-  pos:
-  - 0.492
-  - -0.1083
-  - 0.0495
-  rotation:
-  - 0
-  - 0
-  - 0
-- name: 2x2_brick_9
-  type: brick_2x2
   color: blue
   pos:
-  - 0.6198
-  - -0.1254
-  - 0.0495
-  rotation:
-  - 0
-  - 0
-  - 0
-- name: 2x2_brick_6
-  type: brick_2x2
-  color: blue
-  pos:
-  - 0.2519
-  - -0.1989
+  - 0.3749
+  - -0.2049
   - 0.0495
   rotation:
   - 0
@@ -158,41 +169,30 @@ initial_blocks:
   type: brick_2x2
   color: blue
   pos:
-  - 0.387
-  - -0.1999
+  - 0.5119
+  - -0.2136
   - 0.0495
   rotation:
   - 0
   - 0
   - 0
-- name: 4x2_brick_4
+- name: 4x2_brick_6
   type: brick_4x2
-  color: red
+  color: blue
   pos:
-  - 0.5082
-  - -0.2186
+  - 0.6154
+  - -0.2033
   - 0.0495
   rotation:
   - 0
   - 0
   - 0
-- name: 2x2_brick_8
+- name: 2x2_brick_4
   type: brick_2x2
   color: green
   pos:
-  - 0.6138
-  - -0.1978
-  - 0.0495
-  rotation:
-  - 0
-  - 0
-  - 0
-- name: 4x2_brick_2
-  type: brick_4x2
-  color: yellow
-  pos:
-  - 0.254
-  - -0.3019
+  - 0.2673
+  - -0.2969
   - 0.0495
   rotation:
   - 0

@@ -12,7 +12,7 @@ blocks:
   - 90
 - name: 2x2_brick_2
   type: brick_2x2
-  color: yellow
+  color: red
   pos:
   - 0.016
   - 0.164
@@ -23,7 +23,7 @@ blocks:
   - 90
 - name: 4x2_brick_3
   type: brick_4x2
-  color: green
+  color: blue
   pos:
   - 0.0
   - 0.116
@@ -34,7 +34,7 @@ blocks:
   - 90
 - name: 2x2_brick_4
   type: brick_2x2
-  color: red
+  color: yellow
   pos:
   - 0.016
   - 0.148
@@ -45,7 +45,7 @@ blocks:
   - 0
 - name: 2x2_brick_5
   type: brick_2x2
-  color: blue
+  color: green
   pos:
   - -0.016
   - 0.148
@@ -56,9 +56,9 @@ blocks:
   - 90
 - name: 2x2_brick_6
   type: brick_2x2
-  color: yellow
+  color: red
   pos:
-  - 0.016
+  - 0.0
   - 0.148
   - 0.0382
   rotation:
@@ -67,9 +67,9 @@ blocks:
   - 90
 - name: 2x2_brick_7
   type: brick_2x2
-  color: red
+  color: blue
   pos:
-  - -0.016
+  - 0.032
   - 0.148
   - 0.0382
   rotation:
@@ -78,9 +78,9 @@ blocks:
   - 90
 - name: 4x2_brick_8
   type: brick_4x2
-  color: blue
+  color: yellow
   pos:
-  - 0.0
+  - 0.016
   - 0.148
   - 0.0573
   rotation:
@@ -90,21 +90,10 @@ blocks:
 initial_blocks:
 - name: 2x2_brick_4
   type: brick_2x2
-  color: red
+  color: yellow
   pos:
-  - 0.266
-  - -0.1163
-  - 0.0495
-  rotation:
-  - 0
-  - 0
-  - 0
-- name: 2x2_brick_5
-  type: brick_2x2
-  color: blue
-  pos:
-  - 0.3792
-  - -0.1196
+  - 0.2556
+  - -0.114
   - 0.0495
   rotation:
   - 0
@@ -114,30 +103,8 @@ initial_blocks:
   type: brick_2x2
   color: blue
   pos:
-  - 0.5098
-  - -0.1301
-  - 0.0495
-  rotation:
-  - 0
-  - 0
-  - 0
-- name: 4x2_brick_3
-  type: brick_4x2
-  color: green
-  pos:
-  - 0.6246
-  - -0.1257
-  - 0.0495
-  rotation:
-  - 0
-  - 0
-  - 0
-- name: 2x2_brick_6
-  type: brick_2x2
-  color: yellow
-  pos:
-  - 0.2687
-  - -0.1967
+  - 0.3837
+  - -0.1208
   - 0.0495
   rotation:
   - 0
@@ -145,21 +112,21 @@ initial_blocks:
   - 0
 - name: 4x2_brick_8
   type: brick_4x2
-  color: blue
+  color: yellow
   pos:
-  - 0.3795
-  - -0.209
+  - 0.5004
+  - -0.1102
   - 0.0495
   rotation:
   - 0
   - 0
   - 0
-- name: 2x2_brick_2
-  type: brick_2x2
-  color: yellow
+- name: 4x2_brick_3
+  type: brick_4x2
+  color: blue
   pos:
-  - 0.4966
-  - -0.1993
+  - 0.6099
+  - -0.1154
   - 0.0495
   rotation:
   - 0
@@ -167,10 +134,43 @@ initial_blocks:
   - 0
 - name: 2x2_brick_7
   type: brick_2x2
+  color: blue
+  pos:
+  - 0.2543
+  - -0.1993
+  - 0.0495
+  rotation:
+  - 0
+  - 0
+  - 0
+- name: 2x2_brick_2
+  type: brick_2x2
   color: red
   pos:
-  - 0.6277
-  - -0.2046
+  - 0.3913
+  - -0.2085
+  - 0.0495
+  rotation:
+  - 0
+  - 0
+  - 0
+- name: 2x2_brick_6
+  type: brick_2x2
+  color: red
+  pos:
+  - 0.499
+  - -0.2114
+  - 0.0495
+  rotation:
+  - 0
+  - 0
+  - 0
+- name: 2x2_brick_5
+  type: brick_2x2
+  color: green
+  pos:
+  - 0.6287
+  - -0.2003
   - 0.0495
   rotation:
   - 0

@@ -1,7 +1,7 @@
 blocks:
 - name: 4x2_brick_1
   type: brick_4x2
-  color: red
+  color: yellow
   pos:
   - 0.0
   - 0.18
@@ -23,7 +23,7 @@ blocks:
   - 0
 - name: 4x2_brick_3
   type: brick_4x2
-  color: blue
+  color: red
   pos:
   - -0.048
   - 0.18
@@ -34,22 +34,22 @@ blocks:
   - 0
 - name: 4x2_brick_4
   type: brick_4x2
-  color: blue
+  color: red
   pos:
-  - -0.032
-  - 0.196
+  - -0.048
+  - 0.18
   - 0.0382
   rotation:
   - 0
   - 0
-  - 90
+  - 0
 initial_blocks:
 - name: 4x2_brick_1
   type: brick_4x2
-  color: red
+  color: yellow
   pos:
-  - 0.2633
-  - -0.1093
+  - 0.2603
+  - -0.1185
   - 0.0495
   rotation:
   - 0
@@ -57,21 +57,10 @@ initial_blocks:
   - 0
 - name: 4x2_brick_4
   type: brick_4x2
-  color: blue
+  color: red
   pos:
-  - 0.3879
-  - -0.1173
-  - 0.0495
-  rotation:
-  - 0
-  - 0
-  - 0
-- name: 4x2_brick_3
-  type: brick_4x2
-  color: blue
-  pos:
-  - 0.5077
-  - -0.111
+  - 0.3833
+  - -0.1093
   - 0.0495
   rotation:
   - 0
@@ -81,8 +70,19 @@ initial_blocks:
   type: brick_2x2
   color: yellow
   pos:
-  - 0.6265
-  - -0.1088
+  - 0.5079
+  - -0.1173
+  - 0.0495
+  rotation:
+  - 0
+  - 0
+  - 0
+- name: 4x2_brick_3
+  type: brick_4x2
+  color: red
+  pos:
+  - 0.6277
+  - -0.111
   - 0.0495
   rotation:
   - 0

@@ -1,10 +1,10 @@
 blocks:
-- name: 4x2_brick_1
-  type: brick_4x2
-  color: red
+- name: 2x2_brick_1
+  type: brick_2x2
+  color: green
   pos:
   - -0.032
-  - 0.164
+  - 0.18
   - 0.0
   rotation:
   - 0
@@ -14,19 +14,19 @@ blocks:
   type: brick_4x2
   color: blue
   pos:
-  - -0.08
-  - 0.132
+  - 0.0
+  - 0.18
   - 0.0
   rotation:
   - 0
   - 0
   - 90
-- name: 2x2_brick_3
-  type: brick_2x2
-  color: green
+- name: 4x2_brick_3
+  type: brick_4x2
+  color: yellow
   pos:
-  - -0.048
-  - 0.116
+  - 0.032
+  - 0.164
   - 0.0
   rotation:
   - 0
@@ -34,51 +34,51 @@ blocks:
   - 90
 - name: 4x2_brick_4
   type: brick_4x2
-  color: yellow
+  color: red
   pos:
-  - -0.064
-  - 0.116
+  - 0.016
+  - 0.148
   - 0.0191
   rotation:
   - 0
   - 0
   - 0
-- name: 2x2_brick_5
-  type: brick_2x2
-  color: red
+- name: 4x2_brick_5
+  type: brick_4x2
+  color: yellow
   pos:
-  - -0.064
+  - 0.0
+  - 0.196
+  - 0.0191
+  rotation:
+  - 0
+  - 0
+  - 0
+- name: 2x2_brick_6
+  type: brick_2x2
+  color: green
+  pos:
+  - -0.032
   - 0.164
   - 0.0191
   rotation:
   - 0
   - 0
   - 90
-- name: 4x2_brick_6
+- name: 4x2_brick_7
   type: brick_4x2
-  color: green
+  color: blue
   pos:
-  - -0.016
+  - 0.016
   - 0.148
-  - 0.0191
-  rotation:
-  - 0
-  - 0
-  - 90
-- name: 2x2_brick_7
-  type: brick_2x2
-  color: yellow
-  pos:
-  - -0.048
-  - 0.116
   - 0.0382
   rotation:
   - 0
   - 0
-  - 0
-- name: 4x2_brick_8
-  type: brick_4x2
-  color: blue
+  - 90
+- name: 2x2_brick_8
+  type: brick_2x2
+  color: green
   pos:
   - -0.016
   - 0.148
@@ -88,56 +88,12 @@ blocks:
   - 0
   - 90
 initial_blocks:
-- name: 2x2_brick_3
-  type: brick_2x2
-  color: green
-  pos:
-  - 0.2515
-  - -0.1135
-  - 0.0495
-  rotation:
-  - 0
-  - 0
-  - 0
-- name: 2x2_brick_5
-  type: brick_2x2
-  color: red
-  pos:
-  - 0.3774
-  - -0.1109
-  - 0.0495
-  rotation:
-  - 0
-  - 0
-  - 0
-- name: 4x2_brick_1
+- name: 4x2_brick_4
   type: brick_4x2
   color: red
   pos:
-  - 0.5088
-  - -0.1257
-  - 0.0495
-  rotation:
-  - 0
-  - 0
-  - 0
-- name: 4x2_brick_6
-  type: brick_4x2
-  color: green
-  pos:
-  - 0.6114
-  - -0.125
-  - 0.0495
-  rotation:
-  - 0
-  - 0
-  - 0
-- name: 2x2_brick_7
-  type: brick_2x2
-  color: yellow
-  pos:
-  - 0.2509
-  - -0.1986
+  - 0.2595
+  - -0.1244
   - 0.0495
   rotation:
   - 0
@@ -147,30 +103,74 @@ initial_blocks:
   type: brick_4x2
   color: blue
   pos:
-  - 0.3694
-  - -0.2096
+  - 0.3787
+  - -0.1153
   - 0.0495
   rotation:
   - 0
   - 0
   - 0
-- name: 4x2_brick_4
-  type: brick_4x2
-  color: yellow
-  pos:
-  - 0.4992
-  - -0.2013
-  - 0.0495
-  rotation:
-  - 0
-  - 0
-  - 0
-- name: 4x2_brick_8
+- name: 4x2_brick_7
   type: brick_4x2
   color: blue
   pos:
-  - 0.6132
-  - -0.2086
+  - 0.5094
+  - -0.1146
+  - 0.0495
+  rotation:
+  - 0
+  - 0
+  - 0
+- name: 4x2_brick_5
+  type: brick_4x2
+  color: yellow
+  pos:
+  - 0.6255
+  - -0.1214
+  - 0.0495
+  rotation:
+  - 0
+  - 0
+  - 0
+- name: 2x2_brick_1
+  type: brick_2x2
+  color: green
+  pos:
+  - 0.2632
+  - -0.2163
+  - 0.0495
+  rotation:
+  - 0
+  - 0
+  - 0
+- name: 2x2_brick_6
+  type: brick_2x2
+  color: green
+  pos:
+  - 0.3835
+  - -0.1977
+  - 0.0495
+  rotation:
+  - 0
+  - 0
+  - 0
+- name: 4x2_brick_3
+  type: brick_4x2
+  color: yellow
+  pos:
+  - 0.4933
+  - -0.2074
+  - 0.0495
+  rotation:
+  - 0
+  - 0
+  - 0
+- name: 2x2_brick_8
+  type: brick_2x2
+  color: green
+  pos:
+  - 0.6209
+  - -0.2113
   - 0.0495
   rotation:
   - 0

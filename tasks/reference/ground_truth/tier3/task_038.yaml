@@ -1,31 +1,31 @@
 blocks:
-- name: 2x2_brick_1
-  type: brick_2x2
-  color: yellow
+- name: 4x2_brick_1
+  type: brick_4x2
+  color: red
   pos:
-  - 0.032
+  - 0.016
+  - 0.164
+  - 0.0
+  rotation:
+  - 0
+  - 0
+  - 90
+- name: 2x2_brick_2
+  type: brick_2x2
+  color: green
+  pos:
+  - -0.016
   - 0.18
   - 0.0
   rotation:
   - 0
   - 0
   - 90
-- name: 4x2_brick_2
+- name: 4x2_brick_3
   type: brick_4x2
-  color: blue
-  pos:
-  - -0.016
-  - 0.196
-  - 0.0
-  rotation:
-  - 0
-  - 0
-  - 0
-- name: 2x2_brick_3
-  type: brick_2x2
   color: yellow
   pos:
-  - 0.016
+  - -0.048
   - 0.148
   - 0.0
   rotation:
@@ -34,21 +34,21 @@ blocks:
   - 90
 - name: 4x2_brick_4
   type: brick_4x2
-  color: blue
+  color: yellow
   pos:
-  - 0.016
+  - -0.016
   - 0.18
   - 0.0191
   rotation:
   - 0
   - 0
-  - 90
-- name: 4x2_brick_5
-  type: brick_4x2
-  color: green
+  - 0
+- name: 2x2_brick_5
+  type: brick_2x2
+  color: yellow
   pos:
-  - -0.032
-  - 0.196
+  - 0.016
+  - 0.148
   - 0.0191
   rotation:
   - 0
@@ -59,15 +59,15 @@ blocks:
   color: yellow
   pos:
   - -0.032
-  - 0.196
+  - 0.18
   - 0.0382
   rotation:
   - 0
   - 0
-  - 90
+  - 0
 - name: 2x2_brick_7
   type: brick_2x2
-  color: blue
+  color: green
   pos:
   - 0.016
   - 0.164
@@ -75,14 +75,14 @@ blocks:
   rotation:
   - 0
   - 0
-  - 90
+  - 0
 initial_blocks:
-- name: 2x2_brick_1
-  type: brick_2x2
+- name: 4x2_brick_4
+  type: brick_4x2
   color: yellow
   pos:
-  - 0.2715
-  - -0.1148
+  - 0.2719
+  - -0.1308
   - 0.0495
   rotation:
   - 0
@@ -90,10 +90,32 @@ initial_blocks:
   - 0
 - name: 2x2_brick_7
   type: brick_2x2
-  color: blue
+  color: green
   pos:
-  - 0.3862
-  - -0.1105
+  - 0.3883
+  - -0.1264
+  - 0.0495
+  rotation:
+  - 0
+  - 0
+  - 0
+- name: 2x2_brick_5
+  type: brick_2x2
+  color: yellow
+  pos:
+  - 0.5058
+  - -0.1272
+  - 0.0495
+  rotation:
+  - 0
+  - 0
+  - 0
+- name: 2x2_brick_2
+  type: brick_2x2
+  color: green
+  pos:
+  - 0.6131
+  - -0.1085
   - 0.0495
   rotation:
   - 0
@@ -103,52 +125,30 @@ initial_blocks:
   type: brick_4x2
   color: yellow
   pos:
-  - 0.5017
-  - -0.1282
+  - 0.2581
+  - -0.2141
   - 0.0495
   rotation:
   - 0
   - 0
   - 0
-- name: 4x2_brick_2
+- name: 4x2_brick_3
   type: brick_4x2
-  color: blue
-  pos:
-  - 0.6123
-  - -0.13
-  - 0.0495
-  rotation:
-  - 0
-  - 0
-  - 0
-- name: 2x2_brick_3
-  type: brick_2x2
   color: yellow
   pos:
-  - 0.2524
-  - -0.2021
+  - 0.3684
+  - -0.1986
   - 0.0495
   rotation:
   - 0
   - 0
   - 0
-- name: 4x2_brick_4
+- name: 4x2_brick_1
   type: brick_4x2
-  color: blue
+  color: red
   pos:
-  - 0.3728
-  - -0.1985
-  - 0.0495
-  rotation:
-  - 0
-  - 0
-  - 0
-- name: 4x2_brick_5
-  type: brick_4x2
-  color: green
-  pos:
-  - 0.4912
-  - -0.2165
+  - 0.507
+  - -0.1969
   - 0.0495
   rotation:
   - 0

@@ -1,7 +1,7 @@
 blocks:
 - name: 2x2_brick_1
   type: brick_2x2
-  color: green
+  color: yellow
   pos:
   - 0.032
   - 0.148
@@ -10,34 +10,34 @@ blocks:
   - 0
   - 0
   - 90
-- name: 2x2_brick_2
-  type: brick_2x2
-  color: red
+- name: 4x2_brick_2
+  type: brick_4x2
+  color: green
   pos:
-  - 0.032
+  - 0.064
   - 0.18
   - 0.0
   rotation:
   - 0
   - 0
-  - 0
+  - 90
 - name: 2x2_brick_3
   type: brick_2x2
   color: green
   pos:
-  - 0.0
-  - 0.148
+  - 0.032
+  - 0.196
   - 0.0
   rotation:
   - 0
   - 0
-  - 90
+  - 0
 - name: 4x2_brick_4
   type: brick_4x2
-  color: red
+  color: blue
   pos:
-  - 0.032
-  - 0.164
+  - 0.048
+  - 0.18
   - 0.0191
   rotation:
   - 0
@@ -45,21 +45,21 @@ blocks:
   - 90
 - name: 2x2_brick_5
   type: brick_2x2
-  color: green
+  color: blue
   pos:
-  - 0.0
+  - 0.048
   - 0.148
-  - 0.0191
+  - 0.0382
   rotation:
   - 0
   - 0
-  - 0
-- name: 2x2_brick_6
-  type: brick_2x2
-  color: blue
+  - 90
+- name: 4x2_brick_6
+  type: brick_4x2
+  color: red
   pos:
-  - 0.016
-  - 0.148
+  - 0.032
+  - 0.18
   - 0.0382
   rotation:
   - 0
@@ -69,53 +69,31 @@ blocks:
   type: brick_2x2
   color: yellow
   pos:
-  - 0.032
-  - 0.18
-  - 0.0382
+  - 0.048
+  - 0.164
+  - 0.0573
   rotation:
   - 0
   - 0
   - 90
-- name: 2x2_brick_8
-  type: brick_2x2
-  color: blue
+- name: 4x2_brick_8
+  type: brick_4x2
+  color: red
   pos:
-  - 0.016
-  - 0.148
+  - 0.032
+  - 0.196
   - 0.0573
   rotation:
   - 0
   - 0
   - 0
 initial_blocks:
-- name: 2x2_brick_6
+- name: 2x2_brick_1
   type: brick_2x2
-  color: blue
+  color: yellow
   pos:
-  - 0.2686
-  - -0.1296
-  - 0.0495
-  rotation:
-  - 0
-  - 0
-  - 0
-- name: 2x2_brick_2
-  type: brick_2x2
-  color: red
-  pos:
-  - 0.39
-  - -0.1081
-  - 0.0495
-  rotation:
-  - 0
-  - 0
-  - 0
-- name: 2x2_brick_3
-  type: brick_2x2
-  color: green
-  pos:
-  - 0.5047
-  - -0.131
+  - 0.26
+  - -0.116
   - 0.0495
   rotation:
   - 0
@@ -123,32 +101,32 @@ initial_blocks:
   - 0
 - name: 2x2_brick_5
   type: brick_2x2
-  color: green
+  color: blue
   pos:
-  - 0.6198
-  - -0.1136
+  - 0.3875
+  - -0.1193
   - 0.0495
   rotation:
   - 0
   - 0
   - 0
-- name: 4x2_brick_4
+- name: 4x2_brick_2
+  type: brick_4x2
+  color: green
+  pos:
+  - 0.5034
+  - -0.1112
+  - 0.0495
+  rotation:
+  - 0
+  - 0
+  - 0
+- name: 4x2_brick_6
   type: brick_4x2
   color: red
   pos:
-  - 0.2691
-  - -0.2037
-  - 0.0495
-  rotation:
-  - 0
-  - 0
-  - 0
-- name: 2x2_brick_8
-  type: brick_2x2
-  color: blue
-  pos:
-  - 0.3818
-  - -0.2092
+  - 0.6243
+  - -0.1091
   - 0.0495
   rotation:
   - 0
@@ -158,19 +136,41 @@ initial_blocks:
   type: brick_2x2
   color: yellow
   pos:
-  - 0.4897
-  - -0.2115
+  - 0.2704
+  - -0.2127
   - 0.0495
   rotation:
   - 0
   - 0
   - 0
-- name: 2x2_brick_1
+- name: 4x2_brick_4
+  type: brick_4x2
+  color: blue
+  pos:
+  - 0.374
+  - -0.2181
+  - 0.0495
+  rotation:
+  - 0
+  - 0
+  - 0
+- name: 2x2_brick_3
   type: brick_2x2
   color: green
   pos:
-  - 0.6239
-  - -0.1961
+  - 0.4988
+  - -0.208
+  - 0.0495
+  rotation:
+  - 0
+  - 0
+  - 0
+- name: 4x2_brick_8
+  type: brick_4x2
+  color: red
+  pos:
+  - 0.6291
+  - -0.2189
   - 0.0495
   rotation:
   - 0

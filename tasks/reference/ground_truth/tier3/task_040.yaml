@@ -3,52 +3,52 @@ blocks:
   type: brick_2x2
   color: green
   pos:
-  - 0.0
+  - 0.016
   - 0.132
   - 0.0
   rotation:
   - 0
   - 0
-  - 0
-- name: 2x2_brick_2
-  type: brick_2x2
-  color: yellow
-  pos:
-  - 0.032
-  - 0.148
-  - 0.0
-  rotation:
-  - 0
-  - 0
-  - 0
-- name: 2x2_brick_3
-  type: brick_2x2
+  - 90
+- name: 4x2_brick_2
+  type: brick_4x2
   color: green
   pos:
-  - 0.032
+  - 0.048
   - 0.116
   - 0.0
   rotation:
   - 0
   - 0
-  - 0
-- name: 2x2_brick_4
+  - 90
+- name: 2x2_brick_3
   type: brick_2x2
-  color: yellow
+  color: red
   pos:
-  - 0.032
-  - 0.148
-  - 0.0191
+  - 0.016
+  - 0.1
+  - 0.0
   rotation:
   - 0
   - 0
   - 90
+- name: 2x2_brick_4
+  type: brick_2x2
+  color: red
+  pos:
+  - 0.048
+  - 0.132
+  - 0.0191
+  rotation:
+  - 0
+  - 0
+  - 0
 - name: 2x2_brick_5
   type: brick_2x2
-  color: yellow
+  color: red
   pos:
-  - 0.0
-  - 0.148
+  - 0.032
+  - 0.1
   - 0.0191
   rotation:
   - 0
@@ -59,29 +59,29 @@ blocks:
   color: yellow
   pos:
   - 0.016
-  - 0.116
+  - 0.132
   - 0.0191
   rotation:
   - 0
   - 0
-  - 90
+  - 0
 - name: 4x2_brick_7
   type: brick_4x2
-  color: red
+  color: blue
   pos:
-  - 0.016
-  - 0.148
+  - 0.032
+  - 0.132
   - 0.0382
   rotation:
   - 0
   - 0
   - 0
-- name: 4x2_brick_8
-  type: brick_4x2
-  color: green
+- name: 2x2_brick_8
+  type: brick_2x2
+  color: yellow
   pos:
-  - 0.016
-  - 0.116
+  - 0.032
+  - 0.1
   - 0.0382
   rotation:
   - 0
@@ -92,8 +92,30 @@ initial_blocks:
   type: brick_2x2
   color: yellow
   pos:
-  - 0.2515
-  - -0.1146
+  - 0.2486
+  - -0.1103
+  - 0.0495
+  rotation:
+  - 0
+  - 0
+  - 0
+- name: 2x2_brick_3
+  type: brick_2x2
+  color: red
+  pos:
+  - 0.3748
+  - -0.1173
+  - 0.0495
+  rotation:
+  - 0
+  - 0
+  - 0
+- name: 2x2_brick_5
+  type: brick_2x2
+  color: red
+  pos:
+  - 0.4969
+  - -0.1104
   - 0.0495
   rotation:
   - 0
@@ -103,41 +125,30 @@ initial_blocks:
   type: brick_2x2
   color: green
   pos:
-  - 0.3771
-  - -0.1176
+  - 0.6113
+  - -0.1284
   - 0.0495
   rotation:
   - 0
   - 0
   - 0
-- name: 4x2_brick_7
-  type: brick_4x2
-  color: red
-  pos:
-  - 0.497
-  - -0.1213
-  - 0.0495
-  rotation:
-  - 0
-  - 0
-  - 0
-- name: 2x2_brick_2
+- name: 2x2_brick_8
   type: brick_2x2
   color: yellow
   pos:
-  - 0.6091
-  - -0.115
+  - 0.27
+  - -0.2138
   - 0.0495
   rotation:
   - 0
   - 0
   - 0
-- name: 2x2_brick_3
-  type: brick_2x2
+- name: 4x2_brick_2
+  type: brick_4x2
   color: green
   pos:
-  - 0.2573
-  - -0.2178
+  - 0.3681
+  - -0.2074
   - 0.0495
   rotation:
   - 0
@@ -145,32 +156,21 @@ initial_blocks:
   - 0
 - name: 2x2_brick_4
   type: brick_2x2
-  color: yellow
+  color: red
   pos:
-  - 0.3756
-  - -0.202
+  - 0.5056
+  - -0.2194
   - 0.0495
   rotation:
   - 0
   - 0
   - 0
-- name: 4x2_brick_8
+- name: 4x2_brick_7
   type: brick_4x2
-  color: green
+  color: blue
   pos:
-  - 0.4912
-  - -0.2024
-  - 0.0495
-  rotation:
-  - 0
-  - 0
-  - 0
-- name: 2x2_brick_5
-  type: brick_2x2
-  color: yellow
-  pos:
-  - 0.6289
-  - -0.2183
+  - 0.6113
+  - -0.1993
   - 0.0495
   rotation:
   - 0

@@ -1,7 +1,7 @@
 blocks:
 - name: 2x2_brick_1
   type: brick_2x2
-  color: blue
+  color: red
   pos:
   - 0.016
   - 0.18
@@ -12,7 +12,7 @@ blocks:
   - 0
 - name: 4x2_brick_2
   type: brick_4x2
-  color: yellow
+  color: red
   pos:
   - -0.016
   - 0.18
@@ -23,7 +23,7 @@ blocks:
   - 90
 - name: 2x2_brick_3
   type: brick_2x2
-  color: green
+  color: blue
   pos:
   - 0.0
   - 0.164
@@ -34,7 +34,7 @@ blocks:
   - 0
 - name: 2x2_brick_4
   type: brick_2x2
-  color: green
+  color: yellow
   pos:
   - 0.0
   - 0.164
@@ -46,21 +46,10 @@ blocks:
 initial_blocks:
 - name: 4x2_brick_2
   type: brick_4x2
-  color: yellow
+  color: red
   pos:
-  - 0.2568
-  - -0.132
-  - 0.0495
-  rotation:
-  - 0
-  - 0
-  - 0
-- name: 2x2_brick_4
-  type: brick_2x2
-  color: green
-  pos:
-  - 0.3788
-  - -0.1239
+  - 0.2613
+  - -0.1232
   - 0.0495
   rotation:
   - 0
@@ -68,10 +57,21 @@ initial_blocks:
   - 0
 - name: 2x2_brick_3
   type: brick_2x2
-  color: green
+  color: blue
   pos:
-  - 0.5115
-  - -0.1144
+  - 0.368
+  - -0.1212
+  - 0.0495
+  rotation:
+  - 0
+  - 0
+  - 0
+- name: 2x2_brick_4
+  type: brick_2x2
+  color: yellow
+  pos:
+  - 0.4961
+  - -0.1085
   - 0.0495
   rotation:
   - 0
@@ -79,10 +79,10 @@ initial_blocks:
   - 0
 - name: 2x2_brick_1
   type: brick_2x2
-  color: blue
+  color: red
   pos:
-  - 0.615
-  - -0.1279
+  - 0.6256
+  - -0.125
   - 0.0495
   rotation:
   - 0

@@ -1,77 +1,77 @@
 blocks:
-- name: 4x2_brick_1
-  type: brick_4x2
-  color: red
-  pos:
-  - -0.016
-  - 0.18
-  - 0.0
-  rotation:
-  - 0
-  - 0
-  - 0
-- name: 2x2_brick_2
+- name: 2x2_brick_1
   type: brick_2x2
   color: red
   pos:
-  - -0.016
-  - 0.212
+  - 0.0
+  - 0.132
+  - 0.0
+  rotation:
+  - 0
+  - 0
+  - 90
+- name: 2x2_brick_2
+  type: brick_2x2
+  color: blue
+  pos:
+  - 0.016
+  - 0.1
   - 0.0
   rotation:
   - 0
   - 0
   - 0
-- name: 4x2_brick_3
-  type: brick_4x2
-  color: red
+- name: 2x2_brick_3
+  type: brick_2x2
+  color: yellow
   pos:
-  - -0.016
-  - 0.196
+  - 0.016
+  - 0.116
   - 0.0191
   rotation:
   - 0
   - 0
   - 90
-- name: 4x2_brick_4
-  type: brick_4x2
-  color: yellow
+- name: 2x2_brick_4
+  type: brick_2x2
+  color: red
   pos:
-  - -0.016
-  - 0.196
+  - 0.016
+  - 0.116
   - 0.0382
   rotation:
   - 0
   - 0
-  - 90
+  - 0
 initial_blocks:
-- name: 4x2_brick_3
-  type: brick_4x2
-  color: red
-  pos:
-  - 0.2585
-  - -0.1166
-  - 0.0495
-  rotation:
-  - 0
-  - 0
-  - 0
-- name: 4x2_brick_1
-  type: brick_4x2
-  color: red
-  pos:
-  - 0.3894
-  - -0.1201
-  - 0.0495
-  rotation:
-  - 0
-  - 0
-  - 0
-- name: 4x2_brick_4
-  type: brick_4x2
+- name: 2x2_brick_3
+  type: brick_2x2
   color: yellow
   pos:
-  - 0.5008
-  - -0.1314
+  - 0.2666
+  - -0.1191
+  - 0.0495
+  rotation:
+  - 0
+  - 0
+  - 0
+- name: 2x2_brick_4
+  type: brick_2x2
+  color: red
+  pos:
+  - 0.3754
+  - -0.1299
+  - 0.0495
+  rotation:
+  - 0
+  - 0
+  - 0
+- name: 2x2_brick_1
+  type: brick_2x2
+  color: red
+  pos:
+  - 0.4983
+  - -0.1248
   - 0.0495
   rotation:
   - 0
@@ -79,10 +79,10 @@ initial_blocks:
   - 0
 - name: 2x2_brick_2
   type: brick_2x2
-  color: red
+  color: blue
   pos:
-  - 0.6201
-  - -0.1186
+  - 0.6289
+  - -0.1242
   - 0.0495
   rotation:
   - 0

@@ -1,7 +1,7 @@
 blocks:
 - name: 4x2_brick_1
   type: brick_4x2
-  color: red
+  color: green
   pos:
   - -0.016
   - 0.164
@@ -23,7 +23,7 @@ blocks:
   - 0
 - name: 2x2_brick_3
   type: brick_2x2
-  color: yellow
+  color: blue
   pos:
   - -0.016
   - 0.196
@@ -34,7 +34,7 @@ blocks:
   - 0
 - name: 4x2_brick_4
   type: brick_4x2
-  color: green
+  color: red
   pos:
   - -0.032
   - 0.196
@@ -56,7 +56,7 @@ blocks:
   - 0
 - name: 2x2_brick_6
   type: brick_2x2
-  color: red
+  color: yellow
   pos:
   - -0.048
   - 0.164
@@ -67,7 +67,7 @@ blocks:
   - 90
 - name: 2x2_brick_7
   type: brick_2x2
-  color: red
+  color: green
   pos:
   - -0.048
   - 0.18
@@ -78,33 +78,33 @@ blocks:
   - 0
 - name: 2x2_brick_8
   type: brick_2x2
-  color: yellow
+  color: red
   pos:
   - -0.016
-  - 0.196
+  - 0.18
   - 0.0382
   rotation:
   - 0
   - 0
   - 90
 initial_blocks:
-- name: 4x2_brick_4
-  type: brick_4x2
-  color: green
+- name: 2x2_brick_3
+  type: brick_2x2
+  color: blue
   pos:
-  - 0.2559
-  - -0.1104
+  - 0.259
+  - -0.1241
   - 0.0495
   rotation:
   - 0
   - 0
   - 0
-- name: 2x2_brick_8
+- name: 2x2_brick_7
   type: brick_2x2
-  color: yellow
+  color: green
   pos:
-  - 0.3906
-  - -0.1163
+  - 0.3896
+  - -0.1094
   - 0.0495
   rotation:
   - 0
@@ -112,32 +112,32 @@ initial_blocks:
   - 0
 - name: 2x2_brick_6
   type: brick_2x2
-  color: red
-  pos:
-  - 0.495
-  - -0.1133
-  - 0.0495
-  rotation:
-  - 0
-  - 0
-  - 0
-- name: 2x2_brick_3
-  type: brick_2x2
   color: yellow
   pos:
-  - 0.629
-  - -0.1301
+  - 0.5037
+  - -0.125
   - 0.0495
   rotation:
   - 0
   - 0
   - 0
-- name: 2x2_brick_5
-  type: brick_2x2
+- name: 4x2_brick_4
+  type: brick_4x2
   color: red
   pos:
-  - 0.2679
-  - -0.2109
+  - 0.6267
+  - -0.111
+  - 0.0495
+  rotation:
+  - 0
+  - 0
+  - 0
+- name: 4x2_brick_1
+  type: brick_4x2
+  color: green
+  pos:
+  - 0.2499
+  - -0.2001
   - 0.0495
   rotation:
   - 0
@@ -147,30 +147,30 @@ initial_blocks:
   type: brick_2x2
   color: red
   pos:
-  - 0.3821
-  - -0.2042
+  - 0.3771
+  - -0.2059
   - 0.0495
   rotation:
   - 0
   - 0
   - 0
-- name: 4x2_brick_1
-  type: brick_4x2
-  color: red
-  pos:
-  - 0.495
-  - -0.2182
-  - 0.0495
-  rotation:
-  - 0
-  - 0
-  - 0
-- name: 2x2_brick_7
+- name: 2x2_brick_5
   type: brick_2x2
   color: red
   pos:
-  - 0.6292
-  - -0.2027
+  - 0.5038
+  - -0.213
+  - 0.0495
+  rotation:
+  - 0
+  - 0
+  - 0
+- name: 2x2_brick_8
+  type: brick_2x2
+  color: red
+  pos:
+  - 0.6098
+  - -0.1988
   - 0.0495
   rotation:
   - 0

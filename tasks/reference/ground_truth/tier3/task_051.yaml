@@ -12,7 +12,7 @@ blocks:
   - 0
 - name: 4x2_brick_2
   type: brick_4x2
-  color: blue
+  color: yellow
   pos:
   - -0.016
   - 0.084
@@ -23,7 +23,7 @@ blocks:
   - 0
 - name: 4x2_brick_3
   type: brick_4x2
-  color: red
+  color: blue
   pos:
   - 0.0
   - 0.1
@@ -34,7 +34,7 @@ blocks:
   - 90
 - name: 4x2_brick_4
   type: brick_4x2
-  color: yellow
+  color: green
   pos:
   - 0.032
   - 0.1
@@ -45,9 +45,9 @@ blocks:
   - 90
 - name: 4x2_brick_5
   type: brick_4x2
-  color: green
+  color: blue
   pos:
-  - 0.032
+  - 0.016
   - 0.1
   - 0.0382
   rotation:
@@ -55,12 +55,12 @@ blocks:
   - 0
   - 90
 initial_blocks:
-- name: 4x2_brick_4
+- name: 4x2_brick_3
   type: brick_4x2
-  color: yellow
+  color: blue
   pos:
-  - 0.2675
-  - -0.1187
+  - 0.2646
+  - -0.1191
   - 0.0495
   rotation:
   - 0
@@ -70,8 +70,8 @@ initial_blocks:
   type: brick_4x2
   color: yellow
   pos:
-  - 0.3786
-  - -0.1191
+  - 0.3875
+  - -0.1187
   - 0.0495
   rotation:
   - 0
@@ -79,9 +79,20 @@ initial_blocks:
   - 0
 - name: 4x2_brick_5
   type: brick_4x2
+  color: blue
+  pos:
+  - 0.4986
+  - -0.1191
+  - 0.0495
+  rotation:
+  - 0
+  - 0
+  - 0
+- name: 4x2_brick_4
+  type: brick_4x2
   color: green
   pos:
-  - 0.4921
+  - 0.6121
   - -0.1303
   - 0.0495
   rotation:
@@ -90,21 +101,10 @@ initial_blocks:
   - 0
 - name: 4x2_brick_2
   type: brick_4x2
-  color: blue
+  color: yellow
   pos:
-  - 0.6198
-  - -0.1122
-  - 0.0495
-  rotation:
-  - 0
-  - 0
-  - 0
-- name: 4x2_brick_3
-  type: brick_4x2
-  color: red
-  pos:
-  - 0.2558
-  - -0.213
+  - 0.2598
+  - -0.2002
   - 0.0495
   rotation:
   - 0

@@ -1,10 +1,10 @@
 blocks:
 - name: 4x2_brick_1
   type: brick_4x2
-  color: yellow
+  color: blue
   pos:
-  - 0.0
-  - 0.148
+  - 0.016
+  - 0.132
   - 0.0
   rotation:
   - 0
@@ -12,21 +12,21 @@ blocks:
   - 0
 - name: 4x2_brick_2
   type: brick_4x2
-  color: blue
+  color: green
   pos:
-  - -0.016
-  - 0.18
+  - -0.032
+  - 0.116
   - 0.0
   rotation:
   - 0
   - 0
-  - 0
-- name: 4x2_brick_3
-  type: brick_4x2
-  color: blue
+  - 90
+- name: 2x2_brick_3
+  type: brick_2x2
+  color: yellow
   pos:
-  - -0.032
-  - 0.148
+  - -0.016
+  - 0.116
   - 0.0191
   rotation:
   - 0
@@ -37,7 +37,7 @@ blocks:
   color: green
   pos:
   - 0.016
-  - 0.164
+  - 0.132
   - 0.0191
   rotation:
   - 0
@@ -47,8 +47,8 @@ blocks:
   type: brick_4x2
   color: yellow
   pos:
-  - -0.032
-  - 0.148
+  - 0.0
+  - 0.116
   - 0.0382
   rotation:
   - 0
@@ -56,19 +56,19 @@ blocks:
   - 0
 - name: 4x2_brick_6
   type: brick_4x2
-  color: green
+  color: yellow
   pos:
-  - -0.032
-  - 0.148
+  - 0.0
+  - 0.116
   - 0.0573
   rotation:
   - 0
   - 0
   - 0
 initial_blocks:
-- name: 2x2_brick_4
-  type: brick_2x2
-  color: green
+- name: 4x2_brick_6
+  type: brick_4x2
+  color: yellow
   pos:
   - 0.2519
   - -0.1169
@@ -79,7 +79,7 @@ initial_blocks:
   - 0
 - name: 4x2_brick_2
   type: brick_4x2
-  color: blue
+  color: green
   pos:
   - 0.3685
   - -0.1213
@@ -88,9 +88,9 @@ initial_blocks:
   - 0
   - 0
   - 0
-- name: 4x2_brick_6
+- name: 4x2_brick_1
   type: brick_4x2
-  color: green
+  color: blue
   pos:
   - 0.4935
   - -0.1283
@@ -99,9 +99,9 @@ initial_blocks:
   - 0
   - 0
   - 0
-- name: 4x2_brick_3
+- name: 4x2_brick_5
   type: brick_4x2
-  color: blue
+  color: yellow
   pos:
   - 0.6198
   - -0.1158
@@ -110,9 +110,9 @@ initial_blocks:
   - 0
   - 0
   - 0
-- name: 4x2_brick_1
-  type: brick_4x2
-  color: yellow
+- name: 2x2_brick_4
+  type: brick_2x2
+  color: green
   pos:
   - 0.2508
   - -0.2121
@@ -121,8 +121,8 @@ initial_blocks:
   - 0
   - 0
   - 0
-- name: 4x2_brick_5
-  type: brick_4x2
+- name: 2x2_brick_3
+  type: brick_2x2
   color: yellow
   pos:
   - 0.3806

@@ -1,10 +1,10 @@
 blocks:
 - name: 4x2_brick_1
   type: brick_4x2
-  color: blue
+  color: green
   pos:
-  - 0.016
-  - 0.148
+  - -0.032
+  - 0.132
   - 0.0
   rotation:
   - 0
@@ -14,19 +14,19 @@ blocks:
   type: brick_4x2
   color: red
   pos:
-  - 0.064
-  - 0.132
+  - 0.0
+  - 0.148
   - 0.0
   rotation:
   - 0
   - 0
-  - 0
+  - 90
 - name: 2x2_brick_3
   type: brick_2x2
-  color: green
+  color: red
   pos:
-  - 0.032
-  - 0.132
+  - -0.016
+  - 0.116
   - 0.0191
   rotation:
   - 0
@@ -34,33 +34,33 @@ blocks:
   - 0
 - name: 2x2_brick_4
   type: brick_2x2
-  color: green
+  color: red
   pos:
-  - 0.032
-  - 0.132
+  - -0.016
+  - 0.116
   - 0.0382
   rotation:
   - 0
   - 0
   - 90
 initial_blocks:
-- name: 4x2_brick_2
-  type: brick_4x2
+- name: 2x2_brick_4
+  type: brick_2x2
   color: red
   pos:
-  - 0.2679
-  - -0.1243
+  - 0.2514
+  - -0.1298
   - 0.0495
   rotation:
   - 0
   - 0
   - 0
-- name: 2x2_brick_3
-  type: brick_2x2
-  color: green
+- name: 4x2_brick_2
+  type: brick_4x2
+  color: red
   pos:
-  - 0.3708
-  - -0.1236
+  - 0.376
+  - -0.1261
   - 0.0495
   rotation:
   - 0
@@ -68,21 +68,21 @@ initial_blocks:
   - 0
 - name: 4x2_brick_1
   type: brick_4x2
-  color: blue
+  color: green
   pos:
-  - 0.5089
-  - -0.1145
+  - 0.4962
+  - -0.1113
   - 0.0495
   rotation:
   - 0
   - 0
   - 0
-- name: 2x2_brick_4
+- name: 2x2_brick_3
   type: brick_2x2
-  color: green
+  color: red
   pos:
-  - 0.6207
-  - -0.1193
+  - 0.6281
+  - -0.1127
   - 0.0495
   rotation:
   - 0

@@ -1,10 +1,10 @@
 blocks:
 - name: 4x2_brick_1
   type: brick_4x2
-  color: yellow
+  color: blue
   pos:
-  - 0.032
-  - 0.164
+  - 0.016
+  - 0.132
   - 0.0
   rotation:
   - 0
@@ -14,53 +14,64 @@ blocks:
   type: brick_4x2
   color: red
   pos:
-  - -0.016
-  - 0.196
+  - 0.064
+  - 0.1
   - 0.0
   rotation:
   - 0
   - 0
-  - 0
-- name: 2x2_brick_3
-  type: brick_2x2
+  - 90
+- name: 4x2_brick_3
+  type: brick_4x2
   color: green
   pos:
-  - 0.0
-  - 0.18
+  - 0.048
+  - 0.116
   - 0.0191
   rotation:
   - 0
   - 0
-  - 0
+  - 90
 - name: 4x2_brick_4
   type: brick_4x2
-  color: red
+  color: yellow
   pos:
-  - -0.016
-  - 0.212
+  - 0.0
+  - 0.116
   - 0.0191
   rotation:
   - 0
   - 0
-  - 0
+  - 90
 - name: 2x2_brick_5
   type: brick_2x2
-  color: green
+  color: blue
   pos:
-  - -0.016
-  - 0.212
+  - 0.0
+  - 0.132
   - 0.0382
   rotation:
   - 0
   - 0
-  - 0
+  - 90
 initial_blocks:
+- name: 2x2_brick_5
+  type: brick_2x2
+  color: blue
+  pos:
+  - 0.2483
+  - -0.1147
+  - 0.0495
+  rotation:
+  - 0
+  - 0
+  - 0
 - name: 4x2_brick_4
   type: brick_4x2
-  color: red
+  color: yellow
   pos:
-  - 0.2522
-  - -0.1118
+  - 0.3682
+  - -0.1122
   - 0.0495
   rotation:
   - 0
@@ -68,10 +79,10 @@ initial_blocks:
   - 0
 - name: 4x2_brick_1
   type: brick_4x2
-  color: yellow
+  color: blue
   pos:
-  - 0.3735
-  - -0.1083
+  - 0.5019
+  - -0.118
   - 0.0495
   rotation:
   - 0
@@ -81,30 +92,19 @@ initial_blocks:
   type: brick_4x2
   color: red
   pos:
-  - 0.498
-  - -0.117
+  - 0.6314
+  - -0.1185
   - 0.0495
   rotation:
   - 0
   - 0
   - 0
-- name: 2x2_brick_5
-  type: brick_2x2
+- name: 4x2_brick_3
+  type: brick_4x2
   color: green
   pos:
-  - 0.6263
-  - -0.1149
-  - 0.0495
-  rotation:
-  - 0
-  - 0
-  - 0
-- name: 2x2_brick_3
-  type: brick_2x2
-  color: green
-  pos:
-  - 0.2514
-  - -0.2095
+  - 0.2629
+  - -0.1993
   - 0.0495
   rotation:
   - 0

@@ -1,10 +1,10 @@
 blocks:
 - name: 4x2_brick_1
   type: brick_4x2
-  color: green
+  color: blue
   pos:
-  - 0.0
-  - 0.164
+  - -0.016
+  - 0.18
   - 0.0
   rotation:
   - 0
@@ -14,19 +14,19 @@ blocks:
   type: brick_2x2
   color: red
   pos:
-  - 0.016
-  - 0.132
+  - 0.0
+  - 0.212
   - 0.0
   rotation:
   - 0
   - 0
-  - 90
-- name: 4x2_brick_3
-  type: brick_4x2
-  color: yellow
+  - 0
+- name: 2x2_brick_3
+  type: brick_2x2
+  color: green
   pos:
-  - 0.016
-  - 0.148
+  - -0.016
+  - 0.196
   - 0.0191
   rotation:
   - 0
@@ -34,44 +34,33 @@ blocks:
   - 90
 - name: 2x2_brick_4
   type: brick_2x2
-  color: yellow
+  color: red
   pos:
-  - 0.016
-  - 0.164
+  - -0.032
+  - 0.196
   - 0.0382
   rotation:
   - 0
   - 0
-  - 0
+  - 90
 initial_blocks:
-- name: 2x2_brick_2
+- name: 2x2_brick_4
   type: brick_2x2
   color: red
   pos:
-  - 0.2496
-  - -0.1288
-  - 0.0495
-  rotation:
-  - 0
-  - 0
-  - 0
-- name: 4x2_brick_3
-  type: brick_4x2
-  color: yellow
-  pos:
-  - 0.3717
-  - -0.1158
-  - 0.0495
-  rotation:
-  - 0
-  - 0
-  - 0
-- name: 2x2_brick_4
-  type: brick_2x2
-  color: yellow
-  pos:
-  - 0.4924
+  - 0.2524
   - -0.1238
+  - 0.0495
+  rotation:
+  - 0
+  - 0
+  - 0
+- name: 2x2_brick_3
+  type: brick_2x2
+  color: green
+  pos:
+  - 0.3757
+  - -0.1132
   - 0.0495
   rotation:
   - 0
@@ -79,10 +68,21 @@ initial_blocks:
   - 0
 - name: 4x2_brick_1
   type: brick_4x2
-  color: green
+  color: blue
   pos:
-  - 0.6157
-  - -0.1132
+  - 0.4928
+  - -0.1092
+  - 0.0495
+  rotation:
+  - 0
+  - 0
+  - 0
+- name: 2x2_brick_2
+  type: brick_2x2
+  color: red
+  pos:
+  - 0.6305
+  - -0.1123
   - 0.0495
   rotation:
   - 0

@@ -1,10 +1,10 @@
 blocks:
 - name: 4x2_brick_1
   type: brick_4x2
-  color: blue
+  color: yellow
   pos:
-  - 0.016
-  - 0.132
+  - 0.032
+  - 0.164
   - 0.0
   rotation:
   - 0
@@ -14,8 +14,8 @@ blocks:
   type: brick_4x2
   color: red
   pos:
-  - 0.048
-  - 0.132
+  - 0.0
+  - 0.164
   - 0.0
   rotation:
   - 0
@@ -25,8 +25,8 @@ blocks:
   type: brick_2x2
   color: yellow
   pos:
-  - 0.032
-  - 0.148
+  - 0.016
+  - 0.18
   - 0.0191
   rotation:
   - 0
@@ -34,10 +34,10 @@ blocks:
   - 0
 - name: 2x2_brick_4
   type: brick_2x2
-  color: blue
+  color: yellow
   pos:
-  - 0.016
-  - 0.116
+  - 0.032
+  - 0.148
   - 0.0191
   rotation:
   - 0
@@ -45,22 +45,22 @@ blocks:
   - 0
 - name: 2x2_brick_5
   type: brick_2x2
-  color: red
+  color: green
   pos:
   - 0.032
-  - 0.148
+  - 0.164
   - 0.0382
   rotation:
   - 0
   - 0
-  - 90
+  - 0
 initial_blocks:
-- name: 2x2_brick_3
-  type: brick_2x2
-  color: yellow
+- name: 4x2_brick_2
+  type: brick_4x2
+  color: red
   pos:
-  - 0.261
-  - -0.1304
+  - 0.2671
+  - -0.1108
   - 0.0495
   rotation:
   - 0
@@ -68,10 +68,10 @@ initial_blocks:
   - 0
 - name: 4x2_brick_1
   type: brick_4x2
-  color: blue
+  color: yellow
   pos:
-  - 0.3889
-  - -0.1169
+  - 0.3891
+  - -0.112
   - 0.0495
   rotation:
   - 0
@@ -79,10 +79,21 @@ initial_blocks:
   - 0
 - name: 2x2_brick_4
   type: brick_2x2
-  color: blue
+  color: yellow
   pos:
-  - 0.4905
-  - -0.1205
+  - 0.4964
+  - -0.128
+  - 0.0495
+  rotation:
+  - 0
+  - 0
+  - 0
+- name: 2x2_brick_3
+  type: brick_2x2
+  color: yellow
+  pos:
+  - 0.6098
+  - -0.1295
   - 0.0495
   rotation:
   - 0
@@ -90,21 +101,10 @@ initial_blocks:
   - 0
 - name: 2x2_brick_5
   type: brick_2x2
-  color: red
+  color: green
   pos:
-  - 0.631
-  - -0.113
-  - 0.0495
-  rotation:
-  - 0
-  - 0
-  - 0
-- name: 4x2_brick_2
-  type: brick_4x2
-  color: red
-  pos:
-  - 0.2497
-  - -0.2129
+  - 0.2629
+  - -0.2147
   - 0.0495
   rotation:
   - 0

@@ -1,51 +1,40 @@
 blocks:
-- name: 4x2_brick_1
-  type: brick_4x2
-  color: yellow
-  pos:
-  - 0.032
-  - 0.132
-  - 0.0
-  rotation:
-  - 0
-  - 0
-  - 90
-- name: 4x2_brick_2
-  type: brick_4x2
+- name: 2x2_brick_1
+  type: brick_2x2
   color: blue
   pos:
-  - 0.048
-  - 0.084
+  - 0.032
+  - 0.164
   - 0.0
   rotation:
   - 0
   - 0
   - 0
-- name: 4x2_brick_3
+- name: 4x2_brick_2
   type: brick_4x2
-  color: yellow
+  color: green
   pos:
-  - 0.08
+  - 0.064
   - 0.132
   - 0.0
   rotation:
   - 0
   - 0
   - 0
-- name: 4x2_brick_4
-  type: brick_4x2
-  color: red
+- name: 2x2_brick_3
+  type: brick_2x2
+  color: blue
   pos:
-  - 0.048
-  - 0.116
-  - 0.0191
+  - 0.08
+  - 0.164
+  - 0.0
   rotation:
   - 0
   - 0
   - 0
-- name: 2x2_brick_5
+- name: 2x2_brick_4
   type: brick_2x2
-  color: green
+  color: red
   pos:
   - 0.048
   - 0.148
@@ -53,24 +42,35 @@ blocks:
   rotation:
   - 0
   - 0
-  - 90
-- name: 2x2_brick_6
+  - 0
+- name: 2x2_brick_5
   type: brick_2x2
   color: blue
   pos:
-  - 0.064
-  - 0.084
+  - 0.08
+  - 0.116
   - 0.0191
   rotation:
   - 0
   - 0
   - 90
-- name: 4x2_brick_7
-  type: brick_4x2
+- name: 2x2_brick_6
+  type: brick_2x2
+  color: blue
+  pos:
+  - 0.08
+  - 0.148
+  - 0.0191
+  rotation:
+  - 0
+  - 0
+  - 90
+- name: 2x2_brick_7
+  type: brick_2x2
   color: yellow
   pos:
-  - 0.048
-  - 0.1
+  - 0.064
+  - 0.148
   - 0.0382
   rotation:
   - 0
@@ -78,33 +78,55 @@ blocks:
   - 90
 - name: 2x2_brick_8
   type: brick_2x2
+  color: green
+  pos:
+  - 0.08
+  - 0.148
+  - 0.0573
+  rotation:
+  - 0
+  - 0
+  - 0
+- name: 2x2_brick_9
+  type: brick_2x2
   color: blue
   pos:
   - 0.048
-  - 0.1
+  - 0.148
   - 0.0573
   rotation:
   - 0
   - 0
   - 90
-- name: 2x2_brick_9
+initial_blocks:
+- name: 2x2_brick_6
   type: brick_2x2
-  color: green
+  color: blue
   pos:
-  - 0.048
-  - 0.132
-  - 0.0573
+  - 0.271
+  - -0.1096
+  - 0.0495
   rotation:
   - 0
   - 0
   - 0
-initial_blocks:
-- name: 2x2_brick_5
+- name: 2x2_brick_3
   type: brick_2x2
-  color: green
+  color: blue
   pos:
-  - 0.2655
-  - -0.1206
+  - 0.3805
+  - -0.1268
+  - 0.0495
+  rotation:
+  - 0
+  - 0
+  - 0
+- name: 2x2_brick_7
+  type: brick_2x2
+  color: yellow
+  pos:
+  - 0.5019
+  - -0.1288
   - 0.0495
   rotation:
   - 0
@@ -112,32 +134,21 @@ initial_blocks:
   - 0
 - name: 2x2_brick_8
   type: brick_2x2
-  color: blue
+  color: green
   pos:
-  - 0.3737
-  - -0.1117
+  - 0.6298
+  - -0.125
   - 0.0495
   rotation:
   - 0
   - 0
   - 0
-- name: 2x2_brick_6
+- name: 2x2_brick_1
   type: brick_2x2
   color: blue
   pos:
-  - 0.4918
-  - -0.1258
-  - 0.0495
-  rotation:
-  - 0
-  - 0
-  - 0
-- name: 4x2_brick_7
-  type: brick_4x2
-  color: yellow
-  pos:
-  - 0.6226
-  - -0.1269
+  - 0.2712
+  - -0.2151
   - 0.0495
   rotation:
   - 0
@@ -145,43 +156,32 @@ initial_blocks:
   - 0
 - name: 2x2_brick_9
   type: brick_2x2
-  color: green
+  color: blue
   pos:
-  - 0.2482
-  - -0.2069
+  - 0.3776
+  - -0.2008
   - 0.0495
   rotation:
   - 0
   - 0
   - 0
-- name: 4x2_brick_3
-  type: brick_4x2
-  color: yellow
-  pos:
-  - 0.3844
-  - -0.2167
-  - 0.0495
-  rotation:
-  - 0
-  - 0
-  - 0
-- name: 4x2_brick_4
-  type: brick_4x2
+- name: 2x2_brick_4
+  type: brick_2x2
   color: red
   pos:
-  - 0.5117
-  - -0.2092
+  - 0.4953
+  - -0.2175
   - 0.0495
   rotation:
   - 0
   - 0
   - 0
-- name: 4x2_brick_1
-  type: brick_4x2
-  color: yellow
+- name: 2x2_brick_5
+  type: brick_2x2
+  color: blue
   pos:
-  - 0.6169
-  - -0.1982
+  - 0.6082
+  - -0.199
   - 0.0495
   rotation:
   - 0
@@ -189,10 +189,10 @@ initial_blocks:
   - 0
 - name: 4x2_brick_2
   type: brick_4x2
-  color: blue
+  color: green
   pos:
-  - 0.2614
-  - -0.2943
+  - 0.264
+  - -0.2977
   - 0.0495
   rotation:
   - 0

@@ -3,41 +3,41 @@ blocks:
   type: brick_4x2
   color: red
   pos:
-  - -0.016
-  - 0.18
+  - 0.016
+  - 0.116
   - 0.0
   rotation:
   - 0
   - 0
   - 0
-- name: 2x2_brick_2
-  type: brick_2x2
-  color: red
+- name: 4x2_brick_2
+  type: brick_4x2
+  color: blue
   pos:
-  - 0.032
-  - 0.18
+  - 0.048
+  - 0.148
   - 0.0
   rotation:
   - 0
   - 0
-  - 90
-- name: 2x2_brick_3
-  type: brick_2x2
+  - 0
+- name: 4x2_brick_3
+  type: brick_4x2
   color: blue
   pos:
   - 0.016
-  - 0.18
+  - 0.116
   - 0.0191
   rotation:
   - 0
   - 0
-  - 0
-- name: 4x2_brick_4
-  type: brick_4x2
+  - 90
+- name: 2x2_brick_4
+  type: brick_2x2
   color: blue
   pos:
-  - 0.0
-  - 0.18
+  - 0.016
+  - 0.132
   - 0.0382
   rotation:
   - 0
@@ -45,44 +45,55 @@ blocks:
   - 0
 - name: 2x2_brick_5
   type: brick_2x2
-  color: yellow
+  color: blue
   pos:
-  - -0.032
-  - 0.18
+  - 0.032
+  - 0.132
   - 0.0573
   rotation:
   - 0
   - 0
-  - 90
-- name: 4x2_brick_6
-  type: brick_4x2
+  - 0
+- name: 2x2_brick_6
+  type: brick_2x2
   color: blue
   pos:
-  - 0.016
-  - 0.164
+  - 0.0
+  - 0.132
   - 0.0573
   rotation:
   - 0
   - 0
   - 90
 initial_blocks:
-- name: 2x2_brick_2
+- name: 2x2_brick_5
   type: brick_2x2
-  color: red
+  color: blue
   pos:
-  - 0.2636
-  - -0.1166
+  - 0.2532
+  - -0.1228
   - 0.0495
   rotation:
   - 0
   - 0
   - 0
-- name: 2x2_brick_5
+- name: 2x2_brick_4
   type: brick_2x2
-  color: yellow
+  color: blue
   pos:
-  - 0.372
-  - -0.1119
+  - 0.3915
+  - -0.1139
+  - 0.0495
+  rotation:
+  - 0
+  - 0
+  - 0
+- name: 2x2_brick_6
+  type: brick_2x2
+  color: blue
+  pos:
+  - 0.4918
+  - -0.123
   - 0.0495
   rotation:
   - 0
@@ -92,41 +103,30 @@ initial_blocks:
   type: brick_4x2
   color: red
   pos:
-  - 0.5097
-  - -0.1187
+  - 0.6149
+  - -0.1241
   - 0.0495
   rotation:
   - 0
   - 0
   - 0
-- name: 4x2_brick_4
+- name: 4x2_brick_2
   type: brick_4x2
   color: blue
   pos:
-  - 0.6266
-  - -0.1315
+  - 0.2558
+  - -0.2055
   - 0.0495
   rotation:
   - 0
   - 0
   - 0
-- name: 2x2_brick_3
-  type: brick_2x2
-  color: blue
-  pos:
-  - 0.2604
-  - -0.2102
-  - 0.0495
-  rotation:
-  - 0
-  - 0
-  - 0
-- name: 4x2_brick_6
+- name: 4x2_brick_3
   type: brick_4x2
   color: blue
   pos:
-  - 0.3787
-  - -0.2104
+  - 0.3773
+  - -0.2177
   - 0.0495
   rotation:
   - 0

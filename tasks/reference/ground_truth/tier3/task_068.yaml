@@ -1,7 +1,7 @@
 blocks:
 - name: 4x2_brick_1
   type: brick_4x2
-  color: red
+  color: blue
   pos:
   - 0.032
   - 0.164
@@ -12,10 +12,10 @@ blocks:
   - 90
 - name: 2x2_brick_2
   type: brick_2x2
-  color: red
+  color: yellow
   pos:
   - 0.0
-  - 0.148
+  - 0.18
   - 0.0
   rotation:
   - 0
@@ -23,7 +23,7 @@ blocks:
   - 0
 - name: 2x2_brick_3
   type: brick_2x2
-  color: green
+  color: blue
   pos:
   - 0.016
   - 0.148
@@ -34,9 +34,9 @@ blocks:
   - 0
 - name: 2x2_brick_4
   type: brick_2x2
-  color: yellow
+  color: red
   pos:
-  - 0.032
+  - 0.016
   - 0.18
   - 0.0191
   rotation:
@@ -46,10 +46,10 @@ blocks:
 initial_blocks:
 - name: 2x2_brick_4
   type: brick_2x2
-  color: yellow
+  color: red
   pos:
-  - 0.2711
-  - -0.1096
+  - 0.2628
+  - -0.109
   - 0.0495
   rotation:
   - 0
@@ -57,21 +57,10 @@ initial_blocks:
   - 0
 - name: 2x2_brick_2
   type: brick_2x2
-  color: red
+  color: yellow
   pos:
-  - 0.3743
-  - -0.1299
-  - 0.0495
-  rotation:
-  - 0
-  - 0
-  - 0
-- name: 2x2_brick_3
-  type: brick_2x2
-  color: green
-  pos:
-  - 0.4972
-  - -0.121
+  - 0.378
+  - -0.1217
   - 0.0495
   rotation:
   - 0
@@ -79,10 +68,21 @@ initial_blocks:
   - 0
 - name: 4x2_brick_1
   type: brick_4x2
-  color: red
+  color: blue
   pos:
-  - 0.6306
-  - -0.1246
+  - 0.4919
+  - -0.1156
+  - 0.0495
+  rotation:
+  - 0
+  - 0
+  - 0
+- name: 2x2_brick_3
+  type: brick_2x2
+  color: blue
+  pos:
+  - 0.623
+  - -0.1082
   - 0.0495
   rotation:
   - 0

@@ -1,32 +1,32 @@
 blocks:
 - name: 4x2_brick_1
   type: brick_4x2
-  color: green
+  color: red
   pos:
-  - 0.0
-  - 0.148
+  - 0.032
+  - 0.132
   - 0.0
   rotation:
   - 0
   - 0
   - 90
-- name: 4x2_brick_2
-  type: brick_4x2
+- name: 2x2_brick_2
+  type: brick_2x2
   color: yellow
   pos:
-  - -0.032
-  - 0.148
+  - 0.064
+  - 0.1
   - 0.0
   rotation:
   - 0
   - 0
   - 90
-- name: 4x2_brick_3
-  type: brick_4x2
+- name: 2x2_brick_3
+  type: brick_2x2
   color: blue
   pos:
-  - -0.016
-  - 0.164
+  - 0.048
+  - 0.116
   - 0.0191
   rotation:
   - 0
@@ -34,10 +34,10 @@ blocks:
   - 90
 - name: 2x2_brick_4
   type: brick_2x2
-  color: blue
+  color: red
   pos:
-  - -0.016
-  - 0.164
+  - 0.048
+  - 0.116
   - 0.0382
   rotation:
   - 0
@@ -47,8 +47,8 @@ blocks:
   type: brick_2x2
   color: red
   pos:
-  - -0.016
-  - 0.164
+  - 0.048
+  - 0.116
   - 0.0573
   rotation:
   - 0
@@ -59,8 +59,8 @@ initial_blocks:
   type: brick_2x2
   color: red
   pos:
-  - 0.259
-  - -0.1308
+  - 0.2562
+  - -0.1271
   - 0.0495
   rotation:
   - 0
@@ -68,10 +68,21 @@ initial_blocks:
   - 0
 - name: 4x2_brick_1
   type: brick_4x2
-  color: green
+  color: red
   pos:
-  - 0.3731
-  - -0.1237
+  - 0.3767
+  - -0.1203
+  - 0.0495
+  rotation:
+  - 0
+  - 0
+  - 0
+- name: 2x2_brick_3
+  type: brick_2x2
+  color: blue
+  pos:
+  - 0.4894
+  - -0.1277
   - 0.0495
   rotation:
   - 0
@@ -79,32 +90,21 @@ initial_blocks:
   - 0
 - name: 2x2_brick_4
   type: brick_2x2
-  color: blue
+  color: red
   pos:
-  - 0.4963
-  - -0.1097
+  - 0.6311
+  - -0.114
   - 0.0495
   rotation:
   - 0
   - 0
   - 0
-- name: 4x2_brick_2
-  type: brick_4x2
+- name: 2x2_brick_2
+  type: brick_2x2
   color: yellow
   pos:
-  - 0.6085
-  - -0.113
-  - 0.0495
-  rotation:
-  - 0
-  - 0
-  - 0
-- name: 4x2_brick_3
-  type: brick_4x2
-  color: blue
-  pos:
-  - 0.2556
-  - -0.2159
+  - 0.2523
+  - -0.1972
   - 0.0495
   rotation:
   - 0

@@ -1,29 +1,29 @@
 blocks:
-- name: 2x2_brick_1
-  type: brick_2x2
-  color: blue
-  pos:
-  - 0.0
-  - 0.116
-  - 0.0
-  rotation:
-  - 0
-  - 0
-  - 0
-- name: 2x2_brick_2
-  type: brick_2x2
-  color: blue
+- name: 4x2_brick_1
+  type: brick_4x2
+  color: yellow
   pos:
   - 0.032
-  - 0.116
+  - 0.132
   - 0.0
   rotation:
   - 0
   - 0
-  - 90
+  - 0
+- name: 4x2_brick_2
+  type: brick_4x2
+  color: red
+  pos:
+  - 0.048
+  - 0.1
+  - 0.0
+  rotation:
+  - 0
+  - 0
+  - 0
 - name: 2x2_brick_3
   type: brick_2x2
-  color: blue
+  color: green
   pos:
   - 0.016
   - 0.116
@@ -31,25 +31,25 @@ blocks:
   rotation:
   - 0
   - 0
-  - 90
-- name: 4x2_brick_4
-  type: brick_4x2
+  - 0
+- name: 2x2_brick_4
+  type: brick_2x2
   color: yellow
   pos:
   - 0.016
-  - 0.1
+  - 0.116
   - 0.0382
   rotation:
   - 0
   - 0
   - 90
 initial_blocks:
-- name: 4x2_brick_4
+- name: 4x2_brick_2
   type: brick_4x2
-  color: yellow
+  color: red
   pos:
-  - 0.2578
-  - -0.1148
+  - 0.2573
+  - -0.1247
   - 0.0495
   rotation:
   - 0
@@ -57,32 +57,32 @@ initial_blocks:
   - 0
 - name: 2x2_brick_3
   type: brick_2x2
-  color: blue
+  color: green
   pos:
-  - 0.3771
-  - -0.1172
+  - 0.3802
+  - -0.1226
   - 0.0495
   rotation:
   - 0
   - 0
   - 0
-- name: 2x2_brick_1
-  type: brick_2x2
-  color: blue
+- name: 4x2_brick_1
+  type: brick_4x2
+  color: yellow
   pos:
-  - 0.4983
-  - -0.1313
+  - 0.506
+  - -0.1214
   - 0.0495
   rotation:
   - 0
   - 0
   - 0
-- name: 2x2_brick_2
+- name: 2x2_brick_4
   type: brick_2x2
-  color: blue
+  color: yellow
   pos:
-  - 0.627
-  - -0.1259
+  - 0.6303
+  - -0.1233
   - 0.0495
   rotation:
   - 0

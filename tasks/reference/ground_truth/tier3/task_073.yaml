@@ -12,7 +12,7 @@ blocks:
   - 0
 - name: 2x2_brick_2
   type: brick_2x2
-  color: blue
+  color: yellow
   pos:
   - -0.032
   - 0.1
@@ -23,7 +23,7 @@ blocks:
   - 0
 - name: 2x2_brick_3
   type: brick_2x2
-  color: green
+  color: blue
   pos:
   - -0.048
   - 0.132
@@ -34,7 +34,7 @@ blocks:
   - 0
 - name: 2x2_brick_4
   type: brick_2x2
-  color: red
+  color: blue
   pos:
   - -0.032
   - 0.132
@@ -45,7 +45,7 @@ blocks:
   - 0
 - name: 4x2_brick_5
   type: brick_4x2
-  color: yellow
+  color: green
   pos:
   - -0.032
   - 0.1
@@ -56,7 +56,7 @@ blocks:
   - 0
 - name: 2x2_brick_6
   type: brick_2x2
-  color: yellow
+  color: red
   pos:
   - -0.032
   - 0.116
@@ -67,7 +67,7 @@ blocks:
   - 90
 - name: 2x2_brick_7
   type: brick_2x2
-  color: red
+  color: yellow
   pos:
   - -0.032
   - 0.132
@@ -79,21 +79,10 @@ blocks:
 initial_blocks:
 - name: 2x2_brick_7
   type: brick_2x2
-  color: red
+  color: yellow
   pos:
-  - 0.2492
-  - -0.1219
-  - 0.0495
-  rotation:
-  - 0
-  - 0
-  - 0
-- name: 2x2_brick_4
-  type: brick_2x2
-  color: red
-  pos:
-  - 0.3889
-  - -0.1125
+  - 0.272
+  - -0.1308
   - 0.0495
   rotation:
   - 0
@@ -101,21 +90,10 @@ initial_blocks:
   - 0
 - name: 2x2_brick_6
   type: brick_2x2
-  color: yellow
+  color: red
   pos:
-  - 0.4911
-  - -0.1204
-  - 0.0495
-  rotation:
-  - 0
-  - 0
-  - 0
-- name: 4x2_brick_5
-  type: brick_4x2
-  color: yellow
-  pos:
-  - 0.6219
-  - -0.1285
+  - 0.3781
+  - -0.1111
   - 0.0495
   rotation:
   - 0
@@ -123,10 +101,21 @@ initial_blocks:
   - 0
 - name: 2x2_brick_2
   type: brick_2x2
+  color: yellow
+  pos:
+  - 0.5075
+  - -0.1289
+  - 0.0495
+  rotation:
+  - 0
+  - 0
+  - 0
+- name: 2x2_brick_4
+  type: brick_2x2
   color: blue
   pos:
-  - 0.2521
-  - -0.201
+  - 0.6196
+  - -0.1181
   - 0.0495
   rotation:
   - 0
@@ -136,8 +125,8 @@ initial_blocks:
   type: brick_2x2
   color: blue
   pos:
-  - 0.3873
-  - -0.2163
+  - 0.2515
+  - -0.2159
   - 0.0495
   rotation:
   - 0
@@ -145,10 +134,21 @@ initial_blocks:
   - 0
 - name: 2x2_brick_3
   type: brick_2x2
+  color: blue
+  pos:
+  - 0.387
+  - -0.2007
+  - 0.0495
+  rotation:
+  - 0
+  - 0
+  - 0
+- name: 4x2_brick_5
+  type: brick_4x2
   color: green
   pos:
-  - 0.5063
-  - -0.2114
+  - 0.4917
+  - -0.2017
   - 0.0495
   rotation:
   - 0

@@ -1,7 +1,7 @@
 blocks:
 - name: 2x2_brick_1
   type: brick_2x2
-  color: blue
+  color: yellow
   pos:
   - 0.0
   - 0.132
@@ -34,7 +34,7 @@ blocks:
   - 0
 - name: 4x2_brick_4
   type: brick_4x2
-  color: blue
+  color: yellow
   pos:
   - -0.048
   - 0.1
@@ -45,7 +45,7 @@ blocks:
   - 90
 - name: 4x2_brick_5
   type: brick_4x2
-  color: green
+  color: blue
   pos:
   - -0.016
   - 0.1
@@ -56,7 +56,7 @@ blocks:
   - 90
 - name: 2x2_brick_6
   type: brick_2x2
-  color: green
+  color: yellow
   pos:
   - -0.048
   - 0.084
@@ -69,7 +69,7 @@ blocks:
   type: brick_2x2
   color: green
   pos:
-  - -0.048
+  - -0.032
   - 0.116
   - 0.0382
   rotation:
@@ -78,7 +78,7 @@ blocks:
   - 0
 - name: 2x2_brick_8
   type: brick_2x2
-  color: yellow
+  color: blue
   pos:
   - -0.016
   - 0.084
@@ -88,34 +88,34 @@ blocks:
   - 0
   - 90
 initial_blocks:
-- name: 2x2_brick_8
+- name: 2x2_brick_6
   type: brick_2x2
   color: yellow
   pos:
-  - 0.2661
+  - 0.2714
+  - -0.1094
+  - 0.0495
+  rotation:
+  - 0
+  - 0
+  - 0
+- name: 4x2_brick_4
+  type: brick_4x2
+  color: yellow
+  pos:
+  - 0.3861
   - -0.1279
   - 0.0495
   rotation:
   - 0
   - 0
   - 0
-- name: 2x2_brick_1
-  type: brick_2x2
+- name: 4x2_brick_5
+  type: brick_4x2
   color: blue
   pos:
-  - 0.3873
+  - 0.5073
   - -0.1084
-  - 0.0495
-  rotation:
-  - 0
-  - 0
-  - 0
-- name: 2x2_brick_7
-  type: brick_2x2
-  color: green
-  pos:
-  - 0.4933
-  - -0.1132
   - 0.0495
   rotation:
   - 0
@@ -125,41 +125,8 @@ initial_blocks:
   type: brick_4x2
   color: yellow
   pos:
-  - 0.6299
-  - -0.1149
-  - 0.0495
-  rotation:
-  - 0
-  - 0
-  - 0
-- name: 4x2_brick_5
-  type: brick_4x2
-  color: green
-  pos:
-  - 0.2544
-  - -0.197
-  - 0.0495
-  rotation:
-  - 0
-  - 0
-  - 0
-- name: 4x2_brick_4
-  type: brick_4x2
-  color: blue
-  pos:
-  - 0.3779
-  - -0.2001
-  - 0.0495
-  rotation:
-  - 0
-  - 0
-  - 0
-- name: 2x2_brick_6
-  type: brick_2x2
-  color: green
-  pos:
-  - 0.4971
-  - -0.1972
+  - 0.6133
+  - -0.1132
   - 0.0495
   rotation:
   - 0
@@ -169,8 +136,41 @@ initial_blocks:
   type: brick_2x2
   color: green
   pos:
-  - 0.6222
-  - -0.2044
+  - 0.2699
+  - -0.2029
+  - 0.0495
+  rotation:
+  - 0
+  - 0
+  - 0
+- name: 2x2_brick_1
+  type: brick_2x2
+  color: yellow
+  pos:
+  - 0.3744
+  - -0.197
+  - 0.0495
+  rotation:
+  - 0
+  - 0
+  - 0
+- name: 2x2_brick_7
+  type: brick_2x2
+  color: green
+  pos:
+  - 0.4979
+  - -0.2001
+  - 0.0495
+  rotation:
+  - 0
+  - 0
+  - 0
+- name: 2x2_brick_8
+  type: brick_2x2
+  color: blue
+  pos:
+  - 0.6171
+  - -0.1972
   - 0.0495
   rotation:
   - 0

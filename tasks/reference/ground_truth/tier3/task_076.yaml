@@ -12,7 +12,7 @@ blocks:
   - 90
 - name: 4x2_brick_2
   type: brick_4x2
-  color: red
+  color: yellow
   pos:
   - -0.048
   - 0.116
@@ -23,7 +23,7 @@ blocks:
   - 0
 - name: 2x2_brick_3
   type: brick_2x2
-  color: yellow
+  color: red
   pos:
   - 0.0
   - 0.084
@@ -45,7 +45,7 @@ blocks:
   - 0
 - name: 4x2_brick_5
   type: brick_4x2
-  color: red
+  color: yellow
   pos:
   - -0.016
   - 0.1
@@ -54,32 +54,32 @@ blocks:
   - 0
   - 0
   - 0
-- name: 2x2_brick_6
-  type: brick_2x2
+- name: 4x2_brick_6
+  type: brick_4x2
   color: red
   pos:
   - -0.064
-  - 0.116
+  - 0.132
   - 0.0191
   rotation:
   - 0
   - 0
   - 90
-- name: 4x2_brick_7
-  type: brick_4x2
-  color: blue
+- name: 2x2_brick_7
+  type: brick_2x2
+  color: red
   pos:
   - -0.016
-  - 0.1
+  - 0.116
   - 0.0382
   rotation:
   - 0
   - 0
-  - 0
+  - 90
 initial_blocks:
 - name: 4x2_brick_5
   type: brick_4x2
-  color: red
+  color: yellow
   pos:
   - 0.2567
   - -0.1264
@@ -90,7 +90,7 @@ initial_blocks:
   - 0
 - name: 4x2_brick_2
   type: brick_4x2
-  color: red
+  color: yellow
   pos:
   - 0.3802
   - -0.1238
@@ -101,7 +101,7 @@ initial_blocks:
   - 0
 - name: 2x2_brick_3
   type: brick_2x2
-  color: yellow
+  color: red
   pos:
   - 0.491
   - -0.125
@@ -110,8 +110,8 @@ initial_blocks:
   - 0
   - 0
   - 0
-- name: 2x2_brick_6
-  type: brick_2x2
+- name: 4x2_brick_6
+  type: brick_4x2
   color: red
   pos:
   - 0.6246
@@ -132,9 +132,9 @@ initial_blocks:
   - 0
   - 0
   - 0
-- name: 2x2_brick_4
+- name: 2x2_brick_7
   type: brick_2x2
-  color: yellow
+  color: red
   pos:
   - 0.389
   - -0.2094
@@ -143,9 +143,9 @@ initial_blocks:
   - 0
   - 0
   - 0
-- name: 4x2_brick_7
-  type: brick_4x2
-  color: blue
+- name: 2x2_brick_4
+  type: brick_2x2
+  color: yellow
   pos:
   - 0.491
   - -0.2063

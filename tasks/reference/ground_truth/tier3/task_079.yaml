@@ -1,10 +1,10 @@
 blocks:
-- name: 2x2_brick_1
-  type: brick_2x2
-  color: blue
+- name: 4x2_brick_1
+  type: brick_4x2
+  color: red
   pos:
   - 0.0
-  - 0.164
+  - 0.18
   - 0.0
   rotation:
   - 0
@@ -14,64 +14,42 @@ blocks:
   type: brick_2x2
   color: red
   pos:
-  - 0.0
-  - 0.132
+  - -0.032
+  - 0.164
   - 0.0
   rotation:
   - 0
   - 0
-  - 90
-- name: 2x2_brick_3
-  type: brick_2x2
+  - 0
+- name: 4x2_brick_3
+  type: brick_4x2
   color: blue
   pos:
-  - 0.0
-  - 0.148
+  - -0.016
+  - 0.18
   - 0.0191
   rotation:
   - 0
   - 0
-  - 0
-- name: 4x2_brick_4
-  type: brick_4x2
-  color: red
+  - 90
+- name: 2x2_brick_4
+  type: brick_2x2
+  color: green
   pos:
-  - 0.016
-  - 0.148
+  - -0.016
+  - 0.196
   - 0.0382
   rotation:
   - 0
   - 0
   - 0
 initial_blocks:
-- name: 2x2_brick_1
-  type: brick_2x2
-  color: blue
-  pos:
-  - 0.2501
-  - -0.1311
-  - 0.0495
-  rotation:
-  - 0
-  - 0
-  - 0
-- name: 2x2_brick_3
-  type: brick_2x2
-  color: blue
-  pos:
-  - 0.3788
-  - -0.1123
-  - 0.0495
-  rotation:
-  - 0
-  - 0
-  - 0
-- name: 4x2_brick_4
+- name: 4x2_brick_1
   type: brick_4x2
   color: red
   pos:
-  - 0.4993
-  - -0.1278
+  - 0.2603
+  - -0.1297
   - 0.0495
   rotation:
   - 0
@@ -81,8 +59,30 @@ initial_blocks:
   type: brick_2x2
   color: red
   pos:
-  - 0.6295
-  - -0.114
+  - 0.3722
+  - -0.1309
+  - 0.0495
+  rotation:
+  - 0
+  - 0
+  - 0
+- name: 4x2_brick_3
+  type: brick_4x2
+  color: blue
+  pos:
+  - 0.5006
+  - -0.1152
+  - 0.0495
+  rotation:
+  - 0
+  - 0
+  - 0
+- name: 2x2_brick_4
+  type: brick_2x2
+  color: green
+  pos:
+  - 0.6159
+  - -0.1167
   - 0.0495
   rotation:
   - 0

@@ -1,7 +1,7 @@
 blocks:
 - name: 4x2_brick_1
   type: brick_4x2
-  color: green
+  color: red
   pos:
   - 0.032
   - 0.116
@@ -12,7 +12,7 @@ blocks:
   - 90
 - name: 2x2_brick_2
   type: brick_2x2
-  color: red
+  color: green
   pos:
   - 0.0
   - 0.116
@@ -23,7 +23,7 @@ blocks:
   - 90
 - name: 2x2_brick_3
   type: brick_2x2
-  color: red
+  color: yellow
   pos:
   - -0.016
   - 0.084
@@ -36,13 +36,13 @@ blocks:
   type: brick_4x2
   color: red
   pos:
-  - 0.0
+  - 0.016
   - 0.1
   - 0.0191
   rotation:
   - 0
   - 0
-  - 90
+  - 0
 - name: 2x2_brick_5
   type: brick_2x2
   color: green
@@ -56,10 +56,10 @@ blocks:
   - 90
 - name: 2x2_brick_6
   type: brick_2x2
-  color: blue
+  color: green
   pos:
-  - 0.032
-  - 0.084
+  - 0.0
+  - 0.132
   - 0.0191
   rotation:
   - 0
@@ -67,7 +67,7 @@ blocks:
   - 90
 - name: 4x2_brick_7
   type: brick_4x2
-  color: green
+  color: blue
   pos:
   - 0.016
   - 0.116
@@ -76,8 +76,8 @@ blocks:
   - 0
   - 0
   - 0
-- name: 2x2_brick_8
-  type: brick_2x2
+- name: 4x2_brick_8
+  type: brick_4x2
   color: yellow
   pos:
   - 0.016
@@ -88,34 +88,23 @@ blocks:
   - 0
   - 0
 initial_blocks:
+- name: 4x2_brick_4
+  type: brick_4x2
+  color: red
+  pos:
+  - 0.2712
+  - -0.1231
+  - 0.0495
+  rotation:
+  - 0
+  - 0
+  - 0
 - name: 2x2_brick_3
   type: brick_2x2
-  color: red
+  color: yellow
   pos:
-  - 0.2707
-  - -0.1243
-  - 0.0495
-  rotation:
-  - 0
-  - 0
-  - 0
-- name: 4x2_brick_7
-  type: brick_4x2
-  color: green
-  pos:
-  - 0.3701
-  - -0.1158
-  - 0.0495
-  rotation:
-  - 0
-  - 0
-  - 0
-- name: 2x2_brick_2
-  type: brick_2x2
-  color: red
-  pos:
-  - 0.5057
-  - -0.1224
+  - 0.384
+  - -0.1198
   - 0.0495
   rotation:
   - 0
@@ -125,30 +114,41 @@ initial_blocks:
   type: brick_2x2
   color: green
   pos:
-  - 0.6189
-  - -0.1271
+  - 0.4908
+  - -0.1093
   - 0.0495
   rotation:
   - 0
   - 0
   - 0
-- name: 2x2_brick_6
-  type: brick_2x2
+- name: 4x2_brick_7
+  type: brick_4x2
   color: blue
   pos:
-  - 0.253
-  - -0.197
+  - 0.6157
+  - -0.1299
   - 0.0495
   rotation:
   - 0
   - 0
   - 0
-- name: 4x2_brick_4
+- name: 4x2_brick_8
   type: brick_4x2
-  color: red
+  color: yellow
   pos:
-  - 0.3762
-  - -0.2148
+  - 0.2642
+  - -0.2023
+  - 0.0495
+  rotation:
+  - 0
+  - 0
+  - 0
+- name: 2x2_brick_2
+  type: brick_2x2
+  color: green
+  pos:
+  - 0.3776
+  - -0.2091
   - 0.0495
   rotation:
   - 0
@@ -156,21 +156,21 @@ initial_blocks:
   - 0
 - name: 4x2_brick_1
   type: brick_4x2
-  color: green
+  color: red
   pos:
-  - 0.4935
-  - -0.2143
+  - 0.4929
+  - -0.215
   - 0.0495
   rotation:
   - 0
   - 0
   - 0
-- name: 2x2_brick_8
+- name: 2x2_brick_6
   type: brick_2x2
-  color: yellow
+  color: green
   pos:
-  - 0.6165
-  - -0.2097
+  - 0.631
+  - -0.2118
   - 0.0495
   rotation:
   - 0

@@ -1,7 +1,7 @@
 blocks:
 - name: 4x2_brick_1
   type: brick_4x2
-  color: blue
+  color: red
   pos:
   - 0.0
   - 0.132
@@ -9,13 +9,13 @@ blocks:
   rotation:
   - 0
   - 0
-  - 0
-- name: 4x2_brick_2
-  type: brick_4x2
-  color: yellow
+  - 90
+- name: 2x2_brick_2
+  type: brick_2x2
+  color: green
   pos:
-  - -0.016
-  - 0.164
+  - 0.032
+  - 0.116
   - 0.0
   rotation:
   - 0
@@ -23,32 +23,32 @@ blocks:
   - 0
 - name: 4x2_brick_3
   type: brick_4x2
-  color: blue
+  color: green
   pos:
-  - -0.032
-  - 0.164
+  - 0.016
+  - 0.132
   - 0.0191
   rotation:
   - 0
   - 0
-  - 90
+  - 0
 - name: 2x2_brick_4
   type: brick_2x2
-  color: yellow
+  color: green
   pos:
-  - -0.032
-  - 0.18
+  - 0.0
+  - 0.148
   - 0.0382
   rotation:
   - 0
   - 0
   - 0
-- name: 2x2_brick_5
-  type: brick_2x2
+- name: 4x2_brick_5
+  type: brick_4x2
   color: yellow
   pos:
-  - -0.032
-  - 0.148
+  - 0.032
+  - 0.116
   - 0.0382
   rotation:
   - 0
@@ -56,22 +56,33 @@ blocks:
   - 90
 - name: 2x2_brick_6
   type: brick_2x2
-  color: blue
+  color: yellow
   pos:
-  - -0.032
-  - 0.148
-  - 0.0573
+  - 0.0
+  - 0.116
+  - 0.0382
+  rotation:
+  - 0
+  - 0
+  - 90
+initial_blocks:
+- name: 2x2_brick_6
+  type: brick_2x2
+  color: yellow
+  pos:
+  - 0.2631
+  - -0.1263
+  - 0.0495
   rotation:
   - 0
   - 0
   - 0
-initial_blocks:
 - name: 2x2_brick_4
   type: brick_2x2
-  color: yellow
+  color: green
   pos:
-  - 0.2524
-  - -0.1095
+  - 0.3766
+  - -0.1268
   - 0.0495
   rotation:
   - 0
@@ -79,21 +90,10 @@ initial_blocks:
   - 0
 - name: 4x2_brick_1
   type: brick_4x2
-  color: blue
+  color: red
   pos:
-  - 0.3694
-  - -0.1118
-  - 0.0495
-  rotation:
-  - 0
-  - 0
-  - 0
-- name: 2x2_brick_6
-  type: brick_2x2
-  color: blue
-  pos:
-  - 0.4943
-  - -0.121
+  - 0.5023
+  - -0.1149
   - 0.0495
   rotation:
   - 0
@@ -101,32 +101,32 @@ initial_blocks:
   - 0
 - name: 4x2_brick_3
   type: brick_4x2
-  color: blue
+  color: green
   pos:
-  - 0.6205
-  - -0.11
+  - 0.6189
+  - -0.1283
   - 0.0495
   rotation:
   - 0
   - 0
   - 0
-- name: 2x2_brick_5
-  type: brick_2x2
-  color: yellow
-  pos:
-  - 0.2498
-  - -0.1981
-  - 0.0495
-  rotation:
-  - 0
-  - 0
-  - 0
-- name: 4x2_brick_2
+- name: 4x2_brick_5
   type: brick_4x2
   color: yellow
   pos:
-  - 0.3842
-  - -0.2193
+  - 0.2518
+  - -0.2122
+  - 0.0495
+  rotation:
+  - 0
+  - 0
+  - 0
+- name: 2x2_brick_2
+  type: brick_2x2
+  color: green
+  pos:
+  - 0.3699
+  - -0.2023
   - 0.0495
   rotation:
   - 0

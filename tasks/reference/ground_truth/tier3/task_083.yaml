@@ -1,7 +1,7 @@
 blocks:
 - name: 4x2_brick_1
   type: brick_4x2
-  color: red
+  color: blue
   pos:
   - 0.016
   - 0.18
@@ -12,7 +12,7 @@ blocks:
   - 0
 - name: 2x2_brick_2
   type: brick_2x2
-  color: yellow
+  color: green
   pos:
   - -0.032
   - 0.164
@@ -25,7 +25,7 @@ blocks:
   type: brick_4x2
   color: red
   pos:
-  - -0.016
+  - 0.0
   - 0.18
   - 0.0191
   rotation:
@@ -36,8 +36,8 @@ blocks:
   type: brick_2x2
   color: red
   pos:
-  - 0.032
-  - 0.196
+  - 0.048
+  - 0.18
   - 0.0191
   rotation:
   - 0
@@ -45,7 +45,7 @@ blocks:
   - 0
 - name: 2x2_brick_5
   type: brick_2x2
-  color: red
+  color: yellow
   pos:
   - -0.032
   - 0.148
@@ -55,23 +55,23 @@ blocks:
   - 0
   - 0
 initial_blocks:
-- name: 2x2_brick_4
-  type: brick_2x2
+- name: 4x2_brick_3
+  type: brick_4x2
   color: red
   pos:
-  - 0.2512
-  - -0.117
+  - 0.2711
+  - -0.1288
   - 0.0495
   rotation:
   - 0
   - 0
   - 0
-- name: 2x2_brick_5
+- name: 2x2_brick_4
   type: brick_2x2
   color: red
   pos:
-  - 0.3754
-  - -0.1097
+  - 0.383
+  - -0.1246
   - 0.0495
   rotation:
   - 0
@@ -79,10 +79,10 @@ initial_blocks:
   - 0
 - name: 2x2_brick_2
   type: brick_2x2
-  color: yellow
+  color: green
   pos:
-  - 0.5088
-  - -0.1116
+  - 0.5103
+  - -0.1112
   - 0.0495
   rotation:
   - 0
@@ -90,21 +90,21 @@ initial_blocks:
   - 0
 - name: 4x2_brick_1
   type: brick_4x2
-  color: red
+  color: blue
   pos:
-  - 0.6195
-  - -0.1317
+  - 0.6284
+  - -0.1205
   - 0.0495
   rotation:
   - 0
   - 0
   - 0
-- name: 4x2_brick_3
-  type: brick_4x2
-  color: red
+- name: 2x2_brick_5
+  type: brick_2x2
+  color: yellow
   pos:
-  - 0.2497
-  - -0.2117
+  - 0.2483
+  - -0.2183
   - 0.0495
   rotation:
   - 0

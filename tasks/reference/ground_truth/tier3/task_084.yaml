@@ -1,18 +1,18 @@
 blocks:
-- name: 4x2_brick_1
-  type: brick_4x2
-  color: green
+- name: 2x2_brick_1
+  type: brick_2x2
+  color: red
   pos:
-  - 0.0
-  - 0.116
+  - -0.032
+  - 0.18
   - 0.0
   rotation:
   - 0
   - 0
-  - 90
-- name: 4x2_brick_2
-  type: brick_4x2
-  color: red
+  - 0
+- name: 2x2_brick_2
+  type: brick_2x2
+  color: green
   pos:
   - -0.032
   - 0.148
@@ -20,10 +20,10 @@ blocks:
   rotation:
   - 0
   - 0
-  - 90
-- name: 2x2_brick_3
-  type: brick_2x2
-  color: green
+  - 0
+- name: 4x2_brick_3
+  type: brick_4x2
+  color: red
   pos:
   - 0.0
   - 0.164
@@ -34,32 +34,32 @@ blocks:
   - 90
 - name: 4x2_brick_4
   type: brick_4x2
-  color: green
+  color: blue
   pos:
-  - -0.016
-  - 0.132
+  - -0.032
+  - 0.164
+  - 0.0191
+  rotation:
+  - 0
+  - 0
+  - 0
+- name: 4x2_brick_5
+  type: brick_4x2
+  color: blue
+  pos:
+  - 0.016
+  - 0.164
   - 0.0191
   rotation:
   - 0
   - 0
   - 90
-- name: 2x2_brick_5
+- name: 2x2_brick_6
   type: brick_2x2
   color: blue
   pos:
-  - -0.048
-  - 0.148
-  - 0.0191
-  rotation:
-  - 0
-  - 0
-  - 90
-- name: 4x2_brick_6
-  type: brick_4x2
-  color: green
-  pos:
-  - -0.016
-  - 0.18
+  - -0.032
+  - 0.132
   - 0.0191
   rotation:
   - 0
@@ -67,77 +67,33 @@ blocks:
   - 0
 - name: 2x2_brick_7
   type: brick_2x2
-  color: yellow
+  color: red
   pos:
-  - -0.016
+  - -0.032
   - 0.132
   - 0.0382
   rotation:
   - 0
   - 0
   - 0
-- name: 2x2_brick_8
-  type: brick_2x2
-  color: red
+- name: 4x2_brick_8
+  type: brick_4x2
+  color: blue
   pos:
-  - -0.048
-  - 0.148
+  - 0.0
+  - 0.164
   - 0.0382
   rotation:
   - 0
   - 0
   - 0
 initial_blocks:
-- name: 2x2_brick_8
-  type: brick_2x2
-  color: red
-  pos:
-  - 0.2634
-  - -0.1214
-  - 0.0495
-  rotation:
-  - 0
-  - 0
-  - 0
-- name: 4x2_brick_6
+- name: 4x2_brick_8
   type: brick_4x2
-  color: green
+  color: blue
   pos:
-  - 0.3705
-  - -0.1117
-  - 0.0495
-  rotation:
-  - 0
-  - 0
-  - 0
-- name: 4x2_brick_1
-  type: brick_4x2
-  color: green
-  pos:
-  - 0.4988
-  - -0.1217
-  - 0.0495
-  rotation:
-  - 0
-  - 0
-  - 0
-- name: 2x2_brick_3
-  type: brick_2x2
-  color: green
-  pos:
-  - 0.6317
-  - -0.1188
-  - 0.0495
-  rotation:
-  - 0
-  - 0
-  - 0
-- name: 4x2_brick_2
-  type: brick_4x2
-  color: red
-  pos:
-  - 0.2487
-  - -0.2143
+  - 0.2661
+  - -0.1251
   - 0.0495
   rotation:
   - 0
@@ -145,10 +101,43 @@ initial_blocks:
   - 0
 - name: 4x2_brick_4
   type: brick_4x2
+  color: blue
+  pos:
+  - 0.3817
+  - -0.113
+  - 0.0495
+  rotation:
+  - 0
+  - 0
+  - 0
+- name: 2x2_brick_2
+  type: brick_2x2
   color: green
   pos:
-  - 0.3748
-  - -0.2171
+  - 0.5017
+  - -0.1154
+  - 0.0495
+  rotation:
+  - 0
+  - 0
+  - 0
+- name: 2x2_brick_6
+  type: brick_2x2
+  color: blue
+  pos:
+  - 0.6167
+  - -0.1248
+  - 0.0495
+  rotation:
+  - 0
+  - 0
+  - 0
+- name: 2x2_brick_1
+  type: brick_2x2
+  color: red
+  pos:
+  - 0.2712
+  - -0.2111
   - 0.0495
   rotation:
   - 0
@@ -156,21 +145,32 @@ initial_blocks:
   - 0
 - name: 2x2_brick_7
   type: brick_2x2
-  color: yellow
+  color: red
   pos:
-  - 0.4915
-  - -0.2191
+  - 0.3902
+  - -0.2177
   - 0.0495
   rotation:
   - 0
   - 0
   - 0
-- name: 2x2_brick_5
-  type: brick_2x2
+- name: 4x2_brick_3
+  type: brick_4x2
+  color: red
+  pos:
+  - 0.511
+  - -0.2095
+  - 0.0495
+  rotation:
+  - 0
+  - 0
+  - 0
+- name: 4x2_brick_5
+  type: brick_4x2
   color: blue
   pos:
-  - 0.6141
-  - -0.2086
+  - 0.6097
+  - -0.213
   - 0.0495
   rotation:
   - 0

@@ -3,97 +3,108 @@ blocks:
   type: brick_4x2
   color: green
   pos:
-  - -0.032
-  - 0.148
-  - 0.0
-  rotation:
-  - 0
-  - 0
-  - 90
-- name: 2x2_brick_2
-  type: brick_2x2
-  color: red
-  pos:
-  - -0.064
-  - 0.116
-  - 0.0
-  rotation:
-  - 0
-  - 0
-  - 0
-- name: 2x2_brick_3
-  type: brick_2x2
-  color: green
-  pos:
-  - -0.096
+  - -0.016
   - 0.132
   - 0.0
   rotation:
   - 0
   - 0
   - 90
-- name: 4x2_brick_4
+- name: 4x2_brick_2
+  type: brick_4x2
+  color: green
+  pos:
+  - -0.032
+  - 0.18
+  - 0.0
+  rotation:
+  - 0
+  - 0
+  - 0
+- name: 4x2_brick_3
+  type: brick_4x2
+  color: red
+  pos:
+  - 0.016
+  - 0.148
+  - 0.0
+  rotation:
+  - 0
+  - 0
+  - 90
+- name: 2x2_brick_4
+  type: brick_2x2
+  color: green
+  pos:
+  - 0.0
+  - 0.18
+  - 0.0191
+  rotation:
+  - 0
+  - 0
+  - 90
+- name: 4x2_brick_5
+  type: brick_4x2
+  color: green
+  pos:
+  - 0.0
+  - 0.132
+  - 0.0191
+  rotation:
+  - 0
+  - 0
+  - 90
+- name: 4x2_brick_6
   type: brick_4x2
   color: yellow
   pos:
-  - -0.048
-  - 0.116
-  - 0.0191
-  rotation:
-  - 0
-  - 0
-  - 0
-- name: 2x2_brick_5
-  type: brick_2x2
-  color: green
-  pos:
-  - -0.048
-  - 0.148
-  - 0.0191
-  rotation:
-  - 0
-  - 0
-  - 0
-- name: 2x2_brick_6
-  type: brick_2x2
-  color: yellow
-  pos:
-  - -0.096
-  - 0.148
+  - -0.032
+  - 0.132
   - 0.0191
   rotation:
   - 0
   - 0
   - 90
-- name: 2x2_brick_7
-  type: brick_2x2
-  color: green
+- name: 4x2_brick_7
+  type: brick_4x2
+  color: yellow
   pos:
-  - -0.08
-  - 0.132
+  - -0.016
+  - 0.164
   - 0.0382
   rotation:
   - 0
   - 0
-  - 90
+  - 0
 initial_blocks:
-- name: 2x2_brick_7
-  type: brick_2x2
-  color: green
+- name: 4x2_brick_7
+  type: brick_4x2
+  color: yellow
   pos:
-  - 0.263
-  - -0.1145
+  - 0.2565
+  - -0.123
   - 0.0495
   rotation:
   - 0
   - 0
   - 0
-- name: 4x2_brick_4
+- name: 4x2_brick_5
+  type: brick_4x2
+  color: green
+  pos:
+  - 0.3742
+  - -0.1174
+  - 0.0495
+  rotation:
+  - 0
+  - 0
+  - 0
+- name: 4x2_brick_6
   type: brick_4x2
   color: yellow
   pos:
-  - 0.3721
-  - -0.1236
+  - 0.5034
+  - -0.1228
   - 0.0495
   rotation:
   - 0
@@ -103,52 +114,41 @@ initial_blocks:
   type: brick_4x2
   color: green
   pos:
-  - 0.4986
-  - -0.1169
+  - 0.6161
+  - -0.1289
   - 0.0495
   rotation:
   - 0
   - 0
   - 0
-- name: 2x2_brick_2
+- name: 2x2_brick_4
   type: brick_2x2
+  color: green
+  pos:
+  - 0.2562
+  - -0.2173
+  - 0.0495
+  rotation:
+  - 0
+  - 0
+  - 0
+- name: 4x2_brick_3
+  type: brick_4x2
   color: red
   pos:
-  - 0.6195
-  - -0.1147
+  - 0.37
+  - -0.2101
   - 0.0495
   rotation:
   - 0
   - 0
   - 0
-- name: 2x2_brick_5
-  type: brick_2x2
+- name: 4x2_brick_2
+  type: brick_4x2
   color: green
   pos:
-  - 0.2691
-  - -0.2095
-  - 0.0495
-  rotation:
-  - 0
-  - 0
-  - 0
-- name: 2x2_brick_6
-  type: brick_2x2
-  color: yellow
-  pos:
-  - 0.3717
-  - -0.1976
-  - 0.0495
-  rotation:
-  - 0
-  - 0
-  - 0
-- name: 2x2_brick_3
-  type: brick_2x2
-  color: green
-  pos:
-  - 0.5119
-  - -0.2105
+  - 0.4929
+  - -0.1969
   - 0.0495
   rotation:
   - 0

@@ -1,21 +1,21 @@
 blocks:
-- name: 4x2_brick_1
-  type: brick_4x2
-  color: blue
+- name: 2x2_brick_1
+  type: brick_2x2
+  color: yellow
   pos:
-  - 0.032
+  - 0.0
   - 0.132
   - 0.0
   rotation:
   - 0
   - 0
-  - 0
-- name: 2x2_brick_2
-  type: brick_2x2
-  color: green
+  - 90
+- name: 4x2_brick_2
+  type: brick_4x2
+  color: yellow
   pos:
-  - 0.048
-  - 0.164
+  - -0.032
+  - 0.148
   - 0.0
   rotation:
   - 0
@@ -23,21 +23,21 @@ blocks:
   - 90
 - name: 2x2_brick_3
   type: brick_2x2
-  color: green
+  color: red
   pos:
-  - 0.016
+  - 0.0
   - 0.18
   - 0.0
   rotation:
   - 0
   - 0
-  - 0
+  - 90
 - name: 4x2_brick_4
   type: brick_4x2
-  color: green
+  color: yellow
   pos:
-  - 0.048
-  - 0.148
+  - -0.016
+  - 0.164
   - 0.0191
   rotation:
   - 0
@@ -45,10 +45,10 @@ blocks:
   - 90
 - name: 2x2_brick_5
   type: brick_2x2
-  color: red
+  color: yellow
   pos:
-  - 0.016
-  - 0.18
+  - -0.048
+  - 0.132
   - 0.0191
   rotation:
   - 0
@@ -56,10 +56,10 @@ blocks:
   - 0
 - name: 2x2_brick_6
   type: brick_2x2
-  color: red
+  color: green
   pos:
-  - 0.016
-  - 0.132
+  - -0.048
+  - 0.164
   - 0.0191
   rotation:
   - 0
@@ -67,55 +67,22 @@ blocks:
   - 0
 - name: 4x2_brick_7
   type: brick_4x2
-  color: red
+  color: blue
   pos:
-  - 0.048
+  - 0.0
   - 0.164
   - 0.0382
   rotation:
   - 0
   - 0
-  - 0
+  - 90
 initial_blocks:
 - name: 4x2_brick_4
   type: brick_4x2
-  color: green
+  color: yellow
   pos:
-  - 0.2664
-  - -0.1121
-  - 0.0495
-  rotation:
-  - 0
-  - 0
-  - 0
-- name: 2x2_brick_3
-  type: brick_2x2
-  color: green
-  pos:
-  - 0.3855
-  - -0.1159
-  - 0.0495
-  rotation:
-  - 0
-  - 0
-  - 0
-- name: 2x2_brick_5
-  type: brick_2x2
-  color: red
-  pos:
-  - 0.511
-  - -0.1251
-  - 0.0495
-  rotation:
-  - 0
-  - 0
-  - 0
-- name: 2x2_brick_2
-  type: brick_2x2
-  color: green
-  pos:
-  - 0.6134
-  - -0.1204
+  - 0.2653
+  - -0.118
   - 0.0495
   rotation:
   - 0
@@ -123,21 +90,43 @@ initial_blocks:
   - 0
 - name: 2x2_brick_6
   type: brick_2x2
-  color: red
+  color: green
   pos:
-  - 0.2605
-  - -0.2169
+  - 0.3783
+  - -0.1088
   - 0.0495
   rotation:
   - 0
   - 0
   - 0
-- name: 4x2_brick_1
-  type: brick_4x2
-  color: blue
+- name: 2x2_brick_3
+  type: brick_2x2
+  color: red
   pos:
-  - 0.3821
-  - -0.204
+  - 0.5102
+  - -0.121
+  - 0.0495
+  rotation:
+  - 0
+  - 0
+  - 0
+- name: 2x2_brick_1
+  type: brick_2x2
+  color: yellow
+  pos:
+  - 0.6149
+  - -0.1138
+  - 0.0495
+  rotation:
+  - 0
+  - 0
+  - 0
+- name: 2x2_brick_5
+  type: brick_2x2
+  color: yellow
+  pos:
+  - 0.2714
+  - -0.1966
   - 0.0495
   rotation:
   - 0
@@ -145,10 +134,21 @@ initial_blocks:
   - 0
 - name: 4x2_brick_7
   type: brick_4x2
-  color: red
+  color: blue
   pos:
-  - 0.4947
-  - -0.2105
+  - 0.3693
+  - -0.2124
+  - 0.0495
+  rotation:
+  - 0
+  - 0
+  - 0
+- name: 4x2_brick_2
+  type: brick_4x2
+  color: yellow
+  pos:
+  - 0.4933
+  - -0.2025
   - 0.0495
   rotation:
   - 0

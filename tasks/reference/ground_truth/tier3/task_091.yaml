@@ -1,9 +1,9 @@
 blocks:
 - name: 4x2_brick_1
   type: brick_4x2
-  color: yellow
+  color: red
   pos:
-  - -0.032
+  - -0.016
   - 0.18
   - 0.0
   rotation:
@@ -12,32 +12,32 @@ blocks:
   - 0
 - name: 4x2_brick_2
   type: brick_4x2
-  color: yellow
+  color: blue
   pos:
   - -0.064
-  - 0.148
+  - 0.164
   - 0.0
   rotation:
   - 0
   - 0
-  - 0
-- name: 2x2_brick_3
-  type: brick_2x2
+  - 90
+- name: 4x2_brick_3
+  type: brick_4x2
   color: green
   pos:
-  - -0.048
+  - -0.064
   - 0.164
   - 0.0191
   rotation:
   - 0
   - 0
-  - 90
+  - 0
 - name: 2x2_brick_4
   type: brick_2x2
   color: yellow
   pos:
-  - -0.08
-  - 0.148
+  - 0.016
+  - 0.18
   - 0.0191
   rotation:
   - 0
@@ -47,7 +47,7 @@ blocks:
   type: brick_2x2
   color: yellow
   pos:
-  - -0.048
+  - -0.08
   - 0.18
   - 0.0382
   rotation:
@@ -55,34 +55,23 @@ blocks:
   - 0
   - 90
 initial_blocks:
-- name: 2x2_brick_4
-  type: brick_2x2
-  color: yellow
-  pos:
-  - 0.2691
-  - -0.1178
-  - 0.0495
-  rotation:
-  - 0
-  - 0
-  - 0
-- name: 4x2_brick_2
-  type: brick_4x2
-  color: yellow
-  pos:
-  - 0.3708
-  - -0.1316
-  - 0.0495
-  rotation:
-  - 0
-  - 0
-  - 0
 - name: 4x2_brick_1
   type: brick_4x2
-  color: yellow
+  color: red
   pos:
-  - 0.5074
-  - -0.1249
+  - 0.2534
+  - -0.1272
+  - 0.0495
+  rotation:
+  - 0
+  - 0
+  - 0
+- name: 4x2_brick_3
+  type: brick_4x2
+  color: green
+  pos:
+  - 0.3854
+  - -0.1267
   - 0.0495
   rotation:
   - 0
@@ -92,19 +81,30 @@ initial_blocks:
   type: brick_2x2
   color: yellow
   pos:
-  - 0.6309
-  - -0.1164
+  - 0.5063
+  - -0.1236
   - 0.0495
   rotation:
   - 0
   - 0
   - 0
-- name: 2x2_brick_3
-  type: brick_2x2
-  color: green
+- name: 4x2_brick_2
+  type: brick_4x2
+  color: blue
   pos:
-  - 0.2567
-  - -0.2038
+  - 0.61
+  - -0.1274
+  - 0.0495
+  rotation:
+  - 0
+  - 0
+  - 0
+- name: 2x2_brick_4
+  type: brick_2x2
+  color: yellow
+  pos:
+  - 0.2598
+  - -0.217
   - 0.0495
   rotation:
   - 0

@@ -1,88 +1,77 @@
 blocks:
 - name: 4x2_brick_1
   type: brick_4x2
-  color: red
+  color: yellow
   pos:
-  - -0.016
-  - 0.148
-  - 0.0
-  rotation:
-  - 0
-  - 0
-  - 0
-- name: 4x2_brick_2
-  type: brick_4x2
-  color: red
-  pos:
-  - -0.064
-  - 0.18
+  - -0.032
+  - 0.116
   - 0.0
   rotation:
   - 0
   - 0
   - 90
-- name: 4x2_brick_3
+- name: 4x2_brick_2
   type: brick_4x2
   color: green
   pos:
   - -0.048
+  - 0.164
+  - 0.0
+  rotation:
+  - 0
+  - 0
+  - 0
+- name: 4x2_brick_3
+  type: brick_4x2
+  color: red
+  pos:
+  - -0.032
+  - 0.148
+  - 0.0191
+  rotation:
+  - 0
+  - 0
+  - 0
+- name: 4x2_brick_4
+  type: brick_4x2
+  color: green
+  pos:
+  - -0.048
+  - 0.116
+  - 0.0191
+  rotation:
+  - 0
+  - 0
+  - 0
+- name: 2x2_brick_5
+  type: brick_2x2
+  color: yellow
+  pos:
+  - -0.08
   - 0.164
   - 0.0191
   rotation:
   - 0
   - 0
   - 0
-- name: 4x2_brick_4
-  type: brick_4x2
-  color: green
-  pos:
-  - 0.0
-  - 0.148
-  - 0.0191
-  rotation:
-  - 0
-  - 0
-  - 90
-- name: 2x2_brick_5
+- name: 2x2_brick_6
   type: brick_2x2
   color: blue
   pos:
-  - -0.064
-  - 0.196
-  - 0.0191
-  rotation:
-  - 0
-  - 0
-  - 0
-- name: 4x2_brick_6
-  type: brick_4x2
-  color: red
-  pos:
-  - -0.048
-  - 0.196
+  - -0.032
+  - 0.148
   - 0.0382
   rotation:
   - 0
   - 0
-  - 0
+  - 90
 initial_blocks:
-- name: 4x2_brick_1
-  type: brick_4x2
-  color: red
+- name: 2x2_brick_6
+  type: brick_2x2
+  color: blue
   pos:
-  - 0.2571
-  - -0.1256
-  - 0.0495
-  rotation:
-  - 0
-  - 0
-  - 0
-- name: 4x2_brick_4
-  type: brick_4x2
-  color: green
-  pos:
-  - 0.388
-  - -0.1116
+  - 0.2533
+  - -0.1156
   - 0.0495
   rotation:
   - 0
@@ -90,10 +79,32 @@ initial_blocks:
   - 0
 - name: 4x2_brick_3
   type: brick_4x2
+  color: red
+  pos:
+  - 0.3846
+  - -0.1191
+  - 0.0495
+  rotation:
+  - 0
+  - 0
+  - 0
+- name: 4x2_brick_1
+  type: brick_4x2
+  color: yellow
+  pos:
+  - 0.5101
+  - -0.1181
+  - 0.0495
+  rotation:
+  - 0
+  - 0
+  - 0
+- name: 4x2_brick_4
+  type: brick_4x2
   color: green
   pos:
-  - 0.4908
-  - -0.1106
+  - 0.6213
+  - -0.1094
   - 0.0495
   rotation:
   - 0
@@ -101,21 +112,10 @@ initial_blocks:
   - 0
 - name: 4x2_brick_2
   type: brick_4x2
-  color: red
+  color: green
   pos:
-  - 0.6263
-  - -0.125
-  - 0.0495
-  rotation:
-  - 0
-  - 0
-  - 0
-- name: 4x2_brick_6
-  type: brick_4x2
-  color: red
-  pos:
-  - 0.2606
-  - -0.2098
+  - 0.2554
+  - -0.2178
   - 0.0495
   rotation:
   - 0
@@ -123,10 +123,10 @@ initial_blocks:
   - 0
 - name: 2x2_brick_5
   type: brick_2x2
-  color: blue
+  color: yellow
   pos:
-  - 0.3733
-  - -0.2036
+  - 0.3745
+  - -0.2131
   - 0.0495
   rotation:
   - 0

@@ -23,7 +23,7 @@ blocks:
   - 90
 - name: 4x2_brick_3
   type: brick_4x2
-  color: red
+  color: blue
   pos:
   - -0.032
   - 0.116
@@ -34,7 +34,7 @@ blocks:
   - 90
 - name: 4x2_brick_4
   type: brick_4x2
-  color: blue
+  color: green
   pos:
   - -0.032
   - 0.116
@@ -44,7 +44,7 @@ blocks:
   - 0
   - 90
 initial_blocks:
-- name: 4x2_brick_4
+- name: 4x2_brick_3
   type: brick_4x2
   color: blue
   pos:
@@ -55,9 +55,9 @@ initial_blocks:
   - 0
   - 0
   - 0
-- name: 4x2_brick_3
+- name: 4x2_brick_1
   type: brick_4x2
-  color: red
+  color: blue
   pos:
   - 0.3702
   - -0.1258
@@ -66,9 +66,9 @@ initial_blocks:
   - 0
   - 0
   - 0
-- name: 4x2_brick_1
+- name: 4x2_brick_4
   type: brick_4x2
-  color: blue
+  color: green
   pos:
   - 0.5079
   - -0.1135

@@ -23,7 +23,7 @@ blocks:
   - 90
 - name: 4x2_brick_3
   type: brick_4x2
-  color: green
+  color: red
   pos:
   - 0.016
   - 0.116
@@ -34,28 +34,28 @@ blocks:
   - 0
 - name: 4x2_brick_4
   type: brick_4x2
-  color: red
+  color: blue
   pos:
-  - 0.016
+  - 0.0
   - 0.148
   - 0.0191
   rotation:
   - 0
   - 0
-  - 90
-- name: 4x2_brick_5
-  type: brick_4x2
-  color: blue
+  - 0
+- name: 2x2_brick_5
+  type: brick_2x2
+  color: yellow
   pos:
   - -0.016
-  - 0.116
+  - 0.1
   - 0.0191
   rotation:
   - 0
   - 0
   - 90
-- name: 2x2_brick_6
-  type: brick_2x2
+- name: 4x2_brick_6
+  type: brick_4x2
   color: green
   pos:
   - 0.032
@@ -69,53 +69,31 @@ blocks:
   type: brick_2x2
   color: red
   pos:
-  - -0.016
-  - 0.148
-  - 0.0382
-  rotation:
-  - 0
-  - 0
-  - 0
-- name: 4x2_brick_8
-  type: brick_4x2
-  color: yellow
-  pos:
-  - -0.016
+  - 0.032
   - 0.1
   - 0.0382
   rotation:
   - 0
   - 0
   - 0
+- name: 2x2_brick_8
+  type: brick_2x2
+  color: blue
+  pos:
+  - 0.032
+  - 0.132
+  - 0.0382
+  rotation:
+  - 0
+  - 0
+  - 90
 initial_blocks:
-- name: 4x2_brick_8
+- name: 4x2_brick_4
   type: brick_4x2
-  color: yellow
+  color: blue
   pos:
-  - 0.2486
-  - -0.1253
-  - 0.0495
-  rotation:
-  - 0
-  - 0
-  - 0
-- name: 2x2_brick_7
-  type: brick_2x2
-  color: red
-  pos:
-  - 0.3686
-  - -0.1152
-  - 0.0495
-  rotation:
-  - 0
-  - 0
-  - 0
-- name: 2x2_brick_6
-  type: brick_2x2
-  color: green
-  pos:
-  - 0.5057
-  - -0.1239
+  - 0.269
+  - -0.1221
   - 0.0495
   rotation:
   - 0
@@ -125,19 +103,63 @@ initial_blocks:
   type: brick_4x2
   color: yellow
   pos:
-  - 0.6272
-  - -0.1274
+  - 0.3686
+  - -0.1253
   - 0.0495
   rotation:
   - 0
   - 0
   - 0
-- name: 4x2_brick_4
+- name: 2x2_brick_8
+  type: brick_2x2
+  color: blue
+  pos:
+  - 0.4886
+  - -0.1152
+  - 0.0495
+  rotation:
+  - 0
+  - 0
+  - 0
+- name: 4x2_brick_3
   type: brick_4x2
   color: red
   pos:
-  - 0.2655
+  - 0.6257
+  - -0.1239
+  - 0.0495
+  rotation:
+  - 0
+  - 0
+  - 0
+- name: 4x2_brick_6
+  type: brick_4x2
+  color: green
+  pos:
+  - 0.2672
+  - -0.2154
+  - 0.0495
+  rotation:
+  - 0
+  - 0
+  - 0
+- name: 2x2_brick_5
+  type: brick_2x2
+  color: yellow
+  pos:
+  - 0.3855
   - -0.209
+  - 0.0495
+  rotation:
+  - 0
+  - 0
+  - 0
+- name: 2x2_brick_7
+  type: brick_2x2
+  color: red
+  pos:
+  - 0.4959
+  - -0.2123
   - 0.0495
   rotation:
   - 0
@@ -147,30 +169,8 @@ initial_blocks:
   type: brick_4x2
   color: blue
   pos:
-  - 0.3759
-  - -0.2123
-  - 0.0495
-  rotation:
-  - 0
-  - 0
-  - 0
-- name: 4x2_brick_3
-  type: brick_4x2
-  color: green
-  pos:
-  - 0.5077
+  - 0.6277
   - -0.2177
-  - 0.0495
-  rotation:
-  - 0
-  - 0
-  - 0
-- name: 4x2_brick_5
-  type: brick_4x2
-  color: blue
-  pos:
-  - 0.6218
-  - -0.2169
   - 0.0495
   rotation:
   - 0

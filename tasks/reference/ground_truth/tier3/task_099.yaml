@@ -1,7 +1,7 @@
 blocks:
 - name: 4x2_brick_1
   type: brick_4x2
-  color: yellow
+  color: blue
   pos:
   - -0.016
   - 0.132
@@ -23,7 +23,7 @@ blocks:
   - 90
 - name: 2x2_brick_3
   type: brick_2x2
-  color: blue
+  color: yellow
   pos:
   - 0.016
   - 0.132
@@ -34,10 +34,10 @@ blocks:
   - 0
 - name: 4x2_brick_4
   type: brick_4x2
-  color: blue
+  color: red
   pos:
   - 0.0
-  - 0.116
+  - 0.132
   - 0.0191
   rotation:
   - 0
@@ -45,10 +45,10 @@ blocks:
   - 90
 - name: 2x2_brick_5
   type: brick_2x2
-  color: yellow
+  color: blue
   pos:
   - -0.032
-  - 0.1
+  - 0.116
   - 0.0191
   rotation:
   - 0
@@ -56,7 +56,7 @@ blocks:
   - 90
 - name: 2x2_brick_6
   type: brick_2x2
-  color: red
+  color: blue
   pos:
   - -0.032
   - 0.148
@@ -65,20 +65,9 @@ blocks:
   - 0
   - 0
   - 90
-- name: 4x2_brick_7
-  type: brick_4x2
-  color: green
-  pos:
-  - -0.016
-  - 0.1
-  - 0.0382
-  rotation:
-  - 0
-  - 0
-  - 0
-- name: 2x2_brick_8
+- name: 2x2_brick_7
   type: brick_2x2
-  color: red
+  color: yellow
   pos:
   - -0.032
   - 0.132
@@ -86,14 +75,25 @@ blocks:
   rotation:
   - 0
   - 0
+  - 90
+- name: 2x2_brick_8
+  type: brick_2x2
+  color: red
+  pos:
+  - 0.016
+  - 0.116
+  - 0.0382
+  rotation:
+  - 0
+  - 0
   - 0
 initial_blocks:
-- name: 4x2_brick_1
-  type: brick_4x2
+- name: 2x2_brick_7
+  type: brick_2x2
   color: yellow
   pos:
-  - 0.2709
-  - -0.1111
+  - 0.2631
+  - -0.1091
   - 0.0495
   rotation:
   - 0
@@ -101,32 +101,10 @@ initial_blocks:
   - 0
 - name: 2x2_brick_3
   type: brick_2x2
-  color: blue
-  pos:
-  - 0.3786
-  - -0.1147
-  - 0.0495
-  rotation:
-  - 0
-  - 0
-  - 0
-- name: 2x2_brick_5
-  type: brick_2x2
   color: yellow
   pos:
-  - 0.4981
-  - -0.1196
-  - 0.0495
-  rotation:
-  - 0
-  - 0
-  - 0
-- name: 4x2_brick_7
-  type: brick_4x2
-  color: green
-  pos:
-  - 0.6235
-  - -0.1089
+  - 0.3889
+  - -0.1214
   - 0.0495
   rotation:
   - 0
@@ -136,8 +114,8 @@ initial_blocks:
   type: brick_2x2
   color: red
   pos:
-  - 0.2581
-  - -0.196
+  - 0.5053
+  - -0.1219
   - 0.0495
   rotation:
   - 0
@@ -145,10 +123,10 @@ initial_blocks:
   - 0
 - name: 4x2_brick_4
   type: brick_4x2
-  color: blue
+  color: red
   pos:
-  - 0.3689
-  - -0.2045
+  - 0.6204
+  - -0.1165
   - 0.0495
   rotation:
   - 0
@@ -158,8 +136,8 @@ initial_blocks:
   type: brick_2x2
   color: red
   pos:
-  - 0.4912
-  - -0.2143
+  - 0.2711
+  - -0.2099
   - 0.0495
   rotation:
   - 0
@@ -167,10 +145,32 @@ initial_blocks:
   - 0
 - name: 2x2_brick_6
   type: brick_2x2
-  color: red
+  color: blue
+  pos:
+  - 0.392
+  - -0.2191
+  - 0.0495
+  rotation:
+  - 0
+  - 0
+  - 0
+- name: 4x2_brick_1
+  type: brick_4x2
+  color: blue
+  pos:
+  - 0.5035
+  - -0.2168
+  - 0.0495
+  rotation:
+  - 0
+  - 0
+  - 0
+- name: 2x2_brick_5
+  type: brick_2x2
+  color: blue
   pos:
   - 0.6137
-  - -0.2124
+  - -0.2143
   - 0.0495
   rotation:
   - 0

@@ -12,7 +12,7 @@ blocks:
   - 0
 - name: 4x2_brick_2
   type: brick_4x2
-  color: green
+  color: red
   pos:
   - 0.032
   - 0.164
@@ -23,21 +23,21 @@ blocks:
   - 90
 - name: 4x2_brick_3
   type: brick_4x2
-  color: yellow
+  color: green
   pos:
   - 0.016
-  - 0.132
+  - 0.148
   - 0.0191
   rotation:
   - 0
   - 0
-  - 0
+  - 90
 - name: 2x2_brick_4
   type: brick_2x2
-  color: blue
+  color: green
   pos:
-  - 0.016
-  - 0.18
+  - 0.048
+  - 0.148
   - 0.0191
   rotation:
   - 0
@@ -45,10 +45,10 @@ blocks:
   - 90
 - name: 4x2_brick_5
   type: brick_4x2
-  color: green
+  color: yellow
   pos:
-  - 0.016
-  - 0.132
+  - 0.032
+  - 0.148
   - 0.0382
   rotation:
   - 0
@@ -57,9 +57,20 @@ blocks:
 initial_blocks:
 - name: 4x2_brick_2
   type: brick_4x2
+  color: red
+  pos:
+  - 0.2627
+  - -0.1312
+  - 0.0495
+  rotation:
+  - 0
+  - 0
+  - 0
+- name: 4x2_brick_3
+  type: brick_4x2
   color: green
   pos:
-  - 0.2519
+  - 0.3719
   - -0.1166
   - 0.0495
   rotation:
@@ -68,21 +79,10 @@ initial_blocks:
   - 0
 - name: 2x2_brick_4
   type: brick_2x2
-  color: blue
+  color: green
   pos:
-  - 0.3781
+  - 0.4981
   - -0.1223
-  - 0.0495
-  rotation:
-  - 0
-  - 0
-  - 0
-- name: 4x2_brick_3
-  type: brick_4x2
-  color: yellow
-  pos:
-  - 0.5032
-  - -0.127
   - 0.0495
   rotation:
   - 0
@@ -90,10 +90,10 @@ initial_blocks:
   - 0
 - name: 4x2_brick_5
   type: brick_4x2
-  color: green
+  color: yellow
   pos:
-  - 0.6138
-  - -0.1082
+  - 0.6232
+  - -0.127
   - 0.0495
   rotation:
   - 0
@@ -103,8 +103,8 @@ initial_blocks:
   type: brick_2x2
   color: red
   pos:
-  - 0.2615
-  - -0.2178
+  - 0.2538
+  - -0.1962
   - 0.0495
   rotation:
   - 0

@@ -3,30 +3,30 @@ blocks:
   type: brick_4x2
   color: red
   pos:
-  - -0.048
-  - 0.196
-  - 0.0
-  rotation:
-  - 0
-  - 0
-  - 90
-- name: 4x2_brick_2
-  type: brick_4x2
-  color: red
-  pos:
-  - -0.032
-  - 0.148
-  - 0.0
-  rotation:
-  - 0
-  - 0
-  - 0
-- name: 4x2_brick_3
-  type: brick_4x2
-  color: blue
-  pos:
-  - -0.048
+  - 0.032
   - 0.18
+  - 0.0
+  rotation:
+  - 0
+  - 0
+  - 90
+- name: 2x2_brick_2
+  type: brick_2x2
+  color: green
+  pos:
+  - 0.064
+  - 0.212
+  - 0.0
+  rotation:
+  - 0
+  - 0
+  - 90
+- name: 4x2_brick_3
+  type: brick_4x2
+  color: yellow
+  pos:
+  - 0.048
+  - 0.164
   - 0.0191
   rotation:
   - 0
@@ -34,88 +34,55 @@ blocks:
   - 0
 - name: 2x2_brick_4
   type: brick_2x2
-  color: yellow
+  color: red
   pos:
-  - -0.016
-  - 0.132
+  - 0.048
+  - 0.196
   - 0.0191
   rotation:
   - 0
   - 0
-  - 0
+  - 90
 - name: 4x2_brick_5
   type: brick_4x2
-  color: red
+  color: yellow
   pos:
-  - -0.032
+  - 0.048
   - 0.148
   - 0.0382
   rotation:
   - 0
   - 0
-  - 90
-- name: 4x2_brick_6
-  type: brick_4x2
-  color: blue
+  - 0
+- name: 2x2_brick_6
+  type: brick_2x2
+  color: yellow
   pos:
-  - -0.048
+  - 0.048
   - 0.196
   - 0.0382
   rotation:
   - 0
   - 0
-  - 0
+  - 90
 initial_blocks:
-- name: 2x2_brick_4
-  type: brick_2x2
-  color: yellow
-  pos:
-  - 0.2513
-  - -0.1235
-  - 0.0495
-  rotation:
-  - 0
-  - 0
-  - 0
-- name: 4x2_brick_6
-  type: brick_4x2
-  color: blue
-  pos:
-  - 0.3875
-  - -0.1117
-  - 0.0495
-  rotation:
-  - 0
-  - 0
-  - 0
 - name: 4x2_brick_3
   type: brick_4x2
-  color: blue
+  color: yellow
   pos:
-  - 0.5077
-  - -0.1208
+  - 0.2621
+  - -0.1162
   - 0.0495
   rotation:
   - 0
   - 0
   - 0
-- name: 4x2_brick_2
-  type: brick_4x2
+- name: 2x2_brick_4
+  type: brick_2x2
   color: red
   pos:
-  - 0.6261
-  - -0.1315
-  - 0.0495
-  rotation:
-  - 0
-  - 0
-  - 0
-- name: 4x2_brick_5
-  type: brick_4x2
-  color: red
-  pos:
-  - 0.2575
-  - -0.2109
+  - 0.3781
+  - -0.1273
   - 0.0495
   rotation:
   - 0
@@ -125,8 +92,41 @@ initial_blocks:
   type: brick_4x2
   color: red
   pos:
-  - 0.3863
-  - -0.2065
+  - 0.495
+  - -0.1263
+  - 0.0495
+  rotation:
+  - 0
+  - 0
+  - 0
+- name: 2x2_brick_6
+  type: brick_2x2
+  color: yellow
+  pos:
+  - 0.6317
+  - -0.1124
+  - 0.0495
+  rotation:
+  - 0
+  - 0
+  - 0
+- name: 4x2_brick_5
+  type: brick_4x2
+  color: yellow
+  pos:
+  - 0.2634
+  - -0.2129
+  - 0.0495
+  rotation:
+  - 0
+  - 0
+  - 0
+- name: 2x2_brick_2
+  type: brick_2x2
+  color: green
+  pos:
+  - 0.3711
+  - -0.2185
   - 0.0495
   rotation:
   - 0

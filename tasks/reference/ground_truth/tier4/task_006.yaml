@@ -3,8 +3,8 @@ blocks:
   type: brick_2x2
   color: red
   pos:
-  - 0.0
-  - 0.18
+  - 0.048
+  - 0.148
   - 0.0
   rotation:
   - 0
@@ -12,43 +12,43 @@ blocks:
   - 0
 - name: 4x2_brick_2
   type: brick_4x2
-  color: red
+  color: blue
   pos:
-  - 0.0
-  - 0.148
-  - 0.0
-  rotation:
-  - 0
-  - 0
-  - 0
-- name: 2x2_brick_3
-  type: brick_2x2
-  color: yellow
-  pos:
-  - 0.032
-  - 0.196
+  - 0.016
+  - 0.18
   - 0.0
   rotation:
   - 0
   - 0
   - 90
-- name: 2x2_brick_4
+- name: 2x2_brick_3
   type: brick_2x2
-  color: red
+  color: yellow
   pos:
-  - 0.016
-  - 0.164
+  - 0.08
+  - 0.148
+  - 0.0
+  rotation:
+  - 0
+  - 0
+  - 90
+- name: 4x2_brick_4
+  type: brick_4x2
+  color: green
+  pos:
+  - 0.064
+  - 0.148
   - 0.0191
   rotation:
   - 0
   - 0
   - 0
-- name: 4x2_brick_5
-  type: brick_4x2
-  color: green
+- name: 2x2_brick_5
+  type: brick_2x2
+  color: yellow
   pos:
   - 0.0
-  - 0.196
+  - 0.18
   - 0.0191
   rotation:
   - 0
@@ -56,22 +56,22 @@ blocks:
   - 0
 - name: 2x2_brick_6
   type: brick_2x2
-  color: blue
+  color: yellow
   pos:
-  - -0.016
-  - 0.164
+  - 0.016
+  - 0.212
   - 0.0191
   rotation:
   - 0
   - 0
-  - 0
+  - 90
 - name: 2x2_brick_7
   type: brick_2x2
   color: yellow
   pos:
   - 0.016
-  - 0.18
-  - 0.0382
+  - 0.148
+  - 0.0191
   rotation:
   - 0
   - 0
@@ -80,8 +80,8 @@ blocks:
   type: brick_2x2
   color: yellow
   pos:
-  - -0.016
-  - 0.18
+  - 0.032
+  - 0.148
   - 0.0382
   rotation:
   - 0
@@ -92,52 +92,19 @@ blocks:
   color: green
   pos:
   - 0.0
-  - 0.148
+  - 0.18
   - 0.0382
   rotation:
   - 0
   - 0
-  - 0
-- name: 4x2_brick_10
-  type: brick_4x2
-  color: red
-  pos:
-  - 0.016
-  - 0.148
-  - 0.0573
-  rotation:
-  - 0
-  - 0
-  - 0
-- name: 2x2_brick_11
-  type: brick_2x2
-  color: blue
-  pos:
-  - 0.016
-  - 0.18
-  - 0.0573
-  rotation:
-  - 0
-  - 0
-  - 0
+  - 90
 initial_blocks:
-- name: 4x2_brick_5
-  type: brick_4x2
-  color: green
+- name: 2x2_brick_5
+  type: brick_2x2
+  color: yellow
   pos:
-  - 0.2557
-  - -0.1195
-  - 0.0495
-  rotation:
-  - 0
-  - 0
-  - 0
-- name: 4x2_brick_10
-  type: brick_4x2
-  color: red
-  pos:
-  - 0.3807
-  - -0.1274
+  - 0.2564
+  - -0.1311
   - 0.0495
   rotation:
   - 0
@@ -147,52 +114,8 @@ initial_blocks:
   type: brick_2x2
   color: red
   pos:
-  - 0.5077
-  - -0.1111
-  - 0.0495
-  rotation:
-  - 0
-  - 0
-  - 0
-- name: 2x2_brick_11
-  type: brick_2x2
-  color: blue
-  pos:
-  - 0.6191
-  - -0.1254
-  - 0.0495
-  rotation:
-  - 0
-  - 0
-  - 0
-- name: 2x2_brick_6
-  type: brick_2x2
-  color: blue
-  pos:
-  - 0.2635
-  - -0.2062
-  - 0.0495
-  rotation:
-  - 0
-  - 0
-  - 0
-- name: 2x2_brick_4
-  type: brick_2x2
-  color: red
-  pos:
-  - 0.3825
-  - -0.1979
-  - 0.0495
-  rotation:
-  - 0
-  - 0
-  - 0
-- name: 2x2_brick_7
-  type: brick_2x2
-  color: yellow
-  pos:
-  - 0.499
-  - -0.2157
+  - 0.3723
+  - -0.111
   - 0.0495
   rotation:
   - 0
@@ -202,8 +125,30 @@ initial_blocks:
   type: brick_4x2
   color: green
   pos:
-  - 0.6244
-  - -0.2038
+  - 0.4894
+  - -0.128
+  - 0.0495
+  rotation:
+  - 0
+  - 0
+  - 0
+- name: 4x2_brick_4
+  type: brick_4x2
+  color: green
+  pos:
+  - 0.6165
+  - -0.1295
+  - 0.0495
+  rotation:
+  - 0
+  - 0
+  - 0
+- name: 2x2_brick_7
+  type: brick_2x2
+  color: yellow
+  pos:
+  - 0.2578
+  - -0.2147
   - 0.0495
   rotation:
   - 0
@@ -213,8 +158,19 @@ initial_blocks:
   type: brick_2x2
   color: yellow
   pos:
-  - 0.2502
-  - -0.3002
+  - 0.3774
+  - -0.1968
+  - 0.0495
+  rotation:
+  - 0
+  - 0
+  - 0
+- name: 2x2_brick_6
+  type: brick_2x2
+  color: yellow
+  pos:
+  - 0.5026
+  - -0.1983
   - 0.0495
   rotation:
   - 0
@@ -222,10 +178,10 @@ initial_blocks:
   - 0
 - name: 4x2_brick_2
   type: brick_4x2
-  color: red
+  color: blue
   pos:
-  - 0.3735
-  - -0.3017
+  - 0.6206
+  - -0.2112
   - 0.0495
   rotation:
   - 0
@@ -235,8 +191,8 @@ initial_blocks:
   type: brick_2x2
   color: yellow
   pos:
-  - 0.5047
-  - -0.294
+  - 0.2595
+  - -0.2861
   - 0.0495
   rotation:
   - 0

@@ -1,7 +1,7 @@
 blocks:
 - name: 4x2_brick_1
   type: brick_4x2
-  color: red
+  color: green
   pos:
   - 0.016
   - 0.1
@@ -12,7 +12,7 @@ blocks:
   - 90
 - name: 2x2_brick_2
   type: brick_2x2
-  color: green
+  color: blue
   pos:
   - -0.016
   - 0.116
@@ -23,7 +23,7 @@ blocks:
   - 0
 - name: 2x2_brick_3
   type: brick_2x2
-  color: blue
+  color: red
   pos:
   - 0.0
   - 0.1
@@ -34,7 +34,7 @@ blocks:
   - 90
 - name: 4x2_brick_4
   type: brick_4x2
-  color: blue
+  color: green
   pos:
   - 0.032
   - 0.1
@@ -45,7 +45,7 @@ blocks:
   - 90
 - name: 2x2_brick_5
   type: brick_2x2
-  color: red
+  color: blue
   pos:
   - 0.048
   - 0.116
@@ -66,23 +66,56 @@ blocks:
   - 0
   - 0
 initial_blocks:
-- name: 2x2_brick_2
-  type: brick_2x2
+- name: 4x2_brick_1
+  type: brick_4x2
   color: green
   pos:
-  - 0.2529
-  - -0.1116
+  - 0.2659
+  - -0.1271
   - 0.0495
   rotation:
   - 0
   - 0
   - 0
-- name: 4x2_brick_1
-  type: brick_4x2
+- name: 2x2_brick_2
+  type: brick_2x2
+  color: blue
+  pos:
+  - 0.3884
+  - -0.1188
+  - 0.0495
+  rotation:
+  - 0
+  - 0
+  - 0
+- name: 2x2_brick_3
+  type: brick_2x2
   color: red
   pos:
-  - 0.3812
-  - -0.1316
+  - 0.4884
+  - -0.1098
+  - 0.0495
+  rotation:
+  - 0
+  - 0
+  - 0
+- name: 4x2_brick_4
+  type: brick_4x2
+  color: green
+  pos:
+  - 0.6094
+  - -0.112
+  - 0.0495
+  rotation:
+  - 0
+  - 0
+  - 0
+- name: 2x2_brick_5
+  type: brick_2x2
+  color: blue
+  pos:
+  - 0.2504
+  - -0.214
   - 0.0495
   rotation:
   - 0
@@ -92,41 +125,8 @@ initial_blocks:
   type: brick_2x2
   color: blue
   pos:
-  - 0.5102
-  - -0.1306
-  - 0.0495
-  rotation:
-  - 0
-  - 0
-  - 0
-- name: 2x2_brick_3
-  type: brick_2x2
-  color: blue
-  pos:
-  - 0.628
-  - -0.1296
-  - 0.0495
-  rotation:
-  - 0
-  - 0
-  - 0
-- name: 4x2_brick_4
-  type: brick_4x2
-  color: blue
-  pos:
-  - 0.254
-  - -0.1961
-  - 0.0495
-  rotation:
-  - 0
-  - 0
-  - 0
-- name: 2x2_brick_5
-  type: brick_2x2
-  color: red
-  pos:
-  - 0.3695
-  - -0.2014
+  - 0.3919
+  - -0.2185
   - 0.0495
   rotation:
   - 0

@@ -1,32 +1,32 @@
 blocks:
 - name: 2x2_brick_1
   type: brick_2x2
-  color: red
+  color: blue
   pos:
-  - 0.016
+  - 0.048
   - 0.148
   - 0.0
   rotation:
   - 0
   - 0
-  - 90
-- name: 4x2_brick_2
-  type: brick_4x2
+  - 0
+- name: 2x2_brick_2
+  type: brick_2x2
   color: blue
   pos:
-  - 0.016
-  - 0.196
+  - 0.048
+  - 0.18
   - 0.0
   rotation:
   - 0
   - 0
-  - 90
-- name: 2x2_brick_3
-  type: brick_2x2
-  color: red
+  - 0
+- name: 4x2_brick_3
+  type: brick_4x2
+  color: green
   pos:
-  - 0.016
-  - 0.164
+  - 0.048
+  - 0.18
   - 0.0191
   rotation:
   - 0
@@ -34,55 +34,55 @@ blocks:
   - 90
 - name: 2x2_brick_4
   type: brick_2x2
-  color: green
+  color: red
   pos:
-  - 0.0
-  - 0.196
+  - 0.048
+  - 0.132
   - 0.0191
   rotation:
   - 0
   - 0
   - 0
-- name: 2x2_brick_5
-  type: brick_2x2
-  color: green
+- name: 4x2_brick_5
+  type: brick_4x2
+  color: red
   pos:
-  - 0.0
-  - 0.212
+  - 0.064
+  - 0.18
   - 0.0382
   rotation:
   - 0
   - 0
-  - 0
+  - 90
 - name: 4x2_brick_6
   type: brick_4x2
   color: yellow
   pos:
-  - 0.0
-  - 0.164
+  - 0.064
+  - 0.132
   - 0.0382
   rotation:
   - 0
   - 0
   - 0
 initial_blocks:
-- name: 4x2_brick_2
+- name: 4x2_brick_6
   type: brick_4x2
-  color: blue
+  color: yellow
   pos:
-  - 0.2633
-  - -0.1105
+  - 0.2637
+  - -0.1176
   - 0.0495
   rotation:
   - 0
   - 0
   - 0
-- name: 2x2_brick_5
-  type: brick_2x2
-  color: green
+- name: 4x2_brick_5
+  type: brick_4x2
+  color: red
   pos:
-  - 0.3765
-  - -0.1107
+  - 0.3898
+  - -0.1205
   - 0.0495
   rotation:
   - 0
@@ -90,10 +90,10 @@ initial_blocks:
   - 0
 - name: 2x2_brick_4
   type: brick_2x2
-  color: green
+  color: red
   pos:
-  - 0.4881
-  - -0.1217
+  - 0.492
+  - -0.1288
   - 0.0495
   rotation:
   - 0
@@ -101,32 +101,32 @@ initial_blocks:
   - 0
 - name: 2x2_brick_1
   type: brick_2x2
-  color: red
+  color: blue
   pos:
-  - 0.6178
-  - -0.1192
+  - 0.6122
+  - -0.1258
   - 0.0495
   rotation:
   - 0
   - 0
   - 0
-- name: 4x2_brick_6
-  type: brick_4x2
-  color: yellow
-  pos:
-  - 0.2651
-  - -0.206
-  - 0.0495
-  rotation:
-  - 0
-  - 0
-  - 0
-- name: 2x2_brick_3
+- name: 2x2_brick_2
   type: brick_2x2
-  color: red
+  color: blue
   pos:
-  - 0.3847
-  - -0.2193
+  - 0.2683
+  - -0.2147
+  - 0.0495
+  rotation:
+  - 0
+  - 0
+  - 0
+- name: 4x2_brick_3
+  type: brick_4x2
+  color: green
+  pos:
+  - 0.3705
+  - -0.2116
   - 0.0495
   rotation:
   - 0

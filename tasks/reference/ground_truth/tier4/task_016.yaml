@@ -1,7 +1,7 @@
 blocks:
 - name: 2x2_brick_1
   type: brick_2x2
-  color: yellow
+  color: red
   pos:
   - 0.048
   - 0.1
@@ -23,7 +23,7 @@ blocks:
   - 0
 - name: 4x2_brick_3
   type: brick_4x2
-  color: blue
+  color: yellow
   pos:
   - 0.112
   - 0.148
@@ -34,7 +34,7 @@ blocks:
   - 0
 - name: 4x2_brick_4
   type: brick_4x2
-  color: green
+  color: red
   pos:
   - 0.08
   - 0.1
@@ -45,7 +45,7 @@ blocks:
   - 0
 - name: 4x2_brick_5
   type: brick_4x2
-  color: red
+  color: blue
   pos:
   - 0.112
   - 0.164
@@ -78,10 +78,10 @@ blocks:
   - 90
 - name: 2x2_brick_8
   type: brick_2x2
-  color: red
+  color: green
   pos:
   - 0.096
-  - 0.18
+  - 0.164
   - 0.0382
   rotation:
   - 0
@@ -89,21 +89,21 @@ blocks:
   - 0
 - name: 4x2_brick_9
   type: brick_4x2
-  color: green
+  color: red
   pos:
-  - 0.096
-  - 0.116
+  - 0.08
+  - 0.1
   - 0.0382
   rotation:
   - 0
   - 0
   - 0
-- name: 2x2_brick_10
-  type: brick_2x2
-  color: blue
+- name: 4x2_brick_10
+  type: brick_4x2
+  color: red
   pos:
-  - 0.096
-  - 0.148
+  - 0.128
+  - 0.132
   - 0.0382
   rotation:
   - 0
@@ -111,10 +111,10 @@ blocks:
   - 90
 - name: 2x2_brick_11
   type: brick_2x2
-  color: red
+  color: green
   pos:
   - 0.048
-  - 0.1
+  - 0.132
   - 0.0382
   rotation:
   - 0
@@ -123,7 +123,7 @@ blocks:
 initial_blocks:
 - name: 4x2_brick_3
   type: brick_4x2
-  color: blue
+  color: yellow
   pos:
   - 0.2608
   - -0.1163
@@ -132,9 +132,9 @@ initial_blocks:
   - 0
   - 0
   - 0
-- name: 2x2_brick_10
-  type: brick_2x2
-  color: blue
+- name: 4x2_brick_10
+  type: brick_4x2
+  color: red
   pos:
   - 0.3873
   - -0.1267
@@ -145,7 +145,7 @@ initial_blocks:
   - 0
 - name: 4x2_brick_5
   type: brick_4x2
-  color: red
+  color: blue
   pos:
   - 0.5063
   - -0.1197
@@ -154,9 +154,9 @@ initial_blocks:
   - 0
   - 0
   - 0
-- name: 2x2_brick_8
+- name: 2x2_brick_11
   type: brick_2x2
-  color: red
+  color: green
   pos:
   - 0.6317
   - -0.1209
@@ -176,9 +176,9 @@ initial_blocks:
   - 0
   - 0
   - 0
-- name: 2x2_brick_11
+- name: 2x2_brick_8
   type: brick_2x2
-  color: red
+  color: green
   pos:
   - 0.3861
   - -0.2067
@@ -187,7 +187,7 @@ initial_blocks:
   - 0
   - 0
   - 0
-- name: 2x2_brick_7
+- name: 2x2_brick_1
   type: brick_2x2
   color: red
   pos:
@@ -198,9 +198,9 @@ initial_blocks:
   - 0
   - 0
   - 0
-- name: 2x2_brick_1
+- name: 2x2_brick_2
   type: brick_2x2
-  color: yellow
+  color: red
   pos:
   - 0.6266
   - -0.2192
@@ -209,8 +209,8 @@ initial_blocks:
   - 0
   - 0
   - 0
-- name: 2x2_brick_2
-  type: brick_2x2
+- name: 4x2_brick_4
+  type: brick_4x2
   color: red
   pos:
   - 0.2525
@@ -220,9 +220,9 @@ initial_blocks:
   - 0
   - 0
   - 0
-- name: 4x2_brick_4
+- name: 4x2_brick_9
   type: brick_4x2
-  color: green
+  color: red
   pos:
   - 0.3898
   - -0.2933
@@ -231,9 +231,9 @@ initial_blocks:
   - 0
   - 0
   - 0
-- name: 4x2_brick_9
-  type: brick_4x2
-  color: green
+- name: 2x2_brick_7
+  type: brick_2x2
+  color: red
   pos:
   - 0.498
   - -0.2916

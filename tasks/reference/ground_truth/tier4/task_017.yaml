@@ -1,7 +1,7 @@
 blocks:
 - name: 2x2_brick_1
   type: brick_2x2
-  color: red
+  color: blue
   pos:
   - -0.048
   - 0.164
@@ -23,7 +23,7 @@ blocks:
   - 90
 - name: 2x2_brick_3
   type: brick_2x2
-  color: yellow
+  color: red
   pos:
   - -0.064
   - 0.164
@@ -34,7 +34,7 @@ blocks:
   - 0
 - name: 2x2_brick_4
   type: brick_2x2
-  color: blue
+  color: red
   pos:
   - -0.032
   - 0.164
@@ -45,18 +45,18 @@ blocks:
   - 90
 - name: 2x2_brick_5
   type: brick_2x2
-  color: green
+  color: yellow
   pos:
-  - -0.064
+  - -0.048
   - 0.164
   - 0.0382
   rotation:
   - 0
   - 0
   - 90
-- name: 4x2_brick_6
-  type: brick_4x2
-  color: yellow
+- name: 2x2_brick_6
+  type: brick_2x2
+  color: blue
   pos:
   - -0.016
   - 0.164
@@ -64,58 +64,25 @@ blocks:
   rotation:
   - 0
   - 0
-  - 0
+  - 90
 initial_blocks:
-- name: 2x2_brick_3
+- name: 2x2_brick_5
   type: brick_2x2
   color: yellow
   pos:
-  - 0.2487
-  - -0.1116
+  - 0.266
+  - -0.1234
   - 0.0495
   rotation:
   - 0
   - 0
   - 0
-- name: 2x2_brick_4
-  type: brick_2x2
-  color: blue
-  pos:
-  - 0.3827
-  - -0.1191
-  - 0.0495
-  rotation:
-  - 0
-  - 0
-  - 0
-- name: 2x2_brick_1
+- name: 2x2_brick_3
   type: brick_2x2
   color: red
   pos:
-  - 0.5083
-  - -0.1231
-  - 0.0495
-  rotation:
-  - 0
-  - 0
-  - 0
-- name: 2x2_brick_5
-  type: brick_2x2
-  color: green
-  pos:
-  - 0.6196
-  - -0.1291
-  - 0.0495
-  rotation:
-  - 0
-  - 0
-  - 0
-- name: 4x2_brick_6
-  type: brick_4x2
-  color: yellow
-  pos:
-  - 0.2556
-  - -0.2023
+  - 0.3745
+  - -0.129
   - 0.0495
   rotation:
   - 0
@@ -125,8 +92,41 @@ initial_blocks:
   type: brick_2x2
   color: red
   pos:
-  - 0.3716
-  - -0.2128
+  - 0.4887
+  - -0.1116
+  - 0.0495
+  rotation:
+  - 0
+  - 0
+  - 0
+- name: 2x2_brick_4
+  type: brick_2x2
+  color: red
+  pos:
+  - 0.6227
+  - -0.1191
+  - 0.0495
+  rotation:
+  - 0
+  - 0
+  - 0
+- name: 2x2_brick_6
+  type: brick_2x2
+  color: blue
+  pos:
+  - 0.2683
+  - -0.2111
+  - 0.0495
+  rotation:
+  - 0
+  - 0
+  - 0
+- name: 2x2_brick_1
+  type: brick_2x2
+  color: blue
+  pos:
+  - 0.3796
+  - -0.2171
   - 0.0495
   rotation:
   - 0

@@ -1,7 +1,7 @@
 blocks:
 - name: 2x2_brick_1
   type: brick_2x2
-  color: yellow
+  color: green
   pos:
   - -0.048
   - 0.164
@@ -12,7 +12,7 @@ blocks:
   - 0
 - name: 4x2_brick_2
   type: brick_4x2
-  color: green
+  color: yellow
   pos:
   - -0.016
   - 0.132
@@ -21,12 +21,12 @@ blocks:
   - 0
   - 0
   - 0
-- name: 2x2_brick_3
-  type: brick_2x2
-  color: red
+- name: 4x2_brick_3
+  type: brick_4x2
+  color: green
   pos:
   - -0.016
-  - 0.132
+  - 0.116
   - 0.0191
   rotation:
   - 0
@@ -34,44 +34,44 @@ blocks:
   - 0
 - name: 4x2_brick_4
   type: brick_4x2
-  color: green
+  color: red
   pos:
   - -0.048
-  - 0.132
+  - 0.148
   - 0.0191
   rotation:
   - 0
   - 0
-  - 90
-- name: 2x2_brick_5
-  type: brick_2x2
-  color: red
+  - 0
+- name: 4x2_brick_5
+  type: brick_4x2
+  color: green
   pos:
-  - -0.032
-  - 0.132
+  - -0.048
+  - 0.164
   - 0.0382
   rotation:
   - 0
   - 0
   - 0
-- name: 2x2_brick_6
-  type: brick_2x2
-  color: yellow
+- name: 4x2_brick_6
+  type: brick_4x2
+  color: red
   pos:
-  - -0.032
-  - 0.132
+  - -0.048
+  - 0.164
   - 0.0573
   rotation:
   - 0
   - 0
-  - 90
+  - 0
 initial_blocks:
 - name: 2x2_brick_1
   type: brick_2x2
-  color: yellow
+  color: green
   pos:
-  - 0.2522
-  - -0.1302
+  - 0.2643
+  - -0.1278
   - 0.0495
   rotation:
   - 0
@@ -79,43 +79,32 @@ initial_blocks:
   - 0
 - name: 4x2_brick_4
   type: brick_4x2
-  color: green
+  color: red
   pos:
-  - 0.3919
+  - 0.3698
   - -0.1081
   - 0.0495
   rotation:
   - 0
   - 0
   - 0
-- name: 2x2_brick_5
-  type: brick_2x2
+- name: 4x2_brick_6
+  type: brick_4x2
   color: red
   pos:
-  - 0.491
-  - -0.1226
+  - 0.5119
+  - -0.129
   - 0.0495
   rotation:
   - 0
   - 0
   - 0
-- name: 2x2_brick_6
-  type: brick_2x2
-  color: yellow
+- name: 4x2_brick_3
+  type: brick_4x2
+  color: green
   pos:
-  - 0.6178
-  - -0.119
-  - 0.0495
-  rotation:
-  - 0
-  - 0
-  - 0
-- name: 2x2_brick_3
-  type: brick_2x2
-  color: red
-  pos:
-  - 0.2654
-  - -0.2169
+  - 0.6174
+  - -0.1222
   - 0.0495
   rotation:
   - 0
@@ -123,10 +112,21 @@ initial_blocks:
   - 0
 - name: 4x2_brick_2
   type: brick_4x2
+  color: yellow
+  pos:
+  - 0.261
+  - -0.2026
+  - 0.0495
+  rotation:
+  - 0
+  - 0
+  - 0
+- name: 4x2_brick_5
+  type: brick_4x2
   color: green
   pos:
-  - 0.3684
-  - -0.2068
+  - 0.3711
+  - -0.2196
   - 0.0495
   rotation:
   - 0

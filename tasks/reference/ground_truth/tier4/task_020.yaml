@@ -3,86 +3,75 @@ blocks:
   type: brick_2x2
   color: blue
   pos:
-  - -0.016
-  - 0.116
+  - -0.032
+  - 0.148
   - 0.0
   rotation:
   - 0
   - 0
-  - 0
-- name: 2x2_brick_2
-  type: brick_2x2
-  color: green
+  - 90
+- name: 4x2_brick_2
+  type: brick_4x2
+  color: red
   pos:
-  - -0.048
-  - 0.1
+  - 0.0
+  - 0.18
   - 0.0
   rotation:
   - 0
   - 0
-  - 0
-- name: 2x2_brick_3
-  type: brick_2x2
-  color: yellow
+  - 90
+- name: 4x2_brick_3
+  type: brick_4x2
+  color: red
   pos:
   - -0.032
-  - 0.116
+  - 0.164
+  - 0.0191
+  rotation:
+  - 0
+  - 0
+  - 0
+- name: 2x2_brick_4
+  type: brick_2x2
+  color: red
+  pos:
+  - 0.016
+  - 0.196
+  - 0.0191
+  rotation:
+  - 0
+  - 0
+  - 0
+- name: 2x2_brick_5
+  type: brick_2x2
+  color: red
+  pos:
+  - 0.016
+  - 0.164
   - 0.0191
   rotation:
   - 0
   - 0
   - 90
-- name: 2x2_brick_4
-  type: brick_2x2
-  color: yellow
-  pos:
-  - -0.064
-  - 0.1
-  - 0.0191
-  rotation:
-  - 0
-  - 0
-  - 0
-- name: 2x2_brick_5
-  type: brick_2x2
-  color: yellow
-  pos:
-  - 0.0
-  - 0.116
-  - 0.0191
-  rotation:
-  - 0
-  - 0
-  - 0
 - name: 2x2_brick_6
   type: brick_2x2
   color: red
   pos:
   - -0.032
-  - 0.116
+  - 0.18
   - 0.0382
   rotation:
   - 0
   - 0
-  - 0
+  - 90
 initial_blocks:
-- name: 2x2_brick_4
-  type: brick_2x2
-  color: yellow
-  pos:
-  - 0.2678
-  - -0.109
-  - 0.0495
-  rotation:
-  - 0
-  - 0
-  - 0
 - name: 2x2_brick_5
   type: brick_2x2
-  color: yellow
+  color: red
   pos:
-  - 0.3826
-  - -0.1129
+  - 0.2554
+  - -0.127
   - 0.0495
   rotation:
   - 0
@@ -92,30 +81,41 @@ initial_blocks:
   type: brick_2x2
   color: blue
   pos:
-  - 0.4913
-  - -0.1092
+  - 0.3688
+  - -0.1091
   - 0.0495
   rotation:
   - 0
   - 0
   - 0
-- name: 2x2_brick_3
-  type: brick_2x2
-  color: yellow
+- name: 4x2_brick_2
+  type: brick_4x2
+  color: red
   pos:
-  - 0.6255
-  - -0.1139
+  - 0.4945
+  - -0.1227
   - 0.0495
   rotation:
   - 0
   - 0
   - 0
-- name: 2x2_brick_2
+- name: 2x2_brick_4
   type: brick_2x2
-  color: green
+  color: red
   pos:
-  - 0.2567
-  - -0.2117
+  - 0.6128
+  - -0.1219
+  - 0.0495
+  rotation:
+  - 0
+  - 0
+  - 0
+- name: 4x2_brick_3
+  type: brick_4x2
+  color: red
+  pos:
+  - 0.2538
+  - -0.2102
   - 0.0495
   rotation:
   - 0
@@ -125,8 +125,8 @@ initial_blocks:
   type: brick_2x2
   color: red
   pos:
-  - 0.3907
-  - -0.1966
+  - 0.3684
+  - -0.2098
   - 0.0495
   rotation:
   - 0

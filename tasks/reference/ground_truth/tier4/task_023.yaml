@@ -34,7 +34,7 @@ blocks:
   - 90
 - name: 4x2_brick_4
   type: brick_4x2
-  color: yellow
+  color: blue
   pos:
   - 0.032
   - 0.068
@@ -45,7 +45,7 @@ blocks:
   - 90
 - name: 4x2_brick_5
   type: brick_4x2
-  color: blue
+  color: red
   pos:
   - 0.032
   - 0.116
@@ -56,7 +56,7 @@ blocks:
   - 0
 - name: 2x2_brick_6
   type: brick_2x2
-  color: red
+  color: yellow
   pos:
   - 0.08
   - 0.052
@@ -66,45 +66,23 @@ blocks:
   - 0
   - 90
 initial_blocks:
-- name: 4x2_brick_5
-  type: brick_4x2
-  color: blue
-  pos:
-  - 0.2594
-  - -0.1145
-  - 0.0495
-  rotation:
-  - 0
-  - 0
-  - 0
-- name: 4x2_brick_4
-  type: brick_4x2
-  color: yellow
-  pos:
-  - 0.3723
-  - -0.1215
-  - 0.0495
-  rotation:
-  - 0
-  - 0
-  - 0
-- name: 2x2_brick_3
-  type: brick_2x2
-  color: red
-  pos:
-  - 0.5034
-  - -0.1219
-  - 0.0495
-  rotation:
-  - 0
-  - 0
-  - 0
 - name: 2x2_brick_6
   type: brick_2x2
+  color: yellow
+  pos:
+  - 0.2486
+  - -0.1206
+  - 0.0495
+  rotation:
+  - 0
+  - 0
+  - 0
+- name: 4x2_brick_5
+  type: brick_4x2
   color: red
   pos:
-  - 0.6156
-  - -0.119
+  - 0.3855
+  - -0.1277
   - 0.0495
   rotation:
   - 0
@@ -114,8 +92,8 @@ initial_blocks:
   type: brick_4x2
   color: blue
   pos:
-  - 0.2669
-  - -0.2063
+  - 0.4985
+  - -0.1166
   - 0.0495
   rotation:
   - 0
@@ -125,8 +103,30 @@ initial_blocks:
   type: brick_4x2
   color: green
   pos:
-  - 0.375
-  - -0.2159
+  - 0.6181
+  - -0.1244
+  - 0.0495
+  rotation:
+  - 0
+  - 0
+  - 0
+- name: 4x2_brick_4
+  type: brick_4x2
+  color: blue
+  pos:
+  - 0.261
+  - -0.2011
+  - 0.0495
+  rotation:
+  - 0
+  - 0
+  - 0
+- name: 2x2_brick_3
+  type: brick_2x2
+  color: red
+  pos:
+  - 0.3817
+  - -0.213
   - 0.0495
   rotation:
   - 0

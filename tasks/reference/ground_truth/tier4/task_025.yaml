@@ -1,76 +1,76 @@
 blocks:
-- name: 4x2_brick_1
-  type: brick_4x2
-  color: blue
+- name: 2x2_brick_1
+  type: brick_2x2
+  color: red
   pos:
-  - 0.048
+  - 0.032
   - 0.196
   - 0.0
   rotation:
   - 0
   - 0
-  - 90
+  - 0
 - name: 2x2_brick_2
   type: brick_2x2
-  color: blue
+  color: green
   pos:
-  - 0.08
-  - 0.212
+  - 0.048
+  - 0.164
   - 0.0
   rotation:
   - 0
   - 0
-  - 90
-- name: 4x2_brick_3
+  - 0
+- name: 2x2_brick_3
+  type: brick_2x2
+  color: blue
+  pos:
+  - 0.0
+  - 0.196
+  - 0.0
+  rotation:
+  - 0
+  - 0
+  - 0
+- name: 4x2_brick_4
   type: brick_4x2
+  color: blue
+  pos:
+  - 0.048
+  - 0.18
+  - 0.0191
+  rotation:
+  - 0
+  - 0
+  - 0
+- name: 2x2_brick_5
+  type: brick_2x2
   color: green
   pos:
   - 0.016
-  - 0.196
-  - 0.0
-  rotation:
-  - 0
-  - 0
-  - 90
-- name: 2x2_brick_4
-  type: brick_2x2
-  color: red
-  pos:
-  - 0.08
-  - 0.228
+  - 0.212
   - 0.0191
   rotation:
   - 0
   - 0
   - 0
-- name: 4x2_brick_5
-  type: brick_4x2
-  color: yellow
+- name: 2x2_brick_6
+  type: brick_2x2
+  color: green
   pos:
   - 0.048
-  - 0.196
-  - 0.0191
-  rotation:
-  - 0
-  - 0
-  - 0
-- name: 4x2_brick_6
-  type: brick_4x2
-  color: yellow
-  pos:
-  - 0.0
-  - 0.196
+  - 0.148
   - 0.0191
   rotation:
   - 0
   - 0
   - 90
-- name: 2x2_brick_7
-  type: brick_2x2
+- name: 4x2_brick_7
+  type: brick_4x2
   color: blue
   pos:
-  - 0.032
-  - 0.18
+  - 0.048
+  - 0.164
   - 0.0382
   rotation:
   - 0
@@ -80,19 +80,19 @@ blocks:
   type: brick_4x2
   color: yellow
   pos:
-  - 0.08
-  - 0.244
+  - 0.016
+  - 0.196
   - 0.0382
   rotation:
   - 0
   - 0
   - 90
-- name: 4x2_brick_9
-  type: brick_4x2
-  color: red
+- name: 2x2_brick_9
+  type: brick_2x2
+  color: yellow
   pos:
   - 0.08
-  - 0.196
+  - 0.18
   - 0.0382
   rotation:
   - 0
@@ -100,55 +100,44 @@ blocks:
   - 0
 - name: 2x2_brick_10
   type: brick_2x2
-  color: blue
-  pos:
-  - 0.032
-  - 0.18
-  - 0.0573
-  rotation:
-  - 0
-  - 0
-  - 0
-- name: 4x2_brick_11
-  type: brick_4x2
   color: red
   pos:
-  - 0.08
-  - 0.18
+  - 0.048
+  - 0.164
   - 0.0573
   rotation:
   - 0
   - 0
   - 90
-- name: 4x2_brick_12
-  type: brick_4x2
-  color: blue
+- name: 2x2_brick_11
+  type: brick_2x2
+  color: green
   pos:
-  - 0.096
-  - 0.244
+  - 0.0
+  - 0.212
   - 0.0573
   rotation:
   - 0
   - 0
-  - 90
-initial_blocks:
-- name: 2x2_brick_4
+  - 0
+- name: 2x2_brick_12
   type: brick_2x2
   color: red
   pos:
-  - 0.2673
-  - -0.1083
-  - 0.0495
+  - 0.016
+  - 0.164
+  - 0.0573
   rotation:
   - 0
   - 0
   - 0
-- name: 4x2_brick_6
+initial_blocks:
+- name: 4x2_brick_7
   type: brick_4x2
-  color: yellow
+  color: blue
   pos:
-  - 0.3828
-  - -0.1154
+  - 0.2589
+  - -0.1093
   - 0.0495
   rotation:
   - 0
@@ -158,8 +147,63 @@ initial_blocks:
   type: brick_4x2
   color: yellow
   pos:
-  - 0.5118
-  - -0.1156
+  - 0.3756
+  - -0.1245
+  - 0.0495
+  rotation:
+  - 0
+  - 0
+  - 0
+- name: 2x2_brick_1
+  type: brick_2x2
+  color: red
+  pos:
+  - 0.4981
+  - -0.1176
+  - 0.0495
+  rotation:
+  - 0
+  - 0
+  - 0
+- name: 2x2_brick_9
+  type: brick_2x2
+  color: yellow
+  pos:
+  - 0.6306
+  - -0.1135
+  - 0.0495
+  rotation:
+  - 0
+  - 0
+  - 0
+- name: 2x2_brick_12
+  type: brick_2x2
+  color: red
+  pos:
+  - 0.252
+  - -0.2033
+  - 0.0495
+  rotation:
+  - 0
+  - 0
+  - 0
+- name: 2x2_brick_10
+  type: brick_2x2
+  color: red
+  pos:
+  - 0.3851
+  - -0.1996
+  - 0.0495
+  rotation:
+  - 0
+  - 0
+  - 0
+- name: 2x2_brick_3
+  type: brick_2x2
+  color: blue
+  pos:
+  - 0.4887
+  - -0.2182
   - 0.0495
   rotation:
   - 0
@@ -167,98 +211,54 @@ initial_blocks:
   - 0
 - name: 2x2_brick_2
   type: brick_2x2
-  color: blue
-  pos:
-  - 0.613
-  - -0.1151
-  - 0.0495
-  rotation:
-  - 0
-  - 0
-  - 0
-- name: 4x2_brick_3
-  type: brick_4x2
   color: green
   pos:
-  - 0.2605
-  - -0.2087
+  - 0.6212
+  - -0.2114
   - 0.0495
   rotation:
   - 0
   - 0
   - 0
-- name: 4x2_brick_12
-  type: brick_4x2
-  color: blue
-  pos:
-  - 0.3831
-  - -0.2011
-  - 0.0495
-  rotation:
-  - 0
-  - 0
-  - 0
-- name: 2x2_brick_7
+- name: 2x2_brick_5
   type: brick_2x2
+  color: green
+  pos:
+  - 0.2547
+  - -0.3056
+  - 0.0495
+  rotation:
+  - 0
+  - 0
+  - 0
+- name: 4x2_brick_4
+  type: brick_4x2
   color: blue
   pos:
-  - 0.4942
-  - -0.1968
+  - 0.3909
+  - -0.3033
   - 0.0495
   rotation:
   - 0
   - 0
   - 0
-- name: 4x2_brick_11
-  type: brick_4x2
-  color: red
-  pos:
-  - 0.6294
-  - -0.1984
-  - 0.0495
-  rotation:
-  - 0
-  - 0
-  - 0
-- name: 2x2_brick_10
+- name: 2x2_brick_11
   type: brick_2x2
-  color: blue
+  color: green
   pos:
-  - 0.2575
-  - -0.2939
+  - 0.4903
+  - -0.3074
   - 0.0495
   rotation:
   - 0
   - 0
   - 0
-- name: 4x2_brick_5
-  type: brick_4x2
-  color: yellow
+- name: 2x2_brick_6
+  type: brick_2x2
+  color: green
   pos:
-  - 0.3693
-  - -0.3027
-  - 0.0495
-  rotation:
-  - 0
-  - 0
-  - 0
-- name: 4x2_brick_9
-  type: brick_4x2
-  color: red
-  pos:
-  - 0.5015
-  - -0.29
-  - 0.0495
-  rotation:
-  - 0
-  - 0
-  - 0
-- name: 4x2_brick_1
-  type: brick_4x2
-  color: blue
-  pos:
-  - 0.621
-  - -0.2937
+  - 0.62
+  - -0.2867
   - 0.0495
   rotation:
   - 0

@@ -1,21 +1,21 @@
 blocks:
 - name: 4x2_brick_1
   type: brick_4x2
-  color: green
+  color: yellow
   pos:
-  - 0.032
+  - 0.016
   - 0.18
   - 0.0
   rotation:
   - 0
   - 0
   - 0
-- name: 4x2_brick_2
-  type: brick_4x2
-  color: blue
+- name: 2x2_brick_2
+  type: brick_2x2
+  color: green
   pos:
-  - 0.032
-  - 0.228
+  - 0.064
+  - 0.196
   - 0.0
   rotation:
   - 0
@@ -23,76 +23,76 @@ blocks:
   - 90
 - name: 2x2_brick_3
   type: brick_2x2
-  color: blue
+  color: yellow
   pos:
-  - 0.064
-  - 0.244
+  - 0.016
+  - 0.148
   - 0.0
   rotation:
   - 0
   - 0
   - 90
-- name: 2x2_brick_4
-  type: brick_2x2
-  color: green
+- name: 4x2_brick_4
+  type: brick_4x2
+  color: blue
   pos:
-  - 0.016
-  - 0.212
+  - 0.032
+  - 0.196
   - 0.0191
   rotation:
   - 0
   - 0
-  - 0
+  - 90
 - name: 4x2_brick_5
   type: brick_4x2
   color: blue
   pos:
-  - 0.048
+  - 0.0
+  - 0.196
+  - 0.0191
+  rotation:
+  - 0
+  - 0
+  - 90
+- name: 4x2_brick_6
+  type: brick_4x2
+  color: red
+  pos:
+  - 0.032
+  - 0.148
+  - 0.0191
+  rotation:
+  - 0
+  - 0
+  - 0
+- name: 2x2_brick_7
+  type: brick_2x2
+  color: yellow
+  pos:
+  - 0.064
   - 0.212
   - 0.0191
   rotation:
   - 0
   - 0
-  - 90
-- name: 2x2_brick_6
-  type: brick_2x2
-  color: green
-  pos:
-  - 0.08
-  - 0.244
-  - 0.0191
-  rotation:
   - 0
-  - 0
-  - 90
-- name: 2x2_brick_7
+- name: 2x2_brick_8
   type: brick_2x2
   color: red
   pos:
-  - 0.016
+  - 0.064
   - 0.18
   - 0.0191
   rotation:
   - 0
   - 0
-  - 90
-- name: 2x2_brick_8
-  type: brick_2x2
-  color: green
-  pos:
-  - 0.016
-  - 0.244
-  - 0.0191
-  rotation:
   - 0
-  - 0
-  - 0
-- name: 2x2_brick_9
-  type: brick_2x2
-  color: yellow
+- name: 4x2_brick_9
+  type: brick_4x2
+  color: red
   pos:
   - 0.048
-  - 0.18
+  - 0.196
   - 0.0382
   rotation:
   - 0
@@ -100,10 +100,10 @@ blocks:
   - 0
 - name: 2x2_brick_10
   type: brick_2x2
-  color: green
+  color: red
   pos:
-  - 0.032
-  - 0.212
+  - 0.048
+  - 0.164
   - 0.0382
   rotation:
   - 0
@@ -113,8 +113,8 @@ blocks:
   type: brick_2x2
   color: green
   pos:
-  - 0.08
-  - 0.228
+  - 0.0
+  - 0.18
   - 0.0382
   rotation:
   - 0
@@ -122,44 +122,55 @@ blocks:
   - 90
 - name: 2x2_brick_12
   type: brick_2x2
-  color: green
+  color: yellow
   pos:
-  - 0.016
-  - 0.244
+  - 0.0
+  - 0.148
   - 0.0382
   rotation:
   - 0
   - 0
   - 0
 initial_blocks:
-- name: 2x2_brick_9
+- name: 2x2_brick_8
   type: brick_2x2
-  color: yellow
+  color: red
   pos:
-  - 0.2542
-  - -0.1223
+  - 0.2505
+  - -0.1106
   - 0.0495
   rotation:
   - 0
   - 0
   - 0
-- name: 4x2_brick_2
-  type: brick_4x2
-  color: blue
-  pos:
-  - 0.3802
-  - -0.125
-  - 0.0495
-  rotation:
-  - 0
-  - 0
-  - 0
-- name: 2x2_brick_6
+- name: 2x2_brick_2
   type: brick_2x2
   color: green
   pos:
-  - 0.4984
-  - -0.1083
+  - 0.3822
+  - -0.111
+  - 0.0495
+  rotation:
+  - 0
+  - 0
+  - 0
+- name: 2x2_brick_10
+  type: brick_2x2
+  color: red
+  pos:
+  - 0.491
+  - -0.1289
+  - 0.0495
+  rotation:
+  - 0
+  - 0
+  - 0
+- name: 4x2_brick_4
+  type: brick_4x2
+  color: blue
+  pos:
+  - 0.609
+  - -0.1117
   - 0.0495
   rotation:
   - 0
@@ -167,43 +178,10 @@ initial_blocks:
   - 0
 - name: 2x2_brick_3
   type: brick_2x2
-  color: blue
+  color: yellow
   pos:
-  - 0.628
-  - -0.13
-  - 0.0495
-  rotation:
-  - 0
-  - 0
-  - 0
-- name: 4x2_brick_5
-  type: brick_4x2
-  color: blue
-  pos:
-  - 0.2628
-  - -0.2124
-  - 0.0495
-  rotation:
-  - 0
-  - 0
-  - 0
-- name: 2x2_brick_12
-  type: brick_2x2
-  color: green
-  pos:
-  - 0.3814
-  - -0.1981
-  - 0.0495
-  rotation:
-  - 0
-  - 0
-  - 0
-- name: 2x2_brick_11
-  type: brick_2x2
-  color: green
-  pos:
-  - 0.502
-  - -0.2126
+  - 0.2659
+  - -0.2068
   - 0.0495
   rotation:
   - 0
@@ -211,43 +189,10 @@ initial_blocks:
   - 0
 - name: 4x2_brick_1
   type: brick_4x2
-  color: green
+  color: yellow
   pos:
-  - 0.617
-  - -0.2193
-  - 0.0495
-  rotation:
-  - 0
-  - 0
-  - 0
-- name: 2x2_brick_10
-  type: brick_2x2
-  color: green
-  pos:
-  - 0.2688
-  - -0.2864
-  - 0.0495
-  rotation:
-  - 0
-  - 0
-  - 0
-- name: 2x2_brick_4
-  type: brick_2x2
-  color: green
-  pos:
-  - 0.3685
-  - -0.2936
-  - 0.0495
-  rotation:
-  - 0
-  - 0
-  - 0
-- name: 2x2_brick_8
-  type: brick_2x2
-  color: green
-  pos:
-  - 0.5022
-  - -0.301
+  - 0.3736
+  - -0.2081
   - 0.0495
   rotation:
   - 0
@@ -255,10 +200,65 @@ initial_blocks:
   - 0
 - name: 2x2_brick_7
   type: brick_2x2
+  color: yellow
+  pos:
+  - 0.4932
+  - -0.2118
+  - 0.0495
+  rotation:
+  - 0
+  - 0
+  - 0
+- name: 4x2_brick_6
+  type: brick_4x2
   color: red
   pos:
-  - 0.615
-  - -0.2996
+  - 0.6181
+  - -0.2117
+  - 0.0495
+  rotation:
+  - 0
+  - 0
+  - 0
+- name: 4x2_brick_5
+  type: brick_4x2
+  color: blue
+  pos:
+  - 0.2522
+  - -0.2853
+  - 0.0495
+  rotation:
+  - 0
+  - 0
+  - 0
+- name: 2x2_brick_11
+  type: brick_2x2
+  color: green
+  pos:
+  - 0.3711
+  - -0.3064
+  - 0.0495
+  rotation:
+  - 0
+  - 0
+  - 0
+- name: 4x2_brick_9
+  type: brick_4x2
+  color: red
+  pos:
+  - 0.4907
+  - -0.2849
+  - 0.0495
+  rotation:
+  - 0
+  - 0
+  - 0
+- name: 2x2_brick_12
+  type: brick_2x2
+  color: yellow
+  pos:
+  - 0.6293
+  - -0.2932
   - 0.0495
   rotation:
   - 0

@@ -1,10 +1,10 @@
 blocks:
-- name: 2x2_brick_1
-  type: brick_2x2
-  color: yellow
+- name: 4x2_brick_1
+  type: brick_4x2
+  color: blue
   pos:
-  - 0.032
-  - 0.1
+  - -0.032
+  - 0.132
   - 0.0
   rotation:
   - 0
@@ -14,19 +14,19 @@ blocks:
   type: brick_4x2
   color: green
   pos:
-  - 0.0
-  - 0.068
+  - -0.048
+  - 0.1
   - 0.0
   rotation:
   - 0
   - 0
-  - 90
-- name: 2x2_brick_3
-  type: brick_2x2
-  color: yellow
+  - 0
+- name: 4x2_brick_3
+  type: brick_4x2
+  color: blue
   pos:
-  - -0.032
-  - 0.052
+  - -0.048
+  - 0.164
   - 0.0
   rotation:
   - 0
@@ -34,76 +34,76 @@ blocks:
   - 0
 - name: 2x2_brick_4
   type: brick_2x2
-  color: green
-  pos:
-  - -0.032
-  - 0.052
-  - 0.0191
-  rotation:
-  - 0
-  - 0
-  - 0
-- name: 2x2_brick_5
-  type: brick_2x2
-  color: green
-  pos:
-  - 0.0
-  - 0.1
-  - 0.0191
-  rotation:
-  - 0
-  - 0
-  - 90
-- name: 2x2_brick_6
-  type: brick_2x2
   color: blue
   pos:
-  - 0.016
-  - 0.068
+  - -0.048
+  - 0.148
   - 0.0191
   rotation:
   - 0
   - 0
   - 90
-- name: 2x2_brick_7
-  type: brick_2x2
-  color: red
-  pos:
-  - 0.0
-  - 0.036
-  - 0.0191
-  rotation:
-  - 0
-  - 0
-  - 0
-- name: 2x2_brick_8
-  type: brick_2x2
-  color: yellow
-  pos:
-  - 0.032
-  - 0.1
-  - 0.0191
-  rotation:
-  - 0
-  - 0
-  - 0
-- name: 4x2_brick_9
-  type: brick_4x2
-  color: yellow
-  pos:
-  - 0.016
-  - 0.084
-  - 0.0382
-  rotation:
-  - 0
-  - 0
-  - 90
-- name: 4x2_brick_10
+- name: 4x2_brick_5
   type: brick_4x2
   color: green
   pos:
   - -0.016
-  - 0.036
+  - 0.148
+  - 0.0191
+  rotation:
+  - 0
+  - 0
+  - 90
+- name: 2x2_brick_6
+  type: brick_2x2
+  color: red
+  pos:
+  - -0.048
+  - 0.1
+  - 0.0191
+  rotation:
+  - 0
+  - 0
+  - 0
+- name: 2x2_brick_7
+  type: brick_2x2
+  color: blue
+  pos:
+  - -0.016
+  - 0.1
+  - 0.0191
+  rotation:
+  - 0
+  - 0
+  - 0
+- name: 2x2_brick_8
+  type: brick_2x2
+  color: blue
+  pos:
+  - -0.08
+  - 0.164
+  - 0.0191
+  rotation:
+  - 0
+  - 0
+  - 90
+- name: 4x2_brick_9
+  type: brick_4x2
+  color: yellow
+  pos:
+  - -0.048
+  - 0.148
+  - 0.0382
+  rotation:
+  - 0
+  - 0
+  - 0
+- name: 4x2_brick_10
+  type: brick_4x2
+  color: red
+  pos:
+  - -0.064
+  - 0.1
   - 0.0382
   rotation:
   - 0
@@ -111,44 +111,44 @@ blocks:
   - 0
 - name: 4x2_brick_11
   type: brick_4x2
-  color: red
+  color: blue
   pos:
-  - 0.016
-  - 0.052
+  - -0.032
+  - 0.132
   - 0.0573
   rotation:
   - 0
   - 0
-  - 0
+  - 90
 initial_blocks:
-- name: 2x2_brick_7
-  type: brick_2x2
-  color: red
-  pos:
-  - 0.2638
-  - -0.1178
-  - 0.0495
-  rotation:
-  - 0
-  - 0
-  - 0
-- name: 2x2_brick_4
-  type: brick_2x2
+- name: 4x2_brick_5
+  type: brick_4x2
   color: green
   pos:
-  - 0.3908
-  - -0.1127
+  - 0.2636
+  - -0.115
   - 0.0495
   rotation:
   - 0
   - 0
   - 0
-- name: 4x2_brick_11
+- name: 4x2_brick_1
   type: brick_4x2
+  color: blue
+  pos:
+  - 0.3755
+  - -0.1217
+  - 0.0495
+  rotation:
+  - 0
+  - 0
+  - 0
+- name: 2x2_brick_6
+  type: brick_2x2
   color: red
   pos:
-  - 0.5071
-  - -0.1085
+  - 0.4937
+  - -0.1253
   - 0.0495
   rotation:
   - 0
@@ -158,41 +158,19 @@ initial_blocks:
   type: brick_4x2
   color: yellow
   pos:
-  - 0.6093
-  - -0.1109
+  - 0.61
+  - -0.1189
   - 0.0495
   rotation:
   - 0
   - 0
   - 0
-- name: 2x2_brick_3
+- name: 2x2_brick_7
   type: brick_2x2
-  color: yellow
+  color: blue
   pos:
-  - 0.2713
-  - -0.2093
-  - 0.0495
-  rotation:
-  - 0
-  - 0
-  - 0
-- name: 4x2_brick_10
-  type: brick_4x2
-  color: green
-  pos:
-  - 0.3752
-  - -0.2104
-  - 0.0495
-  rotation:
-  - 0
-  - 0
-  - 0
-- name: 2x2_brick_8
-  type: brick_2x2
-  color: yellow
-  pos:
-  - 0.493
-  - -0.197
+  - 0.2535
+  - -0.1998
   - 0.0495
   rotation:
   - 0
@@ -202,41 +180,63 @@ initial_blocks:
   type: brick_4x2
   color: green
   pos:
-  - 0.6304
-  - -0.209
+  - 0.3818
+  - -0.2059
   - 0.0495
   rotation:
   - 0
   - 0
   - 0
-- name: 2x2_brick_5
-  type: brick_2x2
-  color: green
+- name: 4x2_brick_3
+  type: brick_4x2
+  color: blue
   pos:
-  - 0.2715
-  - -0.288
+  - 0.5004
+  - -0.22
   - 0.0495
   rotation:
   - 0
   - 0
   - 0
-- name: 2x2_brick_6
+- name: 4x2_brick_11
+  type: brick_4x2
+  color: blue
+  pos:
+  - 0.609
+  - -0.1993
+  - 0.0495
+  rotation:
+  - 0
+  - 0
+  - 0
+- name: 2x2_brick_8
   type: brick_2x2
   color: blue
   pos:
-  - 0.3743
-  - -0.2955
+  - 0.2511
+  - -0.2869
   - 0.0495
   rotation:
   - 0
   - 0
   - 0
-- name: 2x2_brick_1
+- name: 2x2_brick_4
   type: brick_2x2
-  color: yellow
+  color: blue
   pos:
-  - 0.5071
-  - -0.3034
+  - 0.3919
+  - -0.3031
+  - 0.0495
+  rotation:
+  - 0
+  - 0
+  - 0
+- name: 4x2_brick_10
+  type: brick_4x2
+  color: red
+  pos:
+  - 0.4998
+  - -0.3029
   - 0.0495
   rotation:
   - 0

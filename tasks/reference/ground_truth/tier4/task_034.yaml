@@ -1,7 +1,7 @@
 blocks:
 - name: 2x2_brick_1
   type: brick_2x2
-  color: green
+  color: blue
   pos:
   - 0.048
   - 0.132
@@ -12,7 +12,7 @@ blocks:
   - 0
 - name: 4x2_brick_2
   type: brick_4x2
-  color: blue
+  color: yellow
   pos:
   - 0.08
   - 0.164
@@ -23,7 +23,7 @@ blocks:
   - 0
 - name: 4x2_brick_3
   type: brick_4x2
-  color: red
+  color: green
   pos:
   - 0.032
   - 0.196
@@ -42,12 +42,12 @@ blocks:
   rotation:
   - 0
   - 0
-  - 0
+  - 90
 - name: 4x2_brick_5
   type: brick_4x2
   color: yellow
   pos:
-  - 0.064
+  - 0.016
   - 0.196
   - 0.0191
   rotation:
@@ -58,7 +58,7 @@ blocks:
   type: brick_4x2
   color: green
   pos:
-  - 0.016
+  - 0.048
   - 0.212
   - 0.0191
   rotation:
@@ -67,21 +67,21 @@ blocks:
   - 90
 - name: 4x2_brick_7
   type: brick_4x2
-  color: yellow
+  color: green
   pos:
-  - 0.08
-  - 0.164
+  - 0.032
+  - 0.196
   - 0.0382
   rotation:
   - 0
   - 0
   - 0
-- name: 4x2_brick_8
-  type: brick_4x2
+- name: 2x2_brick_8
+  type: brick_2x2
   color: yellow
   pos:
   - 0.032
-  - 0.212
+  - 0.164
   - 0.0382
   rotation:
   - 0
@@ -89,20 +89,20 @@ blocks:
   - 0
 - name: 2x2_brick_9
   type: brick_2x2
-  color: green
+  color: yellow
   pos:
-  - 0.032
-  - 0.164
+  - 0.064
+  - 0.228
   - 0.0382
   rotation:
   - 0
   - 0
-  - 0
+  - 90
 - name: 2x2_brick_10
   type: brick_2x2
-  color: green
+  color: red
   pos:
-  - 0.032
+  - 0.048
   - 0.132
   - 0.0382
   rotation:
@@ -113,8 +113,8 @@ blocks:
   type: brick_2x2
   color: yellow
   pos:
-  - 0.064
-  - 0.164
+  - 0.032
+  - 0.18
   - 0.0573
   rotation:
   - 0
@@ -123,7 +123,7 @@ blocks:
 initial_blocks:
 - name: 2x2_brick_1
   type: brick_2x2
-  color: green
+  color: blue
   pos:
   - 0.2692
   - -0.1148
@@ -143,8 +143,8 @@ initial_blocks:
   - 0
   - 0
   - 0
-- name: 4x2_brick_8
-  type: brick_4x2
+- name: 2x2_brick_8
+  type: brick_2x2
   color: yellow
   pos:
   - 0.4995
@@ -178,7 +178,7 @@ initial_blocks:
   - 0
 - name: 2x2_brick_9
   type: brick_2x2
-  color: green
+  color: yellow
   pos:
   - 0.3853
   - -0.2164
@@ -189,7 +189,7 @@ initial_blocks:
   - 0
 - name: 4x2_brick_7
   type: brick_4x2
-  color: yellow
+  color: green
   pos:
   - 0.4983
   - -0.2169
@@ -198,9 +198,9 @@ initial_blocks:
   - 0
   - 0
   - 0
-- name: 2x2_brick_11
-  type: brick_2x2
-  color: yellow
+- name: 4x2_brick_3
+  type: brick_4x2
+  color: green
   pos:
   - 0.6144
   - -0.218
@@ -211,7 +211,7 @@ initial_blocks:
   - 0
 - name: 4x2_brick_2
   type: brick_4x2
-  color: blue
+  color: yellow
   pos:
   - 0.2514
   - -0.3044
@@ -222,7 +222,7 @@ initial_blocks:
   - 0
 - name: 2x2_brick_10
   type: brick_2x2
-  color: green
+  color: red
   pos:
   - 0.3734
   - -0.3054
@@ -231,9 +231,9 @@ initial_blocks:
   - 0
   - 0
   - 0
-- name: 4x2_brick_3
-  type: brick_4x2
-  color: red
+- name: 2x2_brick_11
+  type: brick_2x2
+  color: yellow
   pos:
   - 0.4915
   - -0.2877

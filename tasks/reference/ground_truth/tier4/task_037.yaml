@@ -1,7 +1,7 @@
 blocks:
 - name: 2x2_brick_1
   type: brick_2x2
-  color: yellow
+  color: green
   pos:
   - 0.0
   - 0.18
@@ -12,7 +12,7 @@ blocks:
   - 90
 - name: 4x2_brick_2
   type: brick_4x2
-  color: blue
+  color: green
   pos:
   - -0.032
   - 0.212
@@ -23,7 +23,7 @@ blocks:
   - 0
 - name: 2x2_brick_3
   type: brick_2x2
-  color: yellow
+  color: green
   pos:
   - 0.016
   - 0.212
@@ -34,7 +34,18 @@ blocks:
   - 90
 - name: 4x2_brick_4
   type: brick_4x2
-  color: green
+  color: yellow
+  pos:
+  - -0.032
+  - 0.196
+  - 0.0191
+  rotation:
+  - 0
+  - 0
+  - 0
+- name: 4x2_brick_5
+  type: brick_4x2
+  color: red
   pos:
   - -0.016
   - 0.228
@@ -43,20 +54,9 @@ blocks:
   - 0
   - 0
   - 0
-- name: 2x2_brick_5
-  type: brick_2x2
-  color: green
-  pos:
-  - -0.016
-  - 0.196
-  - 0.0191
-  rotation:
-  - 0
-  - 0
-  - 0
 - name: 4x2_brick_6
   type: brick_4x2
-  color: red
+  color: yellow
   pos:
   - 0.016
   - 0.18
@@ -67,10 +67,10 @@ blocks:
   - 90
 - name: 4x2_brick_7
   type: brick_4x2
-  color: yellow
+  color: blue
   pos:
-  - 0.0
-  - 0.164
+  - -0.032
+  - 0.212
   - 0.0382
   rotation:
   - 0
@@ -78,55 +78,44 @@ blocks:
   - 0
 - name: 4x2_brick_8
   type: brick_4x2
-  color: green
-  pos:
-  - 0.0
-  - 0.212
-  - 0.0382
-  rotation:
-  - 0
-  - 0
-  - 90
-- name: 2x2_brick_9
-  type: brick_2x2
   color: yellow
   pos:
-  - -0.032
+  - 0.016
   - 0.196
   - 0.0382
   rotation:
   - 0
   - 0
   - 90
+- name: 4x2_brick_9
+  type: brick_4x2
+  color: green
+  pos:
+  - -0.032
+  - 0.18
+  - 0.0382
+  rotation:
+  - 0
+  - 0
+  - 0
 initial_blocks:
-- name: 4x2_brick_6
+- name: 4x2_brick_5
   type: brick_4x2
   color: red
   pos:
-  - 0.2687
+  - 0.258
+  - -0.1227
+  - 0.0495
+  rotation:
+  - 0
+  - 0
+  - 0
+- name: 4x2_brick_9
+  type: brick_4x2
+  color: green
+  pos:
+  - 0.3887
   - -0.1201
-  - 0.0495
-  rotation:
-  - 0
-  - 0
-  - 0
-- name: 2x2_brick_9
-  type: brick_2x2
-  color: yellow
-  pos:
-  - 0.374
-  - -0.1293
-  - 0.0495
-  rotation:
-  - 0
-  - 0
-  - 0
-- name: 2x2_brick_3
-  type: brick_2x2
-  color: yellow
-  pos:
-  - 0.4946
-  - -0.1228
   - 0.0495
   rotation:
   - 0
@@ -134,32 +123,21 @@ initial_blocks:
   - 0
 - name: 4x2_brick_4
   type: brick_4x2
-  color: green
+  color: yellow
   pos:
-  - 0.6272
-  - -0.1147
+  - 0.494
+  - -0.1293
   - 0.0495
   rotation:
   - 0
   - 0
   - 0
-- name: 2x2_brick_5
-  type: brick_2x2
-  color: green
-  pos:
-  - 0.2494
-  - -0.2115
-  - 0.0495
-  rotation:
-  - 0
-  - 0
-  - 0
-- name: 4x2_brick_2
+- name: 4x2_brick_6
   type: brick_4x2
-  color: blue
+  color: yellow
   pos:
-  - 0.3725
-  - -0.2124
+  - 0.6146
+  - -0.1228
   - 0.0495
   rotation:
   - 0
@@ -167,21 +145,21 @@ initial_blocks:
   - 0
 - name: 4x2_brick_8
   type: brick_4x2
-  color: green
+  color: yellow
   pos:
-  - 0.5106
-  - -0.2142
+  - 0.2672
+  - -0.2027
   - 0.0495
   rotation:
   - 0
   - 0
   - 0
-- name: 4x2_brick_7
-  type: brick_4x2
-  color: yellow
+- name: 2x2_brick_3
+  type: brick_2x2
+  color: green
   pos:
-  - 0.6312
-  - -0.2136
+  - 0.3694
+  - -0.2115
   - 0.0495
   rotation:
   - 0
@@ -189,10 +167,32 @@ initial_blocks:
   - 0
 - name: 2x2_brick_1
   type: brick_2x2
-  color: yellow
+  color: green
   pos:
-  - 0.2508
-  - -0.3025
+  - 0.4925
+  - -0.2124
+  - 0.0495
+  rotation:
+  - 0
+  - 0
+  - 0
+- name: 4x2_brick_7
+  type: brick_4x2
+  color: blue
+  pos:
+  - 0.6306
+  - -0.2142
+  - 0.0495
+  rotation:
+  - 0
+  - 0
+  - 0
+- name: 4x2_brick_2
+  type: brick_4x2
+  color: green
+  pos:
+  - 0.2712
+  - -0.3016
   - 0.0495
   rotation:
   - 0

@@ -12,7 +12,7 @@ blocks:
   - 90
 - name: 2x2_brick_2
   type: brick_2x2
-  color: red
+  color: green
   pos:
   - -0.032
   - 0.18
@@ -23,7 +23,7 @@ blocks:
   - 0
 - name: 2x2_brick_3
   type: brick_2x2
-  color: blue
+  color: red
   pos:
   - 0.0
   - 0.148
@@ -34,7 +34,7 @@ blocks:
   - 0
 - name: 2x2_brick_4
   type: brick_2x2
-  color: blue
+  color: red
   pos:
   - -0.016
   - 0.164
@@ -45,7 +45,7 @@ blocks:
   - 90
 - name: 2x2_brick_5
   type: brick_2x2
-  color: red
+  color: blue
   pos:
   - -0.048
   - 0.148
@@ -56,7 +56,7 @@ blocks:
   - 0
 - name: 2x2_brick_6
   type: brick_2x2
-  color: green
+  color: blue
   pos:
   - -0.048
   - 0.18
@@ -67,44 +67,22 @@ blocks:
   - 90
 - name: 2x2_brick_7
   type: brick_2x2
-  color: yellow
+  color: red
   pos:
-  - -0.048
-  - 0.196
+  - -0.032
+  - 0.148
   - 0.0382
   rotation:
   - 0
   - 0
   - 0
 initial_blocks:
-- name: 2x2_brick_5
+- name: 2x2_brick_4
   type: brick_2x2
   color: red
   pos:
-  - 0.2586
-  - -0.1282
-  - 0.0495
-  rotation:
-  - 0
-  - 0
-  - 0
-- name: 2x2_brick_4
-  type: brick_2x2
-  color: blue
-  pos:
-  - 0.3825
-  - -0.1247
-  - 0.0495
-  rotation:
-  - 0
-  - 0
-  - 0
-- name: 2x2_brick_6
-  type: brick_2x2
-  color: green
-  pos:
-  - 0.4959
-  - -0.121
+  - 0.2712
+  - -0.1214
   - 0.0495
   rotation:
   - 0
@@ -112,10 +90,10 @@ initial_blocks:
   - 0
 - name: 2x2_brick_2
   type: brick_2x2
-  color: red
+  color: green
   pos:
-  - 0.6178
-  - -0.1272
+  - 0.3718
+  - -0.1175
   - 0.0495
   rotation:
   - 0
@@ -123,21 +101,21 @@ initial_blocks:
   - 0
 - name: 2x2_brick_3
   type: brick_2x2
-  color: blue
+  color: red
   pos:
-  - 0.249
-  - -0.2047
+  - 0.4953
+  - -0.1241
   - 0.0495
   rotation:
   - 0
   - 0
   - 0
-- name: 2x2_brick_7
+- name: 2x2_brick_6
   type: brick_2x2
-  color: yellow
+  color: blue
   pos:
-  - 0.3837
-  - -0.2054
+  - 0.619
+  - -0.1222
   - 0.0495
   rotation:
   - 0
@@ -147,8 +125,30 @@ initial_blocks:
   type: brick_2x2
   color: red
   pos:
-  - 0.4935
+  - 0.2528
+  - -0.219
+  - 0.0495
+  rotation:
+  - 0
+  - 0
+  - 0
+- name: 2x2_brick_7
+  type: brick_2x2
+  color: red
+  pos:
+  - 0.3833
   - -0.2043
+  - 0.0495
+  rotation:
+  - 0
+  - 0
+  - 0
+- name: 2x2_brick_5
+  type: brick_2x2
+  color: blue
+  pos:
+  - 0.5026
+  - -0.2145
   - 0.0495
   rotation:
   - 0

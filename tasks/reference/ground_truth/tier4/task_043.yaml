@@ -3,30 +3,30 @@ blocks:
   type: brick_2x2
   color: green
   pos:
-  - 0.0
-  - 0.148
-  - 0.0
-  rotation:
-  - 0
-  - 0
-  - 0
-- name: 2x2_brick_2
-  type: brick_2x2
-  color: red
-  pos:
   - -0.016
-  - 0.18
+  - 0.196
   - 0.0
   rotation:
   - 0
   - 0
-  - 90
-- name: 2x2_brick_3
-  type: brick_2x2
+  - 0
+- name: 4x2_brick_2
+  type: brick_4x2
   color: yellow
   pos:
-  - -0.048
-  - 0.18
+  - 0.032
+  - 0.196
+  - 0.0
+  rotation:
+  - 0
+  - 0
+  - 0
+- name: 4x2_brick_3
+  type: brick_4x2
+  color: green
+  pos:
+  - 0.032
+  - 0.148
   - 0.0
   rotation:
   - 0
@@ -34,9 +34,9 @@ blocks:
   - 90
 - name: 2x2_brick_4
   type: brick_2x2
-  color: yellow
+  color: blue
   pos:
-  - -0.048
+  - 0.0
   - 0.196
   - 0.0191
   rotation:
@@ -45,44 +45,55 @@ blocks:
   - 90
 - name: 2x2_brick_5
   type: brick_2x2
-  color: green
-  pos:
-  - 0.0
-  - 0.164
-  - 0.0191
-  rotation:
-  - 0
-  - 0
-  - 90
-- name: 2x2_brick_6
-  type: brick_2x2
   color: yellow
   pos:
-  - -0.032
+  - 0.016
+  - 0.132
+  - 0.0191
+  rotation:
+  - 0
+  - 0
+  - 0
+- name: 4x2_brick_6
+  type: brick_4x2
+  color: red
+  pos:
+  - 0.048
   - 0.164
   - 0.0191
   rotation:
   - 0
   - 0
   - 90
-- name: 2x2_brick_7
-  type: brick_2x2
+- name: 4x2_brick_7
+  type: brick_4x2
   color: red
   pos:
-  - -0.032
-  - 0.164
+  - 0.032
+  - 0.132
   - 0.0382
   rotation:
   - 0
   - 0
-  - 90
+  - 0
 initial_blocks:
-- name: 2x2_brick_7
-  type: brick_2x2
-  color: red
+- name: 4x2_brick_2
+  type: brick_4x2
+  color: yellow
   pos:
-  - 0.2657
-  - -0.1226
+  - 0.2674
+  - -0.125
+  - 0.0495
+  rotation:
+  - 0
+  - 0
+  - 0
+- name: 4x2_brick_3
+  type: brick_4x2
+  color: green
+  pos:
+  - 0.3871
+  - -0.1236
   - 0.0495
   rotation:
   - 0
@@ -90,54 +101,10 @@ initial_blocks:
   - 0
 - name: 2x2_brick_4
   type: brick_2x2
-  color: yellow
+  color: blue
   pos:
-  - 0.374
-  - -0.1291
-  - 0.0495
-  rotation:
-  - 0
-  - 0
-  - 0
-- name: 2x2_brick_6
-  type: brick_2x2
-  color: yellow
-  pos:
-  - 0.4941
-  - -0.129
-  - 0.0495
-  rotation:
-  - 0
-  - 0
-  - 0
-- name: 2x2_brick_2
-  type: brick_2x2
-  color: red
-  pos:
-  - 0.6221
-  - -0.1238
-  - 0.0495
-  rotation:
-  - 0
-  - 0
-  - 0
-- name: 2x2_brick_3
-  type: brick_2x2
-  color: yellow
-  pos:
-  - 0.2504
-  - -0.1966
-  - 0.0495
-  rotation:
-  - 0
-  - 0
-  - 0
-- name: 2x2_brick_5
-  type: brick_2x2
-  color: green
-  pos:
-  - 0.3824
-  - -0.2171
+  - 0.5061
+  - -0.1281
   - 0.0495
   rotation:
   - 0
@@ -147,8 +114,41 @@ initial_blocks:
   type: brick_2x2
   color: green
   pos:
-  - 0.4958
-  - -0.2031
+  - 0.6174
+  - -0.1171
+  - 0.0495
+  rotation:
+  - 0
+  - 0
+  - 0
+- name: 4x2_brick_6
+  type: brick_4x2
+  color: red
+  pos:
+  - 0.2638
+  - -0.2121
+  - 0.0495
+  rotation:
+  - 0
+  - 0
+  - 0
+- name: 2x2_brick_5
+  type: brick_2x2
+  color: yellow
+  pos:
+  - 0.3732
+  - -0.1974
+  - 0.0495
+  rotation:
+  - 0
+  - 0
+  - 0
+- name: 4x2_brick_7
+  type: brick_4x2
+  color: red
+  pos:
+  - 0.4956
+  - -0.2026
   - 0.0495
   rotation:
   - 0

@@ -1,10 +1,10 @@
 blocks:
-- name: 2x2_brick_1
-  type: brick_2x2
+- name: 4x2_brick_1
+  type: brick_4x2
   color: blue
   pos:
-  - 0.032
-  - 0.132
+  - 0.0
+  - 0.164
   - 0.0
   rotation:
   - 0
@@ -12,32 +12,32 @@ blocks:
   - 0
 - name: 4x2_brick_2
   type: brick_4x2
-  color: green
+  color: blue
   pos:
-  - 0.032
-  - 0.084
+  - -0.016
+  - 0.212
   - 0.0
   rotation:
   - 0
   - 0
   - 90
-- name: 4x2_brick_3
+- name: 2x2_brick_3
+  type: brick_2x2
+  color: red
+  pos:
+  - 0.016
+  - 0.132
+  - 0.0
+  rotation:
+  - 0
+  - 0
+  - 0
+- name: 4x2_brick_4
   type: brick_4x2
   color: yellow
   pos:
-  - 0.064
-  - 0.116
   - 0.0
-  rotation:
-  - 0
-  - 0
-  - 90
-- name: 2x2_brick_4
-  type: brick_2x2
-  color: blue
-  pos:
-  - 0.016
-  - 0.084
+  - 0.18
   - 0.0191
   rotation:
   - 0
@@ -45,154 +45,143 @@ blocks:
   - 0
 - name: 4x2_brick_5
   type: brick_4x2
-  color: green
+  color: blue
   pos:
   - 0.032
-  - 0.116
+  - 0.148
   - 0.0191
   rotation:
   - 0
   - 0
   - 0
-- name: 4x2_brick_6
-  type: brick_4x2
-  color: yellow
+- name: 2x2_brick_6
+  type: brick_2x2
+  color: red
   pos:
-  - 0.08
-  - 0.116
+  - -0.032
+  - 0.228
   - 0.0191
   rotation:
   - 0
   - 0
-  - 90
+  - 0
 - name: 2x2_brick_7
   type: brick_2x2
   color: green
   pos:
-  - 0.08
-  - 0.116
+  - 0.016
+  - 0.164
   - 0.0382
   rotation:
   - 0
   - 0
   - 0
-- name: 2x2_brick_8
-  type: brick_2x2
-  color: red
+- name: 4x2_brick_8
+  type: brick_4x2
+  color: green
   pos:
-  - 0.032
-  - 0.1
+  - -0.016
+  - 0.164
   - 0.0382
   rotation:
   - 0
   - 0
   - 90
-- name: 2x2_brick_9
-  type: brick_2x2
+- name: 4x2_brick_9
+  type: brick_4x2
   color: green
   pos:
   - 0.048
-  - 0.132
-  - 0.0382
-  rotation:
-  - 0
-  - 0
-  - 0
-- name: 2x2_brick_10
-  type: brick_2x2
-  color: red
-  pos:
-  - 0.016
-  - 0.132
+  - 0.164
   - 0.0382
   rotation:
   - 0
   - 0
   - 90
-- name: 2x2_brick_11
-  type: brick_2x2
+- name: 4x2_brick_10
+  type: brick_4x2
   color: blue
   pos:
-  - 0.016
-  - 0.068
-  - 0.0382
-  rotation:
-  - 0
-  - 0
-  - 90
-- name: 2x2_brick_12
-  type: brick_2x2
-  color: green
-  pos:
-  - 0.08
-  - 0.1
+  - -0.032
+  - 0.164
   - 0.0573
   rotation:
   - 0
   - 0
   - 0
-initial_blocks:
 - name: 2x2_brick_11
   type: brick_2x2
-  color: blue
+  color: yellow
   pos:
-  - 0.2671
-  - -0.1279
-  - 0.0495
+  - -0.016
+  - 0.196
+  - 0.0573
   rotation:
   - 0
   - 0
-  - 0
+  - 90
+initial_blocks:
 - name: 2x2_brick_7
   type: brick_2x2
   color: green
   pos:
-  - 0.3769
-  - -0.1212
+  - 0.2579
+  - -0.1268
   - 0.0495
   rotation:
   - 0
   - 0
   - 0
-- name: 2x2_brick_8
+- name: 4x2_brick_8
+  type: brick_4x2
+  color: green
+  pos:
+  - 0.3845
+  - -0.1258
+  - 0.0495
+  rotation:
+  - 0
+  - 0
+  - 0
+- name: 2x2_brick_6
   type: brick_2x2
   color: red
   pos:
-  - 0.4956
-  - -0.1141
+  - 0.5086
+  - -0.1231
   - 0.0495
   rotation:
   - 0
   - 0
   - 0
-- name: 4x2_brick_6
+- name: 4x2_brick_4
   type: brick_4x2
   color: yellow
   pos:
-  - 0.6261
-  - -0.1091
+  - 0.6143
+  - -0.1262
   - 0.0495
   rotation:
   - 0
   - 0
   - 0
-- name: 2x2_brick_1
+- name: 2x2_brick_3
   type: brick_2x2
-  color: blue
+  color: red
   pos:
-  - 0.2602
-  - -0.2033
+  - 0.2626
+  - -0.2107
   - 0.0495
   rotation:
   - 0
   - 0
   - 0
-- name: 2x2_brick_4
-  type: brick_2x2
-  color: blue
+- name: 4x2_brick_9
+  type: brick_4x2
+  color: green
   pos:
-  - 0.3864
-  - -0.2026
+  - 0.3908
+  - -0.2015
   - 0.0495
   rotation:
   - 0
@@ -200,43 +189,32 @@ initial_blocks:
   - 0
 - name: 4x2_brick_2
   type: brick_4x2
-  color: green
+  color: blue
   pos:
-  - 0.5025
-  - -0.2079
+  - 0.4925
+  - -0.207
   - 0.0495
   rotation:
   - 0
   - 0
   - 0
-- name: 2x2_brick_12
-  type: brick_2x2
-  color: green
-  pos:
-  - 0.6258
-  - -0.2056
-  - 0.0495
-  rotation:
-  - 0
-  - 0
-  - 0
-- name: 4x2_brick_3
+- name: 4x2_brick_10
   type: brick_4x2
-  color: yellow
+  color: blue
   pos:
-  - 0.2556
-  - -0.3054
+  - 0.6148
+  - -0.2172
   - 0.0495
   rotation:
   - 0
   - 0
   - 0
-- name: 2x2_brick_9
-  type: brick_2x2
-  color: green
+- name: 4x2_brick_1
+  type: brick_4x2
+  color: blue
   pos:
-  - 0.3816
-  - -0.3043
+  - 0.2693
+  - -0.296
   - 0.0495
   rotation:
   - 0
@@ -244,21 +222,21 @@ initial_blocks:
   - 0
 - name: 4x2_brick_5
   type: brick_4x2
-  color: green
+  color: blue
   pos:
-  - 0.4963
-  - -0.3011
+  - 0.3817
+  - -0.2959
   - 0.0495
   rotation:
   - 0
   - 0
   - 0
-- name: 2x2_brick_10
+- name: 2x2_brick_11
   type: brick_2x2
-  color: red
+  color: yellow
   pos:
-  - 0.625
-  - -0.2915
+  - 0.4999
+  - -0.3002
   - 0.0495
   rotation:
   - 0

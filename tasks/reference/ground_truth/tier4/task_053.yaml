@@ -1,7 +1,7 @@
 blocks:
 - name: 2x2_brick_1
   type: brick_2x2
-  color: red
+  color: blue
   pos:
   - 0.0
   - 0.18
@@ -12,7 +12,7 @@ blocks:
   - 0
 - name: 2x2_brick_2
   type: brick_2x2
-  color: green
+  color: red
   pos:
   - -0.016
   - 0.212
@@ -23,7 +23,7 @@ blocks:
   - 90
 - name: 4x2_brick_3
   type: brick_4x2
-  color: blue
+  color: red
   pos:
   - -0.016
   - 0.18
@@ -34,7 +34,7 @@ blocks:
   - 90
 - name: 2x2_brick_4
   type: brick_2x2
-  color: yellow
+  color: red
   pos:
   - -0.016
   - 0.228
@@ -59,41 +59,41 @@ blocks:
   color: blue
   pos:
   - -0.016
-  - 0.228
+  - 0.18
   - 0.0382
   rotation:
   - 0
   - 0
   - 90
 initial_blocks:
-- name: 2x2_brick_4
+- name: 2x2_brick_2
   type: brick_2x2
-  color: yellow
+  color: red
   pos:
-  - 0.2581
+  - 0.2498
+  - -0.1206
+  - 0.0495
+  rotation:
+  - 0
+  - 0
+  - 0
+- name: 2x2_brick_1
+  type: brick_2x2
+  color: blue
+  pos:
+  - 0.3781
   - -0.1314
   - 0.0495
   rotation:
   - 0
   - 0
   - 0
-- name: 4x2_brick_6
-  type: brick_4x2
-  color: blue
-  pos:
-  - 0.3748
-  - -0.1162
-  - 0.0495
-  rotation:
-  - 0
-  - 0
-  - 0
-- name: 2x2_brick_2
+- name: 2x2_brick_4
   type: brick_2x2
-  color: green
+  color: red
   pos:
-  - 0.5009
-  - -0.1285
+  - 0.4948
+  - -0.1162
   - 0.0495
   rotation:
   - 0
@@ -103,19 +103,19 @@ initial_blocks:
   type: brick_2x2
   color: green
   pos:
-  - 0.6317
-  - -0.1172
+  - 0.6209
+  - -0.1285
   - 0.0495
   rotation:
   - 0
   - 0
   - 0
-- name: 2x2_brick_1
-  type: brick_2x2
-  color: red
+- name: 4x2_brick_6
+  type: brick_4x2
+  color: blue
   pos:
-  - 0.2718
-  - -0.2133
+  - 0.2717
+  - -0.2052
   - 0.0495
   rotation:
   - 0
@@ -123,10 +123,10 @@ initial_blocks:
   - 0
 - name: 4x2_brick_3
   type: brick_4x2
-  color: blue
+  color: red
   pos:
-  - 0.389
-  - -0.2105
+  - 0.3918
+  - -0.2133
   - 0.0495
   rotation:
   - 0

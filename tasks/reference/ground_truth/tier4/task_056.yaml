@@ -1,21 +1,21 @@
 blocks:
 - name: 4x2_brick_1
   type: brick_4x2
-  color: blue
+  color: red
   pos:
-  - 0.016
-  - 0.132
+  - 0.032
+  - 0.116
   - 0.0
   rotation:
   - 0
   - 0
-  - 0
+  - 90
 - name: 4x2_brick_2
   type: brick_4x2
-  color: green
+  color: blue
   pos:
-  - 0.016
-  - 0.164
+  - -0.016
+  - 0.132
   - 0.0
   rotation:
   - 0
@@ -23,18 +23,18 @@ blocks:
   - 0
 - name: 2x2_brick_3
   type: brick_2x2
-  color: green
+  color: blue
   pos:
-  - 0.0
-  - 0.196
+  - 0.064
+  - 0.1
   - 0.0
   rotation:
   - 0
   - 0
   - 0
-- name: 4x2_brick_4
-  type: brick_4x2
-  color: yellow
+- name: 2x2_brick_4
+  type: brick_2x2
+  color: blue
   pos:
   - 0.0
   - 0.148
@@ -45,10 +45,10 @@ blocks:
   - 0
 - name: 4x2_brick_5
   type: brick_4x2
-  color: red
+  color: yellow
   pos:
-  - 0.016
-  - 0.18
+  - 0.048
+  - 0.084
   - 0.0191
   rotation:
   - 0
@@ -56,9 +56,9 @@ blocks:
   - 0
 - name: 4x2_brick_6
   type: brick_4x2
-  color: yellow
+  color: green
   pos:
-  - 0.016
+  - 0.032
   - 0.116
   - 0.0191
   rotation:
@@ -67,18 +67,18 @@ blocks:
   - 0
 - name: 2x2_brick_7
   type: brick_2x2
-  color: blue
+  color: yellow
   pos:
-  - 0.0
-  - 0.132
+  - 0.048
+  - 0.084
   - 0.0382
   rotation:
   - 0
   - 0
-  - 0
-- name: 2x2_brick_8
-  type: brick_2x2
-  color: yellow
+  - 90
+- name: 4x2_brick_8
+  type: brick_4x2
+  color: red
   pos:
   - 0.032
   - 0.116
@@ -86,13 +86,13 @@ blocks:
   rotation:
   - 0
   - 0
-  - 90
-- name: 4x2_brick_9
-  type: brick_4x2
-  color: yellow
+  - 0
+- name: 2x2_brick_9
+  type: brick_2x2
+  color: green
   pos:
   - -0.016
-  - 0.18
+  - 0.148
   - 0.0382
   rotation:
   - 0
@@ -100,26 +100,26 @@ blocks:
   - 90
 - name: 2x2_brick_10
   type: brick_2x2
-  color: blue
+  color: red
   pos:
   - 0.016
-  - 0.164
+  - 0.084
+  - 0.0382
+  rotation:
+  - 0
+  - 0
+  - 0
+- name: 2x2_brick_11
+  type: brick_2x2
+  color: green
+  pos:
+  - 0.016
+  - 0.148
   - 0.0382
   rotation:
   - 0
   - 0
   - 90
-- name: 2x2_brick_11
-  type: brick_2x2
-  color: blue
-  pos:
-  - 0.016
-  - 0.196
-  - 0.0382
-  rotation:
-  - 0
-  - 0
-  - 0
 - name: 4x2_brick_12
   type: brick_4x2
   color: red
@@ -130,25 +130,36 @@ blocks:
   rotation:
   - 0
   - 0
-  - 90
+  - 0
 initial_blocks:
-- name: 2x2_brick_11
+- name: 2x2_brick_7
   type: brick_2x2
-  color: blue
+  color: yellow
   pos:
-  - 0.2589
-  - -0.1213
+  - 0.2603
+  - -0.1155
   - 0.0495
   rotation:
   - 0
   - 0
   - 0
-- name: 2x2_brick_3
-  type: brick_2x2
-  color: green
+- name: 4x2_brick_5
+  type: brick_4x2
+  color: yellow
   pos:
-  - 0.3698
-  - -0.1175
+  - 0.3778
+  - -0.1239
+  - 0.0495
+  rotation:
+  - 0
+  - 0
+  - 0
+- name: 2x2_brick_10
+  type: brick_2x2
+  color: red
+  pos:
+  - 0.5062
+  - -0.1233
   - 0.0495
   rotation:
   - 0
@@ -156,21 +167,87 @@ initial_blocks:
   - 0
 - name: 4x2_brick_2
   type: brick_4x2
-  color: green
+  color: blue
   pos:
-  - 0.4909
-  - -0.1089
+  - 0.6265
+  - -0.1214
   - 0.0495
   rotation:
   - 0
   - 0
   - 0
-- name: 4x2_brick_4
-  type: brick_4x2
-  color: yellow
+- name: 2x2_brick_9
+  type: brick_2x2
+  color: green
   pos:
-  - 0.6301
-  - -0.1204
+  - 0.2561
+  - -0.2142
+  - 0.0495
+  rotation:
+  - 0
+  - 0
+  - 0
+- name: 4x2_brick_1
+  type: brick_4x2
+  color: red
+  pos:
+  - 0.3728
+  - -0.2076
+  - 0.0495
+  rotation:
+  - 0
+  - 0
+  - 0
+- name: 2x2_brick_11
+  type: brick_2x2
+  color: green
+  pos:
+  - 0.5101
+  - -0.204
+  - 0.0495
+  rotation:
+  - 0
+  - 0
+  - 0
+- name: 2x2_brick_4
+  type: brick_2x2
+  color: blue
+  pos:
+  - 0.6249
+  - -0.2031
+  - 0.0495
+  rotation:
+  - 0
+  - 0
+  - 0
+- name: 2x2_brick_3
+  type: brick_2x2
+  color: blue
+  pos:
+  - 0.2609
+  - -0.2947
+  - 0.0495
+  rotation:
+  - 0
+  - 0
+  - 0
+- name: 4x2_brick_6
+  type: brick_4x2
+  color: green
+  pos:
+  - 0.3725
+  - -0.2957
+  - 0.0495
+  rotation:
+  - 0
+  - 0
+  - 0
+- name: 4x2_brick_8
+  type: brick_4x2
+  color: red
+  pos:
+  - 0.4946
+  - -0.3018
   - 0.0495
   rotation:
   - 0
@@ -180,85 +257,8 @@ initial_blocks:
   type: brick_4x2
   color: red
   pos:
-  - 0.25
-  - -0.2162
-  - 0.0495
-  rotation:
-  - 0
-  - 0
-  - 0
-- name: 2x2_brick_8
-  type: brick_2x2
-  color: yellow
-  pos:
-  - 0.3837
-  - -0.2047
-  - 0.0495
-  rotation:
-  - 0
-  - 0
-  - 0
-- name: 4x2_brick_5
-  type: brick_4x2
-  color: red
-  pos:
-  - 0.5052
-  - -0.2079
-  - 0.0495
-  rotation:
-  - 0
-  - 0
-  - 0
-- name: 2x2_brick_7
-  type: brick_2x2
-  color: blue
-  pos:
-  - 0.6138
-  - -0.2195
-  - 0.0495
-  rotation:
-  - 0
-  - 0
-  - 0
-- name: 4x2_brick_1
-  type: brick_4x2
-  color: blue
-  pos:
-  - 0.2495
-  - -0.2844
-  - 0.0495
-  rotation:
-  - 0
-  - 0
-  - 0
-- name: 4x2_brick_6
-  type: brick_4x2
-  color: yellow
-  pos:
-  - 0.3714
-  - -0.2947
-  - 0.0495
-  rotation:
-  - 0
-  - 0
-  - 0
-- name: 4x2_brick_9
-  type: brick_4x2
-  color: yellow
-  pos:
-  - 0.4884
-  - -0.3074
-  - 0.0495
-  rotation:
-  - 0
-  - 0
-  - 0
-- name: 2x2_brick_10
-  type: brick_2x2
-  color: blue
-  pos:
-  - 0.6309
-  - -0.289
+  - 0.6313
+  - -0.2937
   - 0.0495
   rotation:
   - 0

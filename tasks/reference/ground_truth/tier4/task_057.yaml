@@ -1,32 +1,32 @@
 blocks:
-- name: 4x2_brick_1
-  type: brick_4x2
-  color: blue
+- name: 2x2_brick_1
+  type: brick_2x2
+  color: yellow
   pos:
-  - 0.016
-  - 0.196
+  - -0.048
+  - 0.164
   - 0.0
   rotation:
   - 0
   - 0
   - 90
-- name: 4x2_brick_2
+- name: 2x2_brick_2
+  type: brick_2x2
+  color: red
+  pos:
+  - -0.08
+  - 0.164
+  - 0.0
+  rotation:
+  - 0
+  - 0
+  - 0
+- name: 4x2_brick_3
   type: brick_4x2
   color: red
   pos:
-  - 0.016
-  - 0.26
-  - 0.0
-  rotation:
-  - 0
-  - 0
-  - 90
-- name: 4x2_brick_3
-  type: brick_4x2
-  color: green
-  pos:
-  - -0.016
-  - 0.212
+  - -0.096
+  - 0.116
   - 0.0
   rotation:
   - 0
@@ -34,32 +34,32 @@ blocks:
   - 90
 - name: 4x2_brick_4
   type: brick_4x2
-  color: red
+  color: yellow
   pos:
-  - 0.0
-  - 0.228
+  - -0.064
+  - 0.18
   - 0.0191
   rotation:
   - 0
   - 0
-  - 90
+  - 0
 - name: 4x2_brick_5
   type: brick_4x2
-  color: blue
+  color: yellow
   pos:
-  - -0.032
-  - 0.212
+  - -0.08
+  - 0.148
   - 0.0191
   rotation:
   - 0
   - 0
-  - 90
-- name: 4x2_brick_6
-  type: brick_4x2
-  color: green
+  - 0
+- name: 2x2_brick_6
+  type: brick_2x2
+  color: blue
   pos:
-  - 0.0
-  - 0.276
+  - -0.08
+  - 0.116
   - 0.0191
   rotation:
   - 0
@@ -69,64 +69,64 @@ blocks:
   type: brick_2x2
   color: green
   pos:
-  - -0.016
-  - 0.228
-  - 0.0382
-  rotation:
-  - 0
-  - 0
-  - 0
-- name: 2x2_brick_8
-  type: brick_2x2
-  color: blue
-  pos:
   - -0.048
-  - 0.212
+  - 0.196
   - 0.0382
   rotation:
   - 0
   - 0
   - 0
-- name: 2x2_brick_9
-  type: brick_2x2
-  color: green
-  pos:
-  - 0.016
-  - 0.276
-  - 0.0382
-  rotation:
-  - 0
-  - 0
-  - 0
-- name: 4x2_brick_10
+- name: 4x2_brick_8
   type: brick_4x2
-  color: red
+  color: yellow
   pos:
-  - 0.016
-  - 0.228
+  - -0.096
+  - 0.148
   - 0.0382
   rotation:
   - 0
   - 0
   - 90
+- name: 2x2_brick_9
+  type: brick_2x2
+  color: red
+  pos:
+  - -0.08
+  - 0.196
+  - 0.0382
+  rotation:
+  - 0
+  - 0
+  - 90
+- name: 4x2_brick_10
+  type: brick_4x2
+  color: red
+  pos:
+  - -0.048
+  - 0.148
+  - 0.0382
+  rotation:
+  - 0
+  - 0
+  - 0
 - name: 2x2_brick_11
   type: brick_2x2
   color: red
   pos:
-  - 0.016
-  - 0.228
+  - -0.08
+  - 0.132
   - 0.0573
   rotation:
   - 0
   - 0
   - 0
 initial_blocks:
-- name: 4x2_brick_2
-  type: brick_4x2
-  color: red
+- name: 2x2_brick_1
+  type: brick_2x2
+  color: yellow
   pos:
-  - 0.2623
-  - -0.1221
+  - 0.2689
+  - -0.1199
   - 0.0495
   rotation:
   - 0
@@ -136,30 +136,19 @@ initial_blocks:
   type: brick_2x2
   color: green
   pos:
-  - 0.3685
-  - -0.128
+  - 0.3746
+  - -0.1289
   - 0.0495
   rotation:
   - 0
   - 0
   - 0
-- name: 4x2_brick_6
-  type: brick_4x2
-  color: green
-  pos:
-  - 0.5039
-  - -0.1091
-  - 0.0495
-  rotation:
-  - 0
-  - 0
-  - 0
-- name: 2x2_brick_11
+- name: 2x2_brick_2
   type: brick_2x2
   color: red
   pos:
-  - 0.609
-  - -0.1315
+  - 0.4904
+  - -0.1107
   - 0.0495
   rotation:
   - 0
@@ -169,30 +158,19 @@ initial_blocks:
   type: brick_4x2
   color: red
   pos:
-  - 0.2535
-  - -0.2102
+  - 0.6143
+  - -0.1176
   - 0.0495
   rotation:
   - 0
   - 0
   - 0
-- name: 4x2_brick_4
+- name: 4x2_brick_8
   type: brick_4x2
-  color: red
+  color: yellow
   pos:
-  - 0.3697
-  - -0.1988
-  - 0.0495
-  rotation:
-  - 0
-  - 0
-  - 0
-- name: 4x2_brick_3
-  type: brick_4x2
-  color: green
-  pos:
-  - 0.4885
-  - -0.2017
+  - 0.2694
+  - -0.218
   - 0.0495
   rotation:
   - 0
@@ -200,10 +178,10 @@ initial_blocks:
   - 0
 - name: 2x2_brick_9
   type: brick_2x2
-  color: green
+  color: red
   pos:
-  - 0.6227
-  - -0.215
+  - 0.373
+  - -0.2174
   - 0.0495
   rotation:
   - 0
@@ -211,32 +189,54 @@ initial_blocks:
   - 0
 - name: 4x2_brick_5
   type: brick_4x2
-  color: blue
+  color: yellow
   pos:
-  - 0.2631
-  - -0.3075
+  - 0.5112
+  - -0.2198
   - 0.0495
   rotation:
   - 0
   - 0
   - 0
-- name: 2x2_brick_8
+- name: 2x2_brick_6
   type: brick_2x2
   color: blue
   pos:
-  - 0.383
-  - -0.2843
+  - 0.6158
+  - -0.2019
   - 0.0495
   rotation:
   - 0
   - 0
   - 0
-- name: 4x2_brick_1
+- name: 4x2_brick_4
   type: brick_4x2
-  color: blue
+  color: yellow
   pos:
-  - 0.5049
-  - -0.2855
+  - 0.2664
+  - -0.3067
+  - 0.0495
+  rotation:
+  - 0
+  - 0
+  - 0
+- name: 4x2_brick_3
+  type: brick_4x2
+  color: red
+  pos:
+  - 0.3752
+  - -0.2981
+  - 0.0495
+  rotation:
+  - 0
+  - 0
+  - 0
+- name: 2x2_brick_11
+  type: brick_2x2
+  color: red
+  pos:
+  - 0.5029
+  - -0.3013
   - 0.0495
   rotation:
   - 0

@@ -1,76 +1,76 @@
 blocks:
 - name: 2x2_brick_1
   type: brick_2x2
-  color: blue
-  pos:
-  - -0.048
-  - 0.116
-  - 0.0
-  rotation:
-  - 0
-  - 0
-  - 90
-- name: 2x2_brick_2
-  type: brick_2x2
   color: yellow
   pos:
-  - -0.016
-  - 0.132
+  - 0.016
+  - 0.18
   - 0.0
   rotation:
   - 0
   - 0
   - 90
+- name: 4x2_brick_2
+  type: brick_4x2
+  color: yellow
+  pos:
+  - 0.048
+  - 0.212
+  - 0.0
+  rotation:
+  - 0
+  - 0
+  - 0
 - name: 2x2_brick_3
   type: brick_2x2
-  color: red
+  color: blue
   pos:
-  - -0.032
-  - 0.164
+  - 0.096
+  - 0.212
   - 0.0
   rotation:
   - 0
   - 0
-  - 90
+  - 0
 - name: 4x2_brick_4
   type: brick_4x2
   color: yellow
   pos:
-  - -0.032
-  - 0.116
+  - 0.064
+  - 0.196
+  - 0.0191
+  rotation:
+  - 0
+  - 0
+  - 0
+- name: 2x2_brick_5
+  type: brick_2x2
+  color: yellow
+  pos:
+  - 0.016
+  - 0.196
   - 0.0191
   rotation:
   - 0
   - 0
   - 90
-- name: 2x2_brick_5
-  type: brick_2x2
-  color: red
-  pos:
-  - -0.048
-  - 0.164
-  - 0.0191
-  rotation:
-  - 0
-  - 0
-  - 0
 - name: 2x2_brick_6
   type: brick_2x2
   color: red
   pos:
-  - -0.016
-  - 0.164
+  - 0.048
+  - 0.228
   - 0.0191
   rotation:
   - 0
   - 0
-  - 90
+  - 0
 - name: 4x2_brick_7
   type: brick_4x2
-  color: blue
+  color: yellow
   pos:
-  - -0.016
-  - 0.148
+  - 0.048
+  - 0.212
   - 0.0382
   rotation:
   - 0
@@ -78,10 +78,10 @@ blocks:
   - 0
 - name: 4x2_brick_8
   type: brick_4x2
-  color: blue
+  color: yellow
   pos:
-  - -0.032
-  - 0.116
+  - 0.048
+  - 0.18
   - 0.0382
   rotation:
   - 0
@@ -89,10 +89,10 @@ blocks:
   - 0
 - name: 4x2_brick_9
   type: brick_4x2
-  color: green
+  color: blue
   pos:
-  - -0.032
-  - 0.116
+  - 0.048
+  - 0.212
   - 0.0573
   rotation:
   - 0
@@ -100,22 +100,55 @@ blocks:
   - 0
 - name: 4x2_brick_10
   type: brick_4x2
-  color: blue
+  color: red
   pos:
-  - 0.0
+  - 0.048
   - 0.164
   - 0.0573
   rotation:
   - 0
   - 0
-  - 90
+  - 0
 initial_blocks:
+- name: 4x2_brick_10
+  type: brick_4x2
+  color: red
+  pos:
+  - 0.254
+  - -0.1239
+  - 0.0495
+  rotation:
+  - 0
+  - 0
+  - 0
+- name: 4x2_brick_4
+  type: brick_4x2
+  color: yellow
+  pos:
+  - 0.3891
+  - -0.1087
+  - 0.0495
+  rotation:
+  - 0
+  - 0
+  - 0
 - name: 4x2_brick_7
   type: brick_4x2
-  color: blue
+  color: yellow
   pos:
-  - 0.266
-  - -0.1309
+  - 0.5083
+  - -0.1178
+  - 0.0495
+  rotation:
+  - 0
+  - 0
+  - 0
+- name: 2x2_brick_5
+  type: brick_2x2
+  color: yellow
+  pos:
+  - 0.6224
+  - -0.1299
   - 0.0495
   rotation:
   - 0
@@ -123,10 +156,21 @@ initial_blocks:
   - 0
 - name: 2x2_brick_1
   type: brick_2x2
-  color: blue
+  color: yellow
   pos:
-  - 0.3909
-  - -0.1172
+  - 0.2642
+  - -0.2056
+  - 0.0495
+  rotation:
+  - 0
+  - 0
+  - 0
+- name: 4x2_brick_2
+  type: brick_4x2
+  color: yellow
+  pos:
+  - 0.3854
+  - -0.2164
   - 0.0495
   rotation:
   - 0
@@ -134,76 +178,10 @@ initial_blocks:
   - 0
 - name: 4x2_brick_9
   type: brick_4x2
-  color: green
-  pos:
-  - 0.5008
-  - -0.1124
-  - 0.0495
-  rotation:
-  - 0
-  - 0
-  - 0
-- name: 2x2_brick_5
-  type: brick_2x2
-  color: red
-  pos:
-  - 0.6249
-  - -0.1195
-  - 0.0495
-  rotation:
-  - 0
-  - 0
-  - 0
-- name: 4x2_brick_8
-  type: brick_4x2
   color: blue
   pos:
-  - 0.2544
-  - -0.1998
-  - 0.0495
-  rotation:
-  - 0
-  - 0
-  - 0
-- name: 4x2_brick_10
-  type: brick_4x2
-  color: blue
-  pos:
-  - 0.3776
-  - -0.2071
-  - 0.0495
-  rotation:
-  - 0
-  - 0
-  - 0
-- name: 2x2_brick_2
-  type: brick_2x2
-  color: yellow
-  pos:
-  - 0.4998
-  - -0.2107
-  - 0.0495
-  rotation:
-  - 0
-  - 0
-  - 0
-- name: 4x2_brick_4
-  type: brick_4x2
-  color: yellow
-  pos:
-  - 0.6214
-  - -0.2146
-  - 0.0495
-  rotation:
-  - 0
-  - 0
-  - 0
-- name: 2x2_brick_3
-  type: brick_2x2
-  color: red
-  pos:
-  - 0.2572
-  - -0.3032
+  - 0.4963
+  - -0.213
   - 0.0495
   rotation:
   - 0
@@ -213,8 +191,30 @@ initial_blocks:
   type: brick_2x2
   color: red
   pos:
-  - 0.3719
-  - -0.2989
+  - 0.6319
+  - -0.205
+  - 0.0495
+  rotation:
+  - 0
+  - 0
+  - 0
+- name: 2x2_brick_3
+  type: brick_2x2
+  color: blue
+  pos:
+  - 0.2649
+  - -0.2927
+  - 0.0495
+  rotation:
+  - 0
+  - 0
+  - 0
+- name: 4x2_brick_8
+  type: brick_4x2
+  color: yellow
+  pos:
+  - 0.3697
+  - -0.3051
   - 0.0495
   rotation:
   - 0

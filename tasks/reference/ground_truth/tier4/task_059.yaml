@@ -3,41 +3,41 @@ blocks:
   type: brick_2x2
   color: yellow
   pos:
-  - -0.048
-  - 0.1
+  - 0.048
+  - 0.196
   - 0.0
   rotation:
   - 0
   - 0
   - 0
-- name: 4x2_brick_2
-  type: brick_4x2
+- name: 2x2_brick_2
+  type: brick_2x2
   color: blue
   pos:
-  - -0.048
-  - 0.068
+  - 0.048
+  - 0.164
   - 0.0
   rotation:
   - 0
   - 0
   - 0
-- name: 4x2_brick_3
-  type: brick_4x2
+- name: 2x2_brick_3
+  type: brick_2x2
   color: red
   pos:
-  - 0.0
-  - 0.1
+  - 0.08
+  - 0.18
   - 0.0
   rotation:
   - 0
   - 0
   - 90
-- name: 4x2_brick_4
-  type: brick_4x2
-  color: blue
+- name: 2x2_brick_4
+  type: brick_2x2
+  color: green
   pos:
-  - -0.064
-  - 0.084
+  - 0.032
+  - 0.18
   - 0.0191
   rotation:
   - 0
@@ -45,32 +45,32 @@ blocks:
   - 0
 - name: 4x2_brick_5
   type: brick_4x2
-  color: green
+  color: red
   pos:
-  - -0.016
-  - 0.068
+  - 0.08
+  - 0.164
+  - 0.0191
+  rotation:
+  - 0
+  - 0
+  - 0
+- name: 2x2_brick_6
+  type: brick_2x2
+  color: blue
+  pos:
+  - 0.08
+  - 0.196
   - 0.0191
   rotation:
   - 0
   - 0
   - 90
-- name: 2x2_brick_6
-  type: brick_2x2
-  color: blue
+- name: 4x2_brick_7
+  type: brick_4x2
+  color: green
   pos:
-  - 0.016
-  - 0.084
-  - 0.0191
-  rotation:
-  - 0
-  - 0
-  - 0
-- name: 2x2_brick_7
-  type: brick_2x2
-  color: yellow
-  pos:
-  - -0.032
-  - 0.068
+  - 0.064
+  - 0.18
   - 0.0382
   rotation:
   - 0
@@ -80,8 +80,8 @@ blocks:
   type: brick_2x2
   color: green
   pos:
-  - -0.064
-  - 0.084
+  - 0.112
+  - 0.164
   - 0.0382
   rotation:
   - 0
@@ -89,10 +89,10 @@ blocks:
   - 0
 - name: 2x2_brick_9
   type: brick_2x2
-  color: yellow
+  color: green
   pos:
-  - 0.016
-  - 0.1
+  - 0.08
+  - 0.148
   - 0.0382
   rotation:
   - 0
@@ -100,44 +100,55 @@ blocks:
   - 0
 - name: 2x2_brick_10
   type: brick_2x2
-  color: red
+  color: green
   pos:
-  - 0.016
-  - 0.068
-  - 0.0382
-  rotation:
-  - 0
-  - 0
-  - 0
-- name: 2x2_brick_11
-  type: brick_2x2
-  color: red
-  pos:
-  - -0.016
-  - 0.1
+  - 0.08
+  - 0.212
   - 0.0382
   rotation:
   - 0
   - 0
   - 90
-- name: 4x2_brick_12
-  type: brick_4x2
+- name: 2x2_brick_11
+  type: brick_2x2
+  color: red
+  pos:
+  - 0.016
+  - 0.18
+  - 0.0382
+  rotation:
+  - 0
+  - 0
+  - 90
+- name: 2x2_brick_12
+  type: brick_2x2
   color: green
   pos:
-  - -0.048
-  - 0.084
+  - 0.08
+  - 0.164
   - 0.0573
   rotation:
   - 0
   - 0
   - 0
 initial_blocks:
-- name: 2x2_brick_1
+- name: 2x2_brick_12
   type: brick_2x2
-  color: yellow
+  color: green
   pos:
-  - 0.2517
-  - -0.1282
+  - 0.2522
+  - -0.1091
+  - 0.0495
+  rotation:
+  - 0
+  - 0
+  - 0
+- name: 2x2_brick_9
+  type: brick_2x2
+  color: green
+  pos:
+  - 0.3883
+  - -0.1154
   - 0.0495
   rotation:
   - 0
@@ -145,10 +156,43 @@ initial_blocks:
   - 0
 - name: 4x2_brick_5
   type: brick_4x2
+  color: red
+  pos:
+  - 0.4989
+  - -0.1136
+  - 0.0495
+  rotation:
+  - 0
+  - 0
+  - 0
+- name: 2x2_brick_10
+  type: brick_2x2
   color: green
   pos:
-  - 0.3756
-  - -0.1266
+  - 0.6249
+  - -0.1206
+  - 0.0495
+  rotation:
+  - 0
+  - 0
+  - 0
+- name: 4x2_brick_7
+  type: brick_4x2
+  color: green
+  pos:
+  - 0.2531
+  - -0.2143
+  - 0.0495
+  rotation:
+  - 0
+  - 0
+  - 0
+- name: 2x2_brick_2
+  type: brick_2x2
+  color: blue
+  pos:
+  - 0.3859
+  - -0.2046
   - 0.0495
   rotation:
   - 0
@@ -158,85 +202,41 @@ initial_blocks:
   type: brick_2x2
   color: red
   pos:
-  - 0.5097
-  - -0.1242
+  - 0.4995
+  - -0.1968
   - 0.0495
   rotation:
   - 0
   - 0
   - 0
-- name: 4x2_brick_4
-  type: brick_4x2
-  color: blue
-  pos:
-  - 0.63
-  - -0.1195
-  - 0.0495
-  rotation:
-  - 0
-  - 0
-  - 0
-- name: 4x2_brick_2
-  type: brick_4x2
-  color: blue
-  pos:
-  - 0.2481
-  - -0.2074
-  - 0.0495
-  rotation:
-  - 0
-  - 0
-  - 0
-- name: 2x2_brick_10
+- name: 2x2_brick_3
   type: brick_2x2
   color: red
   pos:
-  - 0.3745
-  - -0.1974
+  - 0.6266
+  - -0.1968
   - 0.0495
   rotation:
   - 0
   - 0
   - 0
-- name: 2x2_brick_7
+- name: 2x2_brick_4
   type: brick_2x2
-  color: yellow
-  pos:
-  - 0.509
-  - -0.2092
-  - 0.0495
-  rotation:
-  - 0
-  - 0
-  - 0
-- name: 4x2_brick_12
-  type: brick_4x2
   color: green
   pos:
-  - 0.6083
-  - -0.2023
+  - 0.2525
+  - -0.285
   - 0.0495
   rotation:
   - 0
   - 0
   - 0
-- name: 2x2_brick_9
+- name: 2x2_brick_1
   type: brick_2x2
   color: yellow
   pos:
-  - 0.2528
-  - -0.2957
-  - 0.0495
-  rotation:
-  - 0
-  - 0
-  - 0
-- name: 4x2_brick_3
-  type: brick_4x2
-  color: red
-  pos:
-  - 0.3695
-  - -0.3046
+  - 0.3714
+  - -0.2954
   - 0.0495
   rotation:
   - 0
@@ -246,8 +246,8 @@ initial_blocks:
   type: brick_2x2
   color: blue
   pos:
-  - 0.5015
-  - -0.2999
+  - 0.4975
+  - -0.3001
   - 0.0495
   rotation:
   - 0
@@ -257,8 +257,8 @@ initial_blocks:
   type: brick_2x2
   color: green
   pos:
-  - 0.6224
-  - -0.3035
+  - 0.6164
+  - -0.2975
   - 0.0495
   rotation:
   - 0

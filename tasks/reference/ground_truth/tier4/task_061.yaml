@@ -12,7 +12,7 @@ blocks:
   - 90
 - name: 4x2_brick_2
   type: brick_4x2
-  color: green
+  color: red
   pos:
   - 0.064
   - 0.068
@@ -23,7 +23,7 @@ blocks:
   - 0
 - name: 4x2_brick_3
   type: brick_4x2
-  color: yellow
+  color: green
   pos:
   - 0.08
   - 0.116
@@ -34,7 +34,7 @@ blocks:
   - 0
 - name: 2x2_brick_4
   type: brick_2x2
-  color: green
+  color: yellow
   pos:
   - 0.032
   - 0.084
@@ -45,7 +45,7 @@ blocks:
   - 90
 - name: 2x2_brick_5
   type: brick_2x2
-  color: yellow
+  color: green
   pos:
   - 0.048
   - 0.116
@@ -56,7 +56,7 @@ blocks:
   - 0
 - name: 2x2_brick_6
   type: brick_2x2
-  color: blue
+  color: yellow
   pos:
   - 0.08
   - 0.1
@@ -78,7 +78,7 @@ blocks:
   - 90
 - name: 4x2_brick_8
   type: brick_4x2
-  color: green
+  color: blue
   pos:
   - 0.064
   - 0.1
@@ -89,7 +89,7 @@ blocks:
   - 0
 - name: 2x2_brick_9
   type: brick_2x2
-  color: yellow
+  color: green
   pos:
   - 0.096
   - 0.132
@@ -100,7 +100,7 @@ blocks:
   - 90
 - name: 2x2_brick_10
   type: brick_2x2
-  color: green
+  color: yellow
   pos:
   - 0.032
   - 0.068
@@ -109,12 +109,12 @@ blocks:
   - 0
   - 0
   - 0
-- name: 2x2_brick_11
-  type: brick_2x2
-  color: blue
+- name: 4x2_brick_11
+  type: brick_4x2
+  color: green
   pos:
-  - 0.048
-  - 0.1
+  - 0.064
+  - 0.084
   - 0.0573
   rotation:
   - 0
@@ -122,66 +122,55 @@ blocks:
   - 90
 - name: 2x2_brick_12
   type: brick_2x2
-  color: green
+  color: blue
   pos:
-  - 0.048
-  - 0.1
+  - 0.064
+  - 0.084
   - 0.0764
   rotation:
   - 0
   - 0
   - 0
 initial_blocks:
+- name: 4x2_brick_2
+  type: brick_4x2
+  color: red
+  pos:
+  - 0.2705
+  - -0.1312
+  - 0.0495
+  rotation:
+  - 0
+  - 0
+  - 0
 - name: 4x2_brick_3
   type: brick_4x2
-  color: yellow
+  color: green
   pos:
-  - 0.2545
+  - 0.3745
   - -0.1305
   - 0.0495
   rotation:
   - 0
   - 0
   - 0
-- name: 2x2_brick_11
+- name: 2x2_brick_9
   type: brick_2x2
-  color: blue
+  color: green
   pos:
-  - 0.3787
+  - 0.4987
   - -0.1196
   - 0.0495
   rotation:
   - 0
   - 0
   - 0
-- name: 2x2_brick_7
-  type: brick_2x2
-  color: blue
-  pos:
-  - 0.4951
-  - -0.1173
-  - 0.0495
-  rotation:
-  - 0
-  - 0
-  - 0
-- name: 4x2_brick_2
+- name: 4x2_brick_11
   type: brick_4x2
   color: green
   pos:
-  - 0.6226
-  - -0.1275
-  - 0.0495
-  rotation:
-  - 0
-  - 0
-  - 0
-- name: 2x2_brick_5
-  type: brick_2x2
-  color: yellow
-  pos:
-  - 0.2514
-  - -0.2112
+  - 0.6151
+  - -0.1173
   - 0.0495
   rotation:
   - 0
@@ -189,21 +178,10 @@ initial_blocks:
   - 0
 - name: 2x2_brick_10
   type: brick_2x2
-  color: green
+  color: yellow
   pos:
-  - 0.3858
-  - -0.2022
-  - 0.0495
-  rotation:
-  - 0
-  - 0
-  - 0
-- name: 2x2_brick_12
-  type: brick_2x2
-  color: green
-  pos:
-  - 0.5018
-  - -0.2009
+  - 0.2626
+  - -0.2155
   - 0.0495
   rotation:
   - 0
@@ -213,19 +191,30 @@ initial_blocks:
   type: brick_4x2
   color: red
   pos:
-  - 0.6185
-  - -0.2195
+  - 0.3714
+  - -0.2112
   - 0.0495
   rotation:
   - 0
   - 0
   - 0
-- name: 2x2_brick_9
+- name: 2x2_brick_12
   type: brick_2x2
-  color: yellow
+  color: blue
   pos:
-  - 0.2549
-  - -0.2897
+  - 0.5058
+  - -0.2022
+  - 0.0495
+  rotation:
+  - 0
+  - 0
+  - 0
+- name: 2x2_brick_7
+  type: brick_2x2
+  color: blue
+  pos:
+  - 0.6218
+  - -0.2009
   - 0.0495
   rotation:
   - 0
@@ -233,10 +222,10 @@ initial_blocks:
   - 0
 - name: 4x2_brick_8
   type: brick_4x2
-  color: green
+  color: blue
   pos:
-  - 0.3863
-  - -0.2858
+  - 0.2585
+  - -0.3075
   - 0.0495
   rotation:
   - 0
@@ -244,10 +233,10 @@ initial_blocks:
   - 0
 - name: 2x2_brick_6
   type: brick_2x2
-  color: blue
+  color: yellow
   pos:
-  - 0.4964
-  - -0.2888
+  - 0.3749
+  - -0.2897
   - 0.0495
   rotation:
   - 0
@@ -255,10 +244,21 @@ initial_blocks:
   - 0
 - name: 2x2_brick_4
   type: brick_2x2
+  color: yellow
+  pos:
+  - 0.5063
+  - -0.2858
+  - 0.0495
+  rotation:
+  - 0
+  - 0
+  - 0
+- name: 2x2_brick_5
+  type: brick_2x2
   color: green
   pos:
-  - 0.6256
-  - -0.3072
+  - 0.6164
+  - -0.2888
   - 0.0495
   rotation:
   - 0

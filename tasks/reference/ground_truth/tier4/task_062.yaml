@@ -1,21 +1,21 @@
 blocks:
-- name: 4x2_brick_1
-  type: brick_4x2
-  color: blue
+- name: 2x2_brick_1
+  type: brick_2x2
+  color: yellow
   pos:
-  - -0.016
-  - 0.196
+  - 0.032
+  - 0.1
   - 0.0
   rotation:
   - 0
   - 0
-  - 0
+  - 90
 - name: 2x2_brick_2
   type: brick_2x2
-  color: yellow
+  color: blue
   pos:
-  - -0.064
-  - 0.196
+  - 0.0
+  - 0.084
   - 0.0
   rotation:
   - 0
@@ -23,43 +23,43 @@ blocks:
   - 0
 - name: 2x2_brick_3
   type: brick_2x2
-  color: blue
+  color: red
   pos:
+  - -0.032
+  - 0.068
   - 0.0
-  - 0.164
-  - 0.0
+  rotation:
+  - 0
+  - 0
+  - 0
+- name: 2x2_brick_4
+  type: brick_2x2
+  color: red
+  pos:
+  - 0.016
+  - 0.1
+  - 0.0191
+  rotation:
+  - 0
+  - 0
+  - 0
+- name: 2x2_brick_5
+  type: brick_2x2
+  color: red
+  pos:
+  - -0.016
+  - 0.084
+  - 0.0191
   rotation:
   - 0
   - 0
   - 90
-- name: 4x2_brick_4
-  type: brick_4x2
-  color: green
-  pos:
-  - -0.016
-  - 0.18
-  - 0.0191
-  rotation:
-  - 0
-  - 0
-  - 0
-- name: 4x2_brick_5
-  type: brick_4x2
-  color: red
-  pos:
-  - -0.048
-  - 0.212
-  - 0.0191
-  rotation:
-  - 0
-  - 0
-  - 0
 - name: 2x2_brick_6
   type: brick_2x2
-  color: yellow
+  color: red
   pos:
-  - 0.0
-  - 0.212
+  - 0.048
+  - 0.1
   - 0.0191
   rotation:
   - 0
@@ -69,8 +69,8 @@ blocks:
   type: brick_2x2
   color: green
   pos:
-  - 0.0
-  - 0.148
+  - -0.032
+  - 0.052
   - 0.0191
   rotation:
   - 0
@@ -78,10 +78,10 @@ blocks:
   - 90
 - name: 4x2_brick_8
   type: brick_4x2
-  color: red
+  color: blue
   pos:
-  - -0.048
-  - 0.18
+  - 0.016
+  - 0.084
   - 0.0382
   rotation:
   - 0
@@ -89,121 +89,44 @@ blocks:
   - 0
 - name: 4x2_brick_9
   type: brick_4x2
-  color: yellow
+  color: blue
   pos:
-  - 0.0
-  - 0.18
+  - -0.016
+  - 0.052
   - 0.0382
   rotation:
   - 0
   - 0
-  - 90
-- name: 2x2_brick_10
-  type: brick_2x2
+  - 0
+- name: 4x2_brick_10
+  type: brick_4x2
   color: red
   pos:
-  - -0.016
-  - 0.18
+  - 0.016
+  - 0.052
   - 0.0573
   rotation:
   - 0
   - 0
-  - 0
-- name: 2x2_brick_11
-  type: brick_2x2
-  color: green
+  - 90
+- name: 4x2_brick_11
+  type: brick_4x2
+  color: red
   pos:
-  - -0.016
-  - 0.18
+  - 0.032
+  - 0.068
   - 0.0764
   rotation:
   - 0
   - 0
-  - 90
+  - 0
 initial_blocks:
-- name: 2x2_brick_10
+- name: 2x2_brick_7
   type: brick_2x2
-  color: red
-  pos:
-  - 0.2549
-  - -0.1127
-  - 0.0495
-  rotation:
-  - 0
-  - 0
-  - 0
-- name: 2x2_brick_3
-  type: brick_2x2
-  color: blue
-  pos:
-  - 0.3819
-  - -0.1123
-  - 0.0495
-  rotation:
-  - 0
-  - 0
-  - 0
-- name: 2x2_brick_6
-  type: brick_2x2
-  color: yellow
-  pos:
-  - 0.5004
-  - -0.117
-  - 0.0495
-  rotation:
-  - 0
-  - 0
-  - 0
-- name: 2x2_brick_2
-  type: brick_2x2
-  color: yellow
-  pos:
-  - 0.6211
-  - -0.1212
-  - 0.0495
-  rotation:
-  - 0
-  - 0
-  - 0
-- name: 4x2_brick_5
-  type: brick_4x2
-  color: red
-  pos:
-  - 0.2712
-  - -0.2114
-  - 0.0495
-  rotation:
-  - 0
-  - 0
-  - 0
-- name: 4x2_brick_9
-  type: brick_4x2
-  color: yellow
-  pos:
-  - 0.3846
-  - -0.2169
-  - 0.0495
-  rotation:
-  - 0
-  - 0
-  - 0
-- name: 4x2_brick_4
-  type: brick_4x2
   color: green
   pos:
-  - 0.4995
-  - -0.2152
-  - 0.0495
-  rotation:
-  - 0
-  - 0
-  - 0
-- name: 4x2_brick_1
-  type: brick_4x2
-  color: blue
-  pos:
-  - 0.6196
-  - -0.2011
+  - 0.259
+  - -0.1269
   - 0.0495
   rotation:
   - 0
@@ -211,32 +134,109 @@ initial_blocks:
   - 0
 - name: 4x2_brick_8
   type: brick_4x2
+  color: blue
+  pos:
+  - 0.3909
+  - -0.1285
+  - 0.0495
+  rotation:
+  - 0
+  - 0
+  - 0
+- name: 4x2_brick_11
+  type: brick_4x2
   color: red
   pos:
-  - 0.2694
-  - -0.2969
+  - 0.5106
+  - -0.1183
   - 0.0495
   rotation:
   - 0
   - 0
   - 0
-- name: 2x2_brick_11
-  type: brick_2x2
-  color: green
+- name: 4x2_brick_9
+  type: brick_4x2
+  color: blue
   pos:
-  - 0.3901
-  - -0.2946
+  - 0.6198
+  - -0.1254
   - 0.0495
   rotation:
   - 0
   - 0
   - 0
-- name: 2x2_brick_7
+- name: 2x2_brick_3
   type: brick_2x2
-  color: green
+  color: red
   pos:
-  - 0.5066
-  - -0.3016
+  - 0.2536
+  - -0.2047
+  - 0.0495
+  rotation:
+  - 0
+  - 0
+  - 0
+- name: 2x2_brick_6
+  type: brick_2x2
+  color: red
+  pos:
+  - 0.3683
+  - -0.1974
+  - 0.0495
+  rotation:
+  - 0
+  - 0
+  - 0
+- name: 2x2_brick_1
+  type: brick_2x2
+  color: yellow
+  pos:
+  - 0.4995
+  - -0.2174
+  - 0.0495
+  rotation:
+  - 0
+  - 0
+  - 0
+- name: 2x2_brick_5
+  type: brick_2x2
+  color: red
+  pos:
+  - 0.6241
+  - -0.1992
+  - 0.0495
+  rotation:
+  - 0
+  - 0
+  - 0
+- name: 2x2_brick_2
+  type: brick_2x2
+  color: blue
+  pos:
+  - 0.2696
+  - -0.2847
+  - 0.0495
+  rotation:
+  - 0
+  - 0
+  - 0
+- name: 4x2_brick_10
+  type: brick_4x2
+  color: red
+  pos:
+  - 0.3846
+  - -0.2909
+  - 0.0495
+  rotation:
+  - 0
+  - 0
+  - 0
+- name: 2x2_brick_4
+  type: brick_2x2
+  color: red
+  pos:
+  - 0.4906
+  - -0.2955
   - 0.0495
   rotation:
   - 0

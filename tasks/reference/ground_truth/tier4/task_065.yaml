@@ -1,43 +1,43 @@
 blocks:
 - name: 2x2_brick_1
   type: brick_2x2
-  color: red
-  pos:
-  - -0.048
-  - 0.196
-  - 0.0
-  rotation:
-  - 0
-  - 0
-  - 90
-- name: 4x2_brick_2
-  type: brick_4x2
-  color: green
-  pos:
-  - 0.0
-  - 0.212
-  - 0.0
-  rotation:
-  - 0
-  - 0
-  - 0
-- name: 4x2_brick_3
-  type: brick_4x2
   color: blue
   pos:
-  - 0.016
+  - -0.032
+  - 0.18
+  - 0.0
+  rotation:
+  - 0
+  - 0
+  - 0
+- name: 2x2_brick_2
+  type: brick_2x2
+  color: blue
+  pos:
+  - -0.048
+  - 0.148
+  - 0.0
+  rotation:
+  - 0
+  - 0
+  - 0
+- name: 2x2_brick_3
+  type: brick_2x2
+  color: green
+  pos:
+  - -0.08
   - 0.164
   - 0.0
   rotation:
   - 0
   - 0
   - 90
-- name: 2x2_brick_4
-  type: brick_2x2
-  color: red
+- name: 4x2_brick_4
+  type: brick_4x2
+  color: yellow
   pos:
-  - 0.016
-  - 0.148
+  - -0.064
+  - 0.164
   - 0.0191
   rotation:
   - 0
@@ -45,21 +45,21 @@ blocks:
   - 0
 - name: 2x2_brick_5
   type: brick_2x2
-  color: green
+  color: blue
   pos:
-  - 0.032
-  - 0.196
+  - -0.016
+  - 0.18
   - 0.0191
   rotation:
   - 0
   - 0
-  - 90
-- name: 4x2_brick_6
-  type: brick_4x2
-  color: yellow
+  - 0
+- name: 2x2_brick_6
+  type: brick_2x2
+  color: red
   pos:
-  - -0.016
-  - 0.196
+  - -0.048
+  - 0.132
   - 0.0191
   rotation:
   - 0
@@ -67,32 +67,32 @@ blocks:
   - 0
 - name: 2x2_brick_7
   type: brick_2x2
-  color: green
+  color: yellow
   pos:
-  - 0.0
+  - -0.016
+  - 0.18
+  - 0.0382
+  rotation:
+  - 0
+  - 0
+  - 0
+- name: 2x2_brick_8
+  type: brick_2x2
+  color: blue
+  pos:
+  - -0.064
   - 0.148
   - 0.0382
   rotation:
   - 0
   - 0
-  - 0
-- name: 4x2_brick_8
-  type: brick_4x2
-  color: yellow
-  pos:
-  - 0.016
-  - 0.196
-  - 0.0382
-  rotation:
-  - 0
-  - 0
-  - 0
+  - 90
 - name: 2x2_brick_9
   type: brick_2x2
   color: green
   pos:
   - -0.032
-  - 0.18
+  - 0.132
   - 0.0382
   rotation:
   - 0
@@ -102,8 +102,8 @@ blocks:
   type: brick_2x2
   color: green
   pos:
-  - -0.032
-  - 0.212
+  - -0.048
+  - 0.18
   - 0.0382
   rotation:
   - 0
@@ -111,44 +111,33 @@ blocks:
   - 90
 - name: 2x2_brick_11
   type: brick_2x2
-  color: blue
+  color: yellow
   pos:
-  - 0.032
-  - 0.148
+  - -0.096
+  - 0.164
   - 0.0382
   rotation:
   - 0
   - 0
-  - 0
-- name: 4x2_brick_12
-  type: brick_4x2
-  color: yellow
+  - 90
+- name: 2x2_brick_12
+  type: brick_2x2
+  color: blue
   pos:
-  - 0.0
-  - 0.196
+  - -0.048
+  - 0.18
   - 0.0573
   rotation:
   - 0
   - 0
-  - 90
+  - 0
 initial_blocks:
-- name: 2x2_brick_4
-  type: brick_2x2
-  color: red
-  pos:
-  - 0.2497
-  - -0.1149
-  - 0.0495
-  rotation:
-  - 0
-  - 0
-  - 0
-- name: 2x2_brick_11
+- name: 2x2_brick_8
   type: brick_2x2
   color: blue
   pos:
-  - 0.3785
-  - -0.1182
+  - 0.2537
+  - -0.1151
   - 0.0495
   rotation:
   - 0
@@ -158,41 +147,19 @@ initial_blocks:
   type: brick_2x2
   color: green
   pos:
-  - 0.4887
-  - -0.1153
+  - 0.3762
+  - -0.1298
   - 0.0495
   rotation:
   - 0
   - 0
   - 0
-- name: 2x2_brick_7
-  type: brick_2x2
-  color: green
-  pos:
-  - 0.6218
-  - -0.1313
-  - 0.0495
-  rotation:
-  - 0
-  - 0
-  - 0
-- name: 4x2_brick_2
-  type: brick_4x2
-  color: green
-  pos:
-  - 0.2495
-  - -0.199
-  - 0.0495
-  rotation:
-  - 0
-  - 0
-  - 0
-- name: 4x2_brick_6
+- name: 4x2_brick_4
   type: brick_4x2
   color: yellow
   pos:
-  - 0.3727
-  - -0.2115
+  - 0.5077
+  - -0.1277
   - 0.0495
   rotation:
   - 0
@@ -200,31 +167,75 @@ initial_blocks:
   - 0
 - name: 2x2_brick_1
   type: brick_2x2
-  color: red
-  pos:
-  - 0.5012
-  - -0.2158
-  - 0.0495
-  rotation:
-  - 0
-  - 0
-  - 0
-- name: 4x2_brick_8
-  type: brick_4x2
-  color: yellow
-  pos:
-  - 0.6146
-  - -0.2107
-  - 0.0495
-  rotation:
-  - 0
-  - 0
-  - 0
-- name: 4x2_brick_3
-  type: brick_4x2
   color: blue
   pos:
-  - 0.2582
+  - 0.6247
+  - -0.1253
+  - 0.0495
+  rotation:
+  - 0
+  - 0
+  - 0
+- name: 2x2_brick_3
+  type: brick_2x2
+  color: green
+  pos:
+  - 0.2619
+  - -0.2015
+  - 0.0495
+  rotation:
+  - 0
+  - 0
+  - 0
+- name: 2x2_brick_5
+  type: brick_2x2
+  color: blue
+  pos:
+  - 0.3807
+  - -0.2083
+  - 0.0495
+  rotation:
+  - 0
+  - 0
+  - 0
+- name: 2x2_brick_12
+  type: brick_2x2
+  color: blue
+  pos:
+  - 0.5081
+  - -0.2145
+  - 0.0495
+  rotation:
+  - 0
+  - 0
+  - 0
+- name: 2x2_brick_2
+  type: brick_2x2
+  color: blue
+  pos:
+  - 0.6088
+  - -0.2184
+  - 0.0495
+  rotation:
+  - 0
+  - 0
+  - 0
+- name: 2x2_brick_6
+  type: brick_2x2
+  color: red
+  pos:
+  - 0.2614
+  - -0.2906
+  - 0.0495
+  rotation:
+  - 0
+  - 0
+  - 0
+- name: 2x2_brick_11
+  type: brick_2x2
+  color: yellow
+  pos:
+  - 0.3701
   - -0.3005
   - 0.0495
   rotation:
@@ -235,30 +246,19 @@ initial_blocks:
   type: brick_2x2
   color: green
   pos:
-  - 0.3787
-  - -0.2948
+  - 0.5049
+  - -0.2932
   - 0.0495
   rotation:
   - 0
   - 0
   - 0
-- name: 2x2_brick_5
+- name: 2x2_brick_7
   type: brick_2x2
-  color: green
-  pos:
-  - 0.5085
-  - -0.2986
-  - 0.0495
-  rotation:
-  - 0
-  - 0
-  - 0
-- name: 4x2_brick_12
-  type: brick_4x2
   color: yellow
   pos:
-  - 0.6094
-  - -0.304
+  - 0.6106
+  - -0.2894
   - 0.0495
   rotation:
   - 0

@@ -1,9 +1,9 @@
 blocks:
 - name: 2x2_brick_1
   type: brick_2x2
-  color: yellow
+  color: blue
   pos:
-  - 0.016
+  - 0.048
   - 0.148
   - 0.0
   rotation:
@@ -14,7 +14,7 @@ blocks:
   type: brick_4x2
   color: yellow
   pos:
-  - 0.032
+  - 0.064
   - 0.196
   - 0.0
   rotation:
@@ -23,10 +23,10 @@ blocks:
   - 90
 - name: 4x2_brick_3
   type: brick_4x2
-  color: yellow
+  color: blue
   pos:
-  - 0.064
-  - 0.148
+  - 0.032
+  - 0.228
   - 0.0
   rotation:
   - 0
@@ -34,21 +34,21 @@ blocks:
   - 90
 - name: 4x2_brick_4
   type: brick_4x2
-  color: blue
+  color: green
   pos:
-  - 0.032
-  - 0.164
+  - 0.048
+  - 0.18
   - 0.0191
   rotation:
   - 0
   - 0
-  - 0
+  - 90
 - name: 4x2_brick_5
   type: brick_4x2
-  color: yellow
+  color: blue
   pos:
-  - 0.032
-  - 0.132
+  - 0.064
+  - 0.228
   - 0.0191
   rotation:
   - 0
@@ -56,21 +56,21 @@ blocks:
   - 0
 - name: 4x2_brick_6
   type: brick_4x2
-  color: green
+  color: red
   pos:
-  - 0.032
-  - 0.132
+  - 0.048
+  - 0.196
   - 0.0382
   rotation:
   - 0
   - 0
   - 0
-- name: 4x2_brick_7
-  type: brick_4x2
+- name: 2x2_brick_7
+  type: brick_2x2
   color: blue
   pos:
-  - 0.016
-  - 0.18
+  - 0.048
+  - 0.228
   - 0.0382
   rotation:
   - 0
@@ -78,28 +78,28 @@ blocks:
   - 90
 - name: 4x2_brick_8
   type: brick_4x2
-  color: blue
-  pos:
-  - 0.016
-  - 0.196
-  - 0.0573
-  rotation:
-  - 0
-  - 0
-  - 0
-- name: 4x2_brick_9
-  type: brick_4x2
   color: red
   pos:
-  - 0.048
-  - 0.148
+  - 0.064
+  - 0.228
   - 0.0573
   rotation:
   - 0
   - 0
   - 90
-- name: 4x2_brick_10
+- name: 4x2_brick_9
   type: brick_4x2
+  color: blue
+  pos:
+  - 0.032
+  - 0.212
+  - 0.0573
+  rotation:
+  - 0
+  - 0
+  - 90
+- name: 2x2_brick_10
+  type: brick_2x2
   color: red
   pos:
   - 0.032
@@ -108,58 +108,14 @@ blocks:
   rotation:
   - 0
   - 0
-  - 90
+  - 0
 initial_blocks:
-- name: 4x2_brick_9
-  type: brick_4x2
-  color: red
-  pos:
-  - 0.2608
-  - -0.1222
-  - 0.0495
-  rotation:
-  - 0
-  - 0
-  - 0
 - name: 4x2_brick_5
   type: brick_4x2
-  color: yellow
-  pos:
-  - 0.3752
-  - -0.1308
-  - 0.0495
-  rotation:
-  - 0
-  - 0
-  - 0
-- name: 4x2_brick_8
-  type: brick_4x2
   color: blue
   pos:
-  - 0.5016
-  - -0.1251
-  - 0.0495
-  rotation:
-  - 0
-  - 0
-  - 0
-- name: 2x2_brick_1
-  type: brick_2x2
-  color: yellow
-  pos:
-  - 0.6309
-  - -0.1307
-  - 0.0495
-  rotation:
-  - 0
-  - 0
-  - 0
-- name: 4x2_brick_4
-  type: brick_4x2
-  color: blue
-  pos:
-  - 0.2609
-  - -0.2036
+  - 0.2553
+  - -0.1223
   - 0.0495
   rotation:
   - 0
@@ -169,19 +125,52 @@ initial_blocks:
   type: brick_4x2
   color: yellow
   pos:
-  - 0.3735
-  - -0.2183
+  - 0.3856
+  - -0.112
   - 0.0495
   rotation:
   - 0
   - 0
   - 0
-- name: 4x2_brick_10
+- name: 2x2_brick_7
+  type: brick_2x2
+  color: blue
+  pos:
+  - 0.4994
+  - -0.1253
+  - 0.0495
+  rotation:
+  - 0
+  - 0
+  - 0
+- name: 4x2_brick_9
+  type: brick_4x2
+  color: blue
+  pos:
+  - 0.6171
+  - -0.1269
+  - 0.0495
+  rotation:
+  - 0
+  - 0
+  - 0
+- name: 4x2_brick_8
   type: brick_4x2
   color: red
   pos:
-  - 0.4949
-  - -0.2155
+  - 0.2558
+  - -0.1981
+  - 0.0495
+  rotation:
+  - 0
+  - 0
+  - 0
+- name: 4x2_brick_4
+  type: brick_4x2
+  color: green
+  pos:
+  - 0.3787
+  - -0.21
   - 0.0495
   rotation:
   - 0
@@ -189,21 +178,32 @@ initial_blocks:
   - 0
 - name: 4x2_brick_6
   type: brick_4x2
-  color: green
+  color: red
   pos:
-  - 0.6222
-  - -0.2133
+  - 0.488
+  - -0.1964
   - 0.0495
   rotation:
   - 0
   - 0
   - 0
-- name: 4x2_brick_7
-  type: brick_4x2
+- name: 2x2_brick_1
+  type: brick_2x2
   color: blue
   pos:
-  - 0.2683
-  - -0.3046
+  - 0.6164
+  - -0.1995
+  - 0.0495
+  rotation:
+  - 0
+  - 0
+  - 0
+- name: 2x2_brick_10
+  type: brick_2x2
+  color: red
+  pos:
+  - 0.2556
+  - -0.2923
   - 0.0495
   rotation:
   - 0
@@ -211,10 +211,10 @@ initial_blocks:
   - 0
 - name: 4x2_brick_3
   type: brick_4x2
-  color: yellow
+  color: blue
   pos:
-  - 0.392
-  - -0.2979
+  - 0.3844
+  - -0.2841
   - 0.0495
   rotation:
   - 0

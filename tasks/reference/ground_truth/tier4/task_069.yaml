@@ -1,7 +1,7 @@
 blocks:
 - name: 4x2_brick_1
   type: brick_4x2
-  color: yellow
+  color: blue
   pos:
   - 0.048
   - 0.18
@@ -34,7 +34,7 @@ blocks:
   - 0
 - name: 4x2_brick_4
   type: brick_4x2
-  color: red
+  color: blue
   pos:
   - 0.032
   - 0.18
@@ -59,7 +59,7 @@ blocks:
   color: blue
   pos:
   - 0.032
-  - 0.164
+  - 0.18
   - 0.0382
   rotation:
   - 0
@@ -88,9 +88,9 @@ initial_blocks:
   - 0
   - 0
   - 0
-- name: 2x2_brick_5
-  type: brick_2x2
-  color: yellow
+- name: 4x2_brick_4
+  type: brick_4x2
+  color: blue
   pos:
   - 0.4948
   - -0.1206
@@ -99,9 +99,9 @@ initial_blocks:
   - 0
   - 0
   - 0
-- name: 4x2_brick_4
+- name: 4x2_brick_1
   type: brick_4x2
-  color: red
+  color: blue
   pos:
   - 0.6123
   - -0.1214
@@ -110,7 +110,7 @@ initial_blocks:
   - 0
   - 0
   - 0
-- name: 4x2_brick_1
+- name: 4x2_brick_2
   type: brick_4x2
   color: yellow
   pos:
@@ -121,8 +121,8 @@ initial_blocks:
   - 0
   - 0
   - 0
-- name: 4x2_brick_2
-  type: brick_4x2
+- name: 2x2_brick_5
+  type: brick_2x2
   color: yellow
   pos:
   - 0.3708

@@ -1,7 +1,7 @@
 blocks:
 - name: 2x2_brick_1
   type: brick_2x2
-  color: red
+  color: green
   pos:
   - 0.016
   - 0.148
@@ -12,7 +12,7 @@ blocks:
   - 0
 - name: 2x2_brick_2
   type: brick_2x2
-  color: blue
+  color: red
   pos:
   - 0.032
   - 0.116
@@ -23,7 +23,7 @@ blocks:
   - 0
 - name: 2x2_brick_3
   type: brick_2x2
-  color: green
+  color: red
   pos:
   - 0.0
   - 0.148
@@ -34,7 +34,7 @@ blocks:
   - 90
 - name: 4x2_brick_4
   type: brick_4x2
-  color: yellow
+  color: blue
   pos:
   - 0.032
   - 0.148
@@ -56,7 +56,7 @@ blocks:
   - 90
 - name: 2x2_brick_6
   type: brick_2x2
-  color: green
+  color: yellow
   pos:
   - 0.032
   - 0.116
@@ -66,34 +66,12 @@ blocks:
   - 0
   - 0
 initial_blocks:
-- name: 2x2_brick_2
-  type: brick_2x2
-  color: blue
-  pos:
-  - 0.2562
-  - -0.124
-  - 0.0495
-  rotation:
-  - 0
-  - 0
-  - 0
-- name: 2x2_brick_6
-  type: brick_2x2
+- name: 4x2_brick_5
+  type: brick_4x2
   color: green
   pos:
-  - 0.3822
-  - -0.1304
-  - 0.0495
-  rotation:
-  - 0
-  - 0
-  - 0
-- name: 2x2_brick_1
-  type: brick_2x2
-  color: red
-  pos:
-  - 0.506
-  - -0.1309
+  - 0.266
+  - -0.1093
   - 0.0495
   rotation:
   - 0
@@ -101,10 +79,43 @@ initial_blocks:
   - 0
 - name: 2x2_brick_3
   type: brick_2x2
+  color: red
+  pos:
+  - 0.3856
+  - -0.1238
+  - 0.0495
+  rotation:
+  - 0
+  - 0
+  - 0
+- name: 2x2_brick_1
+  type: brick_2x2
   color: green
   pos:
-  - 0.6301
-  - -0.11
+  - 0.496
+  - -0.1178
+  - 0.0495
+  rotation:
+  - 0
+  - 0
+  - 0
+- name: 2x2_brick_6
+  type: brick_2x2
+  color: yellow
+  pos:
+  - 0.6096
+  - -0.114
+  - 0.0495
+  rotation:
+  - 0
+  - 0
+  - 0
+- name: 2x2_brick_2
+  type: brick_2x2
+  color: red
+  pos:
+  - 0.2491
+  - -0.1979
   - 0.0495
   rotation:
   - 0
@@ -112,21 +123,10 @@ initial_blocks:
   - 0
 - name: 4x2_brick_4
   type: brick_4x2
-  color: yellow
+  color: blue
   pos:
-  - 0.2687
-  - -0.2024
-  - 0.0495
-  rotation:
-  - 0
-  - 0
-  - 0
-- name: 4x2_brick_5
-  type: brick_4x2
-  color: green
-  pos:
-  - 0.3841
-  - -0.2062
+  - 0.39
+  - -0.1993
   - 0.0495
   rotation:
   - 0

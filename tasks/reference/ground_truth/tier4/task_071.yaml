@@ -1,7 +1,7 @@
 blocks:
 - name: 4x2_brick_1
   type: brick_4x2
-  color: yellow
+  color: blue
   pos:
   - 0.048
   - 0.164
@@ -12,7 +12,7 @@ blocks:
   - 90
 - name: 2x2_brick_2
   type: brick_2x2
-  color: yellow
+  color: blue
   pos:
   - 0.016
   - 0.164
@@ -21,12 +21,12 @@ blocks:
   - 0
   - 0
   - 90
-- name: 2x2_brick_3
-  type: brick_2x2
+- name: 4x2_brick_3
+  type: brick_4x2
   color: red
   pos:
-  - 0.032
-  - 0.164
+  - 0.048
+  - 0.132
   - 0.0191
   rotation:
   - 0
@@ -34,10 +34,10 @@ blocks:
   - 90
 - name: 4x2_brick_4
   type: brick_4x2
-  color: yellow
+  color: red
   pos:
-  - 0.064
-  - 0.164
+  - 0.016
+  - 0.148
   - 0.0191
   rotation:
   - 0
@@ -45,7 +45,18 @@ blocks:
   - 90
 - name: 4x2_brick_5
   type: brick_4x2
-  color: blue
+  color: yellow
+  pos:
+  - 0.032
+  - 0.148
+  - 0.0382
+  rotation:
+  - 0
+  - 0
+  - 90
+- name: 2x2_brick_6
+  type: brick_2x2
+  color: red
   pos:
   - 0.064
   - 0.132
@@ -53,25 +64,14 @@ blocks:
   rotation:
   - 0
   - 0
-  - 90
-- name: 2x2_brick_6
-  type: brick_2x2
+  - 0
+initial_blocks:
+- name: 4x2_brick_1
+  type: brick_4x2
   color: blue
   pos:
-  - 0.064
-  - 0.196
-  - 0.0382
-  rotation:
-  - 0
-  - 0
-  - 90
-initial_blocks:
-- name: 2x2_brick_3
-  type: brick_2x2
-  color: red
-  pos:
-  - 0.2655
-  - -0.1127
+  - 0.2673
+  - -0.1206
   - 0.0495
   rotation:
   - 0
@@ -79,10 +79,10 @@ initial_blocks:
   - 0
 - name: 2x2_brick_6
   type: brick_2x2
-  color: blue
+  color: red
   pos:
-  - 0.3794
-  - -0.1306
+  - 0.3694
+  - -0.111
   - 0.0495
   rotation:
   - 0
@@ -90,21 +90,21 @@ initial_blocks:
   - 0
 - name: 4x2_brick_5
   type: brick_4x2
-  color: blue
+  color: yellow
   pos:
-  - 0.509
-  - -0.1161
+  - 0.5039
+  - -0.1192
   - 0.0495
   rotation:
   - 0
   - 0
   - 0
-- name: 4x2_brick_4
+- name: 4x2_brick_3
   type: brick_4x2
-  color: yellow
+  color: red
   pos:
-  - 0.6208
-  - -0.1214
+  - 0.6186
+  - -0.1111
   - 0.0495
   rotation:
   - 0
@@ -112,21 +112,21 @@ initial_blocks:
   - 0
 - name: 2x2_brick_2
   type: brick_2x2
-  color: yellow
+  color: blue
   pos:
-  - 0.2689
-  - -0.22
+  - 0.248
+  - -0.2127
   - 0.0495
   rotation:
   - 0
   - 0
   - 0
-- name: 4x2_brick_1
+- name: 4x2_brick_4
   type: brick_4x2
-  color: yellow
+  color: red
   pos:
-  - 0.3753
-  - -0.2122
+  - 0.3758
+  - -0.2076
   - 0.0495
   rotation:
   - 0

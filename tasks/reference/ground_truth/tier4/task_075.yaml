@@ -1,10 +1,10 @@
 blocks:
-- name: 2x2_brick_1
-  type: brick_2x2
-  color: green
+- name: 4x2_brick_1
+  type: brick_4x2
+  color: yellow
   pos:
-  - -0.016
-  - 0.164
+  - 0.048
+  - 0.1
   - 0.0
   rotation:
   - 0
@@ -12,43 +12,43 @@ blocks:
   - 90
 - name: 2x2_brick_2
   type: brick_2x2
-  color: blue
+  color: yellow
   pos:
-  - -0.048
-  - 0.148
+  - 0.016
+  - 0.084
+  - 0.0
+  rotation:
+  - 0
+  - 0
+  - 0
+- name: 2x2_brick_3
+  type: brick_2x2
+  color: green
+  pos:
+  - 0.016
+  - 0.132
   - 0.0
   rotation:
   - 0
   - 0
   - 90
-- name: 4x2_brick_3
+- name: 4x2_brick_4
   type: brick_4x2
   color: blue
   pos:
-  - -0.016
-  - 0.196
-  - 0.0
-  rotation:
-  - 0
-  - 0
-  - 0
-- name: 4x2_brick_4
-  type: brick_4x2
-  color: red
-  pos:
-  - -0.032
-  - 0.18
+  - 0.016
+  - 0.116
   - 0.0191
   rotation:
   - 0
   - 0
-  - 90
+  - 0
 - name: 2x2_brick_5
   type: brick_2x2
-  color: yellow
+  color: blue
   pos:
-  - 0.0
-  - 0.164
+  - 0.032
+  - 0.084
   - 0.0191
   rotation:
   - 0
@@ -58,19 +58,19 @@ blocks:
   type: brick_2x2
   color: blue
   pos:
-  - -0.016
-  - 0.164
+  - 0.0
+  - 0.116
   - 0.0382
   rotation:
   - 0
   - 0
   - 90
-- name: 4x2_brick_7
-  type: brick_4x2
+- name: 2x2_brick_7
+  type: brick_2x2
   color: yellow
   pos:
-  - -0.016
-  - 0.196
+  - 0.032
+  - 0.1
   - 0.0382
   rotation:
   - 0
@@ -78,33 +78,22 @@ blocks:
   - 0
 - name: 2x2_brick_8
   type: brick_2x2
-  color: yellow
+  color: blue
   pos:
-  - -0.048
-  - 0.164
+  - 0.032
+  - 0.132
   - 0.0382
   rotation:
   - 0
   - 0
-  - 90
+  - 0
 initial_blocks:
-- name: 4x2_brick_3
-  type: brick_4x2
-  color: blue
-  pos:
-  - 0.2704
-  - -0.1315
-  - 0.0495
-  rotation:
-  - 0
-  - 0
-  - 0
 - name: 2x2_brick_6
   type: brick_2x2
   color: blue
   pos:
-  - 0.3688
-  - -0.1114
+  - 0.2679
+  - -0.1132
   - 0.0495
   rotation:
   - 0
@@ -112,10 +101,10 @@ initial_blocks:
   - 0
 - name: 2x2_brick_5
   type: brick_2x2
-  color: yellow
+  color: blue
   pos:
-  - 0.5113
-  - -0.1196
+  - 0.3856
+  - -0.1283
   - 0.0495
   rotation:
   - 0
@@ -123,21 +112,32 @@ initial_blocks:
   - 0
 - name: 4x2_brick_4
   type: brick_4x2
-  color: red
+  color: blue
   pos:
-  - 0.6204
-  - -0.1164
+  - 0.5006
+  - -0.1194
   - 0.0495
   rotation:
   - 0
   - 0
   - 0
-- name: 4x2_brick_7
+- name: 2x2_brick_7
+  type: brick_2x2
+  color: yellow
+  pos:
+  - 0.6206
+  - -0.119
+  - 0.0495
+  rotation:
+  - 0
+  - 0
+  - 0
+- name: 4x2_brick_1
   type: brick_4x2
   color: yellow
   pos:
-  - 0.2511
-  - -0.2005
+  - 0.2516
+  - -0.2153
   - 0.0495
   rotation:
   - 0
@@ -145,10 +145,10 @@ initial_blocks:
   - 0
 - name: 2x2_brick_8
   type: brick_2x2
-  color: yellow
+  color: blue
   pos:
-  - 0.388
-  - -0.2177
+  - 0.3716
+  - -0.2129
   - 0.0495
   rotation:
   - 0
@@ -156,21 +156,21 @@ initial_blocks:
   - 0
 - name: 2x2_brick_2
   type: brick_2x2
-  color: blue
+  color: yellow
   pos:
-  - 0.502
-  - -0.2089
+  - 0.5056
+  - -0.2143
   - 0.0495
   rotation:
   - 0
   - 0
   - 0
-- name: 2x2_brick_1
+- name: 2x2_brick_3
   type: brick_2x2
   color: green
   pos:
-  - 0.6237
-  - -0.216
+  - 0.6085
+  - -0.2085
   - 0.0495
   rotation:
   - 0

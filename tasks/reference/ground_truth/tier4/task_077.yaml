@@ -1,7 +1,7 @@
 blocks:
 - name: 4x2_brick_1
   type: brick_4x2
-  color: green
+  color: blue
   pos:
   - -0.016
   - 0.148
@@ -12,7 +12,7 @@ blocks:
   - 0
 - name: 2x2_brick_2
   type: brick_2x2
-  color: blue
+  color: yellow
   pos:
   - 0.032
   - 0.148
@@ -23,7 +23,7 @@ blocks:
   - 90
 - name: 4x2_brick_3
   type: brick_4x2
-  color: blue
+  color: green
   pos:
   - 0.0
   - 0.1
@@ -34,7 +34,7 @@ blocks:
   - 90
 - name: 2x2_brick_4
   type: brick_2x2
-  color: green
+  color: blue
   pos:
   - 0.016
   - 0.116
@@ -45,7 +45,7 @@ blocks:
   - 90
 - name: 4x2_brick_5
   type: brick_4x2
-  color: yellow
+  color: blue
   pos:
   - 0.0
   - 0.084
@@ -56,7 +56,7 @@ blocks:
   - 0
 - name: 2x2_brick_6
   type: brick_2x2
-  color: red
+  color: green
   pos:
   - 0.016
   - 0.148
@@ -78,10 +78,10 @@ blocks:
   - 0
 - name: 4x2_brick_8
   type: brick_4x2
-  color: green
+  color: red
   pos:
   - 0.016
-  - 0.132
+  - 0.116
   - 0.0382
   rotation:
   - 0
@@ -89,10 +89,10 @@ blocks:
   - 90
 - name: 4x2_brick_9
   type: brick_4x2
-  color: blue
+  color: yellow
   pos:
   - -0.016
-  - 0.132
+  - 0.116
   - 0.0382
   rotation:
   - 0
@@ -100,22 +100,22 @@ blocks:
   - 90
 - name: 2x2_brick_10
   type: brick_2x2
-  color: red
+  color: green
   pos:
-  - 0.016
-  - 0.148
+  - 0.0
+  - 0.132
   - 0.0573
   rotation:
   - 0
   - 0
   - 0
 initial_blocks:
-- name: 2x2_brick_6
-  type: brick_2x2
+- name: 4x2_brick_8
+  type: brick_4x2
   color: red
   pos:
-  - 0.2529
-  - -0.1123
+  - 0.2615
+  - -0.1132
   - 0.0495
   rotation:
   - 0
@@ -123,9 +123,20 @@ initial_blocks:
   - 0
 - name: 2x2_brick_2
   type: brick_2x2
+  color: yellow
+  pos:
+  - 0.3729
+  - -0.1123
+  - 0.0495
+  rotation:
+  - 0
+  - 0
+  - 0
+- name: 4x2_brick_1
+  type: brick_4x2
   color: blue
   pos:
-  - 0.3848
+  - 0.5048
   - -0.129
   - 0.0495
   rotation:
@@ -134,43 +145,10 @@ initial_blocks:
   - 0
 - name: 4x2_brick_3
   type: brick_4x2
-  color: blue
+  color: green
   pos:
-  - 0.4949
+  - 0.6149
   - -0.1263
-  - 0.0495
-  rotation:
-  - 0
-  - 0
-  - 0
-- name: 4x2_brick_8
-  type: brick_4x2
-  color: green
-  pos:
-  - 0.6097
-  - -0.1174
-  - 0.0495
-  rotation:
-  - 0
-  - 0
-  - 0
-- name: 4x2_brick_9
-  type: brick_4x2
-  color: blue
-  pos:
-  - 0.2501
-  - -0.2007
-  - 0.0495
-  rotation:
-  - 0
-  - 0
-  - 0
-- name: 4x2_brick_1
-  type: brick_4x2
-  color: green
-  pos:
-  - 0.378
-  - -0.2116
   - 0.0495
   rotation:
   - 0
@@ -178,10 +156,10 @@ initial_blocks:
   - 0
 - name: 2x2_brick_4
   type: brick_2x2
-  color: green
+  color: blue
   pos:
-  - 0.4928
-  - -0.2195
+  - 0.2497
+  - -0.2054
   - 0.0495
   rotation:
   - 0
@@ -189,10 +167,32 @@ initial_blocks:
   - 0
 - name: 4x2_brick_5
   type: brick_4x2
+  color: blue
+  pos:
+  - 0.3701
+  - -0.2007
+  - 0.0495
+  rotation:
+  - 0
+  - 0
+  - 0
+- name: 4x2_brick_9
+  type: brick_4x2
   color: yellow
   pos:
-  - 0.6131
-  - -0.208
+  - 0.498
+  - -0.2116
+  - 0.0495
+  rotation:
+  - 0
+  - 0
+  - 0
+- name: 2x2_brick_6
+  type: brick_2x2
+  color: green
+  pos:
+  - 0.6128
+  - -0.2195
   - 0.0495
   rotation:
   - 0
@@ -200,10 +200,10 @@ initial_blocks:
   - 0
 - name: 2x2_brick_10
   type: brick_2x2
-  color: red
+  color: green
   pos:
-  - 0.2512
-  - -0.2898
+  - 0.2531
+  - -0.296
   - 0.0495
   rotation:
   - 0
@@ -213,8 +213,8 @@ initial_blocks:
   type: brick_2x2
   color: yellow
   pos:
-  - 0.3739
-  - -0.295
+  - 0.3712
+  - -0.2898
   - 0.0495
   rotation:
   - 0

@@ -1,21 +1,21 @@
 blocks:
-- name: 2x2_brick_1
-  type: brick_2x2
-  color: green
+- name: 4x2_brick_1
+  type: brick_4x2
+  color: yellow
   pos:
-  - 0.032
-  - 0.196
+  - -0.032
+  - 0.132
   - 0.0
   rotation:
   - 0
   - 0
   - 90
-- name: 4x2_brick_2
-  type: brick_4x2
-  color: blue
+- name: 2x2_brick_2
+  type: brick_2x2
+  color: green
   pos:
   - -0.016
-  - 0.18
+  - 0.084
   - 0.0
   rotation:
   - 0
@@ -23,32 +23,32 @@ blocks:
   - 0
 - name: 2x2_brick_3
   type: brick_2x2
-  color: red
+  color: green
   pos:
-  - 0.016
-  - 0.18
+  - -0.016
+  - 0.1
   - 0.0191
   rotation:
   - 0
   - 0
-  - 0
+  - 90
 - name: 2x2_brick_4
   type: brick_2x2
-  color: red
+  color: blue
   pos:
   - -0.032
-  - 0.196
+  - 0.148
   - 0.0191
   rotation:
   - 0
   - 0
-  - 0
+  - 90
 - name: 2x2_brick_5
   type: brick_2x2
   color: yellow
   pos:
-  - 0.048
-  - 0.196
+  - -0.048
+  - 0.116
   - 0.0191
   rotation:
   - 0
@@ -56,33 +56,44 @@ blocks:
   - 0
 - name: 2x2_brick_6
   type: brick_2x2
-  color: red
+  color: yellow
   pos:
   - -0.016
-  - 0.164
+  - 0.068
   - 0.0191
   rotation:
   - 0
   - 0
   - 0
 initial_blocks:
-- name: 2x2_brick_1
+- name: 2x2_brick_5
   type: brick_2x2
-  color: green
+  color: yellow
   pos:
-  - 0.255
-  - -0.1213
+  - 0.2547
+  - -0.121
   - 0.0495
   rotation:
   - 0
   - 0
   - 0
-- name: 2x2_brick_4
-  type: brick_2x2
-  color: red
+- name: 4x2_brick_1
+  type: brick_4x2
+  color: yellow
   pos:
-  - 0.3885
-  - -0.1104
+  - 0.3835
+  - -0.1319
+  - 0.0495
+  rotation:
+  - 0
+  - 0
+  - 0
+- name: 2x2_brick_2
+  type: brick_2x2
+  color: green
+  pos:
+  - 0.4932
+  - -0.1256
   - 0.0495
   rotation:
   - 0
@@ -90,21 +101,21 @@ initial_blocks:
   - 0
 - name: 2x2_brick_3
   type: brick_2x2
-  color: red
+  color: green
   pos:
-  - 0.5084
-  - -0.1166
+  - 0.6143
+  - -0.1094
   - 0.0495
   rotation:
   - 0
   - 0
   - 0
-- name: 2x2_brick_5
+- name: 2x2_brick_4
   type: brick_2x2
-  color: yellow
+  color: blue
   pos:
-  - 0.6223
-  - -0.1158
+  - 0.2539
+  - -0.2152
   - 0.0495
   rotation:
   - 0
@@ -112,21 +123,10 @@ initial_blocks:
   - 0
 - name: 2x2_brick_6
   type: brick_2x2
-  color: red
+  color: yellow
   pos:
-  - 0.2648
-  - -0.2011
-  - 0.0495
-  rotation:
-  - 0
-  - 0
-  - 0
-- name: 4x2_brick_2
-  type: brick_4x2
-  color: blue
-  pos:
-  - 0.3828
-  - -0.2021
+  - 0.386
+  - -0.1989
   - 0.0495
   rotation:
   - 0

@@ -1,21 +1,21 @@
 blocks:
-- name: 2x2_brick_1
-  type: brick_2x2
-  color: blue
+- name: 4x2_brick_1
+  type: brick_4x2
+  color: red
   pos:
-  - 0.016
-  - 0.116
+  - 0.048
+  - 0.196
   - 0.0
   rotation:
   - 0
   - 0
   - 0
-- name: 4x2_brick_2
-  type: brick_4x2
+- name: 2x2_brick_2
+  type: brick_2x2
   color: yellow
   pos:
-  - -0.032
-  - 0.1
+  - 0.096
+  - 0.212
   - 0.0
   rotation:
   - 0
@@ -23,10 +23,10 @@ blocks:
   - 0
 - name: 2x2_brick_3
   type: brick_2x2
-  color: red
+  color: blue
   pos:
   - 0.016
-  - 0.148
+  - 0.228
   - 0.0
   rotation:
   - 0
@@ -34,10 +34,10 @@ blocks:
   - 0
 - name: 4x2_brick_4
   type: brick_4x2
-  color: red
+  color: yellow
   pos:
-  - 0.016
-  - 0.1
+  - 0.096
+  - 0.196
   - 0.0191
   rotation:
   - 0
@@ -45,21 +45,21 @@ blocks:
   - 0
 - name: 2x2_brick_5
   type: brick_2x2
-  color: red
+  color: blue
   pos:
-  - 0.016
-  - 0.132
+  - 0.032
+  - 0.212
   - 0.0191
   rotation:
   - 0
   - 0
-  - 90
+  - 0
 - name: 2x2_brick_6
   type: brick_2x2
-  color: blue
+  color: yellow
   pos:
-  - -0.032
-  - 0.1
+  - 0.0
+  - 0.228
   - 0.0191
   rotation:
   - 0
@@ -67,21 +67,21 @@ blocks:
   - 0
 - name: 2x2_brick_7
   type: brick_2x2
-  color: red
+  color: yellow
   pos:
-  - -0.064
-  - 0.1
+  - 0.032
+  - 0.18
   - 0.0191
   rotation:
   - 0
   - 0
-  - 0
+  - 90
 - name: 4x2_brick_8
   type: brick_4x2
   color: blue
   pos:
-  - 0.016
-  - 0.116
+  - 0.048
+  - 0.196
   - 0.0382
   rotation:
   - 0
@@ -89,55 +89,66 @@ blocks:
   - 90
 - name: 4x2_brick_9
   type: brick_4x2
-  color: green
+  color: red
   pos:
-  - -0.064
-  - 0.1
+  - 0.096
+  - 0.18
   - 0.0382
   rotation:
   - 0
   - 0
   - 0
-- name: 4x2_brick_10
-  type: brick_4x2
+- name: 2x2_brick_10
+  type: brick_2x2
   color: red
   pos:
-  - 0.0
-  - 0.1
+  - 0.064
+  - 0.18
   - 0.0573
   rotation:
   - 0
   - 0
-  - 0
-- name: 4x2_brick_11
-  type: brick_4x2
-  color: blue
-  pos:
-  - -0.064
-  - 0.1
-  - 0.0573
-  rotation:
-  - 0
-  - 0
-  - 0
-- name: 4x2_brick_12
-  type: brick_4x2
+  - 90
+- name: 2x2_brick_11
+  type: brick_2x2
   color: yellow
   pos:
-  - 0.016
-  - 0.148
+  - 0.064
+  - 0.212
+  - 0.0573
+  rotation:
+  - 0
+  - 0
+  - 90
+- name: 2x2_brick_12
+  type: brick_2x2
+  color: yellow
+  pos:
+  - 0.032
+  - 0.212
   - 0.0573
   rotation:
   - 0
   - 0
   - 90
 initial_blocks:
-- name: 2x2_brick_1
-  type: brick_2x2
-  color: blue
+- name: 4x2_brick_9
+  type: brick_4x2
+  color: red
   pos:
-  - 0.2667
-  - -0.1107
+  - 0.2539
+  - -0.1318
+  - 0.0495
+  rotation:
+  - 0
+  - 0
+  - 0
+- name: 2x2_brick_11
+  type: brick_2x2
+  color: yellow
+  pos:
+  - 0.3821
+  - -0.1189
   - 0.0495
   rotation:
   - 0
@@ -145,10 +156,65 @@ initial_blocks:
   - 0
 - name: 2x2_brick_3
   type: brick_2x2
+  color: blue
+  pos:
+  - 0.4893
+  - -0.109
+  - 0.0495
+  rotation:
+  - 0
+  - 0
+  - 0
+- name: 4x2_brick_1
+  type: brick_4x2
   color: red
   pos:
-  - 0.3866
-  - -0.1089
+  - 0.6259
+  - -0.1116
+  - 0.0495
+  rotation:
+  - 0
+  - 0
+  - 0
+- name: 2x2_brick_12
+  type: brick_2x2
+  color: yellow
+  pos:
+  - 0.252
+  - -0.2163
+  - 0.0495
+  rotation:
+  - 0
+  - 0
+  - 0
+- name: 4x2_brick_4
+  type: brick_4x2
+  color: yellow
+  pos:
+  - 0.3791
+  - -0.2172
+  - 0.0495
+  rotation:
+  - 0
+  - 0
+  - 0
+- name: 2x2_brick_5
+  type: brick_2x2
+  color: blue
+  pos:
+  - 0.4933
+  - -0.199
+  - 0.0495
+  rotation:
+  - 0
+  - 0
+  - 0
+- name: 2x2_brick_6
+  type: brick_2x2
+  color: yellow
+  pos:
+  - 0.6198
+  - -0.2144
   - 0.0495
   rotation:
   - 0
@@ -158,19 +224,8 @@ initial_blocks:
   type: brick_4x2
   color: blue
   pos:
-  - 0.4891
-  - -0.1162
-  - 0.0495
-  rotation:
-  - 0
-  - 0
-  - 0
-- name: 2x2_brick_5
-  type: brick_2x2
-  color: red
-  pos:
-  - 0.6251
-  - -0.1099
+  - 0.255
+  - -0.291
   - 0.0495
   rotation:
   - 0
@@ -178,87 +233,32 @@ initial_blocks:
   - 0
 - name: 2x2_brick_7
   type: brick_2x2
-  color: red
-  pos:
-  - 0.255
-  - -0.2157
-  - 0.0495
-  rotation:
-  - 0
-  - 0
-  - 0
-- name: 4x2_brick_12
-  type: brick_4x2
   color: yellow
   pos:
-  - 0.3776
-  - -0.2156
+  - 0.39
+  - -0.3004
   - 0.0495
   rotation:
   - 0
   - 0
   - 0
-- name: 4x2_brick_11
-  type: brick_4x2
-  color: blue
-  pos:
-  - 0.4946
-  - -0.2159
-  - 0.0495
-  rotation:
-  - 0
-  - 0
-  - 0
-- name: 2x2_brick_6
+- name: 2x2_brick_2
   type: brick_2x2
-  color: blue
-  pos:
-  - 0.6187
-  - -0.2045
-  - 0.0495
-  rotation:
-  - 0
-  - 0
-  - 0
-- name: 4x2_brick_2
-  type: brick_4x2
   color: yellow
   pos:
-  - 0.2672
-  - -0.297
+  - 0.5118
+  - -0.2918
   - 0.0495
   rotation:
   - 0
   - 0
   - 0
-- name: 4x2_brick_10
-  type: brick_4x2
+- name: 2x2_brick_10
+  type: brick_2x2
   color: red
   pos:
-  - 0.3868
-  - -0.2914
-  - 0.0495
-  rotation:
-  - 0
-  - 0
-  - 0
-- name: 4x2_brick_4
-  type: brick_4x2
-  color: red
-  pos:
-  - 0.5083
-  - -0.2846
-  - 0.0495
-  rotation:
-  - 0
-  - 0
-  - 0
-- name: 4x2_brick_9
-  type: brick_4x2
-  color: green
-  pos:
-  - 0.6252
-  - -0.2947
+  - 0.6131
+  - -0.3001
   - 0.0495
   rotation:
   - 0

@@ -1,165 +1,143 @@
 blocks:
 - name: 4x2_brick_1
   type: brick_4x2
-  color: yellow
+  color: blue
   pos:
-  - 0.0
-  - 0.164
-  - 0.0
-  rotation:
-  - 0
-  - 0
-  - 0
-- name: 4x2_brick_2
-  type: brick_4x2
-  color: red
-  pos:
-  - 0.048
-  - 0.164
+  - -0.016
+  - 0.132
   - 0.0
   rotation:
   - 0
   - 0
   - 90
-- name: 2x2_brick_3
+- name: 2x2_brick_2
   type: brick_2x2
-  color: blue
+  color: green
   pos:
-  - 0.032
-  - 0.212
+  - -0.032
+  - 0.18
   - 0.0
   rotation:
   - 0
   - 0
   - 0
-- name: 2x2_brick_4
-  type: brick_2x2
-  color: yellow
-  pos:
-  - 0.032
-  - 0.164
-  - 0.0191
-  rotation:
-  - 0
-  - 0
-  - 90
-- name: 4x2_brick_5
+- name: 4x2_brick_3
   type: brick_4x2
-  color: blue
+  color: yellow
   pos:
   - 0.016
-  - 0.212
-  - 0.0191
+  - 0.196
+  - 0.0
   rotation:
   - 0
   - 0
   - 0
-- name: 4x2_brick_6
+- name: 4x2_brick_4
   type: brick_4x2
   color: green
   pos:
-  - 0.032
+  - -0.016
+  - 0.18
+  - 0.0191
+  rotation:
+  - 0
+  - 0
+  - 90
+- name: 2x2_brick_5
+  type: brick_2x2
+  color: blue
+  pos:
+  - -0.032
+  - 0.116
+  - 0.0191
+  rotation:
+  - 0
+  - 0
+  - 90
+- name: 2x2_brick_6
+  type: brick_2x2
+  color: yellow
+  pos:
+  - -0.016
+  - 0.164
+  - 0.0382
+  rotation:
+  - 0
+  - 0
+  - 90
+- name: 2x2_brick_7
+  type: brick_2x2
+  color: green
+  pos:
+  - -0.016
   - 0.196
   - 0.0382
   rotation:
   - 0
   - 0
-  - 90
-- name: 4x2_brick_7
-  type: brick_4x2
-  color: yellow
-  pos:
-  - 0.0
-  - 0.212
-  - 0.0382
-  rotation:
   - 0
-  - 0
-  - 90
 - name: 4x2_brick_8
   type: brick_4x2
   color: blue
   pos:
-  - 0.032
+  - -0.032
   - 0.196
   - 0.0573
   rotation:
   - 0
   - 0
-  - 90
+  - 0
 initial_blocks:
+- name: 2x2_brick_5
+  type: brick_2x2
+  color: blue
+  pos:
+  - 0.2523
+  - -0.1122
+  - 0.0495
+  rotation:
+  - 0
+  - 0
+  - 0
 - name: 4x2_brick_8
   type: brick_4x2
   color: blue
   pos:
-  - 0.2544
-  - -0.1296
+  - 0.3698
+  - -0.1272
   - 0.0495
   rotation:
   - 0
   - 0
   - 0
-- name: 4x2_brick_5
-  type: brick_4x2
-  color: blue
-  pos:
-  - 0.3897
-  - -0.1293
-  - 0.0495
-  rotation:
-  - 0
-  - 0
-  - 0
-- name: 4x2_brick_2
-  type: brick_4x2
-  color: red
-  pos:
-  - 0.5057
-  - -0.1252
-  - 0.0495
-  rotation:
-  - 0
-  - 0
-  - 0
-- name: 2x2_brick_4
+- name: 2x2_brick_7
   type: brick_2x2
-  color: yellow
+  color: green
   pos:
-  - 0.6124
-  - -0.1187
+  - 0.5025
+  - -0.129
   - 0.0495
   rotation:
   - 0
   - 0
   - 0
-- name: 4x2_brick_6
+- name: 4x2_brick_4
   type: brick_4x2
   color: green
   pos:
-  - 0.2682
-  - -0.2182
+  - 0.6195
+  - -0.1091
   - 0.0495
   rotation:
   - 0
   - 0
   - 0
-- name: 4x2_brick_7
-  type: brick_4x2
-  color: yellow
-  pos:
-  - 0.3771
-  - -0.2007
-  - 0.0495
-  rotation:
-  - 0
-  - 0
-  - 0
-- name: 2x2_brick_3
+- name: 2x2_brick_2
   type: brick_2x2
-  color: blue
+  color: green
   pos:
-  - 0.509
-  - -0.2073
+  - 0.2494
+  - -0.2133
   - 0.0495
   rotation:
   - 0
@@ -167,10 +145,32 @@ initial_blocks:
   - 0
 - name: 4x2_brick_1
   type: brick_4x2
+  color: blue
+  pos:
+  - 0.3709
+  - -0.2157
+  - 0.0495
+  rotation:
+  - 0
+  - 0
+  - 0
+- name: 2x2_brick_6
+  type: brick_2x2
   color: yellow
   pos:
-  - 0.628
-  - -0.2177
+  - 0.5115
+  - -0.2108
+  - 0.0495
+  rotation:
+  - 0
+  - 0
+  - 0
+- name: 4x2_brick_3
+  type: brick_4x2
+  color: yellow
+  pos:
+  - 0.6257
+  - -0.2156
   - 0.0495
   rotation:
   - 0

@@ -1,7 +1,7 @@
 blocks:
 - name: 2x2_brick_1
   type: brick_2x2
-  color: blue
+  color: yellow
   pos:
   - -0.016
   - 0.132
@@ -21,12 +21,12 @@ blocks:
   - 0
   - 0
   - 0
-- name: 4x2_brick_3
-  type: brick_4x2
-  color: red
+- name: 2x2_brick_3
+  type: brick_2x2
+  color: blue
   pos:
-  - 0.0
-  - 0.1
+  - -0.016
+  - 0.164
   - 0.0
   rotation:
   - 0
@@ -45,21 +45,21 @@ blocks:
   - 0
 - name: 2x2_brick_5
   type: brick_2x2
-  color: yellow
+  color: red
   pos:
-  - 0.0
+  - -0.016
   - 0.116
   - 0.0191
   rotation:
   - 0
   - 0
-  - 0
-- name: 4x2_brick_6
-  type: brick_4x2
+  - 90
+- name: 2x2_brick_6
+  type: brick_2x2
   color: yellow
   pos:
   - 0.0
-  - 0.132
+  - 0.116
   - 0.0382
   rotation:
   - 0
@@ -67,10 +67,10 @@ blocks:
   - 90
 - name: 2x2_brick_7
   type: brick_2x2
-  color: green
+  color: yellow
   pos:
-  - -0.032
-  - 0.148
+  - -0.016
+  - 0.164
   - 0.0382
   rotation:
   - 0
@@ -80,20 +80,20 @@ blocks:
   type: brick_4x2
   color: green
   pos:
-  - -0.016
-  - 0.148
+  - 0.0
+  - 0.132
   - 0.0573
   rotation:
   - 0
   - 0
-  - 0
+  - 90
 initial_blocks:
 - name: 4x2_brick_4
   type: brick_4x2
   color: red
   pos:
-  - 0.2582
-  - -0.1284
+  - 0.2681
+  - -0.129
   - 0.0495
   rotation:
   - 0
@@ -103,30 +103,19 @@ initial_blocks:
   type: brick_4x2
   color: green
   pos:
-  - 0.3849
-  - -0.1302
-  - 0.0495
-  rotation:
-  - 0
-  - 0
-  - 0
-- name: 4x2_brick_3
-  type: brick_4x2
-  color: red
-  pos:
-  - 0.4929
+  - 0.382
   - -0.1218
   - 0.0495
   rotation:
   - 0
   - 0
   - 0
-- name: 2x2_brick_5
+- name: 2x2_brick_3
   type: brick_2x2
-  color: yellow
+  color: blue
   pos:
-  - 0.6277
-  - -0.1168
+  - 0.4916
+  - -0.1151
   - 0.0495
   rotation:
   - 0
@@ -134,10 +123,10 @@ initial_blocks:
   - 0
 - name: 2x2_brick_7
   type: brick_2x2
-  color: green
+  color: yellow
   pos:
-  - 0.2618
-  - -0.2008
+  - 0.6098
+  - -0.1271
   - 0.0495
   rotation:
   - 0
@@ -145,21 +134,21 @@ initial_blocks:
   - 0
 - name: 2x2_brick_1
   type: brick_2x2
-  color: blue
+  color: yellow
   pos:
-  - 0.3844
-  - -0.2075
+  - 0.2582
+  - -0.2003
   - 0.0495
   rotation:
   - 0
   - 0
   - 0
-- name: 4x2_brick_6
-  type: brick_4x2
+- name: 2x2_brick_6
+  type: brick_2x2
   color: yellow
   pos:
-  - 0.4972
-  - -0.2197
+  - 0.3832
+  - -0.2062
   - 0.0495
   rotation:
   - 0
@@ -169,8 +158,19 @@ initial_blocks:
   type: brick_2x2
   color: blue
   pos:
-  - 0.63
-  - -0.2153
+  - 0.5072
+  - -0.2036
+  - 0.0495
+  rotation:
+  - 0
+  - 0
+  - 0
+- name: 2x2_brick_5
+  type: brick_2x2
+  color: red
+  pos:
+  - 0.6205
+  - -0.2108
   - 0.0495
   rotation:
   - 0

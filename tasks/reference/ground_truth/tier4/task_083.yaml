@@ -1,7 +1,7 @@
 blocks:
 - name: 2x2_brick_1
   type: brick_2x2
-  color: blue
+  color: red
   pos:
   - -0.048
   - 0.116
@@ -12,7 +12,7 @@ blocks:
   - 90
 - name: 4x2_brick_2
   type: brick_4x2
-  color: blue
+  color: red
   pos:
   - -0.08
   - 0.148
@@ -32,45 +32,56 @@ blocks:
   - 0
   - 0
   - 90
-- name: 2x2_brick_4
-  type: brick_2x2
-  color: red
+- name: 4x2_brick_4
+  type: brick_4x2
+  color: blue
   pos:
   - -0.096
-  - 0.148
+  - 0.164
   - 0.0191
   rotation:
   - 0
   - 0
   - 90
-- name: 2x2_brick_5
-  type: brick_2x2
-  color: red
+- name: 4x2_brick_5
+  type: brick_4x2
+  color: blue
   pos:
-  - -0.064
+  - -0.08
   - 0.148
   - 0.0382
   rotation:
   - 0
   - 0
-  - 90
+  - 0
 - name: 2x2_brick_6
   type: brick_2x2
-  color: blue
+  color: red
   pos:
-  - -0.064
-  - 0.1
+  - -0.08
+  - 0.116
   - 0.0382
   rotation:
   - 0
   - 0
   - 0
 initial_blocks:
-- name: 2x2_brick_4
-  type: brick_2x2
-  color: red
+- name: 4x2_brick_3
+  type: brick_4x2
+  color: blue
   pos:
-  - 0.2545
+  - 0.2703
+  - -0.1287
+  - 0.0495
+  rotation:
+  - 0
+  - 0
+  - 0
+- name: 4x2_brick_4
+  type: brick_4x2
+  color: blue
+  pos:
+  - 0.3745
   - -0.1161
   - 0.0495
   rotation:
@@ -79,32 +90,10 @@ initial_blocks:
   - 0
 - name: 4x2_brick_2
   type: brick_4x2
-  color: blue
+  color: red
   pos:
-  - 0.3769
+  - 0.4969
   - -0.118
-  - 0.0495
-  rotation:
-  - 0
-  - 0
-  - 0
-- name: 2x2_brick_1
-  type: brick_2x2
-  color: blue
-  pos:
-  - 0.4968
-  - -0.1141
-  - 0.0495
-  rotation:
-  - 0
-  - 0
-  - 0
-- name: 4x2_brick_3
-  type: brick_4x2
-  color: blue
-  pos:
-  - 0.624
-  - -0.126
   - 0.0495
   rotation:
   - 0
@@ -112,21 +101,32 @@ initial_blocks:
   - 0
 - name: 2x2_brick_6
   type: brick_2x2
-  color: blue
+  color: red
   pos:
-  - 0.2685
-  - -0.2046
+  - 0.6168
+  - -0.1141
   - 0.0495
   rotation:
   - 0
   - 0
   - 0
-- name: 2x2_brick_5
+- name: 4x2_brick_5
+  type: brick_4x2
+  color: blue
+  pos:
+  - 0.264
+  - -0.214
+  - 0.0495
+  rotation:
+  - 0
+  - 0
+  - 0
+- name: 2x2_brick_1
   type: brick_2x2
   color: red
   pos:
-  - 0.3849
-  - -0.2194
+  - 0.3885
+  - -0.2046
   - 0.0495
   rotation:
   - 0

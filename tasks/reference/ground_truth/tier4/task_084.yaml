@@ -1,121 +1,121 @@
 blocks:
 - name: 2x2_brick_1
   type: brick_2x2
-  color: yellow
-  pos:
-  - 0.048
-  - 0.116
-  - 0.0
-  rotation:
-  - 0
-  - 0
-  - 90
-- name: 2x2_brick_2
-  type: brick_2x2
-  color: red
-  pos:
-  - 0.08
-  - 0.116
-  - 0.0
-  rotation:
-  - 0
-  - 0
-  - 0
-- name: 2x2_brick_3
-  type: brick_2x2
-  color: blue
-  pos:
-  - 0.064
-  - 0.116
-  - 0.0191
-  rotation:
-  - 0
-  - 0
-  - 90
-- name: 2x2_brick_4
-  type: brick_2x2
-  color: yellow
-  pos:
-  - 0.096
-  - 0.116
-  - 0.0191
-  rotation:
-  - 0
-  - 0
-  - 90
-- name: 2x2_brick_5
-  type: brick_2x2
-  color: red
+  color: green
   pos:
   - 0.032
-  - 0.116
-  - 0.0191
+  - 0.132
+  - 0.0
   rotation:
   - 0
   - 0
-  - 90
-- name: 4x2_brick_6
+  - 0
+- name: 4x2_brick_2
   type: brick_4x2
   color: green
   pos:
-  - 0.064
-  - 0.1
+  - 0.0
+  - 0.116
+  - 0.0
+  rotation:
+  - 0
+  - 0
+  - 90
+- name: 4x2_brick_3
+  type: brick_4x2
+  color: blue
+  pos:
+  - 0.016
+  - 0.148
+  - 0.0191
+  rotation:
+  - 0
+  - 0
+  - 0
+- name: 4x2_brick_4
+  type: brick_4x2
+  color: green
+  pos:
+  - -0.016
+  - 0.116
+  - 0.0191
+  rotation:
+  - 0
+  - 0
+  - 0
+- name: 2x2_brick_5
+  type: brick_2x2
+  color: yellow
+  pos:
+  - 0.0
+  - 0.084
+  - 0.0191
+  rotation:
+  - 0
+  - 0
+  - 90
+- name: 2x2_brick_6
+  type: brick_2x2
+  color: yellow
+  pos:
+  - 0.0
+  - 0.132
   - 0.0382
   rotation:
   - 0
   - 0
-  - 90
+  - 0
 initial_blocks:
-- name: 2x2_brick_5
-  type: brick_2x2
-  color: red
-  pos:
-  - 0.2658
-  - -0.1196
-  - 0.0495
-  rotation:
-  - 0
-  - 0
-  - 0
-- name: 2x2_brick_2
-  type: brick_2x2
-  color: red
-  pos:
-  - 0.3731
-  - -0.1293
-  - 0.0495
-  rotation:
-  - 0
-  - 0
-  - 0
-- name: 2x2_brick_4
+- name: 2x2_brick_6
   type: brick_2x2
   color: yellow
   pos:
-  - 0.4992
-  - -0.1311
+  - 0.2547
+  - -0.112
   - 0.0495
   rotation:
   - 0
   - 0
   - 0
-- name: 2x2_brick_3
-  type: brick_2x2
-  color: blue
-  pos:
-  - 0.615
-  - -0.1101
-  - 0.0495
-  rotation:
-  - 0
-  - 0
-  - 0
-- name: 4x2_brick_6
+- name: 4x2_brick_4
   type: brick_4x2
   color: green
   pos:
-  - 0.2515
-  - -0.2007
+  - 0.3719
+  - -0.1162
+  - 0.0495
+  rotation:
+  - 0
+  - 0
+  - 0
+- name: 4x2_brick_3
+  type: brick_4x2
+  color: blue
+  pos:
+  - 0.5083
+  - -0.1134
+  - 0.0495
+  rotation:
+  - 0
+  - 0
+  - 0
+- name: 4x2_brick_2
+  type: brick_4x2
+  color: green
+  pos:
+  - 0.6241
+  - -0.1108
+  - 0.0495
+  rotation:
+  - 0
+  - 0
+  - 0
+- name: 2x2_brick_5
+  type: brick_2x2
+  color: yellow
+  pos:
+  - 0.2673
+  - -0.2126
   - 0.0495
   rotation:
   - 0
@@ -123,9 +123,9 @@ initial_blocks:
   - 0
 - name: 2x2_brick_1
   type: brick_2x2
-  color: yellow
+  color: green
   pos:
-  - 0.3817
+  - 0.3769
   - -0.2174
   - 0.0495
   rotation:

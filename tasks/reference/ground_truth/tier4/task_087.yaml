@@ -1,21 +1,21 @@
 blocks:
-- name: 2x2_brick_1
-  type: brick_2x2
-  color: yellow
+- name: 4x2_brick_1
+  type: brick_4x2
+  color: red
   pos:
   - -0.016
-  - 0.164
+  - 0.18
   - 0.0
   rotation:
   - 0
   - 0
   - 90
-- name: 2x2_brick_2
-  type: brick_2x2
-  color: blue
+- name: 4x2_brick_2
+  type: brick_4x2
+  color: yellow
   pos:
-  - 0.016
-  - 0.18
+  - -0.064
+  - 0.196
   - 0.0
   rotation:
   - 0
@@ -23,42 +23,42 @@ blocks:
   - 0
 - name: 4x2_brick_3
   type: brick_4x2
-  color: green
+  color: yellow
   pos:
   - -0.016
-  - 0.18
+  - 0.212
   - 0.0191
   rotation:
   - 0
   - 0
   - 90
-- name: 4x2_brick_4
-  type: brick_4x2
+- name: 2x2_brick_4
+  type: brick_2x2
   color: green
   pos:
-  - 0.032
-  - 0.18
+  - -0.064
+  - 0.196
   - 0.0191
   rotation:
   - 0
   - 0
-  - 0
-- name: 2x2_brick_5
-  type: brick_2x2
-  color: green
+  - 90
+- name: 4x2_brick_5
+  type: brick_4x2
+  color: yellow
   pos:
-  - 0.0
-  - 0.196
+  - -0.048
+  - 0.212
   - 0.0382
   rotation:
   - 0
   - 0
-  - 90
+  - 0
 - name: 2x2_brick_6
   type: brick_2x2
-  color: yellow
+  color: blue
   pos:
-  - 0.048
+  - -0.064
   - 0.18
   - 0.0382
   rotation:
@@ -66,23 +66,23 @@ blocks:
   - 0
   - 0
 initial_blocks:
-- name: 2x2_brick_6
-  type: brick_2x2
-  color: yellow
+- name: 4x2_brick_1
+  type: brick_4x2
+  color: red
   pos:
-  - 0.2595
-  - -0.1131
+  - 0.255
+  - -0.1084
   - 0.0495
   rotation:
   - 0
   - 0
   - 0
-- name: 2x2_brick_2
-  type: brick_2x2
-  color: blue
+- name: 4x2_brick_5
+  type: brick_4x2
+  color: yellow
   pos:
-  - 0.3762
-  - -0.1172
+  - 0.3684
+  - -0.1303
   - 0.0495
   rotation:
   - 0
@@ -90,43 +90,43 @@ initial_blocks:
   - 0
 - name: 4x2_brick_3
   type: brick_4x2
-  color: green
-  pos:
-  - 0.49
-  - -0.1186
-  - 0.0495
-  rotation:
-  - 0
-  - 0
-  - 0
-- name: 2x2_brick_5
-  type: brick_2x2
-  color: green
-  pos:
-  - 0.6268
-  - -0.1223
-  - 0.0495
-  rotation:
-  - 0
-  - 0
-  - 0
-- name: 2x2_brick_1
-  type: brick_2x2
   color: yellow
   pos:
-  - 0.2646
-  - -0.1962
+  - 0.4979
+  - -0.1131
   - 0.0495
   rotation:
   - 0
   - 0
   - 0
-- name: 4x2_brick_4
+- name: 4x2_brick_2
   type: brick_4x2
+  color: yellow
+  pos:
+  - 0.6196
+  - -0.1105
+  - 0.0495
+  rotation:
+  - 0
+  - 0
+  - 0
+- name: 2x2_brick_4
+  type: brick_2x2
   color: green
   pos:
-  - 0.3812
-  - -0.2027
+  - 0.2562
+  - -0.213
+  - 0.0495
+  rotation:
+  - 0
+  - 0
+  - 0
+- name: 2x2_brick_6
+  type: brick_2x2
+  color: blue
+  pos:
+  - 0.3888
+  - -0.2105
   - 0.0495
   rotation:
   - 0

@@ -12,7 +12,7 @@ blocks:
   - 90
 - name: 4x2_brick_2
   type: brick_4x2
-  color: green
+  color: blue
   pos:
   - 0.032
   - 0.116
@@ -21,11 +21,11 @@ blocks:
   - 0
   - 0
   - 90
-- name: 2x2_brick_3
-  type: brick_2x2
+- name: 4x2_brick_3
+  type: brick_4x2
   color: yellow
   pos:
-  - 0.032
+  - 0.048
   - 0.132
   - 0.0191
   rotation:
@@ -34,7 +34,7 @@ blocks:
   - 0
 - name: 4x2_brick_4
   type: brick_4x2
-  color: red
+  color: green
   pos:
   - 0.016
   - 0.1
@@ -45,7 +45,7 @@ blocks:
   - 0
 - name: 4x2_brick_5
   type: brick_4x2
-  color: blue
+  color: yellow
   pos:
   - 0.032
   - 0.116
@@ -56,55 +56,22 @@ blocks:
   - 90
 - name: 2x2_brick_6
   type: brick_2x2
-  color: blue
+  color: red
   pos:
-  - -0.016
-  - 0.1
+  - 0.0
+  - 0.084
   - 0.0382
   rotation:
   - 0
   - 0
   - 0
 initial_blocks:
-- name: 4x2_brick_4
-  type: brick_4x2
-  color: red
-  pos:
-  - 0.2637
-  - -0.1184
-  - 0.0495
-  rotation:
-  - 0
-  - 0
-  - 0
-- name: 2x2_brick_6
-  type: brick_2x2
-  color: blue
-  pos:
-  - 0.389
-  - -0.1088
-  - 0.0495
-  rotation:
-  - 0
-  - 0
-  - 0
 - name: 4x2_brick_5
   type: brick_4x2
-  color: blue
+  color: yellow
   pos:
-  - 0.5067
-  - -0.1232
-  - 0.0495
-  rotation:
-  - 0
-  - 0
-  - 0
-- name: 4x2_brick_2
-  type: brick_4x2
-  color: green
-  pos:
-  - 0.6299
-  - -0.1257
+  - 0.2599
+  - -0.1105
   - 0.0495
   rotation:
   - 0
@@ -114,19 +81,52 @@ initial_blocks:
   type: brick_4x2
   color: blue
   pos:
-  - 0.2623
-  - -0.2193
+  - 0.3837
+  - -0.1184
   - 0.0495
   rotation:
   - 0
   - 0
   - 0
-- name: 2x2_brick_3
-  type: brick_2x2
+- name: 4x2_brick_3
+  type: brick_4x2
   color: yellow
   pos:
-  - 0.3696
-  - -0.2147
+  - 0.509
+  - -0.1088
+  - 0.0495
+  rotation:
+  - 0
+  - 0
+  - 0
+- name: 2x2_brick_6
+  type: brick_2x2
+  color: red
+  pos:
+  - 0.6267
+  - -0.1232
+  - 0.0495
+  rotation:
+  - 0
+  - 0
+  - 0
+- name: 4x2_brick_2
+  type: brick_4x2
+  color: blue
+  pos:
+  - 0.2699
+  - -0.2137
+  - 0.0495
+  rotation:
+  - 0
+  - 0
+  - 0
+- name: 4x2_brick_4
+  type: brick_4x2
+  color: green
+  pos:
+  - 0.3823
+  - -0.2193
   - 0.0495
   rotation:
   - 0

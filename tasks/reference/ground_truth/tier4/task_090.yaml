@@ -1,154 +1,143 @@
 blocks:
-- name: 4x2_brick_1
+- name: 2x2_brick_1
+  type: brick_2x2
+  color: green
+  pos:
+  - 0.0
+  - 0.1
+  - 0.0
+  rotation:
+  - 0
+  - 0
+  - 0
+- name: 2x2_brick_2
+  type: brick_2x2
+  color: yellow
+  pos:
+  - -0.032
+  - 0.084
+  - 0.0
+  rotation:
+  - 0
+  - 0
+  - 0
+- name: 4x2_brick_3
   type: brick_4x2
   color: blue
   pos:
-  - 0.0
+  - 0.016
   - 0.132
   - 0.0
   rotation:
   - 0
   - 0
-  - 90
-- name: 4x2_brick_2
-  type: brick_4x2
-  color: green
+  - 0
+- name: 2x2_brick_4
+  type: brick_2x2
+  color: yellow
   pos:
-  - 0.032
-  - 0.148
-  - 0.0
+  - -0.016
+  - 0.084
+  - 0.0191
+  rotation:
+  - 0
+  - 0
+  - 0
+- name: 4x2_brick_5
+  type: brick_4x2
+  color: yellow
+  pos:
+  - 0.016
+  - 0.1
+  - 0.0191
   rotation:
   - 0
   - 0
   - 90
-- name: 2x2_brick_3
+- name: 4x2_brick_6
+  type: brick_4x2
+  color: yellow
+  pos:
+  - 0.016
+  - 0.148
+  - 0.0191
+  rotation:
+  - 0
+  - 0
+  - 0
+- name: 2x2_brick_7
+  type: brick_2x2
+  color: green
+  pos:
+  - 0.0
+  - 0.084
+  - 0.0382
+  rotation:
+  - 0
+  - 0
+  - 0
+- name: 2x2_brick_8
   type: brick_2x2
   color: red
   pos:
   - -0.032
-  - 0.132
-  - 0.0
-  rotation:
-  - 0
-  - 0
-  - 0
-- name: 4x2_brick_4
-  type: brick_4x2
-  color: yellow
-  pos:
-  - 0.0
-  - 0.164
-  - 0.0191
-  rotation:
-  - 0
-  - 0
-  - 0
-- name: 2x2_brick_5
-  type: brick_2x2
-  color: red
-  pos:
-  - -0.016
-  - 0.132
-  - 0.0191
-  rotation:
-  - 0
-  - 0
-  - 0
-- name: 2x2_brick_6
-  type: brick_2x2
-  color: green
-  pos:
-  - 0.016
-  - 0.116
-  - 0.0191
-  rotation:
-  - 0
-  - 0
-  - 0
-- name: 2x2_brick_7
-  type: brick_2x2
-  color: green
-  pos:
-  - -0.016
-  - 0.132
+  - 0.084
   - 0.0382
   rotation:
   - 0
   - 0
   - 90
-- name: 4x2_brick_8
+- name: 4x2_brick_9
   type: brick_4x2
-  color: blue
+  color: red
   pos:
-  - 0.0
-  - 0.18
+  - 0.016
+  - 0.148
   - 0.0382
   rotation:
   - 0
   - 0
   - 0
-- name: 2x2_brick_9
+- name: 4x2_brick_10
+  type: brick_4x2
+  color: blue
+  pos:
+  - -0.016
+  - 0.084
+  - 0.0573
+  rotation:
+  - 0
+  - 0
+  - 0
+- name: 2x2_brick_11
   type: brick_2x2
-  color: green
+  color: yellow
   pos:
   - 0.032
-  - 0.116
-  - 0.0382
-  rotation:
-  - 0
-  - 0
-  - 90
-- name: 4x2_brick_10
-  type: brick_4x2
-  color: red
-  pos:
-  - 0.016
-  - 0.164
+  - 0.148
   - 0.0573
   rotation:
   - 0
   - 0
-  - 90
-- name: 4x2_brick_11
-  type: brick_4x2
-  color: blue
-  pos:
-  - -0.016
-  - 0.132
-  - 0.0573
-  rotation:
   - 0
-  - 0
-  - 90
 initial_blocks:
-- name: 2x2_brick_9
+- name: 2x2_brick_1
   type: brick_2x2
   color: green
   pos:
-  - 0.2502
-  - -0.1292
+  - 0.2593
+  - -0.1099
   - 0.0495
   rotation:
   - 0
   - 0
   - 0
-- name: 4x2_brick_10
+- name: 4x2_brick_6
   type: brick_4x2
-  color: red
+  color: yellow
   pos:
-  - 0.3762
-  - -0.1245
-  - 0.0495
-  rotation:
-  - 0
-  - 0
-  - 0
-- name: 2x2_brick_3
-  type: brick_2x2
-  color: red
-  pos:
-  - 0.4963
-  - -0.1119
+  - 0.3869
+  - -0.1153
   - 0.0495
   rotation:
   - 0
@@ -158,85 +147,96 @@ initial_blocks:
   type: brick_2x2
   color: green
   pos:
-  - 0.6124
-  - -0.1289
+  - 0.501
+  - -0.1237
   - 0.0495
   rotation:
   - 0
   - 0
   - 0
-- name: 4x2_brick_2
+- name: 4x2_brick_9
   type: brick_4x2
-  color: green
+  color: red
   pos:
-  - 0.2537
-  - -0.2192
+  - 0.6278
+  - -0.1137
   - 0.0495
   rotation:
   - 0
   - 0
   - 0
-- name: 4x2_brick_4
+- name: 4x2_brick_10
+  type: brick_4x2
+  color: blue
+  pos:
+  - 0.2641
+  - -0.215
+  - 0.0495
+  rotation:
+  - 0
+  - 0
+  - 0
+- name: 2x2_brick_4
+  type: brick_2x2
+  color: yellow
+  pos:
+  - 0.3912
+  - -0.2109
+  - 0.0495
+  rotation:
+  - 0
+  - 0
+  - 0
+- name: 2x2_brick_2
+  type: brick_2x2
+  color: yellow
+  pos:
+  - 0.4999
+  - -0.215
+  - 0.0495
+  rotation:
+  - 0
+  - 0
+  - 0
+- name: 2x2_brick_11
+  type: brick_2x2
+  color: yellow
+  pos:
+  - 0.6098
+  - -0.2173
+  - 0.0495
+  rotation:
+  - 0
+  - 0
+  - 0
+- name: 4x2_brick_5
   type: brick_4x2
   color: yellow
   pos:
-  - 0.3909
-  - -0.2021
+  - 0.2688
+  - -0.3043
   - 0.0495
   rotation:
   - 0
   - 0
   - 0
-- name: 4x2_brick_11
+- name: 4x2_brick_3
   type: brick_4x2
   color: blue
   pos:
-  - 0.493
-  - -0.2011
+  - 0.3809
+  - -0.3075
   - 0.0495
   rotation:
   - 0
   - 0
   - 0
-- name: 2x2_brick_5
+- name: 2x2_brick_8
   type: brick_2x2
   color: red
   pos:
-  - 0.6097
-  - -0.2025
-  - 0.0495
-  rotation:
-  - 0
-  - 0
-  - 0
-- name: 4x2_brick_8
-  type: brick_4x2
-  color: blue
-  pos:
-  - 0.254
-  - -0.2891
-  - 0.0495
-  rotation:
-  - 0
-  - 0
-  - 0
-- name: 2x2_brick_6
-  type: brick_2x2
-  color: green
-  pos:
-  - 0.3691
-  - -0.2921
-  - 0.0495
-  rotation:
-  - 0
-  - 0
-  - 0
-- name: 4x2_brick_1
-  type: brick_4x2
-  color: blue
-  pos:
-  - 0.4932
-  - -0.2932
+  - 0.5101
+  - -0.293
   - 0.0495
   rotation:
   - 0

@@ -4,18 +4,18 @@ blocks:
   color: blue
   pos:
   - 0.048
-  - 0.132
+  - 0.196
   - 0.0
   rotation:
   - 0
   - 0
-  - 90
+  - 0
 - name: 4x2_brick_2
   type: brick_4x2
-  color: blue
+  color: green
   pos:
-  - 0.096
-  - 0.132
+  - 0.0
+  - 0.196
   - 0.0
   rotation:
   - 0
@@ -23,10 +23,10 @@ blocks:
   - 0
 - name: 2x2_brick_3
   type: brick_2x2
-  color: red
+  color: green
   pos:
-  - 0.096
-  - 0.164
+  - 0.0
+  - 0.228
   - 0.0
   rotation:
   - 0
@@ -34,10 +34,10 @@ blocks:
   - 0
 - name: 2x2_brick_4
   type: brick_2x2
-  color: blue
+  color: yellow
   pos:
-  - 0.08
-  - 0.148
+  - 0.064
+  - 0.196
   - 0.0191
   rotation:
   - 0
@@ -45,10 +45,10 @@ blocks:
   - 0
 - name: 4x2_brick_5
   type: brick_4x2
-  color: yellow
+  color: blue
   pos:
-  - 0.064
-  - 0.116
+  - 0.016
+  - 0.212
   - 0.0191
   rotation:
   - 0
@@ -58,75 +58,108 @@ blocks:
   type: brick_4x2
   color: red
   pos:
-  - 0.112
-  - 0.164
+  - 0.0
+  - 0.18
+  - 0.0191
+  rotation:
+  - 0
+  - 0
+  - 0
+- name: 2x2_brick_7
+  type: brick_2x2
+  color: red
+  pos:
+  - 0.0
+  - 0.244
   - 0.0191
   rotation:
   - 0
   - 0
   - 90
-- name: 2x2_brick_7
+- name: 2x2_brick_8
   type: brick_2x2
+  color: green
+  pos:
+  - 0.0
+  - 0.244
+  - 0.0382
+  rotation:
+  - 0
+  - 0
+  - 90
+- name: 4x2_brick_9
+  type: brick_4x2
   color: yellow
   pos:
-  - 0.048
-  - 0.148
-  - 0.0191
+  - 0.016
+  - 0.196
+  - 0.0382
   rotation:
   - 0
   - 0
   - 0
-- name: 2x2_brick_8
+- name: 4x2_brick_10
+  type: brick_4x2
+  color: yellow
+  pos:
+  - 0.064
+  - 0.196
+  - 0.0382
+  rotation:
+  - 0
+  - 0
+  - 90
+initial_blocks:
+- name: 4x2_brick_2
+  type: brick_4x2
+  color: green
+  pos:
+  - 0.2669
+  - -0.1131
+  - 0.0495
+  rotation:
+  - 0
+  - 0
+  - 0
+- name: 2x2_brick_4
   type: brick_2x2
   color: yellow
   pos:
-  - 0.08
-  - 0.1
-  - 0.0382
+  - 0.3895
+  - -0.1239
+  - 0.0495
+  rotation:
+  - 0
+  - 0
+  - 0
+- name: 2x2_brick_3
+  type: brick_2x2
+  color: green
+  pos:
+  - 0.499
+  - -0.1264
+  - 0.0495
+  rotation:
+  - 0
+  - 0
+  - 0
+- name: 4x2_brick_5
+  type: brick_4x2
+  color: blue
+  pos:
+  - 0.6245
+  - -0.1169
+  - 0.0495
   rotation:
   - 0
   - 0
   - 0
 - name: 4x2_brick_9
   type: brick_4x2
-  color: blue
-  pos:
-  - 0.064
-  - 0.148
-  - 0.0382
-  rotation:
-  - 0
-  - 0
-  - 0
-- name: 2x2_brick_10
-  type: brick_2x2
   color: yellow
   pos:
-  - 0.096
-  - 0.18
-  - 0.0382
-  rotation:
-  - 0
-  - 0
-  - 0
-initial_blocks:
-- name: 4x2_brick_2
-  type: brick_4x2
-  color: blue
-  pos:
-  - 0.2603
-  - -0.1119
-  - 0.0495
-  rotation:
-  - 0
-  - 0
-  - 0
-- name: 2x2_brick_10
-  type: brick_2x2
-  color: yellow
-  pos:
-  - 0.368
-  - -0.1285
+  - 0.2558
+  - -0.2176
   - 0.0495
   rotation:
   - 0
@@ -136,19 +169,30 @@ initial_blocks:
   type: brick_4x2
   color: red
   pos:
-  - 0.4971
-  - -0.1291
+  - 0.3759
+  - -0.2191
   - 0.0495
   rotation:
   - 0
   - 0
   - 0
-- name: 2x2_brick_4
-  type: brick_2x2
-  color: blue
+- name: 4x2_brick_10
+  type: brick_4x2
+  color: yellow
   pos:
-  - 0.623
-  - -0.1143
+  - 0.5035
+  - -0.2084
+  - 0.0495
+  rotation:
+  - 0
+  - 0
+  - 0
+- name: 2x2_brick_8
+  type: brick_2x2
+  color: green
+  pos:
+  - 0.6209
+  - -0.2075
   - 0.0495
   rotation:
   - 0
@@ -156,32 +200,10 @@ initial_blocks:
   - 0
 - name: 2x2_brick_7
   type: brick_2x2
-  color: yellow
-  pos:
-  - 0.2563
-  - -0.2121
-  - 0.0495
-  rotation:
-  - 0
-  - 0
-  - 0
-- name: 4x2_brick_5
-  type: brick_4x2
-  color: yellow
-  pos:
-  - 0.3695
-  - -0.1998
-  - 0.0495
-  rotation:
-  - 0
-  - 0
-  - 0
-- name: 2x2_brick_3
-  type: brick_2x2
   color: red
   pos:
-  - 0.4981
-  - -0.2079
+  - 0.2544
+  - -0.3079
   - 0.0495
   rotation:
   - 0
@@ -191,30 +213,8 @@ initial_blocks:
   type: brick_2x2
   color: blue
   pos:
-  - 0.6276
-  - -0.2178
-  - 0.0495
-  rotation:
-  - 0
-  - 0
-  - 0
-- name: 4x2_brick_9
-  type: brick_4x2
-  color: blue
-  pos:
-  - 0.2554
-  - -0.2908
-  - 0.0495
-  rotation:
-  - 0
-  - 0
-  - 0
-- name: 2x2_brick_8
-  type: brick_2x2
-  color: yellow
-  pos:
-  - 0.3825
-  - -0.2934
+  - 0.3773
+  - -0.3078
   - 0.0495
   rotation:
   - 0

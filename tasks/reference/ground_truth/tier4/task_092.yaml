@@ -1,21 +1,21 @@
 blocks:
-- name: 4x2_brick_1
-  type: brick_4x2
-  color: red
+- name: 2x2_brick_1
+  type: brick_2x2
+  color: green
   pos:
-  - 0.0
-  - 0.148
+  - 0.032
+  - 0.116
   - 0.0
   rotation:
   - 0
   - 0
-  - 90
+  - 0
 - name: 2x2_brick_2
   type: brick_2x2
-  color: red
+  color: yellow
   pos:
-  - -0.016
-  - 0.196
+  - 0.016
+  - 0.148
   - 0.0
   rotation:
   - 0
@@ -25,19 +25,19 @@ blocks:
   type: brick_4x2
   color: blue
   pos:
-  - 0.032
-  - 0.116
+  - 0.064
+  - 0.1
   - 0.0
   rotation:
   - 0
   - 0
   - 90
-- name: 4x2_brick_4
-  type: brick_4x2
-  color: red
+- name: 2x2_brick_4
+  type: brick_2x2
+  color: blue
   pos:
-  - 0.016
-  - 0.132
+  - 0.08
+  - 0.116
   - 0.0191
   rotation:
   - 0
@@ -47,85 +47,85 @@ blocks:
   type: brick_2x2
   color: blue
   pos:
-  - 0.0
-  - 0.18
-  - 0.0191
-  rotation:
-  - 0
-  - 0
-  - 90
-- name: 2x2_brick_6
-  type: brick_2x2
-  color: yellow
-  pos:
-  - -0.032
-  - 0.196
-  - 0.0191
-  rotation:
-  - 0
-  - 0
-  - 90
-- name: 2x2_brick_7
-  type: brick_2x2
-  color: yellow
-  pos:
-  - 0.032
+  - 0.048
   - 0.116
-  - 0.0382
+  - 0.0191
   rotation:
   - 0
   - 0
   - 0
-- name: 4x2_brick_8
+- name: 4x2_brick_6
+  type: brick_4x2
+  color: yellow
+  pos:
+  - 0.016
+  - 0.116
+  - 0.0191
+  rotation:
+  - 0
+  - 0
+  - 90
+- name: 4x2_brick_7
   type: brick_4x2
   color: green
   pos:
   - 0.016
-  - 0.18
-  - 0.0382
-  rotation:
-  - 0
-  - 0
-  - 0
-- name: 2x2_brick_9
-  type: brick_2x2
-  color: blue
-  pos:
-  - 0.0
-  - 0.148
+  - 0.116
   - 0.0382
   rotation:
   - 0
   - 0
   - 90
-- name: 4x2_brick_10
-  type: brick_4x2
+- name: 2x2_brick_8
+  type: brick_2x2
   color: red
   pos:
-  - 0.048
+  - 0.064
+  - 0.116
+  - 0.0382
+  rotation:
+  - 0
+  - 0
+  - 90
+- name: 2x2_brick_9
+  type: brick_2x2
+  color: yellow
+  pos:
+  - 0.096
+  - 0.116
+  - 0.0382
+  rotation:
+  - 0
+  - 0
+  - 90
+- name: 2x2_brick_10
+  type: brick_2x2
+  color: yellow
+  pos:
+  - 0.08
   - 0.116
   - 0.0573
   rotation:
   - 0
   - 0
   - 0
-- name: 2x2_brick_11
-  type: brick_2x2
-  color: red
+- name: 4x2_brick_11
+  type: brick_4x2
+  color: blue
   pos:
-  - 0.0
-  - 0.196
+  - 0.016
+  - 0.148
   - 0.0573
   rotation:
   - 0
   - 0
-  - 0
-- name: 4x2_brick_12
-  type: brick_4x2
-  color: blue
+  - 90
+- name: 2x2_brick_12
+  type: brick_2x2
+  color: green
   pos:
-  - 0.048
-  - 0.18
+  - 0.016
+  - 0.1
   - 0.0573
   rotation:
   - 0
@@ -136,8 +136,74 @@ initial_blocks:
   type: brick_2x2
   color: blue
   pos:
-  - 0.2701
-  - -0.1208
+  - 0.2682
+  - -0.1258
+  - 0.0495
+  rotation:
+  - 0
+  - 0
+  - 0
+- name: 4x2_brick_7
+  type: brick_4x2
+  color: green
+  pos:
+  - 0.3906
+  - -0.1222
+  - 0.0495
+  rotation:
+  - 0
+  - 0
+  - 0
+- name: 4x2_brick_6
+  type: brick_4x2
+  color: yellow
+  pos:
+  - 0.5027
+  - -0.1181
+  - 0.0495
+  rotation:
+  - 0
+  - 0
+  - 0
+- name: 2x2_brick_4
+  type: brick_2x2
+  color: blue
+  pos:
+  - 0.6252
+  - -0.1253
+  - 0.0495
+  rotation:
+  - 0
+  - 0
+  - 0
+- name: 2x2_brick_12
+  type: brick_2x2
+  color: green
+  pos:
+  - 0.2645
+  - -0.2066
+  - 0.0495
+  rotation:
+  - 0
+  - 0
+  - 0
+- name: 2x2_brick_9
+  type: brick_2x2
+  color: yellow
+  pos:
+  - 0.3768
+  - -0.2111
+  - 0.0495
+  rotation:
+  - 0
+  - 0
+  - 0
+- name: 2x2_brick_10
+  type: brick_2x2
+  color: yellow
+  pos:
+  - 0.5033
+  - -0.2197
   - 0.0495
   rotation:
   - 0
@@ -147,63 +213,30 @@ initial_blocks:
   type: brick_4x2
   color: blue
   pos:
-  - 0.3866
-  - -0.1117
+  - 0.6154
+  - -0.2019
   - 0.0495
   rotation:
   - 0
   - 0
   - 0
-- name: 4x2_brick_8
-  type: brick_4x2
+- name: 2x2_brick_1
+  type: brick_2x2
   color: green
   pos:
-  - 0.4908
-  - -0.1219
+  - 0.251
+  - -0.2986
   - 0.0495
   rotation:
   - 0
   - 0
   - 0
-- name: 2x2_brick_11
+- name: 2x2_brick_8
   type: brick_2x2
   color: red
   pos:
-  - 0.6165
-  - -0.1193
-  - 0.0495
-  rotation:
-  - 0
-  - 0
-  - 0
-- name: 4x2_brick_10
-  type: brick_4x2
-  color: red
-  pos:
-  - 0.2513
-  - -0.1982
-  - 0.0495
-  rotation:
-  - 0
-  - 0
-  - 0
-- name: 4x2_brick_4
-  type: brick_4x2
-  color: red
-  pos:
-  - 0.3732
-  - -0.2104
-  - 0.0495
-  rotation:
-  - 0
-  - 0
-  - 0
-- name: 4x2_brick_1
-  type: brick_4x2
-  color: red
-  pos:
-  - 0.4907
-  - -0.214
+  - 0.383
+  - -0.3035
   - 0.0495
   rotation:
   - 0
@@ -211,54 +244,21 @@ initial_blocks:
   - 0
 - name: 2x2_brick_2
   type: brick_2x2
-  color: red
-  pos:
-  - 0.6228
-  - -0.2098
-  - 0.0495
-  rotation:
-  - 0
-  - 0
-  - 0
-- name: 2x2_brick_6
-  type: brick_2x2
   color: yellow
   pos:
-  - 0.2672
-  - -0.2921
+  - 0.4999
+  - -0.3003
   - 0.0495
   rotation:
   - 0
   - 0
   - 0
-- name: 2x2_brick_9
-  type: brick_2x2
-  color: blue
-  pos:
-  - 0.3836
-  - -0.3026
-  - 0.0495
-  rotation:
-  - 0
-  - 0
-  - 0
-- name: 2x2_brick_7
-  type: brick_2x2
-  color: yellow
-  pos:
-  - 0.4961
-  - -0.2971
-  - 0.0495
-  rotation:
-  - 0
-  - 0
-  - 0
-- name: 4x2_brick_12
+- name: 4x2_brick_11
   type: brick_4x2
   color: blue
   pos:
-  - 0.6224
-  - -0.2917
+  - 0.6285
+  - -0.3049
   - 0.0495
   rotation:
   - 0

@@ -3,30 +3,30 @@ blocks:
   type: brick_4x2
   color: green
   pos:
-  - 0.048
-  - 0.132
-  - 0.0
-  rotation:
-  - 0
-  - 0
-  - 0
-- name: 2x2_brick_2
-  type: brick_2x2
-  color: red
-  pos:
-  - 0.08
+  - -0.032
   - 0.164
   - 0.0
   rotation:
   - 0
   - 0
   - 0
+- name: 2x2_brick_2
+  type: brick_2x2
+  color: blue
+  pos:
+  - -0.064
+  - 0.132
+  - 0.0
+  rotation:
+  - 0
+  - 0
+  - 90
 - name: 2x2_brick_3
   type: brick_2x2
-  color: yellow
+  color: green
   pos:
-  - 0.096
-  - 0.196
+  - -0.08
+  - 0.18
   - 0.0
   rotation:
   - 0
@@ -34,21 +34,21 @@ blocks:
   - 90
 - name: 4x2_brick_4
   type: brick_4x2
-  color: blue
+  color: green
   pos:
-  - 0.08
-  - 0.18
+  - 0.0
+  - 0.164
   - 0.0191
   rotation:
   - 0
   - 0
-  - 90
+  - 0
 - name: 4x2_brick_5
   type: brick_4x2
-  color: red
+  color: yellow
   pos:
-  - 0.048
-  - 0.132
+  - -0.064
+  - 0.148
   - 0.0191
   rotation:
   - 0
@@ -58,19 +58,19 @@ blocks:
   type: brick_2x2
   color: yellow
   pos:
-  - 0.08
-  - 0.132
+  - -0.08
+  - 0.196
   - 0.0191
   rotation:
   - 0
   - 0
-  - 90
-- name: 2x2_brick_7
-  type: brick_2x2
-  color: yellow
+  - 0
+- name: 4x2_brick_7
+  type: brick_4x2
+  color: blue
   pos:
-  - 0.08
-  - 0.148
+  - -0.032
+  - 0.164
   - 0.0382
   rotation:
   - 0
@@ -78,33 +78,44 @@ blocks:
   - 0
 - name: 2x2_brick_8
   type: brick_2x2
-  color: blue
+  color: red
   pos:
-  - 0.08
-  - 0.196
+  - -0.08
+  - 0.212
   - 0.0382
   rotation:
   - 0
   - 0
-  - 0
-- name: 2x2_brick_9
-  type: brick_2x2
+  - 90
+- name: 4x2_brick_9
+  type: brick_4x2
   color: yellow
   pos:
-  - 0.08
-  - 0.196
+  - -0.08
+  - 0.212
   - 0.0573
   rotation:
   - 0
   - 0
-  - 0
+  - 90
 initial_blocks:
+- name: 4x2_brick_1
+  type: brick_4x2
+  color: green
+  pos:
+  - 0.2694
+  - -0.1222
+  - 0.0495
+  rotation:
+  - 0
+  - 0
+  - 0
 - name: 2x2_brick_3
   type: brick_2x2
-  color: yellow
+  color: green
   pos:
-  - 0.2498
-  - -0.1272
+  - 0.3871
+  - -0.1151
   - 0.0495
   rotation:
   - 0
@@ -112,21 +123,54 @@ initial_blocks:
   - 0
 - name: 4x2_brick_5
   type: brick_4x2
-  color: red
+  color: yellow
   pos:
-  - 0.3908
-  - -0.1268
+  - 0.5027
+  - -0.1082
   - 0.0495
   rotation:
   - 0
   - 0
   - 0
-- name: 4x2_brick_1
+- name: 4x2_brick_7
   type: brick_4x2
-  color: green
+  color: blue
   pos:
-  - 0.4884
-  - -0.1179
+  - 0.6278
+  - -0.1155
+  - 0.0495
+  rotation:
+  - 0
+  - 0
+  - 0
+- name: 2x2_brick_6
+  type: brick_2x2
+  color: yellow
+  pos:
+  - 0.2714
+  - -0.2186
+  - 0.0495
+  rotation:
+  - 0
+  - 0
+  - 0
+- name: 4x2_brick_9
+  type: brick_4x2
+  color: yellow
+  pos:
+  - 0.3843
+  - -0.1976
+  - 0.0495
+  rotation:
+  - 0
+  - 0
+  - 0
+- name: 2x2_brick_8
+  type: brick_2x2
+  color: red
+  pos:
+  - 0.4891
+  - -0.2123
   - 0.0495
   rotation:
   - 0
@@ -134,43 +178,10 @@ initial_blocks:
   - 0
 - name: 2x2_brick_2
   type: brick_2x2
-  color: red
-  pos:
-  - 0.6157
-  - -0.1318
-  - 0.0495
-  rotation:
-  - 0
-  - 0
-  - 0
-- name: 2x2_brick_6
-  type: brick_2x2
-  color: yellow
-  pos:
-  - 0.2534
-  - -0.2017
-  - 0.0495
-  rotation:
-  - 0
-  - 0
-  - 0
-- name: 2x2_brick_8
-  type: brick_2x2
   color: blue
   pos:
-  - 0.3888
-  - -0.197
-  - 0.0495
-  rotation:
-  - 0
-  - 0
-  - 0
-- name: 2x2_brick_7
-  type: brick_2x2
-  color: yellow
-  pos:
-  - 0.5024
-  - -0.1993
+  - 0.619
+  - -0.2111
   - 0.0495
   rotation:
   - 0
@@ -178,21 +189,10 @@ initial_blocks:
   - 0
 - name: 4x2_brick_4
   type: brick_4x2
-  color: blue
+  color: green
   pos:
-  - 0.6219
-  - -0.2104
-  - 0.0495
-  rotation:
-  - 0
-  - 0
-  - 0
-- name: 2x2_brick_9
-  type: brick_2x2
-  color: yellow
-  pos:
-  - 0.2604
-  - -0.302
+  - 0.2518
+  - -0.2981
   - 0.0495
   rotation:
   - 0

@@ -23,7 +23,7 @@ blocks:
   - 0
 - name: 2x2_brick_3
   type: brick_2x2
-  color: green
+  color: red
   pos:
   - 0.0
   - 0.116
@@ -34,7 +34,7 @@ blocks:
   - 0
 - name: 2x2_brick_4
   type: brick_2x2
-  color: red
+  color: blue
   pos:
   - -0.032
   - 0.1
@@ -45,9 +45,9 @@ blocks:
   - 90
 - name: 2x2_brick_5
   type: brick_2x2
-  color: blue
+  color: green
   pos:
-  - -0.016
+  - 0.0
   - 0.116
   - 0.0382
   rotation:
@@ -56,7 +56,7 @@ blocks:
   - 90
 - name: 2x2_brick_6
   type: brick_2x2
-  color: yellow
+  color: red
   pos:
   - -0.032
   - 0.084
@@ -68,10 +68,10 @@ blocks:
 initial_blocks:
 - name: 2x2_brick_3
   type: brick_2x2
-  color: green
+  color: red
   pos:
-  - 0.2541
-  - -0.1226
+  - 0.2522
+  - -0.1259
   - 0.0495
   rotation:
   - 0
@@ -79,32 +79,10 @@ initial_blocks:
   - 0
 - name: 2x2_brick_5
   type: brick_2x2
-  color: blue
+  color: green
   pos:
-  - 0.3884
-  - -0.1101
-  - 0.0495
-  rotation:
-  - 0
-  - 0
-  - 0
-- name: 2x2_brick_6
-  type: brick_2x2
-  color: yellow
-  pos:
-  - 0.5108
-  - -0.1205
-  - 0.0495
-  rotation:
-  - 0
-  - 0
-  - 0
-- name: 2x2_brick_1
-  type: brick_2x2
-  color: red
-  pos:
-  - 0.625
-  - -0.1103
+  - 0.3774
+  - -0.1116
   - 0.0495
   rotation:
   - 0
@@ -114,8 +92,8 @@ initial_blocks:
   type: brick_2x2
   color: blue
   pos:
-  - 0.258
-  - -0.2042
+  - 0.5099
+  - -0.1092
   - 0.0495
   rotation:
   - 0
@@ -123,10 +101,32 @@ initial_blocks:
   - 0
 - name: 2x2_brick_4
   type: brick_2x2
+  color: blue
+  pos:
+  - 0.6195
+  - -0.115
+  - 0.0495
+  rotation:
+  - 0
+  - 0
+  - 0
+- name: 2x2_brick_6
+  type: brick_2x2
   color: red
   pos:
-  - 0.3902
-  - -0.2015
+  - 0.2697
+  - -0.21
+  - 0.0495
+  rotation:
+  - 0
+  - 0
+  - 0
+- name: 2x2_brick_1
+  type: brick_2x2
+  color: red
+  pos:
+  - 0.3838
+  - -0.1978
   - 0.0495
   rotation:
   - 0

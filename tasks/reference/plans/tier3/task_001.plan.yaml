@@ -1,7 +1,7 @@
 format: wbm-plan/1
 task:
   path: benchmark_tasks/tier3/task_001.yaml
-  blocks_sha256: c356240edf78909606f31c20d9e9770570d942611eccbaade1c44cd0e786059c
+  blocks_sha256: d291c3d5b5e15bbc52a67125d0d9fa624be734706dcd8b5ec9d1315201cbd25f
   bricks: 4
 solver:
   name: wbm-gen-abd
@@ -21,10 +21,35 @@ steps:
 - step: 1
   name: 2x2_brick_2
   type: brick_2x2
-  color: red
+  color: yellow
   pos:
-  - -0.048
-  - 0.212
+  - -0.016
+  - 0.084
+  - 0.0
+  rotation:
+  - 0
+  - 0
+  - 90
+  layer: 0
+  grasp:
+    axis: x
+    opening: 0.0358
+    approach:
+    - 0.0
+    - 0.0
+    - -1.0
+  press_location:
+  - -0.016
+  - 0.084
+  - 0.0191
+  depends_on: []
+- step: 2
+  name: 2x2_brick_1
+  type: brick_2x2
+  color: blue
+  pos:
+  - -0.032
+  - 0.116
   - 0.0
   rotation:
   - 0
@@ -39,47 +64,22 @@ steps:
     - 0.0
     - -1.0
   press_location:
-  - -0.048
-  - 0.212
-  - 0.0191
-  depends_on: []
-- step: 2
-  name: 4x2_brick_1
-  type: brick_4x2
-  color: red
-  pos:
   - -0.032
-  - 0.18
-  - 0.0
-  rotation:
-  - 0
-  - 0
-  - 0
-  layer: 0
-  grasp:
-    axis: x
-    opening: 0.0678
-    approach:
-    - 0.0
-    - 0.0
-    - -1.0
-  press_location:
-  - -0.032
-  - 0.18
+  - 0.116
   - 0.0191
   depends_on: []
 - step: 3
   name: 2x2_brick_3
   type: brick_2x2
-  color: blue
+  color: yellow
   pos:
-  - -0.032
-  - 0.196
+  - -0.016
+  - 0.1
   - 0.0191
   rotation:
   - 0
   - 0
-  - 90
+  - 0
   layer: 1
   grasp:
     axis: x
@@ -89,24 +89,24 @@ steps:
     - 0.0
     - -1.0
   press_location:
-  - -0.032
-  - 0.196
+  - -0.016
+  - 0.1
   - 0.0382
   depends_on:
-  - 4x2_brick_1
+  - 2x2_brick_1
   - 2x2_brick_2
 - step: 4
   name: 2x2_brick_4
   type: brick_2x2
-  color: blue
+  color: green
   pos:
   - -0.016
-  - 0.196
+  - 0.1
   - 0.0382
   rotation:
   - 0
   - 0
-  - 0
+  - 90
   layer: 2
   grasp:
     axis: x
@@ -117,7 +117,7 @@ steps:
     - -1.0
   press_location:
   - -0.016
-  - 0.196
+  - 0.1
   - 0.0573
   depends_on:
   - 2x2_brick_3

@@ -1,7 +1,7 @@
 format: wbm-plan/1
 task:
   path: benchmark_tasks/tier3/task_002.yaml
-  blocks_sha256: 2c8471cf94b7f87c12eac18fe158fff1b717f75bcd43dab750d64c115ba161f5
+  blocks_sha256: 119269776c588f8c8c93a16043a174b62bc3c065a513e4d8f8cb4e7b20b1c566
   bricks: 8
 solver:
   name: wbm-gen-abd
@@ -21,7 +21,7 @@ steps:
 - step: 1
   name: 4x2_brick_3
   type: brick_4x2
-  color: green
+  color: yellow
   pos:
   - -0.032
   - 0.084
@@ -96,7 +96,7 @@ steps:
 - step: 4
   name: 2x2_brick_6
   type: brick_2x2
-  color: yellow
+  color: blue
   pos:
   - -0.048
   - 0.068
@@ -148,7 +148,7 @@ steps:
 - step: 6
   name: 4x2_brick_4
   type: brick_4x2
-  color: blue
+  color: red
   pos:
   - 0.0
   - 0.1
@@ -202,7 +202,7 @@ steps:
 - step: 8
   name: 2x2_brick_8
   type: brick_2x2
-  color: red
+  color: yellow
   pos:
   - 0.0
   - 0.084

@@ -1,7 +1,7 @@
 format: wbm-plan/1
 task:
   path: benchmark_tasks/tier3/task_003.yaml
-  blocks_sha256: df9ee394e0230c387050fcc6baa75c875491b0aad9a6c676c35129c4e42f48ac
+  blocks_sha256: e4bb3b8b35ff37e6364efa4d98a872b3259eef59ab1e5a46893c56bf0ebd1c27
   bricks: 4
 solver:
   name: wbm-gen-abd
@@ -23,14 +23,64 @@ steps:
   type: brick_4x2
   color: yellow
   pos:
-  - -0.064
-  - 0.18
+  - -0.032
+  - 0.164
   - 0.0
   rotation:
   - 0
   - 0
-  - 90
+  - 0
   layer: 0
+  grasp:
+    axis: x
+    opening: 0.0678
+    approach:
+    - 0.0
+    - 0.0
+    - -1.0
+  press_location:
+  - -0.032
+  - 0.164
+  - 0.0191
+  depends_on: []
+- step: 2
+  name: 4x2_brick_1
+  type: brick_4x2
+  color: green
+  pos:
+  - -0.016
+  - 0.132
+  - 0.0
+  rotation:
+  - 0
+  - 0
+  - 0
+  layer: 0
+  grasp:
+    axis: x
+    opening: 0.0678
+    approach:
+    - 0.0
+    - 0.0
+    - -1.0
+  press_location:
+  - -0.016
+  - 0.132
+  - 0.0191
+  depends_on: []
+- step: 3
+  name: 4x2_brick_3
+  type: brick_4x2
+  color: blue
+  pos:
+  - -0.016
+  - 0.148
+  - 0.0191
+  rotation:
+  - 0
+  - 0
+  - 90
+  layer: 1
   grasp:
     axis: x
     opening: 0.0358
@@ -39,58 +89,8 @@ steps:
     - 0.0
     - -1.0
   press_location:
-  - -0.064
-  - 0.18
-  - 0.0191
-  depends_on: []
-- step: 2
-  name: 4x2_brick_1
-  type: brick_4x2
-  color: green
-  pos:
-  - -0.032
-  - 0.18
-  - 0.0
-  rotation:
-  - 0
-  - 0
-  - 90
-  layer: 0
-  grasp:
-    axis: y
-    opening: 0.0678
-    approach:
-    - 0.0
-    - 0.0
-    - -1.0
-  press_location:
-  - -0.032
-  - 0.18
-  - 0.0191
-  depends_on: []
-- step: 3
-  name: 4x2_brick_3
-  type: brick_4x2
-  color: green
-  pos:
-  - -0.048
-  - 0.164
-  - 0.0191
-  rotation:
-  - 0
-  - 0
-  - 0
-  layer: 1
-  grasp:
-    axis: x
-    opening: 0.0678
-    approach:
-    - 0.0
-    - 0.0
-    - -1.0
-  press_location:
-  - -0.048
-  - 0.164
+  - -0.016
+  - 0.148
   - 0.0382
   depends_on:
   - 4x2_brick_1
@@ -98,10 +98,10 @@ steps:
 - step: 4
   name: 2x2_brick_4
   type: brick_2x2
-  color: red
+  color: yellow
   pos:
-  - -0.064
-  - 0.164
+  - -0.016
+  - 0.132
   - 0.0382
   rotation:
   - 0
@@ -116,8 +116,8 @@ steps:
     - 0.0
     - -1.0
   press_location:
-  - -0.064
-  - 0.164
+  - -0.016
+  - 0.132
   - 0.0573
   depends_on:
   - 4x2_brick_3

@@ -1,7 +1,7 @@
 format: wbm-plan/1
 task:
   path: benchmark_tasks/tier3/task_004.yaml
-  blocks_sha256: 00f971e6776994da4ecce0f6c9cc4f2015fc2f97a2fa1fc3bfd94720612e7a3e
+  blocks_sha256: 0064c6cf5392534cb1e4b6eb8fac9520ec52a8a42622b048b784b5cba360c886
   bricks: 4
 solver:
   name: wbm-gen-abd
@@ -23,14 +23,64 @@ steps:
   type: brick_4x2
   color: blue
   pos:
-  - 0.0
+  - -0.016
   - 0.148
+  - 0.0
+  rotation:
+  - 0
+  - 0
+  - 90
+  layer: 0
+  grasp:
+    axis: x
+    opening: 0.0358
+    approach:
+    - 0.0
+    - 0.0
+    - -1.0
+  press_location:
+  - -0.016
+  - 0.148
+  - 0.0191
+  depends_on: []
+- step: 2
+  name: 4x2_brick_1
+  type: brick_4x2
+  color: red
+  pos:
+  - 0.032
+  - 0.164
   - 0.0
   rotation:
   - 0
   - 0
   - 0
   layer: 0
+  grasp:
+    axis: y
+    opening: 0.0358
+    approach:
+    - 0.0
+    - 0.0
+    - -1.0
+  press_location:
+  - 0.032
+  - 0.164
+  - 0.0191
+  depends_on: []
+- step: 3
+  name: 4x2_brick_3
+  type: brick_4x2
+  color: yellow
+  pos:
+  - 0.0
+  - 0.164
+  - 0.0191
+  rotation:
+  - 0
+  - 0
+  - 0
+  layer: 1
   grasp:
     axis: x
     opening: 0.0678
@@ -40,60 +90,10 @@ steps:
     - -1.0
   press_location:
   - 0.0
-  - 0.148
-  - 0.0191
-  depends_on: []
-- step: 2
-  name: 2x2_brick_1
-  type: brick_2x2
-  color: yellow
-  pos:
-  - 0.032
-  - 0.116
-  - 0.0
-  rotation:
-  - 0
-  - 0
-  - 0
-  layer: 0
-  grasp:
-    axis: x
-    opening: 0.0358
-    approach:
-    - 0.0
-    - 0.0
-    - -1.0
-  press_location:
-  - 0.032
-  - 0.116
-  - 0.0191
-  depends_on: []
-- step: 3
-  name: 2x2_brick_3
-  type: brick_2x2
-  color: yellow
-  pos:
-  - 0.016
-  - 0.132
-  - 0.0191
-  rotation:
-  - 0
-  - 0
-  - 90
-  layer: 1
-  grasp:
-    axis: x
-    opening: 0.0358
-    approach:
-    - 0.0
-    - 0.0
-    - -1.0
-  press_location:
-  - 0.016
-  - 0.132
+  - 0.164
   - 0.0382
   depends_on:
-  - 2x2_brick_1
+  - 4x2_brick_1
   - 4x2_brick_2
 - step: 4
   name: 2x2_brick_4
@@ -101,7 +101,7 @@ steps:
   color: green
   pos:
   - 0.016
-  - 0.132
+  - 0.164
   - 0.0382
   rotation:
   - 0
@@ -117,8 +117,8 @@ steps:
     - -1.0
   press_location:
   - 0.016
-  - 0.132
+  - 0.164
   - 0.0573
   depends_on:
-  - 2x2_brick_3
+  - 4x2_brick_3
 reason: null

@@ -1,7 +1,7 @@
 format: wbm-plan/1
 task:
   path: benchmark_tasks/tier3/task_005.yaml
-  blocks_sha256: 8dfa1ab8b28f94341212f55531f7fa65af3df3db10c52d6890b5a20034eb897a
+  blocks_sha256: b18eb73ba30270c57b7d01f236d3ccb45beaa41f73f5018904fb354f45947fce
   bricks: 7
 solver:
   name: wbm-gen-abd
@@ -12,16 +12,16 @@ status: certified
 planning_ms: null
 stats:
   states_explored: 7
-  orders: 50
-  orders_log10: 1.69897
-  mean_branching: 1.666667
-  orders_per_brick: 1.748679
+  orders: 39
+  orders_log10: 1.591065
+  mean_branching: 1.611111
+  orders_per_brick: 1.687699
   note: null
 steps:
 - step: 1
   name: 4x2_brick_3
   type: brick_4x2
-  color: green
+  color: yellow
   pos:
   - -0.08
   - 0.164
@@ -46,7 +46,7 @@ steps:
 - step: 2
   name: 4x2_brick_1
   type: brick_4x2
-  color: yellow
+  color: green
   pos:
   - -0.032
   - 0.148
@@ -71,7 +71,7 @@ steps:
 - step: 3
   name: 4x2_brick_2
   type: brick_4x2
-  color: yellow
+  color: red
   pos:
   - -0.048
   - 0.1
@@ -96,7 +96,7 @@ steps:
 - step: 4
   name: 2x2_brick_6
   type: brick_2x2
-  color: red
+  color: green
   pos:
   - -0.08
   - 0.1
@@ -122,7 +122,7 @@ steps:
 - step: 5
   name: 4x2_brick_5
   type: brick_4x2
-  color: blue
+  color: green
   pos:
   - -0.096
   - 0.148
@@ -148,7 +148,7 @@ steps:
 - step: 6
   name: 4x2_brick_4
   type: brick_4x2
-  color: green
+  color: yellow
   pos:
   - -0.048
   - 0.132
@@ -174,12 +174,12 @@ steps:
   - 4x2_brick_2
   - 4x2_brick_3
 - step: 7
-  name: 2x2_brick_7
-  type: brick_2x2
+  name: 4x2_brick_7
+  type: brick_4x2
   color: blue
   pos:
   - -0.096
-  - 0.132
+  - 0.116
   - 0.0382
   rotation:
   - 0
@@ -195,8 +195,9 @@ steps:
     - -1.0
   press_location:
   - -0.096
-  - 0.132
+  - 0.116
   - 0.0573
   depends_on:
   - 4x2_brick_5
+  - 2x2_brick_6
 reason: null

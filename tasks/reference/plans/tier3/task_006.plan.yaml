@@ -1,7 +1,7 @@
 format: wbm-plan/1
 task:
   path: benchmark_tasks/tier3/task_006.yaml
-  blocks_sha256: 99ed745e44739e1b9820e2aa97f5a64cb4c46e1e5f7337f46d105c1f2cd4d18b
+  blocks_sha256: 99c2c7363f6646074dc37b6cc86d19d7cca9c3862a4355444d5ece64136e7efd
   bricks: 8
 solver:
   name: wbm-gen-abd
@@ -12,69 +12,69 @@ status: certified
 planning_ms: null
 stats:
   states_explored: 9
-  orders: 70
-  orders_log10: 1.845098
-  mean_branching: 1.791667
-  orders_per_brick: 1.700737
+  orders: 72
+  orders_log10: 1.857332
+  mean_branching: 1.7
+  orders_per_brick: 1.706737
   note: null
 steps:
 - step: 1
-  name: 4x2_brick_3
-  type: brick_4x2
+  name: 2x2_brick_3
+  type: brick_2x2
   color: yellow
   pos:
-  - 0.016
-  - 0.116
+  - -0.016
+  - 0.1
   - 0.0
   rotation:
   - 0
   - 0
-  - 0
+  - 90
   layer: 0
   grasp:
     axis: x
-    opening: 0.0678
+    opening: 0.0358
     approach:
     - 0.0
     - 0.0
     - -1.0
   press_location:
-  - 0.016
-  - 0.116
+  - -0.016
+  - 0.1
   - 0.0191
   depends_on: []
 - step: 2
-  name: 4x2_brick_2
-  type: brick_4x2
-  color: green
+  name: 2x2_brick_2
+  type: brick_2x2
+  color: red
   pos:
-  - 0.032
-  - 0.18
+  - 0.0
+  - 0.148
   - 0.0
   rotation:
   - 0
   - 0
-  - 0
+  - 90
   layer: 0
   grasp:
     axis: x
-    opening: 0.0678
+    opening: 0.0358
     approach:
     - 0.0
     - 0.0
     - -1.0
   press_location:
-  - 0.032
-  - 0.18
+  - 0.0
+  - 0.148
   - 0.0191
   depends_on: []
 - step: 3
   name: 4x2_brick_1
   type: brick_4x2
-  color: green
+  color: yellow
   pos:
   - 0.032
-  - 0.148
+  - 0.116
   - 0.0
   rotation:
   - 0
@@ -82,15 +82,15 @@ steps:
   - 0
   layer: 0
   grasp:
-    axis: x
-    opening: 0.0678
+    axis: y
+    opening: 0.0358
     approach:
     - 0.0
     - 0.0
     - -1.0
   press_location:
   - 0.032
-  - 0.148
+  - 0.116
   - 0.0191
   depends_on: []
 - step: 4
@@ -98,39 +98,13 @@ steps:
   type: brick_4x2
   color: red
   pos:
-  - 0.032
-  - 0.18
-  - 0.0191
-  rotation:
-  - 0
-  - 0
-  - 0
-  layer: 1
-  grasp:
-    axis: x
-    opening: 0.0678
-    approach:
-    - 0.0
-    - 0.0
-    - -1.0
-  press_location:
-  - 0.032
-  - 0.18
-  - 0.0382
-  depends_on:
-  - 4x2_brick_2
-- step: 5
-  name: 2x2_brick_4
-  type: brick_2x2
-  color: green
-  pos:
   - 0.048
   - 0.132
   - 0.0191
   rotation:
   - 0
   - 0
-  - 0
+  - 90
   layer: 1
   grasp:
     axis: x
@@ -145,40 +119,41 @@ steps:
   - 0.0382
   depends_on:
   - 4x2_brick_1
-  - 4x2_brick_3
-- step: 6
-  name: 4x2_brick_7
+- step: 5
+  name: 4x2_brick_4
   type: brick_4x2
   color: yellow
   pos:
-  - 0.032
-  - 0.132
-  - 0.0382
+  - 0.0
+  - 0.116
+  - 0.0191
   rotation:
   - 0
   - 0
-  - 0
-  layer: 2
+  - 90
+  layer: 1
   grasp:
     axis: x
-    opening: 0.0678
+    opening: 0.0358
     approach:
     - 0.0
     - 0.0
     - -1.0
   press_location:
-  - 0.032
-  - 0.132
-  - 0.0573
+  - 0.0
+  - 0.116
+  - 0.0382
   depends_on:
-  - 2x2_brick_4
-- step: 7
-  name: 4x2_brick_6
-  type: brick_4x2
+  - 4x2_brick_1
+  - 2x2_brick_2
+  - 2x2_brick_3
+- step: 6
+  name: 2x2_brick_7
+  type: brick_2x2
   color: red
   pos:
   - 0.0
-  - 0.18
+  - 0.084
   - 0.0382
   rotation:
   - 0
@@ -187,24 +162,51 @@ steps:
   layer: 2
   grasp:
     axis: x
-    opening: 0.0678
+    opening: 0.0358
     approach:
     - 0.0
     - 0.0
     - -1.0
   press_location:
   - 0.0
-  - 0.18
+  - 0.084
   - 0.0573
   depends_on:
-  - 4x2_brick_5
-- step: 8
-  name: 4x2_brick_8
+  - 4x2_brick_4
+- step: 7
+  name: 4x2_brick_6
   type: brick_4x2
   color: green
   pos:
   - 0.016
-  - 0.148
+  - 0.116
+  - 0.0382
+  rotation:
+  - 0
+  - 0
+  - 0
+  layer: 2
+  grasp:
+    axis: x
+    opening: 0.0678
+    approach:
+    - 0.0
+    - 0.0
+    - -1.0
+  press_location:
+  - 0.016
+  - 0.116
+  - 0.0573
+  depends_on:
+  - 4x2_brick_4
+  - 4x2_brick_5
+- step: 8
+  name: 2x2_brick_8
+  type: brick_2x2
+  color: green
+  pos:
+  - 0.0
+  - 0.084
   - 0.0573
   rotation:
   - 0
@@ -219,10 +221,9 @@ steps:
     - 0.0
     - -1.0
   press_location:
-  - 0.016
-  - 0.148
+  - 0.0
+  - 0.084
   - 0.0764
   depends_on:
-  - 4x2_brick_6
-  - 4x2_brick_7
+  - 2x2_brick_7
 reason: null

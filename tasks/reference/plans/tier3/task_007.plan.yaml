@@ -1,7 +1,7 @@
 format: wbm-plan/1
 task:
   path: benchmark_tasks/tier3/task_007.yaml
-  blocks_sha256: 7d4d3a9f2be856dc29360fc2e79477afa422c43aec676674c84fed5c592148c9
+  blocks_sha256: d4cbd973c2216a1952ac101c6ff9f92406fb9969d18533a3eba176df50485d1f
   bricks: 9
 solver:
   name: wbm-gen-abd
@@ -12,44 +12,19 @@ status: certified
 planning_ms: null
 stats:
   states_explored: 9
-  orders: 168
-  orders_log10: 2.225309
-  mean_branching: 1.777778
-  orders_per_brick: 1.767082
+  orders: 496
+  orders_log10: 2.695482
+  mean_branching: 2.0
+  orders_per_brick: 1.992957
   note: null
 steps:
 - step: 1
-  name: 2x2_brick_3
-  type: brick_2x2
-  color: blue
-  pos:
-  - 0.016
-  - 0.18
-  - 0.0
-  rotation:
-  - 0
-  - 0
-  - 0
-  layer: 0
-  grasp:
-    axis: x
-    opening: 0.0358
-    approach:
-    - 0.0
-    - 0.0
-    - -1.0
-  press_location:
-  - 0.016
-  - 0.18
-  - 0.0191
-  depends_on: []
-- step: 2
-  name: 4x2_brick_2
+  name: 4x2_brick_3
   type: brick_4x2
   color: green
   pos:
-  - 0.016
-  - 0.132
+  - -0.096
+  - 0.148
   - 0.0
   rotation:
   - 0
@@ -64,17 +39,42 @@ steps:
     - 0.0
     - -1.0
   press_location:
-  - 0.016
-  - 0.132
+  - -0.096
+  - 0.148
+  - 0.0191
+  depends_on: []
+- step: 2
+  name: 2x2_brick_2
+  type: brick_2x2
+  color: red
+  pos:
+  - -0.064
+  - 0.18
+  - 0.0
+  rotation:
+  - 0
+  - 0
+  - 0
+  layer: 0
+  grasp:
+    axis: y
+    opening: 0.0358
+    approach:
+    - 0.0
+    - 0.0
+    - -1.0
+  press_location:
+  - -0.064
+  - 0.18
   - 0.0191
   depends_on: []
 - step: 3
   name: 4x2_brick_1
   type: brick_4x2
-  color: blue
+  color: red
   pos:
-  - -0.016
-  - 0.18
+  - -0.032
+  - 0.164
   - 0.0
   rotation:
   - 0
@@ -89,22 +89,22 @@ steps:
     - 0.0
     - -1.0
   press_location:
-  - -0.016
-  - 0.18
+  - -0.032
+  - 0.164
   - 0.0191
   depends_on: []
 - step: 4
-  name: 2x2_brick_6
-  type: brick_2x2
-  color: red
+  name: 4x2_brick_6
+  type: brick_4x2
+  color: yellow
   pos:
-  - 0.0
-  - 0.116
+  - -0.032
+  - 0.132
   - 0.0191
   rotation:
   - 0
   - 0
-  - 0
+  - 90
   layer: 1
   grasp:
     axis: x
@@ -114,43 +114,44 @@ steps:
     - 0.0
     - -1.0
   press_location:
-  - 0.0
-  - 0.116
-  - 0.0382
-  depends_on:
-  - 4x2_brick_2
-- step: 5
-  name: 4x2_brick_5
-  type: brick_4x2
-  color: yellow
-  pos:
   - -0.032
-  - 0.164
-  - 0.0191
-  rotation:
-  - 0
-  - 0
-  - 0
-  layer: 1
-  grasp:
-    axis: x
-    opening: 0.0678
-    approach:
-    - 0.0
-    - 0.0
-    - -1.0
-  press_location:
-  - -0.032
-  - 0.164
+  - 0.132
   - 0.0382
   depends_on:
   - 4x2_brick_1
-- step: 6
-  name: 4x2_brick_4
-  type: brick_4x2
-  color: red
+- step: 5
+  name: 2x2_brick_4
+  type: brick_2x2
+  color: yellow
   pos:
-  - 0.016
+  - -0.048
+  - 0.18
+  - 0.0191
+  rotation:
+  - 0
+  - 0
+  - 90
+  layer: 1
+  grasp:
+    axis: x
+    opening: 0.0358
+    approach:
+    - 0.0
+    - 0.0
+    - -1.0
+  press_location:
+  - -0.048
+  - 0.18
+  - 0.0382
+  depends_on:
+  - 4x2_brick_1
+  - 2x2_brick_2
+- step: 6
+  name: 2x2_brick_5
+  type: brick_2x2
+  color: blue
+  pos:
+  - -0.08
   - 0.18
   - 0.0191
   rotation:
@@ -160,57 +161,56 @@ steps:
   layer: 1
   grasp:
     axis: y
-    opening: 0.0678
+    opening: 0.0358
     approach:
     - 0.0
     - 0.0
     - -1.0
   press_location:
-  - 0.016
+  - -0.08
   - 0.18
   - 0.0382
   depends_on:
-  - 4x2_brick_2
-  - 2x2_brick_3
+  - 2x2_brick_2
+  - 4x2_brick_3
 - step: 7
-  name: 4x2_brick_7
-  type: brick_4x2
-  color: yellow
+  name: 2x2_brick_7
+  type: brick_2x2
+  color: red
   pos:
-  - -0.016
-  - 0.164
+  - -0.048
+  - 0.18
   - 0.0382
-  rotation:
-  - 0
-  - 0
-  - 0
-  layer: 2
-  grasp:
-    axis: x
-    opening: 0.0678
-    approach:
-    - 0.0
-    - 0.0
-    - -1.0
-  press_location:
-  - -0.016
-  - 0.164
-  - 0.0573
-  depends_on:
-  - 4x2_brick_4
-  - 4x2_brick_5
-- step: 8
-  name: 4x2_brick_9
-  type: brick_4x2
-  color: blue
-  pos:
-  - -0.032
-  - 0.164
-  - 0.0573
   rotation:
   - 0
   - 0
   - 90
+  layer: 2
+  grasp:
+    axis: x
+    opening: 0.0358
+    approach:
+    - 0.0
+    - 0.0
+    - -1.0
+  press_location:
+  - -0.048
+  - 0.18
+  - 0.0573
+  depends_on:
+  - 2x2_brick_4
+- step: 8
+  name: 2x2_brick_9
+  type: brick_2x2
+  color: blue
+  pos:
+  - -0.048
+  - 0.196
+  - 0.0573
+  rotation:
+  - 0
+  - 0
+  - 0
   layer: 3
   grasp:
     axis: x
@@ -220,18 +220,18 @@ steps:
     - 0.0
     - -1.0
   press_location:
-  - -0.032
-  - 0.164
+  - -0.048
+  - 0.196
   - 0.0764
   depends_on:
-  - 4x2_brick_7
+  - 2x2_brick_7
 - step: 9
   name: 2x2_brick_8
   type: brick_2x2
-  color: red
+  color: yellow
   pos:
-  - 0.0
-  - 0.18
+  - -0.048
+  - 0.164
   - 0.0573
   rotation:
   - 0
@@ -239,16 +239,16 @@ steps:
   - 0
   layer: 3
   grasp:
-    axis: y
+    axis: x
     opening: 0.0358
     approach:
     - 0.0
     - 0.0
     - -1.0
   press_location:
-  - 0.0
-  - 0.18
+  - -0.048
+  - 0.164
   - 0.0764
   depends_on:
-  - 4x2_brick_7
+  - 2x2_brick_7
 reason: null

@@ -1,7 +1,7 @@
 format: wbm-plan/1
 task:
   path: benchmark_tasks/tier3/task_008.yaml
-  blocks_sha256: 640961e81047c0b01fef2bfe0dfd1d7748a26863c2f31c0f1de0d52b1b56c91e
+  blocks_sha256: 9198ffd7a7a495ce4d8f647c70e0b42443717773b409026bbb66e6aee7a990d1
   bricks: 8
 solver:
   name: wbm-gen-abd
@@ -11,101 +11,26 @@ press_model: supported
 status: certified
 planning_ms: null
 stats:
-  states_explored: 9
-  orders: 282
-  orders_log10: 2.450249
-  mean_branching: 1.9375
-  orders_per_brick: 2.024329
+  states_explored: 8
+  orders: 168
+  orders_log10: 2.225309
+  mean_branching: 2.033333
+  orders_per_brick: 1.897421
   note: null
 steps:
 - step: 1
-  name: 4x2_brick_3
-  type: brick_4x2
-  color: yellow
-  pos:
-  - -0.032
-  - 0.196
-  - 0.0
-  rotation:
-  - 0
-  - 0
-  - 0
-  layer: 0
-  grasp:
-    axis: x
-    opening: 0.0678
-    approach:
-    - 0.0
-    - 0.0
-    - -1.0
-  press_location:
-  - -0.032
-  - 0.196
-  - 0.0191
-  depends_on: []
-- step: 2
   name: 4x2_brick_2
   type: brick_4x2
-  color: red
-  pos:
-  - 0.0
-  - 0.132
-  - 0.0
-  rotation:
-  - 0
-  - 0
-  - 0
-  layer: 0
-  grasp:
-    axis: x
-    opening: 0.0678
-    approach:
-    - 0.0
-    - 0.0
-    - -1.0
-  press_location:
-  - 0.0
-  - 0.132
-  - 0.0191
-  depends_on: []
-- step: 3
-  name: 4x2_brick_1
-  type: brick_4x2
-  color: yellow
-  pos:
-  - 0.0
-  - 0.164
-  - 0.0
-  rotation:
-  - 0
-  - 0
-  - 0
-  layer: 0
-  grasp:
-    axis: x
-    opening: 0.0678
-    approach:
-    - 0.0
-    - 0.0
-    - -1.0
-  press_location:
-  - 0.0
-  - 0.164
-  - 0.0191
-  depends_on: []
-- step: 4
-  name: 2x2_brick_7
-  type: brick_2x2
   color: green
   pos:
-  - 0.016
-  - 0.132
-  - 0.0191
+  - 0.0
+  - 0.164
+  - 0.0
   rotation:
   - 0
   - 0
-  - 0
-  layer: 1
+  - 90
+  layer: 0
   grasp:
     axis: x
     opening: 0.0358
@@ -114,18 +39,67 @@ steps:
     - 0.0
     - -1.0
   press_location:
-  - 0.016
-  - 0.132
-  - 0.0382
-  depends_on:
-  - 4x2_brick_2
-- step: 5
-  name: 4x2_brick_6
+  - 0.0
+  - 0.164
+  - 0.0191
+  depends_on: []
+- step: 2
+  name: 4x2_brick_1
   type: brick_4x2
   color: red
   pos:
-  - 0.016
-  - 0.18
+  - -0.032
+  - 0.164
+  - 0.0
+  rotation:
+  - 0
+  - 0
+  - 90
+  layer: 0
+  grasp:
+    axis: y
+    opening: 0.0678
+    approach:
+    - 0.0
+    - 0.0
+    - -1.0
+  press_location:
+  - -0.032
+  - 0.164
+  - 0.0191
+  depends_on: []
+- step: 3
+  name: 4x2_brick_3
+  type: brick_4x2
+  color: green
+  pos:
+  - -0.032
+  - 0.212
+  - 0.0
+  rotation:
+  - 0
+  - 0
+  - 0
+  layer: 0
+  grasp:
+    axis: x
+    opening: 0.0678
+    approach:
+    - 0.0
+    - 0.0
+    - -1.0
+  press_location:
+  - -0.032
+  - 0.212
+  - 0.0191
+  depends_on: []
+- step: 4
+  name: 2x2_brick_7
+  type: brick_2x2
+  color: green
+  pos:
+  - -0.064
+  - 0.212
   - 0.0191
   rotation:
   - 0
@@ -140,17 +114,43 @@ steps:
     - 0.0
     - -1.0
   press_location:
-  - 0.016
-  - 0.18
+  - -0.064
+  - 0.212
+  - 0.0382
+  depends_on:
+  - 4x2_brick_3
+- step: 5
+  name: 4x2_brick_6
+  type: brick_4x2
+  color: green
+  pos:
+  - -0.048
+  - 0.148
+  - 0.0191
+  rotation:
+  - 0
+  - 0
+  - 0
+  layer: 1
+  grasp:
+    axis: x
+    opening: 0.0678
+    approach:
+    - 0.0
+    - 0.0
+    - -1.0
+  press_location:
+  - -0.048
+  - 0.148
   - 0.0382
   depends_on:
   - 4x2_brick_1
 - step: 6
-  name: 4x2_brick_4
-  type: brick_4x2
-  color: blue
+  name: 2x2_brick_5
+  type: brick_2x2
+  color: red
   pos:
-  - -0.032
+  - 0.0
   - 0.148
   - 0.0191
   rotation:
@@ -166,19 +166,18 @@ steps:
     - 0.0
     - -1.0
   press_location:
-  - -0.032
+  - 0.0
   - 0.148
   - 0.0382
   depends_on:
-  - 4x2_brick_1
   - 4x2_brick_2
 - step: 7
-  name: 2x2_brick_5
-  type: brick_2x2
-  color: blue
+  name: 4x2_brick_4
+  type: brick_4x2
+  color: green
   pos:
-  - -0.032
-  - 0.18
+  - -0.016
+  - 0.196
   - 0.0191
   rotation:
   - 0
@@ -186,31 +185,32 @@ steps:
   - 0
   layer: 1
   grasp:
-    axis: x
+    axis: y
     opening: 0.0358
     approach:
     - 0.0
     - 0.0
     - -1.0
   press_location:
-  - -0.032
-  - 0.18
+  - -0.016
+  - 0.196
   - 0.0382
   depends_on:
   - 4x2_brick_1
+  - 4x2_brick_2
   - 4x2_brick_3
 - step: 8
-  name: 2x2_brick_8
-  type: brick_2x2
-  color: red
+  name: 4x2_brick_8
+  type: brick_4x2
+  color: blue
   pos:
-  - -0.032
-  - 0.148
+  - -0.016
+  - 0.196
   - 0.0382
   rotation:
   - 0
   - 0
-  - 0
+  - 90
   layer: 2
   grasp:
     axis: x
@@ -220,8 +220,8 @@ steps:
     - 0.0
     - -1.0
   press_location:
-  - -0.032
-  - 0.148
+  - -0.016
+  - 0.196
   - 0.0573
   depends_on:
   - 4x2_brick_4

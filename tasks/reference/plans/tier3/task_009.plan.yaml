@@ -1,7 +1,7 @@
 format: wbm-plan/1
 task:
   path: benchmark_tasks/tier3/task_009.yaml
-  blocks_sha256: ec42cf8b155e8f3ba576ad6ba18e61156d0bd1e1eb7ae627eed24e2d0436c0a0
+  blocks_sha256: c2adc001c32bd433b4d5ad965ee10c73f8556c2ce2a0e1ba78080b8242968c13
   bricks: 6
 solver:
   name: wbm-gen-abd
@@ -12,18 +12,18 @@ status: certified
 planning_ms: null
 stats:
   states_explored: 6
-  orders: 14
-  orders_log10: 1.146128
-  mean_branching: 1.538462
-  orders_per_brick: 1.552463
+  orders: 5
+  orders_log10: 0.69897
+  mean_branching: 1.333333
+  orders_per_brick: 1.30766
   note: null
 steps:
 - step: 1
-  name: 2x2_brick_2
-  type: brick_2x2
-  color: blue
+  name: 4x2_brick_2
+  type: brick_4x2
+  color: green
   pos:
-  - 0.0
+  - -0.016
   - 0.148
   - 0.0
   rotation:
@@ -33,20 +33,20 @@ steps:
   layer: 0
   grasp:
     axis: x
-    opening: 0.0358
+    opening: 0.0678
     approach:
     - 0.0
     - 0.0
     - -1.0
   press_location:
-  - 0.0
+  - -0.016
   - 0.148
   - 0.0191
   depends_on: []
 - step: 2
   name: 4x2_brick_1
   type: brick_4x2
-  color: green
+  color: blue
   pos:
   - 0.032
   - 0.18
@@ -71,10 +71,10 @@ steps:
 - step: 3
   name: 4x2_brick_4
   type: brick_4x2
-  color: green
+  color: blue
   pos:
-  - 0.048
-  - 0.18
+  - 0.016
+  - 0.196
   - 0.0191
   rotation:
   - 0
@@ -89,15 +89,15 @@ steps:
     - 0.0
     - -1.0
   press_location:
-  - 0.048
-  - 0.18
+  - 0.016
+  - 0.196
   - 0.0382
   depends_on:
   - 4x2_brick_1
 - step: 4
   name: 2x2_brick_3
   type: brick_2x2
-  color: red
+  color: green
   pos:
   - 0.016
   - 0.148
@@ -120,56 +120,57 @@ steps:
   - 0.0382
   depends_on:
   - 4x2_brick_1
-  - 2x2_brick_2
+  - 4x2_brick_2
 - step: 5
   name: 4x2_brick_5
   type: brick_4x2
   color: red
   pos:
-  - 0.048
-  - 0.196
+  - 0.016
+  - 0.18
   - 0.0382
   rotation:
   - 0
   - 0
-  - 0
+  - 90
   layer: 2
   grasp:
     axis: x
-    opening: 0.0678
+    opening: 0.0358
     approach:
     - 0.0
     - 0.0
     - -1.0
   press_location:
-  - 0.048
-  - 0.196
+  - 0.016
+  - 0.18
   - 0.0573
   depends_on:
+  - 2x2_brick_3
   - 4x2_brick_4
 - step: 6
   name: 4x2_brick_6
   type: brick_4x2
   color: green
   pos:
-  - 0.032
-  - 0.196
+  - 0.016
+  - 0.18
   - 0.0573
   rotation:
   - 0
   - 0
-  - 0
+  - 90
   layer: 3
   grasp:
     axis: x
-    opening: 0.0678
+    opening: 0.0358
     approach:
     - 0.0
     - 0.0
     - -1.0
   press_location:
-  - 0.032
-  - 0.196
+  - 0.016
+  - 0.18
   - 0.0764
   depends_on:
   - 4x2_brick_5

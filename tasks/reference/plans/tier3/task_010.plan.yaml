@@ -1,7 +1,7 @@
 format: wbm-plan/1
 task:
   path: benchmark_tasks/tier3/task_010.yaml
-  blocks_sha256: e5cd1cc494ee3316cfdd3f54c4ca0ba2e8fe29552a9e3d5f84dc3798cb72288a
+  blocks_sha256: 5a2a98a551122b7e2845a4ed826f47af9c622e42f3ebb6fa14af5241c997adb6
   bricks: 7
 solver:
   name: wbm-gen-abd
@@ -12,16 +12,16 @@ status: certified
 planning_ms: null
 stats:
   states_explored: 7
-  orders: 10
-  orders_log10: 1.0
-  mean_branching: 1.416667
-  orders_per_brick: 1.389495
+  orders: 18
+  orders_log10: 1.255273
+  mean_branching: 1.5
+  orders_per_brick: 1.511209
   note: null
 steps:
 - step: 1
   name: 4x2_brick_3
   type: brick_4x2
-  color: red
+  color: blue
   pos:
   - -0.064
   - 0.116
@@ -46,7 +46,7 @@ steps:
 - step: 2
   name: 4x2_brick_2
   type: brick_4x2
-  color: red
+  color: blue
   pos:
   - -0.032
   - 0.116
@@ -71,7 +71,7 @@ steps:
 - step: 3
   name: 4x2_brick_1
   type: brick_4x2
-  color: green
+  color: red
   pos:
   - -0.016
   - 0.164
@@ -96,36 +96,36 @@ steps:
 - step: 4
   name: 4x2_brick_5
   type: brick_4x2
-  color: red
+  color: green
   pos:
-  - -0.048
-  - 0.164
+  - 0.0
+  - 0.148
   - 0.0191
   rotation:
   - 0
   - 0
-  - 0
+  - 90
   layer: 1
   grasp:
     axis: x
-    opening: 0.0678
+    opening: 0.0358
     approach:
     - 0.0
     - 0.0
     - -1.0
   press_location:
-  - -0.048
-  - 0.164
+  - 0.0
+  - 0.148
   - 0.0382
   depends_on:
   - 4x2_brick_1
 - step: 5
   name: 4x2_brick_4
   type: brick_4x2
-  color: red
+  color: yellow
   pos:
-  - -0.032
-  - 0.116
+  - -0.048
+  - 0.148
   - 0.0191
   rotation:
   - 0
@@ -133,31 +133,32 @@ steps:
   - 0
   layer: 1
   grasp:
-    axis: x
-    opening: 0.0678
+    axis: y
+    opening: 0.0358
     approach:
     - 0.0
     - 0.0
     - -1.0
   press_location:
-  - -0.032
-  - 0.116
+  - -0.048
+  - 0.148
   - 0.0382
   depends_on:
+  - 4x2_brick_1
   - 4x2_brick_2
   - 4x2_brick_3
 - step: 6
-  name: 4x2_brick_6
-  type: brick_4x2
-  color: yellow
+  name: 2x2_brick_6
+  type: brick_2x2
+  color: green
   pos:
-  - -0.032
+  - 0.0
   - 0.132
   - 0.0382
   rotation:
   - 0
   - 0
-  - 90
+  - 0
   layer: 2
   grasp:
     axis: x
@@ -167,36 +168,35 @@ steps:
     - 0.0
     - -1.0
   press_location:
-  - -0.032
+  - 0.0
   - 0.132
   - 0.0573
   depends_on:
-  - 4x2_brick_4
   - 4x2_brick_5
 - step: 7
-  name: 2x2_brick_7
-  type: brick_2x2
-  color: green
+  name: 4x2_brick_7
+  type: brick_4x2
+  color: blue
   pos:
-  - -0.032
+  - -0.016
   - 0.132
   - 0.0573
   rotation:
   - 0
   - 0
-  - 90
+  - 0
   layer: 3
   grasp:
     axis: x
-    opening: 0.0358
+    opening: 0.0678
     approach:
     - 0.0
     - 0.0
     - -1.0
   press_location:
-  - -0.032
+  - -0.016
   - 0.132
   - 0.0764
   depends_on:
-  - 4x2_brick_6
+  - 2x2_brick_6
 reason: null

@@ -1,7 +1,7 @@
 format: wbm-plan/1
 task:
   path: benchmark_tasks/tier3/task_011.yaml
-  blocks_sha256: faa86eee5e769561e443223cd51a2c782798f2b5ce6988b2ddef081151e44641
+  blocks_sha256: 0e9f379396afc8d212f472ce8e03e4d8b3a701bd4a2ab7a2096b9899d8d2eaca
   bricks: 11
 solver:
   name: wbm-gen-abd
@@ -12,60 +12,60 @@ status: certified
 planning_ms: null
 stats:
   states_explored: 11
-  orders: 247
-  orders_log10: 2.392697
-  mean_branching: 1.878788
-  orders_per_brick: 1.650129
+  orders: 322
+  orders_log10: 2.507856
+  mean_branching: 1.8125
+  orders_per_brick: 1.69039
   note: null
 steps:
 - step: 1
-  name: 2x2_brick_3
-  type: brick_2x2
-  color: yellow
+  name: 4x2_brick_3
+  type: brick_4x2
+  color: blue
   pos:
-  - 0.048
+  - 0.032
   - 0.132
   - 0.0
   rotation:
   - 0
   - 0
-  - 90
+  - 0
   layer: 0
   grasp:
     axis: x
-    opening: 0.0358
+    opening: 0.0678
     approach:
     - 0.0
     - 0.0
     - -1.0
   press_location:
-  - 0.048
+  - 0.032
   - 0.132
   - 0.0191
   depends_on: []
 - step: 2
-  name: 4x2_brick_2
-  type: brick_4x2
-  color: blue
+  name: 2x2_brick_2
+  type: brick_2x2
+  color: green
   pos:
-  - 0.016
-  - 0.1
+  - -0.016
+  - 0.148
   - 0.0
   rotation:
   - 0
   - 0
-  - 90
+  - 0
   layer: 0
   grasp:
-    axis: x
+    axis: y
     opening: 0.0358
     approach:
     - 0.0
     - 0.0
     - -1.0
   press_location:
-  - 0.016
-  - 0.1
+  - -0.016
+  - 0.148
   - 0.0191
   depends_on: []
 - step: 3
@@ -73,13 +73,13 @@ steps:
   type: brick_2x2
   color: yellow
   pos:
-  - 0.0
-  - 0.148
+  - -0.016
+  - 0.18
   - 0.0
   rotation:
   - 0
   - 0
-  - 0
+  - 90
   layer: 0
   grasp:
     axis: x
@@ -89,16 +89,16 @@ steps:
     - 0.0
     - -1.0
   press_location:
-  - 0.0
-  - 0.148
+  - -0.016
+  - 0.18
   - 0.0191
   depends_on: []
 - step: 4
   name: 2x2_brick_7
   type: brick_2x2
-  color: red
+  color: green
   pos:
-  - 0.048
+  - 0.032
   - 0.148
   - 0.0191
   rotation:
@@ -114,18 +114,71 @@ steps:
     - 0.0
     - -1.0
   press_location:
-  - 0.048
+  - 0.032
   - 0.148
   - 0.0382
   depends_on:
-  - 2x2_brick_3
+  - 4x2_brick_3
 - step: 5
   name: 2x2_brick_6
   type: brick_2x2
-  color: red
+  color: green
+  pos:
+  - 0.032
+  - 0.116
+  - 0.0191
+  rotation:
+  - 0
+  - 0
+  - 90
+  layer: 1
+  grasp:
+    axis: x
+    opening: 0.0358
+    approach:
+    - 0.0
+    - 0.0
+    - -1.0
+  press_location:
+  - 0.032
+  - 0.116
+  - 0.0382
+  depends_on:
+  - 4x2_brick_3
+- step: 6
+  name: 2x2_brick_4
+  type: brick_2x2
+  color: green
+  pos:
+  - 0.0
+  - 0.132
+  - 0.0191
+  rotation:
+  - 0
+  - 0
+  - 90
+  layer: 1
+  grasp:
+    axis: y
+    opening: 0.0358
+    approach:
+    - 0.0
+    - 0.0
+    - -1.0
+  press_location:
+  - 0.0
+  - 0.132
+  - 0.0382
+  depends_on:
+  - 2x2_brick_2
+  - 4x2_brick_3
+- step: 7
+  name: 2x2_brick_5
+  type: brick_2x2
+  color: yellow
   pos:
   - -0.016
-  - 0.148
+  - 0.164
   - 0.0191
   rotation:
   - 0
@@ -141,23 +194,24 @@ steps:
     - -1.0
   press_location:
   - -0.016
-  - 0.148
+  - 0.164
   - 0.0382
   depends_on:
   - 2x2_brick_1
-- step: 6
-  name: 2x2_brick_5
+  - 2x2_brick_2
+- step: 8
+  name: 2x2_brick_9
   type: brick_2x2
-  color: red
+  color: blue
   pos:
-  - 0.048
-  - 0.116
-  - 0.0191
+  - 0.0
+  - 0.132
+  - 0.0382
   rotation:
   - 0
   - 0
-  - 90
-  layer: 1
+  - 0
+  layer: 2
   grasp:
     axis: x
     opening: 0.0358
@@ -166,24 +220,24 @@ steps:
     - 0.0
     - -1.0
   press_location:
-  - 0.048
-  - 0.116
-  - 0.0382
+  - 0.0
+  - 0.132
+  - 0.0573
   depends_on:
-  - 2x2_brick_3
-- step: 7
-  name: 4x2_brick_4
+  - 2x2_brick_4
+- step: 9
+  name: 4x2_brick_8
   type: brick_4x2
-  color: blue
+  color: red
   pos:
-  - 0.016
-  - 0.116
-  - 0.0191
+  - 0.032
+  - 0.132
+  - 0.0382
   rotation:
   - 0
   - 0
   - 90
-  layer: 1
+  layer: 2
   grasp:
     axis: y
     opening: 0.0678
@@ -192,72 +246,19 @@ steps:
     - 0.0
     - -1.0
   press_location:
-  - 0.016
-  - 0.116
-  - 0.0382
+  - 0.032
+  - 0.132
+  - 0.0573
   depends_on:
-  - 2x2_brick_1
-  - 4x2_brick_2
-- step: 8
-  name: 2x2_brick_9
-  type: brick_2x2
+  - 2x2_brick_6
+  - 2x2_brick_7
+- step: 10
+  name: 4x2_brick_10
+  type: brick_4x2
   color: red
   pos:
-  - 0.032
-  - 0.116
-  - 0.0382
-  rotation:
-  - 0
-  - 0
-  - 90
-  layer: 2
-  grasp:
-    axis: x
-    opening: 0.0358
-    approach:
-    - 0.0
-    - 0.0
-    - -1.0
-  press_location:
-  - 0.032
-  - 0.116
-  - 0.0573
-  depends_on:
-  - 4x2_brick_4
-  - 2x2_brick_5
-- step: 9
-  name: 2x2_brick_8
-  type: brick_2x2
-  color: yellow
-  pos:
   - 0.0
-  - 0.116
-  - 0.0382
-  rotation:
-  - 0
-  - 0
-  - 90
-  layer: 2
-  grasp:
-    axis: y
-    opening: 0.0358
-    approach:
-    - 0.0
-    - 0.0
-    - -1.0
-  press_location:
-  - 0.0
-  - 0.116
-  - 0.0573
-  depends_on:
-  - 4x2_brick_4
-- step: 10
-  name: 2x2_brick_10
-  type: brick_2x2
-  color: yellow
-  pos:
-  - 0.016
-  - 0.116
+  - 0.148
   - 0.0573
   rotation:
   - 0
@@ -266,25 +267,25 @@ steps:
   layer: 3
   grasp:
     axis: x
-    opening: 0.0358
+    opening: 0.0678
     approach:
     - 0.0
     - 0.0
     - -1.0
   press_location:
-  - 0.016
-  - 0.116
+  - 0.0
+  - 0.148
   - 0.0764
   depends_on:
-  - 2x2_brick_8
+  - 4x2_brick_8
   - 2x2_brick_9
 - step: 11
-  name: 2x2_brick_11
-  type: brick_2x2
+  name: 4x2_brick_11
+  type: brick_4x2
   color: red
   pos:
   - 0.032
-  - 0.116
+  - 0.148
   - 0.0764
   rotation:
   - 0
@@ -293,15 +294,15 @@ steps:
   layer: 4
   grasp:
     axis: x
-    opening: 0.0358
+    opening: 0.0678
     approach:
     - 0.0
     - 0.0
     - -1.0
   press_location:
   - 0.032
-  - 0.116
+  - 0.148
   - 0.0955
   depends_on:
-  - 2x2_brick_10
+  - 4x2_brick_10
 reason: null

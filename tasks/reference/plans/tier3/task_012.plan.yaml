@@ -1,7 +1,7 @@
 format: wbm-plan/1
 task:
   path: benchmark_tasks/tier3/task_012.yaml
-  blocks_sha256: d2b2032d7ad0f8289b00bdd7226135a61e3279445ad5c3cc453bdc05962c3ee3
+  blocks_sha256: f6cfe8a5ed26faaf396212ad7e02784f351fba68e4866c64ceead68c9ee49e3e
   bricks: 7
 solver:
   name: wbm-gen-abd
@@ -12,19 +12,19 @@ status: certified
 planning_ms: null
 stats:
   states_explored: 7
-  orders: 14
-  orders_log10: 1.146128
-  mean_branching: 1.461538
-  orders_per_brick: 1.457916
+  orders: 8
+  orders_log10: 0.90309
+  mean_branching: 1.363636
+  orders_per_brick: 1.3459
   note: null
 steps:
 - step: 1
   name: 2x2_brick_3
   type: brick_2x2
-  color: blue
+  color: green
   pos:
-  - 0.0
-  - 0.084
+  - 0.032
+  - 0.148
   - 0.0
   rotation:
   - 0
@@ -39,8 +39,8 @@ steps:
     - 0.0
     - -1.0
   press_location:
-  - 0.0
-  - 0.084
+  - 0.032
+  - 0.148
   - 0.0191
   depends_on: []
 - step: 2
@@ -48,8 +48,8 @@ steps:
   type: brick_2x2
   color: blue
   pos:
-  - 0.032
-  - 0.1
+  - 0.0
+  - 0.148
   - 0.0
   rotation:
   - 0
@@ -64,8 +64,8 @@ steps:
     - 0.0
     - -1.0
   press_location:
-  - 0.032
-  - 0.1
+  - 0.0
+  - 0.148
   - 0.0191
   depends_on: []
 - step: 3
@@ -73,8 +73,8 @@ steps:
   type: brick_4x2
   color: blue
   pos:
-  - 0.016
-  - 0.132
+  - 0.0
+  - 0.18
   - 0.0
   rotation:
   - 0
@@ -89,23 +89,77 @@ steps:
     - 0.0
     - -1.0
   press_location:
-  - 0.016
-  - 0.132
+  - 0.0
+  - 0.18
   - 0.0191
   depends_on: []
 - step: 4
-  name: 2x2_brick_5
-  type: brick_2x2
-  color: red
+  name: 4x2_brick_5
+  type: brick_4x2
+  color: blue
   pos:
-  - 0.016
-  - 0.084
+  - 0.0
+  - 0.196
   - 0.0191
   rotation:
   - 0
   - 0
-  - 90
+  - 0
   layer: 1
+  grasp:
+    axis: x
+    opening: 0.0678
+    approach:
+    - 0.0
+    - 0.0
+    - -1.0
+  press_location:
+  - 0.0
+  - 0.196
+  - 0.0382
+  depends_on:
+  - 4x2_brick_1
+- step: 5
+  name: 4x2_brick_4
+  type: brick_4x2
+  color: red
+  pos:
+  - 0.0
+  - 0.164
+  - 0.0191
+  rotation:
+  - 0
+  - 0
+  - 0
+  layer: 1
+  grasp:
+    axis: x
+    opening: 0.0678
+    approach:
+    - 0.0
+    - 0.0
+    - -1.0
+  press_location:
+  - 0.0
+  - 0.164
+  - 0.0382
+  depends_on:
+  - 4x2_brick_1
+  - 2x2_brick_2
+  - 2x2_brick_3
+- step: 6
+  name: 2x2_brick_6
+  type: brick_2x2
+  color: blue
+  pos:
+  - 0.016
+  - 0.196
+  - 0.0382
+  rotation:
+  - 0
+  - 0
+  - 90
+  layer: 2
   grasp:
     axis: x
     opening: 0.0358
@@ -115,76 +169,22 @@ steps:
     - -1.0
   press_location:
   - 0.016
-  - 0.084
-  - 0.0382
-  depends_on:
-  - 2x2_brick_2
-  - 2x2_brick_3
-- step: 5
-  name: 4x2_brick_4
-  type: brick_4x2
-  color: green
-  pos:
-  - 0.016
-  - 0.116
-  - 0.0191
-  rotation:
-  - 0
-  - 0
-  - 0
-  layer: 1
-  grasp:
-    axis: x
-    opening: 0.0678
-    approach:
-    - 0.0
-    - 0.0
-    - -1.0
-  press_location:
-  - 0.016
-  - 0.116
-  - 0.0382
-  depends_on:
-  - 4x2_brick_1
-  - 2x2_brick_2
-- step: 6
-  name: 4x2_brick_6
-  type: brick_4x2
-  color: blue
-  pos:
-  - 0.016
-  - 0.116
-  - 0.0382
-  rotation:
-  - 0
-  - 0
-  - 0
-  layer: 2
-  grasp:
-    axis: x
-    opening: 0.0678
-    approach:
-    - 0.0
-    - 0.0
-    - -1.0
-  press_location:
-  - 0.016
-  - 0.116
+  - 0.196
   - 0.0573
   depends_on:
-  - 4x2_brick_4
+  - 4x2_brick_5
 - step: 7
   name: 2x2_brick_7
   type: brick_2x2
-  color: blue
+  color: yellow
   pos:
-  - 0.032
-  - 0.1
+  - 0.016
+  - 0.196
   - 0.0573
   rotation:
   - 0
   - 0
-  - 90
+  - 0
   layer: 3
   grasp:
     axis: x
@@ -194,9 +194,9 @@ steps:
     - 0.0
     - -1.0
   press_location:
-  - 0.032
-  - 0.1
+  - 0.016
+  - 0.196
   - 0.0764
   depends_on:
-  - 4x2_brick_6
+  - 2x2_brick_6
 reason: null

@@ -1,7 +1,7 @@
 format: wbm-plan/1
 task:
   path: benchmark_tasks/tier3/task_013.yaml
-  blocks_sha256: d1d81434a967fdad87029ada5bbedf72d013a20cfb03811c1c99ac31cf27c6f6
+  blocks_sha256: 6ced18374862475bea5784a895d079ad99b81483e5bb32e199fa1ad47be072c0
   bricks: 5
 solver:
   name: wbm-gen-abd
@@ -12,19 +12,19 @@ status: certified
 planning_ms: null
 stats:
   states_explored: 5
-  orders: 5
-  orders_log10: 0.69897
-  mean_branching: 1.375
-  orders_per_brick: 1.37973
+  orders: 9
+  orders_log10: 0.954243
+  mean_branching: 1.5
+  orders_per_brick: 1.551846
   note: null
 steps:
 - step: 1
-  name: 2x2_brick_2
-  type: brick_2x2
-  color: green
+  name: 4x2_brick_2
+  type: brick_4x2
+  color: red
   pos:
-  - -0.016
-  - 0.116
+  - 0.048
+  - 0.132
   - 0.0
   rotation:
   - 0
@@ -39,17 +39,17 @@ steps:
     - 0.0
     - -1.0
   press_location:
-  - -0.016
-  - 0.116
+  - 0.048
+  - 0.132
   - 0.0191
   depends_on: []
 - step: 2
-  name: 2x2_brick_1
-  type: brick_2x2
-  color: yellow
+  name: 4x2_brick_1
+  type: brick_4x2
+  color: blue
   pos:
   - 0.0
-  - 0.148
+  - 0.132
   - 0.0
   rotation:
   - 0
@@ -57,7 +57,7 @@ steps:
   - 0
   layer: 0
   grasp:
-    axis: x
+    axis: y
     opening: 0.0358
     approach:
     - 0.0
@@ -65,16 +65,16 @@ steps:
     - -1.0
   press_location:
   - 0.0
-  - 0.148
+  - 0.132
   - 0.0191
   depends_on: []
 - step: 3
   name: 2x2_brick_4
   type: brick_2x2
-  color: green
+  color: red
   pos:
-  - -0.016
-  - 0.1
+  - 0.0
+  - 0.132
   - 0.0191
   rotation:
   - 0
@@ -89,50 +89,50 @@ steps:
     - 0.0
     - -1.0
   press_location:
-  - -0.016
-  - 0.1
+  - 0.0
+  - 0.132
   - 0.0382
   depends_on:
-  - 2x2_brick_2
+  - 4x2_brick_1
 - step: 4
   name: 2x2_brick_3
   type: brick_2x2
-  color: yellow
+  color: blue
   pos:
-  - -0.016
+  - 0.032
   - 0.132
   - 0.0191
+  rotation:
+  - 0
+  - 0
+  - 0
+  layer: 1
+  grasp:
+    axis: y
+    opening: 0.0358
+    approach:
+    - 0.0
+    - 0.0
+    - -1.0
+  press_location:
+  - 0.032
+  - 0.132
+  - 0.0382
+  depends_on:
+  - 4x2_brick_1
+  - 4x2_brick_2
+- step: 5
+  name: 2x2_brick_5
+  type: brick_2x2
+  color: green
+  pos:
+  - 0.0
+  - 0.132
+  - 0.0382
   rotation:
   - 0
   - 0
   - 90
-  layer: 1
-  grasp:
-    axis: x
-    opening: 0.0358
-    approach:
-    - 0.0
-    - 0.0
-    - -1.0
-  press_location:
-  - -0.016
-  - 0.132
-  - 0.0382
-  depends_on:
-  - 2x2_brick_1
-  - 2x2_brick_2
-- step: 5
-  name: 2x2_brick_5
-  type: brick_2x2
-  color: yellow
-  pos:
-  - -0.016
-  - 0.116
-  - 0.0382
-  rotation:
-  - 0
-  - 0
-  - 0
   layer: 2
   grasp:
     axis: x
@@ -142,10 +142,9 @@ steps:
     - 0.0
     - -1.0
   press_location:
-  - -0.016
-  - 0.116
+  - 0.0
+  - 0.132
   - 0.0573
   depends_on:
-  - 2x2_brick_3
   - 2x2_brick_4
 reason: null

@@ -1,7 +1,7 @@
 format: wbm-plan/1
 task:
   path: benchmark_tasks/tier3/task_014.yaml
-  blocks_sha256: 9c54f5af46489006b4e0e72f5541b2412272fbe8dbfad059559440f7621d0c3a
+  blocks_sha256: e0b6e8d76c930385e1ee5483ea9b03a4c343aaae07a0ca339896fbf04d14892d
   bricks: 5
 solver:
   name: wbm-gen-abd
@@ -19,37 +19,12 @@ stats:
   note: null
 steps:
 - step: 1
-  name: 2x2_brick_2
-  type: brick_2x2
-  color: blue
-  pos:
-  - 0.016
-  - 0.116
-  - 0.0
-  rotation:
-  - 0
-  - 0
-  - 90
-  layer: 0
-  grasp:
-    axis: x
-    opening: 0.0358
-    approach:
-    - 0.0
-    - 0.0
-    - -1.0
-  press_location:
-  - 0.016
-  - 0.116
-  - 0.0191
-  depends_on: []
-- step: 2
-  name: 4x2_brick_1
+  name: 4x2_brick_2
   type: brick_4x2
-  color: green
+  color: red
   pos:
-  - 0.032
-  - 0.148
+  - 0.08
+  - 0.132
   - 0.0
   rotation:
   - 0
@@ -64,16 +39,41 @@ steps:
     - 0.0
     - -1.0
   press_location:
+  - 0.08
+  - 0.132
+  - 0.0191
+  depends_on: []
+- step: 2
+  name: 4x2_brick_1
+  type: brick_4x2
+  color: yellow
+  pos:
+  - 0.032
+  - 0.148
+  - 0.0
+  rotation:
+  - 0
+  - 0
+  - 90
+  layer: 0
+  grasp:
+    axis: y
+    opening: 0.0678
+    approach:
+    - 0.0
+    - 0.0
+    - -1.0
+  press_location:
   - 0.032
   - 0.148
   - 0.0191
   depends_on: []
 - step: 3
-  name: 4x2_brick_3
-  type: brick_4x2
-  color: yellow
+  name: 2x2_brick_3
+  type: brick_2x2
+  color: red
   pos:
-  - 0.016
+  - 0.048
   - 0.148
   - 0.0191
   rotation:
@@ -89,18 +89,18 @@ steps:
     - 0.0
     - -1.0
   press_location:
-  - 0.016
+  - 0.048
   - 0.148
   - 0.0382
   depends_on:
   - 4x2_brick_1
-  - 2x2_brick_2
+  - 4x2_brick_2
 - step: 4
-  name: 4x2_brick_4
-  type: brick_4x2
-  color: red
+  name: 2x2_brick_4
+  type: brick_2x2
+  color: blue
   pos:
-  - 0.016
+  - 0.048
   - 0.148
   - 0.0382
   rotation:
@@ -116,17 +116,17 @@ steps:
     - 0.0
     - -1.0
   press_location:
-  - 0.016
+  - 0.048
   - 0.148
   - 0.0573
   depends_on:
-  - 4x2_brick_3
+  - 2x2_brick_3
 - step: 5
   name: 2x2_brick_5
   type: brick_2x2
-  color: yellow
+  color: blue
   pos:
-  - 0.016
+  - 0.048
   - 0.164
   - 0.0573
   rotation:
@@ -142,9 +142,9 @@ steps:
     - 0.0
     - -1.0
   press_location:
-  - 0.016
+  - 0.048
   - 0.164
   - 0.0764
   depends_on:
-  - 4x2_brick_4
+  - 2x2_brick_4
 reason: null

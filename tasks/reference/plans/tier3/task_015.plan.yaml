@@ -1,7 +1,7 @@
 format: wbm-plan/1
 task:
   path: benchmark_tasks/tier3/task_015.yaml
-  blocks_sha256: 8546f03f3cad1527f920b9c83c6bb3cee3fc439422e537e38f05fcff9a1e73da
+  blocks_sha256: 539eaf13dd8b289fe59623fdea95f4ee61d79de43ca227e0aea57740a67773fe
   bricks: 5
 solver:
   name: wbm-gen-abd
@@ -12,16 +12,16 @@ status: certified
 planning_ms: null
 stats:
   states_explored: 5
-  orders: 9
-  orders_log10: 0.954243
-  mean_branching: 1.5
-  orders_per_brick: 1.551846
+  orders: 7
+  orders_log10: 0.845098
+  mean_branching: 1.444444
+  orders_per_brick: 1.475773
   note: null
 steps:
 - step: 1
   name: 4x2_brick_2
   type: brick_4x2
-  color: red
+  color: blue
   pos:
   - 0.016
   - 0.148
@@ -46,7 +46,7 @@ steps:
 - step: 2
   name: 2x2_brick_1
   type: brick_2x2
-  color: red
+  color: blue
   pos:
   - -0.032
   - 0.132
@@ -69,12 +69,12 @@ steps:
   - 0.0191
   depends_on: []
 - step: 3
-  name: 4x2_brick_4
-  type: brick_4x2
-  color: blue
+  name: 2x2_brick_4
+  type: brick_2x2
+  color: yellow
   pos:
-  - 0.032
-  - 0.164
+  - -0.032
+  - 0.116
   - 0.0191
   rotation:
   - 0
@@ -89,18 +89,18 @@ steps:
     - 0.0
     - -1.0
   press_location:
-  - 0.032
-  - 0.164
+  - -0.032
+  - 0.116
   - 0.0382
   depends_on:
-  - 4x2_brick_2
+  - 2x2_brick_1
 - step: 4
   name: 4x2_brick_3
   type: brick_4x2
-  color: green
+  color: yellow
   pos:
-  - -0.016
-  - 0.132
+  - 0.0
+  - 0.148
   - 0.0191
   rotation:
   - 0
@@ -108,43 +108,43 @@ steps:
   - 0
   layer: 1
   grasp:
-    axis: y
-    opening: 0.0358
+    axis: x
+    opening: 0.0678
     approach:
     - 0.0
     - 0.0
     - -1.0
   press_location:
-  - -0.016
-  - 0.132
+  - 0.0
+  - 0.148
   - 0.0382
   depends_on:
   - 2x2_brick_1
   - 4x2_brick_2
 - step: 5
-  name: 2x2_brick_5
-  type: brick_2x2
-  color: green
+  name: 4x2_brick_5
+  type: brick_4x2
+  color: blue
   pos:
-  - 0.032
-  - 0.18
+  - 0.0
+  - 0.148
   - 0.0382
   rotation:
   - 0
   - 0
-  - 90
+  - 0
   layer: 2
   grasp:
     axis: x
-    opening: 0.0358
+    opening: 0.0678
     approach:
     - 0.0
     - 0.0
     - -1.0
   press_location:
-  - 0.032
-  - 0.164
+  - 0.0
+  - 0.148
   - 0.0573
   depends_on:
-  - 4x2_brick_4
+  - 4x2_brick_3
 reason: null

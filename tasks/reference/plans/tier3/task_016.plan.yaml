@@ -1,7 +1,7 @@
 format: wbm-plan/1
 task:
   path: benchmark_tasks/tier3/task_016.yaml
-  blocks_sha256: 0aa142f1933dc2282209e886a84087e4a07edc65c97931730155d7117a9d2367
+  blocks_sha256: 6f5b5ae4a4f3f86053caa1e1123b8e578d83c19622f822981eab565c3871923f
   bricks: 4
 solver:
   name: wbm-gen-abd
@@ -19,36 +19,11 @@ stats:
   note: null
 steps:
 - step: 1
-  name: 4x2_brick_2
-  type: brick_4x2
-  color: yellow
-  pos:
-  - 0.0
-  - 0.1
-  - 0.0
-  rotation:
-  - 0
-  - 0
-  - 0
-  layer: 0
-  grasp:
-    axis: x
-    opening: 0.0678
-    approach:
-    - 0.0
-    - 0.0
-    - -1.0
-  press_location:
-  - 0.0
-  - 0.1
-  - 0.0191
-  depends_on: []
-- step: 2
-  name: 2x2_brick_1
+  name: 2x2_brick_2
   type: brick_2x2
   color: green
   pos:
-  - -0.016
+  - 0.032
   - 0.132
   - 0.0
   rotation:
@@ -64,50 +39,48 @@ steps:
     - 0.0
     - -1.0
   press_location:
-  - -0.016
+  - 0.032
   - 0.132
   - 0.0191
   depends_on: []
-- step: 3
-  name: 2x2_brick_3
-  type: brick_2x2
-  color: yellow
+- step: 2
+  name: 4x2_brick_1
+  type: brick_4x2
+  color: blue
   pos:
   - 0.0
-  - 0.116
-  - 0.0191
+  - 0.132
+  - 0.0
   rotation:
   - 0
   - 0
   - 90
-  layer: 1
+  layer: 0
   grasp:
-    axis: x
-    opening: 0.0358
+    axis: y
+    opening: 0.0678
     approach:
     - 0.0
     - 0.0
     - -1.0
   press_location:
   - 0.0
-  - 0.116
-  - 0.0382
-  depends_on:
-  - 2x2_brick_1
-  - 4x2_brick_2
-- step: 4
-  name: 4x2_brick_4
+  - 0.132
+  - 0.0191
+  depends_on: []
+- step: 3
+  name: 4x2_brick_3
   type: brick_4x2
-  color: red
+  color: blue
   pos:
-  - -0.016
-  - 0.116
-  - 0.0382
+  - 0.016
+  - 0.148
+  - 0.0191
   rotation:
   - 0
   - 0
   - 0
-  layer: 2
+  layer: 1
   grasp:
     axis: x
     opening: 0.0678
@@ -116,9 +89,36 @@ steps:
     - 0.0
     - -1.0
   press_location:
-  - -0.016
-  - 0.116
+  - 0.016
+  - 0.148
+  - 0.0382
+  depends_on:
+  - 4x2_brick_1
+  - 2x2_brick_2
+- step: 4
+  name: 4x2_brick_4
+  type: brick_4x2
+  color: blue
+  pos:
+  - 0.016
+  - 0.148
+  - 0.0382
+  rotation:
+  - 0
+  - 0
+  - 90
+  layer: 2
+  grasp:
+    axis: x
+    opening: 0.0358
+    approach:
+    - 0.0
+    - 0.0
+    - -1.0
+  press_location:
+  - 0.016
+  - 0.148
   - 0.0573
   depends_on:
-  - 2x2_brick_3
+  - 4x2_brick_3
 reason: null

@@ -1,7 +1,7 @@
 format: wbm-plan/1
 task:
   path: benchmark_tasks/tier3/task_017.yaml
-  blocks_sha256: 9fceca1fa00c699d987ea84f7f2a59957a8011f52391e35d8d65dd172ed38825
+  blocks_sha256: 2fa210cd9f2c7a8408b19ef7ed33857a5a0010aa58aa161342c8d5c5333512a7
   bricks: 8
 solver:
   name: wbm-gen-abd
@@ -12,19 +12,19 @@ status: certified
 planning_ms: null
 stats:
   states_explored: 8
-  orders: 90
-  orders_log10: 1.954243
-  mean_branching: 1.8
-  orders_per_brick: 1.755013
+  orders: 52
+  orders_log10: 1.716003
+  mean_branching: 1.761905
+  orders_per_brick: 1.638704
   note: null
 steps:
 - step: 1
   name: 4x2_brick_3
   type: brick_4x2
-  color: red
+  color: green
   pos:
-  - -0.032
-  - 0.084
+  - 0.032
+  - 0.116
   - 0.0
   rotation:
   - 0
@@ -39,41 +39,16 @@ steps:
     - 0.0
     - -1.0
   press_location:
-  - -0.032
-  - 0.084
+  - 0.032
+  - 0.116
   - 0.0191
   depends_on: []
 - step: 2
-  name: 4x2_brick_2
-  type: brick_4x2
-  color: blue
-  pos:
-  - -0.08
-  - 0.116
-  - 0.0
-  rotation:
-  - 0
-  - 0
-  - 90
-  layer: 0
-  grasp:
-    axis: x
-    opening: 0.0358
-    approach:
-    - 0.0
-    - 0.0
-    - -1.0
-  press_location:
-  - -0.08
-  - 0.116
-  - 0.0191
-  depends_on: []
-- step: 3
   name: 4x2_brick_1
   type: brick_4x2
-  color: red
+  color: yellow
   pos:
-  - -0.032
+  - 0.032
   - 0.148
   - 0.0
   rotation:
@@ -82,29 +57,54 @@ steps:
   - 0
   layer: 0
   grasp:
-    axis: y
-    opening: 0.0358
+    axis: x
+    opening: 0.0678
     approach:
     - 0.0
     - 0.0
     - -1.0
   press_location:
-  - -0.032
+  - 0.032
+  - 0.148
+  - 0.0191
+  depends_on: []
+- step: 3
+  name: 4x2_brick_2
+  type: brick_4x2
+  color: green
+  pos:
+  - 0.08
+  - 0.148
+  - 0.0
+  rotation:
+  - 0
+  - 0
+  - 90
+  layer: 0
+  grasp:
+    axis: y
+    opening: 0.0678
+    approach:
+    - 0.0
+    - 0.0
+    - -1.0
+  press_location:
+  - 0.08
   - 0.148
   - 0.0191
   depends_on: []
 - step: 4
   name: 2x2_brick_6
   type: brick_2x2
-  color: red
+  color: green
   pos:
-  - -0.016
-  - 0.084
+  - 0.016
+  - 0.164
   - 0.0191
   rotation:
   - 0
   - 0
-  - 90
+  - 0
   layer: 1
   grasp:
     axis: x
@@ -114,77 +114,77 @@ steps:
     - 0.0
     - -1.0
   press_location:
-  - -0.016
-  - 0.084
-  - 0.0382
-  depends_on:
-  - 4x2_brick_3
-- step: 5
-  name: 4x2_brick_5
-  type: brick_4x2
-  color: yellow
-  pos:
-  - -0.032
-  - 0.132
-  - 0.0191
-  rotation:
-  - 0
-  - 0
-  - 90
-  layer: 1
-  grasp:
-    axis: x
-    opening: 0.0358
-    approach:
-    - 0.0
-    - 0.0
-    - -1.0
-  press_location:
-  - -0.032
-  - 0.132
+  - 0.016
+  - 0.164
   - 0.0382
   depends_on:
   - 4x2_brick_1
-- step: 6
-  name: 4x2_brick_4
+- step: 5
+  name: 4x2_brick_5
   type: brick_4x2
-  color: blue
+  color: red
   pos:
-  - -0.064
+  - 0.048
   - 0.116
   - 0.0191
   rotation:
   - 0
   - 0
-  - 90
+  - 0
   layer: 1
   grasp:
-    axis: y
+    axis: x
     opening: 0.0678
     approach:
     - 0.0
     - 0.0
     - -1.0
   press_location:
-  - -0.064
+  - 0.048
   - 0.116
+  - 0.0382
+  depends_on:
+  - 4x2_brick_2
+  - 4x2_brick_3
+- step: 6
+  name: 2x2_brick_4
+  type: brick_2x2
+  color: green
+  pos:
+  - 0.064
+  - 0.164
+  - 0.0191
+  rotation:
+  - 0
+  - 0
+  - 0
+  layer: 1
+  grasp:
+    axis: x
+    opening: 0.0358
+    approach:
+    - 0.0
+    - 0.0
+    - -1.0
+  press_location:
+  - 0.064
+  - 0.164
   - 0.0382
   depends_on:
   - 4x2_brick_1
   - 4x2_brick_2
-  - 4x2_brick_3
 - step: 7
   name: 2x2_brick_7
   type: brick_2x2
   color: red
   pos:
-  - -0.064
+  - 0.064
   - 0.116
   - 0.0382
   rotation:
   - 0
   - 0
-  - 90
+  - 0
   layer: 2
   grasp:
     axis: x
@@ -194,34 +194,34 @@ steps:
     - 0.0
     - -1.0
   press_location:
-  - -0.064
+  - 0.064
   - 0.116
   - 0.0573
   depends_on:
-  - 4x2_brick_4
+  - 4x2_brick_5
 - step: 8
   name: 4x2_brick_8
   type: brick_4x2
   color: red
   pos:
-  - -0.064
-  - 0.1
+  - 0.064
+  - 0.116
   - 0.0573
   rotation:
   - 0
   - 0
-  - 90
+  - 0
   layer: 3
   grasp:
     axis: x
-    opening: 0.0358
+    opening: 0.0678
     approach:
     - 0.0
     - 0.0
     - -1.0
   press_location:
-  - -0.064
-  - 0.1
+  - 0.064
+  - 0.116
   - 0.0764
   depends_on:
   - 2x2_brick_7

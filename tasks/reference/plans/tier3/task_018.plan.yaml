@@ -1,7 +1,7 @@
 format: wbm-plan/1
 task:
   path: benchmark_tasks/tier3/task_018.yaml
-  blocks_sha256: 0ed29b67f266ab7dc1e2b4bd2345abaae6908dbf642108e9b4e1779f1941f51c
+  blocks_sha256: 0bc3c8ce87c4e7d2503bff5590397d177349c2210ba7d7c0962b929580c081df
   bricks: 4
 solver:
   name: wbm-gen-abd
@@ -46,7 +46,7 @@ steps:
 - step: 2
   name: 2x2_brick_1
   type: brick_2x2
-  color: green
+  color: blue
   pos:
   - 0.016
   - 0.116
@@ -71,7 +71,7 @@ steps:
 - step: 3
   name: 4x2_brick_3
   type: brick_4x2
-  color: blue
+  color: green
   pos:
   - 0.032
   - 0.116
@@ -98,7 +98,7 @@ steps:
 - step: 4
   name: 2x2_brick_4
   type: brick_2x2
-  color: blue
+  color: red
   pos:
   - 0.048
   - 0.1

@@ -1,7 +1,7 @@
 format: wbm-plan/1
 task:
   path: benchmark_tasks/tier3/task_019.yaml
-  blocks_sha256: 16e2150871df1a553d5c9d01d550ba7ef12e5dc0a54ba5c275a95fb148a114f9
+  blocks_sha256: af84aea0b721d602886470923f007237938a49883f750b85b8adceedb8a26b6f
   bricks: 8
 solver:
   name: wbm-gen-abd
@@ -12,19 +12,19 @@ status: certified
 planning_ms: null
 stats:
   states_explored: 8
-  orders: 34
-  orders_log10: 1.531479
-  mean_branching: 1.588235
-  orders_per_brick: 1.553942
+  orders: 234
+  orders_log10: 2.369216
+  mean_branching: 1.9375
+  orders_per_brick: 1.977662
   note: null
 steps:
 - step: 1
   name: 2x2_brick_3
   type: brick_2x2
-  color: green
+  color: blue
   pos:
   - 0.08
-  - 0.196
+  - 0.228
   - 0.0
   rotation:
   - 0
@@ -40,16 +40,16 @@ steps:
     - -1.0
   press_location:
   - 0.08
-  - 0.196
+  - 0.228
   - 0.0191
   depends_on: []
 - step: 2
-  name: 2x2_brick_2
-  type: brick_2x2
-  color: yellow
+  name: 4x2_brick_2
+  type: brick_4x2
+  color: green
   pos:
   - 0.08
-  - 0.164
+  - 0.18
   - 0.0
   rotation:
   - 0
@@ -65,13 +65,13 @@ steps:
     - -1.0
   press_location:
   - 0.08
-  - 0.164
+  - 0.18
   - 0.0191
   depends_on: []
 - step: 3
   name: 4x2_brick_1
   type: brick_4x2
-  color: green
+  color: yellow
   pos:
   - 0.032
   - 0.18
@@ -98,61 +98,34 @@ steps:
   type: brick_4x2
   color: yellow
   pos:
-  - 0.032
-  - 0.164
+  - 0.016
+  - 0.196
   - 0.0191
   rotation:
   - 0
   - 0
-  - 0
+  - 90
   layer: 1
   grasp:
     axis: x
-    opening: 0.0678
+    opening: 0.0358
     approach:
     - 0.0
     - 0.0
     - -1.0
   press_location:
-  - 0.032
-  - 0.164
+  - 0.016
+  - 0.196
   - 0.0382
   depends_on:
   - 4x2_brick_1
 - step: 5
   name: 4x2_brick_5
   type: brick_4x2
-  color: yellow
-  pos:
-  - 0.08
-  - 0.18
-  - 0.0191
-  rotation:
-  - 0
-  - 0
-  - 90
-  layer: 1
-  grasp:
-    axis: y
-    opening: 0.0678
-    approach:
-    - 0.0
-    - 0.0
-    - -1.0
-  press_location:
-  - 0.08
-  - 0.18
-  - 0.0382
-  depends_on:
-  - 2x2_brick_2
-  - 2x2_brick_3
-- step: 6
-  name: 2x2_brick_4
-  type: brick_2x2
   color: green
   pos:
-  - 0.032
-  - 0.196
+  - 0.08
+  - 0.212
   - 0.0191
   rotation:
   - 0
@@ -167,18 +140,46 @@ steps:
     - 0.0
     - -1.0
   press_location:
-  - 0.032
-  - 0.196
+  - 0.08
+  - 0.212
+  - 0.0382
+  depends_on:
+  - 4x2_brick_2
+  - 2x2_brick_3
+- step: 6
+  name: 2x2_brick_4
+  type: brick_2x2
+  color: yellow
+  pos:
+  - 0.064
+  - 0.164
+  - 0.0191
+  rotation:
+  - 0
+  - 0
+  - 90
+  layer: 1
+  grasp:
+    axis: x
+    opening: 0.0358
+    approach:
+    - 0.0
+    - 0.0
+    - -1.0
+  press_location:
+  - 0.064
+  - 0.164
   - 0.0382
   depends_on:
   - 4x2_brick_1
+  - 4x2_brick_2
 - step: 7
-  name: 2x2_brick_8
-  type: brick_2x2
+  name: 4x2_brick_8
+  type: brick_4x2
   color: green
   pos:
-  - 0.032
-  - 0.164
+  - 0.016
+  - 0.18
   - 0.0382
   rotation:
   - 0
@@ -193,36 +194,35 @@ steps:
     - 0.0
     - -1.0
   press_location:
-  - 0.032
-  - 0.164
+  - 0.016
+  - 0.18
   - 0.0573
   depends_on:
   - 4x2_brick_6
 - step: 8
   name: 2x2_brick_7
   type: brick_2x2
-  color: red
+  color: green
   pos:
-  - 0.064
-  - 0.18
+  - 0.08
+  - 0.228
   - 0.0382
   rotation:
   - 0
   - 0
-  - 90
+  - 0
   layer: 2
   grasp:
-    axis: y
+    axis: x
     opening: 0.0358
     approach:
     - 0.0
     - 0.0
     - -1.0
   press_location:
-  - 0.064
-  - 0.18
+  - 0.08
+  - 0.228
   - 0.0573
   depends_on:
   - 4x2_brick_5
-  - 4x2_brick_6
 reason: null

@@ -1,7 +1,7 @@
 format: wbm-plan/1
 task:
   path: benchmark_tasks/tier3/task_020.yaml
-  blocks_sha256: 39432a6ae97b668b05ae7ffad9400e1670d03986adc4bda779ff70a61c53dd96
+  blocks_sha256: 8d04958d0ace1e1b28a82c68ee490587642b8f3a78f7ad3c9c7541c2e5135108
   bricks: 5
 solver:
   name: wbm-gen-abd
@@ -23,33 +23,33 @@ steps:
   type: brick_4x2
   color: yellow
   pos:
-  - -0.032
+  - 0.032
   - 0.164
   - 0.0
   rotation:
   - 0
   - 0
-  - 90
+  - 0
   layer: 0
   grasp:
     axis: x
-    opening: 0.0358
+    opening: 0.0678
     approach:
     - 0.0
     - 0.0
     - -1.0
   press_location:
-  - -0.032
+  - 0.032
   - 0.164
   - 0.0191
   depends_on: []
 - step: 2
   name: 4x2_brick_1
   type: brick_4x2
-  color: yellow
+  color: blue
   pos:
-  - 0.016
-  - 0.164
+  - 0.0
+  - 0.132
   - 0.0
   rotation:
   - 0
@@ -57,29 +57,29 @@ steps:
   - 0
   layer: 0
   grasp:
-    axis: y
-    opening: 0.0358
+    axis: x
+    opening: 0.0678
     approach:
     - 0.0
     - 0.0
     - -1.0
   press_location:
-  - 0.016
-  - 0.164
+  - 0.0
+  - 0.132
   - 0.0191
   depends_on: []
 - step: 3
   name: 2x2_brick_3
   type: brick_2x2
-  color: red
+  color: blue
   pos:
-  - -0.016
-  - 0.18
+  - 0.016
+  - 0.148
   - 0.0191
   rotation:
   - 0
   - 0
-  - 0
+  - 90
   layer: 1
   grasp:
     axis: x
@@ -89,8 +89,8 @@ steps:
     - 0.0
     - -1.0
   press_location:
-  - -0.016
-  - 0.18
+  - 0.016
+  - 0.148
   - 0.0382
   depends_on:
   - 4x2_brick_1
@@ -98,10 +98,10 @@ steps:
 - step: 4
   name: 2x2_brick_4
   type: brick_2x2
-  color: green
+  color: yellow
   pos:
-  - -0.016
-  - 0.18
+  - 0.016
+  - 0.148
   - 0.0382
   rotation:
   - 0
@@ -116,34 +116,34 @@ steps:
     - 0.0
     - -1.0
   press_location:
-  - -0.016
-  - 0.18
+  - 0.016
+  - 0.148
   - 0.0573
   depends_on:
   - 2x2_brick_3
 - step: 5
-  name: 2x2_brick_5
-  type: brick_2x2
-  color: green
+  name: 4x2_brick_5
+  type: brick_4x2
+  color: blue
   pos:
-  - 0.0
-  - 0.18
+  - 0.016
+  - 0.148
   - 0.0573
   rotation:
   - 0
   - 0
-  - 90
+  - 0
   layer: 3
   grasp:
     axis: x
-    opening: 0.0358
+    opening: 0.0678
     approach:
     - 0.0
     - 0.0
     - -1.0
   press_location:
-  - 0.0
-  - 0.18
+  - 0.016
+  - 0.148
   - 0.0764
   depends_on:
   - 2x2_brick_4

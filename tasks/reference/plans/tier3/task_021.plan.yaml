@@ -1,7 +1,7 @@
 format: wbm-plan/1
 task:
   path: benchmark_tasks/tier3/task_021.yaml
-  blocks_sha256: 0ab351af51508e486ea72790edab489e9b4bf364053a0f87c5e5c3274d07a710
+  blocks_sha256: aed9ad560aafef8429f96a9077ccb4d621fcc20352abe2bf0e42aa108d3ecfda
   bricks: 4
 solver:
   name: wbm-gen-abd
@@ -21,10 +21,10 @@ steps:
 - step: 1
   name: 4x2_brick_2
   type: brick_4x2
-  color: red
+  color: yellow
   pos:
-  - -0.032
-  - 0.212
+  - -0.016
+  - 0.1
   - 0.0
   rotation:
   - 0
@@ -39,42 +39,42 @@ steps:
     - 0.0
     - -1.0
   press_location:
-  - -0.032
-  - 0.212
+  - -0.016
+  - 0.1
   - 0.0191
   depends_on: []
 - step: 2
-  name: 4x2_brick_1
-  type: brick_4x2
-  color: yellow
+  name: 2x2_brick_1
+  type: brick_2x2
+  color: green
   pos:
-  - -0.032
-  - 0.18
+  - -0.016
+  - 0.132
   - 0.0
   rotation:
   - 0
   - 0
-  - 0
+  - 90
   layer: 0
   grasp:
     axis: x
-    opening: 0.0678
+    opening: 0.0358
     approach:
     - 0.0
     - 0.0
     - -1.0
   press_location:
-  - -0.032
-  - 0.18
+  - -0.016
+  - 0.132
   - 0.0191
   depends_on: []
 - step: 3
   name: 2x2_brick_4
   type: brick_2x2
-  color: red
+  color: blue
   pos:
-  - -0.016
-  - 0.212
+  - -0.032
+  - 0.1
   - 0.0191
   rotation:
   - 0
@@ -89,18 +89,18 @@ steps:
     - 0.0
     - -1.0
   press_location:
-  - -0.016
-  - 0.212
+  - -0.032
+  - 0.1
   - 0.0382
   depends_on:
   - 4x2_brick_2
 - step: 4
-  name: 2x2_brick_3
-  type: brick_2x2
+  name: 4x2_brick_3
+  type: brick_4x2
   color: blue
   pos:
-  - -0.048
-  - 0.196
+  - 0.0
+  - 0.116
   - 0.0191
   rotation:
   - 0
@@ -109,16 +109,16 @@ steps:
   layer: 1
   grasp:
     axis: y
-    opening: 0.0358
+    opening: 0.0678
     approach:
     - 0.0
     - 0.0
     - -1.0
   press_location:
-  - -0.048
-  - 0.196
+  - 0.0
+  - 0.116
   - 0.0382
   depends_on:
-  - 4x2_brick_1
+  - 2x2_brick_1
   - 4x2_brick_2
 reason: null

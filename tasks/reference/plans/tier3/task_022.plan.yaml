@@ -1,8 +1,8 @@
 format: wbm-plan/1
 task:
   path: benchmark_tasks/tier3/task_022.yaml
-  blocks_sha256: 51163f6262d270cabc90336685a517a51a952d7e4e17c7030f6aa8c0195c5067
-  bricks: 4
+  blocks_sha256: 6af1c04b0d994604839d10799a279990285d54a5c571d68ee09295dc7721842c
+  bricks: 6
 solver:
   name: wbm-gen-abd
   version: 0.1.0
@@ -11,20 +11,20 @@ press_model: supported
 status: certified
 planning_ms: null
 stats:
-  states_explored: 4
-  orders: 5
-  orders_log10: 0.69897
-  mean_branching: 1.428571
-  orders_per_brick: 1.495349
+  states_explored: 6
+  orders: 4
+  orders_log10: 0.60206
+  mean_branching: 1.25
+  orders_per_brick: 1.259921
   note: null
 steps:
 - step: 1
   name: 4x2_brick_2
   type: brick_4x2
-  color: green
+  color: yellow
   pos:
-  - -0.064
-  - 0.1
+  - 0.064
+  - 0.164
   - 0.0
   rotation:
   - 0
@@ -39,16 +39,16 @@ steps:
     - 0.0
     - -1.0
   press_location:
-  - -0.064
-  - 0.1
+  - 0.064
+  - 0.164
   - 0.0191
   depends_on: []
 - step: 2
-  name: 2x2_brick_1
-  type: brick_2x2
-  color: green
+  name: 4x2_brick_1
+  type: brick_4x2
+  color: blue
   pos:
-  - -0.032
+  - 0.032
   - 0.132
   - 0.0
   rotation:
@@ -58,23 +58,23 @@ steps:
   layer: 0
   grasp:
     axis: x
-    opening: 0.0358
+    opening: 0.0678
     approach:
     - 0.0
     - 0.0
     - -1.0
   press_location:
-  - -0.032
+  - 0.032
   - 0.132
   - 0.0191
   depends_on: []
 - step: 3
-  name: 2x2_brick_4
-  type: brick_2x2
-  color: red
+  name: 4x2_brick_3
+  type: brick_4x2
+  color: yellow
   pos:
-  - -0.08
-  - 0.084
+  - 0.064
+  - 0.164
   - 0.0191
   rotation:
   - 0
@@ -89,24 +89,25 @@ steps:
     - 0.0
     - -1.0
   press_location:
-  - -0.08
-  - 0.084
+  - 0.064
+  - 0.164
   - 0.0382
   depends_on:
+  - 4x2_brick_1
   - 4x2_brick_2
 - step: 4
-  name: 2x2_brick_3
+  name: 2x2_brick_6
   type: brick_2x2
   color: blue
   pos:
-  - -0.048
-  - 0.116
-  - 0.0191
+  - 0.048
+  - 0.18
+  - 0.0382
   rotation:
   - 0
   - 0
   - 90
-  layer: 1
+  layer: 2
   grasp:
     axis: x
     opening: 0.0358
@@ -115,10 +116,61 @@ steps:
     - 0.0
     - -1.0
   press_location:
-  - -0.048
-  - 0.116
-  - 0.0382
+  - 0.048
+  - 0.18
+  - 0.0573
   depends_on:
-  - 2x2_brick_1
-  - 4x2_brick_2
+  - 4x2_brick_3
+- step: 5
+  name: 2x2_brick_5
+  type: brick_2x2
+  color: red
+  pos:
+  - 0.048
+  - 0.148
+  - 0.0382
+  rotation:
+  - 0
+  - 0
+  - 90
+  layer: 2
+  grasp:
+    axis: x
+    opening: 0.0358
+    approach:
+    - 0.0
+    - 0.0
+    - -1.0
+  press_location:
+  - 0.048
+  - 0.148
+  - 0.0573
+  depends_on:
+  - 4x2_brick_3
+- step: 6
+  name: 4x2_brick_4
+  type: brick_4x2
+  color: blue
+  pos:
+  - 0.08
+  - 0.164
+  - 0.0382
+  rotation:
+  - 0
+  - 0
+  - 90
+  layer: 2
+  grasp:
+    axis: y
+    opening: 0.0678
+    approach:
+    - 0.0
+    - 0.0
+    - -1.0
+  press_location:
+  - 0.08
+  - 0.164
+  - 0.0573
+  depends_on:
+  - 4x2_brick_3
 reason: null

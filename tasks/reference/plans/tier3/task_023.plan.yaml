@@ -1,7 +1,7 @@
 format: wbm-plan/1
 task:
   path: benchmark_tasks/tier3/task_023.yaml
-  blocks_sha256: ea5dd9dcf97757fe31288515633a5159c9981baa02cde68e5c9d8c82ac308b0e
+  blocks_sha256: 634362130afa1d548867a93f2817eba6f2687bb9f71675318ceec44ff03e6b1e
   bricks: 7
 solver:
   name: wbm-gen-abd
@@ -12,19 +12,19 @@ status: certified
 planning_ms: null
 stats:
   states_explored: 7
-  orders: 11
-  orders_log10: 1.041393
-  mean_branching: 1.461538
-  orders_per_brick: 1.408544
+  orders: 96
+  orders_log10: 1.982271
+  mean_branching: 1.916667
+  orders_per_brick: 1.919471
   note: null
 steps:
 - step: 1
   name: 4x2_brick_3
   type: brick_4x2
-  color: green
+  color: yellow
   pos:
-  - -0.016
-  - 0.196
+  - -0.064
+  - 0.116
   - 0.0
   rotation:
   - 0
@@ -39,17 +39,17 @@ steps:
     - 0.0
     - -1.0
   press_location:
-  - -0.016
-  - 0.196
+  - -0.064
+  - 0.116
   - 0.0191
   depends_on: []
 - step: 2
   name: 4x2_brick_2
   type: brick_4x2
-  color: blue
+  color: yellow
   pos:
-  - -0.032
-  - 0.148
+  - -0.048
+  - 0.164
   - 0.0
   rotation:
   - 0
@@ -64,17 +64,17 @@ steps:
     - 0.0
     - -1.0
   press_location:
-  - -0.032
-  - 0.148
+  - -0.048
+  - 0.164
   - 0.0191
   depends_on: []
 - step: 3
-  name: 2x2_brick_1
-  type: brick_2x2
-  color: red
+  name: 4x2_brick_1
+  type: brick_4x2
+  color: yellow
   pos:
-  - 0.016
-  - 0.148
+  - -0.016
+  - 0.116
   - 0.0
   rotation:
   - 0
@@ -82,29 +82,29 @@ steps:
   - 90
   layer: 0
   grasp:
-    axis: y
+    axis: x
     opening: 0.0358
     approach:
     - 0.0
     - 0.0
     - -1.0
   press_location:
-  - 0.016
-  - 0.148
+  - -0.016
+  - 0.116
   - 0.0191
   depends_on: []
 - step: 4
   name: 2x2_brick_6
   type: brick_2x2
-  color: blue
+  color: yellow
   pos:
-  - 0.0
-  - 0.18
+  - -0.048
+  - 0.148
   - 0.0191
   rotation:
   - 0
   - 0
-  - 90
+  - 0
   layer: 1
   grasp:
     axis: x
@@ -114,18 +114,19 @@ steps:
     - 0.0
     - -1.0
   press_location:
-  - 0.0
-  - 0.18
+  - -0.048
+  - 0.148
   - 0.0382
   depends_on:
+  - 4x2_brick_2
   - 4x2_brick_3
 - step: 5
-  name: 2x2_brick_4
+  name: 2x2_brick_5
   type: brick_2x2
   color: green
   pos:
-  - -0.032
-  - 0.18
+  - -0.016
+  - 0.148
   - 0.0191
   rotation:
   - 0
@@ -140,18 +141,19 @@ steps:
     - 0.0
     - -1.0
   press_location:
-  - -0.032
-  - 0.18
+  - -0.016
+  - 0.148
   - 0.0382
   depends_on:
-  - 4x2_brick_3
+  - 4x2_brick_1
+  - 4x2_brick_2
 - step: 6
-  name: 4x2_brick_5
-  type: brick_4x2
-  color: green
+  name: 2x2_brick_4
+  type: brick_2x2
+  color: red
   pos:
-  - 0.0
-  - 0.148
+  - -0.08
+  - 0.164
   - 0.0191
   rotation:
   - 0
@@ -159,44 +161,43 @@ steps:
   - 0
   layer: 1
   grasp:
-    axis: x
-    opening: 0.0678
+    axis: y
+    opening: 0.0358
     approach:
     - 0.0
     - 0.0
     - -1.0
   press_location:
-  - 0.0
-  - 0.148
+  - -0.08
+  - 0.164
   - 0.0382
   depends_on:
-  - 2x2_brick_1
   - 4x2_brick_2
 - step: 7
   name: 4x2_brick_7
   type: brick_4x2
   color: green
   pos:
-  - 0.0
+  - -0.064
   - 0.164
   - 0.0382
   rotation:
   - 0
   - 0
-  - 90
+  - 0
   layer: 2
   grasp:
     axis: x
-    opening: 0.0358
+    opening: 0.0678
     approach:
     - 0.0
     - 0.0
     - -1.0
   press_location:
-  - 0.0
+  - -0.064
   - 0.164
   - 0.0573
   depends_on:
-  - 4x2_brick_5
+  - 2x2_brick_4
   - 2x2_brick_6
 reason: null

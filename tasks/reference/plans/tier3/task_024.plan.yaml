@@ -1,7 +1,7 @@
 format: wbm-plan/1
 task:
   path: benchmark_tasks/tier3/task_024.yaml
-  blocks_sha256: d428e4db0a06351b05d66ad7ab26a02653b3c6279b1ea0c960ddba14c847c3e9
+  blocks_sha256: c8e7dad090e4ab0ed425481d3f98488db3447aa561d5f9542cd4604e7e30f896
   bricks: 9
 solver:
   name: wbm-gen-abd
@@ -11,70 +11,20 @@ press_model: supported
 status: certified
 planning_ms: null
 stats:
-  states_explored: 9
-  orders: 40
-  orders_log10: 1.60206
-  mean_branching: 1.55
-  orders_per_brick: 1.50663
+  states_explored: 10
+  orders: 216
+  orders_log10: 2.334454
+  mean_branching: 1.76
+  orders_per_brick: 1.817121
   note: null
 steps:
 - step: 1
   name: 4x2_brick_3
   type: brick_4x2
-  color: red
-  pos:
-  - 0.048
-  - 0.212
-  - 0.0
-  rotation:
-  - 0
-  - 0
-  - 90
-  layer: 0
-  grasp:
-    axis: x
-    opening: 0.0358
-    approach:
-    - 0.0
-    - 0.0
-    - -1.0
-  press_location:
-  - 0.048
-  - 0.212
-  - 0.0191
-  depends_on: []
-- step: 2
-  name: 4x2_brick_1
-  type: brick_4x2
   color: yellow
   pos:
-  - 0.0
-  - 0.18
-  - 0.0
-  rotation:
-  - 0
-  - 0
-  - 0
-  layer: 0
-  grasp:
-    axis: y
-    opening: 0.0358
-    approach:
-    - 0.0
-    - 0.0
-    - -1.0
-  press_location:
-  - 0.0
-  - 0.18
-  - 0.0191
-  depends_on: []
-- step: 3
-  name: 4x2_brick_2
-  type: brick_4x2
-  color: yellow
-  pos:
-  - 0.032
-  - 0.148
+  - -0.064
+  - 0.228
   - 0.0
   rotation:
   - 0
@@ -89,71 +39,122 @@ steps:
     - 0.0
     - -1.0
   press_location:
-  - 0.032
-  - 0.148
+  - -0.064
+  - 0.228
+  - 0.0191
+  depends_on: []
+- step: 2
+  name: 4x2_brick_2
+  type: brick_4x2
+  color: yellow
+  pos:
+  - -0.016
+  - 0.196
+  - 0.0
+  rotation:
+  - 0
+  - 0
+  - 0
+  layer: 0
+  grasp:
+    axis: x
+    opening: 0.0678
+    approach:
+    - 0.0
+    - 0.0
+    - -1.0
+  press_location:
+  - -0.016
+  - 0.196
+  - 0.0191
+  depends_on: []
+- step: 3
+  name: 4x2_brick_1
+  type: brick_4x2
+  color: green
+  pos:
+  - -0.016
+  - 0.164
+  - 0.0
+  rotation:
+  - 0
+  - 0
+  - 0
+  layer: 0
+  grasp:
+    axis: x
+    opening: 0.0678
+    approach:
+    - 0.0
+    - 0.0
+    - -1.0
+  press_location:
+  - -0.016
+  - 0.164
   - 0.0191
   depends_on: []
 - step: 4
   name: 4x2_brick_5
   type: brick_4x2
-  color: yellow
+  color: red
   pos:
-  - 0.016
-  - 0.196
-  - 0.0191
-  rotation:
-  - 0
-  - 0
-  - 0
-  layer: 1
-  grasp:
-    axis: x
-    opening: 0.0678
-    approach:
-    - 0.0
-    - 0.0
-    - -1.0
-  press_location:
-  - 0.016
-  - 0.196
-  - 0.0382
-  depends_on:
-  - 4x2_brick_1
-  - 4x2_brick_3
-- step: 5
-  name: 4x2_brick_4
-  type: brick_4x2
-  color: blue
-  pos:
-  - 0.016
+  - 0.0
   - 0.164
   - 0.0191
   rotation:
   - 0
   - 0
-  - 0
+  - 90
   layer: 1
   grasp:
     axis: x
-    opening: 0.0678
+    opening: 0.0358
     approach:
     - 0.0
     - 0.0
     - -1.0
   press_location:
-  - 0.016
+  - 0.0
   - 0.164
   - 0.0382
   depends_on:
   - 4x2_brick_1
   - 4x2_brick_2
-- step: 6
-  name: 4x2_brick_8
+- step: 5
+  name: 4x2_brick_4
   type: brick_4x2
-  color: red
+  color: yellow
   pos:
-  - -0.016
-  - 0.164
+  - -0.032
+  - 0.196
+  - 0.0191
+  rotation:
+  - 0
+  - 0
+  - 90
+  layer: 1
+  grasp:
+    axis: y
+    opening: 0.0678
+    approach:
+    - 0.0
+    - 0.0
+    - -1.0
+  press_location:
+  - -0.032
+  - 0.196
+  - 0.0382
+  depends_on:
+  - 4x2_brick_1
+  - 4x2_brick_2
+  - 4x2_brick_3
+- step: 6
+  name: 2x2_brick_8
+  type: brick_2x2
+  color: green
+  pos:
+  - -0.032
+  - 0.228
   - 0.0382
   rotation:
   - 0
@@ -162,24 +163,24 @@ steps:
   layer: 2
   grasp:
     axis: x
-    opening: 0.0678
+    opening: 0.0358
     approach:
     - 0.0
     - 0.0
     - -1.0
   press_location:
-  - -0.016
-  - 0.164
+  - -0.032
+  - 0.228
   - 0.0573
   depends_on:
   - 4x2_brick_4
 - step: 7
   name: 2x2_brick_7
   type: brick_2x2
-  color: red
+  color: green
   pos:
   - 0.0
-  - 0.196
+  - 0.164
   - 0.0382
   rotation:
   - 0
@@ -195,17 +196,17 @@ steps:
     - -1.0
   press_location:
   - 0.0
-  - 0.196
+  - 0.164
   - 0.0573
   depends_on:
   - 4x2_brick_5
 - step: 8
-  name: 4x2_brick_6
-  type: brick_4x2
-  color: red
+  name: 2x2_brick_6
+  type: brick_2x2
+  color: blue
   pos:
-  - 0.032
-  - 0.18
+  - -0.016
+  - 0.196
   - 0.0382
   rotation:
   - 0
@@ -213,15 +214,15 @@ steps:
   - 90
   layer: 2
   grasp:
-    axis: y
-    opening: 0.0678
+    axis: x
+    opening: 0.0358
     approach:
     - 0.0
     - 0.0
     - -1.0
   press_location:
-  - 0.032
-  - 0.18
+  - -0.016
+  - 0.196
   - 0.0573
   depends_on:
   - 4x2_brick_4
@@ -229,10 +230,10 @@ steps:
 - step: 9
   name: 4x2_brick_9
   type: brick_4x2
-  color: green
+  color: yellow
   pos:
-  - 0.0
-  - 0.18
+  - -0.032
+  - 0.196
   - 0.0573
   rotation:
   - 0
@@ -247,11 +248,9 @@ steps:
     - 0.0
     - -1.0
   press_location:
-  - 0.0
-  - 0.18
+  - -0.032
+  - 0.196
   - 0.0764
   depends_on:
-  - 4x2_brick_6
-  - 2x2_brick_7
-  - 4x2_brick_8
+  - 2x2_brick_6
 reason: null

@@ -1,7 +1,7 @@
 format: wbm-plan/1
 task:
   path: benchmark_tasks/tier3/task_025.yaml
-  blocks_sha256: 2d5bfdc963e2bbf1a4158f3106ff1fadde120bb5337540e090562b7663708eb4
+  blocks_sha256: 93125f2114cb3cbb31b4df0eae1b3b3863db1381aa76dbe0ea8f7d7d72e65869
   bricks: 9
 solver:
   name: wbm-gen-abd
@@ -12,19 +12,19 @@ status: certified
 planning_ms: null
 stats:
   states_explored: 9
-  orders: 90
-  orders_log10: 1.954243
-  mean_branching: 1.695652
-  orders_per_brick: 1.648686
+  orders: 327
+  orders_log10: 2.514548
+  mean_branching: 1.848485
+  orders_per_brick: 1.902805
   note: null
 steps:
 - step: 1
-  name: 4x2_brick_3
-  type: brick_4x2
+  name: 2x2_brick_3
+  type: brick_2x2
   color: green
   pos:
-  - -0.016
-  - 0.068
+  - 0.048
+  - 0.132
   - 0.0
   rotation:
   - 0
@@ -39,42 +39,17 @@ steps:
     - 0.0
     - -1.0
   press_location:
-  - -0.016
-  - 0.068
+  - 0.048
+  - 0.132
   - 0.0191
   depends_on: []
 - step: 2
-  name: 4x2_brick_1
-  type: brick_4x2
-  color: yellow
-  pos:
-  - -0.032
-  - 0.116
-  - 0.0
-  rotation:
-  - 0
-  - 0
-  - 0
-  layer: 0
-  grasp:
-    axis: x
-    opening: 0.0678
-    approach:
-    - 0.0
-    - 0.0
-    - -1.0
-  press_location:
-  - -0.032
-  - 0.116
-  - 0.0191
-  depends_on: []
-- step: 3
   name: 4x2_brick_2
   type: brick_4x2
   color: red
   pos:
-  - -0.08
-  - 0.084
+  - 0.048
+  - 0.18
   - 0.0
   rotation:
   - 0
@@ -89,8 +64,33 @@ steps:
     - 0.0
     - -1.0
   press_location:
-  - -0.08
-  - 0.084
+  - 0.048
+  - 0.18
+  - 0.0191
+  depends_on: []
+- step: 3
+  name: 2x2_brick_1
+  type: brick_2x2
+  color: blue
+  pos:
+  - 0.016
+  - 0.148
+  - 0.0
+  rotation:
+  - 0
+  - 0
+  - 0
+  layer: 0
+  grasp:
+    axis: y
+    opening: 0.0358
+    approach:
+    - 0.0
+    - 0.0
+    - -1.0
+  press_location:
+  - 0.016
+  - 0.148
   - 0.0191
   depends_on: []
 - step: 4
@@ -98,8 +98,8 @@ steps:
   type: brick_2x2
   color: blue
   pos:
-  - -0.08
-  - 0.084
+  - 0.0
+  - 0.148
   - 0.0191
   rotation:
   - 0
@@ -114,44 +114,18 @@ steps:
     - 0.0
     - -1.0
   press_location:
-  - -0.08
-  - 0.084
+  - 0.0
+  - 0.148
   - 0.0382
   depends_on:
-  - 4x2_brick_2
+  - 2x2_brick_1
 - step: 5
   name: 4x2_brick_5
   type: brick_4x2
-  color: green
+  color: red
   pos:
-  - -0.032
-  - 0.068
-  - 0.0191
-  rotation:
-  - 0
-  - 0
-  - 90
-  layer: 1
-  grasp:
-    axis: x
-    opening: 0.0358
-    approach:
-    - 0.0
-    - 0.0
-    - -1.0
-  press_location:
-  - -0.032
-  - 0.068
-  - 0.0382
-  depends_on:
-  - 4x2_brick_3
-- step: 6
-  name: 4x2_brick_4
-  type: brick_4x2
-  color: yellow
-  pos:
-  - -0.048
-  - 0.116
+  - 0.032
+  - 0.196
   - 0.0191
   rotation:
   - 0
@@ -166,19 +140,46 @@ steps:
     - 0.0
     - -1.0
   press_location:
-  - -0.048
-  - 0.116
+  - 0.032
+  - 0.196
   - 0.0382
   depends_on:
-  - 4x2_brick_1
   - 4x2_brick_2
+- step: 6
+  name: 4x2_brick_4
+  type: brick_4x2
+  color: blue
+  pos:
+  - 0.048
+  - 0.148
+  - 0.0191
+  rotation:
+  - 0
+  - 0
+  - 0
+  layer: 1
+  grasp:
+    axis: y
+    opening: 0.0358
+    approach:
+    - 0.0
+    - 0.0
+    - -1.0
+  press_location:
+  - 0.048
+  - 0.148
+  - 0.0382
+  depends_on:
+  - 2x2_brick_1
+  - 4x2_brick_2
+  - 2x2_brick_3
 - step: 7
   name: 4x2_brick_7
   type: brick_4x2
-  color: yellow
+  color: green
   pos:
-  - -0.048
-  - 0.1
+  - 0.016
+  - 0.196
   - 0.0382
   rotation:
   - 0
@@ -193,36 +194,34 @@ steps:
     - 0.0
     - -1.0
   press_location:
-  - -0.048
-  - 0.1
+  - 0.0196923
+  - 0.1935385
   - 0.0573
   depends_on:
-  - 4x2_brick_4
   - 4x2_brick_5
-  - 2x2_brick_6
 - step: 8
-  name: 2x2_brick_9
-  type: brick_2x2
-  color: blue
+  name: 4x2_brick_9
+  type: brick_4x2
+  color: yellow
   pos:
-  - -0.032
-  - 0.084
+  - 0.048
+  - 0.196
   - 0.0573
   rotation:
   - 0
   - 0
-  - 90
+  - 0
   layer: 3
   grasp:
     axis: x
-    opening: 0.0358
+    opening: 0.0678
     approach:
     - 0.0
     - 0.0
     - -1.0
   press_location:
-  - -0.032
-  - 0.084
+  - 0.048
+  - 0.196
   - 0.0764
   depends_on:
   - 4x2_brick_7
@@ -231,24 +230,24 @@ steps:
   type: brick_2x2
   color: red
   pos:
-  - -0.048
-  - 0.116
+  - 0.0
+  - 0.196
   - 0.0573
   rotation:
   - 0
   - 0
-  - 0
+  - 90
   layer: 3
   grasp:
-    axis: x
+    axis: y
     opening: 0.0358
     approach:
     - 0.0
     - 0.0
     - -1.0
   press_location:
-  - -0.048
-  - 0.116
+  - 0.0147692
+  - 0.1861538
   - 0.0764
   depends_on:
   - 4x2_brick_7

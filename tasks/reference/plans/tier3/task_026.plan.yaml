@@ -1,7 +1,7 @@
 format: wbm-plan/1
 task:
   path: benchmark_tasks/tier3/task_026.yaml
-  blocks_sha256: 77f3390b62976af5c206527cfe0c30787bbba0b179f9ba978208bd557ce262dc
+  blocks_sha256: 9a191d522d576f26e6f05131a8b1c82109fb504df07db3bf02660de8fed0ecf3
   bricks: 5
 solver:
   name: wbm-gen-abd
@@ -23,33 +23,33 @@ steps:
   type: brick_4x2
   color: blue
   pos:
-  - -0.032
-  - 0.132
+  - -0.064
+  - 0.148
   - 0.0
   rotation:
   - 0
   - 0
-  - 90
+  - 0
   layer: 0
   grasp:
     axis: x
-    opening: 0.0358
+    opening: 0.0678
     approach:
     - 0.0
     - 0.0
     - -1.0
   press_location:
-  - -0.032
-  - 0.132
+  - -0.064
+  - 0.148
   - 0.0191
   depends_on: []
 - step: 2
-  name: 2x2_brick_1
-  type: brick_2x2
-  color: yellow
+  name: 4x2_brick_1
+  type: brick_4x2
+  color: green
   pos:
-  - 0.0
-  - 0.132
+  - -0.032
+  - 0.18
   - 0.0
   rotation:
   - 0
@@ -57,93 +57,93 @@ steps:
   - 0
   layer: 0
   grasp:
-    axis: y
-    opening: 0.0358
+    axis: x
+    opening: 0.0678
     approach:
     - 0.0
     - 0.0
     - -1.0
   press_location:
-  - 0.0
-  - 0.132
+  - -0.032
+  - 0.18
   - 0.0191
   depends_on: []
 - step: 3
   name: 4x2_brick_3
   type: brick_4x2
-  color: green
+  color: yellow
   pos:
-  - -0.032
-  - 0.148
+  - -0.048
+  - 0.18
   - 0.0191
   rotation:
   - 0
   - 0
-  - 0
+  - 90
   layer: 1
   grasp:
     axis: x
-    opening: 0.0678
+    opening: 0.0358
     approach:
     - 0.0
     - 0.0
     - -1.0
   press_location:
-  - -0.032
-  - 0.148
+  - -0.048
+  - 0.18
   - 0.0382
   depends_on:
-  - 2x2_brick_1
+  - 4x2_brick_1
   - 4x2_brick_2
 - step: 4
   name: 4x2_brick_4
   type: brick_4x2
-  color: blue
+  color: green
   pos:
-  - -0.032
-  - 0.164
+  - -0.048
+  - 0.18
   - 0.0382
   rotation:
   - 0
   - 0
-  - 0
+  - 90
   layer: 2
   grasp:
     axis: x
-    opening: 0.0678
+    opening: 0.0358
     approach:
     - 0.0
     - 0.0
     - -1.0
   press_location:
-  - -0.032
-  - 0.164
+  - -0.048
+  - 0.18
   - 0.0573
   depends_on:
   - 4x2_brick_3
 - step: 5
-  name: 4x2_brick_5
-  type: brick_4x2
+  name: 2x2_brick_5
+  type: brick_2x2
   color: blue
   pos:
-  - 0.0
+  - -0.048
   - 0.164
   - 0.0573
   rotation:
   - 0
   - 0
-  - 0
+  - 90
   layer: 3
   grasp:
     axis: x
-    opening: 0.0678
+    opening: 0.0358
     approach:
     - 0.0
     - 0.0
     - -1.0
   press_location:
-  - -0.0032
-  - 0.1576
+  - -0.048
+  - 0.164
   - 0.0764
   depends_on:
   - 4x2_brick_4

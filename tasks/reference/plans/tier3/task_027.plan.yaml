@@ -1,7 +1,7 @@
 format: wbm-plan/1
 task:
   path: benchmark_tasks/tier3/task_027.yaml
-  blocks_sha256: 37754806ffad3ef7f176834d039bb9daf7c4964204a459995cc6f7cc0c65103f
+  blocks_sha256: 1a0671c6447d9e6808353f269deed978bf8c7989100c20bb47f80d2e6fb082c2
   bricks: 9
 solver:
   name: wbm-gen-abd
@@ -11,45 +11,20 @@ press_model: supported
 status: certified
 planning_ms: null
 stats:
-  states_explored: 9
-  orders: 70
-  orders_log10: 1.845098
-  mean_branching: 1.590909
-  orders_per_brick: 1.603286
+  states_explored: 10
+  orders: 52
+  orders_log10: 1.716003
+  mean_branching: 1.619048
+  orders_per_brick: 1.551197
   note: null
 steps:
 - step: 1
   name: 4x2_brick_3
   type: brick_4x2
-  color: red
+  color: blue
   pos:
-  - 0.0
-  - 0.18
-  - 0.0
-  rotation:
-  - 0
-  - 0
-  - 0
-  layer: 0
-  grasp:
-    axis: x
-    opening: 0.0678
-    approach:
-    - 0.0
-    - 0.0
-    - -1.0
-  press_location:
-  - 0.0
-  - 0.18
-  - 0.0191
-  depends_on: []
-- step: 2
-  name: 4x2_brick_1
-  type: brick_4x2
-  color: yellow
-  pos:
-  - -0.016
-  - 0.132
+  - 0.016
+  - 0.084
   - 0.0
   rotation:
   - 0
@@ -64,23 +39,153 @@ steps:
     - 0.0
     - -1.0
   press_location:
-  - -0.016
-  - 0.132
+  - 0.016
+  - 0.084
   - 0.0191
   depends_on: []
-- step: 3
-  name: 4x2_brick_2
-  type: brick_4x2
-  color: yellow
+- step: 2
+  name: 2x2_brick_2
+  type: brick_2x2
+  color: green
   pos:
-  - -0.048
-  - 0.164
+  - 0.064
+  - 0.1
   - 0.0
   rotation:
   - 0
   - 0
-  - 90
+  - 0
   layer: 0
+  grasp:
+    axis: x
+    opening: 0.0358
+    approach:
+    - 0.0
+    - 0.0
+    - -1.0
+  press_location:
+  - 0.064
+  - 0.1
+  - 0.0191
+  depends_on: []
+- step: 3
+  name: 4x2_brick_1
+  type: brick_4x2
+  color: green
+  pos:
+  - 0.032
+  - 0.132
+  - 0.0
+  rotation:
+  - 0
+  - 0
+  - 0
+  layer: 0
+  grasp:
+    axis: x
+    opening: 0.0678
+    approach:
+    - 0.0
+    - 0.0
+    - -1.0
+  press_location:
+  - 0.032
+  - 0.132
+  - 0.0191
+  depends_on: []
+- step: 4
+  name: 4x2_brick_5
+  type: brick_4x2
+  color: yellow
+  pos:
+  - 0.016
+  - 0.116
+  - 0.0191
+  rotation:
+  - 0
+  - 0
+  - 90
+  layer: 1
+  grasp:
+    axis: x
+    opening: 0.0358
+    approach:
+    - 0.0
+    - 0.0
+    - -1.0
+  press_location:
+  - 0.016
+  - 0.116
+  - 0.0382
+  depends_on:
+  - 4x2_brick_1
+  - 4x2_brick_3
+- step: 5
+  name: 2x2_brick_4
+  type: brick_2x2
+  color: green
+  pos:
+  - 0.048
+  - 0.116
+  - 0.0191
+  rotation:
+  - 0
+  - 0
+  - 90
+  layer: 1
+  grasp:
+    axis: y
+    opening: 0.0358
+    approach:
+    - 0.0
+    - 0.0
+    - -1.0
+  press_location:
+  - 0.048
+  - 0.116
+  - 0.0382
+  depends_on:
+  - 4x2_brick_1
+  - 2x2_brick_2
+- step: 6
+  name: 2x2_brick_7
+  type: brick_2x2
+  color: blue
+  pos:
+  - 0.048
+  - 0.116
+  - 0.0382
+  rotation:
+  - 0
+  - 0
+  - 90
+  layer: 2
+  grasp:
+    axis: x
+    opening: 0.0358
+    approach:
+    - 0.0
+    - 0.0
+    - -1.0
+  press_location:
+  - 0.048
+  - 0.116
+  - 0.0573
+  depends_on:
+  - 2x2_brick_4
+- step: 7
+  name: 4x2_brick_6
+  type: brick_4x2
+  color: blue
+  pos:
+  - 0.016
+  - 0.1
+  - 0.0382
+  rotation:
+  - 0
+  - 0
+  - 90
+  layer: 2
   grasp:
     axis: y
     opening: 0.0678
@@ -89,123 +194,18 @@ steps:
     - 0.0
     - -1.0
   press_location:
-  - -0.048
-  - 0.164
-  - 0.0191
-  depends_on: []
-- step: 4
-  name: 4x2_brick_5
-  type: brick_4x2
-  color: green
-  pos:
   - 0.016
-  - 0.164
-  - 0.0191
-  rotation:
-  - 0
-  - 0
-  - 90
-  layer: 1
-  grasp:
-    axis: x
-    opening: 0.0358
-    approach:
-    - 0.0
-    - 0.0
-    - -1.0
-  press_location:
-  - 0.016
-  - 0.164
-  - 0.0382
-  depends_on:
-  - 4x2_brick_3
-- step: 5
-  name: 4x2_brick_4
-  type: brick_4x2
-  color: red
-  pos:
-  - -0.032
-  - 0.148
-  - 0.0191
-  rotation:
-  - 0
-  - 0
-  - 90
-  layer: 1
-  grasp:
-    axis: x
-    opening: 0.0358
-    approach:
-    - 0.0
-    - 0.0
-    - -1.0
-  press_location:
-  - -0.032
-  - 0.148
-  - 0.0382
-  depends_on:
-  - 4x2_brick_1
-  - 4x2_brick_2
-  - 4x2_brick_3
-- step: 6
-  name: 2x2_brick_7
-  type: brick_2x2
-  color: blue
-  pos:
-  - -0.032
-  - 0.164
-  - 0.0382
-  rotation:
-  - 0
-  - 0
-  - 90
-  layer: 2
-  grasp:
-    axis: x
-    opening: 0.0358
-    approach:
-    - 0.0
-    - 0.0
-    - -1.0
-  press_location:
-  - -0.032
-  - 0.164
-  - 0.0573
-  depends_on:
-  - 4x2_brick_4
-- step: 7
-  name: 2x2_brick_6
-  type: brick_2x2
-  color: blue
-  pos:
-  - 0.016
-  - 0.18
-  - 0.0382
-  rotation:
-  - 0
-  - 0
-  - 0
-  layer: 2
-  grasp:
-    axis: x
-    opening: 0.0358
-    approach:
-    - 0.0
-    - 0.0
-    - -1.0
-  press_location:
-  - 0.016
-  - 0.18
+  - 0.1
   - 0.0573
   depends_on:
   - 4x2_brick_5
 - step: 8
   name: 2x2_brick_8
   type: brick_2x2
-  color: green
+  color: yellow
   pos:
-  - 0.016
-  - 0.18
+  - 0.032
+  - 0.116
   - 0.0573
   rotation:
   - 0
@@ -220,34 +220,35 @@ steps:
     - 0.0
     - -1.0
   press_location:
-  - 0.016
-  - 0.18
+  - 0.032
+  - 0.116
   - 0.0764
   depends_on:
-  - 2x2_brick_6
+  - 4x2_brick_6
+  - 2x2_brick_7
 - step: 9
-  name: 2x2_brick_9
-  type: brick_2x2
-  color: blue
+  name: 4x2_brick_9
+  type: brick_4x2
+  color: red
   pos:
   - 0.016
-  - 0.18
+  - 0.116
   - 0.0764
   rotation:
   - 0
   - 0
-  - 90
+  - 0
   layer: 4
   grasp:
     axis: x
-    opening: 0.0358
+    opening: 0.0678
     approach:
     - 0.0
     - 0.0
     - -1.0
   press_location:
   - 0.016
-  - 0.18
+  - 0.116
   - 0.0955
   depends_on:
   - 2x2_brick_8

@@ -1,7 +1,7 @@
 format: wbm-plan/1
 task:
   path: benchmark_tasks/tier3/task_028.yaml
-  blocks_sha256: bc79fe847928023c0a23e19181ba44e28af919531d7f8817952391d76c800979
+  blocks_sha256: c45f2099c38db7604a68279b03453b13784c9a11b8e9691c88fe69b10c730efe
   bricks: 7
 solver:
   name: wbm-gen-abd
@@ -12,19 +12,44 @@ status: certified
 planning_ms: null
 stats:
   states_explored: 7
-  orders: 22
-  orders_log10: 1.342423
-  mean_branching: 1.6
-  orders_per_brick: 1.555159
+  orders: 21
+  orders_log10: 1.322219
+  mean_branching: 1.6875
+  orders_per_brick: 1.544858
   note: null
 steps:
 - step: 1
-  name: 4x2_brick_2
+  name: 4x2_brick_3
   type: brick_4x2
+  color: green
+  pos:
+  - 0.032
+  - 0.116
+  - 0.0
+  rotation:
+  - 0
+  - 0
+  - 90
+  layer: 0
+  grasp:
+    axis: x
+    opening: 0.0358
+    approach:
+    - 0.0
+    - 0.0
+    - -1.0
+  press_location:
+  - 0.032
+  - 0.116
+  - 0.0191
+  depends_on: []
+- step: 2
+  name: 2x2_brick_1
+  type: brick_2x2
   color: yellow
   pos:
-  - 0.064
-  - 0.116
+  - 0.016
+  - 0.164
   - 0.0
   rotation:
   - 0
@@ -33,23 +58,23 @@ steps:
   layer: 0
   grasp:
     axis: x
-    opening: 0.0678
+    opening: 0.0358
     approach:
     - 0.0
     - 0.0
     - -1.0
   press_location:
-  - 0.064
-  - 0.116
+  - 0.016
+  - 0.164
   - 0.0191
   depends_on: []
-- step: 2
-  name: 2x2_brick_1
+- step: 3
+  name: 2x2_brick_2
   type: brick_2x2
-  color: green
+  color: yellow
   pos:
-  - 0.016
-  - 0.116
+  - -0.016
+  - 0.148
   - 0.0
   rotation:
   - 0
@@ -64,127 +89,102 @@ steps:
     - 0.0
     - -1.0
   press_location:
-  - 0.016
-  - 0.116
-  - 0.0191
-  depends_on: []
-- step: 3
-  name: 4x2_brick_3
-  type: brick_4x2
-  color: blue
-  pos:
-  - 0.032
-  - 0.148
-  - 0.0
-  rotation:
-  - 0
-  - 0
-  - 0
-  layer: 0
-  grasp:
-    axis: x
-    opening: 0.0678
-    approach:
-    - 0.0
-    - 0.0
-    - -1.0
-  press_location:
-  - 0.032
+  - -0.016
   - 0.148
   - 0.0191
   depends_on: []
 - step: 4
-  name: 4x2_brick_6
-  type: brick_4x2
-  color: green
-  pos:
-  - 0.032
-  - 0.164
-  - 0.0191
-  rotation:
-  - 0
-  - 0
-  - 0
-  layer: 1
-  grasp:
-    axis: x
-    opening: 0.0678
-    approach:
-    - 0.0
-    - 0.0
-    - -1.0
-  press_location:
-  - 0.032
-  - 0.164
-  - 0.0382
-  depends_on:
-  - 4x2_brick_3
-- step: 5
-  name: 4x2_brick_5
-  type: brick_4x2
-  color: green
-  pos:
-  - 0.064
-  - 0.1
-  - 0.0191
-  rotation:
-  - 0
-  - 0
-  - 0
-  layer: 1
-  grasp:
-    axis: x
-    opening: 0.0678
-    approach:
-    - 0.0
-    - 0.0
-    - -1.0
-  press_location:
-  - 0.064
-  - 0.1
-  - 0.0382
-  depends_on:
-  - 4x2_brick_2
-- step: 6
-  name: 4x2_brick_4
-  type: brick_4x2
-  color: yellow
-  pos:
-  - 0.048
-  - 0.132
-  - 0.0191
-  rotation:
-  - 0
-  - 0
-  - 0
-  layer: 1
-  grasp:
-    axis: x
-    opening: 0.0678
-    approach:
-    - 0.0
-    - 0.0
-    - -1.0
-  press_location:
-  - 0.048
-  - 0.132
-  - 0.0382
-  depends_on:
-  - 2x2_brick_1
-  - 4x2_brick_2
-  - 4x2_brick_3
-- step: 7
-  name: 2x2_brick_7
+  name: 2x2_brick_5
   type: brick_2x2
-  color: blue
+  color: red
   pos:
-  - 0.048
-  - 0.148
-  - 0.0382
+  - 0.0
+  - 0.164
+  - 0.0191
   rotation:
   - 0
   - 0
   - 90
+  layer: 1
+  grasp:
+    axis: x
+    opening: 0.0358
+    approach:
+    - 0.0
+    - 0.0
+    - -1.0
+  press_location:
+  - 0.0
+  - 0.164
+  - 0.0382
+  depends_on:
+  - 2x2_brick_1
+  - 2x2_brick_2
+- step: 5
+  name: 2x2_brick_4
+  type: brick_2x2
+  color: yellow
+  pos:
+  - 0.032
+  - 0.164
+  - 0.0191
+  rotation:
+  - 0
+  - 0
+  - 0
+  layer: 1
+  grasp:
+    axis: y
+    opening: 0.0358
+    approach:
+    - 0.0
+    - 0.0
+    - -1.0
+  press_location:
+  - 0.032
+  - 0.164
+  - 0.0382
+  depends_on:
+  - 2x2_brick_1
+- step: 6
+  name: 4x2_brick_6
+  type: brick_4x2
+  color: blue
+  pos:
+  - 0.016
+  - 0.132
+  - 0.0191
+  rotation:
+  - 0
+  - 0
+  - 0
+  layer: 1
+  grasp:
+    axis: x
+    opening: 0.0678
+    approach:
+    - 0.0
+    - 0.0
+    - -1.0
+  press_location:
+  - 0.016
+  - 0.132
+  - 0.0382
+  depends_on:
+  - 2x2_brick_2
+  - 4x2_brick_3
+- step: 7
+  name: 2x2_brick_7
+  type: brick_2x2
+  color: red
+  pos:
+  - 0.032
+  - 0.132
+  - 0.0382
+  rotation:
+  - 0
+  - 0
+  - 0
   layer: 2
   grasp:
     axis: x
@@ -194,10 +194,9 @@ steps:
     - 0.0
     - -1.0
   press_location:
-  - 0.048
-  - 0.148
+  - 0.032
+  - 0.132
   - 0.0573
   depends_on:
-  - 4x2_brick_4
   - 4x2_brick_6
 reason: null

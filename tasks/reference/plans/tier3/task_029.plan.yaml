@@ -1,7 +1,7 @@
 format: wbm-plan/1
 task:
   path: benchmark_tasks/tier3/task_029.yaml
-  blocks_sha256: c62303fd737238355fa6df7a34bdb48c9d21421ed325b6186de63d86e1105109
+  blocks_sha256: cdc09838da2b2205f2c1c59921f7d2020496f700e34b542da9b47aabf3950911
   bricks: 8
 solver:
   name: wbm-gen-abd
@@ -11,45 +11,20 @@ press_model: supported
 status: certified
 planning_ms: null
 stats:
-  states_explored: 9
-  orders: 228
-  orders_log10: 2.357935
-  mean_branching: 1.931034
-  orders_per_brick: 1.971251
+  states_explored: 8
+  orders: 64
+  orders_log10: 1.80618
+  mean_branching: 1.684211
+  orders_per_brick: 1.681793
   note: null
 steps:
 - step: 1
-  name: 2x2_brick_3
-  type: brick_2x2
-  color: red
-  pos:
-  - -0.016
-  - 0.212
-  - 0.0
-  rotation:
-  - 0
-  - 0
-  - 90
-  layer: 0
-  grasp:
-    axis: x
-    opening: 0.0358
-    approach:
-    - 0.0
-    - 0.0
-    - -1.0
-  press_location:
-  - -0.016
-  - 0.212
-  - 0.0191
-  depends_on: []
-- step: 2
-  name: 4x2_brick_2
+  name: 4x2_brick_3
   type: brick_4x2
-  color: red
+  color: yellow
   pos:
-  - 0.048
-  - 0.132
+  - 0.016
+  - 0.196
   - 0.0
   rotation:
   - 0
@@ -64,41 +39,66 @@ steps:
     - 0.0
     - -1.0
   press_location:
-  - 0.048
-  - 0.132
+  - 0.016
+  - 0.196
+  - 0.0191
+  depends_on: []
+- step: 2
+  name: 2x2_brick_2
+  type: brick_2x2
+  color: red
+  pos:
+  - 0.032
+  - 0.164
+  - 0.0
+  rotation:
+  - 0
+  - 0
+  - 90
+  layer: 0
+  grasp:
+    axis: x
+    opening: 0.0358
+    approach:
+    - 0.0
+    - 0.0
+    - -1.0
+  press_location:
+  - 0.032
+  - 0.164
   - 0.0191
   depends_on: []
 - step: 3
   name: 4x2_brick_1
   type: brick_4x2
-  color: red
+  color: blue
   pos:
-  - 0.016
-  - 0.18
+  - 0.0
+  - 0.132
   - 0.0
   rotation:
   - 0
   - 0
-  - 90
+  - 0
   layer: 0
   grasp:
     axis: x
-    opening: 0.0358
+    opening: 0.0678
     approach:
     - 0.0
     - 0.0
     - -1.0
   press_location:
-  - 0.016
-  - 0.18
+  - 0.0
+  - 0.132
   - 0.0191
   depends_on: []
 - step: 4
-  name: 4x2_brick_6
+  name: 4x2_brick_5
   type: brick_4x2
-  color: red
+  color: green
   pos:
-  - 0.048
+  - 0.0
   - 0.148
   - 0.0191
   rotation:
@@ -114,18 +114,18 @@ steps:
     - 0.0
     - -1.0
   press_location:
-  - 0.048
+  - 0.0
   - 0.148
   - 0.0382
   depends_on:
-  - 4x2_brick_2
+  - 4x2_brick_1
 - step: 5
   name: 4x2_brick_4
   type: brick_4x2
   color: yellow
   pos:
-  - 0.016
-  - 0.164
+  - 0.032
+  - 0.148
   - 0.0191
   rotation:
   - 0
@@ -140,46 +140,72 @@ steps:
     - 0.0
     - -1.0
   press_location:
-  - 0.016
-  - 0.164
+  - 0.032
+  - 0.148
   - 0.0382
   depends_on:
   - 4x2_brick_1
-  - 4x2_brick_2
+  - 2x2_brick_2
 - step: 6
-  name: 2x2_brick_5
-  type: brick_2x2
+  name: 4x2_brick_6
+  type: brick_4x2
   color: yellow
   pos:
-  - 0.0
-  - 0.212
+  - 0.032
+  - 0.196
   - 0.0191
   rotation:
   - 0
   - 0
-  - 90
+  - 0
   layer: 1
   grasp:
     axis: x
-    opening: 0.0358
+    opening: 0.0678
     approach:
     - 0.0
     - 0.0
     - -1.0
   press_location:
-  - 0.0
-  - 0.212
+  - 0.032
+  - 0.196
   - 0.0382
   depends_on:
-  - 4x2_brick_1
-  - 2x2_brick_3
+  - 4x2_brick_3
 - step: 7
-  name: 2x2_brick_8
-  type: brick_2x2
-  color: red
+  name: 4x2_brick_8
+  type: brick_4x2
+  color: yellow
   pos:
   - 0.032
-  - 0.148
+  - 0.132
+  - 0.0382
+  rotation:
+  - 0
+  - 0
+  - 0
+  layer: 2
+  grasp:
+    axis: x
+    opening: 0.0678
+    approach:
+    - 0.0
+    - 0.0
+    - -1.0
+  press_location:
+  - 0.032
+  - 0.132
+  - 0.0573
+  depends_on:
+  - 4x2_brick_4
+  - 4x2_brick_5
+- step: 8
+  name: 2x2_brick_7
+  type: brick_2x2
+  color: yellow
+  pos:
+  - 0.0
+  - 0.18
   - 0.0382
   rotation:
   - 0
@@ -194,36 +220,10 @@ steps:
     - 0.0
     - -1.0
   press_location:
-  - 0.032
-  - 0.148
+  - 0.0
+  - 0.18
   - 0.0573
   depends_on:
-  - 4x2_brick_4
+  - 4x2_brick_5
   - 4x2_brick_6
-- step: 8
-  name: 2x2_brick_7
-  type: brick_2x2
-  color: blue
-  pos:
-  - 0.0
-  - 0.164
-  - 0.0382
-  rotation:
-  - 0
-  - 0
-  - 0
-  layer: 2
-  grasp:
-    axis: y
-    opening: 0.0358
-    approach:
-    - 0.0
-    - 0.0
-    - -1.0
-  press_location:
-  - 0.0
-  - 0.164
-  - 0.0573
-  depends_on:
-  - 4x2_brick_4
 reason: null

@@ -1,7 +1,7 @@
 format: wbm-plan/1
 task:
   path: benchmark_tasks/tier3/task_030.yaml
-  blocks_sha256: ef5a5f469737e80edb76e2f998cc473e3f537ef9a838f424eb65c90085439fa9
+  blocks_sha256: 9384660aadd4650836f0f9aaae3ffee481873998e1e3f2c336db57873aedad39
   bricks: 8
 solver:
   name: wbm-gen-abd
@@ -12,16 +12,16 @@ status: certified
 planning_ms: null
 stats:
   states_explored: 8
-  orders: 12
-  orders_log10: 1.079181
-  mean_branching: 1.384615
-  orders_per_brick: 1.364262
+  orders: 10
+  orders_log10: 1.0
+  mean_branching: 1.333333
+  orders_per_brick: 1.333521
   note: null
 steps:
 - step: 1
   name: 2x2_brick_2
   type: brick_2x2
-  color: yellow
+  color: red
   pos:
   - 0.016
   - 0.164
@@ -71,7 +71,7 @@ steps:
 - step: 3
   name: 4x2_brick_3
   type: brick_4x2
-  color: green
+  color: blue
   pos:
   - 0.0
   - 0.116
@@ -96,7 +96,7 @@ steps:
 - step: 4
   name: 2x2_brick_5
   type: brick_2x2
-  color: blue
+  color: green
   pos:
   - -0.016
   - 0.148
@@ -123,7 +123,7 @@ steps:
 - step: 5
   name: 2x2_brick_4
   type: brick_2x2
-  color: red
+  color: yellow
   pos:
   - 0.016
   - 0.148
@@ -150,9 +150,9 @@ steps:
 - step: 6
   name: 2x2_brick_7
   type: brick_2x2
-  color: red
+  color: blue
   pos:
-  - -0.016
+  - 0.032
   - 0.148
   - 0.0382
   rotation:
@@ -168,17 +168,17 @@ steps:
     - 0.0
     - -1.0
   press_location:
-  - -0.016
+  - 0.032
   - 0.148
   - 0.0573
   depends_on:
-  - 2x2_brick_5
+  - 2x2_brick_4
 - step: 7
   name: 2x2_brick_6
   type: brick_2x2
-  color: yellow
+  color: red
   pos:
-  - 0.016
+  - 0.0
   - 0.148
   - 0.0382
   rotation:
@@ -194,17 +194,18 @@ steps:
     - 0.0
     - -1.0
   press_location:
-  - 0.016
+  - 0.0
   - 0.148
   - 0.0573
   depends_on:
   - 2x2_brick_4
+  - 2x2_brick_5
 - step: 8
   name: 4x2_brick_8
   type: brick_4x2
-  color: blue
+  color: yellow
   pos:
-  - 0.0
+  - 0.016
   - 0.148
   - 0.0573
   rotation:
@@ -220,7 +221,7 @@ steps:
     - 0.0
     - -1.0
   press_location:
-  - 0.0
+  - 0.016
   - 0.148
   - 0.0764
   depends_on:

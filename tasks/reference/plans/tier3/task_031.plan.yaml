@@ -1,8 +1,8 @@
 format: wbm-plan/1
 task:
   path: benchmark_tasks/tier3/task_031.yaml
-  blocks_sha256: 088d95c95ce20ca24a7b549a2fe3b87c41a52f4b30250478a683f2c756ddf646
-  bricks: 6
+  blocks_sha256: c02e262585eecb917978c2994098324e9f1b4ebb3be37d1cf77da5e72c5434c8
+  bricks: 8
 solver:
   name: wbm-gen-abd
   version: 0.1.0
@@ -11,44 +11,19 @@ press_model: supported
 status: certified
 planning_ms: null
 stats:
-  states_explored: 6
-  orders: 4
-  orders_log10: 0.60206
-  mean_branching: 1.25
-  orders_per_brick: 1.259921
+  states_explored: 8
+  orders: 32
+  orders_log10: 1.50515
+  mean_branching: 1.588235
+  orders_per_brick: 1.542211
   note: null
 steps:
 - step: 1
-  name: 2x2_brick_2
-  type: brick_2x2
-  color: yellow
-  pos:
-  - 0.016
-  - 0.148
-  - 0.0
-  rotation:
-  - 0
-  - 0
-  - 90
-  layer: 0
-  grasp:
-    axis: x
-    opening: 0.0358
-    approach:
-    - 0.0
-    - 0.0
-    - -1.0
-  press_location:
-  - 0.016
-  - 0.148
-  - 0.0191
-  depends_on: []
-- step: 2
-  name: 4x2_brick_1
+  name: 4x2_brick_3
   type: brick_4x2
-  color: green
+  color: blue
   pos:
-  - 0.0
+  - 0.048
   - 0.18
   - 0.0
   rotation:
@@ -64,17 +39,67 @@ steps:
     - 0.0
     - -1.0
   press_location:
-  - 0.0
+  - 0.048
   - 0.18
   - 0.0191
   depends_on: []
-- step: 3
-  name: 4x2_brick_3
+- step: 2
+  name: 4x2_brick_2
   type: brick_4x2
-  color: red
+  color: blue
+  pos:
+  - 0.032
+  - 0.132
+  - 0.0
+  rotation:
+  - 0
+  - 0
+  - 90
+  layer: 0
+  grasp:
+    axis: x
+    opening: 0.0358
+    approach:
+    - 0.0
+    - 0.0
+    - -1.0
+  press_location:
+  - 0.032
+  - 0.132
+  - 0.0191
+  depends_on: []
+- step: 3
+  name: 4x2_brick_1
+  type: brick_4x2
+  color: blue
   pos:
   - 0.0
-  - 0.164
+  - 0.148
+  - 0.0
+  rotation:
+  - 0
+  - 0
+  - 90
+  layer: 0
+  grasp:
+    axis: y
+    opening: 0.0678
+    approach:
+    - 0.0
+    - 0.0
+    - -1.0
+  press_location:
+  - 0.0
+  - 0.148
+  - 0.0191
+  depends_on: []
+- step: 4
+  name: 4x2_brick_6
+  type: brick_4x2
+  color: green
+  pos:
+  - 0.048
+  - 0.148
   - 0.0191
   rotation:
   - 0
@@ -89,25 +114,51 @@ steps:
     - 0.0
     - -1.0
   press_location:
-  - 0.0
-  - 0.164
-  - 0.0382
-  depends_on:
-  - 4x2_brick_1
-  - 2x2_brick_2
-- step: 4
-  name: 2x2_brick_6
-  type: brick_2x2
-  color: blue
-  pos:
-  - -0.016
+  - 0.048
   - 0.148
   - 0.0382
+  depends_on:
+  - 4x2_brick_2
+- step: 5
+  name: 4x2_brick_5
+  type: brick_4x2
+  color: green
+  pos:
+  - 0.032
+  - 0.18
+  - 0.0191
   rotation:
   - 0
   - 0
   - 0
-  layer: 2
+  layer: 1
+  grasp:
+    axis: x
+    opening: 0.0678
+    approach:
+    - 0.0
+    - 0.0
+    - -1.0
+  press_location:
+  - 0.032
+  - 0.18
+  - 0.0382
+  depends_on:
+  - 4x2_brick_1
+  - 4x2_brick_3
+- step: 6
+  name: 2x2_brick_4
+  type: brick_2x2
+  color: yellow
+  pos:
+  - 0.016
+  - 0.116
+  - 0.0191
+  rotation:
+  - 0
+  - 0
+  - 90
+  layer: 1
   grasp:
     axis: x
     opening: 0.0358
@@ -116,18 +167,19 @@ steps:
     - 0.0
     - -1.0
   press_location:
-  - -0.016
-  - 0.148
-  - 0.0573
+  - 0.016
+  - 0.116
+  - 0.0382
   depends_on:
-  - 4x2_brick_3
-- step: 5
-  name: 2x2_brick_5
-  type: brick_2x2
-  color: red
+  - 4x2_brick_1
+  - 4x2_brick_2
+- step: 7
+  name: 4x2_brick_7
+  type: brick_4x2
+  color: blue
   pos:
-  - -0.016
-  - 0.18
+  - 0.048
+  - 0.164
   - 0.0382
   rotation:
   - 0
@@ -142,35 +194,36 @@ steps:
     - 0.0
     - -1.0
   press_location:
-  - -0.016
-  - 0.18
+  - 0.048
+  - 0.164
   - 0.0573
   depends_on:
-  - 4x2_brick_3
-- step: 6
-  name: 2x2_brick_4
+  - 4x2_brick_5
+  - 4x2_brick_6
+- step: 8
+  name: 2x2_brick_8
   type: brick_2x2
-  color: yellow
+  color: blue
   pos:
-  - 0.016
-  - 0.164
-  - 0.0382
+  - 0.048
+  - 0.18
+  - 0.0573
   rotation:
   - 0
   - 0
-  - 0
-  layer: 2
+  - 90
+  layer: 3
   grasp:
-    axis: y
+    axis: x
     opening: 0.0358
     approach:
     - 0.0
     - 0.0
     - -1.0
   press_location:
-  - 0.016
-  - 0.164
-  - 0.0573
+  - 0.048
+  - 0.18
+  - 0.0764
   depends_on:
-  - 4x2_brick_3
+  - 4x2_brick_7
 reason: null

@@ -1,7 +1,7 @@
 format: wbm-plan/1
 task:
   path: benchmark_tasks/tier3/task_032.yaml
-  blocks_sha256: 87f1cb0b4cac5721048db9496cf8361f050632633677caf06c8a87f6de63d2ee
+  blocks_sha256: fbd57b2fecf62db3583373f5927ea2d236a98dca1058a11bb7cc5d4d237d9af2
   bricks: 8
 solver:
   name: wbm-gen-abd
@@ -12,16 +12,16 @@ status: certified
 planning_ms: null
 stats:
   states_explored: 8
-  orders: 38
-  orders_log10: 1.579784
-  mean_branching: 1.529412
-  orders_per_brick: 1.575698
+  orders: 36
+  orders_log10: 1.556303
+  mean_branching: 1.578947
+  orders_per_brick: 1.565085
   note: null
 steps:
 - step: 1
   name: 4x2_brick_3
   type: brick_4x2
-  color: yellow
+  color: red
   pos:
   - 0.0
   - 0.068
@@ -69,9 +69,9 @@ steps:
   - 0.0191
   depends_on: []
 - step: 3
-  name: 2x2_brick_1
-  type: brick_2x2
-  color: red
+  name: 4x2_brick_1
+  type: brick_4x2
+  color: blue
   pos:
   - 0.032
   - 0.116
@@ -83,7 +83,7 @@ steps:
   layer: 0
   grasp:
     axis: x
-    opening: 0.0358
+    opening: 0.0678
     approach:
     - 0.0
     - 0.0
@@ -96,10 +96,10 @@ steps:
 - step: 4
   name: 2x2_brick_5
   type: brick_2x2
-  color: green
+  color: yellow
   pos:
-  - 0.0
-  - 0.1
+  - 0.064
+  - 0.068
   - 0.0191
   rotation:
   - 0
@@ -114,17 +114,17 @@ steps:
     - 0.0
     - -1.0
   press_location:
-  - 0.0
-  - 0.1
+  - 0.064
+  - 0.068
   - 0.0382
   depends_on:
-  - 4x2_brick_3
+  - 4x2_brick_2
 - step: 5
   name: 4x2_brick_4
   type: brick_4x2
-  color: blue
+  color: yellow
   pos:
-  - 0.032
+  - 0.016
   - 0.084
   - 0.0191
   rotation:
@@ -133,26 +133,53 @@ steps:
   - 90
   layer: 1
   grasp:
-    axis: y
-    opening: 0.0678
+    axis: x
+    opening: 0.0358
     approach:
     - 0.0
     - 0.0
     - -1.0
   press_location:
-  - 0.032
+  - 0.016
   - 0.084
   - 0.0382
   depends_on:
-  - 2x2_brick_1
+  - 4x2_brick_1
   - 4x2_brick_2
+  - 4x2_brick_3
 - step: 6
   name: 2x2_brick_7
   type: brick_2x2
   color: yellow
   pos:
-  - 0.032
+  - 0.064
   - 0.068
+  - 0.0382
+  rotation:
+  - 0
+  - 0
+  - 0
+  layer: 2
+  grasp:
+    axis: x
+    opening: 0.0358
+    approach:
+    - 0.0
+    - 0.0
+    - -1.0
+  press_location:
+  - 0.064
+  - 0.068
+  - 0.0573
+  depends_on:
+  - 2x2_brick_5
+- step: 7
+  name: 4x2_brick_6
+  type: brick_4x2
+  color: red
+  pos:
+  - 0.016
+  - 0.084
   - 0.0382
   rotation:
   - 0
@@ -167,45 +194,18 @@ steps:
     - 0.0
     - -1.0
   press_location:
-  - 0.032
-  - 0.068
+  - 0.016
+  - 0.084
   - 0.0573
   depends_on:
   - 4x2_brick_4
-- step: 7
-  name: 2x2_brick_6
-  type: brick_2x2
-  color: blue
-  pos:
-  - 0.016
-  - 0.1
-  - 0.0382
-  rotation:
-  - 0
-  - 0
-  - 0
-  layer: 2
-  grasp:
-    axis: x
-    opening: 0.0358
-    approach:
-    - 0.0
-    - 0.0
-    - -1.0
-  press_location:
-  - 0.016
-  - 0.1
-  - 0.0573
-  depends_on:
-  - 4x2_brick_4
-  - 2x2_brick_5
 - step: 8
   name: 2x2_brick_8
   type: brick_2x2
-  color: yellow
+  color: red
   pos:
-  - 0.032
-  - 0.1
+  - 0.016
+  - 0.068
   - 0.0573
   rotation:
   - 0
@@ -220,9 +220,9 @@ steps:
     - 0.0
     - -1.0
   press_location:
-  - 0.032
-  - 0.1
+  - 0.016
+  - 0.068
   - 0.0764
   depends_on:
-  - 2x2_brick_6
+  - 4x2_brick_6
 reason: null

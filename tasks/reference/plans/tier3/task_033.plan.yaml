@@ -1,7 +1,7 @@
 format: wbm-plan/1
 task:
   path: benchmark_tasks/tier3/task_033.yaml
-  blocks_sha256: 1e6eab01971ea79837878d12f946d45a989c6cc61ee6dbe5c458acacaf044a2a
+  blocks_sha256: 4d62e3ac385dee6fa552a441bf264fb7b9c899c40b8177b10981c764d8d0ffe6
   bricks: 4
 solver:
   name: wbm-gen-abd
@@ -46,7 +46,7 @@ steps:
 - step: 2
   name: 4x2_brick_1
   type: brick_4x2
-  color: red
+  color: yellow
   pos:
   - 0.0
   - 0.18
@@ -71,7 +71,7 @@ steps:
 - step: 3
   name: 4x2_brick_3
   type: brick_4x2
-  color: blue
+  color: red
   pos:
   - -0.048
   - 0.18
@@ -98,26 +98,26 @@ steps:
 - step: 4
   name: 4x2_brick_4
   type: brick_4x2
-  color: blue
+  color: red
   pos:
-  - -0.032
-  - 0.196
+  - -0.048
+  - 0.18
   - 0.0382
   rotation:
   - 0
   - 0
-  - 90
+  - 0
   layer: 2
   grasp:
     axis: x
-    opening: 0.0358
+    opening: 0.0678
     approach:
     - 0.0
     - 0.0
     - -1.0
   press_location:
-  - -0.032
-  - 0.196
+  - -0.048
+  - 0.18
   - 0.0573
   depends_on:
   - 4x2_brick_3

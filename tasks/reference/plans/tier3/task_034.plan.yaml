@@ -1,7 +1,7 @@
 format: wbm-plan/1
 task:
   path: benchmark_tasks/tier3/task_034.yaml
-  blocks_sha256: f15d1b5d858ef87d5e7e39ac015fc32c9445d66c7049357dade4747a0b7c973a
+  blocks_sha256: f8fd3ad68d9b81abb3d10117d7f264c3c5c498c877e583dfbe6df98304481b8c
   bricks: 4
 solver:
   name: wbm-gen-abd
@@ -24,7 +24,7 @@ steps:
   color: blue
   pos:
   - 0.0
-  - 0.148
+  - 0.116
   - 0.0
   rotation:
   - 0
@@ -40,22 +40,47 @@ steps:
     - -1.0
   press_location:
   - 0.0
-  - 0.148
+  - 0.116
   - 0.0191
   depends_on: []
 - step: 2
   name: 4x2_brick_1
   type: brick_4x2
-  color: red
+  color: yellow
   pos:
   - 0.032
-  - 0.18
+  - 0.148
   - 0.0
   rotation:
   - 0
   - 0
-  - 0
+  - 90
   layer: 0
+  grasp:
+    axis: x
+    opening: 0.0358
+    approach:
+    - 0.0
+    - 0.0
+    - -1.0
+  press_location:
+  - 0.032
+  - 0.148
+  - 0.0191
+  depends_on: []
+- step: 3
+  name: 4x2_brick_3
+  type: brick_4x2
+  color: yellow
+  pos:
+  - 0.016
+  - 0.132
+  - 0.0191
+  rotation:
+  - 0
+  - 0
+  - 0
+  layer: 1
   grasp:
     axis: x
     opening: 0.0678
@@ -64,33 +89,8 @@ steps:
     - 0.0
     - -1.0
   press_location:
-  - 0.032
-  - 0.18
-  - 0.0191
-  depends_on: []
-- step: 3
-  name: 4x2_brick_3
-  type: brick_4x2
-  color: green
-  pos:
   - 0.016
-  - 0.18
-  - 0.0191
-  rotation:
-  - 0
-  - 0
-  - 90
-  layer: 1
-  grasp:
-    axis: x
-    opening: 0.0358
-    approach:
-    - 0.0
-    - 0.0
-    - -1.0
-  press_location:
-  - 0.016
-  - 0.18
+  - 0.132
   - 0.0382
   depends_on:
   - 4x2_brick_1
@@ -98,26 +98,26 @@ steps:
 - step: 4
   name: 4x2_brick_4
   type: brick_4x2
-  color: green
+  color: yellow
   pos:
   - 0.016
-  - 0.18
+  - 0.148
   - 0.0382
   rotation:
   - 0
   - 0
-  - 90
+  - 0
   layer: 2
   grasp:
     axis: x
-    opening: 0.0358
+    opening: 0.0678
     approach:
     - 0.0
     - 0.0
     - -1.0
   press_location:
   - 0.016
-  - 0.18
+  - 0.148
   - 0.0573
   depends_on:
   - 4x2_brick_3

@@ -1,7 +1,7 @@
 format: wbm-plan/1
 task:
   path: benchmark_tasks/tier3/task_036.yaml
-  blocks_sha256: 062518105671e423e6535c598bd57b4c45667e0e8f8096e51794d06c3b10a6b0
+  blocks_sha256: 60fd37314fe0a5c351d1c7833c04cbfe6c039767f0d6b5d189d871efcb92c42e
   bricks: 7
 solver:
   name: wbm-gen-abd
@@ -11,11 +11,11 @@ press_model: supported
 status: certified
 planning_ms: null
 stats:
-  states_explored: 7
-  orders: 10
-  orders_log10: 1.0
-  mean_branching: 1.416667
-  orders_per_brick: 1.389495
+  states_explored: 8
+  orders: 67
+  orders_log10: 1.826075
+  mean_branching: 1.826087
+  orders_per_brick: 1.823341
   note: null
 steps:
 - step: 1
@@ -23,13 +23,38 @@ steps:
   type: brick_2x2
   color: green
   pos:
-  - -0.048
+  - -0.016
   - 0.148
   - 0.0
   rotation:
   - 0
   - 0
+  - 90
+  layer: 0
+  grasp:
+    axis: x
+    opening: 0.0358
+    approach:
+    - 0.0
+    - 0.0
+    - -1.0
+  press_location:
+  - -0.016
+  - 0.148
+  - 0.0191
+  depends_on: []
+- step: 2
+  name: 2x2_brick_2
+  type: brick_2x2
+  color: blue
+  pos:
+  - -0.048
+  - 0.212
+  - 0.0
+  rotation:
   - 0
+  - 0
+  - 90
   layer: 0
   grasp:
     axis: x
@@ -40,38 +65,13 @@ steps:
     - -1.0
   press_location:
   - -0.048
-  - 0.148
-  - 0.0191
-  depends_on: []
-- step: 2
-  name: 4x2_brick_1
-  type: brick_4x2
-  color: red
-  pos:
-  - -0.016
-  - 0.132
-  - 0.0
-  rotation:
-  - 0
-  - 0
-  - 90
-  layer: 0
-  grasp:
-    axis: y
-    opening: 0.0678
-    approach:
-    - 0.0
-    - 0.0
-    - -1.0
-  press_location:
-  - -0.016
-  - 0.132
+  - 0.212
   - 0.0191
   depends_on: []
 - step: 3
-  name: 2x2_brick_2
-  type: brick_2x2
-  color: blue
+  name: 4x2_brick_1
+  type: brick_4x2
+  color: green
   pos:
   - -0.016
   - 0.18
@@ -83,7 +83,7 @@ steps:
   layer: 0
   grasp:
     axis: x
-    opening: 0.0358
+    opening: 0.0678
     approach:
     - 0.0
     - 0.0
@@ -94,12 +94,12 @@ steps:
   - 0.0191
   depends_on: []
 - step: 4
-  name: 2x2_brick_5
+  name: 2x2_brick_6
   type: brick_2x2
-  color: blue
+  color: red
   pos:
-  - -0.016
-  - 0.164
+  - -0.064
+  - 0.212
   - 0.0191
   rotation:
   - 0
@@ -114,24 +114,23 @@ steps:
     - 0.0
     - -1.0
   press_location:
-  - -0.016
-  - 0.164
+  - -0.064
+  - 0.212
   - 0.0382
   depends_on:
-  - 4x2_brick_1
   - 2x2_brick_2
 - step: 5
-  name: 2x2_brick_4
+  name: 2x2_brick_5
   type: brick_2x2
   color: yellow
   pos:
-  - -0.048
-  - 0.164
+  - -0.032
+  - 0.196
   - 0.0191
   rotation:
   - 0
   - 0
-  - 90
+  - 0
   layer: 1
   grasp:
     axis: y
@@ -141,18 +140,19 @@ steps:
     - 0.0
     - -1.0
   press_location:
-  - -0.048
-  - 0.164
+  - -0.032
+  - 0.196
   - 0.0382
   depends_on:
-  - 2x2_brick_3
+  - 4x2_brick_1
+  - 2x2_brick_2
 - step: 6
-  name: 2x2_brick_6
+  name: 2x2_brick_4
   type: brick_2x2
-  color: blue
+  color: red
   pos:
-  - -0.032
-  - 0.132
+  - -0.016
+  - 0.164
   - 0.0191
   rotation:
   - 0
@@ -167,19 +167,19 @@ steps:
     - 0.0
     - -1.0
   press_location:
-  - -0.032
-  - 0.132
+  - -0.016
+  - 0.164
   - 0.0382
   depends_on:
   - 4x2_brick_1
   - 2x2_brick_3
 - step: 7
-  name: 4x2_brick_7
-  type: brick_4x2
-  color: green
+  name: 2x2_brick_7
+  type: brick_2x2
+  color: yellow
   pos:
-  - -0.048
-  - 0.148
+  - -0.016
+  - 0.164
   - 0.0382
   rotation:
   - 0
@@ -194,10 +194,9 @@ steps:
     - 0.0
     - -1.0
   press_location:
-  - -0.048
-  - 0.148
+  - -0.016
+  - 0.164
   - 0.0573
   depends_on:
   - 2x2_brick_4
-  - 2x2_brick_6
 reason: null

@@ -1,7 +1,7 @@
 format: wbm-plan/1
 task:
   path: benchmark_tasks/tier3/task_037.yaml
-  blocks_sha256: e5fd19b4663963a0221ef21e8cd507cb4f53113f0fd4c1b588f3ff4e6c5c3004
+  blocks_sha256: 20e5a3811352a33d0f0807debf9bf974d62b1ed87fd10177fffa511215bc11b0
   bricks: 8
 solver:
   name: wbm-gen-abd
@@ -12,19 +12,19 @@ status: certified
 planning_ms: null
 stats:
   states_explored: 8
-  orders: 342
-  orders_log10: 2.534026
-  mean_branching: 2.028571
-  orders_per_brick: 2.073735
+  orders: 176
+  orders_log10: 2.245513
+  mean_branching: 1.8
+  orders_per_brick: 1.908486
   note: null
 steps:
 - step: 1
-  name: 2x2_brick_3
-  type: brick_2x2
-  color: green
+  name: 4x2_brick_3
+  type: brick_4x2
+  color: yellow
   pos:
-  - -0.048
-  - 0.116
+  - 0.032
+  - 0.164
   - 0.0
   rotation:
   - 0
@@ -39,8 +39,8 @@ steps:
     - 0.0
     - -1.0
   press_location:
-  - -0.048
-  - 0.116
+  - 0.032
+  - 0.164
   - 0.0191
   depends_on: []
 - step: 2
@@ -48,8 +48,8 @@ steps:
   type: brick_4x2
   color: blue
   pos:
-  - -0.08
-  - 0.132
+  - 0.0
+  - 0.18
   - 0.0
   rotation:
   - 0
@@ -64,17 +64,17 @@ steps:
     - 0.0
     - -1.0
   press_location:
-  - -0.08
-  - 0.132
+  - 0.0
+  - 0.18
   - 0.0191
   depends_on: []
 - step: 3
-  name: 4x2_brick_1
-  type: brick_4x2
-  color: red
+  name: 2x2_brick_1
+  type: brick_2x2
+  color: green
   pos:
   - -0.032
-  - 0.164
+  - 0.18
   - 0.0
   rotation:
   - 0
@@ -90,16 +90,16 @@ steps:
     - -1.0
   press_location:
   - -0.032
-  - 0.164
+  - 0.18
   - 0.0191
   depends_on: []
 - step: 4
-  name: 4x2_brick_6
-  type: brick_4x2
+  name: 2x2_brick_6
+  type: brick_2x2
   color: green
   pos:
-  - -0.016
-  - 0.148
+  - -0.032
+  - 0.164
   - 0.0191
   rotation:
   - 0
@@ -114,45 +114,46 @@ steps:
     - 0.0
     - -1.0
   press_location:
-  - -0.016
-  - 0.148
+  - -0.032
+  - 0.164
   - 0.0382
   depends_on:
-  - 4x2_brick_1
+  - 2x2_brick_1
 - step: 5
-  name: 2x2_brick_5
-  type: brick_2x2
-  color: red
-  pos:
-  - -0.064
-  - 0.164
-  - 0.0191
-  rotation:
-  - 0
-  - 0
-  - 90
-  layer: 1
-  grasp:
-    axis: x
-    opening: 0.0358
-    approach:
-    - 0.0
-    - 0.0
-    - -1.0
-  press_location:
-  - -0.064
-  - 0.164
-  - 0.0382
-  depends_on:
-  - 4x2_brick_1
-  - 4x2_brick_2
-- step: 6
-  name: 4x2_brick_4
+  name: 4x2_brick_5
   type: brick_4x2
   color: yellow
   pos:
-  - -0.064
-  - 0.116
+  - 0.0
+  - 0.196
+  - 0.0191
+  rotation:
+  - 0
+  - 0
+  - 0
+  layer: 1
+  grasp:
+    axis: x
+    opening: 0.0678
+    approach:
+    - 0.0
+    - 0.0
+    - -1.0
+  press_location:
+  - 0.0
+  - 0.196
+  - 0.0382
+  depends_on:
+  - 2x2_brick_1
+  - 4x2_brick_2
+  - 4x2_brick_3
+- step: 6
+  name: 4x2_brick_4
+  type: brick_4x2
+  color: red
+  pos:
+  - 0.016
+  - 0.148
   - 0.0191
   rotation:
   - 0
@@ -167,16 +168,16 @@ steps:
     - 0.0
     - -1.0
   press_location:
-  - -0.064
-  - 0.116
+  - 0.016
+  - 0.148
   - 0.0382
   depends_on:
   - 4x2_brick_2
-  - 2x2_brick_3
+  - 4x2_brick_3
 - step: 7
-  name: 4x2_brick_8
-  type: brick_4x2
-  color: blue
+  name: 2x2_brick_8
+  type: brick_2x2
+  color: green
   pos:
   - -0.016
   - 0.148
@@ -198,30 +199,31 @@ steps:
   - 0.148
   - 0.0573
   depends_on:
-  - 4x2_brick_6
+  - 4x2_brick_4
+  - 2x2_brick_6
 - step: 8
-  name: 2x2_brick_7
-  type: brick_2x2
-  color: yellow
+  name: 4x2_brick_7
+  type: brick_4x2
+  color: blue
   pos:
-  - -0.048
-  - 0.116
+  - 0.016
+  - 0.148
   - 0.0382
   rotation:
   - 0
   - 0
-  - 0
+  - 90
   layer: 2
   grasp:
     axis: y
-    opening: 0.0358
+    opening: 0.0678
     approach:
     - 0.0
     - 0.0
     - -1.0
   press_location:
-  - -0.048
-  - 0.116
+  - 0.016
+  - 0.148
   - 0.0573
   depends_on:
   - 4x2_brick_4

@@ -1,7 +1,7 @@
 format: wbm-plan/1
 task:
   path: benchmark_tasks/tier3/task_038.yaml
-  blocks_sha256: a1d7d01cf9b7bf5bfcb7fa7d0e41a7bc77f8a56b9f02487184b8a0f13039c5c5
+  blocks_sha256: 690e35f20c784ac0e57a738edd711a12627683847058cd5ac2d9b40e2ee0fbee
   bricks: 7
 solver:
   name: wbm-gen-abd
@@ -12,18 +12,18 @@ status: certified
 planning_ms: null
 stats:
   states_explored: 7
-  orders: 37
-  orders_log10: 1.568202
-  mean_branching: 1.611111
-  orders_per_brick: 1.675054
+  orders: 42
+  orders_log10: 1.623249
+  mean_branching: 1.705882
+  orders_per_brick: 1.705661
   note: null
 steps:
 - step: 1
-  name: 2x2_brick_3
-  type: brick_2x2
+  name: 4x2_brick_3
+  type: brick_4x2
   color: yellow
   pos:
-  - 0.016
+  - -0.048
   - 0.148
   - 0.0
   rotation:
@@ -39,47 +39,22 @@ steps:
     - 0.0
     - -1.0
   press_location:
-  - 0.016
+  - -0.048
   - 0.148
   - 0.0191
   depends_on: []
 - step: 2
-  name: 2x2_brick_1
+  name: 2x2_brick_2
   type: brick_2x2
-  color: yellow
+  color: green
   pos:
-  - 0.032
+  - -0.016
   - 0.18
   - 0.0
   rotation:
   - 0
   - 0
   - 90
-  layer: 0
-  grasp:
-    axis: x
-    opening: 0.0358
-    approach:
-    - 0.0
-    - 0.0
-    - -1.0
-  press_location:
-  - 0.032
-  - 0.18
-  - 0.0191
-  depends_on: []
-- step: 3
-  name: 4x2_brick_2
-  type: brick_4x2
-  color: blue
-  pos:
-  - -0.016
-  - 0.196
-  - 0.0
-  rotation:
-  - 0
-  - 0
-  - 0
   layer: 0
   grasp:
     axis: y
@@ -90,16 +65,41 @@ steps:
     - -1.0
   press_location:
   - -0.016
-  - 0.196
+  - 0.18
+  - 0.0191
+  depends_on: []
+- step: 3
+  name: 4x2_brick_1
+  type: brick_4x2
+  color: red
+  pos:
+  - 0.016
+  - 0.164
+  - 0.0
+  rotation:
+  - 0
+  - 0
+  - 90
+  layer: 0
+  grasp:
+    axis: y
+    opening: 0.0678
+    approach:
+    - 0.0
+    - 0.0
+    - -1.0
+  press_location:
+  - 0.016
+  - 0.164
   - 0.0191
   depends_on: []
 - step: 4
-  name: 4x2_brick_5
-  type: brick_4x2
-  color: green
+  name: 2x2_brick_5
+  type: brick_2x2
+  color: yellow
   pos:
-  - -0.032
-  - 0.196
+  - 0.016
+  - 0.148
   - 0.0191
   rotation:
   - 0
@@ -114,43 +114,43 @@ steps:
     - 0.0
     - -1.0
   press_location:
-  - -0.032
-  - 0.196
+  - 0.016
+  - 0.148
   - 0.0382
   depends_on:
-  - 4x2_brick_2
+  - 4x2_brick_1
 - step: 5
   name: 4x2_brick_4
   type: brick_4x2
-  color: blue
+  color: yellow
   pos:
-  - 0.016
+  - -0.016
   - 0.18
   - 0.0191
   rotation:
   - 0
   - 0
-  - 90
+  - 0
   layer: 1
   grasp:
     axis: x
-    opening: 0.0358
+    opening: 0.0678
     approach:
     - 0.0
     - 0.0
     - -1.0
   press_location:
-  - 0.016
+  - -0.016
   - 0.18
   - 0.0382
   depends_on:
-  - 2x2_brick_1
-  - 4x2_brick_2
-  - 2x2_brick_3
+  - 4x2_brick_1
+  - 2x2_brick_2
+  - 4x2_brick_3
 - step: 6
   name: 2x2_brick_7
   type: brick_2x2
-  color: blue
+  color: green
   pos:
   - 0.016
   - 0.164
@@ -158,7 +158,7 @@ steps:
   rotation:
   - 0
   - 0
-  - 90
+  - 0
   layer: 2
   grasp:
     axis: x
@@ -173,21 +173,22 @@ steps:
   - 0.0573
   depends_on:
   - 4x2_brick_4
+  - 2x2_brick_5
 - step: 7
   name: 4x2_brick_6
   type: brick_4x2
   color: yellow
   pos:
   - -0.032
-  - 0.196
+  - 0.18
   - 0.0382
   rotation:
   - 0
   - 0
-  - 90
+  - 0
   layer: 2
   grasp:
-    axis: x
+    axis: y
     opening: 0.0358
     approach:
     - 0.0
@@ -195,8 +196,8 @@ steps:
     - -1.0
   press_location:
   - -0.032
-  - 0.196
+  - 0.18
   - 0.0573
   depends_on:
-  - 4x2_brick_5
+  - 4x2_brick_4
 reason: null

@@ -1,7 +1,7 @@
 format: wbm-plan/1
 task:
   path: benchmark_tasks/tier3/task_039.yaml
-  blocks_sha256: 39b458c948ede2cdd0cd9e1f735eeec5cdccb1d85c43c41ae75de5c39c3c92dc
+  blocks_sha256: 7bf90775311d9576bd152aece8f9a01c85045f18ee37d0dc0f8344a07b9299f9
   bricks: 8
 solver:
   name: wbm-gen-abd
@@ -12,10 +12,10 @@ status: certified
 planning_ms: null
 stats:
   states_explored: 8
-  orders: 47
-  orders_log10: 1.672098
-  mean_branching: 1.578947
-  orders_per_brick: 1.618126
+  orders: 30
+  orders_log10: 1.477121
+  mean_branching: 1.533333
+  orders_per_brick: 1.529819
   note: null
 steps:
 - step: 1
@@ -23,13 +23,13 @@ steps:
   type: brick_2x2
   color: green
   pos:
-  - 0.0
-  - 0.148
+  - 0.032
+  - 0.196
   - 0.0
   rotation:
   - 0
   - 0
-  - 90
+  - 0
   layer: 0
   grasp:
     axis: x
@@ -39,99 +39,23 @@ steps:
     - 0.0
     - -1.0
   press_location:
-  - 0.0
-  - 0.148
+  - 0.032
+  - 0.196
   - 0.0191
   depends_on: []
 - step: 2
-  name: 2x2_brick_1
-  type: brick_2x2
-  color: green
-  pos:
-  - 0.032
-  - 0.148
-  - 0.0
-  rotation:
-  - 0
-  - 0
-  - 90
-  layer: 0
-  grasp:
-    axis: y
-    opening: 0.0358
-    approach:
-    - 0.0
-    - 0.0
-    - -1.0
-  press_location:
-  - 0.032
-  - 0.148
-  - 0.0191
-  depends_on: []
-- step: 3
-  name: 2x2_brick_2
-  type: brick_2x2
-  color: red
-  pos:
-  - 0.032
-  - 0.18
-  - 0.0
-  rotation:
-  - 0
-  - 0
-  - 0
-  layer: 0
-  grasp:
-    axis: x
-    opening: 0.0358
-    approach:
-    - 0.0
-    - 0.0
-    - -1.0
-  press_location:
-  - 0.032
-  - 0.18
-  - 0.0191
-  depends_on: []
-- step: 4
-  name: 2x2_brick_5
-  type: brick_2x2
-  color: green
-  pos:
-  - 0.0
-  - 0.148
-  - 0.0191
-  rotation:
-  - 0
-  - 0
-  - 0
-  layer: 1
-  grasp:
-    axis: x
-    opening: 0.0358
-    approach:
-    - 0.0
-    - 0.0
-    - -1.0
-  press_location:
-  - 0.0
-  - 0.148
-  - 0.0382
-  depends_on:
-  - 2x2_brick_3
-- step: 5
-  name: 4x2_brick_4
+  name: 4x2_brick_2
   type: brick_4x2
-  color: red
+  color: green
   pos:
-  - 0.032
-  - 0.164
-  - 0.0191
+  - 0.064
+  - 0.18
+  - 0.0
   rotation:
   - 0
   - 0
   - 90
-  layer: 1
+  layer: 0
   grasp:
     axis: y
     opening: 0.0678
@@ -140,19 +64,96 @@ steps:
     - 0.0
     - -1.0
   press_location:
-  - 0.032
-  - 0.164
-  - 0.0382
-  depends_on:
-  - 2x2_brick_1
-  - 2x2_brick_2
-- step: 6
-  name: 2x2_brick_7
+  - 0.064
+  - 0.18
+  - 0.0191
+  depends_on: []
+- step: 3
+  name: 2x2_brick_1
   type: brick_2x2
   color: yellow
   pos:
   - 0.032
+  - 0.148
+  - 0.0
+  rotation:
+  - 0
+  - 0
+  - 90
+  layer: 0
+  grasp:
+    axis: y
+    opening: 0.0358
+    approach:
+    - 0.0
+    - 0.0
+    - -1.0
+  press_location:
+  - 0.032
+  - 0.148
+  - 0.0191
+  depends_on: []
+- step: 4
+  name: 4x2_brick_4
+  type: brick_4x2
+  color: blue
+  pos:
+  - 0.048
   - 0.18
+  - 0.0191
+  rotation:
+  - 0
+  - 0
+  - 90
+  layer: 1
+  grasp:
+    axis: x
+    opening: 0.0358
+    approach:
+    - 0.0
+    - 0.0
+    - -1.0
+  press_location:
+  - 0.048
+  - 0.18
+  - 0.0382
+  depends_on:
+  - 2x2_brick_1
+  - 4x2_brick_2
+  - 2x2_brick_3
+- step: 5
+  name: 4x2_brick_6
+  type: brick_4x2
+  color: red
+  pos:
+  - 0.032
+  - 0.18
+  - 0.0382
+  rotation:
+  - 0
+  - 0
+  - 0
+  layer: 2
+  grasp:
+    axis: x
+    opening: 0.0678
+    approach:
+    - 0.0
+    - 0.0
+    - -1.0
+  press_location:
+  - 0.032
+  - 0.18
+  - 0.0573
+  depends_on:
+  - 4x2_brick_4
+- step: 6
+  name: 2x2_brick_5
+  type: brick_2x2
+  color: blue
+  pos:
+  - 0.048
+  - 0.148
   - 0.0382
   rotation:
   - 0
@@ -167,50 +168,49 @@ steps:
     - 0.0
     - -1.0
   press_location:
-  - 0.032
-  - 0.18
+  - 0.048
+  - 0.148
   - 0.0573
   depends_on:
   - 4x2_brick_4
 - step: 7
-  name: 2x2_brick_6
-  type: brick_2x2
-  color: blue
+  name: 4x2_brick_8
+  type: brick_4x2
+  color: red
   pos:
-  - 0.016
-  - 0.148
-  - 0.0382
+  - 0.032
+  - 0.196
+  - 0.0573
   rotation:
   - 0
   - 0
   - 0
-  layer: 2
+  layer: 3
   grasp:
     axis: x
-    opening: 0.0358
+    opening: 0.0678
     approach:
     - 0.0
     - 0.0
     - -1.0
   press_location:
-  - 0.016
-  - 0.148
-  - 0.0573
+  - 0.032
+  - 0.196
+  - 0.0764
   depends_on:
-  - 4x2_brick_4
-  - 2x2_brick_5
+  - 4x2_brick_6
 - step: 8
-  name: 2x2_brick_8
+  name: 2x2_brick_7
   type: brick_2x2
-  color: blue
+  color: yellow
   pos:
-  - 0.016
-  - 0.148
+  - 0.048
+  - 0.164
   - 0.0573
   rotation:
   - 0
   - 0
-  - 0
+  - 90
   layer: 3
   grasp:
     axis: x
@@ -220,9 +220,10 @@ steps:
     - 0.0
     - -1.0
   press_location:
-  - 0.016
-  - 0.148
+  - 0.048
+  - 0.164
   - 0.0764
   depends_on:
-  - 2x2_brick_6
+  - 2x2_brick_5
+  - 4x2_brick_6
 reason: null

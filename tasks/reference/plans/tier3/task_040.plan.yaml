@@ -1,7 +1,7 @@
 format: wbm-plan/1
 task:
   path: benchmark_tasks/tier3/task_040.yaml
-  blocks_sha256: 3e3c6efefb17f41955688921a4ca4cd9e8d83bd1f94828cde535e32c65f5b8ac
+  blocks_sha256: 75644477650b5d9196931c0a315040d4215aef1e785ca5df72fba37d700ebaf0
   bricks: 8
 solver:
   name: wbm-gen-abd
@@ -21,90 +21,90 @@ steps:
 - step: 1
   name: 2x2_brick_3
   type: brick_2x2
-  color: green
+  color: red
   pos:
-  - 0.032
-  - 0.116
+  - 0.016
+  - 0.1
   - 0.0
-  rotation:
-  - 0
-  - 0
-  - 0
-  layer: 0
-  grasp:
-    axis: x
-    opening: 0.0358
-    approach:
-    - 0.0
-    - 0.0
-    - -1.0
-  press_location:
-  - 0.032
-  - 0.116
-  - 0.0191
-  depends_on: []
-- step: 2
-  name: 2x2_brick_2
-  type: brick_2x2
-  color: yellow
-  pos:
-  - 0.032
-  - 0.148
-  - 0.0
-  rotation:
-  - 0
-  - 0
-  - 0
-  layer: 0
-  grasp:
-    axis: x
-    opening: 0.0358
-    approach:
-    - 0.0
-    - 0.0
-    - -1.0
-  press_location:
-  - 0.032
-  - 0.148
-  - 0.0191
-  depends_on: []
-- step: 3
-  name: 2x2_brick_1
-  type: brick_2x2
-  color: green
-  pos:
-  - 0.0
-  - 0.132
-  - 0.0
-  rotation:
-  - 0
-  - 0
-  - 0
-  layer: 0
-  grasp:
-    axis: y
-    opening: 0.0358
-    approach:
-    - 0.0
-    - 0.0
-    - -1.0
-  press_location:
-  - 0.0
-  - 0.132
-  - 0.0191
-  depends_on: []
-- step: 4
-  name: 2x2_brick_5
-  type: brick_2x2
-  color: yellow
-  pos:
-  - 0.0
-  - 0.148
-  - 0.0191
   rotation:
   - 0
   - 0
   - 90
+  layer: 0
+  grasp:
+    axis: x
+    opening: 0.0358
+    approach:
+    - 0.0
+    - 0.0
+    - -1.0
+  press_location:
+  - 0.016
+  - 0.1
+  - 0.0191
+  depends_on: []
+- step: 2
+  name: 2x2_brick_1
+  type: brick_2x2
+  color: green
+  pos:
+  - 0.016
+  - 0.132
+  - 0.0
+  rotation:
+  - 0
+  - 0
+  - 90
+  layer: 0
+  grasp:
+    axis: x
+    opening: 0.0358
+    approach:
+    - 0.0
+    - 0.0
+    - -1.0
+  press_location:
+  - 0.016
+  - 0.132
+  - 0.0191
+  depends_on: []
+- step: 3
+  name: 4x2_brick_2
+  type: brick_4x2
+  color: green
+  pos:
+  - 0.048
+  - 0.116
+  - 0.0
+  rotation:
+  - 0
+  - 0
+  - 90
+  layer: 0
+  grasp:
+    axis: y
+    opening: 0.0678
+    approach:
+    - 0.0
+    - 0.0
+    - -1.0
+  press_location:
+  - 0.048
+  - 0.116
+  - 0.0191
+  depends_on: []
+- step: 4
+  name: 2x2_brick_6
+  type: brick_2x2
+  color: yellow
+  pos:
+  - 0.016
+  - 0.132
+  - 0.0191
+  rotation:
+  - 0
+  - 0
+  - 0
   layer: 1
   grasp:
     axis: x
@@ -114,23 +114,23 @@ steps:
     - 0.0
     - -1.0
   press_location:
-  - 0.0
-  - 0.148
+  - 0.016
+  - 0.132
   - 0.0382
   depends_on:
   - 2x2_brick_1
 - step: 5
   name: 2x2_brick_4
   type: brick_2x2
-  color: yellow
+  color: red
   pos:
-  - 0.032
-  - 0.148
+  - 0.048
+  - 0.132
   - 0.0191
   rotation:
   - 0
   - 0
-  - 90
+  - 0
   layer: 1
   grasp:
     axis: y
@@ -140,18 +140,18 @@ steps:
     - 0.0
     - -1.0
   press_location:
-  - 0.032
-  - 0.148
+  - 0.048
+  - 0.132
   - 0.0382
   depends_on:
-  - 2x2_brick_2
+  - 4x2_brick_2
 - step: 6
-  name: 2x2_brick_6
+  name: 2x2_brick_5
   type: brick_2x2
-  color: yellow
+  color: red
   pos:
-  - 0.016
-  - 0.116
+  - 0.032
+  - 0.1
   - 0.0191
   rotation:
   - 0
@@ -166,19 +166,19 @@ steps:
     - 0.0
     - -1.0
   press_location:
-  - 0.016
-  - 0.116
+  - 0.032
+  - 0.1
   - 0.0382
   depends_on:
-  - 2x2_brick_1
+  - 4x2_brick_2
   - 2x2_brick_3
 - step: 7
-  name: 4x2_brick_8
-  type: brick_4x2
-  color: green
+  name: 2x2_brick_8
+  type: brick_2x2
+  color: yellow
   pos:
-  - 0.016
-  - 0.116
+  - 0.032
+  - 0.1
   - 0.0382
   rotation:
   - 0
@@ -187,24 +187,24 @@ steps:
   layer: 2
   grasp:
     axis: x
-    opening: 0.0678
+    opening: 0.0358
     approach:
     - 0.0
     - 0.0
     - -1.0
   press_location:
-  - 0.016
-  - 0.116
+  - 0.032
+  - 0.1
   - 0.0573
   depends_on:
-  - 2x2_brick_6
+  - 2x2_brick_5
 - step: 8
   name: 4x2_brick_7
   type: brick_4x2
-  color: red
+  color: blue
   pos:
-  - 0.016
-  - 0.148
+  - 0.032
+  - 0.132
   - 0.0382
   rotation:
   - 0
@@ -219,10 +219,10 @@ steps:
     - 0.0
     - -1.0
   press_location:
-  - 0.016
-  - 0.148
+  - 0.032
+  - 0.132
   - 0.0573
   depends_on:
   - 2x2_brick_4
-  - 2x2_brick_5
+  - 2x2_brick_6
 reason: null

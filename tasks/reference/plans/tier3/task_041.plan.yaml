@@ -1,7 +1,7 @@
 format: wbm-plan/1
 task:
   path: benchmark_tasks/tier3/task_041.yaml
-  blocks_sha256: 8eba5da731789e871d79f3dd03622740b0b756b767d6feccddf5553eb1d1ea9e
+  blocks_sha256: 35c89fd2eb10424f205cd912ea0143bf67b06302d36738a5c456882a23b9b9c8
   bricks: 9
 solver:
   name: wbm-gen-abd
@@ -12,44 +12,44 @@ status: certified
 planning_ms: null
 stats:
   states_explored: 9
-  orders: 64
-  orders_log10: 1.80618
-  mean_branching: 1.6
-  orders_per_brick: 1.587401
+  orders: 416
+  orders_log10: 2.619093
+  mean_branching: 2.078947
+  orders_per_brick: 1.954386
   note: null
 steps:
 - step: 1
-  name: 2x2_brick_3
-  type: brick_2x2
-  color: yellow
+  name: 4x2_brick_3
+  type: brick_4x2
+  color: green
   pos:
-  - 0.032
-  - 0.18
+  - 0.0
+  - 0.148
   - 0.0
   rotation:
   - 0
   - 0
-  - 90
+  - 0
   layer: 0
   grasp:
     axis: x
-    opening: 0.0358
+    opening: 0.0678
     approach:
     - 0.0
     - 0.0
     - -1.0
   press_location:
-  - 0.032
-  - 0.18
+  - 0.0
+  - 0.148
   - 0.0191
   depends_on: []
 - step: 2
   name: 4x2_brick_1
   type: brick_4x2
-  color: red
+  color: blue
   pos:
-  - 0.032
-  - 0.148
+  - 0.0
+  - 0.116
   - 0.0
   rotation:
   - 0
@@ -64,47 +64,47 @@ steps:
     - 0.0
     - -1.0
   press_location:
-  - 0.032
-  - 0.148
+  - 0.0
+  - 0.116
   - 0.0191
   depends_on: []
 - step: 3
-  name: 2x2_brick_2
-  type: brick_2x2
+  name: 4x2_brick_2
+  type: brick_4x2
   color: green
   pos:
-  - -0.016
-  - 0.164
+  - -0.048
+  - 0.116
   - 0.0
   rotation:
   - 0
   - 0
-  - 0
+  - 90
   layer: 0
   grasp:
     axis: y
-    opening: 0.0358
+    opening: 0.0678
     approach:
     - 0.0
     - 0.0
     - -1.0
   press_location:
-  - -0.016
-  - 0.164
+  - -0.048
+  - 0.116
   - 0.0191
   depends_on: []
 - step: 4
   name: 2x2_brick_7
   type: brick_2x2
-  color: green
+  color: red
   pos:
-  - 0.048
+  - 0.016
   - 0.164
   - 0.0191
   rotation:
   - 0
   - 0
-  - 0
+  - 90
   layer: 1
   grasp:
     axis: x
@@ -114,18 +114,17 @@ steps:
     - 0.0
     - -1.0
   press_location:
-  - 0.048
+  - 0.016
   - 0.164
   - 0.0382
   depends_on:
-  - 4x2_brick_1
-  - 2x2_brick_3
+  - 4x2_brick_3
 - step: 5
-  name: 2x2_brick_4
+  name: 2x2_brick_6
   type: brick_2x2
-  color: blue
+  color: green
   pos:
-  - 0.016
+  - -0.016
   - 0.164
   - 0.0191
   rotation:
@@ -141,19 +140,18 @@ steps:
     - 0.0
     - -1.0
   press_location:
-  - 0.016
+  - -0.016
   - 0.164
   - 0.0382
   depends_on:
-  - 4x2_brick_1
-  - 2x2_brick_3
+  - 4x2_brick_3
 - step: 6
-  name: 4x2_brick_5
-  type: brick_4x2
+  name: 2x2_brick_5
+  type: brick_2x2
   color: green
   pos:
-  - 0.032
-  - 0.132
+  - 0.016
+  - 0.1
   - 0.0191
   rotation:
   - 0
@@ -162,24 +160,24 @@ steps:
   layer: 1
   grasp:
     axis: x
-    opening: 0.0678
+    opening: 0.0358
     approach:
     - 0.0
     - 0.0
     - -1.0
   press_location:
-  - 0.032
-  - 0.132
+  - 0.016
+  - 0.1
   - 0.0382
   depends_on:
   - 4x2_brick_1
 - step: 7
-  name: 4x2_brick_6
+  name: 4x2_brick_4
   type: brick_4x2
-  color: red
+  color: yellow
   pos:
-  - -0.016
-  - 0.148
+  - -0.032
+  - 0.116
   - 0.0191
   rotation:
   - 0
@@ -187,71 +185,72 @@ steps:
   - 90
   layer: 1
   grasp:
-    axis: y
+    axis: x
+    opening: 0.0358
+    approach:
+    - 0.0
+    - 0.0
+    - -1.0
+  press_location:
+  - -0.032
+  - 0.116
+  - 0.0382
+  depends_on:
+  - 4x2_brick_1
+  - 4x2_brick_2
+  - 4x2_brick_3
+- step: 8
+  name: 2x2_brick_9
+  type: brick_2x2
+  color: blue
+  pos:
+  - -0.032
+  - 0.116
+  - 0.0382
+  rotation:
+  - 0
+  - 0
+  - 0
+  layer: 2
+  grasp:
+    axis: x
+    opening: 0.0358
+    approach:
+    - 0.0
+    - 0.0
+    - -1.0
+  press_location:
+  - -0.032
+  - 0.116
+  - 0.0573
+  depends_on:
+  - 4x2_brick_4
+- step: 9
+  name: 4x2_brick_8
+  type: brick_4x2
+  color: blue
+  pos:
+  - 0.0
+  - 0.148
+  - 0.0382
+  rotation:
+  - 0
+  - 0
+  - 0
+  layer: 2
+  grasp:
+    axis: x
     opening: 0.0678
     approach:
     - 0.0
     - 0.0
     - -1.0
   press_location:
-  - -0.016
+  - 0.0
   - 0.148
-  - 0.0382
-  depends_on:
-  - 2x2_brick_2
-- step: 8
-  name: 4x2_brick_9
-  type: brick_4x2
-  color: red
-  pos:
-  - 0.048
-  - 0.164
-  - 0.0382
-  rotation:
-  - 0
-  - 0
-  - 90
-  layer: 2
-  grasp:
-    axis: x
-    opening: 0.0358
-    approach:
-    - 0.0
-    - 0.0
-    - -1.0
-  press_location:
-  - 0.048
-  - 0.164
   - 0.0573
   depends_on:
-  - 4x2_brick_5
+  - 4x2_brick_4
+  - 2x2_brick_6
   - 2x2_brick_7
-- step: 9
-  name: 2x2_brick_8
-  type: brick_2x2
-  color: red
-  pos:
-  - 0.0
-  - 0.148
-  - 0.0382
-  rotation:
-  - 0
-  - 0
-  - 90
-  layer: 2
-  grasp:
-    axis: x
-    opening: 0.0358
-    approach:
-    - 0.0
-    - 0.0
-    - -1.0
-  press_location:
-  - 0.0
-  - 0.148
-  - 0.0573
-  depends_on:
-  - 2x2_brick_4
-  - 4x2_brick_5
-  - 4x2_brick_6
 reason: null

@@ -1,7 +1,7 @@
 format: wbm-plan/1
 task:
   path: benchmark_tasks/tier3/task_042.yaml
-  blocks_sha256: 47e31ae1fd325947884327032708555166eee1a219a9fed7c931803ac7ca2d0f
+  blocks_sha256: 9a8ce382911420a0091c3db30ea3d311568e3f177dd9e2d18952439f8523aa4a
   bricks: 5
 solver:
   name: wbm-gen-abd
@@ -19,67 +19,67 @@ stats:
   note: null
 steps:
 - step: 1
-  name: 4x2_brick_2
-  type: brick_4x2
-  color: yellow
+  name: 2x2_brick_2
+  type: brick_2x2
+  color: red
   pos:
-  - -0.032
+  - 0.048
   - 0.148
   - 0.0
   rotation:
   - 0
   - 0
-  - 0
+  - 90
   layer: 0
   grasp:
     axis: x
-    opening: 0.0678
+    opening: 0.0358
     approach:
     - 0.0
     - 0.0
     - -1.0
   press_location:
-  - -0.032
+  - 0.048
   - 0.148
   - 0.0191
   depends_on: []
 - step: 2
   name: 4x2_brick_1
   type: brick_4x2
-  color: green
+  color: red
   pos:
-  - -0.032
-  - 0.18
+  - 0.016
+  - 0.132
   - 0.0
   rotation:
   - 0
   - 0
-  - 0
+  - 90
   layer: 0
   grasp:
-    axis: x
+    axis: y
     opening: 0.0678
     approach:
     - 0.0
     - 0.0
     - -1.0
   press_location:
-  - -0.032
-  - 0.18
+  - 0.016
+  - 0.132
   - 0.0191
   depends_on: []
 - step: 3
-  name: 4x2_brick_3
-  type: brick_4x2
-  color: red
+  name: 2x2_brick_3
+  type: brick_2x2
+  color: green
   pos:
-  - -0.032
-  - 0.164
+  - 0.032
+  - 0.132
   - 0.0191
   rotation:
   - 0
   - 0
-  - 90
+  - 0
   layer: 1
   grasp:
     axis: x
@@ -89,19 +89,19 @@ steps:
     - 0.0
     - -1.0
   press_location:
-  - -0.032
-  - 0.164
+  - 0.032
+  - 0.132
   - 0.0382
   depends_on:
   - 4x2_brick_1
-  - 4x2_brick_2
+  - 2x2_brick_2
 - step: 4
-  name: 2x2_brick_4
-  type: brick_2x2
-  color: green
+  name: 4x2_brick_4
+  type: brick_4x2
+  color: yellow
   pos:
-  - -0.032
-  - 0.164
+  - 0.032
+  - 0.132
   - 0.0382
   rotation:
   - 0
@@ -110,24 +110,24 @@ steps:
   layer: 2
   grasp:
     axis: x
-    opening: 0.0358
+    opening: 0.0678
     approach:
     - 0.0
     - 0.0
     - -1.0
   press_location:
-  - -0.032
-  - 0.164
+  - 0.032
+  - 0.132
   - 0.0573
   depends_on:
-  - 4x2_brick_3
+  - 2x2_brick_3
 - step: 5
-  name: 2x2_brick_5
-  type: brick_2x2
-  color: red
+  name: 4x2_brick_5
+  type: brick_4x2
+  color: yellow
   pos:
-  - -0.032
-  - 0.164
+  - 0.032
+  - 0.132
   - 0.0573
   rotation:
   - 0
@@ -136,15 +136,15 @@ steps:
   layer: 3
   grasp:
     axis: x
-    opening: 0.0358
+    opening: 0.0678
     approach:
     - 0.0
     - 0.0
     - -1.0
   press_location:
-  - -0.032
-  - 0.164
+  - 0.032
+  - 0.132
   - 0.0764
   depends_on:
-  - 2x2_brick_4
+  - 4x2_brick_4
 reason: null

@@ -1,7 +1,7 @@
 format: wbm-plan/1
 task:
   path: benchmark_tasks/tier3/task_043.yaml
-  blocks_sha256: 8cb4d85f9af5317d418dffee0a4462a67cbbc17083b6f91d83c5b3f65d056cec
+  blocks_sha256: a6f9a1730eb5d52e1415d2ecbdc99647bfc222b6874ef18a977bffbf6edc3081
   bricks: 8
 solver:
   name: wbm-gen-abd
@@ -12,19 +12,19 @@ status: certified
 planning_ms: null
 stats:
   states_explored: 8
-  orders: 32
-  orders_log10: 1.50515
-  mean_branching: 1.529412
-  orders_per_brick: 1.542211
+  orders: 56
+  orders_log10: 1.748188
+  mean_branching: 1.7
+  orders_per_brick: 1.653954
   note: null
 steps:
 - step: 1
   name: 2x2_brick_3
   type: brick_2x2
-  color: green
+  color: red
   pos:
-  - 0.032
-  - 0.196
+  - 0.048
+  - 0.132
   - 0.0
   rotation:
   - 0
@@ -39,47 +39,22 @@ steps:
     - 0.0
     - -1.0
   press_location:
-  - 0.032
-  - 0.196
+  - 0.048
+  - 0.132
   - 0.0191
   depends_on: []
 - step: 2
   name: 2x2_brick_1
   type: brick_2x2
-  color: blue
-  pos:
-  - 0.032
-  - 0.164
-  - 0.0
-  rotation:
-  - 0
-  - 0
-  - 90
-  layer: 0
-  grasp:
-    axis: x
-    opening: 0.0358
-    approach:
-    - 0.0
-    - 0.0
-    - -1.0
-  press_location:
-  - 0.032
-  - 0.164
-  - 0.0191
-  depends_on: []
-- step: 3
-  name: 2x2_brick_2
-  type: brick_2x2
   color: red
   pos:
-  - 0.064
-  - 0.164
+  - 0.016
+  - 0.116
   - 0.0
   rotation:
   - 0
   - 0
-  - 90
+  - 0
   layer: 0
   grasp:
     axis: y
@@ -89,8 +64,33 @@ steps:
     - 0.0
     - -1.0
   press_location:
-  - 0.064
-  - 0.164
+  - 0.016
+  - 0.116
+  - 0.0191
+  depends_on: []
+- step: 3
+  name: 4x2_brick_2
+  type: brick_4x2
+  color: blue
+  pos:
+  - 0.048
+  - 0.084
+  - 0.0
+  rotation:
+  - 0
+  - 0
+  - 0
+  layer: 0
+  grasp:
+    axis: x
+    opening: 0.0678
+    approach:
+    - 0.0
+    - 0.0
+    - -1.0
+  press_location:
+  - 0.048
+  - 0.084
   - 0.0191
   depends_on: []
 - step: 4
@@ -98,8 +98,8 @@ steps:
   type: brick_4x2
   color: yellow
   pos:
-  - 0.032
-  - 0.164
+  - 0.016
+  - 0.1
   - 0.0191
   rotation:
   - 0
@@ -114,19 +114,19 @@ steps:
     - 0.0
     - -1.0
   press_location:
-  - 0.032
-  - 0.164
+  - 0.016
+  - 0.1
   - 0.0382
   depends_on:
   - 2x2_brick_1
-  - 2x2_brick_3
+  - 4x2_brick_2
 - step: 5
   name: 4x2_brick_4
   type: brick_4x2
-  color: yellow
+  color: red
   pos:
-  - 0.064
-  - 0.164
+  - 0.048
+  - 0.116
   - 0.0191
   rotation:
   - 0
@@ -141,23 +141,24 @@ steps:
     - 0.0
     - -1.0
   press_location:
-  - 0.064
-  - 0.164
+  - 0.048
+  - 0.116
   - 0.0382
   depends_on:
-  - 2x2_brick_2
+  - 4x2_brick_2
+  - 2x2_brick_3
 - step: 6
   name: 2x2_brick_8
   type: brick_2x2
-  color: yellow
+  color: blue
   pos:
-  - 0.032
-  - 0.196
+  - 0.016
+  - 0.116
   - 0.0382
   rotation:
   - 0
   - 0
-  - 90
+  - 0
   layer: 2
   grasp:
     axis: x
@@ -167,44 +168,18 @@ steps:
     - 0.0
     - -1.0
   press_location:
-  - 0.032
-  - 0.196
+  - 0.016
+  - 0.116
   - 0.0573
   depends_on:
   - 4x2_brick_5
 - step: 7
-  name: 2x2_brick_7
+  name: 2x2_brick_6
   type: brick_2x2
-  color: yellow
+  color: green
   pos:
-  - 0.064
-  - 0.196
-  - 0.0382
-  rotation:
-  - 0
-  - 0
-  - 90
-  layer: 2
-  grasp:
-    axis: y
-    opening: 0.0358
-    approach:
-    - 0.0
-    - 0.0
-    - -1.0
-  press_location:
-  - 0.064
-  - 0.18
-  - 0.0573
-  depends_on:
-  - 4x2_brick_4
-- step: 8
-  name: 4x2_brick_6
-  type: brick_4x2
-  color: blue
-  pos:
-  - 0.048
-  - 0.164
+  - 0.016
+  - 0.084
   - 0.0382
   rotation:
   - 0
@@ -213,6 +188,32 @@ steps:
   layer: 2
   grasp:
     axis: x
+    opening: 0.0358
+    approach:
+    - 0.0
+    - 0.0
+    - -1.0
+  press_location:
+  - 0.016
+  - 0.084
+  - 0.0573
+  depends_on:
+  - 4x2_brick_5
+- step: 8
+  name: 4x2_brick_7
+  type: brick_4x2
+  color: yellow
+  pos:
+  - 0.048
+  - 0.1
+  - 0.0382
+  rotation:
+  - 0
+  - 0
+  - 90
+  layer: 2
+  grasp:
+    axis: y
     opening: 0.0678
     approach:
     - 0.0
@@ -220,9 +221,8 @@ steps:
     - -1.0
   press_location:
   - 0.048
-  - 0.164
+  - 0.1
   - 0.0573
   depends_on:
   - 4x2_brick_4
-  - 4x2_brick_5
 reason: null

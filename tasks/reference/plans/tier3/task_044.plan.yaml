@@ -1,7 +1,7 @@
 format: wbm-plan/1
 task:
   path: benchmark_tasks/tier3/task_044.yaml
-  blocks_sha256: 6c6fc7e844efe8c80fc12f392fcfbdc4775d12eb06a8cd70f05395f49c2be6e1
+  blocks_sha256: ddcfed503aee622fb84a5038fe0e96142246396ee607358eb40e8850e7aa6b8e
   bricks: 8
 solver:
   name: wbm-gen-abd
@@ -11,11 +11,11 @@ press_model: supported
 status: certified
 planning_ms: null
 stats:
-  states_explored: 9
-  orders: 214
-  orders_log10: 2.330414
-  mean_branching: 1.888889
-  orders_per_brick: 1.955698
+  states_explored: 8
+  orders: 96
+  orders_log10: 1.982271
+  mean_branching: 1.708333
+  orders_per_brick: 1.769228
   note: null
 steps:
 - step: 1
@@ -23,8 +23,8 @@ steps:
   type: brick_4x2
   color: green
   pos:
-  - -0.032
-  - 0.1
+  - 0.016
+  - 0.196
   - 0.0
   rotation:
   - 0
@@ -39,42 +39,17 @@ steps:
     - 0.0
     - -1.0
   press_location:
-  - -0.032
-  - 0.1
+  - 0.016
+  - 0.196
   - 0.0191
   depends_on: []
 - step: 2
-  name: 2x2_brick_2
-  type: brick_2x2
-  color: green
-  pos:
-  - -0.016
-  - 0.164
-  - 0.0
-  rotation:
-  - 0
-  - 0
-  - 0
-  layer: 0
-  grasp:
-    axis: x
-    opening: 0.0358
-    approach:
-    - 0.0
-    - 0.0
-    - -1.0
-  press_location:
-  - -0.016
-  - 0.164
-  - 0.0191
-  depends_on: []
-- step: 3
   name: 4x2_brick_1
   type: brick_4x2
-  color: yellow
+  color: red
   pos:
-  - 0.016
-  - 0.132
+  - 0.032
+  - 0.148
   - 0.0
   rotation:
   - 0
@@ -89,44 +64,68 @@ steps:
     - 0.0
     - -1.0
   press_location:
-  - 0.016
-  - 0.132
+  - 0.032
+  - 0.148
   - 0.0191
   depends_on: []
-- step: 4
-  name: 4x2_brick_6
-  type: brick_4x2
-  color: blue
+- step: 3
+  name: 2x2_brick_2
+  type: brick_2x2
+  color: red
   pos:
-  - -0.016
-  - 0.164
-  - 0.0191
+  - 0.064
+  - 0.132
+  - 0.0
   rotation:
   - 0
   - 0
   - 0
-  layer: 1
+  layer: 0
   grasp:
-    axis: x
-    opening: 0.0678
+    axis: y
+    opening: 0.0358
     approach:
     - 0.0
     - 0.0
     - -1.0
   press_location:
-  - -0.016
+  - 0.064
+  - 0.132
+  - 0.0191
+  depends_on: []
+- step: 4
+  name: 2x2_brick_6
+  type: brick_2x2
+  color: red
+  pos:
+  - 0.048
+  - 0.164
+  - 0.0191
+  rotation:
+  - 0
+  - 0
+  - 90
+  layer: 1
+  grasp:
+    axis: x
+    opening: 0.0358
+    approach:
+    - 0.0
+    - 0.0
+    - -1.0
+  press_location:
+  - 0.048
   - 0.164
   - 0.0382
   depends_on:
   - 4x2_brick_1
-  - 2x2_brick_2
 - step: 5
   name: 4x2_brick_5
   type: brick_4x2
   color: green
   pos:
-  - -0.016
-  - 0.1
+  - 0.048
+  - 0.132
   - 0.0191
   rotation:
   - 0
@@ -141,78 +140,25 @@ steps:
     - 0.0
     - -1.0
   press_location:
-  - -0.016
-  - 0.1
+  - 0.048
+  - 0.132
   - 0.0382
   depends_on:
   - 4x2_brick_1
-  - 4x2_brick_3
+  - 2x2_brick_2
 - step: 6
   name: 2x2_brick_4
   type: brick_2x2
   color: yellow
   pos:
-  - 0.0
-  - 0.132
+  - 0.016
+  - 0.18
   - 0.0191
   rotation:
   - 0
   - 0
-  - 90
+  - 0
   layer: 1
-  grasp:
-    axis: x
-    opening: 0.0358
-    approach:
-    - 0.0
-    - 0.0
-    - -1.0
-  press_location:
-  - 0.0
-  - 0.132
-  - 0.0382
-  depends_on:
-  - 4x2_brick_1
-- step: 7
-  name: 2x2_brick_8
-  type: brick_2x2
-  color: red
-  pos:
-  - -0.016
-  - 0.116
-  - 0.0382
-  rotation:
-  - 0
-  - 0
-  - 0
-  layer: 2
-  grasp:
-    axis: x
-    opening: 0.0358
-    approach:
-    - 0.0
-    - 0.0
-    - -1.0
-  press_location:
-  - -0.016
-  - 0.116
-  - 0.0573
-  depends_on:
-  - 2x2_brick_4
-  - 4x2_brick_5
-- step: 8
-  name: 2x2_brick_7
-  type: brick_2x2
-  color: yellow
-  pos:
-  - 0.016
-  - 0.1
-  - 0.0382
-  rotation:
-  - 0
-  - 0
-  - 90
-  layer: 2
   grasp:
     axis: y
     opening: 0.0358
@@ -222,8 +168,62 @@ steps:
     - -1.0
   press_location:
   - 0.016
-  - 0.1
+  - 0.18
+  - 0.0382
+  depends_on:
+  - 4x2_brick_1
+  - 4x2_brick_3
+- step: 7
+  name: 4x2_brick_8
+  type: brick_4x2
+  color: green
+  pos:
+  - 0.048
+  - 0.148
+  - 0.0382
+  rotation:
+  - 0
+  - 0
+  - 90
+  layer: 2
+  grasp:
+    axis: x
+    opening: 0.0358
+    approach:
+    - 0.0
+    - 0.0
+    - -1.0
+  press_location:
+  - 0.048
+  - 0.148
   - 0.0573
   depends_on:
   - 4x2_brick_5
+  - 2x2_brick_6
+- step: 8
+  name: 4x2_brick_7
+  type: brick_4x2
+  color: red
+  pos:
+  - 0.016
+  - 0.18
+  - 0.0382
+  rotation:
+  - 0
+  - 0
+  - 90
+  layer: 2
+  grasp:
+    axis: y
+    opening: 0.0678
+    approach:
+    - 0.0
+    - 0.0
+    - -1.0
+  press_location:
+  - 0.016
+  - 0.18
+  - 0.0573
+  depends_on:
+  - 2x2_brick_4
 reason: null

@@ -1,7 +1,7 @@
 format: wbm-plan/1
 task:
   path: benchmark_tasks/tier3/task_045.yaml
-  blocks_sha256: 023d81f1cb326a87373026c6c264d31a9936b49b615d9271c89c99282cfbb0f9
+  blocks_sha256: bf508d71a713a2128d806682308d3de99331472553548896664ecc60b7d23f5f
   bricks: 4
 solver:
   name: wbm-gen-abd
@@ -21,7 +21,7 @@ steps:
 - step: 1
   name: 4x2_brick_2
   type: brick_4x2
-  color: yellow
+  color: red
   pos:
   - -0.016
   - 0.18
@@ -46,7 +46,7 @@ steps:
 - step: 2
   name: 2x2_brick_1
   type: brick_2x2
-  color: blue
+  color: red
   pos:
   - 0.016
   - 0.18
@@ -71,7 +71,7 @@ steps:
 - step: 3
   name: 2x2_brick_3
   type: brick_2x2
-  color: green
+  color: blue
   pos:
   - 0.0
   - 0.164
@@ -98,7 +98,7 @@ steps:
 - step: 4
   name: 2x2_brick_4
   type: brick_2x2
-  color: green
+  color: yellow
   pos:
   - 0.0
   - 0.164

@@ -1,7 +1,7 @@
 format: wbm-plan/1
 task:
   path: benchmark_tasks/tier3/task_046.yaml
-  blocks_sha256: 31a24e3ef2b25509e1b636e67a7c2d92357d820d0de4bccb9d11e69048ebb09e
+  blocks_sha256: 30d5576b1c24e495b94d3891719f77ad7458e5a60f9a75fb0f961a1416373aec
   bricks: 4
 solver:
   name: wbm-gen-abd
@@ -19,12 +19,37 @@ stats:
   note: null
 steps:
 - step: 1
-  name: 2x2_brick_2
-  type: brick_2x2
+  name: 4x2_brick_2
+  type: brick_4x2
+  color: blue
+  pos:
+  - 0.0
+  - 0.084
+  - 0.0
+  rotation:
+  - 0
+  - 0
+  - 0
+  layer: 0
+  grasp:
+    axis: x
+    opening: 0.0678
+    approach:
+    - 0.0
+    - 0.0
+    - -1.0
+  press_location:
+  - 0.0
+  - 0.084
+  - 0.0191
+  depends_on: []
+- step: 2
+  name: 4x2_brick_1
+  type: brick_4x2
   color: green
   pos:
-  - 0.048
-  - 0.164
+  - 0.0
+  - 0.132
   - 0.0
   rotation:
   - 0
@@ -39,42 +64,17 @@ steps:
     - 0.0
     - -1.0
   press_location:
-  - 0.048
-  - 0.164
-  - 0.0191
-  depends_on: []
-- step: 2
-  name: 4x2_brick_1
-  type: brick_4x2
-  color: yellow
-  pos:
   - 0.0
-  - 0.164
-  - 0.0
-  rotation:
-  - 0
-  - 0
-  - 0
-  layer: 0
-  grasp:
-    axis: y
-    opening: 0.0358
-    approach:
-    - 0.0
-    - 0.0
-    - -1.0
-  press_location:
-  - 0.0
-  - 0.164
+  - 0.132
   - 0.0191
   depends_on: []
 - step: 3
   name: 2x2_brick_3
   type: brick_2x2
-  color: green
+  color: yellow
   pos:
-  - 0.032
-  - 0.164
+  - 0.0
+  - 0.1
   - 0.0191
   rotation:
   - 0
@@ -89,19 +89,19 @@ steps:
     - 0.0
     - -1.0
   press_location:
-  - 0.032
-  - 0.164
+  - 0.0
+  - 0.1
   - 0.0382
   depends_on:
   - 4x2_brick_1
-  - 2x2_brick_2
+  - 4x2_brick_2
 - step: 4
   name: 2x2_brick_4
   type: brick_2x2
   color: green
   pos:
-  - 0.032
-  - 0.164
+  - 0.0
+  - 0.084
   - 0.0382
   rotation:
   - 0
@@ -116,8 +116,8 @@ steps:
     - 0.0
     - -1.0
   press_location:
-  - 0.032
-  - 0.164
+  - 0.0
+  - 0.084
   - 0.0573
   depends_on:
   - 2x2_brick_3

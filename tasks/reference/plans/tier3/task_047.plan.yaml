@@ -1,7 +1,7 @@
 format: wbm-plan/1
 task:
   path: benchmark_tasks/tier3/task_047.yaml
-  blocks_sha256: 1773951b38b5b746df38a1f99f53c9b8b2fa0199ae84b745201b67adc5dd4e2e
+  blocks_sha256: 7269c80722bd947b1231037ddfb0e78f4c654fae4c76efca63416339e8f99c0b
   bricks: 11
 solver:
   name: wbm-gen-abd
@@ -11,25 +11,25 @@ press_model: supported
 status: certified
 planning_ms: null
 stats:
-  states_explored: 12
-  orders: 3006
-  orders_log10: 3.477989
-  mean_branching: 2.113208
-  orders_per_brick: 2.071003
+  states_explored: 11
+  orders: 30
+  orders_log10: 1.477121
+  mean_branching: 1.388889
+  orders_per_brick: 1.362334
   note: null
 steps:
 - step: 1
   name: 2x2_brick_3
   type: brick_2x2
-  color: blue
+  color: green
   pos:
-  - -0.048
-  - 0.18
+  - 0.016
+  - 0.212
   - 0.0
   rotation:
   - 0
   - 0
-  - 0
+  - 90
   layer: 0
   grasp:
     axis: x
@@ -39,50 +39,25 @@ steps:
     - 0.0
     - -1.0
   press_location:
-  - -0.048
-  - 0.18
+  - 0.016
+  - 0.212
   - 0.0191
   depends_on: []
 - step: 2
-  name: 2x2_brick_2
-  type: brick_2x2
-  color: red
-  pos:
-  - 0.0
-  - 0.18
-  - 0.0
-  rotation:
-  - 0
-  - 0
-  - 0
-  layer: 0
-  grasp:
-    axis: x
-    opening: 0.0358
-    approach:
-    - 0.0
-    - 0.0
-    - -1.0
-  press_location:
-  - 0.0
-  - 0.18
-  - 0.0191
-  depends_on: []
-- step: 3
-  name: 4x2_brick_1
+  name: 4x2_brick_2
   type: brick_4x2
-  color: red
+  color: blue
   pos:
   - -0.016
-  - 0.148
+  - 0.228
   - 0.0
   rotation:
   - 0
   - 0
-  - 0
+  - 90
   layer: 0
   grasp:
-    axis: x
+    axis: y
     opening: 0.0678
     approach:
     - 0.0
@@ -90,21 +65,46 @@ steps:
     - -1.0
   press_location:
   - -0.016
-  - 0.148
+  - 0.228
+  - 0.0191
+  depends_on: []
+- step: 3
+  name: 2x2_brick_1
+  type: brick_2x2
+  color: red
+  pos:
+  - -0.016
+  - 0.18
+  - 0.0
+  rotation:
+  - 0
+  - 0
+  - 0
+  layer: 0
+  grasp:
+    axis: x
+    opening: 0.0358
+    approach:
+    - 0.0
+    - 0.0
+    - -1.0
+  press_location:
+  - -0.016
+  - 0.18
   - 0.0191
   depends_on: []
 - step: 4
-  name: 2x2_brick_7
+  name: 2x2_brick_6
   type: brick_2x2
   color: blue
   pos:
-  - -0.048
+  - 0.016
   - 0.196
   - 0.0191
   rotation:
   - 0
   - 0
-  - 0
+  - 90
   layer: 1
   grasp:
     axis: x
@@ -114,46 +114,18 @@ steps:
     - 0.0
     - -1.0
   press_location:
-  - -0.048
+  - 0.016
   - 0.196
   - 0.0382
   depends_on:
   - 2x2_brick_3
 - step: 5
-  name: 4x2_brick_4
-  type: brick_4x2
+  name: 2x2_brick_5
+  type: brick_2x2
   color: red
   pos:
-  - -0.032
-  - 0.164
-  - 0.0191
-  rotation:
-  - 0
-  - 0
-  - 0
-  layer: 1
-  grasp:
-    axis: x
-    opening: 0.0678
-    approach:
-    - 0.0
-    - 0.0
-    - -1.0
-  press_location:
-  - -0.032
-  - 0.164
-  - 0.0382
-  depends_on:
-  - 4x2_brick_1
-  - 2x2_brick_2
-  - 2x2_brick_3
-- step: 6
-  name: 2x2_brick_6
-  type: brick_2x2
-  color: green
-  pos:
-  - 0.016
-  - 0.18
+  - -0.016
+  - 0.196
   - 0.0191
   rotation:
   - 0
@@ -168,18 +140,46 @@ steps:
     - 0.0
     - -1.0
   press_location:
-  - 0.016
-  - 0.18
+  - -0.016
+  - 0.196
   - 0.0382
   depends_on:
-  - 2x2_brick_2
-- step: 7
-  name: 4x2_brick_5
-  type: brick_4x2
+  - 2x2_brick_1
+  - 4x2_brick_2
+- step: 6
+  name: 2x2_brick_4
+  type: brick_2x2
   color: green
   pos:
-  - -0.016
-  - 0.132
+  - 0.0
+  - 0.228
+  - 0.0191
+  rotation:
+  - 0
+  - 0
+  - 90
+  layer: 1
+  grasp:
+    axis: x
+    opening: 0.0358
+    approach:
+    - 0.0
+    - 0.0
+    - -1.0
+  press_location:
+  - 0.0
+  - 0.228
+  - 0.0382
+  depends_on:
+  - 4x2_brick_2
+  - 2x2_brick_3
+- step: 7
+  name: 2x2_brick_7
+  type: brick_2x2
+  color: yellow
+  pos:
+  - -0.032
+  - 0.244
   - 0.0191
   rotation:
   - 0
@@ -187,25 +187,25 @@ steps:
   - 0
   layer: 1
   grasp:
-    axis: x
-    opening: 0.0678
+    axis: y
+    opening: 0.0358
     approach:
     - 0.0
     - 0.0
     - -1.0
   press_location:
-  - -0.016
-  - 0.132
+  - -0.032
+  - 0.244
   - 0.0382
   depends_on:
-  - 4x2_brick_1
+  - 4x2_brick_2
 - step: 8
-  name: 2x2_brick_8
-  type: brick_2x2
+  name: 4x2_brick_8
+  type: brick_4x2
   color: blue
   pos:
-  - -0.032
-  - 0.164
+  - -0.016
+  - 0.212
   - 0.0382
   rotation:
   - 0
@@ -220,18 +220,20 @@ steps:
     - 0.0
     - -1.0
   press_location:
-  - -0.032
-  - 0.164
+  - -0.016
+  - 0.212
   - 0.0573
   depends_on:
-  - 4x2_brick_4
+  - 2x2_brick_4
+  - 2x2_brick_5
+  - 2x2_brick_7
 - step: 9
-  name: 2x2_brick_10
-  type: brick_2x2
-  color: red
+  name: 4x2_brick_10
+  type: brick_4x2
+  color: yellow
   pos:
-  - -0.032
-  - 0.148
+  - 0.0
+  - 0.212
   - 0.0573
   rotation:
   - 0
@@ -246,44 +248,44 @@ steps:
     - 0.0
     - -1.0
   press_location:
-  - -0.032
-  - 0.148
+  - 0.0
+  - 0.212
   - 0.0764
   depends_on:
-  - 2x2_brick_8
+  - 4x2_brick_8
 - step: 10
-  name: 2x2_brick_9
-  type: brick_2x2
-  color: green
+  name: 4x2_brick_9
+  type: brick_4x2
+  color: blue
   pos:
   - -0.032
-  - 0.18
+  - 0.212
   - 0.0573
   rotation:
   - 0
   - 0
-  - 0
+  - 90
   layer: 3
   grasp:
-    axis: x
-    opening: 0.0358
+    axis: y
+    opening: 0.0678
     approach:
     - 0.0
     - 0.0
     - -1.0
   press_location:
   - -0.032
-  - 0.18
+  - 0.212
   - 0.0764
   depends_on:
-  - 2x2_brick_8
+  - 4x2_brick_8
 - step: 11
   name: 2x2_brick_11
   type: brick_2x2
-  color: green
+  color: red
   pos:
-  - -0.032
-  - 0.148
+  - -0.048
+  - 0.228
   - 0.0764
   rotation:
   - 0
@@ -299,8 +301,8 @@ steps:
     - -1.0
   press_location:
   - -0.032
-  - 0.148
+  - 0.228
   - 0.0955
   depends_on:
-  - 2x2_brick_10
+  - 4x2_brick_9
 reason: null

@@ -1,7 +1,7 @@
 format: wbm-plan/1
 task:
   path: benchmark_tasks/tier3/task_048.yaml
-  blocks_sha256: dea7cdfc3b54aabee1104eaf947ca92043b4620c0ee53ab129bc8f3ad1272d83
+  blocks_sha256: 4b70fc8640c4039deebd632b675707b96f1be2065dac27836547fd32f731647d
   bricks: 4
 solver:
   name: wbm-gen-abd
@@ -21,10 +21,10 @@ steps:
 - step: 1
   name: 2x2_brick_2
   type: brick_2x2
-  color: red
+  color: blue
   pos:
-  - -0.016
-  - 0.212
+  - 0.016
+  - 0.1
   - 0.0
   rotation:
   - 0
@@ -39,42 +39,42 @@ steps:
     - 0.0
     - -1.0
   press_location:
-  - -0.016
-  - 0.212
+  - 0.016
+  - 0.1
   - 0.0191
   depends_on: []
 - step: 2
-  name: 4x2_brick_1
-  type: brick_4x2
+  name: 2x2_brick_1
+  type: brick_2x2
   color: red
   pos:
-  - -0.016
-  - 0.18
+  - 0.0
+  - 0.132
   - 0.0
   rotation:
   - 0
   - 0
-  - 0
+  - 90
   layer: 0
   grasp:
     axis: x
-    opening: 0.0678
+    opening: 0.0358
     approach:
     - 0.0
     - 0.0
     - -1.0
   press_location:
-  - -0.016
-  - 0.18
+  - 0.0
+  - 0.132
   - 0.0191
   depends_on: []
 - step: 3
-  name: 4x2_brick_3
-  type: brick_4x2
-  color: red
+  name: 2x2_brick_3
+  type: brick_2x2
+  color: yellow
   pos:
-  - -0.016
-  - 0.196
+  - 0.016
+  - 0.116
   - 0.0191
   rotation:
   - 0
@@ -89,24 +89,24 @@ steps:
     - 0.0
     - -1.0
   press_location:
-  - -0.016
-  - 0.196
+  - 0.016
+  - 0.116
   - 0.0382
   depends_on:
-  - 4x2_brick_1
+  - 2x2_brick_1
   - 2x2_brick_2
 - step: 4
-  name: 4x2_brick_4
-  type: brick_4x2
-  color: yellow
+  name: 2x2_brick_4
+  type: brick_2x2
+  color: red
   pos:
-  - -0.016
-  - 0.196
+  - 0.016
+  - 0.116
   - 0.0382
   rotation:
   - 0
   - 0
-  - 90
+  - 0
   layer: 2
   grasp:
     axis: x
@@ -116,9 +116,9 @@ steps:
     - 0.0
     - -1.0
   press_location:
-  - -0.016
-  - 0.196
+  - 0.016
+  - 0.116
   - 0.0573
   depends_on:
-  - 4x2_brick_3
+  - 2x2_brick_3
 reason: null

@@ -1,8 +1,8 @@
 format: wbm-plan/1
 task:
   path: benchmark_tasks/tier3/task_049.yaml
-  blocks_sha256: 63848c58dec9d4bc90d582483a88f957be84e99d8fd11cd34f5024164abc7cba
-  bricks: 7
+  blocks_sha256: 020dce15c0e415a46d11838727a35469ccd83d4e1998bafef1a73772ca7330ba
+  bricks: 11
 solver:
   name: wbm-gen-abd
   version: 0.1.0
@@ -11,150 +11,147 @@ press_model: supported
 status: certified
 planning_ms: null
 stats:
-  states_explored: 7
-  orders: 10
-  orders_log10: 1.0
-  mean_branching: 1.363636
-  orders_per_brick: 1.389495
+  states_explored: 11
+  orders: 138
+  orders_log10: 2.139879
+  mean_branching: 1.625
+  orders_per_brick: 1.565073
   note: null
 steps:
 - step: 1
-  name: 2x2_brick_2
-  type: brick_2x2
-  color: yellow
-  pos:
-  - 0.032
-  - 0.18
-  - 0.0
-  rotation:
-  - 0
-  - 0
-  - 0
-  layer: 0
-  grasp:
-    axis: x
-    opening: 0.0358
-    approach:
-    - 0.0
-    - 0.0
-    - -1.0
-  press_location:
-  - 0.032
-  - 0.18
-  - 0.0191
-  depends_on: []
-- step: 2
-  name: 4x2_brick_1
-  type: brick_4x2
-  color: green
-  pos:
-  - 0.032
-  - 0.132
-  - 0.0
-  rotation:
-  - 0
-  - 0
-  - 90
-  layer: 0
-  grasp:
-    axis: x
-    opening: 0.0358
-    approach:
-    - 0.0
-    - 0.0
-    - -1.0
-  press_location:
-  - 0.032
-  - 0.132
-  - 0.0191
-  depends_on: []
-- step: 3
   name: 4x2_brick_3
   type: brick_4x2
   color: blue
   pos:
-  - 0.0
-  - 0.148
+  - -0.032
+  - 0.084
   - 0.0
   rotation:
   - 0
   - 0
-  - 90
+  - 0
+  layer: 0
+  grasp:
+    axis: x
+    opening: 0.0678
+    approach:
+    - 0.0
+    - 0.0
+    - -1.0
+  press_location:
+  - -0.032
+  - 0.084
+  - 0.0191
+  depends_on: []
+- step: 2
+  name: 2x2_brick_1
+  type: brick_2x2
+  color: red
+  pos:
+  - -0.032
+  - 0.116
+  - 0.0
+  rotation:
+  - 0
+  - 0
+  - 0
+  layer: 0
+  grasp:
+    axis: x
+    opening: 0.0358
+    approach:
+    - 0.0
+    - 0.0
+    - -1.0
+  press_location:
+  - -0.032
+  - 0.116
+  - 0.0191
+  depends_on: []
+- step: 3
+  name: 2x2_brick_2
+  type: brick_2x2
+  color: green
+  pos:
+  - 0.0
+  - 0.132
+  - 0.0
+  rotation:
+  - 0
+  - 0
+  - 0
   layer: 0
   grasp:
     axis: y
-    opening: 0.0678
+    opening: 0.0358
     approach:
     - 0.0
     - 0.0
     - -1.0
   press_location:
   - 0.0
-  - 0.148
+  - 0.132
   - 0.0191
   depends_on: []
 - step: 4
-  name: 4x2_brick_6
-  type: brick_4x2
-  color: blue
-  pos:
-  - 0.0
-  - 0.132
-  - 0.0191
-  rotation:
-  - 0
-  - 0
-  - 0
-  layer: 1
-  grasp:
-    axis: x
-    opening: 0.0678
-    approach:
-    - 0.0
-    - 0.0
-    - -1.0
-  press_location:
-  - 0.0
-  - 0.132
-  - 0.0382
-  depends_on:
-  - 4x2_brick_1
-  - 4x2_brick_3
-- step: 5
-  name: 4x2_brick_4
-  type: brick_4x2
-  color: blue
-  pos:
-  - 0.0
-  - 0.164
-  - 0.0191
-  rotation:
-  - 0
-  - 0
-  - 0
-  layer: 1
-  grasp:
-    axis: x
-    opening: 0.0678
-    approach:
-    - 0.0
-    - 0.0
-    - -1.0
-  press_location:
-  - 0.0
-  - 0.164
-  - 0.0382
-  depends_on:
-  - 4x2_brick_1
-  - 2x2_brick_2
-  - 4x2_brick_3
-- step: 6
-  name: 4x2_brick_5
-  type: brick_4x2
+  name: 2x2_brick_6
+  type: brick_2x2
   color: red
   pos:
-  - 0.048
-  - 0.132
+  - -0.048
+  - 0.116
+  - 0.0191
+  rotation:
+  - 0
+  - 0
+  - 0
+  layer: 1
+  grasp:
+    axis: x
+    opening: 0.0358
+    approach:
+    - 0.0
+    - 0.0
+    - -1.0
+  press_location:
+  - -0.048
+  - 0.116
+  - 0.0382
+  depends_on:
+  - 2x2_brick_1
+- step: 5
+  name: 2x2_brick_5
+  type: brick_2x2
+  color: blue
+  pos:
+  - -0.048
+  - 0.084
+  - 0.0191
+  rotation:
+  - 0
+  - 0
+  - 0
+  layer: 1
+  grasp:
+    axis: x
+    opening: 0.0358
+    approach:
+    - 0.0
+    - 0.0
+    - -1.0
+  press_location:
+  - -0.048
+  - 0.084
+  - 0.0382
+  depends_on:
+  - 4x2_brick_3
+- step: 6
+  name: 4x2_brick_4
+  type: brick_4x2
+  color: green
+  pos:
+  - -0.016
+  - 0.1
   - 0.0191
   rotation:
   - 0
@@ -169,17 +166,19 @@ steps:
     - 0.0
     - -1.0
   press_location:
-  - 0.048
-  - 0.132
+  - -0.016
+  - 0.1
   - 0.0382
   depends_on:
-  - 4x2_brick_1
+  - 2x2_brick_1
+  - 2x2_brick_2
+  - 4x2_brick_3
 - step: 7
-  name: 4x2_brick_7
+  name: 4x2_brick_8
   type: brick_4x2
-  color: yellow
+  color: red
   pos:
-  - 0.0
+  - -0.032
   - 0.116
   - 0.0382
   rotation:
@@ -195,9 +194,117 @@ steps:
     - 0.0
     - -1.0
   press_location:
-  - 0.0
+  - -0.032
   - 0.116
   - 0.0573
   depends_on:
-  - 4x2_brick_6
+  - 4x2_brick_4
+  - 2x2_brick_6
+- step: 8
+  name: 4x2_brick_7
+  type: brick_4x2
+  color: yellow
+  pos:
+  - -0.032
+  - 0.084
+  - 0.0382
+  rotation:
+  - 0
+  - 0
+  - 0
+  layer: 2
+  grasp:
+    axis: x
+    opening: 0.0678
+    approach:
+    - 0.0
+    - 0.0
+    - -1.0
+  press_location:
+  - -0.032
+  - 0.084
+  - 0.0573
+  depends_on:
+  - 4x2_brick_4
+  - 2x2_brick_5
+- step: 9
+  name: 2x2_brick_10
+  type: brick_2x2
+  color: blue
+  pos:
+  - -0.048
+  - 0.1
+  - 0.0573
+  rotation:
+  - 0
+  - 0
+  - 0
+  layer: 3
+  grasp:
+    axis: x
+    opening: 0.0358
+    approach:
+    - 0.0
+    - 0.0
+    - -1.0
+  press_location:
+  - -0.048
+  - 0.1
+  - 0.0764
+  depends_on:
+  - 4x2_brick_7
+  - 4x2_brick_8
+- step: 10
+  name: 4x2_brick_9
+  type: brick_4x2
+  color: green
+  pos:
+  - -0.016
+  - 0.1
+  - 0.0573
+  rotation:
+  - 0
+  - 0
+  - 90
+  layer: 3
+  grasp:
+    axis: y
+    opening: 0.0678
+    approach:
+    - 0.0
+    - 0.0
+    - -1.0
+  press_location:
+  - -0.016
+  - 0.1
+  - 0.0764
+  depends_on:
+  - 4x2_brick_7
+  - 4x2_brick_8
+- step: 11
+  name: 2x2_brick_11
+  type: brick_2x2
+  color: blue
+  pos:
+  - -0.016
+  - 0.1
+  - 0.0764
+  rotation:
+  - 0
+  - 0
+  - 0
+  layer: 4
+  grasp:
+    axis: x
+    opening: 0.0358
+    approach:
+    - 0.0
+    - 0.0
+    - -1.0
+  press_location:
+  - -0.016
+  - 0.1
+  - 0.0955
+  depends_on:
+  - 4x2_brick_9
 reason: null

@@ -1,7 +1,7 @@
 format: wbm-plan/1
 task:
   path: benchmark_tasks/tier3/task_050.yaml
-  blocks_sha256: 592112a2f59ac86c1b17a15ef72e903f58c072c70619d6d535b46ab1a7e85ac7
+  blocks_sha256: 88a0ec18b375f1f0db8520a25b9876bb6f7c5e05faa1e4cc5ded6ed91e690280
   bricks: 8
 solver:
   name: wbm-gen-abd
@@ -21,7 +21,7 @@ steps:
 - step: 1
   name: 2x2_brick_3
   type: brick_2x2
-  color: yellow
+  color: blue
   pos:
   - -0.016
   - 0.196
@@ -71,7 +71,7 @@ steps:
 - step: 3
   name: 4x2_brick_1
   type: brick_4x2
-  color: red
+  color: green
   pos:
   - -0.016
   - 0.164
@@ -96,7 +96,7 @@ steps:
 - step: 4
   name: 2x2_brick_6
   type: brick_2x2
-  color: red
+  color: yellow
   pos:
   - -0.048
   - 0.164
@@ -148,7 +148,7 @@ steps:
 - step: 6
   name: 4x2_brick_4
   type: brick_4x2
-  color: green
+  color: red
   pos:
   - -0.032
   - 0.196
@@ -175,10 +175,10 @@ steps:
 - step: 7
   name: 2x2_brick_8
   type: brick_2x2
-  color: yellow
+  color: red
   pos:
   - -0.016
-  - 0.196
+  - 0.18
   - 0.0382
   rotation:
   - 0
@@ -194,14 +194,15 @@ steps:
     - -1.0
   press_location:
   - -0.016
-  - 0.196
+  - 0.18
   - 0.0573
   depends_on:
   - 4x2_brick_4
+  - 2x2_brick_5
 - step: 8
   name: 2x2_brick_7
   type: brick_2x2
-  color: red
+  color: green
   pos:
   - -0.048
   - 0.18

@@ -1,7 +1,7 @@
 format: wbm-plan/1
 task:
   path: benchmark_tasks/tier3/task_051.yaml
-  blocks_sha256: a74e089b4b7a6ded3fdc43758dac80a497267f2c9f3bc43745eff904eb349f8f
+  blocks_sha256: 30287213ef2df5bfe7703471b6a8f5b74e47e6a0bef55b94100f1df14937c218
   bricks: 5
 solver:
   name: wbm-gen-abd
@@ -12,16 +12,16 @@ status: certified
 planning_ms: null
 stats:
   states_explored: 5
-  orders: 6
-  orders_log10: 0.778151
-  mean_branching: 1.375
-  orders_per_brick: 1.430969
+  orders: 4
+  orders_log10: 0.60206
+  mean_branching: 1.285714
+  orders_per_brick: 1.319508
   note: null
 steps:
 - step: 1
   name: 4x2_brick_2
   type: brick_4x2
-  color: blue
+  color: yellow
   pos:
   - -0.016
   - 0.084
@@ -71,7 +71,7 @@ steps:
 - step: 3
   name: 4x2_brick_4
   type: brick_4x2
-  color: yellow
+  color: green
   pos:
   - 0.032
   - 0.1
@@ -97,7 +97,7 @@ steps:
 - step: 4
   name: 4x2_brick_3
   type: brick_4x2
-  color: red
+  color: blue
   pos:
   - 0.0
   - 0.1
@@ -124,9 +124,9 @@ steps:
 - step: 5
   name: 4x2_brick_5
   type: brick_4x2
-  color: green
+  color: blue
   pos:
-  - 0.032
+  - 0.016
   - 0.1
   - 0.0382
   rotation:
@@ -142,9 +142,10 @@ steps:
     - 0.0
     - -1.0
   press_location:
-  - 0.032
+  - 0.016
   - 0.1
   - 0.0573
   depends_on:
+  - 4x2_brick_3
   - 4x2_brick_4
 reason: null

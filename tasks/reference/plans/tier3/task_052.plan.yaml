@@ -1,7 +1,7 @@
 format: wbm-plan/1
 task:
   path: benchmark_tasks/tier3/task_052.yaml
-  blocks_sha256: d57a5a37d5da540baef7cf7ebe326a5f9eeb531a5b9efd0a7bc4ccfd1fc1a5ad
+  blocks_sha256: 6c635db77f6cb6b6ba66a9df274998f301e782360e5bff791eb54d793660000d
   bricks: 6
 solver:
   name: wbm-gen-abd
@@ -12,44 +12,44 @@ status: certified
 planning_ms: null
 stats:
   states_explored: 6
-  orders: 14
-  orders_log10: 1.146128
-  mean_branching: 1.538462
-  orders_per_brick: 1.552463
+  orders: 5
+  orders_log10: 0.69897
+  mean_branching: 1.333333
+  orders_per_brick: 1.30766
   note: null
 steps:
 - step: 1
   name: 4x2_brick_2
   type: brick_4x2
-  color: blue
+  color: green
   pos:
-  - -0.016
-  - 0.18
+  - -0.032
+  - 0.116
   - 0.0
   rotation:
   - 0
   - 0
-  - 0
+  - 90
   layer: 0
   grasp:
     axis: x
-    opening: 0.0678
+    opening: 0.0358
     approach:
     - 0.0
     - 0.0
     - -1.0
   press_location:
-  - -0.016
-  - 0.18
+  - -0.032
+  - 0.116
   - 0.0191
   depends_on: []
 - step: 2
   name: 4x2_brick_1
   type: brick_4x2
-  color: yellow
+  color: blue
   pos:
-  - 0.0
-  - 0.148
+  - 0.016
+  - 0.132
   - 0.0
   rotation:
   - 0
@@ -57,15 +57,15 @@ steps:
   - 0
   layer: 0
   grasp:
-    axis: x
-    opening: 0.0678
+    axis: y
+    opening: 0.0358
     approach:
     - 0.0
     - 0.0
     - -1.0
   press_location:
-  - 0.0
-  - 0.148
+  - 0.016
+  - 0.132
   - 0.0191
   depends_on: []
 - step: 3
@@ -74,7 +74,7 @@ steps:
   color: green
   pos:
   - 0.016
-  - 0.164
+  - 0.132
   - 0.0191
   rotation:
   - 0
@@ -90,18 +90,17 @@ steps:
     - -1.0
   press_location:
   - 0.016
-  - 0.164
+  - 0.132
   - 0.0382
   depends_on:
   - 4x2_brick_1
-  - 4x2_brick_2
 - step: 4
-  name: 4x2_brick_3
-  type: brick_4x2
-  color: blue
+  name: 2x2_brick_3
+  type: brick_2x2
+  color: yellow
   pos:
-  - -0.032
-  - 0.148
+  - -0.016
+  - 0.116
   - 0.0191
   rotation:
   - 0
@@ -116,18 +115,19 @@ steps:
     - 0.0
     - -1.0
   press_location:
-  - -0.032
-  - 0.148
+  - -0.016
+  - 0.116
   - 0.0382
   depends_on:
   - 4x2_brick_1
+  - 4x2_brick_2
 - step: 5
   name: 4x2_brick_5
   type: brick_4x2
   color: yellow
   pos:
-  - -0.032
-  - 0.148
+  - 0.0
+  - 0.116
   - 0.0382
   rotation:
   - 0
@@ -142,18 +142,19 @@ steps:
     - 0.0
     - -1.0
   press_location:
-  - -0.032
-  - 0.148
+  - 0.0
+  - 0.116
   - 0.0573
   depends_on:
-  - 4x2_brick_3
+  - 2x2_brick_3
+  - 2x2_brick_4
 - step: 6
   name: 4x2_brick_6
   type: brick_4x2
-  color: green
+  color: yellow
   pos:
-  - -0.032
-  - 0.148
+  - 0.0
+  - 0.116
   - 0.0573
   rotation:
   - 0
@@ -168,8 +169,8 @@ steps:
     - 0.0
     - -1.0
   press_location:
-  - -0.032
-  - 0.148
+  - 0.0
+  - 0.116
   - 0.0764
   depends_on:
   - 4x2_brick_5

@@ -1,7 +1,7 @@
 format: wbm-plan/1
 task:
   path: benchmark_tasks/tier3/task_053.yaml
-  blocks_sha256: 7322e9279542ae2e435e6b73d077394a768c2fcc603e2eae8ea025ebd605a8ec
+  blocks_sha256: 53f52d254806e2c3e17908ae224644ae2dc1a074eb9296649beaad5cb5477c5b
   bricks: 9
 solver:
   name: wbm-gen-abd
@@ -12,24 +12,24 @@ status: certified
 planning_ms: null
 stats:
   states_explored: 9
-  orders: 112
-  orders_log10: 2.049218
-  mean_branching: 1.636364
-  orders_per_brick: 1.689238
+  orders: 411
+  orders_log10: 2.613842
+  mean_branching: 1.948718
+  orders_per_brick: 1.951762
   note: null
 steps:
 - step: 1
-  name: 2x2_brick_3
-  type: brick_2x2
-  color: blue
+  name: 4x2_brick_3
+  type: brick_4x2
+  color: green
   pos:
   - 0.048
-  - 0.196
+  - 0.1
   - 0.0
   rotation:
   - 0
   - 0
-  - 0
+  - 90
   layer: 0
   grasp:
     axis: x
@@ -40,40 +40,15 @@ steps:
     - -1.0
   press_location:
   - 0.048
-  - 0.196
+  - 0.1
   - 0.0191
   depends_on: []
 - step: 2
-  name: 4x2_brick_2
-  type: brick_4x2
-  color: green
-  pos:
-  - 0.016
-  - 0.196
-  - 0.0
-  rotation:
-  - 0
-  - 0
-  - 90
-  layer: 0
-  grasp:
-    axis: y
-    opening: 0.0678
-    approach:
-    - 0.0
-    - 0.0
-    - -1.0
-  press_location:
-  - 0.016
-  - 0.196
-  - 0.0191
-  depends_on: []
-- step: 3
   name: 4x2_brick_1
   type: brick_4x2
   color: yellow
   pos:
-  - 0.0
+  - 0.032
   - 0.148
   - 0.0
   rotation:
@@ -89,23 +64,23 @@ steps:
     - 0.0
     - -1.0
   press_location:
-  - 0.0
+  - 0.032
   - 0.148
   - 0.0191
   depends_on: []
-- step: 4
-  name: 2x2_brick_6
-  type: brick_2x2
-  color: yellow
+- step: 3
+  name: 4x2_brick_2
+  type: brick_4x2
+  color: green
   pos:
-  - 0.016
-  - 0.164
-  - 0.0191
+  - -0.016
+  - 0.116
+  - 0.0
   rotation:
   - 0
   - 0
   - 90
-  layer: 1
+  layer: 0
   grasp:
     axis: x
     opening: 0.0358
@@ -114,46 +89,70 @@ steps:
     - 0.0
     - -1.0
   press_location:
-  - 0.016
-  - 0.164
+  - -0.016
+  - 0.116
+  - 0.0191
+  depends_on: []
+- step: 4
+  name: 4x2_brick_6
+  type: brick_4x2
+  color: blue
+  pos:
+  - 0.032
+  - 0.084
+  - 0.0191
+  rotation:
+  - 0
+  - 0
+  - 0
+  layer: 1
+  grasp:
+    axis: x
+    opening: 0.0678
+    approach:
+    - 0.0
+    - 0.0
+    - -1.0
+  press_location:
+  - 0.032
+  - 0.084
   - 0.0382
   depends_on:
-  - 4x2_brick_1
-  - 4x2_brick_2
+  - 4x2_brick_3
 - step: 5
   name: 4x2_brick_4
   type: brick_4x2
   color: blue
   pos:
   - 0.032
-  - 0.196
+  - 0.132
   - 0.0191
   rotation:
   - 0
   - 0
-  - 0
+  - 90
   layer: 1
   grasp:
     axis: x
-    opening: 0.0678
+    opening: 0.0358
     approach:
     - 0.0
     - 0.0
     - -1.0
   press_location:
   - 0.032
-  - 0.196
+  - 0.132
   - 0.0382
   depends_on:
-  - 4x2_brick_2
-  - 2x2_brick_3
+  - 4x2_brick_1
+  - 4x2_brick_3
 - step: 6
-  name: 4x2_brick_5
-  type: brick_4x2
+  name: 2x2_brick_5
+  type: brick_2x2
   color: blue
   pos:
-  - -0.016
-  - 0.164
+  - 0.0
+  - 0.132
   - 0.0191
   rotation:
   - 0
@@ -162,24 +161,51 @@ steps:
   layer: 1
   grasp:
     axis: y
-    opening: 0.0678
+    opening: 0.0358
     approach:
     - 0.0
     - 0.0
     - -1.0
   press_location:
-  - -0.016
-  - 0.164
+  - 0.0
+  - 0.132
   - 0.0382
   depends_on:
   - 4x2_brick_1
+  - 4x2_brick_2
 - step: 7
-  name: 4x2_brick_9
-  type: brick_4x2
-  color: red
+  name: 2x2_brick_9
+  type: brick_2x2
+  color: yellow
   pos:
-  - -0.016
-  - 0.196
+  - 0.032
+  - 0.084
+  - 0.0382
+  rotation:
+  - 0
+  - 0
+  - 0
+  layer: 2
+  grasp:
+    axis: x
+    opening: 0.0358
+    approach:
+    - 0.0
+    - 0.0
+    - -1.0
+  press_location:
+  - 0.032
+  - 0.084
+  - 0.0573
+  depends_on:
+  - 4x2_brick_6
+- step: 8
+  name: 4x2_brick_8
+  type: brick_4x2
+  color: yellow
+  pos:
+  - 0.032
+  - 0.132
   - 0.0382
   rotation:
   - 0
@@ -194,18 +220,18 @@ steps:
     - 0.0
     - -1.0
   press_location:
-  - -0.016
-  - 0.196
+  - 0.032
+  - 0.132
   - 0.0573
   depends_on:
-  - 4x2_brick_5
-- step: 8
-  name: 2x2_brick_8
+  - 4x2_brick_4
+- step: 9
+  name: 2x2_brick_7
   type: brick_2x2
-  color: red
+  color: yellow
   pos:
-  - 0.032
-  - 0.196
+  - 0.0
+  - 0.132
   - 0.0382
   rotation:
   - 0
@@ -213,43 +239,16 @@ steps:
   - 0
   layer: 2
   grasp:
-    axis: x
+    axis: y
     opening: 0.0358
     approach:
     - 0.0
     - 0.0
     - -1.0
   press_location:
-  - 0.032
-  - 0.196
+  - 0.0
+  - 0.132
   - 0.0573
   depends_on:
-  - 4x2_brick_4
-- step: 9
-  name: 4x2_brick_7
-  type: brick_4x2
-  color: blue
-  pos:
-  - 0.0
-  - 0.148
-  - 0.0382
-  rotation:
-  - 0
-  - 0
-  - 0
-  layer: 2
-  grasp:
-    axis: x
-    opening: 0.0678
-    approach:
-    - 0.0
-    - 0.0
-    - -1.0
-  press_location:
-  - 0.0
-  - 0.148
-  - 0.0573
-  depends_on:
-  - 4x2_brick_5
-  - 2x2_brick_6
+  - 2x2_brick_5
 reason: null

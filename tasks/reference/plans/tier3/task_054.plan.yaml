@@ -1,7 +1,7 @@
 format: wbm-plan/1
 task:
   path: benchmark_tasks/tier3/task_054.yaml
-  blocks_sha256: c384aff7c59d3278f49b388ad93f6465469f624df9f7eb28f99cf9b1c09dde41
+  blocks_sha256: 21845c28ae18786a1a2444d487537141ed8b96579ff543aea9a699a569013021
   bricks: 6
 solver:
   name: wbm-gen-abd
@@ -12,19 +12,19 @@ status: certified
 planning_ms: null
 stats:
   states_explored: 6
-  orders: 8
-  orders_log10: 0.90309
-  mean_branching: 1.545455
-  orders_per_brick: 1.414214
+  orders: 21
+  orders_log10: 1.322219
+  mean_branching: 1.642857
+  orders_per_brick: 1.661001
   note: null
 steps:
 - step: 1
-  name: 2x2_brick_2
-  type: brick_2x2
-  color: yellow
+  name: 4x2_brick_2
+  type: brick_4x2
+  color: green
   pos:
-  - 0.032
-  - 0.116
+  - 0.0
+  - 0.164
   - 0.0
   rotation:
   - 0
@@ -39,8 +39,8 @@ steps:
     - 0.0
     - -1.0
   press_location:
-  - 0.032
-  - 0.116
+  - 0.0
+  - 0.164
   - 0.0191
   depends_on: []
 - step: 2
@@ -48,24 +48,24 @@ steps:
   type: brick_4x2
   color: red
   pos:
-  - 0.016
-  - 0.148
+  - 0.032
+  - 0.164
   - 0.0
   rotation:
   - 0
   - 0
-  - 0
+  - 90
   layer: 0
   grasp:
-    axis: x
+    axis: y
     opening: 0.0678
     approach:
     - 0.0
     - 0.0
     - -1.0
   press_location:
-  - 0.016
-  - 0.148
+  - 0.032
+  - 0.164
   - 0.0191
   depends_on: []
 - step: 3
@@ -74,12 +74,12 @@ steps:
   color: yellow
   pos:
   - 0.032
-  - 0.164
+  - 0.196
   - 0.0191
   rotation:
   - 0
   - 0
-  - 90
+  - 0
   layer: 1
   grasp:
     axis: x
@@ -90,7 +90,7 @@ steps:
     - -1.0
   press_location:
   - 0.032
-  - 0.164
+  - 0.196
   - 0.0382
   depends_on:
   - 4x2_brick_1
@@ -99,34 +99,8 @@ steps:
   type: brick_2x2
   color: red
   pos:
-  - 0.0
-  - 0.164
-  - 0.0191
-  rotation:
-  - 0
-  - 0
-  - 0
-  layer: 1
-  grasp:
-    axis: y
-    opening: 0.0358
-    approach:
-    - 0.0
-    - 0.0
-    - -1.0
-  press_location:
-  - 0.0
-  - 0.164
-  - 0.0382
-  depends_on:
-  - 4x2_brick_1
-- step: 5
-  name: 2x2_brick_3
-  type: brick_2x2
-  color: yellow
-  pos:
   - 0.016
-  - 0.132
+  - 0.148
   - 0.0191
   rotation:
   - 0
@@ -142,23 +116,49 @@ steps:
     - -1.0
   press_location:
   - 0.016
-  - 0.132
+  - 0.148
   - 0.0382
   depends_on:
   - 4x2_brick_1
-  - 2x2_brick_2
-- step: 6
-  name: 2x2_brick_6
+  - 4x2_brick_2
+- step: 5
+  name: 2x2_brick_3
   type: brick_2x2
   color: blue
   pos:
-  - 0.016
-  - 0.148
+  - -0.016
+  - 0.18
+  - 0.0191
+  rotation:
+  - 0
+  - 0
+  - 90
+  layer: 1
+  grasp:
+    axis: x
+    opening: 0.0358
+    approach:
+    - 0.0
+    - 0.0
+    - -1.0
+  press_location:
+  - -0.016
+  - 0.18
+  - 0.0382
+  depends_on:
+  - 4x2_brick_2
+- step: 6
+  name: 2x2_brick_6
+  type: brick_2x2
+  color: yellow
+  pos:
+  - 0.0
+  - 0.164
   - 0.0382
   rotation:
   - 0
   - 0
-  - 0
+  - 90
   layer: 2
   grasp:
     axis: x
@@ -168,11 +168,10 @@ steps:
     - 0.0
     - -1.0
   press_location:
-  - 0.016
-  - 0.148
+  - 0.0
+  - 0.164
   - 0.0573
   depends_on:
   - 2x2_brick_3
   - 2x2_brick_4
-  - 2x2_brick_5
 reason: null

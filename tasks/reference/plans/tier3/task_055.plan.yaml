@@ -1,7 +1,7 @@
 format: wbm-plan/1
 task:
   path: benchmark_tasks/tier3/task_055.yaml
-  blocks_sha256: cbfca18d530ead419ac1766ff6a70120272ff6b6dff5a3b4ee9fb778d73f322b
+  blocks_sha256: 9f17f510bfbfcceb38d2abca3e4f04f2ea2311e6404b6f22b9d44a7eaec90dbe
   bricks: 8
 solver:
   name: wbm-gen-abd
@@ -12,19 +12,19 @@ status: certified
 planning_ms: null
 stats:
   states_explored: 8
-  orders: 30
-  orders_log10: 1.477121
-  mean_branching: 1.529412
-  orders_per_brick: 1.529819
+  orders: 83
+  orders_log10: 1.919078
+  mean_branching: 1.666667
+  orders_per_brick: 1.73734
   note: null
 steps:
 - step: 1
-  name: 2x2_brick_2
+  name: 2x2_brick_3
   type: brick_2x2
   color: yellow
   pos:
-  - -0.032
-  - 0.1
+  - -0.048
+  - 0.18
   - 0.0
   rotation:
   - 0
@@ -39,13 +39,38 @@ steps:
     - 0.0
     - -1.0
   press_location:
-  - -0.032
-  - 0.1
+  - -0.048
+  - 0.18
   - 0.0191
   depends_on: []
 - step: 2
-  name: 2x2_brick_1
+  name: 2x2_brick_2
   type: brick_2x2
+  color: blue
+  pos:
+  - -0.016
+  - 0.164
+  - 0.0
+  rotation:
+  - 0
+  - 0
+  - 0
+  layer: 0
+  grasp:
+    axis: y
+    opening: 0.0358
+    approach:
+    - 0.0
+    - 0.0
+    - -1.0
+  press_location:
+  - -0.016
+  - 0.164
+  - 0.0191
+  depends_on: []
+- step: 3
+  name: 4x2_brick_1
+  type: brick_4x2
   color: blue
   pos:
   - -0.032
@@ -58,7 +83,7 @@ steps:
   layer: 0
   grasp:
     axis: x
-    opening: 0.0358
+    opening: 0.0678
     approach:
     - 0.0
     - 0.0
@@ -66,31 +91,6 @@ steps:
   press_location:
   - -0.032
   - 0.132
-  - 0.0191
-  depends_on: []
-- step: 3
-  name: 4x2_brick_3
-  type: brick_4x2
-  color: yellow
-  pos:
-  - -0.064
-  - 0.1
-  - 0.0
-  rotation:
-  - 0
-  - 0
-  - 90
-  layer: 0
-  grasp:
-    axis: y
-    opening: 0.0678
-    approach:
-    - 0.0
-    - 0.0
-    - -1.0
-  press_location:
-  - -0.064
-  - 0.1
   - 0.0191
   depends_on: []
 - step: 4
@@ -98,13 +98,13 @@ steps:
   type: brick_2x2
   color: red
   pos:
-  - -0.016
-  - 0.1
+  - -0.064
+  - 0.18
   - 0.0191
   rotation:
   - 0
   - 0
-  - 90
+  - 0
   layer: 1
   grasp:
     axis: x
@@ -114,44 +114,17 @@ steps:
     - 0.0
     - -1.0
   press_location:
-  - -0.016
-  - 0.1
+  - -0.064
+  - 0.18
   - 0.0382
   depends_on:
-  - 2x2_brick_2
+  - 2x2_brick_3
 - step: 5
-  name: 2x2_brick_4
-  type: brick_2x2
-  color: red
-  pos:
-  - -0.048
-  - 0.1
-  - 0.0191
-  rotation:
-  - 0
-  - 0
-  - 0
-  layer: 1
-  grasp:
-    axis: y
-    opening: 0.0358
-    approach:
-    - 0.0
-    - 0.0
-    - -1.0
-  press_location:
-  - -0.048
-  - 0.1
-  - 0.0382
-  depends_on:
-  - 2x2_brick_2
-  - 4x2_brick_3
-- step: 6
   name: 2x2_brick_5
   type: brick_2x2
   color: red
   pos:
-  - -0.032
+  - -0.064
   - 0.132
   - 0.0191
   rotation:
@@ -167,50 +140,24 @@ steps:
     - 0.0
     - -1.0
   press_location:
-  - -0.032
+  - -0.064
   - 0.132
   - 0.0382
   depends_on:
-  - 2x2_brick_1
-- step: 7
-  name: 2x2_brick_8
-  type: brick_2x2
-  color: blue
-  pos:
-  - -0.016
-  - 0.1
-  - 0.0382
-  rotation:
-  - 0
-  - 0
-  - 90
-  layer: 2
-  grasp:
-    axis: x
-    opening: 0.0358
-    approach:
-    - 0.0
-    - 0.0
-    - -1.0
-  press_location:
-  - -0.016
-  - 0.1
-  - 0.0573
-  depends_on:
-  - 2x2_brick_6
-- step: 8
-  name: 4x2_brick_7
+  - 4x2_brick_1
+- step: 6
+  name: 4x2_brick_4
   type: brick_4x2
-  color: blue
+  color: yellow
   pos:
-  - -0.048
-  - 0.116
-  - 0.0382
+  - -0.032
+  - 0.164
+  - 0.0191
   rotation:
   - 0
   - 0
   - 90
-  layer: 2
+  layer: 1
   grasp:
     axis: y
     opening: 0.0678
@@ -219,10 +166,65 @@ steps:
     - 0.0
     - -1.0
   press_location:
+  - -0.032
+  - 0.164
+  - 0.0382
+  depends_on:
+  - 4x2_brick_1
+  - 2x2_brick_2
+  - 2x2_brick_3
+- step: 7
+  name: 2x2_brick_8
+  type: brick_2x2
+  color: blue
+  pos:
   - -0.048
-  - 0.116
+  - 0.18
+  - 0.0382
+  rotation:
+  - 0
+  - 0
+  - 90
+  layer: 2
+  grasp:
+    axis: x
+    opening: 0.0358
+    approach:
+    - 0.0
+    - 0.0
+    - -1.0
+  press_location:
+  - -0.048
+  - 0.18
   - 0.0573
   depends_on:
-  - 2x2_brick_4
+  - 4x2_brick_4
+  - 2x2_brick_6
+- step: 8
+  name: 2x2_brick_7
+  type: brick_2x2
+  color: yellow
+  pos:
+  - -0.048
+  - 0.148
+  - 0.0382
+  rotation:
+  - 0
+  - 0
+  - 0
+  layer: 2
+  grasp:
+    axis: x
+    opening: 0.0358
+    approach:
+    - 0.0
+    - 0.0
+    - -1.0
+  press_location:
+  - -0.048
+  - 0.148
+  - 0.0573
+  depends_on:
+  - 4x2_brick_4
   - 2x2_brick_5
 reason: null

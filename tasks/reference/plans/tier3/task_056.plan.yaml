@@ -1,8 +1,8 @@
 format: wbm-plan/1
 task:
   path: benchmark_tasks/tier3/task_056.yaml
-  blocks_sha256: f46394a07d803db9677363e6d54da93ab9127e9eea6af464f56bc583b6c02953
-  bricks: 7
+  blocks_sha256: 4c3132844b9fb78c8fceac67d4fe857ce514b5206e9bc62d8b31bad42f153ace
+  bricks: 5
 solver:
   name: wbm-gen-abd
   version: 0.1.0
@@ -11,20 +11,20 @@ press_model: supported
 status: certified
 planning_ms: null
 stats:
-  states_explored: 7
-  orders: 42
-  orders_log10: 1.623249
-  mean_branching: 1.647059
-  orders_per_brick: 1.705661
+  states_explored: 5
+  orders: 2
+  orders_log10: 0.30103
+  mean_branching: 1.166667
+  orders_per_brick: 1.148698
   note: null
 steps:
 - step: 1
-  name: 4x2_brick_3
+  name: 4x2_brick_2
   type: brick_4x2
   color: red
   pos:
-  - -0.096
-  - 0.132
+  - -0.064
+  - 0.116
   - 0.0
   rotation:
   - 0
@@ -39,36 +39,11 @@ steps:
     - 0.0
     - -1.0
   press_location:
-  - -0.096
-  - 0.132
+  - -0.064
+  - 0.116
   - 0.0191
   depends_on: []
 - step: 2
-  name: 4x2_brick_2
-  type: brick_4x2
-  color: blue
-  pos:
-  - -0.064
-  - 0.164
-  - 0.0
-  rotation:
-  - 0
-  - 0
-  - 90
-  layer: 0
-  grasp:
-    axis: y
-    opening: 0.0678
-    approach:
-    - 0.0
-    - 0.0
-    - -1.0
-  press_location:
-  - -0.064
-  - 0.164
-  - 0.0191
-  depends_on: []
-- step: 3
   name: 2x2_brick_1
   type: brick_2x2
   color: yellow
@@ -79,7 +54,7 @@ steps:
   rotation:
   - 0
   - 0
-  - 90
+  - 0
   layer: 0
   grasp:
     axis: y
@@ -93,13 +68,13 @@ steps:
   - 0.132
   - 0.0191
   depends_on: []
-- step: 4
-  name: 2x2_brick_5
+- step: 3
+  name: 2x2_brick_3
   type: brick_2x2
-  color: green
+  color: red
   pos:
   - -0.048
-  - 0.148
+  - 0.116
   - 0.0191
   rotation:
   - 0
@@ -115,76 +90,23 @@ steps:
     - -1.0
   press_location:
   - -0.048
-  - 0.148
+  - 0.116
   - 0.0382
   depends_on:
   - 2x2_brick_1
   - 4x2_brick_2
-- step: 5
+- step: 4
   name: 2x2_brick_4
   type: brick_2x2
-  color: red
-  pos:
-  - -0.08
-  - 0.148
-  - 0.0191
-  rotation:
-  - 0
-  - 0
-  - 0
-  layer: 1
-  grasp:
-    axis: y
-    opening: 0.0358
-    approach:
-    - 0.0
-    - 0.0
-    - -1.0
-  press_location:
-  - -0.08
-  - 0.148
-  - 0.0382
-  depends_on:
-  - 4x2_brick_2
-  - 4x2_brick_3
-- step: 6
-  name: 4x2_brick_6
-  type: brick_4x2
   color: yellow
   pos:
-  - -0.08
-  - 0.116
-  - 0.0191
-  rotation:
-  - 0
-  - 0
-  - 0
-  layer: 1
-  grasp:
-    axis: x
-    opening: 0.0678
-    approach:
-    - 0.0
-    - 0.0
-    - -1.0
-  press_location:
-  - -0.08
-  - 0.116
-  - 0.0382
-  depends_on:
-  - 4x2_brick_3
-- step: 7
-  name: 2x2_brick_7
-  type: brick_2x2
-  color: red
-  pos:
   - -0.048
-  - 0.148
+  - 0.116
   - 0.0382
   rotation:
   - 0
   - 0
-  - 0
+  - 90
   layer: 2
   grasp:
     axis: x
@@ -195,8 +117,34 @@ steps:
     - -1.0
   press_location:
   - -0.048
-  - 0.148
+  - 0.116
   - 0.0573
   depends_on:
-  - 2x2_brick_5
+  - 2x2_brick_3
+- step: 5
+  name: 2x2_brick_5
+  type: brick_2x2
+  color: yellow
+  pos:
+  - -0.048
+  - 0.116
+  - 0.0573
+  rotation:
+  - 0
+  - 0
+  - 0
+  layer: 3
+  grasp:
+    axis: x
+    opening: 0.0358
+    approach:
+    - 0.0
+    - 0.0
+    - -1.0
+  press_location:
+  - -0.048
+  - 0.116
+  - 0.0764
+  depends_on:
+  - 2x2_brick_4
 reason: null

@@ -1,7 +1,7 @@
 format: wbm-plan/1
 task:
   path: benchmark_tasks/tier3/task_057.yaml
-  blocks_sha256: 1390573b978f483801dece252452f5f95e72a48e7b25e7e72a174ac28c6401d8
+  blocks_sha256: 393ed992d173c650669c354ca329cf3779218c5c36fb32c9279c31ee47fc6c53
   bricks: 4
 solver:
   name: wbm-gen-abd
@@ -23,33 +23,33 @@ steps:
   type: brick_4x2
   color: red
   pos:
-  - 0.064
-  - 0.132
+  - 0.0
+  - 0.148
   - 0.0
   rotation:
   - 0
   - 0
-  - 0
+  - 90
   layer: 0
   grasp:
     axis: x
-    opening: 0.0678
+    opening: 0.0358
     approach:
     - 0.0
     - 0.0
     - -1.0
   press_location:
-  - 0.064
-  - 0.132
+  - 0.0
+  - 0.148
   - 0.0191
   depends_on: []
 - step: 2
   name: 4x2_brick_1
   type: brick_4x2
-  color: blue
+  color: green
   pos:
-  - 0.016
-  - 0.148
+  - -0.032
+  - 0.132
   - 0.0
   rotation:
   - 0
@@ -64,17 +64,17 @@ steps:
     - 0.0
     - -1.0
   press_location:
-  - 0.016
-  - 0.148
+  - -0.032
+  - 0.132
   - 0.0191
   depends_on: []
 - step: 3
   name: 2x2_brick_3
   type: brick_2x2
-  color: green
+  color: red
   pos:
-  - 0.032
-  - 0.132
+  - -0.016
+  - 0.116
   - 0.0191
   rotation:
   - 0
@@ -89,8 +89,8 @@ steps:
     - 0.0
     - -1.0
   press_location:
-  - 0.032
-  - 0.132
+  - -0.016
+  - 0.116
   - 0.0382
   depends_on:
   - 4x2_brick_1
@@ -98,10 +98,10 @@ steps:
 - step: 4
   name: 2x2_brick_4
   type: brick_2x2
-  color: green
+  color: red
   pos:
-  - 0.032
-  - 0.132
+  - -0.016
+  - 0.116
   - 0.0382
   rotation:
   - 0
@@ -116,8 +116,8 @@ steps:
     - 0.0
     - -1.0
   press_location:
-  - 0.032
-  - 0.132
+  - -0.016
+  - 0.116
   - 0.0573
   depends_on:
   - 2x2_brick_3

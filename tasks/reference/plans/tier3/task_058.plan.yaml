@@ -1,7 +1,7 @@
 format: wbm-plan/1
 task:
   path: benchmark_tasks/tier3/task_058.yaml
-  blocks_sha256: c2002f2443f5ec44f12fa8568fde9195921121ac68a02fc4182d30c8dcd39441
+  blocks_sha256: 1020d99c26461b00390bc8b9e19a16a8b9d747c2202503bd66ac752c0871239b
   bricks: 5
 solver:
   name: wbm-gen-abd
@@ -11,7 +11,7 @@ press_model: supported
 status: certified
 planning_ms: null
 stats:
-  states_explored: 6
+  states_explored: 5
   orders: 9
   orders_log10: 0.954243
   mean_branching: 1.5
@@ -23,59 +23,33 @@ steps:
   type: brick_4x2
   color: red
   pos:
-  - -0.016
-  - 0.196
+  - 0.064
+  - 0.1
   - 0.0
   rotation:
   - 0
   - 0
-  - 0
+  - 90
   layer: 0
   grasp:
     axis: x
-    opening: 0.0678
+    opening: 0.0358
     approach:
     - 0.0
     - 0.0
     - -1.0
   press_location:
-  - -0.016
-  - 0.196
+  - 0.064
+  - 0.1
   - 0.0191
   depends_on: []
 - step: 2
-  name: 4x2_brick_4
-  type: brick_4x2
-  color: red
-  pos:
-  - -0.016
-  - 0.212
-  - 0.0191
-  rotation:
-  - 0
-  - 0
-  - 0
-  layer: 1
-  grasp:
-    axis: x
-    opening: 0.0678
-    approach:
-    - 0.0
-    - 0.0
-    - -1.0
-  press_location:
-  - -0.016
-  - 0.212
-  - 0.0382
-  depends_on:
-  - 4x2_brick_2
-- step: 3
   name: 4x2_brick_1
   type: brick_4x2
-  color: yellow
+  color: blue
   pos:
-  - 0.032
-  - 0.164
+  - 0.016
+  - 0.132
   - 0.0
   rotation:
   - 0
@@ -83,29 +57,29 @@ steps:
   - 0
   layer: 0
   grasp:
-    axis: x
-    opening: 0.0678
+    axis: y
+    opening: 0.0358
     approach:
     - 0.0
     - 0.0
     - -1.0
   press_location:
-  - 0.032
-  - 0.164
+  - 0.016
+  - 0.132
   - 0.0191
   depends_on: []
-- step: 4
-  name: 2x2_brick_3
-  type: brick_2x2
-  color: green
+- step: 3
+  name: 4x2_brick_4
+  type: brick_4x2
+  color: yellow
   pos:
   - 0.0
-  - 0.18
+  - 0.116
   - 0.0191
   rotation:
   - 0
   - 0
-  - 0
+  - 90
   layer: 1
   grasp:
     axis: x
@@ -116,7 +90,33 @@ steps:
     - -1.0
   press_location:
   - 0.0
-  - 0.18
+  - 0.116
+  - 0.0382
+  depends_on:
+  - 4x2_brick_1
+- step: 4
+  name: 4x2_brick_3
+  type: brick_4x2
+  color: green
+  pos:
+  - 0.048
+  - 0.116
+  - 0.0191
+  rotation:
+  - 0
+  - 0
+  - 90
+  layer: 1
+  grasp:
+    axis: x
+    opening: 0.0358
+    approach:
+    - 0.0
+    - 0.0
+    - -1.0
+  press_location:
+  - 0.048
+  - 0.116
   - 0.0382
   depends_on:
   - 4x2_brick_1
@@ -124,15 +124,15 @@ steps:
 - step: 5
   name: 2x2_brick_5
   type: brick_2x2
-  color: green
+  color: blue
   pos:
-  - -0.016
-  - 0.212
+  - 0.0
+  - 0.132
   - 0.0382
   rotation:
   - 0
   - 0
-  - 0
+  - 90
   layer: 2
   grasp:
     axis: x
@@ -142,8 +142,8 @@ steps:
     - 0.0
     - -1.0
   press_location:
-  - -0.016
-  - 0.212
+  - 0.0
+  - 0.132
   - 0.0573
   depends_on:
   - 4x2_brick_4

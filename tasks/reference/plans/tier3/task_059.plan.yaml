@@ -1,7 +1,7 @@
 format: wbm-plan/1
 task:
   path: benchmark_tasks/tier3/task_059.yaml
-  blocks_sha256: 2d6008adbc50beb04f16cc52da2f67ec4f3481d6d3d2c39a5a9d2cfc6911ffdf
+  blocks_sha256: 937e20e5f6e69d34c3663a24010389938c095c831b12a725c4bd6d4373e92dbe
   bricks: 4
 solver:
   name: wbm-gen-abd
@@ -19,37 +19,37 @@ stats:
   note: null
 steps:
 - step: 1
-  name: 4x2_brick_2
-  type: brick_4x2
-  color: blue
+  name: 2x2_brick_2
+  type: brick_2x2
+  color: red
   pos:
-  - -0.032
-  - 0.084
+  - -0.016
+  - 0.1
   - 0.0
   rotation:
   - 0
   - 0
-  - 0
+  - 90
   layer: 0
   grasp:
     axis: x
-    opening: 0.0678
+    opening: 0.0358
     approach:
     - 0.0
     - 0.0
     - -1.0
   press_location:
-  - -0.032
-  - 0.084
+  - -0.016
+  - 0.1
   - 0.0191
   depends_on: []
 - step: 2
-  name: 4x2_brick_1
-  type: brick_4x2
-  color: yellow
+  name: 2x2_brick_1
+  type: brick_2x2
+  color: red
   pos:
-  - -0.016
-  - 0.116
+  - -0.032
+  - 0.132
   - 0.0
   rotation:
   - 0
@@ -58,28 +58,28 @@ steps:
   layer: 0
   grasp:
     axis: x
-    opening: 0.0678
+    opening: 0.0358
     approach:
     - 0.0
     - 0.0
     - -1.0
   press_location:
-  - -0.016
-  - 0.116
+  - -0.032
+  - 0.132
   - 0.0191
   depends_on: []
 - step: 3
-  name: 2x2_brick_3
-  type: brick_2x2
+  name: 4x2_brick_3
+  type: brick_4x2
   color: blue
   pos:
-  - 0.0
+  - -0.016
   - 0.1
   - 0.0191
   rotation:
   - 0
   - 0
-  - 0
+  - 90
   layer: 1
   grasp:
     axis: x
@@ -89,19 +89,19 @@ steps:
     - 0.0
     - -1.0
   press_location:
-  - 0.0
+  - -0.016
   - 0.1
   - 0.0382
   depends_on:
-  - 4x2_brick_1
-  - 4x2_brick_2
+  - 2x2_brick_1
+  - 2x2_brick_2
 - step: 4
   name: 2x2_brick_4
   type: brick_2x2
-  color: green
+  color: red
   pos:
-  - 0.0
-  - 0.1
+  - -0.016
+  - 0.116
   - 0.0382
   rotation:
   - 0
@@ -116,9 +116,9 @@ steps:
     - 0.0
     - -1.0
   press_location:
-  - 0.0
-  - 0.1
+  - -0.016
+  - 0.116
   - 0.0573
   depends_on:
-  - 2x2_brick_3
+  - 4x2_brick_3
 reason: null

@@ -1,7 +1,7 @@
 format: wbm-plan/1
 task:
   path: benchmark_tasks/tier3/task_060.yaml
-  blocks_sha256: 8e29379cfbc67cf5a037c705267f97a8a2aaf3dc67a3ce4f69330b70314d660b
+  blocks_sha256: dbd8f6fd18b314005dcc4c25efc47780e68f1dcf60d61f88dba800f01614821d
   bricks: 7
 solver:
   name: wbm-gen-abd
@@ -12,19 +12,19 @@ status: certified
 planning_ms: null
 stats:
   states_explored: 7
-  orders: 50
-  orders_log10: 1.69897
-  mean_branching: 1.736842
-  orders_per_brick: 1.748679
+  orders: 33
+  orders_log10: 1.518514
+  mean_branching: 1.611111
+  orders_per_brick: 1.647899
   note: null
 steps:
 - step: 1
-  name: 4x2_brick_2
-  type: brick_4x2
-  color: yellow
+  name: 2x2_brick_3
+  type: brick_2x2
+  color: green
   pos:
   - -0.016
-  - 0.132
+  - 0.164
   - 0.0
   rotation:
   - 0
@@ -33,23 +33,23 @@ steps:
   layer: 0
   grasp:
     axis: x
-    opening: 0.0678
+    opening: 0.0358
     approach:
     - 0.0
     - 0.0
     - -1.0
   press_location:
   - -0.016
-  - 0.132
+  - 0.164
   - 0.0191
   depends_on: []
 - step: 2
-  name: 4x2_brick_1
-  type: brick_4x2
-  color: red
+  name: 2x2_brick_1
+  type: brick_2x2
+  color: green
   pos:
-  - 0.032
-  - 0.148
+  - -0.032
+  - 0.132
   - 0.0
   rotation:
   - 0
@@ -57,24 +57,24 @@ steps:
   - 90
   layer: 0
   grasp:
-    axis: y
-    opening: 0.0678
+    axis: x
+    opening: 0.0358
     approach:
     - 0.0
     - 0.0
     - -1.0
   press_location:
-  - 0.032
-  - 0.148
+  - -0.032
+  - 0.132
   - 0.0191
   depends_on: []
 - step: 3
-  name: 4x2_brick_3
-  type: brick_4x2
-  color: red
+  name: 2x2_brick_2
+  type: brick_2x2
+  color: green
   pos:
-  - 0.016
-  - 0.1
+  - -0.064
+  - 0.148
   - 0.0
   rotation:
   - 0
@@ -82,15 +82,15 @@ steps:
   - 0
   layer: 0
   grasp:
-    axis: x
-    opening: 0.0678
+    axis: y
+    opening: 0.0358
     approach:
     - 0.0
     - 0.0
     - -1.0
   press_location:
-  - 0.016
-  - 0.1
+  - -0.064
+  - 0.148
   - 0.0191
   depends_on: []
 - step: 4
@@ -98,8 +98,8 @@ steps:
   type: brick_2x2
   color: blue
   pos:
-  - -0.032
-  - 0.132
+  - -0.08
+  - 0.148
   - 0.0191
   rotation:
   - 0
@@ -114,18 +114,18 @@ steps:
     - 0.0
     - -1.0
   press_location:
-  - -0.032
-  - 0.132
+  - -0.08
+  - 0.148
   - 0.0382
   depends_on:
-  - 4x2_brick_2
+  - 2x2_brick_2
 - step: 5
-  name: 2x2_brick_5
-  type: brick_2x2
+  name: 4x2_brick_4
+  type: brick_4x2
   color: yellow
   pos:
-  - 0.0
-  - 0.116
+  - -0.032
+  - 0.148
   - 0.0191
   rotation:
   - 0
@@ -140,51 +140,51 @@ steps:
     - 0.0
     - -1.0
   press_location:
-  - 0.0
-  - 0.116
+  - -0.032
+  - 0.148
   - 0.0382
   depends_on:
-  - 4x2_brick_2
-  - 4x2_brick_3
+  - 2x2_brick_1
+  - 2x2_brick_2
+  - 2x2_brick_3
 - step: 6
-  name: 2x2_brick_4
+  name: 2x2_brick_5
   type: brick_2x2
-  color: green
+  color: red
   pos:
-  - 0.032
-  - 0.116
+  - -0.016
+  - 0.18
   - 0.0191
   rotation:
   - 0
   - 0
-  - 90
+  - 0
   layer: 1
   grasp:
-    axis: y
+    axis: x
     opening: 0.0358
     approach:
     - 0.0
     - 0.0
     - -1.0
   press_location:
-  - 0.032
-  - 0.116
+  - -0.016
+  - 0.18
   - 0.0382
   depends_on:
-  - 4x2_brick_1
-  - 4x2_brick_3
+  - 2x2_brick_3
 - step: 7
   name: 2x2_brick_7
   type: brick_2x2
   color: yellow
   pos:
-  - -0.032
-  - 0.132
+  - -0.016
+  - 0.164
   - 0.0382
   rotation:
   - 0
   - 0
-  - 90
+  - 0
   layer: 2
   grasp:
     axis: x
@@ -194,9 +194,10 @@ steps:
     - 0.0
     - -1.0
   press_location:
-  - -0.032
-  - 0.132
+  - -0.016
+  - 0.164
   - 0.0573
   depends_on:
-  - 2x2_brick_6
+  - 4x2_brick_4
+  - 2x2_brick_5
 reason: null

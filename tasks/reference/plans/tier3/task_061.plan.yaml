@@ -1,8 +1,8 @@
 format: wbm-plan/1
 task:
   path: benchmark_tasks/tier3/task_061.yaml
-  blocks_sha256: 6c5dbff7ea66a8fe4c8c372c6d26652e5b069a7d407b96b09e4a041cf8fab268
-  bricks: 8
+  blocks_sha256: efb36fac22cf0d3b5a5ce274cffd64b6730c37c66ab3336ae191b874ed60c251
+  bricks: 5
 solver:
   name: wbm-gen-abd
   version: 0.1.0
@@ -11,44 +11,19 @@ press_model: supported
 status: certified
 planning_ms: null
 stats:
-  states_explored: 8
-  orders: 20
-  orders_log10: 1.30103
-  mean_branching: 1.466667
-  orders_per_brick: 1.454215
+  states_explored: 5
+  orders: 2
+  orders_log10: 0.30103
+  mean_branching: 1.166667
+  orders_per_brick: 1.148698
   note: null
 steps:
 - step: 1
-  name: 2x2_brick_3
-  type: brick_2x2
+  name: 4x2_brick_2
+  type: brick_4x2
   color: red
   pos:
-  - 0.064
-  - 0.18
-  - 0.0
-  rotation:
-  - 0
-  - 0
-  - 90
-  layer: 0
-  grasp:
-    axis: x
-    opening: 0.0358
-    approach:
-    - 0.0
-    - 0.0
-    - -1.0
-  press_location:
-  - 0.064
-  - 0.18
-  - 0.0191
-  depends_on: []
-- step: 2
-  name: 2x2_brick_2
-  type: brick_2x2
-  color: blue
-  pos:
-  - 0.064
+  - -0.032
   - 0.148
   - 0.0
   rotation:
@@ -64,47 +39,47 @@ steps:
     - 0.0
     - -1.0
   press_location:
-  - 0.064
+  - -0.032
+  - 0.148
+  - 0.0191
+  depends_on: []
+- step: 2
+  name: 2x2_brick_1
+  type: brick_2x2
+  color: green
+  pos:
+  - 0.0
+  - 0.148
+  - 0.0
+  rotation:
+  - 0
+  - 0
+  - 90
+  layer: 0
+  grasp:
+    axis: y
+    opening: 0.0358
+    approach:
+    - 0.0
+    - 0.0
+    - -1.0
+  press_location:
+  - 0.0
   - 0.148
   - 0.0191
   depends_on: []
 - step: 3
-  name: 4x2_brick_1
-  type: brick_4x2
-  color: green
+  name: 2x2_brick_3
+  type: brick_2x2
+  color: red
   pos:
-  - 0.032
+  - -0.016
   - 0.164
-  - 0.0
+  - 0.0191
   rotation:
   - 0
   - 0
   - 90
-  layer: 0
-  grasp:
-    axis: y
-    opening: 0.0678
-    approach:
-    - 0.0
-    - 0.0
-    - -1.0
-  press_location:
-  - 0.032
-  - 0.164
-  - 0.0191
-  depends_on: []
-- step: 4
-  name: 2x2_brick_5
-  type: brick_2x2
-  color: blue
-  pos:
-  - 0.016
-  - 0.148
-  - 0.0191
-  rotation:
-  - 0
-  - 0
-  - 0
   layer: 1
   grasp:
     axis: x
@@ -114,116 +89,62 @@ steps:
     - 0.0
     - -1.0
   press_location:
-  - 0.016
-  - 0.148
+  - -0.016
+  - 0.164
   - 0.0382
   depends_on:
-  - 4x2_brick_1
-- step: 5
+  - 2x2_brick_1
+  - 4x2_brick_2
+- step: 4
   name: 4x2_brick_4
   type: brick_4x2
   color: yellow
   pos:
-  - 0.048
-  - 0.148
-  - 0.0191
+  - 0.0
+  - 0.164
+  - 0.0382
   rotation:
   - 0
   - 0
-  - 90
-  layer: 1
+  - 0
+  layer: 2
   grasp:
-    axis: y
+    axis: x
     opening: 0.0678
     approach:
     - 0.0
     - 0.0
     - -1.0
   press_location:
-  - 0.048
-  - 0.148
-  - 0.0382
+  - 0.0
+  - 0.164
+  - 0.0573
   depends_on:
-  - 4x2_brick_1
-  - 2x2_brick_2
   - 2x2_brick_3
-- step: 6
-  name: 2x2_brick_8
-  type: brick_2x2
-  color: blue
-  pos:
-  - 0.016
-  - 0.132
-  - 0.0382
-  rotation:
-  - 0
-  - 0
-  - 0
-  layer: 2
-  grasp:
-    axis: x
-    opening: 0.0358
-    approach:
-    - 0.0
-    - 0.0
-    - -1.0
-  press_location:
-  - 0.016
-  - 0.132
-  - 0.0573
-  depends_on:
-  - 2x2_brick_5
-- step: 7
-  name: 2x2_brick_6
-  type: brick_2x2
-  color: green
-  pos:
-  - 0.032
-  - 0.164
-  - 0.0382
-  rotation:
-  - 0
-  - 0
-  - 90
-  layer: 2
-  grasp:
-    axis: x
-    opening: 0.0358
-    approach:
-    - 0.0
-    - 0.0
-    - -1.0
-  press_location:
-  - 0.032
-  - 0.164
-  - 0.0573
-  depends_on:
-  - 4x2_brick_4
-  - 2x2_brick_5
-- step: 8
-  name: 4x2_brick_7
+- step: 5
+  name: 4x2_brick_5
   type: brick_4x2
-  color: red
+  color: yellow
   pos:
-  - 0.064
-  - 0.148
-  - 0.0382
+  - 0.0
+  - 0.164
+  - 0.0573
   rotation:
   - 0
   - 0
-  - 90
-  layer: 2
+  - 0
+  layer: 3
   grasp:
-    axis: y
+    axis: x
     opening: 0.0678
     approach:
     - 0.0
     - 0.0
     - -1.0
   press_location:
-  - 0.064
-  - 0.148
-  - 0.0573
+  - 0.0
+  - 0.164
+  - 0.0764
   depends_on:
   - 4x2_brick_4
 reason: null

@@ -1,7 +1,7 @@
 format: wbm-plan/1
 task:
   path: benchmark_tasks/tier3/task_062.yaml
-  blocks_sha256: b4d9ca7c3afda30d9aa41554a1a9f40359c87481eb4104dc4f05d67f5cd6c01b
+  blocks_sha256: 3339fadcbb3a50d7bc8579fa18cf1d0a5fa894bc2b13f3397c5a33f36a2ca554
   bricks: 4
 solver:
   name: wbm-gen-abd
@@ -23,13 +23,13 @@ steps:
   type: brick_2x2
   color: red
   pos:
-  - 0.016
-  - 0.132
+  - 0.0
+  - 0.212
   - 0.0
   rotation:
   - 0
   - 0
-  - 90
+  - 0
   layer: 0
   grasp:
     axis: x
@@ -39,17 +39,17 @@ steps:
     - 0.0
     - -1.0
   press_location:
-  - 0.016
-  - 0.132
+  - 0.0
+  - 0.212
   - 0.0191
   depends_on: []
 - step: 2
   name: 4x2_brick_1
   type: brick_4x2
-  color: green
+  color: blue
   pos:
-  - 0.0
-  - 0.164
+  - -0.016
+  - 0.18
   - 0.0
   rotation:
   - 0
@@ -64,17 +64,17 @@ steps:
     - 0.0
     - -1.0
   press_location:
-  - 0.0
-  - 0.164
+  - -0.016
+  - 0.18
   - 0.0191
   depends_on: []
 - step: 3
-  name: 4x2_brick_3
-  type: brick_4x2
-  color: yellow
+  name: 2x2_brick_3
+  type: brick_2x2
+  color: green
   pos:
-  - 0.016
-  - 0.148
+  - -0.016
+  - 0.196
   - 0.0191
   rotation:
   - 0
@@ -89,8 +89,8 @@ steps:
     - 0.0
     - -1.0
   press_location:
-  - 0.016
-  - 0.148
+  - -0.016
+  - 0.196
   - 0.0382
   depends_on:
   - 4x2_brick_1
@@ -98,15 +98,15 @@ steps:
 - step: 4
   name: 2x2_brick_4
   type: brick_2x2
-  color: yellow
+  color: red
   pos:
-  - 0.016
-  - 0.164
+  - -0.032
+  - 0.196
   - 0.0382
   rotation:
   - 0
   - 0
-  - 0
+  - 90
   layer: 2
   grasp:
     axis: x
@@ -116,9 +116,9 @@ steps:
     - 0.0
     - -1.0
   press_location:
-  - 0.016
-  - 0.164
+  - -0.032
+  - 0.196
   - 0.0573
   depends_on:
-  - 4x2_brick_3
+  - 2x2_brick_3
 reason: null

@@ -1,7 +1,7 @@
 format: wbm-plan/1
 task:
   path: benchmark_tasks/tier3/task_063.yaml
-  blocks_sha256: 8da59d010b1b262c27d04f3b00545c09cfd10935c21c325e41c18027bda5dc05
+  blocks_sha256: 4ece16c1b2ac87376ecee11fc736f7344b8a1af212fb9b0b334553e8884bbb01
   bricks: 5
 solver:
   name: wbm-gen-abd
@@ -12,10 +12,10 @@ status: certified
 planning_ms: null
 stats:
   states_explored: 5
-  orders: 7
-  orders_log10: 0.845098
-  mean_branching: 1.444444
-  orders_per_brick: 1.475773
+  orders: 5
+  orders_log10: 0.69897
+  mean_branching: 1.375
+  orders_per_brick: 1.37973
   note: null
 steps:
 - step: 1
@@ -23,8 +23,8 @@ steps:
   type: brick_4x2
   color: red
   pos:
-  - 0.048
-  - 0.132
+  - 0.0
+  - 0.164
   - 0.0
   rotation:
   - 0
@@ -39,17 +39,17 @@ steps:
     - 0.0
     - -1.0
   press_location:
-  - 0.048
-  - 0.132
+  - 0.0
+  - 0.164
   - 0.0191
   depends_on: []
 - step: 2
   name: 4x2_brick_1
   type: brick_4x2
-  color: blue
+  color: yellow
   pos:
-  - 0.016
-  - 0.132
+  - 0.032
+  - 0.164
   - 0.0
   rotation:
   - 0
@@ -64,38 +64,12 @@ steps:
     - 0.0
     - -1.0
   press_location:
-  - 0.016
-  - 0.132
+  - 0.032
+  - 0.164
   - 0.0191
   depends_on: []
 - step: 3
   name: 2x2_brick_4
-  type: brick_2x2
-  color: blue
-  pos:
-  - 0.016
-  - 0.116
-  - 0.0191
-  rotation:
-  - 0
-  - 0
-  - 0
-  layer: 1
-  grasp:
-    axis: x
-    opening: 0.0358
-    approach:
-    - 0.0
-    - 0.0
-    - -1.0
-  press_location:
-  - 0.016
-  - 0.116
-  - 0.0382
-  depends_on:
-  - 4x2_brick_1
-- step: 4
-  name: 2x2_brick_3
   type: brick_2x2
   color: yellow
   pos:
@@ -120,19 +94,45 @@ steps:
   - 0.0382
   depends_on:
   - 4x2_brick_1
+- step: 4
+  name: 2x2_brick_3
+  type: brick_2x2
+  color: yellow
+  pos:
+  - 0.016
+  - 0.18
+  - 0.0191
+  rotation:
+  - 0
+  - 0
+  - 0
+  layer: 1
+  grasp:
+    axis: x
+    opening: 0.0358
+    approach:
+    - 0.0
+    - 0.0
+    - -1.0
+  press_location:
+  - 0.016
+  - 0.18
+  - 0.0382
+  depends_on:
+  - 4x2_brick_1
   - 4x2_brick_2
 - step: 5
   name: 2x2_brick_5
   type: brick_2x2
-  color: red
+  color: green
   pos:
   - 0.032
-  - 0.148
+  - 0.164
   - 0.0382
   rotation:
   - 0
   - 0
-  - 90
+  - 0
   layer: 2
   grasp:
     axis: x
@@ -143,8 +143,9 @@ steps:
     - -1.0
   press_location:
   - 0.032
-  - 0.148
+  - 0.164
   - 0.0573
   depends_on:
   - 2x2_brick_3
+  - 2x2_brick_4
 reason: null

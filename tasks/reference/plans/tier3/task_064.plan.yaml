@@ -1,7 +1,7 @@
 format: wbm-plan/1
 task:
   path: benchmark_tasks/tier3/task_064.yaml
-  blocks_sha256: 7208a8edf8861986dcc3b5dfaea30f20b97861282f1ef5f8d4562ecc54936a77
+  blocks_sha256: df6ae9dab0cdd16fc043d22fd8ab76ac1c1dc4a2a089a01ec2aef8abe8dca0c3
   bricks: 9
 solver:
   name: wbm-gen-abd
@@ -12,18 +12,43 @@ status: certified
 planning_ms: null
 stats:
   states_explored: 9
-  orders: 123
-  orders_log10: 2.089905
-  mean_branching: 1.708333
-  orders_per_brick: 1.706914
+  orders: 162
+  orders_log10: 2.209515
+  mean_branching: 1.807692
+  orders_per_brick: 1.759955
   note: null
 steps:
 - step: 1
-  name: 4x2_brick_3
-  type: brick_4x2
-  color: yellow
+  name: 2x2_brick_3
+  type: brick_2x2
+  color: blue
   pos:
   - 0.08
+  - 0.164
+  - 0.0
+  rotation:
+  - 0
+  - 0
+  - 0
+  layer: 0
+  grasp:
+    axis: x
+    opening: 0.0358
+    approach:
+    - 0.0
+    - 0.0
+    - -1.0
+  press_location:
+  - 0.08
+  - 0.164
+  - 0.0191
+  depends_on: []
+- step: 2
+  name: 4x2_brick_2
+  type: brick_4x2
+  color: green
+  pos:
+  - 0.064
   - 0.132
   - 0.0
   rotation:
@@ -39,42 +64,17 @@ steps:
     - 0.0
     - -1.0
   press_location:
-  - 0.08
-  - 0.132
-  - 0.0191
-  depends_on: []
-- step: 2
-  name: 4x2_brick_1
-  type: brick_4x2
-  color: yellow
-  pos:
-  - 0.032
-  - 0.132
-  - 0.0
-  rotation:
-  - 0
-  - 0
-  - 90
-  layer: 0
-  grasp:
-    axis: y
-    opening: 0.0678
-    approach:
-    - 0.0
-    - 0.0
-    - -1.0
-  press_location:
-  - 0.032
+  - 0.064
   - 0.132
   - 0.0191
   depends_on: []
 - step: 3
-  name: 4x2_brick_2
-  type: brick_4x2
+  name: 2x2_brick_1
+  type: brick_2x2
   color: blue
   pos:
-  - 0.048
-  - 0.084
+  - 0.032
+  - 0.164
   - 0.0
   rotation:
   - 0
@@ -83,14 +83,14 @@ steps:
   layer: 0
   grasp:
     axis: x
-    opening: 0.0678
+    opening: 0.0358
     approach:
     - 0.0
     - 0.0
     - -1.0
   press_location:
-  - 0.048
-  - 0.084
+  - 0.032
+  - 0.164
   - 0.0191
   depends_on: []
 - step: 4
@@ -98,8 +98,8 @@ steps:
   type: brick_2x2
   color: blue
   pos:
-  - 0.064
-  - 0.084
+  - 0.08
+  - 0.148
   - 0.0191
   rotation:
   - 0
@@ -114,18 +114,19 @@ steps:
     - 0.0
     - -1.0
   press_location:
-  - 0.064
-  - 0.084
+  - 0.08
+  - 0.148
   - 0.0382
   depends_on:
   - 4x2_brick_2
+  - 2x2_brick_3
 - step: 5
   name: 2x2_brick_5
   type: brick_2x2
-  color: green
+  color: blue
   pos:
-  - 0.048
-  - 0.148
+  - 0.08
+  - 0.116
   - 0.0191
   rotation:
   - 0
@@ -140,19 +141,18 @@ steps:
     - 0.0
     - -1.0
   press_location:
-  - 0.048
-  - 0.148
+  - 0.08
+  - 0.116
   - 0.0382
   depends_on:
-  - 4x2_brick_1
-  - 4x2_brick_3
+  - 4x2_brick_2
 - step: 6
-  name: 4x2_brick_4
-  type: brick_4x2
+  name: 2x2_brick_4
+  type: brick_2x2
   color: red
   pos:
   - 0.048
-  - 0.116
+  - 0.148
   - 0.0191
   rotation:
   - 0
@@ -160,26 +160,26 @@ steps:
   - 0
   layer: 1
   grasp:
-    axis: x
-    opening: 0.0678
+    axis: y
+    opening: 0.0358
     approach:
     - 0.0
     - 0.0
     - -1.0
   press_location:
   - 0.048
-  - 0.116
+  - 0.148
   - 0.0382
   depends_on:
-  - 4x2_brick_1
-  - 4x2_brick_3
+  - 2x2_brick_1
+  - 4x2_brick_2
 - step: 7
-  name: 4x2_brick_7
-  type: brick_4x2
+  name: 2x2_brick_7
+  type: brick_2x2
   color: yellow
   pos:
-  - 0.048
-  - 0.1
+  - 0.064
+  - 0.148
   - 0.0382
   rotation:
   - 0
@@ -194,45 +194,19 @@ steps:
     - 0.0
     - -1.0
   press_location:
-  - 0.048
-  - 0.1
+  - 0.064
+  - 0.148
   - 0.0573
   depends_on:
-  - 4x2_brick_4
+  - 2x2_brick_4
   - 2x2_brick_6
 - step: 8
   name: 2x2_brick_9
   type: brick_2x2
-  color: green
-  pos:
-  - 0.048
-  - 0.132
-  - 0.0573
-  rotation:
-  - 0
-  - 0
-  - 0
-  layer: 3
-  grasp:
-    axis: x
-    opening: 0.0358
-    approach:
-    - 0.0
-    - 0.0
-    - -1.0
-  press_location:
-  - 0.048
-  - 0.132
-  - 0.0764
-  depends_on:
-  - 4x2_brick_7
-- step: 9
-  name: 2x2_brick_8
-  type: brick_2x2
   color: blue
   pos:
   - 0.048
-  - 0.1
+  - 0.148
   - 0.0573
   rotation:
   - 0
@@ -248,8 +222,34 @@ steps:
     - -1.0
   press_location:
   - 0.048
-  - 0.1
+  - 0.148
   - 0.0764
   depends_on:
-  - 4x2_brick_7
+  - 2x2_brick_7
+- step: 9
+  name: 2x2_brick_8
+  type: brick_2x2
+  color: green
+  pos:
+  - 0.08
+  - 0.148
+  - 0.0573
+  rotation:
+  - 0
+  - 0
+  - 0
+  layer: 3
+  grasp:
+    axis: y
+    opening: 0.0358
+    approach:
+    - 0.0
+    - 0.0
+    - -1.0
+  press_location:
+  - 0.08
+  - 0.148
+  - 0.0764
+  depends_on:
+  - 2x2_brick_7
 reason: null

@@ -1,7 +1,7 @@
 format: wbm-plan/1
 task:
   path: benchmark_tasks/tier3/task_065.yaml
-  blocks_sha256: eca8150e4c42c2723ee0b2d06ddda5c88f5466e0ca37792b5cae1e78715ac4a3
+  blocks_sha256: 875c19048351cad29de3e30c073f0ad55b59efe4a864c2ae3477a68c2f3a8063
   bricks: 6
 solver:
   name: wbm-gen-abd
@@ -19,28 +19,28 @@ stats:
   note: null
 steps:
 - step: 1
-  name: 2x2_brick_2
-  type: brick_2x2
-  color: red
+  name: 4x2_brick_2
+  type: brick_4x2
+  color: blue
   pos:
-  - 0.032
-  - 0.18
+  - 0.048
+  - 0.148
   - 0.0
   rotation:
   - 0
   - 0
-  - 90
+  - 0
   layer: 0
   grasp:
     axis: x
-    opening: 0.0358
+    opening: 0.0678
     approach:
     - 0.0
     - 0.0
     - -1.0
   press_location:
-  - 0.032
-  - 0.18
+  - 0.048
+  - 0.148
   - 0.0191
   depends_on: []
 - step: 2
@@ -48,8 +48,8 @@ steps:
   type: brick_4x2
   color: red
   pos:
-  - -0.016
-  - 0.18
+  - 0.016
+  - 0.116
   - 0.0
   rotation:
   - 0
@@ -57,29 +57,29 @@ steps:
   - 0
   layer: 0
   grasp:
-    axis: y
-    opening: 0.0358
+    axis: x
+    opening: 0.0678
     approach:
     - 0.0
     - 0.0
     - -1.0
   press_location:
-  - -0.016
-  - 0.18
+  - 0.016
+  - 0.116
   - 0.0191
   depends_on: []
 - step: 3
-  name: 2x2_brick_3
-  type: brick_2x2
+  name: 4x2_brick_3
+  type: brick_4x2
   color: blue
   pos:
   - 0.016
-  - 0.18
+  - 0.116
   - 0.0191
   rotation:
   - 0
   - 0
-  - 0
+  - 90
   layer: 1
   grasp:
     axis: x
@@ -90,18 +90,18 @@ steps:
     - -1.0
   press_location:
   - 0.016
-  - 0.18
+  - 0.116
   - 0.0382
   depends_on:
   - 4x2_brick_1
-  - 2x2_brick_2
+  - 4x2_brick_2
 - step: 4
-  name: 4x2_brick_4
-  type: brick_4x2
+  name: 2x2_brick_4
+  type: brick_2x2
   color: blue
   pos:
-  - 0.0
-  - 0.18
+  - 0.016
+  - 0.132
   - 0.0382
   rotation:
   - 0
@@ -110,67 +110,67 @@ steps:
   layer: 2
   grasp:
     axis: x
-    opening: 0.0678
+    opening: 0.0358
+    approach:
+    - 0.0
+    - 0.0
+    - -1.0
+  press_location:
+  - 0.016
+  - 0.132
+  - 0.0573
+  depends_on:
+  - 4x2_brick_3
+- step: 5
+  name: 2x2_brick_6
+  type: brick_2x2
+  color: blue
+  pos:
+  - 0.0
+  - 0.132
+  - 0.0573
+  rotation:
+  - 0
+  - 0
+  - 90
+  layer: 3
+  grasp:
+    axis: x
+    opening: 0.0358
     approach:
     - 0.0
     - 0.0
     - -1.0
   press_location:
   - 0.0
-  - 0.18
-  - 0.0573
-  depends_on:
-  - 2x2_brick_3
-- step: 5
-  name: 4x2_brick_6
-  type: brick_4x2
-  color: blue
-  pos:
-  - 0.016
-  - 0.164
-  - 0.0573
-  rotation:
-  - 0
-  - 0
-  - 90
-  layer: 3
-  grasp:
-    axis: x
-    opening: 0.0358
-    approach:
-    - 0.0
-    - 0.0
-    - -1.0
-  press_location:
-  - 0.016
-  - 0.164
+  - 0.132
   - 0.0764
   depends_on:
-  - 4x2_brick_4
+  - 2x2_brick_4
 - step: 6
   name: 2x2_brick_5
   type: brick_2x2
-  color: yellow
+  color: blue
   pos:
-  - -0.032
-  - 0.18
+  - 0.032
+  - 0.132
   - 0.0573
   rotation:
   - 0
   - 0
-  - 90
+  - 0
   layer: 3
   grasp:
-    axis: x
+    axis: y
     opening: 0.0358
     approach:
     - 0.0
     - 0.0
     - -1.0
   press_location:
-  - -0.032
-  - 0.18
+  - 0.032
+  - 0.132
   - 0.0764
   depends_on:
-  - 4x2_brick_4
+  - 2x2_brick_4
 reason: null

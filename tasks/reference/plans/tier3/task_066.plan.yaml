@@ -1,7 +1,7 @@
 format: wbm-plan/1
 task:
   path: benchmark_tasks/tier3/task_066.yaml
-  blocks_sha256: a46c9f3006bb4f21e4280debd22367eacbfc355cf450a1c82c40132ef8d01733
+  blocks_sha256: 2b249b331bc5a7a85c99ab0c8eeb7d3212105658d12325c6bcd134eecc9dac4d
   bricks: 7
 solver:
   name: wbm-gen-abd
@@ -11,75 +11,50 @@ press_model: supported
 status: certified
 planning_ms: null
 stats:
-  states_explored: 7
-  orders: 30
-  orders_log10: 1.477121
-  mean_branching: 1.842105
-  orders_per_brick: 1.625614
+  states_explored: 8
+  orders: 134
+  orders_log10: 2.127105
+  mean_branching: 2.0
+  orders_per_brick: 2.013131
   note: null
 steps:
 - step: 1
   name: 4x2_brick_3
   type: brick_4x2
-  color: green
+  color: blue
   pos:
-  - 0.0
-  - 0.1
+  - 0.016
+  - 0.196
   - 0.0
   rotation:
   - 0
   - 0
-  - 0
+  - 90
   layer: 0
   grasp:
     axis: x
-    opening: 0.0678
+    opening: 0.0358
     approach:
     - 0.0
     - 0.0
     - -1.0
   press_location:
-  - 0.0
-  - 0.1
+  - 0.016
+  - 0.196
   - 0.0191
   depends_on: []
 - step: 2
-  name: 4x2_brick_2
-  type: brick_4x2
-  color: green
-  pos:
-  - 0.0
-  - 0.132
-  - 0.0
-  rotation:
-  - 0
-  - 0
-  - 0
-  layer: 0
-  grasp:
-    axis: x
-    opening: 0.0678
-    approach:
-    - 0.0
-    - 0.0
-    - -1.0
-  press_location:
-  - 0.0
-  - 0.132
-  - 0.0191
-  depends_on: []
-- step: 3
-  name: 2x2_brick_1
+  name: 2x2_brick_2
   type: brick_2x2
   color: blue
   pos:
-  - -0.032
-  - 0.164
+  - -0.064
+  - 0.148
   - 0.0
   rotation:
   - 0
   - 0
-  - 90
+  - 0
   layer: 0
   grasp:
     axis: x
@@ -89,42 +64,41 @@ steps:
     - 0.0
     - -1.0
   press_location:
-  - -0.032
-  - 0.164
+  - -0.064
+  - 0.148
   - 0.0191
   depends_on: []
-- step: 4
-  name: 4x2_brick_6
+- step: 3
+  name: 4x2_brick_1
   type: brick_4x2
   color: green
   pos:
-  - 0.032
-  - 0.1
-  - 0.0191
+  - -0.016
+  - 0.148
+  - 0.0
   rotation:
   - 0
   - 0
   - 0
-  layer: 1
+  layer: 0
   grasp:
-    axis: x
-    opening: 0.0678
+    axis: y
+    opening: 0.0358
     approach:
     - 0.0
     - 0.0
     - -1.0
   press_location:
-  - 0.032
-  - 0.1
-  - 0.0382
-  depends_on:
-  - 4x2_brick_3
-- step: 5
-  name: 2x2_brick_5
+  - -0.016
+  - 0.148
+  - 0.0191
+  depends_on: []
+- step: 4
+  name: 2x2_brick_6
   type: brick_2x2
   color: red
   pos:
-  - 0.016
+  - 0.0
   - 0.132
   - 0.0191
   rotation:
@@ -140,18 +114,45 @@ steps:
     - 0.0
     - -1.0
   press_location:
-  - 0.016
+  - 0.0
   - 0.132
   - 0.0382
   depends_on:
-  - 4x2_brick_2
+  - 4x2_brick_1
+- step: 5
+  name: 2x2_brick_5
+  type: brick_2x2
+  color: blue
+  pos:
+  - -0.048
+  - 0.148
+  - 0.0191
+  rotation:
+  - 0
+  - 0
+  - 0
+  layer: 1
+  grasp:
+    axis: x
+    opening: 0.0358
+    approach:
+    - 0.0
+    - 0.0
+    - -1.0
+  press_location:
+  - -0.048
+  - 0.148
+  - 0.0382
+  depends_on:
+  - 4x2_brick_1
+  - 2x2_brick_2
 - step: 6
-  name: 4x2_brick_4
-  type: brick_4x2
+  name: 2x2_brick_4
+  type: brick_2x2
   color: yellow
   pos:
-  - -0.016
-  - 0.132
+  - 0.016
+  - 0.164
   - 0.0191
   rotation:
   - 0
@@ -159,46 +160,43 @@ steps:
   - 90
   layer: 1
   grasp:
-    axis: y
-    opening: 0.0678
+    axis: x
+    opening: 0.0358
     approach:
     - 0.0
     - 0.0
     - -1.0
   press_location:
-  - -0.016
-  - 0.132
+  - 0.016
+  - 0.164
   - 0.0382
   depends_on:
-  - 2x2_brick_1
-  - 4x2_brick_2
+  - 4x2_brick_1
   - 4x2_brick_3
 - step: 7
-  name: 4x2_brick_7
-  type: brick_4x2
+  name: 2x2_brick_7
+  type: brick_2x2
   color: red
   pos:
-  - 0.0
-  - 0.116
+  - -0.048
+  - 0.164
   - 0.0382
   rotation:
   - 0
   - 0
-  - 0
+  - 90
   layer: 2
   grasp:
     axis: x
-    opening: 0.0678
+    opening: 0.0358
     approach:
     - 0.0
     - 0.0
     - -1.0
   press_location:
-  - 0.0
-  - 0.116
+  - -0.048
+  - 0.164
   - 0.0573
   depends_on:
-  - 4x2_brick_4
   - 2x2_brick_5
-  - 4x2_brick_6
 reason: null

@@ -1,8 +1,8 @@
 format: wbm-plan/1
 task:
   path: benchmark_tasks/tier3/task_067.yaml
-  blocks_sha256: 712d69a3ec0370f4a8b7f1f9e5b68215cc9c4ddd20be1a4391c91a3666863d35
-  bricks: 5
+  blocks_sha256: 4983344a0e4e8af5c6334fdd0672f896847ea413827c04b45c580adc3a2af620
+  bricks: 6
 solver:
   name: wbm-gen-abd
   version: 0.1.0
@@ -11,20 +11,20 @@ press_model: supported
 status: certified
 planning_ms: null
 stats:
-  states_explored: 5
-  orders: 6
-  orders_log10: 0.778151
-  mean_branching: 1.444444
-  orders_per_brick: 1.430969
+  states_explored: 6
+  orders: 4
+  orders_log10: 0.60206
+  mean_branching: 1.25
+  orders_per_brick: 1.259921
   note: null
 steps:
 - step: 1
-  name: 4x2_brick_2
-  type: brick_4x2
+  name: 2x2_brick_2
+  type: brick_2x2
   color: yellow
   pos:
   - 0.0
-  - 0.18
+  - 0.132
   - 0.0
   rotation:
   - 0
@@ -40,16 +40,16 @@ steps:
     - -1.0
   press_location:
   - 0.0
-  - 0.18
+  - 0.132
   - 0.0191
   depends_on: []
 - step: 2
-  name: 4x2_brick_1
-  type: brick_4x2
+  name: 2x2_brick_1
+  type: brick_2x2
   color: yellow
   pos:
-  - -0.032
-  - 0.18
+  - -0.016
+  - 0.164
   - 0.0
   rotation:
   - 0
@@ -57,29 +57,29 @@ steps:
   - 90
   layer: 0
   grasp:
-    axis: y
-    opening: 0.0678
+    axis: x
+    opening: 0.0358
     approach:
     - 0.0
     - 0.0
     - -1.0
   press_location:
-  - -0.032
-  - 0.18
+  - -0.016
+  - 0.164
   - 0.0191
   depends_on: []
 - step: 3
-  name: 2x2_brick_5
-  type: brick_2x2
-  color: green
+  name: 4x2_brick_3
+  type: brick_4x2
+  color: red
   pos:
   - 0.0
-  - 0.164
+  - 0.132
   - 0.0191
   rotation:
   - 0
   - 0
-  - 0
+  - 90
   layer: 1
   grasp:
     axis: x
@@ -90,49 +90,76 @@ steps:
     - -1.0
   press_location:
   - 0.0
-  - 0.164
+  - 0.132
   - 0.0382
   depends_on:
-  - 4x2_brick_2
+  - 2x2_brick_1
+  - 2x2_brick_2
 - step: 4
+  name: 2x2_brick_6
+  type: brick_2x2
+  color: yellow
+  pos:
+  - 0.016
+  - 0.148
+  - 0.0382
+  rotation:
+  - 0
+  - 0
+  - 90
+  layer: 2
+  grasp:
+    axis: x
+    opening: 0.0358
+    approach:
+    - 0.0
+    - 0.0
+    - -1.0
+  press_location:
+  - 0.016
+  - 0.148
+  - 0.0573
+  depends_on:
+  - 4x2_brick_3
+- step: 5
+  name: 2x2_brick_5
+  type: brick_2x2
+  color: red
+  pos:
+  - -0.016
+  - 0.148
+  - 0.0382
+  rotation:
+  - 0
+  - 0
+  - 0
+  layer: 2
+  grasp:
+    axis: y
+    opening: 0.0358
+    approach:
+    - 0.0
+    - 0.0
+    - -1.0
+  press_location:
+  - -0.016
+  - 0.148
+  - 0.0573
+  depends_on:
+  - 4x2_brick_3
+- step: 6
   name: 2x2_brick_4
   type: brick_2x2
   color: green
   pos:
-  - -0.032
-  - 0.164
-  - 0.0191
-  rotation:
-  - 0
-  - 0
-  - 0
-  layer: 1
-  grasp:
-    axis: y
-    opening: 0.0358
-    approach:
-    - 0.0
-    - 0.0
-    - -1.0
-  press_location:
-  - -0.032
-  - 0.164
+  - 0.0
+  - 0.116
   - 0.0382
-  depends_on:
-  - 4x2_brick_1
-- step: 5
-  name: 2x2_brick_3
-  type: brick_2x2
-  color: blue
-  pos:
-  - -0.016
-  - 0.196
-  - 0.0191
   rotation:
   - 0
   - 0
   - 90
-  layer: 1
+  layer: 2
   grasp:
     axis: x
     opening: 0.0358
@@ -141,10 +168,9 @@ steps:
     - 0.0
     - -1.0
   press_location:
-  - -0.016
-  - 0.196
-  - 0.0382
+  - 0.0
+  - 0.116
+  - 0.0573
   depends_on:
-  - 4x2_brick_1
-  - 4x2_brick_2
+  - 4x2_brick_3
 reason: null

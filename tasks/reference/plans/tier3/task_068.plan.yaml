@@ -1,7 +1,7 @@
 format: wbm-plan/1
 task:
   path: benchmark_tasks/tier3/task_068.yaml
-  blocks_sha256: 4252f669f9e5ab973f5ee6c1fe7dfc9999c3080200b586dfe2f87c4cab0d90d3
+  blocks_sha256: 7eee39b7b83ccf6438d6b87b53ad6bbc5241bb42a05c855d631fa76d03a6a533
   bricks: 4
 solver:
   name: wbm-gen-abd
@@ -12,19 +12,19 @@ status: certified
 planning_ms: null
 stats:
   states_explored: 4
-  orders: 5
-  orders_log10: 0.69897
-  mean_branching: 1.428571
-  orders_per_brick: 1.495349
+  orders: 4
+  orders_log10: 0.60206
+  mean_branching: 1.333333
+  orders_per_brick: 1.414214
   note: null
 steps:
 - step: 1
   name: 2x2_brick_2
   type: brick_2x2
-  color: red
+  color: yellow
   pos:
   - 0.0
-  - 0.148
+  - 0.18
   - 0.0
   rotation:
   - 0
@@ -40,13 +40,13 @@ steps:
     - -1.0
   press_location:
   - 0.0
-  - 0.148
+  - 0.18
   - 0.0191
   depends_on: []
 - step: 2
   name: 4x2_brick_1
   type: brick_4x2
-  color: red
+  color: blue
   pos:
   - 0.032
   - 0.164
@@ -71,9 +71,9 @@ steps:
 - step: 3
   name: 2x2_brick_4
   type: brick_2x2
-  color: yellow
+  color: red
   pos:
-  - 0.032
+  - 0.016
   - 0.18
   - 0.0191
   rotation:
@@ -89,15 +89,16 @@ steps:
     - 0.0
     - -1.0
   press_location:
-  - 0.032
+  - 0.016
   - 0.18
   - 0.0382
   depends_on:
   - 4x2_brick_1
+  - 2x2_brick_2
 - step: 4
   name: 2x2_brick_3
   type: brick_2x2
-  color: green
+  color: blue
   pos:
   - 0.016
   - 0.148
@@ -120,5 +121,4 @@ steps:
   - 0.0382
   depends_on:
   - 4x2_brick_1
-  - 2x2_brick_2
 reason: null

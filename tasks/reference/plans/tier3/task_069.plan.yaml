@@ -1,7 +1,7 @@
 format: wbm-plan/1
 task:
   path: benchmark_tasks/tier3/task_069.yaml
-  blocks_sha256: cf02c7414a75b7084167abcb8d6b6622dc31346004f8dad226306693091c7d45
+  blocks_sha256: ee95862eaa368f361675c72fa4d2188a275153bbf1756bbc4fd7de82f5963118
   bricks: 7
 solver:
   name: wbm-gen-abd
@@ -12,127 +12,50 @@ status: certified
 planning_ms: null
 stats:
   states_explored: 7
-  orders: 32
-  orders_log10: 1.50515
-  mean_branching: 1.6
-  orders_per_brick: 1.640671
+  orders: 14
+  orders_log10: 1.146128
+  mean_branching: 1.416667
+  orders_per_brick: 1.457916
   note: null
 steps:
 - step: 1
   name: 4x2_brick_3
   type: brick_4x2
-  color: red
+  color: blue
   pos:
-  - -0.016
-  - 0.116
+  - -0.08
+  - 0.132
   - 0.0
   rotation:
   - 0
   - 0
-  - 0
+  - 90
   layer: 0
   grasp:
     axis: x
-    opening: 0.0678
+    opening: 0.0358
     approach:
     - 0.0
     - 0.0
     - -1.0
   press_location:
-  - -0.016
-  - 0.116
+  - -0.08
+  - 0.132
   - 0.0191
   depends_on: []
 - step: 2
-  name: 2x2_brick_2
-  type: brick_2x2
-  color: red
-  pos:
-  - 0.016
-  - 0.148
-  - 0.0
-  rotation:
-  - 0
-  - 0
-  - 90
-  layer: 0
-  grasp:
-    axis: x
-    opening: 0.0358
-    approach:
-    - 0.0
-    - 0.0
-    - -1.0
-  press_location:
-  - 0.016
-  - 0.148
-  - 0.0191
-  depends_on: []
-- step: 3
-  name: 2x2_brick_1
-  type: brick_2x2
-  color: blue
-  pos:
-  - 0.032
-  - 0.18
-  - 0.0
-  rotation:
-  - 0
-  - 0
-  - 90
-  layer: 0
-  grasp:
-    axis: x
-    opening: 0.0358
-    approach:
-    - 0.0
-    - 0.0
-    - -1.0
-  press_location:
-  - 0.032
-  - 0.18
-  - 0.0191
-  depends_on: []
-- step: 4
-  name: 4x2_brick_5
+  name: 4x2_brick_1
   type: brick_4x2
   color: red
   pos:
-  - 0.016
-  - 0.164
-  - 0.0191
+  - -0.032
+  - 0.148
+  - 0.0
   rotation:
   - 0
   - 0
-  - 90
-  layer: 1
-  grasp:
-    axis: x
-    opening: 0.0358
-    approach:
-    - 0.0
-    - 0.0
-    - -1.0
-  press_location:
-  - 0.016
-  - 0.164
-  - 0.0382
-  depends_on:
-  - 2x2_brick_1
-  - 2x2_brick_2
-- step: 5
-  name: 2x2_brick_4
-  type: brick_2x2
-  color: blue
-  pos:
-  - -0.016
-  - 0.132
-  - 0.0191
-  rotation:
   - 0
-  - 0
-  - 90
-  layer: 1
+  layer: 0
   grasp:
     axis: y
     opening: 0.0358
@@ -141,24 +64,23 @@ steps:
     - 0.0
     - -1.0
   press_location:
-  - -0.016
-  - 0.132
-  - 0.0382
-  depends_on:
-  - 4x2_brick_3
-- step: 6
-  name: 4x2_brick_7
+  - -0.032
+  - 0.148
+  - 0.0191
+  depends_on: []
+- step: 3
+  name: 4x2_brick_2
   type: brick_4x2
-  color: blue
+  color: green
   pos:
+  - -0.048
+  - 0.18
   - 0.0
-  - 0.164
-  - 0.0382
   rotation:
   - 0
   - 0
   - 0
-  layer: 2
+  layer: 0
   grasp:
     axis: x
     opening: 0.0678
@@ -167,23 +89,75 @@ steps:
     - 0.0
     - -1.0
   press_location:
-  - 0.0
-  - 0.164
-  - 0.0573
-  depends_on:
-  - 4x2_brick_5
-- step: 7
-  name: 2x2_brick_6
-  type: brick_2x2
-  color: blue
+  - -0.048
+  - 0.18
+  - 0.0191
+  depends_on: []
+- step: 4
+  name: 4x2_brick_5
+  type: brick_4x2
+  color: green
   pos:
-  - 0.0
-  - 0.132
-  - 0.0382
+  - -0.064
+  - 0.116
+  - 0.0191
   rotation:
   - 0
   - 0
   - 0
+  layer: 1
+  grasp:
+    axis: x
+    opening: 0.0678
+    approach:
+    - 0.0
+    - 0.0
+    - -1.0
+  press_location:
+  - -0.064
+  - 0.116
+  - 0.0382
+  depends_on:
+  - 4x2_brick_3
+- step: 5
+  name: 2x2_brick_4
+  type: brick_2x2
+  color: blue
+  pos:
+  - -0.032
+  - 0.164
+  - 0.0191
+  rotation:
+  - 0
+  - 0
+  - 0
+  layer: 1
+  grasp:
+    axis: x
+    opening: 0.0358
+    approach:
+    - 0.0
+    - 0.0
+    - -1.0
+  press_location:
+  - -0.032
+  - 0.164
+  - 0.0382
+  depends_on:
+  - 4x2_brick_1
+  - 4x2_brick_2
+- step: 6
+  name: 2x2_brick_7
+  type: brick_2x2
+  color: yellow
+  pos:
+  - -0.032
+  - 0.18
+  - 0.0382
+  rotation:
+  - 0
+  - 0
+  - 90
   layer: 2
   grasp:
     axis: x
@@ -193,7 +167,33 @@ steps:
     - 0.0
     - -1.0
   press_location:
-  - 0.0
+  - -0.032
+  - 0.18
+  - 0.0573
+  depends_on:
+  - 2x2_brick_4
+- step: 7
+  name: 4x2_brick_6
+  type: brick_4x2
+  color: red
+  pos:
+  - -0.048
+  - 0.132
+  - 0.0382
+  rotation:
+  - 0
+  - 0
+  - 90
+  layer: 2
+  grasp:
+    axis: x
+    opening: 0.0358
+    approach:
+    - 0.0
+    - 0.0
+    - -1.0
+  press_location:
+  - -0.048
   - 0.132
   - 0.0573
   depends_on:

@@ -1,7 +1,7 @@
 format: wbm-plan/1
 task:
   path: benchmark_tasks/tier3/task_070.yaml
-  blocks_sha256: 0f39621de62f239a8bcf06bf5e60f4075961a5457f8faa0f526e00f633ca0205
+  blocks_sha256: 742150b650fa3cf88a7a135cebc42cd5de44efc81cb8b7b5a99e5618590cd334
   bricks: 5
 solver:
   name: wbm-gen-abd
@@ -19,12 +19,12 @@ stats:
   note: null
 steps:
 - step: 1
-  name: 4x2_brick_2
-  type: brick_4x2
+  name: 2x2_brick_2
+  type: brick_2x2
   color: yellow
   pos:
-  - -0.032
-  - 0.148
+  - 0.064
+  - 0.1
   - 0.0
   rotation:
   - 0
@@ -39,17 +39,17 @@ steps:
     - 0.0
     - -1.0
   press_location:
-  - -0.032
-  - 0.148
+  - 0.064
+  - 0.1
   - 0.0191
   depends_on: []
 - step: 2
   name: 4x2_brick_1
   type: brick_4x2
-  color: green
+  color: red
   pos:
-  - 0.0
-  - 0.148
+  - 0.032
+  - 0.132
   - 0.0
   rotation:
   - 0
@@ -57,24 +57,24 @@ steps:
   - 90
   layer: 0
   grasp:
-    axis: y
-    opening: 0.0678
+    axis: x
+    opening: 0.0358
     approach:
     - 0.0
     - 0.0
     - -1.0
   press_location:
-  - 0.0
-  - 0.148
+  - 0.032
+  - 0.132
   - 0.0191
   depends_on: []
 - step: 3
-  name: 4x2_brick_3
-  type: brick_4x2
+  name: 2x2_brick_3
+  type: brick_2x2
   color: blue
   pos:
-  - -0.016
-  - 0.164
+  - 0.048
+  - 0.116
   - 0.0191
   rotation:
   - 0
@@ -89,19 +89,19 @@ steps:
     - 0.0
     - -1.0
   press_location:
-  - -0.016
-  - 0.164
+  - 0.048
+  - 0.116
   - 0.0382
   depends_on:
   - 4x2_brick_1
-  - 4x2_brick_2
+  - 2x2_brick_2
 - step: 4
   name: 2x2_brick_4
   type: brick_2x2
-  color: blue
+  color: red
   pos:
-  - -0.016
-  - 0.164
+  - 0.048
+  - 0.116
   - 0.0382
   rotation:
   - 0
@@ -116,18 +116,18 @@ steps:
     - 0.0
     - -1.0
   press_location:
-  - -0.016
-  - 0.164
+  - 0.048
+  - 0.116
   - 0.0573
   depends_on:
-  - 4x2_brick_3
+  - 2x2_brick_3
 - step: 5
   name: 2x2_brick_5
   type: brick_2x2
   color: red
   pos:
-  - -0.016
-  - 0.164
+  - 0.048
+  - 0.116
   - 0.0573
   rotation:
   - 0
@@ -142,8 +142,8 @@ steps:
     - 0.0
     - -1.0
   press_location:
-  - -0.016
-  - 0.164
+  - 0.048
+  - 0.116
   - 0.0764
   depends_on:
   - 2x2_brick_4

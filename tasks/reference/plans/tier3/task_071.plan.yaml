@@ -1,7 +1,7 @@
 format: wbm-plan/1
 task:
   path: benchmark_tasks/tier3/task_071.yaml
-  blocks_sha256: bb8a60c282cae114f9b4b5b6f611ba5b9df995d65ca543fc53697c4e02a6e456
+  blocks_sha256: a2b51d3e4eb9835bcb4d78081949d3cca7a619b19e6902b526179dd4e6f131b6
   bricks: 4
 solver:
   name: wbm-gen-abd
@@ -19,37 +19,37 @@ stats:
   note: null
 steps:
 - step: 1
-  name: 2x2_brick_2
-  type: brick_2x2
-  color: blue
+  name: 4x2_brick_2
+  type: brick_4x2
+  color: red
   pos:
-  - 0.032
-  - 0.116
+  - 0.048
+  - 0.1
   - 0.0
   rotation:
   - 0
   - 0
-  - 90
+  - 0
   layer: 0
   grasp:
     axis: x
-    opening: 0.0358
+    opening: 0.0678
     approach:
     - 0.0
     - 0.0
     - -1.0
   press_location:
-  - 0.032
-  - 0.116
+  - 0.048
+  - 0.1
   - 0.0191
   depends_on: []
 - step: 2
-  name: 2x2_brick_1
-  type: brick_2x2
-  color: blue
+  name: 4x2_brick_1
+  type: brick_4x2
+  color: yellow
   pos:
-  - 0.0
-  - 0.116
+  - 0.032
+  - 0.132
   - 0.0
   rotation:
   - 0
@@ -57,21 +57,21 @@ steps:
   - 0
   layer: 0
   grasp:
-    axis: y
-    opening: 0.0358
+    axis: x
+    opening: 0.0678
     approach:
     - 0.0
     - 0.0
     - -1.0
   press_location:
-  - 0.0
-  - 0.116
+  - 0.032
+  - 0.132
   - 0.0191
   depends_on: []
 - step: 3
   name: 2x2_brick_3
   type: brick_2x2
-  color: blue
+  color: green
   pos:
   - 0.016
   - 0.116
@@ -79,7 +79,7 @@ steps:
   rotation:
   - 0
   - 0
-  - 90
+  - 0
   layer: 1
   grasp:
     axis: x
@@ -93,15 +93,15 @@ steps:
   - 0.116
   - 0.0382
   depends_on:
-  - 2x2_brick_1
-  - 2x2_brick_2
+  - 4x2_brick_1
+  - 4x2_brick_2
 - step: 4
-  name: 4x2_brick_4
-  type: brick_4x2
+  name: 2x2_brick_4
+  type: brick_2x2
   color: yellow
   pos:
   - 0.016
-  - 0.1
+  - 0.116
   - 0.0382
   rotation:
   - 0
@@ -117,7 +117,7 @@ steps:
     - -1.0
   press_location:
   - 0.016
-  - 0.1
+  - 0.116
   - 0.0573
   depends_on:
   - 2x2_brick_3

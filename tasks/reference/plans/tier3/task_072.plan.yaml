@@ -1,7 +1,7 @@
 format: wbm-plan/1
 task:
   path: benchmark_tasks/tier3/task_072.yaml
-  blocks_sha256: e288cebe29413bad239b9b58dfd77bac7390c2af7ac0fc441b4438cb5e940785
+  blocks_sha256: ed9cc19fb63ec7d1e74b11c83feddbd624697fa6e09e9537114b0a203a46051b
   bricks: 5
 solver:
   name: wbm-gen-abd
@@ -21,35 +21,10 @@ steps:
 - step: 1
   name: 4x2_brick_2
   type: brick_4x2
-  color: yellow
-  pos:
-  - 0.032
-  - 0.18
-  - 0.0
-  rotation:
-  - 0
-  - 0
-  - 0
-  layer: 0
-  grasp:
-    axis: x
-    opening: 0.0678
-    approach:
-    - 0.0
-    - 0.0
-    - -1.0
-  press_location:
-  - 0.032
-  - 0.18
-  - 0.0191
-  depends_on: []
-- step: 2
-  name: 2x2_brick_1
-  type: brick_2x2
   color: blue
   pos:
-  - 0.032
-  - 0.148
+  - -0.064
+  - 0.164
   - 0.0
   rotation:
   - 0
@@ -64,22 +39,47 @@ steps:
     - 0.0
     - -1.0
   press_location:
-  - 0.032
-  - 0.148
+  - -0.064
+  - 0.164
+  - 0.0191
+  depends_on: []
+- step: 2
+  name: 4x2_brick_1
+  type: brick_4x2
+  color: blue
+  pos:
+  - -0.032
+  - 0.132
+  - 0.0
+  rotation:
+  - 0
+  - 0
+  - 90
+  layer: 0
+  grasp:
+    axis: y
+    opening: 0.0678
+    approach:
+    - 0.0
+    - 0.0
+    - -1.0
+  press_location:
+  - -0.032
+  - 0.132
   - 0.0191
   depends_on: []
 - step: 3
   name: 2x2_brick_3
   type: brick_2x2
-  color: red
+  color: blue
   pos:
-  - 0.048
-  - 0.164
+  - -0.048
+  - 0.148
   - 0.0191
   rotation:
   - 0
   - 0
-  - 90
+  - 0
   layer: 1
   grasp:
     axis: x
@@ -89,24 +89,24 @@ steps:
     - 0.0
     - -1.0
   press_location:
-  - 0.048
-  - 0.164
+  - -0.048
+  - 0.148
   - 0.0382
   depends_on:
-  - 2x2_brick_1
+  - 4x2_brick_1
   - 4x2_brick_2
 - step: 4
   name: 2x2_brick_4
   type: brick_2x2
-  color: red
+  color: blue
   pos:
-  - 0.048
-  - 0.164
+  - -0.048
+  - 0.148
   - 0.0382
   rotation:
   - 0
   - 0
-  - 0
+  - 90
   layer: 2
   grasp:
     axis: x
@@ -116,18 +116,18 @@ steps:
     - 0.0
     - -1.0
   press_location:
-  - 0.048
-  - 0.164
+  - -0.048
+  - 0.148
   - 0.0573
   depends_on:
   - 2x2_brick_3
 - step: 5
   name: 2x2_brick_5
   type: brick_2x2
-  color: yellow
+  color: blue
   pos:
-  - 0.048
-  - 0.164
+  - -0.048
+  - 0.148
   - 0.0573
   rotation:
   - 0
@@ -142,8 +142,8 @@ steps:
     - 0.0
     - -1.0
   press_location:
-  - 0.048
-  - 0.164
+  - -0.048
+  - 0.148
   - 0.0764
   depends_on:
   - 2x2_brick_4

@@ -1,7 +1,7 @@
 format: wbm-plan/1
 task:
   path: benchmark_tasks/tier3/task_073.yaml
-  blocks_sha256: aafdf688cddf439eb417de3a049135757213023c143156b56c0d184edb6c56a2
+  blocks_sha256: 771c341559baba9c052f7d8529a440121921b54ee68f99759051c733c58835fc
   bricks: 7
 solver:
   name: wbm-gen-abd
@@ -21,7 +21,7 @@ steps:
 - step: 1
   name: 2x2_brick_3
   type: brick_2x2
-  color: green
+  color: blue
   pos:
   - -0.048
   - 0.132
@@ -71,7 +71,7 @@ steps:
 - step: 3
   name: 2x2_brick_2
   type: brick_2x2
-  color: blue
+  color: yellow
   pos:
   - -0.032
   - 0.1
@@ -96,7 +96,7 @@ steps:
 - step: 4
   name: 4x2_brick_5
   type: brick_4x2
-  color: yellow
+  color: green
   pos:
   - -0.032
   - 0.1
@@ -122,7 +122,7 @@ steps:
 - step: 5
   name: 2x2_brick_4
   type: brick_2x2
-  color: red
+  color: blue
   pos:
   - -0.032
   - 0.132
@@ -149,7 +149,7 @@ steps:
 - step: 6
   name: 2x2_brick_6
   type: brick_2x2
-  color: yellow
+  color: red
   pos:
   - -0.032
   - 0.116
@@ -176,7 +176,7 @@ steps:
 - step: 7
   name: 2x2_brick_7
   type: brick_2x2
-  color: red
+  color: yellow
   pos:
   - -0.032
   - 0.132

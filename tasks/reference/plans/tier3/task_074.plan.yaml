@@ -1,7 +1,7 @@
 format: wbm-plan/1
 task:
   path: benchmark_tasks/tier3/task_074.yaml
-  blocks_sha256: 3ba7a4ee375fc6b9682e49521d87608f11c681ee348bc805c1aa336fbcb007e1
+  blocks_sha256: f4f4c6cf7d2d4929b7978b08f1792e1efb1ff925a93a6513d5b37431037bf080
   bricks: 8
 solver:
   name: wbm-gen-abd
@@ -12,10 +12,10 @@ status: certified
 planning_ms: null
 stats:
   states_explored: 8
-  orders: 198
-  orders_log10: 2.296665
-  mean_branching: 2.03125
-  orders_per_brick: 1.936793
+  orders: 62
+  orders_log10: 1.792392
+  mean_branching: 1.772727
+  orders_per_brick: 1.675132
   note: null
 steps:
 - step: 1
@@ -71,7 +71,7 @@ steps:
 - step: 3
   name: 2x2_brick_1
   type: brick_2x2
-  color: blue
+  color: yellow
   pos:
   - 0.0
   - 0.132
@@ -96,7 +96,7 @@ steps:
 - step: 4
   name: 4x2_brick_5
   type: brick_4x2
-  color: green
+  color: blue
   pos:
   - -0.016
   - 0.1
@@ -124,7 +124,7 @@ steps:
 - step: 5
   name: 4x2_brick_4
   type: brick_4x2
-  color: blue
+  color: yellow
   pos:
   - -0.048
   - 0.1
@@ -150,7 +150,7 @@ steps:
 - step: 6
   name: 2x2_brick_8
   type: brick_2x2
-  color: yellow
+  color: blue
   pos:
   - -0.016
   - 0.084
@@ -176,7 +176,7 @@ steps:
 - step: 7
   name: 2x2_brick_6
   type: brick_2x2
-  color: green
+  color: yellow
   pos:
   - -0.048
   - 0.084
@@ -204,7 +204,7 @@ steps:
   type: brick_2x2
   color: green
   pos:
-  - -0.048
+  - -0.032
   - 0.116
   - 0.0382
   rotation:
@@ -220,9 +220,10 @@ steps:
     - 0.0
     - -1.0
   press_location:
-  - -0.048
+  - -0.032
   - 0.116
   - 0.0573
   depends_on:
   - 4x2_brick_4
+  - 4x2_brick_5
 reason: null

@@ -1,7 +1,7 @@
 format: wbm-plan/1
 task:
   path: benchmark_tasks/tier3/task_075.yaml
-  blocks_sha256: 26cd819ab80a88e43cb20f3092ba8e866bad44c5871ddcf4d7acfc6fb1bc49d7
+  blocks_sha256: 799452002dfef8aa050def33972bf5396b5b4f2881340ac54e2bd7574e8ff935
   bricks: 9
 solver:
   name: wbm-gen-abd
@@ -12,10 +12,10 @@ status: certified
 planning_ms: null
 stats:
   states_explored: 9
-  orders: 68
-  orders_log10: 1.832509
-  mean_branching: 1.6
-  orders_per_brick: 1.59813
+  orders: 330
+  orders_log10: 2.518514
+  mean_branching: 2.029412
+  orders_per_brick: 1.904736
   note: null
 steps:
 - step: 1
@@ -23,8 +23,8 @@ steps:
   type: brick_4x2
   color: green
   pos:
-  - -0.048
-  - 0.164
+  - 0.064
+  - 0.132
   - 0.0
   rotation:
   - 0
@@ -39,47 +39,22 @@ steps:
     - 0.0
     - -1.0
   press_location:
-  - -0.048
-  - 0.164
+  - 0.064
+  - 0.132
   - 0.0191
   depends_on: []
 - step: 2
-  name: 2x2_brick_2
-  type: brick_2x2
-  color: green
-  pos:
-  - -0.048
-  - 0.116
-  - 0.0
-  rotation:
-  - 0
-  - 0
-  - 0
-  layer: 0
-  grasp:
-    axis: x
-    opening: 0.0358
-    approach:
-    - 0.0
-    - 0.0
-    - -1.0
-  press_location:
-  - -0.048
-  - 0.116
-  - 0.0191
-  depends_on: []
-- step: 3
-  name: 2x2_brick_1
-  type: brick_2x2
+  name: 4x2_brick_2
+  type: brick_4x2
   color: yellow
   pos:
-  - -0.016
-  - 0.116
+  - 0.016
+  - 0.148
   - 0.0
   rotation:
   - 0
   - 0
-  - 90
+  - 0
   layer: 0
   grasp:
     axis: y
@@ -89,17 +64,95 @@ steps:
     - 0.0
     - -1.0
   press_location:
-  - -0.016
+  - 0.016
+  - 0.148
+  - 0.0191
+  depends_on: []
+- step: 3
+  name: 2x2_brick_1
+  type: brick_2x2
+  color: red
+  pos:
+  - 0.016
+  - 0.116
+  - 0.0
+  rotation:
+  - 0
+  - 0
+  - 0
+  layer: 0
+  grasp:
+    axis: x
+    opening: 0.0358
+    approach:
+    - 0.0
+    - 0.0
+    - -1.0
+  press_location:
+  - 0.016
   - 0.116
   - 0.0191
   depends_on: []
 - step: 4
   name: 2x2_brick_6
   type: brick_2x2
-  color: red
+  color: blue
   pos:
-  - -0.048
-  - 0.18
+  - 0.0
+  - 0.164
+  - 0.0191
+  rotation:
+  - 0
+  - 0
+  - 90
+  layer: 1
+  grasp:
+    axis: x
+    opening: 0.0358
+    approach:
+    - 0.0
+    - 0.0
+    - -1.0
+  press_location:
+  - 0.0
+  - 0.164
+  - 0.0382
+  depends_on:
+  - 4x2_brick_2
+- step: 5
+  name: 4x2_brick_5
+  type: brick_4x2
+  color: blue
+  pos:
+  - 0.048
+  - 0.132
+  - 0.0191
+  rotation:
+  - 0
+  - 0
+  - 90
+  layer: 1
+  grasp:
+    axis: x
+    opening: 0.0358
+    approach:
+    - 0.0
+    - 0.0
+    - -1.0
+  press_location:
+  - 0.048
+  - 0.132
+  - 0.0382
+  depends_on:
+  - 4x2_brick_2
+  - 4x2_brick_3
+- step: 6
+  name: 2x2_brick_4
+  type: brick_2x2
+  color: blue
+  pos:
+  - 0.0
+  - 0.132
   - 0.0191
   rotation:
   - 0
@@ -114,71 +167,19 @@ steps:
     - 0.0
     - -1.0
   press_location:
-  - -0.048
-  - 0.18
-  - 0.0382
-  depends_on:
-  - 4x2_brick_3
-- step: 5
-  name: 4x2_brick_5
-  type: brick_4x2
-  color: green
-  pos:
-  - -0.032
-  - 0.148
-  - 0.0191
-  rotation:
-  - 0
-  - 0
-  - 0
-  layer: 1
-  grasp:
-    axis: x
-    opening: 0.0678
-    approach:
-    - 0.0
-    - 0.0
-    - -1.0
-  press_location:
-  - -0.032
-  - 0.148
-  - 0.0382
-  depends_on:
-  - 4x2_brick_3
-- step: 6
-  name: 4x2_brick_4
-  type: brick_4x2
-  color: blue
-  pos:
-  - -0.016
-  - 0.116
-  - 0.0191
-  rotation:
-  - 0
-  - 0
-  - 0
-  layer: 1
-  grasp:
-    axis: x
-    opening: 0.0678
-    approach:
-    - 0.0
-    - 0.0
-    - -1.0
-  press_location:
-  - -0.016
-  - 0.116
+  - 0.0
+  - 0.132
   - 0.0382
   depends_on:
   - 2x2_brick_1
-  - 2x2_brick_2
+  - 4x2_brick_2
 - step: 7
   name: 4x2_brick_7
   type: brick_4x2
-  color: blue
+  color: red
   pos:
-  - -0.032
-  - 0.148
+  - 0.048
+  - 0.132
   - 0.0382
   rotation:
   - 0
@@ -193,46 +194,44 @@ steps:
     - 0.0
     - -1.0
   press_location:
-  - -0.032
-  - 0.148
+  - 0.048
+  - 0.132
   - 0.0573
   depends_on:
-  - 4x2_brick_4
   - 4x2_brick_5
-  - 2x2_brick_6
 - step: 8
-  name: 4x2_brick_9
-  type: brick_4x2
-  color: green
+  name: 2x2_brick_9
+  type: brick_2x2
+  color: red
   pos:
-  - -0.048
-  - 0.132
+  - 0.048
+  - 0.1
   - 0.0573
   rotation:
   - 0
   - 0
-  - 0
+  - 90
   layer: 3
   grasp:
     axis: x
-    opening: 0.0678
+    opening: 0.0358
     approach:
     - 0.0
     - 0.0
     - -1.0
   press_location:
-  - -0.048
-  - 0.132
+  - 0.048
+  - 0.1
   - 0.0764
   depends_on:
   - 4x2_brick_7
 - step: 9
   name: 2x2_brick_8
   type: brick_2x2
-  color: yellow
+  color: green
   pos:
-  - -0.032
-  - 0.164
+  - 0.048
+  - 0.132
   - 0.0573
   rotation:
   - 0
@@ -247,8 +246,8 @@ steps:
     - 0.0
     - -1.0
   press_location:
-  - -0.032
-  - 0.164
+  - 0.048
+  - 0.132
   - 0.0764
   depends_on:
   - 4x2_brick_7

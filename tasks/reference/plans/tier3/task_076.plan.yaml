@@ -1,7 +1,7 @@
 format: wbm-plan/1
 task:
   path: benchmark_tasks/tier3/task_076.yaml
-  blocks_sha256: 8b4aee45d10013620ba866cb52967c954bf0dc4d6ff9262c6af3fc5627c9563b
+  blocks_sha256: 899fb9ef8a7643570a803d98dbecf67e76997374a60e007bd66464b8d7c0d790
   bricks: 7
 solver:
   name: wbm-gen-abd
@@ -12,16 +12,16 @@ status: certified
 planning_ms: null
 stats:
   states_explored: 7
-  orders: 50
-  orders_log10: 1.69897
-  mean_branching: 1.684211
-  orders_per_brick: 1.748679
+  orders: 31
+  orders_log10: 1.491362
+  mean_branching: 1.588235
+  orders_per_brick: 1.633246
   note: null
 steps:
 - step: 1
   name: 2x2_brick_3
   type: brick_2x2
-  color: yellow
+  color: red
   pos:
   - 0.0
   - 0.084
@@ -71,7 +71,7 @@ steps:
 - step: 3
   name: 4x2_brick_2
   type: brick_4x2
-  color: red
+  color: yellow
   pos:
   - -0.048
   - 0.116
@@ -94,12 +94,12 @@ steps:
   - 0.0191
   depends_on: []
 - step: 4
-  name: 2x2_brick_6
-  type: brick_2x2
+  name: 4x2_brick_6
+  type: brick_4x2
   color: red
   pos:
   - -0.064
-  - 0.116
+  - 0.132
   - 0.0191
   rotation:
   - 0
@@ -115,14 +115,14 @@ steps:
     - -1.0
   press_location:
   - -0.064
-  - 0.116
+  - 0.132
   - 0.0382
   depends_on:
   - 4x2_brick_2
 - step: 5
   name: 4x2_brick_5
   type: brick_4x2
-  color: red
+  color: yellow
   pos:
   - -0.016
   - 0.1
@@ -175,29 +175,30 @@ steps:
   - 4x2_brick_1
   - 4x2_brick_2
 - step: 7
-  name: 4x2_brick_7
-  type: brick_4x2
-  color: blue
+  name: 2x2_brick_7
+  type: brick_2x2
+  color: red
   pos:
   - -0.016
-  - 0.1
+  - 0.116
   - 0.0382
   rotation:
   - 0
   - 0
-  - 0
+  - 90
   layer: 2
   grasp:
     axis: x
-    opening: 0.0678
+    opening: 0.0358
     approach:
     - 0.0
     - 0.0
     - -1.0
   press_location:
   - -0.016
-  - 0.1
+  - 0.116
   - 0.0573
   depends_on:
+  - 2x2_brick_4
   - 4x2_brick_5
 reason: null

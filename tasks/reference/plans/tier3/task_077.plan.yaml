@@ -1,7 +1,7 @@
 format: wbm-plan/1
 task:
   path: benchmark_tasks/tier3/task_077.yaml
-  blocks_sha256: 49f3b9359039a5a95bf42a42ddafa4800742ecb2a41353016f1e80543b5624d4
+  blocks_sha256: 661f17830efd1c77fe55c20e4aa5ca73dcd3821ea66886d28a3bdd42cbf6cd29
   bricks: 4
 solver:
   name: wbm-gen-abd
@@ -21,10 +21,10 @@ steps:
 - step: 1
   name: 4x2_brick_2
   type: brick_4x2
-  color: red
+  color: blue
   pos:
   - 0.016
-  - 0.148
+  - 0.196
   - 0.0
   rotation:
   - 0
@@ -40,15 +40,15 @@ steps:
     - -1.0
   press_location:
   - 0.016
-  - 0.148
+  - 0.196
   - 0.0191
   depends_on: []
 - step: 2
-  name: 4x2_brick_1
-  type: brick_4x2
+  name: 2x2_brick_1
+  type: brick_2x2
   color: yellow
   pos:
-  - -0.032
+  - 0.032
   - 0.148
   - 0.0
   rotation:
@@ -57,24 +57,24 @@ steps:
   - 0
   layer: 0
   grasp:
-    axis: y
+    axis: x
     opening: 0.0358
     approach:
     - 0.0
     - 0.0
     - -1.0
   press_location:
-  - -0.032
+  - 0.032
   - 0.148
   - 0.0191
   depends_on: []
 - step: 3
-  name: 2x2_brick_3
-  type: brick_2x2
-  color: green
+  name: 4x2_brick_3
+  type: brick_4x2
+  color: red
   pos:
-  - 0.0
-  - 0.148
+  - 0.016
+  - 0.18
   - 0.0191
   rotation:
   - 0
@@ -89,11 +89,11 @@ steps:
     - 0.0
     - -1.0
   press_location:
-  - 0.0
-  - 0.148
+  - 0.016
+  - 0.18
   - 0.0382
   depends_on:
-  - 4x2_brick_1
+  - 2x2_brick_1
   - 4x2_brick_2
 - step: 4
   name: 2x2_brick_4
@@ -106,7 +106,7 @@ steps:
   rotation:
   - 0
   - 0
-  - 0
+  - 90
   layer: 2
   grasp:
     axis: x
@@ -120,5 +120,5 @@ steps:
   - 0.148
   - 0.0573
   depends_on:
-  - 2x2_brick_3
+  - 4x2_brick_3
 reason: null

@@ -1,8 +1,8 @@
 format: wbm-plan/1
 task:
   path: benchmark_tasks/tier3/task_078.yaml
-  blocks_sha256: 753676657ed9ff929790be264926062173363e3c45bd26b055f505ff98a36c90
-  bricks: 6
+  blocks_sha256: 5f68297f9ba10ac81249329f615da3badf81aad6d10152a9dad13f75c884a2b5
+  bricks: 10
 solver:
   name: wbm-gen-abd
   version: 0.1.0
@@ -11,20 +11,20 @@ press_model: supported
 status: certified
 planning_ms: null
 stats:
-  states_explored: 6
-  orders: 4
-  orders_log10: 0.60206
-  mean_branching: 1.25
-  orders_per_brick: 1.259921
+  states_explored: 10
+  orders: 220
+  orders_log10: 2.342423
+  mean_branching: 1.75
+  orders_per_brick: 1.714914
   note: null
 steps:
 - step: 1
-  name: 4x2_brick_2
-  type: brick_4x2
-  color: red
+  name: 2x2_brick_3
+  type: brick_2x2
+  color: green
   pos:
-  - 0.0
-  - 0.148
+  - 0.032
+  - 0.196
   - 0.0
   rotation:
   - 0
@@ -39,17 +39,42 @@ steps:
     - 0.0
     - -1.0
   press_location:
-  - 0.0
-  - 0.148
+  - 0.032
+  - 0.196
   - 0.0191
   depends_on: []
 - step: 2
-  name: 4x2_brick_1
-  type: brick_4x2
-  color: blue
+  name: 2x2_brick_1
+  type: brick_2x2
+  color: green
   pos:
   - 0.032
-  - 0.116
+  - 0.164
+  - 0.0
+  rotation:
+  - 0
+  - 0
+  - 0
+  layer: 0
+  grasp:
+    axis: x
+    opening: 0.0358
+    approach:
+    - 0.0
+    - 0.0
+    - -1.0
+  press_location:
+  - 0.032
+  - 0.164
+  - 0.0191
+  depends_on: []
+- step: 3
+  name: 2x2_brick_2
+  type: brick_2x2
+  color: blue
+  pos:
+  - 0.0
+  - 0.164
   - 0.0
   rotation:
   - 0
@@ -58,76 +83,102 @@ steps:
   layer: 0
   grasp:
     axis: y
-    opening: 0.0678
+    opening: 0.0358
+    approach:
+    - 0.0
+    - 0.0
+    - -1.0
+  press_location:
+  - 0.0
+  - 0.164
+  - 0.0191
+  depends_on: []
+- step: 4
+  name: 2x2_brick_6
+  type: brick_2x2
+  color: yellow
+  pos:
+  - 0.032
+  - 0.212
+  - 0.0191
+  rotation:
+  - 0
+  - 0
+  - 0
+  layer: 1
+  grasp:
+    axis: x
+    opening: 0.0358
     approach:
     - 0.0
     - 0.0
     - -1.0
   press_location:
   - 0.032
-  - 0.116
-  - 0.0191
-  depends_on: []
-- step: 3
-  name: 4x2_brick_4
-  type: brick_4x2
-  color: blue
-  pos:
-  - 0.016
-  - 0.1
-  - 0.0191
-  rotation:
-  - 0
-  - 0
-  - 0
-  layer: 1
-  grasp:
-    axis: x
-    opening: 0.0678
-    approach:
-    - 0.0
-    - 0.0
-    - -1.0
-  press_location:
-  - 0.016
-  - 0.1
+  - 0.212
   - 0.0382
   depends_on:
-  - 4x2_brick_1
-- step: 4
-  name: 4x2_brick_3
-  type: brick_4x2
-  color: blue
-  pos:
-  - 0.016
-  - 0.132
-  - 0.0191
-  rotation:
-  - 0
-  - 0
-  - 0
-  layer: 1
-  grasp:
-    axis: x
-    opening: 0.0678
-    approach:
-    - 0.0
-    - 0.0
-    - -1.0
-  press_location:
-  - 0.016
-  - 0.132
-  - 0.0382
-  depends_on:
-  - 4x2_brick_1
-  - 4x2_brick_2
+  - 2x2_brick_3
 - step: 5
-  name: 4x2_brick_5
+  name: 2x2_brick_5
+  type: brick_2x2
+  color: yellow
+  pos:
+  - 0.032
+  - 0.18
+  - 0.0191
+  rotation:
+  - 0
+  - 0
+  - 90
+  layer: 1
+  grasp:
+    axis: x
+    opening: 0.0358
+    approach:
+    - 0.0
+    - 0.0
+    - -1.0
+  press_location:
+  - 0.032
+  - 0.18
+  - 0.0382
+  depends_on:
+  - 2x2_brick_1
+  - 2x2_brick_3
+- step: 6
+  name: 4x2_brick_4
   type: brick_4x2
   color: green
   pos:
-  - 0.016
-  - 0.132
+  - 0.0
+  - 0.18
+  - 0.0191
+  rotation:
+  - 0
+  - 0
+  - 90
+  layer: 1
+  grasp:
+    axis: y
+    opening: 0.0678
+    approach:
+    - 0.0
+    - 0.0
+    - -1.0
+  press_location:
+  - 0.0
+  - 0.18
+  - 0.0382
+  depends_on:
+  - 2x2_brick_2
+- step: 7
+  name: 4x2_brick_9
+  type: brick_4x2
+  color: yellow
+  pos:
+  - -0.016
+  - 0.18
   - 0.0382
   rotation:
   - 0
@@ -142,19 +193,71 @@ steps:
     - 0.0
     - -1.0
   press_location:
-  - 0.016
-  - 0.132
+  - -0.016
+  - 0.18
   - 0.0573
   depends_on:
-  - 4x2_brick_3
   - 4x2_brick_4
-- step: 6
-  name: 2x2_brick_6
+- step: 8
+  name: 2x2_brick_8
+  type: brick_2x2
+  color: blue
+  pos:
+  - 0.032
+  - 0.212
+  - 0.0382
+  rotation:
+  - 0
+  - 0
+  - 90
+  layer: 2
+  grasp:
+    axis: x
+    opening: 0.0358
+    approach:
+    - 0.0
+    - 0.0
+    - -1.0
+  press_location:
+  - 0.032
+  - 0.212
+  - 0.0573
+  depends_on:
+  - 2x2_brick_6
+- step: 9
+  name: 2x2_brick_7
   type: brick_2x2
   color: yellow
   pos:
   - 0.016
-  - 0.148
+  - 0.164
+  - 0.0382
+  rotation:
+  - 0
+  - 0
+  - 0
+  layer: 2
+  grasp:
+    axis: y
+    opening: 0.0358
+    approach:
+    - 0.0
+    - 0.0
+    - -1.0
+  press_location:
+  - 0.016
+  - 0.164
+  - 0.0573
+  depends_on:
+  - 4x2_brick_4
+  - 2x2_brick_5
+- step: 10
+  name: 2x2_brick_10
+  type: brick_2x2
+  color: yellow
+  pos:
+  - 0.0
+  - 0.164
   - 0.0573
   rotation:
   - 0
@@ -169,9 +272,10 @@ steps:
     - 0.0
     - -1.0
   press_location:
-  - 0.016
-  - 0.148
+  - 0.0
+  - 0.164
   - 0.0764
   depends_on:
-  - 4x2_brick_5
+  - 2x2_brick_7
+  - 4x2_brick_9
 reason: null

@@ -1,7 +1,7 @@
 format: wbm-plan/1
 task:
   path: benchmark_tasks/tier3/task_079.yaml
-  blocks_sha256: bc5f340c53a9fd2c90ce5ada109120e8207f6414abb3e2f21624bb4ccb2d9fc8
+  blocks_sha256: c8520929974849e217e5ff1fec99b767a43f99ba9b43d5be210bc5bb3514e592
   bricks: 4
 solver:
   name: wbm-gen-abd
@@ -23,13 +23,13 @@ steps:
   type: brick_2x2
   color: red
   pos:
-  - 0.0
-  - 0.132
+  - -0.032
+  - 0.164
   - 0.0
   rotation:
   - 0
   - 0
-  - 90
+  - 0
   layer: 0
   grasp:
     axis: x
@@ -39,17 +39,17 @@ steps:
     - 0.0
     - -1.0
   press_location:
-  - 0.0
-  - 0.132
+  - -0.032
+  - 0.164
   - 0.0191
   depends_on: []
 - step: 2
-  name: 2x2_brick_1
-  type: brick_2x2
-  color: blue
+  name: 4x2_brick_1
+  type: brick_4x2
+  color: red
   pos:
   - 0.0
-  - 0.164
+  - 0.18
   - 0.0
   rotation:
   - 0
@@ -57,29 +57,29 @@ steps:
   - 90
   layer: 0
   grasp:
-    axis: x
-    opening: 0.0358
+    axis: y
+    opening: 0.0678
     approach:
     - 0.0
     - 0.0
     - -1.0
   press_location:
   - 0.0
-  - 0.164
+  - 0.18
   - 0.0191
   depends_on: []
 - step: 3
-  name: 2x2_brick_3
-  type: brick_2x2
+  name: 4x2_brick_3
+  type: brick_4x2
   color: blue
   pos:
-  - 0.0
-  - 0.148
+  - -0.016
+  - 0.18
   - 0.0191
   rotation:
   - 0
   - 0
-  - 0
+  - 90
   layer: 1
   grasp:
     axis: x
@@ -89,19 +89,19 @@ steps:
     - 0.0
     - -1.0
   press_location:
-  - 0.0
-  - 0.148
+  - -0.016
+  - 0.18
   - 0.0382
   depends_on:
-  - 2x2_brick_1
+  - 4x2_brick_1
   - 2x2_brick_2
 - step: 4
-  name: 4x2_brick_4
-  type: brick_4x2
-  color: red
+  name: 2x2_brick_4
+  type: brick_2x2
+  color: green
   pos:
-  - 0.016
-  - 0.148
+  - -0.016
+  - 0.196
   - 0.0382
   rotation:
   - 0
@@ -110,15 +110,15 @@ steps:
   layer: 2
   grasp:
     axis: x
-    opening: 0.0678
+    opening: 0.0358
     approach:
     - 0.0
     - 0.0
     - -1.0
   press_location:
-  - 0.016
-  - 0.148
+  - -0.016
+  - 0.196
   - 0.0573
   depends_on:
-  - 2x2_brick_3
+  - 4x2_brick_3
 reason: null

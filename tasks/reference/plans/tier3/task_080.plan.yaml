@@ -1,7 +1,7 @@
 format: wbm-plan/1
 task:
   path: benchmark_tasks/tier3/task_080.yaml
-  blocks_sha256: b4ca9aad39bfb84f5ff3d2db6edb996bed5245fa432370212ca95ceea34e9bd7
+  blocks_sha256: c258029e9a00cbd9b006b7035030161bc05b694b13b053a988b3d934c1cb9665
   bricks: 8
 solver:
   name: wbm-gen-abd
@@ -12,16 +12,16 @@ status: certified
 planning_ms: null
 stats:
   states_explored: 8
-  orders: 109
-  orders_log10: 2.037426
-  mean_branching: 1.791667
-  orders_per_brick: 1.797539
+  orders: 46
+  orders_log10: 1.662758
+  mean_branching: 1.684211
+  orders_per_brick: 1.613781
   note: null
 steps:
 - step: 1
   name: 2x2_brick_3
   type: brick_2x2
-  color: red
+  color: yellow
   pos:
   - -0.016
   - 0.084
@@ -46,7 +46,7 @@ steps:
 - step: 2
   name: 2x2_brick_2
   type: brick_2x2
-  color: red
+  color: green
   pos:
   - 0.0
   - 0.116
@@ -71,7 +71,7 @@ steps:
 - step: 3
   name: 4x2_brick_1
   type: brick_4x2
-  color: green
+  color: red
   pos:
   - 0.032
   - 0.116
@@ -96,10 +96,10 @@ steps:
 - step: 4
   name: 2x2_brick_6
   type: brick_2x2
-  color: blue
+  color: green
   pos:
-  - 0.032
-  - 0.084
+  - 0.0
+  - 0.132
   - 0.0191
   rotation:
   - 0
@@ -114,11 +114,11 @@ steps:
     - 0.0
     - -1.0
   press_location:
-  - 0.032
-  - 0.084
+  - 0.0
+  - 0.132
   - 0.0382
   depends_on:
-  - 4x2_brick_1
+  - 2x2_brick_2
 - step: 5
   name: 2x2_brick_5
   type: brick_2x2
@@ -133,7 +133,7 @@ steps:
   - 90
   layer: 1
   grasp:
-    axis: x
+    axis: y
     opening: 0.0358
     approach:
     - 0.0
@@ -150,31 +150,32 @@ steps:
   type: brick_4x2
   color: red
   pos:
-  - 0.0
+  - 0.016
   - 0.1
   - 0.0191
   rotation:
   - 0
   - 0
-  - 90
+  - 0
   layer: 1
   grasp:
-    axis: y
+    axis: x
     opening: 0.0678
     approach:
     - 0.0
     - 0.0
     - -1.0
   press_location:
-  - 0.0
+  - 0.016
   - 0.1
   - 0.0382
   depends_on:
+  - 4x2_brick_1
   - 2x2_brick_2
   - 2x2_brick_3
 - step: 7
-  name: 2x2_brick_8
-  type: brick_2x2
+  name: 4x2_brick_8
+  type: brick_4x2
   color: yellow
   pos:
   - 0.016
@@ -187,7 +188,7 @@ steps:
   layer: 2
   grasp:
     axis: x
-    opening: 0.0358
+    opening: 0.0678
     approach:
     - 0.0
     - 0.0
@@ -198,11 +199,10 @@ steps:
   - 0.0573
   depends_on:
   - 4x2_brick_4
-  - 2x2_brick_6
 - step: 8
   name: 4x2_brick_7
   type: brick_4x2
-  color: green
+  color: blue
   pos:
   - 0.016
   - 0.116
@@ -226,4 +226,5 @@ steps:
   depends_on:
   - 4x2_brick_4
   - 2x2_brick_5
+  - 2x2_brick_6
 reason: null

@@ -1,7 +1,7 @@
 format: wbm-plan/1
 task:
   path: benchmark_tasks/tier3/task_081.yaml
-  blocks_sha256: 8925dd70c53e3f94f6161a09444c37bf2602fdde2ff9f88b8aba55a606476411
+  blocks_sha256: 714d0537cc6c09c80b9e4edbc1041cd0db5a6cb8cbb1a248de0aabb29f608964
   bricks: 6
 solver:
   name: wbm-gen-abd
@@ -12,19 +12,19 @@ status: certified
 planning_ms: null
 stats:
   states_explored: 6
-  orders: 6
-  orders_log10: 0.778151
-  mean_branching: 1.333333
-  orders_per_brick: 1.348006
+  orders: 4
+  orders_log10: 0.60206
+  mean_branching: 1.25
+  orders_per_brick: 1.259921
   note: null
 steps:
 - step: 1
-  name: 4x2_brick_2
-  type: brick_4x2
-  color: yellow
+  name: 2x2_brick_2
+  type: brick_2x2
+  color: green
   pos:
-  - -0.016
-  - 0.164
+  - 0.032
+  - 0.116
   - 0.0
   rotation:
   - 0
@@ -33,20 +33,20 @@ steps:
   layer: 0
   grasp:
     axis: x
-    opening: 0.0678
+    opening: 0.0358
     approach:
     - 0.0
     - 0.0
     - -1.0
   press_location:
-  - -0.016
-  - 0.164
+  - 0.032
+  - 0.116
   - 0.0191
   depends_on: []
 - step: 2
   name: 4x2_brick_1
   type: brick_4x2
-  color: blue
+  color: red
   pos:
   - 0.0
   - 0.132
@@ -54,10 +54,10 @@ steps:
   rotation:
   - 0
   - 0
-  - 0
+  - 90
   layer: 0
   grasp:
-    axis: x
+    axis: y
     opening: 0.0678
     approach:
     - 0.0
@@ -71,37 +71,37 @@ steps:
 - step: 3
   name: 4x2_brick_3
   type: brick_4x2
-  color: blue
+  color: green
   pos:
-  - -0.032
-  - 0.164
+  - 0.016
+  - 0.132
   - 0.0191
   rotation:
   - 0
   - 0
-  - 90
+  - 0
   layer: 1
   grasp:
     axis: x
-    opening: 0.0358
+    opening: 0.0678
     approach:
     - 0.0
     - 0.0
     - -1.0
   press_location:
-  - -0.032
-  - 0.164
+  - 0.016
+  - 0.132
   - 0.0382
   depends_on:
   - 4x2_brick_1
-  - 4x2_brick_2
+  - 2x2_brick_2
 - step: 4
-  name: 2x2_brick_5
+  name: 2x2_brick_6
   type: brick_2x2
   color: yellow
   pos:
-  - -0.032
-  - 0.148
+  - 0.0
+  - 0.116
   - 0.0382
   rotation:
   - 0
@@ -116,18 +116,18 @@ steps:
     - 0.0
     - -1.0
   press_location:
-  - -0.032
-  - 0.148
+  - 0.0
+  - 0.116
   - 0.0573
   depends_on:
   - 4x2_brick_3
 - step: 5
   name: 2x2_brick_4
   type: brick_2x2
-  color: yellow
+  color: green
   pos:
-  - -0.032
-  - 0.18
+  - 0.0
+  - 0.148
   - 0.0382
   rotation:
   - 0
@@ -142,35 +142,35 @@ steps:
     - 0.0
     - -1.0
   press_location:
-  - -0.032
-  - 0.18
+  - 0.0
+  - 0.148
   - 0.0573
   depends_on:
   - 4x2_brick_3
 - step: 6
-  name: 2x2_brick_6
-  type: brick_2x2
-  color: blue
+  name: 4x2_brick_5
+  type: brick_4x2
+  color: yellow
   pos:
-  - -0.032
-  - 0.148
-  - 0.0573
+  - 0.032
+  - 0.116
+  - 0.0382
   rotation:
   - 0
   - 0
-  - 0
-  layer: 3
+  - 90
+  layer: 2
   grasp:
-    axis: x
-    opening: 0.0358
+    axis: y
+    opening: 0.0678
     approach:
     - 0.0
     - 0.0
     - -1.0
   press_location:
-  - -0.032
-  - 0.148
-  - 0.0764
+  - 0.032
+  - 0.116
+  - 0.0573
   depends_on:
-  - 2x2_brick_5
+  - 4x2_brick_3
 reason: null

@@ -1,7 +1,7 @@
 format: wbm-plan/1
 task:
   path: benchmark_tasks/tier3/task_082.yaml
-  blocks_sha256: ab1ca82524aa626abd07b1e42a13de0a587539745c7b94d402e2fcf576413574
+  blocks_sha256: 794316b566e90effb2af0603f9268597e484aabd9edb7be7f4f35e842f831f30
   bricks: 10
 solver:
   name: wbm-gen-abd
@@ -12,24 +12,24 @@ status: certified
 planning_ms: null
 stats:
   states_explored: 10
-  orders: 80
-  orders_log10: 1.90309
-  mean_branching: 1.565217
-  orders_per_brick: 1.549919
+  orders: 404
+  orders_log10: 2.606381
+  mean_branching: 1.805556
+  orders_per_brick: 1.822377
   note: null
 steps:
 - step: 1
-  name: 2x2_brick_3
-  type: brick_2x2
+  name: 4x2_brick_3
+  type: brick_4x2
   color: red
   pos:
-  - 0.032
-  - 0.132
+  - -0.064
+  - 0.18
   - 0.0
   rotation:
   - 0
   - 0
-  - 0
+  - 90
   layer: 0
   grasp:
     axis: x
@@ -39,22 +39,22 @@ steps:
     - 0.0
     - -1.0
   press_location:
-  - 0.032
-  - 0.132
+  - -0.064
+  - 0.18
   - 0.0191
   depends_on: []
 - step: 2
   name: 2x2_brick_2
   type: brick_2x2
-  color: green
+  color: blue
   pos:
-  - 0.0
-  - 0.132
+  - -0.032
+  - 0.196
   - 0.0
   rotation:
   - 0
   - 0
-  - 0
+  - 90
   layer: 0
   grasp:
     axis: y
@@ -64,16 +64,16 @@ steps:
     - 0.0
     - -1.0
   press_location:
-  - 0.0
-  - 0.132
+  - -0.032
+  - 0.196
   - 0.0191
   depends_on: []
 - step: 3
-  name: 4x2_brick_1
-  type: brick_4x2
-  color: blue
+  name: 2x2_brick_1
+  type: brick_2x2
+  color: yellow
   pos:
-  - 0.0
+  - -0.016
   - 0.164
   - 0.0
   rotation:
@@ -83,22 +83,48 @@ steps:
   layer: 0
   grasp:
     axis: x
-    opening: 0.0678
+    opening: 0.0358
     approach:
     - 0.0
     - 0.0
     - -1.0
   press_location:
-  - 0.0
+  - -0.016
   - 0.164
   - 0.0191
   depends_on: []
 - step: 4
   name: 2x2_brick_6
   type: brick_2x2
-  color: blue
+  color: green
   pos:
-  - 0.016
+  - -0.064
+  - 0.148
+  - 0.0191
+  rotation:
+  - 0
+  - 0
+  - 90
+  layer: 1
+  grasp:
+    axis: x
+    opening: 0.0358
+    approach:
+    - 0.0
+    - 0.0
+    - -1.0
+  press_location:
+  - -0.064
+  - 0.148
+  - 0.0382
+  depends_on:
+  - 4x2_brick_3
+- step: 5
+  name: 2x2_brick_5
+  type: brick_2x2
+  color: yellow
+  pos:
+  - -0.048
   - 0.18
   - 0.0191
   rotation:
@@ -114,18 +140,19 @@ steps:
     - 0.0
     - -1.0
   press_location:
-  - 0.016
+  - -0.048
   - 0.18
   - 0.0382
   depends_on:
-  - 4x2_brick_1
-- step: 5
-  name: 4x2_brick_5
-  type: brick_4x2
-  color: red
+  - 2x2_brick_2
+  - 4x2_brick_3
+- step: 6
+  name: 2x2_brick_4
+  type: brick_2x2
+  color: green
   pos:
   - -0.016
-  - 0.164
+  - 0.18
   - 0.0191
   rotation:
   - 0
@@ -134,52 +161,25 @@ steps:
   layer: 1
   grasp:
     axis: y
-    opening: 0.0678
-    approach:
-    - 0.0
-    - 0.0
-    - -1.0
-  press_location:
-  - -0.016
-  - 0.164
-  - 0.0382
-  depends_on:
-  - 4x2_brick_1
-  - 2x2_brick_2
-- step: 6
-  name: 2x2_brick_4
-  type: brick_2x2
-  color: red
-  pos:
-  - 0.032
-  - 0.148
-  - 0.0191
-  rotation:
-  - 0
-  - 0
-  - 0
-  layer: 1
-  grasp:
-    axis: x
     opening: 0.0358
     approach:
     - 0.0
     - 0.0
     - -1.0
   press_location:
-  - 0.032
-  - 0.148
+  - -0.016
+  - 0.18
   - 0.0382
   depends_on:
-  - 4x2_brick_1
-  - 2x2_brick_3
+  - 2x2_brick_1
+  - 2x2_brick_2
 - step: 7
   name: 2x2_brick_9
   type: brick_2x2
-  color: yellow
+  color: green
   pos:
-  - 0.016
-  - 0.148
+  - -0.016
+  - 0.18
   - 0.0382
   rotation:
   - 0
@@ -194,18 +194,18 @@ steps:
     - 0.0
     - -1.0
   press_location:
-  - 0.016
-  - 0.148
+  - -0.016
+  - 0.18
   - 0.0573
   depends_on:
   - 2x2_brick_4
 - step: 8
-  name: 2x2_brick_8
+  name: 2x2_brick_7
   type: brick_2x2
   color: blue
   pos:
-  - -0.016
-  - 0.132
+  - -0.048
+  - 0.18
   - 0.0382
   rotation:
   - 0
@@ -220,45 +220,44 @@ steps:
     - 0.0
     - -1.0
   press_location:
-  - -0.016
-  - 0.132
+  - -0.048
+  - 0.18
   - 0.0573
   depends_on:
-  - 4x2_brick_5
+  - 2x2_brick_5
 - step: 9
-  name: 4x2_brick_7
-  type: brick_4x2
+  name: 2x2_brick_8
+  type: brick_2x2
   color: red
   pos:
-  - 0.0
-  - 0.18
+  - -0.064
+  - 0.148
   - 0.0382
   rotation:
   - 0
   - 0
-  - 0
+  - 90
   layer: 2
   grasp:
     axis: x
-    opening: 0.0678
+    opening: 0.0358
     approach:
     - 0.0
     - 0.0
     - -1.0
   press_location:
-  - 0.0
-  - 0.18
+  - -0.064
+  - 0.148
   - 0.0573
   depends_on:
-  - 4x2_brick_5
   - 2x2_brick_6
 - step: 10
   name: 2x2_brick_10
   type: brick_2x2
-  color: blue
+  color: green
   pos:
-  - 0.016
-  - 0.164
+  - -0.032
+  - 0.18
   - 0.0573
   rotation:
   - 0
@@ -273,10 +272,10 @@ steps:
     - 0.0
     - -1.0
   press_location:
-  - 0.016
-  - 0.164
+  - -0.032
+  - 0.18
   - 0.0764
   depends_on:
-  - 4x2_brick_7
+  - 2x2_brick_7
   - 2x2_brick_9
 reason: null

@@ -1,7 +1,7 @@
 format: wbm-plan/1
 task:
   path: benchmark_tasks/tier3/task_083.yaml
-  blocks_sha256: fb2b909b0b42bf0719c838ea809fe79a3af18d74d51180d1675cf1c797f87b2e
+  blocks_sha256: 584d106eeb36e23fad81c493a42ed8aa5babdb71bc55989ee28c85c75ca4f83e
   bricks: 5
 solver:
   name: wbm-gen-abd
@@ -12,16 +12,16 @@ status: certified
 planning_ms: null
 stats:
   states_explored: 5
-  orders: 10
-  orders_log10: 1.0
-  mean_branching: 1.545455
-  orders_per_brick: 1.584893
+  orders: 16
+  orders_log10: 1.20412
+  mean_branching: 1.666667
+  orders_per_brick: 1.741101
   note: null
 steps:
 - step: 1
   name: 2x2_brick_2
   type: brick_2x2
-  color: yellow
+  color: green
   pos:
   - -0.032
   - 0.164
@@ -46,7 +46,7 @@ steps:
 - step: 2
   name: 4x2_brick_1
   type: brick_4x2
-  color: red
+  color: blue
   pos:
   - 0.016
   - 0.18
@@ -71,7 +71,7 @@ steps:
 - step: 3
   name: 2x2_brick_5
   type: brick_2x2
-  color: red
+  color: yellow
   pos:
   - -0.032
   - 0.148
@@ -95,11 +95,11 @@ steps:
   depends_on:
   - 2x2_brick_2
 - step: 4
-  name: 4x2_brick_3
-  type: brick_4x2
+  name: 2x2_brick_4
+  type: brick_2x2
   color: red
   pos:
-  - -0.016
+  - 0.048
   - 0.18
   - 0.0191
   rotation:
@@ -109,25 +109,24 @@ steps:
   layer: 1
   grasp:
     axis: x
-    opening: 0.0678
+    opening: 0.0358
     approach:
     - 0.0
     - 0.0
     - -1.0
   press_location:
-  - -0.016
+  - 0.048
   - 0.18
   - 0.0382
   depends_on:
   - 4x2_brick_1
-  - 2x2_brick_2
 - step: 5
-  name: 2x2_brick_4
-  type: brick_2x2
+  name: 4x2_brick_3
+  type: brick_4x2
   color: red
   pos:
-  - 0.032
-  - 0.196
+  - 0.0
+  - 0.18
   - 0.0191
   rotation:
   - 0
@@ -142,9 +141,10 @@ steps:
     - 0.0
     - -1.0
   press_location:
-  - 0.032
-  - 0.196
+  - 0.0
+  - 0.18
   - 0.0382
   depends_on:
   - 4x2_brick_1
+  - 2x2_brick_2
 reason: null

@@ -1,7 +1,7 @@
 format: wbm-plan/1
 task:
   path: benchmark_tasks/tier3/task_084.yaml
-  blocks_sha256: b44b16c0102833ec557eb5b47bf7469aad94aaad2ca7c78fc8d18ec02f1d90ae
+  blocks_sha256: 04964298fa8d7acf1be79ebe39f87e2399ec727afa17e47c52e4c3b32d2e7523
   bricks: 8
 solver:
   name: wbm-gen-abd
@@ -12,24 +12,24 @@ status: certified
 planning_ms: null
 stats:
   states_explored: 8
-  orders: 32
-  orders_log10: 1.50515
-  mean_branching: 1.5625
-  orders_per_brick: 1.542211
+  orders: 42
+  orders_log10: 1.623249
+  mean_branching: 1.6
+  orders_per_brick: 1.595534
   note: null
 steps:
 - step: 1
-  name: 2x2_brick_3
+  name: 2x2_brick_2
   type: brick_2x2
   color: green
   pos:
-  - 0.0
-  - 0.164
+  - -0.032
+  - 0.148
   - 0.0
   rotation:
   - 0
   - 0
-  - 90
+  - 0
   layer: 0
   grasp:
     axis: x
@@ -39,22 +39,22 @@ steps:
     - 0.0
     - -1.0
   press_location:
-  - 0.0
-  - 0.164
+  - -0.032
+  - 0.148
   - 0.0191
   depends_on: []
 - step: 2
-  name: 4x2_brick_1
-  type: brick_4x2
-  color: green
+  name: 2x2_brick_1
+  type: brick_2x2
+  color: red
   pos:
-  - 0.0
-  - 0.116
+  - -0.032
+  - 0.18
   - 0.0
   rotation:
   - 0
   - 0
-  - 90
+  - 0
   layer: 0
   grasp:
     axis: x
@@ -64,17 +64,17 @@ steps:
     - 0.0
     - -1.0
   press_location:
-  - 0.0
-  - 0.116
+  - -0.032
+  - 0.18
   - 0.0191
   depends_on: []
 - step: 3
-  name: 4x2_brick_2
+  name: 4x2_brick_3
   type: brick_4x2
   color: red
   pos:
-  - -0.032
-  - 0.148
+  - 0.0
+  - 0.164
   - 0.0
   rotation:
   - 0
@@ -89,22 +89,22 @@ steps:
     - 0.0
     - -1.0
   press_location:
-  - -0.032
-  - 0.148
+  - 0.0
+  - 0.164
   - 0.0191
   depends_on: []
 - step: 4
-  name: 2x2_brick_5
+  name: 2x2_brick_6
   type: brick_2x2
   color: blue
   pos:
-  - -0.048
-  - 0.148
+  - -0.032
+  - 0.132
   - 0.0191
   rotation:
   - 0
   - 0
-  - 90
+  - 0
   layer: 1
   grasp:
     axis: x
@@ -114,18 +114,46 @@ steps:
     - 0.0
     - -1.0
   press_location:
-  - -0.048
-  - 0.148
+  - -0.032
+  - 0.132
   - 0.0382
   depends_on:
-  - 4x2_brick_2
+  - 2x2_brick_2
 - step: 5
   name: 4x2_brick_4
   type: brick_4x2
-  color: green
+  color: blue
   pos:
-  - -0.016
-  - 0.132
+  - -0.032
+  - 0.164
+  - 0.0191
+  rotation:
+  - 0
+  - 0
+  - 0
+  layer: 1
+  grasp:
+    axis: x
+    opening: 0.0678
+    approach:
+    - 0.0
+    - 0.0
+    - -1.0
+  press_location:
+  - -0.032
+  - 0.164
+  - 0.0382
+  depends_on:
+  - 2x2_brick_1
+  - 2x2_brick_2
+  - 4x2_brick_3
+- step: 6
+  name: 4x2_brick_5
+  type: brick_4x2
+  color: blue
+  pos:
+  - 0.016
+  - 0.164
   - 0.0191
   rotation:
   - 0
@@ -140,26 +168,24 @@ steps:
     - 0.0
     - -1.0
   press_location:
-  - -0.016
-  - 0.132
+  - 0.016
+  - 0.164
   - 0.0382
   depends_on:
-  - 4x2_brick_1
-  - 4x2_brick_2
-  - 2x2_brick_3
-- step: 6
-  name: 4x2_brick_6
+  - 4x2_brick_3
+- step: 7
+  name: 4x2_brick_8
   type: brick_4x2
-  color: green
+  color: blue
   pos:
-  - -0.016
-  - 0.18
-  - 0.0191
+  - 0.0
+  - 0.164
+  - 0.0382
   rotation:
   - 0
   - 0
   - 0
-  layer: 1
+  layer: 2
   grasp:
     axis: x
     opening: 0.0678
@@ -168,19 +194,19 @@ steps:
     - 0.0
     - -1.0
   press_location:
-  - -0.016
-  - 0.18
-  - 0.0382
+  - 0.0
+  - 0.164
+  - 0.0573
   depends_on:
-  - 4x2_brick_2
-  - 2x2_brick_3
-- step: 7
-  name: 2x2_brick_8
+  - 4x2_brick_4
+  - 4x2_brick_5
+- step: 8
+  name: 2x2_brick_7
   type: brick_2x2
   color: red
   pos:
-  - -0.048
-  - 0.148
+  - -0.032
+  - 0.132
   - 0.0382
   rotation:
   - 0
@@ -195,35 +221,9 @@ steps:
     - 0.0
     - -1.0
   press_location:
-  - -0.048
-  - 0.148
-  - 0.0573
-  depends_on:
-  - 2x2_brick_5
-- step: 8
-  name: 2x2_brick_7
-  type: brick_2x2
-  color: yellow
-  pos:
-  - -0.016
-  - 0.132
-  - 0.0382
-  rotation:
-  - 0
-  - 0
-  - 0
-  layer: 2
-  grasp:
-    axis: y
-    opening: 0.0358
-    approach:
-    - 0.0
-    - 0.0
-    - -1.0
-  press_location:
-  - -0.016
+  - -0.032
   - 0.132
   - 0.0573
   depends_on:
-  - 4x2_brick_4
+  - 2x2_brick_6
 reason: null

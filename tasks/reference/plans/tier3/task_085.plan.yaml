@@ -1,7 +1,7 @@
 format: wbm-plan/1
 task:
   path: benchmark_tasks/tier3/task_085.yaml
-  blocks_sha256: 2e25f6b9c009c9845b3c80bf8d480aa5b9348a6ec1f6900d554e081541141e02
+  blocks_sha256: 9a42a697f60e99dbe90604936bfc85b0d228b4e50cec1724d1db7ff77602e0ce
   bricks: 7
 solver:
   name: wbm-gen-abd
@@ -12,152 +12,25 @@ status: certified
 planning_ms: null
 stats:
   states_explored: 7
-  orders: 60
-  orders_log10: 1.778151
-  mean_branching: 1.857143
-  orders_per_brick: 1.794823
+  orders: 11
+  orders_log10: 1.041393
+  mean_branching: 1.461538
+  orders_per_brick: 1.408544
   note: null
 steps:
 - step: 1
-  name: 2x2_brick_3
-  type: brick_2x2
-  color: green
-  pos:
-  - -0.096
-  - 0.132
-  - 0.0
-  rotation:
-  - 0
-  - 0
-  - 90
-  layer: 0
-  grasp:
-    axis: x
-    opening: 0.0358
-    approach:
-    - 0.0
-    - 0.0
-    - -1.0
-  press_location:
-  - -0.096
-  - 0.132
-  - 0.0191
-  depends_on: []
-- step: 2
-  name: 2x2_brick_2
-  type: brick_2x2
-  color: red
-  pos:
-  - -0.064
-  - 0.116
-  - 0.0
-  rotation:
-  - 0
-  - 0
-  - 0
-  layer: 0
-  grasp:
-    axis: y
-    opening: 0.0358
-    approach:
-    - 0.0
-    - 0.0
-    - -1.0
-  press_location:
-  - -0.064
-  - 0.116
-  - 0.0191
-  depends_on: []
-- step: 3
-  name: 4x2_brick_1
+  name: 4x2_brick_2
   type: brick_4x2
   color: green
   pos:
   - -0.032
-  - 0.148
+  - 0.18
   - 0.0
   rotation:
   - 0
   - 0
-  - 90
+  - 0
   layer: 0
-  grasp:
-    axis: x
-    opening: 0.0358
-    approach:
-    - 0.0
-    - 0.0
-    - -1.0
-  press_location:
-  - -0.032
-  - 0.148
-  - 0.0191
-  depends_on: []
-- step: 4
-  name: 2x2_brick_6
-  type: brick_2x2
-  color: yellow
-  pos:
-  - -0.096
-  - 0.148
-  - 0.0191
-  rotation:
-  - 0
-  - 0
-  - 90
-  layer: 1
-  grasp:
-    axis: x
-    opening: 0.0358
-    approach:
-    - 0.0
-    - 0.0
-    - -1.0
-  press_location:
-  - -0.096
-  - 0.148
-  - 0.0382
-  depends_on:
-  - 2x2_brick_3
-- step: 5
-  name: 2x2_brick_5
-  type: brick_2x2
-  color: green
-  pos:
-  - -0.048
-  - 0.148
-  - 0.0191
-  rotation:
-  - 0
-  - 0
-  - 0
-  layer: 1
-  grasp:
-    axis: x
-    opening: 0.0358
-    approach:
-    - 0.0
-    - 0.0
-    - -1.0
-  press_location:
-  - -0.048
-  - 0.148
-  - 0.0382
-  depends_on:
-  - 4x2_brick_1
-- step: 6
-  name: 4x2_brick_4
-  type: brick_4x2
-  color: yellow
-  pos:
-  - -0.048
-  - 0.116
-  - 0.0191
-  rotation:
-  - 0
-  - 0
-  - 0
-  layer: 1
   grasp:
     axis: x
     opening: 0.0678
@@ -166,25 +39,23 @@ steps:
     - 0.0
     - -1.0
   press_location:
-  - -0.048
-  - 0.116
-  - 0.0382
-  depends_on:
-  - 4x2_brick_1
-  - 2x2_brick_2
-- step: 7
-  name: 2x2_brick_7
-  type: brick_2x2
+  - -0.032
+  - 0.18
+  - 0.0191
+  depends_on: []
+- step: 2
+  name: 4x2_brick_1
+  type: brick_4x2
   color: green
   pos:
-  - -0.08
+  - -0.016
   - 0.132
-  - 0.0382
+  - 0.0
   rotation:
   - 0
   - 0
   - 90
-  layer: 2
+  layer: 0
   grasp:
     axis: x
     opening: 0.0358
@@ -193,10 +64,141 @@ steps:
     - 0.0
     - -1.0
   press_location:
-  - -0.08
+  - -0.016
   - 0.132
+  - 0.0191
+  depends_on: []
+- step: 3
+  name: 4x2_brick_3
+  type: brick_4x2
+  color: red
+  pos:
+  - 0.016
+  - 0.148
+  - 0.0
+  rotation:
+  - 0
+  - 0
+  - 90
+  layer: 0
+  grasp:
+    axis: y
+    opening: 0.0678
+    approach:
+    - 0.0
+    - 0.0
+    - -1.0
+  press_location:
+  - 0.016
+  - 0.148
+  - 0.0191
+  depends_on: []
+- step: 4
+  name: 4x2_brick_6
+  type: brick_4x2
+  color: yellow
+  pos:
+  - -0.032
+  - 0.132
+  - 0.0191
+  rotation:
+  - 0
+  - 0
+  - 90
+  layer: 1
+  grasp:
+    axis: x
+    opening: 0.0358
+    approach:
+    - 0.0
+    - 0.0
+    - -1.0
+  press_location:
+  - -0.032
+  - 0.132
+  - 0.0382
+  depends_on:
+  - 4x2_brick_1
+- step: 5
+  name: 4x2_brick_5
+  type: brick_4x2
+  color: green
+  pos:
+  - 0.0
+  - 0.132
+  - 0.0191
+  rotation:
+  - 0
+  - 0
+  - 90
+  layer: 1
+  grasp:
+    axis: y
+    opening: 0.0678
+    approach:
+    - 0.0
+    - 0.0
+    - -1.0
+  press_location:
+  - 0.0
+  - 0.132
+  - 0.0382
+  depends_on:
+  - 4x2_brick_1
+  - 4x2_brick_3
+- step: 6
+  name: 2x2_brick_4
+  type: brick_2x2
+  color: green
+  pos:
+  - 0.0
+  - 0.18
+  - 0.0191
+  rotation:
+  - 0
+  - 0
+  - 90
+  layer: 1
+  grasp:
+    axis: x
+    opening: 0.0358
+    approach:
+    - 0.0
+    - 0.0
+    - -1.0
+  press_location:
+  - 0.0
+  - 0.18
+  - 0.0382
+  depends_on:
+  - 4x2_brick_2
+  - 4x2_brick_3
+- step: 7
+  name: 4x2_brick_7
+  type: brick_4x2
+  color: yellow
+  pos:
+  - -0.016
+  - 0.164
+  - 0.0382
+  rotation:
+  - 0
+  - 0
+  - 0
+  layer: 2
+  grasp:
+    axis: x
+    opening: 0.0678
+    approach:
+    - 0.0
+    - 0.0
+    - -1.0
+  press_location:
+  - -0.016
+  - 0.164
   - 0.0573
   depends_on:
-  - 4x2_brick_4
-  - 2x2_brick_6
+  - 2x2_brick_4
+  - 4x2_brick_5
+  - 4x2_brick_6
 reason: null

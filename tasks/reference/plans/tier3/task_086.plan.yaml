@@ -1,8 +1,8 @@
 format: wbm-plan/1
 task:
   path: benchmark_tasks/tier3/task_086.yaml
-  blocks_sha256: 18f08407ac343c4b22b4a7c61da768c6aa2b3a6a41e85b4f1e924a53c8a6ed26
-  bricks: 4
+  blocks_sha256: 19b72b634630a1cfb3be4e624d241543b978b96cc5964f803827a7b6cfebc168
+  bricks: 8
 solver:
   name: wbm-gen-abd
   version: 0.1.0
@@ -11,20 +11,70 @@ press_model: supported
 status: certified
 planning_ms: null
 stats:
-  states_explored: 4
-  orders: 2
-  orders_log10: 0.30103
+  states_explored: 8
+  orders: 4
+  orders_log10: 0.60206
   mean_branching: 1.2
   orders_per_brick: 1.189207
   note: null
 steps:
 - step: 1
-  name: 4x2_brick_2
+  name: 2x2_brick_3
+  type: brick_2x2
+  color: yellow
+  pos:
+  - 0.016
+  - 0.196
+  - 0.0
+  rotation:
+  - 0
+  - 0
+  - 0
+  layer: 0
+  grasp:
+    axis: x
+    opening: 0.0358
+    approach:
+    - 0.0
+    - 0.0
+    - -1.0
+  press_location:
+  - 0.016
+  - 0.196
+  - 0.0191
+  depends_on: []
+- step: 2
+  name: 2x2_brick_2
+  type: brick_2x2
+  color: yellow
+  pos:
+  - -0.016
+  - 0.196
+  - 0.0
+  rotation:
+  - 0
+  - 0
+  - 90
+  layer: 0
+  grasp:
+    axis: y
+    opening: 0.0358
+    approach:
+    - 0.0
+    - 0.0
+    - -1.0
+  press_location:
+  - -0.016
+  - 0.196
+  - 0.0191
+  depends_on: []
+- step: 3
+  name: 4x2_brick_1
   type: brick_4x2
-  color: green
+  color: red
   pos:
   - 0.0
-  - 0.196
+  - 0.164
   - 0.0
   rotation:
   - 0
@@ -40,41 +90,16 @@ steps:
     - -1.0
   press_location:
   - 0.0
-  - 0.196
+  - 0.164
   - 0.0191
   depends_on: []
-- step: 2
-  name: 4x2_brick_1
+- step: 4
+  name: 4x2_brick_4
   type: brick_4x2
   color: blue
   pos:
-  - 0.032
-  - 0.148
   - 0.0
-  rotation:
-  - 0
-  - 0
-  - 90
-  layer: 0
-  grasp:
-    axis: x
-    opening: 0.0358
-    approach:
-    - 0.0
-    - 0.0
-    - -1.0
-  press_location:
-  - 0.032
-  - 0.148
-  - 0.0191
-  depends_on: []
-- step: 3
-  name: 4x2_brick_3
-  type: brick_4x2
-  color: red
-  pos:
-  - 0.032
-  - 0.164
+  - 0.18
   - 0.0191
   rotation:
   - 0
@@ -89,19 +114,46 @@ steps:
     - 0.0
     - -1.0
   press_location:
-  - 0.032
-  - 0.164
+  - 0.0
+  - 0.18
   - 0.0382
   depends_on:
   - 4x2_brick_1
-  - 4x2_brick_2
-- step: 4
-  name: 2x2_brick_4
+  - 2x2_brick_2
+  - 2x2_brick_3
+- step: 5
+  name: 2x2_brick_7
   type: brick_2x2
-  color: blue
+  color: yellow
   pos:
-  - 0.048
+  - 0.016
   - 0.164
+  - 0.0382
+  rotation:
+  - 0
+  - 0
+  - 0
+  layer: 2
+  grasp:
+    axis: x
+    opening: 0.0358
+    approach:
+    - 0.0
+    - 0.0
+    - -1.0
+  press_location:
+  - 0.016
+  - 0.164
+  - 0.0573
+  depends_on:
+  - 4x2_brick_4
+- step: 6
+  name: 2x2_brick_5
+  type: brick_2x2
+  color: green
+  pos:
+  - 0.016
+  - 0.196
   - 0.0382
   rotation:
   - 0
@@ -116,9 +168,62 @@ steps:
     - 0.0
     - -1.0
   press_location:
-  - 0.048
-  - 0.164
+  - 0.016
+  - 0.196
   - 0.0573
   depends_on:
-  - 4x2_brick_3
+  - 4x2_brick_4
+- step: 7
+  name: 4x2_brick_6
+  type: brick_4x2
+  color: red
+  pos:
+  - -0.016
+  - 0.18
+  - 0.0382
+  rotation:
+  - 0
+  - 0
+  - 90
+  layer: 2
+  grasp:
+    axis: y
+    opening: 0.0678
+    approach:
+    - 0.0
+    - 0.0
+    - -1.0
+  press_location:
+  - -0.016
+  - 0.18
+  - 0.0573
+  depends_on:
+  - 4x2_brick_4
+- step: 8
+  name: 4x2_brick_8
+  type: brick_4x2
+  color: yellow
+  pos:
+  - 0.0
+  - 0.196
+  - 0.0573
+  rotation:
+  - 0
+  - 0
+  - 0
+  layer: 3
+  grasp:
+    axis: x
+    opening: 0.0678
+    approach:
+    - 0.0
+    - 0.0
+    - -1.0
+  press_location:
+  - 0.0
+  - 0.196
+  - 0.0764
+  depends_on:
+  - 2x2_brick_5
+  - 4x2_brick_6
 reason: null

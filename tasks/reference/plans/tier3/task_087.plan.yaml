@@ -1,7 +1,7 @@
 format: wbm-plan/1
 task:
   path: benchmark_tasks/tier3/task_087.yaml
-  blocks_sha256: 334aa4a88e8a10098583da1281b2ee788f8af4c29a6e8a8df9de23e41180423f
+  blocks_sha256: 79dcc357217aad66be2ae9d9412df681d39793ed8b8db9bc950e6503caafda61
   bricks: 7
 solver:
   name: wbm-gen-abd
@@ -21,35 +21,10 @@ steps:
 - step: 1
   name: 4x2_brick_3
   type: brick_4x2
-  color: yellow
+  color: green
   pos:
-  - -0.032
-  - 0.244
-  - 0.0
-  rotation:
-  - 0
-  - 0
-  - 0
-  layer: 0
-  grasp:
-    axis: x
-    opening: 0.0678
-    approach:
-    - 0.0
-    - 0.0
-    - -1.0
-  press_location:
-  - -0.032
-  - 0.244
-  - 0.0191
-  depends_on: []
-- step: 2
-  name: 4x2_brick_2
-  type: brick_4x2
-  color: red
-  pos:
-  - -0.08
-  - 0.212
+  - -0.048
+  - 0.1
   - 0.0
   rotation:
   - 0
@@ -64,22 +39,22 @@ steps:
     - 0.0
     - -1.0
   press_location:
-  - -0.08
-  - 0.212
+  - -0.048
+  - 0.1
   - 0.0191
   depends_on: []
-- step: 3
-  name: 4x2_brick_1
-  type: brick_4x2
+- step: 2
+  name: 2x2_brick_2
+  type: brick_2x2
   color: blue
   pos:
-  - -0.032
-  - 0.18
+  - -0.016
+  - 0.132
   - 0.0
   rotation:
   - 0
   - 0
-  - 0
+  - 90
   layer: 0
   grasp:
     axis: y
@@ -89,43 +64,42 @@ steps:
     - 0.0
     - -1.0
   press_location:
-  - -0.032
-  - 0.18
+  - -0.016
+  - 0.132
+  - 0.0191
+  depends_on: []
+- step: 3
+  name: 4x2_brick_1
+  type: brick_4x2
+  color: blue
+  pos:
+  - 0.016
+  - 0.132
+  - 0.0
+  rotation:
+  - 0
+  - 0
+  - 90
+  layer: 0
+  grasp:
+    axis: y
+    opening: 0.0678
+    approach:
+    - 0.0
+    - 0.0
+    - -1.0
+  press_location:
+  - 0.016
+  - 0.132
   - 0.0191
   depends_on: []
 - step: 4
-  name: 2x2_brick_5
-  type: brick_2x2
-  color: red
+  name: 4x2_brick_5
+  type: brick_4x2
+  color: green
   pos:
-  - -0.048
-  - 0.228
-  - 0.0191
-  rotation:
-  - 0
-  - 0
-  - 0
-  layer: 1
-  grasp:
-    axis: x
-    opening: 0.0358
-    approach:
-    - 0.0
-    - 0.0
-    - -1.0
-  press_location:
-  - -0.048
-  - 0.228
-  - 0.0382
-  depends_on:
-  - 4x2_brick_3
-- step: 5
-  name: 2x2_brick_4
-  type: brick_2x2
-  color: yellow
-  pos:
-  - -0.064
-  - 0.18
+  - 0.016
+  - 0.132
   - 0.0191
   rotation:
   - 0
@@ -140,25 +114,24 @@ steps:
     - 0.0
     - -1.0
   press_location:
-  - -0.064
-  - 0.18
+  - 0.016
+  - 0.132
   - 0.0382
   depends_on:
   - 4x2_brick_1
-  - 4x2_brick_2
-- step: 6
-  name: 4x2_brick_6
-  type: brick_4x2
-  color: yellow
+- step: 5
+  name: 2x2_brick_4
+  type: brick_2x2
+  color: blue
   pos:
-  - -0.048
-  - 0.212
-  - 0.0382
+  - -0.032
+  - 0.132
+  - 0.0191
   rotation:
   - 0
   - 0
-  - 90
-  layer: 2
+  - 0
+  layer: 1
   grasp:
     axis: x
     opening: 0.0358
@@ -167,19 +140,46 @@ steps:
     - 0.0
     - -1.0
   press_location:
-  - -0.048
-  - 0.212
+  - -0.032
+  - 0.132
+  - 0.0382
+  depends_on:
+  - 2x2_brick_2
+  - 4x2_brick_3
+- step: 6
+  name: 4x2_brick_6
+  type: brick_4x2
+  color: blue
+  pos:
+  - -0.016
+  - 0.132
+  - 0.0382
+  rotation:
+  - 0
+  - 0
+  - 0
+  layer: 2
+  grasp:
+    axis: x
+    opening: 0.0678
+    approach:
+    - 0.0
+    - 0.0
+    - -1.0
+  press_location:
+  - -0.016
+  - 0.132
   - 0.0573
   depends_on:
   - 2x2_brick_4
-  - 2x2_brick_5
+  - 4x2_brick_5
 - step: 7
-  name: 2x2_brick_7
-  type: brick_2x2
-  color: yellow
+  name: 4x2_brick_7
+  type: brick_4x2
+  color: red
   pos:
-  - -0.032
-  - 0.196
+  - -0.016
+  - 0.148
   - 0.0573
   rotation:
   - 0
@@ -188,14 +188,14 @@ steps:
   layer: 3
   grasp:
     axis: x
-    opening: 0.0358
+    opening: 0.0678
     approach:
     - 0.0
     - 0.0
     - -1.0
   press_location:
-  - -0.032
-  - 0.196
+  - -0.016
+  - 0.148
   - 0.0764
   depends_on:
   - 4x2_brick_6

@@ -1,7 +1,7 @@
 format: wbm-plan/1
 task:
   path: benchmark_tasks/tier3/task_088.yaml
-  blocks_sha256: 69c926a139e8de98987f46552a632a5c78099908fc6dfd5255fc0ec172b11a3b
+  blocks_sha256: f808e28bf907c602d4539febc1b17c7ecebf422080e1b6314397d2ac90303d6d
   bricks: 7
 solver:
   name: wbm-gen-abd
@@ -12,24 +12,24 @@ status: certified
 planning_ms: null
 stats:
   states_explored: 7
-  orders: 45
-  orders_log10: 1.653213
-  mean_branching: 1.75
-  orders_per_brick: 1.722555
+  orders: 40
+  orders_log10: 1.60206
+  mean_branching: 2.0
+  orders_per_brick: 1.693814
   note: null
 steps:
 - step: 1
   name: 2x2_brick_3
   type: brick_2x2
-  color: green
+  color: red
   pos:
-  - 0.016
+  - 0.0
   - 0.18
   - 0.0
   rotation:
   - 0
   - 0
-  - 0
+  - 90
   layer: 0
   grasp:
     axis: x
@@ -39,17 +39,42 @@ steps:
     - 0.0
     - -1.0
   press_location:
-  - 0.016
+  - 0.0
   - 0.18
   - 0.0191
   depends_on: []
 - step: 2
-  name: 2x2_brick_2
-  type: brick_2x2
-  color: green
+  name: 4x2_brick_2
+  type: brick_4x2
+  color: yellow
   pos:
-  - 0.048
-  - 0.164
+  - -0.032
+  - 0.148
+  - 0.0
+  rotation:
+  - 0
+  - 0
+  - 90
+  layer: 0
+  grasp:
+    axis: x
+    opening: 0.0358
+    approach:
+    - 0.0
+    - 0.0
+    - -1.0
+  press_location:
+  - -0.032
+  - 0.148
+  - 0.0191
+  depends_on: []
+- step: 3
+  name: 2x2_brick_1
+  type: brick_2x2
+  color: yellow
+  pos:
+  - 0.0
+  - 0.132
   - 0.0
   rotation:
   - 0
@@ -64,42 +89,17 @@ steps:
     - 0.0
     - -1.0
   press_location:
-  - 0.048
-  - 0.164
-  - 0.0191
-  depends_on: []
-- step: 3
-  name: 4x2_brick_1
-  type: brick_4x2
-  color: blue
-  pos:
-  - 0.032
-  - 0.132
   - 0.0
-  rotation:
-  - 0
-  - 0
-  - 0
-  layer: 0
-  grasp:
-    axis: x
-    opening: 0.0678
-    approach:
-    - 0.0
-    - 0.0
-    - -1.0
-  press_location:
-  - 0.032
   - 0.132
   - 0.0191
   depends_on: []
 - step: 4
   name: 2x2_brick_6
   type: brick_2x2
-  color: red
+  color: green
   pos:
-  - 0.016
-  - 0.132
+  - -0.048
+  - 0.164
   - 0.0191
   rotation:
   - 0
@@ -114,18 +114,18 @@ steps:
     - 0.0
     - -1.0
   press_location:
-  - 0.016
-  - 0.132
+  - -0.048
+  - 0.164
   - 0.0382
   depends_on:
-  - 4x2_brick_1
+  - 4x2_brick_2
 - step: 5
   name: 2x2_brick_5
   type: brick_2x2
-  color: red
+  color: yellow
   pos:
-  - 0.016
-  - 0.18
+  - -0.048
+  - 0.132
   - 0.0191
   rotation:
   - 0
@@ -140,18 +140,18 @@ steps:
     - 0.0
     - -1.0
   press_location:
-  - 0.016
-  - 0.18
+  - -0.048
+  - 0.132
   - 0.0382
   depends_on:
-  - 2x2_brick_3
+  - 4x2_brick_2
 - step: 6
   name: 4x2_brick_4
   type: brick_4x2
-  color: green
+  color: yellow
   pos:
-  - 0.048
-  - 0.148
+  - -0.016
+  - 0.164
   - 0.0191
   rotation:
   - 0
@@ -166,37 +166,37 @@ steps:
     - 0.0
     - -1.0
   press_location:
-  - 0.048
-  - 0.148
+  - -0.016
+  - 0.164
   - 0.0382
   depends_on:
-  - 4x2_brick_1
-  - 2x2_brick_2
+  - 2x2_brick_1
+  - 4x2_brick_2
+  - 2x2_brick_3
 - step: 7
   name: 4x2_brick_7
   type: brick_4x2
-  color: red
+  color: blue
   pos:
-  - 0.048
+  - 0.0
   - 0.164
   - 0.0382
   rotation:
   - 0
   - 0
-  - 0
+  - 90
   layer: 2
   grasp:
     axis: x
-    opening: 0.0678
+    opening: 0.0358
     approach:
     - 0.0
     - 0.0
     - -1.0
   press_location:
-  - 0.048
+  - 0.0
   - 0.164
   - 0.0573
   depends_on:
   - 4x2_brick_4
-  - 2x2_brick_5
 reason: null

@@ -1,7 +1,7 @@
 format: wbm-plan/1
 task:
   path: benchmark_tasks/tier3/task_089.yaml
-  blocks_sha256: f913f2f8cb754cd233802231d9f21f821586e34cdc3bb200ecf397a3b1346eac
+  blocks_sha256: 620a90ec7c4834b6486ad93cdd5d3ecef4bce1b5de15b83e286099668e1d14d3
   bricks: 4
 solver:
   name: wbm-gen-abd
@@ -19,9 +19,9 @@ stats:
   note: null
 steps:
 - step: 1
-  name: 2x2_brick_2
-  type: brick_2x2
-  color: yellow
+  name: 4x2_brick_2
+  type: brick_4x2
+  color: red
   pos:
   - 0.016
   - 0.212
@@ -29,7 +29,7 @@ steps:
   rotation:
   - 0
   - 0
-  - 0
+  - 90
   layer: 0
   grasp:
     axis: x
@@ -46,26 +46,26 @@ steps:
 - step: 2
   name: 4x2_brick_1
   type: brick_4x2
-  color: blue
+  color: red
   pos:
-  - -0.016
-  - 0.18
+  - 0.0
+  - 0.164
   - 0.0
   rotation:
   - 0
   - 0
-  - 90
+  - 0
   layer: 0
   grasp:
     axis: x
-    opening: 0.0358
+    opening: 0.0678
     approach:
     - 0.0
     - 0.0
     - -1.0
   press_location:
-  - -0.016
-  - 0.18
+  - 0.0
+  - 0.164
   - 0.0191
   depends_on: []
 - step: 3
@@ -73,13 +73,13 @@ steps:
   type: brick_2x2
   color: red
   pos:
-  - 0.0
-  - 0.212
+  - 0.016
+  - 0.18
   - 0.0191
   rotation:
   - 0
   - 0
-  - 90
+  - 0
   layer: 1
   grasp:
     axis: x
@@ -89,19 +89,19 @@ steps:
     - 0.0
     - -1.0
   press_location:
-  - 0.0
-  - 0.212
+  - 0.016
+  - 0.18
   - 0.0382
   depends_on:
   - 4x2_brick_1
-  - 2x2_brick_2
+  - 4x2_brick_2
 - step: 4
-  name: 2x2_brick_4
-  type: brick_2x2
-  color: yellow
+  name: 4x2_brick_4
+  type: brick_4x2
+  color: green
   pos:
-  - 0.0
-  - 0.212
+  - 0.016
+  - 0.18
   - 0.0382
   rotation:
   - 0
@@ -110,14 +110,14 @@ steps:
   layer: 2
   grasp:
     axis: x
-    opening: 0.0358
+    opening: 0.0678
     approach:
     - 0.0
     - 0.0
     - -1.0
   press_location:
-  - 0.0
-  - 0.212
+  - 0.016
+  - 0.18
   - 0.0573
   depends_on:
   - 2x2_brick_3

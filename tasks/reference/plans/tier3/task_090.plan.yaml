@@ -1,7 +1,7 @@
 format: wbm-plan/1
 task:
   path: benchmark_tasks/tier3/task_090.yaml
-  blocks_sha256: 856fb5f06a3141bfd4d37247b25dd6e0381fda91eddd909894930b4b6cf53a3c
+  blocks_sha256: 41cd2d545d4dab36807a424975cd5018a0bed7c578c89486a08490dfa0f23f04
   bricks: 6
 solver:
   name: wbm-gen-abd
@@ -19,12 +19,12 @@ stats:
   note: null
 steps:
 - step: 1
-  name: 4x2_brick_2
-  type: brick_4x2
-  color: green
+  name: 2x2_brick_2
+  type: brick_2x2
+  color: red
   pos:
-  - -0.016
-  - 0.148
+  - 0.016
+  - 0.084
   - 0.0
   rotation:
   - 0
@@ -39,8 +39,8 @@ steps:
     - 0.0
     - -1.0
   press_location:
-  - -0.016
-  - 0.148
+  - 0.016
+  - 0.084
   - 0.0191
   depends_on: []
 - step: 2
@@ -48,86 +48,86 @@ steps:
   type: brick_4x2
   color: red
   pos:
-  - 0.016
-  - 0.132
   - 0.0
+  - 0.116
+  - 0.0
+  rotation:
+  - 0
+  - 0
+  - 0
+  layer: 0
+  grasp:
+    axis: x
+    opening: 0.0678
+    approach:
+    - 0.0
+    - 0.0
+    - -1.0
+  press_location:
+  - 0.0
+  - 0.116
+  - 0.0191
+  depends_on: []
+- step: 3
+  name: 2x2_brick_3
+  type: brick_2x2
+  color: yellow
+  pos:
+  - 0.0
+  - 0.1
+  - 0.0191
   rotation:
   - 0
   - 0
   - 90
-  layer: 0
-  grasp:
-    axis: y
-    opening: 0.0678
-    approach:
-    - 0.0
-    - 0.0
-    - -1.0
-  press_location:
-  - 0.016
-  - 0.132
-  - 0.0191
-  depends_on: []
-- step: 3
-  name: 4x2_brick_3
-  type: brick_4x2
-  color: red
-  pos:
-  - 0.0
-  - 0.148
-  - 0.0191
-  rotation:
-  - 0
-  - 0
-  - 0
   layer: 1
   grasp:
     axis: x
-    opening: 0.0678
+    opening: 0.0358
     approach:
     - 0.0
     - 0.0
     - -1.0
   press_location:
   - 0.0
-  - 0.148
+  - 0.1
   - 0.0382
   depends_on:
   - 4x2_brick_1
-  - 4x2_brick_2
+  - 2x2_brick_2
 - step: 4
   name: 4x2_brick_4
   type: brick_4x2
-  color: yellow
+  color: blue
   pos:
   - 0.0
-  - 0.148
+  - 0.116
   - 0.0382
   rotation:
   - 0
   - 0
-  - 0
+  - 90
   layer: 2
   grasp:
     axis: x
-    opening: 0.0678
+    opening: 0.0358
     approach:
     - 0.0
     - 0.0
     - -1.0
   press_location:
   - 0.0
-  - 0.148
+  - 0.116
   - 0.0573
   depends_on:
-  - 4x2_brick_3
+  - 2x2_brick_3
 - step: 5
-  name: 2x2_brick_6
-  type: brick_2x2
-  color: yellow
+  name: 4x2_brick_6
+  type: brick_4x2
+  color: red
   pos:
   - -0.016
-  - 0.148
+  - 0.116
   - 0.0573
   rotation:
   - 0
@@ -143,33 +143,33 @@ steps:
     - -1.0
   press_location:
   - -0.016
-  - 0.148
+  - 0.116
   - 0.0764
   depends_on:
   - 4x2_brick_4
 - step: 6
-  name: 2x2_brick_5
-  type: brick_2x2
-  color: green
+  name: 4x2_brick_5
+  type: brick_4x2
+  color: red
   pos:
   - 0.016
-  - 0.148
+  - 0.116
   - 0.0573
   rotation:
   - 0
   - 0
-  - 0
+  - 90
   layer: 3
   grasp:
     axis: y
-    opening: 0.0358
+    opening: 0.0678
     approach:
     - 0.0
     - 0.0
     - -1.0
   press_location:
   - 0.016
-  - 0.148
+  - 0.116
   - 0.0764
   depends_on:
   - 4x2_brick_4

@@ -1,7 +1,7 @@
 format: wbm-plan/1
 task:
   path: benchmark_tasks/tier3/task_091.yaml
-  blocks_sha256: 788766593ff7eb7e2e5ae6e037a35b5632419f086375b9af5dac980c0cb1405e
+  blocks_sha256: 7e414e1a6a14a49c88249d1f20ea34014793ce71727b75b3414f421f4358129b
   bricks: 5
 solver:
   name: wbm-gen-abd
@@ -21,66 +21,16 @@ steps:
 - step: 1
   name: 4x2_brick_2
   type: brick_4x2
-  color: yellow
+  color: blue
   pos:
   - -0.064
-  - 0.148
+  - 0.164
   - 0.0
   rotation:
   - 0
   - 0
-  - 0
+  - 90
   layer: 0
-  grasp:
-    axis: x
-    opening: 0.0678
-    approach:
-    - 0.0
-    - 0.0
-    - -1.0
-  press_location:
-  - -0.064
-  - 0.148
-  - 0.0191
-  depends_on: []
-- step: 2
-  name: 4x2_brick_1
-  type: brick_4x2
-  color: yellow
-  pos:
-  - -0.032
-  - 0.18
-  - 0.0
-  rotation:
-  - 0
-  - 0
-  - 0
-  layer: 0
-  grasp:
-    axis: x
-    opening: 0.0678
-    approach:
-    - 0.0
-    - 0.0
-    - -1.0
-  press_location:
-  - -0.032
-  - 0.18
-  - 0.0191
-  depends_on: []
-- step: 3
-  name: 2x2_brick_4
-  type: brick_2x2
-  color: yellow
-  pos:
-  - -0.08
-  - 0.148
-  - 0.0191
-  rotation:
-  - 0
-  - 0
-  - 0
-  layer: 1
   grasp:
     axis: x
     opening: 0.0358
@@ -89,24 +39,23 @@ steps:
     - 0.0
     - -1.0
   press_location:
-  - -0.08
-  - 0.148
-  - 0.0382
-  depends_on:
-  - 4x2_brick_2
-- step: 4
-  name: 2x2_brick_3
-  type: brick_2x2
-  color: green
-  pos:
-  - -0.048
+  - -0.064
   - 0.164
   - 0.0191
+  depends_on: []
+- step: 2
+  name: 4x2_brick_1
+  type: brick_4x2
+  color: red
+  pos:
+  - -0.016
+  - 0.18
+  - 0.0
   rotation:
   - 0
   - 0
-  - 90
-  layer: 1
+  - 0
+  layer: 0
   grasp:
     axis: y
     opening: 0.0358
@@ -115,7 +64,58 @@ steps:
     - 0.0
     - -1.0
   press_location:
-  - -0.048
+  - -0.016
+  - 0.18
+  - 0.0191
+  depends_on: []
+- step: 3
+  name: 2x2_brick_4
+  type: brick_2x2
+  color: yellow
+  pos:
+  - 0.016
+  - 0.18
+  - 0.0191
+  rotation:
+  - 0
+  - 0
+  - 0
+  layer: 1
+  grasp:
+    axis: x
+    opening: 0.0358
+    approach:
+    - 0.0
+    - 0.0
+    - -1.0
+  press_location:
+  - 0.016
+  - 0.18
+  - 0.0382
+  depends_on:
+  - 4x2_brick_1
+- step: 4
+  name: 4x2_brick_3
+  type: brick_4x2
+  color: green
+  pos:
+  - -0.064
+  - 0.164
+  - 0.0191
+  rotation:
+  - 0
+  - 0
+  - 0
+  layer: 1
+  grasp:
+    axis: x
+    opening: 0.0678
+    approach:
+    - 0.0
+    - 0.0
+    - -1.0
+  press_location:
+  - -0.064
   - 0.164
   - 0.0382
   depends_on:
@@ -126,7 +126,7 @@ steps:
   type: brick_2x2
   color: yellow
   pos:
-  - -0.048
+  - -0.08
   - 0.18
   - 0.0382
   rotation:
@@ -142,9 +142,9 @@ steps:
     - 0.0
     - -1.0
   press_location:
-  - -0.048
+  - -0.08
   - 0.18
   - 0.0573
   depends_on:
-  - 2x2_brick_3
+  - 4x2_brick_3
 reason: null

@@ -1,7 +1,7 @@
 format: wbm-plan/1
 task:
   path: benchmark_tasks/tier3/task_092.yaml
-  blocks_sha256: eedcb254fab2fffb6a3866b99c3be674eb1746eab264b4c4229721ca09f5d8c4
+  blocks_sha256: 7b25c9159620db7c353cbb7af5e0ef744c463aa861b8172fbaa319868c38a11a
   bricks: 6
 solver:
   name: wbm-gen-abd
@@ -12,19 +12,44 @@ status: certified
 planning_ms: null
 stats:
   states_explored: 6
-  orders: 19
-  orders_log10: 1.278754
-  mean_branching: 1.6
-  orders_per_brick: 1.633524
+  orders: 24
+  orders_log10: 1.380211
+  mean_branching: 1.666667
+  orders_per_brick: 1.698381
   note: null
 steps:
 - step: 1
   name: 4x2_brick_2
   type: brick_4x2
-  color: red
+  color: green
   pos:
-  - -0.064
-  - 0.18
+  - -0.048
+  - 0.164
+  - 0.0
+  rotation:
+  - 0
+  - 0
+  - 0
+  layer: 0
+  grasp:
+    axis: x
+    opening: 0.0678
+    approach:
+    - 0.0
+    - 0.0
+    - -1.0
+  press_location:
+  - -0.048
+  - 0.164
+  - 0.0191
+  depends_on: []
+- step: 2
+  name: 4x2_brick_1
+  type: brick_4x2
+  color: yellow
+  pos:
+  - -0.032
+  - 0.116
   - 0.0
   rotation:
   - 0
@@ -39,23 +64,49 @@ steps:
     - 0.0
     - -1.0
   press_location:
-  - -0.064
-  - 0.18
+  - -0.032
+  - 0.116
   - 0.0191
   depends_on: []
-- step: 2
-  name: 4x2_brick_1
-  type: brick_4x2
-  color: red
+- step: 3
+  name: 2x2_brick_5
+  type: brick_2x2
+  color: yellow
   pos:
-  - -0.016
-  - 0.148
-  - 0.0
+  - -0.08
+  - 0.164
+  - 0.0191
   rotation:
   - 0
   - 0
   - 0
-  layer: 0
+  layer: 1
+  grasp:
+    axis: x
+    opening: 0.0358
+    approach:
+    - 0.0
+    - 0.0
+    - -1.0
+  press_location:
+  - -0.08
+  - 0.164
+  - 0.0382
+  depends_on:
+  - 4x2_brick_2
+- step: 4
+  name: 4x2_brick_3
+  type: brick_4x2
+  color: red
+  pos:
+  - -0.032
+  - 0.148
+  - 0.0191
+  rotation:
+  - 0
+  - 0
+  - 0
+  layer: 1
   grasp:
     axis: y
     opening: 0.0358
@@ -64,59 +115,8 @@ steps:
     - 0.0
     - -1.0
   press_location:
-  - -0.016
+  - -0.032
   - 0.148
-  - 0.0191
-  depends_on: []
-- step: 3
-  name: 2x2_brick_5
-  type: brick_2x2
-  color: blue
-  pos:
-  - -0.064
-  - 0.196
-  - 0.0191
-  rotation:
-  - 0
-  - 0
-  - 0
-  layer: 1
-  grasp:
-    axis: x
-    opening: 0.0358
-    approach:
-    - 0.0
-    - 0.0
-    - -1.0
-  press_location:
-  - -0.064
-  - 0.196
-  - 0.0382
-  depends_on:
-  - 4x2_brick_2
-- step: 4
-  name: 4x2_brick_3
-  type: brick_4x2
-  color: green
-  pos:
-  - -0.048
-  - 0.164
-  - 0.0191
-  rotation:
-  - 0
-  - 0
-  - 0
-  layer: 1
-  grasp:
-    axis: x
-    opening: 0.0678
-    approach:
-    - 0.0
-    - 0.0
-    - -1.0
-  press_location:
-  - -0.048
-  - 0.164
   - 0.0382
   depends_on:
   - 4x2_brick_1
@@ -126,40 +126,14 @@ steps:
   type: brick_4x2
   color: green
   pos:
-  - 0.0
-  - 0.148
+  - -0.048
+  - 0.116
   - 0.0191
   rotation:
   - 0
   - 0
-  - 90
+  - 0
   layer: 1
-  grasp:
-    axis: y
-    opening: 0.0678
-    approach:
-    - 0.0
-    - 0.0
-    - -1.0
-  press_location:
-  - 0.0
-  - 0.148
-  - 0.0382
-  depends_on:
-  - 4x2_brick_1
-- step: 6
-  name: 4x2_brick_6
-  type: brick_4x2
-  color: red
-  pos:
-  - -0.048
-  - 0.196
-  - 0.0382
-  rotation:
-  - 0
-  - 0
-  - 0
-  layer: 2
   grasp:
     axis: x
     opening: 0.0678
@@ -169,8 +143,34 @@ steps:
     - -1.0
   press_location:
   - -0.048
-  - 0.196
+  - 0.116
+  - 0.0382
+  depends_on:
+  - 4x2_brick_1
+- step: 6
+  name: 2x2_brick_6
+  type: brick_2x2
+  color: blue
+  pos:
+  - -0.032
+  - 0.148
+  - 0.0382
+  rotation:
+  - 0
+  - 0
+  - 90
+  layer: 2
+  grasp:
+    axis: x
+    opening: 0.0358
+    approach:
+    - 0.0
+    - 0.0
+    - -1.0
+  press_location:
+  - -0.032
+  - 0.148
   - 0.0573
   depends_on:
-  - 2x2_brick_5
+  - 4x2_brick_3
 reason: null

@@ -1,7 +1,7 @@
 format: wbm-plan/1
 task:
   path: benchmark_tasks/tier3/task_093.yaml
-  blocks_sha256: 9ba996befd6e60c827563c25907c018e5bbb05259ad6d19f9d904231292b2d63
+  blocks_sha256: ea16805912522d525956ce82f4cf0a8e22745f5d9779a563c39c6009f6435213
   bricks: 4
 solver:
   name: wbm-gen-abd
@@ -71,7 +71,7 @@ steps:
 - step: 3
   name: 4x2_brick_3
   type: brick_4x2
-  color: red
+  color: blue
   pos:
   - -0.032
   - 0.116
@@ -98,7 +98,7 @@ steps:
 - step: 4
   name: 4x2_brick_4
   type: brick_4x2
-  color: blue
+  color: green
   pos:
   - -0.032
   - 0.116

@@ -1,8 +1,8 @@
 format: wbm-plan/1
 task:
   path: benchmark_tasks/tier3/task_094.yaml
-  blocks_sha256: 66dd7a9cdcb21973f7f3f9758a2955f93449db9c700816f0eb571408a173e9fb
-  bricks: 7
+  blocks_sha256: 85503b5de43507dc76ef0c04f54a16558d58ad9b8ddb0b484006ed0d7bc43a46
+  bricks: 5
 solver:
   name: wbm-gen-abd
   version: 0.1.0
@@ -11,19 +11,19 @@ press_model: supported
 status: certified
 planning_ms: null
 stats:
-  states_explored: 7
-  orders: 4
-  orders_log10: 0.60206
-  mean_branching: 1.222222
-  orders_per_brick: 1.219014
+  states_explored: 5
+  orders: 7
+  orders_log10: 0.845098
+  mean_branching: 1.444444
+  orders_per_brick: 1.475773
   note: null
 steps:
 - step: 1
-  name: 2x2_brick_3
-  type: brick_2x2
-  color: yellow
+  name: 4x2_brick_2
+  type: brick_4x2
+  color: red
   pos:
-  - 0.016
+  - 0.048
   - 0.164
   - 0.0
   rotation:
@@ -39,41 +39,16 @@ steps:
     - 0.0
     - -1.0
   press_location:
-  - 0.016
+  - 0.048
   - 0.164
   - 0.0191
   depends_on: []
 - step: 2
-  name: 2x2_brick_2
-  type: brick_2x2
-  color: yellow
-  pos:
-  - 0.016
-  - 0.196
-  - 0.0
-  rotation:
-  - 0
-  - 0
-  - 0
-  layer: 0
-  grasp:
-    axis: x
-    opening: 0.0358
-    approach:
-    - 0.0
-    - 0.0
-    - -1.0
-  press_location:
-  - 0.016
-  - 0.196
-  - 0.0191
-  depends_on: []
-- step: 3
   name: 4x2_brick_1
   type: brick_4x2
-  color: green
+  color: blue
   pos:
-  - -0.016
+  - 0.016
   - 0.18
   - 0.0
   rotation:
@@ -89,43 +64,17 @@ steps:
     - 0.0
     - -1.0
   press_location:
-  - -0.016
+  - 0.016
   - 0.18
   - 0.0191
   depends_on: []
-- step: 4
-  name: 2x2_brick_6
-  type: brick_2x2
-  color: green
-  pos:
-  - -0.016
-  - 0.164
-  - 0.0191
-  rotation:
-  - 0
-  - 0
-  - 90
-  layer: 1
-  grasp:
-    axis: x
-    opening: 0.0358
-    approach:
-    - 0.0
-    - 0.0
-    - -1.0
-  press_location:
-  - -0.016
-  - 0.164
-  - 0.0382
-  depends_on:
-  - 4x2_brick_1
-- step: 5
+- step: 3
   name: 2x2_brick_4
   type: brick_2x2
   color: blue
   pos:
-  - -0.016
-  - 0.196
+  - 0.016
+  - 0.164
   - 0.0191
   rotation:
   - 0
@@ -140,45 +89,45 @@ steps:
     - 0.0
     - -1.0
   press_location:
-  - -0.016
+  - 0.016
+  - 0.164
+  - 0.0382
+  depends_on:
+  - 4x2_brick_1
+- step: 4
+  name: 4x2_brick_3
+  type: brick_4x2
+  color: blue
+  pos:
+  - 0.016
+  - 0.196
+  - 0.0191
+  rotation:
+  - 0
+  - 0
+  - 0
+  layer: 1
+  grasp:
+    axis: x
+    opening: 0.0678
+    approach:
+    - 0.0
+    - 0.0
+    - -1.0
+  press_location:
+  - 0.016
   - 0.196
   - 0.0382
   depends_on:
   - 4x2_brick_1
-- step: 6
+  - 4x2_brick_2
+- step: 5
   name: 4x2_brick_5
   type: brick_4x2
   color: blue
   pos:
   - 0.016
-  - 0.18
-  - 0.0191
-  rotation:
-  - 0
-  - 0
-  - 90
-  layer: 1
-  grasp:
-    axis: y
-    opening: 0.0678
-    approach:
-    - 0.0
-    - 0.0
-    - -1.0
-  press_location:
-  - 0.016
-  - 0.18
-  - 0.0382
-  depends_on:
-  - 2x2_brick_2
-  - 2x2_brick_3
-- step: 7
-  name: 4x2_brick_7
-  type: brick_4x2
-  color: blue
-  pos:
-  - 0.0
-  - 0.164
+  - 0.196
   - 0.0382
   rotation:
   - 0
@@ -193,10 +142,9 @@ steps:
     - 0.0
     - -1.0
   press_location:
-  - 0.0
-  - 0.164
+  - 0.016
+  - 0.196
   - 0.0573
   depends_on:
-  - 4x2_brick_5
-  - 2x2_brick_6
+  - 4x2_brick_3
 reason: null

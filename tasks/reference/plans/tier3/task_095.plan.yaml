@@ -1,7 +1,7 @@
 format: wbm-plan/1
 task:
   path: benchmark_tasks/tier3/task_095.yaml
-  blocks_sha256: 1ebaaa2fcb076ea8f59cbeb123cf4adbed286e298c190908246abacf2185e64c
+  blocks_sha256: ca952719b47fe6b14f12b6423e9856c474c27b574dc8c19b6f4b6187ea4d5c46
   bricks: 8
 solver:
   name: wbm-gen-abd
@@ -12,19 +12,44 @@ status: certified
 planning_ms: null
 stats:
   states_explored: 8
-  orders: 112
-  orders_log10: 2.049218
-  mean_branching: 1.75
-  orders_per_brick: 1.80365
+  orders: 20
+  orders_log10: 1.30103
+  mean_branching: 1.428571
+  orders_per_brick: 1.454215
   note: null
 steps:
 - step: 1
-  name: 2x2_brick_3
+  name: 4x2_brick_3
+  type: brick_4x2
+  color: green
+  pos:
+  - -0.08
+  - 0.164
+  - 0.0
+  rotation:
+  - 0
+  - 0
+  - 0
+  layer: 0
+  grasp:
+    axis: x
+    opening: 0.0678
+    approach:
+    - 0.0
+    - 0.0
+    - -1.0
+  press_location:
+  - -0.08
+  - 0.164
+  - 0.0191
+  depends_on: []
+- step: 2
+  name: 2x2_brick_2
   type: brick_2x2
   color: red
   pos:
-  - 0.032
-  - 0.18
+  - -0.064
+  - 0.132
   - 0.0
   rotation:
   - 0
@@ -39,47 +64,22 @@ steps:
     - 0.0
     - -1.0
   press_location:
-  - 0.032
-  - 0.18
-  - 0.0191
-  depends_on: []
-- step: 2
-  name: 2x2_brick_2
-  type: brick_2x2
-  color: yellow
-  pos:
-  - 0.048
-  - 0.148
-  - 0.0
-  rotation:
-  - 0
-  - 0
-  - 0
-  layer: 0
-  grasp:
-    axis: x
-    opening: 0.0358
-    approach:
-    - 0.0
-    - 0.0
-    - -1.0
-  press_location:
-  - 0.048
-  - 0.148
+  - -0.064
+  - 0.132
   - 0.0191
   depends_on: []
 - step: 3
-  name: 4x2_brick_1
-  type: brick_4x2
-  color: yellow
+  name: 2x2_brick_1
+  type: brick_2x2
+  color: green
   pos:
-  - 0.0
+  - -0.032
   - 0.132
   - 0.0
   rotation:
   - 0
   - 0
-  - 0
+  - 90
   layer: 0
   grasp:
     axis: y
@@ -89,97 +89,97 @@ steps:
     - 0.0
     - -1.0
   press_location:
-  - 0.0
+  - -0.032
   - 0.132
   - 0.0191
   depends_on: []
 - step: 4
-  name: 2x2_brick_5
-  type: brick_2x2
-  color: yellow
-  pos:
-  - -0.016
-  - 0.132
-  - 0.0191
-  rotation:
-  - 0
-  - 0
-  - 0
-  layer: 1
-  grasp:
-    axis: x
-    opening: 0.0358
-    approach:
-    - 0.0
-    - 0.0
-    - -1.0
-  press_location:
-  - -0.016
-  - 0.132
-  - 0.0382
-  depends_on:
-  - 4x2_brick_1
-- step: 5
-  name: 4x2_brick_4
-  type: brick_4x2
-  color: blue
-  pos:
-  - 0.032
-  - 0.164
-  - 0.0191
-  rotation:
-  - 0
-  - 0
-  - 90
-  layer: 1
-  grasp:
-    axis: x
-    opening: 0.0358
-    approach:
-    - 0.0
-    - 0.0
-    - -1.0
-  press_location:
-  - 0.032
-  - 0.164
-  - 0.0382
-  depends_on:
-  - 4x2_brick_1
-  - 2x2_brick_2
-  - 2x2_brick_3
-- step: 6
-  name: 2x2_brick_8
-  type: brick_2x2
-  color: red
-  pos:
-  - 0.032
-  - 0.132
-  - 0.0382
-  rotation:
-  - 0
-  - 0
-  - 90
-  layer: 2
-  grasp:
-    axis: x
-    opening: 0.0358
-    approach:
-    - 0.0
-    - 0.0
-    - -1.0
-  press_location:
-  - 0.032
-  - 0.132
-  - 0.0573
-  depends_on:
-  - 4x2_brick_4
-- step: 7
-  name: 2x2_brick_7
+  name: 2x2_brick_6
   type: brick_2x2
   color: green
   pos:
-  - -0.016
+  - -0.048
+  - 0.164
+  - 0.0191
+  rotation:
+  - 0
+  - 0
+  - 0
+  layer: 1
+  grasp:
+    axis: x
+    opening: 0.0358
+    approach:
+    - 0.0
+    - 0.0
+    - -1.0
+  press_location:
+  - -0.048
+  - 0.164
+  - 0.0382
+  depends_on:
+  - 4x2_brick_3
+- step: 5
+  name: 2x2_brick_4
+  type: brick_2x2
+  color: green
+  pos:
+  - -0.048
   - 0.132
+  - 0.0191
+  rotation:
+  - 0
+  - 0
+  - 0
+  layer: 1
+  grasp:
+    axis: x
+    opening: 0.0358
+    approach:
+    - 0.0
+    - 0.0
+    - -1.0
+  press_location:
+  - -0.048
+  - 0.132
+  - 0.0382
+  depends_on:
+  - 2x2_brick_1
+  - 2x2_brick_2
+- step: 6
+  name: 4x2_brick_5
+  type: brick_4x2
+  color: red
+  pos:
+  - -0.08
+  - 0.148
+  - 0.0191
+  rotation:
+  - 0
+  - 0
+  - 90
+  layer: 1
+  grasp:
+    axis: y
+    opening: 0.0678
+    approach:
+    - 0.0
+    - 0.0
+    - -1.0
+  press_location:
+  - -0.08
+  - 0.148
+  - 0.0382
+  depends_on:
+  - 2x2_brick_2
+  - 4x2_brick_3
+- step: 7
+  name: 2x2_brick_8
+  type: brick_2x2
+  color: blue
+  pos:
+  - -0.064
+  - 0.164
   - 0.0382
   rotation:
   - 0
@@ -194,35 +194,37 @@ steps:
     - 0.0
     - -1.0
   press_location:
-  - -0.016
-  - 0.132
+  - -0.064
+  - 0.164
   - 0.0573
   depends_on:
-  - 2x2_brick_5
+  - 4x2_brick_5
+  - 2x2_brick_6
 - step: 8
-  name: 4x2_brick_6
+  name: 4x2_brick_7
   type: brick_4x2
   color: blue
   pos:
-  - 0.032
-  - 0.18
+  - -0.08
+  - 0.132
   - 0.0382
   rotation:
   - 0
   - 0
-  - 90
+  - 0
   layer: 2
   grasp:
     axis: x
-    opening: 0.0358
+    opening: 0.0678
     approach:
     - 0.0
     - 0.0
     - -1.0
   press_location:
-  - 0.032
-  - 0.18
+  - -0.08
+  - 0.132
   - 0.0573
   depends_on:
-  - 4x2_brick_4
+  - 2x2_brick_4
+  - 4x2_brick_5
 reason: null

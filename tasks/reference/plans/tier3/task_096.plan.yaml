@@ -1,8 +1,8 @@
 format: wbm-plan/1
 task:
   path: benchmark_tasks/tier3/task_096.yaml
-  blocks_sha256: 1640e9c1d50fa381c46ae29541e205162feaf9f86bfae27154ff348b98d5854d
-  bricks: 5
+  blocks_sha256: cd6935ba5f180d1e4363f4bd2ad2e03b6fb6359ca076d4a567893e9f290058cd
+  bricks: 9
 solver:
   name: wbm-gen-abd
   version: 0.1.0
@@ -11,96 +11,95 @@ press_model: supported
 status: certified
 planning_ms: null
 stats:
-  states_explored: 5
-  orders: 7
-  orders_log10: 0.845098
-  mean_branching: 1.444444
-  orders_per_brick: 1.475773
+  states_explored: 9
+  orders: 215
+  orders_log10: 2.332438
+  mean_branching: 1.870968
+  orders_per_brick: 1.816184
   note: null
 steps:
 - step: 1
-  name: 2x2_brick_2
-  type: brick_2x2
-  color: green
-  pos:
-  - 0.032
-  - 0.18
-  - 0.0
-  rotation:
-  - 0
-  - 0
-  - 0
-  layer: 0
-  grasp:
-    axis: x
-    opening: 0.0358
-    approach:
-    - 0.0
-    - 0.0
-    - -1.0
-  press_location:
-  - 0.032
-  - 0.18
-  - 0.0191
-  depends_on: []
-- step: 2
-  name: 4x2_brick_1
-  type: brick_4x2
-  color: blue
-  pos:
-  - 0.0
-  - 0.148
-  - 0.0
-  rotation:
-  - 0
-  - 0
-  - 90
-  layer: 0
-  grasp:
-    axis: x
-    opening: 0.0358
-    approach:
-    - 0.0
-    - 0.0
-    - -1.0
-  press_location:
-  - 0.0
-  - 0.148
-  - 0.0191
-  depends_on: []
-- step: 3
-  name: 2x2_brick_4
-  type: brick_2x2
-  color: red
-  pos:
-  - 0.016
-  - 0.132
-  - 0.0191
-  rotation:
-  - 0
-  - 0
-  - 90
-  layer: 1
-  grasp:
-    axis: x
-    opening: 0.0358
-    approach:
-    - 0.0
-    - 0.0
-    - -1.0
-  press_location:
-  - 0.016
-  - 0.132
-  - 0.0382
-  depends_on:
-  - 4x2_brick_1
-- step: 4
-  name: 4x2_brick_3
+  name: 4x2_brick_2
   type: brick_4x2
   color: yellow
   pos:
-  - 0.032
+  - 0.0
+  - 0.148
+  - 0.0
+  rotation:
+  - 0
+  - 0
+  - 0
+  layer: 0
+  grasp:
+    axis: x
+    opening: 0.0678
+    approach:
+    - 0.0
+    - 0.0
+    - -1.0
+  press_location:
+  - 0.0
+  - 0.148
+  - 0.0191
+  depends_on: []
+- step: 2
+  name: 2x2_brick_1
+  type: brick_2x2
+  color: yellow
+  pos:
+  - -0.016
   - 0.18
+  - 0.0
+  rotation:
+  - 0
+  - 0
+  - 0
+  layer: 0
+  grasp:
+    axis: x
+    opening: 0.0358
+    approach:
+    - 0.0
+    - 0.0
+    - -1.0
+  press_location:
+  - -0.016
+  - 0.18
+  - 0.0191
+  depends_on: []
+- step: 3
+  name: 4x2_brick_3
+  type: brick_4x2
+  color: blue
+  pos:
+  - -0.048
+  - 0.18
+  - 0.0
+  rotation:
+  - 0
+  - 0
+  - 90
+  layer: 0
+  grasp:
+    axis: y
+    opening: 0.0678
+    approach:
+    - 0.0
+    - 0.0
+    - -1.0
+  press_location:
+  - -0.048
+  - 0.18
+  - 0.0191
+  depends_on: []
+- step: 4
+  name: 4x2_brick_6
+  type: brick_4x2
+  color: yellow
+  pos:
+  - 0.0
+  - 0.132
   - 0.0191
   rotation:
   - 0
@@ -115,18 +114,71 @@ steps:
     - 0.0
     - -1.0
   press_location:
-  - 0.032
-  - 0.18
+  - 0.0
+  - 0.132
   - 0.0382
   depends_on:
-  - 4x2_brick_1
-  - 2x2_brick_2
+  - 4x2_brick_2
 - step: 5
   name: 2x2_brick_5
   type: brick_2x2
   color: green
   pos:
-  - 0.048
+  - -0.016
+  - 0.196
+  - 0.0191
+  rotation:
+  - 0
+  - 0
+  - 0
+  layer: 1
+  grasp:
+    axis: x
+    opening: 0.0358
+    approach:
+    - 0.0
+    - 0.0
+    - -1.0
+  press_location:
+  - -0.016
+  - 0.196
+  - 0.0382
+  depends_on:
+  - 2x2_brick_1
+- step: 6
+  name: 4x2_brick_4
+  type: brick_4x2
+  color: red
+  pos:
+  - -0.032
+  - 0.164
+  - 0.0191
+  rotation:
+  - 0
+  - 0
+  - 0
+  layer: 1
+  grasp:
+    axis: x
+    opening: 0.0678
+    approach:
+    - 0.0
+    - 0.0
+    - -1.0
+  press_location:
+  - -0.032
+  - 0.164
+  - 0.0382
+  depends_on:
+  - 2x2_brick_1
+  - 4x2_brick_2
+  - 4x2_brick_3
+- step: 7
+  name: 2x2_brick_9
+  type: brick_2x2
+  color: red
+  pos:
+  - -0.016
   - 0.18
   - 0.0382
   rotation:
@@ -142,9 +194,63 @@ steps:
     - 0.0
     - -1.0
   press_location:
-  - 0.048
+  - -0.016
   - 0.18
   - 0.0573
   depends_on:
-  - 4x2_brick_3
+  - 4x2_brick_4
+  - 2x2_brick_5
+- step: 8
+  name: 2x2_brick_7
+  type: brick_2x2
+  color: blue
+  pos:
+  - -0.016
+  - 0.148
+  - 0.0382
+  rotation:
+  - 0
+  - 0
+  - 90
+  layer: 2
+  grasp:
+    axis: x
+    opening: 0.0358
+    approach:
+    - 0.0
+    - 0.0
+    - -1.0
+  press_location:
+  - -0.016
+  - 0.148
+  - 0.0573
+  depends_on:
+  - 4x2_brick_4
+  - 4x2_brick_6
+- step: 9
+  name: 2x2_brick_8
+  type: brick_2x2
+  color: green
+  pos:
+  - 0.016
+  - 0.132
+  - 0.0382
+  rotation:
+  - 0
+  - 0
+  - 0
+  layer: 2
+  grasp:
+    axis: y
+    opening: 0.0358
+    approach:
+    - 0.0
+    - 0.0
+    - -1.0
+  press_location:
+  - 0.016
+  - 0.132
+  - 0.0573
+  depends_on:
+  - 4x2_brick_6
 reason: null

@@ -1,8 +1,8 @@
 format: wbm-plan/1
 task:
   path: benchmark_tasks/tier3/task_097.yaml
-  blocks_sha256: d7a4a2ce9f16ca34dc97684d2afff902bcc80209a12f09ec2a6c81e8f675c8d0
-  bricks: 5
+  blocks_sha256: 4b3a1dc1ed78f17682a172c59dfdb709053887c855aa2c2b416711bc31684191
+  bricks: 8
 solver:
   name: wbm-gen-abd
   version: 0.1.0
@@ -11,25 +11,25 @@ press_model: supported
 status: certified
 planning_ms: null
 stats:
-  states_explored: 5
-  orders: 2
-  orders_log10: 0.30103
-  mean_branching: 1.166667
-  orders_per_brick: 1.148698
+  states_explored: 8
+  orders: 73
+  orders_log10: 1.863323
+  mean_branching: 1.73913
+  orders_per_brick: 1.709682
   note: null
 steps:
 - step: 1
-  name: 2x2_brick_2
-  type: brick_2x2
-  color: yellow
+  name: 4x2_brick_3
+  type: brick_4x2
+  color: green
   pos:
-  - -0.048
-  - 0.148
+  - -0.08
+  - 0.132
   - 0.0
   rotation:
   - 0
   - 0
-  - 0
+  - 90
   layer: 0
   grasp:
     axis: x
@@ -39,17 +39,17 @@ steps:
     - 0.0
     - -1.0
   press_location:
-  - -0.048
-  - 0.148
+  - -0.08
+  - 0.132
   - 0.0191
   depends_on: []
 - step: 2
-  name: 4x2_brick_1
+  name: 4x2_brick_2
   type: brick_4x2
-  color: blue
+  color: yellow
   pos:
-  - 0.0
-  - 0.132
+  - -0.08
+  - 0.084
   - 0.0
   rotation:
   - 0
@@ -57,24 +57,49 @@ steps:
   - 0
   layer: 0
   grasp:
-    axis: y
+    axis: x
+    opening: 0.0678
+    approach:
+    - 0.0
+    - 0.0
+    - -1.0
+  press_location:
+  - -0.08
+  - 0.084
+  - 0.0191
+  depends_on: []
+- step: 3
+  name: 4x2_brick_1
+  type: brick_4x2
+  color: blue
+  pos:
+  - -0.032
+  - 0.116
+  - 0.0
+  rotation:
+  - 0
+  - 0
+  - 90
+  layer: 0
+  grasp:
+    axis: x
     opening: 0.0358
     approach:
     - 0.0
     - 0.0
     - -1.0
   press_location:
-  - 0.0
-  - 0.132
+  - -0.032
+  - 0.116
   - 0.0191
   depends_on: []
-- step: 3
-  name: 4x2_brick_3
+- step: 4
+  name: 4x2_brick_6
   type: brick_4x2
-  color: blue
+  color: green
   pos:
-  - -0.032
-  - 0.148
+  - -0.064
+  - 0.084
   - 0.0191
   rotation:
   - 0
@@ -89,19 +114,71 @@ steps:
     - 0.0
     - -1.0
   press_location:
+  - -0.064
+  - 0.084
+  - 0.0382
+  depends_on:
+  - 4x2_brick_1
+  - 4x2_brick_2
+- step: 5
+  name: 4x2_brick_5
+  type: brick_4x2
+  color: yellow
+  pos:
+  - -0.032
+  - 0.148
+  - 0.0191
+  rotation:
+  - 0
+  - 0
+  - 90
+  layer: 1
+  grasp:
+    axis: x
+    opening: 0.0358
+    approach:
+    - 0.0
+    - 0.0
+    - -1.0
+  press_location:
   - -0.032
   - 0.148
   - 0.0382
   depends_on:
   - 4x2_brick_1
-  - 2x2_brick_2
-- step: 4
-  name: 4x2_brick_4
-  type: brick_4x2
-  color: green
+- step: 6
+  name: 2x2_brick_4
+  type: brick_2x2
+  color: red
   pos:
-  - -0.016
+  - -0.08
   - 0.148
+  - 0.0191
+  rotation:
+  - 0
+  - 0
+  - 90
+  layer: 1
+  grasp:
+    axis: x
+    opening: 0.0358
+    approach:
+    - 0.0
+    - 0.0
+    - -1.0
+  press_location:
+  - -0.08
+  - 0.148
+  - 0.0382
+  depends_on:
+  - 4x2_brick_3
+- step: 7
+  name: 4x2_brick_7
+  type: brick_4x2
+  color: yellow
+  pos:
+  - -0.048
+  - 0.132
   - 0.0382
   rotation:
   - 0
@@ -116,35 +193,36 @@ steps:
     - 0.0
     - -1.0
   press_location:
-  - -0.016
-  - 0.148
+  - -0.048
+  - 0.132
   - 0.0573
   depends_on:
-  - 4x2_brick_3
-- step: 5
-  name: 2x2_brick_5
-  type: brick_2x2
-  color: red
+  - 2x2_brick_4
+  - 4x2_brick_5
+- step: 8
+  name: 4x2_brick_8
+  type: brick_4x2
+  color: green
   pos:
-  - -0.032
+  - -0.048
   - 0.132
   - 0.0573
   rotation:
   - 0
   - 0
-  - 90
+  - 0
   layer: 3
   grasp:
     axis: x
-    opening: 0.0358
+    opening: 0.0678
     approach:
     - 0.0
     - 0.0
     - -1.0
   press_location:
-  - -0.032
+  - -0.048
   - 0.132
   - 0.0764
   depends_on:
-  - 4x2_brick_4
+  - 4x2_brick_7
 reason: null

@@ -1,7 +1,7 @@
 format: wbm-plan/1
 task:
   path: benchmark_tasks/tier3/task_098.yaml
-  blocks_sha256: f449c0c5a63c288ce45ad3ff2387d27e0e21ec11ac618fa66ed4528b4ab95658
+  blocks_sha256: c0e123e4d3242eda6540153db85803e56494e22c05fc500d73e50e28953de3ea
   bricks: 8
 solver:
   name: wbm-gen-abd
@@ -12,16 +12,16 @@ status: certified
 planning_ms: null
 stats:
   states_explored: 8
-  orders: 48
-  orders_log10: 1.681241
-  mean_branching: 1.631579
-  orders_per_brick: 1.62239
+  orders: 98
+  orders_log10: 1.991226
+  mean_branching: 1.782609
+  orders_per_brick: 1.773794
   note: null
 steps:
 - step: 1
   name: 4x2_brick_3
   type: brick_4x2
-  color: green
+  color: red
   pos:
   - 0.016
   - 0.116
@@ -94,8 +94,8 @@ steps:
   - 0.0191
   depends_on: []
 - step: 4
-  name: 2x2_brick_6
-  type: brick_2x2
+  name: 4x2_brick_6
+  type: brick_4x2
   color: green
   pos:
   - 0.032
@@ -120,12 +120,12 @@ steps:
   depends_on:
   - 4x2_brick_3
 - step: 5
-  name: 4x2_brick_4
-  type: brick_4x2
-  color: red
+  name: 2x2_brick_5
+  type: brick_2x2
+  color: yellow
   pos:
-  - 0.016
-  - 0.148
+  - -0.016
+  - 0.1
   - 0.0191
   rotation:
   - 0
@@ -140,53 +140,25 @@ steps:
     - 0.0
     - -1.0
   press_location:
-  - 0.016
-  - 0.148
+  - -0.016
+  - 0.1
   - 0.0382
   depends_on:
-  - 4x2_brick_1
+  - 4x2_brick_2
   - 4x2_brick_3
 - step: 6
-  name: 4x2_brick_5
+  name: 4x2_brick_4
   type: brick_4x2
   color: blue
   pos:
-  - -0.016
-  - 0.116
+  - 0.0
+  - 0.148
   - 0.0191
   rotation:
   - 0
   - 0
-  - 90
+  - 0
   layer: 1
-  grasp:
-    axis: y
-    opening: 0.0678
-    approach:
-    - 0.0
-    - 0.0
-    - -1.0
-  press_location:
-  - -0.016
-  - 0.116
-  - 0.0382
-  depends_on:
-  - 4x2_brick_1
-  - 4x2_brick_2
-  - 4x2_brick_3
-- step: 7
-  name: 4x2_brick_8
-  type: brick_4x2
-  color: yellow
-  pos:
-  - -0.016
-  - 0.1
-  - 0.0382
-  rotation:
-  - 0
-  - 0
-  - 0
-  layer: 2
   grasp:
     axis: x
     opening: 0.0678
@@ -195,18 +167,46 @@ steps:
     - 0.0
     - -1.0
   press_location:
-  - -0.016
-  - 0.1
+  - 0.0
+  - 0.148
+  - 0.0382
+  depends_on:
+  - 4x2_brick_1
+  - 4x2_brick_2
+- step: 7
+  name: 2x2_brick_8
+  type: brick_2x2
+  color: blue
+  pos:
+  - 0.032
+  - 0.132
+  - 0.0382
+  rotation:
+  - 0
+  - 0
+  - 90
+  layer: 2
+  grasp:
+    axis: x
+    opening: 0.0358
+    approach:
+    - 0.0
+    - 0.0
+    - -1.0
+  press_location:
+  - 0.032
+  - 0.132
   - 0.0573
   depends_on:
-  - 4x2_brick_5
+  - 4x2_brick_4
+  - 4x2_brick_6
 - step: 8
   name: 2x2_brick_7
   type: brick_2x2
   color: red
   pos:
-  - -0.016
-  - 0.148
+  - 0.032
+  - 0.1
   - 0.0382
   rotation:
   - 0
@@ -221,9 +221,9 @@ steps:
     - 0.0
     - -1.0
   press_location:
-  - -0.016
-  - 0.148
+  - 0.032
+  - 0.1
   - 0.0573
   depends_on:
-  - 4x2_brick_5
+  - 4x2_brick_6
 reason: null

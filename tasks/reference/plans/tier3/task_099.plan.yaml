@@ -1,7 +1,7 @@
 format: wbm-plan/1
 task:
   path: benchmark_tasks/tier3/task_099.yaml
-  blocks_sha256: a7a0b608f6f019c6a569bccaaf80087c1a20433ff47a0be655bae8f9a5053186
+  blocks_sha256: 29030afb5b827cc1656c94709473c9c74c3017487e7c3ff5c6395bcf21e9044b
   bricks: 8
 solver:
   name: wbm-gen-abd
@@ -12,16 +12,16 @@ status: certified
 planning_ms: null
 stats:
   states_explored: 9
-  orders: 196
-  orders_log10: 2.292256
-  mean_branching: 1.931034
-  orders_per_brick: 1.934336
+  orders: 80
+  orders_log10: 1.90309
+  mean_branching: 1.761905
+  orders_per_brick: 1.729363
   note: null
 steps:
 - step: 1
   name: 2x2_brick_3
   type: brick_2x2
-  color: blue
+  color: yellow
   pos:
   - 0.016
   - 0.132
@@ -71,7 +71,7 @@ steps:
 - step: 3
   name: 4x2_brick_1
   type: brick_4x2
-  color: yellow
+  color: blue
   pos:
   - -0.016
   - 0.132
@@ -96,7 +96,7 @@ steps:
 - step: 4
   name: 2x2_brick_6
   type: brick_2x2
-  color: red
+  color: blue
   pos:
   - -0.032
   - 0.148
@@ -122,10 +122,10 @@ steps:
 - step: 5
   name: 2x2_brick_5
   type: brick_2x2
-  color: yellow
+  color: blue
   pos:
   - -0.032
-  - 0.1
+  - 0.116
   - 0.0191
   rotation:
   - 0
@@ -141,7 +141,7 @@ steps:
     - -1.0
   press_location:
   - -0.032
-  - 0.1
+  - 0.116
   - 0.0382
   depends_on:
   - 4x2_brick_1
@@ -149,10 +149,10 @@ steps:
 - step: 6
   name: 4x2_brick_4
   type: brick_4x2
-  color: blue
+  color: red
   pos:
   - 0.0
-  - 0.116
+  - 0.132
   - 0.0191
   rotation:
   - 0
@@ -168,7 +168,7 @@ steps:
     - -1.0
   press_location:
   - 0.0
-  - 0.116
+  - 0.132
   - 0.0382
   depends_on:
   - 4x2_brick_1
@@ -178,8 +178,8 @@ steps:
   type: brick_2x2
   color: red
   pos:
-  - -0.032
-  - 0.132
+  - 0.016
+  - 0.116
   - 0.0382
   rotation:
   - 0
@@ -194,36 +194,36 @@ steps:
     - 0.0
     - -1.0
   press_location:
-  - -0.032
-  - 0.132
+  - 0.016
+  - 0.116
   - 0.0573
   depends_on:
-  - 2x2_brick_6
+  - 4x2_brick_4
 - step: 8
-  name: 4x2_brick_7
-  type: brick_4x2
-  color: green
+  name: 2x2_brick_7
+  type: brick_2x2
+  color: yellow
   pos:
-  - -0.016
-  - 0.1
+  - -0.032
+  - 0.132
   - 0.0382
   rotation:
   - 0
   - 0
-  - 0
+  - 90
   layer: 2
   grasp:
     axis: x
-    opening: 0.0678
+    opening: 0.0358
     approach:
     - 0.0
     - 0.0
     - -1.0
   press_location:
-  - -0.016
-  - 0.1
+  - -0.032
+  - 0.132
   - 0.0573
   depends_on:
-  - 4x2_brick_4
   - 2x2_brick_5
+  - 2x2_brick_6
 reason: null

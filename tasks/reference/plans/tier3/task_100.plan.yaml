@@ -1,7 +1,7 @@
 format: wbm-plan/1
 task:
   path: benchmark_tasks/tier3/task_100.yaml
-  blocks_sha256: 4c59ca7394c900daa18ffcb11bcc6e9f5a498c1a89ff4744a2f82e2c9aa669a2
+  blocks_sha256: 0b4b6a36bb87a3697da6fead116ac48b3500f60154c3c369b7944b8da3dd4d04
   bricks: 5
 solver:
   name: wbm-gen-abd
@@ -12,16 +12,16 @@ status: certified
 planning_ms: null
 stats:
   states_explored: 5
-  orders: 7
-  orders_log10: 0.845098
-  mean_branching: 1.444444
-  orders_per_brick: 1.475773
+  orders: 5
+  orders_log10: 0.69897
+  mean_branching: 1.375
+  orders_per_brick: 1.37973
   note: null
 steps:
 - step: 1
   name: 4x2_brick_2
   type: brick_4x2
-  color: green
+  color: red
   pos:
   - 0.032
   - 0.164
@@ -71,10 +71,10 @@ steps:
 - step: 3
   name: 2x2_brick_4
   type: brick_2x2
-  color: blue
+  color: green
   pos:
-  - 0.016
-  - 0.18
+  - 0.048
+  - 0.148
   - 0.0191
   rotation:
   - 0
@@ -89,26 +89,26 @@ steps:
     - 0.0
     - -1.0
   press_location:
-  - 0.016
-  - 0.18
+  - 0.048
+  - 0.148
   - 0.0382
   depends_on:
   - 4x2_brick_2
 - step: 4
   name: 4x2_brick_3
   type: brick_4x2
-  color: yellow
+  color: green
   pos:
   - 0.016
-  - 0.132
+  - 0.148
   - 0.0191
   rotation:
   - 0
   - 0
-  - 0
+  - 90
   layer: 1
   grasp:
-    axis: x
+    axis: y
     opening: 0.0678
     approach:
     - 0.0
@@ -116,7 +116,7 @@ steps:
     - -1.0
   press_location:
   - 0.016
-  - 0.132
+  - 0.148
   - 0.0382
   depends_on:
   - 2x2_brick_1
@@ -124,10 +124,10 @@ steps:
 - step: 5
   name: 4x2_brick_5
   type: brick_4x2
-  color: green
+  color: yellow
   pos:
-  - 0.016
-  - 0.132
+  - 0.032
+  - 0.148
   - 0.0382
   rotation:
   - 0
@@ -142,9 +142,10 @@ steps:
     - 0.0
     - -1.0
   press_location:
-  - 0.016
-  - 0.132
+  - 0.032
+  - 0.148
   - 0.0573
   depends_on:
   - 4x2_brick_3
+  - 2x2_brick_4
 reason: null

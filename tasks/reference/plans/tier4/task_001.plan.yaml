@@ -1,7 +1,7 @@
 format: wbm-plan/1
 task:
   path: benchmark_tasks/tier4/task_001.yaml
-  blocks_sha256: 6824492acd0d900979a26fd2f0be11d76edcb3cbeccb888f8788cce753ea12ec
+  blocks_sha256: 54cb05733133c96c93360199091549ee633df465e7a66e03ce94961aa593f69a
   bricks: 6
 solver:
   name: wbm-gen-abd
@@ -19,28 +19,28 @@ stats:
   note: null
 steps:
 - step: 1
-  name: 4x2_brick_2
-  type: brick_4x2
-  color: red
+  name: 2x2_brick_2
+  type: brick_2x2
+  color: green
   pos:
-  - -0.032
-  - 0.148
+  - 0.064
+  - 0.212
   - 0.0
   rotation:
   - 0
   - 0
-  - 0
+  - 90
   layer: 0
   grasp:
     axis: x
-    opening: 0.0678
+    opening: 0.0358
     approach:
     - 0.0
     - 0.0
     - -1.0
   press_location:
-  - -0.032
-  - 0.148
+  - 0.064
+  - 0.212
   - 0.0191
   depends_on: []
 - step: 2
@@ -48,8 +48,8 @@ steps:
   type: brick_4x2
   color: red
   pos:
-  - -0.048
-  - 0.196
+  - 0.032
+  - 0.18
   - 0.0
   rotation:
   - 0
@@ -64,22 +64,22 @@ steps:
     - 0.0
     - -1.0
   press_location:
-  - -0.048
-  - 0.196
+  - 0.032
+  - 0.18
   - 0.0191
   depends_on: []
 - step: 3
   name: 2x2_brick_4
   type: brick_2x2
-  color: yellow
+  color: red
   pos:
-  - -0.016
-  - 0.132
+  - 0.048
+  - 0.196
   - 0.0191
   rotation:
   - 0
   - 0
-  - 0
+  - 90
   layer: 1
   grasp:
     axis: x
@@ -89,18 +89,19 @@ steps:
     - 0.0
     - -1.0
   press_location:
-  - -0.016
-  - 0.132
+  - 0.048
+  - 0.196
   - 0.0382
   depends_on:
-  - 4x2_brick_2
+  - 4x2_brick_1
+  - 2x2_brick_2
 - step: 4
   name: 4x2_brick_3
   type: brick_4x2
-  color: blue
+  color: yellow
   pos:
-  - -0.048
-  - 0.18
+  - 0.048
+  - 0.164
   - 0.0191
   rotation:
   - 0
@@ -115,44 +116,18 @@ steps:
     - 0.0
     - -1.0
   press_location:
-  - -0.048
-  - 0.18
+  - 0.048
+  - 0.164
   - 0.0382
   depends_on:
   - 4x2_brick_1
 - step: 5
-  name: 4x2_brick_6
-  type: brick_4x2
-  color: blue
+  name: 2x2_brick_6
+  type: brick_2x2
+  color: yellow
   pos:
-  - -0.048
+  - 0.048
   - 0.196
-  - 0.0382
-  rotation:
-  - 0
-  - 0
-  - 0
-  layer: 2
-  grasp:
-    axis: x
-    opening: 0.0678
-    approach:
-    - 0.0
-    - 0.0
-    - -1.0
-  press_location:
-  - -0.048
-  - 0.196
-  - 0.0573
-  depends_on:
-  - 4x2_brick_3
-- step: 6
-  name: 4x2_brick_5
-  type: brick_4x2
-  color: red
-  pos:
-  - -0.032
-  - 0.148
   - 0.0382
   rotation:
   - 0
@@ -167,10 +142,35 @@ steps:
     - 0.0
     - -1.0
   press_location:
-  - -0.032
+  - 0.048
+  - 0.196
+  - 0.0573
+  depends_on:
+  - 2x2_brick_4
+- step: 6
+  name: 4x2_brick_5
+  type: brick_4x2
+  color: yellow
+  pos:
+  - 0.048
+  - 0.148
+  - 0.0382
+  rotation:
+  - 0
+  - 0
+  - 0
+  layer: 2
+  grasp:
+    axis: x
+    opening: 0.0678
+    approach:
+    - 0.0
+    - 0.0
+    - -1.0
+  press_location:
+  - 0.048
   - 0.148
   - 0.0573
   depends_on:
   - 4x2_brick_3
-  - 2x2_brick_4
 reason: null

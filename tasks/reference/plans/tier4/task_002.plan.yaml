@@ -1,8 +1,8 @@
 format: wbm-plan/1
 task:
   path: benchmark_tasks/tier4/task_002.yaml
-  blocks_sha256: 57529ebadd318ddc021d233fa3fc9f9bc87044a87420884e078e9a848821a920
-  bricks: 6
+  blocks_sha256: cca9b967de33bd4a27aa7431534df9c6ce2e8c2c4c39b196628a4d4379dee064
+  bricks: 12
 solver:
   name: wbm-gen-abd
   version: 0.1.0
@@ -11,25 +11,75 @@ press_model: supported
 status: certified
 planning_ms: null
 stats:
-  states_explored: 6
-  orders: 32
-  orders_log10: 1.50515
-  mean_branching: 1.823529
-  orders_per_brick: 1.781797
+  states_explored: 12
+  orders: 5974
+  orders_log10: 3.776265
+  mean_branching: 2.126761
+  orders_per_brick: 2.063901
   note: null
 steps:
 - step: 1
+  name: 4x2_brick_3
+  type: brick_4x2
+  color: yellow
+  pos:
+  - 0.064
+  - 0.18
+  - 0.0
+  rotation:
+  - 0
+  - 0
+  - 90
+  layer: 0
+  grasp:
+    axis: x
+    opening: 0.0358
+    approach:
+    - 0.0
+    - 0.0
+    - -1.0
+  press_location:
+  - 0.064
+  - 0.18
+  - 0.0191
+  depends_on: []
+- step: 2
+  name: 2x2_brick_1
+  type: brick_2x2
+  color: green
+  pos:
+  - 0.032
+  - 0.164
+  - 0.0
+  rotation:
+  - 0
+  - 0
+  - 90
+  layer: 0
+  grasp:
+    axis: y
+    opening: 0.0358
+    approach:
+    - 0.0
+    - 0.0
+    - -1.0
+  press_location:
+  - 0.032
+  - 0.164
+  - 0.0191
+  depends_on: []
+- step: 3
   name: 2x2_brick_2
   type: brick_2x2
   color: red
   pos:
   - 0.032
-  - 0.148
+  - 0.132
   - 0.0
   rotation:
   - 0
   - 0
-  - 0
+  - 90
   layer: 0
   grasp:
     axis: x
@@ -40,22 +90,48 @@ steps:
     - -1.0
   press_location:
   - 0.032
-  - 0.148
+  - 0.132
   - 0.0191
   depends_on: []
-- step: 2
-  name: 4x2_brick_1
+- step: 4
+  name: 4x2_brick_6
+  type: brick_4x2
+  color: blue
+  pos:
+  - 0.08
+  - 0.18
+  - 0.0191
+  rotation:
+  - 0
+  - 0
+  - 90
+  layer: 1
+  grasp:
+    axis: x
+    opening: 0.0358
+    approach:
+    - 0.0
+    - 0.0
+    - -1.0
+  press_location:
+  - 0.08
+  - 0.18
+  - 0.0382
+  depends_on:
+  - 4x2_brick_3
+- step: 5
+  name: 4x2_brick_5
   type: brick_4x2
   color: green
   pos:
-  - -0.016
-  - 0.148
-  - 0.0
+  - 0.032
+  - 0.18
+  - 0.0191
   rotation:
   - 0
   - 0
   - 0
-  layer: 0
+  layer: 1
   grasp:
     axis: y
     opening: 0.0358
@@ -64,16 +140,18 @@ steps:
     - 0.0
     - -1.0
   press_location:
-  - -0.016
-  - 0.148
-  - 0.0191
-  depends_on: []
-- step: 3
-  name: 2x2_brick_5
+  - 0.032
+  - 0.18
+  - 0.0382
+  depends_on:
+  - 2x2_brick_1
+  - 4x2_brick_3
+- step: 6
+  name: 2x2_brick_4
   type: brick_2x2
-  color: blue
+  color: red
   pos:
-  - -0.048
+  - 0.032
   - 0.148
   - 0.0191
   rotation:
@@ -89,50 +167,78 @@ steps:
     - 0.0
     - -1.0
   press_location:
-  - -0.048
+  - 0.032
   - 0.148
   - 0.0382
   depends_on:
-  - 4x2_brick_1
-- step: 4
-  name: 2x2_brick_4
+  - 2x2_brick_1
+  - 2x2_brick_2
+- step: 7
+  name: 2x2_brick_11
   type: brick_2x2
-  color: yellow
+  color: blue
   pos:
-  - -0.016
-  - 0.132
-  - 0.0191
+  - 0.016
+  - 0.196
+  - 0.0382
   rotation:
   - 0
   - 0
   - 0
-  layer: 1
+  layer: 2
   grasp:
-    axis: y
+    axis: x
     opening: 0.0358
     approach:
     - 0.0
     - 0.0
     - -1.0
   press_location:
-  - -0.016
-  - 0.132
-  - 0.0382
+  - 0.024
+  - 0.188
+  - 0.0573
   depends_on:
-  - 4x2_brick_1
-- step: 5
-  name: 2x2_brick_3
+  - 4x2_brick_5
+- step: 8
+  name: 2x2_brick_7
   type: brick_2x2
-  color: green
+  color: red
   pos:
-  - 0.016
-  - 0.148
-  - 0.0191
+  - 0.032
+  - 0.164
+  - 0.0382
   rotation:
   - 0
   - 0
   - 90
-  layer: 1
+  layer: 2
+  grasp:
+    axis: x
+    opening: 0.0358
+    approach:
+    - 0.0
+    - 0.0
+    - -1.0
+  press_location:
+  - 0.032
+  - 0.164
+  - 0.0573
+  depends_on:
+  - 2x2_brick_4
+  - 4x2_brick_5
+- step: 9
+  name: 2x2_brick_8
+  type: brick_2x2
+  color: green
+  pos:
+  - 0.064
+  - 0.18
+  - 0.0382
+  rotation:
+  - 0
+  - 0
+  - 0
+  layer: 2
   grasp:
     axis: y
     opening: 0.0358
@@ -141,19 +247,45 @@ steps:
     - 0.0
     - -1.0
   press_location:
-  - 0.016
+  - 0.064
+  - 0.18
+  - 0.0573
+  depends_on:
+  - 4x2_brick_5
+  - 4x2_brick_6
+- step: 10
+  name: 2x2_brick_10
+  type: brick_2x2
+  color: blue
+  pos:
+  - 0.08
   - 0.148
   - 0.0382
+  rotation:
+  - 0
+  - 0
+  - 90
+  layer: 2
+  grasp:
+    axis: x
+    opening: 0.0358
+    approach:
+    - 0.0
+    - 0.0
+    - -1.0
+  press_location:
+  - 0.08
+  - 0.148
+  - 0.0573
   depends_on:
-  - 4x2_brick_1
-  - 2x2_brick_2
-- step: 6
-  name: 2x2_brick_6
+  - 4x2_brick_6
+- step: 11
+  name: 2x2_brick_9
   type: brick_2x2
-  color: yellow
+  color: green
   pos:
   - 0.032
-  - 0.148
+  - 0.132
   - 0.0382
   rotation:
   - 0
@@ -169,8 +301,34 @@ steps:
     - -1.0
   press_location:
   - 0.032
-  - 0.148
+  - 0.132
   - 0.0573
   depends_on:
-  - 2x2_brick_3
+  - 2x2_brick_4
+- step: 12
+  name: 2x2_brick_12
+  type: brick_2x2
+  color: blue
+  pos:
+  - 0.016
+  - 0.132
+  - 0.0573
+  rotation:
+  - 0
+  - 0
+  - 90
+  layer: 3
+  grasp:
+    axis: x
+    opening: 0.0358
+    approach:
+    - 0.0
+    - 0.0
+    - -1.0
+  press_location:
+  - 0.016
+  - 0.132
+  - 0.0764
+  depends_on:
+  - 2x2_brick_9
 reason: null

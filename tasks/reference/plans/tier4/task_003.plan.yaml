@@ -1,7 +1,7 @@
 format: wbm-plan/1
 task:
   path: benchmark_tasks/tier4/task_003.yaml
-  blocks_sha256: b2382129bf2336fc6402b518cfdcb24a102b98cca4d7db6d883e92b1dcdb81e1
+  blocks_sha256: ac0c4d8379c289be4dce19fd6b470fc1965b6f1eb7d386a176ac0f7723c387ab
   bricks: 6
 solver:
   name: wbm-gen-abd
@@ -21,10 +21,10 @@ steps:
 - step: 1
   name: 2x2_brick_2
   type: brick_2x2
-  color: red
+  color: green
   pos:
   - -0.016
-  - 0.164
+  - 0.18
   - 0.0
   rotation:
   - 0
@@ -40,21 +40,21 @@ steps:
     - -1.0
   press_location:
   - -0.016
-  - 0.164
+  - 0.18
   - 0.0191
   depends_on: []
 - step: 2
-  name: 4x2_brick_1
-  type: brick_4x2
-  color: yellow
+  name: 2x2_brick_1
+  type: brick_2x2
+  color: red
   pos:
-  - -0.016
-  - 0.116
+  - -0.032
+  - 0.148
   - 0.0
   rotation:
   - 0
   - 0
-  - 90
+  - 0
   layer: 0
   grasp:
     axis: x
@@ -64,70 +64,69 @@ steps:
     - 0.0
     - -1.0
   press_location:
-  - -0.016
-  - 0.116
+  - -0.032
+  - 0.148
   - 0.0191
   depends_on: []
 - step: 3
   name: 4x2_brick_4
   type: brick_4x2
+  color: red
+  pos:
+  - -0.016
+  - 0.18
+  - 0.0191
+  rotation:
+  - 0
+  - 0
+  - 0
+  layer: 1
+  grasp:
+    axis: x
+    opening: 0.0678
+    approach:
+    - 0.0
+    - 0.0
+    - -1.0
+  press_location:
+  - -0.016
+  - 0.18
+  - 0.0382
+  depends_on:
+  - 2x2_brick_2
+- step: 4
+  name: 4x2_brick_3
+  type: brick_4x2
+  color: yellow
+  pos:
+  - -0.016
+  - 0.148
+  - 0.0191
+  rotation:
+  - 0
+  - 0
+  - 0
+  layer: 1
+  grasp:
+    axis: x
+    opening: 0.0678
+    approach:
+    - 0.0
+    - 0.0
+    - -1.0
+  press_location:
+  - -0.016
+  - 0.148
+  - 0.0382
+  depends_on:
+  - 2x2_brick_1
+- step: 5
+  name: 4x2_brick_6
+  type: brick_4x2
   color: green
   pos:
   - -0.016
   - 0.164
-  - 0.0191
-  rotation:
-  - 0
-  - 0
-  - 90
-  layer: 1
-  grasp:
-    axis: x
-    opening: 0.0358
-    approach:
-    - 0.0
-    - 0.0
-    - -1.0
-  press_location:
-  - -0.016
-  - 0.164
-  - 0.0382
-  depends_on:
-  - 4x2_brick_1
-  - 2x2_brick_2
-- step: 4
-  name: 2x2_brick_3
-  type: brick_2x2
-  color: red
-  pos:
-  - -0.032
-  - 0.1
-  - 0.0191
-  rotation:
-  - 0
-  - 0
-  - 0
-  layer: 1
-  grasp:
-    axis: x
-    opening: 0.0358
-    approach:
-    - 0.0
-    - 0.0
-    - -1.0
-  press_location:
-  - -0.032
-  - 0.1
-  - 0.0382
-  depends_on:
-  - 4x2_brick_1
-- step: 5
-  name: 2x2_brick_6
-  type: brick_2x2
-  color: yellow
-  pos:
-  - -0.016
-  - 0.1
   - 0.0382
   rotation:
   - 0
@@ -136,24 +135,25 @@ steps:
   layer: 2
   grasp:
     axis: x
-    opening: 0.0358
+    opening: 0.0678
     approach:
     - 0.0
     - 0.0
     - -1.0
   press_location:
   - -0.016
-  - 0.1
+  - 0.164
   - 0.0573
   depends_on:
-  - 2x2_brick_3
+  - 4x2_brick_3
+  - 4x2_brick_4
 - step: 6
-  name: 2x2_brick_5
-  type: brick_2x2
+  name: 4x2_brick_5
+  type: brick_4x2
   color: blue
   pos:
   - -0.016
-  - 0.164
+  - 0.196
   - 0.0382
   rotation:
   - 0
@@ -162,14 +162,14 @@ steps:
   layer: 2
   grasp:
     axis: x
-    opening: 0.0358
+    opening: 0.0678
     approach:
     - 0.0
     - 0.0
     - -1.0
   press_location:
   - -0.016
-  - 0.164
+  - 0.196
   - 0.0573
   depends_on:
   - 4x2_brick_4

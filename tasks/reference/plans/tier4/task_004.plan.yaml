@@ -1,7 +1,7 @@
 format: wbm-plan/1
 task:
   path: benchmark_tasks/tier4/task_004.yaml
-  blocks_sha256: d1f618e8f92e3cfe1d0a3dae0360abecfe1faddce59de87d7b32e5dbc8eefd5c
+  blocks_sha256: 7bbd9a42e4c74271a3cd189149f63813555b173ab556bf58c2c2e0c493557241
   bricks: 6
 solver:
   name: wbm-gen-abd
@@ -21,9 +21,9 @@ steps:
 - step: 1
   name: 2x2_brick_2
   type: brick_2x2
-  color: blue
+  color: green
   pos:
-  - -0.064
+  - -0.032
   - 0.132
   - 0.0
   rotation:
@@ -39,16 +39,16 @@ steps:
     - 0.0
     - -1.0
   press_location:
-  - -0.064
+  - -0.032
   - 0.132
   - 0.0191
   depends_on: []
 - step: 2
   name: 4x2_brick_1
   type: brick_4x2
-  color: red
+  color: blue
   pos:
-  - -0.048
+  - 0.0
   - 0.1
   - 0.0
   rotation:
@@ -64,38 +64,12 @@ steps:
     - 0.0
     - -1.0
   press_location:
-  - -0.048
+  - 0.0
   - 0.1
   - 0.0191
   depends_on: []
 - step: 3
   name: 2x2_brick_5
-  type: brick_2x2
-  color: red
-  pos:
-  - -0.016
-  - 0.1
-  - 0.0191
-  rotation:
-  - 0
-  - 0
-  - 90
-  layer: 1
-  grasp:
-    axis: x
-    opening: 0.0358
-    approach:
-    - 0.0
-    - 0.0
-    - -1.0
-  press_location:
-  - -0.016
-  - 0.1
-  - 0.0382
-  depends_on:
-  - 4x2_brick_1
-- step: 4
-  name: 2x2_brick_4
   type: brick_2x2
   color: yellow
   pos:
@@ -105,7 +79,7 @@ steps:
   rotation:
   - 0
   - 0
-  - 90
+  - 0
   layer: 1
   grasp:
     axis: x
@@ -120,18 +94,44 @@ steps:
   - 0.0382
   depends_on:
   - 2x2_brick_2
-- step: 5
-  name: 2x2_brick_3
+- step: 4
+  name: 2x2_brick_4
   type: brick_2x2
-  color: blue
+  color: green
   pos:
-  - -0.08
-  - 0.116
+  - 0.032
+  - 0.1
   - 0.0191
   rotation:
   - 0
   - 0
   - 0
+  layer: 1
+  grasp:
+    axis: x
+    opening: 0.0358
+    approach:
+    - 0.0
+    - 0.0
+    - -1.0
+  press_location:
+  - 0.032
+  - 0.1
+  - 0.0382
+  depends_on:
+  - 4x2_brick_1
+- step: 5
+  name: 2x2_brick_3
+  type: brick_2x2
+  color: green
+  pos:
+  - -0.016
+  - 0.116
+  - 0.0191
+  rotation:
+  - 0
+  - 0
+  - 90
   layer: 1
   grasp:
     axis: y
@@ -141,18 +141,18 @@ steps:
     - 0.0
     - -1.0
   press_location:
-  - -0.08
+  - -0.016
   - 0.116
   - 0.0382
   depends_on:
   - 4x2_brick_1
   - 2x2_brick_2
 - step: 6
-  name: 4x2_brick_6
-  type: brick_4x2
-  color: blue
+  name: 2x2_brick_6
+  type: brick_2x2
+  color: red
   pos:
-  - -0.032
+  - -0.064
   - 0.132
   - 0.0382
   rotation:
@@ -162,15 +162,15 @@ steps:
   layer: 2
   grasp:
     axis: x
-    opening: 0.0678
+    opening: 0.0358
     approach:
     - 0.0
     - 0.0
     - -1.0
   press_location:
-  - -0.032
+  - -0.048
   - 0.132
   - 0.0573
   depends_on:
-  - 2x2_brick_4
+  - 2x2_brick_5
 reason: null

@@ -1,7 +1,7 @@
 format: wbm-plan/1
 task:
   path: benchmark_tasks/tier4/task_005.yaml
-  blocks_sha256: 1e5aab05cb4b335c2929ecfe56d6d81c92e3574d943cb6d88f985e6cae5c4158
+  blocks_sha256: f2fab65a1c0812fcb7f3b4ca4b330c387e638a9e1afb43346205c9c33a1e4adf
   bricks: 6
 solver:
   name: wbm-gen-abd
@@ -12,10 +12,10 @@ status: certified
 planning_ms: null
 stats:
   states_explored: 6
-  orders: 5
-  orders_log10: 0.69897
-  mean_branching: 1.333333
-  orders_per_brick: 1.30766
+  orders: 14
+  orders_log10: 1.146128
+  mean_branching: 1.538462
+  orders_per_brick: 1.552463
   note: null
 steps:
 - step: 1
@@ -23,13 +23,13 @@ steps:
   type: brick_2x2
   color: green
   pos:
-  - 0.016
-  - 0.164
+  - -0.016
+  - 0.18
   - 0.0
   rotation:
   - 0
   - 0
-  - 90
+  - 0
   layer: 0
   grasp:
     axis: x
@@ -39,101 +39,23 @@ steps:
     - 0.0
     - -1.0
   press_location:
-  - 0.016
-  - 0.164
+  - -0.016
+  - 0.18
   - 0.0191
   depends_on: []
 - step: 2
-  name: 2x2_brick_1
-  type: brick_2x2
-  color: yellow
-  pos:
-  - 0.048
-  - 0.164
-  - 0.0
-  rotation:
-  - 0
-  - 0
-  - 90
-  layer: 0
-  grasp:
-    axis: y
-    opening: 0.0358
-    approach:
-    - 0.0
-    - 0.0
-    - -1.0
-  press_location:
-  - 0.048
-  - 0.164
-  - 0.0191
-  depends_on: []
-- step: 3
-  name: 2x2_brick_4
-  type: brick_2x2
-  color: green
-  pos:
-  - 0.0
-  - 0.164
-  - 0.0191
-  rotation:
-  - 0
-  - 0
-  - 90
-  layer: 1
-  grasp:
-    axis: x
-    opening: 0.0358
-    approach:
-    - 0.0
-    - 0.0
-    - -1.0
-  press_location:
-  - 0.0
-  - 0.164
-  - 0.0382
-  depends_on:
-  - 2x2_brick_2
-- step: 4
-  name: 2x2_brick_3
-  type: brick_2x2
-  color: green
-  pos:
-  - 0.032
-  - 0.164
-  - 0.0191
-  rotation:
-  - 0
-  - 0
-  - 90
-  layer: 1
-  grasp:
-    axis: y
-    opening: 0.0358
-    approach:
-    - 0.0
-    - 0.0
-    - -1.0
-  press_location:
-  - 0.032
-  - 0.164
-  - 0.0382
-  depends_on:
-  - 2x2_brick_1
-  - 2x2_brick_2
-- step: 5
-  name: 4x2_brick_5
+  name: 4x2_brick_1
   type: brick_4x2
-  color: red
+  color: blue
   pos:
-  - 0.016
-  - 0.164
-  - 0.0382
+  - -0.032
+  - 0.148
+  - 0.0
   rotation:
   - 0
   - 0
   - 0
-  layer: 2
+  layer: 0
   grasp:
     axis: x
     opening: 0.0678
@@ -142,24 +64,101 @@ steps:
     - 0.0
     - -1.0
   press_location:
-  - 0.016
-  - 0.164
-  - 0.0573
-  depends_on:
-  - 2x2_brick_3
-  - 2x2_brick_4
-- step: 6
-  name: 2x2_brick_6
-  type: brick_2x2
-  color: red
-  pos:
-  - 0.0
+  - -0.032
   - 0.148
-  - 0.0573
+  - 0.0191
+  depends_on: []
+- step: 3
+  name: 4x2_brick_4
+  type: brick_4x2
+  color: blue
+  pos:
+  - -0.032
+  - 0.132
+  - 0.0191
   rotation:
   - 0
   - 0
   - 0
+  layer: 1
+  grasp:
+    axis: x
+    opening: 0.0678
+    approach:
+    - 0.0
+    - 0.0
+    - -1.0
+  press_location:
+  - -0.032
+  - 0.132
+  - 0.0382
+  depends_on:
+  - 4x2_brick_1
+- step: 4
+  name: 4x2_brick_3
+  type: brick_4x2
+  color: red
+  pos:
+  - -0.032
+  - 0.18
+  - 0.0191
+  rotation:
+  - 0
+  - 0
+  - 90
+  layer: 1
+  grasp:
+    axis: x
+    opening: 0.0358
+    approach:
+    - 0.0
+    - 0.0
+    - -1.0
+  press_location:
+  - -0.032
+  - 0.18
+  - 0.0382
+  depends_on:
+  - 4x2_brick_1
+  - 2x2_brick_2
+- step: 5
+  name: 2x2_brick_5
+  type: brick_2x2
+  color: green
+  pos:
+  - -0.064
+  - 0.132
+  - 0.0382
+  rotation:
+  - 0
+  - 0
+  - 0
+  layer: 2
+  grasp:
+    axis: x
+    opening: 0.0358
+    approach:
+    - 0.0
+    - 0.0
+    - -1.0
+  press_location:
+  - -0.064
+  - 0.132
+  - 0.0573
+  depends_on:
+  - 4x2_brick_4
+- step: 6
+  name: 4x2_brick_6
+  type: brick_4x2
+  color: yellow
+  pos:
+  - -0.064
+  - 0.132
+  - 0.0573
+  rotation:
+  - 0
+  - 0
+  - 90
   layer: 3
   grasp:
     axis: x
@@ -169,9 +168,9 @@ steps:
     - 0.0
     - -1.0
   press_location:
-  - 0.0
-  - 0.148
+  - -0.064
+  - 0.132
   - 0.0764
   depends_on:
-  - 4x2_brick_5
+  - 2x2_brick_5
 reason: null

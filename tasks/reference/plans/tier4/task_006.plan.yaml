@@ -1,8 +1,8 @@
 format: wbm-plan/1
 task:
   path: benchmark_tasks/tier4/task_006.yaml
-  blocks_sha256: 39cdd0b4de662826e36829b2616ebeb5c240aa0a36cb180a2a310a39545e6c52
-  bricks: 11
+  blocks_sha256: 59292076d6a8616e467f7ebed8d8291284981901b0a619e3a37bf01cdd71f2ab
+  bricks: 9
 solver:
   name: wbm-gen-abd
   version: 0.1.0
@@ -11,11 +11,11 @@ press_model: supported
 status: certified
 planning_ms: null
 stats:
-  states_explored: 11
-  orders: 70
-  orders_log10: 1.845098
-  mean_branching: 1.45
-  orders_per_brick: 1.471418
+  states_explored: 10
+  orders: 1072
+  orders_log10: 3.030195
+  mean_branching: 2.365385
+  orders_per_brick: 2.171142
   note: null
 steps:
 - step: 1
@@ -23,8 +23,8 @@ steps:
   type: brick_2x2
   color: yellow
   pos:
-  - 0.032
-  - 0.196
+  - 0.08
+  - 0.148
   - 0.0
   rotation:
   - 0
@@ -39,41 +39,41 @@ steps:
     - 0.0
     - -1.0
   press_location:
-  - 0.032
-  - 0.196
+  - 0.08
+  - 0.148
   - 0.0191
   depends_on: []
 - step: 2
-  name: 2x2_brick_1
-  type: brick_2x2
-  color: red
+  name: 4x2_brick_2
+  type: brick_4x2
+  color: blue
   pos:
-  - 0.0
+  - 0.016
   - 0.18
   - 0.0
   rotation:
   - 0
   - 0
-  - 0
+  - 90
   layer: 0
   grasp:
-    axis: y
+    axis: x
     opening: 0.0358
     approach:
     - 0.0
     - 0.0
     - -1.0
   press_location:
-  - 0.0
+  - 0.016
   - 0.18
   - 0.0191
   depends_on: []
 - step: 3
-  name: 4x2_brick_2
-  type: brick_4x2
+  name: 2x2_brick_1
+  type: brick_2x2
   color: red
   pos:
-  - 0.0
+  - 0.048
   - 0.148
   - 0.0
   rotation:
@@ -82,58 +82,6 @@ steps:
   - 0
   layer: 0
   grasp:
-    axis: x
-    opening: 0.0678
-    approach:
-    - 0.0
-    - 0.0
-    - -1.0
-  press_location:
-  - 0.0
-  - 0.148
-  - 0.0191
-  depends_on: []
-- step: 4
-  name: 2x2_brick_6
-  type: brick_2x2
-  color: blue
-  pos:
-  - -0.016
-  - 0.164
-  - 0.0191
-  rotation:
-  - 0
-  - 0
-  - 0
-  layer: 1
-  grasp:
-    axis: x
-    opening: 0.0358
-    approach:
-    - 0.0
-    - 0.0
-    - -1.0
-  press_location:
-  - -0.016
-  - 0.164
-  - 0.0382
-  depends_on:
-  - 2x2_brick_1
-  - 4x2_brick_2
-- step: 5
-  name: 2x2_brick_4
-  type: brick_2x2
-  color: red
-  pos:
-  - 0.016
-  - 0.164
-  - 0.0191
-  rotation:
-  - 0
-  - 0
-  - 0
-  layer: 1
-  grasp:
     axis: y
     opening: 0.0358
     approach:
@@ -141,78 +89,155 @@ steps:
     - 0.0
     - -1.0
   press_location:
-  - 0.016
-  - 0.164
-  - 0.0382
-  depends_on:
-  - 2x2_brick_1
-  - 4x2_brick_2
-- step: 6
-  name: 4x2_brick_5
-  type: brick_4x2
-  color: green
-  pos:
-  - 0.0
-  - 0.196
+  - 0.048
+  - 0.148
   - 0.0191
-  rotation:
-  - 0
-  - 0
-  - 0
-  layer: 1
-  grasp:
-    axis: x
-    opening: 0.0678
-    approach:
-    - 0.0
-    - 0.0
-    - -1.0
-  press_location:
-  - 0.0
-  - 0.196
-  - 0.0382
-  depends_on:
-  - 2x2_brick_1
-  - 2x2_brick_3
-- step: 7
-  name: 2x2_brick_8
-  type: brick_2x2
-  color: yellow
-  pos:
-  - -0.016
-  - 0.18
-  - 0.0382
-  rotation:
-  - 0
-  - 0
-  - 0
-  layer: 2
-  grasp:
-    axis: x
-    opening: 0.0358
-    approach:
-    - 0.0
-    - 0.0
-    - -1.0
-  press_location:
-  - -0.016
-  - 0.18
-  - 0.0573
-  depends_on:
-  - 4x2_brick_5
-  - 2x2_brick_6
-- step: 8
+  depends_on: []
+- step: 4
   name: 2x2_brick_7
   type: brick_2x2
   color: yellow
   pos:
   - 0.016
+  - 0.148
+  - 0.0191
+  rotation:
+  - 0
+  - 0
+  - 90
+  layer: 1
+  grasp:
+    axis: x
+    opening: 0.0358
+    approach:
+    - 0.0
+    - 0.0
+    - -1.0
+  press_location:
+  - 0.016
+  - 0.148
+  - 0.0382
+  depends_on:
+  - 4x2_brick_2
+- step: 5
+  name: 2x2_brick_6
+  type: brick_2x2
+  color: yellow
+  pos:
+  - 0.016
+  - 0.212
+  - 0.0191
+  rotation:
+  - 0
+  - 0
+  - 90
+  layer: 1
+  grasp:
+    axis: x
+    opening: 0.0358
+    approach:
+    - 0.0
+    - 0.0
+    - -1.0
+  press_location:
+  - 0.016
+  - 0.212
+  - 0.0382
+  depends_on:
+  - 4x2_brick_2
+- step: 6
+  name: 2x2_brick_5
+  type: brick_2x2
+  color: yellow
+  pos:
+  - 0.0
+  - 0.18
+  - 0.0191
+  rotation:
+  - 0
+  - 0
+  - 0
+  layer: 1
+  grasp:
+    axis: x
+    opening: 0.0358
+    approach:
+    - 0.0
+    - 0.0
+    - -1.0
+  press_location:
+  - 0.0
+  - 0.18
+  - 0.0382
+  depends_on:
+  - 4x2_brick_2
+- step: 7
+  name: 4x2_brick_4
+  type: brick_4x2
+  color: green
+  pos:
+  - 0.064
+  - 0.148
+  - 0.0191
+  rotation:
+  - 0
+  - 0
+  - 0
+  layer: 1
+  grasp:
+    axis: y
+    opening: 0.0358
+    approach:
+    - 0.0
+    - 0.0
+    - -1.0
+  press_location:
+  - 0.064
+  - 0.148
+  - 0.0382
+  depends_on:
+  - 2x2_brick_1
+  - 2x2_brick_3
+- step: 8
+  name: 4x2_brick_9
+  type: brick_4x2
+  color: green
+  pos:
+  - 0.0
   - 0.18
   - 0.0382
   rotation:
   - 0
   - 0
   - 90
+  layer: 2
+  grasp:
+    axis: x
+    opening: 0.0358
+    approach:
+    - 0.0
+    - 0.0
+    - -1.0
+  press_location:
+  - 0.0
+  - 0.18
+  - 0.0573
+  depends_on:
+  - 2x2_brick_5
+  - 2x2_brick_6
+  - 2x2_brick_7
+- step: 9
+  name: 2x2_brick_8
+  type: brick_2x2
+  color: yellow
+  pos:
+  - 0.032
+  - 0.148
+  - 0.0382
+  rotation:
+  - 0
+  - 0
+  - 0
   layer: 2
   grasp:
     axis: y
@@ -222,89 +247,10 @@ steps:
     - 0.0
     - -1.0
   press_location:
-  - 0.016
-  - 0.18
-  - 0.0573
-  depends_on:
-  - 2x2_brick_4
-  - 4x2_brick_5
-- step: 9
-  name: 4x2_brick_9
-  type: brick_4x2
-  color: green
-  pos:
-  - 0.0
-  - 0.148
-  - 0.0382
-  rotation:
-  - 0
-  - 0
-  - 0
-  layer: 2
-  grasp:
-    axis: x
-    opening: 0.0678
-    approach:
-    - 0.0
-    - 0.0
-    - -1.0
-  press_location:
-  - 0.0
+  - 0.032
   - 0.148
   - 0.0573
   depends_on:
-  - 2x2_brick_4
-  - 2x2_brick_6
-- step: 10
-  name: 2x2_brick_11
-  type: brick_2x2
-  color: blue
-  pos:
-  - 0.016
-  - 0.18
-  - 0.0573
-  rotation:
-  - 0
-  - 0
-  - 0
-  layer: 3
-  grasp:
-    axis: x
-    opening: 0.0358
-    approach:
-    - 0.0
-    - 0.0
-    - -1.0
-  press_location:
-  - 0.016
-  - 0.18
-  - 0.0764
-  depends_on:
+  - 4x2_brick_4
   - 2x2_brick_7
-- step: 11
-  name: 4x2_brick_10
-  type: brick_4x2
-  color: red
-  pos:
-  - 0.016
-  - 0.148
-  - 0.0573
-  rotation:
-  - 0
-  - 0
-  - 0
-  layer: 3
-  grasp:
-    axis: x
-    opening: 0.0678
-    approach:
-    - 0.0
-    - 0.0
-    - -1.0
-  press_location:
-  - 0.016
-  - 0.148
-  - 0.0764
-  depends_on:
-  - 4x2_brick_9
 reason: null

@@ -1,7 +1,7 @@
 format: wbm-plan/1
 task:
   path: benchmark_tasks/tier4/task_007.yaml
-  blocks_sha256: 5f3a858a688011c41a15d94896a5656ac34acb689a1d7b8d925f615f62e78a7d
+  blocks_sha256: c93bb8efa3da9f51f206085b148463120575bd125e0fbf0ff09566c8663e56f2
   bricks: 12
 solver:
   name: wbm-gen-abd
@@ -12,34 +12,34 @@ status: certified
 planning_ms: null
 stats:
   states_explored: 12
-  orders: 53970
-  orders_log10: 4.732152
-  mean_branching: 2.598361
-  orders_per_brick: 2.479397
+  orders: 890
+  orders_log10: 2.94939
+  mean_branching: 1.842105
+  orders_per_brick: 1.761094
   note: null
 steps:
 - step: 1
   name: 4x2_brick_3
   type: brick_4x2
-  color: blue
+  color: yellow
   pos:
-  - 0.048
+  - -0.048
   - 0.164
   - 0.0
   rotation:
   - 0
   - 0
-  - 90
+  - 0
   layer: 0
   grasp:
     axis: x
-    opening: 0.0358
+    opening: 0.0678
     approach:
     - 0.0
     - 0.0
     - -1.0
   press_location:
-  - 0.048
+  - -0.048
   - 0.164
   - 0.0191
   depends_on: []
@@ -48,8 +48,8 @@ steps:
   type: brick_4x2
   color: blue
   pos:
-  - 0.016
-  - 0.132
+  - 0.0
+  - 0.164
   - 0.0
   rotation:
   - 0
@@ -64,8 +64,8 @@ steps:
     - 0.0
     - -1.0
   press_location:
-  - 0.016
-  - 0.132
+  - 0.0
+  - 0.164
   - 0.0191
   depends_on: []
 - step: 3
@@ -73,8 +73,8 @@ steps:
   type: brick_4x2
   color: green
   pos:
-  - 0.0
-  - 0.196
+  - -0.032
+  - 0.116
   - 0.0
   rotation:
   - 0
@@ -89,95 +89,44 @@ steps:
     - 0.0
     - -1.0
   press_location:
-  - 0.0
-  - 0.196
+  - -0.032
+  - 0.116
   - 0.0191
   depends_on: []
 - step: 4
-  name: 2x2_brick_8
-  type: brick_2x2
-  color: yellow
-  pos:
-  - 0.016
-  - 0.212
-  - 0.0191
-  rotation:
-  - 0
-  - 0
-  - 90
-  layer: 1
-  grasp:
-    axis: x
-    opening: 0.0358
-    approach:
-    - 0.0
-    - 0.0
-    - -1.0
-  press_location:
-  - 0.016
-  - 0.212
-  - 0.0382
-  depends_on:
-  - 4x2_brick_1
-- step: 5
-  name: 2x2_brick_7
-  type: brick_2x2
-  color: red
-  pos:
-  - -0.016
-  - 0.196
-  - 0.0191
-  rotation:
-  - 0
-  - 0
-  - 0
-  layer: 1
-  grasp:
-    axis: y
-    opening: 0.0358
-    approach:
-    - 0.0
-    - 0.0
-    - -1.0
-  press_location:
-  - -0.016
-  - 0.196
-  - 0.0382
-  depends_on:
-  - 4x2_brick_1
-- step: 6
-  name: 4x2_brick_6
-  type: brick_4x2
-  color: yellow
-  pos:
-  - 0.064
-  - 0.164
-  - 0.0191
-  rotation:
-  - 0
-  - 0
-  - 90
-  layer: 1
-  grasp:
-    axis: x
-    opening: 0.0358
-    approach:
-    - 0.0
-    - 0.0
-    - -1.0
-  press_location:
-  - 0.064
-  - 0.164
-  - 0.0382
-  depends_on:
-  - 4x2_brick_3
-- step: 7
   name: 2x2_brick_5
   type: brick_2x2
-  color: red
+  color: green
   pos:
-  - 0.032
-  - 0.116
+  - -0.016
+  - 0.132
+  - 0.0191
+  rotation:
+  - 0
+  - 0
+  - 0
+  layer: 1
+  grasp:
+    axis: x
+    opening: 0.0358
+    approach:
+    - 0.0
+    - 0.0
+    - -1.0
+  press_location:
+  - -0.016
+  - 0.132
+  - 0.0382
+  depends_on:
+  - 4x2_brick_1
+  - 4x2_brick_2
+- step: 5
+  name: 2x2_brick_4
+  type: brick_2x2
+  color: green
+  pos:
+  - -0.016
+  - 0.164
   - 0.0191
   rotation:
   - 0
@@ -192,15 +141,16 @@ steps:
     - 0.0
     - -1.0
   press_location:
-  - 0.032
-  - 0.116
+  - -0.016
+  - 0.164
   - 0.0382
   depends_on:
   - 4x2_brick_2
-- step: 8
-  name: 4x2_brick_4
+  - 4x2_brick_3
+- step: 6
+  name: 4x2_brick_8
   type: brick_4x2
-  color: green
+  color: red
   pos:
   - 0.016
   - 0.164
@@ -208,11 +158,11 @@ steps:
   rotation:
   - 0
   - 0
-  - 0
+  - 90
   layer: 1
   grasp:
     axis: y
-    opening: 0.0358
+    opening: 0.0678
     approach:
     - 0.0
     - 0.0
@@ -222,21 +172,98 @@ steps:
   - 0.164
   - 0.0382
   depends_on:
-  - 4x2_brick_1
   - 4x2_brick_2
+- step: 7
+  name: 4x2_brick_6
+  type: brick_4x2
+  color: red
+  pos:
+  - -0.048
+  - 0.148
+  - 0.0191
+  rotation:
+  - 0
+  - 0
+  - 90
+  layer: 1
+  grasp:
+    axis: y
+    opening: 0.0678
+    approach:
+    - 0.0
+    - 0.0
+    - -1.0
+  press_location:
+  - -0.048
+  - 0.148
+  - 0.0382
+  depends_on:
+  - 4x2_brick_1
   - 4x2_brick_3
+- step: 8
+  name: 2x2_brick_7
+  type: brick_2x2
+  color: blue
+  pos:
+  - -0.032
+  - 0.1
+  - 0.0191
+  rotation:
+  - 0
+  - 0
+  - 0
+  layer: 1
+  grasp:
+    axis: x
+    opening: 0.0358
+    approach:
+    - 0.0
+    - 0.0
+    - -1.0
+  press_location:
+  - -0.032
+  - 0.1
+  - 0.0382
+  depends_on:
+  - 4x2_brick_1
 - step: 9
   name: 4x2_brick_12
   type: brick_4x2
-  color: red
+  color: yellow
   pos:
-  - 0.0
-  - 0.148
+  - -0.048
+  - 0.1
   - 0.0382
   rotation:
   - 0
   - 0
-  - 90
+  - 0
+  layer: 2
+  grasp:
+    axis: x
+    opening: 0.0678
+    approach:
+    - 0.0
+    - 0.0
+    - -1.0
+  press_location:
+  - -0.048
+  - 0.1
+  - 0.0573
+  depends_on:
+  - 2x2_brick_7
+- step: 10
+  name: 2x2_brick_9
+  type: brick_2x2
+  color: green
+  pos:
+  - -0.032
+  - 0.132
+  - 0.0382
+  rotation:
+  - 0
+  - 0
+  - 0
   layer: 2
   grasp:
     axis: x
@@ -246,44 +273,47 @@ steps:
     - 0.0
     - -1.0
   press_location:
-  - 0.0
+  - -0.032
+  - 0.132
+  - 0.0573
+  depends_on:
+  - 2x2_brick_5
+  - 4x2_brick_6
+- step: 11
+  name: 4x2_brick_10
+  type: brick_4x2
+  color: blue
+  pos:
+  - 0.016
+  - 0.148
+  - 0.0382
+  rotation:
+  - 0
+  - 0
+  - 0
+  layer: 2
+  grasp:
+    axis: y
+    opening: 0.0358
+    approach:
+    - 0.0
+    - 0.0
+    - -1.0
+  press_location:
+  - 0.016
   - 0.148
   - 0.0573
   depends_on:
-  - 4x2_brick_4
-- step: 10
+  - 2x2_brick_4
+  - 2x2_brick_5
+  - 4x2_brick_8
+- step: 12
   name: 2x2_brick_11
   type: brick_2x2
   color: green
   pos:
-  - 0.08
-  - 0.18
-  - 0.0382
-  rotation:
-  - 0
-  - 0
-  - 90
-  layer: 2
-  grasp:
-    axis: x
-    opening: 0.0358
-    approach:
-    - 0.0
-    - 0.0
-    - -1.0
-  press_location:
-  - 0.064
-  - 0.18
-  - 0.0573
-  depends_on:
-  - 4x2_brick_6
-- step: 11
-  name: 2x2_brick_10
-  type: brick_2x2
-  color: green
-  pos:
   - 0.016
-  - 0.212
+  - 0.18
   - 0.0382
   rotation:
   - 0
@@ -299,36 +329,8 @@ steps:
     - -1.0
   press_location:
   - 0.016
-  - 0.212
+  - 0.18
   - 0.0573
   depends_on:
-  - 2x2_brick_8
-- step: 12
-  name: 4x2_brick_9
-  type: brick_4x2
-  color: red
-  pos:
-  - 0.048
-  - 0.132
-  - 0.0382
-  rotation:
-  - 0
-  - 0
-  - 90
-  layer: 2
-  grasp:
-    axis: x
-    opening: 0.0358
-    approach:
-    - 0.0
-    - 0.0
-    - -1.0
-  press_location:
-  - 0.048
-  - 0.132
-  - 0.0573
-  depends_on:
-  - 4x2_brick_4
-  - 2x2_brick_5
-  - 4x2_brick_6
+  - 4x2_brick_8
 reason: null

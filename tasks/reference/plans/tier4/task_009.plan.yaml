@@ -1,7 +1,7 @@
 format: wbm-plan/1
 task:
   path: benchmark_tasks/tier4/task_009.yaml
-  blocks_sha256: a6ba4fa2af91c051865577b283f4612bda999efb7d7b14665d5b4f00a1e0009e
+  blocks_sha256: fb180fdb348aa2497d694f4a3185b740d47a5e8376b0adb038d49c7e4f1ee59b
   bricks: 6
 solver:
   name: wbm-gen-abd
@@ -12,49 +12,24 @@ status: certified
 planning_ms: null
 stats:
   states_explored: 6
-  orders: 24
-  orders_log10: 1.380211
-  mean_branching: 1.666667
-  orders_per_brick: 1.698381
+  orders: 4
+  orders_log10: 0.60206
+  mean_branching: 1.25
+  orders_per_brick: 1.259921
   note: null
 steps:
 - step: 1
   name: 4x2_brick_2
   type: brick_4x2
-  color: blue
+  color: yellow
   pos:
-  - 0.064
-  - 0.148
+  - 0.032
+  - 0.196
   - 0.0
   rotation:
   - 0
   - 0
-  - 0
-  layer: 0
-  grasp:
-    axis: x
-    opening: 0.0678
-    approach:
-    - 0.0
-    - 0.0
-    - -1.0
-  press_location:
-  - 0.064
-  - 0.148
-  - 0.0191
-  depends_on: []
-- step: 2
-  name: 2x2_brick_1
-  type: brick_2x2
-  color: green
-  pos:
-  - 0.048
-  - 0.18
-  - 0.0
-  rotation:
-  - 0
-  - 0
-  - 0
+  - 90
   layer: 0
   grasp:
     axis: x
@@ -64,8 +39,33 @@ steps:
     - 0.0
     - -1.0
   press_location:
-  - 0.048
-  - 0.18
+  - 0.032
+  - 0.196
+  - 0.0191
+  depends_on: []
+- step: 2
+  name: 4x2_brick_1
+  type: brick_4x2
+  color: green
+  pos:
+  - 0.0
+  - 0.196
+  - 0.0
+  rotation:
+  - 0
+  - 0
+  - 90
+  layer: 0
+  grasp:
+    axis: y
+    opening: 0.0678
+    approach:
+    - 0.0
+    - 0.0
+    - -1.0
+  press_location:
+  - 0.0
+  - 0.196
   - 0.0191
   depends_on: []
 - step: 3
@@ -73,8 +73,8 @@ steps:
   type: brick_2x2
   color: green
   pos:
-  - 0.048
-  - 0.196
+  - 0.016
+  - 0.18
   - 0.0191
   rotation:
   - 0
@@ -89,23 +89,24 @@ steps:
     - 0.0
     - -1.0
   press_location:
-  - 0.048
-  - 0.196
+  - 0.016
+  - 0.18
   - 0.0382
   depends_on:
-  - 2x2_brick_1
+  - 4x2_brick_1
+  - 4x2_brick_2
 - step: 4
-  name: 4x2_brick_3
-  type: brick_4x2
-  color: blue
+  name: 2x2_brick_3
+  type: brick_2x2
+  color: red
   pos:
-  - 0.048
-  - 0.148
+  - 0.016
+  - 0.212
   - 0.0191
   rotation:
   - 0
   - 0
-  - 90
+  - 0
   layer: 1
   grasp:
     axis: x
@@ -115,19 +116,19 @@ steps:
     - 0.0
     - -1.0
   press_location:
-  - 0.048
-  - 0.148
+  - 0.016
+  - 0.212
   - 0.0382
   depends_on:
-  - 2x2_brick_1
+  - 4x2_brick_1
   - 4x2_brick_2
 - step: 5
-  name: 4x2_brick_4
-  type: brick_4x2
-  color: green
+  name: 2x2_brick_4
+  type: brick_2x2
+  color: red
   pos:
-  - 0.096
-  - 0.148
+  - 0.048
+  - 0.196
   - 0.0191
   rotation:
   - 0
@@ -142,23 +143,23 @@ steps:
     - 0.0
     - -1.0
   press_location:
-  - 0.096
-  - 0.148
+  - 0.048
+  - 0.196
   - 0.0382
   depends_on:
   - 4x2_brick_2
 - step: 6
   name: 2x2_brick_6
   type: brick_2x2
-  color: yellow
+  color: blue
   pos:
-  - 0.048
-  - 0.148
+  - 0.032
+  - 0.18
   - 0.0382
   rotation:
   - 0
   - 0
-  - 0
+  - 90
   layer: 2
   grasp:
     axis: x
@@ -168,9 +169,10 @@ steps:
     - 0.0
     - -1.0
   press_location:
-  - 0.048
-  - 0.148
+  - 0.032
+  - 0.18
   - 0.0573
   depends_on:
-  - 4x2_brick_3
+  - 2x2_brick_4
+  - 2x2_brick_5
 reason: null

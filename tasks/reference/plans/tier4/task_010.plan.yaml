@@ -1,7 +1,7 @@
 format: wbm-plan/1
 task:
   path: benchmark_tasks/tier4/task_010.yaml
-  blocks_sha256: 4ff5a4058c3bc35727e094325338a182132c2ba0c953846ac04854f4b35922ef
+  blocks_sha256: fbdd9a71f620d0246bc75f587e734a8443e63f5dacb61191e0cbfb4d321c1a36
   bricks: 6
 solver:
   name: wbm-gen-abd
@@ -21,10 +21,10 @@ steps:
 - step: 1
   name: 2x2_brick_2
   type: brick_2x2
-  color: yellow
+  color: red
   pos:
-  - 0.032
-  - 0.132
+  - -0.032
+  - 0.116
   - 0.0
   rotation:
   - 0
@@ -39,17 +39,17 @@ steps:
     - 0.0
     - -1.0
   press_location:
-  - 0.032
-  - 0.132
+  - -0.032
+  - 0.116
   - 0.0191
   depends_on: []
 - step: 2
   name: 2x2_brick_1
   type: brick_2x2
-  color: blue
+  color: yellow
   pos:
   - 0.0
-  - 0.148
+  - 0.1
   - 0.0
   rotation:
   - 0
@@ -65,7 +65,7 @@ steps:
     - -1.0
   press_location:
   - 0.0
-  - 0.148
+  - 0.1
   - 0.0191
   depends_on: []
 - step: 3
@@ -73,8 +73,35 @@ steps:
   type: brick_2x2
   color: green
   pos:
+  - -0.016
+  - 0.116
+  - 0.0191
+  rotation:
+  - 0
+  - 0
+  - 0
+  layer: 1
+  grasp:
+    axis: x
+    opening: 0.0358
+    approach:
+    - 0.0
+    - 0.0
+    - -1.0
+  press_location:
+  - -0.016
+  - 0.116
+  - 0.0382
+  depends_on:
+  - 2x2_brick_1
+  - 2x2_brick_2
+- step: 4
+  name: 2x2_brick_3
+  type: brick_2x2
+  color: blue
+  pos:
   - 0.0
-  - 0.132
+  - 0.084
   - 0.0191
   rotation:
   - 0
@@ -90,48 +117,22 @@ steps:
     - -1.0
   press_location:
   - 0.0
-  - 0.132
+  - 0.084
   - 0.0382
   depends_on:
   - 2x2_brick_1
-- step: 4
-  name: 2x2_brick_3
-  type: brick_2x2
-  color: yellow
-  pos:
-  - 0.032
-  - 0.132
-  - 0.0191
-  rotation:
-  - 0
-  - 0
-  - 0
-  layer: 1
-  grasp:
-    axis: y
-    opening: 0.0358
-    approach:
-    - 0.0
-    - 0.0
-    - -1.0
-  press_location:
-  - 0.032
-  - 0.132
-  - 0.0382
-  depends_on:
-  - 2x2_brick_2
 - step: 5
   name: 2x2_brick_6
   type: brick_2x2
-  color: yellow
+  color: green
   pos:
-  - 0.048
-  - 0.132
+  - 0.0
+  - 0.084
   - 0.0382
   rotation:
   - 0
   - 0
-  - 90
+  - 0
   layer: 2
   grasp:
     axis: x
@@ -141,17 +142,17 @@ steps:
     - 0.0
     - -1.0
   press_location:
-  - 0.048
-  - 0.132
+  - 0.0
+  - 0.084
   - 0.0573
   depends_on:
   - 2x2_brick_3
 - step: 6
-  name: 2x2_brick_5
-  type: brick_2x2
-  color: yellow
+  name: 4x2_brick_5
+  type: brick_4x2
+  color: green
   pos:
-  - 0.016
+  - -0.016
   - 0.132
   - 0.0382
   rotation:
@@ -160,17 +161,16 @@ steps:
   - 90
   layer: 2
   grasp:
-    axis: y
+    axis: x
     opening: 0.0358
     approach:
     - 0.0
     - 0.0
     - -1.0
   press_location:
-  - 0.016
+  - -0.016
   - 0.132
   - 0.0573
   depends_on:
-  - 2x2_brick_3
   - 2x2_brick_4
 reason: null

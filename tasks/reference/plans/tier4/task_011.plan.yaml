@@ -1,7 +1,7 @@
 format: wbm-plan/1
 task:
   path: benchmark_tasks/tier4/task_011.yaml
-  blocks_sha256: 6f1a1a82c36ae26395229d29be79fd69c071d2398f8283d497a3a3eb2448a70f
+  blocks_sha256: 41510046cd5d4c9570144e4f22b295dcfc534ad42f0f3e1421e7af11f2a97770
   bricks: 6
 solver:
   name: wbm-gen-abd
@@ -21,7 +21,7 @@ steps:
 - step: 1
   name: 2x2_brick_2
   type: brick_2x2
-  color: green
+  color: blue
   pos:
   - -0.016
   - 0.116
@@ -46,7 +46,7 @@ steps:
 - step: 2
   name: 4x2_brick_1
   type: brick_4x2
-  color: red
+  color: green
   pos:
   - 0.016
   - 0.1
@@ -71,7 +71,7 @@ steps:
 - step: 3
   name: 4x2_brick_4
   type: brick_4x2
-  color: blue
+  color: green
   pos:
   - 0.032
   - 0.1
@@ -97,7 +97,7 @@ steps:
 - step: 4
   name: 2x2_brick_3
   type: brick_2x2
-  color: blue
+  color: red
   pos:
   - 0.0
   - 0.1
@@ -151,7 +151,7 @@ steps:
 - step: 6
   name: 2x2_brick_5
   type: brick_2x2
-  color: red
+  color: blue
   pos:
   - 0.048
   - 0.116

@@ -1,7 +1,7 @@
 format: wbm-plan/1
 task:
   path: benchmark_tasks/tier4/task_012.yaml
-  blocks_sha256: ef12ccdcd73424894f38a2b48b92dd79072f66eadc6a943401328721d1f60e51
+  blocks_sha256: 522eab4f4d13f7230854ad8c77c5488190234ee366af010dd6fcbbdeba6c62bd
   bricks: 11
 solver:
   name: wbm-gen-abd
@@ -11,20 +11,20 @@ press_model: supported
 status: certified
 planning_ms: null
 stats:
-  states_explored: 11
-  orders: 3447
-  orders_log10: 3.537441
-  mean_branching: 2.083333
-  orders_per_brick: 2.096938
+  states_explored: 12
+  orders: 1560
+  orders_log10: 3.193125
+  mean_branching: 2.022222
+  orders_per_brick: 1.95112
   note: null
 steps:
 - step: 1
-  name: 2x2_brick_3
-  type: brick_2x2
-  color: yellow
+  name: 4x2_brick_3
+  type: brick_4x2
+  color: blue
   pos:
-  - 0.0
-  - 0.132
+  - 0.08
+  - 0.068
   - 0.0
   rotation:
   - 0
@@ -39,17 +39,42 @@ steps:
     - 0.0
     - -1.0
   press_location:
-  - 0.0
-  - 0.132
+  - 0.08
+  - 0.068
   - 0.0191
   depends_on: []
 - step: 2
-  name: 2x2_brick_1
-  type: brick_2x2
+  name: 4x2_brick_2
+  type: brick_4x2
   color: green
   pos:
-  - -0.032
-  - 0.148
+  - 0.096
+  - 0.132
+  - 0.0
+  rotation:
+  - 0
+  - 0
+  - 0
+  layer: 0
+  grasp:
+    axis: x
+    opening: 0.0678
+    approach:
+    - 0.0
+    - 0.0
+    - -1.0
+  press_location:
+  - 0.096
+  - 0.132
+  - 0.0191
+  depends_on: []
+- step: 3
+  name: 4x2_brick_1
+  type: brick_4x2
+  color: blue
+  pos:
+  - 0.048
+  - 0.1
   - 0.0
   rotation:
   - 0
@@ -58,53 +83,28 @@ steps:
   layer: 0
   grasp:
     axis: y
-    opening: 0.0358
+    opening: 0.0678
     approach:
     - 0.0
     - 0.0
     - -1.0
   press_location:
-  - -0.032
-  - 0.148
+  - 0.048
+  - 0.1
   - 0.0191
   depends_on: []
-- step: 3
-  name: 2x2_brick_2
-  type: brick_2x2
+- step: 4
+  name: 4x2_brick_7
+  type: brick_4x2
   color: yellow
   pos:
-  - -0.048
-  - 0.116
-  - 0.0
+  - 0.032
+  - 0.1
+  - 0.0191
   rotation:
   - 0
   - 0
   - 90
-  layer: 0
-  grasp:
-    axis: x
-    opening: 0.0358
-    approach:
-    - 0.0
-    - 0.0
-    - -1.0
-  press_location:
-  - -0.048
-  - 0.116
-  - 0.0191
-  depends_on: []
-- step: 4
-  name: 2x2_brick_7
-  type: brick_2x2
-  color: yellow
-  pos:
-  - -0.032
-  - 0.164
-  - 0.0191
-  rotation:
-  - 0
-  - 0
-  - 0
   layer: 1
   grasp:
     axis: x
@@ -114,72 +114,72 @@ steps:
     - 0.0
     - -1.0
   press_location:
-  - -0.032
-  - 0.164
+  - 0.032
+  - 0.1
   - 0.0382
   depends_on:
-  - 2x2_brick_1
+  - 4x2_brick_1
 - step: 5
-  name: 2x2_brick_6
-  type: brick_2x2
-  color: green
-  pos:
-  - -0.048
-  - 0.1
-  - 0.0191
-  rotation:
-  - 0
-  - 0
-  - 0
-  layer: 1
-  grasp:
-    axis: x
-    opening: 0.0358
-    approach:
-    - 0.0
-    - 0.0
-    - -1.0
-  press_location:
-  - -0.048
-  - 0.1
-  - 0.0382
-  depends_on:
-  - 2x2_brick_2
-- step: 6
   name: 4x2_brick_4
   type: brick_4x2
   color: green
   pos:
-  - -0.032
-  - 0.132
+  - 0.064
+  - 0.116
   - 0.0191
   rotation:
   - 0
   - 0
-  - 0
+  - 90
   layer: 1
   grasp:
-    axis: x
+    axis: y
     opening: 0.0678
     approach:
     - 0.0
     - 0.0
     - -1.0
   press_location:
-  - -0.032
-  - 0.132
+  - 0.064
+  - 0.116
   - 0.0382
   depends_on:
-  - 2x2_brick_1
-  - 2x2_brick_2
-  - 2x2_brick_3
+  - 4x2_brick_1
+  - 4x2_brick_2
+  - 4x2_brick_3
+- step: 6
+  name: 4x2_brick_6
+  type: brick_4x2
+  color: yellow
+  pos:
+  - 0.08
+  - 0.052
+  - 0.0191
+  rotation:
+  - 0
+  - 0
+  - 90
+  layer: 1
+  grasp:
+    axis: x
+    opening: 0.0358
+    approach:
+    - 0.0
+    - 0.0
+    - -1.0
+  press_location:
+  - 0.08
+  - 0.052
+  - 0.0382
+  depends_on:
+  - 4x2_brick_3
 - step: 7
   name: 2x2_brick_5
   type: brick_2x2
-  color: red
+  color: yellow
   pos:
-  - 0.016
-  - 0.132
+  - 0.096
+  - 0.148
   - 0.0191
   rotation:
   - 0
@@ -194,18 +194,18 @@ steps:
     - 0.0
     - -1.0
   press_location:
-  - 0.016
-  - 0.132
+  - 0.096
+  - 0.148
   - 0.0382
   depends_on:
-  - 2x2_brick_3
+  - 4x2_brick_2
 - step: 8
   name: 4x2_brick_9
   type: brick_4x2
-  color: blue
+  color: green
   pos:
-  - -0.064
-  - 0.1
+  - 0.048
+  - 0.084
   - 0.0382
   rotation:
   - 0
@@ -220,45 +220,47 @@ steps:
     - 0.0
     - -1.0
   press_location:
-  - -0.064
-  - 0.1
+  - 0.048
+  - 0.084
   - 0.0573
   depends_on:
-  - 2x2_brick_6
+  - 4x2_brick_4
+  - 4x2_brick_6
+  - 4x2_brick_7
 - step: 9
-  name: 2x2_brick_8
-  type: brick_2x2
-  color: yellow
+  name: 4x2_brick_8
+  type: brick_4x2
+  color: green
   pos:
-  - -0.016
-  - 0.148
+  - 0.048
+  - 0.116
   - 0.0382
   rotation:
   - 0
   - 0
-  - 90
+  - 0
   layer: 2
   grasp:
     axis: x
-    opening: 0.0358
+    opening: 0.0678
     approach:
     - 0.0
     - 0.0
     - -1.0
   press_location:
-  - -0.016
-  - 0.148
+  - 0.048
+  - 0.116
   - 0.0573
   depends_on:
   - 4x2_brick_4
-  - 2x2_brick_7
+  - 4x2_brick_7
 - step: 10
-  name: 2x2_brick_11
-  type: brick_2x2
-  color: blue
+  name: 4x2_brick_11
+  type: brick_4x2
+  color: red
   pos:
-  - -0.016
-  - 0.132
+  - 0.032
+  - 0.1
   - 0.0573
   rotation:
   - 0
@@ -273,35 +275,37 @@ steps:
     - 0.0
     - -1.0
   press_location:
-  - -0.016
-  - 0.132
+  - 0.032
+  - 0.1
   - 0.0764
   depends_on:
-  - 2x2_brick_8
+  - 4x2_brick_8
+  - 4x2_brick_9
 - step: 11
   name: 4x2_brick_10
   type: brick_4x2
   color: green
   pos:
-  - -0.064
-  - 0.1
+  - 0.064
+  - 0.084
   - 0.0573
   rotation:
   - 0
   - 0
-  - 0
+  - 90
   layer: 3
   grasp:
-    axis: x
+    axis: y
     opening: 0.0678
     approach:
     - 0.0
     - 0.0
     - -1.0
   press_location:
-  - -0.064
-  - 0.1
+  - 0.064
+  - 0.084
   - 0.0764
   depends_on:
+  - 4x2_brick_8
   - 4x2_brick_9
 reason: null

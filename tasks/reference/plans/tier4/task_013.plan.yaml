@@ -1,7 +1,7 @@
 format: wbm-plan/1
 task:
   path: benchmark_tasks/tier4/task_013.yaml
-  blocks_sha256: 5fc42d945861990cab73f9f42f116fd33cf60ecd93bb7095626a1b48aca8ebe5
+  blocks_sha256: 570723528084696ff704bc97b38e4666bfcb7ef8fb96eb06d9692fb5ee837a1e
   bricks: 6
 solver:
   name: wbm-gen-abd
@@ -12,69 +12,69 @@ status: certified
 planning_ms: null
 stats:
   states_explored: 6
-  orders: 19
-  orders_log10: 1.278754
-  mean_branching: 1.615385
-  orders_per_brick: 1.633524
+  orders: 15
+  orders_log10: 1.176091
+  mean_branching: 1.538462
+  orders_per_brick: 1.570418
   note: null
 steps:
 - step: 1
-  name: 4x2_brick_2
-  type: brick_4x2
-  color: green
+  name: 2x2_brick_2
+  type: brick_2x2
+  color: blue
   pos:
-  - -0.016
-  - 0.084
+  - 0.064
+  - 0.132
   - 0.0
   rotation:
   - 0
   - 0
-  - 0
+  - 90
   layer: 0
   grasp:
     axis: x
-    opening: 0.0678
+    opening: 0.0358
     approach:
     - 0.0
     - 0.0
     - -1.0
   press_location:
-  - -0.016
-  - 0.084
+  - 0.064
+  - 0.132
   - 0.0191
   depends_on: []
 - step: 2
-  name: 4x2_brick_1
-  type: brick_4x2
-  color: red
+  name: 2x2_brick_1
+  type: brick_2x2
+  color: yellow
   pos:
-  - 0.016
-  - 0.116
+  - 0.048
+  - 0.1
   - 0.0
   rotation:
   - 0
   - 0
-  - 0
+  - 90
   layer: 0
   grasp:
     axis: x
-    opening: 0.0678
+    opening: 0.0358
     approach:
     - 0.0
     - 0.0
     - -1.0
   press_location:
-  - 0.016
-  - 0.116
+  - 0.048
+  - 0.1
   - 0.0191
   depends_on: []
 - step: 3
   name: 2x2_brick_5
   type: brick_2x2
-  color: yellow
+  color: blue
   pos:
-  - 0.032
-  - 0.1
+  - 0.064
+  - 0.148
   - 0.0191
   rotation:
   - 0
@@ -89,44 +89,18 @@ steps:
     - 0.0
     - -1.0
   press_location:
-  - 0.032
-  - 0.1
+  - 0.064
+  - 0.148
   - 0.0382
   depends_on:
-  - 4x2_brick_1
+  - 2x2_brick_2
 - step: 4
-  name: 2x2_brick_4
-  type: brick_2x2
-  color: yellow
-  pos:
-  - 0.0
-  - 0.068
-  - 0.0191
-  rotation:
-  - 0
-  - 0
-  - 0
-  layer: 1
-  grasp:
-    axis: x
-    opening: 0.0358
-    approach:
-    - 0.0
-    - 0.0
-    - -1.0
-  press_location:
-  - 0.0
-  - 0.068
-  - 0.0382
-  depends_on:
-  - 4x2_brick_2
-- step: 5
   name: 4x2_brick_3
   type: brick_4x2
-  color: red
+  color: green
   pos:
-  - -0.016
-  - 0.116
+  - 0.064
+  - 0.1
   - 0.0191
   rotation:
   - 0
@@ -141,19 +115,45 @@ steps:
     - 0.0
     - -1.0
   press_location:
-  - -0.016
-  - 0.116
+  - 0.064
+  - 0.1
   - 0.0382
   depends_on:
-  - 4x2_brick_1
-  - 4x2_brick_2
+  - 2x2_brick_1
+  - 2x2_brick_2
+- step: 5
+  name: 2x2_brick_4
+  type: brick_2x2
+  color: red
+  pos:
+  - 0.032
+  - 0.1
+  - 0.0191
+  rotation:
+  - 0
+  - 0
+  - 90
+  layer: 1
+  grasp:
+    axis: y
+    opening: 0.0358
+    approach:
+    - 0.0
+    - 0.0
+    - -1.0
+  press_location:
+  - 0.032
+  - 0.1
+  - 0.0382
+  depends_on:
+  - 2x2_brick_1
 - step: 6
   name: 2x2_brick_6
   type: brick_2x2
-  color: yellow
+  color: green
   pos:
-  - -0.016
-  - 0.084
+  - 0.048
+  - 0.116
   - 0.0382
   rotation:
   - 0
@@ -168,8 +168,8 @@ steps:
     - 0.0
     - -1.0
   press_location:
-  - -0.016
-  - 0.084
+  - 0.048
+  - 0.116
   - 0.0573
   depends_on:
   - 4x2_brick_3

@@ -1,7 +1,7 @@
 format: wbm-plan/1
 task:
   path: benchmark_tasks/tier4/task_014.yaml
-  blocks_sha256: 8059ee9ae00d7502778e6536a3bda29140d9b0f05cebf43fe8d361daf2002c5a
+  blocks_sha256: 01fd18ed7a46513952d93be7fd4192058b836b0cad4b35af83c4ba5fef1595c3
   bricks: 6
 solver:
   name: wbm-gen-abd
@@ -19,17 +19,17 @@ stats:
   note: null
 steps:
 - step: 1
-  name: 4x2_brick_2
-  type: brick_4x2
+  name: 2x2_brick_2
+  type: brick_2x2
   color: blue
   pos:
-  - 0.016
-  - 0.196
+  - 0.048
+  - 0.18
   - 0.0
   rotation:
   - 0
   - 0
-  - 90
+  - 0
   layer: 0
   grasp:
     axis: x
@@ -39,22 +39,22 @@ steps:
     - 0.0
     - -1.0
   press_location:
-  - 0.016
-  - 0.196
+  - 0.048
+  - 0.18
   - 0.0191
   depends_on: []
 - step: 2
   name: 2x2_brick_1
   type: brick_2x2
-  color: red
+  color: blue
   pos:
-  - 0.016
+  - 0.048
   - 0.148
   - 0.0
   rotation:
   - 0
   - 0
-  - 90
+  - 0
   layer: 0
   grasp:
     axis: x
@@ -64,17 +64,17 @@ steps:
     - 0.0
     - -1.0
   press_location:
-  - 0.016
+  - 0.048
   - 0.148
   - 0.0191
   depends_on: []
 - step: 3
   name: 2x2_brick_4
   type: brick_2x2
-  color: green
+  color: red
   pos:
-  - 0.0
-  - 0.196
+  - 0.048
+  - 0.132
   - 0.0191
   rotation:
   - 0
@@ -89,18 +89,18 @@ steps:
     - 0.0
     - -1.0
   press_location:
-  - 0.0
-  - 0.196
+  - 0.048
+  - 0.132
   - 0.0382
   depends_on:
-  - 4x2_brick_2
+  - 2x2_brick_1
 - step: 4
-  name: 2x2_brick_3
-  type: brick_2x2
-  color: red
+  name: 4x2_brick_3
+  type: brick_4x2
+  color: green
   pos:
-  - 0.016
-  - 0.164
+  - 0.048
+  - 0.18
   - 0.0191
   rotation:
   - 0
@@ -115,19 +115,19 @@ steps:
     - 0.0
     - -1.0
   press_location:
-  - 0.016
-  - 0.164
+  - 0.048
+  - 0.18
   - 0.0382
   depends_on:
   - 2x2_brick_1
-  - 4x2_brick_2
+  - 2x2_brick_2
 - step: 5
   name: 4x2_brick_6
   type: brick_4x2
   color: yellow
   pos:
-  - 0.0
-  - 0.164
+  - 0.064
+  - 0.132
   - 0.0382
   rotation:
   - 0
@@ -142,23 +142,23 @@ steps:
     - 0.0
     - -1.0
   press_location:
-  - 0.0
-  - 0.164
+  - 0.064
+  - 0.132
   - 0.0573
   depends_on:
-  - 2x2_brick_3
+  - 2x2_brick_4
 - step: 6
-  name: 2x2_brick_5
-  type: brick_2x2
-  color: green
+  name: 4x2_brick_5
+  type: brick_4x2
+  color: red
   pos:
-  - 0.0
-  - 0.212
+  - 0.064
+  - 0.18
   - 0.0382
   rotation:
   - 0
   - 0
-  - 0
+  - 90
   layer: 2
   grasp:
     axis: x
@@ -168,9 +168,9 @@ steps:
     - 0.0
     - -1.0
   press_location:
-  - 0.0
-  - 0.212
+  - 0.064
+  - 0.18
   - 0.0573
   depends_on:
-  - 2x2_brick_4
+  - 4x2_brick_3
 reason: null

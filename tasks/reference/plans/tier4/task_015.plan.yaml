@@ -1,7 +1,7 @@
 format: wbm-plan/1
 task:
   path: benchmark_tasks/tier4/task_015.yaml
-  blocks_sha256: 31999acf5da7500c095e6bcf7eb6194a86b01d326fab0f7d75ad771475f39806
+  blocks_sha256: 81045f2c46b5b42aa6d7f55a2a0e2bccc1b371802c987724e676446b24dee960
   bricks: 6
 solver:
   name: wbm-gen-abd
@@ -12,75 +12,25 @@ status: certified
 planning_ms: null
 stats:
   states_explored: 6
-  orders: 19
-  orders_log10: 1.278754
-  mean_branching: 1.6
-  orders_per_brick: 1.633524
+  orders: 21
+  orders_log10: 1.322219
+  mean_branching: 1.642857
+  orders_per_brick: 1.661001
   note: null
 steps:
 - step: 1
-  name: 4x2_brick_2
-  type: brick_4x2
-  color: red
-  pos:
-  - 0.0
-  - 0.1
-  - 0.0
-  rotation:
-  - 0
-  - 0
-  - 90
-  layer: 0
-  grasp:
-    axis: x
-    opening: 0.0358
-    approach:
-    - 0.0
-    - 0.0
-    - -1.0
-  press_location:
-  - 0.0
-  - 0.1
-  - 0.0191
-  depends_on: []
-- step: 2
-  name: 2x2_brick_1
-  type: brick_2x2
-  color: yellow
-  pos:
-  - 0.032
-  - 0.116
-  - 0.0
-  rotation:
-  - 0
-  - 0
-  - 0
-  layer: 0
-  grasp:
-    axis: y
-    opening: 0.0358
-    approach:
-    - 0.0
-    - 0.0
-    - -1.0
-  press_location:
-  - 0.032
-  - 0.116
-  - 0.0191
-  depends_on: []
-- step: 3
-  name: 2x2_brick_5
+  name: 2x2_brick_2
   type: brick_2x2
   color: green
   pos:
-  - 0.032
+  - 0.064
   - 0.132
-  - 0.0191
+  - 0.0
   rotation:
   - 0
   - 0
   - 0
-  layer: 1
+  layer: 0
   grasp:
     axis: x
     opening: 0.0358
@@ -89,51 +39,23 @@ steps:
     - 0.0
     - -1.0
   press_location:
-  - 0.032
+  - 0.064
   - 0.132
-  - 0.0382
-  depends_on:
-  - 2x2_brick_1
-- step: 4
-  name: 2x2_brick_3
-  type: brick_2x2
-  color: yellow
-  pos:
-  - 0.016
-  - 0.1
   - 0.0191
-  rotation:
-  - 0
-  - 0
-  - 90
-  layer: 1
-  grasp:
-    axis: x
-    opening: 0.0358
-    approach:
-    - 0.0
-    - 0.0
-    - -1.0
-  press_location:
-  - 0.016
-  - 0.1
-  - 0.0382
-  depends_on:
-  - 2x2_brick_1
-  - 4x2_brick_2
-- step: 5
-  name: 4x2_brick_4
+  depends_on: []
+- step: 2
+  name: 4x2_brick_1
   type: brick_4x2
-  color: yellow
+  color: blue
   pos:
-  - -0.016
-  - 0.1
-  - 0.0191
+  - 0.032
+  - 0.148
+  - 0.0
   rotation:
   - 0
   - 0
   - 90
-  layer: 1
+  layer: 0
   grasp:
     axis: y
     opening: 0.0678
@@ -142,18 +64,96 @@ steps:
     - 0.0
     - -1.0
   press_location:
-  - -0.016
-  - 0.1
+  - 0.032
+  - 0.148
+  - 0.0191
+  depends_on: []
+- step: 3
+  name: 2x2_brick_5
+  type: brick_2x2
+  color: blue
+  pos:
+  - 0.08
+  - 0.132
+  - 0.0191
+  rotation:
+  - 0
+  - 0
+  - 0
+  layer: 1
+  grasp:
+    axis: x
+    opening: 0.0358
+    approach:
+    - 0.0
+    - 0.0
+    - -1.0
+  press_location:
+  - 0.08
+  - 0.132
   - 0.0382
   depends_on:
-  - 4x2_brick_2
+  - 2x2_brick_2
+- step: 4
+  name: 2x2_brick_4
+  type: brick_2x2
+  color: red
+  pos:
+  - 0.032
+  - 0.18
+  - 0.0191
+  rotation:
+  - 0
+  - 0
+  - 0
+  layer: 1
+  grasp:
+    axis: x
+    opening: 0.0358
+    approach:
+    - 0.0
+    - 0.0
+    - -1.0
+  press_location:
+  - 0.032
+  - 0.18
+  - 0.0382
+  depends_on:
+  - 4x2_brick_1
+- step: 5
+  name: 2x2_brick_3
+  type: brick_2x2
+  color: green
+  pos:
+  - 0.048
+  - 0.132
+  - 0.0191
+  rotation:
+  - 0
+  - 0
+  - 0
+  layer: 1
+  grasp:
+    axis: y
+    opening: 0.0358
+    approach:
+    - 0.0
+    - 0.0
+    - -1.0
+  press_location:
+  - 0.048
+  - 0.132
+  - 0.0382
+  depends_on:
+  - 4x2_brick_1
+  - 2x2_brick_2
 - step: 6
   name: 4x2_brick_6
   type: brick_4x2
-  color: red
+  color: green
   pos:
-  - -0.016
-  - 0.1
+  - 0.032
+  - 0.164
   - 0.0382
   rotation:
   - 0
@@ -168,9 +168,10 @@ steps:
     - 0.0
     - -1.0
   press_location:
-  - -0.016
-  - 0.1
+  - 0.032
+  - 0.164
   - 0.0573
   depends_on:
-  - 4x2_brick_4
+  - 2x2_brick_3
+  - 2x2_brick_4
 reason: null

@@ -1,7 +1,7 @@
 format: wbm-plan/1
 task:
   path: benchmark_tasks/tier4/task_016.yaml
-  blocks_sha256: a9abacf216b81237e0d96b64cebc63e2cf29897420b48d819fcc8d380c36c4d1
+  blocks_sha256: 85f2d9ed7d64c7da9950a7b482ac2c909a72d86814330677f7bcd27019fc51b2
   bricks: 11
 solver:
   name: wbm-gen-abd
@@ -12,16 +12,16 @@ status: certified
 planning_ms: null
 stats:
   states_explored: 11
-  orders: 974
-  orders_log10: 2.988559
-  mean_branching: 1.846154
-  orders_per_brick: 1.869335
+  orders: 1840
+  orders_log10: 3.264818
+  mean_branching: 2.0
+  orders_per_brick: 1.980622
   note: null
 steps:
 - step: 1
   name: 4x2_brick_3
   type: brick_4x2
-  color: blue
+  color: yellow
   pos:
   - 0.112
   - 0.148
@@ -71,7 +71,7 @@ steps:
 - step: 3
   name: 2x2_brick_1
   type: brick_2x2
-  color: yellow
+  color: red
   pos:
   - 0.048
   - 0.1
@@ -149,7 +149,7 @@ steps:
 - step: 6
   name: 4x2_brick_5
   type: brick_4x2
-  color: red
+  color: blue
   pos:
   - 0.112
   - 0.164
@@ -175,7 +175,7 @@ steps:
 - step: 7
   name: 4x2_brick_4
   type: brick_4x2
-  color: green
+  color: red
   pos:
   - 0.08
   - 0.1
@@ -202,10 +202,10 @@ steps:
 - step: 8
   name: 2x2_brick_11
   type: brick_2x2
-  color: red
+  color: green
   pos:
   - 0.048
-  - 0.1
+  - 0.132
   - 0.0382
   rotation:
   - 0
@@ -221,17 +221,44 @@ steps:
     - -1.0
   press_location:
   - 0.048
-  - 0.1
+  - 0.132
   - 0.0573
   depends_on:
-  - 4x2_brick_4
+  - 4x2_brick_6
 - step: 9
+  name: 4x2_brick_10
+  type: brick_4x2
+  color: red
+  pos:
+  - 0.128
+  - 0.132
+  - 0.0382
+  rotation:
+  - 0
+  - 0
+  - 90
+  layer: 2
+  grasp:
+    axis: x
+    opening: 0.0358
+    approach:
+    - 0.0
+    - 0.0
+    - -1.0
+  press_location:
+  - 0.128
+  - 0.132
+  - 0.0573
+  depends_on:
+  - 4x2_brick_5
+  - 2x2_brick_7
+- step: 10
   name: 4x2_brick_9
   type: brick_4x2
-  color: green
+  color: red
   pos:
-  - 0.096
-  - 0.116
+  - 0.08
+  - 0.1
   - 0.0382
   rotation:
   - 0
@@ -246,47 +273,18 @@ steps:
     - 0.0
     - -1.0
   press_location:
-  - 0.096
-  - 0.116
+  - 0.08
+  - 0.1
   - 0.0573
   depends_on:
   - 4x2_brick_4
-  - 4x2_brick_6
-  - 2x2_brick_7
-- step: 10
-  name: 2x2_brick_10
-  type: brick_2x2
-  color: blue
-  pos:
-  - 0.096
-  - 0.148
-  - 0.0382
-  rotation:
-  - 0
-  - 0
-  - 90
-  layer: 2
-  grasp:
-    axis: x
-    opening: 0.0358
-    approach:
-    - 0.0
-    - 0.0
-    - -1.0
-  press_location:
-  - 0.096
-  - 0.148
-  - 0.0573
-  depends_on:
-  - 4x2_brick_5
-  - 4x2_brick_6
 - step: 11
   name: 2x2_brick_8
   type: brick_2x2
-  color: red
+  color: green
   pos:
   - 0.096
-  - 0.18
+  - 0.164
   - 0.0382
   rotation:
   - 0
@@ -294,7 +292,7 @@ steps:
   - 0
   layer: 2
   grasp:
-    axis: x
+    axis: y
     opening: 0.0358
     approach:
     - 0.0

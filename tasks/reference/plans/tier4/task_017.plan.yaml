@@ -1,7 +1,7 @@
 format: wbm-plan/1
 task:
   path: benchmark_tasks/tier4/task_017.yaml
-  blocks_sha256: 1be5498c4e5e12c8ebfc577aba6e8bb0550170700c8542917bdd1f51c7ef4147
+  blocks_sha256: 543930da9a02c752ac754d3b990b4b2664845346b6e24e50205632b31e8db088
   bricks: 6
 solver:
   name: wbm-gen-abd
@@ -12,10 +12,10 @@ status: certified
 planning_ms: null
 stats:
   states_explored: 6
-  orders: 16
-  orders_log10: 1.20412
-  mean_branching: 1.538462
-  orders_per_brick: 1.587401
+  orders: 12
+  orders_log10: 1.079181
+  mean_branching: 1.454545
+  orders_per_brick: 1.513086
   note: null
 steps:
 - step: 1
@@ -46,7 +46,7 @@ steps:
 - step: 2
   name: 2x2_brick_1
   type: brick_2x2
-  color: red
+  color: blue
   pos:
   - -0.048
   - 0.164
@@ -71,7 +71,7 @@ steps:
 - step: 3
   name: 2x2_brick_4
   type: brick_2x2
-  color: blue
+  color: red
   pos:
   - -0.032
   - 0.164
@@ -98,7 +98,7 @@ steps:
 - step: 4
   name: 2x2_brick_3
   type: brick_2x2
-  color: yellow
+  color: red
   pos:
   - -0.064
   - 0.164
@@ -122,9 +122,9 @@ steps:
   depends_on:
   - 2x2_brick_1
 - step: 5
-  name: 4x2_brick_6
-  type: brick_4x2
-  color: yellow
+  name: 2x2_brick_6
+  type: brick_2x2
+  color: blue
   pos:
   - -0.016
   - 0.164
@@ -132,11 +132,11 @@ steps:
   rotation:
   - 0
   - 0
-  - 0
+  - 90
   layer: 2
   grasp:
     axis: x
-    opening: 0.0678
+    opening: 0.0358
     approach:
     - 0.0
     - 0.0
@@ -150,9 +150,9 @@ steps:
 - step: 6
   name: 2x2_brick_5
   type: brick_2x2
-  color: green
+  color: yellow
   pos:
-  - -0.064
+  - -0.048
   - 0.164
   - 0.0382
   rotation:
@@ -168,9 +168,10 @@ steps:
     - 0.0
     - -1.0
   press_location:
-  - -0.064
+  - -0.048
   - 0.164
   - 0.0573
   depends_on:
   - 2x2_brick_3
+  - 2x2_brick_4
 reason: null

@@ -1,8 +1,8 @@
 format: wbm-plan/1
 task:
   path: benchmark_tasks/tier4/task_018.yaml
-  blocks_sha256: e9f91f81067249c87ab33ad5087e8934bbf0dae2c6e64717481459ba11bc72bb
-  bricks: 6
+  blocks_sha256: adefbabdb226c7439b790c4596e53c30d4ac6dd02aa4fe9a6ca03c0fd5ad598d
+  bricks: 12
 solver:
   name: wbm-gen-abd
   version: 0.1.0
@@ -11,25 +11,25 @@ press_model: supported
 status: certified
 planning_ms: null
 stats:
-  states_explored: 6
-  orders: 8
-  orders_log10: 0.90309
-  mean_branching: 1.545455
-  orders_per_brick: 1.414214
+  states_explored: 13
+  orders: 3888
+  orders_log10: 3.589726
+  mean_branching: 1.981132
+  orders_per_brick: 1.991333
   note: null
 steps:
 - step: 1
-  name: 4x2_brick_2
-  type: brick_4x2
-  color: yellow
+  name: 2x2_brick_3
+  type: brick_2x2
+  color: red
   pos:
-  - 0.0
-  - 0.132
+  - 0.064
+  - 0.1
   - 0.0
   rotation:
   - 0
   - 0
-  - 90
+  - 0
   layer: 0
   grasp:
     axis: x
@@ -39,48 +39,23 @@ steps:
     - 0.0
     - -1.0
   press_location:
-  - 0.0
-  - 0.132
+  - 0.064
+  - 0.1
   - 0.0191
   depends_on: []
 - step: 2
-  name: 4x2_brick_1
+  name: 4x2_brick_2
   type: brick_4x2
-  color: red
+  color: blue
   pos:
-  - 0.048
-  - 0.116
+  - 0.0
+  - 0.148
   - 0.0
   rotation:
   - 0
   - 0
-  - 0
+  - 90
   layer: 0
-  grasp:
-    axis: y
-    opening: 0.0358
-    approach:
-    - 0.0
-    - 0.0
-    - -1.0
-  press_location:
-  - 0.048
-  - 0.116
-  - 0.0191
-  depends_on: []
-- step: 3
-  name: 2x2_brick_5
-  type: brick_2x2
-  color: red
-  pos:
-  - 0.048
-  - 0.132
-  - 0.0191
-  rotation:
-  - 0
-  - 0
-  - 0
-  layer: 1
   grasp:
     axis: x
     opening: 0.0358
@@ -89,18 +64,42 @@ steps:
     - 0.0
     - -1.0
   press_location:
-  - 0.048
-  - 0.132
-  - 0.0382
-  depends_on:
-  - 4x2_brick_1
-- step: 4
-  name: 2x2_brick_4
-  type: brick_2x2
+  - 0.0
+  - 0.148
+  - 0.0191
+  depends_on: []
+- step: 3
+  name: 4x2_brick_1
+  type: brick_4x2
   color: yellow
   pos:
-  - 0.048
-  - 0.1
+  - 0.032
+  - 0.116
+  - 0.0
+  rotation:
+  - 0
+  - 0
+  - 90
+  layer: 0
+  grasp:
+    axis: y
+    opening: 0.0678
+    approach:
+    - 0.0
+    - 0.0
+    - -1.0
+  press_location:
+  - 0.032
+  - 0.116
+  - 0.0191
+  depends_on: []
+- step: 4
+  name: 4x2_brick_6
+  type: brick_4x2
+  color: yellow
+  pos:
+  - -0.016
+  - 0.148
   - 0.0191
   rotation:
   - 0
@@ -115,13 +114,13 @@ steps:
     - 0.0
     - -1.0
   press_location:
-  - 0.048
-  - 0.1
+  - -0.016
+  - 0.148
   - 0.0382
   depends_on:
-  - 4x2_brick_1
+  - 4x2_brick_2
 - step: 5
-  name: 4x2_brick_3
+  name: 4x2_brick_5
   type: brick_4x2
   color: red
   pos:
@@ -148,12 +147,39 @@ steps:
   - 4x2_brick_1
   - 4x2_brick_2
 - step: 6
-  name: 4x2_brick_6
-  type: brick_4x2
+  name: 2x2_brick_4
+  type: brick_2x2
   color: green
   pos:
-  - 0.032
-  - 0.116
+  - 0.048
+  - 0.084
+  - 0.0191
+  rotation:
+  - 0
+  - 0
+  - 0
+  layer: 1
+  grasp:
+    axis: x
+    opening: 0.0358
+    approach:
+    - 0.0
+    - 0.0
+    - -1.0
+  press_location:
+  - 0.048
+  - 0.084
+  - 0.0382
+  depends_on:
+  - 4x2_brick_1
+  - 2x2_brick_3
+- step: 7
+  name: 2x2_brick_10
+  type: brick_2x2
+  color: yellow
+  pos:
+  - 0.0
+  - 0.164
   - 0.0382
   rotation:
   - 0
@@ -162,17 +188,149 @@ steps:
   layer: 2
   grasp:
     axis: x
+    opening: 0.0358
+    approach:
+    - 0.0
+    - 0.0
+    - -1.0
+  press_location:
+  - 0.0
+  - 0.164
+  - 0.0573
+  depends_on:
+  - 4x2_brick_5
+  - 4x2_brick_6
+- step: 8
+  name: 2x2_brick_7
+  type: brick_2x2
+  color: blue
+  pos:
+  - 0.0
+  - 0.132
+  - 0.0382
+  rotation:
+  - 0
+  - 0
+  - 0
+  layer: 2
+  grasp:
+    axis: x
+    opening: 0.0358
+    approach:
+    - 0.0
+    - 0.0
+    - -1.0
+  press_location:
+  - 0.0
+  - 0.132
+  - 0.0573
+  depends_on:
+  - 4x2_brick_5
+  - 4x2_brick_6
+- step: 9
+  name: 4x2_brick_11
+  type: brick_4x2
+  color: green
+  pos:
+  - -0.032
+  - 0.148
+  - 0.0382
+  rotation:
+  - 0
+  - 0
+  - 90
+  layer: 2
+  grasp:
+    axis: y
     opening: 0.0678
     approach:
     - 0.0
     - 0.0
     - -1.0
   press_location:
-  - 0.032
-  - 0.116
+  - -0.016
+  - 0.148
   - 0.0573
   depends_on:
-  - 4x2_brick_3
+  - 4x2_brick_6
+- step: 10
+  name: 2x2_brick_9
+  type: brick_2x2
+  color: yellow
+  pos:
+  - 0.032
+  - 0.148
+  - 0.0382
+  rotation:
+  - 0
+  - 0
+  - 90
+  layer: 2
+  grasp:
+    axis: y
+    opening: 0.0358
+    approach:
+    - 0.0
+    - 0.0
+    - -1.0
+  press_location:
+  - 0.032
+  - 0.148
+  - 0.0573
+  depends_on:
+  - 4x2_brick_5
+- step: 11
+  name: 4x2_brick_8
+  type: brick_4x2
+  color: yellow
+  pos:
+  - 0.048
+  - 0.084
+  - 0.0382
+  rotation:
+  - 0
+  - 0
+  - 90
+  layer: 2
+  grasp:
+    axis: x
+    opening: 0.0358
+    approach:
+    - 0.0
+    - 0.0
+    - -1.0
+  press_location:
+  - 0.048
+  - 0.084
+  - 0.0573
+  depends_on:
   - 2x2_brick_4
-  - 2x2_brick_5
+- step: 12
+  name: 4x2_brick_12
+  type: brick_4x2
+  color: blue
+  pos:
+  - 0.0
+  - 0.164
+  - 0.0573
+  rotation:
+  - 0
+  - 0
+  - 0
+  layer: 3
+  grasp:
+    axis: x
+    opening: 0.0678
+    approach:
+    - 0.0
+    - 0.0
+    - -1.0
+  press_location:
+  - 0.0
+  - 0.164
+  - 0.0764
+  depends_on:
+  - 2x2_brick_9
+  - 2x2_brick_10
+  - 4x2_brick_11
 reason: null

@@ -1,7 +1,7 @@
 format: wbm-plan/1
 task:
   path: benchmark_tasks/tier4/task_019.yaml
-  blocks_sha256: 973e2c50a3423bff3747292ade45edfdb4a1ba3b8e50638448242adf59079111
+  blocks_sha256: 133f37821bd44e3e38a21eb98c99673d4b576fc97d32d7d9abb35e2b2e7bd7e2
   bricks: 6
 solver:
   name: wbm-gen-abd
@@ -12,16 +12,16 @@ status: certified
 planning_ms: null
 stats:
   states_explored: 6
-  orders: 5
-  orders_log10: 0.69897
-  mean_branching: 1.333333
-  orders_per_brick: 1.30766
+  orders: 9
+  orders_log10: 0.954243
+  mean_branching: 1.454545
+  orders_per_brick: 1.44225
   note: null
 steps:
 - step: 1
   name: 4x2_brick_2
   type: brick_4x2
-  color: green
+  color: yellow
   pos:
   - -0.016
   - 0.132
@@ -46,7 +46,7 @@ steps:
 - step: 2
   name: 2x2_brick_1
   type: brick_2x2
-  color: yellow
+  color: green
   pos:
   - -0.048
   - 0.164
@@ -71,37 +71,37 @@ steps:
 - step: 3
   name: 4x2_brick_4
   type: brick_4x2
-  color: green
+  color: red
   pos:
   - -0.048
-  - 0.132
+  - 0.148
   - 0.0191
   rotation:
   - 0
   - 0
-  - 90
+  - 0
   layer: 1
   grasp:
     axis: x
-    opening: 0.0358
+    opening: 0.0678
     approach:
     - 0.0
     - 0.0
     - -1.0
   press_location:
   - -0.048
-  - 0.132
+  - 0.148
   - 0.0382
   depends_on:
   - 2x2_brick_1
   - 4x2_brick_2
 - step: 4
-  name: 2x2_brick_3
-  type: brick_2x2
-  color: red
+  name: 4x2_brick_3
+  type: brick_4x2
+  color: green
   pos:
   - -0.016
-  - 0.132
+  - 0.116
   - 0.0191
   rotation:
   - 0
@@ -109,25 +109,25 @@ steps:
   - 0
   layer: 1
   grasp:
-    axis: y
-    opening: 0.0358
+    axis: x
+    opening: 0.0678
     approach:
     - 0.0
     - 0.0
     - -1.0
   press_location:
   - -0.016
-  - 0.132
+  - 0.116
   - 0.0382
   depends_on:
   - 4x2_brick_2
 - step: 5
-  name: 2x2_brick_5
-  type: brick_2x2
-  color: red
+  name: 4x2_brick_5
+  type: brick_4x2
+  color: green
   pos:
-  - -0.032
-  - 0.132
+  - -0.048
+  - 0.164
   - 0.0382
   rotation:
   - 0
@@ -136,42 +136,41 @@ steps:
   layer: 2
   grasp:
     axis: x
-    opening: 0.0358
+    opening: 0.0678
     approach:
     - 0.0
     - 0.0
     - -1.0
   press_location:
-  - -0.032
-  - 0.132
+  - -0.048
+  - 0.164
   - 0.0573
   depends_on:
-  - 2x2_brick_3
   - 4x2_brick_4
 - step: 6
-  name: 2x2_brick_6
-  type: brick_2x2
-  color: yellow
+  name: 4x2_brick_6
+  type: brick_4x2
+  color: red
   pos:
-  - -0.032
-  - 0.132
+  - -0.048
+  - 0.164
   - 0.0573
   rotation:
   - 0
   - 0
-  - 90
+  - 0
   layer: 3
   grasp:
     axis: x
-    opening: 0.0358
+    opening: 0.0678
     approach:
     - 0.0
     - 0.0
     - -1.0
   press_location:
-  - -0.032
-  - 0.132
+  - -0.048
+  - 0.164
   - 0.0764
   depends_on:
-  - 2x2_brick_5
+  - 4x2_brick_5
 reason: null

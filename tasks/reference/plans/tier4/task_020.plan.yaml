@@ -1,7 +1,7 @@
 format: wbm-plan/1
 task:
   path: benchmark_tasks/tier4/task_020.yaml
-  blocks_sha256: a0bb4afe96bbb3b4a3e870be1d3fc5d324bf750afef32f229808f7d86733e1d4
+  blocks_sha256: 2635ec2079bf9077f4f3984684ddb73d28722bb81f1fe14e73d9119bda6f5465
   bricks: 6
 solver:
   name: wbm-gen-abd
@@ -12,24 +12,24 @@ status: certified
 planning_ms: null
 stats:
   states_explored: 6
-  orders: 30
-  orders_log10: 1.477121
-  mean_branching: 1.75
-  orders_per_brick: 1.762734
+  orders: 20
+  orders_log10: 1.30103
+  mean_branching: 1.666667
+  orders_per_brick: 1.647549
   note: null
 steps:
 - step: 1
-  name: 2x2_brick_2
-  type: brick_2x2
-  color: green
+  name: 4x2_brick_2
+  type: brick_4x2
+  color: red
   pos:
-  - -0.048
-  - 0.1
+  - 0.0
+  - 0.18
   - 0.0
   rotation:
   - 0
   - 0
-  - 0
+  - 90
   layer: 0
   grasp:
     axis: x
@@ -39,8 +39,8 @@ steps:
     - 0.0
     - -1.0
   press_location:
-  - -0.048
-  - 0.1
+  - 0.0
+  - 0.18
   - 0.0191
   depends_on: []
 - step: 2
@@ -48,13 +48,13 @@ steps:
   type: brick_2x2
   color: blue
   pos:
-  - -0.016
-  - 0.116
+  - -0.032
+  - 0.148
   - 0.0
   rotation:
   - 0
   - 0
-  - 0
+  - 90
   layer: 0
   grasp:
     axis: y
@@ -64,74 +64,74 @@ steps:
     - 0.0
     - -1.0
   press_location:
-  - -0.016
-  - 0.116
+  - -0.032
+  - 0.148
   - 0.0191
   depends_on: []
 - step: 3
   name: 2x2_brick_5
   type: brick_2x2
-  color: yellow
+  color: red
   pos:
-  - 0.0
-  - 0.116
-  - 0.0191
-  rotation:
-  - 0
-  - 0
-  - 0
-  layer: 1
-  grasp:
-    axis: x
-    opening: 0.0358
-    approach:
-    - 0.0
-    - 0.0
-    - -1.0
-  press_location:
-  - 0.0
-  - 0.116
-  - 0.0382
-  depends_on:
-  - 2x2_brick_1
-- step: 4
-  name: 2x2_brick_4
-  type: brick_2x2
-  color: yellow
-  pos:
-  - -0.064
-  - 0.1
-  - 0.0191
-  rotation:
-  - 0
-  - 0
-  - 0
-  layer: 1
-  grasp:
-    axis: x
-    opening: 0.0358
-    approach:
-    - 0.0
-    - 0.0
-    - -1.0
-  press_location:
-  - -0.064
-  - 0.1
-  - 0.0382
-  depends_on:
-  - 2x2_brick_2
-- step: 5
-  name: 2x2_brick_3
-  type: brick_2x2
-  color: yellow
-  pos:
-  - -0.032
-  - 0.116
+  - 0.016
+  - 0.164
   - 0.0191
   rotation:
   - 0
   - 0
   - 90
+  layer: 1
+  grasp:
+    axis: x
+    opening: 0.0358
+    approach:
+    - 0.0
+    - 0.0
+    - -1.0
+  press_location:
+  - 0.016
+  - 0.164
+  - 0.0382
+  depends_on:
+  - 4x2_brick_2
+- step: 4
+  name: 2x2_brick_4
+  type: brick_2x2
+  color: red
+  pos:
+  - 0.016
+  - 0.196
+  - 0.0191
+  rotation:
+  - 0
+  - 0
+  - 0
+  layer: 1
+  grasp:
+    axis: x
+    opening: 0.0358
+    approach:
+    - 0.0
+    - 0.0
+    - -1.0
+  press_location:
+  - 0.016
+  - 0.196
+  - 0.0382
+  depends_on:
+  - 4x2_brick_2
+- step: 5
+  name: 4x2_brick_3
+  type: brick_4x2
+  color: red
+  pos:
+  - -0.032
+  - 0.164
+  - 0.0191
+  rotation:
+  - 0
+  - 0
+  - 0
   layer: 1
   grasp:
     axis: y
@@ -142,23 +142,23 @@ steps:
     - -1.0
   press_location:
   - -0.032
-  - 0.116
+  - 0.164
   - 0.0382
   depends_on:
   - 2x2_brick_1
-  - 2x2_brick_2
+  - 4x2_brick_2
 - step: 6
   name: 2x2_brick_6
   type: brick_2x2
   color: red
   pos:
   - -0.032
-  - 0.116
+  - 0.18
   - 0.0382
   rotation:
   - 0
   - 0
-  - 0
+  - 90
   layer: 2
   grasp:
     axis: x
@@ -169,8 +169,8 @@ steps:
     - -1.0
   press_location:
   - -0.032
-  - 0.116
+  - 0.18
   - 0.0573
   depends_on:
-  - 2x2_brick_3
+  - 4x2_brick_3
 reason: null

@@ -1,7 +1,7 @@
 format: wbm-plan/1
 task:
   path: benchmark_tasks/tier4/task_022.yaml
-  blocks_sha256: 9f10c39ea359a1a002ca8d13bae7e9e276e447409fdda34f77d12d1196f79953
+  blocks_sha256: 92ce2d4db78dee76f50c4b0e884ed9232765a5ff670c0031adfe99d66a2a00b6
   bricks: 11
 solver:
   name: wbm-gen-abd
@@ -12,19 +12,19 @@ status: certified
 planning_ms: null
 stats:
   states_explored: 11
-  orders: 200
-  orders_log10: 2.30103
-  mean_branching: 1.607143
-  orders_per_brick: 1.618768
+  orders: 1124
+  orders_log10: 3.050766
+  mean_branching: 1.976744
+  orders_per_brick: 1.893836
   note: null
 steps:
 - step: 1
   name: 2x2_brick_3
   type: brick_2x2
-  color: yellow
+  color: blue
   pos:
-  - 0.048
-  - 0.148
+  - -0.032
+  - 0.212
   - 0.0
   rotation:
   - 0
@@ -39,147 +39,172 @@ steps:
     - 0.0
     - -1.0
   press_location:
-  - 0.048
-  - 0.148
+  - -0.032
+  - 0.212
   - 0.0191
   depends_on: []
 - step: 2
   name: 2x2_brick_2
   type: brick_2x2
-  color: yellow
-  pos:
-  - 0.048
-  - 0.18
-  - 0.0
-  rotation:
-  - 0
-  - 0
-  - 0
-  layer: 0
-  grasp:
-    axis: x
-    opening: 0.0358
-    approach:
-    - 0.0
-    - 0.0
-    - -1.0
-  press_location:
-  - 0.048
-  - 0.18
-  - 0.0191
-  depends_on: []
-- step: 3
-  name: 4x2_brick_1
-  type: brick_4x2
-  color: yellow
-  pos:
-  - 0.0
-  - 0.18
-  - 0.0
-  rotation:
-  - 0
-  - 0
-  - 0
-  layer: 0
-  grasp:
-    axis: y
-    opening: 0.0358
-    approach:
-    - 0.0
-    - 0.0
-    - -1.0
-  press_location:
-  - 0.0
-  - 0.18
-  - 0.0191
-  depends_on: []
-- step: 4
-  name: 4x2_brick_5
-  type: brick_4x2
   color: blue
   pos:
+  - -0.048
+  - 0.18
   - 0.0
-  - 0.164
-  - 0.0191
-  rotation:
-  - 0
-  - 0
-  - 0
-  layer: 1
-  grasp:
-    axis: x
-    opening: 0.0678
-    approach:
-    - 0.0
-    - 0.0
-    - -1.0
-  press_location:
-  - 0.0
-  - 0.164
-  - 0.0382
-  depends_on:
-  - 4x2_brick_1
-- step: 5
-  name: 4x2_brick_4
-  type: brick_4x2
-  color: yellow
-  pos:
-  - 0.048
-  - 0.148
-  - 0.0191
   rotation:
   - 0
   - 0
   - 90
+  layer: 0
+  grasp:
+    axis: x
+    opening: 0.0358
+    approach:
+    - 0.0
+    - 0.0
+    - -1.0
+  press_location:
+  - -0.048
+  - 0.18
+  - 0.0191
+  depends_on: []
+- step: 3
+  name: 2x2_brick_1
+  type: brick_2x2
+  color: red
+  pos:
+  - -0.032
+  - 0.148
+  - 0.0
+  rotation:
+  - 0
+  - 0
+  - 0
+  layer: 0
+  grasp:
+    axis: x
+    opening: 0.0358
+    approach:
+    - 0.0
+    - 0.0
+    - -1.0
+  press_location:
+  - -0.032
+  - 0.148
+  - 0.0191
+  depends_on: []
+- step: 4
+  name: 2x2_brick_6
+  type: brick_2x2
+  color: green
+  pos:
+  - -0.016
+  - 0.148
+  - 0.0191
+  rotation:
+  - 0
+  - 0
+  - 0
   layer: 1
   grasp:
-    axis: y
+    axis: x
+    opening: 0.0358
+    approach:
+    - 0.0
+    - 0.0
+    - -1.0
+  press_location:
+  - -0.016
+  - 0.148
+  - 0.0382
+  depends_on:
+  - 2x2_brick_1
+- step: 5
+  name: 4x2_brick_5
+  type: brick_4x2
+  color: blue
+  pos:
+  - -0.032
+  - 0.196
+  - 0.0191
+  rotation:
+  - 0
+  - 0
+  - 0
+  layer: 1
+  grasp:
+    axis: x
     opening: 0.0678
     approach:
     - 0.0
     - 0.0
     - -1.0
   press_location:
-  - 0.048
-  - 0.148
+  - -0.032
+  - 0.196
   - 0.0382
   depends_on:
   - 2x2_brick_2
   - 2x2_brick_3
 - step: 6
-  name: 4x2_brick_6
-  type: brick_4x2
-  color: green
+  name: 2x2_brick_4
+  type: brick_2x2
+  color: red
   pos:
-  - 0.032
-  - 0.196
+  - -0.048
+  - 0.148
   - 0.0191
   rotation:
   - 0
   - 0
-  - 0
+  - 90
   layer: 1
   grasp:
-    axis: x
-    opening: 0.0678
+    axis: y
+    opening: 0.0358
     approach:
     - 0.0
     - 0.0
     - -1.0
   press_location:
-  - 0.032
-  - 0.196
+  - -0.048
+  - 0.148
   - 0.0382
   depends_on:
-  - 4x2_brick_1
-  - 2x2_brick_2
+  - 2x2_brick_1
 - step: 7
-  name: 4x2_brick_8
-  type: brick_4x2
-  color: yellow
+  name: 2x2_brick_8
+  type: brick_2x2
+  color: blue
   pos:
-  - 0.048
-  - 0.148
+  - 0.0
+  - 0.196
+  - 0.0382
+  rotation:
+  - 0
+  - 0
+  - 0
+  layer: 2
+  grasp:
+    axis: x
+    opening: 0.0358
+    approach:
+    - 0.0
+    - 0.0
+    - -1.0
+  press_location:
+  - -0.016
+  - 0.196
+  - 0.0573
+  depends_on:
+  - 4x2_brick_5
+- step: 8
+  name: 4x2_brick_7
+  type: brick_4x2
+  color: red
+  pos:
+  - -0.032
+  - 0.164
   - 0.0382
   rotation:
   - 0
@@ -194,44 +219,20 @@ steps:
     - 0.0
     - -1.0
   press_location:
-  - 0.048
-  - 0.148
+  - -0.032
+  - 0.164
   - 0.0573
   depends_on:
-  - 4x2_brick_4
-- step: 8
-  name: 2x2_brick_7
-  type: brick_2x2
-  color: red
-  pos:
-  - 0.016
-  - 0.196
-  - 0.0382
-  rotation:
-  - 0
-  - 0
-  - 0
-  layer: 2
-  grasp:
-    axis: x
-    opening: 0.0358
-    approach:
-    - 0.0
-    - 0.0
-    - -1.0
-  press_location:
-  - 0.016
-  - 0.196
-  - 0.0573
-  depends_on:
-  - 4x2_brick_6
+  - 2x2_brick_4
+  - 4x2_brick_5
+  - 2x2_brick_6
 - step: 9
   name: 2x2_brick_10
   type: brick_2x2
-  color: green
+  color: yellow
   pos:
-  - 0.016
-  - 0.196
+  - 0.0
+  - 0.212
   - 0.0573
   rotation:
   - 0
@@ -246,18 +247,18 @@ steps:
     - 0.0
     - -1.0
   press_location:
-  - 0.016
-  - 0.196
+  - -0.016
+  - 0.212
   - 0.0764
   depends_on:
-  - 2x2_brick_7
+  - 2x2_brick_8
 - step: 10
   name: 2x2_brick_9
   type: brick_2x2
-  color: blue
+  color: yellow
   pos:
-  - 0.048
-  - 0.148
+  - -0.048
+  - 0.164
   - 0.0573
   rotation:
   - 0
@@ -272,35 +273,35 @@ steps:
     - 0.0
     - -1.0
   press_location:
-  - 0.048
-  - 0.148
+  - -0.048
+  - 0.164
   - 0.0764
   depends_on:
-  - 4x2_brick_8
+  - 4x2_brick_7
 - step: 11
   name: 4x2_brick_11
   type: brick_4x2
   color: green
   pos:
-  - 0.0
-  - 0.196
+  - -0.048
+  - 0.164
   - 0.0764
   rotation:
   - 0
   - 0
-  - 0
+  - 90
   layer: 4
   grasp:
     axis: x
-    opening: 0.0678
+    opening: 0.0358
     approach:
     - 0.0
     - 0.0
     - -1.0
   press_location:
-  - 0.0
-  - 0.196
+  - -0.048
+  - 0.164
   - 0.0955
   depends_on:
-  - 2x2_brick_10
+  - 2x2_brick_9
 reason: null

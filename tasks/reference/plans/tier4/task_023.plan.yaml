@@ -1,7 +1,7 @@
 format: wbm-plan/1
 task:
   path: benchmark_tasks/tier4/task_023.yaml
-  blocks_sha256: e7f6abc99682a73d5cb73d6d568bc7b47dce066b19a09766160c8c4e99a636c6
+  blocks_sha256: 93358f2c5618b5f419861bf23234bfadc0951b4cefdd5632d6334532c1de628f
   bricks: 6
 solver:
   name: wbm-gen-abd
@@ -71,7 +71,7 @@ steps:
 - step: 3
   name: 2x2_brick_6
   type: brick_2x2
-  color: red
+  color: yellow
   pos:
   - 0.08
   - 0.052
@@ -124,7 +124,7 @@ steps:
 - step: 5
   name: 4x2_brick_4
   type: brick_4x2
-  color: yellow
+  color: blue
   pos:
   - 0.032
   - 0.068
@@ -151,7 +151,7 @@ steps:
 - step: 6
   name: 4x2_brick_5
   type: brick_4x2
-  color: blue
+  color: red
   pos:
   - 0.032
   - 0.116

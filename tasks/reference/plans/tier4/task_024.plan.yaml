@@ -1,7 +1,7 @@
 format: wbm-plan/1
 task:
   path: benchmark_tasks/tier4/task_024.yaml
-  blocks_sha256: da4f8949acaa53e5467749aa2cc1cb6d18cbca61b3dc295888b0a28277087118
+  blocks_sha256: 3be3609dcf107e3a95c1cc9ff8b64b17860c4cd30649f0c03dd0d901b39a8622
   bricks: 11
 solver:
   name: wbm-gen-abd
@@ -12,18 +12,43 @@ status: certified
 planning_ms: null
 stats:
   states_explored: 11
-  orders: 785
-  orders_log10: 2.89487
-  mean_branching: 2.021739
-  orders_per_brick: 1.833032
+  orders: 50
+  orders_log10: 1.69897
+  mean_branching: 1.421053
+  orders_per_brick: 1.427091
   note: null
 steps:
 - step: 1
-  name: 4x2_brick_3
-  type: brick_4x2
-  color: red
+  name: 2x2_brick_3
+  type: brick_2x2
+  color: green
   pos:
-  - -0.032
+  - -0.048
+  - 0.132
+  - 0.0
+  rotation:
+  - 0
+  - 0
+  - 90
+  layer: 0
+  grasp:
+    axis: x
+    opening: 0.0358
+    approach:
+    - 0.0
+    - 0.0
+    - -1.0
+  press_location:
+  - -0.048
+  - 0.132
+  - 0.0191
+  depends_on: []
+- step: 2
+  name: 4x2_brick_1
+  type: brick_4x2
+  color: yellow
+  pos:
+  - -0.048
   - 0.18
   - 0.0
   rotation:
@@ -39,23 +64,75 @@ steps:
     - 0.0
     - -1.0
   press_location:
-  - -0.032
+  - -0.048
   - 0.18
   - 0.0191
   depends_on: []
-- step: 2
-  name: 4x2_brick_2
-  type: brick_4x2
+- step: 3
+  name: 2x2_brick_2
+  type: brick_2x2
   color: green
   pos:
-  - 0.0
-  - 0.18
+  - -0.08
+  - 0.164
   - 0.0
   rotation:
   - 0
   - 0
-  - 90
+  - 0
   layer: 0
+  grasp:
+    axis: y
+    opening: 0.0358
+    approach:
+    - 0.0
+    - 0.0
+    - -1.0
+  press_location:
+  - -0.08
+  - 0.164
+  - 0.0191
+  depends_on: []
+- step: 4
+  name: 4x2_brick_6
+  type: brick_4x2
+  color: yellow
+  pos:
+  - -0.032
+  - 0.148
+  - 0.0191
+  rotation:
+  - 0
+  - 0
+  - 90
+  layer: 1
+  grasp:
+    axis: x
+    opening: 0.0358
+    approach:
+    - 0.0
+    - 0.0
+    - -1.0
+  press_location:
+  - -0.032
+  - 0.148
+  - 0.0382
+  depends_on:
+  - 4x2_brick_1
+  - 2x2_brick_3
+- step: 5
+  name: 4x2_brick_4
+  type: brick_4x2
+  color: blue
+  pos:
+  - -0.064
+  - 0.148
+  - 0.0191
+  rotation:
+  - 0
+  - 0
+  - 90
+  layer: 1
   grasp:
     axis: y
     opening: 0.0678
@@ -64,154 +141,26 @@ steps:
     - 0.0
     - -1.0
   press_location:
-  - 0.0
-  - 0.18
-  - 0.0191
-  depends_on: []
-- step: 3
-  name: 4x2_brick_1
-  type: brick_4x2
-  color: green
-  pos:
-  - 0.0
-  - 0.132
-  - 0.0
-  rotation:
-  - 0
-  - 0
-  - 0
-  layer: 0
-  grasp:
-    axis: x
-    opening: 0.0678
-    approach:
-    - 0.0
-    - 0.0
-    - -1.0
-  press_location:
-  - 0.0
-  - 0.132
-  - 0.0191
-  depends_on: []
-- step: 4
-  name: 2x2_brick_6
-  type: brick_2x2
-  color: blue
-  pos:
-  - -0.048
-  - 0.18
-  - 0.0191
-  rotation:
-  - 0
-  - 0
-  - 90
-  layer: 1
-  grasp:
-    axis: x
-    opening: 0.0358
-    approach:
-    - 0.0
-    - 0.0
-    - -1.0
-  press_location:
-  - -0.048
-  - 0.18
-  - 0.0382
-  depends_on:
-  - 4x2_brick_3
-- step: 5
-  name: 2x2_brick_5
-  type: brick_2x2
-  color: blue
-  pos:
-  - 0.016
-  - 0.196
-  - 0.0191
-  rotation:
-  - 0
-  - 0
-  - 0
-  layer: 1
-  grasp:
-    axis: x
-    opening: 0.0358
-    approach:
-    - 0.0
-    - 0.0
-    - -1.0
-  press_location:
-  - 0.016
-  - 0.196
-  - 0.0382
-  depends_on:
-  - 4x2_brick_2
-- step: 6
-  name: 4x2_brick_4
-  type: brick_4x2
-  color: yellow
-  pos:
-  - 0.0
-  - 0.148
-  - 0.0191
-  rotation:
-  - 0
-  - 0
-  - 0
-  layer: 1
-  grasp:
-    axis: x
-    opening: 0.0678
-    approach:
-    - 0.0
-    - 0.0
-    - -1.0
-  press_location:
-  - 0.0
+  - -0.064
   - 0.148
   - 0.0382
   depends_on:
   - 4x2_brick_1
-  - 4x2_brick_2
-  - 4x2_brick_3
-- step: 7
-  name: 4x2_brick_8
-  type: brick_4x2
-  color: red
-  pos:
-  - -0.032
-  - 0.18
-  - 0.0382
-  rotation:
-  - 0
-  - 0
-  - 0
-  layer: 2
-  grasp:
-    axis: x
-    opening: 0.0678
-    approach:
-    - 0.0
-    - 0.0
-    - -1.0
-  press_location:
-  - -0.032
-  - 0.18
-  - 0.0573
-  depends_on:
-  - 2x2_brick_6
-- step: 8
-  name: 4x2_brick_7
+  - 2x2_brick_2
+  - 2x2_brick_3
+- step: 6
+  name: 4x2_brick_5
   type: brick_4x2
   color: blue
   pos:
-  - -0.032
-  - 0.148
-  - 0.0382
+  - -0.048
+  - 0.196
+  - 0.0191
   rotation:
   - 0
   - 0
   - 0
-  layer: 2
+  layer: 1
   grasp:
     axis: x
     opening: 0.0678
@@ -220,23 +169,77 @@ steps:
     - 0.0
     - -1.0
   press_location:
-  - -0.032
-  - 0.148
-  - 0.0573
+  - -0.048
+  - 0.196
+  - 0.0382
   depends_on:
-  - 4x2_brick_4
-- step: 9
-  name: 2x2_brick_10
+  - 4x2_brick_1
+- step: 7
+  name: 2x2_brick_8
   type: brick_2x2
   color: yellow
   pos:
-  - -0.048
-  - 0.148
+  - -0.032
+  - 0.18
+  - 0.0382
+  rotation:
+  - 0
+  - 0
+  - 90
+  layer: 2
+  grasp:
+    axis: x
+    opening: 0.0358
+    approach:
+    - 0.0
+    - 0.0
+    - -1.0
+  press_location:
+  - -0.032
+  - 0.18
   - 0.0573
+  depends_on:
+  - 4x2_brick_5
+  - 4x2_brick_6
+- step: 8
+  name: 2x2_brick_7
+  type: brick_2x2
+  color: green
+  pos:
+  - -0.064
+  - 0.18
+  - 0.0382
   rotation:
   - 0
   - 0
   - 0
+  layer: 2
+  grasp:
+    axis: y
+    opening: 0.0358
+    approach:
+    - 0.0
+    - 0.0
+    - -1.0
+  press_location:
+  - -0.064
+  - 0.18
+  - 0.0573
+  depends_on:
+  - 4x2_brick_4
+  - 4x2_brick_5
+- step: 9
+  name: 2x2_brick_10
+  type: brick_2x2
+  color: blue
+  pos:
+  - -0.08
+  - 0.18
+  - 0.0573
+  rotation:
+  - 0
+  - 0
+  - 90
   layer: 3
   grasp:
     axis: x
@@ -246,17 +249,17 @@ steps:
     - 0.0
     - -1.0
   press_location:
-  - -0.048
-  - 0.148
+  - -0.08
+  - 0.18
   - 0.0764
   depends_on:
-  - 4x2_brick_7
+  - 2x2_brick_7
 - step: 10
   name: 2x2_brick_9
   type: brick_2x2
-  color: red
+  color: blue
   pos:
-  - -0.032
+  - -0.048
   - 0.18
   - 0.0573
   rotation:
@@ -265,30 +268,31 @@ steps:
   - 90
   layer: 3
   grasp:
-    axis: x
+    axis: y
     opening: 0.0358
     approach:
     - 0.0
     - 0.0
     - -1.0
   press_location:
-  - -0.032
+  - -0.048
   - 0.18
   - 0.0764
   depends_on:
-  - 4x2_brick_8
+  - 2x2_brick_7
+  - 2x2_brick_8
 - step: 11
-  name: 4x2_brick_11
-  type: brick_4x2
-  color: blue
+  name: 2x2_brick_11
+  type: brick_2x2
+  color: red
   pos:
-  - -0.048
-  - 0.164
+  - -0.064
+  - 0.18
   - 0.0764
   rotation:
   - 0
   - 0
-  - 90
+  - 0
   layer: 4
   grasp:
     axis: x
@@ -298,8 +302,8 @@ steps:
     - 0.0
     - -1.0
   press_location:
-  - -0.048
-  - 0.164
+  - -0.064
+  - 0.18
   - 0.0955
   depends_on:
   - 2x2_brick_9

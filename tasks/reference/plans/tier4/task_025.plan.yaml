@@ -1,7 +1,7 @@
 format: wbm-plan/1
 task:
   path: benchmark_tasks/tier4/task_025.yaml
-  blocks_sha256: be054f4226402d0ea544c940829993b6093493b771733db548563e93c7c42496
+  blocks_sha256: 32848ee416ad0a8a47ab2f73cd2f76377328e149b8a1eb44c83b12a10f0ab41b
   bricks: 12
 solver:
   name: wbm-gen-abd
@@ -11,25 +11,25 @@ press_model: supported
 status: certified
 planning_ms: null
 stats:
-  states_explored: 13
-  orders: 20025
-  orders_log10: 4.301573
-  mean_branching: 2.419355
-  orders_per_brick: 2.282782
+  states_explored: 12
+  orders: 9514
+  orders_log10: 3.978363
+  mean_branching: 2.171875
+  orders_per_brick: 2.145509
   note: null
 steps:
 - step: 1
-  name: 4x2_brick_3
-  type: brick_4x2
-  color: green
+  name: 2x2_brick_3
+  type: brick_2x2
+  color: blue
   pos:
-  - 0.016
+  - 0.0
   - 0.196
   - 0.0
   rotation:
   - 0
   - 0
-  - 90
+  - 0
   layer: 0
   grasp:
     axis: x
@@ -39,22 +39,47 @@ steps:
     - 0.0
     - -1.0
   press_location:
-  - 0.016
+  - 0.0
   - 0.196
   - 0.0191
   depends_on: []
 - step: 2
-  name: 2x2_brick_2
+  name: 2x2_brick_1
   type: brick_2x2
-  color: blue
+  color: red
   pos:
-  - 0.08
-  - 0.212
+  - 0.032
+  - 0.196
   - 0.0
   rotation:
   - 0
   - 0
-  - 90
+  - 0
+  layer: 0
+  grasp:
+    axis: y
+    opening: 0.0358
+    approach:
+    - 0.0
+    - 0.0
+    - -1.0
+  press_location:
+  - 0.032
+  - 0.196
+  - 0.0191
+  depends_on: []
+- step: 3
+  name: 2x2_brick_2
+  type: brick_2x2
+  color: green
+  pos:
+  - 0.048
+  - 0.164
+  - 0.0
+  rotation:
+  - 0
+  - 0
+  - 0
   layer: 0
   grasp:
     axis: x
@@ -64,25 +89,78 @@ steps:
     - 0.0
     - -1.0
   press_location:
-  - 0.08
-  - 0.212
+  - 0.048
+  - 0.164
   - 0.0191
   depends_on: []
-- step: 3
-  name: 4x2_brick_1
-  type: brick_4x2
-  color: blue
+- step: 4
+  name: 2x2_brick_6
+  type: brick_2x2
+  color: green
   pos:
   - 0.048
-  - 0.196
-  - 0.0
+  - 0.148
+  - 0.0191
   rotation:
   - 0
   - 0
   - 90
-  layer: 0
+  layer: 1
   grasp:
-    axis: y
+    axis: x
+    opening: 0.0358
+    approach:
+    - 0.0
+    - 0.0
+    - -1.0
+  press_location:
+  - 0.048
+  - 0.148
+  - 0.0382
+  depends_on:
+  - 2x2_brick_2
+- step: 5
+  name: 2x2_brick_5
+  type: brick_2x2
+  color: green
+  pos:
+  - 0.016
+  - 0.212
+  - 0.0191
+  rotation:
+  - 0
+  - 0
+  - 0
+  layer: 1
+  grasp:
+    axis: x
+    opening: 0.0358
+    approach:
+    - 0.0
+    - 0.0
+    - -1.0
+  press_location:
+  - 0.016
+  - 0.212
+  - 0.0382
+  depends_on:
+  - 2x2_brick_1
+  - 2x2_brick_3
+- step: 6
+  name: 4x2_brick_4
+  type: brick_4x2
+  color: blue
+  pos:
+  - 0.048
+  - 0.18
+  - 0.0191
+  rotation:
+  - 0
+  - 0
+  - 0
+  layer: 1
+  grasp:
+    axis: x
     opening: 0.0678
     approach:
     - 0.0
@@ -90,96 +168,18 @@ steps:
     - -1.0
   press_location:
   - 0.048
-  - 0.196
-  - 0.0191
-  depends_on: []
-- step: 4
-  name: 4x2_brick_6
-  type: brick_4x2
-  color: yellow
-  pos:
-  - 0.0
-  - 0.196
-  - 0.0191
-  rotation:
-  - 0
-  - 0
-  - 90
-  layer: 1
-  grasp:
-    axis: x
-    opening: 0.0358
-    approach:
-    - 0.0
-    - 0.0
-    - -1.0
-  press_location:
-  - 0.0
-  - 0.196
+  - 0.18
   - 0.0382
   depends_on:
-  - 4x2_brick_3
-- step: 5
-  name: 4x2_brick_5
-  type: brick_4x2
-  color: yellow
-  pos:
-  - 0.048
-  - 0.196
-  - 0.0191
-  rotation:
-  - 0
-  - 0
-  - 0
-  layer: 1
-  grasp:
-    axis: y
-    opening: 0.0358
-    approach:
-    - 0.0
-    - 0.0
-    - -1.0
-  press_location:
-  - 0.048
-  - 0.196
-  - 0.0382
-  depends_on:
-  - 4x2_brick_1
-  - 2x2_brick_2
-  - 4x2_brick_3
-- step: 6
-  name: 2x2_brick_4
-  type: brick_2x2
-  color: red
-  pos:
-  - 0.08
-  - 0.228
-  - 0.0191
-  rotation:
-  - 0
-  - 0
-  - 0
-  layer: 1
-  grasp:
-    axis: x
-    opening: 0.0358
-    approach:
-    - 0.0
-    - 0.0
-    - -1.0
-  press_location:
-  - 0.08
-  - 0.228
-  - 0.0382
-  depends_on:
+  - 2x2_brick_1
   - 2x2_brick_2
 - step: 7
-  name: 4x2_brick_9
-  type: brick_4x2
-  color: red
+  name: 2x2_brick_9
+  type: brick_2x2
+  color: yellow
   pos:
   - 0.08
-  - 0.196
+  - 0.18
   - 0.0382
   rotation:
   - 0
@@ -188,24 +188,24 @@ steps:
   layer: 2
   grasp:
     axis: x
-    opening: 0.0678
+    opening: 0.0358
     approach:
     - 0.0
     - 0.0
     - -1.0
   press_location:
-  - 0.08
-  - 0.196
+  - 0.064
+  - 0.18
   - 0.0573
   depends_on:
-  - 4x2_brick_5
+  - 4x2_brick_4
 - step: 8
   name: 4x2_brick_8
   type: brick_4x2
   color: yellow
   pos:
-  - 0.08
-  - 0.244
+  - 0.016
+  - 0.196
   - 0.0382
   rotation:
   - 0
@@ -220,18 +220,19 @@ steps:
     - 0.0
     - -1.0
   press_location:
-  - 0.08
-  - 0.228
+  - 0.016
+  - 0.196
   - 0.0573
   depends_on:
-  - 2x2_brick_4
+  - 4x2_brick_4
+  - 2x2_brick_5
 - step: 9
-  name: 2x2_brick_7
-  type: brick_2x2
+  name: 4x2_brick_7
+  type: brick_4x2
   color: blue
   pos:
-  - 0.032
-  - 0.18
+  - 0.048
+  - 0.164
   - 0.0382
   rotation:
   - 0
@@ -240,29 +241,30 @@ steps:
   layer: 2
   grasp:
     axis: y
-    opening: 0.0358
+    opening: 0.0678
     approach:
     - 0.0
     - 0.0
     - -1.0
   press_location:
-  - 0.032
-  - 0.18
+  - 0.048
+  - 0.164
   - 0.0573
   depends_on:
-  - 4x2_brick_5
+  - 4x2_brick_4
+  - 2x2_brick_6
 - step: 10
-  name: 4x2_brick_12
-  type: brick_4x2
-  color: blue
+  name: 2x2_brick_12
+  type: brick_2x2
+  color: red
   pos:
-  - 0.096
-  - 0.244
+  - 0.016
+  - 0.164
   - 0.0573
   rotation:
   - 0
   - 0
-  - 90
+  - 0
   layer: 3
   grasp:
     axis: x
@@ -272,18 +274,44 @@ steps:
     - 0.0
     - -1.0
   press_location:
-  - 0.096
-  - 0.228
+  - 0.016
+  - 0.164
   - 0.0764
   depends_on:
   - 4x2_brick_8
 - step: 11
-  name: 4x2_brick_11
-  type: brick_4x2
+  name: 2x2_brick_11
+  type: brick_2x2
+  color: green
+  pos:
+  - 0.0
+  - 0.212
+  - 0.0573
+  rotation:
+  - 0
+  - 0
+  - 0
+  layer: 3
+  grasp:
+    axis: x
+    opening: 0.0358
+    approach:
+    - 0.0
+    - 0.0
+    - -1.0
+  press_location:
+  - 0.0
+  - 0.212
+  - 0.0764
+  depends_on:
+  - 4x2_brick_8
+- step: 12
+  name: 2x2_brick_10
+  type: brick_2x2
   color: red
   pos:
-  - 0.08
-  - 0.18
+  - 0.048
+  - 0.164
   - 0.0573
   rotation:
   - 0
@@ -291,42 +319,16 @@ steps:
   - 90
   layer: 3
   grasp:
-    axis: x
+    axis: y
     opening: 0.0358
     approach:
     - 0.0
     - 0.0
     - -1.0
   press_location:
-  - 0.08
-  - 0.18
+  - 0.048
+  - 0.164
   - 0.0764
   depends_on:
-  - 4x2_brick_9
-- step: 12
-  name: 2x2_brick_10
-  type: brick_2x2
-  color: blue
-  pos:
-  - 0.032
-  - 0.18
-  - 0.0573
-  rotation:
-  - 0
-  - 0
-  - 0
-  layer: 3
-  grasp:
-    axis: x
-    opening: 0.0358
-    approach:
-    - 0.0
-    - 0.0
-    - -1.0
-  press_location:
-  - 0.032
-  - 0.18
-  - 0.0764
-  depends_on:
-  - 2x2_brick_7
+  - 4x2_brick_7
 reason: null

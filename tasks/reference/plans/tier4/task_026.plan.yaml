@@ -1,7 +1,7 @@
 format: wbm-plan/1
 task:
   path: benchmark_tasks/tier4/task_026.yaml
-  blocks_sha256: 4bdea90e0b6ba63b344d1232bc1f348f0d4db9b5030585cae7dc9e5df94acd1a
+  blocks_sha256: df6e23ea1a075f8fe5b7d20a6bda198614de81cd3bcd2806fae87bc87cc22e95
   bricks: 12
 solver:
   name: wbm-gen-abd
@@ -12,19 +12,19 @@ status: certified
 planning_ms: null
 stats:
   states_explored: 12
-  orders: 34452
-  orders_log10: 4.537214
-  mean_branching: 2.524752
-  orders_per_brick: 2.388368
+  orders: 4696
+  orders_log10: 3.671728
+  mean_branching: 2.12069
+  orders_per_brick: 2.022914
   note: null
 steps:
 - step: 1
   name: 2x2_brick_3
   type: brick_2x2
-  color: blue
+  color: yellow
   pos:
-  - 0.064
-  - 0.244
+  - 0.016
+  - 0.148
   - 0.0
   rotation:
   - 0
@@ -39,41 +39,16 @@ steps:
     - 0.0
     - -1.0
   press_location:
-  - 0.064
-  - 0.244
+  - 0.016
+  - 0.148
   - 0.0191
   depends_on: []
 - step: 2
-  name: 4x2_brick_2
-  type: brick_4x2
-  color: blue
-  pos:
-  - 0.032
-  - 0.228
-  - 0.0
-  rotation:
-  - 0
-  - 0
-  - 90
-  layer: 0
-  grasp:
-    axis: y
-    opening: 0.0678
-    approach:
-    - 0.0
-    - 0.0
-    - -1.0
-  press_location:
-  - 0.032
-  - 0.228
-  - 0.0191
-  depends_on: []
-- step: 3
   name: 4x2_brick_1
   type: brick_4x2
-  color: green
+  color: yellow
   pos:
-  - 0.032
+  - 0.016
   - 0.18
   - 0.0
   rotation:
@@ -89,17 +64,42 @@ steps:
     - 0.0
     - -1.0
   press_location:
-  - 0.032
+  - 0.016
   - 0.18
+  - 0.0191
+  depends_on: []
+- step: 3
+  name: 2x2_brick_2
+  type: brick_2x2
+  color: green
+  pos:
+  - 0.064
+  - 0.196
+  - 0.0
+  rotation:
+  - 0
+  - 0
+  - 90
+  layer: 0
+  grasp:
+    axis: y
+    opening: 0.0358
+    approach:
+    - 0.0
+    - 0.0
+    - -1.0
+  press_location:
+  - 0.064
+  - 0.196
   - 0.0191
   depends_on: []
 - step: 4
   name: 2x2_brick_8
   type: brick_2x2
-  color: green
+  color: red
   pos:
-  - 0.016
-  - 0.244
+  - 0.064
+  - 0.18
   - 0.0191
   rotation:
   - 0
@@ -114,23 +114,23 @@ steps:
     - 0.0
     - -1.0
   press_location:
-  - 0.016
-  - 0.244
+  - 0.064
+  - 0.18
   - 0.0382
   depends_on:
-  - 4x2_brick_2
+  - 2x2_brick_2
 - step: 5
   name: 2x2_brick_7
   type: brick_2x2
-  color: red
+  color: yellow
   pos:
-  - 0.016
-  - 0.18
+  - 0.064
+  - 0.212
   - 0.0191
   rotation:
   - 0
   - 0
-  - 90
+  - 0
   layer: 1
   grasp:
     axis: x
@@ -140,70 +140,44 @@ steps:
     - 0.0
     - -1.0
   press_location:
-  - 0.016
-  - 0.18
+  - 0.064
+  - 0.212
   - 0.0382
   depends_on:
-  - 4x2_brick_1
+  - 2x2_brick_2
 - step: 6
-  name: 2x2_brick_6
-  type: brick_2x2
-  color: green
-  pos:
-  - 0.08
-  - 0.244
-  - 0.0191
-  rotation:
-  - 0
-  - 0
-  - 90
-  layer: 1
-  grasp:
-    axis: x
-    opening: 0.0358
-    approach:
-    - 0.0
-    - 0.0
-    - -1.0
-  press_location:
-  - 0.08
-  - 0.244
-  - 0.0382
-  depends_on:
-  - 2x2_brick_3
-- step: 7
-  name: 2x2_brick_4
-  type: brick_2x2
-  color: green
-  pos:
-  - 0.016
-  - 0.212
-  - 0.0191
-  rotation:
-  - 0
-  - 0
-  - 0
-  layer: 1
-  grasp:
-    axis: x
-    opening: 0.0358
-    approach:
-    - 0.0
-    - 0.0
-    - -1.0
-  press_location:
-  - 0.016
-  - 0.212
-  - 0.0382
-  depends_on:
-  - 4x2_brick_2
-- step: 8
   name: 4x2_brick_5
   type: brick_4x2
   color: blue
   pos:
-  - 0.048
-  - 0.212
+  - 0.0
+  - 0.196
+  - 0.0191
+  rotation:
+  - 0
+  - 0
+  - 90
+  layer: 1
+  grasp:
+    axis: x
+    opening: 0.0358
+    approach:
+    - 0.0
+    - 0.0
+    - -1.0
+  press_location:
+  - 0.0
+  - 0.196
+  - 0.0382
+  depends_on:
+  - 4x2_brick_1
+- step: 7
+  name: 4x2_brick_4
+  type: brick_4x2
+  color: blue
+  pos:
+  - 0.032
+  - 0.196
   - 0.0191
   rotation:
   - 0
@@ -218,20 +192,44 @@ steps:
     - 0.0
     - -1.0
   press_location:
-  - 0.048
-  - 0.212
+  - 0.032
+  - 0.196
   - 0.0382
   depends_on:
   - 4x2_brick_1
-  - 4x2_brick_2
+- step: 8
+  name: 4x2_brick_6
+  type: brick_4x2
+  color: red
+  pos:
+  - 0.032
+  - 0.148
+  - 0.0191
+  rotation:
+  - 0
+  - 0
+  - 0
+  layer: 1
+  grasp:
+    axis: x
+    opening: 0.0678
+    approach:
+    - 0.0
+    - 0.0
+    - -1.0
+  press_location:
+  - 0.032
+  - 0.148
+  - 0.0382
+  depends_on:
   - 2x2_brick_3
 - step: 9
   name: 2x2_brick_12
   type: brick_2x2
-  color: green
+  color: yellow
   pos:
-  - 0.016
-  - 0.244
+  - 0.0
+  - 0.148
   - 0.0382
   rotation:
   - 0
@@ -246,18 +244,18 @@ steps:
     - 0.0
     - -1.0
   press_location:
-  - 0.016
-  - 0.244
+  - 0.0
+  - 0.148
   - 0.0573
   depends_on:
-  - 2x2_brick_8
+  - 4x2_brick_6
 - step: 10
   name: 2x2_brick_11
   type: brick_2x2
   color: green
   pos:
-  - 0.08
-  - 0.228
+  - 0.0
+  - 0.18
   - 0.0382
   rotation:
   - 0
@@ -272,18 +270,46 @@ steps:
     - 0.0
     - -1.0
   press_location:
-  - 0.08
-  - 0.228
+  - 0.0
+  - 0.18
   - 0.0573
   depends_on:
-  - 2x2_brick_6
+  - 4x2_brick_5
 - step: 11
+  name: 4x2_brick_9
+  type: brick_4x2
+  color: red
+  pos:
+  - 0.048
+  - 0.196
+  - 0.0382
+  rotation:
+  - 0
+  - 0
+  - 0
+  layer: 2
+  grasp:
+    axis: y
+    opening: 0.0358
+    approach:
+    - 0.0
+    - 0.0
+    - -1.0
+  press_location:
+  - 0.048
+  - 0.196
+  - 0.0573
+  depends_on:
+  - 4x2_brick_4
+  - 2x2_brick_7
+  - 2x2_brick_8
+- step: 12
   name: 2x2_brick_10
   type: brick_2x2
-  color: green
+  color: red
   pos:
-  - 0.032
-  - 0.212
+  - 0.048
+  - 0.164
   - 0.0382
   rotation:
   - 0
@@ -298,36 +324,11 @@ steps:
     - 0.0
     - -1.0
   press_location:
-  - 0.032
-  - 0.212
+  - 0.048
+  - 0.164
   - 0.0573
   depends_on:
-  - 2x2_brick_4
-  - 4x2_brick_5
-- step: 12
-  name: 2x2_brick_9
-  type: brick_2x2
-  color: yellow
-  pos:
-  - 0.048
-  - 0.18
-  - 0.0382
-  rotation:
-  - 0
-  - 0
-  - 0
-  layer: 2
-  grasp:
-    axis: x
-    opening: 0.0358
-    approach:
-    - 0.0
-    - 0.0
-    - -1.0
-  press_location:
-  - 0.048
-  - 0.18
-  - 0.0573
-  depends_on:
-  - 4x2_brick_5
+  - 4x2_brick_4
+  - 4x2_brick_6
+  - 2x2_brick_8
 reason: null

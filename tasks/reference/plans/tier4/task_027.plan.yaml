@@ -1,7 +1,7 @@
 format: wbm-plan/1
 task:
   path: benchmark_tasks/tier4/task_027.yaml
-  blocks_sha256: 9217c3d97f5333fa7ed087a633a174f06ead1f5623f65e4ea56bb4680167ede9
+  blocks_sha256: 86639278e57742c362c635e0bf8a62a0d2d4aecb3eb361ce8841fc10fcdbf98f
   bricks: 9
 solver:
   name: wbm-gen-abd
@@ -12,19 +12,19 @@ status: certified
 planning_ms: null
 stats:
   states_explored: 9
-  orders: 260
-  orders_log10: 2.414973
-  mean_branching: 1.8125
-  orders_per_brick: 1.854942
+  orders: 141
+  orders_log10: 2.149219
+  mean_branching: 1.814815
+  orders_per_brick: 1.733014
   note: null
 steps:
 - step: 1
   name: 2x2_brick_3
   type: brick_2x2
-  color: green
+  color: blue
   pos:
-  - -0.016
-  - 0.164
+  - 0.08
+  - 0.132
   - 0.0
   rotation:
   - 0
@@ -39,17 +39,17 @@ steps:
     - 0.0
     - -1.0
   press_location:
-  - -0.016
-  - 0.164
+  - 0.08
+  - 0.132
   - 0.0191
   depends_on: []
 - step: 2
-  name: 2x2_brick_1
-  type: brick_2x2
-  color: yellow
+  name: 4x2_brick_1
+  type: brick_4x2
+  color: red
   pos:
-  - -0.016
-  - 0.196
+  - 0.048
+  - 0.148
   - 0.0
   rotation:
   - 0
@@ -57,15 +57,15 @@ steps:
   - 90
   layer: 0
   grasp:
-    axis: x
-    opening: 0.0358
+    axis: y
+    opening: 0.0678
     approach:
     - 0.0
     - 0.0
     - -1.0
   press_location:
-  - -0.016
-  - 0.196
+  - 0.048
+  - 0.148
   - 0.0191
   depends_on: []
 - step: 3
@@ -73,8 +73,8 @@ steps:
   type: brick_2x2
   color: red
   pos:
-  - -0.048
-  - 0.196
+  - 0.064
+  - 0.1
   - 0.0
   rotation:
   - 0
@@ -82,29 +82,29 @@ steps:
   - 0
   layer: 0
   grasp:
-    axis: y
+    axis: x
     opening: 0.0358
     approach:
     - 0.0
     - 0.0
     - -1.0
   press_location:
-  - -0.048
-  - 0.196
+  - 0.064
+  - 0.1
   - 0.0191
   depends_on: []
 - step: 4
-  name: 4x2_brick_6
-  type: brick_4x2
-  color: red
+  name: 2x2_brick_6
+  type: brick_2x2
+  color: yellow
   pos:
-  - -0.016
-  - 0.212
+  - 0.096
+  - 0.132
   - 0.0191
   rotation:
   - 0
   - 0
-  - 90
+  - 0
   layer: 1
   grasp:
     axis: x
@@ -114,103 +114,24 @@ steps:
     - 0.0
     - -1.0
   press_location:
-  - -0.016
-  - 0.212
-  - 0.0382
-  depends_on:
-  - 2x2_brick_1
-- step: 5
-  name: 4x2_brick_5
-  type: brick_4x2
-  color: green
-  pos:
-  - -0.064
-  - 0.196
-  - 0.0191
-  rotation:
-  - 0
-  - 0
-  - 0
-  layer: 1
-  grasp:
-    axis: y
-    opening: 0.0358
-    approach:
-    - 0.0
-    - 0.0
-    - -1.0
-  press_location:
-  - -0.064
-  - 0.196
-  - 0.0382
-  depends_on:
-  - 2x2_brick_2
-- step: 6
-  name: 4x2_brick_4
-  type: brick_4x2
-  color: green
-  pos:
-  - -0.016
-  - 0.148
-  - 0.0191
-  rotation:
-  - 0
-  - 0
-  - 90
-  layer: 1
-  grasp:
-    axis: x
-    opening: 0.0358
-    approach:
-    - 0.0
-    - 0.0
-    - -1.0
-  press_location:
-  - -0.016
-  - 0.148
+  - 0.096
+  - 0.132
   - 0.0382
   depends_on:
   - 2x2_brick_3
-- step: 7
-  name: 4x2_brick_8
+- step: 5
+  name: 4x2_brick_5
   type: brick_4x2
-  color: green
+  color: blue
   pos:
-  - -0.032
-  - 0.228
-  - 0.0382
-  rotation:
-  - 0
-  - 0
-  - 90
-  layer: 2
-  grasp:
-    axis: x
-    opening: 0.0358
-    approach:
-    - 0.0
-    - 0.0
-    - -1.0
-  press_location:
-  - -0.032
-  - 0.212
-  - 0.0573
-  depends_on:
-  - 4x2_brick_5
-  - 4x2_brick_6
-- step: 8
-  name: 4x2_brick_7
-  type: brick_4x2
-  color: green
-  pos:
-  - 0.0
-  - 0.18
-  - 0.0382
+  - 0.048
+  - 0.164
+  - 0.0191
   rotation:
   - 0
   - 0
   - 0
-  layer: 2
+  layer: 1
   grasp:
     axis: x
     opening: 0.0678
@@ -219,25 +140,24 @@ steps:
     - 0.0
     - -1.0
   press_location:
-  - 0.0
-  - 0.18
-  - 0.0573
+  - 0.048
+  - 0.164
+  - 0.0382
   depends_on:
-  - 4x2_brick_4
-  - 4x2_brick_6
-- step: 9
-  name: 2x2_brick_9
-  type: brick_2x2
-  color: red
+  - 4x2_brick_1
+- step: 6
+  name: 4x2_brick_4
+  type: brick_4x2
+  color: blue
   pos:
-  - -0.016
-  - 0.212
-  - 0.0573
+  - 0.064
+  - 0.1
+  - 0.0191
   rotation:
   - 0
   - 0
   - 90
-  layer: 3
+  layer: 1
   grasp:
     axis: x
     opening: 0.0358
@@ -246,9 +166,90 @@ steps:
     - 0.0
     - -1.0
   press_location:
-  - -0.016
-  - 0.212
+  - 0.064
+  - 0.1
+  - 0.0382
+  depends_on:
+  - 4x2_brick_1
+  - 2x2_brick_2
+  - 2x2_brick_3
+- step: 7
+  name: 2x2_brick_8
+  type: brick_2x2
+  color: blue
+  pos:
+  - 0.08
+  - 0.132
+  - 0.0382
+  rotation:
+  - 0
+  - 0
+  - 90
+  layer: 2
+  grasp:
+    axis: x
+    opening: 0.0358
+    approach:
+    - 0.0
+    - 0.0
+    - -1.0
+  press_location:
+  - 0.08
+  - 0.132
+  - 0.0573
+  depends_on:
+  - 4x2_brick_4
+  - 2x2_brick_6
+- step: 8
+  name: 2x2_brick_7
+  type: brick_2x2
+  color: green
+  pos:
+  - 0.032
+  - 0.164
+  - 0.0382
+  rotation:
+  - 0
+  - 0
+  - 90
+  layer: 2
+  grasp:
+    axis: x
+    opening: 0.0358
+    approach:
+    - 0.0
+    - 0.0
+    - -1.0
+  press_location:
+  - 0.032
+  - 0.164
+  - 0.0573
+  depends_on:
+  - 4x2_brick_5
+- step: 9
+  name: 4x2_brick_9
+  type: brick_4x2
+  color: yellow
+  pos:
+  - 0.08
+  - 0.132
+  - 0.0573
+  rotation:
+  - 0
+  - 0
+  - 0
+  layer: 3
+  grasp:
+    axis: x
+    opening: 0.0678
+    approach:
+    - 0.0
+    - 0.0
+    - -1.0
+  press_location:
+  - 0.08
+  - 0.132
   - 0.0764
   depends_on:
-  - 4x2_brick_8
+  - 2x2_brick_8
 reason: null

@@ -1,7 +1,7 @@
 format: wbm-plan/1
 task:
   path: benchmark_tasks/tier4/task_028.yaml
-  blocks_sha256: c804a6af9aca387313fc3bff92f98ef7f73eac7d08379a89bc450e042ad2c43a
+  blocks_sha256: 3e1b75c9f075ac1bcdbe04b16a50b1548634dc4495f3e14b13eecb48e6afbded
   bricks: 8
 solver:
   name: wbm-gen-abd
@@ -11,45 +11,45 @@ press_model: supported
 status: certified
 planning_ms: null
 stats:
-  states_explored: 9
-  orders: 96
-  orders_log10: 1.982271
-  mean_branching: 1.88
-  orders_per_brick: 1.769228
+  states_explored: 8
+  orders: 178
+  orders_log10: 2.25042
+  mean_branching: 1.933333
+  orders_per_brick: 1.911184
   note: null
 steps:
 - step: 1
   name: 4x2_brick_3
   type: brick_4x2
-  color: green
+  color: blue
   pos:
-  - 0.016
-  - 0.18
+  - -0.016
+  - 0.212
   - 0.0
   rotation:
   - 0
   - 0
-  - 90
+  - 0
   layer: 0
   grasp:
     axis: x
-    opening: 0.0358
+    opening: 0.0678
     approach:
     - 0.0
     - 0.0
     - -1.0
   press_location:
-  - 0.016
-  - 0.18
+  - -0.016
+  - 0.212
   - 0.0191
   depends_on: []
 - step: 2
-  name: 2x2_brick_2
-  type: brick_2x2
+  name: 4x2_brick_2
+  type: brick_4x2
   color: blue
   pos:
-  - -0.08
-  - 0.18
+  - 0.032
+  - 0.196
   - 0.0
   rotation:
   - 0
@@ -57,49 +57,49 @@ steps:
   - 90
   layer: 0
   grasp:
-    axis: x
-    opening: 0.0358
+    axis: y
+    opening: 0.0678
     approach:
     - 0.0
     - 0.0
     - -1.0
   press_location:
-  - -0.08
-  - 0.18
+  - 0.032
+  - 0.196
   - 0.0191
   depends_on: []
 - step: 3
-  name: 4x2_brick_1
-  type: brick_4x2
+  name: 2x2_brick_1
+  type: brick_2x2
   color: red
   pos:
-  - -0.032
-  - 0.18
+  - 0.032
+  - 0.148
   - 0.0
   rotation:
   - 0
   - 0
-  - 0
+  - 90
   layer: 0
   grasp:
-    axis: y
+    axis: x
     opening: 0.0358
     approach:
     - 0.0
     - 0.0
     - -1.0
   press_location:
-  - -0.032
-  - 0.18
+  - 0.032
+  - 0.148
   - 0.0191
   depends_on: []
 - step: 4
-  name: 4x2_brick_6
-  type: brick_4x2
-  color: blue
+  name: 2x2_brick_6
+  type: brick_2x2
+  color: yellow
   pos:
-  - -0.032
-  - 0.196
+  - 0.016
+  - 0.212
   - 0.0191
   rotation:
   - 0
@@ -114,18 +114,19 @@ steps:
     - 0.0
     - -1.0
   press_location:
-  - -0.032
-  - 0.196
+  - 0.016
+  - 0.212
   - 0.0382
   depends_on:
-  - 4x2_brick_1
+  - 4x2_brick_2
+  - 4x2_brick_3
 - step: 5
   name: 2x2_brick_5
   type: brick_2x2
-  color: yellow
+  color: red
   pos:
-  - -0.064
-  - 0.18
+  - 0.032
+  - 0.132
   - 0.0191
   rotation:
   - 0
@@ -133,25 +134,24 @@ steps:
   - 0
   layer: 1
   grasp:
-    axis: y
+    axis: x
     opening: 0.0358
     approach:
     - 0.0
     - 0.0
     - -1.0
   press_location:
-  - -0.064
-  - 0.18
+  - 0.032
+  - 0.132
   - 0.0382
   depends_on:
-  - 4x2_brick_1
-  - 2x2_brick_2
+  - 2x2_brick_1
 - step: 6
-  name: 2x2_brick_4
-  type: brick_2x2
-  color: red
+  name: 4x2_brick_4
+  type: brick_4x2
+  color: green
   pos:
-  - 0.0
+  - 0.048
   - 0.18
   - 0.0191
   rotation:
@@ -160,31 +160,31 @@ steps:
   - 90
   layer: 1
   grasp:
-    axis: y
+    axis: x
     opening: 0.0358
     approach:
     - 0.0
     - 0.0
     - -1.0
   press_location:
-  - 0.0
+  - 0.048
   - 0.18
   - 0.0382
   depends_on:
-  - 4x2_brick_1
-  - 4x2_brick_3
+  - 2x2_brick_1
+  - 4x2_brick_2
 - step: 7
   name: 2x2_brick_7
   type: brick_2x2
-  color: green
+  color: blue
   pos:
-  - -0.048
-  - 0.212
+  - 0.048
+  - 0.196
   - 0.0382
   rotation:
   - 0
   - 0
-  - 0
+  - 90
   layer: 2
   grasp:
     axis: x
@@ -194,18 +194,18 @@ steps:
     - 0.0
     - -1.0
   press_location:
-  - -0.0467027
-  - 0.2042162
+  - 0.048
+  - 0.196
   - 0.0573
   depends_on:
-  - 4x2_brick_6
+  - 4x2_brick_4
 - step: 8
-  name: 4x2_brick_8
-  type: brick_4x2
+  name: 2x2_brick_8
+  type: brick_2x2
   color: red
   pos:
-  - -0.032
-  - 0.212
+  - 0.048
+  - 0.18
   - 0.0573
   rotation:
   - 0
@@ -214,14 +214,14 @@ steps:
   layer: 3
   grasp:
     axis: x
-    opening: 0.0678
+    opening: 0.0358
     approach:
     - 0.0
     - 0.0
     - -1.0
   press_location:
-  - -0.032
-  - 0.2066667
+  - 0.048
+  - 0.18
   - 0.0764
   depends_on:
   - 2x2_brick_7

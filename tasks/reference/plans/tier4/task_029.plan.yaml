@@ -1,7 +1,7 @@
 format: wbm-plan/1
 task:
   path: benchmark_tasks/tier4/task_029.yaml
-  blocks_sha256: 6462ecedcb2187c19b26ced46dc3dec7b767afd43a5d7efc9540fd3ccbf00315
+  blocks_sha256: d5ecbb8d195dd8c1ad7c05c3e71565495628021c827ffb3d8600ac0bbb31bcea
   bricks: 9
 solver:
   name: wbm-gen-abd
@@ -12,24 +12,24 @@ status: certified
 planning_ms: null
 stats:
   states_explored: 9
-  orders: 528
-  orders_log10: 2.722634
-  mean_branching: 2.181818
-  orders_per_brick: 2.00685
+  orders: 196
+  orders_log10: 2.292256
+  mean_branching: 1.848485
+  orders_per_brick: 1.797609
   note: null
 steps:
 - step: 1
   name: 2x2_brick_3
   type: brick_2x2
-  color: green
+  color: blue
   pos:
-  - -0.032
-  - 0.26
+  - 0.032
+  - 0.132
   - 0.0
   rotation:
   - 0
   - 0
-  - 90
+  - 0
   layer: 0
   grasp:
     axis: x
@@ -39,42 +39,17 @@ steps:
     - 0.0
     - -1.0
   press_location:
-  - -0.032
-  - 0.26
+  - 0.032
+  - 0.132
   - 0.0191
   depends_on: []
 - step: 2
-  name: 2x2_brick_2
-  type: brick_2x2
-  color: green
-  pos:
-  - -0.048
-  - 0.228
-  - 0.0
-  rotation:
-  - 0
-  - 0
-  - 0
-  layer: 0
-  grasp:
-    axis: x
-    opening: 0.0358
-    approach:
-    - 0.0
-    - 0.0
-    - -1.0
-  press_location:
-  - -0.048
-  - 0.228
-  - 0.0191
-  depends_on: []
-- step: 3
-  name: 4x2_brick_1
+  name: 4x2_brick_2
   type: brick_4x2
-  color: blue
+  color: yellow
   pos:
-  - -0.048
-  - 0.196
+  - 0.048
+  - 0.164
   - 0.0
   rotation:
   - 0
@@ -89,17 +64,68 @@ steps:
     - 0.0
     - -1.0
   press_location:
-  - -0.048
+  - 0.048
+  - 0.164
+  - 0.0191
+  depends_on: []
+- step: 3
+  name: 4x2_brick_1
+  type: brick_4x2
+  color: yellow
+  pos:
+  - 0.0
+  - 0.196
+  - 0.0
+  rotation:
+  - 0
+  - 0
+  - 90
+  layer: 0
+  grasp:
+    axis: x
+    opening: 0.0358
+    approach:
+    - 0.0
+    - 0.0
+    - -1.0
+  press_location:
+  - 0.0
   - 0.196
   - 0.0191
   depends_on: []
 - step: 4
-  name: 2x2_brick_6
+  name: 4x2_brick_6
+  type: brick_4x2
+  color: red
+  pos:
+  - 0.0
+  - 0.212
+  - 0.0191
+  rotation:
+  - 0
+  - 0
+  - 0
+  layer: 1
+  grasp:
+    axis: x
+    opening: 0.0678
+    approach:
+    - 0.0
+    - 0.0
+    - -1.0
+  press_location:
+  - 0.0
+  - 0.212
+  - 0.0382
+  depends_on:
+  - 4x2_brick_1
+- step: 5
+  name: 2x2_brick_5
   type: brick_2x2
   color: yellow
   pos:
-  - -0.032
-  - 0.196
+  - -0.016
+  - 0.18
   - 0.0191
   rotation:
   - 0
@@ -114,44 +140,18 @@ steps:
     - 0.0
     - -1.0
   press_location:
-  - -0.032
-  - 0.196
-  - 0.0382
-  depends_on:
-  - 4x2_brick_1
-- step: 5
-  name: 4x2_brick_5
-  type: brick_4x2
-  color: green
-  pos:
-  - -0.08
-  - 0.196
-  - 0.0191
-  rotation:
-  - 0
-  - 0
-  - 0
-  layer: 1
-  grasp:
-    axis: y
-    opening: 0.0358
-    approach:
-    - 0.0
-    - 0.0
-    - -1.0
-  press_location:
-  - -0.08
-  - 0.196
+  - -0.016
+  - 0.18
   - 0.0382
   depends_on:
   - 4x2_brick_1
 - step: 6
   name: 4x2_brick_4
   type: brick_4x2
-  color: yellow
+  color: red
   pos:
-  - -0.048
-  - 0.244
+  - 0.016
+  - 0.148
   - 0.0191
   rotation:
   - 0
@@ -166,19 +166,20 @@ steps:
     - 0.0
     - -1.0
   press_location:
-  - -0.048
-  - 0.244
+  - 0.016
+  - 0.148
   - 0.0382
   depends_on:
-  - 2x2_brick_2
+  - 4x2_brick_1
+  - 4x2_brick_2
   - 2x2_brick_3
 - step: 7
-  name: 2x2_brick_8
-  type: brick_2x2
-  color: red
+  name: 4x2_brick_8
+  type: brick_4x2
+  color: green
   pos:
-  - -0.08
-  - 0.196
+  - 0.016
+  - 0.212
   - 0.0382
   rotation:
   - 0
@@ -187,24 +188,24 @@ steps:
   layer: 2
   grasp:
     axis: x
-    opening: 0.0358
+    opening: 0.0678
     approach:
     - 0.0
     - 0.0
     - -1.0
   press_location:
-  - -0.08
-  - 0.196
+  - 0.016
+  - 0.212
   - 0.0573
   depends_on:
-  - 4x2_brick_5
+  - 4x2_brick_6
 - step: 8
-  name: 4x2_brick_7
-  type: brick_4x2
-  color: yellow
+  name: 2x2_brick_7
+  type: brick_2x2
+  color: red
   pos:
-  - -0.048
-  - 0.228
+  - 0.032
+  - 0.132
   - 0.0382
   rotation:
   - 0
@@ -219,20 +220,18 @@ steps:
     - 0.0
     - -1.0
   press_location:
-  - -0.048
-  - 0.228
+  - 0.032
+  - 0.132
   - 0.0573
   depends_on:
   - 4x2_brick_4
-  - 4x2_brick_5
-  - 2x2_brick_6
 - step: 9
-  name: 2x2_brick_9
-  type: brick_2x2
-  color: yellow
+  name: 4x2_brick_9
+  type: brick_4x2
+  color: red
   pos:
-  - -0.08
-  - 0.196
+  - 0.016
+  - 0.132
   - 0.0573
   rotation:
   - 0
@@ -241,15 +240,15 @@ steps:
   layer: 3
   grasp:
     axis: x
-    opening: 0.0358
+    opening: 0.0678
     approach:
     - 0.0
     - 0.0
     - -1.0
   press_location:
-  - -0.08
-  - 0.196
+  - 0.016
+  - 0.132
   - 0.0764
   depends_on:
-  - 2x2_brick_8
+  - 2x2_brick_7
 reason: null

@@ -1,7 +1,7 @@
 format: wbm-plan/1
 task:
   path: benchmark_tasks/tier4/task_030.yaml
-  blocks_sha256: 17530b16386a95891a5738852d51098d0ae2491aee16723f8b99eb0adbd8541b
+  blocks_sha256: 475500c0caf98355b1e8ae20df074244df60fa5ed24e393cfff8a966206dc4b5
   bricks: 6
 solver:
   name: wbm-gen-abd
@@ -12,44 +12,19 @@ status: certified
 planning_ms: null
 stats:
   states_explored: 6
-  orders: 15
-  orders_log10: 1.176091
-  mean_branching: 1.538462
-  orders_per_brick: 1.570418
+  orders: 10
+  orders_log10: 1.0
+  mean_branching: 1.5
+  orders_per_brick: 1.467799
   note: null
 steps:
 - step: 1
-  name: 4x2_brick_2
-  type: brick_4x2
-  color: blue
-  pos:
-  - 0.016
-  - 0.148
-  - 0.0
-  rotation:
-  - 0
-  - 0
-  - 0
-  layer: 0
-  grasp:
-    axis: x
-    opening: 0.0678
-    approach:
-    - 0.0
-    - 0.0
-    - -1.0
-  press_location:
-  - 0.016
-  - 0.148
-  - 0.0191
-  depends_on: []
-- step: 2
-  name: 2x2_brick_1
+  name: 2x2_brick_2
   type: brick_2x2
-  color: red
+  color: green
   pos:
-  - 0.0
-  - 0.116
+  - -0.016
+  - 0.164
   - 0.0
   rotation:
   - 0
@@ -64,8 +39,33 @@ steps:
     - 0.0
     - -1.0
   press_location:
+  - -0.016
+  - 0.164
+  - 0.0191
+  depends_on: []
+- step: 2
+  name: 4x2_brick_1
+  type: brick_4x2
+  color: yellow
+  pos:
+  - 0.016
+  - 0.148
   - 0.0
-  - 0.116
+  rotation:
+  - 0
+  - 0
+  - 90
+  layer: 0
+  grasp:
+    axis: y
+    opening: 0.0678
+    approach:
+    - 0.0
+    - 0.0
+    - -1.0
+  press_location:
+  - 0.016
+  - 0.148
   - 0.0191
   depends_on: []
 - step: 3
@@ -73,8 +73,8 @@ steps:
   type: brick_2x2
   color: green
   pos:
-  - 0.0
-  - 0.1
+  - -0.032
+  - 0.164
   - 0.0191
   rotation:
   - 0
@@ -89,45 +89,45 @@ steps:
     - 0.0
     - -1.0
   press_location:
-  - 0.0
-  - 0.1
+  - -0.032
+  - 0.164
   - 0.0382
   depends_on:
-  - 2x2_brick_1
+  - 2x2_brick_2
 - step: 4
-  name: 4x2_brick_3
+  name: 4x2_brick_4
   type: brick_4x2
   color: blue
   pos:
-  - -0.016
-  - 0.132
+  - 0.0
+  - 0.18
   - 0.0191
   rotation:
   - 0
   - 0
-  - 0
+  - 90
   layer: 1
   grasp:
-    axis: x
+    axis: y
     opening: 0.0678
     approach:
     - 0.0
     - 0.0
     - -1.0
   press_location:
-  - -0.016
-  - 0.132
+  - 0.0
+  - 0.18
   - 0.0382
   depends_on:
-  - 2x2_brick_1
-  - 4x2_brick_2
+  - 4x2_brick_1
+  - 2x2_brick_2
 - step: 5
-  name: 4x2_brick_4
+  name: 4x2_brick_3
   type: brick_4x2
   color: green
   pos:
-  - 0.032
-  - 0.164
+  - 0.016
+  - 0.116
   - 0.0191
   rotation:
   - 0
@@ -142,18 +142,18 @@ steps:
     - 0.0
     - -1.0
   press_location:
-  - 0.032
-  - 0.164
+  - 0.016
+  - 0.116
   - 0.0382
   depends_on:
-  - 4x2_brick_2
+  - 4x2_brick_1
 - step: 6
-  name: 2x2_brick_6
-  type: brick_2x2
-  color: yellow
+  name: 4x2_brick_6
+  type: brick_4x2
+  color: red
   pos:
-  - 0.016
-  - 0.132
+  - -0.016
+  - 0.148
   - 0.0382
   rotation:
   - 0
@@ -162,16 +162,17 @@ steps:
   layer: 2
   grasp:
     axis: x
-    opening: 0.0358
+    opening: 0.0678
     approach:
     - 0.0
     - 0.0
     - -1.0
   press_location:
-  - 0.016
-  - 0.132
+  - -0.016
+  - 0.148
   - 0.0573
   depends_on:
   - 4x2_brick_3
   - 4x2_brick_4
+  - 2x2_brick_5
 reason: null

@@ -1,7 +1,7 @@
 format: wbm-plan/1
 task:
   path: benchmark_tasks/tier4/task_031.yaml
-  blocks_sha256: 1de327fd14e3781bf1503361b7cffafd199d4886808eb9c4025ba33b3dd3e9fd
+  blocks_sha256: 738fbcff0f4cb8c0664669f64f8d6be0c1afd1c1931211d013911815dd48120a
   bricks: 11
 solver:
   name: wbm-gen-abd
@@ -11,20 +11,20 @@ press_model: supported
 status: certified
 planning_ms: null
 stats:
-  states_explored: 11
-  orders: 2188
-  orders_log10: 3.340047
-  mean_branching: 2.269841
-  orders_per_brick: 2.012059
+  states_explored: 12
+  orders: 2375
+  orders_log10: 3.375664
+  mean_branching: 2.323944
+  orders_per_brick: 2.027116
   note: null
 steps:
 - step: 1
-  name: 2x2_brick_3
-  type: brick_2x2
-  color: yellow
+  name: 4x2_brick_3
+  type: brick_4x2
+  color: blue
   pos:
-  - -0.032
-  - 0.052
+  - -0.048
+  - 0.164
   - 0.0
   rotation:
   - 0
@@ -33,14 +33,14 @@ steps:
   layer: 0
   grasp:
     axis: x
-    opening: 0.0358
+    opening: 0.0678
     approach:
     - 0.0
     - 0.0
     - -1.0
   press_location:
-  - -0.032
-  - 0.052
+  - -0.048
+  - 0.164
   - 0.0191
   depends_on: []
 - step: 2
@@ -48,33 +48,33 @@ steps:
   type: brick_4x2
   color: green
   pos:
-  - 0.0
-  - 0.068
+  - -0.048
+  - 0.1
   - 0.0
   rotation:
   - 0
   - 0
-  - 90
+  - 0
   layer: 0
   grasp:
-    axis: y
+    axis: x
     opening: 0.0678
     approach:
     - 0.0
     - 0.0
     - -1.0
   press_location:
-  - 0.0
-  - 0.068
+  - -0.048
+  - 0.1
   - 0.0191
   depends_on: []
 - step: 3
-  name: 2x2_brick_1
-  type: brick_2x2
-  color: yellow
+  name: 4x2_brick_1
+  type: brick_4x2
+  color: blue
   pos:
-  - 0.032
-  - 0.1
+  - -0.032
+  - 0.132
   - 0.0
   rotation:
   - 0
@@ -82,81 +82,81 @@ steps:
   - 0
   layer: 0
   grasp:
-    axis: y
-    opening: 0.0358
+    axis: x
+    opening: 0.0678
     approach:
     - 0.0
     - 0.0
     - -1.0
   press_location:
-  - 0.032
-  - 0.1
+  - -0.032
+  - 0.132
   - 0.0191
   depends_on: []
 - step: 4
   name: 2x2_brick_8
   type: brick_2x2
-  color: yellow
+  color: blue
   pos:
-  - 0.032
-  - 0.1
-  - 0.0191
-  rotation:
-  - 0
-  - 0
-  - 0
-  layer: 1
-  grasp:
-    axis: x
-    opening: 0.0358
-    approach:
-    - 0.0
-    - 0.0
-    - -1.0
-  press_location:
-  - 0.032
-  - 0.1
-  - 0.0382
-  depends_on:
-  - 2x2_brick_1
-- step: 5
-  name: 2x2_brick_7
-  type: brick_2x2
-  color: red
-  pos:
-  - 0.0
-  - 0.036
-  - 0.0191
-  rotation:
-  - 0
-  - 0
-  - 0
-  layer: 1
-  grasp:
-    axis: x
-    opening: 0.0358
-    approach:
-    - 0.0
-    - 0.0
-    - -1.0
-  press_location:
-  - 0.0
-  - 0.036
-  - 0.0382
-  depends_on:
-  - 4x2_brick_2
-- step: 6
-  name: 2x2_brick_5
-  type: brick_2x2
-  color: green
-  pos:
-  - 0.0
-  - 0.1
+  - -0.08
+  - 0.164
   - 0.0191
   rotation:
   - 0
   - 0
   - 90
+  layer: 1
+  grasp:
+    axis: x
+    opening: 0.0358
+    approach:
+    - 0.0
+    - 0.0
+    - -1.0
+  press_location:
+  - -0.08
+  - 0.164
+  - 0.0382
+  depends_on:
+  - 4x2_brick_3
+- step: 5
+  name: 2x2_brick_7
+  type: brick_2x2
+  color: blue
+  pos:
+  - -0.016
+  - 0.1
+  - 0.0191
+  rotation:
+  - 0
+  - 0
+  - 0
+  layer: 1
+  grasp:
+    axis: x
+    opening: 0.0358
+    approach:
+    - 0.0
+    - 0.0
+    - -1.0
+  press_location:
+  - -0.016
+  - 0.1
+  - 0.0382
+  depends_on:
+  - 4x2_brick_2
+- step: 6
+  name: 2x2_brick_6
+  type: brick_2x2
+  color: red
+  pos:
+  - -0.048
+  - 0.1
+  - 0.0191
+  rotation:
+  - 0
+  - 0
+  - 0
   layer: 1
   grasp:
     axis: y
@@ -166,18 +166,18 @@ steps:
     - 0.0
     - -1.0
   press_location:
-  - 0.0
+  - -0.048
   - 0.1
   - 0.0382
   depends_on:
   - 4x2_brick_2
 - step: 7
-  name: 2x2_brick_6
-  type: brick_2x2
-  color: blue
+  name: 4x2_brick_5
+  type: brick_4x2
+  color: green
   pos:
-  - 0.016
-  - 0.068
+  - -0.016
+  - 0.148
   - 0.0191
   rotation:
   - 0
@@ -192,23 +192,24 @@ steps:
     - 0.0
     - -1.0
   press_location:
-  - 0.016
-  - 0.068
+  - -0.016
+  - 0.148
   - 0.0382
   depends_on:
-  - 4x2_brick_2
+  - 4x2_brick_1
+  - 4x2_brick_3
 - step: 8
   name: 2x2_brick_4
   type: brick_2x2
-  color: green
+  color: blue
   pos:
-  - -0.032
-  - 0.052
+  - -0.048
+  - 0.148
   - 0.0191
   rotation:
   - 0
   - 0
-  - 0
+  - 90
   layer: 1
   grasp:
     axis: y
@@ -218,18 +219,19 @@ steps:
     - 0.0
     - -1.0
   press_location:
-  - -0.032
-  - 0.052
+  - -0.048
+  - 0.148
   - 0.0382
   depends_on:
-  - 2x2_brick_3
+  - 4x2_brick_1
+  - 4x2_brick_3
 - step: 9
   name: 4x2_brick_10
   type: brick_4x2
-  color: green
+  color: red
   pos:
-  - -0.016
-  - 0.036
+  - -0.064
+  - 0.1
   - 0.0382
   rotation:
   - 0
@@ -244,25 +246,52 @@ steps:
     - 0.0
     - -1.0
   press_location:
-  - -0.016
-  - 0.036
+  - -0.064
+  - 0.1
   - 0.0573
   depends_on:
-  - 2x2_brick_4
-  - 2x2_brick_7
+  - 2x2_brick_6
 - step: 10
   name: 4x2_brick_9
   type: brick_4x2
   color: yellow
   pos:
-  - 0.016
-  - 0.084
+  - -0.048
+  - 0.148
   - 0.0382
   rotation:
   - 0
   - 0
-  - 90
+  - 0
   layer: 2
+  grasp:
+    axis: x
+    opening: 0.0678
+    approach:
+    - 0.0
+    - 0.0
+    - -1.0
+  press_location:
+  - -0.048
+  - 0.148
+  - 0.0573
+  depends_on:
+  - 2x2_brick_4
+  - 4x2_brick_5
+  - 2x2_brick_8
+- step: 11
+  name: 4x2_brick_11
+  type: brick_4x2
+  color: blue
+  pos:
+  - -0.032
+  - 0.132
+  - 0.0573
+  rotation:
+  - 0
+  - 0
+  - 90
+  layer: 3
   grasp:
     axis: x
     opening: 0.0358
@@ -271,36 +300,8 @@ steps:
     - 0.0
     - -1.0
   press_location:
-  - 0.016
-  - 0.084
-  - 0.0573
-  depends_on:
-  - 2x2_brick_5
-  - 2x2_brick_6
-  - 2x2_brick_8
-- step: 11
-  name: 4x2_brick_11
-  type: brick_4x2
-  color: red
-  pos:
-  - 0.016
-  - 0.052
-  - 0.0573
-  rotation:
-  - 0
-  - 0
-  - 0
-  layer: 3
-  grasp:
-    axis: x
-    opening: 0.0678
-    approach:
-    - 0.0
-    - 0.0
-    - -1.0
-  press_location:
-  - 0.016
-  - 0.052
+  - -0.032
+  - 0.132
   - 0.0764
   depends_on:
   - 4x2_brick_9

@@ -1,7 +1,7 @@
 format: wbm-plan/1
 task:
   path: benchmark_tasks/tier4/task_033.yaml
-  blocks_sha256: 3b6fdcefc64e81a432bb3b6c86ee2965501efa9965bf1b1585924156b1e8c668
+  blocks_sha256: 5774fb392be20f02b4ae620b44a1583e7aadce45ede5e855d1bd6406f37638a4
   bricks: 11
 solver:
   name: wbm-gen-abd
@@ -11,11 +11,11 @@ press_model: supported
 status: certified
 planning_ms: null
 stats:
-  states_explored: 11
-  orders: 610
-  orders_log10: 2.78533
-  mean_branching: 1.810811
-  orders_per_brick: 1.791479
+  states_explored: 12
+  orders: 887
+  orders_log10: 2.947924
+  mean_branching: 1.813953
+  orders_per_brick: 1.853502
   note: null
 steps:
 - step: 1
@@ -23,33 +23,33 @@ steps:
   type: brick_4x2
   color: green
   pos:
-  - -0.048
-  - 0.116
+  - 0.016
+  - 0.228
   - 0.0
   rotation:
   - 0
   - 0
-  - 0
+  - 90
   layer: 0
   grasp:
     axis: x
-    opening: 0.0678
+    opening: 0.0358
     approach:
     - 0.0
     - 0.0
     - -1.0
   press_location:
-  - -0.048
-  - 0.116
+  - 0.016
+  - 0.228
   - 0.0191
   depends_on: []
 - step: 2
-  name: 4x2_brick_2
-  type: brick_4x2
-  color: red
+  name: 2x2_brick_2
+  type: brick_2x2
+  color: yellow
   pos:
-  - -0.032
-  - 0.148
+  - 0.08
+  - 0.196
   - 0.0
   rotation:
   - 0
@@ -58,14 +58,14 @@ steps:
   layer: 0
   grasp:
     axis: x
-    opening: 0.0678
+    opening: 0.0358
     approach:
     - 0.0
     - 0.0
     - -1.0
   press_location:
-  - -0.032
-  - 0.148
+  - 0.08
+  - 0.196
   - 0.0191
   depends_on: []
 - step: 3
@@ -73,13 +73,13 @@ steps:
   type: brick_2x2
   color: red
   pos:
-  - 0.016
-  - 0.164
+  - 0.048
+  - 0.196
   - 0.0
   rotation:
   - 0
   - 0
-  - 0
+  - 90
   layer: 0
   grasp:
     axis: y
@@ -89,209 +89,23 @@ steps:
     - 0.0
     - -1.0
   press_location:
-  - 0.016
-  - 0.164
+  - 0.048
+  - 0.196
   - 0.0191
   depends_on: []
 - step: 4
-  name: 2x2_brick_6
-  type: brick_2x2
-  color: yellow
-  pos:
-  - -0.048
-  - 0.1
-  - 0.0191
-  rotation:
-  - 0
-  - 0
-  - 90
-  layer: 1
-  grasp:
-    axis: x
-    opening: 0.0358
-    approach:
-    - 0.0
-    - 0.0
-    - -1.0
-  press_location:
-  - -0.048
-  - 0.1
-  - 0.0382
-  depends_on:
-  - 4x2_brick_3
-- step: 5
-  name: 2x2_brick_4
-  type: brick_2x2
+  name: 4x2_brick_6
+  type: brick_4x2
   color: blue
   pos:
-  - -0.048
-  - 0.132
+  - 0.016
+  - 0.244
   - 0.0191
   rotation:
   - 0
   - 0
   - 0
   layer: 1
-  grasp:
-    axis: x
-    opening: 0.0358
-    approach:
-    - 0.0
-    - 0.0
-    - -1.0
-  press_location:
-  - -0.048
-  - 0.132
-  - 0.0382
-  depends_on:
-  - 4x2_brick_2
-  - 4x2_brick_3
-- step: 6
-  name: 4x2_brick_5
-  type: brick_4x2
-  color: blue
-  pos:
-  - 0.0
-  - 0.148
-  - 0.0191
-  rotation:
-  - 0
-  - 0
-  - 0
-  layer: 1
-  grasp:
-    axis: y
-    opening: 0.0358
-    approach:
-    - 0.0
-    - 0.0
-    - -1.0
-  press_location:
-  - 0.0
-  - 0.148
-  - 0.0382
-  depends_on:
-  - 2x2_brick_1
-  - 4x2_brick_2
-- step: 7
-  name: 2x2_brick_8
-  type: brick_2x2
-  color: red
-  pos:
-  - -0.032
-  - 0.148
-  - 0.0382
-  rotation:
-  - 0
-  - 0
-  - 0
-  layer: 2
-  grasp:
-    axis: x
-    opening: 0.0358
-    approach:
-    - 0.0
-    - 0.0
-    - -1.0
-  press_location:
-  - -0.032
-  - 0.148
-  - 0.0573
-  depends_on:
-  - 2x2_brick_4
-  - 4x2_brick_5
-- step: 8
-  name: 4x2_brick_7
-  type: brick_4x2
-  color: yellow
-  pos:
-  - 0.016
-  - 0.148
-  - 0.0382
-  rotation:
-  - 0
-  - 0
-  - 90
-  layer: 2
-  grasp:
-    axis: x
-    opening: 0.0358
-    approach:
-    - 0.0
-    - 0.0
-    - -1.0
-  press_location:
-  - 0.016
-  - 0.148
-  - 0.0573
-  depends_on:
-  - 4x2_brick_5
-- step: 9
-  name: 4x2_brick_10
-  type: brick_4x2
-  color: yellow
-  pos:
-  - 0.032
-  - 0.148
-  - 0.0573
-  rotation:
-  - 0
-  - 0
-  - 90
-  layer: 3
-  grasp:
-    axis: x
-    opening: 0.0358
-    approach:
-    - 0.0
-    - 0.0
-    - -1.0
-  press_location:
-  - 0.032
-  - 0.148
-  - 0.0764
-  depends_on:
-  - 4x2_brick_7
-- step: 10
-  name: 4x2_brick_9
-  type: brick_4x2
-  color: red
-  pos:
-  - -0.016
-  - 0.148
-  - 0.0573
-  rotation:
-  - 0
-  - 0
-  - 0
-  layer: 3
-  grasp:
-    axis: y
-    opening: 0.0358
-    approach:
-    - 0.0
-    - 0.0
-    - -1.0
-  press_location:
-  - -0.016
-  - 0.148
-  - 0.0764
-  depends_on:
-  - 4x2_brick_7
-  - 2x2_brick_8
-- step: 11
-  name: 4x2_brick_11
-  type: brick_4x2
-  color: blue
-  pos:
-  - 0.016
-  - 0.164
-  - 0.0764
-  rotation:
-  - 0
-  - 0
-  - 0
-  layer: 4
   grasp:
     axis: x
     opening: 0.0678
@@ -301,9 +115,193 @@ steps:
     - -1.0
   press_location:
   - 0.016
+  - 0.244
+  - 0.0382
+  depends_on:
+  - 4x2_brick_3
+- step: 5
+  name: 2x2_brick_5
+  type: brick_2x2
+  color: green
+  pos:
+  - 0.032
+  - 0.212
+  - 0.0191
+  rotation:
+  - 0
+  - 0
+  - 0
+  layer: 1
+  grasp:
+    axis: x
+    opening: 0.0358
+    approach:
+    - 0.0
+    - 0.0
+    - -1.0
+  press_location:
+  - 0.032
+  - 0.212
+  - 0.0382
+  depends_on:
+  - 2x2_brick_1
+  - 4x2_brick_3
+- step: 6
+  name: 2x2_brick_4
+  type: brick_2x2
+  color: green
+  pos:
+  - 0.064
+  - 0.196
+  - 0.0191
+  rotation:
+  - 0
+  - 0
+  - 0
+  layer: 1
+  grasp:
+    axis: y
+    opening: 0.0358
+    approach:
+    - 0.0
+    - 0.0
+    - -1.0
+  press_location:
+  - 0.064
+  - 0.196
+  - 0.0382
+  depends_on:
+  - 2x2_brick_1
+  - 2x2_brick_2
+- step: 7
+  name: 4x2_brick_8
+  type: brick_4x2
+  color: blue
+  pos:
+  - 0.064
+  - 0.18
+  - 0.0382
+  rotation:
+  - 0
+  - 0
+  - 90
+  layer: 2
+  grasp:
+    axis: x
+    opening: 0.0358
+    approach:
+    - 0.0
+    - 0.0
+    - -1.0
+  press_location:
+  - 0.064
+  - 0.18
+  - 0.0573
+  depends_on:
+  - 2x2_brick_4
+- step: 8
+  name: 4x2_brick_7
+  type: brick_4x2
+  color: blue
+  pos:
+  - 0.016
+  - 0.228
+  - 0.0382
+  rotation:
+  - 0
+  - 0
+  - 90
+  layer: 2
+  grasp:
+    axis: x
+    opening: 0.0358
+    approach:
+    - 0.0
+    - 0.0
+    - -1.0
+  press_location:
+  - 0.016
+  - 0.228
+  - 0.0573
+  depends_on:
+  - 2x2_brick_5
+  - 4x2_brick_6
+- step: 9
+  name: 2x2_brick_10
+  type: brick_2x2
+  color: blue
+  pos:
+  - 0.08
   - 0.164
+  - 0.0573
+  rotation:
+  - 0
+  - 0
+  - 0
+  layer: 3
+  grasp:
+    axis: x
+    opening: 0.0358
+    approach:
+    - 0.0
+    - 0.0
+    - -1.0
+  press_location:
+  - 0.08
+  - 0.18
+  - 0.0764
+  depends_on:
+  - 4x2_brick_8
+- step: 10
+  name: 2x2_brick_9
+  type: brick_2x2
+  color: yellow
+  pos:
+  - 0.016
+  - 0.244
+  - 0.0573
+  rotation:
+  - 0
+  - 0
+  - 0
+  layer: 3
+  grasp:
+    axis: x
+    opening: 0.0358
+    approach:
+    - 0.0
+    - 0.0
+    - -1.0
+  press_location:
+  - 0.016
+  - 0.244
+  - 0.0764
+  depends_on:
+  - 4x2_brick_7
+- step: 11
+  name: 4x2_brick_11
+  type: brick_4x2
+  color: green
+  pos:
+  - 0.08
+  - 0.18
+  - 0.0764
+  rotation:
+  - 0
+  - 0
+  - 90
+  layer: 4
+  grasp:
+    axis: x
+    opening: 0.0358
+    approach:
+    - 0.0
+    - 0.0
+    - -1.0
+  press_location:
+  - 0.08
+  - 0.18
   - 0.0955
   depends_on:
-  - 4x2_brick_9
-  - 4x2_brick_10
+  - 2x2_brick_10
 reason: null

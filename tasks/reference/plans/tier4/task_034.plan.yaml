@@ -1,7 +1,7 @@
 format: wbm-plan/1
 task:
   path: benchmark_tasks/tier4/task_034.yaml
-  blocks_sha256: b90d1a20984783c3fc9c6ef7f7c91bb939ef61f50b215e68b39a48a59bce0d29
+  blocks_sha256: 97a0845b3635e5a3c506ab89f8299290edc2307f476dc77d1cef69813c7b64cb
   bricks: 11
 solver:
   name: wbm-gen-abd
@@ -12,16 +12,16 @@ status: certified
 planning_ms: null
 stats:
   states_explored: 12
-  orders: 4741
-  orders_log10: 3.67587
-  mean_branching: 2.152542
-  orders_per_brick: 2.158589
+  orders: 5170
+  orders_log10: 3.713491
+  mean_branching: 2.253968
+  orders_per_brick: 2.175655
   note: null
 steps:
 - step: 1
   name: 4x2_brick_3
   type: brick_4x2
-  color: red
+  color: green
   pos:
   - 0.032
   - 0.196
@@ -48,7 +48,7 @@ steps:
   type: brick_4x2
   color: green
   pos:
-  - 0.016
+  - 0.048
   - 0.212
   - 0.0191
   rotation:
@@ -64,15 +64,41 @@ steps:
     - 0.0
     - -1.0
   press_location:
-  - 0.016
+  - 0.048
   - 0.212
   - 0.0382
   depends_on:
   - 4x2_brick_3
 - step: 3
+  name: 4x2_brick_5
+  type: brick_4x2
+  color: yellow
+  pos:
+  - 0.016
+  - 0.196
+  - 0.0191
+  rotation:
+  - 0
+  - 0
+  - 90
+  layer: 1
+  grasp:
+    axis: y
+    opening: 0.0678
+    approach:
+    - 0.0
+    - 0.0
+    - -1.0
+  press_location:
+  - 0.016
+  - 0.196
+  - 0.0382
+  depends_on:
+  - 4x2_brick_3
+- step: 4
   name: 4x2_brick_2
   type: brick_4x2
-  color: blue
+  color: yellow
   pos:
   - 0.08
   - 0.164
@@ -94,10 +120,10 @@ steps:
   - 0.164
   - 0.0191
   depends_on: []
-- step: 4
+- step: 5
   name: 2x2_brick_1
   type: brick_2x2
-  color: green
+  color: blue
   pos:
   - 0.048
   - 0.132
@@ -119,33 +145,6 @@ steps:
   - 0.132
   - 0.0191
   depends_on: []
-- step: 5
-  name: 4x2_brick_5
-  type: brick_4x2
-  color: yellow
-  pos:
-  - 0.064
-  - 0.196
-  - 0.0191
-  rotation:
-  - 0
-  - 0
-  - 90
-  layer: 1
-  grasp:
-    axis: x
-    opening: 0.0358
-    approach:
-    - 0.0
-    - 0.0
-    - -1.0
-  press_location:
-  - 0.064
-  - 0.196
-  - 0.0382
-  depends_on:
-  - 4x2_brick_2
-  - 4x2_brick_3
 - step: 6
   name: 4x2_brick_4
   type: brick_4x2
@@ -157,11 +156,11 @@ steps:
   rotation:
   - 0
   - 0
-  - 0
+  - 90
   layer: 1
   grasp:
     axis: x
-    opening: 0.0678
+    opening: 0.0358
     approach:
     - 0.0
     - 0.0
@@ -176,9 +175,9 @@ steps:
 - step: 7
   name: 2x2_brick_10
   type: brick_2x2
-  color: green
+  color: red
   pos:
-  - 0.032
+  - 0.048
   - 0.132
   - 0.0382
   rotation:
@@ -194,7 +193,7 @@ steps:
     - 0.0
     - -1.0
   press_location:
-  - 0.032
+  - 0.048
   - 0.132
   - 0.0573
   depends_on:
@@ -202,7 +201,33 @@ steps:
 - step: 8
   name: 2x2_brick_9
   type: brick_2x2
-  color: green
+  color: yellow
+  pos:
+  - 0.064
+  - 0.228
+  - 0.0382
+  rotation:
+  - 0
+  - 0
+  - 90
+  layer: 2
+  grasp:
+    axis: x
+    opening: 0.0358
+    approach:
+    - 0.0
+    - 0.0
+    - -1.0
+  press_location:
+  - 0.064
+  - 0.212
+  - 0.0573
+  depends_on:
+  - 4x2_brick_6
+- step: 9
+  name: 2x2_brick_8
+  type: brick_2x2
+  color: yellow
   pos:
   - 0.032
   - 0.164
@@ -225,13 +250,14 @@ steps:
   - 0.0573
   depends_on:
   - 4x2_brick_4
-- step: 9
-  name: 4x2_brick_8
+  - 4x2_brick_5
+- step: 10
+  name: 4x2_brick_7
   type: brick_4x2
-  color: yellow
+  color: green
   pos:
   - 0.032
-  - 0.212
+  - 0.196
   - 0.0382
   rotation:
   - 0
@@ -247,45 +273,18 @@ steps:
     - -1.0
   press_location:
   - 0.032
-  - 0.212
+  - 0.196
   - 0.0573
   depends_on:
   - 4x2_brick_5
   - 4x2_brick_6
-- step: 10
-  name: 4x2_brick_7
-  type: brick_4x2
-  color: yellow
-  pos:
-  - 0.08
-  - 0.164
-  - 0.0382
-  rotation:
-  - 0
-  - 0
-  - 0
-  layer: 2
-  grasp:
-    axis: y
-    opening: 0.0358
-    approach:
-    - 0.0
-    - 0.0
-    - -1.0
-  press_location:
-  - 0.08
-  - 0.164
-  - 0.0573
-  depends_on:
-  - 4x2_brick_4
-  - 4x2_brick_5
 - step: 11
   name: 2x2_brick_11
   type: brick_2x2
   color: yellow
   pos:
-  - 0.064
-  - 0.164
+  - 0.032
+  - 0.18
   - 0.0573
   rotation:
   - 0
@@ -300,9 +299,10 @@ steps:
     - 0.0
     - -1.0
   press_location:
-  - 0.064
-  - 0.164
+  - 0.032
+  - 0.18
   - 0.0764
   depends_on:
   - 4x2_brick_7
+  - 2x2_brick_8
 reason: null

@@ -1,7 +1,7 @@
 format: wbm-plan/1
 task:
   path: benchmark_tasks/tier4/task_035.yaml
-  blocks_sha256: 858ad53fce0dc6c07a5d419024b2b183e4c171399f75cf77dacd29854ae940b2
+  blocks_sha256: e24eb8627a30fa9416b21a1149d70f96726ddaed067ddf44a51eb393c942eae0
   bricks: 9
 solver:
   name: wbm-gen-abd
@@ -12,24 +12,24 @@ status: certified
 planning_ms: null
 stats:
   states_explored: 9
-  orders: 1667
-  orders_log10: 3.221936
-  mean_branching: 2.393443
-  orders_per_brick: 2.280305
+  orders: 496
+  orders_log10: 2.695482
+  mean_branching: 2.025641
+  orders_per_brick: 1.992957
   note: null
 steps:
 - step: 1
-  name: 4x2_brick_3
-  type: brick_4x2
-  color: yellow
+  name: 2x2_brick_3
+  type: brick_2x2
+  color: red
   pos:
-  - -0.08
-  - 0.116
+  - -0.032
+  - 0.132
   - 0.0
   rotation:
   - 0
   - 0
-  - 90
+  - 0
   layer: 0
   grasp:
     axis: x
@@ -39,16 +39,16 @@ steps:
     - 0.0
     - -1.0
   press_location:
-  - -0.08
-  - 0.116
+  - -0.032
+  - 0.132
   - 0.0191
   depends_on: []
 - step: 2
   name: 2x2_brick_1
   type: brick_2x2
-  color: red
+  color: yellow
   pos:
-  - -0.048
+  - 0.0
   - 0.148
   - 0.0
   rotation:
@@ -64,22 +64,22 @@ steps:
     - 0.0
     - -1.0
   press_location:
-  - -0.048
+  - 0.0
   - 0.148
   - 0.0191
   depends_on: []
 - step: 3
   name: 2x2_brick_2
   type: brick_2x2
-  color: blue
+  color: red
   pos:
-  - -0.048
-  - 0.18
+  - 0.016
+  - 0.116
   - 0.0
   rotation:
   - 0
   - 0
-  - 90
+  - 0
   layer: 0
   grasp:
     axis: x
@@ -89,8 +89,8 @@ steps:
     - 0.0
     - -1.0
   press_location:
-  - -0.048
-  - 0.18
+  - 0.016
+  - 0.116
   - 0.0191
   depends_on: []
 - step: 4
@@ -98,7 +98,7 @@ steps:
   type: brick_2x2
   color: yellow
   pos:
-  - -0.064
+  - 0.016
   - 0.1
   - 0.0191
   rotation:
@@ -114,141 +114,143 @@ steps:
     - 0.0
     - -1.0
   press_location:
-  - -0.064
+  - 0.016
   - 0.1
   - 0.0382
   depends_on:
-  - 4x2_brick_3
+  - 2x2_brick_2
 - step: 5
   name: 2x2_brick_6
   type: brick_2x2
-  color: yellow
-  pos:
-  - -0.096
-  - 0.132
-  - 0.0191
-  rotation:
-  - 0
-  - 0
-  - 0
-  layer: 1
-  grasp:
-    axis: x
-    opening: 0.0358
-    approach:
-    - 0.0
-    - 0.0
-    - -1.0
-  press_location:
-  - -0.096
-  - 0.132
-  - 0.0382
-  depends_on:
-  - 4x2_brick_3
-- step: 6
-  name: 2x2_brick_5
-  type: brick_2x2
-  color: green
-  pos:
-  - -0.064
-  - 0.148
-  - 0.0191
-  rotation:
-  - 0
-  - 0
-  - 90
-  layer: 1
-  grasp:
-    axis: y
-    opening: 0.0358
-    approach:
-    - 0.0
-    - 0.0
-    - -1.0
-  press_location:
-  - -0.064
-  - 0.148
-  - 0.0382
-  depends_on:
-  - 2x2_brick_1
-  - 4x2_brick_3
-- step: 7
-  name: 2x2_brick_4
-  type: brick_2x2
-  color: yellow
-  pos:
-  - -0.032
-  - 0.164
-  - 0.0191
-  rotation:
-  - 0
-  - 0
-  - 90
-  layer: 1
-  grasp:
-    axis: y
-    opening: 0.0358
-    approach:
-    - 0.0
-    - 0.0
-    - -1.0
-  press_location:
-  - -0.032
-  - 0.164
-  - 0.0382
-  depends_on:
-  - 2x2_brick_1
-  - 2x2_brick_2
-- step: 8
-  name: 2x2_brick_9
-  type: brick_2x2
-  color: green
-  pos:
-  - -0.064
-  - 0.132
-  - 0.0382
-  rotation:
-  - 0
-  - 0
-  - 90
-  layer: 2
-  grasp:
-    axis: x
-    opening: 0.0358
-    approach:
-    - 0.0
-    - 0.0
-    - -1.0
-  press_location:
-  - -0.064
-  - 0.132
-  - 0.0573
-  depends_on:
-  - 2x2_brick_5
-- step: 9
-  name: 4x2_brick_8
-  type: brick_4x2
   color: red
   pos:
-  - -0.096
-  - 0.132
-  - 0.0382
+  - 0.0
+  - 0.164
+  - 0.0191
   rotation:
   - 0
   - 0
-  - 90
-  layer: 2
+  - 0
+  layer: 1
   grasp:
-    axis: y
+    axis: x
+    opening: 0.0358
+    approach:
+    - 0.0
+    - 0.0
+    - -1.0
+  press_location:
+  - 0.0
+  - 0.164
+  - 0.0382
+  depends_on:
+  - 2x2_brick_1
+- step: 6
+  name: 4x2_brick_4
+  type: brick_4x2
+  color: yellow
+  pos:
+  - 0.016
+  - 0.132
+  - 0.0191
+  rotation:
+  - 0
+  - 0
+  - 0
+  layer: 1
+  grasp:
+    axis: x
     opening: 0.0678
     approach:
     - 0.0
     - 0.0
     - -1.0
   press_location:
-  - -0.096
+  - 0.016
   - 0.132
+  - 0.0382
+  depends_on:
+  - 2x2_brick_1
+  - 2x2_brick_2
+- step: 7
+  name: 2x2_brick_5
+  type: brick_2x2
+  color: green
+  pos:
+  - -0.032
+  - 0.132
+  - 0.0191
+  rotation:
+  - 0
+  - 0
+  - 0
+  layer: 1
+  grasp:
+    axis: y
+    opening: 0.0358
+    approach:
+    - 0.0
+    - 0.0
+    - -1.0
+  press_location:
+  - -0.032
+  - 0.132
+  - 0.0382
+  depends_on:
+  - 2x2_brick_3
+- step: 8
+  name: 4x2_brick_9
+  type: brick_4x2
+  color: blue
+  pos:
+  - -0.016
+  - 0.148
+  - 0.0382
+  rotation:
+  - 0
+  - 0
+  - 0
+  layer: 2
+  grasp:
+    axis: x
+    opening: 0.0678
+    approach:
+    - 0.0
+    - 0.0
+    - -1.0
+  press_location:
+  - -0.016
+  - 0.148
   - 0.0573
   depends_on:
+  - 4x2_brick_4
+  - 2x2_brick_5
   - 2x2_brick_6
+- step: 9
+  name: 4x2_brick_8
+  type: brick_4x2
+  color: green
+  pos:
+  - 0.016
+  - 0.116
+  - 0.0382
+  rotation:
+  - 0
+  - 0
+  - 0
+  layer: 2
+  grasp:
+    axis: x
+    opening: 0.0678
+    approach:
+    - 0.0
+    - 0.0
+    - -1.0
+  press_location:
+  - 0.016
+  - 0.116
+  - 0.0573
+  depends_on:
+  - 4x2_brick_4
+  - 2x2_brick_7
 reason: null

@@ -1,7 +1,7 @@
 format: wbm-plan/1
 task:
   path: benchmark_tasks/tier4/task_037.yaml
-  blocks_sha256: 0203b439fb4ce51936378392cfd08d6606ac181a9dea4f6f2886fa724de7655a
+  blocks_sha256: c10df65070ebf2b25bd64d20af085f288f8b842e688551109c1dc5795c7215c4
   bricks: 9
 solver:
   name: wbm-gen-abd
@@ -21,7 +21,7 @@ steps:
 - step: 1
   name: 2x2_brick_3
   type: brick_2x2
-  color: yellow
+  color: green
   pos:
   - 0.016
   - 0.212
@@ -46,7 +46,7 @@ steps:
 - step: 2
   name: 4x2_brick_2
   type: brick_4x2
-  color: blue
+  color: green
   pos:
   - -0.032
   - 0.212
@@ -71,7 +71,7 @@ steps:
 - step: 3
   name: 2x2_brick_1
   type: brick_2x2
-  color: yellow
+  color: green
   pos:
   - 0.0
   - 0.18
@@ -96,7 +96,7 @@ steps:
 - step: 4
   name: 4x2_brick_6
   type: brick_4x2
-  color: red
+  color: yellow
   pos:
   - 0.016
   - 0.18
@@ -121,11 +121,11 @@ steps:
   - 2x2_brick_1
   - 2x2_brick_3
 - step: 5
-  name: 2x2_brick_5
-  type: brick_2x2
-  color: green
+  name: 4x2_brick_4
+  type: brick_4x2
+  color: yellow
   pos:
-  - -0.016
+  - -0.032
   - 0.196
   - 0.0191
   rotation:
@@ -141,16 +141,16 @@ steps:
     - 0.0
     - -1.0
   press_location:
-  - -0.016
+  - -0.032
   - 0.196
   - 0.0382
   depends_on:
   - 2x2_brick_1
   - 4x2_brick_2
 - step: 6
-  name: 4x2_brick_4
+  name: 4x2_brick_5
   type: brick_4x2
-  color: green
+  color: red
   pos:
   - -0.016
   - 0.228
@@ -175,38 +175,65 @@ steps:
   - 4x2_brick_2
   - 2x2_brick_3
 - step: 7
-  name: 2x2_brick_9
-  type: brick_2x2
-  color: yellow
+  name: 4x2_brick_9
+  type: brick_4x2
+  color: green
   pos:
   - -0.032
-  - 0.196
+  - 0.18
   - 0.0382
   rotation:
   - 0
   - 0
-  - 90
+  - 0
   layer: 2
   grasp:
     axis: x
-    opening: 0.0358
+    opening: 0.0678
     approach:
     - 0.0
     - 0.0
     - -1.0
   press_location:
   - -0.032
-  - 0.196
+  - 0.18
   - 0.0573
   depends_on:
-  - 2x2_brick_5
+  - 4x2_brick_4
 - step: 8
+  name: 4x2_brick_7
+  type: brick_4x2
+  color: blue
+  pos:
+  - -0.032
+  - 0.212
+  - 0.0382
+  rotation:
+  - 0
+  - 0
+  - 0
+  layer: 2
+  grasp:
+    axis: x
+    opening: 0.0678
+    approach:
+    - 0.0
+    - 0.0
+    - -1.0
+  press_location:
+  - -0.032
+  - 0.212
+  - 0.0573
+  depends_on:
+  - 4x2_brick_4
+  - 4x2_brick_5
+- step: 9
   name: 4x2_brick_8
   type: brick_4x2
-  color: green
+  color: yellow
   pos:
-  - 0.0
-  - 0.212
+  - 0.016
+  - 0.196
   - 0.0382
   rotation:
   - 0
@@ -221,37 +248,10 @@ steps:
     - 0.0
     - -1.0
   press_location:
-  - 0.0
-  - 0.212
+  - 0.016
+  - 0.196
   - 0.0573
   depends_on:
-  - 4x2_brick_4
-  - 2x2_brick_5
-  - 4x2_brick_6
-- step: 9
-  name: 4x2_brick_7
-  type: brick_4x2
-  color: yellow
-  pos:
-  - 0.0
-  - 0.164
-  - 0.0382
-  rotation:
-  - 0
-  - 0
-  - 0
-  layer: 2
-  grasp:
-    axis: x
-    opening: 0.0678
-    approach:
-    - 0.0
-    - 0.0
-    - -1.0
-  press_location:
-  - 0.0
-  - 0.164
-  - 0.0573
-  depends_on:
+  - 4x2_brick_5
   - 4x2_brick_6
 reason: null

@@ -1,7 +1,7 @@
 format: wbm-plan/1
 task:
   path: benchmark_tasks/tier4/task_038.yaml
-  blocks_sha256: 0678b61fa1e6344b54ccaaa797007003aa2caa21ed58c345a0c4d15eebf2d303
+  blocks_sha256: 7914cd8dde80b9f0c27eb94f5da2235327cae00163565e10dd06c9d045ff2cf1
   bricks: 6
 solver:
   name: wbm-gen-abd
@@ -12,101 +12,25 @@ status: certified
 planning_ms: null
 stats:
   states_explored: 6
-  orders: 23
-  orders_log10: 1.361728
-  mean_branching: 1.733333
-  orders_per_brick: 1.686377
+  orders: 21
+  orders_log10: 1.322219
+  mean_branching: 1.642857
+  orders_per_brick: 1.661001
   note: null
 steps:
 - step: 1
   name: 4x2_brick_2
   type: brick_4x2
-  color: blue
+  color: yellow
   pos:
-  - 0.016
-  - 0.1
   - 0.0
-  rotation:
-  - 0
-  - 0
-  - 90
-  layer: 0
-  grasp:
-    axis: x
-    opening: 0.0358
-    approach:
-    - 0.0
-    - 0.0
-    - -1.0
-  press_location:
-  - 0.016
-  - 0.1
-  - 0.0191
-  depends_on: []
-- step: 2
-  name: 2x2_brick_1
-  type: brick_2x2
-  color: green
-  pos:
-  - 0.016
-  - 0.148
+  - 0.196
   - 0.0
   rotation:
   - 0
   - 0
   - 0
   layer: 0
-  grasp:
-    axis: x
-    opening: 0.0358
-    approach:
-    - 0.0
-    - 0.0
-    - -1.0
-  press_location:
-  - 0.016
-  - 0.148
-  - 0.0191
-  depends_on: []
-- step: 3
-  name: 2x2_brick_5
-  type: brick_2x2
-  color: blue
-  pos:
-  - 0.016
-  - 0.068
-  - 0.0191
-  rotation:
-  - 0
-  - 0
-  - 0
-  layer: 1
-  grasp:
-    axis: x
-    opening: 0.0358
-    approach:
-    - 0.0
-    - 0.0
-    - -1.0
-  press_location:
-  - 0.016
-  - 0.068
-  - 0.0382
-  depends_on:
-  - 4x2_brick_2
-- step: 4
-  name: 4x2_brick_4
-  type: brick_4x2
-  color: green
-  pos:
-  - 0.0
-  - 0.1
-  - 0.0191
-  rotation:
-  - 0
-  - 0
-  - 0
-  layer: 1
   grasp:
     axis: x
     opening: 0.0678
@@ -116,16 +40,40 @@ steps:
     - -1.0
   press_location:
   - 0.0
-  - 0.1
-  - 0.0382
-  depends_on:
-  - 4x2_brick_2
-- step: 5
-  name: 4x2_brick_3
+  - 0.196
+  - 0.0191
+  depends_on: []
+- step: 2
+  name: 4x2_brick_1
   type: brick_4x2
-  color: blue
+  color: yellow
   pos:
-  - 0.016
+  - 0.032
+  - 0.148
+  - 0.0
+  rotation:
+  - 0
+  - 0
+  - 90
+  layer: 0
+  grasp:
+    axis: x
+    opening: 0.0358
+    approach:
+    - 0.0
+    - 0.0
+    - -1.0
+  press_location:
+  - 0.032
+  - 0.148
+  - 0.0191
+  depends_on: []
+- step: 3
+  name: 2x2_brick_5
+  type: brick_2x2
+  color: yellow
+  pos:
+  - 0.048
   - 0.148
   - 0.0191
   rotation:
@@ -141,25 +89,24 @@ steps:
     - 0.0
     - -1.0
   press_location:
-  - 0.016
+  - 0.048
   - 0.148
   - 0.0382
   depends_on:
-  - 2x2_brick_1
-  - 4x2_brick_2
-- step: 6
-  name: 2x2_brick_6
-  type: brick_2x2
-  color: yellow
+  - 4x2_brick_1
+- step: 4
+  name: 4x2_brick_4
+  type: brick_4x2
+  color: blue
   pos:
-  - 0.0
-  - 0.116
-  - 0.0382
+  - -0.016
+  - 0.212
+  - 0.0191
   rotation:
   - 0
   - 0
-  - 0
-  layer: 2
+  - 90
+  layer: 1
   grasp:
     axis: x
     opening: 0.0358
@@ -168,10 +115,63 @@ steps:
     - 0.0
     - -1.0
   press_location:
+  - -0.016
+  - 0.212
+  - 0.0382
+  depends_on:
+  - 4x2_brick_2
+- step: 5
+  name: 2x2_brick_3
+  type: brick_2x2
+  color: green
+  pos:
+  - 0.016
+  - 0.18
+  - 0.0191
+  rotation:
+  - 0
+  - 0
+  - 0
+  layer: 1
+  grasp:
+    axis: y
+    opening: 0.0358
+    approach:
+    - 0.0
+    - 0.0
+    - -1.0
+  press_location:
+  - 0.016
+  - 0.18
+  - 0.0382
+  depends_on:
+  - 4x2_brick_1
+  - 4x2_brick_2
+- step: 6
+  name: 4x2_brick_6
+  type: brick_4x2
+  color: red
+  pos:
   - 0.0
-  - 0.116
+  - 0.196
+  - 0.0382
+  rotation:
+  - 0
+  - 0
+  - 0
+  layer: 2
+  grasp:
+    axis: x
+    opening: 0.0678
+    approach:
+    - 0.0
+    - 0.0
+    - -1.0
+  press_location:
+  - 0.0
+  - 0.196
   - 0.0573
   depends_on:
-  - 4x2_brick_3
+  - 2x2_brick_3
   - 4x2_brick_4
 reason: null

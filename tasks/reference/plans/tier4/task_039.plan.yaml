@@ -1,7 +1,7 @@
 format: wbm-plan/1
 task:
   path: benchmark_tasks/tier4/task_039.yaml
-  blocks_sha256: 91f86375dd96b430c3377621e60f3c4b0f34ef150ddf3b9afa3aa6b2a5b11990
+  blocks_sha256: 5d270118f99e873480adebaaad29402707dee69d5e0a175d61c4076c0557f4ff
   bricks: 7
 solver:
   name: wbm-gen-abd
@@ -12,16 +12,16 @@ status: certified
 planning_ms: null
 stats:
   states_explored: 7
-  orders: 67
-  orders_log10: 1.826075
-  mean_branching: 1.818182
-  orders_per_brick: 1.823341
+  orders: 23
+  orders_log10: 1.361728
+  mean_branching: 1.705882
+  orders_per_brick: 1.565066
   note: null
 steps:
 - step: 1
   name: 2x2_brick_3
   type: brick_2x2
-  color: blue
+  color: red
   pos:
   - 0.0
   - 0.148
@@ -71,7 +71,7 @@ steps:
 - step: 3
   name: 2x2_brick_2
   type: brick_2x2
-  color: red
+  color: green
   pos:
   - -0.032
   - 0.18
@@ -96,7 +96,7 @@ steps:
 - step: 4
   name: 2x2_brick_6
   type: brick_2x2
-  color: green
+  color: blue
   pos:
   - -0.048
   - 0.18
@@ -122,7 +122,7 @@ steps:
 - step: 5
   name: 2x2_brick_5
   type: brick_2x2
-  color: red
+  color: blue
   pos:
   - -0.048
   - 0.148
@@ -148,7 +148,7 @@ steps:
 - step: 6
   name: 2x2_brick_4
   type: brick_2x2
-  color: blue
+  color: red
   pos:
   - -0.016
   - 0.164
@@ -176,10 +176,10 @@ steps:
 - step: 7
   name: 2x2_brick_7
   type: brick_2x2
-  color: yellow
+  color: red
   pos:
-  - -0.048
-  - 0.196
+  - -0.032
+  - 0.148
   - 0.0382
   rotation:
   - 0
@@ -194,9 +194,10 @@ steps:
     - 0.0
     - -1.0
   press_location:
-  - -0.048
-  - 0.196
+  - -0.032
+  - 0.148
   - 0.0573
   depends_on:
-  - 2x2_brick_6
+  - 2x2_brick_4
+  - 2x2_brick_5
 reason: null

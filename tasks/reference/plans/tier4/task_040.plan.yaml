@@ -1,7 +1,7 @@
 format: wbm-plan/1
 task:
   path: benchmark_tasks/tier4/task_040.yaml
-  blocks_sha256: 95098fa0db5cb55e094eb1ee0e93da5b9b674707ff9080dcad2d9d4b297373ce
+  blocks_sha256: bf12a47efa9446fadf17ed37a651b96d8d68d3fd056e5c6f08a9bdff7ceebfc1
   bricks: 6
 solver:
   name: wbm-gen-abd
@@ -12,24 +12,24 @@ status: certified
 planning_ms: null
 stats:
   states_explored: 6
-  orders: 6
-  orders_log10: 0.778151
-  mean_branching: 1.4
-  orders_per_brick: 1.348006
+  orders: 18
+  orders_log10: 1.255273
+  mean_branching: 1.571429
+  orders_per_brick: 1.61887
   note: null
 steps:
 - step: 1
-  name: 2x2_brick_2
-  type: brick_2x2
+  name: 4x2_brick_2
+  type: brick_4x2
   color: blue
   pos:
-  - 0.08
-  - 0.132
+  - 0.048
+  - 0.164
   - 0.0
   rotation:
   - 0
   - 0
-  - 0
+  - 90
   layer: 0
   grasp:
     axis: x
@@ -39,17 +39,17 @@ steps:
     - 0.0
     - -1.0
   press_location:
-  - 0.08
-  - 0.132
+  - 0.048
+  - 0.164
   - 0.0191
   depends_on: []
 - step: 2
   name: 2x2_brick_1
   type: brick_2x2
-  color: blue
+  color: yellow
   pos:
-  - 0.048
-  - 0.132
+  - 0.016
+  - 0.18
   - 0.0
   rotation:
   - 0
@@ -64,8 +64,8 @@ steps:
     - 0.0
     - -1.0
   press_location:
-  - 0.048
-  - 0.132
+  - 0.016
+  - 0.18
   - 0.0191
   depends_on: []
 - step: 3
@@ -73,13 +73,13 @@ steps:
   type: brick_2x2
   color: blue
   pos:
-  - 0.048
-  - 0.116
+  - 0.032
+  - 0.196
   - 0.0191
   rotation:
   - 0
   - 0
-  - 0
+  - 90
   layer: 1
   grasp:
     axis: x
@@ -89,44 +89,19 @@ steps:
     - 0.0
     - -1.0
   press_location:
-  - 0.048
-  - 0.116
+  - 0.032
+  - 0.196
   - 0.0382
   depends_on:
   - 2x2_brick_1
+  - 4x2_brick_2
 - step: 4
-  name: 2x2_brick_4
-  type: brick_2x2
-  color: red
-  pos:
-  - 0.08
-  - 0.116
-  - 0.0191
-  rotation:
-  - 0
-  - 0
-  - 90
-  layer: 1
-  grasp:
-    axis: y
-    opening: 0.0358
-    approach:
-    - 0.0
-    - 0.0
-    - -1.0
-  press_location:
-  - 0.08
-  - 0.116
-  - 0.0382
-  depends_on:
-  - 2x2_brick_2
-- step: 5
   name: 4x2_brick_3
   type: brick_4x2
-  color: red
+  color: green
   pos:
-  - 0.064
-  - 0.148
+  - 0.016
+  - 0.164
   - 0.0191
   rotation:
   - 0
@@ -141,19 +116,45 @@ steps:
     - 0.0
     - -1.0
   press_location:
-  - 0.064
-  - 0.148
+  - 0.016
+  - 0.164
   - 0.0382
   depends_on:
   - 2x2_brick_1
-  - 2x2_brick_2
-- step: 6
-  name: 4x2_brick_6
-  type: brick_4x2
-  color: green
+  - 4x2_brick_2
+- step: 5
+  name: 2x2_brick_4
+  type: brick_2x2
+  color: blue
   pos:
   - 0.064
-  - 0.148
+  - 0.164
+  - 0.0191
+  rotation:
+  - 0
+  - 0
+  - 0
+  layer: 1
+  grasp:
+    axis: y
+    opening: 0.0358
+    approach:
+    - 0.0
+    - 0.0
+    - -1.0
+  press_location:
+  - 0.064
+  - 0.164
+  - 0.0382
+  depends_on:
+  - 4x2_brick_2
+- step: 6
+  name: 2x2_brick_6
+  type: brick_2x2
+  color: red
+  pos:
+  - 0.064
+  - 0.164
   - 0.0382
   rotation:
   - 0
@@ -162,15 +163,15 @@ steps:
   layer: 2
   grasp:
     axis: x
-    opening: 0.0678
+    opening: 0.0358
     approach:
     - 0.0
     - 0.0
     - -1.0
   press_location:
   - 0.064
-  - 0.148
+  - 0.164
   - 0.0573
   depends_on:
-  - 4x2_brick_3
+  - 2x2_brick_4
 reason: null

@@ -1,7 +1,7 @@
 format: wbm-plan/1
 task:
   path: benchmark_tasks/tier4/task_041.yaml
-  blocks_sha256: a84d0f2faedaeeb7aac4de344534cba5ec9f3c126fd21f2b44baec5da4b11f4d
+  blocks_sha256: 824403d7d1f63e968839a0f03c254bcb2f0ba2a4408ab89dd64219eed4d97e73
   bricks: 10
 solver:
   name: wbm-gen-abd
@@ -12,19 +12,19 @@ status: certified
 planning_ms: null
 stats:
   states_explored: 10
-  orders: 1377
-  orders_log10: 3.138934
+  orders: 1041
+  orders_log10: 3.017451
   mean_branching: 2.0
-  orders_per_brick: 2.060124
+  orders_per_brick: 2.003296
   note: null
 steps:
 - step: 1
-  name: 2x2_brick_3
-  type: brick_2x2
-  color: yellow
+  name: 4x2_brick_3
+  type: brick_4x2
+  color: red
   pos:
-  - 0.0
-  - 0.196
+  - -0.048
+  - 0.052
   - 0.0
   rotation:
   - 0
@@ -39,22 +39,22 @@ steps:
     - 0.0
     - -1.0
   press_location:
-  - 0.0
-  - 0.196
+  - -0.048
+  - 0.052
   - 0.0191
   depends_on: []
 - step: 2
-  name: 2x2_brick_2
+  name: 2x2_brick_1
   type: brick_2x2
-  color: blue
+  color: red
   pos:
-  - 0.0
-  - 0.164
+  - -0.048
+  - 0.1
   - 0.0
   rotation:
   - 0
   - 0
-  - 90
+  - 0
   layer: 0
   grasp:
     axis: x
@@ -64,17 +64,17 @@ steps:
     - 0.0
     - -1.0
   press_location:
-  - 0.0
-  - 0.164
+  - -0.048
+  - 0.1
   - 0.0191
   depends_on: []
 - step: 3
-  name: 2x2_brick_1
+  name: 2x2_brick_2
   type: brick_2x2
-  color: yellow
+  color: red
   pos:
-  - -0.032
-  - 0.164
+  - -0.08
+  - 0.084
   - 0.0
   rotation:
   - 0
@@ -89,8 +89,8 @@ steps:
     - 0.0
     - -1.0
   press_location:
-  - -0.032
-  - 0.164
+  - -0.08
+  - 0.084
   - 0.0191
   depends_on: []
 - step: 4
@@ -98,13 +98,13 @@ steps:
   type: brick_2x2
   color: green
   pos:
-  - -0.048
-  - 0.164
+  - -0.032
+  - 0.1
   - 0.0191
   rotation:
   - 0
   - 0
-  - 90
+  - 0
   layer: 1
   grasp:
     axis: x
@@ -114,8 +114,8 @@ steps:
     - 0.0
     - -1.0
   press_location:
-  - -0.048
-  - 0.164
+  - -0.032
+  - 0.1
   - 0.0382
   depends_on:
   - 2x2_brick_1
@@ -124,8 +124,8 @@ steps:
   type: brick_2x2
   color: green
   pos:
-  - 0.016
-  - 0.164
+  - -0.096
+  - 0.084
   - 0.0191
   rotation:
   - 0
@@ -140,23 +140,23 @@ steps:
     - 0.0
     - -1.0
   press_location:
-  - 0.016
-  - 0.164
+  - -0.096
+  - 0.084
   - 0.0382
   depends_on:
   - 2x2_brick_2
 - step: 6
-  name: 2x2_brick_5
-  type: brick_2x2
-  color: blue
+  name: 4x2_brick_5
+  type: brick_4x2
+  color: yellow
   pos:
-  - 0.016
-  - 0.196
+  - -0.032
+  - 0.052
   - 0.0191
   rotation:
   - 0
   - 0
-  - 0
+  - 90
   layer: 1
   grasp:
     axis: x
@@ -166,51 +166,51 @@ steps:
     - 0.0
     - -1.0
   press_location:
-  - 0.016
-  - 0.196
+  - -0.032
+  - 0.052
   - 0.0382
   depends_on:
-  - 2x2_brick_3
+  - 4x2_brick_3
 - step: 7
-  name: 4x2_brick_4
-  type: brick_4x2
-  color: blue
+  name: 2x2_brick_4
+  type: brick_2x2
+  color: green
   pos:
-  - -0.016
-  - 0.18
+  - -0.064
+  - 0.084
   - 0.0191
   rotation:
   - 0
   - 0
-  - 90
+  - 0
   layer: 1
   grasp:
     axis: y
-    opening: 0.0678
+    opening: 0.0358
     approach:
     - 0.0
     - 0.0
     - -1.0
   press_location:
-  - -0.016
-  - 0.18
+  - -0.064
+  - 0.084
   - 0.0382
   depends_on:
   - 2x2_brick_1
   - 2x2_brick_2
-  - 2x2_brick_3
+  - 4x2_brick_3
 - step: 8
-  name: 4x2_brick_10
-  type: brick_4x2
-  color: red
+  name: 2x2_brick_10
+  type: brick_2x2
+  color: blue
   pos:
-  - 0.016
-  - 0.164
+  - -0.08
+  - 0.1
   - 0.0382
   rotation:
   - 0
   - 0
-  - 90
+  - 0
   layer: 2
   grasp:
     axis: x
@@ -220,19 +220,19 @@ steps:
     - 0.0
     - -1.0
   press_location:
-  - 0.016
-  - 0.164
+  - -0.08
+  - 0.1
   - 0.0573
   depends_on:
-  - 2x2_brick_5
+  - 2x2_brick_4
   - 2x2_brick_6
 - step: 9
   name: 2x2_brick_9
   type: brick_2x2
-  color: green
+  color: red
   pos:
-  - -0.048
-  - 0.148
+  - -0.064
+  - 0.068
   - 0.0382
   rotation:
   - 0
@@ -247,18 +247,18 @@ steps:
     - 0.0
     - -1.0
   press_location:
-  - -0.048
-  - 0.148
+  - -0.064
+  - 0.068
   - 0.0573
   depends_on:
-  - 2x2_brick_7
+  - 2x2_brick_4
 - step: 10
   name: 4x2_brick_8
   type: brick_4x2
-  color: red
+  color: blue
   pos:
-  - -0.016
-  - 0.18
+  - -0.032
+  - 0.052
   - 0.0382
   rotation:
   - 0
@@ -273,9 +273,9 @@ steps:
     - 0.0
     - -1.0
   press_location:
-  - -0.016
-  - 0.18
+  - -0.032
+  - 0.052
   - 0.0573
   depends_on:
-  - 4x2_brick_4
+  - 4x2_brick_5
 reason: null

@@ -1,7 +1,7 @@
 format: wbm-plan/1
 task:
   path: benchmark_tasks/tier4/task_042.yaml
-  blocks_sha256: 012c05ea654e910b8a5f4ec24fda433e30b99d6d542a50bbcd1049e9e014330a
+  blocks_sha256: 3be54acec756ba932d8ee1aee0fdafd95ae0781d07cd8da36cf68190c29ec78e
   bricks: 9
 solver:
   name: wbm-gen-abd
@@ -12,19 +12,19 @@ status: certified
 planning_ms: null
 stats:
   states_explored: 9
-  orders: 149
-  orders_log10: 2.173186
-  mean_branching: 1.708333
-  orders_per_brick: 1.743673
+  orders: 129
+  orders_log10: 2.11059
+  mean_branching: 1.807692
+  orders_per_brick: 1.715971
   note: null
 steps:
 - step: 1
-  name: 4x2_brick_3
-  type: brick_4x2
-  color: yellow
+  name: 2x2_brick_3
+  type: brick_2x2
+  color: red
   pos:
   - -0.016
-  - 0.212
+  - 0.084
   - 0.0
   rotation:
   - 0
@@ -40,16 +40,16 @@ steps:
     - -1.0
   press_location:
   - -0.016
-  - 0.212
+  - 0.084
   - 0.0191
   depends_on: []
 - step: 2
-  name: 2x2_brick_1
+  name: 2x2_brick_2
   type: brick_2x2
   color: blue
   pos:
   - 0.016
-  - 0.18
+  - 0.068
   - 0.0
   rotation:
   - 0
@@ -65,16 +65,16 @@ steps:
     - -1.0
   press_location:
   - 0.016
-  - 0.18
+  - 0.068
   - 0.0191
   depends_on: []
 - step: 3
-  name: 4x2_brick_2
+  name: 4x2_brick_1
   type: brick_4x2
-  color: yellow
+  color: blue
   pos:
-  - 0.0
-  - 0.148
+  - 0.048
+  - 0.1
   - 0.0
   rotation:
   - 0
@@ -89,22 +89,22 @@ steps:
     - 0.0
     - -1.0
   press_location:
-  - 0.0
-  - 0.148
+  - 0.048
+  - 0.1
   - 0.0191
   depends_on: []
 - step: 4
   name: 2x2_brick_6
   type: brick_2x2
-  color: yellow
+  color: green
   pos:
-  - -0.032
-  - 0.148
+  - 0.016
+  - 0.052
   - 0.0191
   rotation:
   - 0
   - 0
-  - 90
+  - 0
   layer: 1
   grasp:
     axis: x
@@ -114,23 +114,23 @@ steps:
     - 0.0
     - -1.0
   press_location:
-  - -0.032
-  - 0.148
+  - 0.016
+  - 0.052
   - 0.0382
   depends_on:
-  - 4x2_brick_2
+  - 2x2_brick_2
 - step: 5
-  name: 4x2_brick_5
-  type: brick_4x2
-  color: yellow
+  name: 2x2_brick_5
+  type: brick_2x2
+  color: green
   pos:
-  - 0.032
-  - 0.164
+  - 0.048
+  - 0.116
   - 0.0191
   rotation:
   - 0
   - 0
-  - 90
+  - 0
   layer: 1
   grasp:
     axis: x
@@ -140,53 +140,24 @@ steps:
     - 0.0
     - -1.0
   press_location:
-  - 0.032
-  - 0.164
+  - 0.048
+  - 0.116
   - 0.0382
   depends_on:
-  - 2x2_brick_1
-  - 4x2_brick_2
+  - 4x2_brick_1
 - step: 6
   name: 4x2_brick_4
   type: brick_4x2
-  color: blue
+  color: yellow
   pos:
-  - 0.0
-  - 0.18
+  - 0.016
+  - 0.084
   - 0.0191
   rotation:
   - 0
   - 0
-  - 90
+  - 0
   layer: 1
-  grasp:
-    axis: y
-    opening: 0.0678
-    approach:
-    - 0.0
-    - 0.0
-    - -1.0
-  press_location:
-  - 0.0
-  - 0.18
-  - 0.0382
-  depends_on:
-  - 2x2_brick_1
-  - 4x2_brick_2
-  - 4x2_brick_3
-- step: 7
-  name: 4x2_brick_8
-  type: brick_4x2
-  color: red
-  pos:
-  - 0.016
-  - 0.148
-  - 0.0382
-  rotation:
-  - 0
-  - 0
-  - 0
-  layer: 2
   grasp:
     axis: x
     opening: 0.0678
@@ -196,23 +167,52 @@ steps:
     - -1.0
   press_location:
   - 0.016
-  - 0.148
+  - 0.084
+  - 0.0382
+  depends_on:
+  - 4x2_brick_1
+  - 2x2_brick_2
+  - 2x2_brick_3
+- step: 7
+  name: 4x2_brick_8
+  type: brick_4x2
+  color: green
+  pos:
+  - 0.032
+  - 0.084
+  - 0.0382
+  rotation:
+  - 0
+  - 0
+  - 90
+  layer: 2
+  grasp:
+    axis: x
+    opening: 0.0358
+    approach:
+    - 0.0
+    - 0.0
+    - -1.0
+  press_location:
+  - 0.032
+  - 0.084
   - 0.0573
   depends_on:
   - 4x2_brick_4
-  - 4x2_brick_5
+  - 2x2_brick_5
+  - 2x2_brick_6
 - step: 8
   name: 2x2_brick_7
   type: brick_2x2
   color: red
   pos:
   - -0.016
-  - 0.18
+  - 0.084
   - 0.0382
   rotation:
   - 0
   - 0
-  - 0
+  - 90
   layer: 2
   grasp:
     axis: x
@@ -223,7 +223,7 @@ steps:
     - -1.0
   press_location:
   - -0.016
-  - 0.18
+  - 0.084
   - 0.0573
   depends_on:
   - 4x2_brick_4
@@ -233,7 +233,7 @@ steps:
   color: red
   pos:
   - 0.0
-  - 0.18
+  - 0.084
   - 0.0573
   rotation:
   - 0
@@ -249,8 +249,9 @@ steps:
     - -1.0
   press_location:
   - 0.0
-  - 0.18
+  - 0.084
   - 0.0764
   depends_on:
   - 2x2_brick_7
+  - 4x2_brick_8
 reason: null

@@ -1,7 +1,7 @@
 format: wbm-plan/1
 task:
   path: benchmark_tasks/tier4/task_043.yaml
-  blocks_sha256: 76536da1f00cd9b3a00cdda91ac45cac10949a23fd5add71566a05e2bf26d8f7
+  blocks_sha256: 345dc85e13af724a2f5641d0c5cd716d6f14dd45272ddf6c1f75da686cf87118
   bricks: 7
 solver:
   name: wbm-gen-abd
@@ -12,19 +12,19 @@ status: certified
 planning_ms: null
 stats:
   states_explored: 7
-  orders: 50
-  orders_log10: 1.69897
-  mean_branching: 1.684211
-  orders_per_brick: 1.748679
+  orders: 66
+  orders_log10: 1.819544
+  mean_branching: 1.761905
+  orders_per_brick: 1.819428
   note: null
 steps:
 - step: 1
-  name: 2x2_brick_3
-  type: brick_2x2
-  color: yellow
+  name: 4x2_brick_3
+  type: brick_4x2
+  color: green
   pos:
-  - -0.048
-  - 0.18
+  - 0.032
+  - 0.148
   - 0.0
   rotation:
   - 0
@@ -39,33 +39,33 @@ steps:
     - 0.0
     - -1.0
   press_location:
-  - -0.048
-  - 0.18
+  - 0.032
+  - 0.148
   - 0.0191
   depends_on: []
 - step: 2
-  name: 2x2_brick_2
-  type: brick_2x2
-  color: red
+  name: 4x2_brick_2
+  type: brick_4x2
+  color: yellow
   pos:
-  - -0.016
-  - 0.18
+  - 0.032
+  - 0.196
   - 0.0
   rotation:
   - 0
   - 0
-  - 90
+  - 0
   layer: 0
   grasp:
-    axis: y
-    opening: 0.0358
+    axis: x
+    opening: 0.0678
     approach:
     - 0.0
     - 0.0
     - -1.0
   press_location:
-  - -0.016
-  - 0.18
+  - 0.032
+  - 0.196
   - 0.0191
   depends_on: []
 - step: 3
@@ -73,8 +73,8 @@ steps:
   type: brick_2x2
   color: green
   pos:
-  - 0.0
-  - 0.148
+  - -0.016
+  - 0.196
   - 0.0
   rotation:
   - 0
@@ -82,23 +82,23 @@ steps:
   - 0
   layer: 0
   grasp:
-    axis: x
+    axis: y
     opening: 0.0358
     approach:
     - 0.0
     - 0.0
     - -1.0
   press_location:
-  - 0.0
-  - 0.148
+  - -0.016
+  - 0.196
   - 0.0191
   depends_on: []
 - step: 4
-  name: 2x2_brick_6
-  type: brick_2x2
-  color: yellow
+  name: 4x2_brick_6
+  type: brick_4x2
+  color: red
   pos:
-  - -0.032
+  - 0.048
   - 0.164
   - 0.0191
   rotation:
@@ -114,24 +114,24 @@ steps:
     - 0.0
     - -1.0
   press_location:
-  - -0.032
+  - 0.048
   - 0.164
   - 0.0382
   depends_on:
-  - 2x2_brick_2
-  - 2x2_brick_3
+  - 4x2_brick_2
+  - 4x2_brick_3
 - step: 5
   name: 2x2_brick_5
   type: brick_2x2
-  color: green
+  color: yellow
   pos:
-  - 0.0
-  - 0.164
+  - 0.016
+  - 0.132
   - 0.0191
   rotation:
   - 0
   - 0
-  - 90
+  - 0
   layer: 1
   grasp:
     axis: y
@@ -141,18 +141,17 @@ steps:
     - 0.0
     - -1.0
   press_location:
-  - 0.0
-  - 0.164
+  - 0.016
+  - 0.132
   - 0.0382
   depends_on:
-  - 2x2_brick_1
-  - 2x2_brick_2
+  - 4x2_brick_3
 - step: 6
   name: 2x2_brick_4
   type: brick_2x2
-  color: yellow
+  color: blue
   pos:
-  - -0.048
+  - 0.0
   - 0.196
   - 0.0191
   rotation:
@@ -168,35 +167,37 @@ steps:
     - 0.0
     - -1.0
   press_location:
-  - -0.048
+  - 0.0
   - 0.196
   - 0.0382
   depends_on:
-  - 2x2_brick_3
+  - 2x2_brick_1
+  - 4x2_brick_2
 - step: 7
-  name: 2x2_brick_7
-  type: brick_2x2
+  name: 4x2_brick_7
+  type: brick_4x2
   color: red
   pos:
-  - -0.032
-  - 0.164
+  - 0.032
+  - 0.132
   - 0.0382
   rotation:
   - 0
   - 0
-  - 90
+  - 0
   layer: 2
   grasp:
     axis: x
-    opening: 0.0358
+    opening: 0.0678
     approach:
     - 0.0
     - 0.0
     - -1.0
   press_location:
-  - -0.032
-  - 0.164
+  - 0.032
+  - 0.132
   - 0.0573
   depends_on:
-  - 2x2_brick_6
+  - 2x2_brick_5
+  - 4x2_brick_6
 reason: null

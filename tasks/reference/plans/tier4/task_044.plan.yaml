@@ -1,8 +1,8 @@
 format: wbm-plan/1
 task:
   path: benchmark_tasks/tier4/task_044.yaml
-  blocks_sha256: b945ca3f239d9cdfd9528f8cc38e335a1608ac5f0bb2abbad7cf02ae07df2e4f
-  bricks: 6
+  blocks_sha256: 2f5b65fbbe6f93951592ca50a56792a85e64be7aaf63b83a341bb1ff49230778
+  bricks: 11
 solver:
   name: wbm-gen-abd
   version: 0.1.0
@@ -11,25 +11,25 @@ press_model: supported
 status: certified
 planning_ms: null
 stats:
-  states_explored: 6
-  orders: 10
-  orders_log10: 1.0
-  mean_branching: 1.4
-  orders_per_brick: 1.467799
+  states_explored: 11
+  orders: 194
+  orders_log10: 2.287802
+  mean_branching: 1.758621
+  orders_per_brick: 1.614292
   note: null
 steps:
 - step: 1
-  name: 4x2_brick_2
-  type: brick_4x2
-  color: green
+  name: 2x2_brick_3
+  type: brick_2x2
+  color: red
   pos:
-  - -0.064
-  - 0.212
+  - -0.08
+  - 0.148
   - 0.0
   rotation:
   - 0
   - 0
-  - 90
+  - 0
   layer: 0
   grasp:
     axis: x
@@ -39,8 +39,8 @@ steps:
     - 0.0
     - -1.0
   press_location:
-  - -0.064
-  - 0.212
+  - -0.08
+  - 0.148
   - 0.0191
   depends_on: []
 - step: 2
@@ -48,13 +48,13 @@ steps:
   type: brick_2x2
   color: yellow
   pos:
-  - -0.032
-  - 0.196
+  - -0.048
+  - 0.132
   - 0.0
   rotation:
   - 0
   - 0
-  - 90
+  - 0
   layer: 0
   grasp:
     axis: y
@@ -64,23 +64,23 @@ steps:
     - 0.0
     - -1.0
   press_location:
-  - -0.032
-  - 0.196
+  - -0.048
+  - 0.132
   - 0.0191
   depends_on: []
 - step: 3
-  name: 4x2_brick_4
+  name: 4x2_brick_2
   type: brick_4x2
   color: blue
   pos:
   - -0.064
-  - 0.228
-  - 0.0191
+  - 0.1
+  - 0.0
   rotation:
   - 0
   - 0
   - 0
-  layer: 1
+  layer: 0
   grasp:
     axis: x
     opening: 0.0678
@@ -90,22 +90,21 @@ steps:
     - -1.0
   press_location:
   - -0.064
-  - 0.228
-  - 0.0382
-  depends_on:
-  - 4x2_brick_2
+  - 0.1
+  - 0.0191
+  depends_on: []
 - step: 4
-  name: 2x2_brick_3
+  name: 2x2_brick_6
   type: brick_2x2
-  color: red
+  color: blue
   pos:
-  - -0.048
-  - 0.196
+  - -0.032
+  - 0.1
   - 0.0191
   rotation:
   - 0
   - 0
-  - 0
+  - 90
   layer: 1
   grasp:
     axis: x
@@ -115,63 +114,196 @@ steps:
     - 0.0
     - -1.0
   press_location:
-  - -0.048
-  - 0.196
+  - -0.032
+  - 0.1
+  - 0.0382
+  depends_on:
+  - 4x2_brick_2
+- step: 5
+  name: 2x2_brick_5
+  type: brick_2x2
+  color: red
+  pos:
+  - -0.032
+  - 0.132
+  - 0.0191
+  rotation:
+  - 0
+  - 0
+  - 90
+  layer: 1
+  grasp:
+    axis: x
+    opening: 0.0358
+    approach:
+    - 0.0
+    - 0.0
+    - -1.0
+  press_location:
+  - -0.032
+  - 0.132
+  - 0.0382
+  depends_on:
+  - 2x2_brick_1
+- step: 6
+  name: 4x2_brick_4
+  type: brick_4x2
+  color: red
+  pos:
+  - -0.064
+  - 0.132
+  - 0.0191
+  rotation:
+  - 0
+  - 0
+  - 90
+  layer: 1
+  grasp:
+    axis: y
+    opening: 0.0678
+    approach:
+    - 0.0
+    - 0.0
+    - -1.0
+  press_location:
+  - -0.064
+  - 0.132
   - 0.0382
   depends_on:
   - 2x2_brick_1
   - 4x2_brick_2
-- step: 5
-  name: 4x2_brick_6
-  type: brick_4x2
-  color: green
-  pos:
-  - -0.064
-  - 0.244
-  - 0.0382
-  rotation:
-  - 0
-  - 0
-  - 0
-  layer: 2
-  grasp:
-    axis: x
-    opening: 0.0678
-    approach:
-    - 0.0
-    - 0.0
-    - -1.0
-  press_location:
-  - -0.064
-  - 0.244
-  - 0.0573
-  depends_on:
-  - 4x2_brick_4
-- step: 6
-  name: 4x2_brick_5
-  type: brick_4x2
-  color: green
-  pos:
-  - -0.064
-  - 0.212
-  - 0.0382
-  rotation:
-  - 0
-  - 0
-  - 0
-  layer: 2
-  grasp:
-    axis: x
-    opening: 0.0678
-    approach:
-    - 0.0
-    - 0.0
-    - -1.0
-  press_location:
-  - -0.064
-  - 0.212
-  - 0.0573
-  depends_on:
   - 2x2_brick_3
+- step: 7
+  name: 2x2_brick_9
+  type: brick_2x2
+  color: blue
+  pos:
+  - -0.064
+  - 0.148
+  - 0.0382
+  rotation:
+  - 0
+  - 0
+  - 0
+  layer: 2
+  grasp:
+    axis: x
+    opening: 0.0358
+    approach:
+    - 0.0
+    - 0.0
+    - -1.0
+  press_location:
+  - -0.064
+  - 0.148
+  - 0.0573
+  depends_on:
   - 4x2_brick_4
+- step: 8
+  name: 2x2_brick_7
+  type: brick_2x2
+  color: red
+  pos:
+  - -0.032
+  - 0.148
+  - 0.0382
+  rotation:
+  - 0
+  - 0
+  - 0
+  layer: 2
+  grasp:
+    axis: y
+    opening: 0.0358
+    approach:
+    - 0.0
+    - 0.0
+    - -1.0
+  press_location:
+  - -0.032
+  - 0.148
+  - 0.0573
+  depends_on:
+  - 2x2_brick_5
+- step: 9
+  name: 4x2_brick_8
+  type: brick_4x2
+  color: blue
+  pos:
+  - -0.048
+  - 0.116
+  - 0.0382
+  rotation:
+  - 0
+  - 0
+  - 0
+  layer: 2
+  grasp:
+    axis: x
+    opening: 0.0678
+    approach:
+    - 0.0
+    - 0.0
+    - -1.0
+  press_location:
+  - -0.048
+  - 0.116
+  - 0.0573
+  depends_on:
+  - 4x2_brick_4
+  - 2x2_brick_5
+  - 2x2_brick_6
+- step: 10
+  name: 2x2_brick_11
+  type: brick_2x2
+  color: yellow
+  pos:
+  - -0.064
+  - 0.132
+  - 0.0573
+  rotation:
+  - 0
+  - 0
+  - 90
+  layer: 3
+  grasp:
+    axis: x
+    opening: 0.0358
+    approach:
+    - 0.0
+    - 0.0
+    - -1.0
+  press_location:
+  - -0.064
+  - 0.132
+  - 0.0764
+  depends_on:
+  - 4x2_brick_8
+  - 2x2_brick_9
+- step: 11
+  name: 4x2_brick_10
+  type: brick_4x2
+  color: yellow
+  pos:
+  - -0.048
+  - 0.1
+  - 0.0573
+  rotation:
+  - 0
+  - 0
+  - 0
+  layer: 3
+  grasp:
+    axis: x
+    opening: 0.0678
+    approach:
+    - 0.0
+    - 0.0
+    - -1.0
+  press_location:
+  - -0.048
+  - 0.1
+  - 0.0764
+  depends_on:
+  - 4x2_brick_8
 reason: null

@@ -1,7 +1,7 @@
 format: wbm-plan/1
 task:
   path: benchmark_tasks/tier4/task_045.yaml
-  blocks_sha256: 34c071628b6a39ffcb7c0426884df32ecadcf2fa425a308d3df114559d1d4f0c
+  blocks_sha256: 60c237ae2f155a9ee7f794e434ec8bc90b6e8c0de854950cca0c014b7e34ceda
   bricks: 11
 solver:
   name: wbm-gen-abd
@@ -12,24 +12,24 @@ status: certified
 planning_ms: null
 stats:
   states_explored: 12
-  orders: 1320
-  orders_log10: 3.120574
-  mean_branching: 1.926829
-  orders_per_brick: 1.921713
+  orders: 840
+  orders_log10: 2.924279
+  mean_branching: 1.930233
+  orders_per_brick: 1.844351
   note: null
 steps:
 - step: 1
   name: 2x2_brick_3
   type: brick_2x2
-  color: blue
+  color: yellow
   pos:
-  - 0.016
-  - 0.116
+  - 0.032
+  - 0.196
   - 0.0
   rotation:
   - 0
   - 0
-  - 90
+  - 0
   layer: 0
   grasp:
     axis: x
@@ -39,17 +39,17 @@ steps:
     - 0.0
     - -1.0
   press_location:
-  - 0.016
-  - 0.116
+  - 0.032
+  - 0.196
   - 0.0191
   depends_on: []
 - step: 2
-  name: 2x2_brick_2
-  type: brick_2x2
-  color: yellow
+  name: 4x2_brick_2
+  type: brick_4x2
+  color: green
   pos:
-  - 0.016
-  - 0.18
+  - 0.08
+  - 0.132
   - 0.0
   rotation:
   - 0
@@ -58,28 +58,28 @@ steps:
   layer: 0
   grasp:
     axis: x
-    opening: 0.0358
+    opening: 0.0678
     approach:
     - 0.0
     - 0.0
     - -1.0
   press_location:
-  - 0.016
-  - 0.18
+  - 0.08
+  - 0.132
   - 0.0191
   depends_on: []
 - step: 3
   name: 2x2_brick_1
   type: brick_2x2
-  color: red
+  color: blue
   pos:
-  - 0.016
-  - 0.148
+  - 0.048
+  - 0.164
   - 0.0
   rotation:
   - 0
   - 0
-  - 90
+  - 0
   layer: 0
   grasp:
     axis: x
@@ -89,22 +89,22 @@ steps:
     - 0.0
     - -1.0
   press_location:
-  - 0.016
-  - 0.148
+  - 0.048
+  - 0.164
   - 0.0191
   depends_on: []
 - step: 4
   name: 2x2_brick_6
   type: brick_2x2
-  color: red
+  color: green
   pos:
-  - 0.016
-  - 0.1
+  - 0.032
+  - 0.196
   - 0.0191
   rotation:
   - 0
   - 0
-  - 90
+  - 0
   layer: 1
   grasp:
     axis: x
@@ -114,23 +114,23 @@ steps:
     - 0.0
     - -1.0
   press_location:
-  - 0.016
-  - 0.1
+  - 0.032
+  - 0.196
   - 0.0382
   depends_on:
   - 2x2_brick_3
 - step: 5
-  name: 4x2_brick_5
-  type: brick_4x2
-  color: blue
+  name: 2x2_brick_5
+  type: brick_2x2
+  color: green
   pos:
-  - 0.016
-  - 0.148
+  - 0.08
+  - 0.116
   - 0.0191
   rotation:
   - 0
   - 0
-  - 90
+  - 0
   layer: 1
   grasp:
     axis: x
@@ -140,51 +140,49 @@ steps:
     - 0.0
     - -1.0
   press_location:
-  - 0.016
-  - 0.148
+  - 0.08
+  - 0.116
+  - 0.0382
+  depends_on:
+  - 4x2_brick_2
+- step: 6
+  name: 4x2_brick_4
+  type: brick_4x2
+  color: green
+  pos:
+  - 0.064
+  - 0.164
+  - 0.0191
+  rotation:
+  - 0
+  - 0
+  - 0
+  layer: 1
+  grasp:
+    axis: x
+    opening: 0.0678
+    approach:
+    - 0.0
+    - 0.0
+    - -1.0
+  press_location:
+  - 0.064
+  - 0.164
   - 0.0382
   depends_on:
   - 2x2_brick_1
-  - 2x2_brick_2
-  - 2x2_brick_3
-- step: 6
-  name: 2x2_brick_4
-  type: brick_2x2
+- step: 7
+  name: 4x2_brick_8
+  type: brick_4x2
   color: blue
   pos:
-  - 0.016
-  - 0.196
-  - 0.0191
-  rotation:
-  - 0
-  - 0
-  - 0
-  layer: 1
-  grasp:
-    axis: x
-    opening: 0.0358
-    approach:
-    - 0.0
-    - 0.0
-    - -1.0
-  press_location:
-  - 0.016
-  - 0.196
-  - 0.0382
-  depends_on:
-  - 2x2_brick_2
-- step: 7
-  name: 2x2_brick_8
-  type: brick_2x2
-  color: yellow
-  pos:
-  - 0.016
-  - 0.164
+  - 0.032
+  - 0.18
   - 0.0382
   rotation:
   - 0
   - 0
-  - 0
+  - 90
   layer: 2
   grasp:
     axis: x
@@ -194,45 +192,46 @@ steps:
     - 0.0
     - -1.0
   press_location:
-  - 0.016
-  - 0.164
+  - 0.032
+  - 0.18
   - 0.0573
   depends_on:
-  - 4x2_brick_5
-- step: 8
-  name: 2x2_brick_7
-  type: brick_2x2
-  color: yellow
-  pos:
-  - 0.016
-  - 0.116
-  - 0.0382
-  rotation:
-  - 0
-  - 0
-  - 0
-  layer: 2
-  grasp:
-    axis: x
-    opening: 0.0358
-    approach:
-    - 0.0
-    - 0.0
-    - -1.0
-  press_location:
-  - 0.016
-  - 0.116
-  - 0.0573
-  depends_on:
-  - 4x2_brick_5
+  - 4x2_brick_4
   - 2x2_brick_6
+- step: 8
+  name: 4x2_brick_7
+  type: brick_4x2
+  color: green
+  pos:
+  - 0.08
+  - 0.148
+  - 0.0382
+  rotation:
+  - 0
+  - 0
+  - 90
+  layer: 2
+  grasp:
+    axis: x
+    opening: 0.0358
+    approach:
+    - 0.0
+    - 0.0
+    - -1.0
+  press_location:
+  - 0.08
+  - 0.148
+  - 0.0573
+  depends_on:
+  - 4x2_brick_4
+  - 2x2_brick_5
 - step: 9
   name: 2x2_brick_10
   type: brick_2x2
-  color: blue
+  color: green
   pos:
-  - 0.016
-  - 0.1
+  - 0.032
+  - 0.164
   - 0.0573
   rotation:
   - 0
@@ -247,18 +246,18 @@ steps:
     - 0.0
     - -1.0
   press_location:
-  - 0.016
-  - 0.1
+  - 0.032
+  - 0.164
   - 0.0764
   depends_on:
-  - 2x2_brick_7
+  - 4x2_brick_8
 - step: 10
   name: 4x2_brick_9
   type: brick_4x2
-  color: yellow
+  color: blue
   pos:
-  - 0.016
-  - 0.164
+  - 0.08
+  - 0.148
   - 0.0573
   rotation:
   - 0
@@ -273,18 +272,18 @@ steps:
     - 0.0
     - -1.0
   press_location:
-  - 0.016
-  - 0.164
+  - 0.08
+  - 0.148
   - 0.0764
   depends_on:
-  - 2x2_brick_8
+  - 4x2_brick_7
 - step: 11
   name: 4x2_brick_11
   type: brick_4x2
-  color: yellow
+  color: red
   pos:
-  - 0.032
-  - 0.164
+  - 0.048
+  - 0.148
   - 0.0764
   rotation:
   - 0
@@ -299,9 +298,10 @@ steps:
     - 0.0
     - -1.0
   press_location:
-  - 0.032
-  - 0.164
+  - 0.048
+  - 0.148
   - 0.0955
   depends_on:
   - 4x2_brick_9
+  - 2x2_brick_10
 reason: null

@@ -1,7 +1,7 @@
 format: wbm-plan/1
 task:
   path: benchmark_tasks/tier4/task_046.yaml
-  blocks_sha256: 361e6a29517ec96fc438e1ea709e481ac709893326bfc8be57e9f40f9bb2924c
+  blocks_sha256: eeaa0e570a704f610db5aec03ba031f2fa1efd87f9f3e5ff0d51509c1264930f
   bricks: 12
 solver:
   name: wbm-gen-abd
@@ -11,36 +11,36 @@ press_model: supported
 status: certified
 planning_ms: null
 stats:
-  states_explored: 12
-  orders: 1040
-  orders_log10: 3.017033
-  mean_branching: 1.894737
-  orders_per_brick: 1.784101
+  states_explored: 13
+  orders: 66888
+  orders_log10: 4.825348
+  mean_branching: 2.571429
+  orders_per_brick: 2.524134
   note: null
 steps:
 - step: 1
   name: 4x2_brick_3
   type: brick_4x2
-  color: red
+  color: blue
   pos:
-  - -0.096
-  - 0.164
+  - 0.0
+  - 0.18
   - 0.0
   rotation:
   - 0
   - 0
-  - 0
+  - 90
   layer: 0
   grasp:
     axis: x
-    opening: 0.0678
+    opening: 0.0358
     approach:
     - 0.0
     - 0.0
     - -1.0
   press_location:
-  - -0.096
-  - 0.164
+  - 0.0
+  - 0.18
   - 0.0191
   depends_on: []
 - step: 2
@@ -48,8 +48,8 @@ steps:
   type: brick_4x2
   color: blue
   pos:
-  - -0.048
-  - 0.18
+  - -0.064
+  - 0.164
   - 0.0
   rotation:
   - 0
@@ -57,15 +57,15 @@ steps:
   - 90
   layer: 0
   grasp:
-    axis: y
-    opening: 0.0678
+    axis: x
+    opening: 0.0358
     approach:
     - 0.0
     - 0.0
     - -1.0
   press_location:
-  - -0.048
-  - 0.18
+  - -0.064
+  - 0.164
   - 0.0191
   depends_on: []
 - step: 3
@@ -73,8 +73,8 @@ steps:
   type: brick_2x2
   color: yellow
   pos:
-  - -0.048
-  - 0.132
+  - -0.032
+  - 0.148
   - 0.0
   rotation:
   - 0
@@ -82,24 +82,24 @@ steps:
   - 0
   layer: 0
   grasp:
-    axis: x
+    axis: y
     opening: 0.0358
     approach:
     - 0.0
     - 0.0
     - -1.0
   press_location:
-  - -0.048
-  - 0.132
+  - -0.032
+  - 0.148
   - 0.0191
   depends_on: []
 - step: 4
   name: 2x2_brick_7
   type: brick_2x2
-  color: blue
+  color: red
   pos:
   - -0.064
-  - 0.132
+  - 0.18
   - 0.0191
   rotation:
   - 0
@@ -115,17 +115,17 @@ steps:
     - -1.0
   press_location:
   - -0.064
-  - 0.132
+  - 0.18
   - 0.0382
   depends_on:
-  - 2x2_brick_1
+  - 4x2_brick_2
 - step: 5
-  name: 4x2_brick_4
-  type: brick_4x2
+  name: 2x2_brick_6
+  type: brick_2x2
   color: green
   pos:
-  - -0.08
-  - 0.164
+  - -0.016
+  - 0.148
   - 0.0191
   rotation:
   - 0
@@ -134,52 +134,25 @@ steps:
   layer: 1
   grasp:
     axis: x
-    opening: 0.0678
+    opening: 0.0358
     approach:
     - 0.0
     - 0.0
     - -1.0
   press_location:
-  - -0.08
-  - 0.164
+  - -0.016
+  - 0.148
   - 0.0382
   depends_on:
-  - 4x2_brick_2
+  - 2x2_brick_1
   - 4x2_brick_3
 - step: 6
   name: 4x2_brick_5
   type: brick_4x2
-  color: red
-  pos:
-  - -0.032
-  - 0.164
-  - 0.0191
-  rotation:
-  - 0
-  - 0
-  - 90
-  layer: 1
-  grasp:
-    axis: y
-    opening: 0.0678
-    approach:
-    - 0.0
-    - 0.0
-    - -1.0
-  press_location:
-  - -0.032
-  - 0.164
-  - 0.0382
-  depends_on:
-  - 2x2_brick_1
-  - 4x2_brick_2
-- step: 7
-  name: 2x2_brick_6
-  type: brick_2x2
   color: blue
   pos:
-  - -0.048
-  - 0.212
+  - -0.064
+  - 0.132
   - 0.0191
   rotation:
   - 0
@@ -194,18 +167,44 @@ steps:
     - 0.0
     - -1.0
   press_location:
-  - -0.048
-  - 0.212
+  - -0.064
+  - 0.132
   - 0.0382
   depends_on:
   - 4x2_brick_2
+- step: 7
+  name: 4x2_brick_4
+  type: brick_4x2
+  color: blue
+  pos:
+  - 0.0
+  - 0.196
+  - 0.0191
+  rotation:
+  - 0
+  - 0
+  - 0
+  layer: 1
+  grasp:
+    axis: x
+    opening: 0.0678
+    approach:
+    - 0.0
+    - 0.0
+    - -1.0
+  press_location:
+  - 0.0
+  - 0.196
+  - 0.0382
+  depends_on:
+  - 4x2_brick_3
 - step: 8
   name: 2x2_brick_11
   type: brick_2x2
-  color: yellow
+  color: green
   pos:
-  - -0.032
-  - 0.148
+  - -0.016
+  - 0.164
   - 0.0382
   rotation:
   - 0
@@ -220,98 +219,98 @@ steps:
     - 0.0
     - -1.0
   press_location:
-  - -0.032
-  - 0.148
+  - -0.016
+  - 0.164
   - 0.0573
   depends_on:
-  - 4x2_brick_5
+  - 2x2_brick_6
 - step: 9
-  name: 4x2_brick_8
+  name: 4x2_brick_10
   type: brick_4x2
-  color: red
+  color: blue
   pos:
-  - -0.064
-  - 0.148
+  - -0.048
+  - 0.132
   - 0.0382
   rotation:
   - 0
   - 0
-  - 90
+  - 0
   layer: 2
   grasp:
-    axis: y
+    axis: x
     opening: 0.0678
     approach:
     - 0.0
     - 0.0
     - -1.0
   press_location:
-  - -0.064
-  - 0.148
-  - 0.0573
-  depends_on:
-  - 4x2_brick_4
-  - 2x2_brick_7
-- step: 10
-  name: 2x2_brick_10
-  type: brick_2x2
-  color: yellow
-  pos:
   - -0.048
-  - 0.196
-  - 0.0382
-  rotation:
-  - 0
-  - 0
-  - 90
-  layer: 2
-  grasp:
-    axis: x
-    opening: 0.0358
-    approach:
-    - 0.0
-    - 0.0
-    - -1.0
-  press_location:
-  - -0.048
-  - 0.196
+  - 0.132
   - 0.0573
   depends_on:
   - 4x2_brick_5
   - 2x2_brick_6
-- step: 11
-  name: 2x2_brick_9
-  type: brick_2x2
-  color: red
+- step: 10
+  name: 4x2_brick_9
+  type: brick_4x2
+  color: green
   pos:
-  - -0.096
-  - 0.148
+  - 0.0
+  - 0.196
   - 0.0382
   rotation:
   - 0
   - 0
-  - 90
+  - 0
   layer: 2
   grasp:
-    axis: y
+    axis: x
+    opening: 0.0678
+    approach:
+    - 0.0
+    - 0.0
+    - -1.0
+  press_location:
+  - 0.0
+  - 0.196
+  - 0.0573
+  depends_on:
+  - 4x2_brick_4
+- step: 11
+  name: 2x2_brick_8
+  type: brick_2x2
+  color: yellow
+  pos:
+  - -0.064
+  - 0.164
+  - 0.0382
+  rotation:
+  - 0
+  - 0
+  - 0
+  layer: 2
+  grasp:
+    axis: x
     opening: 0.0358
     approach:
     - 0.0
     - 0.0
     - -1.0
   press_location:
-  - -0.096
-  - 0.148
+  - -0.064
+  - 0.164
   - 0.0573
   depends_on:
-  - 4x2_brick_4
+  - 4x2_brick_5
+  - 2x2_brick_7
 - step: 12
-  name: 2x2_brick_12
-  type: brick_2x2
+  name: 4x2_brick_12
+  type: brick_4x2
   color: blue
   pos:
-  - -0.048
-  - 0.18
+  - -0.016
+  - 0.132
   - 0.0573
   rotation:
   - 0
@@ -320,16 +319,15 @@ steps:
   layer: 3
   grasp:
     axis: x
-    opening: 0.0358
+    opening: 0.0678
     approach:
     - 0.0
     - 0.0
     - -1.0
   press_location:
-  - -0.048
-  - 0.18
+  - -0.016
+  - 0.132
   - 0.0764
   depends_on:
-  - 4x2_brick_8
-  - 2x2_brick_10
+  - 4x2_brick_10
 reason: null

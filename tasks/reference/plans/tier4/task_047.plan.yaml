@@ -1,8 +1,8 @@
 format: wbm-plan/1
 task:
   path: benchmark_tasks/tier4/task_047.yaml
-  blocks_sha256: 9c70195627bda670b760e740b99dc76ebf1d16a05535e827a1f9ea2b146d180a
-  bricks: 12
+  blocks_sha256: 49de4f9060c258fb8879b7f246f782a69131d000ae528ffccccd2ac721a556be
+  bricks: 11
 solver:
   name: wbm-gen-abd
   version: 0.1.0
@@ -12,24 +12,24 @@ status: certified
 planning_ms: null
 stats:
   states_explored: 12
-  orders: 4784
-  orders_log10: 3.679791
-  mean_branching: 2.289855
-  orders_per_brick: 2.026046
+  orders: 5640
+  orders_log10: 3.751279
+  mean_branching: 2.362069
+  orders_per_brick: 2.192933
   note: null
 steps:
 - step: 1
-  name: 4x2_brick_2
-  type: brick_4x2
-  color: green
+  name: 2x2_brick_3
+  type: brick_2x2
+  color: red
   pos:
-  - 0.032
-  - 0.084
+  - 0.016
+  - 0.132
   - 0.0
   rotation:
   - 0
   - 0
-  - 90
+  - 0
   layer: 0
   grasp:
     axis: x
@@ -39,22 +39,22 @@ steps:
     - 0.0
     - -1.0
   press_location:
-  - 0.032
-  - 0.084
+  - 0.016
+  - 0.132
   - 0.0191
   depends_on: []
 - step: 2
-  name: 2x2_brick_1
-  type: brick_2x2
+  name: 4x2_brick_2
+  type: brick_4x2
   color: blue
   pos:
-  - 0.032
-  - 0.132
+  - -0.016
+  - 0.212
   - 0.0
   rotation:
   - 0
   - 0
-  - 0
+  - 90
   layer: 0
   grasp:
     axis: x
@@ -64,47 +64,47 @@ steps:
     - 0.0
     - -1.0
   press_location:
-  - 0.032
-  - 0.132
+  - -0.016
+  - 0.212
   - 0.0191
   depends_on: []
 - step: 3
-  name: 4x2_brick_3
+  name: 4x2_brick_1
   type: brick_4x2
-  color: yellow
+  color: blue
   pos:
-  - 0.064
-  - 0.116
+  - 0.0
+  - 0.164
   - 0.0
   rotation:
   - 0
   - 0
-  - 90
+  - 0
   layer: 0
   grasp:
-    axis: y
+    axis: x
     opening: 0.0678
     approach:
     - 0.0
     - 0.0
     - -1.0
   press_location:
-  - 0.064
-  - 0.116
+  - 0.0
+  - 0.164
   - 0.0191
   depends_on: []
 - step: 4
-  name: 4x2_brick_6
-  type: brick_4x2
-  color: yellow
+  name: 2x2_brick_6
+  type: brick_2x2
+  color: red
   pos:
-  - 0.08
-  - 0.116
+  - -0.032
+  - 0.228
   - 0.0191
   rotation:
   - 0
   - 0
-  - 90
+  - 0
   layer: 1
   grasp:
     axis: x
@@ -114,46 +114,18 @@ steps:
     - 0.0
     - -1.0
   press_location:
-  - 0.08
-  - 0.116
+  - -0.032
+  - 0.228
   - 0.0382
   depends_on:
-  - 4x2_brick_3
+  - 4x2_brick_2
 - step: 5
   name: 4x2_brick_5
   type: brick_4x2
-  color: green
-  pos:
-  - 0.032
-  - 0.116
-  - 0.0191
-  rotation:
-  - 0
-  - 0
-  - 0
-  layer: 1
-  grasp:
-    axis: y
-    opening: 0.0358
-    approach:
-    - 0.0
-    - 0.0
-    - -1.0
-  press_location:
-  - 0.032
-  - 0.116
-  - 0.0382
-  depends_on:
-  - 2x2_brick_1
-  - 4x2_brick_2
-  - 4x2_brick_3
-- step: 6
-  name: 2x2_brick_4
-  type: brick_2x2
   color: blue
   pos:
-  - 0.016
-  - 0.084
+  - 0.032
+  - 0.148
   - 0.0191
   rotation:
   - 0
@@ -162,102 +134,52 @@ steps:
   layer: 1
   grasp:
     axis: x
-    opening: 0.0358
+    opening: 0.0678
     approach:
     - 0.0
     - 0.0
     - -1.0
   press_location:
-  - 0.016
-  - 0.084
+  - 0.032
+  - 0.148
   - 0.0382
   depends_on:
+  - 4x2_brick_1
+  - 2x2_brick_3
+- step: 6
+  name: 4x2_brick_4
+  type: brick_4x2
+  color: yellow
+  pos:
+  - 0.0
+  - 0.18
+  - 0.0191
+  rotation:
+  - 0
+  - 0
+  - 0
+  layer: 1
+  grasp:
+    axis: x
+    opening: 0.0678
+    approach:
+    - 0.0
+    - 0.0
+    - -1.0
+  press_location:
+  - 0.0
+  - 0.18
+  - 0.0382
+  depends_on:
+  - 4x2_brick_1
   - 4x2_brick_2
 - step: 7
-  name: 2x2_brick_11
-  type: brick_2x2
-  color: blue
-  pos:
-  - 0.016
-  - 0.068
-  - 0.0382
-  rotation:
-  - 0
-  - 0
-  - 90
-  layer: 2
-  grasp:
-    axis: x
-    opening: 0.0358
-    approach:
-    - 0.0
-    - 0.0
-    - -1.0
-  press_location:
-  - 0.016
-  - 0.068
-  - 0.0573
-  depends_on:
-  - 2x2_brick_4
-- step: 8
-  name: 2x2_brick_10
-  type: brick_2x2
-  color: red
-  pos:
-  - 0.016
-  - 0.132
-  - 0.0382
-  rotation:
-  - 0
-  - 0
-  - 90
-  layer: 2
-  grasp:
-    axis: x
-    opening: 0.0358
-    approach:
-    - 0.0
-    - 0.0
-    - -1.0
-  press_location:
-  - 0.016
-  - 0.132
-  - 0.0573
-  depends_on:
-  - 4x2_brick_5
-- step: 9
-  name: 2x2_brick_9
-  type: brick_2x2
+  name: 4x2_brick_9
+  type: brick_4x2
   color: green
   pos:
   - 0.048
-  - 0.132
-  - 0.0382
-  rotation:
-  - 0
-  - 0
-  - 0
-  layer: 2
-  grasp:
-    axis: y
-    opening: 0.0358
-    approach:
-    - 0.0
-    - 0.0
-    - -1.0
-  press_location:
-  - 0.048
-  - 0.132
-  - 0.0573
-  depends_on:
-  - 4x2_brick_5
-- step: 10
-  name: 2x2_brick_8
-  type: brick_2x2
-  color: red
-  pos:
-  - 0.032
-  - 0.1
+  - 0.164
   - 0.0382
   rotation:
   - 0
@@ -273,18 +195,43 @@ steps:
     - -1.0
   press_location:
   - 0.032
-  - 0.1
+  - 0.164
   - 0.0573
   depends_on:
-  - 2x2_brick_4
   - 4x2_brick_5
-- step: 11
+- step: 8
+  name: 4x2_brick_8
+  type: brick_4x2
+  color: green
+  pos:
+  - -0.016
+  - 0.164
+  - 0.0382
+  rotation:
+  - 0
+  - 0
+  - 90
+  layer: 2
+  grasp:
+    axis: x
+    opening: 0.0358
+    approach:
+    - 0.0
+    - 0.0
+    - -1.0
+  press_location:
+  - -0.016
+  - 0.164
+  - 0.0573
+  depends_on:
+  - 4x2_brick_4
+- step: 9
   name: 2x2_brick_7
   type: brick_2x2
   color: green
   pos:
-  - 0.08
-  - 0.116
+  - 0.016
+  - 0.164
   - 0.0382
   rotation:
   - 0
@@ -299,23 +246,24 @@ steps:
     - 0.0
     - -1.0
   press_location:
-  - 0.08
-  - 0.116
+  - 0.016
+  - 0.164
   - 0.0573
   depends_on:
-  - 4x2_brick_6
-- step: 12
-  name: 2x2_brick_12
+  - 4x2_brick_4
+  - 4x2_brick_5
+- step: 10
+  name: 2x2_brick_11
   type: brick_2x2
-  color: green
+  color: yellow
   pos:
-  - 0.08
-  - 0.1
+  - -0.016
+  - 0.196
   - 0.0573
   rotation:
   - 0
   - 0
-  - 0
+  - 90
   layer: 3
   grasp:
     axis: x
@@ -325,9 +273,35 @@ steps:
     - 0.0
     - -1.0
   press_location:
-  - 0.08
-  - 0.1
+  - -0.016
+  - 0.196
   - 0.0764
   depends_on:
-  - 2x2_brick_7
+  - 4x2_brick_8
+- step: 11
+  name: 4x2_brick_10
+  type: brick_4x2
+  color: blue
+  pos:
+  - -0.032
+  - 0.164
+  - 0.0573
+  rotation:
+  - 0
+  - 0
+  - 0
+  layer: 3
+  grasp:
+    axis: x
+    opening: 0.0678
+    approach:
+    - 0.0
+    - 0.0
+    - -1.0
+  press_location:
+  - -0.032
+  - 0.164
+  - 0.0764
+  depends_on:
+  - 4x2_brick_8
 reason: null

@@ -1,7 +1,7 @@
 format: wbm-plan/1
 task:
   path: benchmark_tasks/tier4/task_049.yaml
-  blocks_sha256: 96d770110bcfe12bd6e5353c53146e5f0f97eac853067b7eb71a9dc3d834fe1b
+  blocks_sha256: 425d823ae21af541895eb72c2cdc69af06f59fe117378feb85df9807de22261f
   bricks: 11
 solver:
   name: wbm-gen-abd
@@ -11,20 +11,70 @@ press_model: supported
 status: certified
 planning_ms: null
 stats:
-  states_explored: 11
-  orders: 11453
-  orders_log10: 4.058919
-  mean_branching: 2.405063
-  orders_per_brick: 2.338798
+  states_explored: 12
+  orders: 8625
+  orders_log10: 3.935759
+  mean_branching: 2.282051
+  orders_per_brick: 2.279273
   note: null
 steps:
 - step: 1
   name: 2x2_brick_3
   type: brick_2x2
+  color: blue
+  pos:
+  - -0.016
+  - 0.084
+  - 0.0
+  rotation:
+  - 0
+  - 0
+  - 90
+  layer: 0
+  grasp:
+    axis: x
+    opening: 0.0358
+    approach:
+    - 0.0
+    - 0.0
+    - -1.0
+  press_location:
+  - -0.016
+  - 0.084
+  - 0.0191
+  depends_on: []
+- step: 2
+  name: 2x2_brick_2
+  type: brick_2x2
+  color: yellow
+  pos:
+  - -0.064
+  - 0.164
+  - 0.0
+  rotation:
+  - 0
+  - 0
+  - 0
+  layer: 0
+  grasp:
+    axis: x
+    opening: 0.0358
+    approach:
+    - 0.0
+    - 0.0
+    - -1.0
+  press_location:
+  - -0.064
+  - 0.164
+  - 0.0191
+  depends_on: []
+- step: 3
+  name: 4x2_brick_1
+  type: brick_4x2
   color: red
   pos:
   - -0.032
-  - 0.1
+  - 0.132
   - 0.0
   rotation:
   - 0
@@ -40,65 +90,15 @@ steps:
     - -1.0
   press_location:
   - -0.032
-  - 0.1
-  - 0.0191
-  depends_on: []
-- step: 2
-  name: 4x2_brick_1
-  type: brick_4x2
-  color: blue
-  pos:
-  - -0.048
   - 0.132
-  - 0.0
-  rotation:
-  - 0
-  - 0
-  - 0
-  layer: 0
-  grasp:
-    axis: x
-    opening: 0.0678
-    approach:
-    - 0.0
-    - 0.0
-    - -1.0
-  press_location:
-  - -0.048
-  - 0.132
-  - 0.0191
-  depends_on: []
-- step: 3
-  name: 4x2_brick_2
-  type: brick_4x2
-  color: red
-  pos:
-  - -0.096
-  - 0.148
-  - 0.0
-  rotation:
-  - 0
-  - 0
-  - 90
-  layer: 0
-  grasp:
-    axis: y
-    opening: 0.0678
-    approach:
-    - 0.0
-    - 0.0
-    - -1.0
-  press_location:
-  - -0.096
-  - 0.148
   - 0.0191
   depends_on: []
 - step: 4
   name: 2x2_brick_8
   type: brick_2x2
-  color: red
+  color: yellow
   pos:
-  - -0.032
+  - 0.0
   - 0.084
   - 0.0191
   rotation:
@@ -114,44 +114,18 @@ steps:
     - 0.0
     - -1.0
   press_location:
-  - -0.032
+  - 0.0
   - 0.084
   - 0.0382
   depends_on:
   - 2x2_brick_3
 - step: 5
-  name: 4x2_brick_7
-  type: brick_4x2
-  color: green
-  pos:
-  - -0.112
-  - 0.148
-  - 0.0191
-  rotation:
-  - 0
-  - 0
-  - 90
-  layer: 1
-  grasp:
-    axis: x
-    opening: 0.0358
-    approach:
-    - 0.0
-    - 0.0
-    - -1.0
-  press_location:
-  - -0.112
-  - 0.148
-  - 0.0382
-  depends_on:
-  - 4x2_brick_2
-- step: 6
-  name: 2x2_brick_6
+  name: 2x2_brick_7
   type: brick_2x2
-  color: green
+  color: blue
   pos:
-  - -0.048
-  - 0.148
+  - -0.08
+  - 0.164
   - 0.0191
   rotation:
   - 0
@@ -166,18 +140,18 @@ steps:
     - 0.0
     - -1.0
   press_location:
-  - -0.048
-  - 0.148
+  - -0.08
+  - 0.164
   - 0.0382
   depends_on:
-  - 4x2_brick_1
-- step: 7
+  - 2x2_brick_2
+- step: 6
   name: 2x2_brick_5
   type: brick_2x2
   color: red
   pos:
-  - -0.08
-  - 0.148
+  - -0.048
+  - 0.164
   - 0.0191
   rotation:
   - 0
@@ -192,19 +166,46 @@ steps:
     - 0.0
     - -1.0
   press_location:
-  - -0.08
-  - 0.148
+  - -0.048
+  - 0.164
   - 0.0382
   depends_on:
   - 4x2_brick_1
-  - 4x2_brick_2
-- step: 8
+  - 2x2_brick_2
+- step: 7
   name: 4x2_brick_4
   type: brick_4x2
   color: red
   pos:
-  - -0.048
-  - 0.116
+  - -0.032
+  - 0.084
+  - 0.0191
+  rotation:
+  - 0
+  - 0
+  - 90
+  layer: 1
+  grasp:
+    axis: y
+    opening: 0.0678
+    approach:
+    - 0.0
+    - 0.0
+    - -1.0
+  press_location:
+  - -0.032
+  - 0.084
+  - 0.0382
+  depends_on:
+  - 4x2_brick_1
+  - 2x2_brick_3
+- step: 8
+  name: 4x2_brick_6
+  type: brick_4x2
+  color: blue
+  pos:
+  - -0.032
+  - 0.132
   - 0.0191
   rotation:
   - 0
@@ -219,74 +220,18 @@ steps:
     - 0.0
     - -1.0
   press_location:
-  - -0.048
-  - 0.116
+  - -0.032
+  - 0.132
   - 0.0382
   depends_on:
   - 4x2_brick_1
-  - 2x2_brick_3
 - step: 9
   name: 4x2_brick_11
   type: brick_4x2
-  color: yellow
+  color: red
   pos:
-  - -0.048
-  - 0.132
-  - 0.0382
-  rotation:
-  - 0
-  - 0
-  - 0
-  layer: 2
-  grasp:
-    axis: x
-    opening: 0.0678
-    approach:
-    - 0.0
-    - 0.0
-    - -1.0
-  press_location:
-  - -0.048
-  - 0.132
-  - 0.0573
-  depends_on:
-  - 4x2_brick_4
-  - 2x2_brick_5
-  - 2x2_brick_6
-- step: 10
-  name: 2x2_brick_10
-  type: brick_2x2
-  color: yellow
-  pos:
-  - -0.096
+  - -0.08
   - 0.148
-  - 0.0382
-  rotation:
-  - 0
-  - 0
-  - 0
-  layer: 2
-  grasp:
-    axis: y
-    opening: 0.0358
-    approach:
-    - 0.0
-    - 0.0
-    - -1.0
-  press_location:
-  - -0.096
-  - 0.148
-  - 0.0573
-  depends_on:
-  - 2x2_brick_5
-  - 4x2_brick_7
-- step: 11
-  name: 2x2_brick_9
-  type: brick_2x2
-  color: blue
-  pos:
-  - -0.128
-  - 0.132
   - 0.0382
   rotation:
   - 0
@@ -294,6 +239,32 @@ steps:
   - 90
   layer: 2
   grasp:
+    axis: x
+    opening: 0.0358
+    approach:
+    - 0.0
+    - 0.0
+    - -1.0
+  press_location:
+  - -0.08
+  - 0.148
+  - 0.0573
+  depends_on:
+  - 2x2_brick_7
+- step: 10
+  name: 4x2_brick_10
+  type: brick_4x2
+  color: green
+  pos:
+  - -0.032
+  - 0.132
+  - 0.0382
+  rotation:
+  - 0
+  - 0
+  - 0
+  layer: 2
+  grasp:
     axis: y
     opening: 0.0358
     approach:
@@ -301,9 +272,36 @@ steps:
     - 0.0
     - -1.0
   press_location:
-  - -0.112
+  - -0.032
   - 0.132
   - 0.0573
   depends_on:
-  - 4x2_brick_7
+  - 4x2_brick_6
+- step: 11
+  name: 2x2_brick_9
+  type: brick_2x2
+  color: green
+  pos:
+  - -0.016
+  - 0.084
+  - 0.0382
+  rotation:
+  - 0
+  - 0
+  - 0
+  layer: 2
+  grasp:
+    axis: x
+    opening: 0.0358
+    approach:
+    - 0.0
+    - 0.0
+    - -1.0
+  press_location:
+  - -0.016
+  - 0.084
+  - 0.0573
+  depends_on:
+  - 4x2_brick_4
+  - 2x2_brick_8
 reason: null

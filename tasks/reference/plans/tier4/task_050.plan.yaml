@@ -1,7 +1,7 @@
 format: wbm-plan/1
 task:
   path: benchmark_tasks/tier4/task_050.yaml
-  blocks_sha256: 70b464651bb04e8fb1886e668df439b900e65e6389e5b2cc136c15e67bc212ee
+  blocks_sha256: 96daf2114b5ef706eb0ca581929b8e75aa46b06fa9e62fb1916418bb5430a94b
   bricks: 6
 solver:
   name: wbm-gen-abd
@@ -12,19 +12,19 @@ status: certified
 planning_ms: null
 stats:
   states_explored: 6
-  orders: 20
-  orders_log10: 1.30103
-  mean_branching: 1.666667
-  orders_per_brick: 1.647549
+  orders: 12
+  orders_log10: 1.079181
+  mean_branching: 1.454545
+  orders_per_brick: 1.513086
   note: null
 steps:
 - step: 1
-  name: 2x2_brick_2
-  type: brick_2x2
-  color: green
+  name: 4x2_brick_2
+  type: brick_4x2
+  color: blue
   pos:
-  - 0.016
-  - 0.132
+  - 0.032
+  - 0.196
   - 0.0
   rotation:
   - 0
@@ -39,17 +39,17 @@ steps:
     - 0.0
     - -1.0
   press_location:
-  - 0.016
-  - 0.132
+  - 0.032
+  - 0.196
   - 0.0191
   depends_on: []
 - step: 2
-  name: 4x2_brick_1
-  type: brick_4x2
-  color: green
+  name: 2x2_brick_1
+  type: brick_2x2
+  color: blue
   pos:
-  - 0.048
-  - 0.1
+  - 0.0
+  - 0.196
   - 0.0
   rotation:
   - 0
@@ -57,29 +57,29 @@ steps:
   - 90
   layer: 0
   grasp:
-    axis: x
+    axis: y
     opening: 0.0358
     approach:
     - 0.0
     - 0.0
     - -1.0
   press_location:
-  - 0.048
-  - 0.1
+  - 0.0
+  - 0.196
   - 0.0191
   depends_on: []
 - step: 3
-  name: 2x2_brick_5
-  type: brick_2x2
-  color: red
+  name: 4x2_brick_5
+  type: brick_4x2
+  color: yellow
   pos:
-  - 0.064
-  - 0.116
+  - 0.032
+  - 0.164
   - 0.0191
   rotation:
   - 0
   - 0
-  - 0
+  - 90
   layer: 1
   grasp:
     axis: x
@@ -89,49 +89,23 @@ steps:
     - 0.0
     - -1.0
   press_location:
-  - 0.064
-  - 0.116
+  - 0.032
+  - 0.164
   - 0.0382
   depends_on:
-  - 4x2_brick_1
+  - 4x2_brick_2
 - step: 4
-  name: 4x2_brick_4
-  type: brick_4x2
-  color: green
+  name: 2x2_brick_4
+  type: brick_2x2
+  color: yellow
   pos:
-  - 0.064
-  - 0.084
+  - 0.0
+  - 0.18
   - 0.0191
   rotation:
   - 0
   - 0
-  - 0
-  layer: 1
-  grasp:
-    axis: x
-    opening: 0.0678
-    approach:
-    - 0.0
-    - 0.0
-    - -1.0
-  press_location:
-  - 0.064
-  - 0.084
-  - 0.0382
-  depends_on:
-  - 4x2_brick_1
-- step: 5
-  name: 4x2_brick_3
-  type: brick_4x2
-  color: red
-  pos:
-  - 0.016
-  - 0.116
-  - 0.0191
-  rotation:
-  - 0
-  - 0
-  - 0
+  - 90
   layer: 1
   grasp:
     axis: y
@@ -141,19 +115,45 @@ steps:
     - 0.0
     - -1.0
   press_location:
-  - 0.016
-  - 0.116
+  - 0.0
+  - 0.18
   - 0.0382
   depends_on:
-  - 4x2_brick_1
-  - 2x2_brick_2
+  - 2x2_brick_1
+- step: 5
+  name: 2x2_brick_3
+  type: brick_2x2
+  color: yellow
+  pos:
+  - 0.016
+  - 0.212
+  - 0.0191
+  rotation:
+  - 0
+  - 0
+  - 90
+  layer: 1
+  grasp:
+    axis: x
+    opening: 0.0358
+    approach:
+    - 0.0
+    - 0.0
+    - -1.0
+  press_location:
+  - 0.016
+  - 0.212
+  - 0.0382
+  depends_on:
+  - 2x2_brick_1
+  - 4x2_brick_2
 - step: 6
   name: 2x2_brick_6
   type: brick_2x2
-  color: blue
+  color: green
   pos:
-  - -0.016
-  - 0.116
+  - 0.016
+  - 0.18
   - 0.0382
   rotation:
   - 0
@@ -168,9 +168,10 @@ steps:
     - 0.0
     - -1.0
   press_location:
-  - 0.0
-  - 0.116
+  - 0.016
+  - 0.18
   - 0.0573
   depends_on:
-  - 4x2_brick_3
+  - 2x2_brick_4
+  - 4x2_brick_5
 reason: null

@@ -1,7 +1,7 @@
 format: wbm-plan/1
 task:
   path: benchmark_tasks/tier4/task_051.yaml
-  blocks_sha256: cfc3025bef51f2400f1ace470a70fbf3b6f7b008194070158b459fa8797e1833
+  blocks_sha256: 355d9b79579aedd9a7dc5775c04cc56251fda0fa6753589833e329bbd33d23a8
   bricks: 7
 solver:
   name: wbm-gen-abd
@@ -12,16 +12,16 @@ status: certified
 planning_ms: null
 stats:
   states_explored: 7
-  orders: 12
-  orders_log10: 1.079181
-  mean_branching: 1.416667
-  orders_per_brick: 1.426162
+  orders: 10
+  orders_log10: 1.0
+  mean_branching: 1.363636
+  orders_per_brick: 1.389495
   note: null
 steps:
 - step: 1
   name: 4x2_brick_2
   type: brick_4x2
-  color: red
+  color: green
   pos:
   - 0.048
   - 0.148
@@ -46,7 +46,7 @@ steps:
 - step: 2
   name: 4x2_brick_1
   type: brick_4x2
-  color: green
+  color: blue
   pos:
   - 0.032
   - 0.196
@@ -71,7 +71,7 @@ steps:
 - step: 3
   name: 4x2_brick_3
   type: brick_4x2
-  color: green
+  color: red
   pos:
   - 0.0
   - 0.164
@@ -94,17 +94,17 @@ steps:
   - 0.0191
   depends_on: []
 - step: 4
-  name: 4x2_brick_5
-  type: brick_4x2
-  color: yellow
+  name: 2x2_brick_5
+  type: brick_2x2
+  color: green
   pos:
-  - 0.016
-  - 0.132
+  - -0.016
+  - 0.18
   - 0.0191
   rotation:
   - 0
   - 0
-  - 90
+  - 0
   layer: 1
   grasp:
     axis: x
@@ -114,19 +114,18 @@ steps:
     - 0.0
     - -1.0
   press_location:
-  - 0.016
-  - 0.132
+  - -0.016
+  - 0.18
   - 0.0382
   depends_on:
-  - 4x2_brick_2
   - 4x2_brick_3
 - step: 5
   name: 4x2_brick_4
   type: brick_4x2
-  color: yellow
+  color: red
   pos:
   - 0.032
-  - 0.18
+  - 0.164
   - 0.0191
   rotation:
   - 0
@@ -134,31 +133,32 @@ steps:
   - 0
   layer: 1
   grasp:
-    axis: x
-    opening: 0.0678
+    axis: y
+    opening: 0.0358
     approach:
     - 0.0
     - 0.0
     - -1.0
   press_location:
   - 0.032
-  - 0.18
+  - 0.164
   - 0.0382
   depends_on:
   - 4x2_brick_1
+  - 4x2_brick_2
   - 4x2_brick_3
 - step: 6
   name: 2x2_brick_7
   type: brick_2x2
-  color: yellow
+  color: green
   pos:
-  - 0.0
-  - 0.18
+  - 0.064
+  - 0.164
   - 0.0382
   rotation:
   - 0
   - 0
-  - 90
+  - 0
   layer: 2
   grasp:
     axis: x
@@ -168,26 +168,26 @@ steps:
     - 0.0
     - -1.0
   press_location:
-  - 0.0
-  - 0.18
+  - 0.064
+  - 0.164
   - 0.0573
   depends_on:
   - 4x2_brick_4
 - step: 7
   name: 4x2_brick_6
   type: brick_4x2
-  color: green
+  color: red
   pos:
   - 0.016
-  - 0.132
+  - 0.164
   - 0.0382
   rotation:
   - 0
   - 0
-  - 90
+  - 0
   layer: 2
   grasp:
-    axis: x
+    axis: y
     opening: 0.0358
     approach:
     - 0.0
@@ -195,8 +195,9 @@ steps:
     - -1.0
   press_location:
   - 0.016
-  - 0.132
+  - 0.164
   - 0.0573
   depends_on:
-  - 4x2_brick_5
+  - 4x2_brick_4
+  - 2x2_brick_5
 reason: null

@@ -1,7 +1,7 @@
 format: wbm-plan/1
 task:
   path: benchmark_tasks/tier4/task_052.yaml
-  blocks_sha256: 80e9d91dee9f88bd205101c162e3f4dfca88ca0c3fed90c2cfb8fe99b6823dd3
+  blocks_sha256: 908ae26d150d238fe9b67fa4b5c68cdd92d72ea433b959802a9ab08a236e7fb7
   bricks: 6
 solver:
   name: wbm-gen-abd
@@ -12,24 +12,24 @@ status: certified
 planning_ms: null
 stats:
   states_explored: 6
-  orders: 21
-  orders_log10: 1.322219
-  mean_branching: 1.642857
-  orders_per_brick: 1.661001
+  orders: 10
+  orders_log10: 1.0
+  mean_branching: 1.4
+  orders_per_brick: 1.467799
   note: null
 steps:
 - step: 1
-  name: 2x2_brick_2
-  type: brick_2x2
+  name: 4x2_brick_2
+  type: brick_4x2
   color: yellow
   pos:
-  - -0.064
-  - 0.132
+  - 0.0
+  - 0.116
   - 0.0
   rotation:
   - 0
   - 0
-  - 0
+  - 90
   layer: 0
   grasp:
     axis: x
@@ -39,25 +39,25 @@ steps:
     - 0.0
     - -1.0
   press_location:
-  - -0.064
-  - 0.132
+  - 0.0
+  - 0.116
   - 0.0191
   depends_on: []
 - step: 2
-  name: 4x2_brick_1
-  type: brick_4x2
-  color: red
+  name: 2x2_brick_1
+  type: brick_2x2
+  color: green
   pos:
   - -0.032
-  - 0.164
+  - 0.132
   - 0.0
   rotation:
   - 0
   - 0
-  - 90
+  - 0
   layer: 0
   grasp:
-    axis: x
+    axis: y
     opening: 0.0358
     approach:
     - 0.0
@@ -65,39 +65,13 @@ steps:
     - -1.0
   press_location:
   - -0.032
-  - 0.164
+  - 0.132
   - 0.0191
   depends_on: []
 - step: 3
-  name: 2x2_brick_6
+  name: 2x2_brick_5
   type: brick_2x2
   color: green
-  pos:
-  - -0.016
-  - 0.148
-  - 0.0191
-  rotation:
-  - 0
-  - 0
-  - 0
-  layer: 1
-  grasp:
-    axis: x
-    opening: 0.0358
-    approach:
-    - 0.0
-    - 0.0
-    - -1.0
-  press_location:
-  - -0.016
-  - 0.148
-  - 0.0382
-  depends_on:
-  - 4x2_brick_1
-- step: 4
-  name: 4x2_brick_3
-  type: brick_4x2
-  color: blue
   pos:
   - -0.048
   - 0.132
@@ -108,8 +82,8 @@ steps:
   - 90
   layer: 1
   grasp:
-    axis: y
-    opening: 0.0678
+    axis: x
+    opening: 0.0358
     approach:
     - 0.0
     - 0.0
@@ -119,40 +93,13 @@ steps:
   - 0.132
   - 0.0382
   depends_on:
-  - 4x2_brick_1
-  - 2x2_brick_2
-- step: 5
-  name: 4x2_brick_5
-  type: brick_4x2
+  - 2x2_brick_1
+- step: 4
+  name: 2x2_brick_3
+  type: brick_2x2
   color: red
   pos:
-  - -0.048
-  - 0.18
-  - 0.0191
-  rotation:
-  - 0
-  - 0
-  - 0
-  layer: 1
-  grasp:
-    axis: x
-    opening: 0.0678
-    approach:
-    - 0.0
-    - 0.0
-    - -1.0
-  press_location:
-  - -0.048
-  - 0.18
-  - 0.0382
-  depends_on:
-  - 4x2_brick_1
-- step: 6
-  name: 2x2_brick_4
-  type: brick_2x2
-  color: green
-  pos:
-  - -0.08
+  - -0.016
   - 0.132
   - 0.0191
   rotation:
@@ -168,9 +115,63 @@ steps:
     - 0.0
     - -1.0
   press_location:
-  - -0.08
+  - -0.016
   - 0.132
   - 0.0382
   depends_on:
-  - 2x2_brick_2
+  - 2x2_brick_1
+  - 4x2_brick_2
+- step: 5
+  name: 4x2_brick_4
+  type: brick_4x2
+  color: yellow
+  pos:
+  - -0.016
+  - 0.1
+  - 0.0191
+  rotation:
+  - 0
+  - 0
+  - 0
+  layer: 1
+  grasp:
+    axis: x
+    opening: 0.0678
+    approach:
+    - 0.0
+    - 0.0
+    - -1.0
+  press_location:
+  - -0.016
+  - 0.1
+  - 0.0382
+  depends_on:
+  - 4x2_brick_2
+- step: 6
+  name: 4x2_brick_6
+  type: brick_4x2
+  color: red
+  pos:
+  - -0.016
+  - 0.132
+  - 0.0382
+  rotation:
+  - 0
+  - 0
+  - 0
+  layer: 2
+  grasp:
+    axis: x
+    opening: 0.0678
+    approach:
+    - 0.0
+    - 0.0
+    - -1.0
+  press_location:
+  - -0.016
+  - 0.132
+  - 0.0573
+  depends_on:
+  - 2x2_brick_3
+  - 2x2_brick_5
 reason: null

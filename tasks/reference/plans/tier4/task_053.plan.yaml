@@ -1,7 +1,7 @@
 format: wbm-plan/1
 task:
   path: benchmark_tasks/tier4/task_053.yaml
-  blocks_sha256: e1ad6c15c0a6290c5e7751098dd6975eab20a7a2ebe6faa2ffe50eba9b41e6a4
+  blocks_sha256: 7a1b1ccad5d2f9c7fd3400f6c2d30b6a8a703e6dbf57bd2cc9cdeb16ac753d7d
   bricks: 6
 solver:
   name: wbm-gen-abd
@@ -12,16 +12,16 @@ status: certified
 planning_ms: null
 stats:
   states_explored: 6
-  orders: 15
-  orders_log10: 1.176091
-  mean_branching: 1.538462
-  orders_per_brick: 1.570418
+  orders: 24
+  orders_log10: 1.380211
+  mean_branching: 1.666667
+  orders_per_brick: 1.698381
   note: null
 steps:
 - step: 1
   name: 2x2_brick_2
   type: brick_2x2
-  color: green
+  color: red
   pos:
   - -0.016
   - 0.212
@@ -46,7 +46,7 @@ steps:
 - step: 2
   name: 2x2_brick_1
   type: brick_2x2
-  color: red
+  color: blue
   pos:
   - 0.0
   - 0.18
@@ -97,7 +97,7 @@ steps:
 - step: 4
   name: 4x2_brick_3
   type: brick_4x2
-  color: blue
+  color: red
   pos:
   - -0.016
   - 0.18
@@ -124,7 +124,7 @@ steps:
 - step: 5
   name: 2x2_brick_4
   type: brick_2x2
-  color: yellow
+  color: red
   pos:
   - -0.016
   - 0.228
@@ -153,7 +153,7 @@ steps:
   color: blue
   pos:
   - -0.016
-  - 0.228
+  - 0.18
   - 0.0382
   rotation:
   - 0
@@ -169,9 +169,8 @@ steps:
     - -1.0
   press_location:
   - -0.016
-  - 0.228
+  - 0.18
   - 0.0573
   depends_on:
   - 4x2_brick_3
-  - 2x2_brick_4
 reason: null

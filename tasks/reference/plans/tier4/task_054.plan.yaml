@@ -1,7 +1,7 @@
 format: wbm-plan/1
 task:
   path: benchmark_tasks/tier4/task_054.yaml
-  blocks_sha256: bad65976e51c6b5a2e3dd2a8623c29d047c4ad1f418e29fd8882a4c6f1cb531c
+  blocks_sha256: b54594ab0e69acd1d322f9457bb8b7a0ecb2eb28ff14b74db03f03382de559e4
   bricks: 11
 solver:
   name: wbm-gen-abd
@@ -12,19 +12,19 @@ status: certified
 planning_ms: null
 stats:
   states_explored: 11
-  orders: 1294
-  orders_log10: 3.111934
-  mean_branching: 1.906977
-  orders_per_brick: 1.918241
+  orders: 14150
+  orders_log10: 4.150756
+  mean_branching: 2.395349
+  orders_per_brick: 2.384193
   note: null
 steps:
 - step: 1
   name: 2x2_brick_3
   type: brick_2x2
-  color: yellow
+  color: red
   pos:
-  - -0.016
-  - 0.1
+  - 0.016
+  - 0.068
   - 0.0
   rotation:
   - 0
@@ -39,17 +39,17 @@ steps:
     - 0.0
     - -1.0
   press_location:
-  - -0.016
-  - 0.1
+  - 0.016
+  - 0.068
   - 0.0191
   depends_on: []
 - step: 2
-  name: 2x2_brick_1
-  type: brick_2x2
+  name: 4x2_brick_2
+  type: brick_4x2
   color: yellow
   pos:
   - -0.016
-  - 0.132
+  - 0.1
   - 0.0
   rotation:
   - 0
@@ -65,24 +65,49 @@ steps:
     - -1.0
   press_location:
   - -0.016
-  - 0.132
+  - 0.1
   - 0.0191
   depends_on: []
 - step: 3
-  name: 4x2_brick_2
+  name: 4x2_brick_1
   type: brick_4x2
-  color: green
+  color: blue
   pos:
-  - 0.032
-  - 0.148
+  - 0.016
+  - 0.132
   - 0.0
   rotation:
   - 0
   - 0
-  - 0
+  - 90
   layer: 0
   grasp:
     axis: y
+    opening: 0.0678
+    approach:
+    - 0.0
+    - 0.0
+    - -1.0
+  press_location:
+  - 0.016
+  - 0.132
+  - 0.0191
+  depends_on: []
+- step: 4
+  name: 4x2_brick_7
+  type: brick_4x2
+  color: yellow
+  pos:
+  - 0.032
+  - 0.132
+  - 0.0191
+  rotation:
+  - 0
+  - 0
+  - 90
+  layer: 1
+  grasp:
+    axis: x
     opening: 0.0358
     approach:
     - 0.0
@@ -90,16 +115,17 @@ steps:
     - -1.0
   press_location:
   - 0.032
-  - 0.148
-  - 0.0191
-  depends_on: []
-- step: 4
-  name: 2x2_brick_7
-  type: brick_2x2
-  color: blue
+  - 0.132
+  - 0.0382
+  depends_on:
+  - 4x2_brick_1
+- step: 5
+  name: 4x2_brick_6
+  type: brick_4x2
+  color: red
   pos:
-  - 0.064
-  - 0.148
+  - 0.032
+  - 0.068
   - 0.0191
   rotation:
   - 0
@@ -108,51 +134,24 @@ steps:
   layer: 1
   grasp:
     axis: x
-    opening: 0.0358
+    opening: 0.0678
     approach:
     - 0.0
     - 0.0
     - -1.0
   press_location:
-  - 0.064
-  - 0.148
+  - 0.032
+  - 0.068
   - 0.0382
   depends_on:
-  - 4x2_brick_2
-- step: 5
-  name: 2x2_brick_6
-  type: brick_2x2
+  - 2x2_brick_3
+- step: 6
+  name: 4x2_brick_5
+  type: brick_4x2
   color: yellow
   pos:
   - 0.0
-  - 0.116
-  - 0.0191
-  rotation:
-  - 0
-  - 0
-  - 0
-  layer: 1
-  grasp:
-    axis: x
-    opening: 0.0358
-    approach:
-    - 0.0
-    - 0.0
-    - -1.0
-  press_location:
-  - 0.0
-  - 0.116
-  - 0.0382
-  depends_on:
-  - 2x2_brick_1
-  - 2x2_brick_3
-- step: 6
-  name: 2x2_brick_5
-  type: brick_2x2
-  color: red
-  pos:
-  - -0.032
-  - 0.116
+  - 0.148
   - 0.0191
   rotation:
   - 0
@@ -161,25 +160,25 @@ steps:
   layer: 1
   grasp:
     axis: y
-    opening: 0.0358
+    opening: 0.0678
     approach:
     - 0.0
     - 0.0
     - -1.0
   press_location:
-  - -0.032
-  - 0.116
+  - 0.0
+  - 0.148
   - 0.0382
   depends_on:
-  - 2x2_brick_1
-  - 2x2_brick_3
+  - 4x2_brick_1
+  - 4x2_brick_2
 - step: 7
   name: 4x2_brick_4
   type: brick_4x2
-  color: green
+  color: yellow
   pos:
-  - -0.016
-  - 0.148
+  - -0.032
+  - 0.1
   - 0.0191
   rotation:
   - 0
@@ -194,72 +193,18 @@ steps:
     - 0.0
     - -1.0
   press_location:
-  - -0.016
-  - 0.148
+  - -0.032
+  - 0.1
   - 0.0382
   depends_on:
-  - 2x2_brick_1
   - 4x2_brick_2
 - step: 8
-  name: 2x2_brick_9
+  name: 2x2_brick_11
   type: brick_2x2
-  color: yellow
-  pos:
-  - -0.016
-  - 0.116
-  - 0.0382
-  rotation:
-  - 0
-  - 0
-  - 0
-  layer: 2
-  grasp:
-    axis: x
-    opening: 0.0358
-    approach:
-    - 0.0
-    - 0.0
-    - -1.0
-  press_location:
-  - -0.016
-  - 0.116
-  - 0.0573
-  depends_on:
-  - 2x2_brick_5
-  - 2x2_brick_6
-- step: 9
-  name: 2x2_brick_8
-  type: brick_2x2
-  color: red
-  pos:
-  - -0.016
-  - 0.148
-  - 0.0382
-  rotation:
-  - 0
-  - 0
-  - 0
-  layer: 2
-  grasp:
-    axis: x
-    opening: 0.0358
-    approach:
-    - 0.0
-    - 0.0
-    - -1.0
-  press_location:
-  - -0.016
-  - 0.148
-  - 0.0573
-  depends_on:
-  - 4x2_brick_4
-- step: 10
-  name: 4x2_brick_11
-  type: brick_4x2
-  color: red
+  color: green
   pos:
   - 0.016
-  - 0.132
+  - 0.164
   - 0.0382
   rotation:
   - 0
@@ -267,7 +212,34 @@ steps:
   - 90
   layer: 2
   grasp:
-    axis: y
+    axis: x
+    opening: 0.0358
+    approach:
+    - 0.0
+    - 0.0
+    - -1.0
+  press_location:
+  - 0.016
+  - 0.164
+  - 0.0573
+  depends_on:
+  - 4x2_brick_5
+  - 4x2_brick_7
+- step: 9
+  name: 4x2_brick_10
+  type: brick_4x2
+  color: blue
+  pos:
+  - 0.016
+  - 0.132
+  - 0.0382
+  rotation:
+  - 0
+  - 0
+  - 0
+  layer: 2
+  grasp:
+    axis: x
     opening: 0.0678
     approach:
     - 0.0
@@ -278,20 +250,20 @@ steps:
   - 0.132
   - 0.0573
   depends_on:
-  - 4x2_brick_4
-  - 2x2_brick_6
-- step: 11
-  name: 4x2_brick_10
-  type: brick_4x2
-  color: yellow
+  - 4x2_brick_5
+  - 4x2_brick_7
+- step: 10
+  name: 2x2_brick_9
+  type: brick_2x2
+  color: blue
   pos:
-  - 0.064
-  - 0.148
+  - 0.0
+  - 0.084
   - 0.0382
   rotation:
   - 0
   - 0
-  - 90
+  - 0
   layer: 2
   grasp:
     axis: x
@@ -301,9 +273,36 @@ steps:
     - 0.0
     - -1.0
   press_location:
-  - 0.064
-  - 0.148
+  - 0.0
+  - 0.084
   - 0.0573
   depends_on:
-  - 2x2_brick_7
+  - 4x2_brick_4
+  - 4x2_brick_6
+- step: 11
+  name: 2x2_brick_8
+  type: brick_2x2
+  color: blue
+  pos:
+  - -0.032
+  - 0.1
+  - 0.0382
+  rotation:
+  - 0
+  - 0
+  - 90
+  layer: 2
+  grasp:
+    axis: y
+    opening: 0.0358
+    approach:
+    - 0.0
+    - 0.0
+    - -1.0
+  press_location:
+  - -0.032
+  - 0.1
+  - 0.0573
+  depends_on:
+  - 4x2_brick_4
 reason: null

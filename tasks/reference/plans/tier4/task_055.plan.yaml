@@ -1,7 +1,7 @@
 format: wbm-plan/1
 task:
   path: benchmark_tasks/tier4/task_055.yaml
-  blocks_sha256: c207d264cb613aed95b0e8d83aa46e7b87fceff1e5f2e2df087bd31d1f25a19e
+  blocks_sha256: b7762a39b54ba6c26b9d4a50522bb20d7d69638ddcda741b6529c1d14bc600de
   bricks: 6
 solver:
   name: wbm-gen-abd
@@ -12,16 +12,16 @@ status: certified
 planning_ms: null
 stats:
   states_explored: 6
-  orders: 30
-  orders_log10: 1.477121
-  mean_branching: 1.75
-  orders_per_brick: 1.762734
+  orders: 11
+  orders_log10: 1.041393
+  mean_branching: 1.5
+  orders_per_brick: 1.491301
   note: null
 steps:
 - step: 1
   name: 4x2_brick_2
   type: brick_4x2
-  color: blue
+  color: yellow
   pos:
   - 0.048
   - 0.148
@@ -46,7 +46,7 @@ steps:
 - step: 2
   name: 4x2_brick_1
   type: brick_4x2
-  color: yellow
+  color: red
   pos:
   - 0.048
   - 0.1
@@ -69,12 +69,12 @@ steps:
   - 0.0191
   depends_on: []
 - step: 3
-  name: 2x2_brick_5
-  type: brick_2x2
-  color: green
+  name: 4x2_brick_5
+  type: brick_4x2
+  color: blue
   pos:
-  - 0.048
-  - 0.164
+  - 0.08
+  - 0.1
   - 0.0191
   rotation:
   - 0
@@ -83,51 +83,24 @@ steps:
   layer: 1
   grasp:
     axis: x
-    opening: 0.0358
+    opening: 0.0678
     approach:
     - 0.0
     - 0.0
     - -1.0
   press_location:
-  - 0.048
-  - 0.164
-  - 0.0382
-  depends_on:
-  - 4x2_brick_2
-- step: 4
-  name: 2x2_brick_4
-  type: brick_2x2
-  color: red
-  pos:
-  - 0.032
-  - 0.116
-  - 0.0191
-  rotation:
-  - 0
-  - 0
-  - 90
-  layer: 1
-  grasp:
-    axis: x
-    opening: 0.0358
-    approach:
-    - 0.0
-    - 0.0
-    - -1.0
-  press_location:
-  - 0.032
-  - 0.116
+  - 0.08
+  - 0.1
   - 0.0382
   depends_on:
   - 4x2_brick_1
-  - 4x2_brick_2
-- step: 5
-  name: 2x2_brick_3
+- step: 4
+  name: 2x2_brick_4
   type: brick_2x2
-  color: green
+  color: yellow
   pos:
-  - 0.064
-  - 0.1
+  - 0.032
+  - 0.116
   - 0.0191
   rotation:
   - 0
@@ -142,17 +115,44 @@ steps:
     - 0.0
     - -1.0
   press_location:
-  - 0.064
-  - 0.1
+  - 0.032
+  - 0.116
   - 0.0382
   depends_on:
   - 4x2_brick_1
+  - 4x2_brick_2
+- step: 5
+  name: 4x2_brick_3
+  type: brick_4x2
+  color: yellow
+  pos:
+  - 0.064
+  - 0.148
+  - 0.0191
+  rotation:
+  - 0
+  - 0
+  - 90
+  layer: 1
+  grasp:
+    axis: x
+    opening: 0.0358
+    approach:
+    - 0.0
+    - 0.0
+    - -1.0
+  press_location:
+  - 0.064
+  - 0.148
+  - 0.0382
+  depends_on:
+  - 4x2_brick_2
 - step: 6
   name: 4x2_brick_6
   type: brick_4x2
-  color: blue
+  color: green
   pos:
-  - 0.016
+  - 0.032
   - 0.116
   - 0.0382
   rotation:
@@ -168,9 +168,11 @@ steps:
     - 0.0
     - -1.0
   press_location:
-  - 0.016
+  - 0.032
   - 0.116
   - 0.0573
   depends_on:
+  - 4x2_brick_3
   - 2x2_brick_4
+  - 4x2_brick_5
 reason: null

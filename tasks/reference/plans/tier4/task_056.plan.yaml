@@ -1,7 +1,7 @@
 format: wbm-plan/1
 task:
   path: benchmark_tasks/tier4/task_056.yaml
-  blocks_sha256: bf3aebfc9ab48b3d00179748a3b92d991ed4adb2e5fd10ecd81bd8235ddeb3e3
+  blocks_sha256: 7ab2009cbea1f5d39eff0776ab23a81fbbb35e092d7118778b64d45d8941870b
   bricks: 12
 solver:
   name: wbm-gen-abd
@@ -11,20 +11,20 @@ press_model: supported
 status: certified
 planning_ms: null
 stats:
-  states_explored: 12
-  orders: 556
-  orders_log10: 2.745075
-  mean_branching: 1.828571
-  orders_per_brick: 1.693387
+  states_explored: 13
+  orders: 20428
+  orders_log10: 4.310226
+  mean_branching: 2.392857
+  orders_per_brick: 2.286575
   note: null
 steps:
 - step: 1
   name: 2x2_brick_3
   type: brick_2x2
-  color: green
+  color: blue
   pos:
-  - 0.0
-  - 0.196
+  - 0.064
+  - 0.1
   - 0.0
   rotation:
   - 0
@@ -39,17 +39,17 @@ steps:
     - 0.0
     - -1.0
   press_location:
-  - 0.0
-  - 0.196
+  - 0.064
+  - 0.1
   - 0.0191
   depends_on: []
 - step: 2
   name: 4x2_brick_2
   type: brick_4x2
-  color: green
+  color: blue
   pos:
-  - 0.016
-  - 0.164
+  - -0.016
+  - 0.132
   - 0.0
   rotation:
   - 0
@@ -64,181 +64,23 @@ steps:
     - 0.0
     - -1.0
   press_location:
-  - 0.016
-  - 0.164
+  - -0.016
+  - 0.132
   - 0.0191
   depends_on: []
 - step: 3
   name: 4x2_brick_1
   type: brick_4x2
-  color: blue
-  pos:
-  - 0.016
-  - 0.132
-  - 0.0
-  rotation:
-  - 0
-  - 0
-  - 0
-  layer: 0
-  grasp:
-    axis: x
-    opening: 0.0678
-    approach:
-    - 0.0
-    - 0.0
-    - -1.0
-  press_location:
-  - 0.016
-  - 0.132
-  - 0.0191
-  depends_on: []
-- step: 4
-  name: 4x2_brick_6
-  type: brick_4x2
-  color: yellow
-  pos:
-  - 0.016
-  - 0.116
-  - 0.0191
-  rotation:
-  - 0
-  - 0
-  - 0
-  layer: 1
-  grasp:
-    axis: x
-    opening: 0.0678
-    approach:
-    - 0.0
-    - 0.0
-    - -1.0
-  press_location:
-  - 0.016
-  - 0.116
-  - 0.0382
-  depends_on:
-  - 4x2_brick_1
-- step: 5
-  name: 4x2_brick_5
-  type: brick_4x2
   color: red
   pos:
-  - 0.016
-  - 0.18
-  - 0.0191
-  rotation:
-  - 0
-  - 0
-  - 0
-  layer: 1
-  grasp:
-    axis: x
-    opening: 0.0678
-    approach:
-    - 0.0
-    - 0.0
-    - -1.0
-  press_location:
-  - 0.016
-  - 0.18
-  - 0.0382
-  depends_on:
-  - 4x2_brick_2
-  - 2x2_brick_3
-- step: 6
-  name: 4x2_brick_4
-  type: brick_4x2
-  color: yellow
-  pos:
+  - 0.032
+  - 0.116
   - 0.0
-  - 0.148
-  - 0.0191
-  rotation:
-  - 0
-  - 0
-  - 0
-  layer: 1
-  grasp:
-    axis: x
-    opening: 0.0678
-    approach:
-    - 0.0
-    - 0.0
-    - -1.0
-  press_location:
-  - 0.0
-  - 0.148
-  - 0.0382
-  depends_on:
-  - 4x2_brick_1
-  - 4x2_brick_2
-- step: 7
-  name: 2x2_brick_11
-  type: brick_2x2
-  color: blue
-  pos:
-  - 0.016
-  - 0.196
-  - 0.0382
-  rotation:
-  - 0
-  - 0
-  - 0
-  layer: 2
-  grasp:
-    axis: x
-    opening: 0.0358
-    approach:
-    - 0.0
-    - 0.0
-    - -1.0
-  press_location:
-  - 0.016
-  - 0.196
-  - 0.0573
-  depends_on:
-  - 4x2_brick_5
-- step: 8
-  name: 2x2_brick_10
-  type: brick_2x2
-  color: blue
-  pos:
-  - 0.016
-  - 0.164
-  - 0.0382
   rotation:
   - 0
   - 0
   - 90
-  layer: 2
-  grasp:
-    axis: x
-    opening: 0.0358
-    approach:
-    - 0.0
-    - 0.0
-    - -1.0
-  press_location:
-  - 0.016
-  - 0.164
-  - 0.0573
-  depends_on:
-  - 4x2_brick_4
-  - 4x2_brick_5
-- step: 9
-  name: 4x2_brick_9
-  type: brick_4x2
-  color: yellow
-  pos:
-  - -0.016
-  - 0.18
-  - 0.0382
-  rotation:
-  - 0
-  - 0
-  - 90
-  layer: 2
+  layer: 0
   grasp:
     axis: y
     opening: 0.0678
@@ -247,19 +89,124 @@ steps:
     - 0.0
     - -1.0
   press_location:
-  - -0.016
-  - 0.18
-  - 0.0573
+  - 0.032
+  - 0.116
+  - 0.0191
+  depends_on: []
+- step: 4
+  name: 4x2_brick_6
+  type: brick_4x2
+  color: green
+  pos:
+  - 0.032
+  - 0.116
+  - 0.0191
+  rotation:
+  - 0
+  - 0
+  - 0
+  layer: 1
+  grasp:
+    axis: x
+    opening: 0.0678
+    approach:
+    - 0.0
+    - 0.0
+    - -1.0
+  press_location:
+  - 0.032
+  - 0.116
+  - 0.0382
   depends_on:
-  - 4x2_brick_4
-  - 4x2_brick_5
-- step: 10
-  name: 2x2_brick_7
+  - 4x2_brick_1
+  - 4x2_brick_2
+  - 2x2_brick_3
+- step: 5
+  name: 4x2_brick_5
+  type: brick_4x2
+  color: yellow
+  pos:
+  - 0.048
+  - 0.084
+  - 0.0191
+  rotation:
+  - 0
+  - 0
+  - 0
+  layer: 1
+  grasp:
+    axis: x
+    opening: 0.0678
+    approach:
+    - 0.0
+    - 0.0
+    - -1.0
+  press_location:
+  - 0.048
+  - 0.084
+  - 0.0382
+  depends_on:
+  - 4x2_brick_1
+  - 2x2_brick_3
+- step: 6
+  name: 2x2_brick_4
   type: brick_2x2
   color: blue
   pos:
   - 0.0
-  - 0.132
+  - 0.148
+  - 0.0191
+  rotation:
+  - 0
+  - 0
+  - 0
+  layer: 1
+  grasp:
+    axis: x
+    opening: 0.0358
+    approach:
+    - 0.0
+    - 0.0
+    - -1.0
+  press_location:
+  - 0.0
+  - 0.148
+  - 0.0382
+  depends_on:
+  - 4x2_brick_2
+- step: 7
+  name: 2x2_brick_11
+  type: brick_2x2
+  color: green
+  pos:
+  - 0.016
+  - 0.148
+  - 0.0382
+  rotation:
+  - 0
+  - 0
+  - 90
+  layer: 2
+  grasp:
+    axis: x
+    opening: 0.0358
+    approach:
+    - 0.0
+    - 0.0
+    - -1.0
+  press_location:
+  - 0.016
+  - 0.148
+  - 0.0573
+  depends_on:
+  - 2x2_brick_4
+- step: 8
+  name: 2x2_brick_10
+  type: brick_2x2
+  color: red
+  pos:
+  - 0.016
+  - 0.084
   - 0.0382
   rotation:
   - 0
@@ -274,16 +221,67 @@ steps:
     - 0.0
     - -1.0
   press_location:
-  - 0.0
-  - 0.132
+  - 0.016
+  - 0.084
   - 0.0573
   depends_on:
-  - 4x2_brick_4
-  - 4x2_brick_6
-- step: 11
-  name: 2x2_brick_8
+  - 4x2_brick_5
+- step: 9
+  name: 2x2_brick_9
+  type: brick_2x2
+  color: green
+  pos:
+  - -0.016
+  - 0.148
+  - 0.0382
+  rotation:
+  - 0
+  - 0
+  - 90
+  layer: 2
+  grasp:
+    axis: y
+    opening: 0.0358
+    approach:
+    - 0.0
+    - 0.0
+    - -1.0
+  press_location:
+  - -0.016
+  - 0.148
+  - 0.0573
+  depends_on:
+  - 2x2_brick_4
+- step: 10
+  name: 2x2_brick_7
   type: brick_2x2
   color: yellow
+  pos:
+  - 0.048
+  - 0.084
+  - 0.0382
+  rotation:
+  - 0
+  - 0
+  - 90
+  layer: 2
+  grasp:
+    axis: y
+    opening: 0.0358
+    approach:
+    - 0.0
+    - 0.0
+    - -1.0
+  press_location:
+  - 0.048
+  - 0.084
+  - 0.0573
+  depends_on:
+  - 4x2_brick_5
+- step: 11
+  name: 4x2_brick_8
+  type: brick_4x2
+  color: red
   pos:
   - 0.032
   - 0.116
@@ -291,11 +289,11 @@ steps:
   rotation:
   - 0
   - 0
-  - 90
+  - 0
   layer: 2
   grasp:
-    axis: y
-    opening: 0.0358
+    axis: x
+    opening: 0.0678
     approach:
     - 0.0
     - 0.0
@@ -317,11 +315,11 @@ steps:
   rotation:
   - 0
   - 0
-  - 90
+  - 0
   layer: 3
   grasp:
     axis: x
-    opening: 0.0358
+    opening: 0.0678
     approach:
     - 0.0
     - 0.0
@@ -331,6 +329,6 @@ steps:
   - 0.148
   - 0.0764
   depends_on:
-  - 2x2_brick_7
-  - 4x2_brick_9
+  - 2x2_brick_9
+  - 2x2_brick_11
 reason: null

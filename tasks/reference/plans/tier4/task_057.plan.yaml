@@ -1,7 +1,7 @@
 format: wbm-plan/1
 task:
   path: benchmark_tasks/tier4/task_057.yaml
-  blocks_sha256: d56c77004308ce889392b05e35c825ba737c5054f44d65b349c488f1e4bb9584
+  blocks_sha256: 521860e4e0f660e595d293af8d16dbf6461a2b75a08dba827710e721156b3f45
   bricks: 11
 solver:
   name: wbm-gen-abd
@@ -12,19 +12,19 @@ status: certified
 planning_ms: null
 stats:
   states_explored: 11
-  orders: 3901
-  orders_log10: 3.591176
-  mean_branching: 2.163934
-  orders_per_brick: 2.120658
+  orders: 876
+  orders_log10: 2.942504
+  mean_branching: 1.954545
+  orders_per_brick: 1.8514
   note: null
 steps:
 - step: 1
   name: 4x2_brick_3
   type: brick_4x2
-  color: green
+  color: red
   pos:
-  - -0.016
-  - 0.212
+  - -0.096
+  - 0.116
   - 0.0
   rotation:
   - 0
@@ -39,42 +39,42 @@ steps:
     - 0.0
     - -1.0
   press_location:
-  - -0.016
-  - 0.212
+  - -0.096
+  - 0.116
   - 0.0191
   depends_on: []
 - step: 2
-  name: 4x2_brick_1
-  type: brick_4x2
-  color: blue
+  name: 2x2_brick_2
+  type: brick_2x2
+  color: red
   pos:
-  - 0.016
-  - 0.196
+  - -0.08
+  - 0.164
   - 0.0
   rotation:
   - 0
   - 0
-  - 90
+  - 0
   layer: 0
   grasp:
-    axis: y
-    opening: 0.0678
+    axis: x
+    opening: 0.0358
     approach:
     - 0.0
     - 0.0
     - -1.0
   press_location:
-  - 0.016
-  - 0.196
+  - -0.08
+  - 0.164
   - 0.0191
   depends_on: []
 - step: 3
-  name: 4x2_brick_2
-  type: brick_4x2
-  color: red
+  name: 2x2_brick_1
+  type: brick_2x2
+  color: yellow
   pos:
-  - 0.016
-  - 0.26
+  - -0.048
+  - 0.164
   - 0.0
   rotation:
   - 0
@@ -82,55 +82,29 @@ steps:
   - 90
   layer: 0
   grasp:
-    axis: x
+    axis: y
     opening: 0.0358
     approach:
     - 0.0
     - 0.0
     - -1.0
   press_location:
-  - 0.016
-  - 0.26
+  - -0.048
+  - 0.164
   - 0.0191
   depends_on: []
 - step: 4
-  name: 4x2_brick_6
-  type: brick_4x2
-  color: green
+  name: 2x2_brick_6
+  type: brick_2x2
+  color: blue
   pos:
-  - 0.0
-  - 0.276
+  - -0.08
+  - 0.116
   - 0.0191
   rotation:
   - 0
   - 0
   - 0
-  layer: 1
-  grasp:
-    axis: x
-    opening: 0.0678
-    approach:
-    - 0.0
-    - 0.0
-    - -1.0
-  press_location:
-  - 0.0
-  - 0.276
-  - 0.0382
-  depends_on:
-  - 4x2_brick_2
-- step: 5
-  name: 4x2_brick_4
-  type: brick_4x2
-  color: red
-  pos:
-  - 0.0
-  - 0.228
-  - 0.0191
-  rotation:
-  - 0
-  - 0
-  - 90
   layer: 1
   grasp:
     axis: x
@@ -140,46 +114,127 @@ steps:
     - 0.0
     - -1.0
   press_location:
-  - 0.0
-  - 0.228
+  - -0.08
+  - 0.116
   - 0.0382
   depends_on:
-  - 4x2_brick_1
-  - 4x2_brick_2
   - 4x2_brick_3
-- step: 6
+- step: 5
   name: 4x2_brick_5
   type: brick_4x2
-  color: blue
+  color: yellow
   pos:
-  - -0.032
-  - 0.212
+  - -0.08
+  - 0.148
   - 0.0191
   rotation:
   - 0
   - 0
-  - 90
+  - 0
   layer: 1
   grasp:
-    axis: y
+    axis: x
     opening: 0.0678
     approach:
     - 0.0
     - 0.0
     - -1.0
   press_location:
-  - -0.032
-  - 0.212
+  - -0.08
+  - 0.148
   - 0.0382
   depends_on:
+  - 2x2_brick_1
+  - 2x2_brick_2
   - 4x2_brick_3
+- step: 6
+  name: 4x2_brick_4
+  type: brick_4x2
+  color: yellow
+  pos:
+  - -0.064
+  - 0.18
+  - 0.0191
+  rotation:
+  - 0
+  - 0
+  - 0
+  layer: 1
+  grasp:
+    axis: x
+    opening: 0.0678
+    approach:
+    - 0.0
+    - 0.0
+    - -1.0
+  press_location:
+  - -0.064
+  - 0.18
+  - 0.0382
+  depends_on:
+  - 2x2_brick_1
+  - 2x2_brick_2
 - step: 7
   name: 4x2_brick_10
   type: brick_4x2
   color: red
   pos:
-  - 0.016
-  - 0.228
+  - -0.048
+  - 0.148
+  - 0.0382
+  rotation:
+  - 0
+  - 0
+  - 0
+  layer: 2
+  grasp:
+    axis: x
+    opening: 0.0678
+    approach:
+    - 0.0
+    - 0.0
+    - -1.0
+  press_location:
+  - -0.048
+  - 0.148
+  - 0.0573
+  depends_on:
+  - 4x2_brick_5
+- step: 8
+  name: 4x2_brick_8
+  type: brick_4x2
+  color: yellow
+  pos:
+  - -0.096
+  - 0.148
+  - 0.0382
+  rotation:
+  - 0
+  - 0
+  - 90
+  layer: 2
+  grasp:
+    axis: y
+    opening: 0.0678
+    approach:
+    - 0.0
+    - 0.0
+    - -1.0
+  press_location:
+  - -0.096
+  - 0.148
+  - 0.0573
+  depends_on:
+  - 4x2_brick_4
+  - 4x2_brick_5
+  - 2x2_brick_6
+- step: 9
+  name: 2x2_brick_9
+  type: brick_2x2
+  color: red
+  pos:
+  - -0.08
+  - 0.196
   - 0.0382
   rotation:
   - 0
@@ -194,70 +249,18 @@ steps:
     - 0.0
     - -1.0
   press_location:
-  - 0.016
-  - 0.228
+  - -0.08
+  - 0.18
   - 0.0573
   depends_on:
   - 4x2_brick_4
-- step: 8
-  name: 2x2_brick_9
-  type: brick_2x2
-  color: green
-  pos:
-  - 0.016
-  - 0.276
-  - 0.0382
-  rotation:
-  - 0
-  - 0
-  - 0
-  layer: 2
-  grasp:
-    axis: x
-    opening: 0.0358
-    approach:
-    - 0.0
-    - 0.0
-    - -1.0
-  press_location:
-  - 0.016
-  - 0.276
-  - 0.0573
-  depends_on:
-  - 4x2_brick_6
-- step: 9
-  name: 2x2_brick_8
-  type: brick_2x2
-  color: blue
-  pos:
-  - -0.048
-  - 0.212
-  - 0.0382
-  rotation:
-  - 0
-  - 0
-  - 0
-  layer: 2
-  grasp:
-    axis: x
-    opening: 0.0358
-    approach:
-    - 0.0
-    - 0.0
-    - -1.0
-  press_location:
-  - -0.032
-  - 0.212
-  - 0.0573
-  depends_on:
-  - 4x2_brick_5
 - step: 10
   name: 2x2_brick_7
   type: brick_2x2
   color: green
   pos:
-  - -0.016
-  - 0.228
+  - -0.048
+  - 0.196
   - 0.0382
   rotation:
   - 0
@@ -272,19 +275,18 @@ steps:
     - 0.0
     - -1.0
   press_location:
-  - -0.016
-  - 0.228
+  - -0.048
+  - 0.18
   - 0.0573
   depends_on:
   - 4x2_brick_4
-  - 4x2_brick_5
 - step: 11
   name: 2x2_brick_11
   type: brick_2x2
   color: red
   pos:
-  - 0.016
-  - 0.228
+  - -0.08
+  - 0.132
   - 0.0573
   rotation:
   - 0
@@ -299,9 +301,10 @@ steps:
     - 0.0
     - -1.0
   press_location:
-  - 0.016
-  - 0.228
+  - -0.08
+  - 0.132
   - 0.0764
   depends_on:
+  - 4x2_brick_8
   - 4x2_brick_10
 reason: null

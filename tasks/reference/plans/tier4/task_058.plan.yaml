@@ -1,7 +1,7 @@
 format: wbm-plan/1
 task:
   path: benchmark_tasks/tier4/task_058.yaml
-  blocks_sha256: 99f88916c0befeeba59e15b6f97bbab5686907c64f32cc14b5f43ae78fe671f6
+  blocks_sha256: 743d3ccb7ad7c415b63a93dddacb186ffec428d80269eadd828f4c3a124372f0
   bricks: 10
 solver:
   name: wbm-gen-abd
@@ -12,24 +12,24 @@ status: certified
 planning_ms: null
 stats:
   states_explored: 10
-  orders: 132
-  orders_log10: 2.120574
-  mean_branching: 1.666667
-  orders_per_brick: 1.629511
+  orders: 248
+  orders_log10: 2.394452
+  mean_branching: 1.703704
+  orders_per_brick: 1.735582
   note: null
 steps:
 - step: 1
   name: 2x2_brick_3
   type: brick_2x2
-  color: red
+  color: blue
   pos:
-  - -0.032
-  - 0.164
+  - 0.096
+  - 0.212
   - 0.0
   rotation:
   - 0
   - 0
-  - 90
+  - 0
   layer: 0
   grasp:
     axis: x
@@ -39,47 +39,22 @@ steps:
     - 0.0
     - -1.0
   press_location:
-  - -0.032
-  - 0.164
+  - 0.096
+  - 0.212
   - 0.0191
   depends_on: []
 - step: 2
-  name: 2x2_brick_2
-  type: brick_2x2
+  name: 4x2_brick_2
+  type: brick_4x2
   color: yellow
   pos:
-  - -0.016
-  - 0.132
+  - 0.048
+  - 0.212
   - 0.0
   rotation:
   - 0
   - 0
-  - 90
-  layer: 0
-  grasp:
-    axis: x
-    opening: 0.0358
-    approach:
-    - 0.0
-    - 0.0
-    - -1.0
-  press_location:
-  - -0.016
-  - 0.132
-  - 0.0191
-  depends_on: []
-- step: 3
-  name: 2x2_brick_1
-  type: brick_2x2
-  color: blue
-  pos:
-  - -0.048
-  - 0.116
-  - 0.0
-  rotation:
   - 0
-  - 0
-  - 90
   layer: 0
   grasp:
     axis: y
@@ -89,8 +64,33 @@ steps:
     - 0.0
     - -1.0
   press_location:
-  - -0.048
-  - 0.116
+  - 0.048
+  - 0.212
+  - 0.0191
+  depends_on: []
+- step: 3
+  name: 2x2_brick_1
+  type: brick_2x2
+  color: yellow
+  pos:
+  - 0.016
+  - 0.18
+  - 0.0
+  rotation:
+  - 0
+  - 0
+  - 90
+  layer: 0
+  grasp:
+    axis: x
+    opening: 0.0358
+    approach:
+    - 0.0
+    - 0.0
+    - -1.0
+  press_location:
+  - 0.016
+  - 0.18
   - 0.0191
   depends_on: []
 - step: 4
@@ -98,13 +98,13 @@ steps:
   type: brick_2x2
   color: red
   pos:
-  - -0.016
-  - 0.164
+  - 0.048
+  - 0.228
   - 0.0191
   rotation:
   - 0
   - 0
-  - 90
+  - 0
   layer: 1
   grasp:
     axis: x
@@ -114,23 +114,50 @@ steps:
     - 0.0
     - -1.0
   press_location:
-  - -0.016
-  - 0.164
+  - 0.048
+  - 0.228
   - 0.0382
   depends_on:
-  - 2x2_brick_3
+  - 4x2_brick_2
 - step: 5
-  name: 2x2_brick_5
-  type: brick_2x2
-  color: red
+  name: 4x2_brick_4
+  type: brick_4x2
+  color: yellow
   pos:
-  - -0.048
-  - 0.164
+  - 0.064
+  - 0.196
   - 0.0191
   rotation:
   - 0
   - 0
   - 0
+  layer: 1
+  grasp:
+    axis: x
+    opening: 0.0678
+    approach:
+    - 0.0
+    - 0.0
+    - -1.0
+  press_location:
+  - 0.064
+  - 0.196
+  - 0.0382
+  depends_on:
+  - 4x2_brick_2
+  - 2x2_brick_3
+- step: 6
+  name: 2x2_brick_5
+  type: brick_2x2
+  color: yellow
+  pos:
+  - 0.016
+  - 0.196
+  - 0.0191
+  rotation:
+  - 0
+  - 0
+  - 90
   layer: 1
   grasp:
     axis: y
@@ -140,45 +167,19 @@ steps:
     - 0.0
     - -1.0
   press_location:
-  - -0.048
-  - 0.164
-  - 0.0382
-  depends_on:
-  - 2x2_brick_3
-- step: 6
-  name: 4x2_brick_4
-  type: brick_4x2
-  color: yellow
-  pos:
-  - -0.032
-  - 0.116
-  - 0.0191
-  rotation:
-  - 0
-  - 0
-  - 90
-  layer: 1
-  grasp:
-    axis: x
-    opening: 0.0358
-    approach:
-    - 0.0
-    - 0.0
-    - -1.0
-  press_location:
-  - -0.032
-  - 0.116
+  - 0.016
+  - 0.196
   - 0.0382
   depends_on:
   - 2x2_brick_1
-  - 2x2_brick_2
+  - 4x2_brick_2
 - step: 7
   name: 4x2_brick_8
   type: brick_4x2
-  color: blue
+  color: yellow
   pos:
-  - -0.032
-  - 0.116
+  - 0.048
+  - 0.18
   - 0.0382
   rotation:
   - 0
@@ -193,18 +194,19 @@ steps:
     - 0.0
     - -1.0
   press_location:
-  - -0.032
-  - 0.116
+  - 0.048
+  - 0.18
   - 0.0573
   depends_on:
   - 4x2_brick_4
+  - 2x2_brick_5
 - step: 8
   name: 4x2_brick_7
   type: brick_4x2
-  color: blue
+  color: yellow
   pos:
-  - -0.016
-  - 0.148
+  - 0.048
+  - 0.212
   - 0.0382
   rotation:
   - 0
@@ -219,8 +221,8 @@ steps:
     - 0.0
     - -1.0
   press_location:
-  - -0.016
-  - 0.148
+  - 0.048
+  - 0.212
   - 0.0573
   depends_on:
   - 4x2_brick_4
@@ -229,36 +231,10 @@ steps:
 - step: 9
   name: 4x2_brick_10
   type: brick_4x2
-  color: blue
+  color: red
   pos:
-  - 0.0
+  - 0.048
   - 0.164
-  - 0.0573
-  rotation:
-  - 0
-  - 0
-  - 90
-  layer: 3
-  grasp:
-    axis: x
-    opening: 0.0358
-    approach:
-    - 0.0
-    - 0.0
-    - -1.0
-  press_location:
-  - -0.0064
-  - 0.1608
-  - 0.0764
-  depends_on:
-  - 4x2_brick_7
-- step: 10
-  name: 4x2_brick_9
-  type: brick_4x2
-  color: green
-  pos:
-  - -0.032
-  - 0.116
   - 0.0573
   rotation:
   - 0
@@ -273,9 +249,35 @@ steps:
     - 0.0
     - -1.0
   press_location:
-  - -0.032
-  - 0.116
+  - 0.0457931
+  - 0.1695172
   - 0.0764
   depends_on:
   - 4x2_brick_8
+- step: 10
+  name: 4x2_brick_9
+  type: brick_4x2
+  color: blue
+  pos:
+  - 0.048
+  - 0.212
+  - 0.0573
+  rotation:
+  - 0
+  - 0
+  - 0
+  layer: 3
+  grasp:
+    axis: x
+    opening: 0.0678
+    approach:
+    - 0.0
+    - 0.0
+    - -1.0
+  press_location:
+  - 0.048
+  - 0.212
+  - 0.0764
+  depends_on:
+  - 4x2_brick_7
 reason: null

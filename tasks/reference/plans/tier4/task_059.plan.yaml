@@ -1,7 +1,7 @@
 format: wbm-plan/1
 task:
   path: benchmark_tasks/tier4/task_059.yaml
-  blocks_sha256: 42daf7142b059fcfc418c504173adf1ab4bf52acf868ef6b66463e04f600259b
+  blocks_sha256: e05eea929ddcfcc2e01a9337d6ed572cf75931dd80c883cc6b869b83d0fc11eb
   bricks: 12
 solver:
   name: wbm-gen-abd
@@ -12,24 +12,24 @@ status: certified
 planning_ms: null
 stats:
   states_explored: 12
-  orders: 2578
-  orders_log10: 3.411283
-  mean_branching: 2.063492
-  orders_per_brick: 1.924304
+  orders: 1592
+  orders_log10: 3.201943
+  mean_branching: 1.954545
+  orders_per_brick: 1.848539
   note: null
 steps:
 - step: 1
-  name: 4x2_brick_3
-  type: brick_4x2
-  color: red
+  name: 2x2_brick_2
+  type: brick_2x2
+  color: blue
   pos:
-  - 0.0
-  - 0.1
+  - 0.048
+  - 0.164
   - 0.0
   rotation:
   - 0
   - 0
-  - 90
+  - 0
   layer: 0
   grasp:
     axis: x
@@ -39,22 +39,47 @@ steps:
     - 0.0
     - -1.0
   press_location:
-  - 0.0
-  - 0.1
+  - 0.048
+  - 0.164
   - 0.0191
   depends_on: []
 - step: 2
-  name: 4x2_brick_2
-  type: brick_4x2
-  color: blue
+  name: 2x2_brick_1
+  type: brick_2x2
+  color: yellow
   pos:
-  - -0.048
-  - 0.068
+  - 0.048
+  - 0.196
   - 0.0
   rotation:
   - 0
   - 0
   - 0
+  layer: 0
+  grasp:
+    axis: x
+    opening: 0.0358
+    approach:
+    - 0.0
+    - 0.0
+    - -1.0
+  press_location:
+  - 0.048
+  - 0.196
+  - 0.0191
+  depends_on: []
+- step: 3
+  name: 2x2_brick_3
+  type: brick_2x2
+  color: red
+  pos:
+  - 0.08
+  - 0.18
+  - 0.0
+  rotation:
+  - 0
+  - 0
+  - 90
   layer: 0
   grasp:
     axis: y
@@ -64,33 +89,8 @@ steps:
     - 0.0
     - -1.0
   press_location:
-  - -0.048
-  - 0.068
-  - 0.0191
-  depends_on: []
-- step: 3
-  name: 2x2_brick_1
-  type: brick_2x2
-  color: yellow
-  pos:
-  - -0.048
-  - 0.1
-  - 0.0
-  rotation:
-  - 0
-  - 0
-  - 0
-  layer: 0
-  grasp:
-    axis: x
-    opening: 0.0358
-    approach:
-    - 0.0
-    - 0.0
-    - -1.0
-  press_location:
-  - -0.048
-  - 0.1
+  - 0.08
+  - 0.18
   - 0.0191
   depends_on: []
 - step: 4
@@ -98,13 +98,13 @@ steps:
   type: brick_2x2
   color: blue
   pos:
-  - 0.016
-  - 0.084
+  - 0.08
+  - 0.196
   - 0.0191
   rotation:
   - 0
   - 0
-  - 0
+  - 90
   layer: 1
   grasp:
     axis: x
@@ -114,45 +114,45 @@ steps:
     - 0.0
     - -1.0
   press_location:
-  - 0.016
-  - 0.084
+  - 0.08
+  - 0.196
   - 0.0382
   depends_on:
-  - 4x2_brick_3
+  - 2x2_brick_3
 - step: 5
   name: 4x2_brick_5
   type: brick_4x2
-  color: green
+  color: red
   pos:
-  - -0.016
-  - 0.068
+  - 0.08
+  - 0.164
   - 0.0191
   rotation:
   - 0
   - 0
-  - 90
+  - 0
   layer: 1
   grasp:
-    axis: y
+    axis: x
     opening: 0.0678
     approach:
     - 0.0
     - 0.0
     - -1.0
   press_location:
-  - -0.016
-  - 0.068
+  - 0.08
+  - 0.164
   - 0.0382
   depends_on:
-  - 4x2_brick_2
-  - 4x2_brick_3
+  - 2x2_brick_2
+  - 2x2_brick_3
 - step: 6
-  name: 4x2_brick_4
-  type: brick_4x2
-  color: blue
+  name: 2x2_brick_4
+  type: brick_2x2
+  color: green
   pos:
-  - -0.064
-  - 0.084
+  - 0.032
+  - 0.18
   - 0.0191
   rotation:
   - 0
@@ -167,19 +167,19 @@ steps:
     - 0.0
     - -1.0
   press_location:
-  - -0.064
-  - 0.084
+  - 0.032
+  - 0.18
   - 0.0382
   depends_on:
   - 2x2_brick_1
-  - 4x2_brick_2
+  - 2x2_brick_2
 - step: 7
   name: 2x2_brick_11
   type: brick_2x2
   color: red
   pos:
-  - -0.016
-  - 0.1
+  - 0.016
+  - 0.18
   - 0.0382
   rotation:
   - 0
@@ -194,18 +194,18 @@ steps:
     - 0.0
     - -1.0
   press_location:
-  - -0.016
-  - 0.1
+  - 0.032
+  - 0.18
   - 0.0573
   depends_on:
-  - 4x2_brick_5
+  - 2x2_brick_4
 - step: 8
-  name: 2x2_brick_9
-  type: brick_2x2
-  color: yellow
+  name: 4x2_brick_7
+  type: brick_4x2
+  color: green
   pos:
-  - 0.016
-  - 0.1
+  - 0.064
+  - 0.18
   - 0.0382
   rotation:
   - 0
@@ -220,23 +220,25 @@ steps:
     - 0.0
     - -1.0
   press_location:
-  - 0.016
-  - 0.1
+  - 0.064
+  - 0.18
   - 0.0573
   depends_on:
+  - 2x2_brick_4
+  - 4x2_brick_5
   - 2x2_brick_6
 - step: 9
   name: 2x2_brick_10
   type: brick_2x2
-  color: red
+  color: green
   pos:
-  - 0.016
-  - 0.068
+  - 0.08
+  - 0.212
   - 0.0382
   rotation:
   - 0
   - 0
-  - 0
+  - 90
   layer: 2
   grasp:
     axis: x
@@ -246,18 +248,18 @@ steps:
     - 0.0
     - -1.0
   press_location:
-  - 0.016
-  - 0.068
+  - 0.0768
+  - 0.2056
   - 0.0573
   depends_on:
   - 2x2_brick_6
 - step: 10
-  name: 2x2_brick_7
+  name: 2x2_brick_9
   type: brick_2x2
-  color: yellow
+  color: green
   pos:
-  - -0.032
-  - 0.068
+  - 0.08
+  - 0.148
   - 0.0382
   rotation:
   - 0
@@ -272,19 +274,18 @@ steps:
     - 0.0
     - -1.0
   press_location:
-  - -0.032
-  - 0.068
+  - 0.0768
+  - 0.1544
   - 0.0573
   depends_on:
-  - 4x2_brick_4
   - 4x2_brick_5
 - step: 11
   name: 2x2_brick_8
   type: brick_2x2
   color: green
   pos:
-  - -0.064
-  - 0.084
+  - 0.112
+  - 0.164
   - 0.0382
   rotation:
   - 0
@@ -299,18 +300,18 @@ steps:
     - 0.0
     - -1.0
   press_location:
-  - -0.064
-  - 0.084
+  - 0.096
+  - 0.164
   - 0.0573
   depends_on:
-  - 4x2_brick_4
+  - 4x2_brick_5
 - step: 12
-  name: 4x2_brick_12
-  type: brick_4x2
+  name: 2x2_brick_12
+  type: brick_2x2
   color: green
   pos:
-  - -0.048
-  - 0.084
+  - 0.08
+  - 0.164
   - 0.0573
   rotation:
   - 0
@@ -319,17 +320,16 @@ steps:
   layer: 3
   grasp:
     axis: x
-    opening: 0.0678
+    opening: 0.0358
     approach:
     - 0.0
     - 0.0
     - -1.0
   press_location:
-  - -0.048
-  - 0.084
+  - 0.08
+  - 0.164
   - 0.0764
   depends_on:
-  - 2x2_brick_7
-  - 2x2_brick_8
-  - 2x2_brick_11
+  - 4x2_brick_7
+  - 2x2_brick_9
 reason: null

@@ -1,7 +1,7 @@
 format: wbm-plan/1
 task:
   path: benchmark_tasks/tier4/task_061.yaml
-  blocks_sha256: 10c8411df2e074c549e988f42302595020a305a91bcd5c3aa8d6b3b8adc9dcff
+  blocks_sha256: 03ceb048a17f99f0cd41f627d98c333308fb2972526c36ac26649f6cac13ab63
   bricks: 12
 solver:
   name: wbm-gen-abd
@@ -12,16 +12,16 @@ status: certified
 planning_ms: null
 stats:
   states_explored: 12
-  orders: 3576
-  orders_log10: 3.553398
-  mean_branching: 2.016949
-  orders_per_brick: 1.9775
+  orders: 1888
+  orders_log10: 3.276002
+  mean_branching: 1.943396
+  orders_per_brick: 1.874995
   note: null
 steps:
 - step: 1
   name: 4x2_brick_3
   type: brick_4x2
-  color: yellow
+  color: green
   pos:
   - 0.08
   - 0.116
@@ -71,7 +71,7 @@ steps:
 - step: 3
   name: 4x2_brick_2
   type: brick_4x2
-  color: green
+  color: red
   pos:
   - 0.064
   - 0.068
@@ -122,7 +122,7 @@ steps:
 - step: 5
   name: 2x2_brick_6
   type: brick_2x2
-  color: blue
+  color: yellow
   pos:
   - 0.08
   - 0.1
@@ -148,7 +148,7 @@ steps:
 - step: 6
   name: 2x2_brick_5
   type: brick_2x2
-  color: yellow
+  color: green
   pos:
   - 0.048
   - 0.116
@@ -175,7 +175,7 @@ steps:
 - step: 7
   name: 2x2_brick_4
   type: brick_2x2
-  color: green
+  color: yellow
   pos:
   - 0.032
   - 0.084
@@ -202,7 +202,7 @@ steps:
 - step: 8
   name: 2x2_brick_10
   type: brick_2x2
-  color: green
+  color: yellow
   pos:
   - 0.032
   - 0.068
@@ -228,7 +228,7 @@ steps:
 - step: 9
   name: 2x2_brick_9
   type: brick_2x2
-  color: yellow
+  color: green
   pos:
   - 0.096
   - 0.132
@@ -254,7 +254,7 @@ steps:
 - step: 10
   name: 4x2_brick_8
   type: brick_4x2
-  color: green
+  color: blue
   pos:
   - 0.064
   - 0.1
@@ -280,12 +280,12 @@ steps:
   - 2x2_brick_5
   - 2x2_brick_6
 - step: 11
-  name: 2x2_brick_11
-  type: brick_2x2
-  color: blue
+  name: 4x2_brick_11
+  type: brick_4x2
+  color: green
   pos:
-  - 0.048
-  - 0.1
+  - 0.064
+  - 0.084
   - 0.0573
   rotation:
   - 0
@@ -300,18 +300,18 @@ steps:
     - 0.0
     - -1.0
   press_location:
-  - 0.048
-  - 0.1
+  - 0.064
+  - 0.084
   - 0.0764
   depends_on:
   - 4x2_brick_8
 - step: 12
   name: 2x2_brick_12
   type: brick_2x2
-  color: green
+  color: blue
   pos:
-  - 0.048
-  - 0.1
+  - 0.064
+  - 0.084
   - 0.0764
   rotation:
   - 0
@@ -326,9 +326,9 @@ steps:
     - 0.0
     - -1.0
   press_location:
-  - 0.048
-  - 0.1
+  - 0.064
+  - 0.084
   - 0.0955
   depends_on:
-  - 2x2_brick_11
+  - 4x2_brick_11
 reason: null

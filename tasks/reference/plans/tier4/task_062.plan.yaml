@@ -1,7 +1,7 @@
 format: wbm-plan/1
 task:
   path: benchmark_tasks/tier4/task_062.yaml
-  blocks_sha256: 32881c41fdbf0b60b93d0cb9f851cb3ad8408f1b945639393984b2b7ce4b366d
+  blocks_sha256: b784001447512a1ac8984412cd15913d13460f6d055557a4ee60a23b95946b11
   bricks: 11
 solver:
   name: wbm-gen-abd
@@ -12,24 +12,24 @@ status: certified
 planning_ms: null
 stats:
   states_explored: 11
-  orders: 177
-  orders_log10: 2.247973
-  mean_branching: 1.758621
-  orders_per_brick: 1.600889
+  orders: 672
+  orders_log10: 2.827369
+  mean_branching: 2.022727
+  orders_per_brick: 1.807314
   note: null
 steps:
 - step: 1
   name: 2x2_brick_3
   type: brick_2x2
-  color: blue
+  color: red
   pos:
-  - 0.0
-  - 0.164
+  - -0.032
+  - 0.068
   - 0.0
   rotation:
   - 0
   - 0
-  - 90
+  - 0
   layer: 0
   grasp:
     axis: x
@@ -39,42 +39,17 @@ steps:
     - 0.0
     - -1.0
   press_location:
-  - 0.0
-  - 0.164
+  - -0.032
+  - 0.068
   - 0.0191
   depends_on: []
 - step: 2
-  name: 4x2_brick_1
-  type: brick_4x2
-  color: blue
-  pos:
-  - -0.016
-  - 0.196
-  - 0.0
-  rotation:
-  - 0
-  - 0
-  - 0
-  layer: 0
-  grasp:
-    axis: x
-    opening: 0.0678
-    approach:
-    - 0.0
-    - 0.0
-    - -1.0
-  press_location:
-  - -0.016
-  - 0.196
-  - 0.0191
-  depends_on: []
-- step: 3
   name: 2x2_brick_2
   type: brick_2x2
-  color: yellow
+  color: blue
   pos:
-  - -0.064
-  - 0.196
+  - 0.0
+  - 0.084
   - 0.0
   rotation:
   - 0
@@ -89,8 +64,33 @@ steps:
     - 0.0
     - -1.0
   press_location:
-  - -0.064
-  - 0.196
+  - 0.0
+  - 0.084
+  - 0.0191
+  depends_on: []
+- step: 3
+  name: 2x2_brick_1
+  type: brick_2x2
+  color: yellow
+  pos:
+  - 0.032
+  - 0.1
+  - 0.0
+  rotation:
+  - 0
+  - 0
+  - 90
+  layer: 0
+  grasp:
+    axis: y
+    opening: 0.0358
+    approach:
+    - 0.0
+    - 0.0
+    - -1.0
+  press_location:
+  - 0.032
+  - 0.1
   - 0.0191
   depends_on: []
 - step: 4
@@ -98,8 +98,8 @@ steps:
   type: brick_2x2
   color: green
   pos:
-  - 0.0
-  - 0.148
+  - -0.032
+  - 0.052
   - 0.0191
   rotation:
   - 0
@@ -114,18 +114,18 @@ steps:
     - 0.0
     - -1.0
   press_location:
-  - 0.0
-  - 0.148
+  - -0.032
+  - 0.052
   - 0.0382
   depends_on:
   - 2x2_brick_3
 - step: 5
   name: 2x2_brick_6
   type: brick_2x2
-  color: yellow
+  color: red
   pos:
-  - 0.0
-  - 0.212
+  - 0.048
+  - 0.1
   - 0.0191
   rotation:
   - 0
@@ -140,18 +140,45 @@ steps:
     - 0.0
     - -1.0
   press_location:
-  - 0.0
-  - 0.212
+  - 0.048
+  - 0.1
   - 0.0382
   depends_on:
-  - 4x2_brick_1
+  - 2x2_brick_1
 - step: 6
-  name: 4x2_brick_5
-  type: brick_4x2
+  name: 2x2_brick_5
+  type: brick_2x2
   color: red
   pos:
-  - -0.048
-  - 0.212
+  - -0.016
+  - 0.084
+  - 0.0191
+  rotation:
+  - 0
+  - 0
+  - 90
+  layer: 1
+  grasp:
+    axis: x
+    opening: 0.0358
+    approach:
+    - 0.0
+    - 0.0
+    - -1.0
+  press_location:
+  - -0.016
+  - 0.084
+  - 0.0382
+  depends_on:
+  - 2x2_brick_2
+  - 2x2_brick_3
+- step: 7
+  name: 2x2_brick_4
+  type: brick_2x2
+  color: red
+  pos:
+  - 0.016
+  - 0.1
   - 0.0191
   rotation:
   - 0
@@ -166,25 +193,25 @@ steps:
     - 0.0
     - -1.0
   press_location:
-  - -0.048
-  - 0.212
+  - 0.016
+  - 0.1
   - 0.0382
   depends_on:
-  - 4x2_brick_1
+  - 2x2_brick_1
   - 2x2_brick_2
-- step: 7
-  name: 4x2_brick_4
+- step: 8
+  name: 4x2_brick_9
   type: brick_4x2
-  color: green
+  color: blue
   pos:
   - -0.016
-  - 0.18
-  - 0.0191
+  - 0.052
+  - 0.0382
   rotation:
   - 0
   - 0
   - 0
-  layer: 1
+  layer: 2
   grasp:
     axis: x
     opening: 0.0678
@@ -194,46 +221,17 @@ steps:
     - -1.0
   press_location:
   - -0.016
-  - 0.18
-  - 0.0382
-  depends_on:
-  - 4x2_brick_1
-  - 2x2_brick_3
-- step: 8
-  name: 4x2_brick_9
-  type: brick_4x2
-  color: yellow
-  pos:
-  - 0.0
-  - 0.18
-  - 0.0382
-  rotation:
-  - 0
-  - 0
-  - 90
-  layer: 2
-  grasp:
-    axis: x
-    opening: 0.0358
-    approach:
-    - 0.0
-    - 0.0
-    - -1.0
-  press_location:
-  - 0.0
-  - 0.18
+  - 0.052
   - 0.0573
   depends_on:
-  - 4x2_brick_4
-  - 2x2_brick_6
   - 2x2_brick_7
 - step: 9
   name: 4x2_brick_8
   type: brick_4x2
-  color: red
+  color: blue
   pos:
-  - -0.048
-  - 0.18
+  - 0.016
+  - 0.084
   - 0.0382
   rotation:
   - 0
@@ -241,30 +239,32 @@ steps:
   - 0
   layer: 2
   grasp:
-    axis: y
-    opening: 0.0358
+    axis: x
+    opening: 0.0678
     approach:
     - 0.0
     - 0.0
     - -1.0
   press_location:
-  - -0.048
-  - 0.18
+  - 0.016
+  - 0.084
   - 0.0573
   depends_on:
-  - 4x2_brick_4
+  - 2x2_brick_4
+  - 2x2_brick_5
+  - 2x2_brick_6
 - step: 10
-  name: 2x2_brick_10
-  type: brick_2x2
+  name: 4x2_brick_10
+  type: brick_4x2
   color: red
   pos:
-  - -0.016
-  - 0.18
+  - 0.016
+  - 0.052
   - 0.0573
   rotation:
   - 0
   - 0
-  - 0
+  - 90
   layer: 3
   grasp:
     axis: x
@@ -274,36 +274,36 @@ steps:
     - 0.0
     - -1.0
   press_location:
-  - -0.016
-  - 0.18
+  - 0.0096
+  - 0.0648
   - 0.0764
   depends_on:
   - 4x2_brick_8
   - 4x2_brick_9
 - step: 11
-  name: 2x2_brick_11
-  type: brick_2x2
-  color: green
+  name: 4x2_brick_11
+  type: brick_4x2
+  color: red
   pos:
-  - -0.016
-  - 0.18
+  - 0.032
+  - 0.068
   - 0.0764
   rotation:
   - 0
   - 0
-  - 90
+  - 0
   layer: 4
   grasp:
     axis: x
-    opening: 0.0358
+    opening: 0.0678
     approach:
     - 0.0
     - 0.0
     - -1.0
   press_location:
-  - -0.016
-  - 0.18
+  - 0.0288
+  - 0.0744
   - 0.0955
   depends_on:
-  - 2x2_brick_10
+  - 4x2_brick_10
 reason: null

@@ -1,7 +1,7 @@
 format: wbm-plan/1
 task:
   path: benchmark_tasks/tier4/task_063.yaml
-  blocks_sha256: 9258821f436dfe1c3b207bdd474e22d5ea5d154c52c76d6adb3a32f82605a65e
+  blocks_sha256: 9d570ba4904e17c801ba088b612597ec45c902f3c807403ae1d41faeb80965fb
   bricks: 6
 solver:
   name: wbm-gen-abd
@@ -19,147 +19,18 @@ stats:
   note: null
 steps:
 - step: 1
-  name: 2x2_brick_2
-  type: brick_2x2
-  color: red
-  pos:
-  - 0.048
-  - 0.148
-  - 0.0
-  rotation:
-  - 0
-  - 0
-  - 90
-  layer: 0
-  grasp:
-    axis: x
-    opening: 0.0358
-    approach:
-    - 0.0
-    - 0.0
-    - -1.0
-  press_location:
-  - 0.048
-  - 0.148
-  - 0.0191
-  depends_on: []
-- step: 2
-  name: 2x2_brick_1
-  type: brick_2x2
-  color: yellow
-  pos:
-  - 0.032
-  - 0.116
-  - 0.0
-  rotation:
-  - 0
-  - 0
-  - 90
-  layer: 0
-  grasp:
-    axis: x
-    opening: 0.0358
-    approach:
-    - 0.0
-    - 0.0
-    - -1.0
-  press_location:
-  - 0.032
-  - 0.116
-  - 0.0191
-  depends_on: []
-- step: 3
-  name: 2x2_brick_4
-  type: brick_2x2
-  color: blue
-  pos:
-  - 0.032
-  - 0.1
-  - 0.0191
-  rotation:
-  - 0
-  - 0
-  - 90
-  layer: 1
-  grasp:
-    axis: x
-    opening: 0.0358
-    approach:
-    - 0.0
-    - 0.0
-    - -1.0
-  press_location:
-  - 0.032
-  - 0.1
-  - 0.0382
-  depends_on:
-  - 2x2_brick_1
-- step: 4
-  name: 2x2_brick_3
-  type: brick_2x2
-  color: blue
-  pos:
-  - 0.048
-  - 0.132
-  - 0.0191
-  rotation:
-  - 0
-  - 0
-  - 90
-  layer: 1
-  grasp:
-    axis: x
-    opening: 0.0358
-    approach:
-    - 0.0
-    - 0.0
-    - -1.0
-  press_location:
-  - 0.048
-  - 0.132
-  - 0.0382
-  depends_on:
-  - 2x2_brick_1
-  - 2x2_brick_2
-- step: 5
-  name: 2x2_brick_6
-  type: brick_2x2
-  color: yellow
-  pos:
-  - 0.048
-  - 0.132
-  - 0.0382
-  rotation:
-  - 0
-  - 0
-  - 90
-  layer: 2
-  grasp:
-    axis: x
-    opening: 0.0358
-    approach:
-    - 0.0
-    - 0.0
-    - -1.0
-  press_location:
-  - 0.048
-  - 0.132
-  - 0.0573
-  depends_on:
-  - 2x2_brick_3
-- step: 6
-  name: 4x2_brick_5
+  name: 4x2_brick_2
   type: brick_4x2
-  color: red
+  color: blue
   pos:
-  - 0.048
-  - 0.1
-  - 0.0382
+  - -0.016
+  - 0.228
+  - 0.0
   rotation:
   - 0
   - 0
   - 0
-  layer: 2
+  layer: 0
   grasp:
     axis: x
     opening: 0.0678
@@ -168,9 +39,138 @@ steps:
     - 0.0
     - -1.0
   press_location:
-  - 0.048
-  - 0.1
+  - -0.016
+  - 0.228
+  - 0.0191
+  depends_on: []
+- step: 2
+  name: 4x2_brick_1
+  type: brick_4x2
+  color: yellow
+  pos:
+  - 0.016
+  - 0.196
+  - 0.0
+  rotation:
+  - 0
+  - 0
+  - 0
+  layer: 0
+  grasp:
+    axis: x
+    opening: 0.0678
+    approach:
+    - 0.0
+    - 0.0
+    - -1.0
+  press_location:
+  - 0.016
+  - 0.196
+  - 0.0191
+  depends_on: []
+- step: 3
+  name: 2x2_brick_4
+  type: brick_2x2
+  color: green
+  pos:
+  - -0.032
+  - 0.244
+  - 0.0191
+  rotation:
+  - 0
+  - 0
+  - 0
+  layer: 1
+  grasp:
+    axis: x
+    opening: 0.0358
+    approach:
+    - 0.0
+    - 0.0
+    - -1.0
+  press_location:
+  - -0.032
+  - 0.244
+  - 0.0382
+  depends_on:
+  - 4x2_brick_2
+- step: 4
+  name: 2x2_brick_3
+  type: brick_2x2
+  color: yellow
+  pos:
+  - 0.0
+  - 0.212
+  - 0.0191
+  rotation:
+  - 0
+  - 0
+  - 90
+  layer: 1
+  grasp:
+    axis: x
+    opening: 0.0358
+    approach:
+    - 0.0
+    - 0.0
+    - -1.0
+  press_location:
+  - 0.0
+  - 0.212
+  - 0.0382
+  depends_on:
+  - 4x2_brick_1
+  - 4x2_brick_2
+- step: 5
+  name: 2x2_brick_6
+  type: brick_2x2
+  color: yellow
+  pos:
+  - -0.032
+  - 0.26
+  - 0.0382
+  rotation:
+  - 0
+  - 0
+  - 0
+  layer: 2
+  grasp:
+    axis: x
+    opening: 0.0358
+    approach:
+    - 0.0
+    - 0.0
+    - -1.0
+  press_location:
+  - -0.032
+  - 0.244
   - 0.0573
   depends_on:
   - 2x2_brick_4
+- step: 6
+  name: 2x2_brick_5
+  type: brick_2x2
+  color: yellow
+  pos:
+  - -0.016
+  - 0.212
+  - 0.0382
+  rotation:
+  - 0
+  - 0
+  - 0
+  layer: 2
+  grasp:
+    axis: x
+    opening: 0.0358
+    approach:
+    - 0.0
+    - 0.0
+    - -1.0
+  press_location:
+  - -0.016
+  - 0.212
+  - 0.0573
+  depends_on:
+  - 2x2_brick_3
 reason: null

@@ -1,7 +1,7 @@
 format: wbm-plan/1
 task:
   path: benchmark_tasks/tier4/task_064.yaml
-  blocks_sha256: 82000c14e1ebea4e2c1368126d7dbb42980f2cca197b1e9ffd3ccc3e5fae070c
+  blocks_sha256: 0945889d9618f8416cf875fa5e189a168b21dbc4417a174de1e0debf71f3a41d
   bricks: 9
 solver:
   name: wbm-gen-abd
@@ -12,10 +12,10 @@ status: certified
 planning_ms: null
 stats:
   states_explored: 9
-  orders: 275
-  orders_log10: 2.439333
-  mean_branching: 1.909091
-  orders_per_brick: 1.866539
+  orders: 497
+  orders_log10: 2.696356
+  mean_branching: 2.026316
+  orders_per_brick: 1.993403
   note: null
 steps:
 - step: 1
@@ -46,7 +46,7 @@ steps:
 - step: 2
   name: 4x2_brick_2
   type: brick_4x2
-  color: yellow
+  color: blue
   pos:
   - -0.08
   - 0.116
@@ -96,9 +96,9 @@ steps:
 - step: 4
   name: 2x2_brick_6
   type: brick_2x2
-  color: blue
+  color: red
   pos:
-  - -0.08
+  - -0.096
   - 0.132
   - 0.0191
   rotation:
@@ -114,23 +114,23 @@ steps:
     - 0.0
     - -1.0
   press_location:
-  - -0.08
+  - -0.096
   - 0.132
   - 0.0382
   depends_on:
   - 4x2_brick_2
 - step: 5
-  name: 2x2_brick_4
-  type: brick_2x2
+  name: 4x2_brick_5
+  type: brick_4x2
   color: red
   pos:
-  - -0.08
-  - 0.1
+  - -0.096
+  - 0.084
   - 0.0191
   rotation:
   - 0
   - 0
-  - 0
+  - 90
   layer: 1
   grasp:
     axis: x
@@ -140,35 +140,35 @@ steps:
     - 0.0
     - -1.0
   press_location:
-  - -0.08
-  - 0.1
+  - -0.096
+  - 0.084
   - 0.0382
   depends_on:
   - 4x2_brick_2
   - 2x2_brick_3
 - step: 6
-  name: 2x2_brick_5
-  type: brick_2x2
-  color: blue
+  name: 4x2_brick_4
+  type: brick_4x2
+  color: yellow
   pos:
-  - -0.048
-  - 0.1
+  - -0.032
+  - 0.116
   - 0.0191
   rotation:
   - 0
   - 0
-  - 90
+  - 0
   layer: 1
   grasp:
-    axis: y
-    opening: 0.0358
+    axis: x
+    opening: 0.0678
     approach:
     - 0.0
     - 0.0
     - -1.0
   press_location:
-  - -0.048
-  - 0.1
+  - -0.032
+  - 0.116
   - 0.0382
   depends_on:
   - 2x2_brick_1
@@ -178,8 +178,8 @@ steps:
   type: brick_2x2
   color: blue
   pos:
-  - -0.032
-  - 0.1
+  - -0.08
+  - 0.116
   - 0.0382
   rotation:
   - 0
@@ -194,18 +194,19 @@ steps:
     - 0.0
     - -1.0
   press_location:
-  - -0.032
-  - 0.1
+  - -0.08
+  - 0.116
   - 0.0573
   depends_on:
-  - 2x2_brick_5
+  - 4x2_brick_5
+  - 2x2_brick_6
 - step: 8
   name: 2x2_brick_7
   type: brick_2x2
-  color: red
+  color: blue
   pos:
-  - -0.096
-  - 0.1
+  - -0.112
+  - 0.084
   - 0.0382
   rotation:
   - 0
@@ -220,18 +221,18 @@ steps:
     - 0.0
     - -1.0
   press_location:
-  - -0.096
-  - 0.1
+  - -0.1056
+  - 0.0872
   - 0.0573
   depends_on:
-  - 2x2_brick_4
+  - 4x2_brick_5
 - step: 9
   name: 2x2_brick_9
   type: brick_2x2
-  color: yellow
+  color: red
   pos:
-  - -0.032
-  - 0.1
+  - -0.08
+  - 0.116
   - 0.0573
   rotation:
   - 0
@@ -246,8 +247,8 @@ steps:
     - 0.0
     - -1.0
   press_location:
-  - -0.032
-  - 0.1
+  - -0.08
+  - 0.116
   - 0.0764
   depends_on:
   - 2x2_brick_8

@@ -1,7 +1,7 @@
 format: wbm-plan/1
 task:
   path: benchmark_tasks/tier4/task_065.yaml
-  blocks_sha256: 151aafbae5223bf644350402a9d31c3148bc753f9626c535efd652c2c13993a1
+  blocks_sha256: df3004eb80e31a093ac8c3745310ef81406077579e3e1b243812a3dbfdeaf0dc
   bricks: 12
 solver:
   name: wbm-gen-abd
@@ -12,18 +12,18 @@ status: certified
 planning_ms: null
 stats:
   states_explored: 12
-  orders: 7130
-  orders_log10: 3.85309
-  mean_branching: 2.38961
-  orders_per_brick: 2.09455
+  orders: 10626
+  orders_log10: 4.02637
+  mean_branching: 2.24359
+  orders_per_brick: 2.165364
   note: null
 steps:
 - step: 1
-  name: 4x2_brick_3
-  type: brick_4x2
-  color: blue
+  name: 2x2_brick_3
+  type: brick_2x2
+  color: green
   pos:
-  - 0.016
+  - -0.08
   - 0.164
   - 0.0
   rotation:
@@ -39,17 +39,17 @@ steps:
     - 0.0
     - -1.0
   press_location:
-  - 0.016
+  - -0.08
   - 0.164
   - 0.0191
   depends_on: []
 - step: 2
-  name: 4x2_brick_2
-  type: brick_4x2
-  color: green
+  name: 2x2_brick_2
+  type: brick_2x2
+  color: blue
   pos:
-  - 0.0
-  - 0.212
+  - -0.048
+  - 0.148
   - 0.0
   rotation:
   - 0
@@ -57,32 +57,57 @@ steps:
   - 0
   layer: 0
   grasp:
-    axis: x
-    opening: 0.0678
+    axis: y
+    opening: 0.0358
     approach:
     - 0.0
     - 0.0
     - -1.0
   press_location:
-  - 0.0
-  - 0.212
+  - -0.048
+  - 0.148
   - 0.0191
   depends_on: []
 - step: 3
   name: 2x2_brick_1
   type: brick_2x2
-  color: red
+  color: blue
   pos:
-  - -0.048
-  - 0.196
+  - -0.032
+  - 0.18
   - 0.0
   rotation:
   - 0
   - 0
-  - 90
+  - 0
   layer: 0
   grasp:
-    axis: y
+    axis: x
+    opening: 0.0358
+    approach:
+    - 0.0
+    - 0.0
+    - -1.0
+  press_location:
+  - -0.032
+  - 0.18
+  - 0.0191
+  depends_on: []
+- step: 4
+  name: 2x2_brick_6
+  type: brick_2x2
+  color: red
+  pos:
+  - -0.048
+  - 0.132
+  - 0.0191
+  rotation:
+  - 0
+  - 0
+  - 0
+  layer: 1
+  grasp:
+    axis: x
     opening: 0.0358
     approach:
     - 0.0
@@ -90,16 +115,17 @@ steps:
     - -1.0
   press_location:
   - -0.048
-  - 0.196
-  - 0.0191
-  depends_on: []
-- step: 4
-  name: 4x2_brick_6
+  - 0.132
+  - 0.0382
+  depends_on:
+  - 2x2_brick_2
+- step: 5
+  name: 4x2_brick_4
   type: brick_4x2
   color: yellow
   pos:
-  - -0.016
-  - 0.196
+  - -0.064
+  - 0.164
   - 0.0191
   rotation:
   - 0
@@ -114,25 +140,25 @@ steps:
     - 0.0
     - -1.0
   press_location:
-  - -0.016
-  - 0.196
+  - -0.064
+  - 0.164
   - 0.0382
   depends_on:
   - 2x2_brick_1
-  - 4x2_brick_2
-  - 4x2_brick_3
-- step: 5
+  - 2x2_brick_2
+  - 2x2_brick_3
+- step: 6
   name: 2x2_brick_5
   type: brick_2x2
-  color: green
+  color: blue
   pos:
-  - 0.032
-  - 0.196
+  - -0.016
+  - 0.18
   - 0.0191
   rotation:
   - 0
   - 0
-  - 90
+  - 0
   layer: 1
   grasp:
     axis: y
@@ -142,71 +168,18 @@ steps:
     - 0.0
     - -1.0
   press_location:
-  - 0.032
-  - 0.196
+  - -0.016
+  - 0.18
   - 0.0382
   depends_on:
-  - 4x2_brick_2
-  - 4x2_brick_3
-- step: 6
-  name: 2x2_brick_4
-  type: brick_2x2
-  color: red
-  pos:
-  - 0.016
-  - 0.148
-  - 0.0191
-  rotation:
-  - 0
-  - 0
-  - 0
-  layer: 1
-  grasp:
-    axis: x
-    opening: 0.0358
-    approach:
-    - 0.0
-    - 0.0
-    - -1.0
-  press_location:
-  - 0.016
-  - 0.148
-  - 0.0382
-  depends_on:
-  - 4x2_brick_3
+  - 2x2_brick_1
 - step: 7
   name: 2x2_brick_11
   type: brick_2x2
-  color: blue
+  color: yellow
   pos:
-  - 0.032
-  - 0.148
-  - 0.0382
-  rotation:
-  - 0
-  - 0
-  - 0
-  layer: 2
-  grasp:
-    axis: x
-    opening: 0.0358
-    approach:
-    - 0.0
-    - 0.0
-    - -1.0
-  press_location:
-  - 0.032
-  - 0.148
-  - 0.0573
-  depends_on:
-  - 2x2_brick_4
-- step: 8
-  name: 2x2_brick_10
-  type: brick_2x2
-  color: green
-  pos:
-  - -0.032
-  - 0.212
+  - -0.096
+  - 0.164
   - 0.0382
   rotation:
   - 0
@@ -221,18 +194,71 @@ steps:
     - 0.0
     - -1.0
   press_location:
-  - -0.032
-  - 0.212
+  - -0.096
+  - 0.164
   - 0.0573
   depends_on:
-  - 4x2_brick_6
+  - 4x2_brick_4
+- step: 8
+  name: 2x2_brick_8
+  type: brick_2x2
+  color: blue
+  pos:
+  - -0.064
+  - 0.148
+  - 0.0382
+  rotation:
+  - 0
+  - 0
+  - 90
+  layer: 2
+  grasp:
+    axis: y
+    opening: 0.0358
+    approach:
+    - 0.0
+    - 0.0
+    - -1.0
+  press_location:
+  - -0.064
+  - 0.148
+  - 0.0573
+  depends_on:
+  - 4x2_brick_4
+  - 2x2_brick_6
 - step: 9
+  name: 2x2_brick_10
+  type: brick_2x2
+  color: green
+  pos:
+  - -0.048
+  - 0.18
+  - 0.0382
+  rotation:
+  - 0
+  - 0
+  - 90
+  layer: 2
+  grasp:
+    axis: x
+    opening: 0.0358
+    approach:
+    - 0.0
+    - 0.0
+    - -1.0
+  press_location:
+  - -0.048
+  - 0.18
+  - 0.0573
+  depends_on:
+  - 4x2_brick_4
+- step: 10
   name: 2x2_brick_9
   type: brick_2x2
   color: green
   pos:
   - -0.032
-  - 0.18
+  - 0.132
   - 0.0382
   rotation:
   - 0
@@ -240,7 +266,7 @@ steps:
   - 90
   layer: 2
   grasp:
-    axis: x
+    axis: y
     opening: 0.0358
     approach:
     - 0.0
@@ -248,44 +274,17 @@ steps:
     - -1.0
   press_location:
   - -0.032
-  - 0.18
+  - 0.132
   - 0.0573
   depends_on:
-  - 4x2_brick_6
-- step: 10
-  name: 4x2_brick_8
-  type: brick_4x2
-  color: yellow
-  pos:
-  - 0.016
-  - 0.196
-  - 0.0382
-  rotation:
-  - 0
-  - 0
-  - 0
-  layer: 2
-  grasp:
-    axis: y
-    opening: 0.0358
-    approach:
-    - 0.0
-    - 0.0
-    - -1.0
-  press_location:
-  - 0.016
-  - 0.196
-  - 0.0573
-  depends_on:
-  - 2x2_brick_5
-  - 4x2_brick_6
+  - 2x2_brick_6
 - step: 11
   name: 2x2_brick_7
   type: brick_2x2
-  color: green
+  color: yellow
   pos:
-  - 0.0
-  - 0.148
+  - -0.016
+  - 0.18
   - 0.0382
   rotation:
   - 0
@@ -300,23 +299,23 @@ steps:
     - 0.0
     - -1.0
   press_location:
-  - 0.0
-  - 0.148
+  - -0.016
+  - 0.18
   - 0.0573
   depends_on:
-  - 2x2_brick_4
+  - 2x2_brick_5
 - step: 12
-  name: 4x2_brick_12
-  type: brick_4x2
-  color: yellow
+  name: 2x2_brick_12
+  type: brick_2x2
+  color: blue
   pos:
-  - 0.0
-  - 0.196
+  - -0.048
+  - 0.18
   - 0.0573
   rotation:
   - 0
   - 0
-  - 90
+  - 0
   layer: 3
   grasp:
     axis: x
@@ -326,9 +325,9 @@ steps:
     - 0.0
     - -1.0
   press_location:
-  - 0.0
-  - 0.196
+  - -0.048
+  - 0.18
   - 0.0764
   depends_on:
-  - 4x2_brick_8
+  - 2x2_brick_10
 reason: null

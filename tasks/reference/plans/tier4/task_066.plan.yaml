@@ -1,7 +1,7 @@
 format: wbm-plan/1
 task:
   path: benchmark_tasks/tier4/task_066.yaml
-  blocks_sha256: 8740697df052962b8be2c77609babc3c541e0a70063c1fdbc0abaf17a2da25ea
+  blocks_sha256: d8d2c97b64bcef5b2ff763bcd3282c757b4221fa73554f54761b9a0cb8f642ce
   bricks: 6
 solver:
   name: wbm-gen-abd
@@ -12,10 +12,10 @@ status: certified
 planning_ms: null
 stats:
   states_explored: 6
-  orders: 19
-  orders_log10: 1.278754
-  mean_branching: 1.6
-  orders_per_brick: 1.633524
+  orders: 5
+  orders_log10: 0.69897
+  mean_branching: 1.333333
+  orders_per_brick: 1.30766
   note: null
 steps:
 - step: 1
@@ -69,12 +69,12 @@ steps:
   - 0.0191
   depends_on: []
 - step: 3
-  name: 2x2_brick_5
-  type: brick_2x2
-  color: yellow
+  name: 4x2_brick_5
+  type: brick_4x2
+  color: blue
   pos:
-  - -0.048
-  - 0.18
+  - -0.08
+  - 0.116
   - 0.0191
   rotation:
   - 0
@@ -83,29 +83,29 @@ steps:
   layer: 1
   grasp:
     axis: x
-    opening: 0.0358
+    opening: 0.0678
     approach:
     - 0.0
     - 0.0
     - -1.0
   press_location:
-  - -0.048
-  - 0.18
+  - -0.08
+  - 0.116
   - 0.0382
   depends_on:
-  - 4x2_brick_1
+  - 4x2_brick_2
 - step: 4
-  name: 4x2_brick_3
-  type: brick_4x2
+  name: 2x2_brick_3
+  type: brick_2x2
   color: red
   pos:
-  - -0.048
-  - 0.132
+  - -0.064
+  - 0.148
   - 0.0191
   rotation:
   - 0
   - 0
-  - 90
+  - 0
   layer: 1
   grasp:
     axis: x
@@ -115,19 +115,19 @@ steps:
     - 0.0
     - -1.0
   press_location:
-  - -0.048
-  - 0.132
+  - -0.064
+  - 0.148
   - 0.0382
   depends_on:
   - 4x2_brick_1
   - 4x2_brick_2
 - step: 5
-  name: 2x2_brick_4
-  type: brick_2x2
+  name: 4x2_brick_4
+  type: brick_4x2
   color: blue
   pos:
-  - -0.08
-  - 0.132
+  - -0.032
+  - 0.148
   - 0.0191
   rotation:
   - 0
@@ -136,41 +136,42 @@ steps:
   layer: 1
   grasp:
     axis: y
-    opening: 0.0358
+    opening: 0.0678
     approach:
     - 0.0
     - 0.0
     - -1.0
   press_location:
-  - -0.08
-  - 0.132
+  - -0.032
+  - 0.148
   - 0.0382
   depends_on:
-  - 4x2_brick_2
+  - 4x2_brick_1
 - step: 6
-  name: 2x2_brick_6
-  type: brick_2x2
-  color: yellow
+  name: 4x2_brick_6
+  type: brick_4x2
+  color: red
   pos:
-  - -0.08
-  - 0.116
+  - -0.064
+  - 0.164
   - 0.0382
   rotation:
   - 0
   - 0
-  - 90
+  - 0
   layer: 2
   grasp:
     axis: x
-    opening: 0.0358
+    opening: 0.0678
     approach:
     - 0.0
     - 0.0
     - -1.0
   press_location:
-  - -0.08
-  - 0.116
+  - -0.064
+  - 0.164
   - 0.0573
   depends_on:
-  - 2x2_brick_4
+  - 2x2_brick_3
+  - 4x2_brick_4
 reason: null

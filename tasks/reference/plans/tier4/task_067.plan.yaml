@@ -1,7 +1,7 @@
 format: wbm-plan/1
 task:
   path: benchmark_tasks/tier4/task_067.yaml
-  blocks_sha256: fc6eca969a32becbdf878620b477902658534c7c7a8cbabd5c162795dce535f2
+  blocks_sha256: ac33400aeab5cd48937f7f2daace8a915bfdd4cfca795fe0d6052599e43a52a9
   bricks: 10
 solver:
   name: wbm-gen-abd
@@ -11,20 +11,20 @@ press_model: supported
 status: certified
 planning_ms: null
 stats:
-  states_explored: 11
-  orders: 114
-  orders_log10: 2.056905
-  mean_branching: 1.608696
-  orders_per_brick: 1.605796
+  states_explored: 10
+  orders: 96
+  orders_log10: 1.982271
+  mean_branching: 1.52381
+  orders_per_brick: 1.578437
   note: null
 steps:
 - step: 1
   name: 4x2_brick_3
   type: brick_4x2
-  color: yellow
+  color: blue
   pos:
-  - 0.064
-  - 0.148
+  - 0.032
+  - 0.228
   - 0.0
   rotation:
   - 0
@@ -39,8 +39,8 @@ steps:
     - 0.0
     - -1.0
   press_location:
-  - 0.064
-  - 0.148
+  - 0.032
+  - 0.228
   - 0.0191
   depends_on: []
 - step: 2
@@ -48,7 +48,7 @@ steps:
   type: brick_4x2
   color: yellow
   pos:
-  - 0.032
+  - 0.064
   - 0.196
   - 0.0
   rotation:
@@ -57,23 +57,23 @@ steps:
   - 90
   layer: 0
   grasp:
-    axis: x
-    opening: 0.0358
+    axis: y
+    opening: 0.0678
     approach:
     - 0.0
     - 0.0
     - -1.0
   press_location:
-  - 0.032
+  - 0.064
   - 0.196
   - 0.0191
   depends_on: []
 - step: 3
   name: 2x2_brick_1
   type: brick_2x2
-  color: yellow
+  color: blue
   pos:
-  - 0.016
+  - 0.048
   - 0.148
   - 0.0
   rotation:
@@ -89,17 +89,17 @@ steps:
     - 0.0
     - -1.0
   press_location:
-  - 0.016
+  - 0.048
   - 0.148
   - 0.0191
   depends_on: []
 - step: 4
   name: 4x2_brick_5
   type: brick_4x2
-  color: yellow
+  color: blue
   pos:
-  - 0.032
-  - 0.132
+  - 0.064
+  - 0.228
   - 0.0191
   rotation:
   - 0
@@ -114,47 +114,47 @@ steps:
     - 0.0
     - -1.0
   press_location:
-  - 0.032
-  - 0.132
+  - 0.064
+  - 0.228
   - 0.0382
   depends_on:
-  - 2x2_brick_1
+  - 4x2_brick_2
   - 4x2_brick_3
 - step: 5
   name: 4x2_brick_4
   type: brick_4x2
-  color: blue
+  color: green
   pos:
-  - 0.032
-  - 0.164
+  - 0.048
+  - 0.18
   - 0.0191
   rotation:
   - 0
   - 0
-  - 0
+  - 90
   layer: 1
   grasp:
     axis: x
-    opening: 0.0678
+    opening: 0.0358
     approach:
     - 0.0
     - 0.0
     - -1.0
   press_location:
-  - 0.032
-  - 0.164
+  - 0.048
+  - 0.18
   - 0.0382
   depends_on:
   - 2x2_brick_1
   - 4x2_brick_2
   - 4x2_brick_3
 - step: 6
-  name: 4x2_brick_7
-  type: brick_4x2
+  name: 2x2_brick_7
+  type: brick_2x2
   color: blue
   pos:
-  - 0.016
-  - 0.18
+  - 0.048
+  - 0.228
   - 0.0382
   rotation:
   - 0
@@ -169,44 +169,44 @@ steps:
     - 0.0
     - -1.0
   press_location:
-  - 0.016
-  - 0.18
-  - 0.0573
-  depends_on:
-  - 4x2_brick_4
-- step: 7
-  name: 4x2_brick_6
-  type: brick_4x2
-  color: green
-  pos:
-  - 0.032
-  - 0.132
-  - 0.0382
-  rotation:
-  - 0
-  - 0
-  - 0
-  layer: 2
-  grasp:
-    axis: x
-    opening: 0.0678
-    approach:
-    - 0.0
-    - 0.0
-    - -1.0
-  press_location:
-  - 0.032
-  - 0.132
+  - 0.048
+  - 0.228
   - 0.0573
   depends_on:
   - 4x2_brick_5
-- step: 8
-  name: 4x2_brick_9
+- step: 7
+  name: 4x2_brick_6
   type: brick_4x2
   color: red
   pos:
   - 0.048
-  - 0.148
+  - 0.196
+  - 0.0382
+  rotation:
+  - 0
+  - 0
+  - 0
+  layer: 2
+  grasp:
+    axis: x
+    opening: 0.0678
+    approach:
+    - 0.0
+    - 0.0
+    - -1.0
+  press_location:
+  - 0.048
+  - 0.196
+  - 0.0573
+  depends_on:
+  - 4x2_brick_4
+- step: 8
+  name: 4x2_brick_9
+  type: brick_4x2
+  color: blue
+  pos:
+  - 0.032
+  - 0.212
   - 0.0573
   rotation:
   - 0
@@ -221,40 +221,42 @@ steps:
     - 0.0
     - -1.0
   press_location:
-  - 0.048
-  - 0.148
+  - 0.032
+  - 0.212
   - 0.0764
   depends_on:
   - 4x2_brick_6
+  - 2x2_brick_7
 - step: 9
   name: 4x2_brick_8
   type: brick_4x2
-  color: blue
+  color: red
   pos:
-  - 0.016
-  - 0.196
+  - 0.064
+  - 0.228
   - 0.0573
   rotation:
   - 0
   - 0
-  - 0
+  - 90
   layer: 3
   grasp:
-    axis: x
+    axis: y
     opening: 0.0678
     approach:
     - 0.0
     - 0.0
     - -1.0
   press_location:
-  - 0.016
-  - 0.196
+  - 0.064
+  - 0.228
   - 0.0764
   depends_on:
-  - 4x2_brick_7
+  - 4x2_brick_6
+  - 2x2_brick_7
 - step: 10
-  name: 4x2_brick_10
-  type: brick_4x2
+  name: 2x2_brick_10
+  type: brick_2x2
   color: red
   pos:
   - 0.032
@@ -263,7 +265,7 @@ steps:
   rotation:
   - 0
   - 0
-  - 90
+  - 0
   layer: 4
   grasp:
     axis: x
@@ -277,6 +279,5 @@ steps:
   - 0.18
   - 0.0955
   depends_on:
-  - 4x2_brick_8
   - 4x2_brick_9
 reason: null

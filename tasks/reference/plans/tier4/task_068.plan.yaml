@@ -1,7 +1,7 @@
 format: wbm-plan/1
 task:
   path: benchmark_tasks/tier4/task_068.yaml
-  blocks_sha256: 477146b0ceb4df8d9f83ac51561ca542ea96e99b4bdbcf8b1d5ce2893b8e6780
+  blocks_sha256: ffe1a27a355a15195f805fc19ca434be8d8e7e6532ad5661a09a00fd2701d29f
   bricks: 6
 solver:
   name: wbm-gen-abd
@@ -11,20 +11,20 @@ press_model: supported
 status: certified
 planning_ms: null
 stats:
-  states_explored: 7
-  orders: 16
-  orders_log10: 1.20412
-  mean_branching: 1.538462
-  orders_per_brick: 1.587401
+  states_explored: 6
+  orders: 12
+  orders_log10: 1.079181
+  mean_branching: 1.454545
+  orders_per_brick: 1.513086
   note: null
 steps:
 - step: 1
   name: 4x2_brick_2
   type: brick_4x2
-  color: red
+  color: yellow
   pos:
-  - 0.096
-  - 0.228
+  - 0.016
+  - 0.132
   - 0.0
   rotation:
   - 0
@@ -39,17 +39,17 @@ steps:
     - 0.0
     - -1.0
   press_location:
-  - 0.096
-  - 0.228
+  - 0.016
+  - 0.132
   - 0.0191
   depends_on: []
 - step: 2
   name: 4x2_brick_1
   type: brick_4x2
-  color: red
+  color: green
   pos:
-  - 0.048
-  - 0.196
+  - 0.032
+  - 0.164
   - 0.0
   rotation:
   - 0
@@ -64,43 +64,17 @@ steps:
     - 0.0
     - -1.0
   press_location:
-  - 0.048
-  - 0.196
+  - 0.032
+  - 0.164
   - 0.0191
   depends_on: []
 - step: 3
   name: 2x2_brick_4
   type: brick_2x2
-  color: green
+  color: yellow
   pos:
-  - 0.064
-  - 0.228
-  - 0.0191
-  rotation:
-  - 0
-  - 0
-  - 0
-  layer: 1
-  grasp:
-    axis: x
-    opening: 0.0358
-    approach:
-    - 0.0
-    - 0.0
-    - -1.0
-  press_location:
-  - 0.064
-  - 0.228
-  - 0.0382
-  depends_on:
-  - 4x2_brick_2
-- step: 4
-  name: 4x2_brick_3
-  type: brick_4x2
-  color: green
-  pos:
-  - 0.064
-  - 0.18
+  - 0.048
+  - 0.148
   - 0.0191
   rotation:
   - 0
@@ -115,18 +89,46 @@ steps:
     - 0.0
     - -1.0
   press_location:
-  - 0.064
-  - 0.18
+  - 0.048
+  - 0.148
   - 0.0382
   depends_on:
   - 4x2_brick_1
-- step: 5
-  name: 2x2_brick_6
+  - 4x2_brick_2
+- step: 4
+  name: 2x2_brick_3
   type: brick_2x2
-  color: blue
+  color: red
   pos:
-  - 0.08
-  - 0.196
+  - 0.0
+  - 0.148
+  - 0.0191
+  rotation:
+  - 0
+  - 0
+  - 90
+  layer: 1
+  grasp:
+    axis: x
+    opening: 0.0358
+    approach:
+    - 0.0
+    - 0.0
+    - -1.0
+  press_location:
+  - 0.0
+  - 0.148
+  - 0.0382
+  depends_on:
+  - 4x2_brick_1
+  - 4x2_brick_2
+- step: 5
+  name: 4x2_brick_6
+  type: brick_4x2
+  color: yellow
+  pos:
+  - 0.048
+  - 0.164
   - 0.0382
   rotation:
   - 0
@@ -141,23 +143,23 @@ steps:
     - 0.0
     - -1.0
   press_location:
-  - 0.08
-  - 0.196
+  - 0.048
+  - 0.164
   - 0.0573
   depends_on:
-  - 4x2_brick_3
+  - 2x2_brick_4
 - step: 6
   name: 2x2_brick_5
   type: brick_2x2
   color: green
   pos:
-  - 0.048
-  - 0.212
+  - 0.016
+  - 0.148
   - 0.0382
   rotation:
   - 0
   - 0
-  - 90
+  - 0
   layer: 2
   grasp:
     axis: y
@@ -167,10 +169,9 @@ steps:
     - 0.0
     - -1.0
   press_location:
-  - 0.048
-  - 0.212
+  - 0.016
+  - 0.148
   - 0.0573
   depends_on:
-  - 4x2_brick_3
-  - 2x2_brick_4
+  - 2x2_brick_3
 reason: null

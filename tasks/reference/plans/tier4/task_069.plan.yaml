@@ -1,7 +1,7 @@
 format: wbm-plan/1
 task:
   path: benchmark_tasks/tier4/task_069.yaml
-  blocks_sha256: 794cadb374b3ceb731c13a77558bff89bc8e3931620ab6044c5ce369b672c187
+  blocks_sha256: 4dd8ef22c74e4616279bcaa96244f93ca26585ba4b0f819e4d03ee275e9a4d1f
   bricks: 6
 solver:
   name: wbm-gen-abd
@@ -46,7 +46,7 @@ steps:
 - step: 2
   name: 4x2_brick_1
   type: brick_4x2
-  color: yellow
+  color: blue
   pos:
   - 0.048
   - 0.18
@@ -71,7 +71,7 @@ steps:
 - step: 3
   name: 4x2_brick_4
   type: brick_4x2
-  color: red
+  color: blue
   pos:
   - 0.032
   - 0.18
@@ -127,7 +127,7 @@ steps:
   color: blue
   pos:
   - 0.032
-  - 0.164
+  - 0.18
   - 0.0382
   rotation:
   - 0
@@ -143,7 +143,7 @@ steps:
     - -1.0
   press_location:
   - 0.032
-  - 0.164
+  - 0.18
   - 0.0573
   depends_on:
   - 4x2_brick_4

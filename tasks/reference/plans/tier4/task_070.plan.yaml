@@ -1,7 +1,7 @@
 format: wbm-plan/1
 task:
   path: benchmark_tasks/tier4/task_070.yaml
-  blocks_sha256: 248c1c6b67899e72aad1c7646c0b9d2023f33dfb797d02b1b2af047c28e099d5
+  blocks_sha256: 73eed9923c4796db189c51117fb6f68a82c1eadd2fc80298cc6920afefb4336b
   bricks: 6
 solver:
   name: wbm-gen-abd
@@ -21,7 +21,7 @@ steps:
 - step: 1
   name: 2x2_brick_2
   type: brick_2x2
-  color: blue
+  color: red
   pos:
   - 0.032
   - 0.116
@@ -46,7 +46,7 @@ steps:
 - step: 2
   name: 2x2_brick_1
   type: brick_2x2
-  color: red
+  color: green
   pos:
   - 0.016
   - 0.148
@@ -71,7 +71,7 @@ steps:
 - step: 3
   name: 4x2_brick_4
   type: brick_4x2
-  color: yellow
+  color: blue
   pos:
   - 0.032
   - 0.148
@@ -98,7 +98,7 @@ steps:
 - step: 4
   name: 2x2_brick_3
   type: brick_2x2
-  color: green
+  color: red
   pos:
   - 0.0
   - 0.148
@@ -124,7 +124,7 @@ steps:
 - step: 5
   name: 2x2_brick_6
   type: brick_2x2
-  color: green
+  color: yellow
   pos:
   - 0.032
   - 0.116

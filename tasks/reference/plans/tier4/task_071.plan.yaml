@@ -1,7 +1,7 @@
 format: wbm-plan/1
 task:
   path: benchmark_tasks/tier4/task_071.yaml
-  blocks_sha256: 651a4a51940611574140b90405d3ea302815fc7c0c2238e594436156f33f5180
+  blocks_sha256: e5e854e30832f33bf591631a6ba58d2170622c1e41c090778942ef06d2bee1ba
   bricks: 6
 solver:
   name: wbm-gen-abd
@@ -12,16 +12,16 @@ status: certified
 planning_ms: null
 stats:
   states_explored: 6
-  orders: 28
-  orders_log10: 1.447158
-  mean_branching: 1.75
-  orders_per_brick: 1.742581
+  orders: 16
+  orders_log10: 1.20412
+  mean_branching: 1.538462
+  orders_per_brick: 1.587401
   note: null
 steps:
 - step: 1
   name: 2x2_brick_2
   type: brick_2x2
-  color: yellow
+  color: blue
   pos:
   - 0.016
   - 0.164
@@ -46,7 +46,7 @@ steps:
 - step: 2
   name: 4x2_brick_1
   type: brick_4x2
-  color: yellow
+  color: blue
   pos:
   - 0.048
   - 0.164
@@ -71,10 +71,10 @@ steps:
 - step: 3
   name: 4x2_brick_4
   type: brick_4x2
-  color: yellow
+  color: red
   pos:
-  - 0.064
-  - 0.164
+  - 0.016
+  - 0.148
   - 0.0191
   rotation:
   - 0
@@ -89,18 +89,18 @@ steps:
     - 0.0
     - -1.0
   press_location:
-  - 0.064
-  - 0.164
+  - 0.016
+  - 0.148
   - 0.0382
   depends_on:
-  - 4x2_brick_1
+  - 2x2_brick_2
 - step: 4
-  name: 2x2_brick_3
-  type: brick_2x2
+  name: 4x2_brick_3
+  type: brick_4x2
   color: red
   pos:
-  - 0.032
-  - 0.164
+  - 0.048
+  - 0.132
   - 0.0191
   rotation:
   - 0
@@ -109,68 +109,68 @@ steps:
   layer: 1
   grasp:
     axis: y
+    opening: 0.0678
+    approach:
+    - 0.0
+    - 0.0
+    - -1.0
+  press_location:
+  - 0.048
+  - 0.132
+  - 0.0382
+  depends_on:
+  - 4x2_brick_1
+- step: 5
+  name: 2x2_brick_6
+  type: brick_2x2
+  color: red
+  pos:
+  - 0.064
+  - 0.132
+  - 0.0382
+  rotation:
+  - 0
+  - 0
+  - 0
+  layer: 2
+  grasp:
+    axis: x
     opening: 0.0358
+    approach:
+    - 0.0
+    - 0.0
+    - -1.0
+  press_location:
+  - 0.064
+  - 0.132
+  - 0.0573
+  depends_on:
+  - 4x2_brick_3
+- step: 6
+  name: 4x2_brick_5
+  type: brick_4x2
+  color: yellow
+  pos:
+  - 0.032
+  - 0.148
+  - 0.0382
+  rotation:
+  - 0
+  - 0
+  - 90
+  layer: 2
+  grasp:
+    axis: y
+    opening: 0.0678
     approach:
     - 0.0
     - 0.0
     - -1.0
   press_location:
   - 0.032
-  - 0.164
-  - 0.0382
-  depends_on:
-  - 4x2_brick_1
-  - 2x2_brick_2
-- step: 5
-  name: 2x2_brick_6
-  type: brick_2x2
-  color: blue
-  pos:
-  - 0.064
-  - 0.196
-  - 0.0382
-  rotation:
-  - 0
-  - 0
-  - 90
-  layer: 2
-  grasp:
-    axis: x
-    opening: 0.0358
-    approach:
-    - 0.0
-    - 0.0
-    - -1.0
-  press_location:
-  - 0.064
-  - 0.196
+  - 0.148
   - 0.0573
   depends_on:
-  - 4x2_brick_4
-- step: 6
-  name: 4x2_brick_5
-  type: brick_4x2
-  color: blue
-  pos:
-  - 0.064
-  - 0.132
-  - 0.0382
-  rotation:
-  - 0
-  - 0
-  - 90
-  layer: 2
-  grasp:
-    axis: x
-    opening: 0.0358
-    approach:
-    - 0.0
-    - 0.0
-    - -1.0
-  press_location:
-  - 0.064
-  - 0.132
-  - 0.0573
-  depends_on:
+  - 4x2_brick_3
   - 4x2_brick_4
 reason: null

@@ -1,7 +1,7 @@
 format: wbm-plan/1
 task:
   path: benchmark_tasks/tier4/task_072.yaml
-  blocks_sha256: f6e7f23ab16e10911fb1b136502340dbad46838c113a7098c06230135d5a22e5
+  blocks_sha256: 589a84fb58bf03e76aa182b11d95dc3fe7e44a7650b2deb41a191d381e2d3ca3
   bricks: 6
 solver:
   name: wbm-gen-abd
@@ -12,10 +12,10 @@ status: certified
 planning_ms: null
 stats:
   states_explored: 6
-  orders: 21
-  orders_log10: 1.322219
-  mean_branching: 1.642857
-  orders_per_brick: 1.661001
+  orders: 27
+  orders_log10: 1.431364
+  mean_branching: 1.733333
+  orders_per_brick: 1.732051
   note: null
 steps:
 - step: 1
@@ -23,8 +23,8 @@ steps:
   type: brick_4x2
   color: blue
   pos:
-  - 0.064
-  - 0.084
+  - 0.016
+  - 0.164
   - 0.0
   rotation:
   - 0
@@ -39,47 +39,47 @@ steps:
     - 0.0
     - -1.0
   press_location:
-  - 0.064
-  - 0.084
+  - 0.016
+  - 0.164
   - 0.0191
   depends_on: []
 - step: 2
   name: 4x2_brick_1
   type: brick_4x2
-  color: green
+  color: yellow
   pos:
-  - 0.048
-  - 0.148
+  - -0.032
+  - 0.18
   - 0.0
   rotation:
   - 0
   - 0
-  - 90
+  - 0
   layer: 0
   grasp:
-    axis: x
+    axis: y
     opening: 0.0358
     approach:
     - 0.0
     - 0.0
     - -1.0
   press_location:
-  - 0.048
-  - 0.148
+  - -0.032
+  - 0.18
   - 0.0191
   depends_on: []
 - step: 3
-  name: 4x2_brick_5
-  type: brick_4x2
-  color: red
+  name: 2x2_brick_5
+  type: brick_2x2
+  color: blue
   pos:
-  - 0.032
-  - 0.148
+  - -0.064
+  - 0.18
   - 0.0191
   rotation:
   - 0
   - 0
-  - 90
+  - 0
   layer: 1
   grasp:
     axis: x
@@ -89,18 +89,45 @@ steps:
     - 0.0
     - -1.0
   press_location:
-  - 0.032
-  - 0.148
+  - -0.064
+  - 0.18
   - 0.0382
   depends_on:
   - 4x2_brick_1
 - step: 4
-  name: 2x2_brick_4
-  type: brick_2x2
+  name: 4x2_brick_4
+  type: brick_4x2
   color: yellow
   pos:
-  - 0.064
-  - 0.068
+  - -0.016
+  - 0.196
+  - 0.0191
+  rotation:
+  - 0
+  - 0
+  - 0
+  layer: 1
+  grasp:
+    axis: y
+    opening: 0.0358
+    approach:
+    - 0.0
+    - 0.0
+    - -1.0
+  press_location:
+  - -0.016
+  - 0.196
+  - 0.0382
+  depends_on:
+  - 4x2_brick_1
+  - 4x2_brick_2
+- step: 5
+  name: 4x2_brick_3
+  type: brick_4x2
+  color: green
+  pos:
+  - 0.0
+  - 0.148
   - 0.0191
   rotation:
   - 0
@@ -109,56 +136,29 @@ steps:
   layer: 1
   grasp:
     axis: x
-    opening: 0.0358
-    approach:
-    - 0.0
-    - 0.0
-    - -1.0
-  press_location:
-  - 0.064
-  - 0.068
-  - 0.0382
-  depends_on:
-  - 4x2_brick_2
-- step: 5
-  name: 4x2_brick_3
-  type: brick_4x2
-  color: blue
-  pos:
-  - 0.064
-  - 0.132
-  - 0.0191
-  rotation:
-  - 0
-  - 0
-  - 90
-  layer: 1
-  grasp:
-    axis: y
     opening: 0.0678
     approach:
     - 0.0
     - 0.0
     - -1.0
   press_location:
-  - 0.064
-  - 0.132
+  - 0.0
+  - 0.148
   - 0.0382
   depends_on:
-  - 4x2_brick_1
   - 4x2_brick_2
 - step: 6
-  name: 4x2_brick_6
-  type: brick_4x2
-  color: green
+  name: 2x2_brick_6
+  type: brick_2x2
+  color: yellow
   pos:
-  - 0.064
-  - 0.1
+  - 0.0
+  - 0.196
   - 0.0382
   rotation:
   - 0
   - 0
-  - 90
+  - 0
   layer: 2
   grasp:
     axis: x
@@ -168,10 +168,9 @@ steps:
     - 0.0
     - -1.0
   press_location:
-  - 0.064
-  - 0.1
+  - 0.0
+  - 0.196
   - 0.0573
   depends_on:
-  - 4x2_brick_3
-  - 2x2_brick_4
+  - 4x2_brick_4
 reason: null

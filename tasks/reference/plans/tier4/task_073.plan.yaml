@@ -1,7 +1,7 @@
 format: wbm-plan/1
 task:
   path: benchmark_tasks/tier4/task_073.yaml
-  blocks_sha256: c673b04c1424f76cec01ebacb20df15103f6c2ee66264c4fadd4892ba21aec7c
+  blocks_sha256: a307db853e6757b3ff5dc69be8fbbac159279acb48adc0d7224bb547fe67a52f
   bricks: 6
 solver:
   name: wbm-gen-abd
@@ -12,24 +12,24 @@ status: certified
 planning_ms: null
 stats:
   states_explored: 6
-  orders: 14
-  orders_log10: 1.146128
-  mean_branching: 1.538462
-  orders_per_brick: 1.552463
+  orders: 9
+  orders_log10: 0.954243
+  mean_branching: 1.454545
+  orders_per_brick: 1.44225
   note: null
 steps:
 - step: 1
-  name: 4x2_brick_2
-  type: brick_4x2
-  color: red
+  name: 2x2_brick_2
+  type: brick_2x2
+  color: yellow
   pos:
-  - 0.016
-  - 0.132
+  - -0.032
+  - 0.116
   - 0.0
   rotation:
   - 0
   - 0
-  - 90
+  - 0
   layer: 0
   grasp:
     axis: x
@@ -39,17 +39,17 @@ steps:
     - 0.0
     - -1.0
   press_location:
-  - 0.016
-  - 0.132
+  - -0.032
+  - 0.116
   - 0.0191
   depends_on: []
 - step: 2
-  name: 2x2_brick_1
-  type: brick_2x2
-  color: red
+  name: 4x2_brick_1
+  type: brick_4x2
+  color: blue
   pos:
-  - -0.016
-  - 0.132
+  - 0.0
+  - 0.148
   - 0.0
   rotation:
   - 0
@@ -57,58 +57,7 @@ steps:
   - 0
   layer: 0
   grasp:
-    axis: y
-    opening: 0.0358
-    approach:
-    - 0.0
-    - 0.0
-    - -1.0
-  press_location:
-  - -0.016
-  - 0.132
-  - 0.0191
-  depends_on: []
-- step: 3
-  name: 4x2_brick_4
-  type: brick_4x2
-  color: red
-  pos:
-  - 0.032
-  - 0.132
-  - 0.0191
-  rotation:
-  - 0
-  - 0
-  - 90
-  layer: 1
-  grasp:
     axis: x
-    opening: 0.0358
-    approach:
-    - 0.0
-    - 0.0
-    - -1.0
-  press_location:
-  - 0.032
-  - 0.132
-  - 0.0382
-  depends_on:
-  - 4x2_brick_2
-- step: 4
-  name: 4x2_brick_3
-  type: brick_4x2
-  color: red
-  pos:
-  - 0.0
-  - 0.132
-  - 0.0191
-  rotation:
-  - 0
-  - 0
-  - 90
-  layer: 1
-  grasp:
-    axis: y
     opening: 0.0678
     approach:
     - 0.0
@@ -116,18 +65,69 @@ steps:
     - -1.0
   press_location:
   - 0.0
+  - 0.148
+  - 0.0191
+  depends_on: []
+- step: 3
+  name: 2x2_brick_4
+  type: brick_2x2
+  color: green
+  pos:
+  - 0.016
+  - 0.164
+  - 0.0191
+  rotation:
+  - 0
+  - 0
+  - 90
+  layer: 1
+  grasp:
+    axis: x
+    opening: 0.0358
+    approach:
+    - 0.0
+    - 0.0
+    - -1.0
+  press_location:
+  - 0.016
+  - 0.164
+  - 0.0382
+  depends_on:
+  - 4x2_brick_1
+- step: 4
+  name: 4x2_brick_3
+  type: brick_4x2
+  color: blue
+  pos:
+  - -0.016
+  - 0.132
+  - 0.0191
+  rotation:
+  - 0
+  - 0
+  - 0
+  layer: 1
+  grasp:
+    axis: x
+    opening: 0.0678
+    approach:
+    - 0.0
+    - 0.0
+    - -1.0
+  press_location:
+  - -0.016
   - 0.132
   - 0.0382
   depends_on:
-  - 2x2_brick_1
-  - 4x2_brick_2
+  - 4x2_brick_1
+  - 2x2_brick_2
 - step: 5
-  name: 2x2_brick_5
-  type: brick_2x2
-  color: yellow
+  name: 4x2_brick_5
+  type: brick_4x2
+  color: blue
   pos:
-  - 0.048
-  - 0.148
+  - -0.016
+  - 0.116
   - 0.0382
   rotation:
   - 0
@@ -142,23 +142,23 @@ steps:
     - 0.0
     - -1.0
   press_location:
-  - 0.032
-  - 0.148
+  - -0.016
+  - 0.116
   - 0.0573
   depends_on:
-  - 4x2_brick_4
+  - 4x2_brick_3
 - step: 6
-  name: 4x2_brick_6
-  type: brick_4x2
-  color: yellow
+  name: 2x2_brick_6
+  type: brick_2x2
+  color: blue
   pos:
-  - 0.048
-  - 0.164
+  - -0.032
+  - 0.1
   - 0.0573
   rotation:
   - 0
   - 0
-  - 90
+  - 0
   layer: 3
   grasp:
     axis: x
@@ -168,9 +168,9 @@ steps:
     - 0.0
     - -1.0
   press_location:
-  - 0.032
-  - 0.164
+  - -0.032
+  - 0.1
   - 0.0764
   depends_on:
-  - 2x2_brick_5
+  - 4x2_brick_5
 reason: null

@@ -1,7 +1,7 @@
 format: wbm-plan/1
 task:
   path: benchmark_tasks/tier4/task_074.yaml
-  blocks_sha256: d42f3befc254fb6773993e753c0b77a0dca84a76d212546bb7e6553dddbca74a
+  blocks_sha256: d082185c36177490d338a7bec7ca484685ca26f89ad74e1ede3b81ab2949ff42
   bricks: 12
 solver:
   name: wbm-gen-abd
@@ -11,95 +11,121 @@ press_model: supported
 status: certified
 planning_ms: null
 stats:
-  states_explored: 12
-  orders: 16033
-  orders_log10: 4.205015
-  mean_branching: 2.269231
-  orders_per_brick: 2.240876
+  states_explored: 13
+  orders: 42312
+  orders_log10: 4.626464
+  mean_branching: 2.494949
+  orders_per_brick: 2.429622
   note: null
 steps:
 - step: 1
-  name: 2x2_brick_3
-  type: brick_2x2
-  color: green
+  name: 4x2_brick_3
+  type: brick_4x2
+  color: yellow
   pos:
-  - -0.064
-  - 0.132
+  - 0.0
+  - 0.084
   - 0.0
   rotation:
   - 0
   - 0
-  - 90
+  - 0
   layer: 0
   grasp:
     axis: x
-    opening: 0.0358
+    opening: 0.0678
     approach:
     - 0.0
     - 0.0
     - -1.0
   press_location:
-  - -0.064
-  - 0.132
+  - 0.0
+  - 0.084
   - 0.0191
   depends_on: []
 - step: 2
-  name: 2x2_brick_2
-  type: brick_2x2
-  color: red
+  name: 4x2_brick_2
+  type: brick_4x2
+  color: blue
   pos:
-  - -0.048
-  - 0.1
+  - -0.016
+  - 0.116
   - 0.0
   rotation:
   - 0
   - 0
-  - 90
+  - 0
   layer: 0
   grasp:
     axis: x
-    opening: 0.0358
+    opening: 0.0678
     approach:
     - 0.0
     - 0.0
     - -1.0
   press_location:
-  - -0.048
-  - 0.1
+  - -0.016
+  - 0.116
   - 0.0191
   depends_on: []
 - step: 3
-  name: 2x2_brick_1
+  name: 2x2_brick_5
   type: brick_2x2
-  color: green
+  color: blue
   pos:
-  - -0.016
-  - 0.1
+  - -0.032
+  - 0.084
+  - 0.0191
+  rotation:
+  - 0
+  - 0
+  - 0
+  layer: 1
+  grasp:
+    axis: x
+    opening: 0.0358
+    approach:
+    - 0.0
+    - 0.0
+    - -1.0
+  press_location:
+  - -0.032
+  - 0.084
+  - 0.0382
+  depends_on:
+  - 4x2_brick_3
+- step: 4
+  name: 4x2_brick_1
+  type: brick_4x2
+  color: blue
+  pos:
+  - 0.032
+  - 0.148
   - 0.0
   rotation:
   - 0
   - 0
-  - 90
+  - 0
   layer: 0
   grasp:
-    axis: y
-    opening: 0.0358
+    axis: x
+    opening: 0.0678
     approach:
     - 0.0
     - 0.0
     - -1.0
   press_location:
-  - -0.016
-  - 0.1
+  - 0.032
+  - 0.148
   - 0.0191
   depends_on: []
-- step: 4
+- step: 5
   name: 2x2_brick_7
   type: brick_2x2
-  color: red
+  color: green
   pos:
-  - -0.064
-  - 0.148
+  - 0.048
+  - 0.164
   - 0.0191
   rotation:
   - 0
@@ -114,23 +140,23 @@ steps:
     - 0.0
     - -1.0
   press_location:
-  - -0.064
-  - 0.148
+  - 0.048
+  - 0.164
   - 0.0382
   depends_on:
-  - 2x2_brick_3
-- step: 5
-  name: 2x2_brick_4
+  - 4x2_brick_1
+- step: 6
+  name: 2x2_brick_6
   type: brick_2x2
   color: red
   pos:
-  - -0.064
-  - 0.116
+  - 0.048
+  - 0.132
   - 0.0191
   rotation:
   - 0
   - 0
-  - 0
+  - 90
   layer: 1
   grasp:
     axis: x
@@ -140,19 +166,18 @@ steps:
     - 0.0
     - -1.0
   press_location:
-  - -0.064
-  - 0.116
+  - 0.048
+  - 0.132
   - 0.0382
   depends_on:
-  - 2x2_brick_2
-  - 2x2_brick_3
-- step: 6
-  name: 4x2_brick_6
+  - 4x2_brick_1
+- step: 7
+  name: 4x2_brick_4
   type: brick_4x2
-  color: red
+  color: green
   pos:
-  - -0.032
-  - 0.1
+  - 0.016
+  - 0.116
   - 0.0191
   rotation:
   - 0
@@ -167,45 +192,20 @@ steps:
     - 0.0
     - -1.0
   press_location:
-  - -0.032
-  - 0.1
+  - 0.016
+  - 0.116
   - 0.0382
   depends_on:
-  - 2x2_brick_1
-  - 2x2_brick_2
-- step: 7
-  name: 2x2_brick_5
-  type: brick_2x2
-  color: green
-  pos:
-  - 0.0
-  - 0.1
-  - 0.0191
-  rotation:
-  - 0
-  - 0
-  - 90
-  layer: 1
-  grasp:
-    axis: y
-    opening: 0.0358
-    approach:
-    - 0.0
-    - 0.0
-    - -1.0
-  press_location:
-  - 0.0
-  - 0.1
-  - 0.0382
-  depends_on:
-  - 2x2_brick_1
+  - 4x2_brick_1
+  - 4x2_brick_2
+  - 4x2_brick_3
 - step: 8
-  name: 2x2_brick_11
-  type: brick_2x2
-  color: blue
+  name: 4x2_brick_11
+  type: brick_4x2
+  color: yellow
   pos:
-  - -0.064
-  - 0.164
+  - 0.016
+  - 0.084
   - 0.0382
   rotation:
   - 0
@@ -220,23 +220,49 @@ steps:
     - 0.0
     - -1.0
   press_location:
-  - -0.064
-  - 0.148
+  - 0.016
+  - 0.084
   - 0.0573
   depends_on:
-  - 2x2_brick_7
+  - 4x2_brick_4
 - step: 9
   name: 2x2_brick_10
   type: brick_2x2
-  color: blue
+  color: yellow
   pos:
-  - -0.032
-  - 0.068
+  - 0.032
+  - 0.164
   - 0.0382
   rotation:
   - 0
   - 0
   - 0
+  layer: 2
+  grasp:
+    axis: x
+    opening: 0.0358
+    approach:
+    - 0.0
+    - 0.0
+    - -1.0
+  press_location:
+  - 0.032
+  - 0.164
+  - 0.0573
+  depends_on:
+  - 2x2_brick_7
+- step: 10
+  name: 2x2_brick_9
+  type: brick_2x2
+  color: blue
+  pos:
+  - -0.032
+  - 0.084
+  - 0.0382
+  rotation:
+  - 0
+  - 0
+  - 90
   layer: 2
   grasp:
     axis: x
@@ -250,19 +276,19 @@ steps:
   - 0.084
   - 0.0573
   depends_on:
-  - 4x2_brick_6
-- step: 10
-  name: 2x2_brick_9
+  - 2x2_brick_5
+- step: 11
+  name: 2x2_brick_8
   type: brick_2x2
-  color: yellow
+  color: blue
   pos:
-  - -0.064
+  - 0.032
   - 0.132
   - 0.0382
   rotation:
   - 0
   - 0
-  - 0
+  - 90
   layer: 2
   grasp:
     axis: x
@@ -272,46 +298,19 @@ steps:
     - 0.0
     - -1.0
   press_location:
-  - -0.064
+  - 0.032
   - 0.132
   - 0.0573
   depends_on:
-  - 2x2_brick_4
-  - 2x2_brick_7
-- step: 11
-  name: 4x2_brick_8
-  type: brick_4x2
-  color: blue
-  pos:
-  - -0.016
-  - 0.1
-  - 0.0382
-  rotation:
-  - 0
-  - 0
-  - 0
-  layer: 2
-  grasp:
-    axis: x
-    opening: 0.0678
-    approach:
-    - 0.0
-    - 0.0
-    - -1.0
-  press_location:
-  - -0.016
-  - 0.1
-  - 0.0573
-  depends_on:
-  - 2x2_brick_5
-  - 4x2_brick_6
+  - 4x2_brick_4
+  - 2x2_brick_6
 - step: 12
   name: 2x2_brick_12
   type: brick_2x2
-  color: green
+  color: yellow
   pos:
-  - -0.048
-  - 0.1
+  - 0.032
+  - 0.132
   - 0.0573
   rotation:
   - 0
@@ -326,9 +325,9 @@ steps:
     - 0.0
     - -1.0
   press_location:
-  - -0.048
-  - 0.1
+  - 0.032
+  - 0.132
   - 0.0764
   depends_on:
-  - 4x2_brick_8
+  - 2x2_brick_8
 reason: null

@@ -1,7 +1,7 @@
 format: wbm-plan/1
 task:
   path: benchmark_tasks/tier4/task_075.yaml
-  blocks_sha256: 5701ff6cd3d19cd2455fac05691fb4640af8dfa0fd8ef1fc751a21ca16e71952
+  blocks_sha256: 36e839d708bcf19e98ae300d64b407ae2d509cd195b7b41a8693ff06989bb997
   bricks: 8
 solver:
   name: wbm-gen-abd
@@ -11,45 +11,20 @@ press_model: supported
 status: certified
 planning_ms: null
 stats:
-  states_explored: 8
-  orders: 32
-  orders_log10: 1.50515
-  mean_branching: 1.588235
-  orders_per_brick: 1.542211
+  states_explored: 9
+  orders: 34
+  orders_log10: 1.531479
+  mean_branching: 1.5625
+  orders_per_brick: 1.553942
   note: null
 steps:
 - step: 1
-  name: 4x2_brick_3
-  type: brick_4x2
-  color: blue
-  pos:
-  - -0.016
-  - 0.196
-  - 0.0
-  rotation:
-  - 0
-  - 0
-  - 0
-  layer: 0
-  grasp:
-    axis: x
-    opening: 0.0678
-    approach:
-    - 0.0
-    - 0.0
-    - -1.0
-  press_location:
-  - -0.016
-  - 0.196
-  - 0.0191
-  depends_on: []
-- step: 2
-  name: 2x2_brick_1
+  name: 2x2_brick_3
   type: brick_2x2
   color: green
   pos:
-  - -0.016
-  - 0.164
+  - 0.016
+  - 0.132
   - 0.0
   rotation:
   - 0
@@ -64,17 +39,42 @@ steps:
     - 0.0
     - -1.0
   press_location:
-  - -0.016
-  - 0.164
+  - 0.016
+  - 0.132
+  - 0.0191
+  depends_on: []
+- step: 2
+  name: 2x2_brick_2
+  type: brick_2x2
+  color: yellow
+  pos:
+  - 0.016
+  - 0.084
+  - 0.0
+  rotation:
+  - 0
+  - 0
+  - 0
+  layer: 0
+  grasp:
+    axis: x
+    opening: 0.0358
+    approach:
+    - 0.0
+    - 0.0
+    - -1.0
+  press_location:
+  - 0.016
+  - 0.084
   - 0.0191
   depends_on: []
 - step: 3
-  name: 2x2_brick_2
-  type: brick_2x2
-  color: blue
+  name: 4x2_brick_1
+  type: brick_4x2
+  color: yellow
   pos:
-  - -0.048
-  - 0.148
+  - 0.048
+  - 0.1
   - 0.0
   rotation:
   - 0
@@ -83,23 +83,23 @@ steps:
   layer: 0
   grasp:
     axis: y
-    opening: 0.0358
+    opening: 0.0678
     approach:
     - 0.0
     - 0.0
     - -1.0
   press_location:
-  - -0.048
-  - 0.148
+  - 0.048
+  - 0.1
   - 0.0191
   depends_on: []
 - step: 4
   name: 2x2_brick_5
   type: brick_2x2
-  color: yellow
+  color: blue
   pos:
-  - 0.0
-  - 0.164
+  - 0.032
+  - 0.084
   - 0.0191
   rotation:
   - 0
@@ -114,51 +114,51 @@ steps:
     - 0.0
     - -1.0
   press_location:
-  - 0.0
-  - 0.164
+  - 0.032
+  - 0.084
   - 0.0382
   depends_on:
-  - 2x2_brick_1
+  - 4x2_brick_1
+  - 2x2_brick_2
 - step: 5
   name: 4x2_brick_4
   type: brick_4x2
-  color: red
+  color: blue
   pos:
-  - -0.032
-  - 0.18
+  - 0.016
+  - 0.116
   - 0.0191
   rotation:
   - 0
   - 0
-  - 90
+  - 0
   layer: 1
   grasp:
-    axis: y
+    axis: x
     opening: 0.0678
     approach:
     - 0.0
     - 0.0
     - -1.0
   press_location:
-  - -0.032
-  - 0.18
+  - 0.016
+  - 0.116
   - 0.0382
   depends_on:
-  - 2x2_brick_1
-  - 2x2_brick_2
-  - 4x2_brick_3
+  - 4x2_brick_1
+  - 2x2_brick_3
 - step: 6
   name: 2x2_brick_8
   type: brick_2x2
-  color: yellow
+  color: blue
   pos:
-  - -0.048
-  - 0.164
+  - 0.032
+  - 0.132
   - 0.0382
   rotation:
   - 0
   - 0
-  - 90
+  - 0
   layer: 2
   grasp:
     axis: x
@@ -168,61 +168,61 @@ steps:
     - 0.0
     - -1.0
   press_location:
-  - -0.048
-  - 0.164
+  - 0.032
+  - 0.132
   - 0.0573
   depends_on:
   - 4x2_brick_4
 - step: 7
-  name: 2x2_brick_6
+  name: 2x2_brick_7
   type: brick_2x2
-  color: blue
+  color: yellow
   pos:
-  - -0.016
-  - 0.164
+  - 0.032
+  - 0.1
   - 0.0382
   rotation:
   - 0
   - 0
-  - 90
+  - 0
   layer: 2
   grasp:
-    axis: y
+    axis: x
     opening: 0.0358
     approach:
     - 0.0
     - 0.0
     - -1.0
   press_location:
-  - -0.016
-  - 0.164
+  - 0.032
+  - 0.1
   - 0.0573
   depends_on:
   - 4x2_brick_4
   - 2x2_brick_5
 - step: 8
-  name: 4x2_brick_7
-  type: brick_4x2
-  color: yellow
+  name: 2x2_brick_6
+  type: brick_2x2
+  color: blue
   pos:
-  - -0.016
-  - 0.196
+  - 0.0
+  - 0.116
   - 0.0382
   rotation:
   - 0
   - 0
-  - 0
+  - 90
   layer: 2
   grasp:
-    axis: x
-    opening: 0.0678
+    axis: y
+    opening: 0.0358
     approach:
     - 0.0
     - 0.0
     - -1.0
   press_location:
-  - -0.016
-  - 0.196
+  - 0.0
+  - 0.116
   - 0.0573
   depends_on:
   - 4x2_brick_4

@@ -1,7 +1,7 @@
 format: wbm-plan/1
 task:
   path: benchmark_tasks/tier4/task_076.yaml
-  blocks_sha256: 7c02dee02427c2de35c30aece9c605b7a10193204f5962f1b547bbad450f5192
+  blocks_sha256: 8529f5d1f4e67ac00ed433f50877df004014de6d82e5854583da52e999474ff1
   bricks: 6
 solver:
   name: wbm-gen-abd
@@ -12,24 +12,24 @@ status: certified
 planning_ms: null
 stats:
   states_explored: 6
-  orders: 28
-  orders_log10: 1.447158
-  mean_branching: 1.75
-  orders_per_brick: 1.742581
+  orders: 10
+  orders_log10: 1.0
+  mean_branching: 1.4
+  orders_per_brick: 1.467799
   note: null
 steps:
 - step: 1
-  name: 2x2_brick_2
-  type: brick_2x2
+  name: 4x2_brick_2
+  type: brick_4x2
   color: blue
   pos:
-  - -0.016
-  - 0.212
+  - 0.0
+  - 0.18
   - 0.0
   rotation:
   - 0
   - 0
-  - 0
+  - 90
   layer: 0
   grasp:
     axis: x
@@ -39,47 +39,47 @@ steps:
     - 0.0
     - -1.0
   press_location:
-  - -0.016
-  - 0.212
+  - 0.0
+  - 0.18
   - 0.0191
   depends_on: []
 - step: 2
-  name: 4x2_brick_1
-  type: brick_4x2
-  color: green
+  name: 2x2_brick_1
+  type: brick_2x2
+  color: blue
   pos:
-  - -0.048
+  - -0.032
   - 0.18
   - 0.0
   rotation:
   - 0
   - 0
-  - 0
+  - 90
   layer: 0
   grasp:
-    axis: x
-    opening: 0.0678
+    axis: y
+    opening: 0.0358
     approach:
     - 0.0
     - 0.0
     - -1.0
   press_location:
-  - -0.048
+  - -0.032
   - 0.18
   - 0.0191
   depends_on: []
 - step: 3
   name: 2x2_brick_5
   type: brick_2x2
-  color: red
+  color: yellow
   pos:
-  - -0.08
-  - 0.18
+  - 0.016
+  - 0.196
   - 0.0191
   rotation:
   - 0
   - 0
-  - 90
+  - 0
   layer: 1
   grasp:
     axis: x
@@ -89,45 +89,18 @@ steps:
     - 0.0
     - -1.0
   press_location:
-  - -0.08
-  - 0.18
+  - 0.016
+  - 0.196
   - 0.0382
   depends_on:
-  - 4x2_brick_1
+  - 4x2_brick_2
 - step: 4
   name: 4x2_brick_4
   type: brick_4x2
   color: yellow
   pos:
-  - -0.016
-  - 0.212
-  - 0.0191
-  rotation:
-  - 0
-  - 0
-  - 90
-  layer: 1
-  grasp:
-    axis: x
-    opening: 0.0358
-    approach:
-    - 0.0
-    - 0.0
-    - -1.0
-  press_location:
-  - -0.016
-  - 0.212
-  - 0.0382
-  depends_on:
-  - 4x2_brick_1
-  - 2x2_brick_2
-- step: 5
-  name: 2x2_brick_3
-  type: brick_2x2
-  color: blue
-  pos:
-  - -0.048
-  - 0.18
+  - -0.032
+  - 0.196
   - 0.0191
   rotation:
   - 0
@@ -142,23 +115,51 @@ steps:
     - 0.0
     - -1.0
   press_location:
-  - -0.048
-  - 0.18
+  - -0.032
+  - 0.196
   - 0.0382
   depends_on:
-  - 4x2_brick_1
+  - 2x2_brick_1
+  - 4x2_brick_2
+- step: 5
+  name: 4x2_brick_3
+  type: brick_4x2
+  color: green
+  pos:
+  - 0.0
+  - 0.164
+  - 0.0191
+  rotation:
+  - 0
+  - 0
+  - 0
+  layer: 1
+  grasp:
+    axis: x
+    opening: 0.0678
+    approach:
+    - 0.0
+    - 0.0
+    - -1.0
+  press_location:
+  - 0.0
+  - 0.164
+  - 0.0382
+  depends_on:
+  - 2x2_brick_1
+  - 4x2_brick_2
 - step: 6
   name: 2x2_brick_6
   type: brick_2x2
   color: yellow
   pos:
-  - -0.064
-  - 0.18
+  - 0.0
+  - 0.196
   - 0.0382
   rotation:
   - 0
   - 0
-  - 0
+  - 90
   layer: 2
   grasp:
     axis: x
@@ -168,10 +169,10 @@ steps:
     - 0.0
     - -1.0
   press_location:
-  - -0.064
-  - 0.18
+  - 0.0
+  - 0.196
   - 0.0573
   depends_on:
-  - 2x2_brick_3
+  - 4x2_brick_4
   - 2x2_brick_5
 reason: null

@@ -1,7 +1,7 @@
 format: wbm-plan/1
 task:
   path: benchmark_tasks/tier4/task_077.yaml
-  blocks_sha256: 4ba96ded7f73213397129447789723bf5a146ab7c99e245d5ade70c36b7dc740
+  blocks_sha256: 80f7a3cfc547f87fe83c4f85a3fdd8b9274ee7f127a22ddd1b7f3e7b64afa1ea
   bricks: 10
 solver:
   name: wbm-gen-abd
@@ -12,16 +12,16 @@ status: certified
 planning_ms: null
 stats:
   states_explored: 10
-  orders: 444
-  orders_log10: 2.647383
-  mean_branching: 1.84375
-  orders_per_brick: 1.839663
+  orders: 122
+  orders_log10: 2.08636
+  mean_branching: 1.608696
+  orders_per_brick: 1.616724
   note: null
 steps:
 - step: 1
   name: 4x2_brick_3
   type: brick_4x2
-  color: blue
+  color: green
   pos:
   - 0.0
   - 0.1
@@ -46,7 +46,7 @@ steps:
 - step: 2
   name: 4x2_brick_1
   type: brick_4x2
-  color: green
+  color: blue
   pos:
   - -0.016
   - 0.148
@@ -71,7 +71,7 @@ steps:
 - step: 3
   name: 2x2_brick_2
   type: brick_2x2
-  color: blue
+  color: yellow
   pos:
   - 0.032
   - 0.148
@@ -96,7 +96,7 @@ steps:
 - step: 4
   name: 2x2_brick_6
   type: brick_2x2
-  color: red
+  color: green
   pos:
   - 0.016
   - 0.148
@@ -123,7 +123,7 @@ steps:
 - step: 5
   name: 2x2_brick_4
   type: brick_2x2
-  color: green
+  color: blue
   pos:
   - 0.016
   - 0.116
@@ -176,7 +176,7 @@ steps:
 - step: 7
   name: 4x2_brick_5
   type: brick_4x2
-  color: yellow
+  color: blue
   pos:
   - 0.0
   - 0.084
@@ -202,10 +202,10 @@ steps:
 - step: 8
   name: 4x2_brick_9
   type: brick_4x2
-  color: blue
+  color: yellow
   pos:
   - -0.016
-  - 0.132
+  - 0.116
   - 0.0382
   rotation:
   - 0
@@ -221,17 +221,18 @@ steps:
     - -1.0
   press_location:
   - -0.016
-  - 0.132
+  - 0.116
   - 0.0573
   depends_on:
+  - 4x2_brick_5
   - 2x2_brick_7
 - step: 9
   name: 4x2_brick_8
   type: brick_4x2
-  color: green
+  color: red
   pos:
   - 0.016
-  - 0.132
+  - 0.116
   - 0.0382
   rotation:
   - 0
@@ -247,18 +248,19 @@ steps:
     - -1.0
   press_location:
   - 0.016
-  - 0.132
+  - 0.116
   - 0.0573
   depends_on:
   - 2x2_brick_4
+  - 4x2_brick_5
   - 2x2_brick_6
 - step: 10
   name: 2x2_brick_10
   type: brick_2x2
-  color: red
+  color: green
   pos:
-  - 0.016
-  - 0.148
+  - 0.0
+  - 0.132
   - 0.0573
   rotation:
   - 0
@@ -273,9 +275,10 @@ steps:
     - 0.0
     - -1.0
   press_location:
-  - 0.016
-  - 0.148
+  - 0.0
+  - 0.132
   - 0.0764
   depends_on:
   - 4x2_brick_8
+  - 4x2_brick_9
 reason: null

@@ -1,7 +1,7 @@
 format: wbm-plan/1
 task:
   path: benchmark_tasks/tier4/task_078.yaml
-  blocks_sha256: 4635df0ef507bd633010d4c6096fa8ddaf2b53db86a363e866abe2bdcdf5d68e
+  blocks_sha256: c63a486b5499beb30e408b17eda1727415f3cfc089794b786df08e94533a4239
   bricks: 6
 solver:
   name: wbm-gen-abd
@@ -12,19 +12,19 @@ status: certified
 planning_ms: null
 stats:
   states_explored: 6
-  orders: 49
-  orders_log10: 1.690196
-  mean_branching: 1.9
-  orders_per_brick: 1.912931
+  orders: 23
+  orders_log10: 1.361728
+  mean_branching: 1.705882
+  orders_per_brick: 1.686377
   note: null
 steps:
 - step: 1
-  name: 4x2_brick_2
-  type: brick_4x2
-  color: blue
+  name: 2x2_brick_2
+  type: brick_2x2
+  color: green
   pos:
   - -0.016
-  - 0.18
+  - 0.084
   - 0.0
   rotation:
   - 0
@@ -33,23 +33,23 @@ steps:
   layer: 0
   grasp:
     axis: x
-    opening: 0.0678
+    opening: 0.0358
     approach:
     - 0.0
     - 0.0
     - -1.0
   press_location:
   - -0.016
-  - 0.18
+  - 0.084
   - 0.0191
   depends_on: []
 - step: 2
-  name: 2x2_brick_1
-  type: brick_2x2
-  color: green
+  name: 4x2_brick_1
+  type: brick_4x2
+  color: yellow
   pos:
-  - 0.032
-  - 0.196
+  - -0.032
+  - 0.132
   - 0.0
   rotation:
   - 0
@@ -57,24 +57,24 @@ steps:
   - 90
   layer: 0
   grasp:
-    axis: y
+    axis: x
     opening: 0.0358
     approach:
     - 0.0
     - 0.0
     - -1.0
   press_location:
-  - 0.032
-  - 0.196
+  - -0.032
+  - 0.132
   - 0.0191
   depends_on: []
 - step: 3
   name: 2x2_brick_6
   type: brick_2x2
-  color: red
+  color: yellow
   pos:
   - -0.016
-  - 0.164
+  - 0.068
   - 0.0191
   rotation:
   - 0
@@ -90,69 +90,44 @@ steps:
     - -1.0
   press_location:
   - -0.016
-  - 0.164
+  - 0.068
   - 0.0382
   depends_on:
-  - 4x2_brick_2
+  - 2x2_brick_2
 - step: 4
+  name: 2x2_brick_3
+  type: brick_2x2
+  color: green
+  pos:
+  - -0.016
+  - 0.1
+  - 0.0191
+  rotation:
+  - 0
+  - 0
+  - 90
+  layer: 1
+  grasp:
+    axis: x
+    opening: 0.0358
+    approach:
+    - 0.0
+    - 0.0
+    - -1.0
+  press_location:
+  - -0.016
+  - 0.1
+  - 0.0382
+  depends_on:
+  - 4x2_brick_1
+  - 2x2_brick_2
+- step: 5
   name: 2x2_brick_5
   type: brick_2x2
   color: yellow
   pos:
-  - 0.048
-  - 0.196
-  - 0.0191
-  rotation:
-  - 0
-  - 0
-  - 0
-  layer: 1
-  grasp:
-    axis: x
-    opening: 0.0358
-    approach:
-    - 0.0
-    - 0.0
-    - -1.0
-  press_location:
-  - 0.048
-  - 0.196
-  - 0.0382
-  depends_on:
-  - 2x2_brick_1
-- step: 5
-  name: 2x2_brick_4
-  type: brick_2x2
-  color: red
-  pos:
-  - -0.032
-  - 0.196
-  - 0.0191
-  rotation:
-  - 0
-  - 0
-  - 0
-  layer: 1
-  grasp:
-    axis: x
-    opening: 0.0358
-    approach:
-    - 0.0
-    - 0.0
-    - -1.0
-  press_location:
-  - -0.032
-  - 0.196
-  - 0.0382
-  depends_on:
-  - 4x2_brick_2
-- step: 6
-  name: 2x2_brick_3
-  type: brick_2x2
-  color: red
-  pos:
-  - 0.016
-  - 0.18
+  - -0.048
+  - 0.116
   - 0.0191
   rotation:
   - 0
@@ -167,10 +142,35 @@ steps:
     - 0.0
     - -1.0
   press_location:
-  - 0.016
-  - 0.18
+  - -0.048
+  - 0.116
   - 0.0382
   depends_on:
-  - 2x2_brick_1
-  - 4x2_brick_2
+  - 4x2_brick_1
+- step: 6
+  name: 2x2_brick_4
+  type: brick_2x2
+  color: blue
+  pos:
+  - -0.032
+  - 0.148
+  - 0.0191
+  rotation:
+  - 0
+  - 0
+  - 90
+  layer: 1
+  grasp:
+    axis: x
+    opening: 0.0358
+    approach:
+    - 0.0
+    - 0.0
+    - -1.0
+  press_location:
+  - -0.032
+  - 0.148
+  - 0.0382
+  depends_on:
+  - 4x2_brick_1
 reason: null

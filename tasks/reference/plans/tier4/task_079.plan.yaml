@@ -1,7 +1,7 @@
 format: wbm-plan/1
 task:
   path: benchmark_tasks/tier4/task_079.yaml
-  blocks_sha256: ba3b24fe5fae1d08777c232931f48724a4dfc4d410cc1df0bc4126304e48002b
+  blocks_sha256: d9b04c1d7f7774f6d56e16735a35693d7b741583074f3bc4defa204f30e258d2
   bricks: 12
 solver:
   name: wbm-gen-abd
@@ -11,45 +11,20 @@ press_model: supported
 status: certified
 planning_ms: null
 stats:
-  states_explored: 12
-  orders: 4323
-  orders_log10: 3.635785
-  mean_branching: 2.04918
-  orders_per_brick: 2.00901
+  states_explored: 13
+  orders: 11444
+  orders_log10: 4.058578
+  mean_branching: 2.211268
+  orders_per_brick: 2.178787
   note: null
 steps:
 - step: 1
   name: 2x2_brick_3
   type: brick_2x2
-  color: red
-  pos:
-  - 0.016
-  - 0.148
-  - 0.0
-  rotation:
-  - 0
-  - 0
-  - 0
-  layer: 0
-  grasp:
-    axis: x
-    opening: 0.0358
-    approach:
-    - 0.0
-    - 0.0
-    - -1.0
-  press_location:
-  - 0.016
-  - 0.148
-  - 0.0191
-  depends_on: []
-- step: 2
-  name: 2x2_brick_1
-  type: brick_2x2
   color: blue
   pos:
   - 0.016
-  - 0.116
+  - 0.228
   - 0.0
   rotation:
   - 0
@@ -65,16 +40,41 @@ steps:
     - -1.0
   press_location:
   - 0.016
-  - 0.116
+  - 0.228
+  - 0.0191
+  depends_on: []
+- step: 2
+  name: 2x2_brick_2
+  type: brick_2x2
+  color: yellow
+  pos:
+  - 0.096
+  - 0.212
+  - 0.0
+  rotation:
+  - 0
+  - 0
+  - 0
+  layer: 0
+  grasp:
+    axis: x
+    opening: 0.0358
+    approach:
+    - 0.0
+    - 0.0
+    - -1.0
+  press_location:
+  - 0.096
+  - 0.212
   - 0.0191
   depends_on: []
 - step: 3
-  name: 4x2_brick_2
+  name: 4x2_brick_1
   type: brick_4x2
-  color: yellow
+  color: red
   pos:
-  - -0.032
-  - 0.1
+  - 0.048
+  - 0.196
   - 0.0
   rotation:
   - 0
@@ -89,96 +89,17 @@ steps:
     - 0.0
     - -1.0
   press_location:
-  - -0.032
-  - 0.1
+  - 0.048
+  - 0.196
   - 0.0191
   depends_on: []
 - step: 4
   name: 2x2_brick_7
   type: brick_2x2
-  color: red
+  color: yellow
   pos:
-  - -0.064
-  - 0.1
-  - 0.0191
-  rotation:
-  - 0
-  - 0
-  - 0
-  layer: 1
-  grasp:
-    axis: x
-    opening: 0.0358
-    approach:
-    - 0.0
-    - 0.0
-    - -1.0
-  press_location:
-  - -0.064
-  - 0.1
-  - 0.0382
-  depends_on:
-  - 4x2_brick_2
-- step: 5
-  name: 2x2_brick_6
-  type: brick_2x2
-  color: blue
-  pos:
-  - -0.032
-  - 0.1
-  - 0.0191
-  rotation:
-  - 0
-  - 0
-  - 0
-  layer: 1
-  grasp:
-    axis: y
-    opening: 0.0358
-    approach:
-    - 0.0
-    - 0.0
-    - -1.0
-  press_location:
-  - -0.032
-  - 0.1
-  - 0.0382
-  depends_on:
-  - 4x2_brick_2
-- step: 6
-  name: 4x2_brick_4
-  type: brick_4x2
-  color: red
-  pos:
-  - 0.016
-  - 0.1
-  - 0.0191
-  rotation:
-  - 0
-  - 0
-  - 0
-  layer: 1
-  grasp:
-    axis: y
-    opening: 0.0358
-    approach:
-    - 0.0
-    - 0.0
-    - -1.0
-  press_location:
-  - 0.016
-  - 0.1
-  - 0.0382
-  depends_on:
-  - 2x2_brick_1
-  - 4x2_brick_2
-- step: 7
-  name: 2x2_brick_5
-  type: brick_2x2
-  color: red
-  pos:
-  - 0.016
-  - 0.132
+  - 0.032
+  - 0.18
   - 0.0191
   rotation:
   - 0
@@ -193,19 +114,98 @@ steps:
     - 0.0
     - -1.0
   press_location:
-  - 0.016
-  - 0.132
+  - 0.032
+  - 0.18
   - 0.0382
   depends_on:
-  - 2x2_brick_1
+  - 4x2_brick_1
+- step: 5
+  name: 2x2_brick_5
+  type: brick_2x2
+  color: blue
+  pos:
+  - 0.032
+  - 0.212
+  - 0.0191
+  rotation:
+  - 0
+  - 0
+  - 0
+  layer: 1
+  grasp:
+    axis: x
+    opening: 0.0358
+    approach:
+    - 0.0
+    - 0.0
+    - -1.0
+  press_location:
+  - 0.032
+  - 0.212
+  - 0.0382
+  depends_on:
+  - 4x2_brick_1
   - 2x2_brick_3
+- step: 6
+  name: 2x2_brick_6
+  type: brick_2x2
+  color: yellow
+  pos:
+  - 0.0
+  - 0.228
+  - 0.0191
+  rotation:
+  - 0
+  - 0
+  - 0
+  layer: 1
+  grasp:
+    axis: y
+    opening: 0.0358
+    approach:
+    - 0.0
+    - 0.0
+    - -1.0
+  press_location:
+  - 0.0
+  - 0.228
+  - 0.0382
+  depends_on:
+  - 2x2_brick_3
+- step: 7
+  name: 4x2_brick_4
+  type: brick_4x2
+  color: yellow
+  pos:
+  - 0.096
+  - 0.196
+  - 0.0191
+  rotation:
+  - 0
+  - 0
+  - 0
+  layer: 1
+  grasp:
+    axis: x
+    opening: 0.0678
+    approach:
+    - 0.0
+    - 0.0
+    - -1.0
+  press_location:
+  - 0.096
+  - 0.196
+  - 0.0382
+  depends_on:
+  - 4x2_brick_1
+  - 2x2_brick_2
 - step: 8
   name: 4x2_brick_9
   type: brick_4x2
-  color: green
+  color: red
   pos:
-  - -0.064
-  - 0.1
+  - 0.096
+  - 0.18
   - 0.0382
   rotation:
   - 0
@@ -220,19 +220,18 @@ steps:
     - 0.0
     - -1.0
   press_location:
-  - -0.064
-  - 0.1
+  - 0.0928
+  - 0.1864
   - 0.0573
   depends_on:
-  - 2x2_brick_6
-  - 2x2_brick_7
+  - 4x2_brick_4
 - step: 9
   name: 4x2_brick_8
   type: brick_4x2
   color: blue
   pos:
-  - 0.016
-  - 0.116
+  - 0.048
+  - 0.196
   - 0.0382
   rotation:
   - 0
@@ -240,26 +239,26 @@ steps:
   - 90
   layer: 2
   grasp:
-    axis: x
-    opening: 0.0358
+    axis: y
+    opening: 0.0678
     approach:
     - 0.0
     - 0.0
     - -1.0
   press_location:
-  - 0.016
-  - 0.116
+  - 0.048
+  - 0.196
   - 0.0573
   depends_on:
-  - 4x2_brick_4
   - 2x2_brick_5
+  - 2x2_brick_7
 - step: 10
-  name: 4x2_brick_12
-  type: brick_4x2
+  name: 2x2_brick_12
+  type: brick_2x2
   color: yellow
   pos:
-  - 0.016
-  - 0.148
+  - 0.032
+  - 0.212
   - 0.0573
   rotation:
   - 0
@@ -274,49 +273,23 @@ steps:
     - 0.0
     - -1.0
   press_location:
-  - 0.016
-  - 0.148
+  - 0.032
+  - 0.212
   - 0.0764
   depends_on:
   - 4x2_brick_8
 - step: 11
-  name: 4x2_brick_10
-  type: brick_4x2
-  color: red
+  name: 2x2_brick_11
+  type: brick_2x2
+  color: yellow
   pos:
-  - 0.0
-  - 0.1
+  - 0.064
+  - 0.212
   - 0.0573
   rotation:
   - 0
   - 0
-  - 0
-  layer: 3
-  grasp:
-    axis: x
-    opening: 0.0678
-    approach:
-    - 0.0
-    - 0.0
-    - -1.0
-  press_location:
-  - 0.0
-  - 0.1
-  - 0.0764
-  depends_on:
-  - 4x2_brick_8
-- step: 12
-  name: 4x2_brick_11
-  type: brick_4x2
-  color: blue
-  pos:
-  - -0.064
-  - 0.1
-  - 0.0573
-  rotation:
-  - 0
-  - 0
-  - 0
+  - 90
   layer: 3
   grasp:
     axis: y
@@ -326,9 +299,36 @@ steps:
     - 0.0
     - -1.0
   press_location:
-  - -0.064
-  - 0.1
+  - 0.064
+  - 0.212
   - 0.0764
   depends_on:
+  - 4x2_brick_8
+- step: 12
+  name: 2x2_brick_10
+  type: brick_2x2
+  color: red
+  pos:
+  - 0.064
+  - 0.18
+  - 0.0573
+  rotation:
+  - 0
+  - 0
+  - 90
+  layer: 3
+  grasp:
+    axis: x
+    opening: 0.0358
+    approach:
+    - 0.0
+    - 0.0
+    - -1.0
+  press_location:
+  - 0.064
+  - 0.18
+  - 0.0764
+  depends_on:
+  - 4x2_brick_8
   - 4x2_brick_9
 reason: null

@@ -1,7 +1,7 @@
 format: wbm-plan/1
 task:
   path: benchmark_tasks/tier4/task_080.yaml
-  blocks_sha256: 9035cf072c245c8dfae4324e9978a4f863595d542b16668e7eaff5e0935d0ab4
+  blocks_sha256: ba74dde1ce9375545d32bc2ab95d3a005f05ec14e70ed422e038d05a5dbdbe2f
   bricks: 8
 solver:
   name: wbm-gen-abd
@@ -12,19 +12,19 @@ status: certified
 planning_ms: null
 stats:
   states_explored: 8
-  orders: 46
-  orders_log10: 1.662758
-  mean_branching: 1.555556
-  orders_per_brick: 1.613781
+  orders: 69
+  orders_log10: 1.838849
+  mean_branching: 1.714286
+  orders_per_brick: 1.697681
   note: null
 steps:
 - step: 1
-  name: 2x2_brick_3
-  type: brick_2x2
-  color: blue
+  name: 4x2_brick_3
+  type: brick_4x2
+  color: yellow
   pos:
-  - 0.032
-  - 0.212
+  - 0.016
+  - 0.196
   - 0.0
   rotation:
   - 0
@@ -33,99 +33,73 @@ steps:
   layer: 0
   grasp:
     axis: x
-    opening: 0.0358
+    opening: 0.0678
     approach:
     - 0.0
     - 0.0
     - -1.0
   press_location:
-  - 0.032
-  - 0.212
+  - 0.016
+  - 0.196
   - 0.0191
   depends_on: []
 - step: 2
-  name: 4x2_brick_2
-  type: brick_4x2
-  color: red
+  name: 2x2_brick_2
+  type: brick_2x2
+  color: green
   pos:
-  - 0.048
-  - 0.164
+  - -0.032
+  - 0.18
   - 0.0
   rotation:
   - 0
   - 0
-  - 90
+  - 0
   layer: 0
   grasp:
-    axis: x
+    axis: y
     opening: 0.0358
     approach:
     - 0.0
     - 0.0
     - -1.0
   press_location:
-  - 0.048
-  - 0.164
+  - -0.032
+  - 0.18
   - 0.0191
   depends_on: []
 - step: 3
   name: 4x2_brick_1
   type: brick_4x2
-  color: yellow
+  color: blue
   pos:
-  - 0.0
-  - 0.164
+  - -0.016
+  - 0.132
   - 0.0
   rotation:
   - 0
   - 0
-  - 0
+  - 90
   layer: 0
   grasp:
-    axis: y
+    axis: x
     opening: 0.0358
     approach:
     - 0.0
     - 0.0
     - -1.0
   press_location:
-  - 0.0
-  - 0.164
+  - -0.016
+  - 0.132
   - 0.0191
   depends_on: []
 - step: 4
-  name: 4x2_brick_5
-  type: brick_4x2
+  name: 2x2_brick_5
+  type: brick_2x2
   color: blue
   pos:
-  - 0.016
-  - 0.212
-  - 0.0191
-  rotation:
-  - 0
-  - 0
-  - 0
-  layer: 1
-  grasp:
-    axis: x
-    opening: 0.0678
-    approach:
-    - 0.0
-    - 0.0
-    - -1.0
-  press_location:
-  - 0.016
-  - 0.212
-  - 0.0382
-  depends_on:
-  - 2x2_brick_3
-- step: 5
-  name: 2x2_brick_4
-  type: brick_2x2
-  color: yellow
-  pos:
-  - 0.032
-  - 0.164
+  - -0.032
+  - 0.116
   - 0.0191
   rotation:
   - 0
@@ -140,19 +114,72 @@ steps:
     - 0.0
     - -1.0
   press_location:
-  - 0.032
-  - 0.164
+  - -0.032
+  - 0.116
   - 0.0382
   depends_on:
   - 4x2_brick_1
-  - 4x2_brick_2
-- step: 6
-  name: 4x2_brick_7
+- step: 5
+  name: 4x2_brick_4
   type: brick_4x2
+  color: green
+  pos:
+  - -0.016
+  - 0.18
+  - 0.0191
+  rotation:
+  - 0
+  - 0
+  - 90
+  layer: 1
+  grasp:
+    axis: x
+    opening: 0.0358
+    approach:
+    - 0.0
+    - 0.0
+    - -1.0
+  press_location:
+  - -0.016
+  - 0.18
+  - 0.0382
+  depends_on:
+  - 4x2_brick_1
+  - 2x2_brick_2
+  - 4x2_brick_3
+- step: 6
+  name: 2x2_brick_7
+  type: brick_2x2
+  color: green
+  pos:
+  - -0.016
+  - 0.196
+  - 0.0382
+  rotation:
+  - 0
+  - 0
+  - 0
+  layer: 2
+  grasp:
+    axis: x
+    opening: 0.0358
+    approach:
+    - 0.0
+    - 0.0
+    - -1.0
+  press_location:
+  - -0.016
+  - 0.196
+  - 0.0573
+  depends_on:
+  - 4x2_brick_4
+- step: 7
+  name: 2x2_brick_6
+  type: brick_2x2
   color: yellow
   pos:
-  - 0.0
-  - 0.212
+  - -0.016
+  - 0.164
   - 0.0382
   rotation:
   - 0
@@ -167,62 +194,35 @@ steps:
     - 0.0
     - -1.0
   press_location:
-  - 0.016
-  - 0.212
+  - -0.016
+  - 0.164
   - 0.0573
   depends_on:
-  - 4x2_brick_5
-- step: 7
-  name: 4x2_brick_6
-  type: brick_4x2
-  color: green
-  pos:
-  - 0.032
-  - 0.196
-  - 0.0382
-  rotation:
-  - 0
-  - 0
-  - 90
-  layer: 2
-  grasp:
-    axis: y
-    opening: 0.0678
-    approach:
-    - 0.0
-    - 0.0
-    - -1.0
-  press_location:
-  - 0.032
-  - 0.196
-  - 0.0573
-  depends_on:
-  - 2x2_brick_4
-  - 4x2_brick_5
+  - 4x2_brick_4
 - step: 8
   name: 4x2_brick_8
   type: brick_4x2
   color: blue
   pos:
-  - 0.032
+  - -0.032
   - 0.196
   - 0.0573
   rotation:
   - 0
   - 0
-  - 90
+  - 0
   layer: 3
   grasp:
     axis: x
-    opening: 0.0358
+    opening: 0.0678
     approach:
     - 0.0
     - 0.0
     - -1.0
   press_location:
-  - 0.032
+  - -0.032
   - 0.196
   - 0.0764
   depends_on:
-  - 4x2_brick_6
+  - 2x2_brick_7
 reason: null

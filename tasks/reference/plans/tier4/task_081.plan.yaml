@@ -1,7 +1,7 @@
 format: wbm-plan/1
 task:
   path: benchmark_tasks/tier4/task_081.yaml
-  blocks_sha256: 238c905ffef2d6e316eb83626763109ae11c4cef5a9634881224c030eefe46b6
+  blocks_sha256: a8f6e0208c982b1272eac9a6722dcf61d030981e73ae0c1c4e99c22e677d0737
   bricks: 8
 solver:
   name: wbm-gen-abd
@@ -12,13 +12,63 @@ status: certified
 planning_ms: null
 stats:
   states_explored: 8
-  orders: 18
-  orders_log10: 1.255273
-  mean_branching: 1.428571
-  orders_per_brick: 1.435189
+  orders: 45
+  orders_log10: 1.653213
+  mean_branching: 1.631579
+  orders_per_brick: 1.609354
   note: null
 steps:
 - step: 1
+  name: 2x2_brick_3
+  type: brick_2x2
+  color: blue
+  pos:
+  - -0.016
+  - 0.164
+  - 0.0
+  rotation:
+  - 0
+  - 0
+  - 0
+  layer: 0
+  grasp:
+    axis: x
+    opening: 0.0358
+    approach:
+    - 0.0
+    - 0.0
+    - -1.0
+  press_location:
+  - -0.016
+  - 0.164
+  - 0.0191
+  depends_on: []
+- step: 2
+  name: 2x2_brick_1
+  type: brick_2x2
+  color: yellow
+  pos:
+  - -0.016
+  - 0.132
+  - 0.0
+  rotation:
+  - 0
+  - 0
+  - 90
+  layer: 0
+  grasp:
+    axis: x
+    opening: 0.0358
+    approach:
+    - 0.0
+    - 0.0
+    - -1.0
+  press_location:
+  - -0.016
+  - 0.132
+  - 0.0191
+  depends_on: []
+- step: 3
   name: 2x2_brick_2
   type: brick_2x2
   color: blue
@@ -32,7 +82,7 @@ steps:
   - 0
   layer: 0
   grasp:
-    axis: x
+    axis: y
     opening: 0.0358
     approach:
     - 0.0
@@ -43,68 +93,18 @@ steps:
   - 0.132
   - 0.0191
   depends_on: []
-- step: 2
-  name: 2x2_brick_1
-  type: brick_2x2
-  color: blue
-  pos:
-  - -0.016
-  - 0.132
-  - 0.0
-  rotation:
-  - 0
-  - 0
-  - 90
-  layer: 0
-  grasp:
-    axis: y
-    opening: 0.0358
-    approach:
-    - 0.0
-    - 0.0
-    - -1.0
-  press_location:
-  - -0.016
-  - 0.132
-  - 0.0191
-  depends_on: []
-- step: 3
-  name: 4x2_brick_3
-  type: brick_4x2
-  color: red
-  pos:
-  - 0.0
-  - 0.1
-  - 0.0
-  rotation:
-  - 0
-  - 0
-  - 0
-  layer: 0
-  grasp:
-    axis: x
-    opening: 0.0678
-    approach:
-    - 0.0
-    - 0.0
-    - -1.0
-  press_location:
-  - 0.0
-  - 0.1
-  - 0.0191
-  depends_on: []
 - step: 4
   name: 2x2_brick_5
   type: brick_2x2
-  color: yellow
+  color: red
   pos:
-  - 0.0
+  - -0.016
   - 0.116
   - 0.0191
   rotation:
   - 0
   - 0
-  - 0
+  - 90
   layer: 1
   grasp:
     axis: x
@@ -114,13 +114,11 @@ steps:
     - 0.0
     - -1.0
   press_location:
-  - 0.0
+  - -0.016
   - 0.116
   - 0.0382
   depends_on:
   - 2x2_brick_1
-  - 2x2_brick_2
-  - 4x2_brick_3
 - step: 5
   name: 4x2_brick_4
   type: brick_4x2
@@ -148,13 +146,14 @@ steps:
   depends_on:
   - 2x2_brick_1
   - 2x2_brick_2
+  - 2x2_brick_3
 - step: 6
   name: 2x2_brick_7
   type: brick_2x2
-  color: green
+  color: yellow
   pos:
-  - -0.032
-  - 0.148
+  - -0.016
+  - 0.164
   - 0.0382
   rotation:
   - 0
@@ -169,18 +168,18 @@ steps:
     - 0.0
     - -1.0
   press_location:
-  - -0.032
-  - 0.148
+  - -0.016
+  - 0.164
   - 0.0573
   depends_on:
   - 4x2_brick_4
 - step: 7
-  name: 4x2_brick_6
-  type: brick_4x2
+  name: 2x2_brick_6
+  type: brick_2x2
   color: yellow
   pos:
   - 0.0
-  - 0.132
+  - 0.116
   - 0.0382
   rotation:
   - 0
@@ -188,8 +187,34 @@ steps:
   - 90
   layer: 2
   grasp:
-    axis: y
-    opening: 0.0678
+    axis: x
+    opening: 0.0358
+    approach:
+    - 0.0
+    - 0.0
+    - -1.0
+  press_location:
+  - 0.0
+  - 0.116
+  - 0.0573
+  depends_on:
+  - 2x2_brick_5
+- step: 8
+  name: 4x2_brick_8
+  type: brick_4x2
+  color: green
+  pos:
+  - 0.0
+  - 0.132
+  - 0.0573
+  rotation:
+  - 0
+  - 0
+  - 90
+  layer: 3
+  grasp:
+    axis: x
+    opening: 0.0358
     approach:
     - 0.0
     - 0.0
@@ -197,35 +222,8 @@ steps:
   press_location:
   - 0.0
   - 0.132
-  - 0.0573
-  depends_on:
-  - 4x2_brick_4
-  - 2x2_brick_5
-- step: 8
-  name: 4x2_brick_8
-  type: brick_4x2
-  color: green
-  pos:
-  - -0.016
-  - 0.148
-  - 0.0573
-  rotation:
-  - 0
-  - 0
-  - 0
-  layer: 3
-  grasp:
-    axis: x
-    opening: 0.0678
-    approach:
-    - 0.0
-    - 0.0
-    - -1.0
-  press_location:
-  - -0.016
-  - 0.148
   - 0.0764
   depends_on:
-  - 4x2_brick_6
+  - 2x2_brick_6
   - 2x2_brick_7
 reason: null

@@ -1,7 +1,7 @@
 format: wbm-plan/1
 task:
   path: benchmark_tasks/tier4/task_082.yaml
-  blocks_sha256: 9d211d965456ccb704c16986be0db84c598b9eab139f438661e3391fd6115a7d
+  blocks_sha256: c27d68bccce147891624fc54a9d5b430c1f48047f113ac72f540ba00992a21d2
   bricks: 9
 solver:
   name: wbm-gen-abd
@@ -11,11 +11,11 @@ press_model: supported
 status: certified
 planning_ms: null
 stats:
-  states_explored: 10
-  orders: 780
-  orders_log10: 2.892095
-  mean_branching: 2.255319
-  orders_per_brick: 2.095771
+  states_explored: 9
+  orders: 398
+  orders_log10: 2.599883
+  mean_branching: 2.102564
+  orders_per_brick: 1.944804
   note: null
 steps:
 - step: 1
@@ -24,7 +24,7 @@ steps:
   color: blue
   pos:
   - 0.0
-  - 0.132
+  - 0.068
   - 0.0
   rotation:
   - 0
@@ -40,7 +40,7 @@ steps:
     - -1.0
   press_location:
   - 0.0
-  - 0.132
+  - 0.068
   - 0.0191
   depends_on: []
 - step: 2
@@ -48,32 +48,7 @@ steps:
   type: brick_4x2
   color: green
   pos:
-  - 0.064
-  - 0.132
   - 0.0
-  rotation:
-  - 0
-  - 0
-  - 90
-  layer: 0
-  grasp:
-    axis: x
-    opening: 0.0358
-    approach:
-    - 0.0
-    - 0.0
-    - -1.0
-  press_location:
-  - 0.064
-  - 0.132
-  - 0.0191
-  depends_on: []
-- step: 3
-  name: 2x2_brick_1
-  type: brick_2x2
-  color: red
-  pos:
-  - 0.032
   - 0.116
   - 0.0
   rotation:
@@ -81,31 +56,6 @@ steps:
   - 0
   - 0
   layer: 0
-  grasp:
-    axis: y
-    opening: 0.0358
-    approach:
-    - 0.0
-    - 0.0
-    - -1.0
-  press_location:
-  - 0.032
-  - 0.116
-  - 0.0191
-  depends_on: []
-- step: 4
-  name: 4x2_brick_8
-  type: brick_4x2
-  color: red
-  pos:
-  - 0.048
-  - 0.1
-  - 0.0191
-  rotation:
-  - 0
-  - 0
-  - 0
-  layer: 1
   grasp:
     axis: x
     opening: 0.0678
@@ -114,19 +64,42 @@ steps:
     - 0.0
     - -1.0
   press_location:
+  - 0.0
+  - 0.116
+  - 0.0191
+  depends_on: []
+- step: 3
+  name: 4x2_brick_1
+  type: brick_4x2
+  color: blue
+  pos:
   - 0.048
   - 0.1
-  - 0.0382
-  depends_on:
-  - 2x2_brick_1
-  - 4x2_brick_2
-- step: 5
-  name: 2x2_brick_7
-  type: brick_2x2
-  color: yellow
-  pos:
   - 0.0
-  - 0.164
+  rotation:
+  - 0
+  - 0
+  - 90
+  layer: 0
+  grasp:
+    axis: y
+    opening: 0.0678
+    approach:
+    - 0.0
+    - 0.0
+    - -1.0
+  press_location:
+  - 0.048
+  - 0.1
+  - 0.0191
+  depends_on: []
+- step: 4
+  name: 2x2_brick_8
+  type: brick_2x2
+  color: red
+  pos:
+  - -0.016
+  - 0.052
   - 0.0191
   rotation:
   - 0
@@ -141,18 +114,18 @@ steps:
     - 0.0
     - -1.0
   press_location:
-  - 0.0
-  - 0.164
+  - -0.016
+  - 0.052
   - 0.0382
   depends_on:
   - 4x2_brick_3
-- step: 6
-  name: 2x2_brick_6
-  type: brick_2x2
-  color: yellow
+- step: 5
+  name: 4x2_brick_6
+  type: brick_4x2
+  color: red
   pos:
-  - 0.064
-  - 0.164
+  - 0.048
+  - 0.068
   - 0.0191
   rotation:
   - 0
@@ -167,23 +140,76 @@ steps:
     - 0.0
     - -1.0
   press_location:
-  - 0.064
-  - 0.164
+  - 0.048
+  - 0.068
   - 0.0382
   depends_on:
-  - 4x2_brick_2
+  - 4x2_brick_1
+- step: 6
+  name: 4x2_brick_4
+  type: brick_4x2
+  color: green
+  pos:
+  - 0.016
+  - 0.068
+  - 0.0191
+  rotation:
+  - 0
+  - 0
+  - 90
+  layer: 1
+  grasp:
+    axis: y
+    opening: 0.0678
+    approach:
+    - 0.0
+    - 0.0
+    - -1.0
+  press_location:
+  - 0.016
+  - 0.068
+  - 0.0382
+  depends_on:
+  - 4x2_brick_3
 - step: 7
+  name: 2x2_brick_7
+  type: brick_2x2
+  color: red
+  pos:
+  - 0.032
+  - 0.116
+  - 0.0191
+  rotation:
+  - 0
+  - 0
+  - 90
+  layer: 1
+  grasp:
+    axis: x
+    opening: 0.0358
+    approach:
+    - 0.0
+    - 0.0
+    - -1.0
+  press_location:
+  - 0.032
+  - 0.116
+  - 0.0382
+  depends_on:
+  - 4x2_brick_1
+  - 4x2_brick_2
+- step: 8
   name: 2x2_brick_5
   type: brick_2x2
   color: green
   pos:
-  - 0.0
+  - -0.016
   - 0.1
   - 0.0191
   rotation:
   - 0
   - 0
-  - 90
+  - 0
   layer: 1
   grasp:
     axis: y
@@ -193,64 +219,37 @@ steps:
     - 0.0
     - -1.0
   press_location:
-  - 0.0
+  - -0.016
   - 0.1
   - 0.0382
   depends_on:
-  - 4x2_brick_3
-- step: 8
-  name: 4x2_brick_4
-  type: brick_4x2
-  color: blue
-  pos:
-  - 0.032
-  - 0.132
-  - 0.0191
-  rotation:
-  - 0
-  - 0
-  - 0
-  layer: 1
-  grasp:
-    axis: x
-    opening: 0.0678
-    approach:
-    - 0.0
-    - 0.0
-    - -1.0
-  press_location:
-  - 0.032
-  - 0.132
-  - 0.0382
-  depends_on:
-  - 2x2_brick_1
   - 4x2_brick_2
   - 4x2_brick_3
 - step: 9
   name: 4x2_brick_9
   type: brick_4x2
-  color: red
+  color: yellow
   pos:
-  - 0.032
+  - 0.0
   - 0.116
   - 0.0382
   rotation:
   - 0
   - 0
-  - 90
+  - 0
   layer: 2
   grasp:
     axis: x
-    opening: 0.0358
+    opening: 0.0678
     approach:
     - 0.0
     - 0.0
     - -1.0
   press_location:
-  - 0.032
+  - 0.0
   - 0.116
   - 0.0573
   depends_on:
-  - 4x2_brick_4
-  - 4x2_brick_8
+  - 2x2_brick_5
+  - 2x2_brick_7
 reason: null

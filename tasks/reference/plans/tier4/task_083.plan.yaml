@@ -1,7 +1,7 @@
 format: wbm-plan/1
 task:
   path: benchmark_tasks/tier4/task_083.yaml
-  blocks_sha256: f4c1619995ad0b2215012f3e13fd327ab7c445cdba7f156555ebcc1a7e046280
+  blocks_sha256: c28f2b6660e447cf754df84d8ea1278c048215e61ce88bf287a4b9b8590a8fa5
   bricks: 6
 solver:
   name: wbm-gen-abd
@@ -12,16 +12,16 @@ status: certified
 planning_ms: null
 stats:
   states_explored: 6
-  orders: 18
-  orders_log10: 1.255273
-  mean_branching: 1.615385
-  orders_per_brick: 1.61887
+  orders: 10
+  orders_log10: 1.0
+  mean_branching: 1.4
+  orders_per_brick: 1.467799
   note: null
 steps:
 - step: 1
   name: 4x2_brick_2
   type: brick_4x2
-  color: blue
+  color: red
   pos:
   - -0.08
   - 0.148
@@ -46,7 +46,7 @@ steps:
 - step: 2
   name: 2x2_brick_1
   type: brick_2x2
-  color: blue
+  color: red
   pos:
   - -0.048
   - 0.116
@@ -69,12 +69,12 @@ steps:
   - 0.0191
   depends_on: []
 - step: 3
-  name: 2x2_brick_4
-  type: brick_2x2
-  color: red
+  name: 4x2_brick_4
+  type: brick_4x2
+  color: blue
   pos:
   - -0.096
-  - 0.148
+  - 0.164
   - 0.0191
   rotation:
   - 0
@@ -90,7 +90,7 @@ steps:
     - -1.0
   press_location:
   - -0.096
-  - 0.148
+  - 0.164
   - 0.0382
   depends_on:
   - 4x2_brick_2
@@ -124,10 +124,10 @@ steps:
 - step: 5
   name: 2x2_brick_6
   type: brick_2x2
-  color: blue
+  color: red
   pos:
-  - -0.064
-  - 0.1
+  - -0.08
+  - 0.116
   - 0.0382
   rotation:
   - 0
@@ -142,35 +142,36 @@ steps:
     - 0.0
     - -1.0
   press_location:
-  - -0.064
-  - 0.1
+  - -0.08
+  - 0.116
   - 0.0573
   depends_on:
   - 4x2_brick_3
 - step: 6
-  name: 2x2_brick_5
-  type: brick_2x2
-  color: red
+  name: 4x2_brick_5
+  type: brick_4x2
+  color: blue
   pos:
-  - -0.064
+  - -0.08
   - 0.148
   - 0.0382
   rotation:
   - 0
   - 0
-  - 90
+  - 0
   layer: 2
   grasp:
     axis: x
-    opening: 0.0358
+    opening: 0.0678
     approach:
     - 0.0
     - 0.0
     - -1.0
   press_location:
-  - -0.064
+  - -0.08
   - 0.148
   - 0.0573
   depends_on:
   - 4x2_brick_3
+  - 4x2_brick_4
 reason: null

@@ -1,7 +1,7 @@
 format: wbm-plan/1
 task:
   path: benchmark_tasks/tier4/task_084.yaml
-  blocks_sha256: bcd38157ef57bbef84400e915bd20bf00253efd7af5e0fd2d09d11d143562b99
+  blocks_sha256: 5adda05c63d73a0fc6467d9310932bb9390ff8be60e4da0758792887e05ced07
   bricks: 6
 solver:
   name: wbm-gen-abd
@@ -12,24 +12,24 @@ status: certified
 planning_ms: null
 stats:
   states_explored: 6
-  orders: 30
-  orders_log10: 1.477121
-  mean_branching: 1.75
-  orders_per_brick: 1.762734
+  orders: 23
+  orders_log10: 1.361728
+  mean_branching: 1.733333
+  orders_per_brick: 1.686377
   note: null
 steps:
 - step: 1
-  name: 2x2_brick_2
-  type: brick_2x2
-  color: red
+  name: 4x2_brick_2
+  type: brick_4x2
+  color: green
   pos:
-  - 0.08
+  - 0.0
   - 0.116
   - 0.0
   rotation:
   - 0
   - 0
-  - 0
+  - 90
   layer: 0
   grasp:
     axis: x
@@ -39,22 +39,22 @@ steps:
     - 0.0
     - -1.0
   press_location:
-  - 0.08
+  - 0.0
   - 0.116
   - 0.0191
   depends_on: []
 - step: 2
   name: 2x2_brick_1
   type: brick_2x2
-  color: yellow
+  color: green
   pos:
-  - 0.048
-  - 0.116
+  - 0.032
+  - 0.132
   - 0.0
   rotation:
   - 0
   - 0
-  - 90
+  - 0
   layer: 0
   grasp:
     axis: y
@@ -64,43 +64,17 @@ steps:
     - 0.0
     - -1.0
   press_location:
-  - 0.048
-  - 0.116
+  - 0.032
+  - 0.132
   - 0.0191
   depends_on: []
 - step: 3
   name: 2x2_brick_5
   type: brick_2x2
-  color: red
-  pos:
-  - 0.032
-  - 0.116
-  - 0.0191
-  rotation:
-  - 0
-  - 0
-  - 90
-  layer: 1
-  grasp:
-    axis: x
-    opening: 0.0358
-    approach:
-    - 0.0
-    - 0.0
-    - -1.0
-  press_location:
-  - 0.032
-  - 0.116
-  - 0.0382
-  depends_on:
-  - 2x2_brick_1
-- step: 4
-  name: 2x2_brick_4
-  type: brick_2x2
   color: yellow
   pos:
-  - 0.096
-  - 0.116
+  - 0.0
+  - 0.084
   - 0.0191
   rotation:
   - 0
@@ -115,50 +89,76 @@ steps:
     - 0.0
     - -1.0
   press_location:
-  - 0.096
-  - 0.116
+  - 0.0
+  - 0.084
   - 0.0382
   depends_on:
-  - 2x2_brick_2
-- step: 5
-  name: 2x2_brick_3
-  type: brick_2x2
-  color: blue
-  pos:
-  - 0.064
-  - 0.116
-  - 0.0191
-  rotation:
-  - 0
-  - 0
-  - 90
-  layer: 1
-  grasp:
-    axis: y
-    opening: 0.0358
-    approach:
-    - 0.0
-    - 0.0
-    - -1.0
-  press_location:
-  - 0.064
-  - 0.116
-  - 0.0382
-  depends_on:
-  - 2x2_brick_1
-  - 2x2_brick_2
-- step: 6
-  name: 4x2_brick_6
+  - 4x2_brick_2
+- step: 4
+  name: 4x2_brick_4
   type: brick_4x2
   color: green
   pos:
-  - 0.064
-  - 0.1
+  - -0.016
+  - 0.116
+  - 0.0191
+  rotation:
+  - 0
+  - 0
+  - 0
+  layer: 1
+  grasp:
+    axis: x
+    opening: 0.0678
+    approach:
+    - 0.0
+    - 0.0
+    - -1.0
+  press_location:
+  - -0.016
+  - 0.116
+  - 0.0382
+  depends_on:
+  - 4x2_brick_2
+- step: 5
+  name: 4x2_brick_3
+  type: brick_4x2
+  color: blue
+  pos:
+  - 0.016
+  - 0.148
+  - 0.0191
+  rotation:
+  - 0
+  - 0
+  - 0
+  layer: 1
+  grasp:
+    axis: x
+    opening: 0.0678
+    approach:
+    - 0.0
+    - 0.0
+    - -1.0
+  press_location:
+  - 0.016
+  - 0.148
+  - 0.0382
+  depends_on:
+  - 2x2_brick_1
+  - 4x2_brick_2
+- step: 6
+  name: 2x2_brick_6
+  type: brick_2x2
+  color: yellow
+  pos:
+  - 0.0
+  - 0.132
   - 0.0382
   rotation:
   - 0
   - 0
-  - 90
+  - 0
   layer: 2
   grasp:
     axis: x
@@ -168,9 +168,10 @@ steps:
     - 0.0
     - -1.0
   press_location:
-  - 0.064
-  - 0.1
+  - 0.0
+  - 0.132
   - 0.0573
   depends_on:
-  - 2x2_brick_3
+  - 4x2_brick_3
+  - 4x2_brick_4
 reason: null

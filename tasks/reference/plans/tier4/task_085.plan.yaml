@@ -1,7 +1,7 @@
 format: wbm-plan/1
 task:
   path: benchmark_tasks/tier4/task_085.yaml
-  blocks_sha256: 74ae349c17b3f1ad35b1dc102be0d62fe69f5e5dd01a62c6af872ef5f4a33f13
+  blocks_sha256: a83e56f25191a6940a85a105a2c08211b89754973072c8d1312e570cc213eaa0
   bricks: 8
 solver:
   name: wbm-gen-abd
@@ -12,10 +12,10 @@ status: certified
 planning_ms: null
 stats:
   states_explored: 8
-  orders: 92
-  orders_log10: 1.963788
-  mean_branching: 1.84
-  orders_per_brick: 1.759841
+  orders: 153
+  orders_log10: 2.184691
+  mean_branching: 1.862069
+  orders_per_brick: 1.875368
   note: null
 steps:
 - step: 1
@@ -24,7 +24,7 @@ steps:
   color: blue
   pos:
   - -0.016
-  - 0.212
+  - 0.1
   - 0.0
   rotation:
   - 0
@@ -40,21 +40,46 @@ steps:
     - -1.0
   press_location:
   - -0.016
-  - 0.212
+  - 0.1
   - 0.0191
   depends_on: []
 - step: 2
-  name: 2x2_brick_1
+  name: 2x2_brick_2
   type: brick_2x2
-  color: green
+  color: blue
   pos:
-  - 0.016
-  - 0.196
+  - 0.0
+  - 0.132
   - 0.0
   rotation:
   - 0
   - 0
   - 0
+  layer: 0
+  grasp:
+    axis: x
+    opening: 0.0358
+    approach:
+    - 0.0
+    - 0.0
+    - -1.0
+  press_location:
+  - 0.0
+  - 0.132
+  - 0.0191
+  depends_on: []
+- step: 3
+  name: 2x2_brick_1
+  type: brick_2x2
+  color: yellow
+  pos:
+  - -0.032
+  - 0.148
+  - 0.0
+  rotation:
+  - 0
+  - 0
+  - 90
   layer: 0
   grasp:
     axis: y
@@ -64,47 +89,22 @@ steps:
     - 0.0
     - -1.0
   press_location:
-  - 0.016
-  - 0.196
-  - 0.0191
-  depends_on: []
-- step: 3
-  name: 4x2_brick_2
-  type: brick_4x2
-  color: red
-  pos:
-  - -0.016
-  - 0.164
-  - 0.0
-  rotation:
-  - 0
-  - 0
-  - 0
-  layer: 0
-  grasp:
-    axis: x
-    opening: 0.0678
-    approach:
-    - 0.0
-    - 0.0
-    - -1.0
-  press_location:
-  - -0.016
-  - 0.164
+  - -0.032
+  - 0.148
   - 0.0191
   depends_on: []
 - step: 4
   name: 2x2_brick_6
   type: brick_2x2
-  color: yellow
+  color: red
   pos:
-  - -0.032
-  - 0.164
+  - 0.016
+  - 0.132
   - 0.0191
   rotation:
   - 0
   - 0
-  - 90
+  - 0
   layer: 1
   grasp:
     axis: x
@@ -114,44 +114,18 @@ steps:
     - 0.0
     - -1.0
   press_location:
-  - -0.032
-  - 0.164
+  - 0.016
+  - 0.132
   - 0.0382
   depends_on:
-  - 4x2_brick_2
+  - 2x2_brick_2
 - step: 5
-  name: 2x2_brick_4
-  type: brick_2x2
-  color: yellow
-  pos:
-  - 0.0
-  - 0.164
-  - 0.0191
-  rotation:
-  - 0
-  - 0
-  - 0
-  layer: 1
-  grasp:
-    axis: y
-    opening: 0.0358
-    approach:
-    - 0.0
-    - 0.0
-    - -1.0
-  press_location:
-  - 0.0
-  - 0.164
-  - 0.0382
-  depends_on:
-  - 4x2_brick_2
-- step: 6
   name: 4x2_brick_5
   type: brick_4x2
-  color: yellow
+  color: red
   pos:
-  - -0.016
-  - 0.196
+  - 0.0
+  - 0.1
   - 0.0191
   rotation:
   - 0
@@ -166,24 +140,50 @@ steps:
     - 0.0
     - -1.0
   press_location:
+  - 0.0
+  - 0.1
+  - 0.0382
+  depends_on:
+  - 2x2_brick_3
+- step: 6
+  name: 2x2_brick_4
+  type: brick_2x2
+  color: yellow
+  pos:
   - -0.016
-  - 0.196
+  - 0.148
+  - 0.0191
+  rotation:
+  - 0
+  - 0
+  - 90
+  layer: 1
+  grasp:
+    axis: y
+    opening: 0.0358
+    approach:
+    - 0.0
+    - 0.0
+    - -1.0
+  press_location:
+  - -0.016
+  - 0.148
   - 0.0382
   depends_on:
   - 2x2_brick_1
-  - 2x2_brick_3
+  - 2x2_brick_2
 - step: 7
   name: 2x2_brick_8
   type: brick_2x2
-  color: blue
+  color: green
   pos:
-  - 0.016
-  - 0.164
+  - -0.016
+  - 0.148
   - 0.0382
   rotation:
   - 0
   - 0
-  - 0
+  - 90
   layer: 2
   grasp:
     axis: x
@@ -193,18 +193,18 @@ steps:
     - 0.0
     - -1.0
   press_location:
-  - 0.016
-  - 0.164
+  - -0.016
+  - 0.148
   - 0.0573
   depends_on:
   - 2x2_brick_4
 - step: 8
   name: 4x2_brick_7
   type: brick_4x2
-  color: red
+  color: green
   pos:
-  - -0.016
-  - 0.18
+  - 0.016
+  - 0.116
   - 0.0382
   rotation:
   - 0
@@ -212,18 +212,17 @@ steps:
   - 90
   layer: 2
   grasp:
-    axis: y
-    opening: 0.0678
+    axis: x
+    opening: 0.0358
     approach:
     - 0.0
     - 0.0
     - -1.0
   press_location:
-  - -0.016
-  - 0.18
+  - 0.016
+  - 0.116
   - 0.0573
   depends_on:
-  - 2x2_brick_4
   - 4x2_brick_5
   - 2x2_brick_6
 reason: null

@@ -1,7 +1,7 @@
 format: wbm-plan/1
 task:
   path: benchmark_tasks/tier4/task_086.yaml
-  blocks_sha256: 499ddbcd58aa8f269c2f28da3377a627215e28adf563e88f9a9d89b0653c3799
+  blocks_sha256: 56c263fe09169c137ab75a0843578037eaf57c727c94fe9c08ec5df47dff28f4
   bricks: 10
 solver:
   name: wbm-gen-abd
@@ -12,10 +12,10 @@ status: certified
 planning_ms: null
 stats:
   states_explored: 10
-  orders: 918
-  orders_log10: 2.962843
-  mean_branching: 1.977273
-  orders_per_brick: 1.978264
+  orders: 888
+  orders_log10: 2.948413
+  mean_branching: 1.923077
+  orders_per_brick: 1.971702
   note: null
 steps:
 - step: 1
@@ -23,33 +23,8 @@ steps:
   type: brick_2x2
   color: blue
   pos:
-  - -0.08
-  - 0.164
-  - 0.0
-  rotation:
-  - 0
-  - 0
-  - 0
-  layer: 0
-  grasp:
-    axis: x
-    opening: 0.0358
-    approach:
-    - 0.0
-    - 0.0
-    - -1.0
-  press_location:
-  - -0.08
-  - 0.164
-  - 0.0191
-  depends_on: []
-- step: 2
-  name: 2x2_brick_1
-  type: brick_2x2
-  color: red
-  pos:
-  - -0.048
-  - 0.18
+  - 0.016
+  - 0.212
   - 0.0
   rotation:
   - 0
@@ -57,29 +32,54 @@ steps:
   - 90
   layer: 0
   grasp:
-    axis: y
+    axis: x
     opening: 0.0358
     approach:
     - 0.0
     - 0.0
     - -1.0
   press_location:
-  - -0.048
-  - 0.18
+  - 0.016
+  - 0.212
   - 0.0191
   depends_on: []
-- step: 3
-  name: 2x2_brick_2
-  type: brick_2x2
+- step: 2
+  name: 4x2_brick_2
+  type: brick_4x2
   color: blue
   pos:
-  - -0.032
-  - 0.212
+  - -0.016
+  - 0.18
   - 0.0
   rotation:
   - 0
   - 0
   - 0
+  layer: 0
+  grasp:
+    axis: x
+    opening: 0.0678
+    approach:
+    - 0.0
+    - 0.0
+    - -1.0
+  press_location:
+  - -0.016
+  - 0.18
+  - 0.0191
+  depends_on: []
+- step: 3
+  name: 2x2_brick_1
+  type: brick_2x2
+  color: red
+  pos:
+  - -0.032
+  - 0.148
+  - 0.0
+  rotation:
+  - 0
+  - 0
+  - 90
   layer: 0
   grasp:
     axis: x
@@ -90,16 +90,16 @@ steps:
     - -1.0
   press_location:
   - -0.032
-  - 0.212
+  - 0.148
   - 0.0191
   depends_on: []
 - step: 4
   name: 2x2_brick_6
   type: brick_2x2
-  color: red
+  color: yellow
   pos:
-  - -0.08
-  - 0.148
+  - 0.0
+  - 0.164
   - 0.0191
   rotation:
   - 0
@@ -114,18 +114,18 @@ steps:
     - 0.0
     - -1.0
   press_location:
-  - -0.08
-  - 0.148
+  - 0.0
+  - 0.164
   - 0.0382
   depends_on:
-  - 2x2_brick_3
+  - 4x2_brick_2
 - step: 5
-  name: 2x2_brick_5
-  type: brick_2x2
+  name: 4x2_brick_5
+  type: brick_4x2
   color: red
   pos:
-  - -0.016
-  - 0.212
+  - 0.016
+  - 0.196
   - 0.0191
   rotation:
   - 0
@@ -134,24 +134,25 @@ steps:
   layer: 1
   grasp:
     axis: x
-    opening: 0.0358
+    opening: 0.0678
     approach:
     - 0.0
     - 0.0
     - -1.0
   press_location:
-  - -0.016
-  - 0.212
+  - 0.016
+  - 0.196
   - 0.0382
   depends_on:
-  - 2x2_brick_2
+  - 4x2_brick_2
+  - 2x2_brick_3
 - step: 6
-  name: 4x2_brick_4
-  type: brick_4x2
-  color: blue
+  name: 2x2_brick_4
+  type: brick_2x2
+  color: yellow
   pos:
-  - -0.048
-  - 0.212
+  - -0.032
+  - 0.164
   - 0.0191
   rotation:
   - 0
@@ -160,30 +161,30 @@ steps:
   layer: 1
   grasp:
     axis: y
-    opening: 0.0678
+    opening: 0.0358
     approach:
     - 0.0
     - 0.0
     - -1.0
   press_location:
-  - -0.048
-  - 0.212
+  - -0.032
+  - 0.164
   - 0.0382
   depends_on:
   - 2x2_brick_1
-  - 2x2_brick_2
+  - 4x2_brick_2
 - step: 7
   name: 2x2_brick_9
   type: brick_2x2
-  color: red
+  color: green
   pos:
-  - -0.048
-  - 0.18
+  - 0.0
+  - 0.196
   - 0.0382
   rotation:
   - 0
   - 0
-  - 90
+  - 0
   layer: 2
   grasp:
     axis: x
@@ -193,18 +194,18 @@ steps:
     - 0.0
     - -1.0
   press_location:
-  - -0.048
-  - 0.18
+  - 0.0
+  - 0.196
   - 0.0573
   depends_on:
-  - 4x2_brick_4
+  - 4x2_brick_5
 - step: 8
   name: 2x2_brick_8
   type: brick_2x2
   color: red
   pos:
-  - -0.08
-  - 0.148
+  - -0.032
+  - 0.164
   - 0.0382
   rotation:
   - 0
@@ -219,45 +220,44 @@ steps:
     - 0.0
     - -1.0
   press_location:
-  - -0.08
-  - 0.148
+  - -0.032
+  - 0.164
   - 0.0573
   depends_on:
-  - 2x2_brick_6
+  - 2x2_brick_4
 - step: 9
   name: 4x2_brick_7
   type: brick_4x2
-  color: green
+  color: yellow
   pos:
-  - -0.032
-  - 0.212
+  - 0.032
+  - 0.18
   - 0.0382
   rotation:
   - 0
   - 0
-  - 0
+  - 90
   layer: 2
   grasp:
-    axis: x
+    axis: y
     opening: 0.0678
     approach:
     - 0.0
     - 0.0
     - -1.0
   press_location:
-  - -0.032
-  - 0.212
+  - 0.0256
+  - 0.1832
   - 0.0573
   depends_on:
-  - 4x2_brick_4
-  - 2x2_brick_5
+  - 4x2_brick_5
 - step: 10
   name: 2x2_brick_10
   type: brick_2x2
-  color: blue
+  color: yellow
   pos:
-  - -0.064
-  - 0.164
+  - 0.032
+  - 0.196
   - 0.0573
   rotation:
   - 0
@@ -272,10 +272,9 @@ steps:
     - 0.0
     - -1.0
   press_location:
-  - -0.064
-  - 0.164
+  - 0.032
+  - 0.196
   - 0.0764
   depends_on:
-  - 2x2_brick_8
-  - 2x2_brick_9
+  - 4x2_brick_7
 reason: null

@@ -1,7 +1,7 @@
 format: wbm-plan/1
 task:
   path: benchmark_tasks/tier4/task_087.yaml
-  blocks_sha256: bfb780c976a5d5e9d2c4f48e3611f717f2eec4a97888b5fc0d0396509f29ae65
+  blocks_sha256: 24f70468d9a730ab2f300f09f4f3018fe430126aa851961ec35e8b88e0556bf0
   bricks: 6
 solver:
   name: wbm-gen-abd
@@ -19,12 +19,12 @@ stats:
   note: null
 steps:
 - step: 1
-  name: 2x2_brick_2
-  type: brick_2x2
-  color: blue
+  name: 4x2_brick_2
+  type: brick_4x2
+  color: yellow
   pos:
-  - 0.016
-  - 0.18
+  - -0.064
+  - 0.196
   - 0.0
   rotation:
   - 0
@@ -33,23 +33,23 @@ steps:
   layer: 0
   grasp:
     axis: x
-    opening: 0.0358
+    opening: 0.0678
     approach:
     - 0.0
     - 0.0
     - -1.0
   press_location:
-  - 0.016
-  - 0.18
+  - -0.064
+  - 0.196
   - 0.0191
   depends_on: []
 - step: 2
-  name: 2x2_brick_1
-  type: brick_2x2
-  color: yellow
+  name: 4x2_brick_1
+  type: brick_4x2
+  color: red
   pos:
   - -0.016
-  - 0.164
+  - 0.18
   - 0.0
   rotation:
   - 0
@@ -58,49 +58,49 @@ steps:
   layer: 0
   grasp:
     axis: y
-    opening: 0.0358
+    opening: 0.0678
     approach:
     - 0.0
     - 0.0
     - -1.0
   press_location:
   - -0.016
-  - 0.164
+  - 0.18
   - 0.0191
   depends_on: []
 - step: 3
-  name: 4x2_brick_4
-  type: brick_4x2
+  name: 2x2_brick_4
+  type: brick_2x2
   color: green
   pos:
-  - 0.032
-  - 0.18
+  - -0.064
+  - 0.196
   - 0.0191
   rotation:
   - 0
   - 0
-  - 0
+  - 90
   layer: 1
   grasp:
     axis: x
-    opening: 0.0678
+    opening: 0.0358
     approach:
     - 0.0
     - 0.0
     - -1.0
   press_location:
-  - 0.032
-  - 0.18
+  - -0.064
+  - 0.196
   - 0.0382
   depends_on:
-  - 2x2_brick_2
+  - 4x2_brick_2
 - step: 4
   name: 4x2_brick_3
   type: brick_4x2
-  color: green
+  color: yellow
   pos:
   - -0.016
-  - 0.18
+  - 0.212
   - 0.0191
   rotation:
   - 0
@@ -108,24 +108,24 @@ steps:
   - 90
   layer: 1
   grasp:
-    axis: y
-    opening: 0.0678
+    axis: x
+    opening: 0.0358
     approach:
     - 0.0
     - 0.0
     - -1.0
   press_location:
   - -0.016
-  - 0.18
+  - 0.212
   - 0.0382
   depends_on:
-  - 2x2_brick_1
+  - 4x2_brick_1
 - step: 5
   name: 2x2_brick_6
   type: brick_2x2
-  color: yellow
+  color: blue
   pos:
-  - 0.048
+  - -0.064
   - 0.18
   - 0.0382
   rotation:
@@ -141,36 +141,36 @@ steps:
     - 0.0
     - -1.0
   press_location:
-  - 0.032
+  - -0.064
   - 0.18
   - 0.0573
   depends_on:
-  - 4x2_brick_4
+  - 2x2_brick_4
 - step: 6
-  name: 2x2_brick_5
-  type: brick_2x2
-  color: green
+  name: 4x2_brick_5
+  type: brick_4x2
+  color: yellow
   pos:
-  - 0.0
-  - 0.196
+  - -0.048
+  - 0.212
   - 0.0382
   rotation:
   - 0
   - 0
-  - 90
+  - 0
   layer: 2
   grasp:
     axis: x
-    opening: 0.0358
+    opening: 0.0678
     approach:
     - 0.0
     - 0.0
     - -1.0
   press_location:
-  - 0.0
-  - 0.196
+  - -0.048
+  - 0.212
   - 0.0573
   depends_on:
   - 4x2_brick_3
-  - 4x2_brick_4
+  - 2x2_brick_4
 reason: null

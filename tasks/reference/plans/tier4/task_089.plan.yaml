@@ -1,7 +1,7 @@
 format: wbm-plan/1
 task:
   path: benchmark_tasks/tier4/task_089.yaml
-  blocks_sha256: 1a51b52d4a7337126f78f836d71c6a194014d89c7d254e6fc26f5334111dbe40
+  blocks_sha256: c438e50e6be4dd20566ce504c5e6ad6b5c0c759996e16e5a12e1e287cfa36bea
   bricks: 6
 solver:
   name: wbm-gen-abd
@@ -21,7 +21,7 @@ steps:
 - step: 1
   name: 4x2_brick_2
   type: brick_4x2
-  color: green
+  color: blue
   pos:
   - 0.032
   - 0.116
@@ -71,7 +71,7 @@ steps:
 - step: 3
   name: 4x2_brick_4
   type: brick_4x2
-  color: red
+  color: green
   pos:
   - 0.016
   - 0.1
@@ -96,11 +96,11 @@ steps:
   - 4x2_brick_1
   - 4x2_brick_2
 - step: 4
-  name: 2x2_brick_3
-  type: brick_2x2
+  name: 4x2_brick_3
+  type: brick_4x2
   color: yellow
   pos:
-  - 0.032
+  - 0.048
   - 0.132
   - 0.0191
   rotation:
@@ -110,13 +110,13 @@ steps:
   layer: 1
   grasp:
     axis: x
-    opening: 0.0358
+    opening: 0.0678
     approach:
     - 0.0
     - 0.0
     - -1.0
   press_location:
-  - 0.032
+  - 0.048
   - 0.132
   - 0.0382
   depends_on:
@@ -124,10 +124,10 @@ steps:
 - step: 5
   name: 2x2_brick_6
   type: brick_2x2
-  color: blue
+  color: red
   pos:
-  - -0.016
-  - 0.1
+  - 0.0
+  - 0.084
   - 0.0382
   rotation:
   - 0
@@ -142,15 +142,15 @@ steps:
     - 0.0
     - -1.0
   press_location:
-  - -0.016
-  - 0.1
+  - 0.0032
+  - 0.0904
   - 0.0573
   depends_on:
   - 4x2_brick_4
 - step: 6
   name: 4x2_brick_5
   type: brick_4x2
-  color: blue
+  color: yellow
   pos:
   - 0.032
   - 0.116
@@ -172,6 +172,6 @@ steps:
   - 0.116
   - 0.0573
   depends_on:
-  - 2x2_brick_3
+  - 4x2_brick_3
   - 4x2_brick_4
 reason: null

@@ -1,7 +1,7 @@
 format: wbm-plan/1
 task:
   path: benchmark_tasks/tier4/task_090.yaml
-  blocks_sha256: a981555b942cd659b50643d5de10a37d6b7dd07d7b6edde1428f77a003393fcc
+  blocks_sha256: c4878d0b931773db02d92a539a35cad0b80d2ce2f618ba525e7dd8f51ec62c8f
   bricks: 11
 solver:
   name: wbm-gen-abd
@@ -11,19 +11,19 @@ press_model: supported
 status: certified
 planning_ms: null
 stats:
-  states_explored: 12
-  orders: 2524
-  orders_log10: 3.402089
-  mean_branching: 1.955556
-  orders_per_brick: 2.03836
+  states_explored: 11
+  orders: 1360
+  orders_log10: 3.133539
+  mean_branching: 1.893617
+  orders_per_brick: 1.926935
   note: null
 steps:
 - step: 1
-  name: 2x2_brick_3
-  type: brick_2x2
-  color: red
+  name: 4x2_brick_3
+  type: brick_4x2
+  color: blue
   pos:
-  - -0.032
+  - 0.016
   - 0.132
   - 0.0
   rotation:
@@ -33,28 +33,28 @@ steps:
   layer: 0
   grasp:
     axis: x
-    opening: 0.0358
+    opening: 0.0678
     approach:
     - 0.0
     - 0.0
     - -1.0
   press_location:
-  - -0.032
+  - 0.016
   - 0.132
   - 0.0191
   depends_on: []
 - step: 2
-  name: 4x2_brick_2
-  type: brick_4x2
+  name: 2x2_brick_1
+  type: brick_2x2
   color: green
   pos:
-  - 0.032
-  - 0.148
+  - 0.0
+  - 0.1
   - 0.0
   rotation:
   - 0
   - 0
-  - 90
+  - 0
   layer: 0
   grasp:
     axis: x
@@ -64,47 +64,73 @@ steps:
     - 0.0
     - -1.0
   press_location:
-  - 0.032
-  - 0.148
+  - 0.0
+  - 0.1
   - 0.0191
   depends_on: []
 - step: 3
-  name: 4x2_brick_1
-  type: brick_4x2
-  color: blue
+  name: 2x2_brick_2
+  type: brick_2x2
+  color: yellow
   pos:
-  - 0.0
-  - 0.132
+  - -0.032
+  - 0.084
   - 0.0
   rotation:
   - 0
   - 0
-  - 90
+  - 0
   layer: 0
   grasp:
     axis: y
+    opening: 0.0358
+    approach:
+    - 0.0
+    - 0.0
+    - -1.0
+  press_location:
+  - -0.032
+  - 0.084
+  - 0.0191
+  depends_on: []
+- step: 4
+  name: 4x2_brick_6
+  type: brick_4x2
+  color: yellow
+  pos:
+  - 0.016
+  - 0.148
+  - 0.0191
+  rotation:
+  - 0
+  - 0
+  - 0
+  layer: 1
+  grasp:
+    axis: x
     opening: 0.0678
     approach:
     - 0.0
     - 0.0
     - -1.0
   press_location:
-  - 0.0
-  - 0.132
-  - 0.0191
-  depends_on: []
-- step: 4
-  name: 2x2_brick_6
-  type: brick_2x2
-  color: green
+  - 0.016
+  - 0.148
+  - 0.0382
+  depends_on:
+  - 4x2_brick_3
+- step: 5
+  name: 4x2_brick_5
+  type: brick_4x2
+  color: yellow
   pos:
   - 0.016
-  - 0.116
+  - 0.1
   - 0.0191
   rotation:
   - 0
   - 0
-  - 0
+  - 90
   layer: 1
   grasp:
     axis: x
@@ -115,18 +141,18 @@ steps:
     - -1.0
   press_location:
   - 0.016
-  - 0.116
+  - 0.1
   - 0.0382
   depends_on:
-  - 4x2_brick_1
-  - 4x2_brick_2
-- step: 5
-  name: 2x2_brick_5
+  - 2x2_brick_1
+  - 4x2_brick_3
+- step: 6
+  name: 2x2_brick_4
   type: brick_2x2
-  color: red
+  color: yellow
   pos:
   - -0.016
-  - 0.132
+  - 0.084
   - 0.0191
   rotation:
   - 0
@@ -142,24 +168,24 @@ steps:
     - -1.0
   press_location:
   - -0.016
-  - 0.132
+  - 0.084
   - 0.0382
   depends_on:
-  - 4x2_brick_1
-  - 2x2_brick_3
-- step: 6
-  name: 4x2_brick_4
+  - 2x2_brick_1
+  - 2x2_brick_2
+- step: 7
+  name: 4x2_brick_9
   type: brick_4x2
-  color: yellow
+  color: red
   pos:
-  - 0.0
-  - 0.164
-  - 0.0191
+  - 0.016
+  - 0.148
+  - 0.0382
   rotation:
   - 0
   - 0
   - 0
-  layer: 1
+  layer: 2
   grasp:
     axis: x
     opening: 0.0678
@@ -168,19 +194,18 @@ steps:
     - 0.0
     - -1.0
   press_location:
-  - 0.0
-  - 0.164
-  - 0.0382
+  - 0.016
+  - 0.148
+  - 0.0573
   depends_on:
-  - 4x2_brick_1
-  - 4x2_brick_2
-- step: 7
-  name: 2x2_brick_9
+  - 4x2_brick_6
+- step: 8
+  name: 2x2_brick_8
   type: brick_2x2
-  color: green
+  color: red
   pos:
-  - 0.032
-  - 0.116
+  - -0.032
+  - 0.084
   - 0.0382
   rotation:
   - 0
@@ -195,50 +220,51 @@ steps:
     - 0.0
     - -1.0
   press_location:
-  - 0.032
-  - 0.116
+  - -0.032
+  - 0.084
   - 0.0573
   depends_on:
-  - 2x2_brick_6
-- step: 8
-  name: 4x2_brick_8
-  type: brick_4x2
-  color: blue
-  pos:
-  - 0.0
-  - 0.18
-  - 0.0382
-  rotation:
-  - 0
-  - 0
-  - 0
-  layer: 2
-  grasp:
-    axis: x
-    opening: 0.0678
-    approach:
-    - 0.0
-    - 0.0
-    - -1.0
-  press_location:
-  - 0.0032
-  - 0.1736
-  - 0.0573
-  depends_on:
-  - 4x2_brick_4
+  - 2x2_brick_4
 - step: 9
   name: 2x2_brick_7
   type: brick_2x2
   color: green
   pos:
-  - -0.016
-  - 0.132
+  - 0.0
+  - 0.084
   - 0.0382
   rotation:
   - 0
   - 0
-  - 90
+  - 0
   layer: 2
+  grasp:
+    axis: y
+    opening: 0.0358
+    approach:
+    - 0.0
+    - 0.0
+    - -1.0
+  press_location:
+  - 0.0
+  - 0.084
+  - 0.0573
+  depends_on:
+  - 2x2_brick_4
+  - 4x2_brick_5
+- step: 10
+  name: 2x2_brick_11
+  type: brick_2x2
+  color: yellow
+  pos:
+  - 0.032
+  - 0.148
+  - 0.0573
+  rotation:
+  - 0
+  - 0
+  - 0
+  layer: 3
   grasp:
     axis: x
     opening: 0.0358
@@ -247,61 +273,36 @@ steps:
     - 0.0
     - -1.0
   press_location:
-  - -0.016
-  - 0.132
-  - 0.0573
+  - 0.032
+  - 0.148
+  - 0.0764
   depends_on:
-  - 2x2_brick_5
-- step: 10
-  name: 4x2_brick_11
+  - 4x2_brick_9
+- step: 11
+  name: 4x2_brick_10
   type: brick_4x2
   color: blue
   pos:
   - -0.016
-  - 0.132
+  - 0.084
   - 0.0573
   rotation:
   - 0
   - 0
-  - 90
+  - 0
   layer: 3
   grasp:
     axis: x
-    opening: 0.0358
-    approach:
-    - 0.0
-    - 0.0
-    - -1.0
-  press_location:
-  - -0.016
-  - 0.132
-  - 0.0764
-  depends_on:
-  - 2x2_brick_7
-- step: 11
-  name: 4x2_brick_10
-  type: brick_4x2
-  color: red
-  pos:
-  - 0.016
-  - 0.164
-  - 0.0573
-  rotation:
-  - 0
-  - 0
-  - 90
-  layer: 3
-  grasp:
-    axis: y
     opening: 0.0678
     approach:
     - 0.0
     - 0.0
     - -1.0
   press_location:
-  - 0.016
-  - 0.164
+  - -0.016
+  - 0.084
   - 0.0764
   depends_on:
-  - 4x2_brick_8
+  - 2x2_brick_7
+  - 2x2_brick_8
 reason: null

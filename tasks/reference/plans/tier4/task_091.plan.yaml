@@ -1,7 +1,7 @@
 format: wbm-plan/1
 task:
   path: benchmark_tasks/tier4/task_091.yaml
-  blocks_sha256: f625c372cb6b0234931b393050c413e484046960ae6319a88e7b6d22db5099d1
+  blocks_sha256: bb7b01100ee1de0c0b36f84923f809ae57933073e2947898480c08e1483f6e99
   bricks: 10
 solver:
   name: wbm-gen-abd
@@ -12,19 +12,19 @@ status: certified
 planning_ms: null
 stats:
   states_explored: 10
-  orders: 798
-  orders_log10: 2.902003
-  mean_branching: 1.888889
-  orders_per_brick: 1.950744
+  orders: 1620
+  orders_log10: 3.209515
+  mean_branching: 2.056604
+  orders_per_brick: 2.093879
   note: null
 steps:
 - step: 1
   name: 2x2_brick_3
   type: brick_2x2
-  color: red
+  color: green
   pos:
-  - 0.096
-  - 0.164
+  - 0.0
+  - 0.228
   - 0.0
   rotation:
   - 0
@@ -39,17 +39,17 @@ steps:
     - 0.0
     - -1.0
   press_location:
-  - 0.096
-  - 0.164
+  - 0.0
+  - 0.228
   - 0.0191
   depends_on: []
 - step: 2
   name: 4x2_brick_2
   type: brick_4x2
-  color: blue
+  color: green
   pos:
-  - 0.096
-  - 0.132
+  - 0.0
+  - 0.196
   - 0.0
   rotation:
   - 0
@@ -64,8 +64,8 @@ steps:
     - 0.0
     - -1.0
   press_location:
-  - 0.096
-  - 0.132
+  - 0.0
+  - 0.196
   - 0.0191
   depends_on: []
 - step: 3
@@ -74,12 +74,12 @@ steps:
   color: blue
   pos:
   - 0.048
-  - 0.132
+  - 0.196
   - 0.0
   rotation:
   - 0
   - 0
-  - 90
+  - 0
   layer: 0
   grasp:
     axis: y
@@ -90,42 +90,16 @@ steps:
     - -1.0
   press_location:
   - 0.048
-  - 0.132
+  - 0.196
   - 0.0191
   depends_on: []
 - step: 4
   name: 2x2_brick_7
   type: brick_2x2
-  color: yellow
-  pos:
-  - 0.048
-  - 0.148
-  - 0.0191
-  rotation:
-  - 0
-  - 0
-  - 0
-  layer: 1
-  grasp:
-    axis: x
-    opening: 0.0358
-    approach:
-    - 0.0
-    - 0.0
-    - -1.0
-  press_location:
-  - 0.048
-  - 0.148
-  - 0.0382
-  depends_on:
-  - 2x2_brick_1
-- step: 5
-  name: 4x2_brick_6
-  type: brick_4x2
   color: red
   pos:
-  - 0.112
-  - 0.164
+  - 0.0
+  - 0.244
   - 0.0191
   rotation:
   - 0
@@ -140,19 +114,72 @@ steps:
     - 0.0
     - -1.0
   press_location:
-  - 0.112
-  - 0.164
+  - 0.0
+  - 0.244
+  - 0.0382
+  depends_on:
+  - 2x2_brick_3
+- step: 5
+  name: 4x2_brick_6
+  type: brick_4x2
+  color: red
+  pos:
+  - 0.0
+  - 0.18
+  - 0.0191
+  rotation:
+  - 0
+  - 0
+  - 0
+  layer: 1
+  grasp:
+    axis: x
+    opening: 0.0678
+    approach:
+    - 0.0
+    - 0.0
+    - -1.0
+  press_location:
+  - 0.0
+  - 0.18
   - 0.0382
   depends_on:
   - 4x2_brick_2
-  - 2x2_brick_3
 - step: 6
-  name: 2x2_brick_4
-  type: brick_2x2
+  name: 4x2_brick_5
+  type: brick_4x2
   color: blue
   pos:
-  - 0.08
-  - 0.148
+  - 0.016
+  - 0.212
+  - 0.0191
+  rotation:
+  - 0
+  - 0
+  - 0
+  layer: 1
+  grasp:
+    axis: x
+    opening: 0.0678
+    approach:
+    - 0.0
+    - 0.0
+    - -1.0
+  press_location:
+  - 0.016
+  - 0.212
+  - 0.0382
+  depends_on:
+  - 2x2_brick_1
+  - 4x2_brick_2
+  - 2x2_brick_3
+- step: 7
+  name: 2x2_brick_4
+  type: brick_2x2
+  color: yellow
+  pos:
+  - 0.064
+  - 0.196
   - 0.0191
   rotation:
   - 0
@@ -167,51 +194,23 @@ steps:
     - 0.0
     - -1.0
   press_location:
-  - 0.08
-  - 0.148
-  - 0.0382
-  depends_on:
-  - 4x2_brick_2
-  - 2x2_brick_3
-- step: 7
-  name: 4x2_brick_5
-  type: brick_4x2
-  color: yellow
-  pos:
   - 0.064
-  - 0.116
-  - 0.0191
-  rotation:
-  - 0
-  - 0
-  - 0
-  layer: 1
-  grasp:
-    axis: x
-    opening: 0.0678
-    approach:
-    - 0.0
-    - 0.0
-    - -1.0
-  press_location:
-  - 0.064
-  - 0.116
+  - 0.196
   - 0.0382
   depends_on:
   - 2x2_brick_1
-  - 4x2_brick_2
 - step: 8
-  name: 2x2_brick_10
-  type: brick_2x2
+  name: 4x2_brick_10
+  type: brick_4x2
   color: yellow
   pos:
-  - 0.096
-  - 0.18
+  - 0.064
+  - 0.196
   - 0.0382
   rotation:
   - 0
   - 0
-  - 0
+  - 90
   layer: 2
   grasp:
     axis: x
@@ -221,50 +220,50 @@ steps:
     - 0.0
     - -1.0
   press_location:
-  - 0.096
-  - 0.18
-  - 0.0573
-  depends_on:
-  - 4x2_brick_6
-- step: 9
-  name: 4x2_brick_9
-  type: brick_4x2
-  color: blue
-  pos:
   - 0.064
-  - 0.148
-  - 0.0382
-  rotation:
-  - 0
-  - 0
-  - 0
-  layer: 2
-  grasp:
-    axis: x
-    opening: 0.0678
-    approach:
-    - 0.0
-    - 0.0
-    - -1.0
-  press_location:
-  - 0.064
-  - 0.148
+  - 0.196
   - 0.0573
   depends_on:
   - 2x2_brick_4
-  - 2x2_brick_7
-- step: 10
-  name: 2x2_brick_8
-  type: brick_2x2
+- step: 9
+  name: 4x2_brick_9
+  type: brick_4x2
   color: yellow
   pos:
-  - 0.08
-  - 0.1
+  - 0.016
+  - 0.196
   - 0.0382
   rotation:
   - 0
   - 0
   - 0
+  layer: 2
+  grasp:
+    axis: y
+    opening: 0.0358
+    approach:
+    - 0.0
+    - 0.0
+    - -1.0
+  press_location:
+  - 0.016
+  - 0.196
+  - 0.0573
+  depends_on:
+  - 4x2_brick_5
+  - 4x2_brick_6
+- step: 10
+  name: 2x2_brick_8
+  type: brick_2x2
+  color: green
+  pos:
+  - 0.0
+  - 0.244
+  - 0.0382
+  rotation:
+  - 0
+  - 0
+  - 90
   layer: 2
   grasp:
     axis: x
@@ -274,9 +273,9 @@ steps:
     - 0.0
     - -1.0
   press_location:
-  - 0.08
-  - 0.116
+  - 0.0
+  - 0.244
   - 0.0573
   depends_on:
-  - 4x2_brick_5
+  - 2x2_brick_7
 reason: null

@@ -1,7 +1,7 @@
 format: wbm-plan/1
 task:
   path: benchmark_tasks/tier4/task_092.yaml
-  blocks_sha256: 86a9c5a0156ecd642edc9d03abd20c5288d9eaa5b8d7ef3369eda20b9f422733
+  blocks_sha256: 8f0052e1f236596168a854426d42e4f92701a6a4731e107873433dea2a3a48b5
   bricks: 12
 solver:
   name: wbm-gen-abd
@@ -12,10 +12,10 @@ status: certified
 planning_ms: null
 stats:
   states_explored: 12
-  orders: 27302
-  orders_log10: 4.436194
-  mean_branching: 2.548077
-  orders_per_brick: 2.342518
+  orders: 10108
+  orders_log10: 4.004665
+  mean_branching: 2.202703
+  orders_per_brick: 2.156364
   note: null
 steps:
 - step: 1
@@ -23,8 +23,8 @@ steps:
   type: brick_4x2
   color: blue
   pos:
-  - 0.032
-  - 0.116
+  - 0.064
+  - 0.1
   - 0.0
   rotation:
   - 0
@@ -39,42 +39,42 @@ steps:
     - 0.0
     - -1.0
   press_location:
-  - 0.032
-  - 0.116
+  - 0.064
+  - 0.1
   - 0.0191
   depends_on: []
 - step: 2
-  name: 4x2_brick_1
-  type: brick_4x2
-  color: red
+  name: 2x2_brick_1
+  type: brick_2x2
+  color: green
   pos:
-  - 0.0
-  - 0.148
+  - 0.032
+  - 0.116
   - 0.0
   rotation:
   - 0
   - 0
-  - 90
+  - 0
   layer: 0
   grasp:
     axis: y
-    opening: 0.0678
+    opening: 0.0358
     approach:
     - 0.0
     - 0.0
     - -1.0
   press_location:
-  - 0.0
-  - 0.148
+  - 0.032
+  - 0.116
   - 0.0191
   depends_on: []
 - step: 3
   name: 2x2_brick_2
   type: brick_2x2
-  color: red
+  color: yellow
   pos:
-  - -0.016
-  - 0.196
+  - 0.016
+  - 0.148
   - 0.0
   rotation:
   - 0
@@ -89,17 +89,17 @@ steps:
     - 0.0
     - -1.0
   press_location:
-  - -0.016
-  - 0.196
+  - 0.016
+  - 0.148
   - 0.0191
   depends_on: []
 - step: 4
-  name: 2x2_brick_6
-  type: brick_2x2
+  name: 4x2_brick_6
+  type: brick_4x2
   color: yellow
   pos:
-  - -0.032
-  - 0.196
+  - 0.016
+  - 0.116
   - 0.0191
   rotation:
   - 0
@@ -114,23 +114,24 @@ steps:
     - 0.0
     - -1.0
   press_location:
-  - -0.032
-  - 0.196
+  - 0.016
+  - 0.116
   - 0.0382
   depends_on:
+  - 2x2_brick_1
   - 2x2_brick_2
 - step: 5
   name: 2x2_brick_5
   type: brick_2x2
   color: blue
   pos:
-  - 0.0
-  - 0.18
+  - 0.048
+  - 0.116
   - 0.0191
   rotation:
   - 0
   - 0
-  - 90
+  - 0
   layer: 1
   grasp:
     axis: y
@@ -140,19 +141,19 @@ steps:
     - 0.0
     - -1.0
   press_location:
-  - 0.0
-  - 0.18
+  - 0.048
+  - 0.116
   - 0.0382
   depends_on:
-  - 4x2_brick_1
-  - 2x2_brick_2
+  - 2x2_brick_1
+  - 4x2_brick_3
 - step: 6
-  name: 4x2_brick_4
-  type: brick_4x2
-  color: red
+  name: 2x2_brick_4
+  type: brick_2x2
+  color: blue
   pos:
-  - 0.016
-  - 0.132
+  - 0.08
+  - 0.116
   - 0.0191
   rotation:
   - 0
@@ -160,26 +161,25 @@ steps:
   - 0
   layer: 1
   grasp:
-    axis: x
-    opening: 0.0678
+    axis: y
+    opening: 0.0358
     approach:
     - 0.0
     - 0.0
     - -1.0
   press_location:
-  - 0.016
-  - 0.132
+  - 0.08
+  - 0.116
   - 0.0382
   depends_on:
-  - 4x2_brick_1
   - 4x2_brick_3
 - step: 7
   name: 2x2_brick_9
   type: brick_2x2
-  color: blue
+  color: yellow
   pos:
-  - 0.0
-  - 0.148
+  - 0.096
+  - 0.116
   - 0.0382
   rotation:
   - 0
@@ -194,102 +194,24 @@ steps:
     - 0.0
     - -1.0
   press_location:
-  - 0.0
-  - 0.148
+  - 0.08
+  - 0.116
   - 0.0573
   depends_on:
-  - 4x2_brick_4
+  - 2x2_brick_4
 - step: 8
-  name: 4x2_brick_8
-  type: brick_4x2
-  color: green
-  pos:
-  - 0.016
-  - 0.18
-  - 0.0382
-  rotation:
-  - 0
-  - 0
-  - 0
-  layer: 2
-  grasp:
-    axis: x
-    opening: 0.0678
-    approach:
-    - 0.0
-    - 0.0
-    - -1.0
-  press_location:
-  - 0.016
-  - 0.18
-  - 0.0573
-  depends_on:
-  - 2x2_brick_5
-- step: 9
-  name: 2x2_brick_7
-  type: brick_2x2
-  color: yellow
-  pos:
-  - 0.032
-  - 0.116
-  - 0.0382
-  rotation:
-  - 0
-  - 0
-  - 0
-  layer: 2
-  grasp:
-    axis: x
-    opening: 0.0358
-    approach:
-    - 0.0
-    - 0.0
-    - -1.0
-  press_location:
-  - 0.032
-  - 0.116
-  - 0.0573
-  depends_on:
-  - 4x2_brick_4
-- step: 10
-  name: 4x2_brick_12
-  type: brick_4x2
-  color: blue
-  pos:
-  - 0.048
-  - 0.18
-  - 0.0573
-  rotation:
-  - 0
-  - 0
-  - 0
-  layer: 3
-  grasp:
-    axis: x
-    opening: 0.0678
-    approach:
-    - 0.0
-    - 0.0
-    - -1.0
-  press_location:
-  - 0.03264
-  - 0.16848
-  - 0.0764
-  depends_on:
-  - 4x2_brick_8
-- step: 11
-  name: 2x2_brick_11
+  name: 2x2_brick_8
   type: brick_2x2
   color: red
   pos:
-  - 0.0
-  - 0.196
-  - 0.0573
+  - 0.064
+  - 0.116
+  - 0.0382
   rotation:
   - 0
   - 0
-  - 0
-  layer: 3
+  - 90
+  layer: 2
   grasp:
     axis: y
     opening: 0.0358
@@ -298,17 +220,96 @@ steps:
     - 0.0
     - -1.0
   press_location:
-  - 0.0
-  - 0.196
+  - 0.064
+  - 0.116
+  - 0.0573
+  depends_on:
+  - 2x2_brick_4
+  - 2x2_brick_5
+- step: 9
+  name: 4x2_brick_7
+  type: brick_4x2
+  color: green
+  pos:
+  - 0.016
+  - 0.116
+  - 0.0382
+  rotation:
+  - 0
+  - 0
+  - 90
+  layer: 2
+  grasp:
+    axis: x
+    opening: 0.0358
+    approach:
+    - 0.0
+    - 0.0
+    - -1.0
+  press_location:
+  - 0.016
+  - 0.116
+  - 0.0573
+  depends_on:
+  - 4x2_brick_6
+- step: 10
+  name: 2x2_brick_12
+  type: brick_2x2
+  color: green
+  pos:
+  - 0.016
+  - 0.1
+  - 0.0573
+  rotation:
+  - 0
+  - 0
+  - 0
+  layer: 3
+  grasp:
+    axis: x
+    opening: 0.0358
+    approach:
+    - 0.0
+    - 0.0
+    - -1.0
+  press_location:
+  - 0.016
+  - 0.1
   - 0.0764
   depends_on:
-  - 4x2_brick_8
-- step: 12
-  name: 4x2_brick_10
+  - 4x2_brick_7
+- step: 11
+  name: 4x2_brick_11
   type: brick_4x2
-  color: red
+  color: blue
   pos:
-  - 0.048
+  - 0.016
+  - 0.148
+  - 0.0573
+  rotation:
+  - 0
+  - 0
+  - 90
+  layer: 3
+  grasp:
+    axis: x
+    opening: 0.0358
+    approach:
+    - 0.0
+    - 0.0
+    - -1.0
+  press_location:
+  - 0.016
+  - 0.148
+  - 0.0764
+  depends_on:
+  - 4x2_brick_7
+- step: 12
+  name: 2x2_brick_10
+  type: brick_2x2
+  color: yellow
+  pos:
+  - 0.08
   - 0.116
   - 0.0573
   rotation:
@@ -318,15 +319,16 @@ steps:
   layer: 3
   grasp:
     axis: x
-    opening: 0.0678
+    opening: 0.0358
     approach:
     - 0.0
     - 0.0
     - -1.0
   press_location:
-  - 0.048
+  - 0.08
   - 0.116
   - 0.0764
   depends_on:
-  - 2x2_brick_7
+  - 2x2_brick_8
+  - 2x2_brick_9
 reason: null

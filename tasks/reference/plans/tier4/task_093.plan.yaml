@@ -1,7 +1,7 @@
 format: wbm-plan/1
 task:
   path: benchmark_tasks/tier4/task_093.yaml
-  blocks_sha256: 389b3e5c7f1acdbcbdf275cbabc7abb2316a03fa554eb2b63051bc50bdfbf9bb
+  blocks_sha256: 496f763286902b81edf926b6b00e513042a9b3d87c2adee6881f5809905c7c71
   bricks: 12
 solver:
   name: wbm-gen-abd
@@ -12,19 +12,19 @@ status: certified
 planning_ms: null
 stats:
   states_explored: 13
-  orders: 6416
-  orders_log10: 3.807264
-  mean_branching: 2.080645
-  orders_per_brick: 2.076214
+  orders: 1971
+  orders_log10: 3.294687
+  mean_branching: 1.854167
+  orders_per_brick: 1.88173
   note: null
 steps:
 - step: 1
-  name: 2x2_brick_3
-  type: brick_2x2
-  color: green
+  name: 4x2_brick_2
+  type: brick_4x2
+  color: red
   pos:
-  - -0.016
-  - 0.116
+  - 0.064
+  - 0.068
   - 0.0
   rotation:
   - 0
@@ -39,42 +39,42 @@ steps:
     - 0.0
     - -1.0
   press_location:
-  - -0.016
-  - 0.116
+  - 0.064
+  - 0.068
   - 0.0191
   depends_on: []
 - step: 2
-  name: 2x2_brick_2
-  type: brick_2x2
-  color: green
+  name: 4x2_brick_3
+  type: brick_4x2
+  color: red
   pos:
-  - -0.08
-  - 0.164
+  - 0.08
+  - 0.132
   - 0.0
   rotation:
   - 0
   - 0
-  - 90
+  - 0
   layer: 0
   grasp:
     axis: x
-    opening: 0.0358
+    opening: 0.0678
     approach:
     - 0.0
     - 0.0
     - -1.0
   press_location:
-  - -0.08
-  - 0.164
+  - 0.08
+  - 0.132
   - 0.0191
   depends_on: []
 - step: 3
   name: 4x2_brick_1
   type: brick_4x2
-  color: yellow
+  color: green
   pos:
-  - -0.048
-  - 0.132
+  - 0.032
+  - 0.116
   - 0.0
   rotation:
   - 0
@@ -89,17 +89,17 @@ steps:
     - 0.0
     - -1.0
   press_location:
-  - -0.048
-  - 0.132
+  - 0.032
+  - 0.116
   - 0.0191
   depends_on: []
 - step: 4
   name: 4x2_brick_6
   type: brick_4x2
-  color: yellow
+  color: blue
   pos:
-  - -0.032
-  - 0.148
+  - 0.064
+  - 0.068
   - 0.0191
   rotation:
   - 0
@@ -114,44 +114,18 @@ steps:
     - 0.0
     - -1.0
   press_location:
-  - -0.032
-  - 0.148
+  - 0.064
+  - 0.068
   - 0.0382
   depends_on:
-  - 4x2_brick_1
+  - 4x2_brick_2
 - step: 5
-  name: 4x2_brick_5
+  name: 4x2_brick_4
   type: brick_4x2
   color: yellow
   pos:
-  - -0.08
-  - 0.148
-  - 0.0191
-  rotation:
-  - 0
-  - 0
-  - 90
-  layer: 1
-  grasp:
-    axis: y
-    opening: 0.0678
-    approach:
-    - 0.0
-    - 0.0
-    - -1.0
-  press_location:
-  - -0.08
-  - 0.148
-  - 0.0382
-  depends_on:
-  - 2x2_brick_2
-- step: 6
-  name: 4x2_brick_4
-  type: brick_4x2
-  color: green
-  pos:
-  - -0.032
-  - 0.1
+  - 0.048
+  - 0.116
   - 0.0191
   rotation:
   - 0
@@ -166,24 +140,51 @@ steps:
     - 0.0
     - -1.0
   press_location:
-  - -0.032
-  - 0.1
+  - 0.048
+  - 0.116
   - 0.0382
   depends_on:
   - 4x2_brick_1
-  - 2x2_brick_3
-- step: 7
-  name: 4x2_brick_10
-  type: brick_4x2
-  color: blue
+  - 4x2_brick_2
+  - 4x2_brick_3
+- step: 6
+  name: 2x2_brick_5
+  type: brick_2x2
+  color: yellow
   pos:
-  - -0.016
+  - 0.016
+  - 0.132
+  - 0.0191
+  rotation:
+  - 0
+  - 0
+  - 0
+  layer: 1
+  grasp:
+    axis: y
+    opening: 0.0358
+    approach:
+    - 0.0
+    - 0.0
+    - -1.0
+  press_location:
+  - 0.016
+  - 0.132
+  - 0.0382
+  depends_on:
+  - 4x2_brick_1
+- step: 7
+  name: 2x2_brick_10
+  type: brick_2x2
+  color: yellow
+  pos:
+  - 0.064
   - 0.132
   - 0.0382
   rotation:
   - 0
   - 0
-  - 90
+  - 0
   layer: 2
   grasp:
     axis: x
@@ -193,24 +194,50 @@ steps:
     - 0.0
     - -1.0
   press_location:
-  - -0.016
+  - 0.064
   - 0.132
   - 0.0573
   depends_on:
   - 4x2_brick_4
-  - 4x2_brick_6
 - step: 8
-  name: 2x2_brick_9
+  name: 2x2_brick_8
+  type: brick_2x2
+  color: red
+  pos:
+  - 0.032
+  - 0.116
+  - 0.0382
+  rotation:
+  - 0
+  - 0
+  - 90
+  layer: 2
+  grasp:
+    axis: y
+    opening: 0.0358
+    approach:
+    - 0.0
+    - 0.0
+    - -1.0
+  press_location:
+  - 0.032
+  - 0.116
+  - 0.0573
+  depends_on:
+  - 4x2_brick_4
+  - 2x2_brick_5
+- step: 9
+  name: 2x2_brick_7
   type: brick_2x2
   color: green
   pos:
-  - -0.032
+  - 0.048
   - 0.084
   - 0.0382
   rotation:
   - 0
   - 0
-  - 90
+  - 0
   layer: 2
   grasp:
     axis: x
@@ -220,77 +247,50 @@ steps:
     - 0.0
     - -1.0
   press_location:
-  - -0.032
-  - 0.1
+  - 0.048
+  - 0.084
   - 0.0573
   depends_on:
   - 4x2_brick_4
-- step: 9
-  name: 4x2_brick_8
+  - 4x2_brick_6
+- step: 10
+  name: 4x2_brick_9
   type: brick_4x2
   color: blue
   pos:
-  - -0.064
-  - 0.132
+  - 0.08
+  - 0.068
   - 0.0382
   rotation:
   - 0
   - 0
-  - 0
+  - 90
   layer: 2
   grasp:
     axis: y
-    opening: 0.0358
+    opening: 0.0678
     approach:
     - 0.0
     - 0.0
     - -1.0
   press_location:
-  - -0.064
-  - 0.132
+  - 0.08
+  - 0.068
   - 0.0573
   depends_on:
-  - 4x2_brick_4
-  - 4x2_brick_5
   - 4x2_brick_6
-- step: 10
-  name: 2x2_brick_7
-  type: brick_2x2
-  color: red
-  pos:
-  - -0.08
-  - 0.164
-  - 0.0382
-  rotation:
-  - 0
-  - 0
-  - 0
-  layer: 2
-  grasp:
-    axis: x
-    opening: 0.0358
-    approach:
-    - 0.0
-    - 0.0
-    - -1.0
-  press_location:
-  - -0.08
-  - 0.164
-  - 0.0573
-  depends_on:
-  - 4x2_brick_5
 - step: 11
   name: 2x2_brick_12
   type: brick_2x2
   color: red
   pos:
-  - -0.048
+  - 0.048
   - 0.132
   - 0.0573
   rotation:
   - 0
   - 0
-  - 0
+  - 90
   layer: 3
   grasp:
     axis: x
@@ -300,18 +300,19 @@ steps:
     - 0.0
     - -1.0
   press_location:
-  - -0.048
+  - 0.048
   - 0.132
   - 0.0764
   depends_on:
-  - 4x2_brick_8
+  - 2x2_brick_8
+  - 2x2_brick_10
 - step: 12
-  name: 2x2_brick_11
-  type: brick_2x2
+  name: 4x2_brick_11
+  type: brick_4x2
   color: yellow
   pos:
-  - -0.016
-  - 0.132
+  - 0.064
+  - 0.084
   - 0.0573
   rotation:
   - 0
@@ -319,16 +320,17 @@ steps:
   - 0
   layer: 3
   grasp:
-    axis: y
-    opening: 0.0358
+    axis: x
+    opening: 0.0678
     approach:
     - 0.0
     - 0.0
     - -1.0
   press_location:
-  - -0.016
-  - 0.132
+  - 0.064
+  - 0.084
   - 0.0764
   depends_on:
-  - 4x2_brick_10
+  - 2x2_brick_7
+  - 4x2_brick_9
 reason: null

@@ -1,7 +1,7 @@
 format: wbm-plan/1
 task:
   path: benchmark_tasks/tier4/task_094.yaml
-  blocks_sha256: 519f96e3ef8e203482b6d063b0015325f8ee28196c69dc152a9c49a851f91804
+  blocks_sha256: f7eeb90b6b0d7c7ca4cc2c4d0fb7eac671eb713fb40ed89167886c0525c782b2
   bricks: 6
 solver:
   name: wbm-gen-abd
@@ -12,44 +12,19 @@ status: certified
 planning_ms: null
 stats:
   states_explored: 6
-  orders: 13
-  orders_log10: 1.113943
-  mean_branching: 1.5
-  orders_per_brick: 1.533406
+  orders: 19
+  orders_log10: 1.278754
+  mean_branching: 1.615385
+  orders_per_brick: 1.633524
   note: null
 steps:
 - step: 1
   name: 4x2_brick_2
   type: brick_4x2
-  color: blue
+  color: yellow
   pos:
-  - 0.064
-  - 0.052
-  - 0.0
-  rotation:
-  - 0
-  - 0
-  - 90
-  layer: 0
-  grasp:
-    axis: x
-    opening: 0.0358
-    approach:
-    - 0.0
-    - 0.0
-    - -1.0
-  press_location:
-  - 0.064
-  - 0.052
-  - 0.0191
-  depends_on: []
-- step: 2
-  name: 4x2_brick_1
-  type: brick_4x2
-  color: blue
-  pos:
-  - 0.048
-  - 0.1
+  - 0.016
+  - 0.132
   - 0.0
   rotation:
   - 0
@@ -64,8 +39,33 @@ steps:
     - 0.0
     - -1.0
   press_location:
-  - 0.048
-  - 0.1
+  - 0.016
+  - 0.132
+  - 0.0191
+  depends_on: []
+- step: 2
+  name: 4x2_brick_1
+  type: brick_4x2
+  color: yellow
+  pos:
+  - 0.0
+  - 0.164
+  - 0.0
+  rotation:
+  - 0
+  - 0
+  - 0
+  layer: 0
+  grasp:
+    axis: x
+    opening: 0.0678
+    approach:
+    - 0.0
+    - 0.0
+    - -1.0
+  press_location:
+  - 0.0
+  - 0.164
   - 0.0191
   depends_on: []
 - step: 3
@@ -73,8 +73,8 @@ steps:
   type: brick_2x2
   color: yellow
   pos:
-  - 0.08
-  - 0.084
+  - 0.032
+  - 0.116
   - 0.0191
   rotation:
   - 0
@@ -89,19 +89,45 @@ steps:
     - 0.0
     - -1.0
   press_location:
-  - 0.08
-  - 0.084
+  - 0.032
+  - 0.116
   - 0.0382
   depends_on:
-  - 4x2_brick_1
   - 4x2_brick_2
 - step: 4
   name: 2x2_brick_4
   type: brick_2x2
-  color: blue
+  color: red
   pos:
-  - 0.048
-  - 0.084
+  - 0.032
+  - 0.148
+  - 0.0191
+  rotation:
+  - 0
+  - 0
+  - 0
+  layer: 1
+  grasp:
+    axis: x
+    opening: 0.0358
+    approach:
+    - 0.0
+    - 0.0
+    - -1.0
+  press_location:
+  - 0.032
+  - 0.148
+  - 0.0382
+  depends_on:
+  - 4x2_brick_1
+  - 4x2_brick_2
+- step: 5
+  name: 4x2_brick_3
+  type: brick_4x2
+  color: green
+  pos:
+  - -0.016
+  - 0.132
   - 0.0191
   rotation:
   - 0
@@ -109,33 +135,6 @@ steps:
   - 90
   layer: 1
   grasp:
-    axis: y
-    opening: 0.0358
-    approach:
-    - 0.0
-    - 0.0
-    - -1.0
-  press_location:
-  - 0.048
-  - 0.084
-  - 0.0382
-  depends_on:
-  - 4x2_brick_1
-  - 4x2_brick_2
-- step: 5
-  name: 2x2_brick_3
-  type: brick_2x2
-  color: green
-  pos:
-  - 0.048
-  - 0.116
-  - 0.0191
-  rotation:
-  - 0
-  - 0
-  - 0
-  layer: 1
-  grasp:
     axis: x
     opening: 0.0358
     approach:
@@ -143,18 +142,19 @@ steps:
     - 0.0
     - -1.0
   press_location:
-  - 0.048
-  - 0.116
+  - -0.016
+  - 0.132
   - 0.0382
   depends_on:
   - 4x2_brick_1
+  - 4x2_brick_2
 - step: 6
-  name: 4x2_brick_6
-  type: brick_4x2
+  name: 2x2_brick_6
+  type: brick_2x2
   color: yellow
   pos:
-  - 0.08
-  - 0.084
+  - 0.032
+  - 0.132
   - 0.0382
   rotation:
   - 0
@@ -163,14 +163,14 @@ steps:
   layer: 2
   grasp:
     axis: x
-    opening: 0.0678
+    opening: 0.0358
     approach:
     - 0.0
     - 0.0
     - -1.0
   press_location:
-  - 0.08
-  - 0.084
+  - 0.032
+  - 0.132
   - 0.0573
   depends_on:
   - 2x2_brick_4

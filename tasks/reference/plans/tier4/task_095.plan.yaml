@@ -1,7 +1,7 @@
 format: wbm-plan/1
 task:
   path: benchmark_tasks/tier4/task_095.yaml
-  blocks_sha256: 18c7bd4058f6b181964daf763849d5ff67414e4473729a7a23aceb1145049199
+  blocks_sha256: 3a448113bd3b486e5d16e2814d50e2afe893fd17c4cfad63eae71bb1d6d896e1
   bricks: 6
 solver:
   name: wbm-gen-abd
@@ -12,16 +12,16 @@ status: certified
 planning_ms: null
 stats:
   states_explored: 6
-  orders: 21
-  orders_log10: 1.322219
-  mean_branching: 1.642857
-  orders_per_brick: 1.661001
+  orders: 8
+  orders_log10: 0.90309
+  mean_branching: 1.545455
+  orders_per_brick: 1.414214
   note: null
 steps:
 - step: 1
   name: 4x2_brick_2
   type: brick_4x2
-  color: blue
+  color: red
   pos:
   - 0.032
   - 0.084
@@ -69,35 +69,35 @@ steps:
   - 0.0191
   depends_on: []
 - step: 3
-  name: 2x2_brick_5
-  type: brick_2x2
-  color: red
+  name: 4x2_brick_4
+  type: brick_4x2
+  color: green
   pos:
-  - -0.032
-  - 0.1
+  - 0.032
+  - 0.068
   - 0.0191
   rotation:
   - 0
   - 0
-  - 90
+  - 0
   layer: 1
   grasp:
     axis: x
-    opening: 0.0358
+    opening: 0.0678
     approach:
     - 0.0
     - 0.0
     - -1.0
   press_location:
-  - -0.032
-  - 0.1
+  - 0.032
+  - 0.068
   - 0.0382
   depends_on:
-  - 2x2_brick_1
+  - 4x2_brick_2
 - step: 4
-  name: 4x2_brick_4
+  name: 4x2_brick_3
   type: brick_4x2
-  color: green
+  color: yellow
   pos:
   - 0.032
   - 0.1
@@ -105,11 +105,11 @@ steps:
   rotation:
   - 0
   - 0
-  - 90
+  - 0
   layer: 1
   grasp:
     axis: x
-    opening: 0.0358
+    opening: 0.0678
     approach:
     - 0.0
     - 0.0
@@ -121,20 +121,46 @@ steps:
   depends_on:
   - 4x2_brick_2
 - step: 5
-  name: 2x2_brick_3
-  type: brick_2x2
-  color: green
+  name: 4x2_brick_5
+  type: brick_4x2
+  color: blue
   pos:
-  - 0.0
+  - -0.016
   - 0.1
   - 0.0191
   rotation:
   - 0
   - 0
-  - 0
+  - 90
   layer: 1
   grasp:
     axis: y
+    opening: 0.0678
+    approach:
+    - 0.0
+    - 0.0
+    - -1.0
+  press_location:
+  - -0.016
+  - 0.1
+  - 0.0382
+  depends_on:
+  - 2x2_brick_1
+- step: 6
+  name: 4x2_brick_6
+  type: brick_4x2
+  color: blue
+  pos:
+  - 0.0
+  - 0.1
+  - 0.0382
+  rotation:
+  - 0
+  - 0
+  - 90
+  layer: 2
+  grasp:
+    axis: x
     opening: 0.0358
     approach:
     - 0.0
@@ -143,35 +169,9 @@ steps:
   press_location:
   - 0.0
   - 0.1
-  - 0.0382
-  depends_on:
-  - 2x2_brick_1
-  - 4x2_brick_2
-- step: 6
-  name: 4x2_brick_6
-  type: brick_4x2
-  color: yellow
-  pos:
-  - 0.016
-  - 0.1
-  - 0.0382
-  rotation:
-  - 0
-  - 0
-  - 0
-  layer: 2
-  grasp:
-    axis: x
-    opening: 0.0678
-    approach:
-    - 0.0
-    - 0.0
-    - -1.0
-  press_location:
-  - 0.016
-  - 0.1
   - 0.0573
   depends_on:
-  - 2x2_brick_3
+  - 4x2_brick_3
   - 4x2_brick_4
+  - 4x2_brick_5
 reason: null

@@ -1,7 +1,7 @@
 format: wbm-plan/1
 task:
   path: benchmark_tasks/tier4/task_097.yaml
-  blocks_sha256: 4571b802350b9b74244524fa7ed63901fda46255f87e547e4489c88195e52959
+  blocks_sha256: 26255d9d4bf8b52af7200533ae05760bacd2afef24e36e0bd0a83e9eaff12ed0
   bricks: 9
 solver:
   name: wbm-gen-abd
@@ -11,20 +11,20 @@ press_model: supported
 status: certified
 planning_ms: null
 stats:
-  states_explored: 9
-  orders: 399
-  orders_log10: 2.600973
-  mean_branching: 1.878788
-  orders_per_brick: 1.945347
+  states_explored: 10
+  orders: 585
+  orders_log10: 2.767156
+  mean_branching: 2.04878
+  orders_per_brick: 2.02984
   note: null
 steps:
 - step: 1
   name: 2x2_brick_3
   type: brick_2x2
-  color: yellow
+  color: green
   pos:
-  - 0.096
-  - 0.196
+  - -0.08
+  - 0.18
   - 0.0
   rotation:
   - 0
@@ -39,22 +39,22 @@ steps:
     - 0.0
     - -1.0
   press_location:
-  - 0.096
-  - 0.196
+  - -0.08
+  - 0.18
   - 0.0191
   depends_on: []
 - step: 2
   name: 2x2_brick_2
   type: brick_2x2
-  color: red
+  color: blue
   pos:
-  - 0.08
-  - 0.164
+  - -0.064
+  - 0.132
   - 0.0
   rotation:
   - 0
   - 0
-  - 0
+  - 90
   layer: 0
   grasp:
     axis: x
@@ -64,8 +64,8 @@ steps:
     - 0.0
     - -1.0
   press_location:
-  - 0.08
-  - 0.164
+  - -0.064
+  - 0.132
   - 0.0191
   depends_on: []
 - step: 3
@@ -73,8 +73,8 @@ steps:
   type: brick_4x2
   color: green
   pos:
-  - 0.048
-  - 0.132
+  - -0.032
+  - 0.164
   - 0.0
   rotation:
   - 0
@@ -82,15 +82,15 @@ steps:
   - 0
   layer: 0
   grasp:
-    axis: x
-    opening: 0.0678
+    axis: y
+    opening: 0.0358
     approach:
     - 0.0
     - 0.0
     - -1.0
   press_location:
-  - 0.048
-  - 0.132
+  - -0.032
+  - 0.164
   - 0.0191
   depends_on: []
 - step: 4
@@ -98,8 +98,34 @@ steps:
   type: brick_2x2
   color: yellow
   pos:
-  - 0.08
-  - 0.132
+  - -0.08
+  - 0.196
+  - 0.0191
+  rotation:
+  - 0
+  - 0
+  - 0
+  layer: 1
+  grasp:
+    axis: x
+    opening: 0.0358
+    approach:
+    - 0.0
+    - 0.0
+    - -1.0
+  press_location:
+  - -0.08
+  - 0.196
+  - 0.0382
+  depends_on:
+  - 2x2_brick_3
+- step: 5
+  name: 4x2_brick_5
+  type: brick_4x2
+  color: yellow
+  pos:
+  - -0.064
+  - 0.148
   - 0.0191
   rotation:
   - 0
@@ -114,50 +140,52 @@ steps:
     - 0.0
     - -1.0
   press_location:
-  - 0.08
-  - 0.132
+  - -0.064
+  - 0.148
   - 0.0382
   depends_on:
   - 4x2_brick_1
-- step: 5
-  name: 4x2_brick_5
+  - 2x2_brick_2
+  - 2x2_brick_3
+- step: 6
+  name: 4x2_brick_4
   type: brick_4x2
-  color: red
+  color: green
   pos:
-  - 0.048
-  - 0.132
+  - 0.0
+  - 0.164
   - 0.0191
   rotation:
   - 0
   - 0
-  - 90
+  - 0
   layer: 1
   grasp:
-    axis: y
+    axis: x
     opening: 0.0678
     approach:
     - 0.0
     - 0.0
     - -1.0
   press_location:
-  - 0.048
-  - 0.132
+  - 0.0
+  - 0.164
   - 0.0382
   depends_on:
   - 4x2_brick_1
-- step: 6
-  name: 4x2_brick_4
-  type: brick_4x2
-  color: blue
+- step: 7
+  name: 2x2_brick_8
+  type: brick_2x2
+  color: red
   pos:
-  - 0.08
-  - 0.18
-  - 0.0191
+  - -0.08
+  - 0.212
+  - 0.0382
   rotation:
   - 0
   - 0
   - 90
-  layer: 1
+  layer: 2
   grasp:
     axis: x
     opening: 0.0358
@@ -166,19 +194,18 @@ steps:
     - 0.0
     - -1.0
   press_location:
-  - 0.08
-  - 0.18
-  - 0.0382
+  - -0.08
+  - 0.196
+  - 0.0573
   depends_on:
-  - 2x2_brick_2
-  - 2x2_brick_3
-- step: 7
-  name: 2x2_brick_8
-  type: brick_2x2
+  - 2x2_brick_6
+- step: 8
+  name: 4x2_brick_7
+  type: brick_4x2
   color: blue
   pos:
-  - 0.08
-  - 0.196
+  - -0.032
+  - 0.164
   - 0.0382
   rotation:
   - 0
@@ -187,56 +214,30 @@ steps:
   layer: 2
   grasp:
     axis: x
-    opening: 0.0358
+    opening: 0.0678
     approach:
     - 0.0
     - 0.0
     - -1.0
   press_location:
-  - 0.08
-  - 0.196
+  - -0.032
+  - 0.164
   - 0.0573
   depends_on:
   - 4x2_brick_4
-- step: 8
-  name: 2x2_brick_7
-  type: brick_2x2
-  color: yellow
-  pos:
-  - 0.08
-  - 0.148
-  - 0.0382
-  rotation:
-  - 0
-  - 0
-  - 0
-  layer: 2
-  grasp:
-    axis: x
-    opening: 0.0358
-    approach:
-    - 0.0
-    - 0.0
-    - -1.0
-  press_location:
-  - 0.08
-  - 0.148
-  - 0.0573
-  depends_on:
-  - 4x2_brick_4
-  - 2x2_brick_6
+  - 4x2_brick_5
 - step: 9
-  name: 2x2_brick_9
-  type: brick_2x2
+  name: 4x2_brick_9
+  type: brick_4x2
   color: yellow
   pos:
-  - 0.08
-  - 0.196
+  - -0.08
+  - 0.212
   - 0.0573
   rotation:
   - 0
   - 0
-  - 0
+  - 90
   layer: 3
   grasp:
     axis: x
@@ -246,7 +247,7 @@ steps:
     - 0.0
     - -1.0
   press_location:
-  - 0.08
+  - -0.08
   - 0.196
   - 0.0764
   depends_on:

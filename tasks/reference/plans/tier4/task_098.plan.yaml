@@ -1,8 +1,8 @@
 format: wbm-plan/1
 task:
   path: benchmark_tasks/tier4/task_098.yaml
-  blocks_sha256: cf93d22b195bc0307d8540e7f2cf731c88bdbc7dceccb9477ac863b6b28b5e7b
-  bricks: 6
+  blocks_sha256: 3c2e2ff04d47e64840a89886d0582d081c0d1ae27d553f0157ffeecaa141bcb9
+  bricks: 12
 solver:
   name: wbm-gen-abd
   version: 0.1.0
@@ -11,25 +11,25 @@ press_model: supported
 status: certified
 planning_ms: null
 stats:
-  states_explored: 6
-  orders: 14
-  orders_log10: 1.146128
-  mean_branching: 1.538462
-  orders_per_brick: 1.552463
+  states_explored: 12
+  orders: 223
+  orders_log10: 2.348305
+  mean_branching: 1.727273
+  orders_per_brick: 1.56925
   note: null
 steps:
 - step: 1
-  name: 2x2_brick_2
+  name: 2x2_brick_3
   type: brick_2x2
-  color: green
+  color: blue
   pos:
-  - 0.0
-  - 0.1
+  - -0.064
+  - 0.148
   - 0.0
   rotation:
   - 0
   - 0
-  - 0
+  - 90
   layer: 0
   grasp:
     axis: x
@@ -39,22 +39,22 @@ steps:
     - 0.0
     - -1.0
   press_location:
-  - 0.0
-  - 0.1
+  - -0.064
+  - 0.148
   - 0.0191
   depends_on: []
 - step: 2
-  name: 4x2_brick_1
-  type: brick_4x2
+  name: 2x2_brick_1
+  type: brick_2x2
   color: blue
   pos:
-  - -0.016
-  - 0.148
+  - -0.048
+  - 0.18
   - 0.0
   rotation:
   - 0
   - 0
-  - 90
+  - 0
   layer: 0
   grasp:
     axis: x
@@ -64,48 +64,47 @@ steps:
     - 0.0
     - -1.0
   press_location:
-  - -0.016
-  - 0.148
+  - -0.048
+  - 0.18
   - 0.0191
   depends_on: []
 - step: 3
-  name: 2x2_brick_4
-  type: brick_2x2
+  name: 4x2_brick_2
+  type: brick_4x2
   color: blue
   pos:
+  - -0.016
+  - 0.164
   - 0.0
-  - 0.148
-  - 0.0191
   rotation:
   - 0
   - 0
   - 90
-  layer: 1
+  layer: 0
   grasp:
-    axis: x
-    opening: 0.0358
+    axis: y
+    opening: 0.0678
     approach:
     - 0.0
     - 0.0
     - -1.0
   press_location:
-  - 0.0
-  - 0.148
-  - 0.0382
-  depends_on:
-  - 4x2_brick_1
+  - -0.016
+  - 0.164
+  - 0.0191
+  depends_on: []
 - step: 4
-  name: 4x2_brick_3
-  type: brick_4x2
-  color: green
+  name: 2x2_brick_7
+  type: brick_2x2
+  color: yellow
   pos:
   - -0.016
-  - 0.1
+  - 0.196
   - 0.0191
   rotation:
   - 0
   - 0
-  - 90
+  - 0
   layer: 1
   grasp:
     axis: x
@@ -116,18 +115,122 @@ steps:
     - -1.0
   press_location:
   - -0.016
-  - 0.1
+  - 0.196
   - 0.0382
   depends_on:
-  - 4x2_brick_1
-  - 2x2_brick_2
+  - 4x2_brick_2
 - step: 5
-  name: 2x2_brick_5
+  name: 2x2_brick_6
   type: brick_2x2
   color: red
   pos:
-  - 0.016
+  - -0.048
+  - 0.196
+  - 0.0191
+  rotation:
+  - 0
+  - 0
+  - 0
+  layer: 1
+  grasp:
+    axis: y
+    opening: 0.0358
+    approach:
+    - 0.0
+    - 0.0
+    - -1.0
+  press_location:
+  - -0.048
+  - 0.196
+  - 0.0382
+  depends_on:
+  - 2x2_brick_1
+- step: 6
+  name: 2x2_brick_5
+  type: brick_2x2
+  color: green
+  pos:
+  - -0.064
+  - 0.164
+  - 0.0191
+  rotation:
+  - 0
+  - 0
+  - 0
+  layer: 1
+  grasp:
+    axis: x
+    opening: 0.0358
+    approach:
+    - 0.0
+    - 0.0
+    - -1.0
+  press_location:
+  - -0.064
+  - 0.164
+  - 0.0382
+  depends_on:
+  - 2x2_brick_1
+  - 2x2_brick_3
+- step: 7
+  name: 2x2_brick_4
+  type: brick_2x2
+  color: yellow
+  pos:
+  - -0.032
   - 0.148
+  - 0.0191
+  rotation:
+  - 0
+  - 0
+  - 90
+  layer: 1
+  grasp:
+    axis: y
+    opening: 0.0358
+    approach:
+    - 0.0
+    - 0.0
+    - -1.0
+  press_location:
+  - -0.032
+  - 0.148
+  - 0.0382
+  depends_on:
+  - 4x2_brick_2
+- step: 8
+  name: 2x2_brick_10
+  type: brick_2x2
+  color: red
+  pos:
+  - -0.032
+  - 0.164
+  - 0.0382
+  rotation:
+  - 0
+  - 0
+  - 0
+  layer: 2
+  grasp:
+    axis: x
+    opening: 0.0358
+    approach:
+    - 0.0
+    - 0.0
+    - -1.0
+  press_location:
+  - -0.032
+  - 0.164
+  - 0.0573
+  depends_on:
+  - 2x2_brick_4
+- step: 9
+  name: 2x2_brick_8
+  type: brick_2x2
+  color: yellow
+  pos:
+  - -0.032
+  - 0.196
   - 0.0382
   rotation:
   - 0
@@ -142,23 +245,51 @@ steps:
     - 0.0
     - -1.0
   press_location:
-  - 0.0084706
-  - 0.1461176
+  - -0.032
+  - 0.196
   - 0.0573
   depends_on:
-  - 2x2_brick_4
-- step: 6
-  name: 2x2_brick_6
+  - 2x2_brick_6
+  - 2x2_brick_7
+- step: 10
+  name: 2x2_brick_9
+  type: brick_2x2
+  color: red
+  pos:
+  - -0.064
+  - 0.18
+  - 0.0382
+  rotation:
+  - 0
+  - 0
+  - 0
+  layer: 2
+  grasp:
+    axis: y
+    opening: 0.0358
+    approach:
+    - 0.0
+    - 0.0
+    - -1.0
+  press_location:
+  - -0.064
+  - 0.18
+  - 0.0573
+  depends_on:
+  - 2x2_brick_5
+  - 2x2_brick_6
+- step: 11
+  name: 2x2_brick_11
   type: brick_2x2
   color: green
   pos:
-  - 0.016
+  - -0.048
   - 0.164
   - 0.0573
   rotation:
   - 0
   - 0
-  - 90
+  - 0
   layer: 3
   grasp:
     axis: x
@@ -168,9 +299,36 @@ steps:
     - 0.0
     - -1.0
   press_location:
-  - 0.0047059
-  - 0.1611765
+  - -0.048
+  - 0.164
   - 0.0764
   depends_on:
-  - 2x2_brick_5
+  - 2x2_brick_9
+  - 2x2_brick_10
+- step: 12
+  name: 4x2_brick_12
+  type: brick_4x2
+  color: green
+  pos:
+  - -0.032
+  - 0.164
+  - 0.0764
+  rotation:
+  - 0
+  - 0
+  - 0
+  layer: 4
+  grasp:
+    axis: x
+    opening: 0.0678
+    approach:
+    - 0.0
+    - 0.0
+    - -1.0
+  press_location:
+  - -0.032
+  - 0.164
+  - 0.0955
+  depends_on:
+  - 2x2_brick_11
 reason: null

@@ -1,7 +1,7 @@
 format: wbm-plan/1
 task:
   path: benchmark_tasks/tier4/task_099.yaml
-  blocks_sha256: 2b485b838cc6e02e23571e16e7e79bec5cfd7ee13431e17cb2d27419e8806d85
+  blocks_sha256: f1e1f8fd633e5752261923da179f113f51f30c2eff364f5c44b04a0899ab2c27
   bricks: 6
 solver:
   name: wbm-gen-abd
@@ -12,10 +12,10 @@ status: certified
 planning_ms: null
 stats:
   states_explored: 6
-  orders: 14
-  orders_log10: 1.146128
-  mean_branching: 1.5
-  orders_per_brick: 1.552463
+  orders: 16
+  orders_log10: 1.20412
+  mean_branching: 1.538462
+  orders_per_brick: 1.587401
   note: null
 steps:
 - step: 1
@@ -71,7 +71,7 @@ steps:
 - step: 3
   name: 2x2_brick_4
   type: brick_2x2
-  color: red
+  color: blue
   pos:
   - -0.032
   - 0.1
@@ -97,7 +97,7 @@ steps:
 - step: 4
   name: 2x2_brick_3
   type: brick_2x2
-  color: green
+  color: red
   pos:
   - 0.0
   - 0.116
@@ -124,7 +124,7 @@ steps:
 - step: 5
   name: 2x2_brick_6
   type: brick_2x2
-  color: yellow
+  color: red
   pos:
   - -0.032
   - 0.084
@@ -150,9 +150,9 @@ steps:
 - step: 6
   name: 2x2_brick_5
   type: brick_2x2
-  color: blue
+  color: green
   pos:
-  - -0.016
+  - 0.0
   - 0.116
   - 0.0382
   rotation:
@@ -168,10 +168,9 @@ steps:
     - 0.0
     - -1.0
   press_location:
-  - -0.016
+  - 0.0
   - 0.116
   - 0.0573
   depends_on:
   - 2x2_brick_3
-  - 2x2_brick_4
 reason: null

@@ -1,7 +1,7 @@
 format: wbm-plan/1
 task:
   path: benchmark_tasks/tier4/task_100.yaml
-  blocks_sha256: b9bc665b7b1cd06c7f5529f02e4bc802fe153cf5174571996f27e6977c9a6987
+  blocks_sha256: d8f9cd1eb42c83332836aa14c9cee164f388777304f649fe2e10e01fa38134d2
   bricks: 11
 solver:
   name: wbm-gen-abd
@@ -12,19 +12,19 @@ status: certified
 planning_ms: null
 stats:
   states_explored: 11
-  orders: 906
-  orders_log10: 2.957128
-  mean_branching: 1.886364
-  orders_per_brick: 1.857077
+  orders: 980
+  orders_log10: 2.991226
+  mean_branching: 2.022222
+  orders_per_brick: 1.870379
   note: null
 steps:
 - step: 1
   name: 4x2_brick_3
   type: brick_4x2
-  color: yellow
+  color: red
   pos:
   - 0.016
-  - 0.196
+  - 0.1
   - 0.0
   rotation:
   - 0
@@ -40,16 +40,16 @@ steps:
     - -1.0
   press_location:
   - 0.016
-  - 0.196
+  - 0.1
   - 0.0191
   depends_on: []
 - step: 2
-  name: 4x2_brick_2
+  name: 4x2_brick_1
   type: brick_4x2
   color: green
   pos:
-  - -0.032
-  - 0.212
+  - 0.0
+  - 0.148
   - 0.0
   rotation:
   - 0
@@ -57,108 +57,30 @@ steps:
   - 0
   layer: 0
   grasp:
-    axis: y
-    opening: 0.0358
+    axis: x
+    opening: 0.0678
     approach:
     - 0.0
     - 0.0
     - -1.0
   press_location:
-  - -0.032
-  - 0.212
+  - 0.0
+  - 0.148
   - 0.0191
   depends_on: []
 - step: 3
-  name: 2x2_brick_1
-  type: brick_2x2
-  color: yellow
+  name: 4x2_brick_2
+  type: brick_4x2
+  color: blue
   pos:
-  - -0.048
-  - 0.18
+  - 0.048
+  - 0.116
   - 0.0
   rotation:
   - 0
   - 0
   - 90
   layer: 0
-  grasp:
-    axis: x
-    opening: 0.0358
-    approach:
-    - 0.0
-    - 0.0
-    - -1.0
-  press_location:
-  - -0.048
-  - 0.18
-  - 0.0191
-  depends_on: []
-- step: 4
-  name: 4x2_brick_6
-  type: brick_4x2
-  color: green
-  pos:
-  - 0.032
-  - 0.196
-  - 0.0191
-  rotation:
-  - 0
-  - 0
-  - 90
-  layer: 1
-  grasp:
-    axis: x
-    opening: 0.0358
-    approach:
-    - 0.0
-    - 0.0
-    - -1.0
-  press_location:
-  - 0.032
-  - 0.196
-  - 0.0382
-  depends_on:
-  - 4x2_brick_3
-- step: 5
-  name: 2x2_brick_5
-  type: brick_2x2
-  color: blue
-  pos:
-  - 0.0
-  - 0.212
-  - 0.0191
-  rotation:
-  - 0
-  - 0
-  - 0
-  layer: 1
-  grasp:
-    axis: y
-    opening: 0.0358
-    approach:
-    - 0.0
-    - 0.0
-    - -1.0
-  press_location:
-  - 0.0
-  - 0.212
-  - 0.0382
-  depends_on:
-  - 4x2_brick_2
-  - 4x2_brick_3
-- step: 6
-  name: 4x2_brick_4
-  type: brick_4x2
-  color: blue
-  pos:
-  - -0.032
-  - 0.196
-  - 0.0191
-  rotation:
-  - 0
-  - 0
-  - 90
-  layer: 1
   grasp:
     axis: y
     opening: 0.0678
@@ -167,104 +89,23 @@ steps:
     - 0.0
     - -1.0
   press_location:
-  - -0.032
-  - 0.196
-  - 0.0382
-  depends_on:
-  - 2x2_brick_1
-  - 4x2_brick_2
-- step: 7
-  name: 2x2_brick_8
-  type: brick_2x2
-  color: blue
-  pos:
-  - -0.016
-  - 0.212
-  - 0.0382
-  rotation:
-  - 0
-  - 0
-  - 90
-  layer: 2
-  grasp:
-    axis: x
-    opening: 0.0358
-    approach:
-    - 0.0
-    - 0.0
-    - -1.0
-  press_location:
-  - -0.016
-  - 0.212
-  - 0.0573
-  depends_on:
-  - 4x2_brick_4
-  - 2x2_brick_5
-- step: 8
-  name: 2x2_brick_7
-  type: brick_2x2
-  color: blue
-  pos:
-  - 0.032
-  - 0.196
-  - 0.0382
-  rotation:
-  - 0
-  - 0
-  - 90
-  layer: 2
-  grasp:
-    axis: x
-    opening: 0.0358
-    approach:
-    - 0.0
-    - 0.0
-    - -1.0
-  press_location:
-  - 0.032
-  - 0.196
-  - 0.0573
-  depends_on:
-  - 4x2_brick_6
-- step: 9
-  name: 2x2_brick_10
-  type: brick_2x2
-  color: red
-  pos:
-  - -0.016
-  - 0.212
-  - 0.0573
-  rotation:
-  - 0
-  - 0
-  - 0
-  layer: 3
-  grasp:
-    axis: x
-    opening: 0.0358
-    approach:
-    - 0.0
-    - 0.0
-    - -1.0
-  press_location:
-  - -0.016
-  - 0.212
-  - 0.0764
-  depends_on:
-  - 2x2_brick_8
-- step: 10
-  name: 2x2_brick_9
+  - 0.048
+  - 0.116
+  - 0.0191
+  depends_on: []
+- step: 4
+  name: 2x2_brick_6
   type: brick_2x2
   color: yellow
   pos:
   - 0.032
-  - 0.196
-  - 0.0573
+  - 0.084
+  - 0.0191
   rotation:
   - 0
   - 0
   - 0
-  layer: 3
+  layer: 1
   grasp:
     axis: x
     opening: 0.0358
@@ -274,23 +115,51 @@ steps:
     - -1.0
   press_location:
   - 0.032
-  - 0.196
-  - 0.0764
+  - 0.084
+  - 0.0382
   depends_on:
-  - 2x2_brick_7
-- step: 11
-  name: 2x2_brick_11
-  type: brick_2x2
-  color: red
+  - 4x2_brick_2
+  - 4x2_brick_3
+- step: 5
+  name: 4x2_brick_5
+  type: brick_4x2
+  color: blue
   pos:
-  - -0.016
-  - 0.228
-  - 0.0764
+  - 0.048
+  - 0.148
+  - 0.0191
   rotation:
   - 0
   - 0
-  - 90
-  layer: 4
+  - 0
+  layer: 1
+  grasp:
+    axis: x
+    opening: 0.0678
+    approach:
+    - 0.0
+    - 0.0
+    - -1.0
+  press_location:
+  - 0.048
+  - 0.148
+  - 0.0382
+  depends_on:
+  - 4x2_brick_1
+  - 4x2_brick_2
+- step: 6
+  name: 2x2_brick_4
+  type: brick_2x2
+  color: red
+  pos:
+  - 0.016
+  - 0.116
+  - 0.0191
+  rotation:
+  - 0
+  - 0
+  - 0
+  layer: 1
   grasp:
     axis: x
     opening: 0.0358
@@ -299,9 +168,139 @@ steps:
     - 0.0
     - -1.0
   press_location:
-  - -0.016
-  - 0.228
+  - 0.016
+  - 0.116
+  - 0.0382
+  depends_on:
+  - 4x2_brick_3
+- step: 7
+  name: 4x2_brick_8
+  type: brick_4x2
+  color: yellow
+  pos:
+  - 0.064
+  - 0.148
+  - 0.0382
+  rotation:
+  - 0
+  - 0
+  - 0
+  layer: 2
+  grasp:
+    axis: x
+    opening: 0.0678
+    approach:
+    - 0.0
+    - 0.0
+    - -1.0
+  press_location:
+  - 0.064
+  - 0.148
+  - 0.0573
+  depends_on:
+  - 4x2_brick_5
+- step: 8
+  name: 4x2_brick_7
+  type: brick_4x2
+  color: yellow
+  pos:
+  - 0.016
+  - 0.116
+  - 0.0382
+  rotation:
+  - 0
+  - 0
+  - 0
+  layer: 2
+  grasp:
+    axis: x
+    opening: 0.0678
+    approach:
+    - 0.0
+    - 0.0
+    - -1.0
+  press_location:
+  - 0.016
+  - 0.116
+  - 0.0573
+  depends_on:
+  - 2x2_brick_4
+- step: 9
+  name: 4x2_brick_10
+  type: brick_4x2
+  color: green
+  pos:
+  - 0.064
+  - 0.132
+  - 0.0573
+  rotation:
+  - 0
+  - 0
+  - 90
+  layer: 3
+  grasp:
+    axis: x
+    opening: 0.0358
+    approach:
+    - 0.0
+    - 0.0
+    - -1.0
+  press_location:
+  - 0.064
+  - 0.132
+  - 0.0764
+  depends_on:
+  - 4x2_brick_8
+- step: 10
+  name: 4x2_brick_9
+  type: brick_4x2
+  color: red
+  pos:
+  - 0.016
+  - 0.116
+  - 0.0573
+  rotation:
+  - 0
+  - 0
+  - 0
+  layer: 3
+  grasp:
+    axis: y
+    opening: 0.0358
+    approach:
+    - 0.0
+    - 0.0
+    - -1.0
+  press_location:
+  - 0.016
+  - 0.116
+  - 0.0764
+  depends_on:
+  - 4x2_brick_7
+- step: 11
+  name: 4x2_brick_11
+  type: brick_4x2
+  color: blue
+  pos:
+  - 0.016
+  - 0.116
+  - 0.0764
+  rotation:
+  - 0
+  - 0
+  - 0
+  layer: 4
+  grasp:
+    axis: x
+    opening: 0.0678
+    approach:
+    - 0.0
+    - 0.0
+    - -1.0
+  press_location:
+  - 0.016
+  - 0.116
   - 0.0955
   depends_on:
-  - 2x2_brick_10
+  - 4x2_brick_9
 reason: null
