@@ -66,6 +66,17 @@ def _tier_profile(name: str) -> TierProfile:
     return load_tier_profile(name)
 
 
+_PARAMS: dict[int, tuple[TierProfile, GeneratorParams]] = {}
+
+
+def _generator_params(tp: TierProfile) -> GeneratorParams:
+    """The tier profile's generator settings, parsed once per profile object."""
+    got = _PARAMS.get(id(tp))
+    if got is None or got[0] is not tp:
+        got = _PARAMS[id(tp)] = (tp, load_generator_params(tp))
+    return got[1]
+
+
 def generate_task(tier: int, seed: int, index: int, profile: WorkspaceProfile | None = None,
                   tier_profile: str | TierProfile = "released", options: GenOptions = GenOptions(),
                   params: GeneratorParams | None = None) -> GeneratedTask:
@@ -88,7 +99,7 @@ def generate_task(tier: int, seed: int, index: int, profile: WorkspaceProfile | 
 
     profile = profile or load_profile()
     tp = _tier_profile(tier_profile) if isinstance(tier_profile, str) else tier_profile
-    params = params or load_generator_params(tp)
+    params = params or _generator_params(tp)
     if tier not in params.tiers:
         raise UsageError(f"the {tp.name} tier profile has no generator for tier {tier}; "
                          f"it has {', '.join(map(str, sorted(params.tiers)))}")
@@ -109,10 +120,10 @@ def generate_task(tier: int, seed: int, index: int, profile: WorkspaceProfile | 
         task = Task(tuple(blocks), tuple(initial))
         if any(f.severity == ERROR for f in validate_task(task, profile, tier=tier, tier_profile=tp)):
             continue
-        # the verdict first, without explaining rejected draws; orders only for the task kept
-        if not solve(task.target_only(), profile, witness_budget=0, **kwargs).certified:
+        # no explanation for rejected draws (witness_budget=0); a certified plan needs none
+        plan = solve(task.target_only(), profile, count_orders=True, witness_budget=0, **kwargs)
+        if not plan.certified:
             continue
-        plan = solve(task.target_only(), profile, count_orders=True, **kwargs)
         return GeneratedTask(tier, index, task, attempt, replace(plan, planning_ms=None), seed)
     raise UsageError(f"tier {tier}, seed {seed}, task {index}: no task passed the validators and the solver in "
                      f"{options.max_attempts} draws",
