@@ -103,11 +103,6 @@ class Grid:
     def components(self) -> int:
         return len({self.root(i) for i in range(len(self.slots))})
 
-    def touches_same_layer(self, s: Slot) -> bool:
-        """Shares an edge segment (not just a corner) with a brick of its layer."""
-        occ = self.occ.get(s.layer, {})
-        return any((i + di, j + dj) in occ for (i, j) in s.cells for di, dj in ((1, 0), (-1, 0), (0, 1), (0, -1)))
-
     def add(self, s: Slot) -> None:
         idx = len(self.slots)
         sup = self.supporters(s) if s.layer > 0 else set()
@@ -181,19 +176,19 @@ def _window(c: np.ndarray, nx: int, ny: int) -> np.ndarray:
 class Candidates:
     """Valid placements on one layer, grouped by (type, support ratio, number of supporters).
 
-    ``groups[key]`` lists (type, yaw, i0, j0); ``bridging[key]`` says, per entry, whether the
-    placement rests on bricks of more than one component.
+    ``groups[key]`` holds chunks (type, yaw, i0s, j0s, bridging): positions as arrays, in
+    enumeration order, and whether each placement rests on bricks of more than one component.
+    Tuples are only built for the chunk a draw picks from.
     """
 
-    groups: dict[tuple[str, float, int], list[tuple[str, int, int, int]]]
-    bridging: dict[tuple[str, float, int], list[bool]]
+    groups: dict[tuple[str, float, int], list[tuple[str, int, np.ndarray, np.ndarray, np.ndarray]]]
 
 
 def _candidates(g: Grid, spec: TierSpec, types, yaws, layer: int, min_support: float,
                 span: int | None) -> Candidates:
     """Every valid placement on ``layer`` (>= 1), computed with summed-area tables over the plate's cells."""
     below = g.labels.get(layer - 1)
-    out = Candidates({}, {})
+    out = Candidates({})
     if below is None or not below.any():
         return out
     base = g.slots[0]
@@ -217,11 +212,7 @@ def _candidates(g: Grid, spec: TierSpec, types, yaws, layer: int, min_support: f
             sup = _window(t_below, nx, ny)
             ok = (_window(t_here, nx, ny) == 0) & (sup > 0) & (sup + 1e-9 >= min_support * area)
             if span is not None and g.bbox is not None:
-                i0, j0, i1, j1 = g.bbox
-                ii = np.arange(ok.shape[0])[:, None] + g.imin
-                jj = np.arange(ok.shape[1])[None, :] + g.jmin
-                ok &= (np.maximum(i1, ii + nx) - np.minimum(i0, ii) <= span)
-                ok &= (np.maximum(j1, jj + ny) - np.minimum(j0, jj) <= span)
+                ok &= _span_ok(g, ok.shape, nx, ny, span)
             if t_base is not None:
                 ok &= _window(t_base, nx, ny) == area
             if spec.centered and spec.same_type:
@@ -235,12 +226,29 @@ def _candidates(g: Grid, spec: TierSpec, types, yaws, layer: int, min_support: f
             n_sup = sum((_window(t, nx, ny) > 0).astype(np.int32) for t in t_under)
             if spec.single_supporter:
                 ok &= n_sup == 1
-            n_comp = sum((_window(t, nx, ny) > 0).astype(np.int32) for t in t_roots) if t_roots else None
-            for a, b in zip(*np.nonzero(ok)):
-                key = (btype, round(float(sup[a, b]) / area, 6), int(n_sup[a, b]))
-                out.groups.setdefault(key, []).append((btype, yaw, int(a) + g.imin, int(b) + g.jmin))
-                out.bridging.setdefault(key, []).append(n_comp is not None and bool(n_comp[a, b] > 1))
+            aa, bb = np.nonzero(ok)
+            if not len(aa):
+                continue
+            n_comp = (sum((_window(t, nx, ny) > 0).astype(np.int32) for t in t_roots)[aa, bb] if t_roots
+                      else np.zeros(len(aa), dtype=np.int32))
+            sups, nsups = sup[aa, bb], n_sup[aa, bb]
+            # group the positions by (support, supporters), keeping their enumeration order
+            codes = sups.astype(np.int64) * 64 + nsups
+            for code in dict.fromkeys(codes.tolist()):
+                sel = codes == code
+                key = (btype, round(int(code // 64) / area, 6), int(code % 64))
+                out.groups.setdefault(key, []).append(
+                    (btype, yaw, aa[sel] + g.imin, bb[sel] + g.jmin, n_comp[sel] > 1))
     return out
+
+
+def _span_ok(g: Grid, shape: tuple[int, int], nx: int, ny: int, span: int) -> np.ndarray:
+    """Positions (array shape ``shape``) whose brick keeps the structure within ``span`` studs."""
+    i0, j0, i1, j1 = g.bbox
+    ii = np.arange(shape[0])[:, None] + g.imin
+    jj = np.arange(shape[1])[None, :] + g.jmin
+    return ((np.maximum(i1, ii + nx) - np.minimum(i0, ii) <= span)
+            & (np.maximum(j1, jj + ny) - np.minimum(j0, jj) <= span))
 
 
 def _pick(rng: np.random.Generator, spec: TierSpec, layer: int, cands: Candidates, g: Grid) -> Slot | None:
@@ -249,7 +257,8 @@ def _pick(rng: np.random.Generator, spec: TierSpec, layer: int, cands: Candidate
     if not groups:
         return None
     if g.components() > 1 and rng.random() < BRIDGE_PROBABILITY:
-        bridging = {k: [e for e, br in zip(v, cands.bridging[k]) if br] for k, v in groups.items()}
+        bridging = {k: [(t, y, ii[br], jj[br], br[br]) for t, y, ii, jj, br in v if br.any()]
+                    for k, v in groups.items()}
         bridging = {k: v for k, v in bridging.items() if v}
         if bridging:
             groups = bridging
@@ -258,9 +267,40 @@ def _pick(rng: np.random.Generator, spec: TierSpec, layer: int, cands: Candidate
     if key is None:  # none of the measured keys is possible here: any valid placement
         key = _choose(rng, sorted(groups))
     pool = groups[key]
-    yaw = spec.yaw.draw(rng, allowed={e[1] for e in pool})
-    btype, yaw, i0, j0 = _choose(rng, [e for e in pool if e[1] == yaw])
-    return g.make(btype, yaw, layer, i0, j0)
+    yaw = spec.yaw.draw(rng, allowed={chunk[1] for chunk in pool})
+    chunks = [c for c in pool if c[1] == yaw]
+    k = int(rng.integers(sum(len(c[2]) for c in chunks)))
+    for btype, y, ii, jj, _ in chunks:
+        if k < len(ii):
+            return g.make(btype, y, layer, int(ii[k]), int(jj[k]))
+        k -= len(ii)
+    raise AssertionError("unreachable: k is within the pool")
+
+
+def _ground_candidates(g: Grid, btype: str, yaw: int, span: int | None, touching: bool) -> list[tuple[int, int]]:
+    """Positions (i0, j0) on the ground layer near the structure: free, within the span and,
+    if ``touching``, sharing an edge with a ground brick; in the order rows i, then j."""
+    nx, ny = g.profile.brick_types[btype].studs
+    if yaw % 180 == 90:
+        nx, ny = ny, nx
+    occ = g.label(0) > 0
+    ok = _window(_integral(occ), nx, ny) == 0
+    if span is not None and g.bbox is not None:
+        ok &= _span_ok(g, ok.shape, nx, ny, span)
+    if touching:
+        near = np.zeros_like(occ)
+        near[1:, :] |= occ[:-1, :]
+        near[:-1, :] |= occ[1:, :]
+        near[:, 1:] |= occ[:, :-1]
+        near[:, :-1] |= occ[:, 1:]
+        ok &= _window(_integral(near & ~occ), nx, ny) > 0
+    # the same neighbourhood of the structure as a loop over its bounding box would visit
+    i0, j0, i1, j1 = g.bbox
+    ia = np.arange(ok.shape[0])[:, None] + g.imin
+    jb = np.arange(ok.shape[1])[None, :] + g.jmin
+    ok &= (ia >= i0 - nx) & (ia <= i1) & (jb >= j0 - ny) & (jb <= j1)
+    aa, bb = np.nonzero(ok)
+    return list(zip((aa + g.imin).tolist(), (bb + g.jmin).tolist()))
 
 
 def sample_structure(rng: np.random.Generator, spec: TierSpec, profile: WorkspaceProfile,
@@ -281,14 +321,10 @@ def sample_structure(rng: np.random.Generator, spec: TierSpec, profile: Workspac
             if not g.fits(s, span):
                 return None
         else:
-            probe = g.make(btype, yaw, 0, 0, 0)
-            i0, j0, i1, j1 = g.bbox
-            cands = [g.make(btype, yaw, 0, i, j)
-                     for i in range(i0 - probe.nx, i1 + 1) for j in range(j0 - probe.ny, j1 + 1)]
-            cands = [s for s in cands if g.fits(s, span) and (not spec.ground_touching or g.touches_same_layer(s))]
+            cands = _ground_candidates(g, btype, yaw, span, spec.ground_touching)
             if not cands:
                 return None
-            s = _choose(rng, cands)
+            s = g.make(btype, yaw, 0, *_choose(rng, cands))
         g.add(s)
     for layer, count in enumerate(counts[1:], start=1):
         types = [g.slots[0].type] if spec.same_type else list(profile.brick_types)
