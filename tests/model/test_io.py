@@ -91,3 +91,11 @@ def test_write_atomic_never_overwrites_without_force(tmp_path):
 def test_dump_style_matches_release():
     text = dump_yaml({"blocks": [{"name": "2x2_brick_1", "pos": [0.0, 0.148, 0.0191], "rotation": [0, 0, 90]}]})
     assert text == "blocks:\n- name: 2x2_brick_1\n  pos:\n  - 0.0\n  - 0.148\n  - 0.0191\n  rotation:\n  - 0\n  - 0\n  - 90\n"
+
+
+def test_fast_and_pure_python_emitters_agree(released_files):
+    import yaml
+
+    for path in released_files[::50]:
+        data = yaml.safe_load(path.read_text())
+        assert dump_yaml(data) == yaml.dump(data, Dumper=yaml.SafeDumper, sort_keys=False, allow_unicode=True)

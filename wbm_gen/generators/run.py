@@ -112,6 +112,8 @@ def _results(jobs: list[tuple], workers: int) -> Iterator[GeneratedTask]:
         for j in jobs:
             yield _job(j)
         return
+    from .. import planner, validators  # noqa: F401  (imported once here, inherited by forked workers)
+
     ex = ProcessPoolExecutor(max_workers=workers)
     try:
         yield from ex.map(_job, jobs, chunksize=1)

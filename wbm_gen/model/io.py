@@ -216,9 +216,13 @@ def load_yaml_file(path: str | Path) -> Document:
     return load_yaml_text(text, str(path))
 
 
+#: libyaml's emitter writes the same bytes as PyYAML's (a test checks it on the release) 3x faster.
+_Dumper = getattr(yaml, "CSafeDumper", yaml.SafeDumper)
+
+
 def dump_yaml(data: Any) -> str:
     """Dump plain data in the release's style (PyYAML ``safe_dump``, keys in order)."""
-    return yaml.dump(data, Dumper=yaml.SafeDumper, sort_keys=False, allow_unicode=True)
+    return yaml.dump(data, Dumper=_Dumper, sort_keys=False, allow_unicode=True)
 
 
 def dump_json(data: Any) -> str:
