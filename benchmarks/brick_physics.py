@@ -19,19 +19,18 @@ load; ~550 steps/s for a 12-brick target alone).
 from __future__ import annotations
 
 import argparse
-import os
 import statistics
 import sys
 from pathlib import Path
 
+from wbm_gen.model.dataset import default_dataset
 from wbm_gen.model import load_profile, load_task
 from wbm_gen.sim.physics import pull_apart_force, spawned_drift
 
 
 def main() -> int:
-    here = Path(__file__).resolve().parents[1]
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    ap.add_argument("--dataset", default=os.environ.get("WBM_DATASET", str(here.parent / "shared" / "workbenchmark-dataset")))
+    ap.add_argument("--dataset", default=str(default_dataset()))
     ap.add_argument("--seconds", type=float, default=5.0)
     ap.add_argument("--limit", type=int, default=None, help="only the first N Tier-4 tasks")
     a = ap.parse_args()

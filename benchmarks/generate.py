@@ -16,6 +16,7 @@ import tempfile
 import time
 from pathlib import Path
 
+from wbm_gen.model.dataset import default_dataset
 from wbm_gen.model import load_profile, load_task, load_yaml_file
 from wbm_gen.planner import solve
 
@@ -26,8 +27,7 @@ def _orders_per_brick(orders: int | None, bricks: int) -> float | None:
 
 def main() -> int:
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    ap.add_argument("dataset", nargs="?", default=os.environ.get("WBM_DATASET")
-                    or str(Path(__file__).resolve().parents[2] / "shared" / "workbenchmark-dataset"))
+    ap.add_argument("dataset", nargs="?", default=str(default_dataset()))
     ap.add_argument("--runs", type=int, default=5)
     ap.add_argument("--n", type=int, default=100, help="tasks per tier for the difficulty comparison")
     args = ap.parse_args()

@@ -28,14 +28,14 @@ from pathlib import Path
 
 os.environ.setdefault("MUJOCO_GL", "egl")
 
+from wbm_gen.model.dataset import default_dataset
 from wbm_gen.model import load_task  # noqa: E402
 from wbm_gen.sim.runner import render_table, run_files, run_task  # noqa: E402
 
 
 def main() -> int:
-    here = Path(__file__).resolve().parents[1]
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    ap.add_argument("--dataset", default=os.environ.get("WBM_DATASET", str(here.parent / "shared" / "workbenchmark-dataset")))
+    ap.add_argument("--dataset", default=str(default_dataset()))
     ap.add_argument("--workers", type=int, default=2)
     ap.add_argument("-o", "--output", default=None)
     ap.add_argument("--tiers", default="1,2,3,4")

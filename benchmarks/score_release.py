@@ -9,13 +9,13 @@ into the repository.
 from __future__ import annotations
 
 import argparse
-import os
 import statistics
 import sys
 import tempfile
 import time
 from pathlib import Path
 
+from wbm_gen.model.dataset import default_dataset
 from wbm_gen.model import load_profile, load_task
 from wbm_gen.model.final_state import FinalState
 from wbm_gen.scoring import load_tolerances, score_paths, score_task
@@ -23,8 +23,7 @@ from wbm_gen.scoring import load_tolerances, score_paths, score_task
 
 def main() -> int:
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    ap.add_argument("dataset", nargs="?", default=os.environ.get("WBM_DATASET")
-                    or str(Path(__file__).resolve().parents[2] / "shared" / "workbenchmark-dataset"))
+    ap.add_argument("dataset", nargs="?", default=str(default_dataset()))
     ap.add_argument("--runs", type=int, default=5)
     args = ap.parse_args()
     gt_root = Path(args.dataset) / "ground_truth"

@@ -17,7 +17,6 @@ from __future__ import annotations
 
 import argparse
 import json
-import os
 import statistics
 import sys
 import time
@@ -25,15 +24,11 @@ from pathlib import Path
 
 import numpy as np
 
+from wbm_gen.model.dataset import default_dataset
 from wbm_gen.model import Brick, load_profile, load_task, make_task
 from wbm_gen.planner import solve
 
 ROOT = Path(__file__).resolve().parents[1]
-
-
-def default_dataset() -> Path:
-    env = os.environ.get("WBM_DATASET")
-    return Path(env) if env else ROOT.parent / "shared" / "workbenchmark-dataset"
 
 
 def schema_validator():

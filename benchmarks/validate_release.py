@@ -7,20 +7,18 @@ DATASET defaults to $WBM_DATASET, else ../shared/workbenchmark-dataset.
 from __future__ import annotations
 
 import argparse
-import os
 import statistics
 import sys
 import time
-from pathlib import Path
 
+from wbm_gen.model.dataset import default_dataset
 from wbm_gen.model import load_profile, load_tier_profile
 from wbm_gen.validators import expand_paths, validate, validate_file
 
 
 def main() -> int:
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    ap.add_argument("dataset", nargs="?", default=os.environ.get("WBM_DATASET")
-                    or str(Path(__file__).resolve().parents[2] / "shared" / "workbenchmark-dataset"))
+    ap.add_argument("dataset", nargs="?", default=str(default_dataset()))
     ap.add_argument("--runs", type=int, default=5)
     args = ap.parse_args()
     files = expand_paths([args.dataset])

@@ -13,11 +13,10 @@ DATA = Path(__file__).resolve().parent / "data"
 
 def dataset_root() -> Path | None:
     """The released WorkBenchMark set: $WBM_DATASET, else ../shared/workbenchmark-dataset if it exists."""
-    env = os.environ.get("WBM_DATASET")
-    if env:
-        return Path(env)
-    default = ROOT.parent / "shared" / "workbenchmark-dataset"
-    return default if default.exists() else None
+    from wbm_gen.model.dataset import default_dataset
+
+    root = default_dataset()
+    return root if os.environ.get("WBM_DATASET") or root.exists() else None
 
 
 @pytest.fixture(scope="session")

@@ -5,7 +5,7 @@ from __future__ import annotations
 import argparse
 import sys
 
-from ..generators import GenOptions, default_out_dir, generate
+from ..generators import GenOptions, generate
 from ..generators.pick import INITIAL_YAWS, LAYOUTS
 from ..generators.run import progress_bar
 from ..generators.task import MAX_ATTEMPTS

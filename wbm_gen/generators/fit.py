@@ -15,7 +15,7 @@ from typing import Any
 from ..model.geometry import GridLayout, stud_rect
 from ..model.profile import WorkspaceProfile, load_profile
 from ..model.task import load_task
-from .params import ratio_label as _ratio  # one spelling of ratios in keys
+from .params import brick_key, ratio_label as _ratio  # one spelling of ratios in keys
 
 #: Layer groups the distributions are measured per: the ground, layer 1, and everything above.
 GROUPS = (0, 1, 2)
@@ -31,14 +31,8 @@ def brick_keys(task, profile: WorkspaceProfile) -> list[str]:
     """Per brick of a task's target, its calibration key: ``"<group> <type>"`` on the ground,
     ``"<group> <type> <support ratio> <supporters>"`` above (the measured ``support`` keys)."""
     lay = GridLayout.of(task.blocks, profile)
-    keys = []
-    for i, b in enumerate(task.blocks):
-        g = _group(lay.layers[i])
-        if g == 0:
-            keys.append(f"0 {b.type}")
-        else:
-            keys.append(f"{g} {b.type} {_ratio(lay.supported_fraction(i))} {len(lay.supporters(i))}")
-    return keys
+    return [brick_key(_group(lay.layers[i]), b.type, lay.supported_fraction(i), len(lay.supporters(i)))
+            for i, b in enumerate(task.blocks)]
 
 
 def calibrate(tier: int, dataset: str | Path, n: int = 400, seed: int = 0, rounds: int = 1,
@@ -112,12 +106,14 @@ def measure(dataset: str | Path, profile: WorkspaceProfile | None = None) -> dic
 def main(argv: list[str] | None = None) -> int:  # pragma: no cover - a maintenance tool
     import json
 
+    from ..model.dataset import default_dataset
+
     args = sys.argv[1:] if argv is None else argv
     if args and args[0] == "--calibrate":
         tier, dataset = int(args[1]), args[2]
         print(json.dumps(calibrate(tier, dataset, rounds=int(args[3]) if len(args) > 3 else 1), indent=1))
         return 0
-    print(json.dumps(measure(args[0] if args else "../shared/workbenchmark-dataset"), indent=1))
+    print(json.dumps(measure(args[0] if args else default_dataset()), indent=1))
     return 0
 
 

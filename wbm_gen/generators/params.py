@@ -45,6 +45,12 @@ def ratio_label(r: float) -> str:
     return f"{r:.3f}".rstrip("0").rstrip(".") if r < 1 else "1.0"
 
 
+def brick_key(group: int, btype: str, ratio: float = 1.0, supporters: int = 0) -> str:
+    """A brick's calibration key: ``"0 <type>"`` on the ground, else
+    ``"<group> <type> <support ratio> <supporters>"`` (the measured support keys, prefixed)."""
+    return f"0 {btype}" if group == 0 else f"{group} {btype} {ratio_label(ratio)} {supporters}"
+
+
 @dataclass(frozen=True)
 class TierSpec:
     """How one tier is sampled.
@@ -94,8 +100,8 @@ class TierSpec:
             return None
         cal = self.calibration
         if group == 0:
-            return lambda t: cal.get(f"0 {t}", 1.0)
-        return lambda k: cal.get(f"{group} {k[0]} {ratio_label(k[1])} {k[2]}", 1.0)
+            return lambda t: cal.get(brick_key(0, t), 1.0)
+        return lambda k: cal.get(brick_key(group, *k), 1.0)
 
     def types_at(self, layer: int) -> Dist:
         return self.types.get(min(layer, 2)) or self.types[max(self.types)]

@@ -18,7 +18,7 @@ import numpy as np
 
 from ..model.profile import WorkspaceProfile
 from ..model.task import Brick
-from .params import GeneratorParams, TierSpec, ratio_label
+from .params import GeneratorParams, TierSpec, brick_key
 
 Shape = tuple[tuple[int, ...], int | None]  # per-layer counts, largest span in studs
 
@@ -120,14 +120,8 @@ class Grid:
 
     def keys(self) -> list[str]:
         """Per brick its calibration key (as :func:`wbm_gen.generators.fit.brick_keys` computes it)."""
-        out = []
-        for s in self.slots:
-            g = min(s.layer, 2)
-            if g == 0:
-                out.append(f"0 {s.type}")
-            else:
-                out.append(f"{g} {s.type} {ratio_label(self.support(s))} {len(self.supporters(s))}")
-        return out
+        return [brick_key(min(s.layer, 2), s.type, self.support(s), len(self.supporters(s))) if s.layer
+                else brick_key(0, s.type) for s in self.slots]
 
     def bricks(self, rng: np.random.Generator, colors, decimals: int) -> list[Brick]:
         """The structure as released-style bricks: ``<dims>_brick_<i>``, centres rounded to ``decimals``."""

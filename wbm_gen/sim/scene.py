@@ -167,7 +167,7 @@ def scene_xml(task: Task, profile: WorkspaceProfile | None = None, params: SimPa
     bricks = task.initial_blocks if spawn == INITIAL else task.blocks
     if bricks is None:
         raise ValueError("the task has no initial_blocks (a solver-input file); spawn='target' or use ground truth")
-    s, c, gp, ex, rd = prm.solver, prm.contact, prm.gripper, prm.executor, prm.render
+    s, c, gp, rd = prm.solver, prm.contact, prm.gripper, prm.render
     pg = prof.gripper
     stud = stud_mesh_vertices(prof.stud_radius, prof.stud_height, prm.brick["stud_chamfer"],
                               int(prm.brick["stud_segments"]))
@@ -179,7 +179,7 @@ def scene_xml(task: Task, profile: WorkspaceProfile | None = None, params: SimPa
     ap = prof.assembly_plate
     acx, acy = (ap.xmin + ap.xmax) / 2, (ap.ymin + ap.ymax) / 2
     x = [f'<mujoco model="wbm:{os.path.basename(task.path or "task")}">',
-         f'<compiler angle="radian" autolimits="true"/>',
+         '<compiler angle="radian" autolimits="true"/>',
          f'<option timestep="{s["timestep"]}" cone="{s["cone"]}" impratio="{s["impratio"]}" '
          f'iterations="{s["iterations"]}" ls_iterations="{s["ls_iterations"]}" gravity="{_f(s["gravity"])}" '
          f'integrator="implicitfast" sleep_tolerance="{s.get("sleep_tolerance", 1e-4)}">'
