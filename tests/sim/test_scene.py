@@ -87,3 +87,17 @@ def test_rendered_image_is_not_blank(gt, profile):
     r, g, b = (img[..., k].astype(int) for k in range(3))
     assert ((np.minimum(r, g) - b) > 60).sum() > 100
     assert png_bytes(img).startswith(b"\x89PNG")
+
+
+def test_overrides_copy_the_parameters_and_reach_the_compiled_model(profile):
+    from wbm_gen.model.errors import ProfileError
+    from wbm_gen.sim import with_overrides
+
+    base = load_sim_params()
+    awake = with_overrides(base, {"solver": {"sleep": False}})
+    assert base.solver["sleep"] is True and awake.solver["sleep"] is False
+    task = make_task([Brick("a", "brick_2x2", "red", (0.008, 0.156, 0.0), (0, 0, 0))])
+    assert '<flag sleep="enable"/>' in scene_xml(task, profile, base, spawn="target")
+    assert '<flag sleep="disable"/>' in scene_xml(task, profile, awake, spawn="target")
+    with pytest.raises(ProfileError, match="unknown section 'solvr'"):
+        with_overrides(base, {"solvr": {"sleep": False}})

@@ -12,7 +12,8 @@ solver:
   impratio: 10               # notes: same probe
   iterations: 50             # half MuJoCo's default 100; the Newton solver ended in ~3 iterations on a 12-brick target
   ls_iterations: 20          # below MuJoCo's default 50; not compared separately (the solver converges in ~3 iterations)
-  sleep: false               # MuJoCo 4 island sleeping: resting bricks stop being integrated until touched
+  sleep: true                # MuJoCo 4 island sleeping: resting bricks stop being integrated until touched. tuned:
+                             # 2.5-3x faster pick-and-place on 12-brick tasks (RTF 3.2x -> 7.9-12x), same outcomes
   sleep_tolerance: 0.0001    # m/s-scale velocity below which an island may sleep (MuJoCo default 1e-3, stricter here)
   gravity: [0.0, 0.0, -9.81]  # standard gravity, z up (workspace.yaml frame)
 

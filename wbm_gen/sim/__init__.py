@@ -26,10 +26,10 @@ catalog), :mod:`.gripper`, :mod:`.executor` (the paper's state machine),
 
 from .executor import PERCEPTION, Executor, StepOutcome
 from .gripper import GripperControl
-from .params import SimParams, load_sim_params
+from .params import SimParams, load_sim_params, with_overrides
 from .runner import RunRecord, final_state_of, render_table, run_files, run_task, summary_rows
 from .scene import Scene, build_scene, scene_xml
 
 __all__ = ["Executor", "GripperControl", "PERCEPTION", "RunRecord", "Scene", "SimParams", "StepOutcome",
            "build_scene", "final_state_of", "load_sim_params", "render_table", "run_files", "run_task",
-           "scene_xml", "summary_rows"]
+           "scene_xml", "summary_rows", "with_overrides"]

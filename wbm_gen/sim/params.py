@@ -64,3 +64,20 @@ def load_sim_params(path: str | Path | None = None) -> SimParams:
     if path is None:
         _DEFAULT = params
     return params
+
+
+def with_overrides(params: SimParams, changes: Mapping[str, Mapping[str, Any]]) -> SimParams:
+    """A copy of ``params`` with ``changes`` ({section: {key: value}}) applied; ``params`` is left as it was.
+
+    Example:
+        >>> awake = with_overrides(load_sim_params(), {"solver": {"sleep": False}})
+        >>> awake.solver["sleep"]
+        False
+    """
+    data = {k: dict(v) for k, v in params.data.items()}
+    for section, values in changes.items():
+        if section not in data:
+            raise ProfileError(f"unknown section {section!r}", file=params.source)
+        data[section].update(values)
+    return SimParams(data, params.source)
+

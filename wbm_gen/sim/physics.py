@@ -9,7 +9,7 @@ import numpy as np
 
 from ..model.profile import WorkspaceProfile, load_profile
 from ..model.task import Brick, Task, make_task
-from .params import SimParams, load_sim_params
+from .params import SimParams, load_sim_params, with_overrides
 from .scene import TARGET, build_scene, import_mujoco
 
 
@@ -44,7 +44,9 @@ def pull_apart_force(top_type: str, on: str = "plate", profile: WorkspaceProfile
         bricks.append(Brick("base", on, "blue", (cx, cy, z), (0, 0, 0)))
         z += prof.layer_height
     bricks.append(Brick("top", top_type, "red", (cx, cy, z), (0, 0, 0)))
-    scene = build_scene(make_task(bricks), prof, params, spawn=TARGET)
+    # every body awake: a sleeping brick would not feel the ramp until it wakes
+    prm = with_overrides(params or load_sim_params(), {"solver": {"sleep": False}})
+    scene = build_scene(make_task(bricks), prof, prm, spawn=TARGET)
     m, d = scene.model, scene.data
     top = scene.bricks["top"]
     base = scene.bricks.get("base")
@@ -84,9 +86,19 @@ class DriftResult:
 
 
 def spawned_drift(task: Task, seconds: float = 5.0, profile: WorkspaceProfile | None = None,
-                  params: SimParams | None = None) -> DriftResult:
-    """Spawn a task's target assembled on the plate and measure every brick's drift after ``seconds``."""
-    scene = build_scene(task, profile, params or load_sim_params(), spawn=TARGET)
+                  params: SimParams | None = None, sleep: bool = False) -> DriftResult:
+    """Spawn a task's target assembled on the plate and measure every brick's drift after ``seconds``.
+
+    Args:
+        task: The task whose ``blocks`` are spawned.
+        seconds: Simulated time.
+        profile: Workspace profile.
+        params: Simulation parameters.
+        sleep: Allow MuJoCo's island sleeping (as the runner does). Off by default: a
+            structure that falls asleep stops drifting, which is not the physics under test.
+    """
+    prm = with_overrides(params or load_sim_params(), {"solver": {"sleep": bool(sleep)}})
+    scene = build_scene(task, profile, prm, spawn=TARGET)
     start = {n: scene.brick_pose(n)[0] for n in scene.bricks}
     n = max(1, int(round(seconds / scene.model.opt.timestep)))
     t0 = time.perf_counter()
