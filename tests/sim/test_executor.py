@@ -76,3 +76,27 @@ def test_seed_jitters_the_initial_layout_reproducibly_and_none_leaves_it(gt, pro
     assert a.initial_blocks == b.initial_blocks != task.initial_blocks
     moved = [abs(x.pos[0] - y.pos[0]) for x, y in zip(a.initial_blocks, task.initial_blocks)]
     assert 0 < max(moved) <= 1e-3
+
+
+def test_a_tipped_cantilever_is_pressed_back_down_where_it_rests(gt, profile):
+    # tier2/task_079: a 4x2 half on a 2x2 (a cantilever), then a 2x2 seated on the overhang;
+    # seating tips the 4x2, so the executor presses its rested end down again
+    rec = run_task(gt(2, "task_079"), profile=profile)
+    last = rec.steps[-1]
+    assert last.status == "placed"
+    assert "straighten" in last.states and last.straightened == ["4x2_brick_3"]
+    assert rec.score["success"] is True, rec.score["failures"]
+
+
+def test_support_point_is_over_the_rested_studs_farthest_from_the_overhang(gt, profile):
+    from wbm_gen.sim import Executor, build_scene
+
+    task = load_task(gt(2, "task_079"))
+    ex = Executor(build_scene(task, profile))
+    ex.placed = {b.name: b for b in task.blocks}
+    # 4x2_brick_3 (centre x 0) rests on 2x2_brick_2 (x -0.032..0): press over its studs at x -0.024
+    x, y, z = ex._support_point("4x2_brick_3")
+    assert (round(x, 4), round(y, 4), round(z, 4)) == (-0.024, 0.148, 0.0573)
+    # a brick resting fully is pressed at its centre, on top of what stands on it there
+    x, y, z = ex._support_point("4x2_brick_1")
+    assert (round(x, 4), round(y, 4), round(z, 4)) == (0.0, 0.148, 0.0573)

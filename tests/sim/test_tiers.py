@@ -18,3 +18,4 @@ def test_one_task_per_tier_succeeds(tier, gt, profile):
     failed = [(s.step, s.name, s.status, s.detail) for s in rec.steps if s.status != "placed"]
     assert failed == []
     assert rec.score["success"] is True, rec.score["failures"]
+    assert rec.physics_warnings == {}  # no divergence, no contact-buffer overflow

@@ -28,13 +28,15 @@ brick:
                              # (real ones are thinner, ribbed), so a 4x2 weighs 24 g, about twice a real one; the
                              # clutch below was tuned at this mass (MuJoCo contact force scales with it)
   top_thickness: 0.0015      # assumed ~1.5 mm, a typical moulded ABS wall (not measured here)
-  wall_interference: -0.0001 # notes: 0.1 mm stud-to-wall clearance; walls only locate a brick whose tubes are off-centre
-  # Each tube squeezes the (up to 4) studs around it; the symmetric squeeze,
-  # times friction, is the clutch. MuJoCo's soft contact force grows with the
-  # contact's effective mass and with the number of tubes, so the squeeze is
-  # tuned per type to land both types in the empirical 6-18 N (median ~12 N)
-  # on the plate and on a brick (benchmarks/brick_physics.py).
-  tube_interference: {brick_2x2: 0.00016, brick_4x2: 0.000045}
+  # Walls and tubes squeeze the studs below them (interference, m, per type); the
+  # squeeze times friction is the clutch. MuJoCo's soft contact force grows with
+  # the contact's effective mass, so the squeeze is tuned per type to land both
+  # types in the empirical 6-18 N (median ~12 N) on the plate and on a brick
+  # (benchmarks/brick_physics.py). tuned: walls must grip too -- with a 0.1 mm
+  # wall clearance and tube-only clutch, a one-row joint under a cantilever creeps
+  # (tier4/task_066 drifted 3.2 mm in 5 s; 0.9 mm with these values).
+  wall_interference: {brick_2x2: 0.00004, brick_4x2: 0.00001}  # tuned (see above)
+  tube_interference: {brick_2x2: 0.00008, brick_4x2: 0.0}      # tuned (see above)
   tube_lift: 0.0005          # tubes end 0.5 mm above the bottom face so only walls rest on the brick below (fewer contacts)
   stud_chamfer: [0.0008, 0.0012]  # notes: convex chamfer 0.8 mm radial x 1.2 mm tall self-centres up to ~1 mm error
   stud_segments: 16          # polygon sides of the convex stud mesh; 8 measured 25 % faster with the same drift
@@ -79,7 +81,10 @@ executor:
   clearance_z: 0.06          # m above the highest brick for transport
   pregrasp_z: 0.03           # m above the brick top before descending
   press_depth: 0.004         # m the mocap target goes below the seat: weld spring gives the press force
-  press_time: 0.3            # s held while pressing
+  press_time: 0.1            # s held once seated (tuned: shorter than 0.3 s with the same outcomes, fewer tilted cantilevers)
+  seat_check_tol: 0.0003     # m: the press stops lowering once the brick is this close to its seat
+  straighten_tilt: 2.0       # deg (scoring allows 3): a placed brick tilted more (a cantilever tipped by a press) is pressed down where it rests
+  straighten_rounds: 2       # at most this many straightening presses per step (each re-checks every placed brick)
   grip_time: 0.3             # s to close / open the fingers (34 mm per finger at ~0.13 m/s)
   settle_time: 1.0           # s simulated after the last step before reading the final state
   retries: 2                 # grasp retries after a failed grasp (issue 6: retry a failed grasp)

@@ -16,8 +16,9 @@ from typing import Any, Callable
 
 import numpy as np
 
-from ..model.geometry import quarter_turns
+from ..model.geometry import cell_center, cells, footprint, layer_of, quarter_turns
 from ..model.plan import Plan, PlanStep
+from ..model.task import Brick
 from .gripper import GripperControl
 from .scene import Scene
 
@@ -49,6 +50,7 @@ class StepOutcome:
         error_z: Height of the brick above its target (m), if placed.
         error_yaw: Yaw error (deg, modulo the brick's symmetry), if placed.
         repressed: Whether a press with closed fingers at the press location was needed.
+        straightened: Placed bricks found tilted after the step and pressed back down where they rest.
         sim_time: Simulated time at the end of the step (s).
         detail: One line on what went wrong, if anything.
     """
@@ -62,6 +64,7 @@ class StepOutcome:
     error_z: float | None = None
     error_yaw: float | None = None
     repressed: bool = False
+    straightened: list[str] = field(default_factory=list)
     sim_time: float = 0.0
     detail: str = ""
 
@@ -88,6 +91,9 @@ class Executor:
         self.prof = scene.profile
         self.sym = {name: (90.0 if bt.studs[0] == bt.studs[1] else 180.0)
                     for name, bt in self.prof.brick_types.items()}
+        self._targets = {b.name: b for b in scene.task.blocks}
+        #: Target bricks of the steps run so far, by name (what the executor believes is placed).
+        self.placed: dict[str, Brick] = {}
 
     # ----------------------------------------------------------------- helpers
     def _top_of_world(self) -> float:
@@ -174,9 +180,7 @@ class Executor:
         g.move_to((hx, hy, seat_hand_z + 0.01), target_hand_yaw, float(e["vertical_speed"]))
         out.states.append("press")
         g.move_to((hx, hy, seat_hand_z + 0.002), None, float(e["vertical_speed"]) / 4, max_settle=0.0)
-        g.move_to((hx, hy, seat_hand_z - float(e["press_depth"])), None, float(e["vertical_speed"]) / 4,
-                  max_settle=0.0)
-        g.wait(float(e["press_time"]))
+        self._press_until_seated(step, (hx, hy), seat_hand_z)
         out.states.append("release")
         g.open(opening, float(e["grip_time"]))
         g.move_to((hx, hy, seat_hand_z + 0.02), None, float(e["vertical_speed"]))
@@ -185,6 +189,18 @@ class Executor:
             out.states.append("repress")
             out.repressed = True
             self.press_at(step.press_location)
+            exy, ez, eyaw = self.errors(step)
+        if step.name in self._targets:
+            self.placed[step.name] = self._targets[step.name]
+        for _ in range(int(e["straighten_rounds"])):
+            tilted = self._tilted()
+            if not tilted:
+                break
+            # seating a brick on a cantilever can tip the cantilever: press it back down where it rests
+            out.states.append("straighten")
+            out.straightened += [n for n in tilted if n not in out.straightened]
+            for name in tilted:
+                self.press_at(self._support_point(name))
             exy, ez, eyaw = self.errors(step)
         out.error_xy, out.error_z, out.error_yaw = exy, ez, eyaw
         tol = prof.stud_pitch / 4
@@ -198,6 +214,58 @@ class Executor:
             out.status = "placed"
         out.sim_time = sc.time
         return out
+
+    def _press_until_seated(self, step: PlanStep, xy, seat_hand_z: float) -> None:
+        """Lower the held brick at a quarter of the vertical speed until it is seated, at most ``press_depth`` deep.
+
+        Stopping at the seat keeps the press force at what seating needs: a press held
+        deeper pushes on the structure below, and a cantilever under it tilts.
+        """
+        g, e, sc = self.gripper, self.e, self.scene
+        dt = sc.model.opt.timestep
+        tol = float(e["seat_check_tol"])
+        z = float(g.target[2])
+        z_min = seat_hand_z - float(e["press_depth"])
+        dz = float(e["vertical_speed"]) / 4 * dt * 5
+        while z > z_min:
+            z = max(z_min, z - dz)
+            g.set_target((xy[0], xy[1], z))
+            g.wait(5 * dt)
+            if sc.brick_pose(step.name)[0][2] - step.pos[2] < tol:
+                break
+        g.wait(float(e["press_time"]))
+
+    def tilt(self, name: str) -> float:
+        """Tilt of a brick's up axis from vertical (deg)."""
+        w, x, y, _ = self.scene.brick_pose(name)[1]
+        return math.degrees(2 * math.asin(min(1.0, math.hypot(x, y))))
+
+    def _tilted(self) -> list[str]:
+        """Placed bricks tilted more than ``straighten_tilt``, lowest first."""
+        lim = float(self.e["straighten_tilt"])
+        out = [n for n in self.placed if self.tilt(n) > lim]
+        return sorted(out, key=lambda n: self.placed[n].pos[2])
+
+    def _support_point(self, name: str) -> tuple[float, float, float]:
+        """Where to press a tilted brick down: over the studs of its rested part farthest from its centre
+        (its centre when it rests fully), at the top face of the highest placed brick over that point."""
+        prof, st = self.prof, self.placed[name]
+        mine = set(cells(st, prof))
+        layer = layer_of(st.pos[2], prof)
+        below = mine if layer == 0 else {c for n, o in self.placed.items()
+                                         if layer_of(o.pos[2], prof) == layer - 1 for c in cells(o, prof)} & mine
+        pts = np.array([cell_center(c, prof) for c in sorted(below or mine)])
+        if len(below) < len(mine):
+            # the rested part's studs farthest from the overhang: the longest lever against the tip
+            d = np.round(np.linalg.norm(pts - np.asarray(st.pos[:2]), axis=1), 6)
+            pts = pts[d == d.max()]
+        x, y = (float(v) for v in pts.mean(axis=0))
+        top = st.pos[2] + prof.layer_height
+        for o in self.placed.values():
+            r = footprint(o, prof)
+            if o.pos[2] > st.pos[2] and r.xmin <= x <= r.xmax and r.ymin <= y <= r.ymax:
+                top = max(top, o.pos[2] + prof.layer_height)
+        return x, y, top
 
     def press_at(self, location) -> None:
         """Press down with closed fingers on the stud tops at ``location`` (x, y, top-face z), then lift."""

@@ -42,6 +42,8 @@ class RunRecord:
         images: Pictures written.
         error: What went wrong, for ``error`` / ``infeasible``.
         perception: How pick poses were obtained.
+        physics_warnings: MuJoCo warnings raised during the run (name -> count), e.g. ``bad_qacc``
+            when the physics diverged and MuJoCo reset the state.
     """
 
     task: str
@@ -58,6 +60,7 @@ class RunRecord:
     images: list[str] = field(default_factory=list)
     error: str | None = None
     perception: str = PERCEPTION
+    physics_warnings: dict[str, int] = field(default_factory=dict)
 
     def first_failed_step(self) -> StepOutcome | None:
         return next((s for s in self.steps if s.status != "placed"), None)
@@ -69,7 +72,8 @@ class RunRecord:
                 "planning_s": round(self.planning_s, 6), "real_time_factor":
                     round(self.sim_s / self.wall_s, 2) if self.wall_s else None,
                 "steps": [s.to_dict() for s in self.steps], "final_state": self.final_state,
-                "score": self.score, "images": self.images, "error": self.error}
+                "score": self.score, "images": self.images, "error": self.error,
+                "physics_warnings": self.physics_warnings}
 
 
 def task_key(path: Path) -> str:
@@ -183,6 +187,7 @@ def run_task(path: str | Path, plan: Plan | str | Path | None = None, *, profile
     ex = Executor(scene)
     rec.steps = ex.run_plan(plan_obj, on_step)
     rec.sim_s = scene.time
+    rec.physics_warnings = scene.warnings()
     rec.status = RAN
     rec.wall_s = time.perf_counter() - t0
     final = final_state_of(scene, rec)
@@ -307,7 +312,9 @@ def render_table(records: Sequence[dict[str, Any]], fmt: str = "text") -> str:
             bad = next((s for s in r["steps"] if s["status"] != "placed"), None)
             where = f"step {bad['step']} ({bad['name']}): {bad['status']}: {bad['detail']}" if bad else \
                 "every step placed; the structure moved afterwards"
-            notes.append(f"{r['task']}: failed (accuracy {r['score']['accuracy']:.2f}); first bad {where}")
+            warn = r.get("physics_warnings") or {}
+            extra = f"; MuJoCo warnings {', '.join(f'{k} x{v}' for k, v in sorted(warn.items()))}" if warn else ""
+            notes.append(f"{r['task']}: failed (accuracy {r['score']['accuracy']:.2f}); first bad {where}{extra}")
     if notes:
         lines += ["", *notes]
     lines.append("")

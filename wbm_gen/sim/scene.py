@@ -67,11 +67,23 @@ class BrickGeometry:
     size: tuple[float, float]
 
 
+def _per_type(value, type_name: str | None) -> float:
+    """A number, or a mapping type -> number with an optional ``default``."""
+    if isinstance(value, dict):
+        if type_name in value:
+            return float(value[type_name])
+        if "default" not in value:
+            raise ValueError(f"no value for {type_name!r} and no 'default' in {value!r}")
+        return float(value["default"])
+    return float(value)
+
+
 def brick_geometry(studs: tuple[int, int], profile: WorkspaceProfile, params: SimParams,
                    type_name: str | None = None) -> BrickGeometry:
     """Geometry of an ``nx x ny`` brick from the profile's grid and the simulation's wall/tube parameters.
 
-    ``brick.tube_interference`` is a number or a mapping type -> number (``default`` for unlisted types).
+    ``brick.wall_interference`` and ``brick.tube_interference`` are numbers or mappings
+    type -> number (``default`` for unlisted types).
     """
     p, gap, r = profile.stud_pitch, profile.body_gap, profile.stud_radius
     nx, ny = studs
@@ -80,16 +92,13 @@ def brick_geometry(studs: tuple[int, int], profile: WorkspaceProfile, params: Si
     lx, ly = nx * p - gap, ny * p - gap
     hz = (H - t) / 2
     # wall inner face at the outer extent of the studs below, minus the squeeze
-    tw = p / 2 - r + float(params.brick["wall_interference"]) - gap / 2
+    tw = p / 2 - r + _per_type(params.brick["wall_interference"], type_name) - gap / 2
     boxes = [((0, 0, H - t / 2), (lx / 2, ly / 2, t / 2)),
              ((-(lx / 2 - tw / 2), 0, hz), (tw / 2, ly / 2, hz)),
              ((lx / 2 - tw / 2, 0, hz), (tw / 2, ly / 2, hz)),
              ((0, -(ly / 2 - tw / 2), hz), (lx / 2 - tw, tw / 2, hz)),
              ((0, ly / 2 - tw / 2, hz), (lx / 2 - tw, tw / 2, hz))]
-    squeeze = params.brick["tube_interference"]
-    if isinstance(squeeze, dict):
-        squeeze = squeeze.get(type_name, squeeze.get("default", 0.0001))
-    tube_r = p / math.sqrt(2) - r + float(squeeze)
+    tube_r = p / math.sqrt(2) - r + _per_type(params.brick["tube_interference"], type_name)
     tubes = [((i + 1 - nx / 2) * p, (j + 1 - ny / 2) * p) for i in range(nx - 1) for j in range(ny - 1)]
     stud_xy = [((i + 0.5 - nx / 2) * p, (j + 0.5 - ny / 2) * p) for i in range(nx) for j in range(ny)]
     # tubes stop short of the bottom face: only the walls carry weight, which halves the resting contacts
@@ -181,7 +190,8 @@ def scene_xml(task: Task, profile: WorkspaceProfile | None = None, params: SimPa
     x = [f'<mujoco model="wbm:{os.path.basename(task.path or "task")}">',
          '<compiler angle="radian" autolimits="true"/>',
          f'<option timestep="{s["timestep"]}" cone="{s["cone"]}" impratio="{s["impratio"]}" '
-         f'iterations="{s["iterations"]}" ls_iterations="{s["ls_iterations"]}" gravity="{_f(s["gravity"])}" '
+         f'iterations="{s["iterations"]}" ls_iterations="{s["ls_iterations"]}" '
+         f'noslip_iterations="{int(s.get("noslip_iterations", 0))}" gravity="{_f(s["gravity"])}" '
          f'integrator="implicitfast" sleep_tolerance="{s.get("sleep_tolerance", 1e-4)}">'
          f'<flag sleep="{"enable" if s.get("sleep") else "disable"}"/></option>',
          '<visual><global offwidth="1920" offheight="1080"/><quality shadowsize="2048"/></visual>',
@@ -309,6 +319,21 @@ class Scene:
         src = {b.name: b for b in (self.task.initial_blocks if self.spawn == INITIAL else self.task.blocks)}[name]
         return Brick(src.name, src.type, src.color, tuple(round(float(v), 6) for v in pos),
                      tuple(round(float(v), 4) for v in rpy))
+
+    def warnings(self) -> dict[str, int]:
+        """MuJoCo warnings raised so far, lower-case name without ``mjWARN_`` -> count (empty when none).
+
+        ``bad_qacc`` means the physics diverged and MuJoCo reset the state: a run with it is not evidence.
+        """
+        mj = import_mujoco()
+        out = {}
+        for name, w in mj.mjtWarning.__members__.items():
+            if name == "mjNWARNING":
+                continue
+            n = int(self.data.warning[int(w)].number)
+            if n:
+                out[name.removeprefix("mjWARN_").lower()] = n
+        return out
 
     def hand_touches(self) -> list[str]:
         """Brick names in contact with the gripper now (for ``robot_contact``)."""
