@@ -41,3 +41,22 @@ def test_infeasible_task_is_reported_not_run_and_exits_0(gt, capsys):
     rc = main(["run", str(gt(4, "task_001")), "-q"])
     out = capsys.readouterr().out
     assert rc == 0 and "tier4/task_001: certified infeasible, not run" in out
+
+
+def test_run_takes_a_user_simulation_parameter_file(gt, tmp_path, capsys):
+    from importlib import resources
+
+    import yaml
+
+    doc = yaml.safe_load(resources.files("wbm_gen.data").joinpath("sim.yaml").read_text())
+    doc["solver"]["sleep"] = False
+    awake = tmp_path / "awake.yaml"
+    awake.write_text(yaml.safe_dump(doc))
+    rc = main(["run", str(gt(1, "task_001")), "--sim-params", str(awake), "--format", "json", "-q"])
+    assert rc == 0 and json.loads(capsys.readouterr().out)["tiers"][0]["success"] == 1.0
+    bad = tmp_path / "bad.yaml"
+    bad.write_text("solver: {}\n")
+    assert main(["run", str(gt(1, "task_001")), "--sim-params", str(bad), "-q"]) == 1
+    err = capsys.readouterr().err
+    assert str(bad) in err and "missing section(s) contact" in err
+    assert main(["run", str(gt(1, "task_001")), "--sim-params", str(tmp_path / "nope.yaml")]) == 2

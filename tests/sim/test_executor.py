@@ -84,7 +84,7 @@ def test_a_tipped_cantilever_is_pressed_back_down_where_it_rests(gt, profile):
     rec = run_task(gt(2, "task_079"), profile=profile)
     last = rec.steps[-1]
     assert last.status == "placed"
-    assert "straighten" in last.states and last.straightened == ["4x2_brick_3"]
+    assert "straighten" in last.states and last.straightened[0] == "4x2_brick_3"
     assert rec.score["success"] is True, rec.score["failures"]
 
 

@@ -32,6 +32,8 @@ def run(args: argparse.Namespace) -> int:
     existing_paths(args.paths)
     if args.plans is not None:
         existing_paths([args.plans])
+    if args.sim_params is not None:
+        existing_paths([args.sim_params])
     if args.workers < 1:
         raise UsageError("--workers must be at least 1")
     if args.render and not args.output:
@@ -42,7 +44,8 @@ def run(args: argparse.Namespace) -> int:
 
         show = progress_bar()
     records = run_files(args.paths, args.plans, workers=args.workers, out_dir=args.output, render=args.render,
-                        seed=args.seed, profile_path=args.profile, force=True, progress=show)
+                        seed=args.seed, profile_path=args.profile, force=True, progress=show,
+                        sim_params_path=args.sim_params)
     if args.format == "json":
         out(json.dumps({"tasks": records, "tiers": summary_rows(records)}, indent=2))
     else:
@@ -66,6 +69,9 @@ def register(subparsers) -> None:
                    help="jitter the initial layout by up to 1 mm / 1 deg (default: no randomness)")
     p.add_argument("--format", choices=("text", "json", "markdown"), default="text",
                    help="output format (default: %(default)s)")
+    p.add_argument("--sim-params", metavar="FILE", default=None,
+                   help="simulation parameters shaped like wbm_gen/data/sim.yaml (default: the shipped ones; "
+                        "e.g. 'solver: {sleep: false, ...}' keeps every brick awake)")
     p.add_argument("-q", "--quiet", action="store_true", help="no progress bar")
     add_profile_arg(p)
     p.set_defaults(func=run)

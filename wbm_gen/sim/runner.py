@@ -217,20 +217,30 @@ def run_task(path: str | Path, plan: Plan | str | Path | None = None, *, profile
 
 
 def _worker(job: tuple) -> dict[str, Any]:
-    path, plan, out_dir, render, seed, profile_path, force = job
+    path, plan, out_dir, render, seed, profile_path, force, params_path = job
     prof = load_profile(profile_path) if profile_path else None
-    rec = run_task(path, plan, profile=prof, out_dir=out_dir, render=render, seed=seed, force=force)
+    prm = load_sim_params(params_path) if params_path else None
+    rec = run_task(path, plan, profile=prof, params=prm, out_dir=out_dir, render=render, seed=seed, force=force)
     return rec.to_dict()
 
 
 def run_files(paths: Sequence[str | Path], plans_dir: str | Path | None = None, *, workers: int = 1,
               out_dir: str | Path | None = None, render: bool = False, seed: int | None = None,
               profile_path: str | None = None, force: bool = True,
-              progress: Callable[[int, int], None] | None = None) -> list[dict[str, Any]]:
+              progress: Callable[[int, int], None] | None = None,
+              sim_params_path: str | None = None) -> list[dict[str, Any]]:
     """Run many task files (folders walked recursively), in ``workers`` processes; records in input order.
 
-    A task whose plan file is missing from ``plans_dir`` is an ``error`` record, not a silent solve.
+    ``profile_path`` / ``sim_params_path`` name a workspace profile / simulation-parameter file
+    (None: the shipped ones); each worker loads them. A task whose plan file is missing from
+    ``plans_dir`` is an ``error`` record, not a silent solve.
+
+    Raises:
+        LoadError, ProfileError: ``sim_params_path`` cannot be read or lacks a section (checked
+            before any task runs).
     """
+    if sim_params_path:
+        load_sim_params(sim_params_path)
     from ..planner.batch import discover
 
     inputs = discover(paths)
@@ -242,7 +252,7 @@ def run_files(paths: Sequence[str | Path], plans_dir: str | Path | None = None, 
             if plan is None:
                 plan = Path(plans_dir) / (task_key(inp.path) + ".plan.yaml")  # reported as missing by run_task
         jobs.append((str(inp.path), None if plan is None else str(plan), None if out_dir is None else str(out_dir),
-                     render, seed, profile_path, force))
+                     render, seed, profile_path, force, sim_params_path))
     out: list[dict[str, Any] | None] = [None] * len(jobs)
     done = 0
     if workers <= 1 or len(jobs) <= 1:
