@@ -9,11 +9,12 @@ assembled on the plate, the largest brick drift after ``--seconds`` of
 simulation (bound 1 mm) and the physics steps per second. Parameters come from
 ``wbm_gen/data/sim.yaml``; nothing is welded, snapped or teleported.
 
-Measured on the 2-core dev machine (2026-12-13, shared with a 2-worker run):
-pull-apart 2x2/plate 10.9 N, 2x2/2x2 6.2 N, 4x2/plate 17.9 N, 4x2/4x2 10.6 N
-(median 10.8 N); Tier-4 drift after 5 s: median 0.26 mm, 98 of 100 <= 1 mm,
-over: task_066 3.24 mm, task_099 1.30 mm; 100-1200 steps/s (median 303 under
-load; ~550 steps/s for a 12-brick target alone).
+Measured on the 2-core dev machine (2026-12-13, partly shared with the test suite):
+pull-apart 2x2/plate 16.6 N, 2x2/2x2 9.8 N, 4x2/plate 16.2 N, 4x2/4x2 10.5 N
+(median 13.4 N); Tier-4 drift after 5 s, every body awake: median 0.022 mm, max
+0.926 mm (task_066, whose cantilever chain hangs from a one-row joint), 0 of 100
+over 1 mm; 193-750 steps/s awake (median 447, 300-600 stud contacts). The runner
+itself lets resting bricks sleep, which is what makes it run several times real time.
 """
 
 from __future__ import annotations
