@@ -100,3 +100,14 @@ def test_support_point_is_over_the_rested_studs_farthest_from_the_overhang(gt, p
     # a brick resting fully is pressed at its centre, on top of what stands on it there
     x, y, z = ex._support_point("4x2_brick_1")
     assert (round(x, 4), round(y, 4), round(z, 4)) == (0.0, 0.148, 0.0573)
+
+
+def test_a_generated_task_runs_with_its_generated_plan_which_records_no_planning_time(profile):
+    from pathlib import Path
+
+    ref = Path(__file__).resolve().parents[2] / "tasks" / "reference"
+    plan = ref / "plans" / "tier1" / "task_001.plan.yaml"
+    assert yaml.safe_load(plan.read_text())["planning_ms"] is None  # generated plans are reproducible bytes
+    rec = run_task(ref / "ground_truth" / "tier1" / "task_001.yaml", plan, profile=profile)
+    assert rec.status == "ran" and rec.planning_s is None and rec.score["success"] is True
+    assert rec.to_dict()["planning_s"] is None

@@ -36,7 +36,8 @@ class RunRecord:
         steps: Per-step outcomes.
         sim_s: Simulated time (s).
         wall_s: Wall time of the whole task (s).
-        planning_s: Planning time (s): the solve, or the plan file's ``planning_ms``.
+        planning_s: Planning time (s): the solve, or the plan file's ``planning_ms``; None when the
+            plan file records none (``wbm-gen generate`` leaves it out so its files are reproducible).
         final_state: Final-state file written, if any.
         score: The scorer's ``TaskScore`` as a dict, when scored.
         images: Pictures written.
@@ -54,7 +55,7 @@ class RunRecord:
     steps: list[StepOutcome] = field(default_factory=list)
     sim_s: float = 0.0
     wall_s: float = 0.0
-    planning_s: float = 0.0
+    planning_s: float | None = 0.0
     final_state: str | None = None
     score: dict[str, Any] | None = None
     images: list[str] = field(default_factory=list)
@@ -69,7 +70,7 @@ class RunRecord:
         return {"task": self.task, "tier": self.tier, "path": self.path, "status": self.status,
                 "plan_source": self.plan_source, "perception": self.perception,
                 "sim_s": round(self.sim_s, 3), "wall_s": round(self.wall_s, 3),
-                "planning_s": round(self.planning_s, 6), "real_time_factor":
+                "planning_s": None if self.planning_s is None else round(self.planning_s, 6), "real_time_factor":
                     round(self.sim_s / self.wall_s, 2) if self.wall_s else None,
                 "steps": [s.to_dict() for s in self.steps], "final_state": self.final_state,
                 "score": self.score, "images": self.images, "error": self.error,
@@ -119,7 +120,7 @@ def jitter_initial(task: Task, seed: int | None, profile: WorkspaceProfile) -> T
 def final_state_of(scene, record: RunRecord) -> FinalState:
     """The observed end state: every brick's simulated pose, the times, and whether the hand touches a brick."""
     blocks = [scene.brick_observed(n) for n in scene.bricks]
-    return FinalState.from_bricks(record.task, blocks, planning_s=round(record.planning_s, 6),
+    return FinalState.from_bricks(record.task, blocks, planning_s=None if record.planning_s is None else round(record.planning_s, 6),
                                   wall_s=round(record.wall_s, 3), robot_contact=bool(scene.hand_touches()),
                                   system=SYSTEM, sim_s=round(float(scene.time), 3))
 
@@ -166,7 +167,7 @@ def run_task(path: str | Path, plan: Plan | str | Path | None = None, *, profile
             plan_obj, rec.plan_source = load_plan(plan), str(plan)
         if plan_obj.blocks_sha256 != task.blocks_sha256():
             raise WbmError(f"plan {rec.plan_source} is for another target (blocks_sha256 differs)", file=str(p))
-        rec.planning_s = plan_obj.planning_ms / 1000.0
+        rec.planning_s = None if plan_obj.planning_ms is None else plan_obj.planning_ms / 1000.0
         if not plan_obj.certified:
             rec.status = INFEASIBLE
             rec.error = plan_obj.reason.message if plan_obj.reason else "certified infeasible"
