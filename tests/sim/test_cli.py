@@ -60,3 +60,27 @@ def test_run_takes_a_user_simulation_parameter_file(gt, tmp_path, capsys):
     err = capsys.readouterr().err
     assert str(bad) in err and "missing section(s) contact" in err
     assert main(["run", str(gt(1, "task_001")), "--sim-params", str(tmp_path / "nope.yaml")]) == 2
+
+
+def test_run_and_render_never_overwrite_without_force(gt, tmp_path, capsys):
+    task = str(gt(1, "task_001"))
+    final = tmp_path / "tier1" / "task_001.final.yaml"
+    final.parent.mkdir(parents=True)
+    final.write_text("mine")
+    assert main(["run", task, "-o", str(tmp_path), "-q"]) == 2
+    assert str(final) in capsys.readouterr().err and final.read_text() == "mine"
+    assert main(["run", task, "-o", str(tmp_path), "-q", "--force"]) == 0
+    assert final.read_text() != "mine"
+    png = tmp_path / "t.png"
+    png.write_bytes(b"mine")
+    assert main(["render", task, "-o", str(png), "--width", "80", "--height", "60"]) == 2
+    assert png.read_bytes() == b"mine"
+
+
+def test_run_task_refuses_an_existing_output_before_simulating(gt, profile, tmp_path):
+    from wbm_gen.sim import run_task
+
+    (tmp_path / "tier1").mkdir()
+    (tmp_path / "tier1" / "task_001.run.json").write_text("{}")
+    rec = run_task(gt(1, "task_001"), profile=profile, out_dir=tmp_path, force=False)
+    assert rec.status == "error" and "exists; not overwritten" in rec.error and rec.sim_s == 0.0

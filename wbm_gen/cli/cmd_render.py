@@ -2,12 +2,14 @@
 
 MuJoCo renders offscreen; without a display set ``MUJOCO_GL=egl`` (default
 here when unset) or ``MUJOCO_GL=osmesa`` (``apt-get install libosmesa6``).
-Exit codes: 0 written, 1 unreadable task or no OpenGL backend, 2 usage.
+Exit codes: 0 written, 1 unreadable task or no OpenGL backend, 2 usage or an
+existing image without ``--force``.
 """
 
 from __future__ import annotations
 
 import argparse
+from pathlib import Path
 
 from .common import EXIT_FAIL, EXIT_OK, add_profile_arg, err, profile_from_args
 
@@ -19,6 +21,10 @@ def run(args: argparse.Namespace) -> int:
     from ..sim.scene import INITIAL, TARGET, build_scene
 
     prof = profile_from_args(args)
+    if Path(args.output).exists() and not args.force:
+        from ..model.errors import OutputExistsError
+
+        raise OutputExistsError("exists; not overwritten", file=args.output, hint="pass --force to overwrite")
     task = load_task(args.task)
     views = {"target": [TARGET], "initial": [INITIAL], "both": [INITIAL, TARGET]}[args.view]
     if INITIAL in views and task.initial_blocks is None:
@@ -28,7 +34,7 @@ def run(args: argparse.Namespace) -> int:
     except RuntimeError as exc:
         err(f"wbm-gen: error: {exc}")
         return EXIT_FAIL
-    write_png(args.output, side_by_side(images), force=True)
+    write_png(args.output, side_by_side(images), force=args.force)
     return EXIT_OK
 
 
@@ -42,5 +48,6 @@ def register(subparsers) -> None:
     p.add_argument("--camera", choices=("external", "top"), default="external", help="camera (default: external)")
     p.add_argument("--width", type=int, default=None, help="pixels (default: sim.yaml render.width)")
     p.add_argument("--height", type=int, default=None, help="pixels (default: sim.yaml render.height)")
+    p.add_argument("--force", action="store_true", help="overwrite an existing image")
     add_profile_arg(p)
     p.set_defaults(func=run)

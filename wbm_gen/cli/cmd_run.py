@@ -10,9 +10,12 @@ scored. Tasks certified infeasible are reported, not run.
 ``--format json`` prints ``{"tasks": [RunRecord.to_dict() ...], "tiers": [row ...]}``
 (see :func:`wbm_gen.sim.runner.summary_rows`).
 
+Existing outputs are not overwritten without ``--force``: the command stops
+before simulating anything (exit 2).
+
 Exit codes: 0 every task ran (whatever its score) or was certified infeasible
 (reported in the table, not run), 1 any task could not run (unreadable task,
-corrupt, missing or mismatched plan), 2 usage.
+corrupt, missing or mismatched plan), 2 usage or an existing output.
 """
 
 from __future__ import annotations
@@ -38,19 +41,36 @@ def run(args: argparse.Namespace) -> int:
         raise UsageError("--workers must be at least 1")
     if args.render and not args.output:
         raise UsageError("--render writes pictures next to the final states: give -o DIR")
+    if args.output and not args.force:
+        _refuse_overwrite(args)
     show = None
     if not args.quiet and sys.stderr.isatty():
         from ..generators.run import progress_bar
 
         show = progress_bar()
     records = run_files(args.paths, args.plans, workers=args.workers, out_dir=args.output, render=args.render,
-                        seed=args.seed, profile_path=args.profile, force=True, progress=show,
+                        seed=args.seed, profile_path=args.profile, force=args.force, progress=show,
                         sim_params_path=args.sim_params)
     if args.format == "json":
         out(json.dumps({"tasks": records, "tiers": summary_rows(records)}, indent=2))
     else:
         out(render_table(records, args.format))
     return EXIT_FAIL if any(r["status"] == ERROR for r in records) else EXIT_OK
+
+
+def _refuse_overwrite(args: argparse.Namespace) -> None:
+    """Stop before simulating anything if an output of any task exists (exit 2, as every command)."""
+    from pathlib import Path
+
+    from ..model.errors import OutputExistsError
+    from ..planner.batch import discover
+    from ..sim.runner import output_suffixes, task_key
+
+    for inp in discover(args.paths):
+        for suffix in output_suffixes(args.render):
+            target = Path(args.output) / (task_key(inp.path) + suffix)
+            if target.exists():
+                raise OutputExistsError("exists; not overwritten", file=str(target), hint="pass --force to overwrite")
 
 
 def register(subparsers) -> None:
@@ -72,6 +92,7 @@ def register(subparsers) -> None:
     p.add_argument("--sim-params", metavar="FILE", default=None,
                    help="simulation parameters shaped like wbm_gen/data/sim.yaml (default: the shipped ones; "
                         "e.g. 'solver: {sleep: false, ...}' keeps every brick awake)")
+    p.add_argument("--force", action="store_true", help="overwrite existing final states, run records and pictures")
     p.add_argument("-q", "--quiet", action="store_true", help="no progress bar")
     add_profile_arg(p)
     p.set_defaults(func=run)

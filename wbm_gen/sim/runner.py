@@ -10,7 +10,7 @@ from typing import Any, Callable, Sequence
 
 import numpy as np
 
-from ..model.errors import WbmError
+from ..model.errors import OutputExistsError, WbmError
 from ..model.final_state import FinalState
 from ..model.io import dump_json, write_atomic
 from ..model.plan import Plan, load_plan
@@ -75,6 +75,11 @@ class RunRecord:
                 "steps": [s.to_dict() for s in self.steps], "final_state": self.final_state,
                 "score": self.score, "images": self.images, "error": self.error,
                 "physics_warnings": self.physics_warnings}
+
+
+def output_suffixes(render: bool) -> tuple[str, ...]:
+    """What :func:`run_task` writes per task under ``out_dir``: ``<key><suffix>`` for each suffix."""
+    return (".final.yaml", ".run.json") + ((".png",) if render else ())
 
 
 def task_key(path: Path) -> str:
@@ -153,6 +158,13 @@ def run_task(path: str | Path, plan: Plan | str | Path | None = None, *, profile
     prof = profile or load_profile()
     prm = params or load_sim_params()
     try:
+        if out_dir is not None and not force:
+            # checked before simulating, so a refused overwrite costs nothing
+            for suffix in output_suffixes(render):
+                target = Path(out_dir) / (rec.task + suffix)
+                if target.exists():
+                    raise OutputExistsError("exists; not overwritten", file=str(target),
+                                            hint="pass --force to overwrite")
         task = load_task(p)
         if task.initial_blocks is None:
             raise WbmError("has no initial_blocks; run the ground_truth file, not the solver input", file=str(p))
