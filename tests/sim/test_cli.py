@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import json
+import os
 
 from wbm_gen.cli.main import main
 
@@ -32,7 +33,8 @@ def test_run_missing_path_or_render_without_output_is_a_usage_error(gt, tmp_path
 def test_render_writes_a_png(gt, tmp_path):
     out = tmp_path / "t.png"
     rc = main(["render", str(gt(1, "task_001")), "-o", str(out), "--view", "both", "--width", "160", "--height", "120"])
-    assert rc in (0, 1)  # 1 only when no GL backend exists
+    # 1 only when no GL backend exists, never in CI (EGL)
+    assert rc == 0 if os.environ.get("CI") else rc in (0, 1)
     if rc == 0:
         assert out.read_bytes().startswith(b"\x89PNG")
 

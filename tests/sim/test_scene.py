@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import os
 import re
 from importlib import resources
 
@@ -79,7 +80,9 @@ def test_rendered_image_is_not_blank(gt, profile):
     scene = build_scene(load_task(gt(1, "task_001")), profile, spawn=TARGET)
     try:
         img = render_image(scene, "top", width=320, height=240)
-    except RuntimeError as exc:  # only when no GL backend can be created at all
+    except RuntimeError as exc:  # only when no GL backend can be created at all; CI has EGL
+        if os.environ.get("CI"):
+            raise
         pytest.skip(str(exc))
     assert img.shape == (240, 320, 3) and img.dtype == np.uint8
     assert img.std() > 10  # not one flat colour
