@@ -13,7 +13,8 @@ solver:
   iterations: 50             # half MuJoCo's default 100; the Newton solver ended in ~3 iterations on a 12-brick target
   ls_iterations: 20          # below MuJoCo's default 50; not compared separately (the solver converges in ~3 iterations)
   sleep: true                # MuJoCo 4 island sleeping: resting bricks stop being integrated until touched. tuned:
-                             # 2.5-3x faster pick-and-place on 12-brick tasks (RTF 3.2x -> 7.9-12x), same outcomes
+                             # 2.5-3x faster pick-and-place (tier4/task_002 3.2x -> 7.9x real time side by side; the
+                             # same tasks placed). Drift is measured awake (benchmarks/brick_physics.py)
   sleep_tolerance: 0.0001    # m/s-scale velocity below which an island may sleep (MuJoCo default 1e-3, stricter here)
   gravity: [0.0, 0.0, -9.81]  # standard gravity, z up (workspace.yaml frame)
 
@@ -81,7 +82,8 @@ executor:
   clearance_z: 0.06          # m above the highest brick for transport
   pregrasp_z: 0.03           # m above the brick top before descending
   press_depth: 0.004         # m the mocap target goes below the seat: weld spring gives the press force
-  press_time: 0.1            # s held once seated (tuned: shorter than 0.3 s with the same outcomes, fewer tilted cantilevers)
+  press_time: 0.1            # s held once seated (tuned with the seat-stopping press; the release run in
+                             # benchmarks/run_release.py succeeds on 99.7 % of the tasks run with it)
   seat_check_tol: 0.0003     # m: the press stops lowering once the brick is this close to its seat
   straighten_tilt: 2.0       # deg (scoring allows 3): a placed brick tilted more (a cantilever tipped by a press) is pressed down where it rests
   straighten_rounds: 2       # at most this many straightening presses per step (each re-checks every placed brick)
