@@ -86,3 +86,20 @@ def test_run_task_refuses_an_existing_output_before_simulating(gt, profile, tmp_
     (tmp_path / "tier1" / "task_001.run.json").write_text("{}")
     rec = run_task(gt(1, "task_001"), profile=profile, out_dir=tmp_path, force=False)
     assert rec.status == "error" and "exists; not overwritten" in rec.error and rec.sim_s == 0.0
+
+
+def test_wbm_gen_score_reads_the_folder_wbm_gen_run_writes(gt, tmp_path, capsys):
+    import shutil
+
+    truth = tmp_path / "truth" / "tier1"
+    truth.mkdir(parents=True)
+    shutil.copy(gt(1, "task_001"), truth / "task_001.yaml")  # a temporary copy, never committed
+    out = tmp_path / "out"
+    assert main(["run", str(truth), "-o", str(out), "-q"]) == 0
+    assert (out / "tier1" / "task_001.run.json").is_file()
+    capsys.readouterr()
+    rc = main(["score", "--ground-truth", str(tmp_path / "truth"), "--final-states", str(out), "--format", "json"])
+    doc = json.loads(capsys.readouterr().out)
+    assert rc == 0
+    (task,) = doc["tasks"]  # the .run.json record is not taken for a final state
+    assert task["task"] == "tier1/task_001" and task["status"] == "scored" and task["success"] is True

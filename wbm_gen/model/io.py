@@ -267,14 +267,15 @@ TASK_SUFFIXES = (".yaml", ".yml", ".json")
 
 
 def is_artefact(path: Path) -> bool:
-    """Files wbm-gen writes beside tasks that are not tasks: plans and generation manifests."""
+    """Files wbm-gen writes beside tasks that are not tasks: plans, generation manifests, run records."""
     name = path.name.lower()
-    return ".plan." in name or (name.startswith("manifest") and path.suffix.lower() in TASK_SUFFIXES)
+    return (".plan." in name or name.endswith(".run.json")
+            or (name.startswith("manifest") and path.suffix.lower() in TASK_SUFFIXES))
 
 
 def walk_task_files(folder: Path) -> list[Path]:
     """Task files in ``folder``, recursively and sorted: ``*.yaml``, ``*.yml``, ``*.json``, skipping
-    hidden entries and wbm-gen's own artefacts (plans, manifests)."""
+    hidden entries and wbm-gen's own artefacts (plans, manifests, run records)."""
     return sorted(q for q in folder.rglob("*") if q.suffix.lower() in TASK_SUFFIXES and q.is_file()
                   and not is_artefact(q) and not any(part.startswith(".") for part in q.relative_to(folder).parts))
 

@@ -4,7 +4,8 @@ Pairing: a path is a file or a folder. A folder that holds ``ground_truth/``
 (resp. ``final_states/``) is a release root and that sub-folder is used.
 Inside, tasks are keyed by their path relative to the folder without suffix
 (``tier1/task_001``), so ``ground_truth/tier1/task_001.yaml`` pairs with
-``final_states/tier1/task_001.yaml`` (or ``.yml`` / ``.json``). The tier is the
+``final_states/tier1/task_001.yaml`` (or ``.yml`` / ``.json``, or
+``task_001.final.yaml`` as ``wbm-gen run -o DIR`` writes them). The tier is the
 number of the nearest ``tierN`` folder. A task without a final state is
 scored as a failure (success 0, accuracy 0, violation rate 1) and listed; a
 malformed file is one error on its task (scored like a missing one) and the
@@ -47,11 +48,13 @@ def _root(path: Path, sub: str) -> Path:
 
 def _key(path: Path, folder: Path) -> str:
     """``tierN/task_NNN`` when the file sits in a ``tierN`` folder (even the root itself),
-    so ``ground_truth/tier1`` pairs with ``final_states/tier1``; else the path under ``folder``."""
+    so ``ground_truth/tier1`` pairs with ``final_states/tier1``; else the path under ``folder``.
+    A ``.final`` before the suffix (``task_001.final.yaml``, as ``wbm-gen run`` writes) is dropped."""
     parent = path.resolve().parent.name
+    stem = path.stem.removesuffix(".final")
     if _TIER.match(parent):
-        return f"{parent}/{path.stem}"
-    return path.relative_to(folder).with_suffix("").as_posix()
+        return f"{parent}/{stem}"
+    return path.relative_to(folder).with_name(stem).as_posix()
 
 
 def _collect(folder: Path) -> dict[str, Path]:

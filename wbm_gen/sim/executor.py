@@ -2,9 +2,11 @@
 
 States per plan step: ``pregrasp`` (move above the brick) -> ``open`` ->
 ``descend`` -> ``grasp`` -> ``lift`` (a failed grasp is retried) ->
-``move`` (to above the target) -> ``press`` (descend and press) ->
-``release``; if the brick is left above its seat, a ``repress`` with closed
-fingers at the plan's press location follows. Pick poses come from the
+``move`` (to above the target) -> ``press`` (descend, pressing only until the
+brick is seated) -> ``release``; if the brick is left above its seat, a
+``repress`` with closed fingers at the plan's press location follows, and any
+placed brick found tilted (a cantilever tipped by the press) gets a
+``straighten`` press over the studs it rests on. Pick poses come from the
 simulator's ground truth (oracle perception).
 """
 
@@ -252,7 +254,7 @@ class Executor:
         prof, st = self.prof, self.placed[name]
         mine = set(cells(st, prof))
         layer = layer_of(st.pos[2], prof)
-        below = mine if layer == 0 else {c for n, o in self.placed.items()
+        below = mine if layer == 0 else {c for o in self.placed.values()
                                          if layer_of(o.pos[2], prof) == layer - 1 for c in cells(o, prof)} & mine
         pts = np.array([cell_center(c, prof) for c in sorted(below or mine)])
         if len(below) < len(mine):
