@@ -10,12 +10,11 @@ cores) and the real-time factor (simulated / wall seconds) of a 12-brick task
 run alone (target >= 3x). Records go to ``-o`` (default a temp folder) as
 ``<tier>/<task>.final.yaml`` and ``.run.json``; ``summary.json`` holds all of them.
 
-Measured (2026-12-13, whole release, 2 workers, 2-core machine): 11.3 min wall
-(14,600 s simulated); success 100 / 100 / 100 / 99 % of the tasks that ran, mean
-accuracy 1.000 / 1.000 / 1.000 / 0.999; tier3/079, tier4/001, tier4/051 certified
-infeasible (planner); one failure, tier4/066 (physics: step 11's 2x2 stays on the stud
-tops of a cantilever chain hanging from a one-row joint). 12-brick tier4/task_007 alone:
-86.4 s simulated in 10.5 s wall = 8.2x real time.
+Measured (2026-12-13, whole release, 2 workers, 2-core machine): 10.3 min wall
+(14,600 s simulated); success 100 % of the tasks that ran in every tier, mean accuracy
+1.000, violations 0.000; tier3/079, tier4/001, tier4/051 certified infeasible (planner),
+reported, not run. 12-brick tier4/task_007 alone: 86.4 s simulated in 9.6 s wall = 9.0x
+real time.
 """
 
 from __future__ import annotations

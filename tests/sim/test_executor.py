@@ -111,3 +111,30 @@ def test_a_generated_task_runs_with_its_generated_plan_which_records_no_planning
     rec = run_task(ref / "ground_truth" / "tier1" / "task_001.yaml", plan, profile=profile)
     assert rec.status == "ran" and rec.planning_s is None and rec.score["success"] is True
     assert rec.to_dict()["planning_s"] is None
+
+
+def test_a_brick_is_aimed_at_where_its_supporters_actually_are(gt, profile):
+    import numpy as np
+
+    from wbm_gen.sim import Executor, build_scene
+    from wbm_gen.sim.scene import import_mujoco
+
+    mujoco = import_mujoco()
+
+    task = load_task(gt(2, "task_079"))
+    plan = solve(task, profile)
+    ex = Executor(build_scene(task, profile))
+    steps = {s.name: s for s in plan.steps}
+    assert ex._support_shift(steps["4x2_brick_1"]) == (0.0, 0.0)  # on the plate
+    ex.placed = {b.name: b for b in task.blocks if b.name == "2x2_brick_2"}
+    sc = ex.scene
+    adr = sc.model.jnt_qposadr[sc.model.body_jntadr[sc.bricks["2x2_brick_2"]]]
+    # put the supporter where its target is, 0.6 mm off in y (as a sagging cantilever would be)
+    sc.data.qpos[adr:adr + 3] = np.add(task.blocks[1].pos, (0.0, 0.0006, 0.0))
+    mujoco.mj_forward(sc.model, sc.data)
+    sx, sy = ex._support_shift(steps["4x2_brick_3"])
+    assert abs(sx) < 1e-9 and abs(sy - 0.0006) < 1e-9
+    # a supporter far off (it fell) does not drag the aim along: the shift is capped
+    sc.data.qpos[adr:adr + 3] = np.add(task.blocks[1].pos, (0.05, 0.0, 0.0))
+    mujoco.mj_forward(sc.model, sc.data)
+    assert ex._support_shift(steps["4x2_brick_3"])[0] == sc.params.executor["support_shift_max"]

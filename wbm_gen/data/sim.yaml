@@ -86,6 +86,8 @@ executor:
                              # benchmarks/run_release.py succeeds on 99.7 % of the tasks run with it)
   seat_check_tol: 0.0003     # m: the press stops lowering once the brick is this close to its seat
   straighten_tilt: 2.0       # deg (scoring allows 3): a placed brick tilted more (a cantilever tipped by a press) is pressed down where it rests
+  support_shift_max: 0.002   # m: a brick is aimed at its supporters' actual studs, shifted at most this far
+                             # from its nominal target (farther means something else went wrong)
   straighten_rounds: 2       # at most this many straightening presses per step (each re-checks every placed brick)
   grip_time: 0.3             # s to close / open the fingers (34 mm per finger at ~0.13 m/s)
   settle_time: 1.0           # s simulated after the last step before reading the final state

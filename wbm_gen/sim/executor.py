@@ -2,8 +2,8 @@
 
 States per plan step: ``pregrasp`` (move above the brick) -> ``open`` ->
 ``descend`` -> ``grasp`` -> ``lift`` (a failed grasp is retried) ->
-``move`` (to above the target) -> ``press`` (descend, pressing only until the
-brick is seated) -> ``release``; if the brick is left above its seat, a
+``move`` (to above the target, aimed at where the bricks it rests on actually
+are) -> ``press`` (descend, pressing only until the brick is seated) -> ``release``; if the brick is left above its seat, a
 ``repress`` with closed fingers at the plan's press location follows, and any
 placed brick found tilted (a cantilever tipped by the press) gets a
 ``straighten`` press over the studs it rests on. Pick poses come from the
@@ -174,7 +174,8 @@ class Executor:
         a = math.radians(turn)
         off = np.array([held_offset[0] * math.cos(a) - held_offset[1] * math.sin(a),
                         held_offset[0] * math.sin(a) + held_offset[1] * math.cos(a), held_offset[2]])
-        hx, hy = step.pos[0] - off[0], step.pos[1] - off[1]
+        sx, sy = self._support_shift(step)
+        hx, hy = step.pos[0] + sx - off[0], step.pos[1] + sy - off[1]
         seat_hand_z = step.pos[2] - off[2]
         out.states.append("move")
         g.move_to((hx, hy, zt), target_hand_yaw, float(e["speed"]))
@@ -216,6 +217,29 @@ class Executor:
             out.status = "placed"
         out.sim_time = sc.time
         return out
+
+    def _support_shift(self, step: PlanStep) -> tuple[float, float]:
+        """Mean planar offset (m) of the placed bricks the step's brick will rest on, from their targets.
+
+        The brick is aimed at its supporters' studs as they are (oracle perception of the
+        supporters), not at their nominal places: a sagging cantilever sits a fraction of a
+        millimetre off, and a brick aimed at the nominal pose then lands on the stud tops.
+        """
+        prof = self.prof
+        tgt = self._targets.get(step.name)
+        if tgt is None:
+            return 0.0, 0.0
+        layer = layer_of(tgt.pos[2], prof)
+        if layer == 0:
+            return 0.0, 0.0
+        mine = set(cells(tgt, prof))
+        shifts = [self.scene.brick_pose(n)[0][:2] - np.asarray(o.pos[:2]) for n, o in self.placed.items()
+                  if layer_of(o.pos[2], prof) == layer - 1 and mine & set(cells(o, prof))]
+        if not shifts:
+            return 0.0, 0.0
+        sx, sy = np.mean(shifts, axis=0)
+        cap = float(self.e["support_shift_max"])
+        return float(np.clip(sx, -cap, cap)), float(np.clip(sy, -cap, cap))
 
     def _press_until_seated(self, step: PlanStep, xy, seat_hand_z: float) -> None:
         """Lower the held brick at a quarter of the vertical speed until it is seated, at most ``press_depth`` deep.
