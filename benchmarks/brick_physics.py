@@ -1,6 +1,6 @@
 """Benchmark: clutch (pull-apart) forces, drift of every released Tier-4 target spawned assembled, steps per second.
 
-Run: ``python benchmarks/brick_physics.py [--dataset DIR] [--seconds 5] [--limit N]``.
+Run: ``python benchmarks/brick_physics.py [--dataset DIR] [--seconds 5] [--limit N] [--workers N]``.
 
 Prints the force (N) to pull a 2x2 and a 4x2 straight up off the plate and
 off a brick of their own type (empirical Duplo range 6-18 N, median ~12 N;
@@ -29,11 +29,19 @@ from wbm_gen.model import load_profile, load_task
 from wbm_gen.sim.physics import pull_apart_force, spawned_drift
 
 
+def _drift(job: tuple[str, float]) -> tuple[str, int, object]:
+    path, seconds = job
+    task = load_task(path)
+    return Path(path).stem, len(task.blocks), spawned_drift(task, seconds, load_profile())
+
+
 def main() -> int:
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("--dataset", default=str(default_dataset()))
     ap.add_argument("--seconds", type=float, default=5.0)
     ap.add_argument("--limit", type=int, default=None, help="only the first N Tier-4 tasks")
+    ap.add_argument("--workers", type=int, default=1,
+                    help="processes for the drift runs (steps/s are then per process, on shared cores)")
     a = ap.parse_args()
     prof = load_profile()
     forces = []
@@ -48,15 +56,24 @@ def main() -> int:
     files = sorted((Path(a.dataset) / "ground_truth" / "tier4").glob("task_*.yaml"))[: a.limit]
     print(f"\ndrift after {a.seconds:g} s, {len(files)} Tier-4 targets spawned assembled (bound 1 mm):")
     drifts, speeds, over = [], [], []
-    for f in files:
-        task = load_task(f)
-        r = spawned_drift(task, a.seconds, prof)
+    jobs = [(str(f), a.seconds) for f in files]
+    if a.workers > 1:
+        import multiprocessing as mp
+
+        pool = mp.get_context("spawn").Pool(a.workers)
+        results = pool.imap(_drift, jobs)
+    else:
+        pool, results = None, map(_drift, jobs)
+    for stem, n, r in results:
         drifts.append(r.max_drift)
         speeds.append(r.steps_per_s)
         if r.max_drift > 1e-3:
-            over.append(f"{f.stem} ({r.worst}: {r.max_drift * 1000:.2f} mm)")
-        print(f"  {f.stem}: {len(task.blocks):2d} bricks  max drift {r.max_drift * 1000:6.3f} mm ({r.worst})  "
+            over.append(f"{stem} ({r.worst}: {r.max_drift * 1000:.2f} mm)")
+        print(f"  {stem}: {n:2d} bricks  max drift {r.max_drift * 1000:6.3f} mm ({r.worst})  "
               f"{r.steps_per_s:6.0f} steps/s  {r.contacts} contacts", flush=True)
+    if pool is not None:
+        pool.close()
+        pool.join()
     print(f"\nmax drift {max(drifts) * 1000:.3f} mm, median {statistics.median(drifts) * 1000:.3f} mm; "
           f"{len(over)} over 1 mm{': ' + ', '.join(over) if over else ''}")
     print(f"steps/s: median {statistics.median(speeds):.0f}, min {min(speeds):.0f} "
