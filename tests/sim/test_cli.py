@@ -103,3 +103,18 @@ def test_wbm_gen_score_reads_the_folder_wbm_gen_run_writes(gt, tmp_path, capsys)
     assert rc == 0
     (task,) = doc["tasks"]  # the .run.json record is not taken for a final state
     assert task["task"] == "tier1/task_001" and task["status"] == "scored" and task["success"] is True
+
+
+def test_a_sim_parameter_file_missing_a_brick_type_is_one_located_error(tmp_path, gt, capsys):
+    from importlib import resources
+
+    import yaml
+
+    doc = yaml.safe_load(resources.files("wbm_gen.data").joinpath("sim.yaml").read_text())
+    doc["brick"]["tube_interference"] = {"brick_2x2": 0.0001}  # no brick_4x2, no default
+    f = tmp_path / "sim.yaml"
+    f.write_text(yaml.safe_dump(doc))
+    rc = main(["run", str(gt(1, "task_001")), "--sim-params", str(f), "-q"])
+    out = capsys.readouterr()
+    assert rc == 1 and "Traceback" not in out.err + out.out
+    assert "$.brick.tube_interference" in out.err and "no value for 'brick_4x2'" in out.err

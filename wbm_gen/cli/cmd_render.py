@@ -9,22 +9,19 @@ existing image without ``--force``.
 from __future__ import annotations
 
 import argparse
-from pathlib import Path
 
 from .common import EXIT_FAIL, EXIT_OK, add_profile_arg, err, profile_from_args
 
 
 def run(args: argparse.Namespace) -> int:
     from ..model import load_task
+    from ..model.io import refuse_overwrite
     from ..model.errors import UsageError
     from ..sim.render import render_image, side_by_side, write_png
     from ..sim.scene import INITIAL, TARGET, build_scene
 
     prof = profile_from_args(args)
-    if Path(args.output).exists() and not args.force:
-        from ..model.errors import OutputExistsError
-
-        raise OutputExistsError("exists; not overwritten", file=args.output, hint="pass --force to overwrite")
+    refuse_overwrite(args.output, args.force)  # before rendering, not after
     task = load_task(args.task)
     views = {"target": [TARGET], "initial": [INITIAL], "both": [INITIAL, TARGET]}[args.view]
     if INITIAL in views and task.initial_blocks is None:

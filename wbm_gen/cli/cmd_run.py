@@ -60,17 +60,11 @@ def run(args: argparse.Namespace) -> int:
 
 def _refuse_overwrite(args: argparse.Namespace) -> None:
     """Stop before simulating anything if an output of any task exists (exit 2, as every command)."""
-    from pathlib import Path
-
-    from ..model.errors import OutputExistsError
     from ..planner.batch import discover
-    from ..sim.runner import output_suffixes, task_key
+    from ..sim.runner import refuse_existing_outputs, task_key
 
     for inp in discover(args.paths):
-        for suffix in output_suffixes(args.render):
-            target = Path(args.output) / (task_key(inp.path) + suffix)
-            if target.exists():
-                raise OutputExistsError("exists; not overwritten", file=str(target), hint="pass --force to overwrite")
+        refuse_existing_outputs(task_key(inp.path), args.output, args.render)
 
 
 def register(subparsers) -> None:

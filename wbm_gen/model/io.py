@@ -235,6 +235,13 @@ def dump_for_path(data: Any, path: str | Path) -> str:
     return dump_json(data) if str(path).lower().endswith(".json") else dump_yaml(data)
 
 
+def refuse_overwrite(path: str | Path, force: bool = False) -> None:
+    """Raise :class:`OutputExistsError` when ``path`` exists and ``force`` is False (the one
+    spelling of "never overwrite without --force"; call it before expensive work, too)."""
+    if not force and Path(path).exists():
+        raise OutputExistsError("exists; not overwritten", file=str(path), hint="pass --force to overwrite")
+
+
 def write_atomic(path: str | Path, text: str, *, force: bool = False) -> None:
     """Write ``text`` to ``path`` atomically (temp file + rename).
 
@@ -243,8 +250,7 @@ def write_atomic(path: str | Path, text: str, *, force: bool = False) -> None:
         LoadError: the folder cannot be created or written.
     """
     p = Path(path)
-    if p.exists() and not force:
-        raise OutputExistsError("exists; not overwritten", file=str(p), hint="pass --force to overwrite")
+    refuse_overwrite(p, force)
     try:
         p.parent.mkdir(parents=True, exist_ok=True)
         fd, tmp = tempfile.mkstemp(prefix=f".{p.name}.", suffix=".tmp", dir=str(p.parent))

@@ -9,8 +9,8 @@ from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any, Iterable, Sequence
 
-from ..model.errors import OutputExistsError, UsageError, WbmError
-from ..model.io import walk_task_files, write_atomic
+from ..model.errors import UsageError, WbmError
+from ..model.io import refuse_overwrite, walk_task_files, write_atomic
 from ..model.plan import CERTIFIED, Plan
 from ..model.profile import load_profile
 from ..model.task import load_task
@@ -197,8 +197,7 @@ def solve_files(paths: Sequence[str | Path], out_dir: str | Path | None = None,
                 raise UsageError(f"{seen[t]} and {inp.path} would both write {t}; solve them into different -o folders")
             seen[t] = inp.path
             targets[k] = t
-            if t.exists() and not force:
-                raise OutputExistsError("exists; not overwritten", file=str(t), hint="pass --force to overwrite")
+            refuse_overwrite(t, force)
     jobs = [(str(i.path), profile_path, press_model, count_orders, max_count_bricks) for i in inputs]
     if workers == 1 or len(jobs) <= 1:
         results = [_solve_file(j) for j in jobs]

@@ -18,7 +18,8 @@ from typing import Any, Callable
 
 import numpy as np
 
-from ..model.geometry import cell_center, cells, footprint, layer_of, quarter_turns
+from ..model.geometry import cell_center, cells, footprint, quarter_turns
+from ..model.graph import assembly_graph
 from ..model.plan import Plan, PlanStep
 from ..model.task import Brick
 from .gripper import GripperControl
@@ -94,6 +95,7 @@ class Executor:
         self.sym = {name: (90.0 if bt.studs[0] == bt.studs[1] else 180.0)
                     for name, bt in self.prof.brick_types.items()}
         self._targets = {b.name: b for b in scene.task.blocks}
+        self._graph = assembly_graph(scene.task, self.prof)  # edge u -> v: v rests on u
         #: Target bricks of the steps run so far, by name (what the executor believes is placed).
         self.placed: dict[str, Brick] = {}
 
@@ -225,21 +227,19 @@ class Executor:
         supporters), not at their nominal places: a sagging cantilever sits a fraction of a
         millimetre off, and a brick aimed at the nominal pose then lands on the stud tops.
         """
-        prof = self.prof
-        tgt = self._targets.get(step.name)
-        if tgt is None:
-            return 0.0, 0.0
-        layer = layer_of(tgt.pos[2], prof)
-        if layer == 0:
-            return 0.0, 0.0
-        mine = set(cells(tgt, prof))
-        shifts = [self.scene.brick_pose(n)[0][:2] - np.asarray(o.pos[:2]) for n, o in self.placed.items()
-                  if layer_of(o.pos[2], prof) == layer - 1 and mine & set(cells(o, prof))]
+        shifts = [self.scene.brick_pose(n)[0][:2] - np.asarray(self.placed[n].pos[:2])
+                  for n in self._placed_supporters(step.name)]
         if not shifts:
             return 0.0, 0.0
         sx, sy = np.mean(shifts, axis=0)
         cap = float(self.e["support_shift_max"])
         return float(np.clip(sx, -cap, cap)), float(np.clip(sy, -cap, cap))
+
+    def _placed_supporters(self, name: str) -> list[str]:
+        """Placed bricks that brick ``name`` rests on in the target (none for a layer-0 or unknown brick)."""
+        if name not in self._graph:
+            return []
+        return [u for u in self._graph.predecessors(name) if u in self.placed]
 
     def _press_until_seated(self, step: PlanStep, xy, seat_hand_z: float) -> None:
         """Lower the held brick at a quarter of the vertical speed until it is seated, at most ``press_depth`` deep.
@@ -277,9 +277,10 @@ class Executor:
         (its centre when it rests fully), at the top face of the highest placed brick over that point."""
         prof, st = self.prof, self.placed[name]
         mine = set(cells(st, prof))
-        layer = layer_of(st.pos[2], prof)
-        below = mine if layer == 0 else {c for o in self.placed.values()
-                                         if layer_of(o.pos[2], prof) == layer - 1 for c in cells(o, prof)} & mine
+        if self._graph.nodes[name]["layer"] == 0:
+            below = mine  # on the plate
+        else:
+            below = {c for u in self._placed_supporters(name) for c in cells(self.placed[u], prof)} & mine
         pts = np.array([cell_center(c, prof) for c in sorted(below or mine)])
         if len(below) < len(mine):
             # the rested part's studs farthest from the overhang: the longest lever against the tip

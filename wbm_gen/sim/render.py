@@ -62,11 +62,10 @@ def write_png(path: str | Path, image: np.ndarray, force: bool = True) -> None:
     import os
     import tempfile
 
-    p = Path(path)
-    if p.exists() and not force:
-        from ..model.errors import OutputExistsError
+    from ..model.io import refuse_overwrite
 
-        raise OutputExistsError("exists; not overwritten", file=str(p), hint="pass --force to overwrite")
+    p = Path(path)
+    refuse_overwrite(p, force)
     p.parent.mkdir(parents=True, exist_ok=True)
     fd, tmp = tempfile.mkstemp(prefix=f".{p.name}.", suffix=".tmp", dir=str(p.parent))
     with os.fdopen(fd, "wb") as fh:

@@ -10,9 +10,9 @@ from typing import Any, Callable, Sequence
 
 import numpy as np
 
-from ..model.errors import OutputExistsError, WbmError
+from ..model.errors import WbmError
 from ..model.final_state import FinalState
-from ..model.io import dump_json, write_atomic
+from ..model.io import dump_json, refuse_overwrite, write_atomic
 from ..model.plan import Plan, load_plan
 from ..model.profile import WorkspaceProfile, load_profile
 from ..model.task import Brick, Task, load_task
@@ -77,9 +77,11 @@ class RunRecord:
                 "physics_warnings": self.physics_warnings}
 
 
-def output_suffixes(render: bool) -> tuple[str, ...]:
-    """What :func:`run_task` writes per task under ``out_dir``: ``<key><suffix>`` for each suffix."""
-    return (".final.yaml", ".run.json") + ((".png",) if render else ())
+def refuse_existing_outputs(key: str, out_dir: str | Path, render: bool) -> None:
+    """Raise :class:`OutputExistsError` if any file :func:`run_task` would write for task ``key``
+    under ``out_dir`` (``<key>.final.yaml``, ``.run.json``, with ``render`` ``.png``) exists."""
+    for suffix in (".final.yaml", ".run.json") + ((".png",) if render else ()):
+        refuse_overwrite(Path(out_dir) / (key + suffix))
 
 
 def task_key(path: Path) -> str:
@@ -159,12 +161,7 @@ def run_task(path: str | Path, plan: Plan | str | Path | None = None, *, profile
     prm = params or load_sim_params()
     try:
         if out_dir is not None and not force:
-            # checked before simulating, so a refused overwrite costs nothing
-            for suffix in output_suffixes(render):
-                target = Path(out_dir) / (rec.task + suffix)
-                if target.exists():
-                    raise OutputExistsError("exists; not overwritten", file=str(target),
-                                            hint="pass --force to overwrite")
+            refuse_existing_outputs(rec.task, out_dir, render)  # before simulating: a refusal costs nothing
         task = load_task(p)
         if task.initial_blocks is None:
             raise WbmError("has no initial_blocks; run the ground_truth file, not the solver input", file=str(p))

@@ -17,6 +17,7 @@ from typing import Iterable, Sequence
 
 import numpy as np
 
+from ..model.errors import ProfileError
 from ..model.geometry import cells, cell_center
 from ..model.profile import WorkspaceProfile, load_profile
 from ..model.task import Brick, Task
@@ -67,13 +68,19 @@ class BrickGeometry:
     size: tuple[float, float]
 
 
-def _per_type(value, type_name: str | None) -> float:
-    """A number, or a mapping type -> number with an optional ``default``."""
+def _per_type(params: SimParams, key: str, type_name: str | None) -> float:
+    """``brick.<key>``: a number, or a mapping type -> number with an optional ``default``.
+
+    Raises:
+        ProfileError: the mapping has neither ``type_name`` nor ``default``.
+    """
+    value = params.brick[key]
     if isinstance(value, dict):
         if type_name in value:
             return float(value[type_name])
         if "default" not in value:
-            raise ValueError(f"no value for {type_name!r} and no 'default' in {value!r}")
+            raise ProfileError(f"no value for {type_name!r} and no 'default'", file=params.source,
+                               path=f"$.brick.{key}", hint=f"add '{type_name}: <metres>' or 'default: <metres>'")
         return float(value["default"])
     return float(value)
 
@@ -92,13 +99,13 @@ def brick_geometry(studs: tuple[int, int], profile: WorkspaceProfile, params: Si
     lx, ly = nx * p - gap, ny * p - gap
     hz = (H - t) / 2
     # wall inner face at the outer extent of the studs below, minus the squeeze
-    tw = p / 2 - r + _per_type(params.brick["wall_interference"], type_name) - gap / 2
+    tw = p / 2 - r + _per_type(params, "wall_interference", type_name) - gap / 2
     boxes = [((0, 0, H - t / 2), (lx / 2, ly / 2, t / 2)),
              ((-(lx / 2 - tw / 2), 0, hz), (tw / 2, ly / 2, hz)),
              ((lx / 2 - tw / 2, 0, hz), (tw / 2, ly / 2, hz)),
              ((0, -(ly / 2 - tw / 2), hz), (lx / 2 - tw, tw / 2, hz)),
              ((0, ly / 2 - tw / 2, hz), (lx / 2 - tw, tw / 2, hz))]
-    tube_r = p / math.sqrt(2) - r + _per_type(params.brick["tube_interference"], type_name)
+    tube_r = p / math.sqrt(2) - r + _per_type(params, "tube_interference", type_name)
     tubes = [((i + 1 - nx / 2) * p, (j + 1 - ny / 2) * p) for i in range(nx - 1) for j in range(ny - 1)]
     stud_xy = [((i + 0.5 - nx / 2) * p, (j + 0.5 - ny / 2) * p) for i in range(nx) for j in range(ny)]
     # tubes stop short of the bottom face: only the walls carry weight, which halves the resting contacts
