@@ -60,7 +60,9 @@ def test_mutated_released_files(tmp_path, capsys, dataset, name, section, muts, 
             b.pop(list(b)[idx % len(b)], None) if b else None
         elif key == "extra":
             b[f"x{idx}"] = value
-        elif key in ("pos", "rotation") and isinstance(value, (int, float)) and not isinstance(value, bool):
+        elif (key in ("pos", "rotation") and isinstance(value, (int, float)) and not isinstance(value, bool)
+              and isinstance(b.get(key), list) and len(b[key]) == 3):
+            # an earlier mutation may have replaced or dropped the list; then this one replaces it whole
             b[key][idx % 3] = value  # a numeric mutation keeps the shape, so geometry checks run
         else:
             b[key] = value
