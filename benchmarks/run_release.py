@@ -53,7 +53,7 @@ def main() -> int:
                         progress=lambda d, n: print(f"\r{d}/{n}", end="", file=sys.stderr, flush=True))
     wall = time.perf_counter() - t0
     print(file=sys.stderr)
-    (out / "summary.json").write_text(json.dumps(records, indent=1))
+    (out / "summary.json").write_text(json.dumps([r.to_dict() for r in records], indent=1))
     print(render_table(records))
     print(f"\n{len(files)} tasks, {a.workers} workers: {wall / 60:.1f} min wall (target <= 30 min for 400); "
           f"records in {out}")

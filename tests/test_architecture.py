@@ -10,14 +10,16 @@ from pathlib import Path
 PKG = Path(__file__).resolve().parents[1] / "wbm_gen"
 
 #: Which wbm_gen sub-packages each layer may import (architecture.md: imports point down only).
+#: The validators sit just above the model: the solver and the scorer refuse, through them,
+#: input their verdict would be meaningless on (issue 10, item 6).
 ALLOWED = {
     "model": {"model"},
     "validators": {"model", "validators"},
-    "planner": {"model", "planner"},
-    "scoring": {"model", "scoring"},
+    "planner": {"model", "validators", "planner"},
+    "scoring": {"model", "validators", "scoring"},
     "analysis": {"model", "analysis"},
     "generators": {"model", "validators", "planner", "generators"},
-    "sim": {"model", "planner", "scoring", "sim"},
+    "sim": {"model", "validators", "planner", "scoring", "sim"},
     "cli": {"model", "validators", "planner", "scoring", "analysis", "generators", "sim", "cli"},
 }
 

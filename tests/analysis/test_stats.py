@@ -280,8 +280,9 @@ def test_cli_skips_broken_files(tmp_path, capsys):
 def test_cli_no_tasks(tmp_path, capsys):
     empty = tmp_path / "empty"
     empty.mkdir()
-    assert main(["stats", str(empty)]) == 1
-    assert "no task could be read" in capsys.readouterr().err
+    # a folder with no task file is the wrong path (usage, 2), like every task-set command
+    assert main(["stats", str(empty)]) == 2
+    assert "no task files" in capsys.readouterr().err
     (empty / "broken.yaml").write_text(":\n  - [\n", encoding="utf-8")
     assert main(["stats", str(empty)]) == 1
     cap = capsys.readouterr()

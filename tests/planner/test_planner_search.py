@@ -159,7 +159,9 @@ def test_empty_task_is_certified():
 
 
 def test_unknown_press_model_is_refused():
-    with pytest.raises(ValueError):
+    from wbm_gen.model.errors import UsageError
+
+    with pytest.raises(UsageError, match="sideways"):
         solve(make_task([]), PROFILE, "sideways")
 
 

@@ -118,3 +118,21 @@ def test_a_sim_parameter_file_missing_a_brick_type_is_one_located_error(tmp_path
     out = capsys.readouterr()
     assert rc == 1 and "Traceback" not in out.err + out.out
     assert "$.brick.tube_interference" in out.err and "no value for 'brick_4x2'" in out.err
+
+
+def test_run_a_release_layout_folder_runs_each_task_once(dataset, tmp_path, capsys):
+    import shutil
+
+    root = tmp_path / "rel"
+    keys = ["tier1/task_001", "tier1/task_002", "tier1/task_003", "tier2/task_001"]
+    for k in keys:  # temporary copies in the release layout, never committed
+        for part in ("benchmark_tasks", "ground_truth"):
+            (root / part / k).parent.mkdir(parents=True, exist_ok=True)
+            shutil.copy(dataset / part / f"{k}.yaml", root / part / f"{k}.yaml")
+    rc = main(["run", str(root), "--workers", "2", "-o", str(tmp_path / "out"), "--format", "json", "-q"])
+    doc = json.loads(capsys.readouterr().out)
+    # 8 files, 4 tasks: each ran once, from its ground truth, with its own outputs
+    assert rc == 0 and [t["task"] for t in doc["tasks"]] == keys
+    assert all(t["status"] == "ran" and "ground_truth" in t["path"] for t in doc["tasks"])
+    assert sorted(p.relative_to(tmp_path / "out").as_posix() for p in (tmp_path / "out").rglob("*.final.yaml")) == \
+        [f"{k}.final.yaml" for k in keys]

@@ -9,7 +9,7 @@ from importlib import resources
 import numpy as np
 import pytest
 
-from wbm_gen.model import Brick, load_task, make_task
+from wbm_gen.model import Brick, SimError, TaskError, load_task, make_task
 from wbm_gen.sim import build_scene, load_sim_params, scene_xml
 from wbm_gen.sim.scene import TARGET
 
@@ -54,7 +54,7 @@ def test_plate_studs_have_collision_only_under_the_target(profile):
 
 
 def test_spawn_initial_needs_initial_blocks(profile):
-    with pytest.raises(ValueError, match="initial_blocks"):
+    with pytest.raises(TaskError, match="initial_blocks"):
         scene_xml(make_task([Brick("a", "brick_2x2", "red", (0.008, 0.156, 0.0), (0, 0, 0))]), profile)
 
 
@@ -80,7 +80,7 @@ def test_rendered_image_is_not_blank(gt, profile):
     scene = build_scene(load_task(gt(1, "task_001")), profile, spawn=TARGET)
     try:
         img = render_image(scene, "top", width=320, height=240)
-    except RuntimeError as exc:  # only when no GL backend can be created at all; CI has EGL
+    except SimError as exc:  # only when no GL backend can be created at all; CI has EGL
         if os.environ.get("CI"):
             raise
         pytest.skip(str(exc))

@@ -33,19 +33,17 @@ from :mod:`wbm_gen.model.geometry` and the workspace profile.
 
 Which files, which tier
 -----------------------
-A path is a file or a folder, searched recursively for ``*.yaml``, ``*.yml`` and
-``*.json`` (hidden files and folders are ignored). A file's tier is the number
-of the innermost ``tierN`` folder in its path; files without one go under the
-tier ``"unknown"``.
+The paths are a task set (:func:`wbm_gen.model.taskset.load_taskset`): files, folders
+(searched recursively for ``*.yaml``, ``*.yml`` and ``*.json``; hidden entries and
+wbm-gen's artefacts ignored), release roots and globs. A task's tier is the number of the
+innermost ``tierN`` folder in its path; tasks without one go under the tier ``"unknown"``.
 
 The release ships every task twice: ``benchmark_tasks/tierN/task_NNN.yaml``
 (``blocks`` only) and ``ground_truth/tierN/task_NNN.yaml`` (the same ``blocks``
-plus ``initial_blocks``). Each task is counted once: a file under a
-``benchmark_tasks`` folder whose twin (the same path with ``benchmark_tasks``
-replaced by ``ground_truth``, i.e. same tier folder and file name) was also
-collected and read is skipped, and the ground-truth file is used. If the twins'
-``blocks`` differ, a warning is emitted and both are counted; if the
-ground-truth twin cannot be read, the benchmark file is counted.
+plus ``initial_blocks``). The task set pairs them into one task, counted once from
+its ground-truth file. If the twins' ``blocks`` differ, a warning is emitted and
+both are counted; if the ground-truth twin cannot be read, the benchmark file is
+counted.
 
 Unreadable or malformed files are skipped with one warning (``path: message``)
 each, collected in :attr:`SetStats.warnings`.
@@ -106,7 +104,6 @@ are strings (ints as ``"2"``, ratios as ``"0.625"``), sorted numerically.
 from __future__ import annotations
 
 import math
-import re
 import textwrap
 from collections import Counter
 from dataclasses import dataclass, field
@@ -115,9 +112,9 @@ from typing import Any, Iterable, Mapping, Sequence
 
 from ..model.errors import UsageError, WbmError
 from ..model.geometry import GridLayout, footprint, rect_gap, stud_rect
-from ..model.io import walk_task_files
 from ..model.profile import WorkspaceProfile, load_profile
 from ..model.task import Task, load_task
+from ..model.taskset import load_taskset, tier_from_path
 
 #: Feature names, in output order.
 FEATURES = ("bricks_per_task", "layers_per_task", "support_ratio", "supporters_per_brick",
@@ -132,8 +129,6 @@ COMPARE_BIN_WIDTH = {"min_pick_clearance_mm": 5}
 ALPHA = 0.05
 UNKNOWN_TIER = "unknown"
 
-_TIER_DIR = re.compile(r"^tier(\d+)$", re.IGNORECASE)
-_BENCH, _GT = "benchmark_tasks", "ground_truth"
 
 
 # ---------------------------------------------------------------- data classes
@@ -345,44 +340,13 @@ def task_features(task: Task, profile: WorkspaceProfile) -> TaskFeatures:
 
 
 def tier_of(path: str | Path) -> str:
-    """Tier key of a file: N of its innermost ``tierN`` folder, else ``"unknown"``."""
-    for part in reversed(Path(path).parent.parts):
-        m = _TIER_DIR.match(part)
-        if m:
-            return str(int(m.group(1)))
-    return UNKNOWN_TIER
+    """Tier key of a file: N of its innermost ``tierN`` folder (the task-set rule), else ``"unknown"``."""
+    t = tier_from_path(path)
+    return UNKNOWN_TIER if t is None else str(t)
 
 
 def tier_sort_key(key: str) -> tuple[int, int, str]:
     return (0, int(key), "") if key.isdigit() else (1, 0, key)
-
-
-def find_task_files(paths: Iterable[str | Path]) -> list[Path]:
-    """Task files under ``paths``: given files as is, folders recursively (*.yaml, *.yml, *.json).
-
-    Raises:
-        UsageError: a path does not exist.
-    """
-    found: dict[Path, Path] = {}
-    for p in paths:
-        root = Path(p)
-        if not root.exists():
-            raise UsageError(f"{p}: no such file or folder")
-        if root.is_file():
-            found.setdefault(root.resolve(), root)
-            continue
-        for f in walk_task_files(root):
-            found.setdefault(f.resolve(), f)
-    return sorted(found.values(), key=lambda q: str(q))
-
-
-def _gt_twin(path: Path) -> Path | None:
-    """The ground_truth twin path of a file under a ``benchmark_tasks`` folder, else None."""
-    parts = path.resolve().parts
-    for i in range(len(parts) - 2, -1, -1):
-        if parts[i] == _BENCH:
-            return Path(*parts[:i], _GT, *parts[i + 1:])
-    return None
 
 
 def _message(path: Path, exc: BaseException) -> str:
@@ -410,35 +374,41 @@ def collect_stats(paths: str | Path | Iterable[str | Path], profile: WorkspacePr
         paths = [paths]
     paths = list(paths)
     prof = profile or load_profile()
-    files = find_task_files(paths)
-    stats = SetStats(paths=tuple(str(p) for p in paths), files=len(files))
+    tasks = load_taskset(paths)
+    stats = SetStats(paths=tuple(str(p) for p in paths), files=sum(len(t.files) for t in tasks))
 
-    loaded: dict[Path, Task] = {}
-    for f in files:
+    def read(f: Path) -> Task | None:
         try:
-            loaded[f.resolve()] = load_task(f)
+            return load_task(f)
         except (WbmError, OSError, ValueError, TypeError, RecursionError) as exc:
             stats.skipped += 1
             stats.warnings.append(_message(f, exc))
+            return None
 
     tiers: dict[str, TierStats] = {}
-    for f in files:
-        task = loaded.get(f.resolve())
-        if task is None:
-            continue
-        twin = _gt_twin(f)
-        if twin is not None and twin in loaded:
-            if loaded[twin].blocks == task.blocks:
+    for ref in tasks:
+        counted: list[Task] = []
+        truth = read(ref.ground_truth) if ref.ground_truth is not None else None
+        target = read(ref.target) if ref.target is not None else None
+        if truth is not None:
+            counted.append(truth)
+        if target is not None:
+            if truth is None:
+                counted.append(target)
+            elif target.blocks == truth.blocks:
                 stats.twins_skipped += 1
+            else:
+                stats.warnings.append(f"{ref.target}: blocks differ from its ground_truth twin {ref.ground_truth}; "
+                                      "counting both")
+                counted.append(target)
+        for task in counted:
+            try:
+                tf = task_features(task, prof)
+            except (WbmError, KeyError, ValueError, TypeError, ZeroDivisionError, OverflowError) as exc:
+                stats.skipped += 1
+                stats.warnings.append(_message(Path(task.path or ref.key), exc))
                 continue
-            stats.warnings.append(f"{f}: blocks differ from its ground_truth twin {twin}; counting both")
-        try:
-            tf = task_features(task, prof)
-        except (WbmError, KeyError, ValueError, TypeError, ZeroDivisionError, OverflowError) as exc:
-            stats.skipped += 1
-            stats.warnings.append(_message(f, exc))
-            continue
-        tiers.setdefault(tier_of(f), TierStats()).add(tf)
+            tiers.setdefault(UNKNOWN_TIER if ref.tier is None else str(ref.tier), TierStats()).add(tf)
     stats.tiers = {k: tiers[k] for k in sorted(tiers, key=tier_sort_key)}
     return stats
 
@@ -665,6 +635,6 @@ def render_text(sets: SetStats | Sequence[SetStats], comparison: Mapping | None 
 
 
 __all__ = ["ALPHA", "COMPARE_BIN_WIDTH", "FEATURES", "FEATURE_UNITS", "SetStats", "TaskFeatures", "TierStats",
-           "collect_stats", "compare_counts", "compare_stats", "counter_to_dict", "find_task_files",
+           "collect_stats", "compare_counts", "compare_stats", "counter_to_dict",
            "min_pick_clearance", "render_compare_text", "render_set_text", "render_text", "task_features",
            "tier_of", "to_json_dict", "value_label"]

@@ -10,7 +10,7 @@ from __future__ import annotations
 
 import argparse
 
-from .common import EXIT_FAIL, EXIT_OK, add_profile_arg, err, profile_from_args
+from .common import EXIT_OK, add_profile_arg, profile_from_args
 
 
 def run(args: argparse.Namespace) -> int:
@@ -26,11 +26,8 @@ def run(args: argparse.Namespace) -> int:
     views = {"target": [TARGET], "initial": [INITIAL], "both": [INITIAL, TARGET]}[args.view]
     if INITIAL in views and task.initial_blocks is None:
         raise UsageError(f"{args.task}: has no initial_blocks; use --view target")
-    try:
-        images = [render_image(build_scene(task, prof, spawn=v), args.camera, args.width, args.height) for v in views]
-    except RuntimeError as exc:
-        err(f"wbm-gen: error: {exc}")
-        return EXIT_FAIL
+    # no OpenGL context is a SimError: main() prints it as one line, exit 1
+    images = [render_image(build_scene(task, prof, spawn=v), args.camera, args.width, args.height) for v in views]
     write_png(args.output, side_by_side(images), force=args.force)
     return EXIT_OK
 

@@ -1,6 +1,7 @@
 """``wbm-gen run``: execute tasks in the bundled MuJoCo runner, write final states, score them per tier.
 
-Each ground-truth task (with ``initial_blocks``) is built as a physical scene,
+Each task (a release root, ``tierN`` folder, files or globs: a task's ``benchmark_tasks`` /
+``ground_truth`` twins run once, from the ground truth) is built as a physical scene,
 its plan (from ``--plans``, else solved on the fly) is executed by the mocap
 gripper with oracle perception (pick poses from the simulator), the scene
 settles, and ``<out>/<tierN>/<task>.final.yaml`` (scoring format) and
@@ -32,7 +33,6 @@ def run(args: argparse.Namespace) -> int:
     from ..sim.runner import ERROR, render_table, run_files, summary_rows
 
     profile_from_args(args)
-    existing_paths(args.paths)
     if args.plans is not None:
         existing_paths([args.plans])
     if args.sim_params is not None:
@@ -41,8 +41,6 @@ def run(args: argparse.Namespace) -> int:
         raise UsageError("--workers must be at least 1")
     if args.render and not args.output:
         raise UsageError("--render writes pictures next to the final states: give -o DIR")
-    if args.output and not args.force:
-        _refuse_overwrite(args)
     show = None
     if not args.quiet and sys.stderr.isatty():
         from ..generators.run import progress_bar
@@ -52,19 +50,10 @@ def run(args: argparse.Namespace) -> int:
                         seed=args.seed, profile_path=args.profile, force=args.force, progress=show,
                         sim_params_path=args.sim_params)
     if args.format == "json":
-        out(json.dumps({"tasks": records, "tiers": summary_rows(records)}, indent=2))
+        out(json.dumps({"tasks": [r.to_dict() for r in records], "tiers": summary_rows(records)}, indent=2))
     else:
         out(render_table(records, args.format))
-    return EXIT_FAIL if any(r["status"] == ERROR for r in records) else EXIT_OK
-
-
-def _refuse_overwrite(args: argparse.Namespace) -> None:
-    """Stop before simulating anything if an output of any task exists (exit 2, as every command)."""
-    from ..planner.batch import discover
-    from ..sim.runner import refuse_existing_outputs, task_key
-
-    for inp in discover(args.paths):
-        refuse_existing_outputs(task_key(inp.path), args.output, args.render)
+    return EXIT_FAIL if any(r.status == ERROR for r in records) else EXIT_OK
 
 
 def register(subparsers) -> None:
@@ -74,7 +63,7 @@ def register(subparsers) -> None:
                                           "Rendering needs MUJOCO_GL=egl (or osmesa) without a display. "
                                           "Exit 0 when every task ran or was certified infeasible, 1 if any "
                                           "could not run, 2 on usage errors.")
-    p.add_argument("paths", nargs="+", metavar="PATH", help="ground-truth task files or folders")
+    p.add_argument("paths", nargs="+", metavar="PATH", help="ground-truth task files, folders, release roots or globs")
     p.add_argument("--plans", metavar="DIR", help="plan files as written by 'wbm-gen solve -o DIR' (default: solve)")
     p.add_argument("--workers", type=int, default=1, metavar="N", help="worker processes (default: 1)")
     p.add_argument("-o", "--output", metavar="DIR", help="write final states, run records and pictures here")

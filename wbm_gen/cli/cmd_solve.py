@@ -1,8 +1,12 @@
-"""``wbm-gen solve``: certify task files with the ABD solver and write their plans.
+"""``wbm-gen solve``: certify tasks with the ABD solver and write their plans.
+
+A task is solved once however many files hold it: a release root's ``benchmark_tasks`` and
+``ground_truth`` twins are one task (see :mod:`wbm_gen.model.taskset`); plans go to
+``-o DIR/<task key>.plan.yaml`` (``DIR/tier1/task_001.plan.yaml``).
 
 Text output: one line per task (status, plan length, orders, time), then one
 row per tier with counts and medians. ``--format json`` prints one object:
-``{"press_model", "count_orders", "tasks": [{"path", "tier", "status"
+``{"press_model", "count_orders", "tasks": [{"task" (tierN/task_NNN), "path", "tier", "status"
 (certified | infeasible | error), "error", "plan_file", "bricks", "steps",
 "planning_ms", "orders", "orders_log10", "mean_branching", "orders_per_brick",
 "states_explored", "note", "reason"}], "tiers": [{"tier" (int | null |
@@ -36,7 +40,7 @@ def render_text(batch: "BatchResult") -> str:
     lines = []
     for o in batch.outcomes:
         p = o.plan
-        name = str(o.input.path)
+        name = o.input.key
         if p is None:
             lines.append(f"{name}  error  {o.error}")
             continue
@@ -76,8 +80,9 @@ def register(subparsers) -> None:
                               description="Certify that each task can be built (exhaustive ABD search) "
                                           "and write its plan. Exit 0 if every task is certified, 1 if any "
                                           "is infeasible or unreadable, 2 on usage errors.")
-    p.add_argument("paths", nargs="+", metavar="PATH", help="task files or folders (recursive *.yaml/*.yml/*.json)")
-    p.add_argument("-o", "--output", metavar="DIR", help="write plans here, mirroring the input layout")
+    p.add_argument("paths", nargs="+", metavar="PATH", help="task files, folders, release roots or globs (a task's benchmark_tasks/ground_truth "
+                        "twins count once)")
+    p.add_argument("-o", "--output", metavar="DIR", help="write plans here as DIR/tierN/task_NNN.plan.yaml")
     p.add_argument("--press-model", choices=PRESS_MODELS, default=DEFAULT_PRESS_MODEL,
                    help="press stability model (default: %(default)s)")
     p.add_argument("--count-orders", action="store_true",

@@ -10,7 +10,7 @@ import argparse
 
 from ..analysis.stats import collect_stats, compare_stats, render_text, to_json_dict
 from ..model.io import dump_json
-from .common import EXIT_FAIL, EXIT_OK, add_format_arg, add_profile_arg, err, existing_paths, out, profile_from_args
+from .common import EXIT_FAIL, EXIT_OK, add_format_arg, add_profile_arg, err, out, profile_from_args
 
 
 def register(subparsers) -> None:
@@ -18,13 +18,12 @@ def register(subparsers) -> None:
         "stats", help="per-tier statistics of a task set (and a two-sample comparison with --compare)",
         description="Per-tier statistics of a task set: bricks per task, layers, support ratios, supporters "
                     "per brick, type/colour/yaw mix, footprint span and minimum pick clearance. PATH is a task "
-                    "file or a folder (recursive over *.yaml, *.yml, *.json); the tier is taken from a 'tierN' "
-                    "folder in each file's path ('unknown' otherwise). In a release root, a benchmark_tasks file "
-                    "whose ground_truth twin (same tier folder and file name) is present is counted once, via the "
-                    "twin. With --compare, each feature and tier gets the total-variation distance between the "
+                    "set: a file, a folder (recursive over *.yaml, *.yml, *.json), a release root or a glob; the "
+                    "tier is taken from a 'tierN' folder in each file's path ('unknown' otherwise). A task's "
+                    "benchmark_tasks and ground_truth twins are counted once, via the ground truth. With --compare, each feature and tier gets the total-variation distance between the "
                     "two sets and a chi-square two-sample p-value.",
         formatter_class=argparse.ArgumentDefaultsHelpFormatter)
-    p.add_argument("path", metavar="PATH", help="task file or folder (e.g. a release root)")
+    p.add_argument("path", metavar="PATH", help="task file, folder, release root or glob")
     p.add_argument("--compare", metavar="PATH", help="a second task file or folder to compare with")
     add_format_arg(p)
     add_profile_arg(p)
@@ -39,7 +38,7 @@ def _collect(path, profile):
 
 
 def run(args: argparse.Namespace) -> int:
-    paths = existing_paths([args.path] + ([args.compare] if args.compare else []))
+    paths = [args.path] + ([args.compare] if args.compare else [])  # each a task set (missing: usage error)
     profile = profile_from_args(args)
     sets = [_collect(p, profile) for p in paths]
     empty = [s for s in sets if s.tasks == 0]

@@ -60,3 +60,7 @@ class UsageError(WbmError):
 
 class OutputExistsError(WbmError):
     """An output file exists and overwriting was not allowed (use --force)."""
+
+
+class SimError(WbmError):
+    """The simulator cannot do what was asked (no OpenGL context for pictures, a scene it cannot build)."""

@@ -1,8 +1,7 @@
-"""Solve many task files: discovery, parallel solving in input order, plan files, per-tier summaries."""
+"""Solve a task set: parallel solving in task order, plan files named by task key, per-tier summaries."""
 
 from __future__ import annotations
 
-import re
 import statistics
 from concurrent.futures import ProcessPoolExecutor
 from dataclasses import dataclass, field
@@ -10,39 +9,24 @@ from pathlib import Path
 from typing import Any, Iterable, Sequence
 
 from ..model.errors import UsageError, WbmError
-from ..model.io import refuse_overwrite, walk_task_files, write_atomic
+from ..model.io import refuse_overwrite, write_atomic
 from ..model.plan import CERTIFIED, Plan
 from ..model.profile import load_profile
-from ..model.task import load_task
+from ..model.taskset import TaskRef, TaskSet, load_taskset
+from ..validators.precheck import load_checked_task
 from .checks import DEFAULT_PRESS_MODEL, check_press_model
 from .search import MAX_COUNT_BRICKS, solve
 
 #: File name endings taken as task files when walking folders.
 #: Plan files are written as ``<task stem>.plan.yaml``; folder walks skip them.
 PLAN_SUFFIX = ".plan.yaml"
-_TIER = re.compile(r"^tier[_-]?(\d+)$", re.IGNORECASE)
-
-
-@dataclass(frozen=True)
-class TaskInput:
-    """One task file to solve.
-
-    Attributes:
-        path: The file.
-        rel: Its path relative to the PATH argument it was found under (for mirroring).
-        tier: Tier number from a ``tierN`` folder in its path, else None.
-    """
-
-    path: Path
-    rel: Path
-    tier: int | None
 
 
 @dataclass
 class TaskOutcome:
-    """The result for one task file: a plan, or the error that kept it from being solved."""
+    """The result for one task: a plan, or the error that kept it from being solved."""
 
-    input: TaskInput
+    input: TaskRef
     plan: Plan | None = None
     error: str | None = None
     plan_file: Path | None = None
@@ -53,7 +37,8 @@ class TaskOutcome:
 
     def to_dict(self) -> dict[str, Any]:
         p = self.plan
-        d: dict[str, Any] = {"path": str(self.input.path), "tier": self.input.tier, "status": self.status,
+        d: dict[str, Any] = {"task": self.input.key, "path": str(self.input.solver_input), "tier": self.input.tier,
+                             "status": self.status,
                              "error": self.error, "plan_file": None if self.plan_file is None else str(self.plan_file)}
         if p is not None:
             d.update({"bricks": p.n_bricks, "steps": len(p.steps), "planning_ms": p.planning_ms,
@@ -105,39 +90,9 @@ def _row(tier: Any, outs: Sequence[TaskOutcome]) -> dict[str, Any]:
             "median_steps": _median(len(p.steps) for p in plans if p.status == CERTIFIED)}
 
 
-def tier_of(path: Path) -> int | None:
-    """Tier number from the nearest ``tierN`` folder in ``path``, else None."""
-    for part in reversed(path.parent.parts):
-        m = _TIER.match(part)
-        if m:
-            return int(m.group(1))
-    return None
-
-
-def discover(paths: Sequence[str | Path]) -> list[TaskInput]:
-    """Task files under ``paths``: files as given; folders walked recursively (sorted).
-
-    Folder walks take ``*.yaml``, ``*.yml`` and ``*.json`` files, skipping hidden
-    entries and wbm-gen's artefacts (plans, manifests).
-
-    Raises:
-        UsageError: a path does not exist.
-    """
-    out: list[TaskInput] = []
-    for raw in paths:
-        root = Path(raw)
-        if not root.exists():
-            raise UsageError(f"{raw}: no such file or folder")
-        if root.is_dir():
-            out += [TaskInput(f, f.relative_to(root), tier_of(f)) for f in walk_task_files(root)]
-        else:
-            out.append(TaskInput(root, Path(root.name), tier_of(root.resolve())))
-    return out
-
-
-def plan_path_for(inp: TaskInput, out_dir: Path) -> Path:
-    """Where the plan of ``inp`` goes: ``out_dir`` mirrored on the input layout, ``<stem>.plan.yaml``."""
-    return out_dir / inp.rel.parent / (inp.rel.stem + PLAN_SUFFIX)
+def plan_path_for(ref: TaskRef, out_dir: Path) -> Path:
+    """Where the plan of a task goes: ``out_dir/<task key>.plan.yaml`` (``P/tier1/task_001.plan.yaml``)."""
+    return out_dir / (ref.key + PLAN_SUFFIX)
 
 
 _PROFILES: dict[str | None, Any] = {}
@@ -150,7 +105,7 @@ def _solve_file(job: tuple[str, str | None, str, bool, int]) -> tuple[Plan | Non
         prof = _PROFILES.get(profile_path)
         if prof is None:
             prof = _PROFILES[profile_path] = load_profile(profile_path)
-        task = load_task(path)
+        task = load_checked_task(path, prof)
         return solve(task, prof, press_model, count_orders=count, max_count_bricks=max_count,
                      task_path=path), None
     except WbmError as exc:
@@ -161,13 +116,17 @@ def solve_files(paths: Sequence[str | Path], out_dir: str | Path | None = None,
                 press_model: str = DEFAULT_PRESS_MODEL, count_orders: bool = False, workers: int = 1,
                 force: bool = False, profile_path: str | None = None,
                 max_count_bricks: int = MAX_COUNT_BRICKS) -> BatchResult:
-    """Solve every task file under ``paths`` and optionally write the plans.
+    """Solve every task under ``paths`` and optionally write the plans.
 
-    Results come back in input order and do not depend on ``workers``.
+    Each task is solved once (a release root's ``benchmark_tasks`` / ``ground_truth`` twins are
+    one task), after the checks a verdict presupposes (:func:`wbm_gen.validators.load_checked_task`:
+    a task that fails them is an ``error`` outcome, not a certificate). Results come back in task
+    order (tier, then key) and do not depend on ``workers``.
 
     Args:
-        paths: Task files and/or folders (walked recursively, see :func:`discover`).
-        out_dir: Folder for plan files mirroring the input layout; None writes nothing.
+        paths: Task files, folders, release roots or globs, or a :class:`TaskSet`
+            (see :func:`wbm_gen.model.taskset.load_taskset`).
+        out_dir: Folder for plan files, ``out_dir/<task key>.plan.yaml``; None writes nothing.
         press_model: ``center`` | ``supported`` | ``none``.
         count_orders: Count feasible orders (tasks up to ``max_count_bricks`` bricks).
         workers: Worker processes (1 = in this process).
@@ -176,29 +135,21 @@ def solve_files(paths: Sequence[str | Path], out_dir: str | Path | None = None,
         max_count_bricks: Order-counting limit.
 
     Raises:
-        UsageError: bad arguments, missing paths, or two inputs mapping to one plan file.
+        UsageError: bad arguments, missing paths, or two inputs that are the same task.
         OutputExistsError: a plan file exists and ``force`` is False (checked before solving).
         ProfileError, LoadError: the profile cannot be used.
     """
-    try:
-        check_press_model(press_model)
-    except ValueError as exc:
-        raise UsageError(str(exc)) from None
+    check_press_model(press_model)
     if workers < 1:
         raise UsageError(f"--workers must be at least 1, got {workers}")
     load_profile(profile_path)  # fail once, up front, on a bad profile
-    inputs = discover(paths)
+    inputs = list(paths if isinstance(paths, TaskSet) else load_taskset(paths))
     targets: list[Path | None] = [None] * len(inputs)
     if out_dir is not None:
-        seen: dict[Path, Path] = {}
         for k, inp in enumerate(inputs):
-            t = plan_path_for(inp, Path(out_dir))
-            if t in seen:
-                raise UsageError(f"{seen[t]} and {inp.path} would both write {t}; solve them into different -o folders")
-            seen[t] = inp.path
-            targets[k] = t
-            refuse_overwrite(t, force)
-    jobs = [(str(i.path), profile_path, press_model, count_orders, max_count_bricks) for i in inputs]
+            targets[k] = plan_path_for(inp, Path(out_dir))
+            refuse_overwrite(targets[k], force)
+    jobs = [(str(i.solver_input), profile_path, press_model, count_orders, max_count_bricks) for i in inputs]
     if workers == 1 or len(jobs) <= 1:
         results = [_solve_file(j) for j in jobs]
     else:

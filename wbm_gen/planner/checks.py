@@ -58,10 +58,12 @@ def check_press_model(model: str) -> str:
     """Return ``model`` if it is a known press model.
 
     Raises:
-        ValueError: it is not one of :data:`wbm_gen.model.plan.PRESS_MODELS`.
+        UsageError: it is not one of :data:`wbm_gen.model.plan.PRESS_MODELS`.
     """
     if model not in PRESS_MODELS:
-        raise ValueError(f"unknown press model {model!r}; choose one of {', '.join(PRESS_MODELS)}")
+        from ..model.errors import UsageError
+
+        raise UsageError(f"unknown press model {model!r}; choose one of {', '.join(PRESS_MODELS)}")
     return model
 
 

@@ -398,7 +398,7 @@ def solve(task: Task, profile: WorkspaceProfile | None = None, press_model: str 
 
     Raises:
         TaskError: a brick type is not in the profile's catalog, or the task is too large.
-        ValueError: unknown press model.
+        UsageError: unknown press model.
     """
     from ..model.errors import TaskError
     from ..model.profile import load_profile

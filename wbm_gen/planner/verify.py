@@ -402,7 +402,9 @@ def check_plan(task: Task, plan: Plan, profile: WorkspaceProfile | None = None,
     prof = profile or load_profile()
     model = press_model or plan.press_model
     if model not in PRESS_MODELS:
-        raise ValueError(f"unknown press model {model!r}; choose one of {', '.join(PRESS_MODELS)}")
+        from ..model.errors import UsageError
+
+        raise UsageError(f"unknown press model {model!r}; choose one of {', '.join(PRESS_MODELS)}")
     out: list[Violation] = []
     sha = task.blocks_sha256()
     if plan.blocks_sha256 != sha:

@@ -1,78 +1,47 @@
 """Scoring a set: pair ground-truth and final-state files, score each task, summarise per tier.
 
-Pairing: a path is a file or a folder. A folder that holds ``ground_truth/``
-(resp. ``final_states/``) is a release root and that sub-folder is used.
-Inside, tasks are keyed by their path relative to the folder without suffix
-(``tier1/task_001``), so ``ground_truth/tier1/task_001.yaml`` pairs with
-``final_states/tier1/task_001.yaml`` (or ``.yml`` / ``.json``, or
-``task_001.final.yaml`` as ``wbm-gen run -o DIR`` writes them). The tier is the
-number of the nearest ``tierN`` folder. A task without a final state is
-scored as a failure (success 0, accuracy 0, violation rate 1) and listed; a
-malformed file is one error on its task (scored like a missing one) and the
-rest of the set is still scored.
+Pairing is by task key (:mod:`wbm_gen.model.taskset`): ``tierN/task_NNN``, from the innermost
+``tierN`` folder, so ``ground_truth/tier1/task_001.yaml`` pairs with
+``final_states/tier1/task_001.yaml`` (or ``.yml`` / ``.json``, or ``task_001.final.yaml`` as
+``wbm-gen run -o DIR`` writes them). The ground-truth side is a task set (a release root's
+twins are one task, read from its ``ground_truth`` file); a final-states folder that holds
+``final_states/`` is read from there. Two files that are the same task on either side are a
+usage error naming both. A task without a final state is scored as a failure (success 0,
+accuracy 0, violation rate 1) and listed; a malformed file, or a ground truth that fails the
+checks a score presupposes (:func:`wbm_gen.validators.load_checked_task`), is one error on its
+task (scored like a missing one) and the rest of the set is still scored.
 """
 
 from __future__ import annotations
 
-import re
 from pathlib import Path
 from statistics import fmean
 from typing import Iterable, Sequence
 
 from .. import __version__
-from ..model.io import walk_task_files
 from ..model.errors import UsageError, WbmError
 from ..model.final_state import (ERROR, MISSING, SCORED, SUMMARY_METRICS, MetricSummary, Results, TaskScore,
                                  load_final_state)
 from ..model.profile import WorkspaceProfile
-from ..model.task import load_task
+from ..model.taskset import key_tier, keyed_files, load_taskset, task_key
+from ..validators.precheck import load_checked_task
 from .metrics import score_task
 from .tolerances import ScoringTolerances, load_tolerances
 
-SUFFIXES = (".yaml", ".yml", ".json")
-_TIER = re.compile(r"^tier(\d+)$")
-
-
-def tier_of(key: str) -> int | None:
-    """Tier number of the nearest ``tierN`` folder in a task key or path, else None."""
-    for part in reversed(Path(key).parts[:-1]):
-        m = _TIER.match(part)
-        if m:
-            return int(m.group(1))
-    return None
-
-
-def _root(path: Path, sub: str) -> Path:
-    return path / sub if (path / sub).is_dir() else path
-
-
-def _key(path: Path, folder: Path) -> str:
-    """``tierN/task_NNN`` when the file sits in a ``tierN`` folder (even the root itself),
-    so ``ground_truth/tier1`` pairs with ``final_states/tier1``; else the path under ``folder``.
-    A ``.final`` before the suffix (``task_001.final.yaml``, as ``wbm-gen run`` writes) is dropped."""
-    parent = path.resolve().parent.name
-    stem = path.stem.removesuffix(".final")
-    if _TIER.match(parent):
-        return f"{parent}/{stem}"
-    return path.relative_to(folder).with_name(stem).as_posix()
-
-
-def _collect(folder: Path) -> dict[str, Path]:
-    out: dict[str, Path] = {}
-    for p in walk_task_files(folder):
-        out.setdefault(_key(p, folder), p)
-    return out
+#: Tier number of a task key (``tier3/task_001`` -> 3), else None: the task-set rule.
+tier_of = key_tier
 
 
 def pair_paths(ground_truth: str | Path, final_states: str | Path) -> tuple[list[tuple[str, Path, Path | None]], list[Path]]:
     """Pair ground-truth files with final-state files.
 
     Returns:
-        ``[(task key, ground-truth file, final-state file or None)]`` sorted by key, and the
+        ``[(task key, ground-truth file, final-state file or None)]`` in task order, and the
         final-state files with no ground truth.
 
     Raises:
-        UsageError: a path does not exist, or a folder is paired with a file.
+        UsageError: a path does not exist, a folder is paired with a file, or two files on one
+            side are the same task.
     """
     gt, fs = Path(ground_truth), Path(final_states)
     for p in (gt, fs):
@@ -81,17 +50,14 @@ def pair_paths(ground_truth: str | Path, final_states: str | Path) -> tuple[list
     if gt.is_file():
         if not fs.is_file():
             raise UsageError(f"{fs}: a single ground-truth file needs a single final-state file")
-        parts = gt.with_suffix("").parts
-        key = f"{parts[-2]}/{parts[-1]}" if len(parts) >= 2 and _TIER.match(parts[-2]) else gt.stem
-        return [(key, gt, fs)], []
+        return [(task_key(gt), gt, fs)], []
     if fs.is_file():
         raise UsageError(f"{gt} is a folder: pass a final-states folder too (or a single ground-truth file)")
-    gts = _collect(_root(gt, "ground_truth"))
-    if not gts:
-        raise UsageError(f"no ground-truth files (*.yaml, *.yml, *.json) under {gt}")
-    fss = _collect(_root(fs, "final_states"))
-    pairs = [(k, p, fss.get(k)) for k, p in sorted(gts.items())]
-    unpaired = [p for k, p in sorted(fss.items()) if k not in gts]
+    tasks = load_taskset(gt)
+    fss = keyed_files([fs / "final_states" if (fs / "final_states").is_dir() else fs], "final state")
+    pairs = [(t.key, t.path, fss.get(t.key)) for t in tasks]
+    keys = {t.key for t in tasks}
+    unpaired = [p for k, p in sorted(fss.items()) if k not in keys]
     return pairs, unpaired
 
 
@@ -109,7 +75,7 @@ def score_pair(key: str, gt: Path, fs: Path | None, profile: WorkspaceProfile,
     if fs is None:
         return _failed(key, gt, None, MISSING)
     try:
-        truth = load_task(gt)
+        truth = load_checked_task(gt, profile)
     except WbmError as exc:
         return _failed(key, gt, fs, ERROR, str(exc))
     try:

@@ -8,6 +8,7 @@ from pathlib import Path
 
 import numpy as np
 
+from ..model.errors import SimError
 from .scene import Scene, import_mujoco
 
 
@@ -16,7 +17,7 @@ def render_image(scene: Scene, camera: str = "external", width: int | None = Non
     """An RGB image (H, W, 3) uint8 of the scene's current state from a named camera.
 
     Raises:
-        RuntimeError: no OpenGL backend could be created (set MUJOCO_GL=egl or osmesa).
+        SimError: no OpenGL backend could be created (set MUJOCO_GL=egl or osmesa).
     """
     mj = import_mujoco()
     r = scene.params.render
@@ -25,7 +26,7 @@ def render_image(scene: Scene, camera: str = "external", width: int | None = Non
     try:
         renderer = mj.Renderer(scene.model, height=h, width=w)
     except Exception as exc:  # the GL context is created here; say what to set
-        raise RuntimeError(f"cannot create an OpenGL context ({exc}); set MUJOCO_GL=egl or MUJOCO_GL=osmesa "
+        raise SimError(f"cannot create an OpenGL context ({exc}); set MUJOCO_GL=egl or MUJOCO_GL=osmesa "
                            f"before starting Python") from None
     try:
         renderer.update_scene(scene.data, camera=camera)
@@ -57,8 +58,12 @@ def side_by_side(images: list[np.ndarray], gap: int = 4) -> np.ndarray:
     return np.concatenate(parts, axis=1)
 
 
-def write_png(path: str | Path, image: np.ndarray, force: bool = True) -> None:
-    """Write ``image`` as a PNG atomically."""
+def write_png(path: str | Path, image: np.ndarray, force: bool = False) -> None:
+    """Write ``image`` as a PNG atomically.
+
+    Raises:
+        OutputExistsError: ``path`` exists and ``force`` is False.
+    """
     import os
     import tempfile
 

@@ -10,12 +10,14 @@ from typing import Any, Callable, Sequence
 
 import numpy as np
 
-from ..model.errors import WbmError
+from ..model.errors import PlanError, TaskError, UsageError, WbmError
 from ..model.final_state import FinalState
 from ..model.io import dump_json, refuse_overwrite, write_atomic
 from ..model.plan import Plan, load_plan
 from ..model.profile import WorkspaceProfile, load_profile
-from ..model.task import Brick, Task, load_task
+from ..model.task import Brick, Task
+from ..model.taskset import TaskSet, load_taskset, task_key, tier_from_path
+from ..validators.precheck import load_checked_task
 from .executor import PERCEPTION, Executor, StepOutcome
 from .params import SimParams, load_sim_params
 
@@ -84,28 +86,14 @@ def refuse_existing_outputs(key: str, out_dir: str | Path, render: bool) -> None
         refuse_overwrite(Path(out_dir) / (key + suffix))
 
 
-def task_key(path: Path) -> str:
-    """``tierN/stem`` when the path has a ``tierN`` folder, else the stem (the scorer's task key)."""
-    for part in reversed(path.parent.parts):
-        if part.lower().startswith("tier") and part[4:].isdigit():
-            return f"{part}/{path.stem}"
-    return path.stem
-
-
-def _tier(path: Path) -> int | None:
-    k = task_key(path)
-    return int(k.split("/")[0][4:]) if "/" in k else None
-
-
-def find_plan(task_path: Path, plans_dir: Path) -> Path | None:
-    """The plan file for a task under ``plans_dir`` (``solve -o`` layout: ``[tierN/]<stem>.plan.yaml|json``)."""
-    key = task_key(task_path)
-    for rel in (key, task_path.stem):
-        for suffix in (".plan.yaml", ".plan.json", ".plan.yml"):
-            p = plans_dir / (rel + suffix)
-            if p.is_file():
-                return p
-    hits = sorted(plans_dir.rglob(task_path.stem + ".plan.*"))
+def find_plan(key: str, plans_dir: Path) -> Path | None:
+    """The plan file of task ``key`` under ``plans_dir`` (``solve -o`` layout: ``<key>.plan.yaml|json|yml``;
+    else the one plan file anywhere under it with the task's file name)."""
+    for suffix in (".plan.yaml", ".plan.json", ".plan.yml"):
+        p = plans_dir / (key + suffix)
+        if p.is_file():
+            return p
+    hits = sorted(plans_dir.rglob(key.rsplit("/", 1)[-1] + ".plan.*"))
     return hits[0] if len(hits) == 1 else None
 
 
@@ -134,8 +122,8 @@ def final_state_of(scene, record: RunRecord) -> FinalState:
 
 def run_task(path: str | Path, plan: Plan | str | Path | None = None, *, profile: WorkspaceProfile | None = None,
              params: SimParams | None = None, out_dir: str | Path | None = None, render: bool = False,
-             seed: int | None = None, score: bool = True, force: bool = True,
-             on_step: Callable[[StepOutcome], None] | None = None) -> RunRecord:
+             seed: int | None = None, score: bool = True, force: bool = False,
+             on_step: Callable[[StepOutcome], None] | None = None, key: str | None = None) -> RunRecord:
     """Run one ground-truth task in simulation and score it.
 
     Args:
@@ -147,24 +135,28 @@ def run_task(path: str | Path, plan: Plan | str | Path | None = None, *, profile
         render: Also write ``<key>.png`` (before | after, external camera).
         seed: Jitter the initial layout (see :func:`jitter_initial`); None: none.
         score: Score the final state with :func:`wbm_gen.scoring.score_task`.
-        force: Overwrite outputs.
+        force: Overwrite existing outputs (default: refuse, before simulating).
         on_step: Called with each step's outcome.
+        key: Task key naming the outputs (default: :func:`wbm_gen.model.taskset.task_key` of ``path``).
 
     Returns:
-        The run record; user-caused problems (unreadable task, corrupt plan, a plan for another
-        task) come back as ``status='error'`` with one message, never as exceptions.
+        The run record; user-caused problems (unreadable task, one that fails the checks a run
+        presupposes, a target-only file, corrupt plan, a plan for another task, an existing
+        output) come back as ``status='error'`` with one message, never as exceptions.
     """
     t0 = time.perf_counter()
     p = Path(path)
-    rec = RunRecord(task_key(p), _tier(p), str(p), ERROR)
+    key = key or task_key(p)
+    rec = RunRecord(key, tier_from_path(p), str(p), ERROR)
     prof = profile or load_profile()
     prm = params or load_sim_params()
     try:
         if out_dir is not None and not force:
             refuse_existing_outputs(rec.task, out_dir, render)  # before simulating: a refusal costs nothing
-        task = load_task(p)
+        task = load_checked_task(p, prof)
         if task.initial_blocks is None:
-            raise WbmError("has no initial_blocks; run the ground_truth file, not the solver input", file=str(p))
+            raise TaskError("has no initial_blocks (a target-only solver input): run its ground_truth twin, "
+                            "or the release root that holds both", file=str(p), path="$")
         if plan is None:
             from ..planner import solve
 
@@ -175,7 +167,8 @@ def run_task(path: str | Path, plan: Plan | str | Path | None = None, *, profile
         else:
             plan_obj, rec.plan_source = load_plan(plan), str(plan)
         if plan_obj.blocks_sha256 != task.blocks_sha256():
-            raise WbmError(f"plan {rec.plan_source} is for another target (blocks_sha256 differs)", file=str(p))
+            raise PlanError(f"plan {rec.plan_source} is for another target (blocks_sha256 differs)", file=str(p),
+                            hint="solve this task again, or pass the plans folder made for it")
         rec.planning_s = None if plan_obj.planning_ms is None else plan_obj.planning_ms / 1000.0
         if not plan_obj.certified:
             rec.status = INFEASIBLE
@@ -226,44 +219,56 @@ def run_task(path: str | Path, plan: Plan | str | Path | None = None, *, profile
     return rec
 
 
-def _worker(job: tuple) -> dict[str, Any]:
-    path, plan, out_dir, render, seed, profile_path, force, params_path = job
+def _worker(job: tuple) -> RunRecord:
+    path, key, plan, out_dir, render, seed, profile_path, force, params_path = job
     prof = load_profile(profile_path) if profile_path else None
     prm = load_sim_params(params_path) if params_path else None
-    rec = run_task(path, plan, profile=prof, params=prm, out_dir=out_dir, render=render, seed=seed, force=force)
-    return rec.to_dict()
+    return run_task(path, plan, profile=prof, params=prm, out_dir=out_dir, render=render, seed=seed, force=force,
+                    key=key)
 
 
-def run_files(paths: Sequence[str | Path], plans_dir: str | Path | None = None, *, workers: int = 1,
+def run_files(paths: Sequence[str | Path] | TaskSet, plans_dir: str | Path | None = None, *, workers: int = 1,
               out_dir: str | Path | None = None, render: bool = False, seed: int | None = None,
-              profile_path: str | None = None, force: bool = True,
+              profile_path: str | None = None, force: bool = False,
               progress: Callable[[int, int], None] | None = None,
-              sim_params_path: str | None = None) -> list[dict[str, Any]]:
-    """Run many task files (folders walked recursively), in ``workers`` processes; records in input order.
+              sim_params_path: str | None = None) -> list[RunRecord]:
+    """Run every task of a set (its ground-truth files), in ``workers`` processes; records in task order.
 
-    ``profile_path`` / ``sim_params_path`` name a workspace profile / simulation-parameter file
-    (None: the shipped ones); each worker loads them. A task whose plan file is missing from
-    ``plans_dir`` is an ``error`` record, not a silent solve.
+    ``paths`` are task files, folders, release roots or globs (see
+    :func:`wbm_gen.model.taskset.load_taskset`), or a :class:`TaskSet`: a release root runs each
+    task once, from its ``ground_truth`` file. ``profile_path`` / ``sim_params_path`` name a
+    workspace profile / simulation-parameter file (None: the shipped ones); each worker loads
+    them. A task whose plan file is missing from ``plans_dir`` is an ``error`` record, not a
+    silent solve. Outputs are named by task key: ``out_dir/tierN/task_NNN.final.yaml``.
 
     Raises:
+        UsageError: a path is missing, two inputs are the same task, a task is known only from a
+            target-only (``benchmark_tasks``) file, or ``workers`` < 1.
+        OutputExistsError: an output of some task exists and ``force`` is False (before anything runs).
         LoadError, ProfileError: ``sim_params_path`` cannot be read or lacks a section (checked
             before any task runs).
     """
+    if workers < 1:
+        raise UsageError(f"workers must be at least 1, got {workers}")
     if sim_params_path:
         load_sim_params(sim_params_path)
-    from ..planner.batch import discover
-
-    inputs = discover(paths)
+    tasks = paths if isinstance(paths, TaskSet) else load_taskset(paths)
+    bare = [t for t in tasks if t.target_only]
+    if bare:
+        shown = ", ".join(str(t.target) for t in bare[:3]) + (f" and {len(bare) - 3} more" if len(bare) > 3 else "")
+        raise UsageError(f"{shown}: target-only task file{'s' if len(bare) > 1 else ''} (benchmark_tasks, no pick "
+                         "layout) cannot be run; pass the ground_truth files or the release root that holds both")
+    if out_dir is not None and not force:
+        for t in tasks:
+            refuse_existing_outputs(t.key, out_dir, render)
     jobs = []
-    for inp in inputs:
+    for t in tasks:
         plan = None
         if plans_dir is not None:
-            plan = find_plan(inp.path, Path(plans_dir))
-            if plan is None:
-                plan = Path(plans_dir) / (task_key(inp.path) + ".plan.yaml")  # reported as missing by run_task
-        jobs.append((str(inp.path), None if plan is None else str(plan), None if out_dir is None else str(out_dir),
-                     render, seed, profile_path, force, sim_params_path))
-    out: list[dict[str, Any] | None] = [None] * len(jobs)
+            plan = find_plan(t.key, Path(plans_dir)) or Path(plans_dir) / (t.key + ".plan.yaml")  # missing: reported
+        jobs.append((str(t.ground_truth), t.key, None if plan is None else str(plan),
+                     None if out_dir is None else str(out_dir), render, seed, profile_path, force, sim_params_path))
+    out: list[RunRecord | None] = [None] * len(jobs)
     done = 0
     if workers <= 1 or len(jobs) <= 1:
         for k, job in enumerate(jobs):
@@ -285,8 +290,13 @@ def run_files(paths: Sequence[str | Path], plans_dir: str | Path | None = None, 
     return [r for r in out if r is not None]
 
 
-def summary_rows(records: Sequence[dict[str, Any]]) -> list[dict[str, Any]]:
+def _as_dicts(records: Sequence[RunRecord | dict[str, Any]]) -> list[dict[str, Any]]:
+    return [r.to_dict() if isinstance(r, RunRecord) else r for r in records]
+
+
+def summary_rows(records: Sequence[RunRecord | dict[str, Any]]) -> list[dict[str, Any]]:
     """Per-tier rows: tasks, ran, infeasible, errors, success rate and mean accuracy / violations over run tasks."""
+    records = _as_dicts(records)
     groups: dict[Any, list[dict[str, Any]]] = {}
     for r in records:
         groups.setdefault(r["tier"], []).append(r)
@@ -308,8 +318,9 @@ def _row(tier, rs):
             "sim_s": sum(r["sim_s"] for r in rs), "wall_s": sum(r["wall_s"] for r in rs)}
 
 
-def render_table(records: Sequence[dict[str, Any]], fmt: str = "text") -> str:
+def render_table(records: Sequence[RunRecord | dict[str, Any]], fmt: str = "text") -> str:
     """The per-tier table (``text`` | ``markdown``), then one line per task that did not succeed."""
+    records = _as_dicts(records)
     rows = summary_rows(records)
     pct = (lambda v: "-" if v is None else f"{100 * v:.1f}%")
     num = (lambda v: "-" if v is None else f"{v:.3f}")

@@ -17,7 +17,7 @@ from typing import Iterable, Sequence
 
 import numpy as np
 
-from ..model.errors import ProfileError
+from ..model.errors import ProfileError, TaskError, UsageError
 from ..model.geometry import cells, cell_center
 from ..model.profile import WorkspaceProfile, load_profile
 from ..model.task import Brick, Task
@@ -174,15 +174,17 @@ def scene_xml(task: Task, profile: WorkspaceProfile | None = None, params: SimPa
         plate_cells: Assembly-plate cells with collision studs (default: under the target, with the margin).
 
     Raises:
-        ValueError: unknown ``spawn``, or ``initial`` on a task without ``initial_blocks``.
+        UsageError: unknown ``spawn``.
+        TaskError: ``initial`` on a task without ``initial_blocks``.
     """
     prof = profile or load_profile()
     prm = params or load_sim_params()
     if spawn not in (INITIAL, TARGET):
-        raise ValueError(f"spawn must be {INITIAL!r} or {TARGET!r}")
+        raise UsageError(f"spawn must be {INITIAL!r} or {TARGET!r}, not {spawn!r}")
     bricks = task.initial_blocks if spawn == INITIAL else task.blocks
     if bricks is None:
-        raise ValueError("the task has no initial_blocks (a solver-input file); spawn='target' or use ground truth")
+        raise TaskError("the task has no initial_blocks (a solver-input file); spawn='target' or use ground truth",
+                        file=task.path, path="$")
     s, c, gp, rd = prm.solver, prm.contact, prm.gripper, prm.render
     pg = prof.gripper
     stud = stud_mesh_vertices(prof.stud_radius, prof.stud_height, prm.brick["stud_chamfer"],

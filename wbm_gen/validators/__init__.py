@@ -15,9 +15,10 @@ from typing import Iterable
 from ..model.errors import WbmError
 from ..model.findings import CHECKS, ERROR, WARNING, FileReport, Finding
 from ..model.geometry import GridLayout
-from ..model.io import Document, load_yaml_file, walk_task_files
+from ..model.io import Document, load_yaml_file
 from ..model.profile import Limits, TierProfile, WorkspaceProfile, load_profile, load_tier_profile
 from ..model.task import Task, task_from_document
+from ..model.taskset import discover_files, tier_from_path
 from .base import error, warning
 from .bounds import check_bounds
 from .connectivity import check_connectivity
@@ -27,11 +28,12 @@ from .pick_clearance import check_pick_clearance
 from .scene_goal import check_scene_goal
 from .schema import check_schema
 from .support import check_support
-from .tier import check_tier, tier_from_path
+from .precheck import PRECHECKS, load_checked_task, precheck
+from .tier import check_tier
 
 __all__ = ["CHECKS", "ValidationReport", "check_bounds", "check_connectivity", "check_gripper_access",
            "check_overlap", "check_pick_clearance", "check_scene_goal", "check_schema", "check_support",
-           "check_tier", "expand_paths", "overlapping_pairs", "tier_from_path", "validate", "validate_document",
+           "check_tier", "expand_paths", "load_checked_task", "PRECHECKS", "precheck", "overlapping_pairs", "tier_from_path", "validate", "validate_document",
            "validate_file", "validate_task"]
 
 def validate_task(task: Task, profile: WorkspaceProfile | None = None, limits: Limits | None = None, *,
@@ -61,7 +63,7 @@ def validate_task(task: Task, profile: WorkspaceProfile | None = None, limits: L
     out += check_gripper_access(task, profile, limits, layout=layout)
     tier = tier if tier is not None else tier_from_path(task.path)
     if tier is not None:
-        tp = tier_profile or load_tier_profile("released")
+        tp = tier_profile or _released_tiers()
         rules = tp.tiers.get(tier)
         if rules is None:
             out.append(warning("tier", f"tier {tier} is not defined in the {tp.name} tier profile "
@@ -102,18 +104,21 @@ def validate_file(path: str | Path, profile: WorkspaceProfile | None = None, lim
 
 
 def expand_paths(paths: Iterable[str | Path]) -> list[Path]:
-    """Files and folders -> sorted task files (folders searched recursively for .yaml/.yml/.json).
+    """Files, folders and globs -> task files, by the task-set discovery rule
+    (:func:`wbm_gen.model.taskset.discover_files`); per file, so a release root gives both
+    its ``benchmark_tasks`` and ``ground_truth`` files. A path that does not exist is kept,
+    so that validating it reports it."""
+    return [f for f, _ in discover_files(paths, keep_missing=True)]
 
-    Inside folders, hidden files and wbm-gen's own artefacts (plans, manifests)
-    are skipped. A path that does not exist is kept, so that validating it reports it.
-    """
-    out: list[Path] = []
-    for p in map(Path, paths):
-        if p.is_dir():
-            out += walk_task_files(p)
-        else:
-            out.append(p)
-    return out
+
+_RELEASED: list[TierProfile] = []
+
+
+def _released_tiers() -> TierProfile:
+    """The shipped ``released`` tier profile, parsed once per process (validate_task runs per file)."""
+    if not _RELEASED:
+        _RELEASED.append(load_tier_profile("released"))
+    return _RELEASED[0]
 
 
 @dataclass
@@ -160,7 +165,9 @@ def validate(paths: Iterable[str | Path], profile: WorkspaceProfile | None = Non
         A :class:`ValidationReport`; never raises for bad files.
     """
     profile = profile or load_profile()
-    if tier_profile is None or isinstance(tier_profile, (str, Path)):
-        tier_profile = load_tier_profile(tier_profile or "released")
+    if tier_profile is None or str(tier_profile) == "released":
+        tier_profile = _released_tiers()
+    elif isinstance(tier_profile, (str, Path)):
+        tier_profile = load_tier_profile(tier_profile)
     return ValidationReport([validate_file(p, profile, limits, tier=tier, tier_profile=tier_profile)
                              for p in expand_paths(paths)])

@@ -11,7 +11,8 @@ from .base import Finding, error, where
 CHECK = "scene_goal"
 
 
-def _duplicates(task: Task, section: str) -> list[Finding]:
+def duplicate_names(task: Task, section: str = TARGET) -> list[Finding]:
+    """A ``scene_goal`` error for each brick of ``section`` whose name an earlier brick already has."""
     bricks = task.blocks if section == TARGET else task.initial_blocks or ()
     seen: dict[str, int] = {}
     out = []
@@ -32,10 +33,10 @@ def check_scene_goal(task: Task, profile: WorkspaceProfile, limits: Limits | Non
     a precise count. A solver-input file (no ``initial_blocks``) only gets the
     name check.
     """
-    out = _duplicates(task, TARGET)
+    out = duplicate_names(task, TARGET)
     if task.initial_blocks is None:
         return out
-    out += _duplicates(task, INITIAL)
+    out += duplicate_names(task, INITIAL)
     initial = {}
     for b in task.initial_blocks:
         initial.setdefault(b.name, b)

@@ -2,29 +2,13 @@
 
 from __future__ import annotations
 
-import re
-from pathlib import PurePath
-
 from ..model.geometry import GridLayout
 from ..model.profile import Limits, TierRules, WorkspaceProfile
 from ..model.task import Task
+from ..model.taskset import tier_from_path  # noqa: F401  (re-exported: the one tier-from-path rule)
 from .base import Finding, error, where
 
 CHECK = "tier"
-_TIER_DIR = re.compile(r"^tier(\d+)$")
-
-
-def tier_from_path(path: str | None) -> int | None:
-    """The N of the innermost ``tierN`` folder in ``path``, or None."""
-    if not path:
-        return None
-    for part in reversed(PurePath(path).parts[:-1]):
-        m = _TIER_DIR.match(part)
-        if m:
-            return int(m.group(1))
-    return None
-
-
 def check_tier(task: Task, profile: WorkspaceProfile, limits: Limits | None = None, *,
                rules: TierRules, profile_name: str = "", layout: GridLayout | None = None) -> list[Finding]:
     """Check the brick count, layer count and shape rules of ``rules`` (see ``wbm_gen/data/tiers``)."""
