@@ -110,7 +110,7 @@ from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any, Iterable, Mapping, Sequence
 
-from ..model.errors import UsageError, WbmError
+from ..model.errors import TaskError, UsageError, WbmError
 from ..model.geometry import GridLayout, footprint, rect_gap, stud_rect
 from ..model.profile import WorkspaceProfile, load_profile
 from ..model.task import Task, load_task
@@ -304,12 +304,12 @@ def task_features(task: Task, profile: WorkspaceProfile) -> TaskFeatures:
     """Compute one task's features.
 
     Raises:
-        WbmError: a brick type is not in the profile's catalog.
+        TaskError: a brick type is not in the profile's catalog.
     """
     for section in (task.blocks, task.initial_blocks or ()):
         for b in section:
             if b.type not in profile.brick_types:
-                raise WbmError(f"brick {b.name!r} has unknown type {b.type!r} "
+                raise TaskError(f"brick {b.name!r} has unknown type {b.type!r} "
                                f"(profile knows {', '.join(sorted(profile.brick_types))})", file=task.path)
     bricks = task.blocks
     layout = GridLayout.of(bricks, profile)
