@@ -310,7 +310,7 @@ def task_features(task: Task, profile: WorkspaceProfile) -> TaskFeatures:
         for b in section:
             if b.type not in profile.brick_types:
                 raise TaskError(f"brick {b.name!r} has unknown type {b.type!r} "
-                               f"(profile knows {', '.join(sorted(profile.brick_types))})", file=task.path)
+                                f"(profile knows {', '.join(sorted(profile.brick_types))})", file=task.path)
     bricks = task.blocks
     layout = GridLayout.of(bricks, profile)
     ratios: list[float] = []
