@@ -185,3 +185,11 @@ def test_stats_counts_a_release_copy_once_per_task(dataset, tmp_path, capsys):
     (s,) = doc["sets"] if "sets" in doc else [doc]
     tasks = sum(t["tasks"] for t in s["tiers"].values())
     assert tasks == 4
+
+
+def test_a_symlinked_file_takes_the_tier_of_the_folder_it_is_listed_in(dataset, tmp_path):
+    (tmp_path / "mine" / "tier3").mkdir(parents=True)
+    link = tmp_path / "mine" / "tier3" / "t.yaml"
+    link.symlink_to(dataset / "ground_truth" / "tier1" / "task_001.yaml")
+    assert tier_from_path(link) == 3 and task_key(link) == "tier3/t"
+    assert tier_from_path(tmp_path / "tier2" / ".." / "x.yaml") is None  # '..' is resolved lexically

@@ -23,6 +23,7 @@ Every per-task command (solve, run, score, stats, eval, demos) counts tasks, not
 from __future__ import annotations
 
 import glob
+import os
 import re
 from dataclasses import dataclass
 from pathlib import Path, PurePath
@@ -44,7 +45,7 @@ _KEY_TIER = re.compile(r"^tier(\d+)/")
 
 
 def tier_from_path(path: str | PurePath | None) -> int | None:
-    """The N of the innermost ``tierN`` folder of ``path`` (resolved to an absolute path), or None.
+    """The N of the innermost ``tierN`` folder of ``path`` (made absolute, symlinks not followed), or None.
 
     ``tier3``, ``Tier3``, ``tier_3`` and ``tier-3`` all give 3; the file name itself is not looked at.
     """
@@ -55,11 +56,8 @@ def tier_from_path(path: str | PurePath | None) -> int | None:
 
 
 def _absolute(path: str | PurePath) -> PurePath:
-    p = Path(path)
-    try:
-        return p.resolve() if not p.is_absolute() else p
-    except (OSError, RuntimeError):  # a symlink loop: the path as given still names its folders
-        return p.absolute()
+    # lexical (os.path.abspath), not resolve(): a symlinked file keeps the folders it is listed in
+    return PurePath(os.path.abspath(path))
 
 
 def _tier_part(path: PurePath) -> tuple[int, int | None]:
