@@ -3,11 +3,13 @@
 from __future__ import annotations
 
 import json
+import math
 import time
 from collections import Counter
 from pathlib import Path
 
 import pytest
+import raw_tasks
 from hypothesis import given, settings
 from hypothesis import strategies as st
 
@@ -48,66 +50,73 @@ def _two_brick_task(color: str = "red") -> Task:
 
 
 # ---------------------------------------------------------------- released-set facts
+#
+# Every expected count below comes from tests/raw_tasks.py: a brute force over the raw YAML
+# dicts (stud cells, layers and supporters counted by hand, pick gaps by shapely) that shares
+# no code with wbm_gen. Only the README's headline figures are written out as numbers.
 
 
-def test_release_counts_each_task_once(release):
-    assert release.files == 800
-    assert release.tasks == 400
-    assert release.twins_skipped == 400
+@pytest.fixture(scope="module")
+def raw(dataset) -> dict[str, dict]:
+    """Per tier, the stats features counted by brute force over the ground-truth files."""
+    return {t: raw_tasks.tier_facts(sorted((dataset / "ground_truth" / f"tier{t}").glob("task_*.yaml")))
+            for t in TIERS}
+
+
+def test_release_counts_each_task_once(release, dataset):
+    gt = sorted((dataset / "ground_truth").glob("tier*/task_*.yaml"))
+    bench = sorted((dataset / "benchmark_tasks").glob("tier*/task_*.yaml"))
+    # every benchmark file has a ground-truth twin with the very same blocks, so each of them is a
+    # duplicate: the set holds len(gt) tasks, not len(gt) + len(bench)
+    twin = {b: dataset / "ground_truth" / b.parent.name / b.name for b in bench}
+    twins = [b for b in bench if twin[b].is_file() and raw_tasks.read(b)["blocks"] == raw_tasks.read(twin[b])["blocks"]]
+    assert len(twins) == len(bench) == len(gt) == 400  # README: 400 tasks, 100 per tier
+    assert release.files == len(gt) + len(bench)
+    assert release.tasks == len(gt) and release.twins_skipped == len(twins)
     assert release.skipped == 0 and release.warnings == []
     assert list(release.tiers) == TIERS
     for t in TIERS:
-        assert release.tiers[t].tasks == 100
-        assert release.tiers[t].tasks_with_initial_blocks == 100
-    assert sum(release.feature("type").values()) == 2009
+        mine = [f for f in gt if f.parent.name == f"tier{t}"]
+        with_initial = sum(1 for f in mine if raw_tasks.read(f).get("initial_blocks"))
+        assert release.tiers[t].tasks == len(mine)
+        assert release.tiers[t].tasks_with_initial_blocks == with_initial == len(mine)
+    assert sum(release.feature("type").values()) == sum(len(raw_tasks.read(f)["blocks"]) for f in gt)
 
 
-def test_release_bricks_per_task(release):
-    assert release.feature("bricks_per_task", "1") == Counter({2: 100})
-    assert release.feature("bricks_per_task", "2") == Counter({2: 20, 3: 60, 4: 20})
-    b3 = release.feature("bricks_per_task", "3")
-    b4 = release.feature("bricks_per_task", "4")
-    assert (min(b3), max(b3)) == (4, 11)
-    assert (min(b4), max(b4)) == (6, 12)
-    assert set(release.feature("layers_per_task", "1")) == {2}
-    assert set(release.feature("layers_per_task", "2")) == {2, 3, 4}
-    assert max(release.feature("layers_per_task")) == 5
-
-
-def test_release_support(release):
-    ratios = release.feature("support_ratio")
-    assert min(ratios) >= 0.5
-    assert set(ratios) == {0.5, 0.625, 0.75, 0.875, 1.0}
-    assert release.min_support_ratio == 0.5
-    assert release.feature("support_ratio", "2")[0.5] == 71
-    assert sum(release.feature("support_ratio", "2").values()) == 200
-    assert [release.tiers[t].partial_support_tasks for t in TIERS] == [0, 61, 90, 100]
-    assert set(release.feature("supporters_per_brick", "2")) == {1}
-    assert max(release.feature("supporters_per_brick", "3")) == 4
-    assert max(release.feature("supporters_per_brick", "4")) == 5
-
-
-def test_release_mix(release):
-    assert set(release.feature("type")) == {"brick_4x2", "brick_2x2"}
-    assert set(release.feature("color")) == {"red", "blue", "green", "yellow"}
-    assert set(release.feature("yaw")) == {0, 90}
-    assert max(release.feature("footprint_span_studs")) <= 24
-
-
-def test_release_min_pick_clearance(release):
-    m = release.min_pick_clearance_m
-    assert m is not None and 0.03 <= m < 0.034
-    assert m == pytest.approx(0.033, abs=5e-4)
-    assert min(release.feature("min_pick_clearance_mm")) == 33
+@pytest.mark.parametrize("feature", FEATURES)
+def test_release_features_match_a_brute_force_count(release, raw, feature):
     for t in TIERS:
-        assert sum(release.feature("min_pick_clearance_mm", t).values()) == 100
+        assert release.feature(feature, t) == raw[t][feature], (t, feature)
+
+
+def test_release_per_tier_summaries_match_a_brute_force_count(release, raw):
+    for t in TIERS:
+        ts = release.tiers[t]
+        assert ts.partial_support_tasks == raw[t]["partial_support_tasks"], t
+        assert ts.min_support_ratio == min(raw[t]["support_ratio"]), t
+        assert ts.min_pick_clearance_m == pytest.approx(raw[t]["min_pick_gap"], abs=1e-12), t
+    assert release.partial_support_tasks == sum(raw[t]["partial_support_tasks"] for t in TIERS)
+
+
+def test_release_headline_figures(raw):
+    """The README's statements about the data ("Where the paper, the dataset README and the data disagree")."""
+    assert raw["1"]["bricks_per_task"] == Counter({2: 100})
+    assert raw["2"]["bricks_per_task"] == Counter({2: 20, 3: 60, 4: 20})  # 2-4 bricks, 20 tasks with 2
+    for t, (lo, hi) in (("3", (4, 11)), ("4", (6, 12))):
+        assert (min(raw[t]["bricks_per_task"]), max(raw[t]["bricks_per_task"])) == (lo, hi)
+    # the paper's >= 50 % support rule; an upper brick rests on k of 8 (4x2) or k of 4 (2x2) studs
+    ratios = set().union(*(raw[t]["support_ratio"] for t in TIERS))
+    assert min(ratios) >= 0.5 and ratios <= {k / 8 for k in range(4, 9)}
+    assert raw["4"]["partial_support_tasks"] == 100  # every tier-4 task has an overhang (tier profile)
+    assert set().union(*(raw[t]["yaw"] for t in TIERS)) == {0, 90}
+    assert min(raw[t]["min_pick_gap"] for t in TIERS) >= 0.03  # the paper's 3 cm pick clearance
 
 
 def test_collect_is_fast(release):
     assert _ELAPSED["release"] < 10.0  # about 1 s for the 800 released files
 
 
-def test_to_dict_is_stable_json(release):
+def test_to_dict_is_stable_json(release, raw):
     d = to_json_dict(release)
     text = json.dumps(d, allow_nan=False)
     back = json.loads(text)
@@ -115,23 +124,48 @@ def test_to_dict_is_stable_json(release):
     assert back["compare"] is None
     assert s["tasks"] == 400 and list(s["tiers"]) == TIERS
     for t in TIERS:
-        assert list(s["tiers"][t]["features"]) == list(FEATURES)
-    assert s["tiers"]["2"]["features"]["bricks_per_task"] == {"2": 20, "3": 60, "4": 20}
-    assert s["tiers"]["3"]["features"]["support_ratio"]["0.625"] == 10
-    assert s["overall"]["partial_support_tasks"] == 251
+        feats = s["tiers"][t]["features"]
+        assert list(feats) == list(FEATURES)
+        # JSON keys are the values' labels: ints as "3", ratios as "0.625"
+        assert feats["bricks_per_task"] == {str(k): v for k, v in raw[t]["bricks_per_task"].items()}
+        assert feats["support_ratio"] == {str(k): v for k, v in raw[t]["support_ratio"].items()}
+    assert s["overall"]["partial_support_tasks"] == sum(raw[t]["partial_support_tasks"] for t in TIERS)
 
 
 # ---------------------------------------------------------------- comparison
 
 
-def test_compare_release_with_itself(release):
-    cmp = compare_stats(release, release)
-    assert list(cmp) == TIERS
-    for t in TIERS:
-        assert list(cmp[t]) == list(FEATURES)
-        for name, r in cmp[t].items():
-            assert r["tvd"] == 0.0, (t, name)
-            assert r["p_value"] == 1.0, (t, name)
+def _three_brick_tier2(dataset: Path, out: Path) -> Path:
+    """The released tier-2 tasks with 3 bricks, copied under out/tier2."""
+    (out / "tier2").mkdir(parents=True, exist_ok=True)
+    for f in sorted((dataset / "ground_truth" / "tier2").glob("task_*.yaml")):
+        if len(raw_tasks.read(f)["blocks"]) == 3:
+            (out / "tier2" / f.name).write_bytes(f.read_bytes())
+    return out
+
+
+# Tier 2's bricks per task, release {2: 20, 3: 60, 4: 20} against its 3-brick subset {3: 60}:
+# tvd = 1/2 (|0.2 - 0| + |0.6 - 1| + |0.2 - 0|) = 0.4. Chi-square on [[20, 60, 20], [0, 60, 0]]
+# (no bin merged: every column total is >= 5 * 160 / 60): the expected counts r * c / 160 are
+# [[12.5, 75, 12.5], [7.5, 45, 7.5]], chi2 = 4.5 + 3 + 4.5 + 7.5 + 5 + 7.5 = 32 on 2 dof, and
+# with 2 dof the chi-square survival function is exp(-x / 2): p = exp(-16).
+SUBSET_BINS = {"2": [20, 0], "3": [60, 60], "4": [20, 0]}
+SUBSET_TVD, SUBSET_CHI2, SUBSET_P = 0.4, 32.0, math.exp(-16)
+
+
+def test_compare_release_with_a_subset_worked_by_hand(dataset, profile, tmp_path):
+    a = collect_stats(dataset / "ground_truth" / "tier2", profile)
+    b = collect_stats(_three_brick_tier2(dataset, tmp_path), profile)
+    assert b.tasks == 60
+    cmp = compare_stats(a, b)
+    assert list(cmp) == ["2"] and list(cmp["2"]) == list(FEATURES)
+    r = cmp["2"]["bricks_per_task"]
+    assert r["bins"] == SUBSET_BINS
+    assert r["tvd"] == pytest.approx(SUBSET_TVD, abs=1e-12)
+    assert r["chi2"] == pytest.approx(SUBSET_CHI2, rel=1e-12) and r["dof"] == 2
+    assert r["p_value"] == pytest.approx(SUBSET_P, rel=1e-9)
+    # a tier-2 column has one brick per layer, so its layers per task differ exactly the same way
+    assert cmp["2"]["layers_per_task"]["bins"] == SUBSET_BINS
 
 
 def test_compare_tier1_with_modified_set(dataset, profile, tmp_path):
@@ -235,27 +269,32 @@ def test_render_text_compact(release):
 # ---------------------------------------------------------------- CLI
 
 
-def test_cli_text(dataset, capsys):
+def test_cli_text(dataset, raw, capsys):
     assert main(["stats", str(dataset)]) == 0
     cap = capsys.readouterr()
     assert cap.err == ""
     lines = cap.out.splitlines()
     assert lines[0].startswith(f"{dataset}: 400 tasks from 800 files")
     row2 = next(line for line in lines if line.startswith("2 "))
-    assert row2.split()[:5] == ["2", "100", "2-4", "2-4", "61"]
+    assert row2.split()[:5] == ["2", "100", "2-4", "2-4", str(raw["2"]["partial_support_tasks"])]
     assert "2:20 3:60 4:20" in cap.out
-    assert "0.0330 m" in cap.out
+    assert f"{min(raw[t]['min_pick_gap'] for t in TIERS):.4f} m" in cap.out
 
 
-def test_cli_json_compare(dataset, capsys):
-    assert main(["stats", str(dataset), "--compare", str(dataset), "--format", "json"]) == 0
+def test_cli_json_compare(dataset, raw, tmp_path, capsys):
+    sub = _three_brick_tier2(dataset, tmp_path)
+    assert main(["stats", str(dataset), "--compare", str(sub), "--format", "json"]) == 0
     d = json.loads(capsys.readouterr().out)
-    assert [s["tasks"] for s in d["sets"]] == [400, 400]
-    assert d["sets"][0]["overall"]["min_pick_clearance_m"] == pytest.approx(0.033, abs=5e-4)
-    assert [d["sets"][0]["tiers"][t]["partial_support_tasks"] for t in TIERS] == [0, 61, 90, 100]
-    for t in TIERS:
-        for r in d["compare"][t].values():
-            assert r["tvd"] == 0.0 and r["p_value"] == 1.0
+    assert [s["tasks"] for s in d["sets"]] == [400, 60]
+    assert d["sets"][0]["overall"]["min_pick_clearance_m"] == pytest.approx(
+        min(raw[t]["min_pick_gap"] for t in TIERS), abs=1e-7)
+    assert [d["sets"][0]["tiers"][t]["partial_support_tasks"] for t in TIERS] == [
+        raw[t]["partial_support_tasks"] for t in TIERS]
+    r = d["compare"]["2"]["bricks_per_task"]
+    assert r["bins"] == SUBSET_BINS and r["tvd"] == pytest.approx(SUBSET_TVD, abs=1e-12)
+    assert r["p_value"] == pytest.approx(SUBSET_P, rel=1e-9)
+    for t in ("1", "3", "4"):  # the subset has no such tier: nothing to compare
+        assert all(v["tvd"] is None and v["p_value"] is None for v in d["compare"][t].values())
 
 
 def test_cli_skips_broken_files(tmp_path, capsys):
