@@ -146,3 +146,23 @@ def tier_facts(files: list[Path]) -> dict:
                                              if t["pick_gap"] is not None),
             "partial_support_tasks": sum(1 for t in facts if any(r < 1 for r in t["ratios"])),
             "min_pick_gap": min(t["pick_gap"] for t in facts if t["pick_gap"] is not None)}
+
+
+def stud_graph(blocks: list[dict]):
+    """networkx graph of the bricks: an edge where bricks of adjacent layers share a stud cell."""
+    import networkx as nx
+
+    g = nx.Graph()
+    g.add_nodes_from(range(len(blocks)))
+    ks = [layer(b) for b in blocks]
+    cs = [cells(b) for b in blocks]
+    g.add_edges_from((i, j) for i in range(len(blocks)) for j in range(i + 1, len(blocks))
+                     if abs(ks[i] - ks[j]) == 1 and cs[i] & cs[j])
+    return g
+
+
+def shared_cells(blocks: list[dict]) -> list[tuple[int, int]]:
+    """Pairs of bricks on one layer that claim the same stud cell (on the lattice: bodies that overlap)."""
+    ks = [layer(b) for b in blocks]
+    cs = [cells(b) for b in blocks]
+    return [(i, j) for i in range(len(blocks)) for j in range(i + 1, len(blocks)) if ks[i] == ks[j] and cs[i] & cs[j]]
