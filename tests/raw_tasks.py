@@ -81,17 +81,20 @@ def span_studs(blocks: list[dict]) -> float:
     return max(max(i for i, _ in allc) - min(i for i, _ in allc), max(j for _, j in allc) - min(j for _, j in allc)) + 1
 
 
-def min_pick_gap(initial: list[dict]) -> float:
-    """Smallest edge-to-edge distance (m) between two initial bodies, computed by shapely."""
+def body_polygon(b: dict):
+    """The brick body's footprint as a shapely polygon (rotated by its yaw about its centre)."""
     from shapely import affinity
     from shapely.geometry import box
 
-    polys = []
-    for b in initial:
-        nx, ny = STUDS[b["type"]]
-        w, h = nx * PITCH - BODY_GAP, ny * PITCH - BODY_GAP
-        p = box(-w / 2, -h / 2, w / 2, h / 2)
-        polys.append(affinity.translate(affinity.rotate(p, yaw(b), origin=(0, 0)), b["pos"][0], b["pos"][1]))
+    nx, ny = STUDS[b["type"]]
+    w, h = nx * PITCH - BODY_GAP, ny * PITCH - BODY_GAP
+    p = affinity.rotate(box(-w / 2, -h / 2, w / 2, h / 2), yaw(b), origin=(0, 0))
+    return affinity.translate(p, b["pos"][0], b["pos"][1])
+
+
+def min_pick_gap(initial: list[dict]) -> float:
+    """Smallest edge-to-edge distance (m) between two initial bodies, computed by shapely."""
+    polys = [body_polygon(b) for b in initial]
     return min(polys[i].distance(polys[j]) for i in range(len(polys)) for j in range(i + 1, len(polys)))
 
 

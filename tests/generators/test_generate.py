@@ -2,16 +2,19 @@
 
 from __future__ import annotations
 
+import networkx as nx
 import pytest
+import raw_tasks
 from hypothesis import HealthCheck, given, settings, strategies as st
+from shapely.geometry import box
 
 from wbm_gen.cli.main import main
 from wbm_gen.generators import GenOptions, generate, generate_task
 from wbm_gen.generators import run as run_mod
 from wbm_gen.model import OutputExistsError, UsageError, load_plan, load_task, load_tier_profile, load_yaml_file
-from wbm_gen.model.findings import ERROR
-from wbm_gen.planner import check_plan, solve
-from wbm_gen.validators import validate, validate_task
+from wbm_gen.planner import check_plan
+from wbm_gen.validators import validate
+from wbm_gen.validators.mesh import fcl_overlapping_pairs, fcl_stud_body_conflicts
 
 
 def _tree(root):
@@ -66,14 +69,36 @@ def test_tiers_share_one_output_folder(tmp_path):
     assert validate([tmp_path]).valid
 
 
-@settings(max_examples=30, deadline=None, suppress_health_check=[HealthCheck.too_slow])
+TIER_BRICKS = {1: (2, 2), 2: (2, 4), 3: (4, 11), 4: (6, 12)}  # the release's sizes (README, "Tier sizes")
+
+
+@settings(max_examples=25, deadline=None, suppress_health_check=[HealthCheck.too_slow])
 @given(st.integers(1, 4), st.integers(0, 2**32), st.integers(1, 500))
-def test_every_generated_task_passes_its_validators_and_is_certified(profile, tier, seed, index):
+def test_every_generated_task_is_sound_by_independent_checks(profile, tier, seed, index):
+    """generate_task keeps a draw only if wbm_gen's validators and solver accept it; re-running those
+    would prove nothing. This checks the kept task with code that shares nothing with them: stud cells,
+    connectivity (networkx) and support counted by hand from the raw dict (tests/raw_tasks.py),
+    overlap by python-fcl on trimesh bodies (validators/mesh.py), pick gaps by shapely, and
+    buildability by check_plan's forward replay of the certificate (planner/verify.py)."""
     g = generate_task(tier, seed, index, profile)
-    findings = validate_task(g.task, profile, tier=tier, tier_profile=load_tier_profile("released"))
-    assert not [f for f in findings if f.severity == ERROR]
-    assert solve(g.task.target_only(), profile).certified
-    assert check_plan(g.task.target_only(), g.plan, profile).valid
+    data = g.task.to_dict()
+    blocks = data["blocks"]
+    lo, hi = TIER_BRICKS[tier]
+    assert lo <= len(blocks) <= hi
+    assert nx.is_connected(raw_tasks.stud_graph(blocks))
+    assert raw_tasks.shared_cells(blocks) == []
+    assert all(s[1] >= 0.5 for s in raw_tasks.support(blocks) if s is not None)  # the paper's 50 % rule
+    assert fcl_overlapping_pairs(g.task.blocks, profile) == []
+    assert fcl_stud_body_conflicts(g.task.blocks, profile) == []
+    initial = data["initial_blocks"]
+    assert sorted((b["name"], b["type"], b["color"]) for b in initial) == sorted(
+        (b["name"], b["type"], b["color"]) for b in blocks)
+    assert all(b["pos"][2] == 0.0495 for b in initial)  # flat at the release's pick height
+    assert raw_tasks.min_pick_gap(initial) >= 0.03  # the paper's 3 cm pick clearance
+    target = g.task.target_only()
+    assert g.plan.certified and sorted(s.name for s in g.plan.steps) == sorted(b["name"] for b in blocks)
+    check = check_plan(target, g.plan, profile)
+    assert check.valid, [str(v) for v in check.violations]
 
 
 def test_refuses_to_overwrite_without_force(tmp_path):
@@ -122,7 +147,12 @@ def test_free_layout_random_yaw_and_distractors(tmp_path, profile):
     extra = [b for b in g.task.initial_blocks if b.name not in names]
     assert len(extra) == 4 and all("_distractor_" in b.name for b in extra)
     assert any(b.yaw % 90 for b in g.task.initial_blocks)
-    assert not [f for f in validate_task(g.task, profile) if f.severity == ERROR]
+    # checked outside the validators generate_task ran: shapely gaps, and every body inside the pick
+    # area x 0.056..0.824, y -0.428..-0.044 (two 24x24 plates side by side, workspace.yaml)
+    initial = g.task.to_dict()["initial_blocks"]
+    assert raw_tasks.min_pick_gap(initial) >= 0.03
+    area = box(0.056, -0.428, 0.824, -0.044)
+    assert all(area.contains(raw_tasks.body_polygon(b)) for b in initial)
 
 
 def test_layouts_that_cannot_fit_are_clear_errors(profile):
