@@ -16,8 +16,14 @@ def test_a_row_of_three_is_buildable_but_a_closed_square_is_not(profile):
     sq = make_task([brick(n, "brick_2x2", x, y) for n, x, y in
                     (("a", -0.016, 0.132), ("b", 0.016, 0.132), ("c", -0.016, 0.164), ("d", 0.016, 0.164))])
     found = check_gripper_access(sq, profile)
-    assert {f.bricks[0] for f in found} == {"a", "b", "c", "d"}
-    assert all("layer 0" in f.message and f.location.startswith("$.blocks[") for f in found)
+    # a b / c d on one layer (a, b at y 0.132; c, d at y 0.164), flush: each brick has one neighbour
+    # along x and one along y, so both of its grasp axes are blocked once the square is otherwise closed
+    hits = {"a": "along x hit b; fingers closing along y hit c", "b": "along x hit a; fingers closing along y hit d",
+            "c": "along x hit d; fingers closing along y hit a", "d": "along x hit c; fingers closing along y hit b"}
+    assert [(f.bricks, f.location) for f in found] == [((n,), f"$.blocks[{i}]") for i, n in enumerate("abcd")]
+    for f in found:
+        assert f.message.startswith(f"{f.bricks[0]}: layer 0 cannot be built"), f.message
+        assert f.message.endswith(f"for {f.bricks[0]}: fingers closing {hits[f.bricks[0]]}"), f.message
 
 
 def test_a_plus_shape_is_buildable_centre_first(profile):
@@ -47,4 +53,11 @@ def test_a_gripper_that_only_fits_the_short_side(profile):
                       brick("s", "brick_4x2", 0.0, 0.116)])
     assert check_gripper_access(task, profile) == []
     found = check_gripper_access(task, narrow)
-    assert found and all("along y" in f.message for f in found if f.bricks == ("a",))
+    # 50 mm cannot span the 63.8 mm length, so only the y grasp is left; in the row s, a, n along y
+    # whichever is placed last has a flush neighbour on a long face: a is blocked by n and s, n and s by a
+    hits = {"a": "n, s", "n": "a", "s": "a"}
+    assert [(f.bricks, f.location) for f in found] == [(("a",), "$.blocks[0]"), (("n",), "$.blocks[1]"),
+                                                        (("s",), "$.blocks[2]")]
+    for f in found:
+        assert f.message.endswith(f"for {f.bricks[0]}: fingers closing along y hit {hits[f.bricks[0]]}"), f.message
+        assert "along x" not in f.message
