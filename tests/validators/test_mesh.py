@@ -52,35 +52,58 @@ def prism_volume(r: float, h: float, n: int) -> float:
 
 # --- meshes ---------------------------------------------------------------------------------------------
 
+# Stud counts along the brick's own x and y (workspace.yaml's catalog), written out here so the expected
+# boxes below come from raw numbers, not from body_box: the body is n * 16 mm minus the 0.2 mm body
+# gap per axis (a 4x2 is 63.8 x 31.8 mm) and one 19.1 mm layer tall.
+RAW_STUDS = {"brick_4x2": (4, 2), "brick_2x2": (2, 2)}
+
+
+def raw_body_bounds(kind: str, yaw: float, i: int, j: int, layer: int) -> list[list[float]]:
+    """Body box of on_lattice(kind, yaw, i, j, layer) from the raw dimensions."""
+    nx, ny = RAW_STUDS[kind]
+    if yaw % 180:
+        nx, ny = ny, nx
+    x0, y0 = 0.0 + i * 0.016, 0.004 + j * 0.016  # lattice origin (0, 0.004), the stud rectangle's corner
+    return [[x0 + 0.0001, y0 + 0.0001, layer * 0.0191],
+            [x0 + nx * 0.016 - 0.0001, y0 + ny * 0.016 - 0.0001, (layer + 1) * 0.0191]]
+
+
 @pytest.mark.parametrize("kind", TYPES)
 @pytest.mark.parametrize("yaw", YAWS)
-def test_body_mesh_is_the_body_box(kind, yaw):
+def test_body_mesh_has_the_catalog_dimensions(kind, yaw):
+    import trimesh
+
     b = on_lattice(kind, yaw, 2, -1, layer=1)
     m = brick_body_mesh(b, PROFILE)
-    x0, y0, z0, x1, y1, z1 = body_box(b, PROFILE)
+    lo, hi = raw_body_bounds(kind, yaw, 2, -1, 1)
     assert m.is_watertight
-    assert m.bounds.tolist() == [[x0, y0, z0], [x1, y1, z1]]  # exact, not approximate
-    assert m.volume == pytest.approx((x1 - x0) * (y1 - y0) * (z1 - z0), rel=1e-12, abs=0)
-    assert z0 == b.pos[2] and z1 - z0 == pytest.approx(LH, abs=1e-15)
+    assert m.bounds.ravel().tolist() == pytest.approx(lo + hi, abs=1e-12)
+    # and the same box as a trimesh primitive built from the raw numbers: equal volume and vertices
+    ext = [h - l for l, h in zip(lo, hi)]
+    ref = trimesh.creation.box(extents=ext, transform=trimesh.transformations.translation_matrix(
+        [(l + h) / 2 for l, h in zip(lo, hi)]))
+    assert m.volume == pytest.approx(ref.volume, rel=1e-9)
+    assert sorted(map(tuple, m.vertices.round(9))) == sorted(map(tuple, ref.vertices.round(9)))
+    # the analytic box the overlap validator uses is the mesh's bounds to the last bit
+    assert m.bounds.ravel().tolist() == list(body_box(b, PROFILE))
 
 
 def test_body_mesh_inset_shrinks_every_side():
     b = on_lattice("brick_4x2", 0, 0, 0)
     m = brick_body_mesh(b, PROFILE, inset=1e-4)
-    x0, y0, z0, x1, y1, z1 = body_box(b, PROFILE)
-    assert m.bounds.ravel().tolist() == pytest.approx([x0 + 1e-4, y0 + 1e-4, z0 + 1e-4, x1 - 1e-4, y1 - 1e-4, z1 - 1e-4],
-                                                      abs=1e-15)
+    lo, hi = raw_body_bounds("brick_4x2", 0, 0, 0, 0)
+    assert m.bounds.ravel().tolist() == pytest.approx([v + 1e-4 for v in lo] + [v - 1e-4 for v in hi], abs=1e-12)
 
 
 def test_body_mesh_any_yaw_rotates_about_the_centre():
     b = brick("brick_4x2", (0.1, 0.2, 0.0), 30)
     m = brick_body_mesh(b, PROFILE)
-    f = footprint(brick("brick_4x2", (0.1, 0.2, 0.0)), PROFILE)
     assert m.is_watertight
-    assert m.volume == pytest.approx((f.xmax - f.xmin) * (f.ymax - f.ymin) * LH, rel=1e-9)
-    assert m.vertices.mean(axis=0).tolist() == pytest.approx([0.1, 0.2, LH / 2], abs=1e-12)
-    # a 30-degree box is wider than the yaw-0 one along x
-    assert m.extents[0] > f.xmax - f.xmin + 1e-3
+    assert m.volume == pytest.approx(0.0638 * 0.0318 * 0.0191, rel=1e-9)  # 63.8 x 31.8 x 19.1 mm
+    assert m.vertices.mean(axis=0).tolist() == pytest.approx([0.1, 0.2, 0.0191 / 2], abs=1e-12)
+    # a rectangle l x w turned by 30 degrees spans l cos 30 + w sin 30 along x
+    c, s = math.cos(math.radians(30)), math.sin(math.radians(30))
+    assert m.extents[:2].tolist() == pytest.approx([0.0638 * c + 0.0318 * s, 0.0638 * s + 0.0318 * c], abs=1e-12)
 
 
 @pytest.mark.parametrize("kind", TYPES)
@@ -133,8 +156,9 @@ def test_identical_bricks_overlap_in_both(kind, yaw):
 def test_adjacent_cells_do_not_overlap():
     a = on_lattice("brick_4x2", 0, 0, 0)
     scene = [a, on_lattice("brick_4x2", 0, 4, 0), on_lattice("brick_2x2", 90, 0, 2), on_lattice("brick_2x2", 0, -2, 0)]
-    gap = body_box(scene[1], PROFILE)[0] - body_box(a, PROFILE)[3]
-    assert gap == pytest.approx(PROFILE.body_gap, abs=1e-15)
+    # a 4x2 at cells 0..3 ends at 4 * 16 - 0.1 mm, its neighbour at cells 4..7 starts at 4 * 16 + 0.1 mm
+    gap = brick_body_mesh(scene[1], PROFILE).bounds[0][0] - brick_body_mesh(a, PROFILE).bounds[1][0]
+    assert gap == pytest.approx(0.0002, abs=1e-12)
     assert box_verdict(scene) == fcl_verdict(scene) == set()
 
 
