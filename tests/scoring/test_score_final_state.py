@@ -62,24 +62,37 @@ def test_quat_to_rpy_matches_composed_rotation():
     assert quat_to_rpy(mul(mul(q("z", 70), q("y", -15)), q("x", 20))) == pytest.approx((20, -15, 70))
 
 
-@pytest.mark.parametrize("text,path,words", [
-    ("task: t\nblocks:\n- {type: brick_4x2, color: red, pos: [0, 0], rotation: [0, 0, 0]}\n", "$.blocks[0].pos", "3 finite"),
-    ("task: t\nblocks:\n- {type: brick_4x2, color: red, pos: [0, 0, 0]}\n", "$.blocks[0]", "exactly one of"),
-    ("task: t\nblocks:\n- {type: brick_4x2, color: red, pos: [0, 0, 0], quat: [0, 0, 0, 0]}\n", "$.blocks[0].quat", "zero norm"),
-    ("task: t\nblocks: []\ntiming: {planning_s: -1}\n", "$.timing.planning_s", "non-negative"),
-    ("task: t\nblocks: []\nrobot_contact: maybe\n", "$.robot_contact", "true or false"),
-    ("task: t\n", "$", "missing 'blocks'"),
-    ("task: 3\nblocks: []\n", "$.task", "non-empty string"),
+# Per case: the document, the loader's error location and words, and the schema's verdict: the one
+# location schema/final_state.schema.json reports, or None where JSON Schema cannot say it (a quaternion's
+# norm is arithmetic; uniqueItems compares whole items, not one field of them), which is why the loader
+# checks those two itself.
+@pytest.mark.parametrize("text,path,words,schema_path", [
+    ("task: t\nblocks:\n- {type: brick_4x2, color: red, pos: [0, 0], rotation: [0, 0, 0]}\n", "$.blocks[0].pos",
+     "3 finite", "$.blocks[0].pos"),
+    ("task: t\nblocks:\n- {type: brick_4x2, color: red, pos: [0, 0, 0]}\n", "$.blocks[0]", "exactly one of",
+     "$.blocks[0]"),
+    ("task: t\nblocks:\n- {type: brick_4x2, color: red, pos: [0, 0, 0], quat: [0, 0, 0, 0]}\n", "$.blocks[0].quat",
+     "zero norm", None),
+    ("task: t\nblocks: []\ntiming: {planning_s: -1}\n", "$.timing.planning_s", "non-negative",
+     "$.timing.planning_s"),
+    ("task: t\nblocks: []\nrobot_contact: maybe\n", "$.robot_contact", "true or false", "$.robot_contact"),
+    ("task: t\n", "$", "missing 'blocks'", "$"),
+    ("task: 3\nblocks: []\n", "$.task", "non-empty string", "$.task"),
     ("task: t\nblocks:\n- {name: x, type: brick_4x2, color: red, pos: [0, 0, 0], rotation: [0, 0, 0]}\n"
-     "- {name: x, type: brick_4x2, color: red, pos: [0, 0, 0], rotation: [0, 0, 0]}\n", "$.blocks[1].name", "duplicate"),
+     "- {name: x, type: brick_4x2, color: red, pos: [0, 0, 0], rotation: [0, 0, 0]}\n", "$.blocks[1].name", "duplicate",
+     None),
 ])
-def test_malformed_documents_name_file_and_field(text, path, words):
+def test_malformed_documents_name_file_and_field(text, path, words, schema_path):
     with pytest.raises(FinalStateError) as info:
         final_state_from_document(load_yaml_text(text, "bad.yaml"))
     assert info.value.path == path and info.value.file == "bad.yaml"
     assert words in str(info.value) and "bad.yaml" in str(info.value)
-    # the schema refuses the same documents (other tools check with it)
-    assert validate_final_state(load_yaml_text(text).data) != [] or path == "$.blocks[0].quat" or "duplicate" in words
+    # the schema (other tools check with it) refuses the same document at the same place, or cannot
+    schema = validate_final_state(load_yaml_text(text).data)
+    if schema_path is None:
+        assert schema == []
+    else:
+        assert [e.split(": ", 1)[0] for e in schema] == [schema_path], schema
 
 
 def test_lenient_on_task_and_unknown_keys():
