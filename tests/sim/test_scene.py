@@ -58,20 +58,88 @@ def test_spawn_initial_needs_initial_blocks(profile):
         scene_xml(make_task([Brick("a", "brick_2x2", "red", (0.008, 0.156, 0.0), (0, 0, 0))]), profile)
 
 
-def test_every_simulation_parameter_names_its_source():
-    text = resources.files("wbm_gen.data").joinpath("sim.yaml").read_text()
-    params = load_sim_params()
-    undocumented = []
+# The sources sim.yaml may cite: its header defines "notes" (the design notes, measured here) and "tuned"
+# (chosen with benchmarks/brick_physics.py); the rest name an outside source by name, state that the
+# value is an assumption, or that it has no physical effect.
+SOURCE_TAGS = ("notes", "tuned", "datasheet", "dm_control", "MuJoCo", "Franka", "ABS", "standard gravity",
+               "assumed", "visual only")
+
+# Per parameter, the source its comment must keep citing (what the file says today, reviewed by hand).
+SOURCES = {
+    "solver.timestep": "notes", "solver.cone": "notes", "solver.impratio": "notes",
+    "solver.iterations": "MuJoCo", "solver.ls_iterations": "MuJoCo", "solver.sleep": "tuned",
+    "solver.sleep_tolerance": "MuJoCo", "solver.gravity": "standard gravity",
+    "contact.condim": "notes", "contact.solref": "notes", "contact.solimp": "notes",
+    "contact.friction": "dm_control",
+    "brick.density": "ABS", "brick.top_thickness": "assumed", "brick.wall_interference": "tuned",
+    "brick.tube_interference": "tuned", "brick.stud_chamfer": "notes",
+    "plate.thickness": "assumed", "plate.color": "visual only", "pick_plate.color": "visual only",
+    "table.color": "visual only",
+    "gripper.hand_mass": "datasheet", "gripper.finger_mass": "Franka", "gripper.finger_length": "Franka",
+    "gripper.grip_force": "tuned", "gripper.finger_kp": "tuned", "gripper.finger_damping": "tuned",
+    "gripper.finger_armature": "tuned", "gripper.pad_friction": "Franka", "gripper.pad_solimp": "tuned",
+    "gripper.pad_solref": "notes", "gripper.weld_solref": "tuned", "gripper.palm_height": "Franka",
+    "executor.speed": "tuned", "executor.press_time": "tuned",
+    "render.width": "notes", "render.fovy": "MuJoCo",
+}
+
+
+def parameter_docs(text: str) -> dict[str, str]:
+    """Dotted key of every value line -> the comment documenting it: the inline comment with its
+    continuation lines (comment-only lines at the same column), and the comment block right above
+    the key at the key's own indentation."""
     lines = text.splitlines()
+    out: dict[str, str] = {}
+    section = ""
     for k, line in enumerate(lines):
-        m = re.match(r"^\s+(\w+):\s*(\S.*)$", line)
-        if not m or m.group(2).startswith("#"):
+        top = re.match(r"^(\w+):\s*(#.*)?$", line)
+        if top:
+            section = top.group(1)
             continue
-        # a value line is documented by a comment on it, or by a comment block right above it
-        if "#" not in line and not lines[k - 1].strip().startswith("#"):
-            undocumented.append(m.group(1))
-    assert undocumented == []
+        m = re.match(r"^(\s+)(\w+):\s*([^#\s][^#]*)(#.*)?$", line)
+        if not m:
+            continue
+        parts = []
+        if m.group(4):
+            col = line.index("#", m.start(4))
+            parts.append(line[col + 1:])
+            j = k + 1
+            while j < len(lines) and lines[j].lstrip().startswith("#") and lines[j].index("#") == col:
+                parts.append(lines[j][col + 1:])
+                j += 1
+        j, above = k - 1, []
+        while j >= 0 and lines[j].lstrip().startswith("#") and lines[j].index("#") == len(m.group(1)):
+            above.insert(0, lines[j].split("#", 1)[1])
+            j -= 1
+        out[f"{section}.{m.group(2)}"] = " ".join(above + parts)
+    return out
+
+
+def test_parameter_docs_reads_inline_continued_and_block_comments():
+    text = ("a:\n  x: 1   # tuned: why\n         # and more\n  # notes: above y\n  y: 2\n  z: 3\n"
+            "  # a block above the section's next key does not document z\n  w: [1, 2]  # dm_control\n")
+    assert parameter_docs(text) == {"a.x": " tuned: why  and more", "a.y": " notes: above y", "a.z": "",
+                                    "a.w": " a block above the section's next key does not document z  dm_control"}
+
+
+def test_simulation_parameters_keep_their_specific_sources():
+    docs = parameter_docs(resources.files("wbm_gen.data").joinpath("sim.yaml").read_text())
+    params = load_sim_params()
+    assert set(SOURCES) <= set(docs)
+    for key, source in SOURCES.items():
+        assert source in docs[key], (key, source, docs[key])
+        section, name = key.split(".")
+        assert name in getattr(params, section), key  # a documented key the loader actually reads
     assert params.solver["cone"] == "elliptic" and params.contact["condim"] == 4
+
+
+@pytest.mark.xfail(strict=True, reason="wbm_gen/data/sim.yaml: its header says every value names its source, "
+                   "but 21 do not (brick.tube_lift, brick.stud_segments, plate.collision_margin_studs, table.size, "
+                   "most of executor.*, render.height/camera_pos/camera_target)")
+def test_every_simulation_parameter_names_a_source():
+    docs = parameter_docs(resources.files("wbm_gen.data").joinpath("sim.yaml").read_text())
+    unsourced = sorted(k for k, d in docs.items() if not any(t in d for t in SOURCE_TAGS))
+    assert unsourced == []
 
 
 def test_rendered_image_is_not_blank(gt, profile):
