@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import json
+import statistics
 from pathlib import Path
 
 import jsonschema
@@ -54,3 +55,58 @@ def test_small_released_tasks_match_brute_force(tasks, profile):
                                                                                                  profile), f
         n += 1
     assert n > 20
+
+
+# ---------------------------------------------------------------- the README's figures
+#
+# README "Solve and check plans" states these; the test holds the code to them (and the README to the
+# test: each figure must still be written there). Every certified plan behind them is replayed by
+# check_plan above, which shares no code with the search.
+
+README = (Path(__file__).resolve().parents[2] / "README.md").read_text(encoding="utf-8")
+CERTIFIED_PER_TIER = {"center": (100, 100, 99, 44), "supported": (100, 100, 99, 98), "none": (100, 100, 99, 99)}
+# the named infeasible tasks: a boxed-in layer (all models), a cantilever past the ground bricks (not `none`)
+NAMED_INFEASIBLE = {"center": {"tier3/task_079", "tier4/task_051", "tier4/task_001"},
+                    "supported": {"tier3/task_079", "tier4/task_051", "tier4/task_001"},
+                    "none": {"tier3/task_079", "tier4/task_051"}}
+MEDIAN_ORDERS = (1, 1, 10, 155)
+
+
+def _key(f: Path) -> str:
+    return f"{f.parent.name}/{f.stem}"
+
+
+@pytest.fixture(scope="module")
+def counted(tasks, profile):
+    """Supported-model plans with order counts, per task key."""
+    return {_key(f): solve(task, profile, "supported", count_orders=True) for f, task in tasks}
+
+
+@pytest.mark.parametrize("model", PRESS_MODELS)
+def test_readme_certified_counts_and_infeasible_tasks(tasks, profile, model):
+    plans = {_key(f): solve(task, profile, model) for f, task in tasks}
+    per_tier = tuple(sum(1 for k, p in plans.items() if k.startswith(f"tier{t}/") and p.certified) for t in (1, 2, 3, 4))
+    assert per_tier == CERTIFIED_PER_TIER[model]
+    assert f"`{model}` {'/'.join(map(str, per_tier))}" in README
+    infeasible = {k for k, p in plans.items() if not p.certified}
+    if model == "center":  # center rejects 56 tier-4 tasks, the two named ones among them
+        assert NAMED_INFEASIBLE[model] <= infeasible and len(infeasible) == 400 - sum(per_tier)
+    else:  # the named tasks are all there is
+        assert infeasible == NAMED_INFEASIBLE[model]
+
+
+def test_readme_names_the_infeasible_tasks():
+    for k in NAMED_INFEASIBLE["supported"]:
+        assert f"`{k}`" in README
+
+
+def test_readme_median_orders(counted):
+    medians = []
+    for t in (1, 2, 3, 4):
+        orders = sorted(p.stats.orders for k, p in counted.items() if k.startswith(f"tier{t}/") and p.certified)
+        assert len(orders) == CERTIFIED_PER_TIER["supported"][t - 1] and all(o >= 1 for o in orders)
+        medians.append(statistics.median(orders))
+    assert tuple(medians) == MEDIAN_ORDERS
+    assert "(supported): " + " / ".join(map(str, MEDIAN_ORDERS)) in README
+    # tiers 1-2 are columns: one brick per layer, so exactly one order each
+    assert {p.stats.orders for k, p in counted.items() if k[:5] in ("tier1", "tier2")} == {1}
