@@ -30,6 +30,8 @@ LAYER = 0.0191  # the release's layer height: targets sit at z = k * 0.0191
 LATTICE_Y0 = 0.004  # released target edges lie on y = 0.004 + j * PITCH (and x = i * PITCH)
 BODY_GAP = 0.0002  # a Duplo body is 0.2 mm shorter than n * PITCH (a 4x2 is 63.8 x 31.8 mm)
 STUDS = {"brick_4x2": (4, 2), "brick_2x2": (2, 2)}
+# bricks per task in the release (README, "Tier sizes")
+TIER_BRICKS = {1: (2, 2), 2: (2, 4), 3: (4, 11), 4: (6, 12)}
 
 
 def read(path: Path) -> dict:

@@ -102,8 +102,8 @@ def test_release_headline_figures(raw):
     """The README's statements about the data ("Where the paper, the dataset README and the data disagree")."""
     assert raw["1"]["bricks_per_task"] == Counter({2: 100})
     assert raw["2"]["bricks_per_task"] == Counter({2: 20, 3: 60, 4: 20})  # 2-4 bricks, 20 tasks with 2
-    for t, (lo, hi) in (("3", (4, 11)), ("4", (6, 12))):
-        assert (min(raw[t]["bricks_per_task"]), max(raw[t]["bricks_per_task"])) == (lo, hi)
+    for t, (lo, hi) in raw_tasks.TIER_BRICKS.items():
+        assert (min(raw[str(t)]["bricks_per_task"]), max(raw[str(t)]["bricks_per_task"])) == (lo, hi)
     # the paper's >= 50 % support rule; an upper brick rests on k of 8 (4x2) or k of 4 (2x2) studs
     ratios = set().union(*(raw[t]["support_ratio"] for t in TIERS))
     assert min(ratios) >= 0.5 and ratios <= {k / 8 for k in range(4, 9)}

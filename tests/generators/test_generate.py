@@ -69,9 +69,6 @@ def test_tiers_share_one_output_folder(tmp_path):
     assert validate([tmp_path]).valid
 
 
-TIER_BRICKS = {1: (2, 2), 2: (2, 4), 3: (4, 11), 4: (6, 12)}  # the release's sizes (README, "Tier sizes")
-
-
 @settings(max_examples=25, deadline=None, suppress_health_check=[HealthCheck.too_slow])
 @given(st.integers(1, 4), st.integers(0, 2**32), st.integers(1, 500))
 def test_every_generated_task_is_sound_by_independent_checks(profile, tier, seed, index):
@@ -83,7 +80,7 @@ def test_every_generated_task_is_sound_by_independent_checks(profile, tier, seed
     g = generate_task(tier, seed, index, profile)
     data = g.task.to_dict()
     blocks = data["blocks"]
-    lo, hi = TIER_BRICKS[tier]
+    lo, hi = raw_tasks.TIER_BRICKS[tier]
     assert lo <= len(blocks) <= hi
     assert nx.is_connected(raw_tasks.stud_graph(blocks))
     assert raw_tasks.shared_cells(blocks) == []

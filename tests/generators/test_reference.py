@@ -48,15 +48,11 @@ def test_reference_set_is_valid():
     assert len(report.files) == 400 and report.valid
 
 
-# bricks per task per tier: the release's ranges (README, "Tier sizes")
-TIER_BRICKS = {1: (2, 2), 2: (2, 4), 3: (4, 11), 4: (6, 12)}
-
-
 def test_reference_set_holds_by_hand_counts():
     """Each committed task, from its raw YAML (tests/raw_tasks.py, no wbm_gen code): one structure
     through shared stud cells (networkx), no two bricks of a layer on one cell, every upper brick
     on >= 50 % of its studs, inside the 24x24 plate, and the tier's size and shape."""
-    for tier, (lo, hi) in TIER_BRICKS.items():
+    for tier, (lo, hi) in raw_tasks.TIER_BRICKS.items():
         files = sorted((REF / "ground_truth" / f"tier{tier}").glob("task_*.yaml"))
         assert len(files) == 100
         for f in files:

@@ -85,7 +85,8 @@ def counted(tasks, profile):
 @pytest.mark.parametrize("model", PRESS_MODELS)
 def test_readme_certified_counts_and_infeasible_tasks(tasks, profile, model):
     plans = {_key(f): solve(task, profile, model) for f, task in tasks}
-    per_tier = tuple(sum(1 for k, p in plans.items() if k.startswith(f"tier{t}/") and p.certified) for t in (1, 2, 3, 4))
+    per_tier = tuple(sum(1 for k, p in plans.items() if k.startswith(f"tier{t}/") and p.certified)
+                     for t in (1, 2, 3, 4))
     assert per_tier == CERTIFIED_PER_TIER[model]
     assert f"`{model}` {'/'.join(map(str, per_tier))}" in README
     infeasible = {k for k, p in plans.items() if not p.certified}
