@@ -7,7 +7,7 @@ import json
 import raw_tasks
 import yaml
 
-from wbm_gen.analysis.stats import collect_stats, compare_stats
+from wbm_gen.analysis.stats import FEATURES, collect_stats, compare_stats
 from wbm_gen.generators import generate, load_generator_params
 from wbm_gen.generators.fit import measure
 from wbm_gen.model import load_tier_profile
@@ -65,7 +65,9 @@ def test_generated_tiers_match_the_release_where_the_generator_controls_it(tmp_p
         generate(tier, 100, 2026, tmp_path)
     cmp = compare_stats(collect_stats([tmp_path]), collect_stats([dataset / "ground_truth"]))
     for tier in ("1", "2"):
-        assert all(v["p_value"] is None or v["p_value"] > 0.01 for v in cmp[tier].values()), cmp[tier]
+        # both sides have 100 tasks, so every feature has a p-value (None would mean an empty side)
+        assert list(cmp[tier]) == list(FEATURES) and all(v["p_value"] is not None and v["p_value"] > 0.01
+                                           for v in cmp[tier].values()), cmp[tier]
     for tier in ("3", "4"):
         for feature in ("bricks_per_task", "layers_per_task", "color", "yaw", "min_pick_clearance_mm"):
             assert cmp[tier][feature]["p_value"] > 0.01, (tier, feature, cmp[tier][feature])
