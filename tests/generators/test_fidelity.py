@@ -66,8 +66,8 @@ def test_generated_tiers_match_the_release_where_the_generator_controls_it(tmp_p
     cmp = compare_stats(collect_stats([tmp_path]), collect_stats([dataset / "ground_truth"]))
     for tier in ("1", "2"):
         # both sides have 100 tasks, so every feature has a p-value (None would mean an empty side)
-        assert list(cmp[tier]) == list(FEATURES) and all(v["p_value"] is not None and v["p_value"] > 0.01
-                                           for v in cmp[tier].values()), cmp[tier]
+        assert list(cmp[tier]) == list(FEATURES)
+        assert all(v["p_value"] is not None and v["p_value"] > 0.01 for v in cmp[tier].values()), cmp[tier]
     for tier in ("3", "4"):
         for feature in ("bricks_per_task", "layers_per_task", "color", "yaw", "min_pick_clearance_mm"):
             assert cmp[tier][feature]["p_value"] > 0.01, (tier, feature, cmp[tier][feature])
