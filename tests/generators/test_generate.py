@@ -11,7 +11,7 @@ from shapely.geometry import box
 from wbm_gen.cli.main import main
 from wbm_gen.generators import GenOptions, generate, generate_task
 from wbm_gen.generators import run as run_mod
-from wbm_gen.model import OutputExistsError, UsageError, load_plan, load_task, load_tier_profile, load_yaml_file
+from wbm_gen.model import OutputExistsError, UsageError, load_plan, load_task, load_yaml_file
 from wbm_gen.planner import check_plan
 from wbm_gen.validators import validate
 from wbm_gen.validators.mesh import fcl_overlapping_pairs, fcl_stud_body_conflicts

@@ -26,8 +26,8 @@ def test_two_workers_give_the_one_worker_records_in_input_order(gt, tmp_path):
     # records come back out of input order unless run_files puts them back
     paths = [gt(1, "task_035"), gt(1, "task_006")]
     assert paths[0].stat().st_size < paths[1].stat().st_size
-    one = run_files(paths, workers=1, out_dir=tmp_path / "one")
-    two = run_files(paths, workers=2, out_dir=tmp_path / "two")
+    one = [r.to_dict() for r in run_files(paths, workers=1, out_dir=tmp_path / "one")]
+    two = [r.to_dict() for r in run_files(paths, workers=2, out_dir=tmp_path / "two")]
     assert [r["task"] for r in one] == [r["task"] for r in two] == ["tier1/task_035", "tier1/task_006"]
     assert [r["path"] for r in two] == [str(p) for p in paths]
     assert all(r["status"] == "ran" and r["score"]["success"] for r in one)  # the oracle builds tier 1

@@ -230,7 +230,7 @@ class TaskRef:
 
 @dataclass(frozen=True)
 class TaskSet(Sequence[TaskRef]):
-    """Tasks in a stable order (by tier, then key), each once.
+    """Tasks in a stable order (as they first appear in the arguments), each once.
 
     Attributes:
         tasks: The tasks.
@@ -268,12 +268,6 @@ def _tier_order(tier: int | None) -> tuple[int, int]:
     return (1, 0) if tier is None else (0, tier)
 
 
-def sort_key(key: str) -> tuple:
-    """Order of task keys: by tier number (untiered last), then by key with numbers compared as numbers."""
-    natural = tuple((0, int(s), "") if s.isdigit() else (1, 0, s) for s in re.split(r"(\d+)", key) if s)
-    return (_tier_order(key_tier(key)), natural)
-
-
 def keyed_files(paths: Iterable[str | Path], what: str = "file") -> dict[str, Path]:
     """Files under ``paths`` by task key, for sets that are not tasks (final states, plans).
 
@@ -300,7 +294,8 @@ def load_taskset(*paths: str | Path | Iterable[str | Path]) -> TaskSet:
         paths: Any mix of files, folders and glob patterns (or one iterable of them).
 
     Returns:
-        A :class:`TaskSet` ordered by tier then key.
+        A :class:`TaskSet` in the order the tasks first appear (arguments in order, each
+        folder's files sorted, so a release root comes tier by tier).
 
     Raises:
         UsageError: a path is missing, a pattern matches nothing, no task is found, or two inputs
@@ -325,6 +320,6 @@ def load_taskset(*paths: str | Path | Iterable[str | Path]) -> TaskSet:
         have[role] = f
     if not slots:
         raise UsageError(f"no task files (*.yaml, *.yml, *.json) under {', '.join(map(str, flat))}")
+    # first-appearance order: the arguments' order, each folder's files sorted (a release root: tier by tier)
     tasks = [TaskRef(k, key_tier(k), s.get("target"), s.get("ground_truth")) for k, s in slots.items()]
-    tasks.sort(key=lambda t: sort_key(t.key))
     return TaskSet(tuple(tasks), tuple(map(str, flat)))
