@@ -10,7 +10,13 @@ from ..generators.pick import INITIAL_YAWS, LAYOUTS
 from ..generators.run import progress_bar
 from ..generators.task import MAX_ATTEMPTS
 from ..model.plan import PRESS_MODELS
-from .common import EXIT_OK, out
+from .common import EXIT_OK, WORKERS, int_range, out
+
+#: Most tasks per run (and highest --start): the index list and one manifest entry per task are held
+#: in memory, and 10^6 tier-4 tasks already take about a day on two cores.
+MAX_TASKS = 1_000_000
+#: Most distractors: the ground-truth schema holds at most 1000 initial bricks (and a pick area a few dozen).
+MAX_DISTRACTORS = 1000
 
 HELP = "generate new tasks of a tier like the release, each validated and certified buildable"
 
@@ -21,21 +27,21 @@ def register(sub: argparse._SubParsersAction) -> None:
                                           "OUT/ground_truth/tierN/task_NNN.yaml, OUT/plans/tierN/task_NNN.plan.yaml "
                                           "and OUT/manifest.yaml; the same options give byte-identical files for "
                                           "any --workers.")
-    p.add_argument("--tier", type=int, required=True, metavar="N", help="tier 1-4")
-    p.add_argument("-n", type=int, default=100, metavar="K", help="number of tasks (default: %(default)s)")
-    p.add_argument("--seed", type=int, default=0, metavar="S", help="random seed, >= 0 (default: %(default)s)")
+    p.add_argument("--tier", type=int_range(1), required=True, metavar="N", help="tier 1-4")
+    p.add_argument("-n", type=int_range(1, MAX_TASKS), default=100, metavar="K", help="number of tasks (default: %(default)s)")
+    p.add_argument("--seed", type=int_range(0), default=0, metavar="S", help="random seed, >= 0 (default: %(default)s)")
     p.add_argument("-o", "--out", metavar="DIR", help="output folder (default: generated/tier<N>-seed<S>)")
-    p.add_argument("--start", type=int, default=1, metavar="I", help="index of the first task (default: 1)")
+    p.add_argument("--start", type=int_range(1, MAX_TASKS), default=1, metavar="I", help="index of the first task (default: 1)")
     p.add_argument("--layout", choices=LAYOUTS, default="release",
                    help="pick area: the release's 12 jittered slots, or free placement (default: %(default)s)")
     p.add_argument("--initial-yaw", choices=INITIAL_YAWS, default="zero",
                    help="yaw of the initial bricks (random needs --layout free; default: %(default)s)")
-    p.add_argument("--distractors", type=int, default=0, metavar="K", help="extra pick-area bricks (default: 0)")
+    p.add_argument("--distractors", type=int_range(0, MAX_DISTRACTORS), default=0, metavar="K", help="extra pick-area bricks (default: 0)")
     p.add_argument("--press-model", choices=PRESS_MODELS, default=None,
                    help="press model the solver certifies under (default: the solver's)")
-    p.add_argument("--max-attempts", type=int, default=MAX_ATTEMPTS, metavar="N",
+    p.add_argument("--max-attempts", type=int_range(1), default=MAX_ATTEMPTS, metavar="N",
                    help="draws per task before giving up (default: %(default)s)")
-    p.add_argument("--workers", type=int, metavar="N", help="processes (default: CPU count, at most 4)")
+    p.add_argument("--workers", type=WORKERS, metavar="N", help="processes (default: CPU count, at most 4)")
     p.add_argument("--profile", metavar="FILE", help="workspace profile YAML (default: the shipped one)")
     p.add_argument("--tier-profile", default="released", metavar="NAME|FILE",
                    help="tier rules and generator settings (default: %(default)s)")

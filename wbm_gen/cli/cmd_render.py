@@ -10,7 +10,11 @@ from __future__ import annotations
 
 import argparse
 
-from .common import EXIT_FAIL, EXIT_OK, add_profile_arg, err, profile_from_args
+from .common import EXIT_FAIL, EXIT_OK, add_profile_arg, err, int_range, profile_from_args
+
+#: Largest image: the scene's offscreen framebuffer (offwidth x offheight in wbm_gen/sim/scene.py);
+#: MuJoCo refuses a bigger renderer.
+MAX_WIDTH, MAX_HEIGHT = 1920, 1080
 
 
 def run(args: argparse.Namespace) -> int:
@@ -43,8 +47,8 @@ def register(subparsers) -> None:
     p.add_argument("-o", "--output", required=True, metavar="PNG", help="image file to write")
     p.add_argument("--view", choices=("target", "initial", "both"), default="target", help="what to show")
     p.add_argument("--camera", choices=("external", "top"), default="external", help="camera (default: external)")
-    p.add_argument("--width", type=int, default=None, help="pixels (default: sim.yaml render.width)")
-    p.add_argument("--height", type=int, default=None, help="pixels (default: sim.yaml render.height)")
+    p.add_argument("--width", type=int_range(1, MAX_WIDTH), default=None, help="pixels (default: sim.yaml render.width)")
+    p.add_argument("--height", type=int_range(1, MAX_HEIGHT), default=None, help="pixels (default: sim.yaml render.height)")
     p.add_argument("--force", action="store_true", help="overwrite an existing image")
     add_profile_arg(p)
     p.set_defaults(func=run)

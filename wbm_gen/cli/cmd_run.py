@@ -24,7 +24,7 @@ import argparse
 import json
 import sys
 
-from .common import EXIT_FAIL, EXIT_OK, add_profile_arg, existing_paths, out, profile_from_args
+from .common import EXIT_FAIL, EXIT_OK, WORKERS, add_profile_arg, int_range, existing_paths, out, profile_from_args
 
 
 def run(args: argparse.Namespace) -> int:
@@ -37,8 +37,6 @@ def run(args: argparse.Namespace) -> int:
         existing_paths([args.plans])
     if args.sim_params is not None:
         existing_paths([args.sim_params])
-    if args.workers < 1:
-        raise UsageError("--workers must be at least 1")
     if args.render and not args.output:
         raise UsageError("--render writes pictures next to the final states: give -o DIR")
     if args.output and not args.force:
@@ -76,10 +74,10 @@ def register(subparsers) -> None:
                                           "could not run, 2 on usage errors.")
     p.add_argument("paths", nargs="+", metavar="PATH", help="ground-truth task files or folders")
     p.add_argument("--plans", metavar="DIR", help="plan files as written by 'wbm-gen solve -o DIR' (default: solve)")
-    p.add_argument("--workers", type=int, default=1, metavar="N", help="worker processes (default: 1)")
+    p.add_argument("--workers", type=WORKERS, default=1, metavar="N", help="worker processes (default: 1)")
     p.add_argument("-o", "--output", metavar="DIR", help="write final states, run records and pictures here")
     p.add_argument("--render", action="store_true", help="with -o, a before|after picture per task")
-    p.add_argument("--seed", type=int, default=None, metavar="S",
+    p.add_argument("--seed", type=int_range(0), default=None, metavar="S",
                    help="jitter the initial layout by up to 1 mm / 1 deg (default: no randomness)")
     p.add_argument("--format", choices=("text", "json", "markdown"), default="text",
                    help="output format (default: %(default)s)")

@@ -24,7 +24,7 @@ from ..model.plan import DEFAULT_PRESS_MODEL, PRESS_MODELS
 
 if TYPE_CHECKING:
     from ..planner.batch import BatchResult
-from .common import EXIT_FAIL, EXIT_OK, add_format_arg, add_profile_arg, out, profile_from_args
+from .common import EXIT_FAIL, EXIT_OK, WORKERS, add_format_arg, add_profile_arg, out, profile_from_args
 
 
 def _fmt(v, spec: str = "") -> str:
@@ -82,7 +82,7 @@ def register(subparsers) -> None:
                    help="press stability model (default: %(default)s)")
     p.add_argument("--count-orders", action="store_true",
                    help="count feasible assembly orders exactly (tasks up to 20 bricks)")
-    p.add_argument("--workers", type=int, default=1, metavar="N", help="worker processes (default: 1)")
+    p.add_argument("--workers", type=WORKERS, default=1, metavar="N", help="worker processes (default: 1)")
     p.add_argument("--force", action="store_true", help="overwrite existing plan files")
     add_format_arg(p)
     add_profile_arg(p)

@@ -5,10 +5,11 @@ from __future__ import annotations
 import argparse
 from dataclasses import replace
 
-from ..model import WbmError, load_tier_profile
+from ..model import load_tier_profile
 from ..model.errors import UsageError
 from ..validators import validate
-from .common import EXIT_FAIL, EXIT_OK, add_format_arg, add_profile_arg, out, profile_from_args
+from .common import (EXIT_FAIL, EXIT_OK, add_format_arg, add_profile_arg, finite_float, int_range, load_option_file, out,
+                     profile_from_args)
 from .render import render_validation_json, render_validation_text
 
 HELP = "check task files (schema, bounds, scene-goal, clearance, connectivity, overlap, support, gripper access, tier)"
@@ -17,11 +18,11 @@ HELP = "check task files (schema, bounds, scene-goal, clearance, connectivity, o
 def register(sub: argparse._SubParsersAction) -> None:
     p = sub.add_parser("validate", help=HELP, description=HELP + ". Exit 0 when no error finding, 1 when any.")
     p.add_argument("paths", nargs="+", metavar="PATH", help="task files or folders (searched recursively)")
-    p.add_argument("--tier", type=int, metavar="N", help="check every file against tier N (default: tierN folder)")
+    p.add_argument("--tier", type=int_range(1), metavar="N", help="check every file against tier N (default: tierN folder)")
     p.add_argument("--tier-profile", default="released", metavar="NAME|FILE",
                    help="tier rules: 'released' (measured on the release; default), 'paper', or a YAML file")
-    p.add_argument("--min-gap", type=float, metavar="M", help="pick clearance limit in metres (default: profile, 0.03)")
-    p.add_argument("--min-support", type=float, metavar="F", help="support ratio limit (default: profile, 0.5)")
+    p.add_argument("--min-gap", type=finite_float(0.0), metavar="M", help="pick clearance limit in metres (default: profile, 0.03)")
+    p.add_argument("--min-support", type=finite_float(0.0, 1.0), metavar="F", help="support ratio limit (default: profile, 0.5)")
     add_profile_arg(p)
     add_format_arg(p)
     p.add_argument("-q", "--quiet", action="store_true", help="text: print error findings only (no warnings or summary)")
@@ -30,10 +31,7 @@ def register(sub: argparse._SubParsersAction) -> None:
 
 def run(args: argparse.Namespace) -> int:
     profile = profile_from_args(args)
-    try:
-        tiers = load_tier_profile(args.tier_profile)
-    except WbmError as exc:
-        raise UsageError(f"cannot use --tier-profile: {exc}") from None
+    tiers = load_option_file("--tier-profile", load_tier_profile, args.tier_profile)
     limits = profile.limits
     if args.min_gap is not None:
         limits = replace(limits, min_pick_gap=args.min_gap)

@@ -3,8 +3,10 @@
 from __future__ import annotations
 
 import argparse
+import math
 import sys
 from pathlib import Path
+from typing import Any, Callable
 
 from ..model import WbmError, load_profile
 from ..model.errors import UsageError
@@ -12,6 +14,84 @@ from ..model.errors import UsageError
 EXIT_OK = 0
 EXIT_FAIL = 1   # findings, infeasible tasks, invalid plans, unreadable inputs
 EXIT_USAGE = 2  # bad command line, refused overwrite
+
+
+class Number:
+    """An argparse ``type=``: a finite number (int or float) inside optional inclusive bounds.
+
+    NaN and infinities never pass (a ``--min-gap nan`` would silently disable a
+    check: every comparison with NaN is false), and neither does a value outside
+    the bounds; argparse then exits 2 with one line, ``argument --opt: must be
+    ..., got 'text'``. The bounds are attributes so tests can probe every option.
+
+    Attributes:
+        kind: ``int`` or ``float``.
+        min: Smallest allowed value, or None.
+        max: Largest allowed value, or None.
+    """
+
+    def __init__(self, kind: type, min: float | None = None, max: float | None = None):
+        if kind not in (int, float):
+            raise TypeError("kind must be int or float")
+        self.kind, self.min, self.max = kind, min, max
+        self.__name__ = kind.__name__  # argparse names the type in some messages
+
+    @property
+    def allowed(self) -> str:
+        """What the option takes, in words (e.g. ``an integer >= 1``)."""
+        noun = "an integer" if self.kind is int else "a finite number"
+        lo, hi = (None if v is None else str(v) if self.kind is int else f"{v:g}" for v in (self.min, self.max))
+        if lo is not None and hi is not None:
+            return f"{noun} from {lo} to {hi}"
+        if lo is not None:
+            return f"{noun} >= {lo}"
+        if hi is not None:
+            return f"{noun} <= {hi}"
+        return noun
+
+    def __call__(self, text: str) -> int | float:
+        try:
+            value = self.kind(text)
+        except (TypeError, ValueError, OverflowError):
+            value = None
+        if (value is None or (self.kind is float and not math.isfinite(value))
+                or (self.min is not None and value < self.min) or (self.max is not None and value > self.max)):
+            raise argparse.ArgumentTypeError(f"must be {self.allowed}, got {text!r}")
+        return value
+
+    def __repr__(self) -> str:  # shown by argparse for a bad default; keep it readable
+        return f"Number({self.kind.__name__}, min={self.min}, max={self.max})"
+
+
+def finite_float(min: float | None = None, max: float | None = None) -> Number:
+    """``type=`` for a finite float in [min, max] (either bound optional)."""
+    return Number(float, min, max)
+
+
+def int_range(min: int | None = None, max: int | None = None) -> Number:
+    """``type=`` for an integer in [min, max] (either bound optional)."""
+    return Number(int, min, max)
+
+
+#: Worker processes: at least one; each holds a profile and a solver or simulator, and more
+#: processes than cores only compete (the machines this runs on have a few to a few dozen).
+WORKERS = int_range(1, 256)
+
+
+def load_option_file(option: str, loader: Callable[[Any], Any], value: Any) -> Any:
+    """``loader(value)`` for a file named by a command-line option; a bad file is a usage error.
+
+    Every option that names a file (``--profile``, ``--tier-profile``, ``--tolerances``,
+    ``--sim-params``) goes through here, so each is refused the same way: exit 2 with
+    one line, ``cannot use --option: <file:line what is wrong>``.
+
+    Raises:
+        UsageError: the loader raised any :class:`WbmError` (unreadable, not YAML, malformed).
+    """
+    try:
+        return loader(value)
+    except WbmError as exc:
+        raise UsageError(f"cannot use {option}: {exc}") from None
 
 
 def add_profile_arg(p: argparse.ArgumentParser) -> None:
@@ -24,11 +104,7 @@ def add_format_arg(p: argparse.ArgumentParser, choices=("text", "json")) -> None
 
 def profile_from_args(args: argparse.Namespace):
     """Load the ``--profile`` file, or the default; a bad profile is a usage error."""
-    path = getattr(args, "profile", None)
-    try:
-        return load_profile(path)
-    except WbmError as exc:
-        raise UsageError(f"cannot use --profile: {exc}") from None
+    return load_option_file("--profile", load_profile, getattr(args, "profile", None))
 
 
 def existing_paths(paths: list[str]) -> list[Path]:
@@ -48,4 +124,5 @@ def out(text: str) -> None:
 
 
 def err(text: str) -> None:
+    """Write to stderr, ending with exactly one newline."""
     sys.stderr.write(text if text.endswith("\n") else text + "\n")
