@@ -73,7 +73,7 @@ def test_all_released_exact_states_are_perfect_in_every_tier(dataset, exact_stat
 
 def test_missing_and_malformed_are_listed_and_the_rest_scored(small_set, capsys):
     code, out, err = run(capsys, "score", "--ground-truth", small_set, "--final-states", small_set, "--format", "json")
-    assert code == 0  # a malformed input: reported, the rest still scored
+    assert code == 1  # a malformed input: reported and the rest still scored, but the run failed (README: 1)
     bad = small_set / "final_states" / "tier1" / "task_003.yaml"
     lines = err.strip().splitlines()
     assert len(lines) == 1 and str(bad) in lines[0] and "$.blocks[1].pos" in lines[0]
@@ -98,7 +98,7 @@ def test_missing_and_malformed_are_listed_and_the_rest_scored(small_set, capsys)
 
 def test_text_lists_missing_tasks(small_set, capsys):
     code, out, _ = run(capsys, "score", "--ground-truth", small_set, "--final-states", small_set)
-    assert code == 0
+    assert code == 1  # small_set holds a malformed file
     assert "missing final state: tier1/task_002" in out
     assert out.splitlines()[0].split() == ["Metric", "Tier", "1", "Tier", "2", "Overall"]
 
@@ -126,12 +126,12 @@ def test_csv_rows(small_set, capsys):
 def test_output_file_refuses_overwrite_without_force(small_set, tmp_path, capsys):
     target = tmp_path / "out" / "results.json"
     args = ["score", "--ground-truth", small_set, "--final-states", small_set, "--format", "json", "-o", target]
-    assert run(capsys, *args)[0] == 0
+    assert run(capsys, *args)[0] == 1  # small_set holds a malformed file: written, exit 1
     res = load_results(target)
     assert [t.task for t in res.missing] == ["tier1/task_002"] and len(res.tasks) == 4
     code, _, err = run(capsys, *args)
     assert code == 2 and "--force" in err
-    assert run(capsys, *args, "--force")[0] == 0
+    assert run(capsys, *args, "--force")[0] == 1
 
 
 def test_single_file_pair(dataset, exact_states, capsys):

@@ -58,7 +58,7 @@ def test_run_takes_a_user_simulation_parameter_file(gt, tmp_path, capsys):
     assert rc == 0 and json.loads(capsys.readouterr().out)["tiers"][0]["success"] == 1.0
     bad = tmp_path / "bad.yaml"
     bad.write_text("solver: {}\n")
-    assert main(["run", str(gt(1, "task_001")), "--sim-params", str(bad), "-q"]) == 1
+    assert main(["run", str(gt(1, "task_001")), "--sim-params", str(bad), "-q"]) == 2  # a bad option file is a usage error (README)
     err = capsys.readouterr().err
     assert str(bad) in err and "missing section(s) contact" in err
     assert main(["run", str(gt(1, "task_001")), "--sim-params", str(tmp_path / "nope.yaml")]) == 2

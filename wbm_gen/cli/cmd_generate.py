@@ -10,7 +10,7 @@ from ..generators.pick import INITIAL_YAWS, LAYOUTS
 from ..generators.run import progress_bar
 from ..generators.task import MAX_ATTEMPTS
 from ..model.plan import PRESS_MODELS
-from .common import EXIT_OK, WORKERS, int_range, out
+from .common import EXIT_OK, WORKERS, int_range, load_option_file, out, profile_from_args
 
 #: Most tasks per run (and highest --start): the index list and one manifest entry per task are held
 #: in memory, and 10^6 tier-4 tasks already take about a day on two cores.
@@ -51,7 +51,18 @@ def register(sub: argparse._SubParsersAction) -> None:
     p.set_defaults(func=run)
 
 
+def _check_tier_profile(name_or_path: str) -> None:
+    from ..generators.families import check_families
+    from ..generators.params import load_generator_params
+
+    check_families(load_generator_params(name_or_path))
+
+
 def run(args: argparse.Namespace) -> int:
+    # the user's profile files: refuse a bad one, or a tier profile naming an unknown sampler (exit 2), before
+    # the run starts
+    profile_from_args(args)
+    load_option_file("--tier-profile", _check_tier_profile, args.tier_profile)
     options = GenOptions(layout=args.layout, initial_yaw=args.initial_yaw, distractors=args.distractors,
                          press_model=args.press_model, max_attempts=args.max_attempts)
     show = progress_bar() if not args.quiet and sys.stderr.isatty() else None

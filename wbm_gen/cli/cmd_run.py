@@ -24,7 +24,7 @@ import argparse
 import json
 import sys
 
-from .common import EXIT_FAIL, EXIT_OK, WORKERS, add_profile_arg, int_range, existing_paths, out, profile_from_args
+from .common import EXIT_FAIL, EXIT_OK, WORKERS, add_profile_arg, int_range, load_option_file, existing_paths, out, profile_from_args
 
 
 def run(args: argparse.Namespace) -> int:
@@ -36,7 +36,10 @@ def run(args: argparse.Namespace) -> int:
     if args.plans is not None:
         existing_paths([args.plans])
     if args.sim_params is not None:
+        from ..sim.params import load_sim_params
+
         existing_paths([args.sim_params])
+        load_option_file("--sim-params", load_sim_params, args.sim_params)  # exit 2 before any task runs
     if args.render and not args.output:
         raise UsageError("--render writes pictures next to the final states: give -o DIR")
     if args.output and not args.force:

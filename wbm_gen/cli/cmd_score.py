@@ -4,10 +4,9 @@ from __future__ import annotations
 
 import argparse
 
-from ..model import WbmError, write_atomic
-from ..model.errors import UsageError
+from ..model import write_atomic
 from ..scoring.report import FORMATS
-from .common import EXIT_OK, add_format_arg, add_profile_arg, err, out, profile_from_args
+from .common import EXIT_FAIL, EXIT_OK, add_format_arg, add_profile_arg, err, load_option_file, out, profile_from_args
 
 HELP = "score final states against ground truth (success, execution accuracy, stability violations, times)"
 
@@ -37,10 +36,7 @@ def run(args: argparse.Namespace) -> int:
     from ..scoring import load_tolerances, render, score_paths  # scipy: only when scoring
 
     profile = profile_from_args(args)
-    try:
-        tol = load_tolerances(args.tolerances)
-    except WbmError as exc:
-        raise UsageError(f"cannot use --tolerances: {exc}") from None
+    tol = load_option_file("--tolerances", load_tolerances, args.tolerances)
     results = score_paths(args.ground_truth, args.final_states, profile, tol)
     text = render(results, args.format, verbose=args.verbose)
     if args.output:
@@ -50,5 +46,5 @@ def run(args: argparse.Namespace) -> int:
     # one line per malformed file on stderr, whatever the format, so scripts notice them
     for t in results.errors:
         err(f"wbm-gen: error: {t.error}")
-    # the issue: exit 0 once the set is scored; a malformed file is reported above and scored as a failure
-    return EXIT_OK
+    # the rest of the set is scored and reported, but a malformed input is a failure of the run (README: 1)
+    return EXIT_FAIL if results.errors else EXIT_OK

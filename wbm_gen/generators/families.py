@@ -28,10 +28,29 @@ def sampler(name: str) -> Sampler:
     Raises:
         ProfileError: no such family.
     """
-    from . import column, multicolumn, overhang, stack  # noqa: F401  (they register themselves)
-
+    _register_shipped()
     try:
         return FAMILIES[name]
     except KeyError:
         raise ProfileError(f"unknown generator family {name!r}; known: {', '.join(sorted(FAMILIES))}",
                            hint="set generator.family in the tier profile") from None
+
+
+def check_families(params) -> None:
+    """Refuse a tier profile whose ``generator.family`` names no registered sampler, before any draw.
+
+    Args:
+        params: :class:`wbm_gen.generators.params.GeneratorParams` of the tier profile.
+
+    Raises:
+        ProfileError: naming the tier profile file and ``$.tiers.N.generator.family``.
+    """
+    _register_shipped()
+    for tier, spec in sorted(params.tiers.items()):
+        if spec.family not in FAMILIES:
+            raise ProfileError(f"unknown generator family {spec.family!r}; known: {', '.join(sorted(FAMILIES))}",
+                               file=params.source, path=f"$.tiers.{tier}.generator.family")
+
+
+def _register_shipped() -> None:
+    from . import column, multicolumn, overhang, stack  # noqa: F401  (they register themselves)

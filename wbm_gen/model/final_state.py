@@ -52,17 +52,35 @@ TASK_STATUSES = (SCORED, MISSING, ERROR)
 
 Vec3 = tuple[float, float, float]
 
+#: Largest |coordinate| (m) of a reported brick. The workspace is about 1 m across, so a larger
+#: value is a unit or sensor error; within it every scoring step (differences, rotations, rounding
+#: to the stud lattice) stays finite and exact to far below a micrometre (float spacing ~1e-13 m).
+MAX_COORDINATE = 1000.0
+#: Largest reported time (s, ~32 years): per-tier sums and means of any set stay finite.
+MAX_SECONDS = 1e9
+#: Most bricks in a list (as the schema's maxItems).
+MAX_BRICKS = 1000
+
 
 def quat_to_rpy(q: Iterable[float]) -> Vec3:
-    """Quaternion [w, x, y, z] -> (roll, pitch, yaw) degrees with R = Rz(yaw) Ry(pitch) Rx(roll).
+    """Quaternion [w, x, y, z] of any non-zero finite magnitude -> (roll, pitch, yaw) degrees,
+    with R = Rz(yaw) Ry(pitch) Rx(roll).
+
+    The components are first divided by the largest magnitude among them (exact
+    in direction), so neither a huge quaternion (``w * w`` would overflow to inf)
+    nor a tiny or subnormal one (squares underflow to 0) loses its rotation.
 
     Raises:
-        ValueError: the quaternion has (near) zero norm.
+        ValueError: every component is zero, or one is not finite.
     """
     w, x, y, z = (float(c) for c in q)
-    n = math.sqrt(w * w + x * x + y * y + z * z)
-    if n < 1e-9:
+    m = max(abs(w), abs(x), abs(y), abs(z))
+    if not math.isfinite(m):
+        raise ValueError("quaternion components must be finite")
+    if m == 0:
         raise ValueError("quaternion has zero norm")
+    w, x, y, z = w / m, x / m, y / m, z / m  # the largest is now +-1: squares can neither overflow nor vanish
+    n = math.sqrt(w * w + x * x + y * y + z * z)
     w, x, y, z = w / n, x / n, y / n, z / n
     roll = math.atan2(2 * (w * x + y * z), 1 - 2 * (x * x + y * y))
     pitch = math.asin(max(-1.0, min(1.0, 2 * (w * y - z * x))))
@@ -170,10 +188,34 @@ def _fail(doc: Document, message: str, where: str, hint: str | None = None) -> F
     return FinalStateError(message, file=doc.path, path=where, line=doc.line_of(where), hint=hint)
 
 
-def _vec(doc: Document, v: Any, n: int, where: str) -> tuple[float, ...]:
-    if not (isinstance(v, list) and len(v) == n and all(is_finite_number(c) for c in v)):
+def _vec(doc: Document, v: Any, n: int, where: str, limit: float | None = None) -> tuple[float, ...]:
+    if not (isinstance(v, list) and len(v) == n):
         raise _fail(doc, f"must be a list of {n} finite numbers", where)
+    for i, c in enumerate(v):
+        if not is_finite_number(c):
+            raise _fail(doc, f"must be a finite number, got {_show(c)}", child_path(where, i), _text_hint(c))
+        if limit is not None and abs(c) > limit:
+            raise _fail(doc, f"must be within +-{limit:g} (metres), got {_show(c)}", child_path(where, i))
     return tuple(v)
+
+
+def _text_hint(v: Any) -> str | None:
+    """Why a number the user wrote came out as text: YAML 1.1 wants a dot and a signed exponent."""
+    if not isinstance(v, str):
+        return None
+    try:
+        float(v)
+    except ValueError:
+        return None
+    return "YAML reads 1e-3 as text: write a dot and a signed exponent, 1.0e-3"
+
+
+def _show(v: Any) -> str:
+    """A value for a message: short even for an int of a thousand digits."""
+    if isinstance(v, int) and not isinstance(v, bool) and abs(v) > 10**15:
+        return f"an integer of {len(str(abs(v)))} digits"
+    text = repr(v)
+    return text if len(text) <= 40 else text[:37] + "..."
 
 
 def _read_brick(doc: Document, raw: Any, where: str, index: int) -> Brick:
@@ -186,7 +228,7 @@ def _read_brick(doc: Document, raw: Any, where: str, index: int) -> Brick:
     for key, value in (("name", name), ("type", raw["type"]), ("color", raw["color"])):
         if not isinstance(value, str) or not value:
             raise _fail(doc, f"'{key}' must be a non-empty string", child_path(where, key))
-    pos = _vec(doc, raw["pos"], 3, child_path(where, "pos"))
+    pos = _vec(doc, raw["pos"], 3, child_path(where, "pos"), MAX_COORDINATE)
     has_rot, has_quat = "rotation" in raw, "quat" in raw
     if has_rot == has_quat:
         raise _fail(doc, "give exactly one of 'rotation' [roll, pitch, yaw] (deg) or 'quat' [w, x, y, z]", where)
@@ -204,6 +246,8 @@ def _read_brick(doc: Document, raw: Any, where: str, index: int) -> Brick:
 def _read_bricks(doc: Document, raw: Any, where: str) -> tuple[Brick, ...]:
     if not isinstance(raw, list):
         raise _fail(doc, "must be a list of bricks", where)
+    if len(raw) > MAX_BRICKS:
+        raise _fail(doc, f"at most {MAX_BRICKS} bricks, got {len(raw)}", where)
     out = tuple(_read_brick(doc, b, child_path(where, i), i) for i, b in enumerate(raw))
     seen: dict[str, int] = {}
     for i, b in enumerate(out):
@@ -248,8 +292,9 @@ def final_state_from_document(doc: Document) -> FinalState:
         vals = {}
         for key in ("planning_s", "wall_s", "sim_s"):
             v = t.get(key)
-            if v is not None and not (is_finite_number(v) and v >= 0):
-                raise _fail(doc, "must be a non-negative number of seconds", child_path("$.timing", key))
+            if v is not None and not (is_finite_number(v) and 0 <= v <= MAX_SECONDS):
+                raise _fail(doc, f"must be a non-negative number of seconds, at most {MAX_SECONDS:g}, got {_show(v)}",
+                            child_path("$.timing", key))
             vals[key] = None if v is None else float(v)
         timing = Timing(**vals)
     perceived = None

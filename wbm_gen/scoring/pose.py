@@ -43,12 +43,25 @@ class Observed:
     @classmethod
     def of(cls, brick: Brick, profile: WorkspaceProfile) -> "Observed":
         # R = Rz(yaw) Ry(pitch) Rx(roll): R[2][2] = cos(p) cos(r); heading from R[0][0], R[1][0]
-        r, p, y = (math.radians(a) for a in brick.rotation)
+        r, p, y = (math.radians(reduce_degrees(a)) for a in brick.rotation)
         cz = max(-1.0, min(1.0, math.cos(p) * math.cos(r)))
         tilt = math.degrees(math.acos(cz))
         r00, r10 = math.cos(y) * math.cos(p), math.sin(y) * math.cos(p)
         heading = math.degrees(math.atan2(r10, r00)) if abs(math.cos(p)) > 1e-9 else math.degrees(y)
         return cls(brick, heading, tilt, symmetry(brick.type, profile))
+
+
+def reduce_degrees(angle: float) -> float:
+    """``angle`` modulo 360, exactly, into (-360, 360): the same rotation for any magnitude.
+
+    ``math.radians(1e308)`` is finite, but its cosine is not the cosine of
+    1e308 degrees (the conversion rounds away everything the period cares
+    about); ``math.fmod`` is exact for floats and ``%`` for integers, so the
+    reduced angle is the reported one's representative.
+    """
+    if isinstance(angle, int) and not isinstance(angle, bool):
+        return float(angle % 360)
+    return math.fmod(angle, 360.0)
 
 
 def yaw_residual(observed_yaw: float, target_yaw: float, sym: float) -> float:

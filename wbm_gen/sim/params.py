@@ -8,9 +8,21 @@ from pathlib import Path
 from typing import Any, Mapping
 
 from ..model.errors import ProfileError
-from ..model.io import load_yaml_file, load_yaml_text
+from ..model.io import Document, child_path, is_finite_number, load_yaml_file, load_yaml_text
 
 _SECTIONS = ("solver", "contact", "brick", "plate", "pick_plate", "table", "gripper", "executor", "render")
+
+# What a value may be, beyond the kind of the shipped value (a user's file is checked against the
+# shipped one). Counts are integers; divisors and masses must be > 0 (a zero speed or timestep
+# divides by zero mid-run, a zero mass fails MuJoCo's compiler); a stud polygon needs 3 sides.
+_INTEGER = {("solver", "iterations"), ("solver", "ls_iterations"), ("contact", "condim"),
+            ("brick", "stud_segments"), ("plate", "collision_margin_studs"), ("executor", "straighten_rounds"),
+            ("executor", "retries"), ("render", "width"), ("render", "height")}
+_POSITIVE = {("solver", "timestep"), ("executor", "speed"), ("executor", "vertical_speed"), ("brick", "density"),
+             ("gripper", "hand_mass"), ("gripper", "finger_mass"), ("render", "width"), ("render", "height"),
+             ("render", "fovy")}
+_MINIMUM = {("brick", "stud_segments"): 3}
+_CHOICES = {("solver", "cone"): ("elliptic", "pyramidal"), ("contact", "condim"): (1, 3, 4, 6)}  # MuJoCo's
 
 
 @dataclass(frozen=True)
@@ -43,7 +55,9 @@ def load_sim_params(path: str | Path | None = None) -> SimParams:
 
     Raises:
         LoadError: the file cannot be read.
-        ProfileError: a section is missing.
+        ProfileError: a section or key is missing or unknown, or a value is not of the shipped
+            kind (a finite number, >= 0 for scalars; a bool; a string; a list of as many finite
+            numbers; a per-type mapping of them), located by file, line and ``$.section.key``.
     """
     global _DEFAULT
     if path is None and _DEFAULT is not None:
@@ -60,10 +74,63 @@ def load_sim_params(path: str | Path | None = None) -> SimParams:
     if missing:
         raise ProfileError(f"missing section(s) {', '.join(missing)}", file=src,
                            hint="start from the shipped wbm_gen/data/sim.yaml")
+    if path is not None:
+        _check_values(doc, src, load_sim_params().data)
     params = SimParams(data, src)
     if path is None:
         _DEFAULT = params
     return params
+
+
+def _check_values(doc: Document, src: str, shipped: Mapping[str, Mapping[str, Any]]) -> None:
+    """Check a user's file against the shipped parameters, so a bad value fails here, not mid-simulation."""
+
+    def fail(message: str, where: str, hint: str | None = None) -> ProfileError:
+        return ProfileError(message, file=src, path=where, line=doc.line_of(where), hint=hint)
+
+    unknown = sorted(set(doc.data) - set(_SECTIONS), key=str)
+    if unknown:
+        raise fail(f"unknown section(s) {', '.join(map(str, unknown))}", "$", hint=f"known: {', '.join(_SECTIONS)}")
+    for section in _SECTIONS:
+        ref, mine, sec_where = shipped[section], doc.data[section], child_path("$", section)
+        extra = sorted(set(mine) - set(ref), key=str)
+        if extra:
+            raise fail(f"unknown key(s) {', '.join(map(str, extra))}", sec_where, hint=f"known: {', '.join(ref)}")
+        lacking = [k for k in ref if k not in mine]
+        if lacking:
+            raise fail(f"missing key(s) {', '.join(lacking)}", sec_where, hint="start from the shipped wbm_gen/data/sim.yaml")
+        for key, want in ref.items():
+            _check_value((section, key), want, mine[key], child_path(sec_where, key), fail)
+
+
+def _check_value(name: tuple[str, str], want: Any, v: Any, where: str, fail) -> None:
+    if isinstance(want, bool):
+        if not isinstance(v, bool):
+            raise fail("must be true or false", where)
+    elif isinstance(want, str):
+        if not isinstance(v, str):
+            raise fail("must be a string", where)
+    elif isinstance(want, list):
+        if not (isinstance(v, list) and len(v) == len(want) and all(is_finite_number(c) for c in v)):
+            raise fail(f"must be a list of {len(want)} finite numbers", where)
+    elif isinstance(want, dict):  # one number, or per brick type (and 'default'): a profile may name other types
+        if not isinstance(v, dict):
+            v = {None: v}
+        if not v:
+            raise fail("must be a number or a mapping of brick type to a number", where)
+        for k, c in v.items():
+            if not (is_finite_number(c) and c >= 0):
+                raise fail("must be a finite number >= 0", where if k is None else child_path(where, k))
+    elif not is_finite_number(v) or v < 0:
+        raise fail("must be a finite number >= 0", where)
+    elif name in _INTEGER and not isinstance(v, int):
+        raise fail("must be an integer", where)
+    elif name in _POSITIVE and v <= 0:
+        raise fail("must be > 0", where)
+    elif v < _MINIMUM.get(name, 0):
+        raise fail(f"must be >= {_MINIMUM[name]}", where)
+    if name in _CHOICES and v not in _CHOICES[name]:
+        raise fail(f"must be one of {', '.join(map(str, _CHOICES[name]))}", where)
 
 
 def with_overrides(params: SimParams, changes: Mapping[str, Mapping[str, Any]]) -> SimParams:
