@@ -34,11 +34,12 @@ from __future__ import annotations
 
 import math
 from dataclasses import dataclass, field
+from fractions import Fraction
 from pathlib import Path
 from typing import Any, Iterable, Mapping
 
 from .errors import FinalStateError
-from .io import Document, child_path, dump_json, dump_yaml, is_finite_number, load_yaml_file
+from .io import Document, child_path, dump_json, dump_yaml, load_yaml_file
 from .task import Brick
 
 #: The format tag of final-state documents (optional on input, always written).
@@ -66,20 +67,23 @@ def quat_to_rpy(q: Iterable[float]) -> Vec3:
     """Quaternion [w, x, y, z] of any non-zero finite magnitude -> (roll, pitch, yaw) degrees,
     with R = Rz(yaw) Ry(pitch) Rx(roll).
 
-    The components are first divided by the largest magnitude among them (exact
-    in direction), so neither a huge quaternion (``w * w`` would overflow to inf)
-    nor a tiny or subnormal one (squares underflow to 0) loses its rotation.
+    The components (ints of any size or finite floats) are first divided by the
+    largest magnitude among them, exactly (as fractions, then rounded once), so
+    neither a huge quaternion (``w * w`` would overflow to inf) nor a tiny or
+    subnormal one (squares underflow to 0) loses its rotation.
 
     Raises:
         ValueError: every component is zero, or one is not finite.
     """
-    w, x, y, z = (float(c) for c in q)
-    m = max(abs(w), abs(x), abs(y), abs(z))
-    if not math.isfinite(m):
-        raise ValueError("quaternion components must be finite")
+    try:
+        fr = [Fraction(c) for c in q]
+    except (ValueError, OverflowError):
+        raise ValueError("quaternion components must be finite") from None
+    m = max(abs(c) for c in fr)
     if m == 0:
         raise ValueError("quaternion has zero norm")
-    w, x, y, z = w / m, x / m, y / m, z / m  # the largest is now +-1: squares can neither overflow nor vanish
+    # the largest is now +-1: the squares below can neither overflow nor vanish
+    w, x, y, z = (float(c / m) for c in fr)
     n = math.sqrt(w * w + x * x + y * y + z * z)
     w, x, y, z = w / n, x / n, y / n, z / n
     roll = math.atan2(2 * (w * x + y * z), 1 - 2 * (x * x + y * y))
@@ -188,11 +192,24 @@ def _fail(doc: Document, message: str, where: str, hint: str | None = None) -> F
     return FinalStateError(message, file=doc.path, path=where, line=doc.line_of(where), hint=hint)
 
 
+def _is_number(v: Any) -> bool:
+    """An int of any size or a finite float, not a bool: what a final state may hold.
+
+    Wider than tasks' ``is_finite_number`` (ints beyond float range): here each
+    field either bounds its numbers (positions, times) or handles any size
+    exactly (angles modulo 360, quaternions scaled as fractions), so the
+    loader takes every JSON number, as the schema does.
+    """
+    if isinstance(v, bool):
+        return False
+    return isinstance(v, int) or (isinstance(v, float) and math.isfinite(v))
+
+
 def _vec(doc: Document, v: Any, n: int, where: str, limit: float | None = None) -> tuple[float, ...]:
     if not (isinstance(v, list) and len(v) == n):
         raise _fail(doc, f"must be a list of {n} finite numbers", where)
     for i, c in enumerate(v):
-        if not is_finite_number(c):
+        if not _is_number(c):
             raise _fail(doc, f"must be a finite number, got {_show(c)}", child_path(where, i), _text_hint(c))
         if limit is not None and abs(c) > limit:
             raise _fail(doc, f"must be within +-{limit:g} (metres), got {_show(c)}", child_path(where, i))
@@ -233,7 +250,9 @@ def _read_brick(doc: Document, raw: Any, where: str, index: int) -> Brick:
     if has_rot == has_quat:
         raise _fail(doc, "give exactly one of 'rotation' [roll, pitch, yaw] (deg) or 'quat' [w, x, y, z]", where)
     if has_rot:
-        rot = _vec(doc, raw["rotation"], 3, child_path(where, "rotation"))
+        # an int angle beyond float precision is kept as its exact residue (the same rotation)
+        rot = tuple(float(a % 360) if isinstance(a, int) and abs(a) > 2**53 else a
+                    for a in _vec(doc, raw["rotation"], 3, child_path(where, "rotation")))
     else:
         q_where = child_path(where, "quat")
         try:
@@ -292,7 +311,7 @@ def final_state_from_document(doc: Document) -> FinalState:
         vals = {}
         for key in ("planning_s", "wall_s", "sim_s"):
             v = t.get(key)
-            if v is not None and not (is_finite_number(v) and 0 <= v <= MAX_SECONDS):
+            if v is not None and not (_is_number(v) and 0 <= v <= MAX_SECONDS):
                 raise _fail(doc, f"must be a non-negative number of seconds, at most {MAX_SECONDS:g}, got {_show(v)}",
                             child_path("$.timing", key))
             vals[key] = None if v is None else float(v)

@@ -52,16 +52,19 @@ class Observed:
 
 
 def reduce_degrees(angle: float) -> float:
-    """``angle`` modulo 360, exactly, into (-360, 360): the same rotation for any magnitude.
+    """``angle`` modulo 360, into [0, 360]: the same rotation for any magnitude, one rounding.
 
     ``math.radians(1e308)`` is finite, but its cosine is not the cosine of
     1e308 degrees (the conversion rounds away everything the period cares
-    about); ``math.fmod`` is exact for floats and ``%`` for integers, so the
-    reduced angle is the reported one's representative.
+    about). ``math.fmod`` is exact for floats and ``%`` for integers; the one
+    addition (of 360 to a negative residue) rounds once, so every angle maps
+    to the float nearest its true residue (which may round up to 360.0), and
+    equivalent angles score identically.
     """
     if isinstance(angle, int) and not isinstance(angle, bool):
         return float(angle % 360)
-    return math.fmod(angle, 360.0)
+    r = math.fmod(angle, 360.0)
+    return (r + 360.0 if r < 0 else r) + 0.0  # + 0.0: -0.0 -> 0.0
 
 
 def yaw_residual(observed_yaw: float, target_yaw: float, sym: float) -> float:
