@@ -98,11 +98,16 @@ def test_bad_value_is_a_one_line_usage_error(capsys, command, action, bad):
     assert f"argument {'/'.join(action.option_strings)}: must be {action.type.allowed}, got {bad!r}" in last
 
 
+@pytest.mark.parametrize("word", ["nan", "-inf", "-Infinity", "-1e-3", "-1"])
 @pytest.mark.parametrize("command,action", NUMERIC, ids=IDS)
-def test_nan_as_a_separate_word_too(capsys, command, action):
+def test_as_a_separate_word_too(capsys, command, action, word):
+    # '-inf' and '-1e-3' must reach the option's type, not be taken for option names
+    t = action.type
+    if t.kind is float and t.min is not None and t.min <= -0.001 and word in ("-1e-3", "-1"):
+        return  # allowed there
     opt = action.option_strings[0]
-    assert main([*_required_argv(command, action), opt, "nan"]) == 2
-    assert "got 'nan'" in capsys.readouterr().err
+    assert main([*_required_argv(command, action), opt, word]) == 2
+    assert f"must be {t.allowed}, got {word!r}" in capsys.readouterr().err
 
 
 @pytest.mark.parametrize("command,action", NUMERIC, ids=IDS)

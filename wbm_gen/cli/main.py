@@ -10,6 +10,7 @@ from __future__ import annotations
 import argparse
 import importlib
 import pkgutil
+import re
 import sys
 
 from .. import __version__
@@ -21,6 +22,12 @@ _HELP_FLAGS = {"-h", "--help", "--version"}
 
 
 class _Parser(argparse.ArgumentParser):
+    def __init__(self, *args, **kwargs):
+        super().__init__(*args, **kwargs)
+        # argparse takes '-inf' or '-1e-3' for an option name ("expected one argument"); as values they
+        # reach the option's type, which says what the option takes (no wbm-gen option looks like these)
+        self._negative_number_matcher = re.compile(r"^-(\d|\.\d|inf(inity)?$|nan$)", re.IGNORECASE)
+
     def error(self, message: str):  # one line and exit 2, as argparse does, but with a hint
         self.print_usage(sys.stderr)
         err(f"{self.prog}: error: {message} (see '{self.prog} --help')")
