@@ -3,12 +3,15 @@
 from __future__ import annotations
 
 import json
+from pathlib import Path
 
 import pytest
 
 from wbm_gen.model import LoadError, ProfileError, load_profile, load_task, load_tier_profile, stud_rect
 from wbm_gen.model.geometry import footprint
 from wbm_gen.validators.schema import load_schema
+
+DATA_VALID = Path(__file__).resolve().parents[1] / "data" / "valid" / "target_only.yaml"
 
 
 def test_default_profile_values(profile):
@@ -87,3 +90,31 @@ def test_tier_profile_file_and_errors(tmp_path):
     p.write_text(json.dumps({"tiers": [1, 2]}))
     with pytest.raises(ProfileError):
         load_tier_profile(p)
+
+
+@pytest.mark.parametrize("kind, edit, where", [
+    ("workspace", lambda d: d["limits"].__setitem__("min_support", float("nan")), "$.limits.min_support"),
+    ("workspace", lambda d: d["gripper"].__setitem__("clearance", float("inf")), "$.gripper.clearance"),
+    ("tiers", lambda d: d["tiers"][3].__setitem__("max_center_offset", float("-inf")), "$.tiers[3].max_center_offset"),
+])
+def test_a_non_finite_number_in_a_profile_file_is_refused_where_it_is(tmp_path, capsys, kind, edit, where):
+    # a NaN limit would make every comparison false: the check it feeds would pass everything
+    import yaml
+    from importlib import resources
+
+    from wbm_gen.cli.main import main
+
+    name = "workspace.yaml" if kind == "workspace" else "tiers/released.yaml"
+    doc = yaml.safe_load(resources.files("wbm_gen.data").joinpath(name).read_text())
+    if kind == "tiers":
+        doc["tiers"].setdefault(3, {})
+    edit(doc)
+    f = tmp_path / "p.yaml"
+    f.write_text(yaml.safe_dump(doc, sort_keys=False))
+    with pytest.raises(ProfileError) as exc:
+        load_profile(f) if kind == "workspace" else load_tier_profile(f)
+    assert exc.value.path == where and str(f) in str(exc.value)
+    opt = "--profile" if kind == "workspace" else "--tier-profile"
+    assert main(["validate", str(DATA_VALID), opt, str(f)]) == 2
+    assert where in capsys.readouterr().err
+

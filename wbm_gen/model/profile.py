@@ -114,12 +114,29 @@ def _plate(spec: Mapping[str, Any], pitch: float) -> Rect:
     return Rect(cx - nx * pitch / 2, cy - ny * pitch / 2, cx + nx * pitch / 2, cy + ny * pitch / 2)
 
 
+def refuse_non_finite(data: Any, source: str | None, path: str = "$") -> None:
+    """Raise :class:`ProfileError` at the first NaN or infinite number anywhere in a profile
+    mapping: such a limit would silently disable its check (``min_support: .nan`` passes all)."""
+    from .io import child_path
+
+    if isinstance(data, float) and not math.isfinite(data):
+        raise ProfileError(f"must be a finite number, got {data}", file=source, path=path,
+                           hint="NaN and infinity would disable the check that uses it")
+    if isinstance(data, Mapping):
+        for k, v in data.items():
+            refuse_non_finite(v, source, child_path(path, k))
+    elif isinstance(data, (list, tuple)):
+        for i, v in enumerate(data):
+            refuse_non_finite(v, source, child_path(path, i))
+
+
 def profile_from_mapping(data: Mapping[str, Any], source: str | None = None) -> WorkspaceProfile:
     """Build a :class:`WorkspaceProfile` from its YAML mapping.
 
     Raises:
         ProfileError: a key is missing or a value is not a finite positive number.
     """
+    refuse_non_finite(data, source)
     try:
         grid = data["grid"]
         pitch = float(grid["stud_pitch"])
@@ -239,6 +256,7 @@ def load_tier_profile(name_or_path: str | Path = "released") -> TierProfile:
         data, src = _read_yaml_mapping(None, f"tiers/{name_or_path}.yaml", ProfileError)
     else:
         data, src = _read_yaml_mapping(name_or_path, "", ProfileError)
+    refuse_non_finite(data, src)
     tiers: dict[int, TierRules] = {}
     raw = data.get("tiers")
     if not isinstance(raw, dict):
