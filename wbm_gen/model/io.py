@@ -8,18 +8,23 @@ loading then dumping a released file reproduces it byte for byte.
 
 from __future__ import annotations
 
+import errno
+import itertools
 import json
 import math
 import os
 import re
-import tempfile
+import signal
+import stat
+import threading
+from contextlib import contextmanager
 from dataclasses import dataclass, field
 from pathlib import Path
-from typing import Any
+from typing import Any, Iterator, Sequence
 
 import yaml
 
-from .errors import LoadError, OutputExistsError
+from .errors import LoadError, OutputExistsError, UsageError
 
 #: Task files are a few kB; anything this large is not a task and is refused unread.
 MAX_FILE_BYTES = 5 * 1024 * 1024
@@ -173,31 +178,83 @@ def load_json_text(text: str, source: str = "<text>") -> Document:
     return Document(data=data, path=source, text=text)
 
 
+def os_reason(exc: OSError) -> tuple[str, str | None]:
+    """What an operating-system error means for the user, and what to change (the one wording of
+    errno for every reader and writer)."""
+    code = exc.errno
+    if code == errno.ENAMETOOLONG:
+        return "the name is longer than the file system allows", "use a shorter file or folder name"
+    if code == errno.ENOTDIR:
+        return "a parent of this path is a file, not a folder", "choose a path whose folders are folders"
+    if code == errno.EISDIR:
+        return "is a folder, not a file", "give a file name"
+    if code in (errno.ENOSPC, getattr(errno, "EDQUOT", errno.ENOSPC)):
+        return "no space left on the device", "free some space or write somewhere else"
+    if code == errno.EROFS:
+        return "the file system is read-only", "write somewhere else"
+    if code in (errno.EACCES, errno.EPERM):
+        return "permission denied", "check the file's and its folder's permissions"
+    if code == errno.ELOOP:
+        return "too many levels of symbolic links", None
+    return (exc.strerror or str(exc)).rstrip(".").lower() or "operating-system error", None
+
+
+def _kind(mode: int) -> str:
+    for test, name in ((stat.S_ISFIFO, "FIFO (named pipe)"), (stat.S_ISCHR, "character device"),
+                       (stat.S_ISBLK, "block device"), (stat.S_ISSOCK, "socket")):
+        if test(mode):
+            return name
+    return "special file"
+
+
+def _refuse_special(st: os.stat_result, src: str) -> None:
+    if stat.S_ISDIR(st.st_mode):
+        raise LoadError("is a folder, not a file", file=src)
+    if not stat.S_ISREG(st.st_mode):
+        raise LoadError(f"is a {_kind(st.st_mode)}, not a regular file; refused unread", file=src,
+                        hint="give the path of a task file")
+
+
 def read_text(path: str | Path, max_bytes: int = MAX_FILE_BYTES) -> str:
-    """Read a UTF-8 file, refusing missing, unreadable, binary or oversized files.
+    """Read a UTF-8 file, refusing missing, unreadable, special (FIFO, device), binary or oversized files.
+
+    At most ``max_bytes + 1`` bytes are ever read, whatever the file's reported size, and a FIFO is
+    refused before it is opened (and opened non-blocking if it appears in between), so no input can
+    make a reader block or fill memory.
 
     Raises:
         LoadError: with the file and what to change.
     """
-    p = Path(path)
     src = str(path)
     try:
-        st = p.stat()
+        _refuse_special(os.stat(path), src)
+        fd = os.open(path, os.O_RDONLY | getattr(os, "O_NONBLOCK", 0) | getattr(os, "O_CLOEXEC", 0))
     except FileNotFoundError:
         raise LoadError("no such file", file=src) from None
     except OSError as exc:
-        raise LoadError(f"cannot read: {exc.strerror}", file=src) from None
-    if p.is_dir():
-        raise LoadError("is a folder, not a file", file=src)
-    if st.st_size > max_bytes:
-        raise LoadError(f"file is {st.st_size / 1e6:.1f} MB, over the {max_bytes / 1e6:.0f} MB limit for task files",
-                        file=src, hint="task files are a few kB; is this the right file?")
+        reason, hint = os_reason(exc)
+        raise LoadError(f"cannot read: {reason}", file=src, hint=hint) from None
     try:
-        raw = p.read_bytes()
+        st = os.fstat(fd)
+        _refuse_special(st, src)  # swapped for a special file between the stat and the open
+        if st.st_size > max_bytes:
+            raise LoadError(f"file is {st.st_size / 1e6:.1f} MB, over the {max_bytes / 1e6:.0f} MB limit for task "
+                            "files", file=src, hint="task files are a few kB; is this the right file?")
+        chunks, total = [], 0
+        while total <= max_bytes:
+            chunk = os.read(fd, min(1 << 20, max_bytes + 1 - total))
+            if not chunk:
+                break
+            chunks.append(chunk)
+            total += len(chunk)
     except OSError as exc:
-        raise LoadError(f"cannot read: {exc.strerror}", file=src) from None
-    if len(raw) > max_bytes:
+        reason, hint = os_reason(exc)
+        raise LoadError(f"cannot read: {reason}", file=src, hint=hint) from None
+    finally:
+        os.close(fd)
+    if total > max_bytes:
         raise LoadError(f"file is over the {max_bytes / 1e6:.0f} MB limit for task files", file=src)
+    raw = b"".join(chunks)
     try:
         return raw.decode("utf-8")
     except UnicodeDecodeError as exc:
@@ -236,36 +293,145 @@ def dump_for_path(data: Any, path: str | Path) -> str:
 
 
 def refuse_overwrite(path: str | Path, force: bool = False) -> None:
-    """Raise :class:`OutputExistsError` when ``path`` exists and ``force`` is False (the one
-    spelling of "never overwrite without --force"; call it before expensive work, too)."""
-    if not force and Path(path).exists():
-        raise OutputExistsError("exists; not overwritten", file=str(path), hint="pass --force to overwrite")
-
-
-def write_atomic(path: str | Path, text: str, *, force: bool = False) -> None:
-    """Write ``text`` to ``path`` atomically (temp file + rename).
+    """Refuse an output path before any work is done (the one spelling of "never overwrite without
+    --force"; every command calls it up front, and :func:`write_atomic` again).
 
     Raises:
         OutputExistsError: ``path`` exists and ``force`` is False.
-        LoadError: the folder cannot be created or written.
+        UsageError: ``path`` can never be written as a file, ``--force`` or not: it is a folder or a
+            special file, a parent is a file, or a name is longer than the file system allows.
     """
     p = Path(path)
-    refuse_overwrite(p, force)
     try:
-        p.parent.mkdir(parents=True, exist_ok=True)
-        fd, tmp = tempfile.mkstemp(prefix=f".{p.name}.", suffix=".tmp", dir=str(p.parent))
-        try:
-            with os.fdopen(fd, "w", encoding="utf-8", newline="") as fh:
-                fh.write(text)
-            os.replace(tmp, p)
-        except BaseException:
-            try:
-                os.unlink(tmp)
-            except OSError:
-                pass
-            raise
+        st = os.stat(p)
+    except FileNotFoundError:
+        return
+    except NotADirectoryError:
+        parent = next((a for a in reversed(p.parents) if a.exists() and not a.is_dir()), p.parent)
+        raise UsageError(f"cannot write: {parent} is a file, not a folder", file=str(p),
+                         hint="choose an output path whose folders are folders") from None
     except OSError as exc:
-        raise LoadError(f"cannot write: {exc.strerror}", file=str(p)) from None
+        reason, hint = os_reason(exc)
+        raise UsageError(f"cannot write: {reason}", file=str(p), hint=hint) from None
+    if stat.S_ISDIR(st.st_mode):
+        raise UsageError("is a folder; an output file cannot replace it", file=str(p),
+                         hint="give a file name (inside it, if you like)")
+    if not stat.S_ISREG(st.st_mode):
+        raise UsageError(f"is a {_kind(st.st_mode)}; an output file cannot replace it", file=str(p),
+                         hint="give the path of a regular file")
+    if not force:
+        raise OutputExistsError("exists; not overwritten", file=str(p), hint="pass --force to overwrite")
+
+
+@contextmanager
+def sigint_deferred() -> Iterator[None]:
+    """Hold Ctrl-C (SIGINT) back while the block runs; it is raised as soon as the block ends.
+
+    For the few steps that must happen together or not at all (renaming a task's files and
+    recording them), never for slow work. Nests; a no-op off the main thread or without
+    ``pthread_sigmask``.
+    """
+    if not hasattr(signal, "pthread_sigmask") or threading.current_thread() is not threading.main_thread():
+        yield
+        return
+    old = signal.pthread_sigmask(signal.SIG_BLOCK, {signal.SIGINT})
+    try:
+        yield
+    finally:
+        signal.pthread_sigmask(signal.SIG_SETMASK, old)
+
+
+_TMP_COUNTER = itertools.count()
+
+
+def _write_all(fd: int, data: bytes) -> None:
+    view = memoryview(data)
+    while view:
+        view = view[os.write(fd, view):]
+
+
+def _write_temp(p: Path, data: bytes) -> Path:
+    """``data`` in a new hidden temp file beside ``p``; removed again if writing fails."""
+    # O_EXCL with mode 0666 lets the kernel apply the user's umask (mkstemp would force 0600); the
+    # name's stem is cut so a target at the file system's name limit still gets a temp file
+    while True:
+        tmp = p.parent / f".{p.name[:80]}.{os.getpid()}.{next(_TMP_COUNTER)}.tmp"
+        try:
+            fd = os.open(tmp, os.O_WRONLY | os.O_CREAT | os.O_EXCL | getattr(os, "O_CLOEXEC", 0), 0o666)
+            break
+        except FileExistsError:
+            continue
+    try:
+        try:
+            _write_all(fd, data)
+        finally:
+            os.close(fd)
+    except BaseException:
+        _unlink_quietly(tmp)
+        raise
+    return tmp
+
+
+def _unlink_quietly(p: Path) -> None:
+    try:
+        os.unlink(p)
+    except OSError:
+        pass
+
+
+def _write_error(p: Path, exc: OSError) -> LoadError:
+    reason, hint = os_reason(exc)
+    return LoadError(f"cannot write: {reason}", file=str(p), hint=hint)
+
+
+def write_atomic(path: str | Path, text: str | bytes, *, force: bool = False) -> None:
+    """Write ``text`` (str as UTF-8, or bytes) to ``path`` atomically: a temp file, then a rename.
+
+    The file gets the user's umask (0644 under umask 022). Whatever fails or interrupts it, no
+    temp file stays behind and an existing ``path`` keeps its old content.
+
+    Raises:
+        OutputExistsError: ``path`` exists and ``force`` is False.
+        UsageError: ``path`` is a folder or special file, or a parent is a file (see :func:`refuse_overwrite`).
+        LoadError: the folder cannot be created or the file written (full disk, name too long, ...).
+    """
+    write_atomic_many([(path, text)], force=force)
+
+
+def write_atomic_many(items: Sequence[tuple[str | Path, str | bytes]], *, force: bool = False) -> None:
+    """Write several files as one unit: every temp file first, then every rename with Ctrl-C held.
+
+    Either all of ``items`` are written or (on an error before the renames) none is; a rename that
+    fails removes the files of the unit already renamed, so no reader sees part of a unit.
+
+    Raises:
+        OutputExistsError, UsageError, LoadError: as :func:`write_atomic`, before anything is renamed.
+    """
+    paths = [Path(p) for p, _ in items]
+    for p in paths:
+        refuse_overwrite(p, force)
+    temps: list[Path] = []
+    try:
+        for p, (_, data) in zip(paths, items):
+            try:
+                p.parent.mkdir(parents=True, exist_ok=True)
+                temps.append(_write_temp(p, data.encode("utf-8") if isinstance(data, str) else data))
+            except OSError as exc:
+                raise _write_error(p, exc) from None
+        with sigint_deferred():
+            done: list[Path] = []
+            for p, tmp in zip(paths, temps):
+                try:
+                    os.replace(tmp, p)
+                except OSError as exc:
+                    for q in done:
+                        _unlink_quietly(q)
+                    raise _write_error(p, exc) from None
+                done.append(p)
+            temps = []
+    finally:
+        for tmp in temps:
+            _unlink_quietly(tmp)
 
 
 #: Suffixes of files that may hold a task.

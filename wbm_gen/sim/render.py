@@ -59,15 +59,6 @@ def side_by_side(images: list[np.ndarray], gap: int = 4) -> np.ndarray:
 
 def write_png(path: str | Path, image: np.ndarray, force: bool = True) -> None:
     """Write ``image`` as a PNG atomically."""
-    import os
-    import tempfile
+    from ..model.io import write_atomic
 
-    from ..model.io import refuse_overwrite
-
-    p = Path(path)
-    refuse_overwrite(p, force)
-    p.parent.mkdir(parents=True, exist_ok=True)
-    fd, tmp = tempfile.mkstemp(prefix=f".{p.name}.", suffix=".tmp", dir=str(p.parent))
-    with os.fdopen(fd, "wb") as fh:
-        fh.write(png_bytes(image))
-    os.replace(tmp, p)
+    write_atomic(path, png_bytes(image), force=force)
