@@ -16,6 +16,7 @@ from .. import __version__
 from ..model import WbmError
 from ..model.errors import OutputExistsError, UsageError
 from .common import EXIT_FAIL, EXIT_USAGE, err
+from .entry import EXIT_INTERRUPTED, INTERRUPTED
 
 _HELP_FLAGS = {"-h", "--help", "--version"}
 
@@ -64,9 +65,16 @@ def main(argv: list[str] | None = None) -> int:
         err(f"wbm-gen: error: {exc}")
         return EXIT_FAIL
     except KeyboardInterrupt:
-        err("wbm-gen: interrupted")
-        return 130
+        err(INTERRUPTED)
+        return EXIT_INTERRUPTED
     except BrokenPipeError:
+        return EXIT_FAIL
+    except OSError as exc:  # an OS failure no reader or writer located: still one line, never a traceback
+        from ..model.io import os_reason
+
+        reason, hint = os_reason(exc)
+        where = f"{exc.filename}: " if exc.filename else ""
+        err(f"wbm-gen: error: {where}{reason}" + (f" ({hint})" if hint else ""))
         return EXIT_FAIL
 
 
