@@ -325,20 +325,27 @@ def refuse_overwrite(path: str | Path, force: bool = False) -> None:
 
 @contextmanager
 def sigint_deferred() -> Iterator[None]:
-    """Hold Ctrl-C (SIGINT) back while the block runs; it is raised as soon as the block ends.
+    """Hold Ctrl-C (SIGINT) back while the block runs; it takes effect as soon as the block ends.
 
     For the few steps that must happen together or not at all (renaming a task's files and
-    recording them), never for slow work. Nests; a no-op off the main thread or without
-    ``pthread_sigmask``.
+    recording them), never for slow work. Nests; a no-op off the main thread. The Python-level
+    handler is swapped (not the thread's signal mask), so a signal the kernel hands to another
+    thread is held too, and a process forked inside the block holds it rather than raising.
     """
-    if not hasattr(signal, "pthread_sigmask") or threading.current_thread() is not threading.main_thread():
+    if threading.current_thread() is not threading.main_thread():
         yield
         return
-    old = signal.pthread_sigmask(signal.SIG_BLOCK, {signal.SIGINT})
+    caught: list[int] = []
+    previous = signal.signal(signal.SIGINT, lambda signum, frame: caught.append(signum))
     try:
         yield
     finally:
-        signal.pthread_sigmask(signal.SIG_SETMASK, old)
+        signal.signal(signal.SIGINT, previous)
+        if caught:
+            if callable(previous):
+                previous(signal.SIGINT, None)  # Python's default handler raises KeyboardInterrupt here
+            elif previous == signal.SIG_DFL:
+                os.kill(os.getpid(), signal.SIGINT)
 
 
 _TMP_COUNTER = itertools.count()
