@@ -89,19 +89,19 @@ def test_interrupted_run_leaves_complete_files_and_resumes(tmp_path, monkeypatch
     whole = tmp_path / "whole"
     generate(3, 5, 3, whole, workers=1)
     calls = {"n": 0}
-    real = run_mod._write_task
+    real = run_mod._commit_task
 
-    def flaky(out, gt, width):
+    def flaky(out, files, force):
         if calls["n"] == 3:
             raise KeyboardInterrupt
         calls["n"] += 1
-        return real(out, gt, width)
+        return real(out, files, force)
 
     cut = tmp_path / "cut"
-    monkeypatch.setattr(run_mod, "_write_task", flaky)
+    monkeypatch.setattr(run_mod, "_commit_task", flaky)
     with pytest.raises(KeyboardInterrupt):
         generate(3, 5, 3, cut, workers=1)
-    monkeypatch.setattr(run_mod, "_write_task", real)
+    monkeypatch.setattr(run_mod, "_commit_task", real)
     r = load_yaml_file(cut / "manifest.yaml").data["runs"]["tier3"]
     assert r["status"] == "interrupted" and r["completed"] == 3
     assert len(list((cut / "ground_truth").rglob("*.yaml"))) == 3

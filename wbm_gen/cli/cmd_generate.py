@@ -49,9 +49,14 @@ def run(args: argparse.Namespace) -> int:
     options = GenOptions(layout=args.layout, initial_yaw=args.initial_yaw, distractors=args.distractors,
                          press_model=args.press_model, max_attempts=args.max_attempts)
     show = progress_bar() if not args.quiet and sys.stderr.isatty() else None
-    res = generate(args.tier, args.n, args.seed, args.out, profile_path=args.profile, tier_profile=args.tier_profile,
-                   options=options, workers=args.workers, force=args.force, start=args.start, resume=args.resume,
-                   progress=show)
+    try:
+        res = generate(args.tier, args.n, args.seed, args.out, profile_path=args.profile,
+                       tier_profile=args.tier_profile, options=options, workers=args.workers, force=args.force,
+                       start=args.start, resume=args.resume, progress=show)
+    except KeyboardInterrupt:
+        if show:
+            sys.stderr.write("\n")  # the interruption's line below the progress bar, not on it
+        raise
     if not args.quiet:
         s = res.summary()
         acc = f"{s['acceptance']:.0%}" if s["acceptance"] is not None else "-"

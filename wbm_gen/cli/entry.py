@@ -20,11 +20,15 @@ def main() -> int:
     try:
         from .main import main as run
 
-        return run()
+        code = run()
     except KeyboardInterrupt:
         signal.signal(signal.SIGINT, signal.SIG_IGN)  # a second Ctrl-C must not cut the one line short
         sys.stderr.write(INTERRUPTED + "\n")
         return EXIT_INTERRUPTED
+    # the work is done: Python restores SIGINT's default action as it shuts down, so a Ctrl-C now would
+    # kill the process silently with SIGINT's status instead of the exit code just earned
+    signal.signal(signal.SIGINT, signal.SIG_IGN)
+    return code
 
 
 if __name__ == "__main__":  # pragma: no cover

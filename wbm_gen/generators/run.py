@@ -4,17 +4,21 @@ from __future__ import annotations
 
 import hashlib
 import os
+import re
+import signal
 import statistics
 import sys
 import time
 from concurrent.futures import ProcessPoolExecutor
+from contextlib import closing
 from dataclasses import asdict, dataclass, field, replace
 from pathlib import Path
 from typing import Any, Callable, Iterator
 
 from .. import __version__
-from ..model.errors import OutputExistsError, UsageError, WbmError
-from ..model.io import dump_yaml, load_yaml_file, write_atomic
+from ..model.errors import LoadError, OutputExistsError, UsageError, WbmError
+from ..model.io import (dump_yaml, load_yaml_file, os_reason, read_text, refuse_overwrite, sigint_deferred,
+                        write_atomic, write_atomic_many)
 from ..model.profile import load_profile, load_tier_profile
 from .params import load_generator_params
 from .task import GeneratedTask, GenOptions, generate_task
@@ -22,6 +26,8 @@ from .task import GeneratedTask, GenOptions, generate_task
 MANIFEST = "manifest.yaml"
 #: The manifest is rewritten after this many new tasks, so even a killed run says how far it got.
 MANIFEST_EVERY = 25
+#: Held (flock) by the one run writing into a folder; removed when it ends.
+LOCK = ".wbm-gen.lock"
 
 
 def default_out_dir(tier: int, seed: int) -> Path:
@@ -29,9 +35,13 @@ def default_out_dir(tier: int, seed: int) -> Path:
     return Path("generated") / f"tier{tier}-seed{seed}"
 
 
-def task_paths(tier: int, index: int, width: int) -> tuple[str, str, str]:
-    """(benchmark task, ground truth, plan) paths of a task, relative to the output folder."""
-    name = f"task_{index:0{width}d}"
+def task_paths(tier: int, index: int) -> tuple[str, str, str]:
+    """(benchmark task, ground truth, plan) paths of a task, relative to the output folder.
+
+    Names have the release's three digits, more only when the index needs them (``task_1000``),
+    so a name depends on the index alone: ``--start 51 -n 10`` writes the names a full run does.
+    """
+    name = f"task_{index:03d}"
     return (f"benchmark_tasks/tier{tier}/{name}.yaml", f"ground_truth/tier{tier}/{name}.yaml",
             f"plans/tier{tier}/{name}.plan.yaml")
 
@@ -66,7 +76,11 @@ class GenerationResult:
 
 
 def _sha(path: Path) -> str:
-    return hashlib.sha256(path.read_bytes()).hexdigest()
+    h = hashlib.sha256()
+    with open(path, "rb") as fh:
+        for chunk in iter(lambda: fh.read(1 << 20), b""):
+            h.update(chunk)
+    return h.hexdigest()
 
 
 def _text_sha(text: str) -> str:
@@ -79,7 +93,7 @@ def _profile_text(source: str | None, shipped: str) -> str:
     if source is None or source.startswith("wbm_gen/data/"):
         return resources.files("wbm_gen.data").joinpath(shipped if source is None else source[len("wbm_gen/data/"):]
                                                          ).read_text("utf-8")
-    return Path(source).read_text("utf-8")
+    return read_text(source)
 
 
 def canonical_command(tier: int, n: int, seed: int, start: int, options: GenOptions, profile_path: str | None,
@@ -106,18 +120,49 @@ def _job(args: tuple) -> GeneratedTask:
     return generate_task(tier, seed, index, load_profile(profile_path), tier_profile, options)
 
 
+def _ignore_sigint() -> None:
+    """Worker start: Ctrl-C is the parent's to handle (it stops the workers and records the run)."""
+    signal.signal(signal.SIGINT, signal.SIG_IGN)
+
+
+def _stop_workers(ex: ProcessPoolExecutor) -> None:
+    """End the workers now, not after their current task (they ignore SIGINT)."""
+    ex.shutdown(wait=False, cancel_futures=True)
+    terminate = getattr(ex, "terminate_workers", None)  # Python >= 3.14
+    if terminate is not None:
+        terminate()
+        return
+    for proc in list((getattr(ex, "_processes", None) or {}).values()):
+        proc.terminate()
+
+
 def _results(jobs: list[tuple], workers: int) -> Iterator[GeneratedTask]:
-    """Generated tasks in job order, from ``workers`` processes (1: in this process)."""
+    """Generated tasks in job order, from ``workers`` processes (1: in this process).
+
+    Closing the iterator early (Ctrl-C, an error) terminates the workers.
+    """
     if workers <= 1:
         for j in jobs:
             yield _job(j)
         return
+    import multiprocessing
+
     from .. import planner, validators  # noqa: F401  (imported once here, inherited by forked workers)
 
-    ex = ProcessPoolExecutor(max_workers=workers)
+    methods = multiprocessing.get_all_start_methods()
+    ex = ProcessPoolExecutor(max_workers=workers, initializer=_ignore_sigint,
+                             mp_context=multiprocessing.get_context("fork" if "fork" in methods else None))
+    finished = False
     try:
-        yield from ex.map(_job, jobs, chunksize=1)
+        # the workers fork inside map(): they inherit the holding handler, so a Ctrl-C before their
+        # initializer sets SIG_IGN is held (and dropped) there instead of raising in a half-started worker
+        with sigint_deferred():
+            results = ex.map(_job, jobs, chunksize=1)
+        yield from results
+        finished = True
     finally:
+        if not finished:
+            _stop_workers(ex)
         ex.shutdown(wait=True, cancel_futures=True)
 
 
@@ -167,14 +212,10 @@ def generate(tier: int, n: int, seed: int, out_dir: str | Path | None = None, *,
         raise UsageError(f"the {tp.name} tier profile has no generator for tier {tier}; "
                          f"it has {', '.join(map(str, sorted(params.tiers)))}")
     out = Path(out_dir) if out_dir is not None else default_out_dir(tier, seed)
-    width = max(3, len(str(start + n - 1)))
     indices = list(range(start, start + n))
     manifest_path = out / MANIFEST
-    manifest: dict[str, Any] = {"generator": "wbm-gen", "version": __version__, "runs": {}}
-    if manifest_path.exists():
-        old = load_yaml_file(manifest_path).data
-        if isinstance(old, dict) and isinstance(old.get("runs"), dict):
-            manifest["runs"] = old["runs"]
+    for rel in [MANIFEST, LOCK, *(q for i in indices for q in task_paths(tier, i))]:
+        refuse_overwrite(out / rel, force=True)  # a folder (or a file for a folder) in the way: nothing starts
     key = f"tier{tier}"
     run: dict[str, Any] = {
         "command": canonical_command(tier, n, seed, start, options, profile_path, tier_profile),
@@ -183,73 +224,235 @@ def generate(tier: int, n: int, seed: int, out_dir: str | Path | None = None, *,
                               "sha256": _text_sha(_profile_text(profile.source, "workspace.yaml"))},
         "tier_profile": {"name": tp.name, "sha256": _text_sha(_profile_text(tp.source, f"tiers/{tp.name}.yaml"))},
         "status": "running", "completed": 0, "tasks": []}
-    done: dict[int, dict] = {}
-    if resume:
-        prev = manifest["runs"].get(key)
-        if not prev:
-            raise UsageError(f"{manifest_path}: no tier-{tier} run to resume", hint="run without --resume")
-        same = {k: prev.get(k) for k in ("command", "workspace_profile", "tier_profile")}
-        if same != {k: run[k] for k in same}:
-            raise UsageError(f"{manifest_path}: the recorded run was '{prev.get('command')}'; resume it with the "
-                             "same options and profiles")
-        for e in prev.get("tasks", []):
-            paths = [out / p for p in (e["benchmark_task"], e["ground_truth"], e["plan"])]
-            if all(p.exists() for p in paths) and [_sha(p) for p in paths] == [
-                    e["sha256"]["benchmark_task"], e["sha256"]["ground_truth"], e["sha256"]["plan"]]:
-                done[e["index"]] = e
-    elif not force:
-        existing = [out / p for i in indices for p in task_paths(tier, i, width) if (out / p).exists()]
-        if existing or key in manifest["runs"]:
-            first = existing[0] if existing else manifest_path
-            raise OutputExistsError(f"{len(existing) or 'a tier-' + str(tier) + ' run'} already there, e.g. {first}; "
-                                    "nothing written", hint="pass --force to overwrite, --resume to continue, "
-                                                            "or choose another -o")
-    todo = [i for i in indices if i not in done]
-    workers = min(workers or min(os.cpu_count() or 1, 4), max(1, len(todo)))
-    result = GenerationResult(out, skipped=sorted(done))
-    entries = dict(done)
+    with _OutputLock(out) as lock:
+        runs = _read_runs(manifest_path, replace_corrupt=force and not resume)
+        manifest: dict[str, Any] = {"generator": "wbm-gen", "version": __version__, "runs": runs}
+        done: dict[int, dict] = {}
+        if resume:
+            done = _resumable(out, manifest_path, runs.get(key), run, tier, force)
+        elif not force:
+            existing = [out / q for i in indices for q in task_paths(tier, i) if (out / q).exists()]
+            if existing or key in runs:
+                first = existing[0] if existing else manifest_path
+                raise OutputExistsError(f"{len(existing) or 'a tier-' + str(tier) + ' run'} already there, e.g. "
+                                        f"{first}; nothing written", hint="pass --force to overwrite, --resume to "
+                                                                          "continue, or choose another -o")
+        done = {i: e for i, e in done.items() if start <= i < start + n}
+        todo = [i for i in indices if i not in done]
+        workers = min(workers or min(os.cpu_count() or 1, 4), max(1, len(todo)))
+        result = GenerationResult(out, skipped=sorted(done))
+        entries = dict(done)
 
-    def write_manifest(status: str) -> None:
-        run["status"] = status
-        run["tasks"] = [entries[i] for i in sorted(entries)]
-        run["completed"] = len(entries)
-        manifest["runs"][key] = run
-        manifest["runs"] = dict(sorted(manifest["runs"].items()))
-        write_atomic(manifest_path, dump_yaml(manifest), force=True)
-        result.manifest = manifest
+        def write_manifest(status: str) -> None:
+            with sigint_deferred():  # a second Ctrl-C must not leave the manifest behind the files
+                run["status"] = status
+                run["tasks"] = [entries[i] for i in sorted(entries)]
+                run["completed"] = len(entries)
+                manifest["runs"][key] = run
+                manifest["runs"] = dict(sorted(manifest["runs"].items()))
+                write_atomic(manifest_path, dump_yaml(manifest), force=True)
+                result.manifest = manifest
+                lock.wrote = True
 
-    jobs = [(tier, seed, i, profile_path, tier_profile, options) for i in todo]
-    write_manifest("running")
-    try:
-        for k, gt in enumerate(_results(jobs, workers), start=1):
-            entries[gt.index] = _write_task(out, gt, width)
-            result.tasks.append(gt)
-            if progress:
-                progress(len(entries), n)
-            if k % MANIFEST_EVERY == 0:
-                write_manifest("running")
-    except BaseException:
-        write_manifest("interrupted")
-        raise
-    write_manifest("complete")
+        jobs = [(tier, seed, i, profile_path, tier_profile, options) for i in todo]
+        try:
+            with closing(_results(jobs, workers)) as results:
+                for k, gt in enumerate(results, start=1):
+                    files, entry = _task_files(gt)
+                    with sigint_deferred():  # on disk and recorded together, or neither
+                        _commit_task(out, files, force)
+                        lock.wrote = True
+                        entries[gt.index] = entry
+                        result.tasks.append(gt)
+                    if progress:
+                        progress(len(entries), n)
+                    if k == 1 or k % MANIFEST_EVERY == 0:  # a killed run stays resumable
+                        write_manifest("running")
+        except KeyboardInterrupt:
+            write_manifest("interrupted")
+            raise
+        except BaseException:
+            if lock.wrote:  # else, e.g. a usage error in the first draw: leave no trace at all
+                write_manifest("failed")
+            raise
+        write_manifest("complete")
     result.seconds = time.perf_counter() - t0
     return result
 
 
-def _write_task(out: Path, gt: GeneratedTask, width: int) -> dict[str, Any]:
-    bench, truth, plan = task_paths(gt.tier, gt.index, width)
+class _OutputLock:
+    """The output folder, held by one run: ``OUT/.wbm-gen.lock`` (flock, with this pid in it).
+
+    The kernel drops a flock when its process dies, so a lock file left by a killed run is taken
+    over at once. Folders this run created are removed again if it ends without writing anything.
+    """
+
+    def __init__(self, out: Path):
+        self.out = out
+        self.path = out / LOCK
+        self.fd: int | None = None
+        self.created: list[Path] = []
+        self.wrote = False
+
+    def __enter__(self) -> "_OutputLock":
+        try:
+            with sigint_deferred():  # quick (the flock does not wait); a Ctrl-C here must not strand the lock
+                self._acquire()
+        except BaseException:  # incl. the Ctrl-C held above, raised as the block ends: no __exit__ follows
+            self.__exit__()
+            raise
+        return self
+
+    def _acquire(self) -> None:
+        import fcntl
+
+        missing = [a for a in [self.out, *self.out.parents] if not a.exists()]
+        try:
+            self.out.mkdir(parents=True, exist_ok=True)
+        except OSError as exc:
+            reason, hint = os_reason(exc)
+            raise LoadError(f"cannot create the output folder: {reason}", file=str(self.out), hint=hint) from None
+        self.created = missing
+        while True:
+            try:
+                fd = os.open(self.path, os.O_RDWR | os.O_CREAT | getattr(os, "O_CLOEXEC", 0), 0o666)
+            except OSError as exc:
+                reason, hint = os_reason(exc)
+                raise LoadError(f"cannot create the lock file: {reason}", file=str(self.path), hint=hint) from None
+            try:
+                fcntl.flock(fd, fcntl.LOCK_EX | fcntl.LOCK_NB)
+            except BlockingIOError:
+                holder = os.read(fd, 32).decode("ascii", "replace").strip()
+                os.close(fd)
+                raise WbmError(f"another wbm-gen run{f' (pid {holder})' if holder.isdigit() else ''} is writing "
+                               f"into {self.out}; nothing written", file=str(self.path),
+                               hint="wait for it to end, or write to another -o") from None
+            try:  # the holder before us may have removed the file between our open and our flock
+                if os.stat(self.path).st_ino == os.fstat(fd).st_ino:
+                    break
+            except FileNotFoundError:
+                pass
+            os.close(fd)
+        self.fd = fd
+        os.ftruncate(fd, 0)
+        os.write(fd, f"{os.getpid()}\n".encode())
+
+    def __exit__(self, *exc: Any) -> None:
+        with sigint_deferred():
+            if self.fd is not None:  # ours to remove only while we hold it
+                try:
+                    os.unlink(self.path)  # before unlocking: a run that opened it meanwhile retries afresh
+                except OSError:
+                    pass
+                os.close(self.fd)
+                self.fd = None
+            if not self.wrote:
+                self._remove_created()
+
+    def _remove_created(self) -> None:
+        """Remove the folders this run created, if nothing but empty folders is in them (a write that
+        failed before any task was complete leaves its ``benchmark_tasks/tierN`` behind)."""
+        if not self.created:
+            return
+        for root, _, _ in sorted(os.walk(self.out), key=lambda w: -len(Path(w[0]).parts)):
+            try:
+                os.rmdir(root)
+            except OSError:
+                pass
+        for d in self.created[1:]:  # the output folder's own missing parents, deepest first
+            try:
+                d.rmdir()
+            except OSError:
+                break
+
+
+_HEX64 = re.compile(r"^[0-9a-f]{64}$")
+_KINDS = ("benchmark_task", "ground_truth", "plan")
+
+
+def _read_runs(manifest_path: Path, replace_corrupt: bool) -> dict[str, Any]:
+    """The ``runs`` of an existing manifest ({} if none); a corrupt one is an error unless replaced."""
+    if not manifest_path.exists():
+        return {}
+    try:
+        data = load_yaml_file(manifest_path).data
+        if not isinstance(data, dict) or not isinstance(data.get("runs"), dict):
+            raise LoadError("not a wbm-gen manifest (no 'runs' mapping)", file=str(manifest_path), path="$.runs")
+    except LoadError as exc:
+        if replace_corrupt:
+            return {}
+        if exc.hint is None:
+            exc.hint = "restore it, or pass --force (without --resume) to start the folder's manifest afresh"
+        raise
+    return data["runs"]
+
+
+def _resumable(out: Path, manifest_path: Path, prev: Any, run: dict[str, Any], tier: int,
+               force: bool) -> dict[int, dict]:
+    """The recorded tasks of ``prev`` (None: no record, so none) whose three files are on disk as recorded.
+
+    Raises:
+        UsageError: the recorded run was another command.
+        LoadError: the run's record is malformed.
+        OutputExistsError: a recorded file's sha256 differs (without ``force``, which regenerates it).
+    """
+    if prev is None:
+        return {}  # nothing recorded yet (interrupted before its first task): resuming is starting
+    where = f"$.runs.tier{tier}"
+    if not isinstance(prev, dict) or not isinstance(prev.get("tasks", []), list):
+        raise LoadError("not a run record (a mapping with a 'tasks' list)", file=str(manifest_path), path=where)
+    same = {k: prev.get(k) for k in ("command", "workspace_profile", "tier_profile")}
+    if same != {k: run[k] for k in same}:
+        raise UsageError(f"{manifest_path}: the recorded run was '{prev.get('command')}'; resume it with the "
+                         "same options and profiles")
+    done: dict[int, dict] = {}
+    for k, e in enumerate(prev.get("tasks", [])):
+        index = e.get("index") if isinstance(e, dict) else None
+        sha = e.get("sha256") if isinstance(e, dict) else None
+        if (not isinstance(index, int) or isinstance(index, bool) or index < 1 or not isinstance(sha, dict)
+                or [e.get(kind) for kind in _KINDS] != list(task_paths(tier, index))
+                or not all(isinstance(sha.get(kind), str) and _HEX64.match(sha[kind]) for kind in _KINDS)):
+            raise LoadError("malformed task record (index, the three paths wbm-gen writes, their sha256s)",
+                            file=str(manifest_path), path=f"{where}.tasks[{k}]",
+                            hint="restore the manifest, or regenerate with --force")
+        paths = [out / e[kind] for kind in _KINDS]
+        if not all(p.exists() for p in paths):
+            continue  # regenerated: the same seed writes the same bytes
+        changed = [p for p, kind in zip(paths, _KINDS) if _sha(p) != sha[kind]]
+        if changed and not force:
+            raise OutputExistsError(f"its sha256 differs from the manifest's; not overwritten", file=str(changed[0]),
+                                    hint="restore it, or pass --force to regenerate the task")
+        if not changed:
+            done[index] = e
+    return done
+
+
+def _task_files(gt: GeneratedTask) -> tuple[list[tuple[str, str]], dict[str, Any]]:
+    """A task's three files (relative path, text) and its manifest entry."""
+    bench, truth, plan = task_paths(gt.tier, gt.index)
     plan_obj = replace(gt.plan, task_path=bench)
     texts = {"benchmark_task": (bench, gt.task.target_only().dumps()), "ground_truth": (truth, gt.task.dumps()),
              "plan": (plan, plan_obj.dumps())}
-    for rel, text in texts.values():
-        write_atomic(out / rel, text, force=True)
     p = gt.plan
-    return {"index": gt.index, "seed": [gt.seed, gt.tier, gt.index], "benchmark_task": bench, "ground_truth": truth, "plan": plan,
-            "sha256": {k: _text_sha(t) for k, (_, t) in texts.items()},
-            "bricks": len(gt.task.blocks), "distractors": len(gt.task.initial_blocks) - len(gt.task.blocks),
-            "attempts": gt.attempts, "orders": p.stats.orders,
-            "certificate": {"status": p.status, "press_model": p.press_model, "steps": len(p.steps),
-                            "states_explored": p.stats.states_explored}}
+    entry = {"index": gt.index, "seed": [gt.seed, gt.tier, gt.index], "benchmark_task": bench, "ground_truth": truth,
+             "plan": plan, "sha256": {k: _text_sha(t) for k, (_, t) in texts.items()},
+             "bricks": len(gt.task.blocks), "distractors": len(gt.task.initial_blocks) - len(gt.task.blocks),
+             "attempts": gt.attempts, "orders": p.stats.orders,
+             "certificate": {"status": p.status, "press_model": p.press_model, "steps": len(p.steps),
+                             "states_explored": p.stats.states_explored}}
+    return list(texts.values()), entry
+
+
+def _commit_task(out: Path, files: list[tuple[str, str]], force: bool) -> None:
+    """Write a task's files as one unit. A file already holding exactly these bytes (a task of a
+    killed run, regenerated on resume) is left alone; a different one is replaced only with ``force``."""
+    todo = []
+    for rel, text in files:
+        p = out / rel
+        if p.is_file() and p.read_bytes() == text.encode("utf-8"):
+            continue
+        todo.append((p, text))
+    write_atomic_many(todo, force=force)
 
 
 def progress_bar(stream=sys.stderr) -> Callable[[int, int], None]:
