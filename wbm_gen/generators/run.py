@@ -176,9 +176,13 @@ def generate(tier: int, n: int, seed: int, out_dir: str | Path | None = None, *,
     ``ground_truth/tierN/task_NNN.yaml`` (target and pick layout),
     ``plans/tierN/task_NNN.plan.yaml`` (the certificate) and ``manifest.yaml``
     (version, command, seed, profile hashes, and per task its seed, sha256s,
-    bricks, orders and certificate), each file atomically. On Ctrl-C the
-    files written so far are complete and the manifest says how far the run got;
-    ``resume=True`` continues it.
+    bricks, orders and certificate). A task's three files are written as one
+    unit and recorded in the same step, so on Ctrl-C (or a failure) every task
+    is complete or absent and the manifest, written last, lists exactly the
+    complete ones (``status: interrupted`` or ``failed``); ``resume=True``
+    continues it. One run at a time holds ``out_dir`` (``.wbm-gen.lock``); an
+    error before the first task is written (e.g. a layout that cannot hold the
+    bricks) leaves nothing behind.
 
     Args:
         tier: Tier with generator settings in the tier profile.
@@ -189,13 +193,16 @@ def generate(tier: int, n: int, seed: int, out_dir: str | Path | None = None, *,
         tier_profile: Tier profile name or YAML path (default: ``released``).
         options: Layout, distractors, press model, attempt bound.
         workers: Processes (default: the CPU count, at most 4); the files do not depend on it.
-        force: Overwrite existing files.
+        force: Overwrite existing files (with ``resume``: regenerate tasks whose files were changed).
         start: Index of the first task.
-        resume: Continue an interrupted run recorded in the manifest.
+        resume: Continue the run recorded in the manifest (from the start if none is recorded).
         progress: Called with (done, total) after each task.
 
     Raises:
-        UsageError: bad arguments or a resume that does not match; OutputExistsError: files exist.
+        UsageError: bad arguments, a resume that does not match, or a folder where a file goes.
+        OutputExistsError: files exist (or, resuming, differ from their recorded sha256).
+        LoadError: a corrupt manifest, or the disk refused a write.
+        WbmError: another run holds the folder.
     """
     t0 = time.perf_counter()
     if n < 1 or seed < 0 or start < 1 or options.distractors < 0 or options.max_attempts < 1:
