@@ -87,7 +87,7 @@ def test_two_runs_at_once_into_one_folder(tmp_path):
     """Tier 3 and tier 4 started together: each either finishes, or is refused naming the lock, and
     the manifest then records exactly the runs that finished."""
     env = {**os.environ, "PYTHONPATH": os.pathsep.join(sys.path)}
-    cmd = [sys.executable, "-m", "wbm_gen.cli.main", "generate", "-n", "3", "--seed", "2", "-o", str(tmp_path),
+    cmd = [sys.executable, "-m", "wbm_gen.cli.entry", "generate", "-n", "3", "--seed", "2", "-o", str(tmp_path),
            "--workers", "1", "-q"]
     procs = [subprocess.Popen([*cmd, "--tier", str(t)], stderr=subprocess.PIPE, text=True, env=env) for t in (3, 4)]
     outcomes = [(p.wait(120), p.stderr.read()) for p in procs]

@@ -212,7 +212,7 @@ def _refuse_special(st: os.stat_result, src: str) -> None:
         raise LoadError("is a folder, not a file", file=src)
     if not stat.S_ISREG(st.st_mode):
         raise LoadError(f"is a {_kind(st.st_mode)}, not a regular file; refused unread", file=src,
-                        hint="give the path of a task file")
+                        hint="give the path of a regular file")
 
 
 def read_text(path: str | Path, max_bytes: int = MAX_FILE_BYTES) -> str:
