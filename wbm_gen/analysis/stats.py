@@ -114,7 +114,7 @@ from pathlib import Path
 from typing import Any, Iterable, Mapping, Sequence
 
 from ..model.errors import UsageError, WbmError
-from ..model.geometry import GridLayout, footprint, rect_gap, stud_rect
+from ..model.geometry import GridLayout, body_separations, stud_rect
 from ..model.io import walk_task_files
 from ..model.profile import WorkspaceProfile, load_profile
 from ..model.task import Task, load_task
@@ -294,15 +294,13 @@ def _mm_bin(metres: float) -> int:
 
 
 def min_pick_clearance(bricks: Sequence, profile: WorkspaceProfile) -> float | None:
-    """Smallest edge-to-edge gap (m) between two bricks' body footprints; None for fewer than 2."""
-    rects = [footprint(b, profile) for b in bricks]
-    best: float | None = None
-    for i in range(len(rects)):
-        for j in range(i + 1, len(rects)):
-            g = rect_gap(rects[i], rects[j])
-            if best is None or g < best:
-                best = g
-    return best
+    """Smallest edge-to-edge gap (m) between two bricks' body footprints at their exact yaws (0 where two overlap).
+
+    The gap is :func:`wbm_gen.model.geometry.body_separation`, the one the
+    ``pick_clearance`` validator checks. None for fewer than 2 bricks.
+    """
+    seps = [sep for _, _, sep in body_separations(bricks, profile)]
+    return max(0.0, min(seps)) if seps else None
 
 
 def task_features(task: Task, profile: WorkspaceProfile) -> TaskFeatures:

@@ -1,9 +1,11 @@
 """Stud-grid geometry shared by every layer: footprints, lattice cells, layers.
 
-Bricks are axis-aligned boxes (yaw a multiple of 90 degrees). A brick's stud
-rectangle is n*pitch wide; its body is ``body_gap`` smaller so that neighbours
-on adjacent cells do not touch. Lattice cell (i, j) spans
+Target bricks are axis-aligned boxes (yaw a multiple of 90 degrees). A brick's
+stud rectangle is n*pitch wide; its body is ``body_gap`` smaller so that
+neighbours on adjacent cells do not touch. Lattice cell (i, j) spans
 ``x in [ox + i*p, ox + (i+1)*p]``, ``y in [oy + j*p, oy + (j+1)*p]``.
+Initial bricks may lie at any yaw: :func:`body_corners` and
+:func:`body_separation` take the exact yaw.
 """
 
 from __future__ import annotations
@@ -13,6 +15,7 @@ from dataclasses import dataclass
 from typing import Sequence
 
 from .profile import Rect, WorkspaceProfile
+from .rotation import rotate_xy
 from .task import Brick
 
 Cell = tuple[int, int]
@@ -21,6 +24,12 @@ Cell = tuple[int, int]
 def quarter_turns(yaw: float) -> int:
     """Yaw in degrees -> nearest number of quarter turns, 0..3."""
     return int(round(yaw / 90.0)) % 4
+
+
+def is_quarter_turn(yaw: float, profile: WorkspaceProfile) -> bool:
+    """True if ``yaw`` (degrees) is a multiple of 90 within ``tolerances.angle``."""
+    q = yaw / 90.0
+    return abs(q - round(q)) * 90.0 <= profile.tolerances.angle
 
 
 def studs_world(brick: Brick, profile: WorkspaceProfile) -> tuple[int, int]:
@@ -121,6 +130,91 @@ def rect_gap(a: Rect, b: Rect) -> float:
     dx = max(0.0, max(a.xmin, b.xmin) - min(a.xmax, b.xmax))
     dy = max(0.0, max(a.ymin, b.ymin) - min(a.ymax, b.ymax))
     return math.hypot(dx, dy)
+
+
+def body_corners(brick: Brick, profile: WorkspaceProfile) -> list[tuple[float, float]]:
+    """The four corners (x, y) of the body footprint at the brick's exact yaw, counter-clockwise."""
+    nx, ny = profile.brick_types[brick.type].studs
+    hx, hy = (nx * profile.stud_pitch - profile.body_gap) / 2, (ny * profile.stud_pitch - profile.body_gap) / 2
+    x, y = brick.pos[0], brick.pos[1]
+    out = []
+    for u, v in ((-hx, -hy), (hx, -hy), (hx, hy), (-hx, hy)):
+        du, dv = rotate_xy(u, v, brick.yaw)
+        out.append((x + du, y + dv))
+    return out
+
+
+def _push(a0: float, a1: float, b0: float, b1: float) -> float:
+    """Shortest shift of [b0, b1] that clears [a0, a1] (<= 0: they are apart by that much)."""
+    return min(a1 - b0, b1 - a0)
+
+
+def _point_segment(p: tuple[float, float], a: tuple[float, float], b: tuple[float, float]) -> float:
+    ex, ey = b[0] - a[0], b[1] - a[1]
+    t = ((p[0] - a[0]) * ex + (p[1] - a[1]) * ey) / (ex * ex + ey * ey)
+    t = min(1.0, max(0.0, t))
+    return math.hypot(p[0] - a[0] - t * ex, p[1] - a[1] - t * ey)
+
+
+def _convex_separation(pa: list[tuple[float, float]], pb: list[tuple[float, float]]) -> float:
+    """Signed distance of two convex polygons (see :func:`body_separation`)."""
+    depth = math.inf
+    for poly in (pa, pb):
+        for k in range(len(poly)):
+            (x0, y0), (x1, y1) = poly[k], poly[(k + 1) % len(poly)]
+            n = math.hypot(x1 - x0, y1 - y0)
+            ax, ay = (y1 - y0) / n, (x0 - x1) / n
+            sa = [ax * x + ay * y for x, y in pa]
+            sb = [ax * x + ay * y for x, y in pb]
+            depth = min(depth, _push(min(sa), max(sa), min(sb), max(sb)))
+    if depth > 0.0:
+        # no separating axis among the edge normals: for convex polygons the shortest
+        # push along them is the penetration depth (they are the normals of the Minkowski difference)
+        return -depth
+    # apart (or touching): the closest points are a vertex of one and an edge of the other
+    best = math.inf
+    for p_, q_ in ((pa, pb), (pb, pa)):
+        for v in p_:
+            for k in range(len(q_)):
+                best = min(best, _point_segment(v, q_[k], q_[(k + 1) % len(q_)]))
+    return best
+
+
+def _body_shape(brick: Brick, profile: WorkspaceProfile) -> Rect | list[tuple[float, float]]:
+    # a quarter-turn brick keeps exact rectangle arithmetic (the release); any other yaw its rotated corners
+    return footprint(brick, profile) if is_quarter_turn(brick.yaw, profile) else body_corners(brick, profile)
+
+
+def _separation(a: Rect | list[tuple[float, float]], b: Rect | list[tuple[float, float]]) -> float:
+    if isinstance(a, Rect) and isinstance(b, Rect):
+        px, py = _push(a.xmin, a.xmax, b.xmin, b.xmax), _push(a.ymin, a.ymax, b.ymin, b.ymax)
+        return -min(px, py) if px > 0.0 and py > 0.0 else rect_gap(a, b)
+    corners = lambda r: r if not isinstance(r, Rect) else [  # noqa: E731
+        (r.xmin, r.ymin), (r.xmax, r.ymin), (r.xmax, r.ymax), (r.xmin, r.ymax)]
+    return _convex_separation(corners(a), corners(b))
+
+
+def body_separation(a: Brick, b: Brick, profile: WorkspaceProfile) -> float:
+    """Signed edge-to-edge distance (m) of two bricks' body footprints, at their exact yaws.
+
+    The one definition of "the gap between two bricks" (the ``pick_clearance``
+    check, the task statistics' minimum pick clearance).
+
+    Returns:
+        The Euclidean gap when they are apart, 0 when they touch, and minus the
+        penetration depth (the shortest planar push that separates them) when
+        they overlap.
+    """
+    return _separation(_body_shape(a, profile), _body_shape(b, profile))
+
+
+def body_separations(bricks: Sequence[Brick], profile: WorkspaceProfile) -> list[tuple[int, int, float]]:
+    """:func:`body_separation` of every pair ``i < j`` of ``bricks``, as ``(i, j, separation)``.
+
+    Each footprint is built once, so a layout of n bricks costs n footprints, not n^2.
+    """
+    shapes = [_body_shape(b, profile) for b in bricks]
+    return [(i, j, _separation(shapes[i], shapes[j])) for i in range(len(shapes)) for j in range(i + 1, len(shapes))]
 
 
 def penetration(a: Sequence[float], b: Sequence[float]) -> float:

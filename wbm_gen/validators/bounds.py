@@ -2,7 +2,7 @@
 
 from __future__ import annotations
 
-from ..model.geometry import footprint, lattice_offsets, layer_of, layer_offset, stud_rect
+from ..model.geometry import body_corners, footprint, lattice_offsets, layer_of, layer_offset, stud_rect
 from ..model.profile import Limits, Rect, WorkspaceProfile
 from ..model.task import INITIAL, Task
 from .base import Finding, error, mm, where
@@ -89,11 +89,6 @@ def check_bounds(task: Task, profile: WorkspaceProfile, limits: Limits | None = 
 
 def _rotated_footprint(brick, profile):
     """The body footprint as a shapely polygon at the brick's exact yaw (initial bricks may be at any yaw)."""
-    from shapely import affinity
-    from shapely.geometry import box
+    from shapely.geometry import Polygon
 
-    nx, ny = profile.brick_types[brick.type].studs
-    p, g = profile.stud_pitch, profile.body_gap
-    hx, hy = (nx * p - g) / 2, (ny * p - g) / 2
-    x, y = brick.pos[0], brick.pos[1]
-    return affinity.rotate(box(x - hx, y - hy, x + hx, y + hy), brick.yaw, origin=(x, y))
+    return Polygon(body_corners(brick, profile))

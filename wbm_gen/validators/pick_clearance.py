@@ -5,8 +5,7 @@ from __future__ import annotations
 from ..model.profile import Limits, WorkspaceProfile
 from ..model.task import INITIAL, Task
 from .base import Finding, error, mm, where
-from ..model.geometry import footprint, overlap_1d, rect_gap
-from .bounds import _angle_off, _rotated_footprint
+from ..model.geometry import body_separations
 
 CHECK = "pick_clearance"
 
@@ -14,7 +13,9 @@ CHECK = "pick_clearance"
 def check_pick_clearance(task: Task, profile: WorkspaceProfile, limits: Limits | None = None) -> list[Finding]:
     """Initial bricks: roll = pitch = 0 at the pick-area height; pairwise gap >= ``limits.min_pick_gap``.
 
-    The gap is the exact edge-to-edge distance of the (possibly yawed) body footprints.
+    The gap is :func:`wbm_gen.model.geometry.body_separation`: the exact edge-to-edge
+    distance of the (possibly yawed) body footprints; two bricks overlap when it is
+    below ``-tolerances.contact`` (they interpenetrate by more than that).
     """
     if not task.initial_blocks:
         return []
@@ -32,23 +33,13 @@ def check_pick_clearance(task: Task, profile: WorkspaceProfile, limits: Limits |
             out.append(error(CHECK, f"{b.name}: initial brick at z = {b.pos[2]:g} m, not on the pick area "
                                     f"(z = {profile.pick_z:g} m)", bricks=[b.name], value=b.pos[2],
                              limit=profile.pick_z, location=where(task, i, INITIAL, "pos")))
-    square = all(_angle_off(b.yaw, 90.0) <= tol.angle for b in bricks)
-    # axis-aligned bricks (the release) get exact rectangle arithmetic; any other yaw goes through shapely
-    shapes = [footprint(b, profile) for b in bricks] if square else [_rotated_footprint(b, profile) for b in bricks]
-    for i in range(len(bricks)):
-        for j in range(i + 1, len(bricks)):
-            if square:
-                gap = rect_gap(shapes[i], shapes[j])
-                overlapping = gap == 0.0 and min(
-                    overlap_1d(shapes[i].xmin, shapes[i].xmax, shapes[j].xmin, shapes[j].xmax),
-                    overlap_1d(shapes[i].ymin, shapes[i].ymax, shapes[j].ymin, shapes[j].ymax)) > tol.contact
-            else:
-                gap = shapes[i].distance(shapes[j])
-                overlapping = shapes[i].intersection(shapes[j]).area > tol.contact ** 2
-            if gap < limits.min_pick_gap - 1e-12:
-                a, b = bricks[i], bricks[j]
-                what = "overlap" if overlapping else ("touch" if gap <= tol.contact else f"are {mm(gap)} apart")
-                out.append(error(CHECK, f"{a.name} and {b.name} {what}; initial bricks need an edge-to-edge gap of "
-                                        f"at least {mm(limits.min_pick_gap)}", bricks=[a.name, b.name],
-                                 value=gap, limit=limits.min_pick_gap, location=where(task, j, INITIAL, "pos")))
+    for i, j, sep in body_separations(bricks, profile):
+        gap = max(0.0, sep)
+        if gap < limits.min_pick_gap - 1e-12:
+            a, b = bricks[i], bricks[j]
+            what = ("overlap" if -sep > tol.contact else
+                    "touch" if gap <= tol.contact else f"are {mm(gap)} apart")
+            out.append(error(CHECK, f"{a.name} and {b.name} {what}; initial bricks need an edge-to-edge gap of "
+                                    f"at least {mm(limits.min_pick_gap)}", bricks=[a.name, b.name],
+                             value=gap, limit=limits.min_pick_gap, location=where(task, j, INITIAL, "pos")))
     return out
