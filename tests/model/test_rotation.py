@@ -10,8 +10,8 @@ from hypothesis import assume, given, settings
 from hypothesis import strategies as st
 from scipy.spatial.transform import Rotation
 
-from wbm_gen.model.rotation import (quat_to_rpy, rotate_xy, rpy_to_quat, tilt_heading, yaw_cos_sin, yaw_of_quat,
-                                    yaw_quat)
+from wbm_gen.model.rotation import (quat_to_rpy, rotate_xy, rpy_to_quat, tilt_heading, tilt_of_quat, yaw_cos_sin,
+                                    yaw_of_quat, yaw_quat)
 
 angles = st.floats(-360.0, 360.0, allow_nan=False)
 S = math.sqrt(0.5)
@@ -98,6 +98,10 @@ def test_tilt_heading_hand_values():
     assert tilt_heading((0, 20, -50)) == pytest.approx((20.0, -50.0), abs=1e-9)
     # x axis vertical (pitch 90): the heading falls back to the yaw
     assert tilt_heading((0, 90, 15)) == pytest.approx((90.0, 15.0), abs=1e-9)
+    # a roll of 30 about x is (cos 15, sin 15, 0, 0): tilt 30; any yaw on top leaves it
+    assert tilt_of_quat((math.cos(math.radians(15)), math.sin(math.radians(15)), 0, 0)) == pytest.approx(30.0)
+    assert tilt_of_quat(yaw_quat(123)) == 0.0
+    assert tilt_of_quat((0, 1, 0, 0)) == pytest.approx(180.0)  # upside down
 
 
 # ---------------------------------------------------------------- round trips and scipy
@@ -160,4 +164,5 @@ def test_tilt_heading_equals_scipy(r, p, y):
     tilt, heading = tilt_heading((r, p, y))
     up = m[:, 2]
     assert tilt == pytest.approx(math.degrees(math.acos(max(-1.0, min(1.0, up[2])))), abs=1e-6)
+    assert tilt_of_quat(rpy_to_quat((r, p, y))) == pytest.approx(tilt, abs=1e-6)
     assert _angle_diff(heading, math.degrees(math.atan2(m[1, 0], m[0, 0]))) < 1e-7

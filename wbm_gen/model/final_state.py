@@ -32,13 +32,13 @@ are filled by :mod:`wbm_gen.scoring`; here they are only held and serialised.
 
 from __future__ import annotations
 
-import math
 from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any, Iterable, Mapping
 
 from .errors import FinalStateError
 from .io import Document, child_path, dump_json, dump_yaml, is_finite_number, load_yaml_file
+from .rotation import quat_to_rpy  # the loader converts `quat`; tests and callers import it from here too
 from .task import Brick
 
 #: The format tag of final-state documents (optional on input, always written).
@@ -48,26 +48,6 @@ RESULTS_FORMAT = "wbm-results/1"
 #: Per-task scoring statuses.
 SCORED, MISSING, ERROR = "scored", "missing", "error"
 TASK_STATUSES = (SCORED, MISSING, ERROR)
-
-
-Vec3 = tuple[float, float, float]
-
-
-def quat_to_rpy(q: Iterable[float]) -> Vec3:
-    """Quaternion [w, x, y, z] -> (roll, pitch, yaw) degrees with R = Rz(yaw) Ry(pitch) Rx(roll).
-
-    Raises:
-        ValueError: the quaternion has (near) zero norm.
-    """
-    w, x, y, z = (float(c) for c in q)
-    n = math.sqrt(w * w + x * x + y * y + z * z)
-    if n < 1e-9:
-        raise ValueError("quaternion has zero norm")
-    w, x, y, z = w / n, x / n, y / n, z / n
-    roll = math.atan2(2 * (w * x + y * z), 1 - 2 * (x * x + y * y))
-    pitch = math.asin(max(-1.0, min(1.0, 2 * (w * y - z * x))))
-    yaw = math.atan2(2 * (w * z + x * y), 1 - 2 * (y * y + z * z))
-    return (math.degrees(roll), math.degrees(pitch), math.degrees(yaw))
 
 
 @dataclass(frozen=True)

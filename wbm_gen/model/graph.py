@@ -2,7 +2,6 @@
 
 from __future__ import annotations
 
-import math
 from dataclasses import dataclass
 from typing import Any
 
@@ -13,6 +12,7 @@ if TYPE_CHECKING:  # networkx costs ~0.2 s to import; only graph users pay it
 
 from .geometry import GridLayout
 from .profile import WorkspaceProfile
+from .rotation import rotate_xy
 from .task import Task
 
 
@@ -31,11 +31,8 @@ class RelativePose:
 
 def relative_pose(u_pos, u_yaw: float, v_pos, v_yaw: float) -> RelativePose:
     """T_uv for bricks at ``u_pos``/``u_yaw`` and ``v_pos``/``v_yaw`` (degrees)."""
-    t = math.radians(u_yaw)
-    c, s = math.cos(t), math.sin(t)
     ddx, ddy, ddz = (v_pos[k] - u_pos[k] for k in range(3))
-    dx = c * ddx + s * ddy
-    dy = -s * ddx + c * ddy
+    dx, dy = rotate_xy(ddx, ddy, -u_yaw)  # into u's frame
     # rounding to 0.1 um keeps cos/sin noise out of the reported numbers
     return RelativePose(round(dx, 7) + 0.0, round(dy, 7) + 0.0, round(ddz, 7) + 0.0,
                         float((v_yaw - u_yaw) % 360))

@@ -10,7 +10,7 @@ Conventions
 
 The general conversions (:func:`rpy_to_quat`, :func:`quat_to_rpy`) go through
 :class:`scipy.spatial.transform.Rotation`. The planar ones (:func:`rotate_xy`,
-:func:`yaw_quat`, :func:`yaw_of_quat`, :func:`tilt_heading`) are closed forms:
+:func:`yaw_quat`, :func:`yaw_of_quat`, :func:`tilt_of_quat`, :func:`tilt_heading`) are closed forms:
 they run per brick pair in the validators and per physics command in the
 executor, where one scipy object per scalar would cost ~20 us each;
 ``tests/model/test_rotation.py`` holds them equal to scipy.
@@ -62,6 +62,14 @@ def yaw_of_quat(q: Sequence[float]) -> float:
     return math.degrees(math.atan2(2 * (w * z + x * y), 1 - 2 * (y * y + z * z)))
 
 
+def tilt_of_quat(q: Sequence[float]) -> float:
+    """Angle (deg) between the body's up axis and world z, for a unit quaternion (w, x, y, z).
+
+    R[2][2] = 1 - 2 (x^2 + y^2) = cos(tilt), so sin(tilt / 2) = sqrt(x^2 + y^2).
+    """
+    return math.degrees(2 * math.asin(min(1.0, math.hypot(float(q[1]), float(q[2])))))
+
+
 def tilt_heading(rpy_deg: Sequence[float]) -> tuple[float, float]:
     """(tilt, heading) in degrees of a body at ``[roll, pitch, yaw]``.
 
@@ -105,4 +113,4 @@ def quat_to_rpy(q: Iterable[float]) -> Vec3:
     return (float(roll), float(pitch), float(yaw))
 
 
-__all__ = ["quat_to_rpy", "rotate_xy", "rpy_to_quat", "tilt_heading", "yaw_cos_sin", "yaw_of_quat", "yaw_quat"]
+__all__ = ["quat_to_rpy", "rotate_xy", "rpy_to_quat", "tilt_heading", "tilt_of_quat", "yaw_cos_sin", "yaw_of_quat", "yaw_quat"]

@@ -6,6 +6,7 @@ import math
 from dataclasses import dataclass
 
 from ..model.profile import WorkspaceProfile
+from ..model.rotation import tilt_heading
 from ..model.task import Brick
 
 
@@ -42,12 +43,7 @@ class Observed:
 
     @classmethod
     def of(cls, brick: Brick, profile: WorkspaceProfile) -> "Observed":
-        # R = Rz(yaw) Ry(pitch) Rx(roll): R[2][2] = cos(p) cos(r); heading from R[0][0], R[1][0]
-        r, p, y = (math.radians(a) for a in brick.rotation)
-        cz = max(-1.0, min(1.0, math.cos(p) * math.cos(r)))
-        tilt = math.degrees(math.acos(cz))
-        r00, r10 = math.cos(y) * math.cos(p), math.sin(y) * math.cos(p)
-        heading = math.degrees(math.atan2(r10, r00)) if abs(math.cos(p)) > 1e-9 else math.degrees(y)
+        tilt, heading = tilt_heading(brick.rotation)
         return cls(brick, heading, tilt, symmetry(brick.type, profile))
 
 

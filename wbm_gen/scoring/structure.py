@@ -27,13 +27,13 @@ names or list order.
 
 from __future__ import annotations
 
-import math
 from typing import Sequence
 
 import networkx as nx
 
 from ..model.geometry import cells, lattice_offsets
 from ..model.profile import Rect, WorkspaceProfile
+from ..model.rotation import rotate_xy
 from ..model.task import Brick
 from .pose import Observed, wrap
 from .tolerances import ScoringTolerances
@@ -57,10 +57,7 @@ def engages(a: Observed, b: Observed, profile: WorkspaceProfile, tol: ScoringTol
     rel = b.yaw - a.yaw
     if abs(wrap(rel, 90.0)) > tol.yaw:
         return False
-    t = math.radians(a.yaw)
-    c, s = math.cos(t), math.sin(t)
-    dx, dy = b.pos[0] - a.pos[0], b.pos[1] - a.pos[1]
-    rx, ry = c * dx + s * dy, -s * dx + c * dy
+    rx, ry = rotate_xy(b.pos[0] - a.pos[0], b.pos[1] - a.pos[1], -a.yaw)  # b's centre in a's frame
     p = profile.stud_pitch
     ax, ay = profile.brick_types[a.brick.type].studs
     bx, by = profile.brick_types[b.brick.type].studs

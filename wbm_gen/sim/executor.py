@@ -21,16 +21,12 @@ import numpy as np
 from ..model.geometry import cell_center, cells, footprint, quarter_turns
 from ..model.graph import assembly_graph
 from ..model.plan import Plan, PlanStep
+from ..model.rotation import rotate_xy, tilt_of_quat, yaw_of_quat
 from ..model.task import Brick
 from .gripper import GripperControl
 from .scene import Scene
 
 PERCEPTION = "oracle: pick poses read from the simulator's ground-truth brick poses"
-
-
-def _yaw_of(quat: np.ndarray) -> float:
-    w, x, y, z = quat
-    return math.degrees(math.atan2(2 * (w * z + x * y), 1 - 2 * (y * y + z * z)))
 
 
 def _wrap(a: float, period: float = 360.0) -> float:
@@ -113,7 +109,7 @@ class Executor:
         pos, q = self.scene.brick_pose(step.name)
         exy = float(math.hypot(pos[0] - step.pos[0], pos[1] - step.pos[1]))
         ez = float(pos[2] - step.pos[2])
-        eyaw = abs(_wrap(_yaw_of(q) - step.rotation[2], self.sym.get(step.type, 360.0)))
+        eyaw = abs(_wrap(yaw_of_quat(q) - step.rotation[2], self.sym.get(step.type, 360.0)))
         return exy, ez, eyaw
 
     # -------------------------------------------------------------------- step
@@ -136,7 +132,7 @@ class Executor:
         for attempt in range(1, int(e["retries"]) + 2):
             out.attempts = attempt
             pos, q = sc.brick_pose(step.name)  # oracle perception
-            yaw_i = _yaw_of(q)
+            yaw_i = yaw_of_quat(q)
             pick_yaw = yaw_i + (0.0 if local == "x" else 90.0)
             # the hand is symmetric under a half turn: take the pick yaw that turns least on the way
             turn = _wrap(target_hand_yaw - pick_yaw, 180.0)
@@ -173,9 +169,7 @@ class Executor:
         zt = self._transport_z()
         g.move_to((*g.target[:2], zt), None, float(e["speed"]))
         # the grasp offset measured at pick time (oracle) turns with the hand
-        a = math.radians(turn)
-        off = np.array([held_offset[0] * math.cos(a) - held_offset[1] * math.sin(a),
-                        held_offset[0] * math.sin(a) + held_offset[1] * math.cos(a), held_offset[2]])
+        off = np.array([*rotate_xy(held_offset[0], held_offset[1], turn), held_offset[2]])
         sx, sy = self._support_shift(step)
         hx, hy = step.pos[0] + sx - off[0], step.pos[1] + sy - off[1]
         seat_hand_z = step.pos[2] - off[2]
@@ -263,8 +257,7 @@ class Executor:
 
     def tilt(self, name: str) -> float:
         """Tilt of a brick's up axis from vertical (deg)."""
-        w, x, y, _ = self.scene.brick_pose(name)[1]
-        return math.degrees(2 * math.asin(min(1.0, math.hypot(x, y))))
+        return tilt_of_quat(self.scene.brick_pose(name)[1])
 
     def _tilted(self) -> list[str]:
         """Placed bricks tilted more than ``straighten_tilt``, lowest first."""

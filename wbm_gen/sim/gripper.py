@@ -7,13 +7,8 @@ from typing import Callable, Sequence
 
 import numpy as np
 
+from ..model.rotation import yaw_quat
 from .scene import Scene, import_mujoco
-
-
-def yaw_quat(yaw_deg: float) -> np.ndarray:
-    """Quaternion (w, x, y, z) of a rotation by ``yaw_deg`` about z."""
-    h = math.radians(yaw_deg) / 2
-    return np.array([math.cos(h), 0.0, 0.0, math.sin(h)])
 
 
 class GripperControl:

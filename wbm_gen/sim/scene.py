@@ -20,6 +20,7 @@ import numpy as np
 from ..model.errors import ProfileError
 from ..model.geometry import cells, cell_center
 from ..model.profile import WorkspaceProfile, load_profile
+from ..model.rotation import quat_to_rpy, rpy_to_quat
 from ..model.task import Brick, Task
 from .params import SimParams, load_sim_params
 
@@ -113,16 +114,9 @@ def brick_geometry(studs: tuple[int, int], profile: WorkspaceProfile, params: Si
     return BrickGeometry(boxes, tubes, tube_r, (H - t - lift) / 2, lift + (H - t - lift) / 2, stud_xy, H, (lx, ly))
 
 
-def _quat_rpy(rot: Sequence[float]) -> tuple[float, float, float, float]:
-    from scipy.spatial.transform import Rotation
-
-    x, y, z, w = Rotation.from_euler("xyz", rot, degrees=True).as_quat()
-    return (w, x, y, z)
-
-
 def _brick_xml(name: str, b: Brick, profile: WorkspaceProfile, params: SimParams, geo: BrickGeometry) -> str:
     rgba = _f(COLORS.get(b.color, (0.7, 0.7, 0.7, 1)))
-    g = [f'<body name="brick:{name}" pos="{_f(b.pos)}" quat="{_f(_quat_rpy(b.rotation))}">',
+    g = [f'<body name="brick:{name}" pos="{_f(b.pos)}" quat="{_f(rpy_to_quat(b.rotation))}">',
          f'<freejoint name="brick:{name}"/>']
     for k, (pos, size) in enumerate(geo.boxes):
         g.append(f'<geom class="brick" name="{name}:box{k}" type="box" pos="{_f(pos)}" size="{_f(size)}" rgba="{rgba}"/>')
@@ -319,10 +313,8 @@ class Scene:
 
     def brick_observed(self, name: str) -> Brick:
         """A brick as observed: its task entry with the simulated pose, rotation as (roll, pitch, yaw) degrees."""
-        from scipy.spatial.transform import Rotation
-
         pos, q = self.brick_pose(name)
-        rpy = Rotation.from_quat([q[1], q[2], q[3], q[0]]).as_euler("xyz", degrees=True)
+        rpy = quat_to_rpy(q)
         src = {b.name: b for b in (self.task.initial_blocks if self.spawn == INITIAL else self.task.blocks)}[name]
         return Brick(src.name, src.type, src.color, tuple(round(float(v), 6) for v in pos),
                      tuple(round(float(v), 4) for v in rpy))

@@ -21,11 +21,11 @@ trimesh, python-fcl and manifold3d are imported inside the functions, so that
 
 from __future__ import annotations
 
-import math
 from typing import TYPE_CHECKING, Sequence
 
-from ..model.geometry import body_box, stud_rect, studs_world
+from ..model.geometry import body_box, is_quarter_turn, stud_rect, studs_world
 from ..model.profile import WorkspaceProfile
+from ..model.rotation import rotate_xy, yaw_cos_sin
 from ..model.task import Brick
 
 if TYPE_CHECKING:  # pragma: no cover - typing only
@@ -39,12 +39,6 @@ __all__ = ["DEFAULT_SECTIONS", "brick_body_mesh", "brick_mesh", "brick_stud_mesh
 DEFAULT_SECTIONS = 128
 
 
-def _is_quarter_turn(yaw: float, profile: WorkspaceProfile) -> bool:
-    """True if ``yaw`` (degrees) is a multiple of 90 within ``tolerances.angle``."""
-    q = yaw / 90.0
-    return abs(q - round(q)) * 90.0 <= profile.tolerances.angle
-
-
 def _local_half_extents(brick: Brick, profile: WorkspaceProfile) -> tuple[float, float]:
     """Half the body's length and width along the brick's own x and y (yaw 0)."""
     nx, ny = profile.brick_types[brick.type].studs
@@ -56,8 +50,7 @@ def _yaw_transform(brick: Brick, z_center: float):
     """4x4 homogeneous transform: rotation by the brick's yaw about z, then translation to (x, y, z_center)."""
     import numpy as np
 
-    a = math.radians(brick.yaw)
-    c, s = math.cos(a), math.sin(a)
+    c, s = yaw_cos_sin(brick.yaw)
     t = np.eye(4)
     t[:2, :2] = [[c, -s], [s, c]]
     t[:3, 3] = (brick.pos[0], brick.pos[1], z_center)
@@ -86,7 +79,7 @@ def brick_body_mesh(brick: Brick, profile: WorkspaceProfile, *, inset: float = 0
     import trimesh
 
     lh = profile.layer_height
-    if _is_quarter_turn(brick.yaw, profile):
+    if is_quarter_turn(brick.yaw, profile):
         x0, y0, z0, x1, y1, z1 = body_box(brick, profile)
         lo = np.array([x0 + inset, y0 + inset, z0 + inset])
         hi = np.array([x1 - inset, y1 - inset, z1 - inset])
@@ -101,18 +94,16 @@ def brick_body_mesh(brick: Brick, profile: WorkspaceProfile, *, inset: float = 0
 def _stud_centers(brick: Brick, profile: WorkspaceProfile) -> list[tuple[float, float]]:
     """World (x, y) of every stud centre of the brick."""
     p = profile.stud_pitch
-    if _is_quarter_turn(brick.yaw, profile):
+    if is_quarter_turn(brick.yaw, profile):
         r = stud_rect(brick, profile)
         nx, ny = studs_world(brick, profile)
         return [(r.xmin + (a + 0.5) * p, r.ymin + (b + 0.5) * p) for a in range(nx) for b in range(ny)]
     nx, ny = profile.brick_types[brick.type].studs
-    ang = math.radians(brick.yaw)
-    c, s = math.cos(ang), math.sin(ang)
     out = []
     for a in range(nx):
         for b in range(ny):
-            u, v = (a + 0.5 - nx / 2) * p, (b + 0.5 - ny / 2) * p
-            out.append((brick.pos[0] + c * u - s * v, brick.pos[1] + s * u + c * v))
+            du, dv = rotate_xy((a + 0.5 - nx / 2) * p, (b + 0.5 - ny / 2) * p, brick.yaw)
+            out.append((brick.pos[0] + du, brick.pos[1] + dv))
     return out
 
 
