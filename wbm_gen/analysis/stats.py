@@ -117,6 +117,7 @@ from ..model.errors import UsageError, WbmError
 from ..model.geometry import GridLayout, body_separations, stud_rect
 from ..model.io import walk_task_files
 from ..model.profile import WorkspaceProfile, load_profile
+from ..model.table import render_table
 from ..model.task import Task, load_task
 
 #: Feature names, in output order.
@@ -584,12 +585,6 @@ def _range(c: Counter) -> str:
     return value_label(lo) if lo == hi else f"{value_label(lo)}-{value_label(hi)}"
 
 
-def _table(header: Sequence[str], rows: Sequence[Sequence[str]]) -> list[str]:
-    widths = [max(len(str(r[i])) for r in [header, *rows]) for i in range(len(header))]
-    fmt = lambda r: "  ".join(str(c).ljust(w) for c, w in zip(r, widths)).rstrip()  # noqa: E731
-    return [fmt(header), fmt(["-" * w for w in widths]), *(fmt(r) for r in rows)]
-
-
 def render_set_text(s: SetStats) -> str:
     """A readable per-tier summary table and each tier's distributions."""
     head = (f"{s.label}: {_n(s.tasks, 'task')} from {_n(s.files, 'file')}"
@@ -606,8 +601,8 @@ def render_set_text(s: SetStats) -> str:
                  _range(s.feature("supporters_per_brick")), _range(s.feature("footprint_span_studs")),
                  _fmt_m(s.min_pick_clearance_m)])
     lines = [head, ""]
-    lines += _table(["tier", "tasks", "bricks", "layers", "partial", "min support", "supporters",
-                     "span studs", "min pick gap"], rows)
+    lines += render_table(["tier", "tasks", "bricks", "layers", "partial", "min support", "supporters",
+                           "span studs", "min pick gap"], rows, align="l")
     lines.append("(partial: tasks with a brick < 100 % supported; supporters: per upper brick)")
     width = max(len(n) for n in FEATURES)
     for k, t in s.tiers.items():
@@ -647,7 +642,7 @@ def render_compare_text(comparison: Mapping[str, Mapping[str, Mapping[str, Any]]
             rows.append([name, f"{r['n'][0]}/{r['n'][1]}", "-" if r["tvd"] is None else f"{r['tvd']:.3f}",
                          _fmt_p(r["p_value"]), str(len(r["bins"])), verdict])
         lines += ["", f"tier {t}"]
-        lines += ["  " + x for x in _table(["feature", "n A/B", "tvd", "p", "bins", "verdict"], rows)]
+        lines += ["  " + x for x in render_table(["feature", "n A/B", "tvd", "p", "bins", "verdict"], rows, align="l")]
     return "\n".join(lines) + "\n"
 
 

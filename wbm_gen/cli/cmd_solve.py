@@ -21,6 +21,7 @@ import json
 from typing import TYPE_CHECKING
 
 from ..model.plan import DEFAULT_PRESS_MODEL, PRESS_MODELS
+from ..model.table import render_table
 
 if TYPE_CHECKING:
     from ..planner.batch import BatchResult
@@ -47,13 +48,11 @@ def render_text(batch: "BatchResult") -> str:
         lines.append(line)
     lines.append("")
     lines.append(f"press model: {batch.press_model}")
-    lines.append(f"{'tier':>6} {'tasks':>6} {'certified':>9} {'infeasible':>10} {'errors':>6} "
-                 f"{'med.orders':>10} {'med.ms':>8} {'med.steps':>9}")
-    for r in batch.summary():
-        tier = "-" if r["tier"] is None else str(r["tier"])
-        lines.append(f"{tier:>6} {r['tasks']:>6} {r['certified']:>9} {r['infeasible']:>10} {r['errors']:>6} "
-                     f"{_fmt(r['median_orders'], 'g'):>10} {_fmt(r['median_planning_ms'], '.2f'):>8} "
-                     f"{_fmt(r['median_steps'], 'g'):>9}")
+    rows = [["-" if r["tier"] is None else r["tier"], r["tasks"], r["certified"], r["infeasible"], r["errors"],
+             _fmt(r["median_orders"], "g"), _fmt(r["median_planning_ms"], ".2f"), _fmt(r["median_steps"], "g")]
+            for r in batch.summary()]
+    lines += render_table(["tier", "tasks", "certified", "infeasible", "errors", "med.orders", "med.ms", "med.steps"],
+                          rows, align="r")
     return "\n".join(lines)
 
 

@@ -13,6 +13,7 @@ import io
 
 from ..model.final_state import Results, TaskScore
 from ..model.io import dump_json
+from ..model.table import render_table
 
 FORMATS = ("text", "json", "csv", "markdown")
 
@@ -55,20 +56,14 @@ def _task_cells(t: TaskScore) -> list[str]:
 TASK_HEADER = ["Task", "Status", "Success", "Accuracy (%)", "Violations (%)", "Planning (s)", "Wall (s)"]
 
 
-def _aligned(header: list[str], rows: list[list[str]]) -> list[str]:
-    widths = [max(len(r[k]) for r in [header, *rows]) for k in range(len(header))]
-    fmt = lambda r: "  ".join(c.ljust(w) if k == 0 else c.rjust(w) for k, (c, w) in enumerate(zip(r, widths)))  # noqa: E731
-    return [fmt(header), "  ".join("-" * w for w in widths), *(fmt(r) for r in rows)]
-
-
 def render_text(results: Results, verbose: bool = False) -> str:
     """Summary table, then the tasks that are not a full success with their reasons."""
     header, rows = table2(results)
-    lines = _aligned(header, rows)
+    lines = render_table(header, rows)
     bad = [t for t in results.tasks if not t.success or t.accuracy < 1 or t.stability_violation_rate > 0]
     shown = results.tasks if verbose else bad
     if shown:
-        lines += ["", *_aligned(TASK_HEADER, [_task_cells(t) for t in shown])]
+        lines += ["", *render_table(TASK_HEADER, [_task_cells(t) for t in shown])]
     if bad:
         lines += ["", "Reasons:"]
         for t in bad:
@@ -85,17 +80,11 @@ def render_text(results: Results, verbose: bool = False) -> str:
     return "\n".join(lines) + "\n"
 
 
-def _md_row(cells: list[str]) -> str:
-    return "| " + " | ".join(c.replace("|", "\\|") for c in cells) + " |"
-
-
 def render_markdown(results: Results) -> str:
     """Table 2 as a markdown table, then a per-task table; pastes as-is into a README or paper draft."""
     header, rows = table2(results)
-    lines = [_md_row(header), "|" + "|".join([":---", *["---:"] * (len(header) - 1)]) + "|",
-             *(_md_row(r) for r in rows), "", _md_row(TASK_HEADER),
-             "|" + "|".join([":---", ":---", *["---:"] * (len(TASK_HEADER) - 2)]) + "|",
-             *(_md_row(_task_cells(t)) for t in results.tasks)]
+    lines = [*render_table(header, rows, "markdown"), "",
+             *render_table(TASK_HEADER, [_task_cells(t) for t in results.tasks], "markdown", align="ll" + "r" * 5)]
     if results.missing:
         lines += ["", "Missing final states (counted as failures): "
                   + ", ".join(f"`{t.task}`" for t in results.missing)]

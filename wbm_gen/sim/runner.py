@@ -15,6 +15,7 @@ from ..model.final_state import FinalState
 from ..model.io import dump_json, refuse_overwrite, write_atomic
 from ..model.plan import Plan, load_plan
 from ..model.profile import WorkspaceProfile, load_profile
+from ..model import table
 from ..model.task import Brick, Task, load_task
 from .executor import PERCEPTION, Executor, StepOutcome
 from .params import SimParams, load_sim_params
@@ -317,11 +318,7 @@ def render_table(records: Sequence[dict[str, Any]], fmt: str = "text") -> str:
     body = [[str(r["tier"]), str(r["tasks"]), str(r["ran"]), str(r["infeasible"]), str(r["errors"]),
              pct(r["success"]), num(r["accuracy"]), num(r["violations"]), f"{r['sim_s']:.1f}", f"{r['wall_s']:.1f}"]
             for r in rows]
-    if fmt == "markdown":
-        lines = ["| " + " | ".join(head) + " |", "|" + "---|" * len(head)]
-        lines += ["| " + " | ".join(b) + " |" for b in body]
-    else:
-        lines = ["  ".join(f"{h:>10}" for h in head)] + ["  ".join(f"{c:>10}" for c in b) for b in body]
+    lines = table.render_table(head, body, fmt, align="r")
     notes = []
     for r in records:
         if r["status"] == ERROR:
