@@ -3,7 +3,8 @@
 # and height, body gap, plate poses, gripper stroke) comes from the workspace
 # profile (workspace.yaml); this file holds only what the simulation adds.
 # Every value names its source. Units: SI (m, kg, s, N), degrees.
-# "notes" = /work/shared/design/simulation-notes.md (measured on this machine);
+# "notes" = measured on the development machine with the probe each value states (see README
+# 'Run in MuJoCo' for the figures the benchmarks reproduce);
 # "tuned" = chosen with benchmarks/brick_physics.py, figures in its docstring.
 
 solver:

@@ -1,8 +1,11 @@
-"""Measure the generator parameters on a task set (the release): ``generators.yaml`` is this output.
+"""Measure the generator parameters on a task set (the release).
 
-Run ``python -m wbm_gen.generators.fit $WBM_DATASET`` to print the ``tiers``
-section; a test holds the shipped file equal to what it measures, so no
-number in it is tuned by hand.
+The ``generator: measured:`` section of each tier in
+``wbm_gen/data/tiers/released.yaml`` is this output: run
+``python -m wbm_gen.generators.fit $WBM_DATASET`` to print it per tier; a
+test (``tests/generators/test_fidelity.py``) holds the shipped profile equal
+to what it measures, so no number in it is tuned by hand.
+``--calibrate TIER DATASET [ROUNDS]`` derives a tier's ``calibration`` weights.
 """
 
 from __future__ import annotations
@@ -40,7 +43,9 @@ def calibrate(tier: int, dataset: str | Path, n: int = 400, seed: int = 0, round
     """Derive calibration weights for a tier: generate ``n`` tasks with the current weights,
     compare per-brick key frequencies with the release, and scale each weight by
     release / generated (add-one smoothed, clipped to [0.25, 4]). Returns the
-    ``calibration`` and ``calibration_cap`` (the 80th percentile of task weights) to paste.
+    ``calibration`` weights to paste into the tier's ``generator`` section, and
+    ``tvd_before_last_update``, the total-variation distance of the generated key
+    frequencies from the release's under the weights in force before the last update.
     """
     from dataclasses import replace
 
@@ -67,7 +72,7 @@ def calibrate(tier: int, dataset: str | Path, n: int = 400, seed: int = 0, round
 
 
 def measure_tier(files: list[Path], profile: WorkspaceProfile) -> dict[str, Any]:
-    """Distributions of one tier's tasks (see ``generators.yaml`` for their meaning)."""
+    """Distributions of one tier's tasks (their meaning: :class:`wbm_gen.generators.params.TierSpec`)."""
     shapes: Counter = Counter()
     spans: Counter = Counter()
     yaws: Counter = Counter()

@@ -4,7 +4,8 @@ A structure grows layer by layer in grid coordinates: a brick is its type,
 yaw (0 or 90), layer and lower-left stud cell. The per-layer brick counts,
 the largest extent, the type per layer and the (support ratio, number of
 supporters) of each upper brick are drawn from the distributions measured on
-the release (``generators.yaml``); placements are then uniform among the
+the release (the tier's ``generator: measured:`` section of
+``wbm_gen/data/tiers/released.yaml``); placements are then uniform among the
 lattice positions that realise the draw. A sampler returns None when a draw
 paints itself into a corner; the caller draws again with the same generator,
 so results stay deterministic.
