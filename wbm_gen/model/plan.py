@@ -15,7 +15,7 @@ from pathlib import Path
 from typing import Any, Mapping
 
 from .errors import PlanError
-from .io import Document, child_path, dump_for_path, dump_json, dump_yaml, is_finite_number, load_yaml_file
+from .io import Document, child_path, dump_json, dump_yaml, is_finite_number, load_yaml_file
 
 #: The format tag every plan document carries.
 PLAN_FORMAT = "wbm-plan/1"
@@ -381,8 +381,3 @@ def load_plan(path: str | Path) -> Plan:
         PlanError: not shaped like a plan.
     """
     return plan_from_document(load_yaml_file(path))
-
-
-def dumps_plan(plan: Plan, path: str | Path | None = None) -> str:
-    """Plan text for ``path`` (JSON if it ends in ``.json``, else YAML)."""
-    return dump_for_path(plan.to_dict(), path) if path is not None else dump_yaml(plan.to_dict())

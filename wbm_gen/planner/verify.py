@@ -141,11 +141,6 @@ class Replay:
 
     # -- geometry ----------------------------------------------------------------------------
 
-    def free_grasps(self, p: int) -> list:
-        """The grasps of ``p`` whose fingers are free of the placed bodies."""
-        others = [(q, self.bodies[q]) for q in self.placed]
-        return [g for g in self.grasps[p] if not blockers(g, others, self.tol)]
-
     def joined_ground(self, p: int) -> list[int]:
         """Layer-0 bricks of the placed structure ``p`` joins (its placed stud-connected component(s))."""
         start = [q for q in self.rests_on[p] if q in self._placed_set]

@@ -29,7 +29,6 @@ from ..model.task import load_task
 from .metrics import score_task
 from .tolerances import ScoringTolerances, load_tolerances
 
-SUFFIXES = (".yaml", ".yml", ".json")
 _TIER = re.compile(r"^tier(\d+)$")
 
 

@@ -23,7 +23,6 @@ from ..model.profile import WorkspaceProfile
 from .base import Finding, error, warning
 
 CHECK = "schema"
-SCHEMAS = ("task", "ground_truth")
 
 
 @lru_cache(maxsize=None)
