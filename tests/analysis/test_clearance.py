@@ -133,14 +133,17 @@ def test_quarter_turns_take_the_rectangle_path_bit_for_bit(profile):
     assert body_separation(a, b, profile) == pytest.approx(0.05 - 2 * H2, abs=1e-12)
 
 
-def test_free_random_yaw_layout_meets_the_gap(profile):
-    """`generate --layout free --initial-yaw random` lays bricks >= the gap apart by shapely; ours agrees."""
-    bricks = [Brick(f"b{i}", t, "red", (0, 0, 0), (0, 0, 0))
-              for i, t in enumerate(["brick_4x2", "brick_2x2"] * 5)]
-    laid = free_layout(np.random.default_rng(7), bricks, profile, 0.03, "random")
-    assert any(not float(b.yaw).is_integer() or b.yaw % 90 for b in laid)
-    seps = body_separations(laid, profile)
-    assert len(seps) == 45
-    for i, j, sep in seps:
+@pytest.mark.parametrize("seed", range(12))
+def test_free_random_yaw_layout_passes_the_check(profile, seed):
+    """`generate --layout free --initial-yaw random` lays bricks out with the same gap the check measures.
+
+    (It used to test a footprint already turned by its quarter turns and then by the yaw again, so a
+    brick at yaw 45..135 was tested 90 deg off: 6 of 40 such layouts failed ``pick_clearance``.)
+    """
+    bricks = [Brick(f"b{i}", t, "red", (0, 0, 0), (0, 0, 0)) for i, t in enumerate(["brick_4x2", "brick_2x2"] * 4)]
+    laid = free_layout(np.random.default_rng(seed), bricks, profile, 0.03, "random")
+    assert any(45 < b.yaw % 180 < 135 for b in laid)
+    assert check_pick_clearance(_task(laid), profile) == []
+    assert min_pick_clearance(laid, profile) >= 0.03
+    for i, j, sep in body_separations(laid, profile):
         assert sep == pytest.approx(_shapely_separation(laid[i], laid[j], profile), abs=1e-9)
-    assert min_pick_clearance(laid, profile) >= 0.03 - 1e-9

@@ -5,7 +5,7 @@ from __future__ import annotations
 import numpy as np
 
 from ..model.errors import UsageError
-from ..model.geometry import footprint
+from ..model.geometry import body_corners, body_separation
 from ..model.profile import WorkspaceProfile
 from ..model.task import Brick
 from .params import PickSlots
@@ -44,14 +44,13 @@ def free_layout(rng: np.random.Generator, bricks: list[Brick], profile: Workspac
     Raises:
         UsageError: the bricks cannot be placed with that clearance.
     """
-    from shapely import affinity
-    from shapely.geometry import box
+    from shapely.geometry import Polygon, box
     from shapely.ops import unary_union
 
     area = unary_union([box(r.xmin, r.ymin, r.xmax, r.ymax) for r in profile.pick_plates])
     x0, y0, x1, y1 = area.bounds
     for _ in range(FREE_RESTARTS):
-        placed: list[tuple[Brick, object]] = []
+        placed: list[Brick] = []
         for idx in rng.permutation(len(bricks)):
             b = bricks[int(idx)]
             for _ in range(FREE_TRIES):
@@ -59,15 +58,15 @@ def free_layout(rng: np.random.Generator, bricks: list[Brick], profile: Workspac
                 x = round(float(rng.uniform(x0, x1)), decimals) + 0.0
                 y = round(float(rng.uniform(y0, y1)), decimals) + 0.0
                 cand = Brick(b.name, b.type, b.color, (x, y, profile.pick_z), (0, 0, yaw))
-                f = footprint(cand, profile)
-                shape = affinity.rotate(box(f.xmin, f.ymin, f.xmax, f.ymax), yaw, origin=(x, y))
-                if area.covers(shape) and all(shape.distance(s) >= min_gap for _, s in placed):
-                    placed.append((cand, shape))
+                # the body at its yaw, and the pick_clearance check's own gap
+                if area.covers(Polygon(body_corners(cand, profile))) and all(
+                        body_separation(cand, o, profile) >= min_gap for o in placed):
+                    placed.append(cand)
                     break
             else:
                 break  # this brick found no room: start the layout again
         else:
-            return [b for b, _ in placed]
+            return placed
     raise UsageError(f"cannot lay out {len(bricks)} bricks {min_gap * 1000:.0f} mm apart in the pick area",
                      hint="use fewer --distractors, or the release layout")
 
