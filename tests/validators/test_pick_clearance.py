@@ -35,11 +35,11 @@ def test_lying_flat_at_the_pick_height(profile):
 @settings(max_examples=60, deadline=None)
 @given(st.lists(st.tuples(st.floats(0.25, 0.40), st.floats(-0.25, -0.15), st.sampled_from(["brick_4x2", "brick_2x2"]),
                           st.sampled_from([0, 90, 180])), min_size=2, max_size=4))
-def test_fast_path_equals_shapely(profile, items):
-    """Axis-aligned pick layouts give the same findings with rectangle arithmetic as with shapely polygons."""
+def test_fast_path_equals_polygon_path(profile, items):
+    """Axis-aligned pick layouts give the same findings with rectangle arithmetic as with rotated polygons."""
     init = [pick(f"b{i}", t, x, y, yaw=yaw) for i, (x, y, t, yaw) in enumerate(items)]
     task = make_task([brick("b0", "brick_2x2", 0.0, 0.148)], init)
-    # a 1e-5 deg nudge forces the shapely path; corners move by < 1e-8 m
+    # a 1e-5 deg nudge forces the polygon path (geometry.body_separation); corners move by < 1e-8 m
     nudged = make_task(task.blocks, [Brick(b.name, b.type, b.color, b.pos, (0, 0, b.yaw + 360 + 1e-5)) for b in init])
     fast = check_pick_clearance(task, profile)
     slow = check_pick_clearance(nudged, profile)
