@@ -10,6 +10,7 @@ from ..generators.pick import INITIAL_YAWS, LAYOUTS
 from ..generators.run import progress_bar
 from ..generators.task import MAX_ATTEMPTS
 from ..model.plan import PRESS_MODELS
+from ..model.table import render_table
 from .common import EXIT_OK, out
 
 HELP = "generate new tasks of a tier like the release, each validated and certified buildable"
@@ -55,12 +56,11 @@ def run(args: argparse.Namespace) -> int:
     if not args.quiet:
         s = res.summary()
         acc = f"{s['acceptance']:.0%}" if s["acceptance"] is not None else "-"
-        lines = [f"{'tasks':>6} {'resumed':>8} {'attempts':>9} {'accepted':>9} {'med.bricks':>11} "
-                 f"{'med.orders':>11} {'time':>8}",
-                 f"{s['tasks']:>6} {s['resumed']:>8} {s['attempts']:>9} {acc:>9} "
-                 f"{s['median_bricks'] if s['median_bricks'] is not None else '-':>11} "
-                 f"{s['median_orders'] if s['median_orders'] is not None else '-':>11} {s['seconds']:>7.1f}s",
-                 f"tier {args.tier}: every task passes 'wbm-gen validate' and is certified by the ABD solver; "
-                 f"written to {res.out_dir}"]
+        dash = lambda v: "-" if v is None else v  # noqa: E731
+        lines = render_table(["tasks", "resumed", "attempts", "accepted", "med.bricks", "med.orders", "time"],
+                             [[s["tasks"], s["resumed"], s["attempts"], acc, dash(s["median_bricks"]),
+                               dash(s["median_orders"]), f"{s['seconds']:.1f}s"]], align="r")
+        lines.append(f"tier {args.tier}: every task passes 'wbm-gen validate' and is certified by the ABD solver; "
+                     f"written to {res.out_dir}")
         out("\n".join(lines))
     return EXIT_OK
