@@ -26,10 +26,15 @@ def quarter_turns(yaw: float) -> int:
     return int(round(yaw / 90.0)) % 4
 
 
+def quarter_turn_offset(yaw: float) -> float:
+    """How far (deg) ``yaw`` lies from the nearest multiple of 90, in [0, 45]."""
+    off = yaw % 90.0
+    return min(off, 90.0 - off)
+
+
 def is_quarter_turn(yaw: float, profile: WorkspaceProfile) -> bool:
     """True if ``yaw`` (degrees) is a multiple of 90 within ``tolerances.angle``."""
-    q = yaw / 90.0
-    return abs(q - round(q)) * 90.0 <= profile.tolerances.angle
+    return quarter_turn_offset(yaw) <= profile.tolerances.angle
 
 
 def studs_world(brick: Brick, profile: WorkspaceProfile) -> tuple[int, int]:
@@ -108,8 +113,7 @@ def grid_error(brick: Brick, profile: WorkspaceProfile) -> str | None:
     roll, pitch, yaw = brick.rotation
     if abs(roll) > tol.angle or abs(pitch) > tol.angle:
         return f"is tilted (roll {roll:g}, pitch {pitch:g} deg)"
-    off = yaw % 90.0
-    if min(off, 90.0 - off) > tol.angle:
+    if not is_quarter_turn(yaw, profile):
         return f"has yaw {yaw:g} deg, not a multiple of 90"
     dz = layer_offset(brick.pos[2], profile)
     if dz > tol.layer:

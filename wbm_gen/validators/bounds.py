@@ -2,7 +2,8 @@
 
 from __future__ import annotations
 
-from ..model.geometry import body_corners, footprint, lattice_offsets, layer_of, layer_offset, stud_rect
+from ..model.geometry import (body_corners, footprint, is_quarter_turn, lattice_offsets, layer_of, layer_offset,
+                              quarter_turn_offset, stud_rect)
 from ..model.profile import Limits, Rect, WorkspaceProfile
 from ..model.task import INITIAL, Task
 from .base import Finding, error, mm, where
@@ -13,11 +14,6 @@ CHECK = "bounds"
 def _outside(inner: Rect, outer: Rect) -> float:
     """How far (m) ``inner`` reaches past ``outer`` (<= 0 when contained)."""
     return max(outer.xmin - inner.xmin, inner.xmax - outer.xmax, outer.ymin - inner.ymin, inner.ymax - outer.ymax)
-
-
-def _angle_off(a: float, step: float) -> float:
-    r = a % step
-    return min(r, step - r)
 
 
 def check_bounds(task: Task, profile: WorkspaceProfile, limits: Limits | None = None) -> list[Finding]:
@@ -38,7 +34,7 @@ def check_bounds(task: Task, profile: WorkspaceProfile, limits: Limits | None = 
             out.append(error(CHECK, f"{b.name}: roll/pitch are {b.rotation[0]:g}/{b.rotation[1]:g} deg; target bricks "
                                     "must stand upright (roll = pitch = 0)", bricks=[b.name],
                              value=max(abs(b.rotation[0]), abs(b.rotation[1])), limit=0.0, location=rot))
-        off = _angle_off(b.yaw, 90.0)
+        off = quarter_turn_offset(b.yaw)
         if off > tol.angle:
             out.append(error(CHECK, f"{b.name}: yaw {b.yaw:g} deg is not a multiple of 90 (off by {off:g} deg)",
                              bricks=[b.name], value=off, limit=tol.angle, location=rot))
@@ -67,7 +63,7 @@ def check_bounds(task: Task, profile: WorkspaceProfile, limits: Limits | None = 
     if task.initial_blocks:
         area = grown = None
         for i, b in enumerate(task.initial_blocks):
-            if _angle_off(b.yaw, 90.0) <= tol.angle and any(r.contains(footprint(b, profile), tol.lattice)
+            if is_quarter_turn(b.yaw, profile) and any(r.contains(footprint(b, profile), tol.lattice)
                                                            for r in profile.pick_plates):
                 continue  # the common case, decided without shapely
             if area is None:
