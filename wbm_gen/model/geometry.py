@@ -136,10 +136,16 @@ def rect_gap(a: Rect, b: Rect) -> float:
     return math.hypot(dx, dy)
 
 
+def body_half_extents(brick: Brick, profile: WorkspaceProfile) -> tuple[float, float]:
+    """Half the body's length and width along the brick's own x and y (yaw 0)."""
+    nx, ny = profile.brick_types[brick.type].studs
+    p, g = profile.stud_pitch, profile.body_gap
+    return (nx * p - g) / 2, (ny * p - g) / 2
+
+
 def body_corners(brick: Brick, profile: WorkspaceProfile) -> list[tuple[float, float]]:
     """The four corners (x, y) of the body footprint at the brick's exact yaw, counter-clockwise."""
-    nx, ny = profile.brick_types[brick.type].studs
-    hx, hy = (nx * profile.stud_pitch - profile.body_gap) / 2, (ny * profile.stud_pitch - profile.body_gap) / 2
+    hx, hy = body_half_extents(brick, profile)
     x, y = brick.pos[0], brick.pos[1]
     out = []
     for u, v in ((-hx, -hy), (hx, -hy), (hx, hy), (-hx, hy)):

@@ -23,7 +23,7 @@ from __future__ import annotations
 
 from typing import TYPE_CHECKING, Sequence
 
-from ..model.geometry import body_box, is_quarter_turn, stud_rect, studs_world
+from ..model.geometry import body_box, body_half_extents, is_quarter_turn, stud_rect, studs_world
 from ..model.profile import WorkspaceProfile
 from ..model.rotation import rotate_xy, yaw_cos_sin
 from ..model.task import Brick
@@ -37,13 +37,6 @@ __all__ = ["DEFAULT_SECTIONS", "brick_body_mesh", "brick_mesh", "brick_stud_mesh
 #: Facets of a tessellated stud cylinder. The inscribed 128-gon's area is
 #: within 4.1e-4 (relative) of the circle's.
 DEFAULT_SECTIONS = 128
-
-
-def _local_half_extents(brick: Brick, profile: WorkspaceProfile) -> tuple[float, float]:
-    """Half the body's length and width along the brick's own x and y (yaw 0)."""
-    nx, ny = profile.brick_types[brick.type].studs
-    p, g = profile.stud_pitch, profile.body_gap
-    return (nx * p - g) / 2, (ny * p - g) / 2
 
 
 def _yaw_transform(brick: Brick, z_center: float):
@@ -86,7 +79,7 @@ def brick_body_mesh(brick: Brick, profile: WorkspaceProfile, *, inset: float = 0
         unit = trimesh.creation.box()  # corners at +-0.5, outward-wound faces
         # the corners themselves, not centre +- half extent, so the bounds are bit-exact
         return trimesh.Trimesh(np.where(unit.vertices > 0, hi, lo), unit.faces, process=False)
-    hx, hy = _local_half_extents(brick, profile)
+    hx, hy = body_half_extents(brick, profile)
     extents = (2 * (hx - inset), 2 * (hy - inset), lh - 2 * inset)
     return trimesh.creation.box(extents=extents, transform=_yaw_transform(brick, brick.pos[2] + lh / 2))
 
