@@ -116,7 +116,7 @@ def test_penetration_depth_is_the_smallest_separating_push(profile, t, dx, dy, y
     # direction (one random direction per example) leaves them overlapping
     a, b = _pick("a", t, 0.4, -0.2, ya), _pick("b", t, 0.4 + dx, -0.2 + dy, yb)
     sep = body_separation(a, b, profile)
-    if sep >= 0.0:
+    if sep > -1e-6:  # apart, or a contact within float noise, where 0.999 * depth says nothing
         return
     short = -sep * 0.999
     moved = _pick("b", t, b.pos[0] + short * math.cos(theta), b.pos[1] + short * math.sin(theta), yb)
