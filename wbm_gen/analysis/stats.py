@@ -111,8 +111,9 @@ from pathlib import Path
 from typing import Any, Iterable, Mapping, Sequence
 
 from ..model.errors import TaskError, UsageError, WbmError
-from ..model.geometry import GridLayout, footprint, rect_gap, stud_rect
+from ..model.geometry import GridLayout, body_separations, stud_rect
 from ..model.profile import WorkspaceProfile, load_profile
+from ..model.table import render_table
 from ..model.task import Task, load_task
 from ..model.taskset import load_taskset, tier_from_path
 
@@ -289,15 +290,13 @@ def _mm_bin(metres: float) -> int:
 
 
 def min_pick_clearance(bricks: Sequence, profile: WorkspaceProfile) -> float | None:
-    """Smallest edge-to-edge gap (m) between two bricks' body footprints; None for fewer than 2."""
-    rects = [footprint(b, profile) for b in bricks]
-    best: float | None = None
-    for i in range(len(rects)):
-        for j in range(i + 1, len(rects)):
-            g = rect_gap(rects[i], rects[j])
-            if best is None or g < best:
-                best = g
-    return best
+    """Smallest edge-to-edge gap (m) between two bricks' body footprints at their exact yaws (0 where two overlap).
+
+    The gap is :func:`wbm_gen.model.geometry.body_separation`, the one the
+    ``pick_clearance`` validator checks. None for fewer than 2 bricks.
+    """
+    seps = [sep for _, _, sep in body_separations(bricks, profile)]
+    return max(0.0, min(seps)) if seps else None
 
 
 def task_features(task: Task, profile: WorkspaceProfile) -> TaskFeatures:
@@ -556,12 +555,6 @@ def _range(c: Counter) -> str:
     return value_label(lo) if lo == hi else f"{value_label(lo)}-{value_label(hi)}"
 
 
-def _table(header: Sequence[str], rows: Sequence[Sequence[str]]) -> list[str]:
-    widths = [max(len(str(r[i])) for r in [header, *rows]) for i in range(len(header))]
-    fmt = lambda r: "  ".join(str(c).ljust(w) for c, w in zip(r, widths)).rstrip()  # noqa: E731
-    return [fmt(header), fmt(["-" * w for w in widths]), *(fmt(r) for r in rows)]
-
-
 def render_set_text(s: SetStats) -> str:
     """A readable per-tier summary table and each tier's distributions."""
     head = (f"{s.label}: {_n(s.tasks, 'task')} from {_n(s.files, 'file')}"
@@ -578,8 +571,8 @@ def render_set_text(s: SetStats) -> str:
                  _range(s.feature("supporters_per_brick")), _range(s.feature("footprint_span_studs")),
                  _fmt_m(s.min_pick_clearance_m)])
     lines = [head, ""]
-    lines += _table(["tier", "tasks", "bricks", "layers", "partial", "min support", "supporters",
-                     "span studs", "min pick gap"], rows)
+    lines += render_table(["tier", "tasks", "bricks", "layers", "partial", "min support", "supporters",
+                           "span studs", "min pick gap"], rows, align="l")
     lines.append("(partial: tasks with a brick < 100 % supported; supporters: per upper brick)")
     width = max(len(n) for n in FEATURES)
     for k, t in s.tiers.items():
@@ -619,7 +612,7 @@ def render_compare_text(comparison: Mapping[str, Mapping[str, Mapping[str, Any]]
             rows.append([name, f"{r['n'][0]}/{r['n'][1]}", "-" if r["tvd"] is None else f"{r['tvd']:.3f}",
                          _fmt_p(r["p_value"]), str(len(r["bins"])), verdict])
         lines += ["", f"tier {t}"]
-        lines += ["  " + x for x in _table(["feature", "n A/B", "tvd", "p", "bins", "verdict"], rows)]
+        lines += ["  " + x for x in render_table(["feature", "n A/B", "tvd", "p", "bins", "verdict"], rows, align="l")]
     return "\n".join(lines) + "\n"
 
 

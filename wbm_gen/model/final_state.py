@@ -34,12 +34,12 @@ from __future__ import annotations
 
 import math
 from dataclasses import dataclass, field
-from fractions import Fraction
 from pathlib import Path
 from typing import Any, Iterable, Mapping
 
 from .errors import FinalStateError
 from .io import Document, child_path, dump_json, dump_yaml, load_yaml_file
+from .rotation import quat_to_rpy  # the loader converts `quat`; tests and callers import it from here too
 from .task import Brick
 
 #: The format tag of final-state documents (optional on input, always written).
@@ -61,35 +61,6 @@ MAX_COORDINATE = 1000.0
 MAX_SECONDS = 1e9
 #: Most bricks in a list (as the schema's maxItems).
 MAX_BRICKS = 1000
-
-
-def quat_to_rpy(q: Iterable[float]) -> Vec3:
-    """Quaternion [w, x, y, z] of any non-zero finite magnitude -> (roll, pitch, yaw) degrees,
-    with R = Rz(yaw) Ry(pitch) Rx(roll).
-
-    The components (ints of any size or finite floats) are first divided by the
-    largest magnitude among them, exactly (as fractions, then rounded once), so
-    neither a huge quaternion (``w * w`` would overflow to inf) nor a tiny or
-    subnormal one (squares underflow to 0) loses its rotation.
-
-    Raises:
-        ValueError: every component is zero, or one is not finite.
-    """
-    try:
-        fr = [Fraction(c) for c in q]
-    except (ValueError, OverflowError):
-        raise ValueError("quaternion components must be finite") from None
-    m = max(abs(c) for c in fr)
-    if m == 0:
-        raise ValueError("quaternion has zero norm")
-    # the largest is now +-1: the squares below can neither overflow nor vanish
-    w, x, y, z = (float(c / m) for c in fr)
-    n = math.sqrt(w * w + x * x + y * y + z * z)
-    w, x, y, z = w / n, x / n, y / n, z / n
-    roll = math.atan2(2 * (w * x + y * z), 1 - 2 * (x * x + y * y))
-    pitch = math.asin(max(-1.0, min(1.0, 2 * (w * y - z * x))))
-    yaw = math.atan2(2 * (w * z + x * y), 1 - 2 * (y * y + z * z))
-    return (math.degrees(roll), math.degrees(pitch), math.degrees(yaw))
 
 
 @dataclass(frozen=True)
