@@ -65,7 +65,10 @@ def test_a_special_or_unnameable_input_is_one_clear_error(tmp_path, bad_input, c
             "render": ["render", path, "-o", str(tmp_path / "x.png")], "graph": ["graph", path],
             "check-plan": ["check-plan", task, path]}[command]
     r = _run_with_timeout(argv)
-    assert r.returncode == 1 and "Traceback" not in r.stderr
+    # a path that cannot even be looked up is a wrong argument (2), except to validate, which reports
+    # every path it is given as a finding (1); a special file is an unreadable input (1) everywhere
+    unnameable = path.endswith(LONG + ".yaml") and command != "validate"
+    assert r.returncode == (2 if unnameable else 1) and "Traceback" not in r.stderr
     said = r.stdout + r.stderr
     assert needle in said and (path in said or os.path.basename(path)[:40] in said)
     assert not (tmp_path / "plans").exists() and not (tmp_path / "x.png").exists()

@@ -136,3 +136,24 @@ def test_run_a_release_layout_folder_runs_each_task_once(dataset, tmp_path, caps
     assert all(t["status"] == "ran" and "ground_truth" in t["path"] for t in doc["tasks"])
     assert sorted(p.relative_to(tmp_path / "out").as_posix() for p in (tmp_path / "out").rglob("*.final.yaml")) == \
         [f"{k}.final.yaml" for k in keys]
+
+
+def test_a_run_whose_outputs_cannot_be_written_leaves_none_of_them(gt, tmp_path, monkeypatch):
+    import errno
+
+    from wbm_gen.model import io
+    from wbm_gen.sim import run_task
+
+    real = io.os.replace
+    calls = []
+
+    def second_rename_fails(src, dst):  # the final state lands, then the disk fills up
+        calls.append(dst)
+        if len(calls) == 2:
+            raise OSError(errno.ENOSPC, "No space left on device")
+        return real(src, dst)
+
+    monkeypatch.setattr(io.os, "replace", second_rename_fails)
+    rec = run_task(gt(1, "task_001"), out_dir=tmp_path)
+    assert rec.status == "error" and "outputs not written" in rec.error and "space" in rec.error
+    assert sorted(p.name for p in tmp_path.rglob("*") if p.is_file()) == []  # neither file, no temp

@@ -62,7 +62,7 @@ def test_spawn_initial_needs_initial_blocks(profile):
 # (chosen with benchmarks/brick_physics.py); the rest name an outside source by name, state that the
 # value is an assumption, or that it has no physical effect.
 SOURCE_TAGS = ("notes", "tuned", "datasheet", "dm_control", "MuJoCo", "Franka", "ABS", "standard gravity",
-               "assumed", "visual only")
+               "assumed", "visual only", "chosen")
 
 # Per parameter, the source its comment must keep citing (what the file says today, reviewed by hand).
 SOURCES = {
@@ -81,6 +81,28 @@ SOURCES = {
     "gripper.pad_solref": "notes", "gripper.weld_solref": "tuned", "gripper.palm_height": "Franka",
     "executor.speed": "tuned", "executor.press_time": "tuned",
     "render.width": "notes", "render.fovy": "MuJoCo",
+    # design choices, each with its reason in the comment
+    "brick.stud_segments": "chosen",
+    "brick.tube_lift": "chosen",
+    "executor.clearance_z": "chosen",
+    "executor.grasp_check_lift": "chosen",
+    "executor.grasp_check_tol": "chosen",
+    "executor.grip_time": "chosen",
+    "executor.pregrasp_z": "chosen",
+    "executor.press_depth": "chosen",
+    "executor.retries": "chosen",
+    "executor.seated_tol": "chosen",
+    "executor.settle_time": "chosen",
+    "executor.straighten_rounds": "chosen",
+    "executor.straighten_tilt": "chosen",
+    "executor.support_shift_max": "chosen",
+    "executor.vertical_speed": "chosen",
+    "plate.collision_margin_studs": "chosen",
+    "render.camera_pos": "chosen",
+    "render.camera_target": "chosen",
+    "render.height": "chosen",
+    "table.size": "chosen",
+    "executor.seat_check_tol": "tuned",
 }
 
 
@@ -133,9 +155,6 @@ def test_simulation_parameters_keep_their_specific_sources():
     assert params.solver["cone"] == "elliptic" and params.contact["condim"] == 4
 
 
-@pytest.mark.xfail(strict=True, reason="wbm_gen/data/sim.yaml: its header says every value names its source, "
-                   "but 21 do not (brick.tube_lift, brick.stud_segments, plate.collision_margin_studs, table.size, "
-                   "most of executor.*, render.height/camera_pos/camera_target)")
 def test_every_simulation_parameter_names_a_source():
     docs = parameter_docs(resources.files("wbm_gen.data").joinpath("sim.yaml").read_text())
     unsourced = sorted(k for k, d in docs.items() if not any(t in d for t in SOURCE_TAGS))

@@ -10,7 +10,7 @@ from __future__ import annotations
 
 import argparse
 
-from .common import EXIT_OK, add_profile_arg, int_range, profile_from_args
+from .common import EXIT_OK, add_profile_arg, existing_paths, int_range, profile_from_args
 
 #: Largest image: the scene's offscreen framebuffer (offwidth x offheight in wbm_gen/sim/scene.py);
 #: MuJoCo refuses a bigger renderer.
@@ -25,8 +25,9 @@ def run(args: argparse.Namespace) -> int:
     from ..sim.scene import INITIAL, TARGET, build_scene
 
     prof = profile_from_args(args)
+    (path,) = existing_paths([args.task])  # a missing or unnameable TASK is a usage error, as in every command
     refuse_overwrite(args.output, args.force)  # before rendering, not after
-    task = load_task(args.task)
+    task = load_task(path)
     views = {"target": [TARGET], "initial": [INITIAL], "both": [INITIAL, TARGET]}[args.view]
     if INITIAL in views and task.initial_blocks is None:
         raise UsageError(f"{args.task}: has no initial_blocks; use --view target")

@@ -108,14 +108,10 @@ def profile_from_args(args: argparse.Namespace):
 
 
 def existing_paths(paths: list[str]) -> list[Path]:
-    """The given paths, or a UsageError naming the first that does not exist."""
-    out = []
-    for p in paths:
-        q = Path(p)
-        if not q.exists():
-            raise UsageError(f"{p}: no such file or folder")
-        out.append(q)
-    return out
+    """The given paths, or a UsageError naming the first that does not exist (or cannot be named)."""
+    from ..model.taskset import require_paths
+
+    return require_paths(paths)
 
 
 def out(text: str) -> None:

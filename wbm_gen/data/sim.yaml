@@ -5,7 +5,8 @@
 # Every value names its source. Units: SI (m, kg, s, N), degrees.
 # "notes" = measured on the development machine with the probe each value states (see README
 # 'Run in MuJoCo' for the figures the benchmarks reproduce);
-# "tuned" = chosen with benchmarks/brick_physics.py, figures in its docstring.
+# "tuned" = chosen with benchmarks/brick_physics.py, figures in its docstring;
+# "chosen" = a design choice, not measured: the comment gives its reason.
 
 solver:
   timestep: 0.002            # notes: steps/s do not depend on the timestep; 2 ms gives 4-6x real time
@@ -39,21 +40,21 @@ brick:
   # (tier4/task_066 drifted 3.2 mm in 5 s; 0.9 mm with these values).
   wall_interference: {brick_2x2: 0.00004, brick_4x2: 0.00001}  # tuned (see above)
   tube_interference: {brick_2x2: 0.00008, brick_4x2: 0.0}      # tuned (see above)
-  tube_lift: 0.0005          # tubes end 0.5 mm above the bottom face so only walls rest on the brick below (fewer contacts)
+  tube_lift: 0.0005          # chosen: tubes end 0.5 mm above the bottom face so only walls rest on the brick below (fewer contacts)
   stud_chamfer: [0.0008, 0.0012]  # notes: convex chamfer 0.8 mm radial x 1.2 mm tall self-centres up to ~1 mm error
-  stud_segments: 16          # polygon sides of the convex stud mesh; 8 measured 25 % faster with the same drift
+  stud_segments: 16          # chosen: polygon sides of the convex stud mesh; 8 measured 25 % faster with the same drift
                              # on a 12-brick target, kept at 16 for rounder studs (untested in pick-and-place)
 
 plate:
   thickness: 0.004           # assumed ~4 mm base-plate body (not measured here); top face at assembly_plate.z
-  collision_margin_studs: 1  # studs with collision only under the target footprint and this many cells around it
+  collision_margin_studs: 1  # chosen: studs with collision only under the target footprint and this many cells around it
   color: [0.55, 0.62, 0.55, 1.0]  # grey-green base plate (visual only)
 
 pick_plate:
   color: [0.62, 0.62, 0.66, 1.0]   # visual only; top face at pick_area.z (a raised, flat pick area)
 
 table:
-  size: [1.6, 1.2, 0.02]     # half extents; large enough for both pick plates and the assembly plate
+  size: [1.6, 1.2, 0.02]     # chosen: half extents; large enough for both pick plates and the assembly plate
   color: [0.45, 0.35, 0.25, 1.0]  # wood-like, visual only
 
 gripper:
@@ -79,27 +80,27 @@ gripper:
 
 executor:
   speed: 0.4                 # m/s transport speed (Franka cartesian max 1.7 m/s; tuned: the 20 N grip holds)
-  vertical_speed: 0.08       # m/s in the last 1-3 cm above a grasp or a seat
-  clearance_z: 0.06          # m above the highest brick for transport
-  pregrasp_z: 0.03           # m above the brick top before descending
-  press_depth: 0.004         # m the mocap target goes below the seat: weld spring gives the press force
+  vertical_speed: 0.08       # chosen: m/s in the last 1-3 cm above a grasp or a seat
+  clearance_z: 0.06          # chosen: m above the highest brick for transport
+  pregrasp_z: 0.03           # chosen: m above the brick top before descending
+  press_depth: 0.004         # chosen (a stud is 4.5 mm tall): m the mocap target goes below the seat: weld spring gives the press force
   press_time: 0.1            # s held once seated (tuned with the seat-stopping press; the release run in
                              # benchmarks/run_release.py succeeds on 99.7 % of the tasks run with it)
-  seat_check_tol: 0.0003     # m: the press stops lowering once the brick is this close to its seat
-  straighten_tilt: 2.0       # deg (scoring allows 3): a placed brick tilted more (a cantilever tipped by a press) is pressed down where it rests
-  support_shift_max: 0.002   # m: a brick is aimed at its supporters' actual studs, shifted at most this far
+  seat_check_tol: 0.0003     # tuned with press_time: m: the press stops lowering once the brick is this close to its seat
+  straighten_tilt: 2.0       # chosen below the scorer's 3 deg (wbm_gen/data/scoring.yaml): a placed brick tilted more (a cantilever tipped by a press) is pressed down where it rests
+  support_shift_max: 0.002   # chosen: m: a brick is aimed at its supporters' actual studs, shifted at most this far
                              # from its nominal target (farther means something else went wrong)
-  straighten_rounds: 2       # at most this many straightening presses per step (each re-checks every placed brick)
-  grip_time: 0.3             # s to close / open the fingers (34 mm per finger at ~0.13 m/s)
-  settle_time: 1.0           # s simulated after the last step before reading the final state
-  retries: 2                 # grasp retries after a failed grasp (issue 6: retry a failed grasp)
-  grasp_check_lift: 0.01     # m lifted before checking the brick came along
-  grasp_check_tol: 0.004     # m a held brick may lag the hand and still count as grasped
-  seated_tol: 0.001          # m: a brick higher than this above its seat is pressed again at press_location
+  straighten_rounds: 2       # chosen: at most this many straightening presses per step (each re-checks every placed brick)
+  grip_time: 0.3             # chosen: s to close / open the fingers (34 mm per finger at ~0.13 m/s)
+  settle_time: 1.0           # chosen: s simulated after the last step before reading the final state
+  retries: 2                 # chosen: grasp retries after a failed grasp (issue 6: retry a failed grasp)
+  grasp_check_lift: 0.01     # chosen: m lifted before checking the brick came along
+  grasp_check_tol: 0.004     # chosen (the scorer's 4 mm planar tolerance): m a held brick may lag the hand and still count as grasped
+  seated_tol: 0.001          # chosen (half the scorer's +-2 mm seat tolerance): m: a brick higher than this above its seat is pressed again at press_location
 
 render:
   width: 640                 # notes: 640x480 frames measured at ~150 ms
-  height: 480                # 4:3 as above
-  camera_pos: [0.75, -0.75, 0.65]  # fixed external camera, looking at the assembly plate centre
-  camera_target: [0.2, 0.0, 0.0]  # between the assembly plate and the pick plates
+  height: 480                # chosen: 4:3, as the width's measurement (notes)
+  camera_pos: [0.75, -0.75, 0.65]  # chosen: fixed external camera, looking at the assembly plate centre
+  camera_target: [0.2, 0.0, 0.0]  # chosen: between the assembly plate and the pick plates
   fovy: 45                   # degrees, MuJoCo's default camera field of view

@@ -20,6 +20,7 @@ from ..model.errors import LoadError, OutputExistsError, UsageError, WbmError
 from ..model.io import (dump_yaml, load_yaml_file, os_reason, read_text, refuse_overwrite, sigint_deferred,
                         write_atomic, write_atomic_many)
 from ..model.profile import load_profile, load_tier_profile
+from .families import check_families
 from .params import load_generator_params
 from .task import GeneratedTask, GenOptions, generate_task
 
@@ -213,6 +214,7 @@ def generate(tier: int, n: int, seed: int, out_dir: str | Path | None = None, *,
         profile = load_profile(profile_path)
         tp = load_tier_profile(tier_profile)
         params = load_generator_params(tp)
+        check_families(params)  # an unknown sampler is refused before anything is drawn or written
     except WbmError as exc:  # a profile the user named: a usage problem
         raise UsageError(f"cannot generate with these profiles: {exc}") from None
     if tier not in params.tiers:

@@ -30,7 +30,7 @@ from pathlib import Path, PurePath
 from typing import Iterable, Iterator, Sequence
 
 from .errors import UsageError
-from .io import TASK_SUFFIXES, walk_task_files
+from .io import TASK_SUFFIXES, os_reason, walk_task_files
 
 #: Folder names that carry a tier number, e.g. ``tier3``, ``Tier3``, ``tier_3``.
 TIER_DIR = re.compile(r"^tier[_-]?(\d+)$", re.IGNORECASE)
@@ -126,10 +126,31 @@ def role_of(path: str | PurePath) -> str | None:
     return None
 
 
+def path_exists(raw: str | Path) -> bool:
+    """Whether a path (or a dangling symlink) exists; a path the system cannot even look up
+    (a name longer than the file system allows) is a UsageError naming it."""
+    p = Path(raw)
+    try:
+        return p.exists() or p.is_symlink()
+    except OSError as exc:
+        reason, hint = os_reason(exc)
+        raise UsageError(f"{raw}: {reason}", hint=hint) from None
+
+
+def require_paths(paths: Iterable[str | Path]) -> list[Path]:
+    """The given paths, or a UsageError naming the first that does not exist."""
+    out = []
+    for raw in paths:
+        if not path_exists(raw):
+            raise UsageError(f"{raw}: no such file or folder")
+        out.append(Path(raw))
+    return out
+
+
 def _expand(raw: str | Path) -> list[Path]:
     """One PATH argument -> existing paths (a glob when it does not exist literally)."""
     p = Path(raw)
-    if p.exists() or p.is_symlink():
+    if path_exists(p):
         return [p]
     if _GLOB_CHARS.search(str(raw)):
         hits = sorted(Path(h) for h in glob.glob(str(raw), recursive=True))

@@ -23,7 +23,7 @@ from ..model.errors import UsageError, WbmError
 from ..model.final_state import (ERROR, MISSING, SCORED, SUMMARY_METRICS, MetricSummary, Results, TaskScore,
                                  load_final_state)
 from ..model.profile import WorkspaceProfile
-from ..model.taskset import key_tier, keyed_files, load_taskset, task_key
+from ..model.taskset import key_tier, keyed_files, load_taskset, require_paths, task_key
 from ..validators.precheck import load_checked_task
 from .metrics import score_task
 from .tolerances import ScoringTolerances, load_tolerances
@@ -44,14 +44,13 @@ def pair_paths(ground_truth: str | Path, final_states: str | Path) -> tuple[list
             side are the same task.
     """
     gt, fs = Path(ground_truth), Path(final_states)
-    for p in (gt, fs):
-        if not p.exists():
-            raise UsageError(f"{p}: no such file or folder")
-    if gt.is_file():
-        if not fs.is_file():
+    require_paths([gt, fs])
+    # "not a folder" rather than "a file": a FIFO or device is then refused by the reader, by name
+    if not gt.is_dir():
+        if fs.is_dir():
             raise UsageError(f"{fs}: a single ground-truth file needs a single final-state file")
         return [(task_key(gt), gt, fs)], []
-    if fs.is_file():
+    if not fs.is_dir():
         raise UsageError(f"{gt} is a folder: pass a final-states folder too (or a single ground-truth file)")
     tasks = load_taskset(gt)
     fss = keyed_files([fs / "final_states" if (fs / "final_states").is_dir() else fs], "final state")

@@ -12,7 +12,7 @@ import numpy as np
 
 from ..model.errors import PlanError, TaskError, UsageError, WbmError
 from ..model.final_state import FinalState
-from ..model.io import dump_json, refuse_overwrite, write_atomic
+from ..model.io import dump_json, refuse_overwrite, write_atomic_many
 from ..model.plan import Plan, load_plan
 from ..model.profile import WorkspaceProfile, load_profile
 from ..model import table
@@ -208,15 +208,20 @@ def run_task(path: str | Path, plan: Plan | str | Path | None = None, *, profile
         rec.final_state = str(fpath)
         if rec.score is not None:
             rec.score["final_state"] = str(fpath)
-        write_atomic(fpath, final.dumps(), force=force)
+        files: list[tuple[Path, str | bytes]] = [(fpath, final.dumps())]
         if render:
-            from .render import render_image, side_by_side, write_png
+            from .render import png_bytes, render_image, side_by_side
 
             images.append(render_image(scene))
             ipath = out / (rec.task + ".png")
-            write_png(ipath, side_by_side(images), force=force)
+            files.append((ipath, png_bytes(side_by_side(images))))
             rec.images.append(str(ipath))
-        write_atomic(out / (rec.task + ".run.json"), dump_json(rec.to_dict()), force=force)
+        files.append((out / (rec.task + ".run.json"), dump_json(rec.to_dict())))
+        # one unit: a task's final state never lies on disk without its run record (or the reverse)
+        try:
+            write_atomic_many(files, force=force)
+        except WbmError as exc:  # e.g. a full disk: the run happened, its outputs are not there
+            rec.status, rec.error, rec.final_state, rec.images = ERROR, f"outputs not written: {exc}", None, []
     return rec
 
 
