@@ -3,6 +3,8 @@
 from __future__ import annotations
 
 import pytest
+
+from wbm_gen.model.errors import UsageError
 from hypothesis import given, settings
 from hypothesis import strategies as st
 
@@ -31,11 +33,11 @@ def test_markdown_hand_written():
 
 
 def test_bad_arguments_say_what_is_wrong():
-    with pytest.raises(ValueError, match="text, markdown"):
+    with pytest.raises(UsageError, match="text, markdown"):
         render_table(["a"], [["1"]], "html")
-    with pytest.raises(ValueError, match="2 columns"):
+    with pytest.raises(UsageError, match="2 columns"):
         render_table(["a", "b"], [["1"]])
-    with pytest.raises(ValueError, match="'l' or 'r'"):
+    with pytest.raises(UsageError, match="'l' or 'r'"):
         render_table(["a", "b"], [["1", "2"]], align="lx")
 
 

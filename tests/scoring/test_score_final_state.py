@@ -7,7 +7,7 @@ import math
 
 import pytest
 
-from wbm_gen.model import Brick
+from wbm_gen.model import Brick, UsageError
 from wbm_gen.model.final_state import (FinalState, FinalStateError, Timing, load_final_state, quat_to_rpy,
                                        final_state_from_document)
 from wbm_gen.model.io import load_yaml_text
@@ -111,6 +111,6 @@ def test_unknown_type_is_a_located_error(profile, gt):
 
 
 def test_blocks_must_be_bricks():
-    with pytest.raises(TypeError):
+    with pytest.raises(UsageError):
         FinalState(task="t", blocks=[{"type": "brick_4x2"}])
     json.dumps(FinalState(task="t").to_dict())  # an empty final state is still a document

@@ -37,7 +37,7 @@ from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any, Iterable, Mapping
 
-from .errors import FinalStateError
+from .errors import FinalStateError, UsageError
 from .io import Document, child_path, dump_json, dump_yaml, load_yaml_file
 from .rotation import quat_to_rpy  # the loader converts `quat`; tests and callers import it from here too
 from .task import Brick
@@ -90,7 +90,7 @@ def _bricks(items: Iterable[Brick] | None) -> tuple[Brick, ...] | None:
     out = tuple(items)
     for b in out:
         if not isinstance(b, Brick):
-            raise TypeError(f"blocks must be Brick objects, got {type(b).__name__}")
+            raise UsageError(f"blocks must be Brick objects, got {type(b).__name__}")
     return out
 
 

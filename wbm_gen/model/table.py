@@ -4,6 +4,8 @@ from __future__ import annotations
 
 from typing import Any, Sequence
 
+from .errors import UsageError
+
 #: Table formats :func:`render_table` writes.
 TABLE_FORMATS = ("text", "markdown")
 
@@ -15,7 +17,7 @@ def _alignments(align: str | Sequence[str] | None, n: int) -> list[str]:
         align = align * n
     out = list(align)
     if len(out) != n or any(a not in ("l", "r") for a in out):
-        raise ValueError(f"align must give 'l' or 'r' for each of the {n} columns, got {align!r}")
+        raise UsageError(f"align must give 'l' or 'r' for each of the {n} columns, got {align!r}")
     return out
 
 
@@ -42,14 +44,14 @@ def render_table(header: Sequence[Any], rows: Sequence[Sequence[Any]], fmt: str 
     body = [[str(c) for c in r] for r in rows]
     for r in body:
         if len(r) != len(head):
-            raise ValueError(f"a table row has {len(r)} cells for {len(head)} columns: {r!r}")
+            raise UsageError(f"a table row has {len(r)} cells for {len(head)} columns: {r!r}")
     al = _alignments(align, len(head))
     if fmt == "markdown":
         cells = lambda r: "| " + " | ".join(c.replace("|", "\\|") for c in r) + " |"  # noqa: E731
         rule = "|" + "|".join(":---" if a == "l" else "---:" for a in al) + "|"
         return [cells(head), rule, *(cells(r) for r in body)]
     if fmt != "text":
-        raise ValueError(f"table format must be one of {', '.join(TABLE_FORMATS)}, got {fmt!r}")
+        raise UsageError(f"table format must be one of {', '.join(TABLE_FORMATS)}, got {fmt!r}")
     widths = [max(len(r[k]) for r in [head, *body]) for k in range(len(head))]
 
     def line(r: list[str]) -> str:
