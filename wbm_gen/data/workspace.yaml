@@ -59,3 +59,11 @@ tolerances:
   angle: 1.0e-6              # degrees, for "multiple of 90" and "roll = pitch = 0"
   contact: 1.0e-5            # two bodies share volume only if they interpenetrate by more than this
   pick_z: 1.0e-3             # how far an initial brick's z may sit off pick_area.z
+
+robot:
+  # A Franka Emika Panda with its hand (wbm_gen/sim/robot.py; model from the gymnasium-robotics
+  # package). The paper mounts a Panda beside the workspace inside a 1 x 1 x 2 m cell but does
+  # not give its pose; this one is chosen with benchmarks/panda_reach.py (README, "Robot (Franka Panda)").
+  name: franka-panda
+  base_pos: [0.35, 0.1, 0.0]   # m: link0's origin on the table plane (z = assembly_plate.z)
+  base_yaw: 180.0              # deg: the arm's x axis (its front) points along this heading

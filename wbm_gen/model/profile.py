@@ -79,6 +79,45 @@ class Tolerances:
 
 
 @dataclass(frozen=True)
+class RobotMount:
+    """Where the robot arm stands (see ``robot`` in workspace.yaml for the origin of the values).
+
+    Attributes:
+        name: The arm, e.g. ``franka-panda``.
+        base_pos: Position (m) of the arm's base frame (link0's origin, on its mounting face).
+        base_yaw: Rotation (deg) of the base frame about z: the arm's x axis points along this heading.
+    """
+
+    name: str
+    base_pos: tuple[float, float, float]
+    base_yaw: float
+
+
+def _robot_mount(raw: Any, source: str | None) -> RobotMount | None:
+    """The ``robot`` section, or None when the profile has none.
+
+    Raises:
+        ProfileError: a value is missing, not a number or not finite; located at its key.
+    """
+    if raw is None:
+        return None
+    if not isinstance(raw, Mapping):
+        raise ProfileError("'robot' must be a mapping with name, base_pos and base_yaw", file=source,
+                           path="$.robot")
+    name = raw.get("name", "franka-panda")
+    pos = raw.get("base_pos")
+    if not (isinstance(pos, (list, tuple)) and len(pos) == 3
+            and all(isinstance(v, (int, float)) and not isinstance(v, bool) and math.isfinite(v) for v in pos)):
+        raise ProfileError(f"robot.base_pos must be three finite numbers [x, y, z] in metres, got {pos!r}",
+                           file=source, path="$.robot.base_pos", hint="e.g. base_pos: [0.35, 0.1, 0.0]")
+    yaw = raw.get("base_yaw")
+    if not (isinstance(yaw, (int, float)) and not isinstance(yaw, bool) and math.isfinite(yaw)):
+        raise ProfileError(f"robot.base_yaw must be a finite number of degrees, got {yaw!r}", file=source,
+                           path="$.robot.base_yaw", hint="e.g. base_yaw: 90")
+    return RobotMount(str(name), (float(pos[0]), float(pos[1]), float(pos[2])), float(yaw))
+
+
+@dataclass(frozen=True)
 class WorkspaceProfile:
     """The workspace: frame, stud grid, brick catalog, plates, gripper, limits.
 
@@ -102,6 +141,7 @@ class WorkspaceProfile:
     gripper: Gripper
     limits: Limits
     tolerances: Tolerances
+    robot: RobotMount | None = None
     source: str | None = field(default=None, compare=False)
 
     def brick_type(self, name: str) -> BrickType:
@@ -147,6 +187,7 @@ def profile_from_mapping(data: Mapping[str, Any], source: str | None = None) -> 
                             clearance=float(g["clearance"]), grip_depth=float(g["grip_depth"])),
             limits=Limits(**{k: float(v) for k, v in (data.get("limits") or {}).items()}),
             tolerances=Tolerances(**{k: float(v) for k, v in (data.get("tolerances") or {}).items()}),
+            robot=_robot_mount(data.get("robot"), source),
             source=source,
         )
     except (KeyError, TypeError, ValueError, IndexError, AttributeError) as exc:
