@@ -14,7 +14,13 @@ row per tier with counts and medians. ``--format json`` prints one object:
 "median_planning_ms", "median_steps"}]}`` (see
 :meth:`wbm_gen.planner.batch.BatchResult.to_dict`).
 
-Exit codes: 0 every task certified, 1 any infeasible or unreadable, 2 usage.
+``--robot panda`` then checks, for each certified task, that the Franka Panda at the profile's
+``robot`` base reaches every pick and place pose and each one's pre-grasp
+(:mod:`wbm_gen.sim.reach`): text output adds the tasks with unreachable poses and per-tier counts,
+JSON a ``"reach"`` object (:meth:`wbm_gen.sim.reach.ReachBatch.to_dict`).
+
+Exit codes: 0 every task certified (and, with ``--robot``, every pose reached), 1 any infeasible,
+unreadable or unreachable, 2 usage.
 """
 
 from __future__ import annotations
@@ -24,7 +30,8 @@ import json
 
 from typing import TYPE_CHECKING
 
-from ..model.plan import DEFAULT_PRESS_MODEL, PRESS_MODELS
+from ..model.errors import UsageError
+from ..model.plan import CERTIFIED, DEFAULT_PRESS_MODEL, PRESS_MODELS
 
 if TYPE_CHECKING:
     from ..planner.batch import BatchResult
@@ -62,17 +69,39 @@ def render_text(batch: "BatchResult") -> str:
 
 
 def run(args: argparse.Namespace) -> int:
-    profile_from_args(args)  # a bad --profile is a usage error, reported before any work
+    prof = profile_from_args(args)  # a bad --profile is a usage error, reported before any work
+    if args.robot and prof.robot is None:
+        raise UsageError(f"--robot {args.robot}: the workspace profile {prof.source} has no 'robot' section "
+                         "(where the arm stands)", hint="copy the robot section of wbm_gen/data/workspace.yaml")
     from ..planner.batch import solve_files  # shapely: only when solving
 
     batch = solve_files(args.paths, out_dir=args.output, press_model=args.press_model,
                         count_orders=args.count_orders, workers=args.workers, force=args.force,
                         profile_path=args.profile)
+    reach = _reach(batch, prof) if args.robot else None
     if args.format == "json":
-        out(json.dumps(batch.to_dict(), indent=2))
+        doc = batch.to_dict()
+        if reach is not None:
+            doc["reach"] = reach.to_dict()
+        out(json.dumps(doc, indent=2))
     else:
         out(render_text(batch))
-    return EXIT_OK if batch.all_certified else EXIT_FAIL
+        if reach is not None:
+            out("")
+            out(reach.render_text())
+    ok = batch.all_certified and (reach is None or reach.all_reached)
+    return EXIT_OK if ok else EXIT_FAIL
+
+
+def _reach(batch: "BatchResult", profile):
+    """``--robot``: the reachability of every certified task's pick and place poses (wbm_gen.sim.reach)."""
+    from ..model.task import load_task
+    from ..sim.reach import check_reach_batch  # mujoco and mink: only when asked
+
+    # the pick poses come from the ground truth (initial_blocks); a target-only task gets its places checked
+    items = [(o.input.key, o.input.tier, load_task(o.input.path), o.plan) for o in batch.outcomes
+             if o.plan is not None and o.plan.status == CERTIFIED]
+    return check_reach_batch(items, profile)
 
 
 def register(subparsers) -> None:
@@ -89,6 +118,9 @@ def register(subparsers) -> None:
                    help="count feasible assembly orders exactly (tasks up to 20 bricks)")
     p.add_argument("--workers", type=int, default=1, metavar="N", help="worker processes (default: 1)")
     p.add_argument("--force", action="store_true", help="overwrite existing plan files")
+    p.add_argument("--robot", choices=("panda",), default=None,
+                   help="also check that this arm, at the profile's robot base, reaches every pick and place "
+                        "pose of each certified task with the hand pointing down (exit 1 if any is unreachable)")
     add_format_arg(p)
     add_profile_arg(p)
     p.set_defaults(func=run)
