@@ -9,8 +9,10 @@ the released poses, and are kept only if
 - the cell (that disk plus every released brick's footprint, initial and target) fits the
   paper's 1 x 1 m floor footprint (the arm's 1.1 m height fits its 2 m).
 
-Stage 1 checks every candidate on ``--sample`` tasks per tier; stage 2 checks the ``--top`` best
-(and any ``--base`` given) on the whole release. Each line prints, per candidate base,
+Stage 1 checks every candidate on ``--sample`` tasks per tier and ranks them: most poses reached,
+then those whose four grid neighbours reach every pose too (a base a few centimetres off still
+works), then the widest mean joint margin; stage 2 checks the ``--top`` best (and any ``--base``
+given) on the whole release. Each line prints, per candidate base,
 reached/total poses (pick, place and each one's pre-grasp: :mod:`wbm_gen.sim.reach`), tasks
 with every pose reached, and the time. Only certified tasks are checked (their plans come
 from ``wbm_gen.planner.solve``).
@@ -123,8 +125,19 @@ def main(argv=None) -> int:
         print(f"  base ({c[0]:+.2f}, {c[1]:+.2f}) yaw {c[2]:+6.1f}: poses {ok}/{tot}, tasks {tasks_ok}/{len(sample)}, "
               f"mean joint margin {margin:.3f} rad, cell {w:.2f} x {h:.2f} m, {dt:.1f} s", flush=True)
         scored.append((ok / tot, margin, c))
-    # most poses reached first; among equals the widest mean joint margin (farthest from the limits)
-    scored.sort(key=lambda s: (-s[0], -s[1]))
+    # most poses reached first; then bases whose four grid neighbours (+-step in x and y) reach every
+    # pose too, so that a base placed a few centimetres off (or a perception error) still reaches all;
+    # then the widest mean joint margin
+    full = {(c[0], c[1]) for r, _, c in scored if r == 1.0}
+
+    def interior(c) -> bool:
+        st = round(args.step, 3)
+        return all((round(c[0] + dx, 3), round(c[1] + dy, 3)) in full
+                   for dx, dy in ((st, 0), (-st, 0), (0, st), (0, -st)))
+
+    scored.sort(key=lambda s: (-s[0], not interior(s[2]), -s[1]))
+    print("interior bases (every pose reached here and at the 4 neighbours): "
+          + ", ".join(f"({c[0]:+.2f}, {c[1]:+.2f})" for r, _, c in scored if r == 1.0 and interior(c)))
     finals = [c for _, _, c in scored[: args.top]]
     for b in args.base:
         x, y, yaw = (float(v) for v in b.split(","))

@@ -7,6 +7,7 @@ import math
 import numpy as np
 import pytest
 
+from wbm_gen.model import load_task
 from wbm_gen.model.errors import ProfileError
 from wbm_gen.model.profile import RobotMount, load_profile, profile_from_mapping
 from wbm_gen.sim.robot import PREFIX, ZERO_OFFSET, build_robot, forward, hand_down_quat
@@ -160,3 +161,18 @@ def test_malformed_robot_section_is_a_located_profile_error(section, where):
     with pytest.raises(ProfileError) as exc:
         profile_from_mapping(data, "my.yaml")
     assert exc.value.path == where and exc.value.file == "my.yaml"
+
+
+def test_shipped_base_clears_the_plates_and_fits_the_cell(dataset, profile):
+    """Link 0 (collision mesh within 0.1 m of its axis) stands off every plate; base + released bricks fit 1 x 1 m."""
+    from wbm_gen.model.geometry import footprint
+
+    x, y, _ = profile.robot.base_pos
+    r = 0.1
+    for q in (profile.assembly_plate, *profile.pick_plates):
+        assert math.hypot(max(q.xmin - x, 0.0, x - q.xmax), max(q.ymin - y, 0.0, y - q.ymax)) >= r
+    boxes = [footprint(b, profile) for p in sorted(dataset.glob("ground_truth/tier*/*.yaml"))
+             for t in [load_task(p)] for b in list(t.blocks) + list(t.initial_blocks)]
+    w = max(max(b.xmax for b in boxes), x + r) - min(min(b.xmin for b in boxes), x - r)
+    h = max(max(b.ymax for b in boxes), y + r) - min(min(b.ymin for b in boxes), y - r)
+    assert w <= 1.0 and h <= 1.0  # the paper's cell: 1 x 1 m on the floor

@@ -63,7 +63,11 @@ tolerances:
 robot:
   # A Franka Emika Panda with its hand (wbm_gen/sim/robot.py; model from the gymnasium-robotics
   # package). The paper mounts a Panda beside the workspace inside a 1 x 1 x 2 m cell but does
-  # not give its pose; this one is chosen with benchmarks/panda_reach.py (README, "Robot (Franka Panda)").
+  # not give its pose. This base is chosen with benchmarks/panda_reach.py: on the table plane,
+  # right of the assembly plate and beyond the pick plates (link 0's 0.1 m footprint clears
+  # both), facing the centre of the released bricks (0.260, -0.032); the Panda reaches every
+  # released pick and place pose and pre-grasp, hand down, from here and from each base 0.1 m
+  # off in x or y; the cell (base + every released brick) is 0.81 x 0.72 m. README: "Robot (Franka Panda)".
   name: franka-panda
-  base_pos: [0.35, 0.1, 0.0]   # m: link0's origin on the table plane (z = assembly_plate.z)
-  base_yaw: 180.0              # deg: the arm's x axis (its front) points along this heading
+  base_pos: [0.5, 0.3, 0.0]    # m: link0's origin on the table plane (z = assembly_plate.z)
+  base_yaw: -125.9             # deg: the arm's x axis (its front) points along this heading
