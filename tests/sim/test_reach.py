@@ -73,6 +73,14 @@ def test_pose_targets_follow_the_executor(gt, profile):
     assert len(pick.yaws) == (4 if step.type == "brick_2x2" else 2)
 
 
+def test_target_only_task_checks_its_places_and_says_so(solver, dataset, profile):
+    task = load_task(dataset / "benchmark_tasks" / "tier2" / "task_017.yaml")
+    plan = solve(task, profile)
+    rep = check_reach(task, plan, solver, profile)
+    assert rep.note is not None and "pick poses not checked" in rep.note
+    assert len(rep.poses) == 2 * len(plan.steps) and {p.kind for p in rep.poses} == {PLACE}
+
+
 def test_uncertified_plan_is_refused(gt, profile):
     task = load_task(gt(4, "task_001"))  # certified infeasible (README)
     plan = solve(task, profile)

@@ -6,6 +6,8 @@ import math
 
 import numpy as np
 import pytest
+from hypothesis import given, settings
+from hypothesis import strategies as st
 
 from wbm_gen.model import load_task
 from wbm_gen.model.errors import ProfileError
@@ -67,22 +69,25 @@ def test_limits_are_the_datasheets(robot):
         assert tuple(robot.model.joint(n).range) == pytest.approx((0.0, 0.04))
 
 
-def test_joint_zeros_match_the_datasheet_chain(robot):
+@settings(max_examples=40, deadline=None)
+@given(u=st.lists(st.floats(0.0, 1.0), min_size=7, max_size=7))
+def test_joint_zeros_match_the_datasheet_chain(robot, u):
     """The model at q is the datasheet's DH chain at q + ZERO_OFFSET (flange position and approach axis)."""
-    mj = pytest.importorskip("mujoco")
-    rng = np.random.default_rng(11)
+    import mujoco as mj
+
+    q = robot.limits[:, 0] + (robot.limits[:, 1] - robot.limits[:, 0]) * np.array(u)
     data = mj.MjData(robot.model)
     link7 = robot.model.body(PREFIX + "panda0_link7").id
-    for _ in range(20):
-        q = robot.limits[:, 0] + (robot.limits[:, 1] - robot.limits[:, 0]) * rng.random(7)
-        data.qpos[robot.arm_qpos] = q
-        mj.mj_forward(robot.model, data)
-        T = _base(robot) @ _dh_flange(q + np.array(ZERO_OFFSET))
-        R7 = data.xmat[link7].reshape(3, 3)
-        flange = data.xpos[link7] + FLANGE_D * R7[:, 2]
-        # chain.xml rounds a quarter turn to 1.57 rad (0.8 mrad off) on two links: well under 1 mm here
-        assert flange == pytest.approx(T[:3, 3], abs=5e-4)
-        assert float(R7[:, 2] @ T[:3, 2]) > math.cos(2e-3)
+    data.qpos[robot.arm_qpos] = q
+    mj.mj_forward(robot.model, data)
+    T = _base(robot) @ _dh_flange(q + np.array(ZERO_OFFSET))
+    R7 = data.xmat[link7].reshape(3, 3)
+    flange = data.xpos[link7] + FLANGE_D * R7[:, 2]
+    # chain.xml rounds a quarter turn to 1.57 rad (0.8 mrad off) on two links: well under 1 mm here
+    assert flange == pytest.approx(T[:3, 3], abs=5e-4)
+    # the whole frame agrees, so joint 7's offset (a turn about the flange axis) is checked too
+    angle = math.acos(min(1.0, (float(np.trace(T[:3, :3].T @ R7)) - 1) / 2))
+    assert angle < 2e-3
 
 
 def test_home_points_the_hand_down(robot):
