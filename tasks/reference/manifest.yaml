@@ -15,7 +15,7 @@ runs:
       max_attempts: 2000
     workspace_profile:
       name: workbenchmark-release
-      sha256: bafa6e21671172d7dae8c6184db31115ef0df49b5b39c9c3da94725dfca0a5bf
+      sha256: 56b0c31c080a7571ed7372d6c0ec5b86ba5010e794f86c6bb5d1d9a4ed16634d
     tier_profile:
       name: released
       sha256: cd75428956ab7b2819f86a287ff5eb1ad755ca33e65b68e48d80c95efc7ec1a4
@@ -2136,7 +2136,7 @@ runs:
       max_attempts: 2000
     workspace_profile:
       name: workbenchmark-release
-      sha256: bafa6e21671172d7dae8c6184db31115ef0df49b5b39c9c3da94725dfca0a5bf
+      sha256: 56b0c31c080a7571ed7372d6c0ec5b86ba5010e794f86c6bb5d1d9a4ed16634d
     tier_profile:
       name: released
       sha256: cd75428956ab7b2819f86a287ff5eb1ad755ca33e65b68e48d80c95efc7ec1a4
@@ -4257,7 +4257,7 @@ runs:
       max_attempts: 2000
     workspace_profile:
       name: workbenchmark-release
-      sha256: bafa6e21671172d7dae8c6184db31115ef0df49b5b39c9c3da94725dfca0a5bf
+      sha256: 56b0c31c080a7571ed7372d6c0ec5b86ba5010e794f86c6bb5d1d9a4ed16634d
     tier_profile:
       name: released
       sha256: cd75428956ab7b2819f86a287ff5eb1ad755ca33e65b68e48d80c95efc7ec1a4
@@ -6378,7 +6378,7 @@ runs:
       max_attempts: 2000
     workspace_profile:
       name: workbenchmark-release
-      sha256: bafa6e21671172d7dae8c6184db31115ef0df49b5b39c9c3da94725dfca0a5bf
+      sha256: 56b0c31c080a7571ed7372d6c0ec5b86ba5010e794f86c6bb5d1d9a4ed16634d
     tier_profile:
       name: released
       sha256: cd75428956ab7b2819f86a287ff5eb1ad755ca33e65b68e48d80c95efc7ec1a4
