@@ -31,7 +31,7 @@ import numpy as np
 from ..model.errors import TaskError
 from ..model.geometry import quarter_turns
 from ..model.plan import CERTIFIED, Plan
-from ..model.profile import WorkspaceProfile, load_profile
+from ..model.profile import RobotMount, WorkspaceProfile, load_profile
 from ..model.task import Brick, Task
 from .executor import _wrap
 from .params import SimParams, load_sim_params
@@ -353,7 +353,7 @@ class ReachBatch:
         seconds: Wall time, robot composition included.
     """
 
-    base: Any
+    base: RobotMount
     reports: list[tuple[int | None, ReachReport]] = field(default_factory=list)
     seconds: float = 0.0
 
