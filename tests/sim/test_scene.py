@@ -62,7 +62,7 @@ def test_spawn_initial_needs_initial_blocks(profile):
 # (chosen with benchmarks/brick_physics.py); the rest name an outside source by name, state that the
 # value is an assumption, or that it has no physical effect.
 SOURCE_TAGS = ("notes", "tuned", "datasheet", "dm_control", "MuJoCo", "Franka", "ABS", "standard gravity",
-               "assumed", "visual only", "chosen")
+               "assumed", "visual only", "chosen", "robosuite")
 
 # Per parameter, the source its comment must keep citing (what the file says today, reviewed by hand).
 SOURCES = {

@@ -98,6 +98,25 @@ executor:
   grasp_check_tol: 0.004     # chosen (the scorer's 4 mm planar tolerance): m a held brick may lag the hand and still count as grasped
   seated_tol: 0.001          # chosen (half the scorer's +-2 mm seat tolerance): m: a brick higher than this above its seat is pressed again at press_location
 
+controller:
+  # The Panda's delta end-effector pose + gripper controller (wbm_gen/sim/controller.py), robosuite's
+  # OSC_POSE semantics, implemented as differential IK (mink) driving the arm's position servos.
+  control_hz: 20.0           # robosuite: OSC_POSE's default control_freq (20 Hz policy rate; 25 physics steps of 2 ms)
+  max_dpos: 0.05             # robosuite: OSC_POSE default output_max, m of translation per control step at |action| = 1
+  max_drot: 0.5              # robosuite: OSC_POSE default output_max, rad of rotation per control step at |action| = 1
+  ik_iterations: 20          # chosen: IK steps per action at most (a 5 cm step converges in 2-4; notes: 0.1-0.3 ms each)
+  ik_pos_tol: 0.00001        # chosen: m: IK stops this close to the goal (notes: mink reaches < 0.1 mm)
+  ik_rot_tol: 0.0001         # chosen: rad, as ik_pos_tol
+  ik_damping: 0.001          # chosen: mink's Levenberg-Marquardt damping, as the reachability check (wbm_gen/sim/reach.py)
+  posture_cost: 0.001        # chosen: pull towards the ready pose, as the reachability check: settles the redundant joint
+  limit_margin: 0.01         # chosen: rad the IK keeps inside the datasheet joint limits (~0.6 deg); a joint on it is a
+                             # joint-limit event
+  reach_tol: 0.001           # chosen: m: a goal the IK misses by more is out of reach: the command stays where the IK got
+  reach_rot_tol: 0.01        # chosen: rad, as reach_tol (the reachability check's ROT_TOL)
+  move_pos_tol: 0.001        # chosen: m: move_to is done when the measured fingertips are this close (the reach check's 1 mm)
+  move_rot_tol: 0.01         # chosen: rad, as move_pos_tol
+  move_settle: 1.0           # chosen: s move_to keeps issuing deltas after the nominal travel time before it gives up
+
 render:
   width: 640                 # notes: 640x480 frames measured at ~150 ms
   height: 480                # chosen: 4:3, as the width's measurement (notes)

@@ -16,6 +16,10 @@ What this module adds to the package's model, and why:
   idealised hand of :mod:`.gripper` calls the hand origin), whose x axis is the fingers' closing
   axis and whose z axis points out of the hand, so "hand pointing down at yaw psi" is the
   rotation :func:`hand_down_quat`;
+- gravity compensation on every body of the arm and hand (``gravcomp``: a real Franka compensates
+  in firmware), so the position servos hold a pose without a steady-state sag;
+- a wrist force/torque sensor (:data:`WRIST_SITE`, sensors ``wrist_force`` / ``wrist_torque``) at
+  the flange, its z axis pointing back out of the hand (up when the hand points down);
 - a base pose from the workspace profile's ``robot`` section and a floor.
 
 mujoco is imported inside functions only (:func:`.scene.import_mujoco`).
@@ -51,6 +55,16 @@ _PACKAGE_JOINTS = tuple(f"robot:panda0_joint{i}" for i in range(1, 8)) + (
     "robot:panda0_finger_joint1", "robot:panda0_finger_joint2")
 #: The end-effector site: midway between the fingertips, at their lower end.
 EE_SITE = "fingertips"
+
+#: The wrist force/torque sensor site, on link 7 at the flange (the hand mounts there).
+WRIST_SITE = "wrist"
+#: Flange distance along link 7's z axis (m): the datasheet's DH flange offset d = 0.107, where
+#: chain.xml places the hand's geoms.
+FLANGE_Z = 0.107
+#: The wrist site is turned half a turn about x: its z axis points from the fingers back to the arm,
+#: so with the hand pointing down it is world +z and a push from below lowers the force's z (the
+#: idealised hand's sensor convention, :mod:`.gripper`).
+_WRIST_QUAT = (0.0, 1.0, 0.0, 0.0)
 
 #: Joint limits (rad) of the Franka Emika Panda datasheet ("Robot and interface specifications",
 #: Franka Control Interface documentation: q_min / q_max), in the datasheet's joint zeros.
@@ -141,8 +155,17 @@ def panda_spec() -> "mujoco.MjSpec":
         act.target = renamed.get(act.target, act.target)
         # a position servo must not be commanded past the joint it drives
         act.ctrlrange = spec.joint(act.target).range
-    spec.body("panda0_link7").add_site(name=EE_SITE, pos=[0.0, 0.0, FINGERTIP_Z], quat=list(_SITE_QUAT),
-                                       size=[0.005, 0.005, 0.005], group=4)
+    link7 = spec.body("panda0_link7")
+    link7.add_site(name=EE_SITE, pos=[0.0, 0.0, FINGERTIP_Z], quat=list(_SITE_QUAT),
+                   size=[0.005, 0.005, 0.005], group=4)
+    link7.add_site(name=WRIST_SITE, pos=[0.0, 0.0, FLANGE_Z], quat=list(_WRIST_QUAT), size=[0.005, 0.005, 0.005],
+                   group=4)
+    site = mj.mjtObj.mjOBJ_SITE
+    spec.add_sensor(name="wrist_force", type=mj.mjtSensor.mjSENS_FORCE, objtype=site, objname=WRIST_SITE)
+    spec.add_sensor(name="wrist_torque", type=mj.mjtSensor.mjSENS_TORQUE, objtype=site, objname=WRIST_SITE)
+    for body in spec.bodies:
+        # passive gravity compensation (added to qfrc_passive): the servos see no load in free air
+        body.gravcomp = 1.0
     return spec
 
 
@@ -231,7 +254,14 @@ def build_robot(profile: WorkspaceProfile | None = None, base: RobotMount | None
     world.worldbody.add_geom(name="floor", type=mj.mjtGeom.mjGEOM_PLANE, size=[2.0, 2.0, 0.05],
                              pos=[0.0, 0.0, prof.assembly_z])
     attach_panda(world, base)
-    model = world.compile()
+    return robot_from_model(world.compile(), base)
+
+
+def robot_from_model(model: Any, base: RobotMount) -> Robot:
+    """The :class:`Robot` handles of a compiled model that contains the Panda (attached with :func:`attach_panda`).
+
+    The model may hold more than the robot (a task scene): every handle is looked up by name.
+    """
     arm = tuple(PREFIX + n for n in ARM_JOINTS)
     fingers = tuple(PREFIX + n for n in FINGER_JOINTS)
     limits = np.array([model.joint(n).range for n in arm])

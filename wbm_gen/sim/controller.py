@@ -1,0 +1,346 @@
+"""The one controller everything commands the Panda through: a delta end-effector pose + gripper action at 20 Hz.
+
+Semantics are robosuite's ``OSC_POSE`` (with its defaults, ``controller`` in ``wbm_gen/data/sim.yaml``):
+an action is ``[dx, dy, dz, dax, day, daz, grip]`` in [-1, 1] (values outside are clipped, NaN is a
+usage error); the first three scale to at most ``max_dpos`` (5 cm) of translation, the next three to
+at most ``max_drot`` (0.5 rad) of rotation, an axis-angle vector in the world frame; ``grip`` -1 opens
+the fingers fully, +1 closes them (linearly in between). The goal is the *commanded* pose plus the
+delta (so a zero action holds the pose exactly, with no drift from the measured one), the fingertip
+site's pose (:mod:`.robot`).
+
+It is implemented as differential inverse kinematics (mink, a QP with the joint limits as constraints)
+on a robot-only copy of the arm's kinematics, driving the Panda's position servos: each action solves
+the joint positions of the goal, and the servo targets move there linearly over the control period
+(``1 / control_hz`` = 25 physics steps of 2 ms). The arm is gravity-compensated by its bodies'
+``gravcomp`` (:mod:`.robot`); there is no mocap on the robot. A goal that the IK cannot reach within
+``reach_tol`` (beyond the workspace, or past a joint limit) is not kept: the commanded pose becomes the
+pose the IK reached, so the controller never winds up, and the step reports an event
+(``joint_limit`` when a joint sits on its clamp, else ``unreachable``).
+
+:meth:`ArmController.move_to` issues bounded deltas until the hand is within tolerance or a timeout:
+scripted motions and policies command the arm the same way.
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass, field
+from typing import Any, Callable, Sequence
+
+import numpy as np
+
+from ..model.errors import UsageError
+from .params import SimParams, load_sim_params
+from .reach import _rot_error
+from .robot import Robot, build_robot
+from .scene import import_mujoco
+
+#: Length of an action.
+ACTION_DIM = 7
+JOINT_LIMIT, UNREACHABLE = "joint_limit", "unreachable"
+
+
+@dataclass(frozen=True)
+class ControlEvent:
+    """Something the caller should know about a control step.
+
+    Attributes:
+        kind: ``joint_limit`` (a joint was clamped at its limit) | ``unreachable`` (the goal is out of reach).
+        time: Simulated time (s) at the step.
+        joints: Names of the arm joints at their limits (may be empty for ``unreachable``).
+        error: Distance (m) between the goal and the pose the IK reached.
+        detail: One line for a log.
+        goal_reached: Whether the IK still reached the goal (a joint on its clamp need not stop it).
+    """
+
+    kind: str
+    time: float
+    joints: tuple[str, ...]
+    error: float
+    detail: str
+    goal_reached: bool = False
+
+    def to_dict(self) -> dict[str, Any]:
+        return {"kind": self.kind, "time": round(self.time, 4), "joints": list(self.joints),
+                "error": round(self.error, 6), "detail": self.detail,
+                "goal_reached": self.goal_reached}
+
+
+@dataclass
+class MoveResult:
+    """How a :meth:`ArmController.move_to` ended.
+
+    Attributes:
+        reached: The measured hand pose came within both tolerances before the timeout.
+        pos_error: Measured fingertip distance from the goal (m) at the end.
+        rot_error: Measured rotation error (rad) at the end.
+        steps: Control steps issued.
+        events: Events of those steps.
+    """
+
+    reached: bool
+    pos_error: float
+    rot_error: float
+    steps: int
+    events: list[ControlEvent] = field(default_factory=list)
+
+
+def _as_action(action: Sequence[float]) -> np.ndarray:
+    """The action as a float array clipped to [-1, 1].
+
+    Raises:
+        UsageError: wrong length, or a NaN (it has no meaning to clip; infinities clip to the box).
+    """
+    a = np.asarray(action, dtype=float).reshape(-1)
+    if a.shape != (ACTION_DIM,):
+        raise UsageError(f"a control action has {ACTION_DIM} values [dx, dy, dz, dax, day, daz, grip], not {a.size}")
+    if np.isnan(a).any():
+        bad = ", ".join(str(i) for i in np.flatnonzero(np.isnan(a)))
+        raise UsageError(f"control action value(s) at index {bad} are NaN", hint="every value must be in [-1, 1]")
+    return np.clip(a, -1.0, 1.0)
+
+
+def _quat_to_mat(quat: Sequence[float]) -> np.ndarray:
+    R = np.zeros(9)
+    import_mujoco().mju_quat2Mat(R, np.asarray(quat, float))
+    return R.reshape(3, 3)
+
+
+class ArmController:
+    """Delta end-effector pose + gripper control of the Panda in a MuJoCo model (see the module docstring).
+
+    Args:
+        model: The physics model holding the Panda (a task scene, or :func:`.robot.build_robot`'s own model).
+        data: Its state; the arm's commanded pose starts at the measured one.
+        robot: Robot-only kinematics at the same base, for the IK (default: :func:`.robot.build_robot`
+            at ``base`` or the profile's base).
+        params: Simulation parameters (the ``controller`` section).
+        on_step: Called after every physics step (e.g. an event monitor or a frame recorder).
+    """
+
+    def __init__(self, model: Any, data: Any, robot: Robot | None = None, params: SimParams | None = None,
+                 on_step: Callable[[], None] | None = None):
+        import mink
+
+        self.mj = import_mujoco()
+        self.mink = mink
+        self.model, self.data = model, data
+        self.robot = robot or build_robot()
+        c = (params or load_sim_params()).controller
+        self.c = c
+        self.on_step = on_step
+        self.hz = float(c["control_hz"])
+        self.substeps = max(1, int(round(1.0 / (self.hz * model.opt.timestep))))
+        self.max_dpos, self.max_drot = float(c["max_dpos"]), float(c["max_drot"])
+        r = self.robot
+        # the physics model's handles, by name (a scene numbers its joints and actuators differently)
+        self._q = np.array([model.joint(n).qposadr[0] for n in r.arm_joints])
+        self._fq = np.array([model.joint(n).qposadr[0] for n in r.finger_joints])
+        by_joint = {int(model.actuator_trnid[i][0]): i for i in range(model.nu)}
+        self._act = np.array([by_joint[model.joint(n).id] for n in r.arm_joints])
+        self._fact = np.array([by_joint[model.joint(n).id] for n in r.finger_joints])
+        self.finger_max = float(model.actuator_ctrlrange[self._fact[0]][1])
+        self._site = model.site(r.ee_site).id
+        # IK on the robot-only model: its configuration is the controller's joint command
+        m = r.model
+        self._ik_q = r.arm_qpos
+        self.config = mink.Configuration(m, r.home.copy())
+        self.task = mink.FrameTask(r.ee_site, "site", position_cost=1.0, orientation_cost=1.0, gain=1.0)
+        # a light pull towards the ready pose settles the 7th (redundant) degree of freedom
+        self.posture = mink.PostureTask(m, cost=float(c["posture_cost"]))
+        self.posture.set_target(r.home)
+        margin = float(c["limit_margin"])
+        limit = mink.ConfigurationLimit(m)
+        limit.lower[self._ik_q] = r.limits[:, 0] + margin
+        limit.upper[self._ik_q] = r.limits[:, 1] - margin
+        self._lo, self._hi = limit.lower[self._ik_q].copy(), limit.upper[self._ik_q].copy()
+        self.limits = [limit]
+        self.events: list[ControlEvent] = []
+        self.grip = self.grip_for_opening(float(data.qpos[self._fq].sum()))
+        self.reset()
+
+    # ------------------------------------------------------------------ state
+    def reset(self) -> None:
+        """Take the measured arm state as the command: joint targets, commanded pose, gripper unchanged."""
+        self.mj.mj_forward(self.model, self.data)
+        q = self.robot.home.copy()
+        q[self._ik_q] = self.data.qpos[self._q]
+        self.config.update(q)
+        self.q_cmd = self.data.qpos[self._q].copy()
+        self._q_from = self.q_cmd.copy()
+        self.cmd_pos, self.cmd_rot = self.measured_pose()
+        self._phase = self.substeps
+        self.data.ctrl[self._act] = self.q_cmd
+        self.data.ctrl[self._fact] = self.finger_target(self.grip)
+
+    def measured_pose(self) -> tuple[np.ndarray, np.ndarray]:
+        """The fingertip site's position (m) and rotation matrix in the physics state."""
+        d = self.data
+        return d.site_xpos[self._site].copy(), d.site_xmat[self._site].reshape(3, 3).copy()
+
+    @property
+    def time(self) -> float:
+        return float(self.data.time)
+
+    @property
+    def dt(self) -> float:
+        """Control period (s)."""
+        return self.substeps * float(self.model.opt.timestep)
+
+    def tracking_error(self) -> tuple[float, float]:
+        """Measured minus commanded fingertip pose: (distance m, rotation angle rad)."""
+        p, R = self.measured_pose()
+        return float(np.linalg.norm(p - self.cmd_pos)), _rot_error(R, self.cmd_rot)
+
+    # ---------------------------------------------------------------- control
+    def _ik(self, pos: np.ndarray, rot: np.ndarray) -> tuple[np.ndarray, float, float]:
+        """Joint positions for the site pose from the last command; returns (arm q, position error, rotation error)."""
+        mink, cfg, c = self.mink, self.config, self.c
+        self.task.set_target(mink.SE3.from_rotation_and_translation(mink.SO3.from_matrix(rot), pos))
+        ptol, rtol = float(c["ik_pos_tol"]), float(c["ik_rot_tol"])
+        sid = self.robot.model.site(self.robot.ee_site).id
+        perr = rerr = math.inf
+        for _ in range(int(c["ik_iterations"]) + 1):
+            d = cfg.data
+            perr = float(np.linalg.norm(d.site_xpos[sid] - pos))
+            rerr = _rot_error(d.site_xmat[sid].reshape(3, 3), rot)
+            if perr < ptol and rerr < rtol:
+                break
+            try:
+                v = mink.solve_ik(cfg, [self.task, self.posture], 1.0, "daqp", damping=float(c["ik_damping"]),
+                                  limits=self.limits)
+            except mink.NoSolutionFound:
+                break
+            cfg.integrate_inplace(v, 1.0)
+        q = cfg.q[self._ik_q].copy()
+        # integration may overshoot a bound by rounding: the servos never get a target past the clamp
+        q = np.clip(q, self._lo, self._hi)
+        return q, perr, rerr
+
+    def apply(self, action: Sequence[float]) -> list[ControlEvent]:
+        """Set a new goal from ``action`` (no physics step): IK, servo targets, gripper.
+
+        Returns:
+            The events of this step (also appended to :attr:`events`).
+        """
+        a = _as_action(action)
+        goal_pos = self.cmd_pos + a[:3] * self.max_dpos
+        w = a[3:6] * self.max_drot
+        goal_rot = self.mink.SO3.exp(w).as_matrix() @ self.cmd_rot if np.any(w) else self.cmd_rot
+        q, perr, rerr = self._ik(goal_pos, goal_rot)
+        eps = 1e-4
+        at_limit = tuple(n for n, v, lo, hi in zip(self.robot.arm_joints, q, self._lo, self._hi)
+                         if v <= lo + eps or v >= hi - eps)
+        out: list[ControlEvent] = []
+        if perr > float(self.c["reach_tol"]) or rerr > float(self.c["reach_rot_tol"]):
+            # keep what the arm can do, not the goal: no wind-up past the workspace or a limit
+            pos, rot = self.robot.ee_pose(self.config.data)
+            kind = JOINT_LIMIT if at_limit else UNREACHABLE
+            why = f"joint(s) {', '.join(at_limit)} at their limits" if at_limit else "out of reach"
+            out.append(ControlEvent(kind, self.time, at_limit, perr,
+                                    f"goal {np.round(goal_pos, 4).tolist()} missed by {perr * 1000:.1f} mm, "
+                                    f"{math.degrees(rerr):.2f} deg: {why}"))
+            self.cmd_pos, self.cmd_rot = pos, rot
+        else:
+            self.cmd_pos, self.cmd_rot = goal_pos, goal_rot
+            if at_limit:
+                out.append(ControlEvent(JOINT_LIMIT, self.time, at_limit, perr,
+                                        f"joint(s) {', '.join(at_limit)} at their limits (goal reached)", True))
+        self._q_from = np.asarray(self.data.ctrl[self._act], float).copy()
+        self.q_cmd = q
+        self.grip = float(a[6])
+        self.data.ctrl[self._fact] = self.finger_target(self.grip)
+        self.events += out
+        return out
+
+    def finger_target(self, grip: float) -> float:
+        """Servo target (m, per finger) of a gripper value: -1 fully open, +1 closed, linear in between."""
+        return self.finger_max * (1.0 - float(np.clip(grip, -1.0, 1.0))) / 2.0
+
+    def grip_for_opening(self, width: float) -> float:
+        """The gripper value whose finger targets are ``width`` (m, finger to finger) apart (clipped to the stroke)."""
+        return float(np.clip(1.0 - 2.0 * (width / 2.0) / self.finger_max, -1.0, 1.0))
+
+    def run(self, n: int) -> None:
+        """Advance ``n`` physics steps, the servo targets moving linearly from the previous command to the new one
+        over each control period."""
+        mj, m, d = self.mj, self.model, self.data
+        for _ in range(n):
+            k = self._phase + 1
+            a = min(1.0, k / self.substeps)
+            d.ctrl[self._act] = self._q_from + a * (self.q_cmd - self._q_from)
+            mj.mj_step(m, d)
+            self._phase = k
+            if self.on_step is not None:
+                self.on_step()
+
+    def run_policy(self, n: int, policy: Callable[[], Sequence[float]]) -> list[ControlEvent]:
+        """Advance ``n`` physics steps, asking ``policy()`` for a new action at every control tick (20 Hz).
+
+        The control clock carries over between calls, so short waits (a few physics steps) keep the 20 Hz rate.
+        """
+        out: list[ControlEvent] = []
+        while n > 0:
+            if self._phase >= self.substeps:
+                out += self.apply(policy())
+                self._phase = 0
+            k = min(n, self.substeps - self._phase)
+            self.run(k)
+            n -= k
+        return out
+
+    def step(self, action: Sequence[float]) -> list[ControlEvent]:
+        """One 20 Hz control step: :meth:`apply` the action, then run the physics for one control period."""
+        out = self.apply(action)
+        self._phase = 0
+        self.run(self.substeps)
+        return out
+
+    # ------------------------------------------------------------ move_to
+    def delta_towards(self, pos: Sequence[float], rot: np.ndarray, speed: float | None = None,
+                      turn_rate: float | None = None) -> np.ndarray:
+        """The action (grip kept) that moves the commanded pose towards ``pos``/``rot`` by at most one bounded step.
+
+        Translation goes in a straight line at most ``speed * dt`` (default: the full ``max_dpos``), rotation
+        about one axis at most ``turn_rate * dt`` rad (default ``max_drot``); both scaled together so they
+        arrive at the same step.
+        """
+        dp = np.asarray(pos, float) - self.cmd_pos
+        w = self.mink.SO3.from_matrix(rot @ self.cmd_rot.T).log()
+        step_p = self.max_dpos if speed is None else min(self.max_dpos, speed * self.dt)
+        step_r = self.max_drot if turn_rate is None else min(self.max_drot, turn_rate * self.dt)
+        n = max(np.linalg.norm(dp) / step_p, np.linalg.norm(w) / step_r, 1.0)
+        return np.concatenate([dp / n / self.max_dpos, w / n / self.max_drot, [self.grip]])
+
+    def move_to(self, pos: Sequence[float], quat: Sequence[float], speed: float | None = None,
+                turn_rate: float | None = None, pos_tol: float | None = None, rot_tol: float | None = None,
+                timeout: float | None = None) -> MoveResult:
+        """Move the fingertip site to ``pos`` (m) and ``quat`` (w, x, y, z) with bounded delta actions at 20 Hz.
+
+        Deltas (see :meth:`delta_towards`) are issued until the measured pose is within ``pos_tol`` and
+        ``rot_tol`` (defaults ``move_pos_tol``, ``move_rot_tol``) or ``timeout`` s of simulated time have
+        passed (default: the nominal travel time plus ``move_settle``).
+        """
+        c = self.c
+        rot = _quat_to_mat(quat)
+        goal = np.asarray(pos, float)
+        ptol = float(c["move_pos_tol"]) if pos_tol is None else float(pos_tol)
+        rtol = float(c["move_rot_tol"]) if rot_tol is None else float(rot_tol)
+        if timeout is None:
+            first = self.delta_towards(goal, rot, speed, turn_rate)
+            frac = max(np.abs(first[:3]).max() * self.max_dpos, 1e-12)
+            travel = np.linalg.norm(goal - self.cmd_pos) / frac * self.dt if frac > 1e-9 else 0.0
+            rfrac = np.linalg.norm(first[3:6]) * self.max_drot
+            wlen = np.linalg.norm(self.mink.SO3.from_matrix(rot @ self.cmd_rot.T).log())
+            travel = max(travel, wlen / rfrac * self.dt if rfrac > 1e-9 else 0.0)
+            timeout = travel + float(c["move_settle"])
+        t_end = self.time + timeout
+        events: list[ControlEvent] = []
+        steps = 0
+        while True:
+            p, R = self.measured_pose()
+            perr, rerr = float(np.linalg.norm(p - goal)), _rot_error(R, rot)
+            if (perr <= ptol and rerr <= rtol) or self.time >= t_end - 1e-9:
+                return MoveResult(perr <= ptol and rerr <= rtol, perr, rerr, steps, events)
+            events += self.step(self.delta_towards(goal, rot, speed, turn_rate))
+            steps += 1

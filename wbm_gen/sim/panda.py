@@ -1,0 +1,287 @@
+"""A task scene with the Franka Panda instead of the mocap hand, and :class:`PandaControl`, the hand's interface on it.
+
+The scene is composed with ``mujoco.MjSpec``: the task's bricks, plates and table come from
+:func:`.scene.scene_xml` (so they are exactly the hand scene's), the idealised hand and everything
+that belongs to it (its mocap target, weld, finger actuators, wrist sensors, finger exclude) is
+removed, and the Panda of :mod:`.robot` is attached at the profile's base with
+:func:`.robot.attach_panda`. Two things of the Panda are set to the hand's tuned values, so a grip
+behaves the same on both: its finger collision geoms are pads (they touch a brick's solid grip hull,
+not its thin walls; the scene's ``pad`` contact parameters, ``gripper.pad_*``), and its finger
+servos are the hand's spring grip (``gripper.finger_kp``).
+
+:class:`PandaControl` offers the methods and semantics of the hand's ``GripperControl`` (move the
+hand to a pose, open / close / grip with a force, the commanded and measured hand pose, the finger
+width from the finger joints, the wrist force/torque), commanding the arm only through the
+20 Hz delta-pose controller of :mod:`.controller`.
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass, field
+from typing import Any, Callable, Sequence
+
+import numpy as np
+
+from ..model.profile import WorkspaceProfile, load_profile
+from ..model.task import Task
+from .controller import ArmController, ControlEvent
+from .params import SimParams, load_sim_params
+from .reach import _rot_error
+from .robot import PREFIX, Robot, attach_panda, build_robot, hand_down_quat, mount, robot_from_model
+from .scene import INITIAL, Scene, import_mujoco, scene_xml
+
+#: What the idealised hand adds to a scene (bodies under the world, then the rest by name).
+_HAND_BODIES = ("hand_target", "flange", "hand")
+_HAND_ACTUATORS = ("finger_left", "finger_right")
+_HAND_SENSORS = ("wrist_force", "wrist_torque")
+#: Collision bits of the scene's pad class (scene.py): a pad touches brick grip hulls (2) and the static world (4).
+_PAD_CONTYPE, _PAD_CONAFFINITY = 2, 4
+
+
+@dataclass
+class PandaScene(Scene):
+    """A :class:`.scene.Scene` whose robot is the Panda.
+
+    Attributes:
+        robot: Handles of the Panda in this scene's model.
+    """
+
+    robot: Robot | None = field(default=None, repr=False)
+
+    def hand_touches(self) -> list[str]:
+        """Brick names in contact with the arm or hand now (for ``robot_contact``)."""
+        m, d = self.model, self.data
+        arm = {i for i in range(m.nbody) if m.body(i).name.startswith(PREFIX)}
+        inv = {v: k for k, v in self.bricks.items()}
+        out = set()
+        for k in range(d.ncon):
+            b1, b2 = int(m.geom_bodyid[d.contact[k].geom1]), int(m.geom_bodyid[d.contact[k].geom2])
+            if b1 in arm and b2 in inv:
+                out.add(inv[b2])
+            elif b2 in arm and b1 in inv:
+                out.add(inv[b1])
+        return sorted(out)
+
+
+def _remove_hand(spec: Any) -> None:
+    """Delete the idealised hand from a scene spec (whichever of its layouts the scene has)."""
+    for name in _HAND_BODIES:
+        body = spec.body(name)
+        if body is not None and body.parent is not None and body.parent.name == "world":
+            spec.delete(body)
+    for eq in list(spec.equalities):
+        spec.delete(eq)
+    for ex in list(spec.excludes):
+        spec.delete(ex)
+    for act in list(spec.actuators):
+        if act.name in _HAND_ACTUATORS:
+            spec.delete(act)
+    for sen in list(spec.sensors):
+        if sen.name in _HAND_SENSORS:
+            spec.delete(sen)
+
+
+def _pad_fingers(spec: Any, params: SimParams) -> None:
+    """Give the Panda's finger collision geoms the scene's pad contact and its finger servos the hand's spring."""
+    gp, c = params.gripper, params.contact
+    for side in ("leftfinger", "rightfinger"):
+        body = spec.body(f"{PREFIX}panda0_{side}")
+        for g in body.geoms:
+            if g.contype == 0 and g.conaffinity == 0:
+                continue  # visual mesh
+            g.contype, g.conaffinity, g.priority = _PAD_CONTYPE, _PAD_CONAFFINITY, 1
+            g.friction = list(gp["pad_friction"])
+            g.solimp = list(gp["pad_solimp"])
+            g.solref = list(gp["pad_solref"])
+            g.condim = int(c["condim"])
+            g.margin = 0.0
+    kp = float(gp["finger_kp"])
+    for act in spec.actuators:
+        if act.target in (f"{PREFIX}finger_left", f"{PREFIX}finger_right"):
+            act.gainprm[0] = kp
+            act.biasprm[1] = -kp
+
+
+def build_panda_scene(task: Task, profile: WorkspaceProfile | None = None, params: SimParams | None = None,
+                      spawn: str = INITIAL, plate_cells: set[tuple[int, int]] | None = None) -> PandaScene:
+    """Compile a task's scene with the Panda at the profile's base, arm in its ready pose, fingers open.
+
+    Args:
+        task, profile, params, spawn, plate_cells: As for :func:`.scene.build_scene`.
+
+    Raises:
+        UsageError / TaskError: as :func:`.scene.scene_xml`. SimError: the Panda's assets are missing.
+        ProfileError: the profile has no ``robot`` section.
+    """
+    mj = import_mujoco()
+    prof = profile or load_profile()
+    prm = params or load_sim_params()
+    base = mount(prof)
+    spec = mj.MjSpec.from_string(scene_xml(task, prof, prm, spawn, plate_cells))
+    _remove_hand(spec)
+    attach_panda(spec, base)
+    _pad_fingers(spec, prm)
+    model = spec.compile()
+    data = mj.MjData(model)
+    robot = robot_from_model(model, base)
+    for n in robot.arm_joints + robot.finger_joints:
+        a = model.joint(n).qposadr[0]
+        data.qpos[a] = robot.home[a]
+    mj.mj_forward(model, data)
+    bricks = task.initial_blocks if spawn == INITIAL else task.blocks
+    ids = {b.name: model.body(f"brick:{b.name}").id for b in bricks}
+    return PandaScene(task, prof, prm, model, data, ids, spawn, "", robot)
+
+
+class PandaControl:
+    """The hand's interface (``GripperControl``'s methods) on the Panda, through :class:`.controller.ArmController`.
+
+    The hand's origin is the fingertip site (midway between the fingertips, at their lower end) and its
+    yaw the heading of the fingers' closing axis, as for the idealised hand. The hand always points
+    down. A target set with :meth:`set_target` is approached by bounded 20 Hz deltas while the physics
+    runs (:meth:`wait`); :meth:`move_to` moves at a speed.
+
+    Args:
+        scene: A scene from :func:`build_panda_scene`.
+        on_step: Called after every physics step.
+    """
+
+    name = "panda"
+
+    def __init__(self, scene: PandaScene, on_step: Callable[[], None] | None = None):
+        self.scene = scene
+        m = scene.model
+        kin = build_robot(scene.profile, base=scene.robot.base)
+        self.ctl = ArmController(m, scene.data, kin, scene.params, on_step)
+        self._force = int(m.sensor_adr[m.sensor(PREFIX + "wrist_force").id])
+        self._torque = int(m.sensor_adr[m.sensor(PREFIX + "wrist_torque").id])
+        self._fq = [m.joint(n).qposadr[0] for n in scene.robot.finger_joints]
+        fa = [i for i in range(m.nu) if int(m.actuator_trnid[i][0]) == m.joint(scene.robot.finger_joints[0]).id][0]
+        self._finger_kp = float(m.actuator_gainprm[fa][0])
+        self.max_opening = 2 * self.ctl.finger_max
+        self.yaw = self.hand_yaw
+        self._goal = self.ctl.cmd_pos.copy()
+        self._speed: float | None = None
+
+    # ------------------------------------------------------------------ state
+    @property
+    def events(self) -> list[ControlEvent]:
+        """The controller's events so far (joint-limit hits, unreachable goals)."""
+        return self.ctl.events
+
+    @property
+    def time(self) -> float:
+        """Simulated time (s)."""
+        return float(self.scene.data.time)
+
+    @property
+    def target(self) -> np.ndarray:
+        """Commanded hand position (m): the goal the controller is moving to."""
+        return self._goal.copy()
+
+    @property
+    def hand_pos(self) -> np.ndarray:
+        """Measured hand position (m): the fingertip site in the physics state."""
+        return self.ctl.measured_pose()[0]
+
+    @property
+    def hand_yaw(self) -> float:
+        """Measured hand yaw (deg): heading of the closing axis (the site's x axis)."""
+        R = self.ctl.measured_pose()[1]
+        return math.degrees(math.atan2(R[1, 0], R[0, 0]))
+
+    @property
+    def opening(self) -> float:
+        """Finger-to-finger distance (m) from the finger joints."""
+        d = self.scene.data
+        return float(d.qpos[self._fq[0]] + d.qpos[self._fq[1]])
+
+    def wrench(self) -> tuple[np.ndarray, np.ndarray]:
+        """Wrist force (N) and torque (N m) at the flange, in the sensor frame (z from the fingers to the arm: up).
+
+        At rest in free air the force is the weight of link 7 with the hand, +z; a push from below lowers it.
+        """
+        sd = self.scene.data.sensordata
+        return np.array(sd[self._force:self._force + 3]), np.array(sd[self._torque:self._torque + 3])
+
+    # --------------------------------------------------------------- commands
+    def _policy(self) -> Sequence[float]:
+        # a quarter turn takes as long as moving 0.1 m (the hand's rule), so a held brick does not swing out
+        turn = None if self._speed is None else self._speed / 0.1 * (math.pi / 2)
+        return self.ctl.delta_towards(self._goal, self._goal_rot, self._speed, turn)
+
+    def _set(self, pos: Sequence[float], yaw: float | None, speed: float | None) -> None:
+        self._goal = np.asarray(pos, float).copy()
+        if yaw is not None:
+            self.yaw = float(yaw)
+        self._speed = speed
+
+    @property
+    def _goal_rot(self) -> np.ndarray:
+        R = np.zeros(9)
+        import_mujoco().mju_quat2Mat(R, hand_down_quat(self.yaw))
+        return R.reshape(3, 3)
+
+    def wait(self, seconds: float) -> None:
+        """Run the physics for ``seconds``, the controller moving towards the current target at 20 Hz."""
+        self.ctl.run_policy(max(1, int(round(seconds / self.scene.model.opt.timestep))), self._policy)
+
+    def set_target(self, pos: Sequence[float], yaw: float | None = None) -> None:
+        """Set the hand's target (reached by bounded deltas as the physics runs, at the controller's top speed)."""
+        self._set(pos, yaw, None)
+
+    def _commanded_at_goal(self) -> bool:
+        c = self.ctl
+        return float(np.linalg.norm(c.cmd_pos - self._goal)) < 1e-7 and _rot_error(c.cmd_rot, self._goal_rot) < 1e-6
+
+    def move_to(self, pos: Sequence[float], yaw: float | None = None, speed: float = 0.25,
+                settle_tol: float = 0.001, max_settle: float = 0.4) -> float:
+        """Move the hand in a straight line at ``speed`` (m/s), turning the yaw along, then let it settle.
+
+        Returns:
+            Remaining measured hand-to-target distance (m) when done.
+        """
+        self._set(pos, yaw, float(speed))
+        dist = float(np.linalg.norm(self._goal - self.ctl.cmd_pos))
+        limit = dist / max(float(speed), 1e-6) + 2.0  # the commanded pose arrives in dist / speed (+ turning)
+        t0 = self.time
+        n = self.ctl.substeps
+        while not self._commanded_at_goal() and self.time - t0 < limit:
+            self.ctl.run_policy(n, self._policy)
+            last = self.ctl.events[-1] if self.ctl.events else None
+            if last is not None and not last.goal_reached and last.time >= self.time - self.ctl.dt - 1e-9:
+                break  # out of reach: the controller has stopped where it could
+        left = float(np.linalg.norm(self.hand_pos - self._goal))
+        t = 0.0
+        while left > settle_tol and t < max_settle:
+            self.ctl.run_policy(5, self._policy)
+            t += 5 * float(self.scene.model.opt.timestep)
+            left = float(np.linalg.norm(self.hand_pos - self._goal))
+        return left
+
+    def command_opening(self, width: float) -> None:
+        """Drive the fingers towards a finger-to-finger ``width`` (m) from the next control tick; force-limited."""
+        self.ctl.grip = self.ctl.grip_for_opening(max(0.0, min(self.max_opening, width)))
+
+    def open(self, width: float | None = None, seconds: float = 0.25) -> None:
+        """Open to ``width`` (default fully) and wait."""
+        self.command_opening(self.max_opening if width is None else width)
+        self.wait(seconds)
+
+    def grip(self, width: float, force: float | None = None, seconds: float = 0.3) -> float:
+        """Close on an object ``width`` wide with ``force`` per finger (default ``gripper.grip_force``); returns the opening.
+
+        The fingers aim ``2 * force / kp`` inside the object (kp of the finger servos), so the servo acts
+        as a spring that presses with about ``force`` once the fingers touch.
+        """
+        f = float(self.scene.params.gripper["grip_force"]) if force is None else float(force)
+        self.command_opening(max(0.0, width - 2 * f / self._finger_kp))
+        self.wait(seconds)
+        return self.opening
+
+    def close(self, seconds: float = 0.25) -> float:
+        """Close fully (force-limited by the finger servos) and wait; returns the resulting opening."""
+        self.command_opening(0.0)
+        self.wait(seconds)
+        return self.opening
