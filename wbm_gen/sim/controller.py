@@ -38,6 +38,10 @@ from .scene import import_mujoco
 #: Length of an action.
 ACTION_DIM = 7
 JOINT_LIMIT, UNREACHABLE = "joint_limit", "unreachable"
+#: A joint this close (rad) to its clamp is at the limit: mink's limit constraint lets a joint approach
+#: its bound geometrically (by a fixed fraction of the remaining gap per IK step), so a joint pinned
+#: there sits a fraction of a milliradian short of it (measured 0.9 mrad reaching 2 m out).
+LIMIT_EPS = 0.002
 
 
 @dataclass(frozen=True)
@@ -228,9 +232,8 @@ class ArmController:
         w = a[3:6] * self.max_drot
         goal_rot = self.mink.SO3.exp(w).as_matrix() @ self.cmd_rot if np.any(w) else self.cmd_rot
         q, perr, rerr = self._ik(goal_pos, goal_rot)
-        eps = 1e-4
         at_limit = tuple(n for n, v, lo, hi in zip(self.robot.arm_joints, q, self._lo, self._hi)
-                         if v <= lo + eps or v >= hi - eps)
+                         if v <= lo + LIMIT_EPS or v >= hi - LIMIT_EPS)
         out: list[ControlEvent] = []
         if perr > float(self.c["reach_tol"]) or rerr > float(self.c["reach_rot_tol"]):
             # keep what the arm can do, not the goal: no wind-up past the workspace or a limit

@@ -28,7 +28,7 @@ from ..model.task import Task
 from .controller import ArmController, ControlEvent
 from .params import SimParams, load_sim_params
 from .reach import _rot_error
-from .robot import PREFIX, Robot, attach_panda, build_robot, hand_down_quat, mount, robot_from_model
+from .robot import FINGERTIP_Z, PREFIX, Robot, attach_panda, build_robot, hand_down_quat, mount, robot_from_model
 from .scene import INITIAL, Scene, import_mujoco, scene_xml
 
 #: What the idealised hand adds to a scene (bodies under the world, then the rest by name).
@@ -37,6 +37,8 @@ _HAND_ACTUATORS = ("finger_left", "finger_right")
 _HAND_SENSORS = ("wrist_force", "wrist_torque")
 #: Collision bits of the scene's pad class (scene.py): a pad touches brick grip hulls (2) and the static world (4).
 _PAD_CONTYPE, _PAD_CONAFFINITY = 2, 4
+#: Where the finger bodies sit on link 7 (chain.xml: pos 0 0 0.1654).
+_FINGER_ROOT_Z = 0.1654
 
 
 @dataclass
@@ -82,20 +84,31 @@ def _remove_hand(spec: Any) -> None:
             spec.delete(sen)
 
 
-def _pad_fingers(spec: Any, params: SimParams) -> None:
-    """Give the Panda's finger collision geoms the scene's pad contact and its finger servos the hand's spring."""
-    gp, c = params.gripper, params.contact
-    for side in ("leftfinger", "rightfinger"):
+def _pad_fingers(spec: Any, profile: WorkspaceProfile, params: SimParams) -> None:
+    """Give the Panda's fingers the hand's flat fingertip pads and its spring grip.
+
+    The package's finger collision is a stack of capsules: they touch a brick along a line, about
+    which a held brick pivots when it is pressed onto studs (measured: 2.4 deg of tilt, 1.9 mm high on
+    tier1/task_001). A Franka fingertip is a flat rubber pad; each finger gets a box pad of the
+    profile's finger width and thickness along the finger's length (``gripper.finger_length``), its
+    inner face on the closing plane at zero opening and its lower end at the fingertip site, with the
+    scene's pad contact (``gripper.pad_*``). The capsules keep colliding with the static world only.
+    """
+    gp, c, pg = params.gripper, params.contact, profile.gripper
+    length = float(gp["finger_length"])
+    for side, sign in (("leftfinger", 1.0), ("rightfinger", -1.0)):
         body = spec.body(f"{PREFIX}panda0_{side}")
         for g in body.geoms:
-            if g.contype == 0 and g.conaffinity == 0:
-                continue  # visual mesh
-            g.contype, g.conaffinity, g.priority = _PAD_CONTYPE, _PAD_CONAFFINITY, 1
-            g.friction = list(gp["pad_friction"])
-            g.solimp = list(gp["pad_solimp"])
-            g.solref = list(gp["pad_solref"])
-            g.condim = int(c["condim"])
-            g.margin = 0.0
+            if g.contype or g.conaffinity:
+                g.contype, g.conaffinity = 0, _PAD_CONAFFINITY
+        # finger frame: the finger slides along +-y (left +y opens), the fingertips end at z = FINGERTIP_Z - 0.1654
+        tip = FINGERTIP_Z - _FINGER_ROOT_Z
+        body.add_geom(name=f"pad_{side}", type=import_mujoco().mjtGeom.mjGEOM_BOX,
+                      pos=[0.0, sign * pg.finger_thickness / 2, tip - length / 2],
+                      size=[pg.finger_width / 2, pg.finger_thickness / 2, length / 2],
+                      contype=_PAD_CONTYPE, conaffinity=_PAD_CONAFFINITY, priority=1,
+                      friction=list(gp["pad_friction"]), solimp=list(gp["pad_solimp"]), solref=list(gp["pad_solref"]),
+                      condim=int(c["condim"]), mass=0.0, group=3, rgba=[0.15, 0.15, 0.15, 1.0])
     kp = float(gp["finger_kp"])
     for act in spec.actuators:
         if act.target in (f"{PREFIX}finger_left", f"{PREFIX}finger_right"):
@@ -121,7 +134,7 @@ def build_panda_scene(task: Task, profile: WorkspaceProfile | None = None, param
     spec = mj.MjSpec.from_string(scene_xml(task, prof, prm, spawn, plate_cells))
     _remove_hand(spec)
     attach_panda(spec, base)
-    _pad_fingers(spec, prm)
+    _pad_fingers(spec, prof, prm)
     model = spec.compile()
     data = mj.MjData(model)
     robot = robot_from_model(model, base)
@@ -285,3 +298,56 @@ class PandaControl:
         self.command_opening(0.0)
         self.wait(seconds)
         return self.opening
+
+
+def pick_and_place(robot: PandaControl, initial: Any, step: Any, profile: WorkspaceProfile,
+                   clear_z: float = 0.15, press_depth: float = 0.012) -> dict[str, float]:
+    """A scripted pick and place of one brick through :class:`PandaControl` (tests and benchmarks; not the executor).
+
+    Picks ``initial`` (a brick as oracle perception gives it) across the plan step's grasp axis, lifts
+    it to ``clear_z``, carries it above its target, lowers it until the wrist feels the studs at the
+    seat height (``executor.seat_force`` or 2 N) or the hand is ``press_depth`` below it (the arm's
+    servos are a spring: the push grows with the depth), releases and rises.
+
+    Returns:
+        ``grip_width`` (m), ``press_force`` (peak N) and ``hand_above_seat`` (m) at the end of the press.
+    """
+    H, gd = profile.layer_height, profile.gripper.grip_depth
+    e = robot.scene.params.executor
+    vs = float(e["vertical_speed"])
+    local_x = (step.grasp.axis == "x") == (round(step.rotation[2] / 90.0) % 2 == 0)
+    place_yaw = 0.0 if step.grasp.axis == "x" else 90.0
+    pick_yaw = initial.rotation[2] + (0.0 if local_x else 90.0)
+    # a parallel hand is half-turn symmetric: pick at the equivalent yaw that turns least on the way
+    pick_yaw = place_yaw - (((place_yaw - pick_yaw + 90.0) % 180.0) - 90.0)
+    width = profile.brick_types[step.type].studs[0 if local_x else 1] * profile.stud_pitch - profile.body_gap
+    x, y, z = initial.pos
+    top = z + H
+    robot.move_to((*robot.target[:2], max(float(robot.target[2]), clear_z)), None, 2 * vs)
+    robot.move_to((x, y, clear_z), pick_yaw, float(e["speed"]))
+    robot.move_to((x, y, top + float(e["pregrasp_z"])), pick_yaw, vs)
+    robot.open(float(step.grasp.opening), float(e["grip_time"]))
+    robot.move_to((x, y, top - gd), pick_yaw, vs)
+    grip_width = robot.grip(width, seconds=float(e["grip_time"]) + 0.2)
+    robot.move_to((x, y, clear_z), None, vs)
+    tx, ty, tz = step.pos
+    seat = tz + H - gd
+    robot.move_to((tx, ty, clear_z), place_yaw, float(e["speed"]))
+    robot.move_to((tx, ty, seat + 0.01), place_yaw, vs)
+    dt = float(e.get("control_dt", 0.01))
+    tare = float(robot.wrench()[0][2])
+    need = float(e.get("seat_force", 2.0))
+    zc, peak = seat + 0.01, 0.0
+    while zc > seat - press_depth:
+        zc -= vs / 4 * dt
+        robot.set_target((tx, ty, zc))
+        robot.wait(dt)
+        f = tare - float(robot.wrench()[0][2])
+        peak = max(peak, f)
+        if f >= need and robot.hand_pos[2] - seat < float(e["seat_check_tol"]):
+            break
+    robot.wait(float(e["press_time"]))
+    above = float(robot.hand_pos[2] - seat)
+    robot.open(float(step.grasp.opening), float(e["grip_time"]))
+    robot.move_to((tx, ty, clear_z), None, vs)
+    return {"grip_width": grip_width, "press_force": peak, "hand_above_seat": above}

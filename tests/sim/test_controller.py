@@ -1,0 +1,156 @@
+"""The delta end-effector pose controller on the bare Panda in physics (gravity on, no mocap)."""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+import pytest
+from hypothesis import given, settings
+from hypothesis import strategies as st
+
+from wbm_gen.model.errors import UsageError
+from wbm_gen.sim.controller import JOINT_LIMIT, ArmController
+from wbm_gen.sim.params import load_sim_params
+from wbm_gen.sim.reach import _rot_error
+from wbm_gen.sim.robot import build_robot
+
+HOLD_OPEN = [0.0] * 6 + [-1.0]
+
+
+@pytest.fixture(scope="module")
+def robot():
+    return build_robot()
+
+
+def _fresh(robot):
+    import mujoco as mj
+
+    data = mj.MjData(robot.model)
+    data.qpos[:] = robot.home
+    return ArmController(robot.model, data, robot), data
+
+
+def _rz(a: float) -> np.ndarray:
+    c, s = math.cos(a), math.sin(a)
+    return np.array([[c, -s, 0.0], [s, c, 0.0], [0.0, 0.0, 1.0]])
+
+
+def test_scales_and_rate_are_robosuites():
+    # robosuite OSC_POSE defaults: output_max 0.05 m / 0.5 rad, control_freq 20 Hz; 500 Hz physics -> 25 substeps
+    c = load_sim_params().controller
+    assert (c["max_dpos"], c["max_drot"], c["control_hz"]) == (0.05, 0.5, 20.0)
+
+
+def test_zero_action_holds_the_pose_with_gravity_on(robot):
+    ctl, data = _fresh(robot)
+    assert robot.model.opt.gravity[2] == pytest.approx(-9.81)
+    assert ctl.substeps == 25  # 1 / (20 Hz * 2 ms)
+    p0, R0 = ctl.measured_pose()
+    for _ in range(40):  # 40 actions at 20 Hz = 2 s
+        ctl.step(HOLD_OPEN)
+    assert data.time == pytest.approx(2.0)
+    p, R = ctl.measured_pose()
+    assert np.linalg.norm(p - p0) < 1e-3
+    assert _rot_error(R, R0) < 1e-3
+
+
+def test_full_dx_moves_at_most_5_cm_per_step_and_converges_to_a_10_cm_goal(robot):
+    ctl, _ = _fresh(robot)
+    p0, _ = ctl.measured_pose()
+    ctl.step([1.0, 0, 0, 0, 0, 0, -1.0])
+    # the goal is the commanded pose + 1 * 0.05 m along x, exactly
+    assert ctl.cmd_pos - p0 == pytest.approx([0.05, 0.0, 0.0], abs=1e-12)
+    assert np.linalg.norm(ctl.measured_pose()[0] - p0) <= 0.05 + 1e-4  # the servos lag, never lead
+    ctl.step([1.0, 0, 0, 0, 0, 0, -1.0])
+    assert ctl.cmd_pos - p0 == pytest.approx([0.10, 0.0, 0.0], abs=1e-12)
+    for _ in range(30):  # 1.5 s of zero actions: the arm catches up
+        ctl.step(HOLD_OPEN)
+    assert np.linalg.norm(ctl.measured_pose()[0] - (p0 + [0.10, 0.0, 0.0])) < 1e-3
+    assert ctl.events == []
+
+
+def test_rotation_delta_turns_about_the_world_axis(robot):
+    ctl, _ = _fresh(robot)
+    p0, R0 = ctl.measured_pose()
+    ctl.step([0, 0, 0, 0, 0, 0.2, -1.0])
+    # daz = 0.2 * 0.5 rad = 0.1 rad about world z, applied on the left: R = Rz(0.1) R0
+    assert ctl.cmd_rot == pytest.approx(_rz(0.1) @ R0, abs=1e-12)
+    for _ in range(30):
+        ctl.step(HOLD_OPEN)
+    p, R = ctl.measured_pose()
+    assert _rot_error(R, _rz(0.1) @ R0) < 0.01
+    assert _rot_error(R, R0) == pytest.approx(0.1, abs=0.01)
+    assert np.linalg.norm(p - p0) < 1e-3  # the fingertip site turns in place
+
+
+def test_actions_outside_the_box_are_clipped(robot):
+    ctl, _ = _fresh(robot)
+    p0 = ctl.cmd_pos.copy()
+    ctl.apply([3.0, -7.0, math.inf, 0, 0, 0, 5.0])
+    # clipped to (1, -1, 1): 5 cm per axis; grip 5 -> 1 (closed)
+    assert ctl.cmd_pos - p0 == pytest.approx([0.05, -0.05, 0.05], abs=1e-12)
+    assert ctl.grip == 1.0 and ctl.finger_target(ctl.grip) == 0.0
+
+
+@settings(max_examples=25, deadline=None)
+@given(a=st.lists(st.floats(-2.0, 2.0), min_size=3, max_size=3))
+def test_a_translation_goal_is_the_commanded_pose_plus_the_clipped_delta(robot, a):
+    ctl, _ = _fresh(robot)
+    p0 = ctl.cmd_pos.copy()
+    ctl.apply([*a, 0, 0, 0, -1.0])
+    want = np.clip(a, -1, 1) * 0.05  # at most 5 cm per axis, well inside the reach around the ready pose
+    assert ctl.cmd_pos - p0 == pytest.approx(want, abs=1e-12)
+    # the IK solved it: the robot-only kinematics are at the goal
+    assert np.linalg.norm(robot.ee_pose(ctl.config.data)[0] - ctl.cmd_pos) < 1e-4
+
+
+def test_nan_and_wrong_length_are_usage_errors(robot):
+    ctl, _ = _fresh(robot)
+    with pytest.raises(UsageError, match="index 3 are NaN"):
+        ctl.step([0, 0, 0, math.nan, 0, 0, 0])
+    with pytest.raises(UsageError, match="7 values"):
+        ctl.step([0, 0, 0])
+
+
+def test_a_goal_beyond_reach_stops_at_the_joint_limits_and_says_so(robot):
+    ctl, data = _fresh(robot)
+    p0, R0 = ctl.measured_pose()
+    import mujoco as mj
+
+    q = np.zeros(4)
+    mj.mju_mat2Quat(q, R0.ravel())
+    res = ctl.move_to(p0 + [2.0, 0.0, 0.0], q, timeout=3.0)  # 2 m away: the Panda reaches ~0.85 m
+    assert not res.reached and res.events
+    for _ in range(20):
+        ctl.step(HOLD_OPEN)
+    assert np.isfinite(data.qpos).all() and np.isfinite(ctl.cmd_pos).all()
+    ev = [e for e in ctl.events if e.kind == JOINT_LIMIT and not e.goal_reached]
+    assert ev and ev[-1].joints
+    # the joints it names sit at their clamp (limit - limit_margin), within the servo's settling
+    margin = load_sim_params().controller["limit_margin"]
+    names = list(robot.arm_joints)
+    for n in ev[-1].joints:
+        i = names.index(n)
+        v = data.qpos[robot.arm_qpos[i]]
+        lo, hi = robot.limits[i]
+        assert min(v - lo, hi - v) == pytest.approx(margin, abs=0.01)
+    # no wind-up: the command stayed where the arm can be (not 2 m out), so stepping back moves the arm back at
+    # at once. A wound-up command (2 m out) would leave the arm where it is for 40 steps; here 8 steps of -5 cm
+    # bring it >= 4 cm back (measured 5.6: the stretched arm is near a singularity, where the damped IK is slow)
+    before = ctl.measured_pose()[0]
+    for _ in range(8):
+        ctl.step([-1.0, 0, 0, 0, 0, 0, -1.0])
+    assert before[0] - ctl.measured_pose()[0][0] >= 0.04
+
+
+def test_move_to_converges_within_tolerance(robot):
+    from wbm_gen.sim.robot import hand_down_quat
+
+    ctl, _ = _fresh(robot)
+    p0, _ = ctl.measured_pose()
+    goal = p0 + [0.0, 0.1, -0.15]
+    res = ctl.move_to(goal, hand_down_quat(30.0), speed=0.3)
+    assert res.reached and res.pos_error <= 1e-3 and res.rot_error <= 0.01
+    # at 0.3 m/s, 0.18 m takes 0.6 s = 12 steps of 15 mm; the arm then settles within the move's timeout
+    assert 12 <= res.steps <= 12 + 20
