@@ -1,0 +1,127 @@
+"""The Panda task scene and PandaControl: the hand's interface on the arm, tested in physics."""
+
+from __future__ import annotations
+
+import inspect
+import math
+import time
+
+import numpy as np
+import pytest
+
+from wbm_gen.model import load_task
+from wbm_gen.model.final_state import FinalState
+from wbm_gen.model.profile import load_profile
+from wbm_gen.planner.search import solve
+from wbm_gen.scoring.metrics import score_task
+from wbm_gen.scoring.tolerances import load_tolerances
+from wbm_gen.sim.gripper import GripperControl
+from wbm_gen.sim.panda import PandaControl, build_panda_scene, pick_and_place
+
+#: The interface the honest executor drives a robot through (branch `honest`, gripper.Robot, typed from it).
+ROBOT_INTERFACE = ("name", "max_opening", "time", "target", "hand_pos", "hand_yaw", "opening", "wrench", "wait",
+                   "set_target", "move_to", "open", "grip", "close")
+
+
+@pytest.fixture(scope="module")
+def task(gt):
+    return load_task(gt(1, "task_001"))
+
+
+@pytest.fixture()
+def scene(task):
+    return build_panda_scene(task)
+
+
+def test_the_scene_has_the_panda_and_no_mocap_hand(scene, task):
+    m = scene.model
+    assert m.nmocap == 0 and m.neq == 0  # no mocap body, no weld: nothing drags the hand
+    names = {m.body(i).name for i in range(m.nbody)}
+    assert "hand" not in names and "hand_target" not in names
+    assert {f"panda/panda0_link{i}" for i in range(8)} <= names
+    # the task's bricks are there, where the task puts them
+    for b in task.initial_blocks:
+        assert scene.brick_pose(b.name)[0] == pytest.approx(b.pos, abs=1e-9)
+    # arm gravity compensation on every robot body (the real arm compensates in firmware)
+    robot_bodies = [i for i in range(m.nbody) if m.body(i).name.startswith("panda/")]
+    assert all(m.body_gravcomp[i] == 1.0 for i in robot_bodies)
+    # the arm is driven by position servos only: 7 arm + 2 finger actuators, nothing else
+    assert m.nu == 9
+
+
+def test_the_interface_is_the_hands(scene):
+    r = PandaControl(scene)
+    for n in ROBOT_INTERFACE:
+        assert hasattr(r, n), n
+    assert r.name == "panda"
+    # the commands take the hand's parameters with the hand's defaults
+    for n in ("wait", "set_target", "move_to", "open", "grip", "close"):
+        mine = inspect.signature(getattr(PandaControl, n)).parameters
+        hand = inspect.signature(getattr(GripperControl, n)).parameters
+        assert [(p.name, p.default) for p in mine.values()] == [(p.name, p.default) for p in hand.values()], n
+
+
+def test_proprioception_at_rest(scene):
+    r = PandaControl(scene)
+    r.wait(0.5)
+    assert r.opening == pytest.approx(0.08, abs=1e-3)  # 2 x 40 mm, fully open (datasheet 80 mm stroke)
+    assert r.max_opening == pytest.approx(0.08)
+    force, torque = r.wrench()
+    # the sensor carries link 7, the hand and the fingers: their mass (MuJoCo's subtree mass) times g, +z
+    m = scene.model
+    weight = m.body_subtreemass[m.body("panda/panda0_link7").id] * 9.81
+    assert force[2] == pytest.approx(weight, abs=0.2)
+    assert np.abs(force[:2]).max() < 0.2
+    assert np.all(np.isfinite(torque))
+    # the commanded position is the measured one at rest
+    assert np.linalg.norm(r.target - r.hand_pos) < 1e-3
+
+
+def test_move_to_reaches_a_pose_and_yaw(scene):
+    r = PandaControl(scene)
+    start = r.hand_pos
+    goal = start + np.array([-0.1, -0.05, -0.1])
+    left = r.move_to(goal, 90.0, speed=0.3)
+    assert left <= 1e-3
+    assert r.hand_yaw == pytest.approx(90.0, abs=0.5)
+    # 0.15 m at 0.3 m/s is 0.5 s of commanded motion; the settle is bounded by max_settle (0.4 s)
+    assert r.time <= 0.5 + 2.0 + 0.4 + 0.05
+    assert not [e for e in r.events if not e.goal_reached]
+
+
+def test_close_on_nothing_and_open(scene):
+    r = PandaControl(scene)
+    assert r.close(0.5) < 0.002  # the fingers meet
+    r.open(0.05, 0.5)
+    assert r.opening == pytest.approx(0.05, abs=1e-3)
+
+
+def test_the_panda_picks_and_places_a_tier1_task(task):
+    """End to end in physics: both bricks of tier1/task_001, from their pick poses (the task file, as oracle
+    perception would give them) onto their targets, scored by the scorer's tolerances."""
+    prof = load_profile()
+    plan = solve(task, prof)
+    scene = build_panda_scene(task, prof)
+    r = PandaControl(scene)
+    initial = {b.name: b for b in task.initial_blocks}
+    t0 = time.perf_counter()
+    for step in plan.steps:
+        info = pick_and_place(r, initial[step.name], step, prof)
+        # the fingers stopped on the brick (its width along the grasp axis), not on nothing
+        assert info["grip_width"] > 0.03
+    scene.run_for(0.5)
+    wall = time.perf_counter() - t0
+    tol = load_tolerances()
+    H = prof.layer_height
+    for step in plan.steps:
+        pos, _ = scene.brick_pose(step.name)
+        assert math.hypot(pos[0] - step.pos[0], pos[1] - step.pos[1]) <= tol.planar
+        assert abs(pos[2] - step.pos[2]) <= tol.seat_z  # seated: on the studs it would sit 4.5 mm high
+        assert abs(pos[2] - step.pos[2]) < H / 2
+    final = FinalState.from_bricks("tier1/task_001", [scene.brick_observed(n) for n in scene.bricks],
+                                   robot_contact=bool(scene.hand_touches()))
+    score = score_task(task, final, prof)
+    assert score.success, score.failures
+    assert not [e for e in r.events if not e.goal_reached]
+    assert scene.warnings() == {}
+    print(f"simulated {scene.time:.2f} s in {wall:.2f} s: {scene.time / wall:.1f}x real time")
