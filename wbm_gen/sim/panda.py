@@ -108,7 +108,10 @@ def _pad_fingers(spec: Any, profile: WorkspaceProfile, params: SimParams) -> Non
                       size=[pg.finger_width / 2, pg.finger_thickness / 2, length / 2],
                       contype=_PAD_CONTYPE, conaffinity=_PAD_CONAFFINITY, priority=1,
                       friction=list(gp["pad_friction"]), solimp=list(gp["pad_solimp"]), solref=list(gp["pad_solref"]),
-                      condim=int(c["condim"]), mass=0.0, group=3, rgba=[0.15, 0.15, 0.15, 1.0])
+                      condim=int(c["condim"]), mass=0.0, group=3, rgba=[0.15, 0.15, 0.15, 1.0],
+                      # not the finger class's 1 mm margin: it holds a pad 0.5 mm off the brick (measured:
+                      # the fingers stopped 1.1 mm wider than the brick)
+                      margin=0.0, gap=0.0)
     kp = float(gp["finger_kp"])
     for act in spec.actuators:
         if act.target in (f"{PREFIX}finger_left", f"{PREFIX}finger_right"):
@@ -301,7 +304,7 @@ class PandaControl:
 
 
 def pick_and_place(robot: PandaControl, initial: Any, step: Any, profile: WorkspaceProfile,
-                   clear_z: float = 0.15, press_depth: float = 0.012) -> dict[str, float]:
+                   clear_z: float = 0.15, press_depth: float = 0.012, grip_force: float | None = None) -> dict[str, float]:
     """A scripted pick and place of one brick through :class:`PandaControl` (tests and benchmarks; not the executor).
 
     Picks ``initial`` (a brick as oracle perception gives it) across the plan step's grasp axis, lifts
@@ -328,7 +331,7 @@ def pick_and_place(robot: PandaControl, initial: Any, step: Any, profile: Worksp
     robot.move_to((x, y, top + float(e["pregrasp_z"])), pick_yaw, vs)
     robot.open(float(step.grasp.opening), float(e["grip_time"]))
     robot.move_to((x, y, top - gd), pick_yaw, vs)
-    grip_width = robot.grip(width, seconds=float(e["grip_time"]) + 0.2)
+    grip_width = robot.grip(width, grip_force, seconds=float(e["grip_time"]) + 0.2)
     robot.move_to((x, y, clear_z), None, vs)
     tx, ty, tz = step.pos
     seat = tz + H - gd
