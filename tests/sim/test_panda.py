@@ -47,6 +47,11 @@ def test_the_scene_has_the_panda_and_no_mocap_hand(scene, task):
     assert all(m.body_gravcomp[i] == 1.0 for i in robot_bodies)
     # the arm is driven by position servos only: 7 arm + 2 finger actuators, nothing else
     assert m.nu == 9
+    # the fingers are the hand's spring grip (GripperControl.grip aims 2 * force / gripper.finger_kp inside)
+    kp = scene.params.gripper["finger_kp"]
+    for n in ("panda/finger_left", "panda/finger_right"):
+        a = [i for i in range(m.nu) if m.actuator_trnid[i][0] == m.joint(n).id][0]
+        assert (m.actuator_gainprm[a][0], m.actuator_biasprm[a][1]) == (kp, -kp)
 
 
 def test_the_interface_is_the_hands(scene):

@@ -26,6 +26,7 @@ import numpy as np
 from ..model.profile import WorkspaceProfile, load_profile
 from ..model.task import Task
 from .controller import ArmController, ControlEvent
+from .gripper import GripperControl
 from .params import SimParams, load_sim_params
 from .reach import _rot_error
 from .robot import FINGERTIP_Z, PREFIX, Robot, attach_panda, build_robot, hand_down_quat, mount, robot_from_model
@@ -173,8 +174,6 @@ class PandaControl:
         self._force = int(m.sensor_adr[m.sensor(PREFIX + "wrist_force").id])
         self._torque = int(m.sensor_adr[m.sensor(PREFIX + "wrist_torque").id])
         self._fq = [m.joint(n).qposadr[0] for n in scene.robot.finger_joints]
-        fa = [i for i in range(m.nu) if int(m.actuator_trnid[i][0]) == m.joint(scene.robot.finger_joints[0]).id][0]
-        self._finger_kp = float(m.actuator_gainprm[fa][0])
         self.max_opening = 2 * self.ctl.finger_max
         self.yaw = self.hand_yaw
         self._goal = self.ctl.cmd_pos.copy()
@@ -280,27 +279,11 @@ class PandaControl:
         """Drive the fingers towards a finger-to-finger ``width`` (m) from the next control tick; force-limited."""
         self.ctl.grip = self.ctl.grip_for_opening(max(0.0, min(self.max_opening, width)))
 
-    def open(self, width: float | None = None, seconds: float = 0.25) -> None:
-        """Open to ``width`` (default fully) and wait."""
-        self.command_opening(self.max_opening if width is None else width)
-        self.wait(seconds)
-
-    def grip(self, width: float, force: float | None = None, seconds: float = 0.3) -> float:
-        """Close on an object ``width`` wide with ``force`` per finger (default ``gripper.grip_force``); returns the opening.
-
-        The fingers aim ``2 * force / kp`` inside the object (kp of the finger servos), so the servo acts
-        as a spring that presses with about ``force`` once the fingers touch.
-        """
-        f = float(self.scene.params.gripper["grip_force"]) if force is None else float(force)
-        self.command_opening(max(0.0, width - 2 * f / self._finger_kp))
-        self.wait(seconds)
-        return self.opening
-
-    def close(self, seconds: float = 0.25) -> float:
-        """Close fully (force-limited by the finger servos) and wait; returns the resulting opening."""
-        self.command_opening(0.0)
-        self.wait(seconds)
-        return self.opening
+    # the hand's own open / grip / close, word for word: they command the fingers through command_opening
+    # and wait, and the Panda's finger servos have the hand's spring (gripper.finger_kp, set in the scene)
+    open = GripperControl.open
+    grip = GripperControl.grip
+    close = GripperControl.close
 
 
 def pick_and_place(robot: PandaControl, initial: Any, step: Any, profile: WorkspaceProfile,
