@@ -148,6 +148,7 @@ class ArmController:
         # IK on the robot-only model: its configuration is the controller's joint command
         m = r.model
         self._ik_q = r.arm_qpos
+        self._ik_site = m.site(r.ee_site).id
         self.config = mink.Configuration(m, r.home.copy())
         self.task = mink.FrameTask(r.ee_site, "site", position_cost=1.0, orientation_cost=1.0, gain=1.0)
         # a light pull towards the ready pose settles the 7th (redundant) degree of freedom
@@ -202,7 +203,7 @@ class ArmController:
         mink, cfg, c = self.mink, self.config, self.c
         self.task.set_target(mink.SE3.from_rotation_and_translation(mink.SO3.from_matrix(rot), pos))
         ptol, rtol = float(c["ik_pos_tol"]), float(c["ik_rot_tol"])
-        sid = self.robot.model.site(self.robot.ee_site).id
+        sid = self._ik_site
         perr = rerr = math.inf
         for _ in range(int(c["ik_iterations"]) + 1):
             d = cfg.data
@@ -300,6 +301,15 @@ class ArmController:
         return out
 
     # ------------------------------------------------------------ move_to
+    def _steps_to(self, pos: np.ndarray, rot: np.ndarray, speed: float | None,
+                  turn_rate: float | None) -> tuple[float, np.ndarray, np.ndarray]:
+        """(control steps the commanded pose needs to reach the pose at these rates, translation, rotation vector)."""
+        dp = np.asarray(pos, float) - self.cmd_pos
+        w = self.mink.SO3.from_matrix(rot @ self.cmd_rot.T).log()
+        step_p = self.max_dpos if speed is None else min(self.max_dpos, speed * self.dt)
+        step_r = self.max_drot if turn_rate is None else min(self.max_drot, turn_rate * self.dt)
+        return max(float(np.linalg.norm(dp)) / step_p, float(np.linalg.norm(w)) / step_r), dp, w
+
     def delta_towards(self, pos: Sequence[float], rot: np.ndarray, speed: float | None = None,
                       turn_rate: float | None = None) -> np.ndarray:
         """The action (grip kept) that moves the commanded pose towards ``pos``/``rot`` by at most one bounded step.
@@ -308,11 +318,8 @@ class ArmController:
         about one axis at most ``turn_rate * dt`` rad (default ``max_drot``); both scaled together so they
         arrive at the same step.
         """
-        dp = np.asarray(pos, float) - self.cmd_pos
-        w = self.mink.SO3.from_matrix(rot @ self.cmd_rot.T).log()
-        step_p = self.max_dpos if speed is None else min(self.max_dpos, speed * self.dt)
-        step_r = self.max_drot if turn_rate is None else min(self.max_drot, turn_rate * self.dt)
-        n = max(np.linalg.norm(dp) / step_p, np.linalg.norm(w) / step_r, 1.0)
+        n, dp, w = self._steps_to(np.asarray(pos, float), rot, speed, turn_rate)
+        n = max(n, 1.0)
         return np.concatenate([dp / n / self.max_dpos, w / n / self.max_drot, [self.grip]])
 
     def move_to(self, pos: Sequence[float], quat: Sequence[float], speed: float | None = None,
@@ -330,13 +337,7 @@ class ArmController:
         ptol = float(c["move_pos_tol"]) if pos_tol is None else float(pos_tol)
         rtol = float(c["move_rot_tol"]) if rot_tol is None else float(rot_tol)
         if timeout is None:
-            first = self.delta_towards(goal, rot, speed, turn_rate)
-            frac = max(np.abs(first[:3]).max() * self.max_dpos, 1e-12)
-            travel = np.linalg.norm(goal - self.cmd_pos) / frac * self.dt if frac > 1e-9 else 0.0
-            rfrac = np.linalg.norm(first[3:6]) * self.max_drot
-            wlen = np.linalg.norm(self.mink.SO3.from_matrix(rot @ self.cmd_rot.T).log())
-            travel = max(travel, wlen / rfrac * self.dt if rfrac > 1e-9 else 0.0)
-            timeout = travel + float(c["move_settle"])
+            timeout = math.ceil(self._steps_to(goal, rot, speed, turn_rate)[0]) * self.dt + float(c["move_settle"])
         t_end = self.time + timeout
         events: list[ControlEvent] = []
         steps = 0

@@ -203,7 +203,8 @@ class Robot:
         finger_joints: Full names of the 2 finger slides.
         ee_site: Full name of the fingertip site.
         limits: (7, 2) arm joint ranges (rad), in this model's joint zeros.
-        home: Joint positions (``model.nq``) of Franka's ready pose with the fingers open: the hand points down.
+        home: Joint positions (``model.nq``) of Franka's ready pose with the fingers open: the hand points down
+            (in a model holding more than the robot, only the robot's entries are meaningful).
     """
 
     model: Any
