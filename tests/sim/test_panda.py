@@ -94,6 +94,16 @@ def test_move_to_reaches_a_pose_and_yaw(scene):
     assert not [e for e in r.events if not e.goal_reached]
 
 
+def test_short_waits_keep_the_20_hz_control_rate(scene):
+    r = PandaControl(scene)
+    r.set_target(r.hand_pos + [0.0, 0.0, 0.02])
+    for _ in range(10):
+        r.wait(0.01)  # the honest executor's press loop reads the wrist every 10 ms
+    # 0.1 s = 50 physics steps; the controller acts at steps 0 and 25 only (20 Hz), not once per wait
+    assert r.ctl.actions == 2
+    assert scene.data.time == pytest.approx(0.1)
+
+
 def test_close_on_nothing_and_open(scene):
     r = PandaControl(scene)
     assert r.close(0.5) < 0.002  # the fingers meet

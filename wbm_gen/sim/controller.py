@@ -161,6 +161,8 @@ class ArmController:
         self._lo, self._hi = limit.lower[self._ik_q].copy(), limit.upper[self._ik_q].copy()
         self.limits = [limit]
         self.events: list[ControlEvent] = []
+        #: Actions applied so far (one per control tick).
+        self.actions = 0
         self.grip = self.grip_for_opening(float(data.qpos[self._fq].sum()))
         self.reset()
 
@@ -255,6 +257,7 @@ class ArmController:
         self.grip = float(a[6])
         self.data.ctrl[self._fact] = self.finger_target(self.grip)
         self.events += out
+        self.actions += 1
         return out
 
     def finger_target(self, grip: float) -> float:
