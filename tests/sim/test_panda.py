@@ -94,6 +94,16 @@ def test_move_to_reaches_a_pose_and_yaw(scene):
     assert not [e for e in r.events if not e.goal_reached]
 
 
+def test_a_yaw_is_taken_modulo_a_half_turn_nearest_the_current_heading(scene):
+    r = PandaControl(scene)
+    start = r.hand_yaw  # the ready pose's heading, 144.1 deg at the profile's base
+    assert start == pytest.approx(144.1, abs=0.5)
+    # yaw 0 and 180 are the same grasp for a parallel hand: 180 is 36 deg away, 0 is 144 deg away
+    assert r.move_to(r.hand_pos, 0.0, speed=0.3, max_settle=1.0) <= 1e-3
+    # settled within controller.move_rot_tol, 0.01 rad = 0.57 deg
+    assert abs(abs(r.hand_yaw) - 180.0) <= 0.58
+
+
 def test_short_waits_keep_the_20_hz_control_rate(scene):
     r = PandaControl(scene)
     r.set_target(r.hand_pos + [0.0, 0.0, 0.02])
@@ -140,3 +150,16 @@ def test_the_panda_picks_and_places_a_tier1_task(task):
     assert not [e for e in r.events if not e.goal_reached]
     assert scene.warnings() == {}
     print(f"simulated {scene.time:.2f} s in {wall:.2f} s: {scene.time / wall:.1f}x real time")
+
+
+def test_joint7_turns_the_heading_the_other_way(scene):
+    """The sign PandaControl's wrist-room rule assumes: +dq7 turns the downward hand by -dq7 in heading."""
+    import mujoco as mj
+
+    r = PandaControl(scene)
+    m, d = scene.model, scene.data
+    a = m.joint("panda/joint7").qposadr[0]
+    h0 = r.hand_yaw
+    d.qpos[a] += 0.1
+    mj.mj_forward(m, d)
+    assert r.hand_yaw - h0 == pytest.approx(-math.degrees(0.1), abs=1e-4)  # the site z axis is link 7's, down

@@ -25,6 +25,7 @@ import numpy as np
 
 from ..model.profile import WorkspaceProfile, load_profile
 from ..model.task import Task
+from ..scoring.pose import wrap
 from .controller import ArmController, ControlEvent
 from .gripper import GripperControl
 from .params import SimParams, load_sim_params
@@ -38,6 +39,9 @@ _HAND_ACTUATORS = ("finger_left", "finger_right")
 _HAND_SENSORS = ("wrist_force", "wrist_torque")
 #: Collision bits of the scene's pad class (scene.py): a pad touches brick grip hulls (2) and the static world (4).
 _PAD_CONTYPE, _PAD_CONAFFINITY = 2, 4
+#: A commanded heading that would leave the wrist (joint 7) closer than this to a limit (rad, ~20 deg) is
+#: turned the other way round (:meth:`PandaControl._heading`).
+WRIST_MARGIN = 0.35
 #: Where the finger bodies sit on link 7 (chain.xml: pos 0 0 0.1654).
 _FINGER_ROOT_Z = 0.1654
 
@@ -156,7 +160,9 @@ class PandaControl:
 
     The hand's origin is the fingertip site (midway between the fingertips, at their lower end) and its
     yaw the heading of the fingers' closing axis, as for the idealised hand. The hand always points
-    down. A target set with :meth:`set_target` is approached by bounded 20 Hz deltas while the physics
+    down. A commanded yaw is taken modulo 180 deg, at the heading nearest the current one (the hand is
+    half-turn symmetric): a brick held between a pick and a place turns by the commanded difference
+    modulo 180, the least turn, which is what the executor assumes (its turns are at most 90 deg). A target set with :meth:`set_target` is approached by bounded 20 Hz deltas while the physics
     runs (:meth:`wait`); :meth:`move_to` moves at a speed.
 
     Args:
@@ -176,6 +182,12 @@ class PandaControl:
         self._fq = [m.joint(n).qposadr[0] for n in scene.robot.finger_joints]
         self.max_opening = 2 * self.ctl.finger_max
         self.yaw = self.hand_yaw
+        wrist = scene.robot.arm_joints[-1]
+        self._q7 = m.joint(wrist).qposadr[0]
+        self._q7_range = tuple(float(v) for v in m.joint(wrist).range)
+        # joint 7 turns the hand about its approach axis, which points down: the heading changes by -dq7
+        # (checked by a test)
+        self._dq7_dyaw = -1.0
         self._goal = self.ctl.cmd_pos.copy()
         self._speed: float | None = None
 
@@ -229,8 +241,31 @@ class PandaControl:
     def _set(self, pos: Sequence[float], yaw: float | None, speed: float | None) -> None:
         self._goal = np.asarray(pos, float).copy()
         if yaw is not None:
-            self.yaw = float(yaw)
+            self.yaw = self._heading(float(yaw))
         self._speed = speed
+
+    def _heading(self, yaw: float) -> float:
+        """The heading to command for ``yaw``: of its two half-turn equivalents, the nearer to the current one.
+
+        A parallel hand is half-turn symmetric. The nearer heading turns the wrist least (a held brick
+        turns by the commanded difference, modulo 180); the farther one only when the nearer would bring
+        joint 7 (+-166 deg) within ``WRIST_MARGIN`` of a limit, or on a tie (a quarter turn either way),
+        when the one that leaves joint 7 more room wins. Measured: always the nearer put joint 7 on its
+        limit on tier2/task_003, always the command as given on tier2/task_005.
+        """
+        near = self.yaw + wrap(yaw - self.yaw, 180.0)
+        far = near - math.copysign(180.0, near - self.yaw) if near != self.yaw else near + 180.0
+        q7 = float(self.scene.data.qpos[self._q7])
+        lo, hi = self._q7_range
+
+        def margin(h: float) -> float:
+            q = q7 + self._dq7_dyaw * math.radians(h - self.hand_yaw)
+            return min(q - lo, hi - q)
+
+        tie = abs(abs(near - self.yaw) - 90.0) < 1e-6
+        if (tie and margin(far) > margin(near)) or (margin(near) < WRIST_MARGIN < margin(far)):
+            return far
+        return near
 
     @property
     def _goal_rot(self) -> np.ndarray:
@@ -252,7 +287,8 @@ class PandaControl:
 
     def move_to(self, pos: Sequence[float], yaw: float | None = None, speed: float = 0.25,
                 settle_tol: float = 0.001, max_settle: float = 0.4) -> float:
-        """Move the hand in a straight line at ``speed`` (m/s), turning the yaw along, then let it settle.
+        """Move the hand in a straight line at ``speed`` (m/s), turning the yaw along, then let it settle
+        (position within ``settle_tol``, heading within ``controller.move_rot_tol``, at most ``max_settle`` s).
 
         Returns:
             Remaining measured hand-to-target distance (m) when done.
@@ -267,13 +303,16 @@ class PandaControl:
             last = self.ctl.events[-1] if self.ctl.events else None
             if last is not None and not last.goal_reached and last.time >= self.time - self.ctl.dt - 1e-9:
                 break  # out of reach: the controller has stopped where it could
-        left = float(np.linalg.norm(self.hand_pos - self._goal))
+        # the hand has caught up when its position is within settle_tol and its heading within move_rot_tol
+        rot_tol = float(self.scene.params.controller["move_rot_tol"])
         t = 0.0
-        while left > settle_tol and t < max_settle:
+        while True:
+            pos, R = self.ctl.measured_pose()
+            left = float(np.linalg.norm(pos - self._goal))
+            if (left <= settle_tol and _rot_error(R, self._goal_rot) <= rot_tol) or t >= max_settle:
+                return left
             self.ctl.run_policy(5, self._policy)
             t += 5 * float(self.scene.model.opt.timestep)
-            left = float(np.linalg.norm(self.hand_pos - self._goal))
-        return left
 
     def command_opening(self, width: float) -> None:
         """Drive the fingers towards a finger-to-finger ``width`` (m) from the next control tick; force-limited."""
