@@ -67,7 +67,7 @@ def pick_place(tasks: list[str], dataset: Path) -> None:
     from wbm_gen.model.profile import load_profile
     from wbm_gen.planner.search import solve
     from wbm_gen.scoring.metrics import score_task
-    from wbm_gen.sim.panda import PandaControl, build_panda_scene, pick_and_place
+    from wbm_gen.sim.panda import run_scripted
 
     prof = load_profile()
     ok = 0
@@ -75,13 +75,8 @@ def pick_place(tasks: list[str], dataset: Path) -> None:
     for n in tasks:
         task = load_task(dataset / "ground_truth" / "tier1" / f"task_{n}.yaml")
         plan = solve(task, prof)
-        scene = build_panda_scene(task, prof)
-        robot = PandaControl(scene)
-        initial = {b.name: b for b in task.initial_blocks}
         t0 = time.perf_counter()
-        for step in plan.steps:
-            pick_and_place(robot, initial[step.name], step, prof)
-        scene.run_for(1.0)
+        scene, robot, _ = run_scripted(task, plan, prof)
         wall = time.perf_counter() - t0
         sims += scene.time
         walls += wall

@@ -16,7 +16,7 @@ from wbm_gen.planner.search import solve
 from wbm_gen.scoring.metrics import score_task
 from wbm_gen.scoring.tolerances import load_tolerances
 from wbm_gen.sim.gripper import GripperControl
-from wbm_gen.sim.panda import PandaControl, build_panda_scene, pick_and_place
+from wbm_gen.sim.panda import PandaControl, build_panda_scene, run_scripted
 
 #: The interface the honest executor drives a robot through (branch `honest`, gripper.Robot, typed from it).
 ROBOT_INTERFACE = ("name", "max_opening", "time", "target", "hand_pos", "hand_yaw", "opening", "wrench", "wait",
@@ -126,16 +126,11 @@ def test_the_panda_picks_and_places_a_tier1_task(task):
     perception would give them) onto their targets, scored by the scorer's tolerances."""
     prof = load_profile()
     plan = solve(task, prof)
-    scene = build_panda_scene(task, prof)
-    r = PandaControl(scene)
-    initial = {b.name: b for b in task.initial_blocks}
     t0 = time.perf_counter()
-    for step in plan.steps:
-        info = pick_and_place(r, initial[step.name], step, prof)
-        # the fingers stopped on the brick (its width along the grasp axis), not on nothing
-        assert info["grip_width"] > 0.03
-    scene.run_for(0.5)
+    scene, r, infos = run_scripted(task, plan, prof, settle=0.5)
     wall = time.perf_counter() - t0
+    # the fingers stopped on each brick (31.8 mm or wider along the grasp axis), not on nothing
+    assert all(info["grip_width"] > 0.03 for info in infos)
     tol = load_tolerances()
     H = prof.layer_height
     for step in plan.steps:

@@ -376,3 +376,16 @@ def pick_and_place(robot: PandaControl, initial: Any, step: Any, profile: Worksp
     robot.open(float(step.grasp.opening), float(e["grip_time"]))
     robot.move_to((tx, ty, clear_z), None, vs)
     return {"grip_width": grip_width, "press_force": peak, "hand_above_seat": above}
+
+
+def run_scripted(task: Task, plan: Any, profile: WorkspaceProfile | None = None,
+                 params: SimParams | None = None, settle: float = 1.0) -> tuple[PandaScene, PandaControl, list[dict]]:
+    """Every step of a certified plan with :func:`pick_and_place` (pick poses from ``initial_blocks``), then
+    ``settle`` s of rest. Returns the scene, the robot and each step's :func:`pick_and_place` record."""
+    prof = profile or load_profile()
+    scene = build_panda_scene(task, prof, params)
+    robot = PandaControl(scene)
+    initial = {b.name: b for b in task.initial_blocks or ()}
+    infos = [pick_and_place(robot, initial[step.name], step, prof) for step in plan.steps]
+    scene.run_for(settle)
+    return scene, robot, infos
