@@ -154,3 +154,24 @@ def test_move_to_converges_within_tolerance(robot):
     assert res.reached and res.pos_error <= 1e-3 and res.rot_error <= 0.01
     # at 0.3 m/s, 0.18 m takes 0.6 s = 12 steps of 15 mm; the arm then settles within the move's timeout
     assert 12 <= res.steps <= 12 + 20
+
+
+@pytest.mark.parametrize("feedforward", [False, True])
+def test_velocity_feedforward_removes_the_servo_lag(robot, feedforward):
+    import mujoco as mj
+
+    from wbm_gen.sim.params import with_overrides
+
+    prm = with_overrides(load_sim_params(), {"controller": {"velocity_feedforward": feedforward}})
+    data = mj.MjData(robot.model)
+    data.qpos[:] = robot.home
+    ctl = ArmController(robot.model, data, robot, prm)
+    for _ in range(10):  # 0.5 s at 0.25 m/s along y
+        ctl.step([0.0, 0.25, 0.0, 0.0, 0.0, 0.0, -1.0])
+    lag = ctl.tracking_error()[0]
+    # a position servo with joint damping d lags a ramp by d / kp * speed: 100 / 870 s * 0.25 m/s = 29 mm for the
+    # shoulder and elbow joints (chain.xml, actuator.xml); the lead cancels it
+    if feedforward:
+        assert lag < 0.002
+    else:
+        assert 0.015 < lag < 0.035

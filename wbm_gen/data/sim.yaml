@@ -115,6 +115,10 @@ controller:
   reach_rot_tol: 0.01        # chosen: rad, as reach_tol (the reachability check's ROT_TOL)
   move_pos_tol: 0.001        # chosen: m: move_to is done when the measured fingertips are this close (the reach check's 1 mm)
   move_rot_tol: 0.01         # chosen: rad, as move_pos_tol
+  velocity_feedforward: false  # tuned: leading the servo targets by (joint damping / kp) * velocity cuts the lag behind
+                             # the command at 0.25 m/s from 24 mm to 0.06 mm (benchmarks/controller.py), but dropping the
+                             # lead at a stop (4.4 cm at 0.4 m/s) jolts a held brick 2 mm along the pads: tier1/task_001
+                             # then lands on the stud tops. Off until the lead is ramped down
   move_settle: 1.0           # chosen: s move_to keeps issuing deltas after the nominal travel time before it gives up
 
 render:

@@ -145,6 +145,10 @@ class ArmController:
         self._fact = np.array([by_joint[model.joint(n).id] for n in r.finger_joints])
         self.finger_max = float(model.actuator_ctrlrange[self._fact[0]][1])
         self._site = model.site(r.ee_site).id
+        dofs = [model.joint(n).dofadr[0] for n in r.arm_joints]
+        lead = model.dof_damping[dofs] / model.actuator_gainprm[self._act, 0]
+        self._lead = lead if bool(c["velocity_feedforward"]) else np.zeros_like(lead)
+        self._ctrl_lo, self._ctrl_hi = model.actuator_ctrlrange[self._act].T.copy()
         # IK on the robot-only model: its configuration is the controller's joint command
         m = r.model
         self._ik_q = r.arm_qpos
@@ -177,6 +181,7 @@ class ArmController:
         self._q_from = self.q_cmd.copy()
         self.cmd_pos, self.cmd_rot = self.measured_pose()
         self._phase = self.substeps
+        self._q_ref = self.q_cmd.copy()
         self.data.ctrl[self._act] = self.q_cmd
         self.data.ctrl[self._fact] = self.finger_target(self.grip)
 
@@ -252,7 +257,7 @@ class ArmController:
             if at_limit:
                 out.append(ControlEvent(JOINT_LIMIT, self.time, at_limit, perr,
                                         f"joint(s) {', '.join(at_limit)} at their limits (goal reached)", True))
-        self._q_from = np.asarray(self.data.ctrl[self._act], float).copy()
+        self._q_from = self._q_ref.copy()
         self.q_cmd = q
         self.grip = float(a[6])
         self.data.ctrl[self._fact] = self.finger_target(self.grip)
@@ -275,7 +280,11 @@ class ArmController:
         for _ in range(n):
             k = self._phase + 1
             a = min(1.0, k / self.substeps)
-            d.ctrl[self._act] = self._q_from + a * (self.q_cmd - self._q_from)
+            self._q_ref = self._q_from + a * (self.q_cmd - self._q_from)
+            # velocity feed-forward: a servo with joint damping d and gain kp lags a ramp by (d / kp) * qdot;
+            # leading the target by that much cancels it (no lead once the ramp has ended)
+            qdot = (self.q_cmd - self._q_from) / self.dt if k <= self.substeps else 0.0
+            d.ctrl[self._act] = np.clip(self._q_ref + self._lead * qdot, self._ctrl_lo, self._ctrl_hi)
             mj.mj_step(m, d)
             self._phase = k
             if self.on_step is not None:
