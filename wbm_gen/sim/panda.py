@@ -1,0 +1,391 @@
+"""A task scene with the Franka Panda instead of the mocap hand, and :class:`PandaControl`, the hand's interface on it.
+
+The scene is composed with ``mujoco.MjSpec``: the task's bricks, plates and table come from
+:func:`.scene.scene_xml` (so they are exactly the hand scene's), the idealised hand and everything
+that belongs to it (its mocap target, weld, finger actuators, wrist sensors, finger exclude) is
+removed, and the Panda of :mod:`.robot` is attached at the profile's base with
+:func:`.robot.attach_panda`. Two things of the Panda are set to the hand's tuned values, so a grip
+behaves the same on both: its finger collision geoms are pads (they touch a brick's solid grip hull,
+not its thin walls; the scene's ``pad`` contact parameters, ``gripper.pad_*``), and its finger
+servos are the hand's spring grip (``gripper.finger_kp``).
+
+:class:`PandaControl` offers the methods and semantics of the hand's ``GripperControl`` (move the
+hand to a pose, open / close / grip with a force, the commanded and measured hand pose, the finger
+width from the finger joints, the wrist force/torque), commanding the arm only through the
+20 Hz delta-pose controller of :mod:`.controller`.
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass, field
+from typing import Any, Callable, Sequence
+
+import numpy as np
+
+from ..model.profile import WorkspaceProfile, load_profile
+from ..model.task import Task
+from ..scoring.pose import wrap
+from .controller import ArmController, ControlEvent
+from .gripper import GripperControl
+from .params import SimParams, load_sim_params
+from .reach import _rot_error
+from .robot import FINGERTIP_Z, PREFIX, Robot, attach_panda, build_robot, hand_down_quat, mount, robot_from_model
+from .scene import INITIAL, Scene, import_mujoco, scene_xml
+
+#: What the idealised hand adds to a scene (bodies under the world, then the rest by name).
+_HAND_BODIES = ("hand_target", "flange", "hand")
+_HAND_ACTUATORS = ("finger_left", "finger_right")
+_HAND_SENSORS = ("wrist_force", "wrist_torque")
+#: Collision bits of the scene's pad class (scene.py): a pad touches brick grip hulls (2) and the static world (4).
+_PAD_CONTYPE, _PAD_CONAFFINITY = 2, 4
+#: A commanded heading that would leave the wrist (joint 7) closer than this to a limit (rad, ~20 deg) is
+#: turned the other way round (:meth:`PandaControl._heading`).
+WRIST_MARGIN = 0.35
+#: Where the finger bodies sit on link 7 (chain.xml: pos 0 0 0.1654).
+_FINGER_ROOT_Z = 0.1654
+
+
+@dataclass
+class PandaScene(Scene):
+    """A :class:`.scene.Scene` whose robot is the Panda.
+
+    Attributes:
+        robot: Handles of the Panda in this scene's model.
+    """
+
+    robot: Robot | None = field(default=None, repr=False)
+
+    def hand_touches(self) -> list[str]:
+        """Brick names in contact with the arm or hand now (for ``robot_contact``)."""
+        m, d = self.model, self.data
+        arm = {i for i in range(m.nbody) if m.body(i).name.startswith(PREFIX)}
+        inv = {v: k for k, v in self.bricks.items()}
+        out = set()
+        for k in range(d.ncon):
+            b1, b2 = int(m.geom_bodyid[d.contact[k].geom1]), int(m.geom_bodyid[d.contact[k].geom2])
+            if b1 in arm and b2 in inv:
+                out.add(inv[b2])
+            elif b2 in arm and b1 in inv:
+                out.add(inv[b1])
+        return sorted(out)
+
+
+def _remove_hand(spec: Any) -> None:
+    """Delete the idealised hand from a scene spec (whichever of its layouts the scene has)."""
+    for name in _HAND_BODIES:
+        body = spec.body(name)
+        if body is not None and body.parent is not None and body.parent.name == "world":
+            spec.delete(body)
+    for eq in list(spec.equalities):
+        spec.delete(eq)
+    for ex in list(spec.excludes):
+        spec.delete(ex)
+    for act in list(spec.actuators):
+        if act.name in _HAND_ACTUATORS:
+            spec.delete(act)
+    for sen in list(spec.sensors):
+        if sen.name in _HAND_SENSORS:
+            spec.delete(sen)
+
+
+def _pad_fingers(spec: Any, profile: WorkspaceProfile, params: SimParams) -> None:
+    """Give the Panda's fingers the hand's flat fingertip pads and its spring grip.
+
+    The package's finger collision is a stack of capsules: they touch a brick along a line, about
+    which a held brick pivots when it is pressed onto studs (measured: 2.4 deg of tilt, 1.9 mm high on
+    tier1/task_001). A Franka fingertip is a flat rubber pad; each finger gets a box pad of the
+    profile's finger width and thickness along the finger's length (``gripper.finger_length``), its
+    inner face on the closing plane at zero opening and its lower end at the fingertip site, with the
+    scene's pad contact (``gripper.pad_*``). The capsules keep colliding with the static world only.
+    """
+    gp, c, pg = params.gripper, params.contact, profile.gripper
+    length = float(gp["finger_length"])
+    for side, sign in (("leftfinger", 1.0), ("rightfinger", -1.0)):
+        body = spec.body(f"{PREFIX}panda0_{side}")
+        for g in body.geoms:
+            if g.contype or g.conaffinity:
+                g.contype, g.conaffinity = 0, _PAD_CONAFFINITY
+        # finger frame: the finger slides along +-y (left +y opens), the fingertips end at z = FINGERTIP_Z - 0.1654
+        tip = FINGERTIP_Z - _FINGER_ROOT_Z
+        body.add_geom(name=f"pad_{side}", type=import_mujoco().mjtGeom.mjGEOM_BOX,
+                      pos=[0.0, sign * pg.finger_thickness / 2, tip - length / 2],
+                      size=[pg.finger_width / 2, pg.finger_thickness / 2, length / 2],
+                      contype=_PAD_CONTYPE, conaffinity=_PAD_CONAFFINITY, priority=1,
+                      friction=list(gp["pad_friction"]), solimp=list(gp["pad_solimp"]), solref=list(gp["pad_solref"]),
+                      condim=int(c["condim"]), mass=0.0, group=3, rgba=[0.15, 0.15, 0.15, 1.0],
+                      # not the finger class's 1 mm margin: it holds a pad 0.5 mm off the brick (measured:
+                      # the fingers stopped 1.1 mm wider than the brick)
+                      margin=0.0, gap=0.0)
+    kp = float(gp["finger_kp"])
+    for act in spec.actuators:
+        if act.target in (f"{PREFIX}finger_left", f"{PREFIX}finger_right"):
+            act.gainprm[0] = kp
+            act.biasprm[1] = -kp
+
+
+def build_panda_scene(task: Task, profile: WorkspaceProfile | None = None, params: SimParams | None = None,
+                      spawn: str = INITIAL, plate_cells: set[tuple[int, int]] | None = None) -> PandaScene:
+    """Compile a task's scene with the Panda at the profile's base, arm in its ready pose, fingers open.
+
+    Args:
+        task, profile, params, spawn, plate_cells: As for :func:`.scene.build_scene`.
+
+    Raises:
+        UsageError / TaskError: as :func:`.scene.scene_xml`. SimError: the Panda's assets are missing.
+        ProfileError: the profile has no ``robot`` section.
+    """
+    mj = import_mujoco()
+    prof = profile or load_profile()
+    prm = params or load_sim_params()
+    base = mount(prof)
+    spec = mj.MjSpec.from_string(scene_xml(task, prof, prm, spawn, plate_cells))
+    _remove_hand(spec)
+    attach_panda(spec, base)
+    _pad_fingers(spec, prof, prm)
+    model = spec.compile()
+    data = mj.MjData(model)
+    robot = robot_from_model(model, base)
+    for n in robot.arm_joints + robot.finger_joints:
+        a = model.joint(n).qposadr[0]
+        data.qpos[a] = robot.home[a]
+    mj.mj_forward(model, data)
+    bricks = task.initial_blocks if spawn == INITIAL else task.blocks
+    ids = {b.name: model.body(f"brick:{b.name}").id for b in bricks}
+    return PandaScene(task, prof, prm, model, data, ids, spawn, "", robot)
+
+
+class PandaControl:
+    """The hand's interface (``GripperControl``'s methods) on the Panda, through :class:`.controller.ArmController`.
+
+    The hand's origin is the fingertip site (midway between the fingertips, at their lower end) and its
+    yaw the heading of the fingers' closing axis, as for the idealised hand. The hand always points
+    down. A commanded yaw is taken modulo 180 deg, at the heading nearest the current one (the hand is
+    half-turn symmetric): a brick held between a pick and a place turns by the commanded difference
+    modulo 180, the least turn, which is what the executor assumes (its turns are at most 90 deg). A target set with :meth:`set_target` is approached by bounded 20 Hz deltas while the physics
+    runs (:meth:`wait`); :meth:`move_to` moves at a speed.
+
+    Args:
+        scene: A scene from :func:`build_panda_scene`.
+        on_step: Called after every physics step.
+    """
+
+    name = "panda"
+
+    def __init__(self, scene: PandaScene, on_step: Callable[[], None] | None = None):
+        self.scene = scene
+        m = scene.model
+        kin = build_robot(scene.profile, base=scene.robot.base)
+        self.ctl = ArmController(m, scene.data, kin, scene.params, on_step)
+        self._force = int(m.sensor_adr[m.sensor(PREFIX + "wrist_force").id])
+        self._torque = int(m.sensor_adr[m.sensor(PREFIX + "wrist_torque").id])
+        self._fq = [m.joint(n).qposadr[0] for n in scene.robot.finger_joints]
+        self.max_opening = 2 * self.ctl.finger_max
+        self.yaw = self.hand_yaw
+        wrist = scene.robot.arm_joints[-1]
+        self._q7 = m.joint(wrist).qposadr[0]
+        self._q7_range = tuple(float(v) for v in m.joint(wrist).range)
+        # joint 7 turns the hand about its approach axis, which points down: the heading changes by -dq7
+        # (checked by a test)
+        self._dq7_dyaw = -1.0
+        self._goal = self.ctl.cmd_pos.copy()
+        self._speed: float | None = None
+
+    # ------------------------------------------------------------------ state
+    @property
+    def events(self) -> list[ControlEvent]:
+        """The controller's events so far (joint-limit hits, unreachable goals)."""
+        return self.ctl.events
+
+    @property
+    def time(self) -> float:
+        """Simulated time (s)."""
+        return float(self.scene.data.time)
+
+    @property
+    def target(self) -> np.ndarray:
+        """Commanded hand position (m): the goal the controller is moving to."""
+        return self._goal.copy()
+
+    @property
+    def hand_pos(self) -> np.ndarray:
+        """Measured hand position (m): the fingertip site in the physics state."""
+        return self.ctl.measured_pose()[0]
+
+    @property
+    def hand_yaw(self) -> float:
+        """Measured hand yaw (deg): heading of the closing axis (the site's x axis)."""
+        R = self.ctl.measured_pose()[1]
+        return math.degrees(math.atan2(R[1, 0], R[0, 0]))
+
+    @property
+    def opening(self) -> float:
+        """Finger-to-finger distance (m) from the finger joints."""
+        d = self.scene.data
+        return float(d.qpos[self._fq[0]] + d.qpos[self._fq[1]])
+
+    def wrench(self) -> tuple[np.ndarray, np.ndarray]:
+        """Wrist force (N) and torque (N m) at the flange, in the sensor frame (z from the fingers to the arm: up).
+
+        At rest in free air the force is the weight of link 7 with the hand, +z; a push from below lowers it.
+        """
+        sd = self.scene.data.sensordata
+        return np.array(sd[self._force:self._force + 3]), np.array(sd[self._torque:self._torque + 3])
+
+    # --------------------------------------------------------------- commands
+    def _policy(self) -> Sequence[float]:
+        # a quarter turn takes as long as moving 0.1 m (the hand's rule), so a held brick does not swing out
+        turn = None if self._speed is None else self._speed / 0.1 * (math.pi / 2)
+        return self.ctl.delta_towards(self._goal, self._goal_rot, self._speed, turn)
+
+    def _set(self, pos: Sequence[float], yaw: float | None, speed: float | None) -> None:
+        self._goal = np.asarray(pos, float).copy()
+        if yaw is not None:
+            self.yaw = self._heading(float(yaw))
+        self._speed = speed
+
+    def _heading(self, yaw: float) -> float:
+        """The heading to command for ``yaw``: of its two half-turn equivalents, the nearer to the current one.
+
+        A parallel hand is half-turn symmetric. The nearer heading turns the wrist least (a held brick
+        turns by the commanded difference, modulo 180); the farther one only when the nearer would bring
+        joint 7 (+-166 deg) within ``WRIST_MARGIN`` of a limit, or on a tie (a quarter turn either way),
+        when the one that leaves joint 7 more room wins. Measured: always the nearer put joint 7 on its
+        limit on tier2/task_003, always the command as given on tier2/task_005.
+        """
+        near = self.yaw + wrap(yaw - self.yaw, 180.0)
+        far = near - math.copysign(180.0, near - self.yaw) if near != self.yaw else near + 180.0
+        q7 = float(self.scene.data.qpos[self._q7])
+        lo, hi = self._q7_range
+
+        def margin(h: float) -> float:
+            q = q7 + self._dq7_dyaw * math.radians(h - self.hand_yaw)
+            return min(q - lo, hi - q)
+
+        tie = abs(abs(near - self.yaw) - 90.0) < 1e-6
+        if (tie and margin(far) > margin(near)) or (margin(near) < WRIST_MARGIN < margin(far)):
+            return far
+        return near
+
+    @property
+    def _goal_rot(self) -> np.ndarray:
+        R = np.zeros(9)
+        import_mujoco().mju_quat2Mat(R, hand_down_quat(self.yaw))
+        return R.reshape(3, 3)
+
+    def wait(self, seconds: float) -> None:
+        """Run the physics for ``seconds``, the controller moving towards the current target at 20 Hz."""
+        self.ctl.run_policy(max(1, int(round(seconds / self.scene.model.opt.timestep))), self._policy)
+
+    def set_target(self, pos: Sequence[float], yaw: float | None = None) -> None:
+        """Set the hand's target (reached by bounded deltas as the physics runs, at the controller's top speed)."""
+        self._set(pos, yaw, None)
+
+    def _commanded_at_goal(self) -> bool:
+        c = self.ctl
+        return float(np.linalg.norm(c.cmd_pos - self._goal)) < 1e-7 and _rot_error(c.cmd_rot, self._goal_rot) < 1e-6
+
+    def move_to(self, pos: Sequence[float], yaw: float | None = None, speed: float = 0.25,
+                settle_tol: float = 0.001, max_settle: float = 0.4) -> float:
+        """Move the hand in a straight line at ``speed`` (m/s), turning the yaw along, then let it settle
+        (position within ``settle_tol``, heading within ``controller.move_rot_tol``, at most ``max_settle`` s).
+
+        Returns:
+            Remaining measured hand-to-target distance (m) when done.
+        """
+        self._set(pos, yaw, float(speed))
+        dist = float(np.linalg.norm(self._goal - self.ctl.cmd_pos))
+        limit = dist / max(float(speed), 1e-6) + 2.0  # the commanded pose arrives in dist / speed (+ turning)
+        t0 = self.time
+        n = self.ctl.substeps
+        while not self._commanded_at_goal() and self.time - t0 < limit:
+            self.ctl.run_policy(n, self._policy)
+            last = self.ctl.events[-1] if self.ctl.events else None
+            if last is not None and not last.goal_reached and last.time >= self.time - self.ctl.dt - 1e-9:
+                break  # out of reach: the controller has stopped where it could
+        # the hand has caught up when its position is within settle_tol and its heading within move_rot_tol
+        rot_tol = float(self.scene.params.controller["move_rot_tol"])
+        t = 0.0
+        while True:
+            pos, R = self.ctl.measured_pose()
+            left = float(np.linalg.norm(pos - self._goal))
+            if (left <= settle_tol and _rot_error(R, self._goal_rot) <= rot_tol) or t >= max_settle:
+                return left
+            self.ctl.run_policy(5, self._policy)
+            t += 5 * float(self.scene.model.opt.timestep)
+
+    def command_opening(self, width: float) -> None:
+        """Drive the fingers towards a finger-to-finger ``width`` (m) from the next control tick; force-limited."""
+        self.ctl.grip = self.ctl.grip_for_opening(max(0.0, min(self.max_opening, width)))
+
+    # the hand's own open / grip / close, word for word: they command the fingers through command_opening
+    # and wait, and the Panda's finger servos have the hand's spring (gripper.finger_kp, set in the scene)
+    open = GripperControl.open
+    grip = GripperControl.grip
+    close = GripperControl.close
+
+
+def pick_and_place(robot: PandaControl, initial: Any, step: Any, profile: WorkspaceProfile,
+                   clear_z: float = 0.15, press_depth: float = 0.012, grip_force: float | None = None) -> dict[str, float]:
+    """A scripted pick and place of one brick through :class:`PandaControl` (tests and benchmarks; not the executor).
+
+    Picks ``initial`` (a brick as oracle perception gives it) across the plan step's grasp axis, lifts
+    it to ``clear_z``, carries it above its target, lowers it until the wrist feels the studs at the
+    seat height (``executor.seat_force`` or 2 N) or the hand is ``press_depth`` below it (the arm's
+    servos are a spring: the push grows with the depth), releases and rises.
+
+    Returns:
+        ``grip_width`` (m), ``press_force`` (peak N) and ``hand_above_seat`` (m) at the end of the press.
+    """
+    H, gd = profile.layer_height, profile.gripper.grip_depth
+    e = robot.scene.params.executor
+    vs = float(e["vertical_speed"])
+    local_x = (step.grasp.axis == "x") == (round(step.rotation[2] / 90.0) % 2 == 0)
+    place_yaw = 0.0 if step.grasp.axis == "x" else 90.0
+    pick_yaw = initial.rotation[2] + (0.0 if local_x else 90.0)
+    # a parallel hand is half-turn symmetric: pick at the equivalent yaw that turns least on the way
+    pick_yaw = place_yaw - (((place_yaw - pick_yaw + 90.0) % 180.0) - 90.0)
+    width = profile.brick_types[step.type].studs[0 if local_x else 1] * profile.stud_pitch - profile.body_gap
+    x, y, z = initial.pos
+    top = z + H
+    robot.move_to((*robot.target[:2], max(float(robot.target[2]), clear_z)), None, 2 * vs)
+    robot.move_to((x, y, clear_z), pick_yaw, float(e["speed"]))
+    robot.move_to((x, y, top + float(e["pregrasp_z"])), pick_yaw, vs)
+    robot.open(float(step.grasp.opening), float(e["grip_time"]))
+    robot.move_to((x, y, top - gd), pick_yaw, vs)
+    grip_width = robot.grip(width, grip_force, seconds=float(e["grip_time"]) + 0.2)
+    robot.move_to((x, y, clear_z), None, vs)
+    tx, ty, tz = step.pos
+    seat = tz + H - gd
+    robot.move_to((tx, ty, clear_z), place_yaw, float(e["speed"]))
+    robot.move_to((tx, ty, seat + 0.01), place_yaw, vs)
+    dt = float(e.get("control_dt", 0.01))
+    tare = float(robot.wrench()[0][2])
+    need = float(e.get("seat_force", 2.0))
+    zc, peak = seat + 0.01, 0.0
+    while zc > seat - press_depth:
+        zc -= vs / 4 * dt
+        robot.set_target((tx, ty, zc))
+        robot.wait(dt)
+        f = tare - float(robot.wrench()[0][2])
+        peak = max(peak, f)
+        if f >= need and robot.hand_pos[2] - seat < float(e["seat_check_tol"]):
+            break
+    robot.wait(float(e["press_time"]))
+    above = float(robot.hand_pos[2] - seat)
+    robot.open(float(step.grasp.opening), float(e["grip_time"]))
+    robot.move_to((tx, ty, clear_z), None, vs)
+    return {"grip_width": grip_width, "press_force": peak, "hand_above_seat": above}
+
+
+def run_scripted(task: Task, plan: Any, profile: WorkspaceProfile | None = None,
+                 params: SimParams | None = None, settle: float = 1.0) -> tuple[PandaScene, PandaControl, list[dict]]:
+    """Every step of a certified plan with :func:`pick_and_place` (pick poses from ``initial_blocks``), then
+    ``settle`` s of rest. Returns the scene, the robot and each step's :func:`pick_and_place` record."""
+    prof = profile or load_profile()
+    scene = build_panda_scene(task, prof, params)
+    robot = PandaControl(scene)
+    initial = {b.name: b for b in task.initial_blocks or ()}
+    infos = [pick_and_place(robot, initial[step.name], step, prof) for step in plan.steps]
+    scene.run_for(settle)
+    return scene, robot, infos
