@@ -33,7 +33,7 @@ from ..model.geometry import quarter_turns
 from ..model.plan import CERTIFIED, Plan
 from ..model.profile import RobotMount, WorkspaceProfile, load_profile
 from ..model.task import Brick, Task
-from .executor import _wrap
+from ..scoring.pose import wrap
 from .params import SimParams, load_sim_params
 from .robot import Robot, build_robot, hand_down_quat
 from .scene import import_mujoco
@@ -267,9 +267,9 @@ class ReachSolver:
 
 
 def _yaws(base: float, period: float) -> tuple[float, ...]:
-    """``base`` and its equivalents every ``period`` degrees, each in (-180, 180]."""
+    """``base`` and its equivalents every ``period`` degrees, each in [-180, 180) (one rotation either way)."""
     n = int(round(360.0 / period))
-    return tuple(_wrap(base + k * period) for k in range(n))
+    return tuple(wrap(base + k * period, 360.0) for k in range(n))
 
 
 def task_targets(task: Task, plan: Plan, profile: WorkspaceProfile | None = None,
