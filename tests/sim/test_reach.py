@@ -69,7 +69,8 @@ def test_pose_targets_follow_the_executor(gt, profile):
     assert pick_pre.stage == PREGRASP and place.kind == PLACE and place_pre.kind == PLACE
     # a place yaw and its half turn; a pick at every equivalent yaw of the brick (90 deg for a 2x2, 180 for a 4x2)
     axis_yaw = 0.0 if step.grasp.axis == "x" else 90.0
-    assert sorted(place.yaws) == sorted({axis_yaw, axis_yaw - 180 if axis_yaw > 0 else 180.0})  # in (-180, 180]
+    # in [-180, 180): the half turn of 0 is -180
+    assert sorted(place.yaws) == sorted({axis_yaw, axis_yaw - 180 if axis_yaw >= 0 else axis_yaw + 180})
     assert len(pick.yaws) == (4 if step.type == "brick_2x2" else 2)
 
 
