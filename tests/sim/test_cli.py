@@ -157,3 +157,25 @@ def test_a_run_whose_outputs_cannot_be_written_leaves_none_of_them(gt, tmp_path,
     rec = run_task(gt(1, "task_001"), out_dir=tmp_path)
     assert rec.status == "error" and "outputs not written" in rec.error and "space" in rec.error
     assert sorted(p.name for p in tmp_path.rglob("*") if p.is_file()) == []  # neither file, no temp
+
+
+def test_run_with_noisy_perception_records_it_and_says_so(gt, capsys):
+    rc = main(["run", str(gt(1, "task_001")), "--perception", "noisy", "--pose-noise-mm", "0.5",
+               "--yaw-noise-deg", "0.5", "--format", "json", "-q"])
+    doc = json.loads(capsys.readouterr().out)
+    (task,) = doc["tasks"]
+    assert rc == 0 and task["robot"] == "hand"
+    p = task["perception"]
+    assert (p["name"], p["pose_noise_mm"], p["yaw_noise_deg"], p["seed"]) == ("noisy", 0.5, 0.5, 0)
+    rc = main(["run", str(gt(1, "task_001")), "--perception", "noisy", "-q"])
+    text = capsys.readouterr().out
+    assert rc == 0 and "perception: noisy: exact poses plus seeded Gaussian errors, 1 mm per axis and 1 deg" in text
+
+
+def test_noise_without_the_noisy_perception_or_out_of_range_is_a_usage_error(gt, capsys):
+    task = str(gt(1, "task_001"))
+    assert main(["run", task, "--pose-noise-mm", "1", "-q"]) == 2
+    assert "add --perception noisy" in capsys.readouterr().err
+    for bad in ("nan", "-1", "inf", "101"):
+        assert main(["run", task, "--perception", "noisy", "--yaw-noise-deg", bad, "-q"]) == 2
+    assert main(["run", task, "--perception", "camera", "-q"]) == 2

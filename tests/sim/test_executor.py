@@ -12,7 +12,8 @@ from wbm_gen.model.final_state import load_final_state
 from wbm_gen.planner import solve
 from wbm_gen.sim import run_task
 
-STATES = ["pregrasp", "open", "descend", "grasp", "lift", "move", "press", "release"]
+# a step observes, picks, places and presses, then observes the structure again
+STATES = ["observe", "pregrasp", "open", "descend", "grasp", "lift", "move", "press", "release", "observe"]
 
 
 def test_tier1_task_runs_end_to_end_and_every_brick_is_at_its_target(gt, profile, tmp_path):
@@ -20,7 +21,7 @@ def test_tier1_task_runs_end_to_end_and_every_brick_is_at_its_target(gt, profile
     rec = run_task(path, out_dir=tmp_path, profile=profile)
     assert rec.status == "ran" and rec.plan_source == "solved"
     assert [s.status for s in rec.steps] == ["placed", "placed"]
-    assert all(s.states[:8] == STATES for s in rec.steps)
+    assert all(s.states[:10] == STATES for s in rec.steps)
     task = load_task(path)
     final = load_final_state(rec.final_state)
     by_name = {b.name: b for b in final.blocks}
@@ -34,7 +35,10 @@ def test_tier1_task_runs_end_to_end_and_every_brick_is_at_its_target(gt, profile
 
     assert validate_final_state(yaml.safe_load(open(rec.final_state))) == []
     run = json.loads((tmp_path / "tier1" / "task_001.run.json").read_text())
-    assert run["perception"].startswith("oracle") and run["sim_s"] > 5
+    assert run["perception"]["name"] == "oracle" and run["robot"] == "hand" and run["sim_s"] > 5
+    assert final.system.endswith("oracle perception)") and run["events"] == []
+    # the true state agrees with what the executor observed (oracle): recorded as diagnostics
+    assert all(s["truth"]["within_tolerance"] for s in run["steps"])
 
 
 def test_plan_placing_a_brick_before_its_support_scores_low_and_names_the_step(gt, profile):
@@ -88,11 +92,17 @@ def test_a_tipped_cantilever_is_pressed_back_down_where_it_rests(gt, profile):
     assert rec.score["success"] is True, rec.score["failures"]
 
 
-def test_support_point_is_over_the_rested_studs_farthest_from_the_overhang(gt, profile):
-    from wbm_gen.sim import Executor, build_scene
+def _executor(task, profile):
+    """An executor on a fresh scene of ``task``, wired as the runner wires it (oracle perception)."""
+    from wbm_gen.sim import Executor, GripperControl, Perception, build_scene, load_sim_params
 
+    scene = build_scene(task, profile)
+    return Executor(GripperControl(scene), Perception(scene), task, profile, load_sim_params()), scene
+
+
+def test_support_point_is_over_the_rested_studs_farthest_from_the_overhang(gt, profile):
     task = load_task(gt(2, "task_079"))
-    ex = Executor(build_scene(task, profile))
+    ex, _ = _executor(task, profile)
     ex.placed = {b.name: b for b in task.blocks}
     # 4x2_brick_3 (centre x 0) rests on 2x2_brick_2 (x -0.032..0): press over its studs at x -0.024
     x, y, z = ex._support_point("4x2_brick_3")
@@ -113,28 +123,31 @@ def test_a_generated_task_runs_with_its_generated_plan_which_records_no_planning
     assert rec.to_dict()["planning_s"] is None
 
 
-def test_a_brick_is_aimed_at_where_its_supporters_actually_are(gt, profile):
+def test_a_brick_is_aimed_at_where_its_supporters_are_perceived(gt, profile):
     import numpy as np
 
-    from wbm_gen.sim import Executor, build_scene
+    from wbm_gen.sim.perception import Observed
     from wbm_gen.sim.scene import import_mujoco
 
     mujoco = import_mujoco()
 
     task = load_task(gt(2, "task_079"))
     plan = solve(task, profile)
-    ex = Executor(build_scene(task, profile))
+    ex, sc = _executor(task, profile)
     steps = {s.name: s for s in plan.steps}
     assert ex._support_shift(steps["4x2_brick_1"]) == (0.0, 0.0)  # on the plate
     ex.placed = {b.name: b for b in task.blocks if b.name == "2x2_brick_2"}
-    sc = ex.scene
     adr = sc.model.jnt_qposadr[sc.model.body_jntadr[sc.bricks["2x2_brick_2"]]]
     # put the supporter where its target is, 0.6 mm off in y (as a sagging cantilever would be)
     sc.data.qpos[adr:adr + 3] = np.add(task.blocks[1].pos, (0.0, 0.0006, 0.0))
     mujoco.mj_forward(sc.model, sc.data)
+    ex.observe()
     sx, sy = ex._support_shift(steps["4x2_brick_3"])
     assert abs(sx) < 1e-9 and abs(sy - 0.0006) < 1e-9
+    # the aim follows the perception, not the simulator: a perceived 0.3 mm in x is what counts
+    ex.seen["2x2_brick_2"] = Observed(np.add(task.blocks[1].pos, (0.0003, 0.0, 0.0)), 0.0, 0.0)
+    sx, sy = ex._support_shift(steps["4x2_brick_3"])
+    assert abs(sx - 0.0003) < 1e-9 and abs(sy) < 1e-9
     # a supporter far off (it fell) does not drag the aim along: the shift is capped
-    sc.data.qpos[adr:adr + 3] = np.add(task.blocks[1].pos, (0.05, 0.0, 0.0))
-    mujoco.mj_forward(sc.model, sc.data)
+    ex.seen["2x2_brick_2"] = Observed(np.add(task.blocks[1].pos, (0.05, 0.0, 0.0)), 0.0, 0.0)
     assert ex._support_shift(steps["4x2_brick_3"])[0] == sc.params.executor["support_shift_max"]

@@ -38,3 +38,25 @@ def test_two_workers_give_the_one_worker_records_in_input_order(gt, tmp_path):
         a = yaml.safe_load((tmp_path / "one" / "tier1" / f"{key}.final.yaml").read_text(encoding="utf-8"))
         b = yaml.safe_load((tmp_path / "two" / "tier1" / f"{key}.final.yaml").read_text(encoding="utf-8"))
         assert _simulated(b) == _simulated(a) and len(a["blocks"]) == 2
+
+
+def test_a_noisy_run_repeats_exactly_for_its_seed(gt):
+    from wbm_gen.sim import run_task
+
+    a, b, c = (run_task(gt(1, "task_001"), perception="noisy", pose_noise_mm=1.0, yaw_noise_deg=1.0, seed=s).to_dict()
+               for s in (5, 5, 6))
+    assert _simulated(a) == _simulated(b)
+    # another seed draws other errors (and jitters the layout otherwise): the executor aimed elsewhere
+    assert [s["error_xy"] for s in a["steps"]] != [s["error_xy"] for s in c["steps"]]
+
+
+def test_a_perception_option_that_does_not_fit_is_refused_before_running(gt):
+    import pytest
+
+    from wbm_gen.model import UsageError
+    from wbm_gen.sim import run_task
+
+    rec = run_task(gt(1, "task_001"), perception="noisy", pose_noise_mm=float("nan"))
+    assert rec.status == "error" and "pose noise (mm) must be a finite number" in rec.error and rec.sim_s == 0.0
+    with pytest.raises(UsageError, match="add --perception noisy"):
+        run_files([gt(1, "task_001")], pose_noise_mm=1.0)

@@ -26,6 +26,9 @@ def test_scene_compiles_for_a_released_task_with_bricks_in_their_poses(gt, profi
     for cam in ("external", "wrist", "top"):
         assert m.camera(cam).id >= 0
     assert m.body("hand_target").mocapid[0] >= 0 and m.nu == 2
+    # proprioception: a force and a torque sensor at the wrist (3 numbers each), a floor under the table
+    assert [m.sensor(k).name for k in range(m.nsensor)] == ["wrist_force", "wrist_torque"] and m.nsensordata == 6
+    assert m.geom("floor").type == 0  # mjGEOM_PLANE
 
 
 def test_bricks_are_hollow_with_studs_walls_and_tubes_from_the_catalog(profile):
@@ -103,6 +106,18 @@ SOURCES = {
     "render.height": "chosen",
     "table.size": "chosen",
     "executor.seat_check_tol": "tuned",
+    "executor.seat_force": "chosen",
+    "executor.engage_force": "tuned",
+    "executor.control_dt": "chosen",
+    "executor.grasp_width_tol": "chosen",
+    "executor.press_centre_tol": "chosen",
+    "executor.moved_tol": "chosen",
+    "events.max_speed": "chosen",
+    "events.check_every": "chosen",
+    "events.merge_gap": "chosen",
+    "gripper.flange_mass": "chosen",
+    "table.floor_depth": "chosen",
+    "table.floor_color": "visual only",
 }
 
 

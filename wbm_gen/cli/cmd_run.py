@@ -3,7 +3,9 @@
 Each task (a release root, ``tierN`` folder, files or globs: a task's ``benchmark_tasks`` /
 ``ground_truth`` twins run once, from the ground truth) is built as a physical scene,
 its plan (from ``--plans``, else solved on the fly) is executed by the mocap
-gripper with oracle perception (pick poses from the simulator), the scene
+gripper, whose executor sees brick poses only through a perception module
+(``--perception oracle``: exact; ``noisy``: seeded Gaussian errors of
+``--pose-noise-mm`` per axis and ``--yaw-noise-deg``, per observation), the scene
 settles, and ``<out>/<tierN>/<task>.final.yaml`` (scoring format) and
 ``<task>.run.json`` (per-step outcomes, sim/planning/wall time) are written and
 scored. Tasks certified infeasible are reported, not run.
@@ -25,7 +27,8 @@ import argparse
 import json
 import sys
 
-from .common import EXIT_FAIL, EXIT_OK, WORKERS, add_profile_arg, int_range, load_option_file, existing_paths, out, profile_from_args
+from .common import (EXIT_FAIL, EXIT_OK, WORKERS, add_profile_arg, existing_paths, finite_float, int_range,
+                     load_option_file, out, profile_from_args)
 
 
 def run(args: argparse.Namespace) -> int:
@@ -42,6 +45,9 @@ def run(args: argparse.Namespace) -> int:
         load_option_file("--sim-params", load_sim_params, args.sim_params)  # exit 2 before any task runs
     if args.render and not args.output:
         raise UsageError("--render writes pictures next to the final states: give -o DIR")
+    if args.perception != "noisy" and (args.pose_noise_mm is not None or args.yaw_noise_deg is not None):
+        raise UsageError("--pose-noise-mm and --yaw-noise-deg set the noisy perception's errors: "
+                         "add --perception noisy")
     show = None
     if not args.quiet and sys.stderr.isatty():
         from ..generators.run import progress_bar
@@ -49,7 +55,8 @@ def run(args: argparse.Namespace) -> int:
         show = progress_bar()
     records = run_files(args.paths, args.plans, workers=args.workers, out_dir=args.output, render=args.render,
                         seed=args.seed, profile_path=args.profile, force=args.force, progress=show,
-                        sim_params_path=args.sim_params)
+                        sim_params_path=args.sim_params, perception=args.perception,
+                        pose_noise_mm=args.pose_noise_mm, yaw_noise_deg=args.yaw_noise_deg)
     if args.format == "json":
         out(json.dumps({"tasks": [r.to_dict() for r in records], "tiers": summary_rows(records)}, indent=2))
     else:
@@ -60,7 +67,8 @@ def run(args: argparse.Namespace) -> int:
 def register(subparsers) -> None:
     p = subparsers.add_parser("run", help="execute tasks in the MuJoCo runner and score them per tier",
                               description="Build each task's physical scene, execute its plan with the simulated "
-                                          "gripper (oracle perception), write final states and score them. "
+                                          "gripper (brick poses through the chosen perception), write final "
+                                          "states and score them. "
                                           "Rendering needs MUJOCO_GL=egl (or osmesa) without a display. "
                                           "Exit 0 when every task ran or was certified infeasible, 1 if any "
                                           "could not run, 2 on usage errors.")
@@ -71,6 +79,14 @@ def register(subparsers) -> None:
     p.add_argument("--render", action="store_true", help="with -o, a before|after picture per task")
     p.add_argument("--seed", type=int_range(0), default=None, metavar="S",
                    help="jitter the initial layout by up to 1 mm / 1 deg (default: no randomness)")
+    p.add_argument("--perception", choices=("oracle", "noisy"), default="oracle",
+                   help="where the executor's brick poses come from: exact (oracle) or with seeded Gaussian "
+                        "errors per observation (noisy; drawn from --seed, default 0, and the task key) "
+                        "(default: %(default)s)")
+    p.add_argument("--pose-noise-mm", type=finite_float(0.0, 100.0), default=None, metavar="S",
+                   help="noisy perception: standard deviation of the x and of the y error, mm (default: 1)")
+    p.add_argument("--yaw-noise-deg", type=finite_float(0.0, 100.0), default=None, metavar="D",
+                   help="noisy perception: standard deviation of the yaw error, deg (default: 1)")
     p.add_argument("--format", choices=("text", "json", "markdown"), default="text",
                    help="output format (default: %(default)s)")
     p.add_argument("--sim-params", metavar="FILE", default=None,

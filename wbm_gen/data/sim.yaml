@@ -56,12 +56,16 @@ pick_plate:
 table:
   size: [1.6, 1.2, 0.02]     # chosen: half extents; large enough for both pick plates and the assembly plate
   color: [0.45, 0.35, 0.25, 1.0]  # wood-like, visual only
+  floor_depth: 0.75          # chosen: m from the table top down to the floor, a usual table height; a dropped brick lands there
+  floor_color: [0.3, 0.3, 0.32, 1.0]  # visual only
 
 gripper:
   # Franka Emika Hand (datasheet): 0.73 kg, 80 mm stroke, 70 N continuous grasp
   # force; fingertip ~20 mm wide (workspace.yaml). Mocap-driven: the hand is a
   # free body welded (softly) to a mocap target; a later arm replaces the mocap.
   hand_mass: 0.73            # Franka Hand datasheet
+  flange_mass: 0.01          # chosen: kg of the light mount the mocap weld drags; the hand hangs below it through the
+                             # wrist force/torque sensor, so the sensor carries the hand's 0.73 kg, not the mount's
   finger_mass: 0.015         # approx. a Franka finger (franka_ros hand description, ~15 g)
   finger_length: 0.054       # approx. Franka finger length (~54 mm); only its reach below the palm matters here
   grip_force: 20.0           # N per finger, below the 70 N rating. tuned: 35 N makes MuJoCo's soft pad contact on a
@@ -96,7 +100,23 @@ executor:
   retries: 2                 # chosen: grasp retries after a failed grasp (issue 6: retry a failed grasp)
   grasp_check_lift: 0.01     # chosen: m lifted before checking the brick came along
   grasp_check_tol: 0.004     # chosen (the scorer's 4 mm planar tolerance): m a held brick may lag the hand and still count as grasped
-  seated_tol: 0.001          # chosen (half the scorer's +-2 mm seat tolerance): m: a brick higher than this above its seat is pressed again at press_location
+  seated_tol: 0.001          # chosen (half the scorer's +-2 mm seat tolerance): m: a brick observed higher than this above its seat is pressed again at press_location
+  control_dt: 0.01           # chosen: s between the press loop's force readings (5 physics steps, 100 Hz)
+  seat_force: 2.0            # chosen: N of upward push on the wrist (over its reading before the press) that, with the hand
+                             # at the seat height, says the brick bottomed out on its studs (a brick weighs 0.1-0.2 N;
+                             # seating pushes peak at 9-30 N on tier2/task_079)
+  engage_force: 8.0          # tuned: N: a held brick set on its studs before the plan's press elsewhere is let go once
+                             # the wrist feels this push (at 1-4 N tier4/task_002 and 007 stay on the stud tops)
+  grasp_width_tol: 0.003     # chosen: m: held iff the fingers stop this close to the brick's width (a grip on nothing closes
+                             # 2 * grip_force / finger_kp = 20 mm inside it)
+  press_centre_tol: 0.001    # chosen: m: a plan press location this close to the brick's centre is pressed through the grip
+  moved_tol: 0.001           # chosen (a quarter of the scorer's 4 mm): m: a placed brick observed to move farther during a
+                             # step is listed as moved (at least 3 sigma of the perception's noise on a difference)
+
+events:
+  max_speed: 1.0             # chosen: m/s: a brick faster than this is an event (transport moves at 0.4 m/s)
+  check_every: 5             # chosen: physics steps between checks (10 ms; a brick at 1 m/s moves 1 cm in between)
+  merge_gap: 0.1             # chosen: s: detections of one kind and brick closer than this are one event
 
 render:
   width: 640                 # notes: 640x480 frames measured at ~150 ms

@@ -11,7 +11,7 @@ Driving the scene with your own executor or policy::
 
     scene = build_scene(load_task("ground_truth/tier1/task_001.yaml"))   # bricks on the pick plates
     hand = GripperControl(scene)            # mocap-driven Franka-Hand-like gripper
-    pos, quat = scene.brick_pose("4x2_brick_1")   # ground truth; use your own perception instead
+    pos, quat = scene.brick_pose("4x2_brick_1")   # ground truth; an executor uses a Perception instead
     hand.move_to((pos[0], pos[1], 0.15), yaw=0.0)  # hand origin = fingertips' lower end, centred
     hand.open(0.068); hand.move_to((pos[0], pos[1], pos[2] + 0.0191 - 0.012))
     hand.grip(0.0638)                       # spring grip of ``gripper.grip_force`` N per finger
@@ -20,16 +20,19 @@ Driving the scene with your own executor or policy::
 
 Modules: :mod:`.params` (``wbm_gen/data/sim.yaml``), :mod:`.scene` (MJCF from the
 catalog), :mod:`.gripper`, :mod:`.executor` (the paper's state machine),
+:mod:`.perception` (oracle / noisy brick poses), :mod:`.events` (the runner's monitor),
 :mod:`.runner` (run, final state, score, tables), :mod:`.render`, :mod:`.physics`
 (clutch force, drift, speed).
 """
 
-from .executor import PERCEPTION, Executor, StepOutcome
-from .gripper import GripperControl
+from .executor import Executor, StepOutcome
+from .gripper import GripperControl, Robot
 from .params import SimParams, load_sim_params, with_overrides
+from .perception import NoisyPerception, Perception, make_perception
 from .runner import RunRecord, final_state_of, render_table, run_files, run_task, summary_rows
 from .scene import Scene, build_scene, scene_xml
 
-__all__ = ["Executor", "GripperControl", "PERCEPTION", "RunRecord", "Scene", "SimParams", "StepOutcome",
+__all__ = ["Executor", "GripperControl", "NoisyPerception", "Perception", "Robot", "RunRecord", "Scene", "SimParams",
+           "StepOutcome", "make_perception",
            "build_scene", "final_state_of", "load_sim_params", "render_table", "run_files", "run_task",
            "scene_xml", "summary_rows", "with_overrides"]

@@ -1,13 +1,22 @@
-"""Plan executor: the paper's per-step state machine on the mocap gripper, with per-step outcome records.
+"""Plan executor: the paper's per-step state machine, deciding from what a robot has and nothing else.
 
-States per plan step: ``pregrasp`` (move above the brick) -> ``open`` ->
-``descend`` -> ``grasp`` -> ``lift`` (a failed grasp is retried) ->
-``move`` (to above the target, aimed at where the bricks it rests on actually
-are) -> ``press`` (descend, pressing only until the brick is seated) -> ``release``; if the brick is left above its seat, a
-``repress`` with closed fingers at the plan's press location follows, and any
-placed brick found tilted (a cantilever tipped by the press) gets a
-``straighten`` press over the studs it rests on. Pick poses come from the
-simulator's ground truth (oracle perception).
+The executor sees the plan (and the task's target), poses from a perception module
+(:mod:`.perception`), and the robot's proprioception through :class:`~.gripper.Robot`: the
+hand's commanded and measured pose, the finger width, the wrist force. It never reads the
+simulator (a test runs it on a scene whose brick poses raise).
+
+States per plan step: ``observe`` -> ``pregrasp`` (rise, move above the perceived brick) ->
+``open`` -> ``descend`` -> ``grasp`` (the fingers' symmetric closing centres the brick along the
+closing axis) -> ``lift`` (held iff the finger width still matches the brick; else re-observe and
+retry) -> ``move`` (rise above the tallest perceived structure plus the held brick plus a margin,
+then across, aimed at where the bricks it rests on are perceived) -> ``press`` (lower until the
+wrist force and the hand's height say the studs engaged) -> ``release``. The seat press is the
+plan's certified press: through the grip when the press location is the brick's centre;
+otherwise the brick is set on its studs, released, and pressed with closed fingers at the press
+location (the set-down push is bounded by ``engage_force`` and recorded). After the step the structure is observed again: the brick is pressed again at the
+press location if it sits high (``repress``), placed bricks found tilted are pressed down where
+they rest (``straighten``), and the record says which placed bricks moved and whether the
+step's brick is within the scoring tolerances as observed.
 """
 
 from __future__ import annotations
@@ -21,37 +30,43 @@ import numpy as np
 from ..model.geometry import cell_center, cells, footprint, quarter_turns
 from ..model.graph import assembly_graph
 from ..model.plan import Plan, PlanStep
-from ..model.rotation import rotate_xy, tilt_of_quat, yaw_of_quat
-from ..model.task import Brick
-from .gripper import GripperControl
-from .scene import Scene
-
-PERCEPTION = "oracle: pick poses read from the simulator's ground-truth brick poses"
-
-
-def _wrap(a: float, period: float = 360.0) -> float:
-    """``a`` wrapped into (-period/2, period/2]."""
-    a = (a + period / 2) % period - period / 2
-    return a if a != -period / 2 else period / 2
+from ..model.profile import WorkspaceProfile
+from ..model.rotation import rotate_xy
+from ..model.task import Brick, Task
+from ..scoring.pose import planar_distance, symmetry, wrap, yaw_residual
+from ..scoring.tolerances import load_tolerances
+from .gripper import Robot
+from .params import SimParams
+from .perception import Observed, Perception
 
 
 @dataclass
 class StepOutcome:
-    """What happened to one plan step.
+    """What happened to one plan step, as the robot perceived it.
 
     Attributes:
         step: 1-based plan step.
         name: Brick name.
-        status: ``placed`` | ``not_seated`` | ``misplaced`` | ``grasp_failed`` | ``missing``.
+        status: ``placed`` (within the scoring tolerances as observed) | ``not_seated`` | ``misplaced``
+            | ``tilted`` | ``grasp_failed`` | ``missing``.
         attempts: Grasp attempts made.
         states: The states run, in order.
-        error_xy: Planar distance of the brick from its target after the step (m), if placed.
-        error_z: Height of the brick above its target (m), if placed.
-        error_yaw: Yaw error (deg, modulo the brick's symmetry), if placed.
+        error_xy: Observed planar distance of the brick from its target after the step (m), if placed.
+        error_z: Observed height of the brick above its target (m), if placed.
+        error_yaw: Observed yaw error (deg, modulo the brick's symmetry), if placed.
+        tilt: Observed tilt of the brick (deg), if placed.
         repressed: Whether a press with closed fingers at the press location was needed.
         straightened: Placed bricks found tilted after the step and pressed back down where they rest.
-        sim_time: Simulated time at the end of the step (s).
+        presses: Every push applied: ``{"why": set_down|seat|repress|straighten, "at": [x, y, z], "through_grip",
+            "force_n": peak wrist force, "seated": stopped by force at the seat height}``; ``seat`` is at the
+            plan's press location (``set_down``: the held brick set on its studs with a push of at most
+            ``engage_force`` before a press elsewhere).
+        moved: Bricks placed in earlier steps that moved during this one, as observed:
+            name -> ``{"mm": displacement, "tilt_deg": tilt now}``.
+        disturbed: Bricks placed in earlier steps now outside the scoring tolerances of their targets (observed).
+        sim_time: Robot clock at the end of the step (s).
         detail: One line on what went wrong, if anything.
+        truth: Diagnostics from the simulator's true state, filled in by the runner, never read here.
     """
 
     step: int
@@ -62,167 +77,346 @@ class StepOutcome:
     error_xy: float | None = None
     error_z: float | None = None
     error_yaw: float | None = None
+    tilt: float | None = None
     repressed: bool = False
     straightened: list[str] = field(default_factory=list)
+    presses: list[dict[str, Any]] = field(default_factory=list)
+    moved: dict[str, dict[str, float]] = field(default_factory=dict)
+    disturbed: list[str] = field(default_factory=list)
     sim_time: float = 0.0
     detail: str = ""
+    truth: dict[str, Any] | None = None
+
+    @property
+    def ok(self) -> bool:
+        """Placed, and nothing placed before was knocked out of tolerance."""
+        return self.status == "placed" and not self.disturbed
 
     def to_dict(self) -> dict[str, Any]:
         d = asdict(self)
-        for k in ("error_xy", "error_z", "error_yaw", "sim_time"):
+        for k in ("error_xy", "error_z", "error_yaw", "tilt", "sim_time"):
             if d[k] is not None:
                 d[k] = round(d[k], 6)
         return d
 
 
+def pose_errors(target: Brick | PlanStep, pos, yaw: float, tilt: float,
+                profile: WorkspaceProfile) -> tuple[float, float, float, float]:
+    """(planar m, height m, |yaw| deg modulo symmetry, tilt deg) of a brick at ``pos``/``yaw`` against ``target``
+    (a target brick or a plan step: both have ``pos``, ``rotation`` and ``type``)."""
+    eyaw = abs(yaw_residual(yaw, target.rotation[2], symmetry(target.type, profile)))
+    return planar_distance(pos, target.pos), float(pos[2] - target.pos[2]), eyaw, float(tilt)
+
+
 class Executor:
-    """Runs plan steps on a scene whose bricks start on the pick plates.
+    """Runs plan steps with a robot and a perception; decides from them alone.
 
     Args:
-        scene: A scene built with ``spawn='initial'``.
-        on_step: Called after every physics step.
+        robot: The robot (see :class:`~.gripper.Robot`).
+        perception: Where brick poses come from.
+        task: The task (its target; the plan's steps name its bricks).
+        profile: Workspace profile.
+        params: Simulation parameters (the ``executor`` section).
+        on_phase: Called with (state, brick) whenever the executor enters a state (the runner's
+            event monitor uses it to tell expected contacts from collisions).
     """
 
-    def __init__(self, scene: Scene, on_step: Callable[[], None] | None = None):
-        self.scene = scene
-        self.gripper = GripperControl(scene, on_step)
-        self.e = scene.params.executor
-        self.prof = scene.profile
-        self.sym = {name: (90.0 if bt.studs[0] == bt.studs[1] else 180.0)
-                    for name, bt in self.prof.brick_types.items()}
-        self._targets = {b.name: b for b in scene.task.blocks}
-        self._graph = assembly_graph(scene.task, self.prof)  # edge u -> v: v rests on u
+    def __init__(self, robot: Robot, perception: Perception, task: Task, profile: WorkspaceProfile,
+                 params: SimParams, on_phase: Callable[[str, str], None] | None = None):
+        self.robot = robot
+        self.perception = perception
+        self.e = params.executor
+        self.prof = profile
+        self.tol = load_tolerances()
+        self.on_phase = on_phase
+        self._targets = {b.name: b for b in task.blocks}
+        self._graph = assembly_graph(task, profile)  # edge u -> v: v rests on u
         #: Target bricks of the steps run so far, by name (what the executor believes is placed).
         self.placed: dict[str, Brick] = {}
+        #: The latest observation of every brick in view.
+        self.seen: dict[str, Observed] = {}
+        big = max(bt.studs[0] * bt.studs[1] for bt in profile.brick_types.values())
+        bt = next(bt for bt in profile.brick_types.values() if bt.studs[0] * bt.studs[1] == big)
+        # the farthest a brick's corner reaches from its centre: a tilted brick's top rises by this * sin(tilt)
+        self._half_diag = math.hypot(*bt.studs) * profile.stud_pitch / 2
+        self._brick = ""
 
     # ----------------------------------------------------------------- helpers
-    def _top_of_world(self) -> float:
-        """Highest brick top face now (m)."""
-        return max(float(self.scene.data.xpos[b][2]) for b in self.scene.bricks.values()) + self.prof.layer_height
+    def _enter(self, out: StepOutcome | None, state: str) -> None:
+        if out is not None:
+            out.states.append(state)
+        if self.on_phase is not None:
+            self.on_phase(state, self._brick)
 
-    def _transport_z(self) -> float:
-        """Hand height for moves: everything clears by ``clearance_z`` under the carried brick."""
-        return self._top_of_world() + float(self.e["clearance_z"]) + self.prof.layer_height
+    def observe(self) -> dict[str, Observed]:
+        """A new observation of every brick in view (kept as :attr:`seen`)."""
+        self.seen = self.perception.observe()
+        return self.seen
 
-    def errors(self, step: PlanStep) -> tuple[float, float, float]:
-        """(planar m, height m, yaw deg modulo symmetry) of the step's brick against its target."""
-        pos, q = self.scene.brick_pose(step.name)
-        exy = float(math.hypot(pos[0] - step.pos[0], pos[1] - step.pos[1]))
-        ez = float(pos[2] - step.pos[2])
-        eyaw = abs(_wrap(yaw_of_quat(q) - step.rotation[2], self.sym.get(step.type, 360.0)))
-        return exy, ez, eyaw
+    def _top_of_structure(self) -> float:
+        """Highest perceived brick top (m), a tilted brick's raised corner included."""
+        H = self.prof.layer_height
+        return max((float(o.pos[2]) + H * math.cos(math.radians(min(o.tilt, 90.0)))
+                    + self._half_diag * math.sin(math.radians(min(o.tilt, 90.0))) for o in self.seen.values()),
+                   default=self.prof.assembly_z + H)
+
+    def transport_z(self) -> float:
+        """Hand height for horizontal moves: the tallest perceived structure, plus a held brick, plus ``clearance_z``."""
+        return self._top_of_structure() + float(self.e["clearance_z"]) + self.prof.layer_height
+
+    def transit(self, xy, yaw: float | None, z: float | None = None) -> None:
+        """Rise straight up to at least ``z`` (default :meth:`transport_z`), then move across to ``xy`` at that height.
+
+        Never a diagonal move near the structure: a finger sweeping down across placed bricks knocks them over.
+        """
+        r = self.robot
+        z = max(self.transport_z() if z is None else z, float(r.target[2]))
+        here = r.target
+        if z > here[2] + 1e-6:
+            r.move_to((here[0], here[1], z), None, float(self.e["vertical_speed"]) * 2)
+        r.move_to((xy[0], xy[1], z), yaw, float(self.e["speed"]))
+
+    def _press_force(self, tare: float) -> float:
+        """Upward push on the hand (N) since ``tare`` (the wrist's z force before contact)."""
+        return tare - float(self.robot.wrench()[0][2])
+
+    def _lower_until_seated(self, xy, seat_z: float, depth: float) -> tuple[float, bool]:
+        """Lower the hand at a quarter of the vertical speed until the wrist force says the studs are home.
+
+        Seated means the push from below reached ``seat_force`` while the hand is within
+        ``seat_check_tol`` of ``seat_z`` (its height with the brick seated): the brick bottomed
+        out on its studs. A push at a higher hand (a brick on stud tops) is not a seat: the press
+        goes on, at most ``depth`` below ``seat_z``, where the weld spring bounds the force.
+        Stopping at the seat keeps the force at what seating needs: a press held deeper pushes on
+        the structure below, and a cantilever under it tilts.
+
+        Returns:
+            (peak press force N, seated).
+        """
+        r, e = self.robot, self.e
+        dt = float(e["control_dt"])
+        tare = float(r.wrench()[0][2])
+        z = float(r.target[2])
+        z_min = seat_z - depth
+        dz = float(e["vertical_speed"]) / 4 * dt
+        need, tol = float(e["seat_force"]), float(e["seat_check_tol"])
+        peak, seated = 0.0, False
+        while z > z_min:
+            z = max(z_min, z - dz)
+            r.set_target((xy[0], xy[1], z))
+            r.wait(dt)
+            f = self._press_force(tare)
+            peak = max(peak, f)
+            if f >= need and r.hand_pos[2] - seat_z < tol:
+                seated = True
+                break
+        r.wait(float(e["press_time"]))
+        return max(peak, self._press_force(tare)), seated
 
     # -------------------------------------------------------------------- step
     def run_step(self, step: PlanStep) -> StepOutcome:
-        """Pick the step's brick, place and press it at its target; record what happened."""
-        sc, g, e, prof = self.scene, self.gripper, self.e, self.prof
+        """Pick the step's brick, place it and press it where the plan certified; record what was observed."""
+        r, e, prof = self.robot, self.e, self.prof
         out = StepOutcome(step.step, step.name, "grasp_failed")
-        if step.name not in sc.bricks:
-            out.status, out.detail = "missing", f"no brick named {step.name!r} in the pick area"
+        self._brick = step.name
+        self._enter(out, "observe")
+        self.observe()
+        before = {n: self.seen[n] for n in self.placed if n in self.seen}
+        if step.name not in self.seen:
+            out.status, out.detail = "missing", f"no brick named {step.name!r} in view"
             return out
         H = prof.layer_height
         grip_depth = prof.gripper.grip_depth
-        opening = min(g.max_opening, float(step.grasp.opening))
+        opening = min(r.max_opening, float(step.grasp.opening))
         target_hand_yaw = 0.0 if step.grasp.axis == "x" else 90.0
         # the brick-local axis the fingers close on is the one that lies along the grasp axis at the target
         local = ("x" if step.grasp.axis == "x" else "y") if quarter_turns(step.rotation[2]) % 2 == 0 else \
             ("y" if step.grasp.axis == "x" else "x")
-        width_local = {"x": 0, "y": 1}[local]
-        held_offset = None
+        nominal = prof.brick_types[step.type].studs[{"x": 0, "y": 1}[local]] * prof.stud_pitch - prof.body_gap
+        # a grip on nothing closes 2 * grip_force / finger_kp (20 mm) inside the brick: half of that tells them apart
+        width_tol = float(e["grasp_width_tol"])
+        held_offset = turn = None
         for attempt in range(1, int(e["retries"]) + 2):
             out.attempts = attempt
-            pos, q = sc.brick_pose(step.name)  # oracle perception
-            yaw_i = yaw_of_quat(q)
-            pick_yaw = yaw_i + (0.0 if local == "x" else 90.0)
+            if attempt > 1:
+                self._enter(out, "observe")
+                self.observe()
+            o = self.seen[step.name]
+            pick_yaw = o.yaw + (0.0 if local == "x" else 90.0)
             # the hand is symmetric under a half turn: take the pick yaw that turns least on the way
-            turn = _wrap(target_hand_yaw - pick_yaw, 180.0)
+            turn = wrap(target_hand_yaw - pick_yaw, 180.0)
             pick_yaw = target_hand_yaw - turn
-            top = float(pos[2]) + H
-            zt = self._transport_z()
-            out.states.append("pregrasp")
-            g.move_to((pos[0], pos[1], max(zt, top + float(e["pregrasp_z"]))), pick_yaw, float(e["speed"]))
-            g.move_to((pos[0], pos[1], top + float(e["pregrasp_z"])), pick_yaw, float(e["vertical_speed"]))
-            out.states.append("open")
-            g.open(opening, float(e["grip_time"]))
-            out.states.append("descend")
-            g.move_to((pos[0], pos[1], top - grip_depth), pick_yaw, float(e["vertical_speed"]))
-            out.states.append("grasp")
-            nominal = prof.brick_types[step.type].studs[width_local] * prof.stud_pitch - prof.body_gap
-            width = g.grip(nominal, seconds=float(e["grip_time"]))
-            out.states.append("lift")
-            hz0 = g.hand_pos[2]
-            bz0 = sc.brick_pose(step.name)[0][2]
-            g.move_to((pos[0], pos[1], top - grip_depth + float(e["grasp_check_lift"])), None,
+            top = float(o.pos[2]) + H
+            self._enter(out, "pregrasp")
+            self.transit(o.pos[:2], pick_yaw, max(self.transport_z(), top + float(e["pregrasp_z"])))
+            r.move_to((o.pos[0], o.pos[1], top + float(e["pregrasp_z"])), pick_yaw, float(e["vertical_speed"]))
+            self._enter(out, "open")
+            r.open(opening, float(e["grip_time"]))
+            self._enter(out, "descend")
+            r.move_to((o.pos[0], o.pos[1], top - grip_depth), pick_yaw, float(e["vertical_speed"]))
+            self._enter(out, "grasp")
+            width = r.grip(nominal, seconds=float(e["grip_time"]))
+            # where the brick sits in the hand: centred along the closing axis by the fingers, as perceived
+            # along the other; its bottom as perceived below the measured hand
+            hand = r.hand_pos
+            rel = np.asarray(o.pos, float) - hand
+            close_dir = np.array([math.cos(math.radians(pick_yaw)), math.sin(math.radians(pick_yaw)), 0.0])
+            rel[:2] -= close_dir[:2] * float(rel[:2] @ close_dir[:2])
+            self._enter(out, "lift")
+            r.move_to((o.pos[0], o.pos[1], top - grip_depth + float(e["grasp_check_lift"])), None,
                       float(e["vertical_speed"]))
-            rose = (sc.brick_pose(step.name)[0][2] - bz0) - (g.hand_pos[2] - hz0)
-            if abs(width - nominal) < 0.003 and abs(rose) < float(e["grasp_check_tol"]):
-                held_offset = sc.brick_pose(step.name)[0] - g.hand_pos
+            lifted = r.opening
+            if abs(width - nominal) < width_tol and abs(lifted - nominal) < width_tol:
+                held_offset = rel
                 break
-            out.detail = (f"grasp attempt {attempt} failed: fingers at {width * 1000:.1f} mm for a "
-                          f"{nominal * 1000:.1f} mm brick, brick lagged {abs(rose) * 1000:.1f} mm")
-            g.open(opening, float(e["grip_time"]))
-            g.move_to((pos[0], pos[1], top + float(e["pregrasp_z"])), None, float(e["vertical_speed"]))
+            out.detail = (f"grasp attempt {attempt} failed: fingers at {width * 1000:.1f} mm, "
+                          f"{lifted * 1000:.1f} mm after the lift, for a {nominal * 1000:.1f} mm brick")
+            r.open(opening, float(e["grip_time"]))
+            r.move_to((*r.target[:2], top + float(e["pregrasp_z"])), None, float(e["vertical_speed"]))
         if held_offset is None:
-            out.sim_time = sc.time
+            out.sim_time = r.time
             return out
         out.detail = ""
-        zt = self._transport_z()
-        g.move_to((*g.target[:2], zt), None, float(e["speed"]))
-        # the grasp offset measured at pick time (oracle) turns with the hand
+        # the offset turns with the hand on the way
         off = np.array([*rotate_xy(held_offset[0], held_offset[1], turn), held_offset[2]])
         sx, sy = self._support_shift(step)
-        hx, hy = step.pos[0] + sx - off[0], step.pos[1] + sy - off[1]
+        aim = (step.pos[0] + sx, step.pos[1] + sy)
+        hx, hy = aim[0] - off[0], aim[1] - off[1]
         seat_hand_z = step.pos[2] - off[2]
-        out.states.append("move")
-        g.move_to((hx, hy, zt), target_hand_yaw, float(e["speed"]))
-        g.move_to((hx, hy, seat_hand_z + 0.03), target_hand_yaw, float(e["speed"]))
-        g.move_to((hx, hy, seat_hand_z + 0.01), target_hand_yaw, float(e["vertical_speed"]))
-        out.states.append("press")
-        g.move_to((hx, hy, seat_hand_z + 0.002), None, float(e["vertical_speed"]) / 4, max_settle=0.0)
-        self._press_until_seated(step, (hx, hy), seat_hand_z)
-        out.states.append("release")
-        g.open(opening, float(e["grip_time"]))
-        g.move_to((hx, hy, seat_hand_z + 0.02), None, float(e["vertical_speed"]))
-        exy, ez, eyaw = self.errors(step)
-        if ez > float(e["seated_tol"]):
-            out.states.append("repress")
-            out.repressed = True
-            self.press_at(step.press_location)
-            exy, ez, eyaw = self.errors(step)
+        self._enter(out, "move")
+        self.transit((hx, hy), target_hand_yaw)
+        r.move_to((hx, hy, seat_hand_z + 0.03), target_hand_yaw, float(e["speed"]))
+        r.move_to((hx, hy, seat_hand_z + 0.01), target_hand_yaw, float(e["vertical_speed"]))
+        through_grip = planar_distance(step.press_location, step.pos) <= float(e["press_centre_tol"])
+        self._enter(out, "press")
+        top_z = step.pos[2] + H
+        if through_grip:
+            force, seated = self._lower_until_seated((hx, hy), seat_hand_z, float(e["press_depth"]))
+            out.presses.append(self._press_record("seat", (*aim, top_z), True, force, seated))
+            self._enter(out, "release")
+            r.open(opening, float(e["grip_time"]))
+            r.move_to((hx, hy, seat_hand_z + 0.02), None, float(e["vertical_speed"]))
+        else:
+            # set it on its studs (a push bounded by engage_force), let go, press where the plan certified
+            force, home = self._lower_until_engaged((hx, hy), seat_hand_z)
+            out.presses.append(self._press_record("set_down", (*aim, top_z), True, force, home))
+            self._enter(out, "release")
+            r.open(opening, float(e["grip_time"]))
+            r.move_to((hx, hy, seat_hand_z + 0.02), None, float(e["vertical_speed"]))
+            self._enter(out, "press")
+            force, seated = self.press_at(step.press_location)
+            out.presses.append(self._press_record("seat", step.press_location, False, force, seated))
         if step.name in self._targets:
             self.placed[step.name] = self._targets[step.name]
+        self._enter(out, "observe")
+        self.observe()
+        exy, ez, eyaw, tilt = self._errors(step)
+        if ez > float(e["seated_tol"]):
+            self._enter(out, "repress")
+            out.repressed = True
+            force, seated = self.press_at(step.press_location)
+            out.presses.append(self._press_record("repress", step.press_location, False, force, seated))
+            self._enter(out, "observe")
+            self.observe()
+            exy, ez, eyaw, tilt = self._errors(step)
         for _ in range(int(e["straighten_rounds"])):
             tilted = self._tilted()
             if not tilted:
                 break
             # seating a brick on a cantilever can tip the cantilever: press it back down where it rests
-            out.states.append("straighten")
+            self._enter(out, "straighten")
             out.straightened += [n for n in tilted if n not in out.straightened]
             for name in tilted:
-                self.press_at(self._support_point(name))
-            exy, ez, eyaw = self.errors(step)
-        out.error_xy, out.error_z, out.error_yaw = exy, ez, eyaw
-        tol = prof.stud_pitch / 4
-        if exy > tol or eyaw > 8.0:
-            out.status, out.detail = "misplaced", f"{exy * 1000:.1f} mm / {eyaw:.1f} deg off its target"
-        elif abs(ez) > float(e["seated_tol"]) * 2:
-            out.status = "not_seated"
-            out.detail = (f"{ez * 1000:+.1f} mm from its seat (resting on stud tops or on nothing: "
-                          f"is what it rests on placed?)")
-        else:
-            out.status = "placed"
-        out.sim_time = sc.time
+                loc = self._support_point(name)
+                force, seated = self.press_at(loc)
+                out.presses.append(self._press_record("straighten", loc, False, force, seated))
+            self._enter(out, "observe")
+            self.observe()
+            exy, ez, eyaw, tilt = self._errors(step)
+        out.error_xy, out.error_z, out.error_yaw, out.tilt = exy, ez, eyaw, tilt
+        self._judge(out, exy, ez, eyaw, tilt)
+        self._record_moves(out, step.name, before)
+        # leave upwards: the next move starts with a rise, never across the structure
+        self.transit(r.target[:2], None)
+        out.sim_time = r.time
         return out
 
-    def _support_shift(self, step: PlanStep) -> tuple[float, float]:
-        """Mean planar offset (m) of the placed bricks the step's brick will rest on, from their targets.
+    @staticmethod
+    def _press_record(why: str, at, through_grip: bool, force: float, seated: bool) -> dict[str, Any]:
+        return {"why": why, "at": [round(float(v), 6) for v in at], "through_grip": through_grip,
+                "force_n": round(float(force), 3), "seated": bool(seated)}
 
-        The brick is aimed at its supporters' studs as they are (oracle perception of the
-        supporters), not at their nominal places: a sagging cantilever sits a fraction of a
-        millimetre off, and a brick aimed at the nominal pose then lands on the stud tops.
+    def _lower_until_engaged(self, xy, seat_z: float) -> tuple[float, bool]:
+        """Lower a held brick onto its studs until the wrist feels ``engage_force`` or the hand is at the seat.
+
+        Returns:
+            (peak push N, whether the hand reached the seat height).
         """
-        shifts = [self.scene.brick_pose(n)[0][:2] - np.asarray(self.placed[n].pos[:2])
-                  for n in self._placed_supporters(step.name)]
+        r, e = self.robot, self.e
+        dt = float(e["control_dt"])
+        tare = float(r.wrench()[0][2])
+        z = float(r.target[2])
+        dz = float(e["vertical_speed"]) / 4 * dt
+        peak = 0.0
+        while z > seat_z:
+            z = max(seat_z, z - dz)
+            r.set_target((xy[0], xy[1], z))
+            r.wait(dt)
+            peak = max(peak, self._press_force(tare))
+            if peak >= float(e["engage_force"]):
+                break
+        return peak, bool(r.hand_pos[2] - seat_z < float(e["seat_check_tol"]))
+
+    def _errors(self, step: PlanStep) -> tuple[float, float, float, float]:
+        o = self.seen[step.name]
+        return pose_errors(step, o.pos, o.yaw, o.tilt, self.prof)
+
+    def _within(self, exy: float, ez: float, eyaw: float, tilt: float) -> bool:
+        t = self.tol
+        return exy <= t.planar and abs(ez) <= t.seat_z and eyaw <= t.yaw and tilt <= t.tilt
+
+    def _judge(self, out: StepOutcome, exy: float, ez: float, eyaw: float, tilt: float) -> None:
+        """``placed`` iff the brick is within the scoring tolerances as observed; else say how it is off."""
+        t = self.tol
+        if self._within(exy, ez, eyaw, tilt):
+            out.status = "placed"
+        elif tilt > t.tilt:
+            out.status, out.detail = "tilted", f"tilted {tilt:.1f} deg as observed"
+        elif exy > t.planar or eyaw > t.yaw:
+            out.status, out.detail = "misplaced", f"{exy * 1000:.1f} mm / {eyaw:.1f} deg off its target as observed"
+        else:
+            out.status = "not_seated"
+            out.detail = (f"{ez * 1000:+.1f} mm from its seat as observed (resting on stud tops or on nothing: "
+                          f"is what it rests on placed?)")
+
+    def _record_moves(self, out: StepOutcome, name: str, before: dict[str, Observed]) -> None:
+        """Which bricks placed before this step moved during it (observed), and which left their tolerances."""
+        sigma = float(getattr(self.perception, "pose_sigma", 0.0))
+        # two observations of a still brick differ by noise of sigma * sqrt(2) per axis: report beyond 3 of those
+        lim = max(float(self.e["moved_tol"]), 3 * math.sqrt(2) * sigma)
+        for n, b in before.items():
+            a = self.seen.get(n)
+            if a is None:
+                continue
+            d = float(np.linalg.norm(a.pos - b.pos))
+            if d > lim or a.tilt - b.tilt > float(self.e["straighten_tilt"]):
+                out.moved[n] = {"mm": round(d * 1000, 3), "tilt_deg": round(a.tilt, 3)}
+        for n in before:
+            a = self.seen.get(n)
+            if a is None or not self._within(*pose_errors(self.placed[n], a.pos, a.yaw, a.tilt, self.prof)):
+                out.disturbed.append(n)
+        if out.disturbed and out.status == "placed":
+            out.detail = f"placed, but {', '.join(out.disturbed)} left its target as observed"
+
+    def _support_shift(self, step: PlanStep) -> tuple[float, float]:
+        """Mean planar offset (m) of the placed bricks the step's brick will rest on, as perceived, from their targets.
+
+        The brick is aimed at its supporters' studs as they are perceived, not at their nominal
+        places: a sagging cantilever sits a fraction of a millimetre off, and a brick aimed at the
+        nominal pose then lands on the stud tops. Capped at ``support_shift_max``.
+        """
+        shifts = [self.seen[n].pos[:2] - np.asarray(self.placed[n].pos[:2])
+                  for n in self._placed_supporters(step.name) if n in self.seen]
         if not shifts:
             return 0.0, 0.0
         sx, sy = np.mean(shifts, axis=0)
@@ -235,34 +429,10 @@ class Executor:
             return []
         return [u for u in self._graph.predecessors(name) if u in self.placed]
 
-    def _press_until_seated(self, step: PlanStep, xy, seat_hand_z: float) -> None:
-        """Lower the held brick at a quarter of the vertical speed until it is seated, at most ``press_depth`` deep.
-
-        Stopping at the seat keeps the press force at what seating needs: a press held
-        deeper pushes on the structure below, and a cantilever under it tilts.
-        """
-        g, e, sc = self.gripper, self.e, self.scene
-        dt = sc.model.opt.timestep
-        tol = float(e["seat_check_tol"])
-        z = float(g.target[2])
-        z_min = seat_hand_z - float(e["press_depth"])
-        dz = float(e["vertical_speed"]) / 4 * dt * 5
-        while z > z_min:
-            z = max(z_min, z - dz)
-            g.set_target((xy[0], xy[1], z))
-            g.wait(5 * dt)
-            if sc.brick_pose(step.name)[0][2] - step.pos[2] < tol:
-                break
-        g.wait(float(e["press_time"]))
-
-    def tilt(self, name: str) -> float:
-        """Tilt of a brick's up axis from vertical (deg)."""
-        return tilt_of_quat(self.scene.brick_pose(name)[1])
-
     def _tilted(self) -> list[str]:
-        """Placed bricks tilted more than ``straighten_tilt``, lowest first."""
+        """Placed bricks perceived tilted more than ``straighten_tilt``, lowest first."""
         lim = float(self.e["straighten_tilt"])
-        out = [n for n in self.placed if self.tilt(n) > lim]
+        out = [n for n in self.placed if n in self.seen and self.seen[n].tilt > lim]
         return sorted(out, key=lambda n: self.placed[n].pos[2])
 
     def _support_point(self, name: str) -> tuple[float, float, float]:
@@ -287,17 +457,24 @@ class Executor:
                 top = max(top, o.pos[2] + prof.layer_height)
         return x, y, top
 
-    def press_at(self, location) -> None:
-        """Press down with closed fingers on the stud tops at ``location`` (x, y, top-face z), then lift."""
-        g, e = self.gripper, self.e
-        x, y, z = location
-        stud_top = z + self.prof.stud_height
-        g.close(float(e["grip_time"]))
-        g.move_to((x, y, self._transport_z()), None, float(e["speed"]))
-        g.move_to((x, y, stud_top + 0.005), None, float(e["vertical_speed"]))
-        g.move_to((x, y, stud_top - float(e["press_depth"])), None, float(e["vertical_speed"]) / 4, max_settle=0.0)
-        g.wait(float(e["press_time"]))
-        g.move_to((x, y, self._transport_z()), None, float(e["speed"]))
+    def press_at(self, location) -> tuple[float, bool]:
+        """Press down with closed fingers on the top face at ``location`` (x, y, top-face z), then lift.
+
+        The fingertips come down (between the studs: the pads touch a brick's body, not its
+        studs) until the wrist force says the top face is at ``z`` (see :meth:`_lower_until_seated`),
+        at most ``press_depth`` below it.
+
+        Returns:
+            (peak press force N, seated).
+        """
+        r, e = self.robot, self.e
+        x, y, z = (float(v) for v in location)
+        r.close(float(e["grip_time"]))
+        self.transit((x, y), None)
+        r.move_to((x, y, z + self.prof.stud_height + 0.005), None, float(e["vertical_speed"]))
+        force, seated = self._lower_until_seated((x, y), z, float(e["press_depth"]))
+        self.transit((x, y), None)
+        return force, seated
 
     def run_plan(self, plan: Plan, progress: Callable[[StepOutcome], None] | None = None) -> list[StepOutcome]:
         """Run every step of ``plan`` in order; then park the hand and let the scene settle."""
@@ -311,12 +488,12 @@ class Executor:
         return outcomes
 
     def park(self) -> None:
-        """Open, lift clear of everything, move to the home pose, and simulate ``settle_time``."""
-        g, e = self.gripper, self.e
-        g.open(None, float(e["grip_time"]))
-        p = g.target
-        g.move_to((p[0], p[1], self._transport_z()), None, float(e["speed"]))
+        """Open, rise clear of everything, move to the home pose, and wait ``settle_time``."""
+        r, e = self.robot, self.e
+        self._brick = ""
+        self._enter(None, "park")
+        r.open(None, float(e["grip_time"]))
         ap = self.prof.assembly_plate
-        g.move_to(((ap.xmin + ap.xmax) / 2 + 0.25, (ap.ymin + ap.ymax) / 2 - 0.2, self._transport_z() + 0.1), 0.0,
-                  float(e["speed"]))
-        g.wait(float(e["settle_time"]))
+        home = ((ap.xmin + ap.xmax) / 2 + 0.25, (ap.ymin + ap.ymax) / 2 - 0.2)
+        self.transit(home, 0.0, self.transport_z() + 0.1)
+        r.wait(float(e["settle_time"]))

@@ -1,14 +1,51 @@
-"""Mocap-driven parallel-jaw gripper: move the hand, open and close the fingers, stepping the physics."""
+"""Mocap-driven parallel-jaw gripper: move the hand, open and close the fingers, stepping the physics.
+
+:class:`Robot` is the interface the executor drives a robot through (move the hand to a pose,
+open / close / grip, proprioception: the hand pose as commanded and as measured, the finger
+width, the wrist force/torque); :class:`GripperControl` implements it for today's idealised
+hand, and an arm implements the same methods.
+"""
 
 from __future__ import annotations
 
 import math
-from typing import Callable, Sequence
+from typing import Callable, Protocol, Sequence
 
 import numpy as np
 
-from ..model.rotation import yaw_quat
-from .scene import Scene, import_mujoco
+from ..model.rotation import yaw_of_quat, yaw_quat
+from .scene import Scene
+
+
+class Robot(Protocol):
+    """What an executor may command and read on a robot: nothing else of the simulator.
+
+    Attributes:
+        name: Robot name as recorded in a run (``hand``).
+        max_opening: Largest finger-to-finger opening (m).
+    """
+
+    name: str
+    max_opening: float
+
+    @property
+    def time(self) -> float: ...                                   # the robot's clock (s)
+    @property
+    def target(self) -> np.ndarray: ...                            # commanded hand position (m)
+    @property
+    def hand_pos(self) -> np.ndarray: ...                          # measured hand position (m)
+    @property
+    def hand_yaw(self) -> float: ...                               # measured hand yaw (deg)
+    @property
+    def opening(self) -> float: ...                                # finger width from the finger joints (m)
+    def wrench(self) -> tuple[np.ndarray, np.ndarray]: ...         # wrist force (N), torque (N m), sensor frame
+    def wait(self, seconds: float) -> None: ...
+    def set_target(self, pos: Sequence[float], yaw: float | None = None) -> None: ...
+    def move_to(self, pos: Sequence[float], yaw: float | None = None, speed: float = 0.25,
+                settle_tol: float = 0.001, max_settle: float = 0.4) -> float: ...
+    def open(self, width: float | None = None, seconds: float = 0.25) -> None: ...
+    def grip(self, width: float, force: float | None = None, seconds: float = 0.3) -> float: ...
+    def close(self, seconds: float = 0.25) -> float: ...
 
 
 class GripperControl:
@@ -25,9 +62,13 @@ class GripperControl:
         on_step: Called after every physics step (e.g. to record frames).
     """
 
+    name = "hand"
+
     def __init__(self, scene: Scene, on_step: Callable[[], None] | None = None):
         self.scene = scene
         m = scene.model
+        self._force = int(m.sensor_adr[m.sensor("wrist_force").id])
+        self._torque = int(m.sensor_adr[m.sensor("wrist_torque").id])
         self._mocap = int(m.body_mocapid[m.body("hand_target").id])
         self._hand = m.body("hand").id
         self._jl = m.joint("finger_left").qposadr[0]
@@ -46,8 +87,26 @@ class GripperControl:
 
     @property
     def hand_pos(self) -> np.ndarray:
-        """Actual hand position (m)."""
+        """Measured hand position (m): the hand body's own pose, nothing it holds."""
         return self.scene.data.xpos[self._hand].copy()
+
+    @property
+    def hand_yaw(self) -> float:
+        """Measured hand yaw (deg)."""
+        return float(yaw_of_quat(self.scene.data.xquat[self._hand]))
+
+    @property
+    def time(self) -> float:
+        """Simulated time (s)."""
+        return float(self.scene.data.time)
+
+    def wrench(self) -> tuple[np.ndarray, np.ndarray]:
+        """Wrist force (N) and torque (N m) the flange carries, in the hand frame (z up).
+
+        At rest in free air the force is the hand's weight, +z; a push from below lowers it.
+        """
+        sd = self.scene.data.sensordata
+        return np.array(sd[self._force:self._force + 3]), np.array(sd[self._torque:self._torque + 3])
 
     @property
     def opening(self) -> float:
@@ -57,9 +116,8 @@ class GripperControl:
 
     # --------------------------------------------------------------- commands
     def _step(self, n: int = 1) -> None:
-        mj = import_mujoco()
         for _ in range(n):
-            mj.mj_step(self.scene.model, self.scene.data)
+            self.scene.step()
             if self.on_step is not None:
                 self.on_step()
 

@@ -10,16 +10,17 @@ from typing import Any, Mapping
 from ..model.errors import ProfileError
 from ..model.io import Document, child_path, is_finite_number, load_yaml_file, load_yaml_text
 
-_SECTIONS = ("solver", "contact", "brick", "plate", "pick_plate", "table", "gripper", "executor", "render")
+_SECTIONS = ("solver", "contact", "brick", "plate", "pick_plate", "table", "gripper", "executor", "events", "render")
 
 # What a value may be, beyond the kind of the shipped value (a user's file is checked against the
 # shipped one). Counts are integers; divisors and masses must be > 0 (a zero speed or timestep
 # divides by zero mid-run, a zero mass fails MuJoCo's compiler); a stud polygon needs 3 sides.
 _INTEGER = {("solver", "iterations"), ("solver", "ls_iterations"), ("contact", "condim"),
             ("brick", "stud_segments"), ("plate", "collision_margin_studs"), ("executor", "straighten_rounds"),
-            ("executor", "retries"), ("render", "width"), ("render", "height")}
-_POSITIVE = {("solver", "timestep"), ("executor", "speed"), ("executor", "vertical_speed"), ("brick", "density"),
-             ("gripper", "hand_mass"), ("gripper", "finger_mass"), ("render", "width"), ("render", "height"),
+            ("executor", "retries"), ("events", "check_every"), ("render", "width"), ("render", "height")}
+_POSITIVE = {("solver", "timestep"), ("executor", "speed"), ("executor", "vertical_speed"), ("executor", "control_dt"),
+             ("events", "check_every"), ("events", "max_speed"), ("brick", "density"),
+             ("gripper", "hand_mass"), ("gripper", "finger_mass"), ("gripper", "flange_mass"), ("render", "width"), ("render", "height"),
              ("render", "fovy")}
 _MINIMUM = {("brick", "stud_segments"): 3}
 _CHOICES = {("solver", "cone"): ("elliptic", "pyramidal"), ("contact", "condim"): (1, 3, 4, 6)}  # MuJoCo's

@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import math
 import time
 import zlib
 from dataclasses import dataclass, field
@@ -19,11 +20,58 @@ from ..model import table
 from ..model.task import Brick, Task
 from ..model.taskset import TaskSet, load_taskset, task_key, tier_from_path
 from ..validators.precheck import load_checked_task
-from .executor import PERCEPTION, Executor, StepOutcome
+from .executor import Executor, StepOutcome, pose_errors
 from .params import SimParams, load_sim_params
+from .perception import KINDS, NOISY, ORACLE
 
-SYSTEM = "wbm-gen mujoco runner (mocap Franka-Hand gripper, oracle perception)"
 RAN, INFEASIBLE, ERROR = "ran", "infeasible", "error"
+#: The robot every run drives today: the mocap-driven Franka-Hand-like gripper of :mod:`.gripper`.
+ROBOT = "hand"
+
+
+def system_name(perception: str) -> str:
+    """The final state's ``system``: the runner, its robot and its perception."""
+    return f"wbm-gen mujoco runner (mocap Franka-Hand gripper, {perception} perception)"
+
+
+def check_perception(perception: str, pose_noise_mm: float | None, yaw_noise_deg: float | None) -> tuple[float, float]:
+    """The (pose mm, yaw deg) noise of a perception choice: 1 / 1 for ``noisy`` unless given, 0 / 0 for ``oracle``.
+
+    Raises:
+        UsageError: unknown perception, noise given for ``oracle``, or a noise that is not a finite number >= 0.
+    """
+    if perception not in KINDS:
+        raise UsageError(f"perception must be one of {', '.join(KINDS)}, not {perception!r}")
+    if perception == ORACLE:
+        if pose_noise_mm or yaw_noise_deg:
+            raise UsageError("a pose or yaw noise needs the noisy perception: add --perception noisy "
+                             "(perception='noisy')")
+        return 0.0, 0.0
+    out = []
+    for label, v in (("pose noise (mm)", pose_noise_mm), ("yaw noise (deg)", yaw_noise_deg)):
+        v = 1.0 if v is None else v
+        if not (isinstance(v, (int, float)) and math.isfinite(v) and 0 <= v <= 100):
+            raise UsageError(f"{label} must be a finite number in [0, 100], got {v!r}")
+        out.append(float(v))
+    return out[0], out[1]
+
+
+def make_robot(scene, on_step: Callable[[], None] | None = None):
+    """The robot the executor drives on ``scene`` (today's mocap hand), stepping ``on_step`` after every physics step."""
+    from .gripper import GripperControl
+
+    return GripperControl(scene, on_step)
+
+
+def step_truth(scene, step, profile: WorkspaceProfile, tol) -> dict[str, Any]:
+    """Diagnostics of a step from the simulator's true state (recorded, never decided on)."""
+    from ..model.rotation import tilt_of_quat, yaw_of_quat
+
+    pos, q = scene.brick_pose(step.name)
+    exy, ez, eyaw, tilt = pose_errors(step, pos, yaw_of_quat(q), tilt_of_quat(q), profile)
+    ok = exy <= tol.planar and abs(ez) <= tol.seat_z and eyaw <= tol.yaw and tilt <= tol.tilt
+    return {"error_xy": round(exy, 6), "error_z": round(ez, 6), "error_yaw": round(eyaw, 4), "tilt": round(tilt, 4),
+            "within_tolerance": bool(ok)}
 
 
 @dataclass
@@ -45,9 +93,13 @@ class RunRecord:
         score: The scorer's ``TaskScore`` as a dict, when scored.
         images: Pictures written.
         error: What went wrong, for ``error`` / ``infeasible``.
-        perception: How pick poses were obtained.
+        robot: The robot that ran it (``hand``: the mocap-driven idealised hand).
+        perception: Where the executor's brick poses came from: ``name`` (``oracle`` | ``noisy``),
+            ``pose_noise_mm``, ``yaw_noise_deg``, ``seed`` and a ``note``.
         physics_warnings: MuJoCo warnings raised during the run (name -> count), e.g. ``bad_qacc``
             when the physics diverged and MuJoCo reset the state.
+        events: What the runner's monitor saw (see :mod:`.events`): fast bricks, bricks off the
+            table, hand contacts outside a grasp or press, MuJoCo warnings.
     """
 
     task: str
@@ -63,21 +115,24 @@ class RunRecord:
     score: dict[str, Any] | None = None
     images: list[str] = field(default_factory=list)
     error: str | None = None
-    perception: str = PERCEPTION
+    robot: str = ROBOT
+    perception: dict[str, Any] = field(default_factory=lambda: {"name": ORACLE})
     physics_warnings: dict[str, int] = field(default_factory=dict)
+    events: list[dict[str, Any]] = field(default_factory=list)
 
     def first_failed_step(self) -> StepOutcome | None:
-        return next((s for s in self.steps if s.status != "placed"), None)
+        """The first step whose brick was not placed, or that knocked a placed brick out of tolerance."""
+        return next((s for s in self.steps if not s.ok), None)
 
     def to_dict(self) -> dict[str, Any]:
         return {"task": self.task, "tier": self.tier, "path": self.path, "status": self.status,
-                "plan_source": self.plan_source, "perception": self.perception,
+                "plan_source": self.plan_source, "robot": self.robot, "perception": self.perception,
                 "sim_s": round(self.sim_s, 3), "wall_s": round(self.wall_s, 3),
                 "planning_s": None if self.planning_s is None else round(self.planning_s, 6), "real_time_factor":
                     round(self.sim_s / self.wall_s, 2) if self.wall_s else None,
                 "steps": [s.to_dict() for s in self.steps], "final_state": self.final_state,
                 "score": self.score, "images": self.images, "error": self.error,
-                "physics_warnings": self.physics_warnings}
+                "physics_warnings": self.physics_warnings, "events": self.events}
 
 
 def refuse_existing_outputs(key: str, out_dir: str | Path, render: bool) -> None:
@@ -118,13 +173,16 @@ def final_state_of(scene, record: RunRecord) -> FinalState:
     blocks = [scene.brick_observed(n) for n in scene.bricks]
     return FinalState.from_bricks(record.task, blocks, planning_s=None if record.planning_s is None else round(record.planning_s, 6),
                                   wall_s=round(record.wall_s, 3), robot_contact=bool(scene.hand_touches()),
-                                  system=SYSTEM, sim_s=round(float(scene.time), 3))
+                                  system=system_name(record.perception.get("name", ORACLE)),
+                                  sim_s=round(float(scene.time), 3))
 
 
 def run_task(path: str | Path, plan: Plan | str | Path | None = None, *, profile: WorkspaceProfile | None = None,
              params: SimParams | None = None, out_dir: str | Path | None = None, render: bool = False,
              seed: int | None = None, score: bool = True, force: bool = False,
-             on_step: Callable[[StepOutcome], None] | None = None, key: str | None = None) -> RunRecord:
+             on_step: Callable[[StepOutcome], None] | None = None, key: str | None = None,
+             perception: str = ORACLE, pose_noise_mm: float | None = None,
+             yaw_noise_deg: float | None = None) -> RunRecord:
     """Run one ground-truth task in simulation and score it.
 
     Args:
@@ -139,11 +197,16 @@ def run_task(path: str | Path, plan: Plan | str | Path | None = None, *, profile
         force: Overwrite existing outputs (default: refuse, before simulating).
         on_step: Called with each step's outcome.
         key: Task key naming the outputs (default: :func:`wbm_gen.model.taskset.task_key` of ``path``).
+        perception: ``oracle`` (exact poses) or ``noisy`` (see :mod:`.perception`); its generator
+            comes from ``seed`` (0 when None) and the task key.
+        pose_noise_mm: Noisy perception's planar standard deviation per axis (mm; default 1).
+        yaw_noise_deg: Noisy perception's yaw standard deviation (deg; default 1).
 
     Returns:
         The run record; user-caused problems (unreadable task, one that fails the checks a run
         presupposes, a target-only file, corrupt plan, a plan for another task, an existing
-        output) come back as ``status='error'`` with one message, never as exceptions.
+        output, a perception option that does not fit) come back as ``status='error'`` with one
+        message, never as exceptions.
     """
     t0 = time.perf_counter()
     p = Path(path)
@@ -152,6 +215,9 @@ def run_task(path: str | Path, plan: Plan | str | Path | None = None, *, profile
     prof = profile or load_profile()
     prm = params or load_sim_params()
     try:
+        pose_mm, yaw_deg = check_perception(perception, pose_noise_mm, yaw_noise_deg)
+        rec.perception = {"name": perception, "pose_noise_mm": pose_mm, "yaw_noise_deg": yaw_deg,
+                          "seed": (0 if seed is None else seed) if perception == NOISY else None}
         if out_dir is not None and not force:
             refuse_existing_outputs(rec.task, out_dir, render)  # before simulating: a refusal costs nothing
         task = load_checked_task(p, prof)
@@ -188,10 +254,26 @@ def run_task(path: str | Path, plan: Plan | str | Path | None = None, *, profile
         from .render import render_image
 
         images.append(render_image(scene))
-    ex = Executor(scene)
-    rec.steps = ex.run_plan(plan_obj, on_step)
+    from ..scoring.tolerances import load_tolerances
+    from .events import EventMonitor
+    from .perception import make_perception
+
+    seen = make_perception(perception, scene, seed=seed, key=rec.task, pose_noise_mm=pose_mm, yaw_noise_deg=yaw_deg)
+    rec.perception["note"] = seen.describe()["note"]
+    monitor = EventMonitor(scene)
+    ex = Executor(make_robot(scene, monitor), seen, task, prof, prm, on_phase=monitor.phase)
+    tol = load_tolerances()
+
+    def after_step(o: StepOutcome) -> None:
+        if o.status not in ("missing", "grasp_failed"):
+            o.truth = step_truth(scene, plan_obj.steps[o.step - 1], prof, tol)
+        if on_step is not None:
+            on_step(o)
+
+    rec.steps = ex.run_plan(plan_obj, after_step)
     rec.sim_s = scene.time
     rec.physics_warnings = scene.warnings()
+    rec.events = [ev.to_dict() for ev in monitor.finish(rec.physics_warnings)]
     rec.status = RAN
     rec.wall_s = time.perf_counter() - t0
     final = final_state_of(scene, rec)
@@ -226,18 +308,19 @@ def run_task(path: str | Path, plan: Plan | str | Path | None = None, *, profile
 
 
 def _worker(job: tuple) -> RunRecord:
-    path, key, plan, out_dir, render, seed, profile_path, force, params_path = job
+    path, key, plan, out_dir, render, seed, profile_path, force, params_path, seeing = job
     prof = load_profile(profile_path) if profile_path else None
     prm = load_sim_params(params_path) if params_path else None
     return run_task(path, plan, profile=prof, params=prm, out_dir=out_dir, render=render, seed=seed, force=force,
-                    key=key)
+                    key=key, perception=seeing[0], pose_noise_mm=seeing[1], yaw_noise_deg=seeing[2])
 
 
 def run_files(paths: Sequence[str | Path] | TaskSet, plans_dir: str | Path | None = None, *, workers: int = 1,
               out_dir: str | Path | None = None, render: bool = False, seed: int | None = None,
               profile_path: str | None = None, force: bool = False,
               progress: Callable[[int, int], None] | None = None,
-              sim_params_path: str | None = None) -> list[RunRecord]:
+              sim_params_path: str | None = None, perception: str = ORACLE, pose_noise_mm: float | None = None,
+              yaw_noise_deg: float | None = None) -> list[RunRecord]:
     """Run every task of a set (its ground-truth files), in ``workers`` processes; records in task order.
 
     ``paths`` are task files, folders, release roots or globs (see
@@ -246,16 +329,19 @@ def run_files(paths: Sequence[str | Path] | TaskSet, plans_dir: str | Path | Non
     workspace profile / simulation-parameter file (None: the shipped ones); each worker loads
     them. A task whose plan file is missing from ``plans_dir`` is an ``error`` record, not a
     silent solve. Outputs are named by task key: ``out_dir/tierN/task_NNN.final.yaml``.
+    ``perception``, ``pose_noise_mm``, ``yaw_noise_deg``: as for :func:`run_task`.
 
     Raises:
         UsageError: a path is missing, two inputs are the same task, a task is known only from a
-            target-only (``benchmark_tasks``) file, or ``workers`` < 1.
+            target-only (``benchmark_tasks``) file, ``workers`` < 1, or a perception option that
+            does not fit (see :func:`check_perception`).
         OutputExistsError: an output of some task exists and ``force`` is False (before anything runs).
         LoadError, ProfileError: ``sim_params_path`` cannot be read or lacks a section (checked
             before any task runs).
     """
     if workers < 1:
         raise UsageError(f"workers must be at least 1, got {workers}")
+    check_perception(perception, pose_noise_mm, yaw_noise_deg)
     if sim_params_path:
         load_sim_params(sim_params_path)
     tasks = paths if isinstance(paths, TaskSet) else load_taskset(paths)
@@ -273,7 +359,8 @@ def run_files(paths: Sequence[str | Path] | TaskSet, plans_dir: str | Path | Non
         if plans_dir is not None:
             plan = find_plan(t.key, Path(plans_dir)) or Path(plans_dir) / (t.key + ".plan.yaml")  # missing: reported
         jobs.append((str(t.ground_truth), t.key, None if plan is None else str(plan),
-                     None if out_dir is None else str(out_dir), render, seed, profile_path, force, sim_params_path))
+                     None if out_dir is None else str(out_dir), render, seed, profile_path, force, sim_params_path,
+                     (perception, pose_noise_mm, yaw_noise_deg)))
     out: list[RunRecord | None] = [None] * len(jobs)
     done = 0
     if workers <= 1 or len(jobs) <= 1:
@@ -342,14 +429,33 @@ def render_table(records: Sequence[RunRecord | dict[str, Any]], fmt: str = "text
         elif r["status"] == INFEASIBLE:
             notes.append(f"{r['task']}: certified infeasible, not run: {r['error']}")
         elif r["score"] and not r["score"]["success"]:
-            bad = next((s for s in r["steps"] if s["status"] != "placed"), None)
+            bad = next((s for s in r["steps"] if s["status"] != "placed" or s.get("disturbed")), None)
             where = f"step {bad['step']} ({bad['name']}): {bad['status']}: {bad['detail']}" if bad else \
-                "every step placed; the structure moved afterwards"
+                "every step placed as observed; the structure moved afterwards"
             warn = r.get("physics_warnings") or {}
             extra = f"; MuJoCo warnings {', '.join(f'{k} x{v}' for k, v in sorted(warn.items()))}" if warn else ""
+            evs = [e for e in r.get("events") or [] if e["kind"] != "mujoco_warning"]
+            if evs:
+                shown = "; ".join(_event_line(e) for e in evs[:3])
+                extra += f"; events: {shown}" + (f" and {len(evs) - 3} more" if len(evs) > 3 else "")
             notes.append(f"{r['task']}: failed (accuracy {r['score']['accuracy']:.2f}); first bad {where}{extra}")
     if notes:
         lines += ["", *notes]
     lines.append("")
-    lines.append(f"perception: {PERCEPTION}")
+    kinds = sorted({_perception_line(r) for r in records if r["status"] == RAN}) or [_perception_line({})]
+    lines += [f"robot: {ROBOT} (mocap-driven idealised Franka-Hand gripper)"] + [f"perception: {k}" for k in kinds]
     return "\n".join(lines)
+
+
+def _event_line(e: dict[str, Any]) -> str:
+    from .events import Event
+
+    return Event(e["kind"], e["brick"], e["t0"], e["t1"], e["value"], e.get("state", "")).line()
+
+
+def _perception_line(r: dict[str, Any]) -> str:
+    p = r.get("perception") or {"name": ORACLE}
+    if p.get("name") == NOISY:
+        return (f"noisy: exact poses plus seeded Gaussian errors, {p['pose_noise_mm']:g} mm per axis and "
+                f"{p['yaw_noise_deg']:g} deg, per observation (seed {p.get('seed')})")
+    return "oracle: exact brick poses read from the simulator (through the perception module)"

@@ -218,6 +218,9 @@ def scene_xml(task: Task, profile: WorkspaceProfile | None = None, params: SimPa
          f'<camera name="external" pos="{_f(rd["camera_pos"])}" xyaxes="{_look_at(rd["camera_pos"], rd["camera_target"])}" '
          f'fovy="{rd["fovy"]}"/>',
          f'<camera name="top" pos="{acx:.4g} {acy:.4g} 0.9" xyaxes="1 0 0 0 1 0" fovy="35"/>',
+         # a floor under the table, so a dropped brick lands instead of falling for ever
+         f'<geom class="static" name="floor" type="plane" pos="0.3 0 {table_top - float(prm.table["floor_depth"]):.6g}" '
+         f'size="{4 * tx:.6g} {4 * ty:.6g} 0.1" rgba="{_f(prm.table["floor_color"])}"/>',
          f'<geom class="static" name="table" type="box" pos="0.3 0 {table_top - tz:.6g}" size="{tx} {ty} {tz}" rgba="{_f(prm.table["color"])}"/>',
          f'<body name="assembly_plate" pos="{acx:.6g} {acy:.6g} {z0:.6g}">',
          f'<geom class="static" name="assembly_plate" type="box" pos="0 0 {-pt / 2:.6g}" size="{(ap.xmax - ap.xmin) / 2:.6g} '
@@ -247,9 +250,15 @@ def scene_xml(task: Task, profile: WorkspaceProfile | None = None, params: SimPa
     half = pg.max_opening / 2
     home = (acx + 0.25, acy - 0.2, 0.35)
     palm = float(gp["palm_height"])
+    # the mocap weld drags a light flange; the hand hangs from it through the wrist force/torque sensor
+    # (a child body without a joint), so the sensor reads what the flange transmits: the hand's weight,
+    # a held brick, and every contact on the hand or fingers
     x += [f'<body name="hand_target" mocap="true" pos="{_f(home)}"/>',
-          f'<body name="hand" pos="{_f(home)}" gravcomp="1">',
+          f'<body name="flange" pos="{_f(home)}" gravcomp="1">',
           '<freejoint name="hand"/>',
+          f'<inertial pos="0 0 {fl + palm:.6g}" mass="{gp["flange_mass"]}" diaginertia="1e-5 1e-5 1e-5"/>',
+          f'<body name="hand" gravcomp="1">',
+          f'<site name="wrist" pos="0 0 {fl + palm:.6g}" size="0.005"/>',
           f'<inertial pos="0 0 {fl + palm / 2:.6g}" mass="{gp["hand_mass"]}" diaginertia="0.003 0.003 0.002"/>',
           f'<geom name="palm" type="box" pos="0 0 {fl + palm / 2:.6g}" size="{half + ft:.6g} {fw:.6g} {palm / 2:.6g}" '
           f'rgba="0.92 0.92 0.92 1" mass="0"/>',
@@ -261,9 +270,10 @@ def scene_xml(task: Task, profile: WorkspaceProfile | None = None, params: SimPa
               f'<geom class="pad" name="pad_{side}" type="box" pos="{sign * ft / 2:.6g} 0 {fl / 2:.6g}" '
               f'size="{ft / 2:.6g} {fw / 2:.6g} {fl / 2:.6g}" mass="{gp["finger_mass"]}"/>',
               "</body>"]
-    x += ["</body>", "</worldbody>",
+    x += ["</body>", "</body>", "</worldbody>",
           '<contact><exclude body1="finger_left" body2="finger_right"/></contact>',
-          f'<equality><weld name="hand_weld" body1="hand_target" body2="hand" solref="{_f(gp["weld_solref"])}"/></equality>',
+          f'<equality><weld name="hand_weld" body1="hand_target" body2="flange" solref="{_f(gp["weld_solref"])}"/></equality>',
+          '<sensor><force name="wrist_force" site="wrist"/><torque name="wrist_torque" site="wrist"/></sensor>',
           "<actuator>"]
     for side in ("left", "right"):
         x.append(f'<position name="finger_{side}" joint="finger_{side}" kp="{gp["finger_kp"]}" '

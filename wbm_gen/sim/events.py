@@ -1,0 +1,137 @@
+"""Event monitor: what went wrong physically during a run, read from the simulator beside the executor.
+
+The monitor is the runner's, not the executor's: it reads true brick states and contacts
+every ``events.check_every`` physics steps and records
+
+- ``brick_fast``: a brick's centre moving faster than ``events.max_speed``;
+- ``left_workspace``: a brick outside the table's extent or below its top;
+- ``hand_contact``: the hand or a finger touching a brick other than the one the current step
+  handles, outside a press (``press``, ``repress``, ``straighten``);
+- ``mujoco_warning``: a MuJoCo warning (added at the end, from the warning counters).
+
+Consecutive detections of one (kind, brick) are one event with its first and last time and
+the peak value. The executor never sees any of it: it decides from perception and
+proprioception alone.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+from typing import Any
+
+import numpy as np
+
+#: Executor states in which the hand may touch the structure (it is pressing on it).
+PRESSING = ("press", "repress", "straighten")
+
+
+@dataclass
+class Event:
+    """One event.
+
+    Attributes:
+        kind: ``brick_fast`` | ``left_workspace`` | ``hand_contact`` | ``mujoco_warning``.
+        brick: The brick concerned (for a warning, the warning's name).
+        t0: First simulated time seen (s).
+        t1: Last simulated time seen (s).
+        value: Peak value: speed (m/s), distance outside (m), or the warning count.
+        state: The executor state at ``t0`` (with the step's brick), e.g. ``move 2x2_brick_3``.
+    """
+
+    kind: str
+    brick: str
+    t0: float
+    t1: float
+    value: float
+    state: str = ""
+
+    def to_dict(self) -> dict[str, Any]:
+        return {"kind": self.kind, "brick": self.brick, "t0": round(self.t0, 3), "t1": round(self.t1, 3),
+                "value": round(self.value, 4), "state": self.state}
+
+    def line(self) -> str:
+        """A short human line, e.g. ``brick_fast 2x2_brick_3 2.41 m/s at 12.3 s (straighten)``."""
+        unit = {"brick_fast": " m/s", "left_workspace": " m out", "hand_contact": " N"}.get(self.kind, "")
+        where = f" ({self.state})" if self.state else ""
+        return f"{self.kind} {self.brick} {self.value:.3g}{unit} at {self.t0:.2f} s{where}"
+
+
+class EventMonitor:
+    """Watches a scene while it runs; call it after every physics step.
+
+    Args:
+        scene: The simulated scene.
+    """
+
+    def __init__(self, scene):
+        self.scene = scene
+        m = scene.model
+        ev = scene.params.events
+        self.max_speed = float(ev["max_speed"])
+        self.every = max(1, int(ev["check_every"]))
+        self.gap = float(ev["merge_gap"])
+        self._names = list(scene.bricks)
+        self._bodies = np.array([scene.bricks[n] for n in self._names], dtype=int)
+        self._index = {int(b): k for k, b in enumerate(self._bodies)}
+        self._dof = np.array([int(m.jnt_dofadr[m.body_jntadr[b]]) for b in self._bodies], dtype=int)
+        hand = [m.body(n).id for n in ("hand", "finger_left", "finger_right")]
+        self._is_hand = np.zeros(m.nbody, bool)
+        self._is_hand[hand] = True
+        self._is_brick = np.full(m.nbody, -1, int)
+        self._is_brick[self._bodies] = np.arange(len(self._bodies))
+        tx, ty, _ = scene.params.table["size"]
+        top = scene.profile.assembly_z - float(scene.params.plate["thickness"])
+        # the table box is centred at x 0.3 (scene.scene_xml); a brick off its top or below it has left
+        self._box = (0.3 - tx, 0.3 + tx, -ty, ty, top - 0.01)
+        self.events: list[Event] = []
+        self._open: dict[tuple[str, str], Event] = {}
+        self._n = 0
+        self.state = ""
+        self.brick = ""
+
+    def phase(self, state: str, brick: str) -> None:
+        """The executor entered ``state`` while handling ``brick`` (contacts with it are expected)."""
+        self.state, self.brick = state, brick
+
+    def _note(self, kind: str, brick: str, t: float, value: float) -> None:
+        ev = self._open.get((kind, brick))
+        if ev is not None and t - ev.t1 <= self.gap:
+            ev.t1, ev.value = t, max(ev.value, value)
+            return
+        ev = Event(kind, brick, t, t, value, f"{self.state} {self.brick}".strip())
+        self._open[(kind, brick)] = ev
+        self.events.append(ev)
+
+    def __call__(self) -> None:
+        self._n += 1
+        if self._n % self.every:
+            return
+        d = self.scene.data
+        t = float(d.time)
+        v = np.linalg.norm(d.qvel[self._dof[:, None] + np.arange(3)], axis=1)
+        for k in np.flatnonzero(v > self.max_speed):
+            self._note("brick_fast", self._names[k], t, float(v[k]))
+        p = d.xpos[self._bodies]
+        x0, x1, y0, y1, zmin = self._box
+        out = np.maximum.reduce([x0 - p[:, 0], p[:, 0] - x1, y0 - p[:, 1], p[:, 1] - y1, zmin - p[:, 2]])
+        for k in np.flatnonzero(out > 0):
+            self._note("left_workspace", self._names[k], t, float(out[k]))
+        if d.ncon and self.state not in PRESSING:
+            m = self.scene.model
+            g = d.contact.geom[:d.ncon]
+            b = m.geom_bodyid[g]
+            hand = self._is_hand[b]
+            pair = hand[:, 0] ^ hand[:, 1]
+            if pair.any():
+                other = np.where(hand[:, 0], b[:, 1], b[:, 0])[pair]
+                for body in set(int(x) for x in other):
+                    k = self._is_brick[body]
+                    if k >= 0 and self._names[k] != self.brick:
+                        self._note("hand_contact", self._names[k], t, 0.0)
+
+    def finish(self, warnings: dict[str, int]) -> list[Event]:
+        """The events of the run, MuJoCo ``warnings`` (name -> count) appended."""
+        t = float(self.scene.data.time)
+        for name, n in sorted(warnings.items()):
+            self.events.append(Event("mujoco_warning", name, t, t, float(n), ""))
+        return self.events
