@@ -12,8 +12,8 @@ from wbm_gen.model.final_state import load_final_state
 from wbm_gen.planner import solve
 from wbm_gen.sim import run_task
 
-# a step observes, picks, places and presses, then observes the structure again
-STATES = ["observe", "pregrasp", "open", "descend", "grasp", "lift", "move", "press", "release", "observe"]
+# a step observes, centres the brick and picks it, places and presses it, then observes the structure again
+STATES = ["observe", "pregrasp", "centre", "open", "descend", "grasp", "lift", "move", "press", "release", "observe"]
 
 
 def test_tier1_task_runs_end_to_end_and_every_brick_is_at_its_target(gt, profile, tmp_path):
@@ -21,7 +21,7 @@ def test_tier1_task_runs_end_to_end_and_every_brick_is_at_its_target(gt, profile
     rec = run_task(path, out_dir=tmp_path, profile=profile)
     assert rec.status == "ran" and rec.plan_source == "solved"
     assert [s.status for s in rec.steps] == ["placed", "placed"]
-    assert all(s.states[:10] == STATES for s in rec.steps)
+    assert all(s.states == STATES for s in rec.steps)
     task = load_task(path)
     final = load_final_state(rec.final_state)
     by_name = {b.name: b for b in final.blocks}

@@ -232,3 +232,27 @@ def test_the_executed_seat_press_is_the_plans_press_location(gt, profile, tmp_pa
             assert all(p["at"] == pytest.approx(list(st.press_location), abs=1e-6) for p in out.presses
                        if p["why"] == "repress")
     assert plan.steps[-1].press_location[0] == pytest.approx(0.032)  # the off-centre case was exercised
+
+
+def test_placed_bricks_are_tracked_over_noisy_observations_and_reset_when_they_move(gt, profile):
+    from wbm_gen.sim.perception import NoisyPerception, perception_rng
+
+    mujoco = import_mujoco()
+    task = load_task(gt(1, "task_001"))
+    scene = build_scene(task, profile)
+    ex = Executor(GripperControl(scene), NoisyPerception(scene, perception_rng(1, "track"), 1.0, 1.0), task,
+                  profile, load_sim_params())
+    name = "4x2_brick_1"
+    ex.placed = {name: task.blocks[0]}
+    true = scene.brick_pose(name)[0][:2]
+    for _ in range(100):
+        ex.observe()
+    mean, k = ex.tracked[name]
+    # 100 looks at 1 mm per axis: the mean is within 5 standard errors (5 * 1 mm / 10) of the truth
+    assert k == 100 and np.all(np.abs(mean - true) < 0.0005)
+    m, d = scene.model, scene.data
+    adr = m.jnt_qposadr[m.body_jntadr[scene.bricks[name]]]
+    d.qpos[adr] += 0.02  # it is knocked 2 cm along x: far beyond 3 * sqrt(2) sigma = 4.2 mm
+    mujoco.mj_forward(m, d)
+    ex.observe()
+    assert ex.tracked[name][1] == 1 and abs(ex.tracked[name][0][0] - true[0] - 0.02) < 0.005

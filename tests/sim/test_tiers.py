@@ -19,3 +19,6 @@ def test_one_task_per_tier_succeeds(tier, gt, profile):
     assert failed == []
     assert rec.score["success"] is True, rec.score["failures"]
     assert rec.physics_warnings == {}  # no divergence, no contact-buffer overflow
+    # transit rose clear of the structure: no hand contact outside a press, no brick flung or off the table
+    assert rec.events == []
+    assert all(s.moved == {} and s.disturbed == [] and s.truth["within_tolerance"] for s in rec.steps)

@@ -72,6 +72,9 @@ gripper:
                              # 12 g brick oscillate; 20 N holds (48 N of friction) with a 0.45 mm squeeze
   finger_kp: 2000.0          # N/m: the grip is a spring, target = brick width - 2*grip_force/kp (tuned: a force-
                              # saturated actuator pushing a constant force into the contact limit-cycles)
+  settle_yaw: 0.5            # chosen: deg: a move ends once the hand is this close to the commanded yaw (and settle_tol in position)
+  close_speed: 0.1           # chosen: m/s the finger-to-finger command closes at before a grip's squeeze (Franka Hand:
+                             # up to 0.1 m/s per finger is its datasheet's 0.05 m/s x 2): a brick met off-centre slides along
   finger_damping: 30.0       # N s/m (tuned with finger_kp: the grip settles in ~60 ms without chatter)
   finger_armature: 0.0       # kg reflected drive inertia; tuned: any armature makes the pad contact stiffer-looking and less stable
   pad_friction: [1.2, 0.01, 0.0001]  # rubber-like pads (Franka fingertips are rubber-coated)
@@ -105,11 +108,19 @@ executor:
   seat_force: 2.0            # chosen: N of upward push on the wrist (over its reading before the press) that, with the hand
                              # at the seat height, says the brick bottomed out on its studs (a brick weighs 0.1-0.2 N;
                              # seating pushes peak at 9-30 N on tier2/task_079)
+  press_force_max: 30.0      # chosen: N: a press stops at this push whatever the height, about twice the 13 N clutch (a 47 N
+                             # push slipped a brick 4 mm up the grip; 225 N flung bricks off the table)
   engage_force: 8.0          # tuned: N: a held brick set on its studs before the plan's press elsewhere is let go once
                              # the wrist feels this push (at 1-4 N tier4/task_002 and 007 stay on the stud tops)
   grasp_width_tol: 0.003     # chosen: m: held iff the fingers stop this close to the brick's width (a grip on nothing closes
                              # 2 * grip_force / finger_kp = 20 mm inside it)
   press_centre_tol: 0.001    # chosen: m: a plan press location this close to the brick's centre is pressed through the grip
+  centre_squeeze: true       # chosen: before a grasp, squeeze the brick across the grasp axis and let go, so it ends centred in
+                             # the hand on both axes and square to it whatever the perception's error (the hand knows its pose)
+  centre_force: 3.0          # tuned: N per finger of the centring squeeze (at the grip's 20 N, letting go kicked a 2x2 15 deg
+                             # and 3 mm aside on tier3/task_008; sliding a brick on the plate needs ~0.04 N)
+  pick_margin: 0.005         # chosen: m per side an open finger keeps beyond the brick face and the clearance at a pick:
+                             # room for 5 sigma of a 1 mm perception error (a 4x2's long side then needs 77.8 of the 80 mm stroke)
   moved_tol: 0.001           # chosen (a quarter of the scorer's 4 mm): m: a placed brick observed to move farther during a
                              # step is listed as moved (at least 3 sigma of the perception's noise on a difference)
 

@@ -34,7 +34,7 @@ class Event:
         brick: The brick concerned (for a warning, the warning's name).
         t0: First simulated time seen (s).
         t1: Last simulated time seen (s).
-        value: Peak value: speed (m/s), distance outside (m), or the warning count.
+        value: Peak speed (m/s) | peak distance outside (m) | checks the contact was seen in | the warning count.
         state: The executor state at ``t0`` (with the step's brick), e.g. ``move 2x2_brick_3``.
     """
 
@@ -51,7 +51,7 @@ class Event:
 
     def line(self) -> str:
         """A short human line, e.g. ``brick_fast 2x2_brick_3 2.41 m/s at 12.3 s (straighten)``."""
-        unit = {"brick_fast": " m/s", "left_workspace": " m out", "hand_contact": " N"}.get(self.kind, "")
+        unit = {"brick_fast": " m/s", "left_workspace": " m out", "hand_contact": " checks"}.get(self.kind, "")
         where = f" ({self.state})" if self.state else ""
         return f"{self.kind} {self.brick} {self.value:.3g}{unit} at {self.t0:.2f} s{where}"
 
@@ -96,7 +96,7 @@ class EventMonitor:
     def _note(self, kind: str, brick: str, t: float, value: float) -> None:
         ev = self._open.get((kind, brick))
         if ev is not None and t - ev.t1 <= self.gap:
-            ev.t1, ev.value = t, max(ev.value, value)
+            ev.t1, ev.value = t, (ev.value + value if kind == "hand_contact" else max(ev.value, value))
             return
         ev = Event(kind, brick, t, t, value, f"{self.state} {self.brick}".strip())
         self._open[(kind, brick)] = ev
@@ -127,7 +127,7 @@ class EventMonitor:
                 for body in set(int(x) for x in other):
                     k = self._is_brick[body]
                     if k >= 0 and self._names[k] != self.brick:
-                        self._note("hand_contact", self._names[k], t, 0.0)
+                        self._note("hand_contact", self._names[k], t, 1.0)
 
     def finish(self, warnings: dict[str, int]) -> list[Event]:
         """The events of the run, MuJoCo ``warnings`` (name -> count) appended."""

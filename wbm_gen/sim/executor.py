@@ -135,6 +135,10 @@ class Executor:
         self.placed: dict[str, Brick] = {}
         #: The latest observation of every brick in view.
         self.seen: dict[str, Observed] = {}
+        #: Placed bricks' planar position averaged over the observations since they last moved (mean, count):
+        #: a still brick seen again and again is known better than any one noisy look at it.
+        self.tracked: dict[str, tuple[np.ndarray, int]] = {}
+        self._sigma = float(getattr(perception, "pose_sigma", 0.0))
         big = max(bt.studs[0] * bt.studs[1] for bt in profile.brick_types.values())
         bt = next(bt for bt in profile.brick_types.values() if bt.studs[0] * bt.studs[1] == big)
         # the farthest a brick's corner reaches from its centre: a tilted brick's top rises by this * sin(tilt)
@@ -149,9 +153,26 @@ class Executor:
             self.on_phase(state, self._brick)
 
     def observe(self) -> dict[str, Observed]:
-        """A new observation of every brick in view (kept as :attr:`seen`)."""
+        """A new observation of every brick in view (kept as :attr:`seen`; placed bricks also in :attr:`tracked`)."""
         self.seen = self.perception.observe()
+        lim = self._moved_limit()
+        for n in self.placed:
+            o = self.seen.get(n)
+            if o is None:
+                continue
+            mean, k = self.tracked.get(n, (None, 0))
+            if mean is not None and float(np.linalg.norm(o.pos[:2] - mean)) <= lim:
+                self.tracked[n] = ((mean * k + o.pos[:2]) / (k + 1), k + 1)
+            else:  # first seen placed, or it moved: start again
+                self.tracked[n] = (np.array(o.pos[:2], float), 1)
         return self.seen
+
+    def _moved_limit(self) -> float:
+        """How far a placed brick may seem to move between two observations and still be still (m).
+
+        Two observations of a still brick differ by noise of sigma * sqrt(2) per axis: 3 of those, at least ``moved_tol``.
+        """
+        return max(float(self.e["moved_tol"]), 3 * math.sqrt(2) * self._sigma)
 
     def _top_of_structure(self) -> float:
         """Highest perceived brick top (m), a tilted brick's raised corner included."""
@@ -186,7 +207,8 @@ class Executor:
         Seated means the push from below reached ``seat_force`` while the hand is within
         ``seat_check_tol`` of ``seat_z`` (its height with the brick seated): the brick bottomed
         out on its studs. A push at a higher hand (a brick on stud tops) is not a seat: the press
-        goes on, at most ``depth`` below ``seat_z``, where the weld spring bounds the force.
+        goes on, at most ``depth`` below ``seat_z``, and never past ``press_force_max`` (a brick
+        that will not go in is not forced: pushed harder it slips in the grip or flies off).
         Stopping at the seat keeps the force at what seating needs: a press held deeper pushes on
         the structure below, and a cantilever under it tilts.
 
@@ -209,6 +231,8 @@ class Executor:
             peak = max(peak, f)
             if f >= need and r.hand_pos[2] - seat_z < tol:
                 seated = True
+                break
+            if f >= float(e["press_force_max"]):
                 break
         r.wait(float(e["press_time"]))
         return max(peak, self._press_force(tare)), seated
@@ -247,21 +271,29 @@ class Executor:
             turn = wrap(target_hand_yaw - pick_yaw, 180.0)
             pick_yaw = target_hand_yaw - turn
             top = float(o.pos[2]) + H
+            above = (o.pos[0], o.pos[1], top + float(e["pregrasp_z"]))
             self._enter(out, "pregrasp")
-            self.transit(o.pos[:2], pick_yaw, max(self.transport_z(), top + float(e["pregrasp_z"])))
-            r.move_to((o.pos[0], o.pos[1], top + float(e["pregrasp_z"])), pick_yaw, float(e["vertical_speed"]))
+            self.transit(o.pos[:2], pick_yaw, max(self.transport_z(), above[2]))
+            r.move_to(above, pick_yaw, float(e["vertical_speed"]))
+            squeezed = bool(e["centre_squeeze"])
+            if squeezed:
+                self._centre(out, step, local, above, pick_yaw)
             self._enter(out, "open")
-            r.open(opening, float(e["grip_time"]))
+            r.open(self._pick_opening(nominal), float(e["grip_time"]))
             self._enter(out, "descend")
             r.move_to((o.pos[0], o.pos[1], top - grip_depth), pick_yaw, float(e["vertical_speed"]))
             self._enter(out, "grasp")
             width = r.grip(nominal, seconds=float(e["grip_time"]))
-            # where the brick sits in the hand: centred along the closing axis by the fingers, as perceived
-            # along the other; its bottom as perceived below the measured hand
+            # where the brick sits in the hand: its bottom as perceived below the measured hand; centred in
+            # plane by the two squeezes (without the centring squeeze: centred along the closing axis by the
+            # fingers, as perceived along the other)
             hand = r.hand_pos
             rel = np.asarray(o.pos, float) - hand
-            close_dir = np.array([math.cos(math.radians(pick_yaw)), math.sin(math.radians(pick_yaw)), 0.0])
-            rel[:2] -= close_dir[:2] * float(rel[:2] @ close_dir[:2])
+            if squeezed:
+                rel[:2] = 0.0
+            else:
+                close_dir = np.array([math.cos(math.radians(pick_yaw)), math.sin(math.radians(pick_yaw)), 0.0])
+                rel[:2] -= close_dir[:2] * float(rel[:2] @ close_dir[:2])
             self._enter(out, "lift")
             r.move_to((o.pos[0], o.pos[1], top - grip_depth + float(e["grasp_check_lift"])), None,
                       float(e["vertical_speed"]))
@@ -341,6 +373,31 @@ class Executor:
         out.sim_time = r.time
         return out
 
+    def _pick_opening(self, width: float) -> float:
+        """Finger opening at a pick for a brick ``width`` across: room for the clearance and the perception error."""
+        return min(self.robot.max_opening, width + 2 * (self.prof.gripper.clearance + float(self.e["pick_margin"])))
+
+    def _centre(self, out: StepOutcome, step: PlanStep, local: str, above, pick_yaw: float) -> None:
+        """Squeeze the brick across the grasp axis and let go: it slides to the hand's centre line, square to it.
+
+        The grasp that follows centres it along the other axis, so the brick ends centred in the hand
+        whatever the perception's planar and yaw errors (within ``pick_margin``): the hand knows where it is.
+        """
+        r, e, prof = self.robot, self.e, self.prof
+        other = prof.brick_types[step.type].studs[{"x": 1, "y": 0}[local]] * prof.stud_pitch - prof.body_gap
+        across = pick_yaw + 90.0
+        self._enter(out, "centre")
+        r.move_to(above, across, float(e["speed"]))
+        r.open(self._pick_opening(other), float(e["grip_time"]))
+        grip_z = above[2] - float(e["pregrasp_z"]) - prof.gripper.grip_depth  # the grasp's depth below the top
+        r.move_to((above[0], above[1], grip_z), across, float(e["vertical_speed"]))
+        # a light squeeze: sliding a brick on the plate takes a few tens of mN, and a full grip's elastic
+        # energy kicks the brick aside as the pads let go
+        r.grip(other, force=float(e["centre_force"]), seconds=float(e["grip_time"]))
+        r.open(self._pick_opening(other), float(e["grip_time"]))
+        r.move_to(above, across, float(e["vertical_speed"]))
+        r.move_to(above, pick_yaw, float(e["speed"]))
+
     @staticmethod
     def _press_record(why: str, at, through_grip: bool, force: float, seated: bool) -> dict[str, Any]:
         return {"why": why, "at": [round(float(v), 6) for v in at], "through_grip": through_grip,
@@ -391,9 +448,7 @@ class Executor:
 
     def _record_moves(self, out: StepOutcome, name: str, before: dict[str, Observed]) -> None:
         """Which bricks placed before this step moved during it (observed), and which left their tolerances."""
-        sigma = float(getattr(self.perception, "pose_sigma", 0.0))
-        # two observations of a still brick differ by noise of sigma * sqrt(2) per axis: report beyond 3 of those
-        lim = max(float(self.e["moved_tol"]), 3 * math.sqrt(2) * sigma)
+        lim = self._moved_limit()
         for n, b in before.items():
             a = self.seen.get(n)
             if a is None:
@@ -413,13 +468,21 @@ class Executor:
 
         The brick is aimed at its supporters' studs as they are perceived, not at their nominal
         places: a sagging cantilever sits a fraction of a millimetre off, and a brick aimed at the
-        nominal pose then lands on the stud tops. Capped at ``support_shift_max``.
+        nominal pose then lands on the stud tops. Capped at ``support_shift_max``. With a noisy
+        perception the supporters' averaged positions (:attr:`tracked`) are used, and a component
+        within three standard errors of zero is taken as zero: the noise, not a sag (a sag is a
+        fraction of a millimetre; an aim 1.4 mm off, at two standard errors, lands on the stud tops).
         """
-        shifts = [self.seen[n].pos[:2] - np.asarray(self.placed[n].pos[:2])
-                  for n in self._placed_supporters(step.name) if n in self.seen]
-        if not shifts:
+        names = [n for n in self._placed_supporters(step.name) if n in self.seen]
+        if not names:
             return 0.0, 0.0
-        sx, sy = np.mean(shifts, axis=0)
+        if self._sigma > 0:
+            shifts = [self.tracked[n][0] - np.asarray(self.placed[n].pos[:2]) for n in names]
+            se = self._sigma / math.sqrt(sum(self.tracked[n][1] for n in names))
+        else:
+            shifts = [self.seen[n].pos[:2] - np.asarray(self.placed[n].pos[:2]) for n in names]
+            se = 0.0
+        sx, sy = (float(v) if abs(v) > 3 * se else 0.0 for v in np.mean(shifts, axis=0))
         cap = float(self.e["support_shift_max"])
         return float(np.clip(sx, -cap, cap)), float(np.clip(sy, -cap, cap))
 

@@ -155,11 +155,18 @@ class GripperControl:
             self._step()
         left = float(np.linalg.norm(self.hand_pos - goal))
         t = 0.0
-        while left > settle_tol and t < max_settle:
+        # the hand's turn lags the target's (by ~15 deg right after a quarter turn): wait for both, so fingers
+        # that descend next are square to what they will squeeze
+        while (left > settle_tol or self._yaw_left() > float(self.scene.params.gripper["settle_yaw"])) \
+                and t < max_settle:
             self._step(5)
             t += 5 * dt
             left = float(np.linalg.norm(self.hand_pos - goal))
         return left
+
+    def _yaw_left(self) -> float:
+        """Measured hand yaw's distance from the commanded one (deg, modulo the hand's half-turn symmetry)."""
+        return abs((self.hand_yaw - self.yaw + 90.0) % 180.0 - 90.0)
 
     def command_opening(self, width: float) -> None:
         """Drive the fingers towards a finger-to-finger ``width`` (m); force-limited by the actuators."""
@@ -168,20 +175,46 @@ class GripperControl:
         self.scene.data.ctrl[self._ar] = half
 
     def open(self, width: float | None = None, seconds: float = 0.25) -> None:
-        """Open to ``width`` (default fully) and wait."""
-        self.command_opening(self.max_opening if width is None else width)
-        self.wait(seconds)
+        """Open to ``width`` (default fully) and wait ``seconds`` in all.
+
+        The command opens at ``gripper.close_speed`` from where it was: a squeeze released at
+        once lets one pad go first and the other drags the object along by its friction.
+        """
+        goal = self.max_opening if width is None else width
+        dt = self.scene.model.opt.timestep
+        w = float(self.scene.data.ctrl[self._al]) * 2
+        rate, t = float(self.scene.params.gripper["close_speed"]) * dt, 0.0
+        while w < goal - 1e-12:
+            w = min(goal, w + rate)
+            self.command_opening(w)
+            self._step()
+            t += dt
+        self.command_opening(goal)
+        self.wait(max(dt, seconds - t))
 
     def grip(self, width: float, force: float | None = None, seconds: float = 0.3) -> float:
         """Close on an object ``width`` wide with ``force`` per finger (default ``gripper.grip_force``); returns the opening.
 
         The fingers aim ``2 * force / kp`` inside the object, so the position servo
-        acts as a spring that presses with about ``force`` once the pads touch.
+        acts as a spring that presses with about ``force`` once the pads touch. The
+        command closes at ``gripper.close_speed`` all the way, so a finger that meets an
+        off-centre object first pushes it along instead of striking it, and the squeeze
+        builds up smoothly; the grip then holds for what is left of ``seconds`` (at least
+        0.1 s).
         """
         gp = self.scene.params.gripper
         f = float(gp["grip_force"]) if force is None else float(force)
-        self.command_opening(max(0.0, width - 2 * f / float(gp["finger_kp"])))
-        self.wait(seconds)
+        dt = self.scene.model.opt.timestep
+        goal = max(0.0, width - 2 * f / float(gp["finger_kp"]))
+        w, t = self.opening, 0.0
+        rate = float(gp["close_speed"]) * dt
+        while w > goal:
+            w = max(goal, w - rate)
+            self.command_opening(w)
+            self._step()
+            t += dt
+        self.command_opening(goal)
+        self.wait(max(0.1, seconds - t))
         return self.opening
 
     def close(self, seconds: float = 0.25) -> float:
