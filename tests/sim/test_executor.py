@@ -151,3 +151,27 @@ def test_a_brick_is_aimed_at_where_its_supporters_are_perceived(gt, profile):
     # a supporter far off (it fell) does not drag the aim along: the shift is capped
     ex.seen["2x2_brick_2"] = Observed(np.add(task.blocks[1].pos, (0.05, 0.0, 0.0)), 0.0, 0.0)
     assert ex._support_shift(steps["4x2_brick_3"])[0] == sc.params.executor["support_shift_max"]
+
+
+def test_with_noisy_perception_a_supporter_shift_counts_only_beyond_four_standard_errors(gt, profile):
+    import numpy as np
+
+    from wbm_gen.sim import Executor, GripperControl, build_scene, load_sim_params
+    from wbm_gen.sim.perception import NoisyPerception, perception_rng
+
+    task = load_task(gt(2, "task_079"))
+    plan = solve(task, profile)
+    scene = build_scene(task, profile)
+    ex = Executor(GripperControl(scene), NoisyPerception(scene, perception_rng(0, "k"), 1.0, 1.0), task, profile,
+                  load_sim_params())
+    steps = {s.name: s for s in plan.steps}
+    sup = task.blocks[1]  # 2x2_brick_2, what 4x2_brick_3 rests on
+    ex.placed = {sup.name: sup}
+    ex.observe()
+    # one look 1.5 mm off: within 4 standard errors (4 x 1 mm): noise, not a sag
+    ex.tracked[sup.name] = (np.add(sup.pos[:2], (0.0, 0.0015)), 1)
+    assert ex._support_shift(steps["4x2_brick_3"]) == (0.0, 0.0)
+    # 100 looks averaging 0.6 mm off: the standard error is 0.1 mm, so the shift is real
+    ex.tracked[sup.name] = (np.add(sup.pos[:2], (0.0, 0.0006)), 100)
+    sx, sy = ex._support_shift(steps["4x2_brick_3"])
+    assert sx == 0.0 and abs(sy - 0.0006) < 1e-12

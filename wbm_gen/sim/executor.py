@@ -394,8 +394,11 @@ class Executor:
         # a light squeeze: sliding a brick on the plate takes a few tens of mN, and a full grip's elastic
         # energy kicks the brick aside as the pads let go
         r.grip(other, force=float(e["centre_force"]), seconds=float(e["grip_time"]))
-        r.open(self._pick_opening(other), float(e["grip_time"]))
+        # let go without a kick: relax to just clear of the faces, rise out, then open (pads opened in
+        # contact let go one after the other, and the second drags the brick 1-2 mm back off centre)
+        r.open(other + 0.001, float(e["grip_time"]))
         r.move_to(above, across, float(e["vertical_speed"]))
+        r.open(self._pick_opening(other), float(e["grip_time"]))
         r.move_to(above, pick_yaw, float(e["speed"]))
 
     @staticmethod
@@ -470,19 +473,21 @@ class Executor:
         places: a sagging cantilever sits a fraction of a millimetre off, and a brick aimed at the
         nominal pose then lands on the stud tops. Capped at ``support_shift_max``. With a noisy
         perception the supporters' averaged positions (:attr:`tracked`) are used, and a component
-        within three standard errors of zero is taken as zero: the noise, not a sag (a sag is a
-        fraction of a millimetre; an aim 1.4 mm off, at two standard errors, lands on the stud tops).
+        within four standard errors of zero is taken as zero: the noise, not a sag (a sag is a
+        fraction of a millimetre, and an aim 1.4 mm off lands on the stud tops: at three standard
+        errors that happened once in 40 tasks at 1 mm noise, tier3/task_002).
         """
         names = [n for n in self._placed_supporters(step.name) if n in self.seen]
         if not names:
             return 0.0, 0.0
         if self._sigma > 0:
             shifts = [self.tracked[n][0] - np.asarray(self.placed[n].pos[:2]) for n in names]
-            se = self._sigma / math.sqrt(sum(self.tracked[n][1] for n in names))
+            # the mean of k tracked means, each of n_i looks: sigma / k * sqrt(sum 1 / n_i)
+            se = self._sigma / len(names) * math.sqrt(sum(1.0 / self.tracked[n][1] for n in names))
         else:
             shifts = [self.seen[n].pos[:2] - np.asarray(self.placed[n].pos[:2]) for n in names]
             se = 0.0
-        sx, sy = (float(v) if abs(v) > 3 * se else 0.0 for v in np.mean(shifts, axis=0))
+        sx, sy = (float(v) if abs(v) > 4 * se else 0.0 for v in np.mean(shifts, axis=0))
         cap = float(self.e["support_shift_max"])
         return float(np.clip(sx, -cap, cap)), float(np.clip(sy, -cap, cap))
 
