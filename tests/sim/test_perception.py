@@ -6,6 +6,7 @@ import math
 
 import numpy as np
 import pytest
+from hypothesis import given, settings, strategies as st
 
 from wbm_gen.model import UsageError, load_task
 from wbm_gen.model.rotation import tilt_of_quat, yaw_of_quat
@@ -80,3 +81,18 @@ def test_zero_noise_is_the_oracle_and_bad_choices_are_usage_errors(scene):
         make_perception("noisy", scene, pose_noise_mm=float("nan"))
     with pytest.raises(UsageError, match="yaw_noise_deg"):
         make_perception("noisy", scene, yaw_noise_deg=-1.0)
+
+
+@settings(max_examples=25, deadline=None)
+@given(seed=st.integers(0, 2**32 - 1), s1=st.floats(0.1, 5.0), s2=st.floats(0.1, 5.0))
+def test_noise_scales_with_its_sigma_draw_for_draw(scene, seed, s1, s2):
+    # the same generator draws the same standard normals: the reported error is sigma times them, so
+    # the errors at two sigmas are in the ratio of the sigmas, and height and tilt never move
+    a = NoisyPerception(scene, perception_rng(seed, "k"), s1, s1).observe()
+    b = NoisyPerception(scene, perception_rng(seed, "k"), s2, s2).observe()
+    exact = Perception(scene).observe()
+    for n in exact:
+        ea, eb = a[n].pos - exact[n].pos, b[n].pos - exact[n].pos
+        assert np.allclose(eb * s1, ea * s2, rtol=0, atol=1e-12)
+        assert math.isclose((b[n].yaw - exact[n].yaw) * s1, (a[n].yaw - exact[n].yaw) * s2, abs_tol=1e-9)
+        assert ea[2] == eb[2] == 0.0 and a[n].tilt == b[n].tilt == exact[n].tilt
