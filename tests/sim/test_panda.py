@@ -117,7 +117,8 @@ def test_short_waits_keep_the_20_hz_control_rate(scene):
 def test_close_on_nothing_and_open(scene):
     r = PandaControl(scene)
     assert r.close(0.5) < 0.002  # the fingers meet
-    r.open(0.05, 0.5)
+    # open ramps at gripper.close_speed (0.1 m/s): 0.5 s to command 5 cm, then the servo settles
+    r.open(0.05, 1.0)
     assert r.opening == pytest.approx(0.05, abs=1e-3)
 
 

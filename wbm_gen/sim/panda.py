@@ -273,6 +273,10 @@ class PandaControl:
         import_mujoco().mju_quat2Mat(R, hand_down_quat(self.yaw))
         return R.reshape(3, 3)
 
+    def _step(self, n: int = 1) -> None:
+        """``n`` physics steps under the controller (the hand's open/grip/close step through this)."""
+        self.ctl.run_policy(n, self._policy)
+
     def wait(self, seconds: float) -> None:
         """Run the physics for ``seconds``, the controller moving towards the current target at 20 Hz."""
         self.ctl.run_policy(max(1, int(round(seconds / self.scene.model.opt.timestep))), self._policy)
@@ -313,6 +317,11 @@ class PandaControl:
                 return left
             self.ctl.run_policy(5, self._policy)
             t += 5 * float(self.scene.model.opt.timestep)
+
+    @property
+    def commanded_opening(self) -> float:
+        """The finger-to-finger width (m) the fingers are being driven to (inverse of ``grip_for_opening``)."""
+        return (1.0 - float(self.ctl.grip)) * float(self.ctl.finger_max)
 
     def command_opening(self, width: float) -> None:
         """Drive the fingers towards a finger-to-finger ``width`` (m) from the next control tick; force-limited."""
