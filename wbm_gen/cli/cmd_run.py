@@ -3,7 +3,8 @@
 Each task (a release root, ``tierN`` folder, files or globs: a task's ``benchmark_tasks`` /
 ``ground_truth`` twins run once, from the ground truth) is built as a physical scene,
 its plan (from ``--plans``, else solved on the fly) is executed by the mocap
-gripper, whose executor sees brick poses only through a perception module
+gripper (``--robot hand``, the default) or the Franka Panda arm (``--robot panda``),
+whose executor sees brick poses only through a perception module
 (``--perception oracle``: exact; ``noisy``: seeded Gaussian errors of
 ``--pose-noise-mm`` per axis and ``--yaw-noise-deg``, per observation), the scene
 settles, and ``<out>/<tierN>/<task>.final.yaml`` (scoring format) and
@@ -56,7 +57,7 @@ def run(args: argparse.Namespace) -> int:
     records = run_files(args.paths, args.plans, workers=args.workers, out_dir=args.output, render=args.render,
                         seed=args.seed, profile_path=args.profile, force=args.force, progress=show,
                         sim_params_path=args.sim_params, perception=args.perception,
-                        pose_noise_mm=args.pose_noise_mm, yaw_noise_deg=args.yaw_noise_deg)
+                        pose_noise_mm=args.pose_noise_mm, yaw_noise_deg=args.yaw_noise_deg, robot=args.robot)
     if args.format == "json":
         out(json.dumps({"tasks": [r.to_dict() for r in records], "tiers": summary_rows(records)}, indent=2))
     else:
@@ -79,6 +80,10 @@ def register(subparsers) -> None:
     p.add_argument("--render", action="store_true", help="with -o, a before|after picture per task")
     p.add_argument("--seed", type=int_range(0), default=None, metavar="S",
                    help="jitter the initial layout by up to 1 mm / 1 deg (default: no randomness)")
+    p.add_argument("--robot", choices=("hand", "panda"), default="hand",
+                   help="what executes the plan: the mocap-driven idealised hand, or the Franka Panda arm through "
+                        "its 20 Hz delta-pose controller (default: %(default)s, until the Panda reaches 95 %% "
+                        "per tier)")
     p.add_argument("--perception", choices=("oracle", "noisy"), default="oracle",
                    help="where the executor's brick poses come from: exact (oracle) or with seeded Gaussian "
                         "errors per observation (noisy; drawn from --seed, default 0, and the task key) "

@@ -5,7 +5,7 @@ every ``events.check_every`` physics steps and records
 
 - ``brick_fast``: a brick's centre moving faster than ``events.max_speed``;
 - ``left_workspace``: a brick outside the table's extent or below its top;
-- ``hand_contact``: the hand or a finger touching a brick other than the one the current step
+- ``hand_contact``: the robot (the hand or a finger; on the Panda also any arm link) touching a brick other than the one the current step
   handles, outside a press (``press``, ``repress``, ``straighten``);
 - ``mujoco_warning``: a MuJoCo warning (added at the end, from the warning counters).
 
@@ -23,6 +23,14 @@ import numpy as np
 
 #: Executor states in which the hand may touch the structure (it is pressing on it).
 PRESSING = ("press", "repress", "straighten")
+#: The idealised hand's bodies (scene.scene_xml).
+HAND_BODIES = ("hand", "finger_left", "finger_right")
+
+
+def robot_body_ids(scene) -> list[int]:
+    """Body ids of the scene's robot: the Panda's links and fingers (``PandaScene.robot_body_ids``), else the hand's."""
+    own = getattr(scene, "robot_body_ids", None)
+    return list(own()) if own is not None else [scene.model.body(n).id for n in HAND_BODIES]
 
 
 @dataclass
@@ -74,7 +82,7 @@ class EventMonitor:
         self._bodies = np.array([scene.bricks[n] for n in self._names], dtype=int)
         self._index = {int(b): k for k, b in enumerate(self._bodies)}
         self._dof = np.array([int(m.jnt_dofadr[m.body_jntadr[b]]) for b in self._bodies], dtype=int)
-        hand = [m.body(n).id for n in ("hand", "finger_left", "finger_right")]
+        hand = robot_body_ids(scene)
         self._is_hand = np.zeros(m.nbody, bool)
         self._is_hand[hand] = True
         self._is_brick = np.full(m.nbody, -1, int)

@@ -56,10 +56,15 @@ class PandaScene(Scene):
 
     robot: Robot | None = field(default=None, repr=False)
 
+    def robot_body_ids(self) -> list[int]:
+        """Body ids of the arm, the hand and its fingers (every body the Panda attached)."""
+        m = self.model
+        return [i for i in range(m.nbody) if m.body(i).name.startswith(PREFIX)]
+
     def hand_touches(self) -> list[str]:
         """Brick names in contact with the arm or hand now (for ``robot_contact``)."""
         m, d = self.model, self.data
-        arm = {i for i in range(m.nbody) if m.body(i).name.startswith(PREFIX)}
+        arm = set(self.robot_body_ids())
         inv = {v: k for k, v in self.bricks.items()}
         out = set()
         for k in range(d.ncon):

@@ -25,13 +25,29 @@ from .params import SimParams, load_sim_params
 from .perception import KINDS, NOISY, ORACLE
 
 RAN, INFEASIBLE, ERROR = "ran", "infeasible", "error"
-#: The robot every run drives today: the mocap-driven Franka-Hand-like gripper of :mod:`.gripper`.
+#: The robot a run drives unless told: the mocap-driven Franka-Hand-like gripper of :mod:`.gripper`
+#: (the default until the Panda reaches issue 11's 95 % per tier).
 ROBOT = "hand"
+#: The robots a run can drive, with how the outputs describe them.
+ROBOTS = {"hand": "mocap-driven idealised Franka-Hand gripper",
+          "panda": "Franka Panda arm (gymnasium-robotics assets) through the 20 Hz delta-pose controller"}
 
 
-def system_name(perception: str) -> str:
+def check_robot(robot: str) -> str:
+    """``robot`` if it is one of :data:`ROBOTS`.
+
+    Raises:
+        UsageError: any other name.
+    """
+    if robot not in ROBOTS:
+        raise UsageError(f"robot must be one of {', '.join(ROBOTS)}, not {robot!r}")
+    return robot
+
+
+def system_name(perception: str, robot: str = ROBOT) -> str:
     """The final state's ``system``: the runner, its robot and its perception."""
-    return f"wbm-gen mujoco runner (mocap Franka-Hand gripper, {perception} perception)"
+    what = "mocap Franka-Hand gripper" if robot == ROBOT else "Franka Panda arm"
+    return f"wbm-gen mujoco runner ({what}, {perception} perception)"
 
 
 def check_perception(perception: str, pose_noise_mm: float | None, yaw_noise_deg: float | None) -> tuple[float, float]:
@@ -56,8 +72,25 @@ def check_perception(perception: str, pose_noise_mm: float | None, yaw_noise_deg
     return out[0], out[1]
 
 
-def make_robot(scene, on_step: Callable[[], None] | None = None):
-    """The robot the executor drives on ``scene`` (today's mocap hand), stepping ``on_step`` after every physics step."""
+def make_scene(task: Task, profile: WorkspaceProfile, params: SimParams, robot: str = ROBOT):
+    """The task's scene with ``robot`` in it: the hand's (:func:`.scene.build_scene`) or the Panda's
+    (:func:`.panda.build_panda_scene`)."""
+    if robot == "panda":
+        from .panda import build_panda_scene
+
+        return build_panda_scene(task, profile, params)
+    from .scene import build_scene
+
+    return build_scene(task, profile, params)
+
+
+def make_robot(scene, on_step: Callable[[], None] | None = None, robot: str = ROBOT):
+    """The robot the executor drives on ``scene`` (``hand``: the mocap hand; ``panda``: :class:`.panda.PandaControl`),
+    stepping ``on_step`` after every physics step."""
+    if robot == "panda":
+        from .panda import PandaControl
+
+        return PandaControl(scene, on_step)
     from .gripper import GripperControl
 
     return GripperControl(scene, on_step)
@@ -93,7 +126,7 @@ class RunRecord:
         score: The scorer's ``TaskScore`` as a dict, when scored.
         images: Pictures written.
         error: What went wrong, for ``error`` / ``infeasible``.
-        robot: The robot that ran it (``hand``: the mocap-driven idealised hand).
+        robot: The robot that ran it (``hand``: the mocap-driven idealised hand; ``panda``: the Franka Panda arm).
         perception: Where the executor's brick poses came from: ``name`` (``oracle`` | ``noisy``),
             ``pose_noise_mm``, ``yaw_noise_deg``, ``seed`` and a ``note``.
         physics_warnings: MuJoCo warnings raised during the run (name -> count), e.g. ``bad_qacc``
@@ -173,7 +206,7 @@ def final_state_of(scene, record: RunRecord) -> FinalState:
     blocks = [scene.brick_observed(n) for n in scene.bricks]
     return FinalState.from_bricks(record.task, blocks, planning_s=None if record.planning_s is None else round(record.planning_s, 6),
                                   wall_s=round(record.wall_s, 3), robot_contact=bool(scene.hand_touches()),
-                                  system=system_name(record.perception.get("name", ORACLE)),
+                                  system=system_name(record.perception.get("name", ORACLE), record.robot),
                                   sim_s=round(float(scene.time), 3))
 
 
@@ -182,7 +215,7 @@ def run_task(path: str | Path, plan: Plan | str | Path | None = None, *, profile
              seed: int | None = None, score: bool = True, force: bool = False,
              on_step: Callable[[StepOutcome], None] | None = None, key: str | None = None,
              perception: str = ORACLE, pose_noise_mm: float | None = None,
-             yaw_noise_deg: float | None = None) -> RunRecord:
+             yaw_noise_deg: float | None = None, robot: str = ROBOT) -> RunRecord:
     """Run one ground-truth task in simulation and score it.
 
     Args:
@@ -201,20 +234,23 @@ def run_task(path: str | Path, plan: Plan | str | Path | None = None, *, profile
             comes from ``seed`` (0 when None) and the task key.
         pose_noise_mm: Noisy perception's planar standard deviation per axis (mm; default 1).
         yaw_noise_deg: Noisy perception's yaw standard deviation (deg; default 1).
+        robot: ``hand`` (the mocap hand) or ``panda`` (the Panda scene, driven through
+            :class:`.panda.PandaControl`); the executor is the same.
 
     Returns:
         The run record; user-caused problems (unreadable task, one that fails the checks a run
         presupposes, a target-only file, corrupt plan, a plan for another task, an existing
-        output, a perception option that does not fit) come back as ``status='error'`` with one
-        message, never as exceptions.
+        output, a perception option that does not fit, an unknown robot) come back as
+        ``status='error'`` with one message, never as exceptions.
     """
     t0 = time.perf_counter()
     p = Path(path)
     key = key or task_key(p)
-    rec = RunRecord(key, tier_from_path(p), str(p), ERROR)
+    rec = RunRecord(key, tier_from_path(p), str(p), ERROR, robot=robot)
     prof = profile or load_profile()
     prm = params or load_sim_params()
     try:
+        check_robot(robot)
         pose_mm, yaw_deg = check_perception(perception, pose_noise_mm, yaw_noise_deg)
         rec.perception = {"name": perception, "pose_noise_mm": pose_mm, "yaw_noise_deg": yaw_deg,
                           "seed": (0 if seed is None else seed) if perception == NOISY else None}
@@ -246,9 +282,7 @@ def run_task(path: str | Path, plan: Plan | str | Path | None = None, *, profile
         rec.error = str(exc)
         rec.wall_s = time.perf_counter() - t0
         return rec
-    from .scene import build_scene
-
-    scene = build_scene(jitter_initial(task, seed, prof), prof, prm)
+    scene = make_scene(jitter_initial(task, seed, prof), prof, prm, robot)
     images = []
     if render:
         from .render import render_image
@@ -261,7 +295,7 @@ def run_task(path: str | Path, plan: Plan | str | Path | None = None, *, profile
     seen = make_perception(perception, scene, seed=seed, key=rec.task, pose_noise_mm=pose_mm, yaw_noise_deg=yaw_deg)
     rec.perception["note"] = seen.describe()["note"]
     monitor = EventMonitor(scene)
-    ex = Executor(make_robot(scene, monitor), seen, task, prof, prm, on_phase=monitor.phase)
+    ex = Executor(make_robot(scene, monitor, robot), seen, task, prof, prm, on_phase=monitor.phase)
     tol = load_tolerances()
 
     def after_step(o: StepOutcome) -> None:
@@ -308,11 +342,12 @@ def run_task(path: str | Path, plan: Plan | str | Path | None = None, *, profile
 
 
 def _worker(job: tuple) -> RunRecord:
-    path, key, plan, out_dir, render, seed, profile_path, force, params_path, seeing = job
+    path, key, plan, out_dir, render, seed, profile_path, force, params_path, seeing, robot = job
     prof = load_profile(profile_path) if profile_path else None
     prm = load_sim_params(params_path) if params_path else None
     return run_task(path, plan, profile=prof, params=prm, out_dir=out_dir, render=render, seed=seed, force=force,
-                    key=key, perception=seeing[0], pose_noise_mm=seeing[1], yaw_noise_deg=seeing[2])
+                    key=key, perception=seeing[0], pose_noise_mm=seeing[1], yaw_noise_deg=seeing[2],
+                    robot=robot)
 
 
 def run_files(paths: Sequence[str | Path] | TaskSet, plans_dir: str | Path | None = None, *, workers: int = 1,
@@ -320,7 +355,7 @@ def run_files(paths: Sequence[str | Path] | TaskSet, plans_dir: str | Path | Non
               profile_path: str | None = None, force: bool = False,
               progress: Callable[[int, int], None] | None = None,
               sim_params_path: str | None = None, perception: str = ORACLE, pose_noise_mm: float | None = None,
-              yaw_noise_deg: float | None = None) -> list[RunRecord]:
+              yaw_noise_deg: float | None = None, robot: str = ROBOT) -> list[RunRecord]:
     """Run every task of a set (its ground-truth files), in ``workers`` processes; records in task order.
 
     ``paths`` are task files, folders, release roots or globs (see
@@ -329,12 +364,12 @@ def run_files(paths: Sequence[str | Path] | TaskSet, plans_dir: str | Path | Non
     workspace profile / simulation-parameter file (None: the shipped ones); each worker loads
     them. A task whose plan file is missing from ``plans_dir`` is an ``error`` record, not a
     silent solve. Outputs are named by task key: ``out_dir/tierN/task_NNN.final.yaml``.
-    ``perception``, ``pose_noise_mm``, ``yaw_noise_deg``: as for :func:`run_task`.
+    ``perception``, ``pose_noise_mm``, ``yaw_noise_deg``, ``robot``: as for :func:`run_task`.
 
     Raises:
         UsageError: a path is missing, two inputs are the same task, a task is known only from a
             target-only (``benchmark_tasks``) file, ``workers`` < 1, or a perception option that
-            does not fit (see :func:`check_perception`).
+            does not fit (see :func:`check_perception`), an unknown ``robot``.
         OutputExistsError: an output of some task exists and ``force`` is False (before anything runs).
         LoadError, ProfileError: ``sim_params_path`` cannot be read or lacks a section (checked
             before any task runs).
@@ -342,6 +377,7 @@ def run_files(paths: Sequence[str | Path] | TaskSet, plans_dir: str | Path | Non
     if workers < 1:
         raise UsageError(f"workers must be at least 1, got {workers}")
     check_perception(perception, pose_noise_mm, yaw_noise_deg)
+    check_robot(robot)
     if sim_params_path:
         load_sim_params(sim_params_path)
     tasks = paths if isinstance(paths, TaskSet) else load_taskset(paths)
@@ -360,7 +396,7 @@ def run_files(paths: Sequence[str | Path] | TaskSet, plans_dir: str | Path | Non
             plan = find_plan(t.key, Path(plans_dir)) or Path(plans_dir) / (t.key + ".plan.yaml")  # missing: reported
         jobs.append((str(t.ground_truth), t.key, None if plan is None else str(plan),
                      None if out_dir is None else str(out_dir), render, seed, profile_path, force, sim_params_path,
-                     (perception, pose_noise_mm, yaw_noise_deg)))
+                     (perception, pose_noise_mm, yaw_noise_deg), robot))
     out: list[RunRecord | None] = [None] * len(jobs)
     done = 0
     if workers <= 1 or len(jobs) <= 1:
@@ -443,7 +479,8 @@ def render_table(records: Sequence[RunRecord | dict[str, Any]], fmt: str = "text
         lines += ["", *notes]
     lines.append("")
     kinds = sorted({_perception_line(r) for r in records if r["status"] == RAN}) or [_perception_line({})]
-    lines += [f"robot: {ROBOT} (mocap-driven idealised Franka-Hand gripper)"] + [f"perception: {k}" for k in kinds]
+    robots = sorted({r.get("robot", ROBOT) for r in records}) or [ROBOT]
+    lines += [f"robot: {name} ({ROBOTS.get(name, '?')})" for name in robots] + [f"perception: {k}" for k in kinds]
     return "\n".join(lines)
 
 
