@@ -24,6 +24,9 @@ def test_run_robot_panda_succeeds_on_tier1_and_records_the_robot(gt, tmp_path, c
     assert "Panda" in load_final_state(tmp_path / "tier1" / "task_001.final.yaml").system
     # a 4x2 brick on a plate: the arm carries it without touching anything else
     assert [e for e in task["events"] if e["kind"] == "hand_contact"] == []
+    from wbm_gen.sim.runner import render_table
+
+    assert "\nrobot: panda (Franka Panda arm" in render_table(doc["tasks"])  # the text table names it too
 
 
 def test_run_without_robot_keeps_the_hand(gt, tmp_path, capsys):
