@@ -84,12 +84,12 @@ def make_scene(task: Task, profile: WorkspaceProfile, params: SimParams, robot: 
     return build_scene(task, profile, params)
 
 
-def make_robot(scene, on_step: Callable[[], None] | None = None, robot: str = ROBOT):
-    """The robot the executor drives on ``scene`` (``hand``: the mocap hand; ``panda``: :class:`.panda.PandaControl`),
-    stepping ``on_step`` after every physics step."""
-    if robot == "panda":
-        from .panda import PandaControl
+def make_robot(scene, on_step: Callable[[], None] | None = None):
+    """The robot the executor drives on ``scene``, the one the scene holds (:func:`make_scene`): the mocap hand,
+    or :class:`.panda.PandaControl` on a :class:`.panda.PandaScene`; ``on_step`` runs after every physics step."""
+    from .panda import PandaControl, PandaScene
 
+    if isinstance(scene, PandaScene):
         return PandaControl(scene, on_step)
     from .gripper import GripperControl
 
@@ -295,7 +295,7 @@ def run_task(path: str | Path, plan: Plan | str | Path | None = None, *, profile
     seen = make_perception(perception, scene, seed=seed, key=rec.task, pose_noise_mm=pose_mm, yaw_noise_deg=yaw_deg)
     rec.perception["note"] = seen.describe()["note"]
     monitor = EventMonitor(scene)
-    ex = Executor(make_robot(scene, monitor, robot), seen, task, prof, prm, on_phase=monitor.phase)
+    ex = Executor(make_robot(scene, monitor), seen, task, prof, prm, on_phase=monitor.phase)
     tol = load_tolerances()
 
     def after_step(o: StepOutcome) -> None:
