@@ -55,14 +55,9 @@ def _task(task: "Task | PathLike", profile: "WorkspaceProfile | None") -> "Task"
     from .model.task import Task
 
     if isinstance(task, Task):
-        from .model.errors import TaskError
-        from .model.profile import load_profile
-        from .validators.precheck import precheck
+        from .validators.precheck import check_task
 
-        bad = precheck(task, profile or load_profile())
-        if bad:
-            raise TaskError(f"{bad[0].check}: {bad[0].message}", file=task.path, path=bad[0].location)
-        return task
+        return check_task(task, profile)
     if not isinstance(task, (str, Path)):
         from .model.errors import UsageError
 

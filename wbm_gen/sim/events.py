@@ -24,13 +24,9 @@ import numpy as np
 #: Executor states in which the hand may touch the structure (it is pressing on it).
 PRESSING = ("press", "repress", "straighten")
 #: The idealised hand's bodies (scene.scene_xml).
-HAND_BODIES = ("hand", "finger_left", "finger_right")
-
-
 def robot_body_ids(scene) -> list[int]:
-    """Body ids of the scene's robot: the Panda's links and fingers (``PandaScene.robot_body_ids``), else the hand's."""
-    own = getattr(scene, "robot_body_ids", None)
-    return list(own()) if own is not None else [scene.model.body(n).id for n in HAND_BODIES]
+    """Body ids of the scene's robot: the hand's, or the Panda's links and fingers (``Scene.robot_body_ids``)."""
+    return list(scene.robot_body_ids())
 
 
 @dataclass

@@ -61,20 +61,6 @@ class PandaScene(Scene):
         m = self.model
         return [i for i in range(m.nbody) if m.body(i).name.startswith(PREFIX)]
 
-    def hand_touches(self) -> list[str]:
-        """Brick names in contact with the arm or hand now (for ``robot_contact``)."""
-        m, d = self.model, self.data
-        arm = set(self.robot_body_ids())
-        inv = {v: k for k, v in self.bricks.items()}
-        out = set()
-        for k in range(d.ncon):
-            b1, b2 = int(m.geom_bodyid[d.contact[k].geom1]), int(m.geom_bodyid[d.contact[k].geom2])
-            if b1 in arm and b2 in inv:
-                out.add(inv[b2])
-            elif b2 in arm and b1 in inv:
-                out.add(inv[b1])
-        return sorted(out)
-
 
 def _remove_hand(spec: Any) -> None:
     """Delete the idealised hand from a scene spec (whichever of its layouts the scene has)."""

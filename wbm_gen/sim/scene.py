@@ -282,6 +282,10 @@ def scene_xml(task: Task, profile: WorkspaceProfile | None = None, params: SimPa
     return "\n".join(x)
 
 
+#: Bodies of the idealised hand (the mocap-welded palm and its two fingers).
+HAND_BODIES = ("hand", "finger_left", "finger_right")
+
+
 @dataclass
 class Scene:
     """A compiled scene and its state, with brick and gripper handles.
@@ -346,17 +350,21 @@ class Scene:
                 out[name.removeprefix("mjWARN_").lower()] = n
         return out
 
+    def robot_body_ids(self) -> list[int]:
+        """Body ids of the robot: the idealised hand and its fingers (a Panda scene overrides this)."""
+        return [self.model.body(n).id for n in HAND_BODIES]
+
     def hand_touches(self) -> list[str]:
-        """Brick names in contact with the gripper now (for ``robot_contact``)."""
+        """Brick names in contact with the robot now (for ``robot_contact``)."""
         m, d = self.model, self.data
-        hand = {m.body("hand").id, m.body("finger_left").id, m.body("finger_right").id}
+        robot = set(self.robot_body_ids())
         inv = {v: k for k, v in self.bricks.items()}
         out = set()
         for k in range(d.ncon):
-            b1, b2 = m.geom_bodyid[d.contact[k].geom1], m.geom_bodyid[d.contact[k].geom2]
-            if b1 in hand and b2 in inv:
+            b1, b2 = int(m.geom_bodyid[d.contact[k].geom1]), int(m.geom_bodyid[d.contact[k].geom2])
+            if b1 in robot and b2 in inv:
                 out.add(inv[b2])
-            elif b2 in hand and b1 in inv:
+            elif b2 in robot and b1 in inv:
                 out.add(inv[b1])
         return sorted(out)
 

@@ -28,12 +28,12 @@ from .pick_clearance import check_pick_clearance
 from .scene_goal import check_scene_goal
 from .schema import check_schema
 from .support import check_support
-from .precheck import PRECHECKS, load_checked_task, precheck
+from .precheck import PRECHECKS, check_task, load_checked_task, precheck
 from .tier import check_tier
 
 __all__ = ["CHECKS", "ValidationReport", "check_bounds", "check_connectivity", "check_gripper_access",
            "check_overlap", "check_pick_clearance", "check_scene_goal", "check_schema", "check_support",
-           "check_tier", "expand_paths", "load_checked_task", "PRECHECKS", "precheck", "overlapping_pairs", "tier_from_path", "validate", "validate_document",
+           "check_tier", "expand_paths", "check_task", "load_checked_task", "PRECHECKS", "precheck", "overlapping_pairs", "tier_from_path", "validate", "validate_document",
            "validate_file", "validate_task"]
 
 def validate_task(task: Task, profile: WorkspaceProfile | None = None, limits: Limits | None = None, *,

@@ -54,10 +54,27 @@ def load_checked_task(path: str | Path, profile: WorkspaceProfile | None = None)
     if not errors:
         task = task_from_document(doc)
         errors = precheck(task, prof)
-    if errors:
-        first = errors[0]
-        more = f" (+{len(errors) - 1} more; run 'wbm-gen validate {path}')" if len(errors) > 1 else ""
-        raise TaskError(f"{first.check}: {first.message}{more}", file=str(path), path=first.location,
-                        line=doc.line_of(first.location), hint="fix the task file; a verdict on it would mean nothing")
+    _refuse(errors, str(path), doc.line_of)
     assert task is not None
     return task
+
+
+def check_task(task: Task, profile: WorkspaceProfile | None = None) -> Task:
+    """Refuse a task built in code if a :data:`PRECHECKS` check fails (what :func:`load_checked_task`
+    does for a file).
+
+    Raises:
+        TaskError: the first failing check, located, with how many more there are.
+    """
+    doc = task.document
+    _refuse(precheck(task, profile or load_profile()), task.path, doc.line_of if doc is not None else lambda _: None)
+    return task
+
+
+def _refuse(errors: list[Finding], path: str | None, line_of) -> None:
+    if not errors:
+        return
+    first = errors[0]
+    more = f" (+{len(errors) - 1} more; run 'wbm-gen validate {path}')" if len(errors) > 1 and path else ""
+    raise TaskError(f"{first.check}: {first.message}{more}", file=path, path=first.location,
+                    line=line_of(first.location), hint="fix the task; a verdict on it would mean nothing")
