@@ -169,3 +169,15 @@ def test_tilt_heading_equals_scipy(r, p, y):
     assert tilt == pytest.approx(ref, abs=1e-5)
     assert tilt_of_quat(rpy_to_quat((r, p, y))) == pytest.approx(ref, abs=1e-5)
     assert _angle_diff(heading, math.degrees(math.atan2(m[1, 0], m[0, 0]))) < 1e-7
+
+
+def test_rotation_angle_is_the_angle_between_two_frames():
+    import numpy as np
+
+    from wbm_gen.model.rotation import rotation_angle
+
+    c, s = math.cos(0.3), math.sin(0.3)
+    rz = np.array([[c, -s, 0], [s, c, 0], [0, 0, 1]])
+    assert rotation_angle(rz, np.eye(3)) == pytest.approx(0.3)   # a 0.3 rad turn about z
+    assert rotation_angle(rz @ rz, rz) == pytest.approx(0.3)     # the same turn, from elsewhere
+    assert rotation_angle(np.diag([1, -1, -1]), np.eye(3)) == pytest.approx(math.pi)  # a half roll

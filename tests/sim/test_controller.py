@@ -12,7 +12,7 @@ from hypothesis import strategies as st
 from wbm_gen.model.errors import UsageError
 from wbm_gen.sim.controller import JOINT_LIMIT, ArmController
 from wbm_gen.sim.params import load_sim_params
-from wbm_gen.sim.reach import _rot_error
+from wbm_gen.model.rotation import rotation_angle as _rot_error
 from wbm_gen.sim.robot import build_robot
 
 HOLD_OPEN = [0.0] * 6 + [-1.0]

@@ -15,7 +15,7 @@ import math
 from dataclasses import dataclass
 from typing import Iterable, Sequence
 
-from .geometry import footprint, penetration
+from .geometry import footprint, penetration, quarter_turns
 from .profile import WorkspaceProfile
 from .task import Brick
 
@@ -92,3 +92,14 @@ def free_grasp(brick: Brick, others: Sequence[tuple[str, Box]], profile: Workspa
         if not blockers(gr, others, tol):
             return gr
     return None
+
+
+def hand_yaw(axis: str) -> float:
+    """Heading (deg) of a hand whose fingers close along world ``axis`` (``x`` -> 0, ``y`` -> 90)."""
+    return 0.0 if axis == "x" else 90.0
+
+
+def closing_axis_local(axis: str, brick_yaw: float) -> str:
+    """The brick-local axis (``x`` | ``y``) the fingers close on when they close along world ``axis``
+    on a brick at ``brick_yaw`` (a quarter turn swaps the two)."""
+    return axis if quarter_turns(brick_yaw) % 2 == 0 else ("y" if axis == "x" else "x")

@@ -21,6 +21,8 @@ from __future__ import annotations
 import math
 from typing import Iterable, Sequence
 
+import numpy as np
+
 Quat = tuple[float, float, float, float]
 Vec3 = tuple[float, float, float]
 
@@ -86,6 +88,13 @@ def tilt_heading(rpy_deg: Sequence[float]) -> tuple[float, float]:
     return tilt, heading
 
 
+def rotation_angle(R: Sequence[Sequence[float]], target: Sequence[Sequence[float]]) -> float:
+    """Angle (rad) of the rotation taking rotation matrix ``target`` to ``R`` (acos((tr(target^T R) - 1) / 2))."""
+    # tr(target^T R) is the sum of the elementwise product
+    tr = float(np.sum(np.asarray(target, dtype=float) * np.asarray(R, dtype=float)))
+    return math.acos(max(-1.0, min(1.0, (tr - 1.0) / 2.0)))
+
+
 def rpy_to_quat(rpy_deg: Sequence[float]) -> Quat:
     """[roll, pitch, yaw] degrees -> quaternion (w, x, y, z)."""
     x, y, z, w = _scipy_rotation().from_euler("xyz", list(rpy_deg), degrees=True).as_quat()
@@ -122,4 +131,4 @@ def quat_to_rpy(q: Iterable[float]) -> Vec3:
     return (float(roll), float(pitch), float(yaw))
 
 
-__all__ = ["quat_to_rpy", "rotate_xy", "rpy_to_quat", "tilt_heading", "tilt_of_quat", "yaw_cos_sin", "yaw_of_quat", "yaw_quat"]
+__all__ = ["quat_to_rpy", "rotate_xy", "rotation_angle", "rpy_to_quat", "tilt_heading", "tilt_of_quat", "yaw_cos_sin", "yaw_of_quat", "yaw_quat"]

@@ -31,7 +31,7 @@ import numpy as np
 
 from ..model.errors import UsageError
 from .params import SimParams, load_sim_params
-from .reach import _rot_error
+from ..model.rotation import rotation_angle
 from .robot import Robot, build_robot
 from .scene import import_mujoco
 
@@ -202,7 +202,7 @@ class ArmController:
     def tracking_error(self) -> tuple[float, float]:
         """Measured minus commanded fingertip pose: (distance m, rotation angle rad)."""
         p, R = self.measured_pose()
-        return float(np.linalg.norm(p - self.cmd_pos)), _rot_error(R, self.cmd_rot)
+        return float(np.linalg.norm(p - self.cmd_pos)), rotation_angle(R, self.cmd_rot)
 
     # ---------------------------------------------------------------- control
     def _ik(self, pos: np.ndarray, rot: np.ndarray) -> tuple[np.ndarray, float, float]:
@@ -215,7 +215,7 @@ class ArmController:
         for _ in range(int(c["ik_iterations"]) + 1):
             d = cfg.data
             perr = float(np.linalg.norm(d.site_xpos[sid] - pos))
-            rerr = _rot_error(d.site_xmat[sid].reshape(3, 3), rot)
+            rerr = rotation_angle(d.site_xmat[sid].reshape(3, 3), rot)
             if perr < ptol and rerr < rtol:
                 break
             try:
@@ -355,7 +355,7 @@ class ArmController:
         steps = 0
         while True:
             p, R = self.measured_pose()
-            perr, rerr = float(np.linalg.norm(p - goal)), _rot_error(R, rot)
+            perr, rerr = float(np.linalg.norm(p - goal)), rotation_angle(R, rot)
             if (perr <= ptol and rerr <= rtol) or self.time >= t_end - 1e-9:
                 return MoveResult(perr <= ptol and rerr <= rtol, perr, rerr, steps, events)
             events += self.step(self.delta_towards(goal, rot, speed, turn_rate))

@@ -27,8 +27,9 @@ from typing import Any, Callable
 
 import numpy as np
 
-from ..model.geometry import cell_center, cells, footprint, quarter_turns
+from ..model.geometry import cell_center, cells, footprint
 from ..model.graph import assembly_graph
+from ..model.grasp import closing_axis_local, hand_yaw
 from ..model.plan import Plan, PlanStep
 from ..model.profile import WorkspaceProfile
 from ..model.rotation import rotate_xy
@@ -252,10 +253,9 @@ class Executor:
         H = prof.layer_height
         grip_depth = prof.gripper.grip_depth
         opening = min(r.max_opening, float(step.grasp.opening))
-        target_hand_yaw = 0.0 if step.grasp.axis == "x" else 90.0
+        target_hand_yaw = hand_yaw(step.grasp.axis)
         # the brick-local axis the fingers close on is the one that lies along the grasp axis at the target
-        local = ("x" if step.grasp.axis == "x" else "y") if quarter_turns(step.rotation[2]) % 2 == 0 else \
-            ("y" if step.grasp.axis == "x" else "x")
+        local = closing_axis_local(step.grasp.axis, step.rotation[2])
         nominal = prof.brick_types[step.type].studs[{"x": 0, "y": 1}[local]] * prof.stud_pitch - prof.body_gap
         # a grip on nothing closes 2 * grip_force / finger_kp (20 mm) inside the brick: half of that tells them apart
         width_tol = float(e["grasp_width_tol"])

@@ -29,7 +29,7 @@ from ..scoring.pose import wrap
 from .controller import ArmController, ControlEvent
 from .gripper import GripperControl
 from .params import SimParams, load_sim_params
-from .reach import _rot_error
+from ..model.rotation import rotation_angle
 from .robot import FINGERTIP_Z, PREFIX, Robot, attach_panda, build_robot, hand_down_quat, mount, robot_from_model
 from .scene import INITIAL, Scene, import_mujoco, scene_xml
 
@@ -278,7 +278,7 @@ class PandaControl:
 
     def _commanded_at_goal(self) -> bool:
         c = self.ctl
-        return float(np.linalg.norm(c.cmd_pos - self._goal)) < 1e-7 and _rot_error(c.cmd_rot, self._goal_rot) < 1e-6
+        return float(np.linalg.norm(c.cmd_pos - self._goal)) < 1e-7 and rotation_angle(c.cmd_rot, self._goal_rot) < 1e-6
 
     def move_to(self, pos: Sequence[float], yaw: float | None = None, speed: float = 0.25,
                 settle_tol: float = 0.001, max_settle: float = 0.4) -> float:
@@ -304,7 +304,7 @@ class PandaControl:
         while True:
             pos, R = self.ctl.measured_pose()
             left = float(np.linalg.norm(pos - self._goal))
-            if (left <= settle_tol and _rot_error(R, self._goal_rot) <= rot_tol) or t >= max_settle:
+            if (left <= settle_tol and rotation_angle(R, self._goal_rot) <= rot_tol) or t >= max_settle:
                 return left
             self.ctl.run_policy(5, self._policy)
             t += 5 * float(self.scene.model.opt.timestep)

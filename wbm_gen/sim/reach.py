@@ -29,9 +29,10 @@ from typing import Any, Sequence
 import numpy as np
 
 from ..model.errors import TaskError
-from ..model.geometry import quarter_turns
+from ..model.grasp import closing_axis_local, hand_yaw
 from ..model.plan import CERTIFIED, Plan
 from ..model.profile import RobotMount, WorkspaceProfile, load_profile
+from ..model.rotation import rotation_angle
 from ..model.task import Brick, Task
 from ..scoring.pose import wrap
 from .params import SimParams, load_sim_params
@@ -132,12 +133,6 @@ class ReachReport:
                 "unreached": [p.to_dict() for p in self.unreached]}
 
 
-def _rot_error(R: np.ndarray, target: np.ndarray) -> float:
-    """Angle (rad) of the rotation between two rotation matrices."""
-    c = (np.trace(target.T @ R) - 1.0) / 2.0
-    return float(math.acos(max(-1.0, min(1.0, c))))
-
-
 class ReachSolver:
     """Differential IK for the fingertip site, hand pointing down, within the joint limits (mink).
 
@@ -206,7 +201,7 @@ class ReachSolver:
         for k in range(self.iterations):
             d = cfg.data
             perr = float(np.linalg.norm(d.site_xpos[self._sid] - np.asarray(pos)))
-            rerr = _rot_error(d.site_xmat[self._sid].reshape(3, 3), Rt)
+            rerr = rotation_angle(d.site_xmat[self._sid].reshape(3, 3), Rt)
             if perr < self.pos_tol / 4 and rerr < self.rot_tol / 4:
                 break
             # a step that gained under 1 % of the error in the last STALL steps is at a limit or a local
@@ -221,7 +216,7 @@ class ReachSolver:
             cfg.integrate_inplace(v, dt)
         d = cfg.data
         perr = float(np.linalg.norm(d.site_xpos[self._sid] - np.asarray(pos)))
-        rerr = _rot_error(d.site_xmat[self._sid].reshape(3, 3), Rt)
+        rerr = rotation_angle(d.site_xmat[self._sid].reshape(3, 3), Rt)
         return cfg.q[self._arm].copy(), perr, rerr
 
     def reach(self, target: PoseTarget, previous: np.ndarray | None = None) -> PoseResult:
@@ -290,9 +285,9 @@ def task_targets(task: Task, plan: Plan, profile: WorkspaceProfile | None = None
     out: list[tuple[PoseTarget, PoseTarget]] = []
     for step in plan.steps:
         sym = 90.0 if prof.brick_types[step.type].studs[0] == prof.brick_types[step.type].studs[1] else 180.0
-        axis_yaw = 0.0 if step.grasp.axis == "x" else 90.0
+        axis_yaw = hand_yaw(step.grasp.axis)
         # the brick-local axis the fingers close on at the target (the executor's rule)
-        local_x = (step.grasp.axis == "x") == (quarter_turns(step.rotation[2]) % 2 == 0)
+        local_x = closing_axis_local(step.grasp.axis, step.rotation[2]) == "x"
         if initial is not None:
             b: Brick | None = initial.get(step.name)
             if b is None:
