@@ -59,8 +59,13 @@ def test_the_interface_is_the_hands(scene):
     for n in ROBOT_INTERFACE:
         assert hasattr(r, n), n
     assert r.name == "panda"
-    # the commands take the hand's parameters with the hand's defaults
-    for n in ("wait", "set_target", "move_to", "open", "grip", "close"):
+    # the finger commands are the hand's own (so they behave alike through command_opening and _step),
+    # the motion commands the Panda's, taking the hand's parameters with the hand's defaults
+    for n in ("open", "grip", "close"):
+        assert getattr(PandaControl, n) is getattr(GripperControl, n), n
+    for n in ("wait", "set_target", "move_to", "commanded_opening", "command_opening", "_step"):
+        assert getattr(PandaControl, n) is not getattr(GripperControl, n), n
+    for n in ("wait", "set_target", "move_to", "command_opening", "_step"):
         mine = inspect.signature(getattr(PandaControl, n)).parameters
         hand = inspect.signature(getattr(GripperControl, n)).parameters
         assert [(p.name, p.default) for p in mine.values()] == [(p.name, p.default) for p in hand.values()], n

@@ -178,12 +178,12 @@ def discover_files(paths: Iterable[str | Path], *, keep_missing: bool = False,
         UsageError: a path does not exist (unless ``keep_missing``) or a pattern matches nothing.
     """
     out: list[tuple[Path, Path | None]] = []
-    seen: set[Path] = set()
+    seen: set[PurePath] = set()
 
     def add(f: Path, root: Path | None) -> None:
         key = _absolute(f)
         if key not in seen:
-            seen.add(Path(key))
+            seen.add(key)
             out.append((f, root))
 
     for raw in paths:
