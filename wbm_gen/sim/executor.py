@@ -397,8 +397,10 @@ class Executor:
         # let go without a kick: relax to just clear of the faces, rise out, then open (pads opened in
         # contact let go one after the other, and the second drags the brick 1-2 mm back off centre)
         r.open(other + 0.001, float(e["grip_time"]))
-        r.move_to(above, across, float(e["vertical_speed"]))
+        # then clear of both faces before rising: an arm's hand drifts a fraction of a millimetre sideways as it
+        # rises, and a pad still touching drags the brick along (measured on the Panda: 0.8 mm, tier1/task_006)
         r.open(self._pick_opening(other), float(e["grip_time"]))
+        r.move_to(above, across, float(e["vertical_speed"]))
         r.move_to(above, pick_yaw, float(e["speed"]))
 
     @staticmethod
