@@ -1,13 +1,14 @@
 """Benchmark: the bundled MuJoCo runner over the whole release (oracle perception), per tier, with timing.
 
-Run: ``MUJOCO_GL=egl python benchmarks/run_release.py [--dataset DIR] [--workers 2] [-o DIR] [--tiers 1,2,3,4]
-[--limit N]``.
+Run: ``MUJOCO_GL=egl python benchmarks/run_release.py [--robot panda|hand] [--dataset DIR] [--workers 2] [-o DIR]
+[--tiers 1,2,3,4] [--limit N]``.
 
 Prints the per-tier table (success, accuracy, violations over the tasks that
 ran; certified-infeasible tasks are reported, not run), every failure with its
-first bad step, the total wall time (target <= 30 min for 400 tasks on 2
-cores) and the real-time factor (simulated / wall seconds) of a 12-brick task
-run alone (target >= 3x). Records go to ``-o`` (default a temp folder) as
+first bad step, the failures per triage class (planner, physics, control, executor:
+``wbm_gen.sim.triage``), the total wall time (targets for 400 tasks on 2 cores: <= 45 min with the
+Panda, <= 30 min with the hand) and the real-time factor (simulated / wall seconds) of a 12-brick task
+run alone (targets: >= 2x Panda, >= 3x hand). Records go to ``-o`` (default a temp folder) as
 ``<tier>/<task>.final.yaml`` and ``.run.json``; ``summary.json`` holds all of them.
 
 Measured (2026-12-13, whole release, 2 workers, 2-core machine): 10.3 min wall
@@ -25,6 +26,7 @@ import os
 import sys
 import tempfile
 import time
+from collections import Counter
 from pathlib import Path
 
 os.environ.setdefault("MUJOCO_GL", "egl")
@@ -32,6 +34,7 @@ os.environ.setdefault("MUJOCO_GL", "egl")
 from wbm_gen.model.dataset import default_dataset
 from wbm_gen.model import load_task  # noqa: E402
 from wbm_gen.sim.runner import render_table, run_files, run_task  # noqa: E402
+from wbm_gen.sim.triage import CLASSES, triage  # noqa: E402
 
 
 def main() -> int:
@@ -42,6 +45,7 @@ def main() -> int:
     ap.add_argument("--tiers", default="1,2,3,4")
     ap.add_argument("--limit", type=int, default=None, help="first N tasks per tier")
     ap.add_argument("--skip-rtf", action="store_true")
+    ap.add_argument("--robot", choices=("panda", "hand"), default="panda")
     a = ap.parse_args()
     out = Path(a.output or tempfile.mkdtemp(prefix="wbm-run-"))
     files = []
@@ -49,22 +53,25 @@ def main() -> int:
         fs = sorted((Path(a.dataset) / "ground_truth" / f"tier{t}").glob("task_*.yaml"))
         files += fs[: a.limit] if a.limit else fs
     t0 = time.perf_counter()
-    records = run_files(files, workers=a.workers, out_dir=out,
+    records = run_files(files, workers=a.workers, out_dir=out, robot=a.robot,
                         progress=lambda d, n: print(f"\r{d}/{n}", end="", file=sys.stderr, flush=True))
     wall = time.perf_counter() - t0
     print(file=sys.stderr)
     (out / "summary.json").write_text(json.dumps([r.to_dict() for r in records], indent=1))
     print(render_table(records))
-    print(f"\n{len(files)} tasks, {a.workers} workers: {wall / 60:.1f} min wall (target <= 30 min for 400); "
-          f"records in {out}")
+    classes = Counter(c for c, _ in filter(None, (triage(r.to_dict()) for r in records)))
+    print("\nfailures by triage class: " + (", ".join(f"{c} {classes[c]}" for c in CLASSES if classes[c]) or "none"))
+    target = 45 if a.robot == "panda" else 30
+    print(f"{len(files)} tasks, {a.workers} workers, {a.robot}: {wall / 60:.1f} min wall "
+          f"(target <= {target} min for 400); records in {out}")
     if not a.skip_rtf:
         big = [f for f in sorted((Path(a.dataset) / "ground_truth").glob("tier*/task_*.yaml"))
                if len(load_task(f).blocks) == 12]
         for f in big:
-            r = run_task(f, score=False)
+            r = run_task(f, score=False, robot=a.robot)
             if r.status == "ran":
                 print(f"real-time factor, 12-brick {r.task} alone: {r.sim_s:.1f} s simulated in {r.wall_s:.1f} s "
-                      f"wall = {r.sim_s / r.wall_s:.2f}x (target >= 3x)")
+                      f"wall = {r.sim_s / r.wall_s:.2f}x (target >= {2 if a.robot == 'panda' else 3}x)")
                 break
     return 0
 

@@ -164,7 +164,7 @@ def test_run_with_noisy_perception_records_it_and_says_so(gt, capsys):
                "--yaw-noise-deg", "0.5", "--format", "json", "-q"])
     doc = json.loads(capsys.readouterr().out)
     (task,) = doc["tasks"]
-    assert rc == 0 and task["robot"] == "hand"
+    assert rc == 0 and task["robot"] == "panda"  # the default robot
     p = task["perception"]
     assert (p["name"], p["pose_noise_mm"], p["yaw_noise_deg"], p["seed"]) == ("noisy", 0.5, 0.5, 0)
     rc = main(["run", str(gt(1, "task_001")), "--perception", "noisy", "-q"])
@@ -179,3 +179,16 @@ def test_noise_without_the_noisy_perception_or_out_of_range_is_a_usage_error(gt,
     for bad in ("nan", "-1", "inf", "101"):
         assert main(["run", task, "--perception", "noisy", "--yaw-noise-deg", bad, "-q"]) == 2
     assert main(["run", task, "--perception", "camera", "-q"]) == 2
+
+
+def test_the_robot_options_of_run_and_render_are_the_runners_robots():
+    """The CLI spells the robots and the default as literals (parsing stays light); they must be the runner's."""
+    import argparse
+
+    from wbm_gen.cli.main import build_parser
+    from wbm_gen.sim.runner import ROBOT, ROBOTS
+
+    sub = next(a for a in build_parser()._actions if isinstance(a, argparse._SubParsersAction))
+    for cmd in ("run", "render"):
+        (opt,) = [a for a in sub.choices[cmd]._actions if "--robot" in a.option_strings]
+        assert set(opt.choices) == set(ROBOTS) and opt.default == ROBOT == "panda", cmd

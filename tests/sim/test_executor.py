@@ -12,8 +12,10 @@ from wbm_gen.model.final_state import load_final_state
 from wbm_gen.planner import solve
 from wbm_gen.sim import run_task
 
-# a step observes, centres the brick and picks it, places and presses it, then observes the structure again
-STATES = ["observe", "pregrasp", "centre", "open", "descend", "grasp", "lift", "move", "press", "release", "observe"]
+# a step observes, centres the brick and picks it, carries it, looks at it in the hand, places and presses it,
+# then observes the structure again
+STATES = ["observe", "pregrasp", "centre", "open", "descend", "grasp", "lift", "move", "observe_held", "press",
+          "release", "observe"]
 
 
 def test_tier1_task_runs_end_to_end_and_every_brick_is_at_its_target(gt, profile, tmp_path):
@@ -35,7 +37,7 @@ def test_tier1_task_runs_end_to_end_and_every_brick_is_at_its_target(gt, profile
 
     assert validate_final_state(yaml.safe_load(open(rec.final_state))) == []
     run = json.loads((tmp_path / "tier1" / "task_001.run.json").read_text())
-    assert run["perception"]["name"] == "oracle" and run["robot"] == "hand" and run["sim_s"] > 5
+    assert run["perception"]["name"] == "oracle" and run["robot"] == "panda" and run["sim_s"] > 5
     assert final.system.endswith("oracle perception)") and run["events"] == []
     # the true state agrees with what the executor observed (oracle): recorded as diagnostics
     assert all(s["truth"]["within_tolerance"] for s in run["steps"])

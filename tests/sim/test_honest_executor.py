@@ -82,9 +82,24 @@ def test_the_executor_reaches_no_brick_pose_but_through_perception(gt, profile, 
     # the runner's wiring, with the robot given a scene whose brick states raise: only the perception
     # module and the event monitor (both handed the real scene by the runner) read them
     monkeypatch.setattr(runner, "make_robot", lambda scene, on_step=None: GripperControl(GuardedScene(scene), on_step))
-    rec = run_task(gt(2, "task_004"), profile=profile)
+    rec = run_task(gt(2, "task_004"), profile=profile, robot="hand")
     assert rec.status == "ran" and rec.score["success"] is True, (rec.error, rec.score)
     assert all(s.status == "placed" for s in rec.steps)
+
+
+def test_the_panda_control_reads_no_brick_state():
+    """The Panda's side of the executor (PandaControl and the controller under it) steps the real MjData, so
+    it cannot be handed a guarded scene: its source is checked instead. It reads the arm's and fingers'
+    joints, the fingertip site and the wrist sensor, and no brick body, contact or velocity of the scene."""
+    from wbm_gen.sim import controller, panda
+
+    forbidden = {"bricks", "brick_pose", "brick_observed", "xpos", "xquat", "xmat", "qvel", "contact", "cvel",
+                 "hand_touches", "warnings", "perception"}
+    for module, cls in ((panda, "PandaControl"), (controller, "ArmController")):
+        tree = ast.parse(Path(module.__file__).read_text(encoding="utf-8"))
+        (node,) = [n for n in tree.body if isinstance(n, ast.ClassDef) and n.name == cls]
+        used = {n.attr for n in ast.walk(node) if isinstance(n, ast.Attribute)}
+        assert used & forbidden == set(), (cls, used & forbidden)
 
 
 def test_executor_source_names_no_simulator_state():

@@ -1,4 +1,4 @@
-"""``wbm-gen run --robot panda``: the honest executor on the Franka Panda, recorded as such; the hand stays the default."""
+"""``wbm-gen run --robot panda``: the honest executor on the Franka Panda (the default), recorded as such; ``--robot hand``."""
 
 from __future__ import annotations
 
@@ -29,8 +29,8 @@ def test_run_robot_panda_succeeds_on_tier1_and_records_the_robot(gt, tmp_path, c
     assert "\nrobot: panda (Franka Panda arm" in render_table(doc["tasks"])  # the text table names it too
 
 
-def test_run_without_robot_keeps_the_hand(gt, tmp_path, capsys):
-    rc = main(["run", str(gt(1, "task_001")), "-o", str(tmp_path), "--format", "json", "-q"])
+def test_run_robot_hand_runs_the_idealised_hand(gt, tmp_path, capsys):
+    rc = main(["run", str(gt(1, "task_001")), "--robot", "hand", "-o", str(tmp_path), "--format", "json", "-q"])
     (task,) = json.loads(capsys.readouterr().out)["tasks"]
     assert rc == 0 and task["robot"] == "hand"
     assert json.loads((tmp_path / "tier1" / "task_001.run.json").read_text())["robot"] == "hand"

@@ -2,8 +2,8 @@
 
 Each task (a release root, ``tierN`` folder, files or globs: a task's ``benchmark_tasks`` /
 ``ground_truth`` twins run once, from the ground truth) is built as a physical scene,
-its plan (from ``--plans``, else solved on the fly) is executed by the mocap
-gripper (``--robot hand``, the default) or the Franka Panda arm (``--robot panda``),
+its plan (from ``--plans``, else solved on the fly) is executed by the Franka Panda
+arm (``--robot panda``, the default) or the idealised mocap hand (``--robot hand``),
 whose executor sees brick poses only through a perception module
 (``--perception oracle``: exact; ``noisy``: seeded Gaussian errors of
 ``--pose-noise-mm`` per axis and ``--yaw-noise-deg``, per observation), the scene
@@ -77,13 +77,13 @@ def register(subparsers) -> None:
     p.add_argument("--plans", metavar="DIR", help="plan files as written by 'wbm-gen solve -o DIR' (default: solve)")
     p.add_argument("--workers", type=WORKERS, default=1, metavar="N", help="worker processes (default: 1)")
     p.add_argument("-o", "--output", metavar="DIR", help="write final states, run records and pictures here")
-    p.add_argument("--render", action="store_true", help="with -o, a before|after picture per task")
+    p.add_argument("--render", action="store_true",
+                   help="with -o, a before|after picture per task (the whole scene, then close on the product)")
     p.add_argument("--seed", type=int_range(0), default=None, metavar="S",
                    help="jitter the initial layout by up to 1 mm / 1 deg (default: no randomness)")
-    p.add_argument("--robot", choices=("hand", "panda"), default="hand",
-                   help="what executes the plan: the mocap-driven idealised hand, or the Franka Panda arm through "
-                        "its 20 Hz delta-pose controller (default: %(default)s, until the Panda reaches 95 %% "
-                        "per tier)")
+    p.add_argument("--robot", choices=("panda", "hand"), default="panda",  # sim.runner.ROBOT(S); a test keeps them equal
+                   help="what executes the plan: the Franka Panda arm through its 20 Hz delta-pose controller, or "
+                        "the mocap-driven idealised hand (faster) (default: %(default)s)")
     p.add_argument("--perception", choices=("oracle", "noisy"), default="oracle",
                    help="where the executor's brick poses come from: exact (oracle) or with seeded Gaussian "
                         "errors per observation (noisy; drawn from --seed, default 0, and the task key) "

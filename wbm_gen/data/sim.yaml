@@ -121,6 +121,8 @@ executor:
                              # and 3 mm aside on tier3/task_008; sliding a brick on the plate needs ~0.04 N)
   pick_margin: 0.005         # chosen: m per side an open finger keeps beyond the brick face and the clearance at a pick:
                              # room for 5 sigma of a 1 mm perception error (a 4x2's long side then needs 77.8 of the 80 mm stroke)
+  held_creep: 0.0005         # notes: m: how far a held brick creeps in the grip on the way to its target (Panda: 0.4-0.6 mm over a
+                             # 0.6 m transit, tier3/task_004); weighs the look at the held brick against the grasp's estimate
   moved_tol: 0.001           # chosen (a quarter of the scorer's 4 mm): m: a placed brick observed to move farther during a
                              # step is listed as moved (at least 3 sigma of the perception's noise on a difference)
 
@@ -132,6 +134,9 @@ events:
 controller:
   # The Panda's delta end-effector pose + gripper controller (wbm_gen/sim/controller.py), robosuite's
   # OSC_POSE semantics, implemented as differential IK (mink) driving the arm's position servos.
+  servo_kp: [17400, 17400, 17400, 17400, 2400, 2400, 2400]  # tuned: Nm/rad of the arm's joint position servos, 20x the
+                             # package's 870 / 120 (which let a 30 N push on the hand move it 15-26 mm, and a press slid the
+                             # hand along the brick); 20x: 0.7-1.3 mm, stable (diag: a 30 N push held at three poses)
   control_hz: 20.0           # robosuite: OSC_POSE's default control_freq (20 Hz policy rate; 25 physics steps of 2 ms)
   max_dpos: 0.05             # robosuite: OSC_POSE default output_max, m of translation per control step at |action| = 1
   max_drot: 0.5              # robosuite: OSC_POSE default output_max, rad of rotation per control step at |action| = 1
@@ -150,11 +155,17 @@ controller:
                              # the command at 0.25 m/s from 24 mm to 0.06 mm (benchmarks/controller.py), but dropping the
                              # lead at a stop (4.4 cm at 0.4 m/s) jolts a held brick 2 mm along the pads: tier1/task_001
                              # then lands on the stud tops. Off until the lead is ramped down
+  move_accel: 1.0            # chosen: m/s^2 a scripted move speeds up and slows down at (the Franka allows 13): a move started
+                             # at full speed jerked a held brick 0.4-0.6 mm along the fingers (tier3/task_004)
   move_settle: 1.0           # chosen: s move_to keeps issuing deltas after the nominal travel time before it gives up
 
 render:
   width: 640                 # notes: 640x480 frames measured at ~150 ms
   height: 480                # chosen: 4:3, as the width's measurement (notes)
-  camera_pos: [0.75, -0.75, 0.65]  # chosen: fixed external camera, looking at the assembly plate centre
-  camera_target: [0.2, 0.0, 0.0]  # chosen: between the assembly plate and the pick plates
+  camera_pos: [1.05, -1.05, 1.0]  # chosen: fixed external camera: the whole Panda, both plates and the pick area
+  camera_target: [0.25, 0.05, 0.15]  # chosen: between the assembly plate, the pick plates and the arm
   fovy: 45                   # degrees, MuJoCo's default camera field of view
+  closeup_offset: [0.22, -0.30, 0.26]  # chosen: m from the assembly plate's centre, the 'target' camera: the plate and a
+                                       # 4-layer product fill the frame, from the side away from the arm's base
+  closeup_look_z: 0.03       # chosen: m above the plate the target camera looks at (about a 2-layer product's middle)
+  closeup_fovy: 45           # degrees, as fovy (MuJoCo's default camera field of view)

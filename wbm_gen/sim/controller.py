@@ -229,6 +229,24 @@ class ArmController:
         q = np.clip(q, self._lo, self._hi)
         return q, perr, rerr
 
+    def solve_path(self, poses: Sequence[tuple[Sequence[float], np.ndarray]]) -> tuple[list[np.ndarray], bool]:
+        """Arm joint positions along fingertip poses (position, rotation matrix), each IK starting from the last,
+        from the commanded configuration, without commanding them: how the arm would follow that path.
+
+        Returns:
+            (joint positions per pose, whether every pose was reached within ``reach_tol`` / ``reach_rot_tol``).
+        """
+        saved = self.config.q.copy()
+        qs, ok = [], True
+        try:
+            for pos, rot in poses:
+                q, perr, rerr = self._ik(np.asarray(pos, float), np.asarray(rot, float))
+                qs.append(q)
+                ok = ok and perr <= float(self.c["reach_tol"]) and rerr <= float(self.c["reach_rot_tol"])
+        finally:
+            self.config.update(saved)
+        return qs, ok
+
     def apply(self, action: Sequence[float]) -> list[ControlEvent]:
         """Set a new goal from ``action`` (no physics step): IK, servo targets, gripper.
 

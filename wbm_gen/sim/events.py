@@ -7,6 +7,9 @@ every ``events.check_every`` physics steps and records
 - ``left_workspace``: a brick outside the table's extent or below its top;
 - ``hand_contact``: the robot (the hand or a finger; on the Panda also any arm link) touching a brick other than the one the current step
   handles, outside a press (``press``, ``repress``, ``straighten``);
+- ``unreachable`` / ``joint_limit``: the arm's controller missed its goal (whatever stopped it), or pinned a
+  joint on its limit while still reaching the goal (added at the end, from the controller's events; the
+  brick field names the joints on their limits);
 - ``mujoco_warning``: a MuJoCo warning (added at the end, from the warning counters).
 
 Consecutive detections of one (kind, brick) are one event with its first and last time and
@@ -16,8 +19,9 @@ proprioception alone.
 
 from __future__ import annotations
 
+import bisect
 from dataclasses import dataclass
-from typing import Any
+from typing import Any, Sequence
 
 import numpy as np
 
@@ -34,11 +38,14 @@ class Event:
     """One event.
 
     Attributes:
-        kind: ``brick_fast`` | ``left_workspace`` | ``hand_contact`` | ``mujoco_warning``.
-        brick: The brick concerned (for a warning, the warning's name).
+        kind: ``brick_fast`` | ``left_workspace`` | ``hand_contact`` | ``joint_limit`` | ``unreachable``
+            | ``mujoco_warning``.
+        brick: The brick concerned (for a warning, the warning's name; for a controller event, the joints at
+            their limits, comma-separated).
         t0: First simulated time seen (s).
         t1: Last simulated time seen (s).
-        value: Peak speed (m/s) | peak distance outside (m) | checks the contact was seen in | the warning count.
+        value: Peak speed (m/s) | peak distance outside (m) | checks the contact was seen in | the controller's
+            largest goal error (m) | the warning count.
         state: The executor state at ``t0`` (with the step's brick), e.g. ``move 2x2_brick_3``.
     """
 
@@ -55,7 +62,8 @@ class Event:
 
     def line(self) -> str:
         """A short human line, e.g. ``brick_fast 2x2_brick_3 2.41 m/s at 12.3 s (straighten)``."""
-        unit = {"brick_fast": " m/s", "left_workspace": " m out", "hand_contact": " checks"}.get(self.kind, "")
+        unit = {"brick_fast": " m/s", "left_workspace": " m out", "hand_contact": " checks",
+                "joint_limit": " m goal error", "unreachable": " m goal error"}.get(self.kind, "")
         where = f" ({self.state})" if self.state else ""
         return f"{self.kind} {self.brick} {self.value:.3g}{unit} at {self.t0:.2f} s{where}"
 
@@ -92,17 +100,24 @@ class EventMonitor:
         self._n = 0
         self.state = ""
         self.brick = ""
+        #: (time, "state brick") whenever the executor entered a state: where a later-added event happened.
+        self._phases: list[tuple[float, str]] = []
 
     def phase(self, state: str, brick: str) -> None:
         """The executor entered ``state`` while handling ``brick`` (contacts with it are expected)."""
         self.state, self.brick = state, brick
+        self._phases.append((float(self.scene.data.time), f"{state} {brick}".strip()))
 
-    def _note(self, kind: str, brick: str, t: float, value: float) -> None:
+    def _state_at(self, t: float) -> str:
+        k = bisect.bisect_right([p[0] for p in self._phases], t) - 1
+        return self._phases[k][1] if k >= 0 else ""
+
+    def _note(self, kind: str, brick: str, t: float, value: float, state: str | None = None) -> None:
         ev = self._open.get((kind, brick))
         if ev is not None and t - ev.t1 <= self.gap:
             ev.t1, ev.value = t, (ev.value + value if kind == "hand_contact" else max(ev.value, value))
             return
-        ev = Event(kind, brick, t, t, value, f"{self.state} {self.brick}".strip())
+        ev = Event(kind, brick, t, t, value, f"{self.state} {self.brick}".strip() if state is None else state)
         self._open[(kind, brick)] = ev
         self.events.append(ev)
 
@@ -133,8 +148,14 @@ class EventMonitor:
                     if k >= 0 and self._names[k] != self.brick:
                         self._note("hand_contact", self._names[k], t, 1.0)
 
-    def finish(self, warnings: dict[str, int]) -> list[Event]:
-        """The events of the run, MuJoCo ``warnings`` (name -> count) appended."""
+    def finish(self, warnings: dict[str, int], control: Sequence[Any] = ()) -> list[Event]:
+        """The events of the run, the arm controller's events (``control``, :class:`.controller.ControlEvent`s,
+        merged like the monitor's own) and MuJoCo ``warnings`` (name -> count) appended."""
+        for ce in control:
+            # a goal missed is ``unreachable`` whatever stopped it (the joints on their limits are named); a joint
+            # on its clamp while the goal was still reached is a ``joint_limit`` hit
+            kind = "joint_limit" if ce.goal_reached else "unreachable"
+            self._note(kind, ",".join(ce.joints), float(ce.time), float(ce.error), self._state_at(float(ce.time)))
         t = float(self.scene.data.time)
         for name, n in sorted(warnings.items()):
             self.events.append(Event("mujoco_warning", name, t, t, float(n), ""))

@@ -9,7 +9,8 @@ States per plan step: ``observe`` -> ``pregrasp`` (rise, move above the perceive
 ``open`` -> ``descend`` -> ``grasp`` (the fingers' symmetric closing centres the brick along the
 closing axis) -> ``lift`` (held iff the finger width still matches the brick; else re-observe and
 retry) -> ``move`` (rise above the tallest perceived structure plus the held brick plus a margin,
-then across, aimed at where the bricks it rests on are perceived) -> ``press`` (lower until the
+then across, aimed at where the bricks it rests on are perceived) -> ``observe_held`` (look at the held
+brick again above its target: it may have crept in the grip) -> ``press`` (lower until the
 wrist force and the hand's height say the studs engaged) -> ``release``. The seat press is the
 plan's certified press: through the grip when the press location is the brick's centre;
 otherwise the brick is set on its studs, released, and pressed with closed fingers at the press
@@ -318,6 +319,12 @@ class Executor:
         self._enter(out, "move")
         self.transit((hx, hy), target_hand_yaw)
         r.move_to((hx, hy, seat_hand_z + 0.03), target_hand_yaw, float(e["speed"]))
+        # look at the held brick once more before setting it down: it may have crept in the grip on the way
+        self._enter(out, "observe_held")
+        off = self._held_offset(step.name, off)
+        hx, hy = aim[0] - off[0], aim[1] - off[1]
+        seat_hand_z = step.pos[2] - off[2]
+        r.move_to((hx, hy, seat_hand_z + 0.03), target_hand_yaw, float(e["vertical_speed"]))
         r.move_to((hx, hy, seat_hand_z + 0.01), target_hand_yaw, float(e["vertical_speed"]))
         through_grip = planar_distance(step.press_location, step.pos) <= float(e["press_centre_tol"])
         self._enter(out, "press")
@@ -372,6 +379,21 @@ class Executor:
         self.transit(r.target[:2], None)
         out.sim_time = r.time
         return out
+
+    def _held_offset(self, name: str, prior: np.ndarray) -> np.ndarray:
+        """Where the held brick sits below the measured hand (m), from one new observation and the grasp's estimate.
+
+        A brick creeps in the grip while it is carried (measured on the Panda: 0.4-0.6 mm along the fingers
+        over a 0.6 m transit), and a brick 0.2 mm off towards a neighbour lands on its edge: the body gap. The
+        observation and the estimate made at the grasp (``prior``, turned with the hand) are weighted by
+        their variances: the perception's noise, and ``held_creep`` for the estimate (exact perception: the
+        observation alone; 1 mm noise: mostly the estimate).
+        """
+        seen = self.perception.observe([name])[name]
+        measured = np.asarray(seen.pos, float) - self.robot.hand_pos
+        creep, sigma = float(self.e["held_creep"]), self._sigma
+        w = creep ** 2 / (creep ** 2 + sigma ** 2) if creep > 0 else 0.0
+        return (1.0 - w) * np.asarray(prior, float) + w * measured
 
     def _pick_opening(self, width: float) -> float:
         """Finger opening at a pick for a brick ``width`` across: room for the clearance and the perception error."""

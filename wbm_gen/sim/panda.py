@@ -30,7 +30,7 @@ from .controller import ArmController, ControlEvent
 from .gripper import GripperControl
 from .params import SimParams, load_sim_params
 from ..model.rotation import rotation_angle
-from .robot import FINGERTIP_Z, PREFIX, Robot, attach_panda, build_robot, hand_down_quat, mount, robot_from_model
+from .robot import ARM_JOINTS, FINGERTIP_Z, PREFIX, Robot, attach_panda, build_robot, hand_down_quat, mount, robot_from_model
 from .scene import INITIAL, Scene, import_mujoco, scene_xml
 
 #: What the idealised hand adds to a scene (bodies under the world, then the rest by name).
@@ -42,6 +42,8 @@ _PAD_CONTYPE, _PAD_CONAFFINITY = 2, 4
 #: A commanded heading that would leave the wrist (joint 7) closer than this to a limit (rad, ~20 deg) is
 #: turned the other way round (:meth:`PandaControl._heading`).
 WRIST_MARGIN = 0.35
+#: Steps of :meth:`PandaControl._wrist_room`'s look along a move: at most this far (m) and this much turn (deg) apart.
+WAYPOINT = (0.1, 45.0)
 #: Where the finger bodies sit on link 7 (chain.xml: pos 0 0 0.1654).
 _FINGER_ROOT_Z = 0.1654
 
@@ -115,6 +117,21 @@ def _pad_fingers(spec: Any, profile: WorkspaceProfile, params: SimParams) -> Non
             act.biasprm[1] = -kp
 
 
+def _stiffen_arm(spec: Any, robot_arm_joints: Sequence[str], params: SimParams) -> None:
+    """Set the arm's position servos to ``controller.servo_kp`` (Nm/rad per joint; the torque limits stay the datasheet's).
+
+    The package's servos (870 / 120 Nm/rad) let a 30 N push on the hand move it 15-26 mm, sideways too: a
+    press through the grip slid the hand along the brick and left it on the stud tops.
+    """
+    gains = [float(v) for v in params.controller["servo_kp"]]
+    by_joint = dict(zip(robot_arm_joints, gains))
+    for act in spec.actuators:
+        kp = by_joint.get(act.target)
+        if kp is not None:
+            act.gainprm[0] = kp
+            act.biasprm[1] = -kp
+
+
 def build_panda_scene(task: Task, profile: WorkspaceProfile | None = None, params: SimParams | None = None,
                       spawn: str = INITIAL, plate_cells: set[tuple[int, int]] | None = None) -> PandaScene:
     """Compile a task's scene with the Panda at the profile's base, arm in its ready pose, fingers open.
@@ -134,6 +151,7 @@ def build_panda_scene(task: Task, profile: WorkspaceProfile | None = None, param
     _remove_hand(spec)
     attach_panda(spec, base)
     _pad_fingers(spec, prof, prm)
+    _stiffen_arm(spec, [PREFIX + n for n in ARM_JOINTS], prm)
     model = spec.compile()
     data = mj.MjData(model)
     robot = robot_from_model(model, base)
@@ -173,14 +191,12 @@ class PandaControl:
         self._fq = [m.joint(n).qposadr[0] for n in scene.robot.finger_joints]
         self.max_opening = 2 * self.ctl.finger_max
         self.yaw = self.hand_yaw
+        self._cyaw = self.yaw  # the heading commanded so far, continuous (steps towards self.yaw)
         wrist = scene.robot.arm_joints[-1]
-        self._q7 = m.joint(wrist).qposadr[0]
         self._q7_range = tuple(float(v) for v in m.joint(wrist).range)
-        # joint 7 turns the hand about its approach axis, which points down: the heading changes by -dq7
-        # (checked by a test)
-        self._dq7_dyaw = -1.0
         self._goal = self.ctl.cmd_pos.copy()
         self._speed: float | None = None
+        self._v = 0.0  # the speed of the current move_to's last tick (m/s)
 
     # ------------------------------------------------------------------ state
     @property
@@ -225,44 +241,95 @@ class PandaControl:
 
     # --------------------------------------------------------------- commands
     def _policy(self) -> Sequence[float]:
+        """This tick's action: a straight-line step towards the goal and a turn about the vertical towards its
+        heading, sized so both arrive together.
+
+        The turn is stepped in heading (``_cyaw``, continuous), not as one rotation from the commanded to
+        the goal orientation: a half turn has no unique shortest rotation, and the arm followed one about a
+        horizontal axis, turning the hand over (tier4/task_041).
+        """
+        c = self.ctl
+        speed = self._ramped_speed()
         # a quarter turn takes as long as moving 0.1 m (the hand's rule), so a held brick does not swing out
-        turn = None if self._speed is None else self._speed / 0.1 * (math.pi / 2)
-        return self.ctl.delta_towards(self._goal, self._goal_rot, self._speed, turn)
+        turn = None if speed is None else speed / 0.1 * (math.pi / 2)
+        dp = self._goal - c.cmd_pos
+        dyaw = math.radians(self.yaw - self._cyaw)
+        step_p = c.max_dpos if speed is None else min(c.max_dpos, speed * c.dt)
+        step_r = c.max_drot if turn is None else min(c.max_drot, turn * c.dt)
+        n = max(1.0, float(np.linalg.norm(dp)) / step_p, abs(dyaw) / step_r)
+        self._cyaw += math.degrees(dyaw / n)
+        w = c.mink.SO3.from_matrix(self._rot(self._cyaw) @ c.cmd_rot.T).log()
+        return np.concatenate([dp / n / c.max_dpos, w / c.max_drot, [c.grip]])
+
+    def _ramped_speed(self) -> float | None:
+        """This tick's speed of a :meth:`move_to`: a trapezoid, up and down at ``controller.move_accel``.
+
+        A move that starts and stops at full speed jerks the arm (the joints' speed jumped 0 -> 2.9 rad/s in
+        one tick): a held brick slipped 0.4-0.6 mm along the fingers, then landed on its neighbour's edge
+        (tier3/task_004). A :meth:`set_target` goal (no speed) is approached at the controller's top speed.
+        """
+        if self._speed is None:
+            return None
+        acc, dt = float(self.scene.params.controller["move_accel"]), self.ctl.dt
+        left = float(np.linalg.norm(self._goal - self.ctl.cmd_pos))
+        v = min(self._speed, self._v + acc * dt, math.sqrt(2.0 * acc * left))
+        self._v = max(v, acc * dt)  # never stalls short of the goal
+        return self._v
 
     def _set(self, pos: Sequence[float], yaw: float | None, speed: float | None) -> None:
         self._goal = np.asarray(pos, float).copy()
         if yaw is not None:
-            self.yaw = self._heading(float(yaw))
+            self.yaw = self._heading(float(yaw), self._goal)
         self._speed = speed
+        self._v = 0.0
 
-    def _heading(self, yaw: float) -> float:
-        """The heading to command for ``yaw``: of its two half-turn equivalents, the nearer to the current one.
+    def _heading(self, yaw: float, pos: np.ndarray) -> float:
+        """The heading to command for ``yaw`` at ``pos``: of its two half-turn equivalents, the nearer to the current one.
 
         A parallel hand is half-turn symmetric. The nearer heading turns the wrist least (a held brick
         turns by the commanded difference, modulo 180); the farther one only when the nearer would bring
-        joint 7 (+-166 deg) within ``WRIST_MARGIN`` of a limit, or on a tie (a quarter turn either way),
-        when the one that leaves joint 7 more room wins. Measured: always the nearer put joint 7 on its
-        limit on tier2/task_003, always the command as given on tier2/task_005.
+        joint 7 (+-166 deg) within ``WRIST_MARGIN`` of a limit on the way to ``pos`` (:meth:`_wrist_room`,
+        from the controller's IK: the arm's other joints turn the hand too as it crosses the table), or on a
+        tie (a quarter turn either way), when the one that leaves joint 7 more room wins. Judging by the
+        wrist's turn alone put joint 7 on its limit halfway to the pick on tier4/task_041 and 095.
         """
         near = self.yaw + wrap(yaw - self.yaw, 180.0)
         far = near - math.copysign(180.0, near - self.yaw) if near != self.yaw else near + 180.0
-        q7 = float(self.scene.data.qpos[self._q7])
-        lo, hi = self._q7_range
-
-        def margin(h: float) -> float:
-            q = q7 + self._dq7_dyaw * math.radians(h - self.hand_yaw)
-            return min(q - lo, hi - q)
-
+        m_near, m_far = self._wrist_room(pos, near), self._wrist_room(pos, far)
         tie = abs(abs(near - self.yaw) - 90.0) < 1e-6
-        if (tie and margin(far) > margin(near)) or (margin(near) < WRIST_MARGIN < margin(far)):
+        if (tie and m_far > m_near) or (m_near < WRIST_MARGIN < m_far):
             return far
         return near
 
+    def _wrist_room(self, pos: np.ndarray, heading: float) -> float:
+        """Joint 7's least distance (rad) to a limit as the arm follows a straight move to ``pos`` turning to
+        ``heading`` (the controller's IK chained along ``WAYPOINT`` steps); -inf if it misses a waypoint
+        (another joint on its limit, say).
+
+        At the end alone is not enough: a move across the table from the plate to a far pick slot met
+        joint 7's limit halfway (tier4/task_041: the arm then folded, joint 2 on its limit too).
+        """
+        c = self.ctl
+        start, goal = c.cmd_pos.copy(), np.asarray(pos, float)
+        k = max(1, math.ceil(max(float(np.linalg.norm(goal - start)) / WAYPOINT[0],
+                                 abs(heading - self._cyaw) / WAYPOINT[1])))
+        poses = [(start + (goal - start) * i / k, self._rot(self._cyaw + (heading - self._cyaw) * i / k))
+                 for i in range(1, k + 1)]
+        qs, ok = c.solve_path(poses)
+        if not ok:
+            return -math.inf
+        lo, hi = self._q7_range
+        return min(min(float(q[-1]) - lo, hi - float(q[-1])) for q in qs)
+
+    @staticmethod
+    def _rot(yaw: float) -> np.ndarray:
+        R = np.zeros(9)
+        import_mujoco().mju_quat2Mat(R, hand_down_quat(yaw))
+        return R.reshape(3, 3)
+
     @property
     def _goal_rot(self) -> np.ndarray:
-        R = np.zeros(9)
-        import_mujoco().mju_quat2Mat(R, hand_down_quat(self.yaw))
-        return R.reshape(3, 3)
+        return self._rot(self.yaw)
 
     def _step(self, n: int = 1) -> None:
         """``n`` physics steps under the controller (the hand's open/grip/close step through this)."""

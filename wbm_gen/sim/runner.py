@@ -23,11 +23,15 @@ from ..validators.precheck import load_checked_task
 from .executor import Executor, StepOutcome, pose_errors
 from .params import SimParams, load_sim_params
 from .perception import KINDS, NOISY, ORACLE
+from .scene import INITIAL
+
+#: Cameras of ``run --render``'s before | after picture: the whole scene, then close on the product.
+BEFORE_CAMERA, AFTER_CAMERA = "external", "target"
 
 RAN, INFEASIBLE, ERROR = "ran", "infeasible", "error"
-#: The robot a run drives unless told: the mocap-driven Franka-Hand-like gripper of :mod:`.gripper`
-#: (the default until the Panda reaches issue 11's 95 % per tier).
-ROBOT = "hand"
+#: The robot a run drives unless told: the Franka Panda (:mod:`.panda`); ``hand`` is the mocap-driven
+#: idealised gripper of :mod:`.gripper` (faster, and what the runner measured before the arm).
+ROBOT = "panda"
 #: The robots a run can drive, with how the outputs describe them.
 ROBOTS = {"hand": "mocap-driven idealised Franka-Hand gripper",
           "panda": "Franka Panda arm (gymnasium-robotics assets) through the 20 Hz delta-pose controller"}
@@ -46,7 +50,7 @@ def check_robot(robot: str) -> str:
 
 def system_name(perception: str, robot: str = ROBOT) -> str:
     """The final state's ``system``: the runner, its robot and its perception."""
-    what = "mocap Franka-Hand gripper" if robot == ROBOT else "Franka Panda arm"
+    what = {"hand": "mocap Franka-Hand gripper", "panda": "Franka Panda arm"}[robot]
     return f"wbm-gen mujoco runner ({what}, {perception} perception)"
 
 
@@ -72,16 +76,16 @@ def check_perception(perception: str, pose_noise_mm: float | None, yaw_noise_deg
     return out[0], out[1]
 
 
-def make_scene(task: Task, profile: WorkspaceProfile, params: SimParams, robot: str = ROBOT):
+def make_scene(task: Task, profile: WorkspaceProfile, params: SimParams, robot: str = ROBOT, spawn: str = INITIAL):
     """The task's scene with ``robot`` in it: the hand's (:func:`.scene.build_scene`) or the Panda's
-    (:func:`.panda.build_panda_scene`)."""
+    (:func:`.panda.build_panda_scene`), bricks spawned at ``spawn`` (``initial`` or ``target``)."""
     if robot == "panda":
         from .panda import build_panda_scene
 
-        return build_panda_scene(task, profile, params)
+        return build_panda_scene(task, profile, params, spawn=spawn)
     from .scene import build_scene
 
-    return build_scene(task, profile, params)
+    return build_scene(task, profile, params, spawn=spawn)
 
 
 def make_robot(scene, on_step: Callable[[], None] | None = None):
@@ -132,7 +136,11 @@ class RunRecord:
         physics_warnings: MuJoCo warnings raised during the run (name -> count), e.g. ``bad_qacc``
             when the physics diverged and MuJoCo reset the state.
         events: What the runner's monitor saw (see :mod:`.events`): fast bricks, bricks off the
-            table, hand contacts outside a grasp or press, MuJoCo warnings.
+            table, hand contacts outside a grasp or press, the arm controller's missed goals and joint-limit
+            hits, MuJoCo warnings.
+
+    ``to_dict()`` adds ``triage``: for a run that did not succeed, ``{"class": planner|physics|control|executor,
+    "why": ...}`` (:func:`.triage.triage`), else None.
     """
 
     task: str
@@ -158,6 +166,14 @@ class RunRecord:
         return next((s for s in self.steps if not s.ok), None)
 
     def to_dict(self) -> dict[str, Any]:
+        from .triage import triage
+
+        d = self._fields()
+        t = triage(d)
+        d["triage"] = None if t is None else {"class": t[0], "why": t[1]}
+        return d
+
+    def _fields(self) -> dict[str, Any]:
         return {"task": self.task, "tier": self.tier, "path": self.path, "status": self.status,
                 "plan_source": self.plan_source, "robot": self.robot, "perception": self.perception,
                 "sim_s": round(self.sim_s, 3), "wall_s": round(self.wall_s, 3),
@@ -224,7 +240,8 @@ def run_task(path: str | Path, plan: Plan | str | Path | None = None, *, profile
         profile: Workspace profile.
         params: Simulation parameters.
         out_dir: Where ``<key>.final.yaml``, ``<key>.run.json`` (and pictures) go; None writes nothing.
-        render: Also write ``<key>.png`` (before | after, external camera).
+        render: Also write ``<key>.png``: before (the whole scene, ``external`` camera) | after (close on the
+            product, ``target`` camera).
         seed: Jitter the initial layout (see :func:`jitter_initial`); None: none.
         score: Score the final state with :func:`wbm_gen.scoring.score_task`.
         force: Overwrite existing outputs (default: refuse, before simulating).
@@ -287,7 +304,7 @@ def run_task(path: str | Path, plan: Plan | str | Path | None = None, *, profile
     if render:
         from .render import render_image
 
-        images.append(render_image(scene))
+        images.append(render_image(scene, BEFORE_CAMERA))
     from ..scoring.tolerances import load_tolerances
     from .events import EventMonitor
     from .perception import make_perception
@@ -295,7 +312,8 @@ def run_task(path: str | Path, plan: Plan | str | Path | None = None, *, profile
     seen = make_perception(perception, scene, seed=seed, key=rec.task, pose_noise_mm=pose_mm, yaw_noise_deg=yaw_deg)
     rec.perception["note"] = seen.describe()["note"]
     monitor = EventMonitor(scene)
-    ex = Executor(make_robot(scene, monitor), seen, task, prof, prm, on_phase=monitor.phase)
+    arm = make_robot(scene, monitor)
+    ex = Executor(arm, seen, task, prof, prm, on_phase=monitor.phase)
     tol = load_tolerances()
 
     def after_step(o: StepOutcome) -> None:
@@ -307,7 +325,7 @@ def run_task(path: str | Path, plan: Plan | str | Path | None = None, *, profile
     rec.steps = ex.run_plan(plan_obj, after_step)
     rec.sim_s = scene.time
     rec.physics_warnings = scene.warnings()
-    rec.events = [ev.to_dict() for ev in monitor.finish(rec.physics_warnings)]
+    rec.events = [ev.to_dict() for ev in monitor.finish(rec.physics_warnings, getattr(arm, "events", ()))]
     rec.status = RAN
     rec.wall_s = time.perf_counter() - t0
     final = final_state_of(scene, rec)
@@ -328,7 +346,7 @@ def run_task(path: str | Path, plan: Plan | str | Path | None = None, *, profile
         if render:
             from .render import png_bytes, render_image, side_by_side
 
-            images.append(render_image(scene))
+            images.append(render_image(scene, AFTER_CAMERA))
             ipath = out / (rec.task + ".png")
             files.append((ipath, png_bytes(side_by_side(images))))
             rec.images.append(str(ipath))
@@ -448,7 +466,10 @@ def _row(tier, rs):
 
 
 def render_table(records: Sequence[RunRecord | dict[str, Any]], fmt: str = "text") -> str:
-    """The per-tier table (``text`` | ``markdown``), then one line per task that did not succeed."""
+    """The per-tier table (``text`` | ``markdown``), then one line per task that did not succeed, with its
+    triage class (:mod:`.triage`)."""
+    from .triage import first_bad_step, triage
+
     records = _as_dicts(records)
     rows = summary_rows(records)
     pct = (lambda v: "-" if v is None else f"{100 * v:.1f}%")
@@ -465,7 +486,7 @@ def render_table(records: Sequence[RunRecord | dict[str, Any]], fmt: str = "text
         elif r["status"] == INFEASIBLE:
             notes.append(f"{r['task']}: certified infeasible, not run: {r['error']}")
         elif r["score"] and not r["score"]["success"]:
-            bad = next((s for s in r["steps"] if s["status"] != "placed" or s.get("disturbed")), None)
+            bad = first_bad_step(r)
             where = f"step {bad['step']} ({bad['name']}): {bad['status']}: {bad['detail']}" if bad else \
                 "every step placed as observed; the structure moved afterwards"
             warn = r.get("physics_warnings") or {}
@@ -474,7 +495,9 @@ def render_table(records: Sequence[RunRecord | dict[str, Any]], fmt: str = "text
             if evs:
                 shown = "; ".join(_event_line(e) for e in evs[:3])
                 extra += f"; events: {shown}" + (f" and {len(evs) - 3} more" if len(evs) > 3 else "")
-            notes.append(f"{r['task']}: failed (accuracy {r['score']['accuracy']:.2f}); first bad {where}{extra}")
+            t = triage(r)
+            cls = f" [{t[0]}]" if t else ""
+            notes.append(f"{r['task']}: failed{cls} (accuracy {r['score']['accuracy']:.2f}); first bad {where}{extra}")
     if notes:
         lines += ["", *notes]
     lines.append("")

@@ -156,6 +156,13 @@ def _look_at(pos: Sequence[float], target: Sequence[float]) -> str:
     return _f((*right, *up))
 
 
+def _closeup_camera(rd: dict, plate_centre: Sequence[float]) -> str:
+    """The ``target`` camera: close on the assembly plate (``render.closeup_offset`` from its centre), seeing the bricks."""
+    look = np.asarray(plate_centre, float) + (0.0, 0.0, float(rd["closeup_look_z"]))
+    pos = np.asarray(plate_centre, float) + np.asarray(rd["closeup_offset"], float)
+    return f'<camera name="target" pos="{_f(pos)}" xyaxes="{_look_at(pos, look)}" fovy="{rd["closeup_fovy"]}"/>'
+
+
 def scene_xml(task: Task, profile: WorkspaceProfile | None = None, params: SimParams | None = None,
               spawn: str = INITIAL, plate_cells: set[tuple[int, int]] | None = None) -> str:
     """The MJCF of a task's scene.
@@ -218,6 +225,7 @@ def scene_xml(task: Task, profile: WorkspaceProfile | None = None, params: SimPa
          f'<camera name="external" pos="{_f(rd["camera_pos"])}" xyaxes="{_look_at(rd["camera_pos"], rd["camera_target"])}" '
          f'fovy="{rd["fovy"]}"/>',
          f'<camera name="top" pos="{acx:.4g} {acy:.4g} 0.9" xyaxes="1 0 0 0 1 0" fovy="35"/>',
+         _closeup_camera(rd, (acx, acy, z0)),
          # a floor under the table, so a dropped brick lands instead of falling for ever
          f'<geom class="static" name="floor" type="plane" pos="0.3 0 {table_top - float(prm.table["floor_depth"]):.6g}" '
          f'size="{4 * tx:.6g} {4 * ty:.6g} 0.1" rgba="{_f(prm.table["floor_color"])}"/>',
