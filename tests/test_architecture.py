@@ -20,7 +20,9 @@ ALLOWED = {
     "analysis": {"model", "analysis"},
     "generators": {"model", "validators", "planner", "generators"},
     "sim": {"model", "validators", "planner", "scoring", "sim"},
-    "cli": {"model", "validators", "planner", "scoring", "analysis", "generators", "sim", "cli"},
+    # demonstration datasets sit on the env (issue 12), which sits on sim
+    "demos": {"model", "validators", "planner", "scoring", "sim", "env", "demos"},
+    "cli": {"model", "validators", "planner", "scoring", "analysis", "generators", "sim", "demos", "cli"},
 }
 
 

@@ -285,6 +285,19 @@ class TaskSet(Sequence[TaskRef]):
         return TaskSet(tuple(t for t in self.tasks if t.tier in want), self.sources)
 
 
+def refuse_target_only(tasks: Iterable[TaskRef], what: str = "run") -> None:
+    """Refuse tasks known only from a target-only file: a command that needs the pick layout cannot ``what`` them.
+
+    Raises:
+        UsageError: naming up to three such files and how many more.
+    """
+    bare = [t for t in tasks if t.target_only]
+    if bare:
+        shown = ", ".join(str(t.target) for t in bare[:3]) + (f" and {len(bare) - 3} more" if len(bare) > 3 else "")
+        raise UsageError(f"{shown}: target-only task file{'s' if len(bare) > 1 else ''} (benchmark_tasks, no pick "
+                         f"layout) cannot be {what}; pass the ground_truth files or the release root that holds both")
+
+
 def _tier_order(tier: int | None) -> tuple[int, int]:
     return (1, 0) if tier is None else (0, tier)
 

@@ -11,6 +11,7 @@ from typing import Any, Callable, Sequence
 
 import numpy as np
 
+from ..backend import completed_jobs
 from ..model.errors import PlanError, TaskError, UsageError, WbmError
 from ..model.final_state import FinalState
 from ..model.io import dump_json, refuse_overwrite, write_atomic_many
@@ -18,7 +19,7 @@ from ..model.plan import Plan, load_plan
 from ..model.profile import WorkspaceProfile, load_profile
 from ..model import table
 from ..model.task import Brick, Task
-from ..model.taskset import TaskSet, load_taskset, task_key, tier_from_path
+from ..model.taskset import TaskSet, load_taskset, refuse_target_only, task_key, tier_from_path
 from ..validators.precheck import load_checked_task
 from .executor import Executor, StepOutcome, pose_errors
 from .params import SimParams, load_sim_params
@@ -381,11 +382,7 @@ def run_files(paths: Sequence[str | Path] | TaskSet, plans_dir: str | Path | Non
     if sim_params_path:
         load_sim_params(sim_params_path)
     tasks = paths if isinstance(paths, TaskSet) else load_taskset(paths)
-    bare = [t for t in tasks if t.target_only]
-    if bare:
-        shown = ", ".join(str(t.target) for t in bare[:3]) + (f" and {len(bare) - 3} more" if len(bare) > 3 else "")
-        raise UsageError(f"{shown}: target-only task file{'s' if len(bare) > 1 else ''} (benchmark_tasks, no pick "
-                         "layout) cannot be run; pass the ground_truth files or the release root that holds both")
+    refuse_target_only(tasks)
     if out_dir is not None and not force:
         for t in tasks:
             refuse_existing_outputs(t.key, out_dir, render)
@@ -398,24 +395,13 @@ def run_files(paths: Sequence[str | Path] | TaskSet, plans_dir: str | Path | Non
                      None if out_dir is None else str(out_dir), render, seed, profile_path, force, sim_params_path,
                      (perception, pose_noise_mm, yaw_noise_deg), robot))
     out: list[RunRecord | None] = [None] * len(jobs)
-    done = 0
-    if workers <= 1 or len(jobs) <= 1:
-        for k, job in enumerate(jobs):
-            out[k] = _worker(job)
-            done += 1
-            if progress:
-                progress(done, len(jobs))
-    else:
-        import multiprocessing as mp
-
-        # big tasks first so the last worker is not left with a 12-brick task alone
-        order = sorted(range(len(jobs)), key=lambda k: -Path(jobs[k][0]).stat().st_size)
-        with mp.get_context("spawn").Pool(workers) as pool:
-            for k, res in zip(order, pool.imap(_worker, [jobs[k] for k in order])):
-                out[k] = res
-                done += 1
-                if progress:
-                    progress(done, len(jobs))
+    # big tasks first so the last worker is not left with a 12-brick task alone
+    order = sorted(range(len(jobs)), key=lambda k: -Path(jobs[k][0]).stat().st_size)
+    for done, (k, res) in enumerate(completed_jobs(_worker, jobs, workers=workers,
+                                                   order=order if workers > 1 else None), 1):
+        out[k] = res
+        if progress:
+            progress(done, len(jobs))
     return [r for r in out if r is not None]
 
 
