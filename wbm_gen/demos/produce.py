@@ -263,10 +263,11 @@ def make_dataset(tasks: Sequence[str | Path] | TaskSet, out_dir: str | Path, epi
             raise OutputExistsError("holds an interrupted run", file=str(journal),
                                     hint="pass --resume to continue it, or --force to start over")
         shutil.rmtree(journal)
-    if journal.exists():
-        _check_journal(journal, config)
-    else:
+    created = not journal.exists()
+    if created:
         write_atomic(journal / "run.json", dump_json({"format": JOURNAL_FORMAT, "config": config}))
+    else:
+        _check_journal(journal, config)
     jobs, total = [], 0
     for ref in refs:
         for i in range(episodes_per_task):
@@ -277,11 +278,17 @@ def make_dataset(tasks: Sequence[str | Path] | TaskSet, out_dir: str | Path, epi
             else:
                 jobs.append((episode_fn, ref, i, episode_seed(seed, ref, i), cams, size, fps))
     done_count = result.resumed
-    for _, ep in completed_jobs(_job, jobs, backend=backend, workers=workers, ray_address=ray_address):
-        _record(journal, ep, cams, size)
-        done_count += 1
-        if progress:
-            progress(done_count, total)
+    try:
+        for _, ep in completed_jobs(_job, jobs, backend=backend, workers=workers, ray_address=ray_address):
+            _record(journal, ep, cams, size)
+            done_count += 1
+            if progress:
+                progress(done_count, total)
+    except UsageError:
+        # the producer refused to run at all (e.g. no scripted policy): leave no journal of nothing behind
+        if created and not any((journal / "episodes").rglob("*.*")):
+            shutil.rmtree(journal, ignore_errors=True)
+        raise
     result.attempted = total
     result.failures = _journal_failures(journal, refs, episodes_per_task)
     if len(result.failures) == total:
