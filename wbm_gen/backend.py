@@ -52,6 +52,14 @@ def _call(fn: Callable[[Any], R], job: Any) -> R:
     return fn(job)
 
 
+def _ignore_sigint() -> None:
+    """Worker start: Ctrl-C is the parent's to handle (it terminates the workers); a worker that took it
+    mid-task could die holding the pool's queue lock and leave the parent waiting for ever."""
+    import signal
+
+    signal.signal(signal.SIGINT, signal.SIG_IGN)
+
+
 def _indexed(item: tuple[Callable[[Any], R], int, Any]) -> tuple[int, R]:
     fn, k, job = item
     return k, fn(job)
@@ -86,7 +94,7 @@ def completed_jobs(fn: Callable[[Any], R], jobs: Sequence[Any], *, backend: str 
         return
     import multiprocessing as mp
 
-    with mp.get_context("spawn").Pool(min(workers, len(jobs))) as pool:
+    with mp.get_context("spawn").Pool(min(workers, len(jobs)), initializer=_ignore_sigint) as pool:
         yield from pool.imap_unordered(_indexed, [(fn, k, jobs[k]) for k in order])
 
 
