@@ -81,7 +81,7 @@ def completed_jobs(fn: Callable[[Any], R], jobs: Sequence[Any], *, backend: str 
 
     Raises:
         UsageError: see :func:`check_backend`.
-        Exception: whatever ``fn`` raised for a job, when it is that job's turn.
+        Exception: whatever ``fn`` raised for a job, as soon as that job comes back (the rest is stopped).
     """
     check_backend(backend, workers, ray_address)
     order = list(range(len(jobs))) if order is None else list(order)

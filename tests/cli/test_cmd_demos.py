@@ -1,0 +1,62 @@
+"""``wbm-gen demos`` and ``demos-info`` from the command line: one message and the documented exit code."""
+
+from __future__ import annotations
+
+import json
+import shutil
+
+import pytest
+
+from wbm_gen.cli.main import main
+
+
+@pytest.fixture
+def gen(dataset, tmp_path):
+    """Release tier-1 task_001 and tier-3 task_002 (ground truth) in a folder of their own."""
+    root = tmp_path / "gen"
+    for tier, name in ((1, "task_001"), (3, "task_002")):
+        (root / f"tier{tier}").mkdir(parents=True)
+        shutil.copy(dataset / "ground_truth" / f"tier{tier}" / f"{name}.yaml", root / f"tier{tier}" / f"{name}.yaml")
+    return root
+
+
+def test_without_the_env_the_scripted_policy_is_a_usage_error(gen, tmp_path, capsys):
+    assert main(["demos", str(gen), "-o", str(tmp_path / "d"), "--holdout", "none"]) == 2
+    err = capsys.readouterr().err
+    assert err.startswith("wbm-gen: error: the scripted policy (issue 12) is not available")
+    assert len(err.strip().splitlines()) == 1
+    assert sorted(p.name for p in tmp_path.iterdir()) == ["gen"]  # nothing left behind
+
+
+def test_release_tasks_are_refused_by_the_default_holdout(gen, tmp_path, capsys):
+    assert main(["demos", str(gen), "-o", str(tmp_path / "d"), "--producer", "synthetic"]) == 2
+    err = capsys.readouterr().err
+    assert "2 tasks overlap the held-out evaluation set" in err and "--allow-overlap" in err
+
+
+def test_write_then_info_then_refuse_overwrite(gen, tmp_path, capsys):
+    d = tmp_path / "d"
+    args = ["demos", str(gen), "-o", str(d), "--producer", "synthetic", "--holdout", "none", "--cameras", "none",
+            "--episodes-per-task", "2"]
+    assert main(args) == 0
+    first = capsys.readouterr().out
+    assert first.startswith(f"wrote {d}: 4 episodes") and "4 of 4 episodes succeeded (100.0%)" in first
+    assert main(["demos-info", str(d), "--format", "json"]) == 0
+    info = json.loads(capsys.readouterr().out)
+    assert (info["episodes"], info["tasks_per_tier"], info["success_rate"], info["findings"]) == \
+        (4, {"1": 1, "3": 1}, 1.0, [])
+    assert main(args) == 2
+    assert "exists; not overwritten (pass --force to replace it)" in capsys.readouterr().err
+    assert main(args + ["--resume"]) == 0
+    assert "already complete (4 episodes of 4)" in capsys.readouterr().out
+    (d / "meta" / "stats.json").unlink()
+    assert main(["demos-info", str(d)]) == 1
+    assert f"{d / 'meta' / 'stats.json'}: cannot read" in capsys.readouterr().out
+
+
+def test_option_refusals(gen, tmp_path, capsys):
+    assert main(["demos", str(gen), "-o", str(tmp_path / "d"), "--ray-address", "127.0.0.1:6379"]) == 2
+    assert "add --backend ray" in capsys.readouterr().err
+    assert main(["demos", str(gen), "-o", str(tmp_path / "d"), "--size", "33", "--holdout", "none"]) == 2
+    assert "size must be even" in capsys.readouterr().err
+    assert main(["demos-info", str(tmp_path / "missing")]) == 2
