@@ -15,6 +15,8 @@ from typing import TYPE_CHECKING, Any, Callable, Iterable, Sequence
 if TYPE_CHECKING:  # the records each function returns
     import networkx
 
+    from .demos.info import DemosInfo
+    from .demos.produce import DemosResult
     from .generators.run import GenerationResult
     from .model.final_state import Results
     from .model.plan import Plan
@@ -182,3 +184,38 @@ def run(tasks: "PathLike | Sequence[PathLike] | TaskSet", plans: PathLike | None
     paths = tasks if not isinstance(tasks, (str, Path)) else [tasks]
     return run_files(paths, plans, workers=workers, out_dir=out_dir, render=render, seed=seed, force=force,
                      progress=progress)
+
+
+def make_demos(tasks: "PathLike | Sequence[PathLike] | TaskSet", out_dir: PathLike,
+          producer: "str | Callable[..., Any]" = "scripted", **options: Any) -> "DemosResult":
+    """Demonstration episodes of tasks, written as a LeRobot v3.0 dataset (``wbm-gen demos``; not named
+    ``demos``, which is the :mod:`wbm_gen.demos` package).
+
+    Args:
+        tasks: Task paths or a TaskSet (ground-truth files: the producer needs the pick layout).
+        out_dir: The dataset folder.
+        producer: ``scripted`` (the env's scripted policy), ``synthetic`` (the plan flown without physics),
+            or a picklable top-level ``episode_fn(task_ref, episode_seed, cameras, size, fps) -> Episode``.
+        options: Keyword arguments of :func:`wbm_gen.demos.produce.make_dataset` (``episodes_per_task``,
+            ``cameras``, ``size``, ``fps``, ``seed``, ``backend``, ``workers``, ``ray_address``, ``resume``,
+            ``force``, ``holdout``, ``allow_overlap``, ``progress``).
+
+    Returns:
+        :class:`wbm_gen.demos.produce.DemosResult`.
+    """
+    from .demos.produce import PRODUCERS, make_dataset
+    from .model.errors import UsageError
+
+    if isinstance(producer, str):
+        if producer not in PRODUCERS:
+            raise UsageError(f"producer must be one of {', '.join(PRODUCERS)} or a function, not {producer!r}")
+        producer = PRODUCERS[producer]
+    paths = tasks if not isinstance(tasks, (str, Path)) else [tasks]
+    return make_dataset(paths, out_dir, producer, **options)
+
+
+def demos_info(root: PathLike) -> "DemosInfo":
+    """A demonstration dataset's summary, every file checked against ``meta/info.json`` (``wbm-gen demos-info``)."""
+    from .demos.info import demos_info as _info
+
+    return _info(root)

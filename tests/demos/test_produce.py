@@ -190,3 +190,13 @@ def test_ctrl_c_then_resume_completes_the_dataset_with_nothing_lost_or_duplicate
     for rel in PARQUETS + ("meta/info.json", "meta/stats.json", "meta/wbm_gen/episodes.jsonl", "meta/wbm_gen/run.json"):
         assert (out / rel).read_bytes() == (whole / rel).read_bytes(), rel
     assert not journal_dir(out).exists()
+
+
+def test_the_api_writes_what_demos_info_reads(tier1_set, tmp_path):
+    import wbm_gen
+
+    res = wbm_gen.make_demos(tier1_set, tmp_path / "d", "synthetic", cameras=(), holdout=[])
+    info = wbm_gen.demos_info(tmp_path / "d")
+    assert (res.episodes, info.episodes, info.findings, info.success_rate) == (2, 2, [], 1.0)
+    with pytest.raises(UsageError, match="producer must be one of scripted, synthetic"):
+        wbm_gen.make_demos(tier1_set, tmp_path / "e", "vla")

@@ -1,0 +1,87 @@
+"""Benchmark: demonstration episodes per CPU-hour per tier, with and without cameras; 10,000 tier-3 episodes projected.
+
+Run: ``python benchmarks/demos.py [--producer scripted|synthetic] [--tasks 3] [--episodes-per-task 1]
+[--size 128] [--dataset DIR]``.
+
+For each tier, ``make_dataset`` runs the producer on the first ``--tasks`` released ground-truth tasks of the
+tier in this process (one worker, so the process's CPU time is the whole cost, encoder threads included) and
+writes the LeRobot dataset, twice: with the two default cameras (``agentview``, ``eye_in_hand``) at
+``--size`` px, and state-only (``--cameras none``). It prints CPU seconds per episode, episodes per CPU-hour
+and frames per episode, then the CPU time 10,000 tier-3 episodes with cameras would take. The held-out check
+is off here (the release is both the input and the default held-out set); it is not part of the cost.
+
+Measured on the 2-core dev machine (2026-12-16, shared with two other sessions), ``--producer synthetic``
+(the plan flown without physics: the cost of the pipeline itself: drawing, encoding, writing), 3 tasks per
+tier, 128 px: with cameras 0.48 / 0.64 / 1.36 / 1.11 s per episode for tiers 1-4 (62 / 99 / 191 / 202
+frames; ~7,450 / 5,630 / 2,650 / 3,230 episodes per CPU-hour; tier 4 wrote 2 of 3: tier4/task_001 is certified
+infeasible), state-only 0.006-0.010 s (~350,000-600,000 per CPU-hour); 10,000 tier-3 episodes with cameras
+13,600 CPU-s = 3.8 CPU-hours. With the default ``--producer scripted`` it stops with the env's absence (exit 2).
+The scripted policy in the env adds the physics and MuJoCo's rendering (0.1-0.25 s per 128 px frame in
+software EGL with the Panda, robot-notes.md), which will dominate.
+"""
+
+from __future__ import annotations
+
+import argparse
+import shutil
+import sys
+import tempfile
+import time
+from pathlib import Path
+
+from wbm_gen.demos.produce import DEFAULT_CAMERAS, PRODUCERS, make_dataset
+from wbm_gen.model.dataset import default_dataset
+from wbm_gen.model.errors import WbmError
+
+
+def _measure(tasks: list[Path], producer: str, cameras: tuple[str, ...], size: int, k: int) -> tuple[float, int, int]:
+    """(CPU seconds, episodes written, frames) of one dataset of ``tasks``."""
+    out = Path(tempfile.mkdtemp(prefix="wbm-demos-bench-")) / "d"
+    try:
+        c0 = time.process_time()
+        res = make_dataset(tasks, out, PRODUCERS[producer], episodes_per_task=k, cameras=cameras, size=size,
+                           holdout=[], workers=1)
+        cpu = time.process_time() - c0
+        return cpu, res.episodes, res.written.frames if res.written else 0
+    finally:
+        shutil.rmtree(out.parent, ignore_errors=True)
+
+
+def main() -> int:
+    ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    ap.add_argument("--dataset", default=str(default_dataset()))
+    ap.add_argument("--producer", choices=sorted(PRODUCERS), default="scripted")
+    ap.add_argument("--tasks", type=int, default=3, help="released tasks per tier (default: 3)")
+    ap.add_argument("--episodes-per-task", type=int, default=1)
+    ap.add_argument("--size", type=int, default=128)
+    ap.add_argument("--tiers", default="1,2,3,4")
+    args = ap.parse_args()
+    root = Path(args.dataset)
+    per_episode: dict[tuple[int, bool], float] = {}
+    print(f"producer {args.producer}, {args.tasks} tasks x {args.episodes_per_task} episodes per tier, "
+          f"{args.size} px, cameras {','.join(DEFAULT_CAMERAS)} or none")
+    print(f"{'tier':>4} {'cameras':>8} {'episodes':>8} {'frames/ep':>9} {'CPU s/ep':>9} {'ep/CPU-h':>9}")
+    for tier in (int(t) for t in args.tiers.split(",")):
+        tasks = sorted((root / "ground_truth" / f"tier{tier}").glob("task_*.yaml"))[:args.tasks]
+        for with_cameras in (True, False):
+            try:
+                cpu, n, frames = _measure(tasks, args.producer, DEFAULT_CAMERAS if with_cameras else (), args.size,
+                                          args.episodes_per_task)
+            except WbmError as exc:
+                print(f"wbm-gen: error: {exc}", file=sys.stderr)
+                return 2
+            if not n:
+                print(f"{tier:>4} {'yes' if with_cameras else 'no':>8} {0:>8}  (no episode succeeded)")
+                continue
+            per_episode[tier, with_cameras] = cpu / n
+            print(f"{tier:>4} {'yes' if with_cameras else 'no':>8} {n:>8} {frames / n:>9.0f} {cpu / n:>9.3f} "
+                  f"{3600 * n / cpu:>9.0f}")
+    if (3, True) in per_episode:
+        s = 10_000 * per_episode[3, True]
+        print(f"10,000 tier-3 episodes with cameras: {s:,.0f} CPU-s = {s / 3600:.1f} CPU-hours "
+              f"({s / 3600 / 2:.1f} h on this 2-core machine)")
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
