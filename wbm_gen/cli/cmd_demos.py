@@ -60,7 +60,8 @@ def run_demos(args: argparse.Namespace) -> int:
     if w is None:
         lines = [f"{res.out_dir}: already complete ({res.episodes} episodes of {res.attempted}); nothing to do"]
     else:
-        lines = [f"wrote {res.out_dir}: {w.episodes} episodes, {w.frames} frames, {w.tasks} instructions; "
+        lines = [f"wrote {res.out_dir}: {w.episodes} episodes, {w.frames} frames, {w.tasks} "
+                 f"instruction{'s' if w.tasks != 1 else ''}; "
                  f"{res.episodes} of {res.attempted} episodes succeeded ({rate})"
                  + (f", {res.resumed} from the interrupted run" if res.resumed else "")
                  + (f"; video {w.codec}" if w.codec else "; state only") + f"; {res.seconds:.1f} s"]

@@ -134,6 +134,7 @@ class WrittenDataset:
         frames: Frames written.
         tasks: Distinct instruction strings.
         codec: The video encoder used (None for a state-only dataset).
+        files: The files written, relative to ``root``.
     """
 
     root: Path

@@ -31,7 +31,7 @@ import numpy as np
 from .. import __version__
 from ..backend import check_backend, completed_jobs
 from ..model.errors import LoadError, OutputExistsError, UsageError, WbmError
-from ..model.io import dump_json, read_text, write_atomic
+from ..model.io import dump_json, file_sha256, read_text, write_atomic
 from ..model.taskset import TaskRef, TaskSet, load_taskset, refuse_target_only
 from .episode import Episode
 from .holdout import Overlap, default_holdout, overlaps, refuse_overlaps
@@ -243,7 +243,7 @@ def make_dataset(tasks: Sequence[str | Path] | TaskSet, out_dir: str | Path, epi
     if found and not allow_overlap:
         refuse_overlaps(found)
     result.overlaps = found
-    config = {"tasks": [[r.key, _sha256(r.path)] for r in refs], "episodes_per_task": episodes_per_task,
+    config = {"tasks": [[r.key, file_sha256(r.path)] for r in refs], "episodes_per_task": episodes_per_task,
               "cameras": list(cams), "size": size, "fps": fps, "seed": seed, "producer": _producer_name(episode_fn),
               "robot_type": robot_type}
     if out.exists():
@@ -303,12 +303,6 @@ def make_dataset(tasks: Sequence[str | Path] | TaskSet, out_dir: str | Path, epi
     shutil.rmtree(journal, ignore_errors=True)
     result.seconds = time.perf_counter() - t0
     return result
-
-
-def _sha256(path: Path) -> str:
-    import hashlib
-
-    return hashlib.sha256(path.read_bytes()).hexdigest()
 
 
 def _complete_run(out: Path) -> dict[str, Any] | None:

@@ -13,10 +13,10 @@ the whole workspace (``agentview``) or a 0.3 m window around the hand (any other
 from __future__ import annotations
 
 import dataclasses
-import hashlib
 
 import numpy as np
 
+from ..model.io import file_sha256
 from ..model.taskset import TaskRef
 from .episode import Episode
 
@@ -74,10 +74,8 @@ def synthetic_episode(task_ref: TaskRef, episode_seed: int, cameras: tuple[str, 
     from ..model.task import load_task
     from ..planner.search import solve
 
-    path = task_ref.path
-    data = path.read_bytes()
-    task = load_task(path)
-    base = dict(task_key=task_ref.key, tier=task_ref.tier, task_sha256=hashlib.sha256(data).hexdigest())
+    task = load_task(task_ref.path)
+    base = dict(task_key=task_ref.key, tier=task_ref.tier, task_sha256=file_sha256(task_ref.path))
     empty = np.zeros((0, len(STATE_NAMES)), np.float32)
     if task.initial_blocks is None:
         return Episode(instruction(len(task.blocks)), empty, STATE_NAMES, np.zeros((0, 7), np.float32),

@@ -17,6 +17,7 @@ from typing import Any, Callable, Iterator
 
 from .. import __version__
 from ..model.errors import LoadError, OutputExistsError, UsageError, WbmError
+from ..model.io import file_sha256 as _sha  # a written file's sha256, as the manifest records it
 from ..model.io import (dump_yaml, load_yaml_file, os_reason, read_text, refuse_overwrite, sigint_deferred,
                         write_atomic, write_atomic_many)
 from ..model.profile import load_profile, load_tier_profile
@@ -74,14 +75,6 @@ class GenerationResult:
                 "median_orders": statistics.median(orders) if orders else None,
                 "median_bricks": statistics.median(len(t.task.blocks) for t in self.tasks) if self.tasks else None,
                 "seconds": round(self.seconds, 3)}
-
-
-def _sha(path: Path) -> str:
-    h = hashlib.sha256()
-    with open(path, "rb") as fh:
-        for chunk in iter(lambda: fh.read(1 << 20), b""):
-            h.update(chunk)
-    return h.hexdigest()
 
 
 def _text_sha(text: str) -> str:

@@ -9,6 +9,7 @@ loading then dumping a released file reproduces it byte for byte.
 from __future__ import annotations
 
 import errno
+import hashlib
 import itertools
 import json
 import math
@@ -439,6 +440,15 @@ def write_atomic_many(items: Sequence[tuple[str | Path, str | bytes]], *, force:
     finally:
         for tmp in temps:
             _unlink_quietly(tmp)
+
+
+def file_sha256(path: str | Path) -> str:
+    """sha256 (hex) of a file's bytes, read in 1 MiB pieces."""
+    h = hashlib.sha256()
+    with open(path, "rb") as fh:
+        for chunk in iter(lambda: fh.read(1 << 20), b""):
+            h.update(chunk)
+    return h.hexdigest()
 
 
 #: Suffixes of files that may hold a task.
