@@ -70,9 +70,6 @@ def main() -> int:
             except WbmError as exc:
                 print(f"wbm-gen: error: {exc}", file=sys.stderr)
                 return 2
-            if not n:
-                print(f"{tier:>4} {'yes' if with_cameras else 'no':>8} {0:>8}  (no episode succeeded)")
-                continue
             per_episode[tier, with_cameras] = cpu / n
             print(f"{tier:>4} {'yes' if with_cameras else 'no':>8} {n:>8} {frames / n:>9.0f} {cpu / n:>9.3f} "
                   f"{3600 * n / cpu:>9.0f}")

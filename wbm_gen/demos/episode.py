@@ -48,6 +48,12 @@ class Episode:
     task_episode: int = 0
     seed: int | None = None
 
+    @classmethod
+    def failure(cls, detail: str, *, task_key: str = "", tier: int | None = None, **meta: Any) -> "Episode":
+        """A failed episode with no frames: only why (``detail``) and what it was of."""
+        return cls("", np.zeros((0, 0), np.float32), (), np.zeros((0, len(ACTION_NAMES)), np.float32), success=False,
+                   task_key=task_key, tier=tier, detail=detail, **meta)
+
     @property
     def length(self) -> int:
         """Number of frames."""

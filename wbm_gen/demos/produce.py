@@ -174,11 +174,9 @@ def _job(args: tuple) -> Episode:
     except UsageError:
         raise
     except WbmError as exc:
-        ep = Episode("", np.zeros((0, 0), np.float32), (), np.zeros((0, 7), np.float32), success=False,
-                     task_key=ref.key, tier=ref.tier, detail=str(exc))
+        ep = Episode.failure(str(exc))
     except Exception as exc:  # noqa: BLE001  (one episode's crash is counted and listed; the others go on)
-        ep = Episode("", np.zeros((0, 0), np.float32), (), np.zeros((0, 7), np.float32), success=False,
-                     task_key=ref.key, tier=ref.tier, detail=f"{type(exc).__name__}: {exc}")
+        ep = Episode.failure(f"{type(exc).__name__}: {exc}")
     # the job, not the producer, says which episode this is: the journal entry is named by it
     ep.task_key, ep.tier, ep.task_episode, ep.seed = ref.key, ref.tier, task_episode, seed
     return ep
@@ -238,6 +236,8 @@ def make_dataset(tasks: Sequence[str | Path] | TaskSet, out_dir: str | Path, epi
     refs = tasks if isinstance(tasks, TaskSet) else load_taskset(tasks)
     refuse_target_only(refs)
     out, journal = Path(out_dir), journal_dir(out_dir)
+    if (out.exists() or out.is_symlink()) and not out.is_dir():
+        raise UsageError("is not a folder; a dataset is a folder", file=str(out), hint="choose another -o")
     result = DemosResult(out)
     found = overlaps(refs, default_holdout() if holdout is None else list(holdout))
     if found and not allow_overlap:

@@ -76,14 +76,11 @@ def synthetic_episode(task_ref: TaskRef, episode_seed: int, cameras: tuple[str, 
 
     task = load_task(task_ref.path)
     base = dict(task_key=task_ref.key, tier=task_ref.tier, task_sha256=file_sha256(task_ref.path))
-    empty = np.zeros((0, len(STATE_NAMES)), np.float32)
     if task.initial_blocks is None:
-        return Episode(instruction(len(task.blocks)), empty, STATE_NAMES, np.zeros((0, 7), np.float32),
-                       success=False, detail="the task has no pick layout (a target-only file)", **base)
+        return Episode.failure("the task has no pick layout (a target-only file)", **base)
     plan = dataclasses.replace(solve(task), planning_ms=None)  # the time would make the metadata differ per run
     if not plan.certified:
-        return Episode(instruction(len(task.blocks)), empty, STATE_NAMES, np.zeros((0, 7), np.float32),
-                       success=False, plan=plan.to_dict(), detail="the planner found no assembly order", **base)
+        return Episode.failure("the planner found no assembly order", plan=plan.to_dict(), **base)
     rng = np.random.default_rng(episode_seed)
     jitter = lambda p: np.asarray(p, float) + rng.normal(0.0, 0.002, 3)  # noqa: E731
     start = {b.name: b for b in task.initial_blocks}
