@@ -200,3 +200,10 @@ def test_the_api_writes_what_demos_info_reads(tier1_set, tmp_path):
     assert (res.episodes, info.episodes, info.findings, info.success_rate) == (2, 2, [], 1.0)
     with pytest.raises(UsageError, match="producer must be one of scripted, synthetic"):
         wbm_gen.make_demos(tier1_set, tmp_path / "e", "vla")
+
+
+def test_a_file_where_the_dataset_goes_is_refused_before_any_episode(tier1_set, tmp_path):
+    (tmp_path / "d").write_text("mine")
+    with pytest.raises(UsageError, match="is not a folder"):
+        make_dataset(tier1_set, tmp_path / "d", _always_fails, cameras=(), holdout=[], force=True)
+    assert (tmp_path / "d").read_text() == "mine" and not journal_dir(tmp_path / "d").exists()
