@@ -57,8 +57,12 @@ def scripted_episode(task_ref: TaskRef, episode_seed: int, cameras: tuple[str, .
         raise UsageError("the scripted policy (issue 12) is not available",
                          hint="wbm_gen.env is not installed yet; --producer synthetic writes kinematic episodes "
                               "without physics") from None
-    # the env's scripted policy: reset the task's env with episode_seed, run the policy to the end, and
-    # return Episode(instruction, state, state_names, action, images, success, task_key, tier, task_sha256, plan)
+    # Issue 12's env plugs in here: build the task's env with the cameras at size px and fps, reset it with
+    # seed=episode_seed, then step the scripted policy to the end, recording per control step the observation
+    # the action was chosen from (state vector, camera frames) and the action itself, so row t of the dataset
+    # is (observation t, action t); return Episode(instruction, np.float32 states, state names, np.float32
+    # actions, {camera: uint8 (T, size, size, 3)}, success=the env's verdict, task_sha256=file_sha256(task_ref.path),
+    # plan=the executed plan's to_dict() with planning_ms None). make_dataset fills key, tier, seed and index.
     raise UsageError("the scripted policy (issue 12) is not wired into wbm-gen demos yet")
 
 
