@@ -177,6 +177,34 @@ def test_a_brick_flung_off_the_table_is_an_event_and_lands_on_the_floor(gt, prof
     assert "events: brick_fast 4x2_brick_1" in line and "left_workspace" in line
 
 
+def test_every_move_across_is_above_the_structure_plus_a_held_brick_plus_the_margin(gt, profile):
+    """Transit: a horizontal move (more than 5 mm across) happens only at or above the tallest placed brick's
+    top, plus a brick in the hand, plus ``executor.clearance_z`` -- by the true state, read here by the test."""
+    task = load_task(gt(3, "task_004"))  # four bricks, three layers
+    plan = solve(task, profile)
+    ex, scene, monitor = _wired(task, profile)
+    H, margin = profile.layer_height, float(ex.e["clearance_z"])
+    robot, checked = ex.robot, []
+    move = robot.move_to
+
+    def watched(pos, yaw=None, speed=0.25, **kw):
+        start = robot.target.copy()
+        out = move(pos, yaw, speed, **kw)
+        if np.linalg.norm(np.asarray(pos[:2]) - start[:2]) > 0.005:
+            placed = [scene.brick_pose(n)[0][2] + H for n in ex.placed]
+            top = max(placed, default=profile.assembly_z)
+            assert min(start[2], pos[2]) >= top + H + margin - 1e-6, (start, pos, top)
+            checked.append(top)
+        return out
+
+    robot.move_to = watched
+    outcomes = ex.run_plan(plan)
+    assert all(o.ok for o in outcomes)
+    # moves were checked over a growing structure: up to the top of the brick placed before the last
+    below_last = max(st.pos[2] + H for st in plan.steps[:-1])
+    assert len(checked) >= 2 * len(plan.steps) and max(checked) >= below_last - 0.001
+
+
 def test_hand_contact_with_the_structure_is_an_event_outside_a_press_only(gt, profile):
     task = load_task(gt(1, "task_001"))
     top = task.blocks[1]

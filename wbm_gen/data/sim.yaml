@@ -165,7 +165,7 @@ render:
   camera_pos: [1.05, -1.05, 1.0]  # chosen: fixed external camera: the whole Panda, both plates and the pick area
   camera_target: [0.25, 0.05, 0.15]  # chosen: between the assembly plate, the pick plates and the arm
   fovy: 45                   # degrees, MuJoCo's default camera field of view
-  closeup_offset: [0.22, -0.30, 0.26]  # chosen: m from the assembly plate's centre, the 'target' camera: the plate and a
+  closeup_offset: [0.17, -0.24, 0.21]  # chosen: m from the assembly plate's centre, the 'target' camera: the plate and a
                                        # 4-layer product fill the frame, from the side away from the arm's base
   closeup_look_z: 0.03       # chosen: m above the plate the target camera looks at (about a 2-layer product's middle)
   closeup_fovy: 45           # degrees, as fovy (MuJoCo's default camera field of view)
