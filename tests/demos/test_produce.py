@@ -17,7 +17,7 @@ import pytest
 from wbm_gen.demos.produce import episode_seed, journal_dir, make_dataset, task_number
 from wbm_gen.demos.synthetic import synthetic_episode
 from wbm_gen.model.errors import OutputExistsError, UsageError, WbmError
-from wbm_gen.model.taskset import TaskRef, load_taskset
+from wbm_gen.model.taskset import TaskRef
 
 from conftest import SIZE
 
