@@ -20,7 +20,9 @@ ALLOWED = {
     "analysis": {"model", "analysis"},
     "generators": {"model", "validators", "planner", "generators"},
     "sim": {"model", "validators", "planner", "scoring", "sim"},
-    "cli": {"model", "validators", "planner", "scoring", "analysis", "generators", "sim", "cli"},
+    # the environment sits on the runner; it borrows the generator's output lock for wbm-gen eval -o
+    "env": {"model", "validators", "planner", "scoring", "generators", "sim", "env"},
+    "cli": {"model", "validators", "planner", "scoring", "analysis", "generators", "sim", "env", "cli"},
 }
 
 

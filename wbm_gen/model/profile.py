@@ -307,8 +307,9 @@ def load_tier_profile(name_or_path: str | Path = "released") -> TierProfile:
         where = f"$.tiers.{key}"
         if not isinstance(key, int) or not isinstance(rules, dict):
             raise ProfileError("tier keys must be integers mapping to rule mappings", file=src, path=where)
-        # the generator's knobs share the file (wbm_gen.generators.params reads them)
-        rules = {k: v for k, v in rules.items() if k != "generator"}
+        # the generator's knobs and the environment's step budget share the file (wbm_gen.generators.params and
+        # wbm_gen.env.assembly.step_budget read them)
+        rules = {k: v for k, v in rules.items() if k not in ("generator", "env")}
         unknown = set(rules) - _RULE_KEYS
         if unknown:
             raise ProfileError(f"unknown tier rule(s) {sorted(unknown)}", file=src, path=where,

@@ -116,11 +116,13 @@ def _pad_fingers(spec: Any, profile: WorkspaceProfile, params: SimParams) -> Non
 
 
 def build_panda_scene(task: Task, profile: WorkspaceProfile | None = None, params: SimParams | None = None,
-                      spawn: str = INITIAL, plate_cells: set[tuple[int, int]] | None = None) -> PandaScene:
+                      spawn: str = INITIAL, plate_cells: set[tuple[int, int]] | None = None,
+                      edit: Callable[[Any], None] | None = None) -> PandaScene:
     """Compile a task's scene with the Panda at the profile's base, arm in its ready pose, fingers open.
 
     Args:
         task, profile, params, spawn, plate_cells: As for :func:`.scene.build_scene`.
+        edit: Called with the composed ``MjSpec`` just before it is compiled (e.g. to add cameras).
 
     Raises:
         UsageError / TaskError: as :func:`.scene.scene_xml`. SimError: the Panda's assets are missing.
@@ -134,6 +136,8 @@ def build_panda_scene(task: Task, profile: WorkspaceProfile | None = None, param
     _remove_hand(spec)
     attach_panda(spec, base)
     _pad_fingers(spec, prof, prm)
+    if edit is not None:
+        edit(spec)
     model = spec.compile()
     data = mj.MjData(model)
     robot = robot_from_model(model, base)

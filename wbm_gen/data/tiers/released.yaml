@@ -26,6 +26,8 @@ generator:
   decimals: 4                  # target coordinates are written rounded to this many decimals
 tiers:
   1:
+    env:
+      max_steps: 100000
     bricks: [2, 2]
     layers: [2, 2]
     centered_at: [0.0, 0.148]   # every brick's centre
@@ -47,6 +49,8 @@ tiers:
         support:
           1: {"brick_2x2 1.0 1": 48, "brick_4x2 1.0 1": 52}
   2:
+    env:
+      max_steps: 100000
     bricks: [2, 4]
     layers: [2, 4]
     single_column: true         # one brick per layer, each resting on exactly one brick
@@ -73,6 +77,8 @@ tiers:
           1: {"brick_2x2 1.0 1": 100}
           2: {"brick_2x2 0.5 1": 51, "brick_2x2 1.0 1": 29, "brick_4x2 0.5 1": 20}
   3:
+    env:
+      max_steps: 100000
     bricks: [4, 11]
     layers: [2, 5]
     generator:
@@ -96,6 +102,8 @@ tiers:
           1: {"brick_2x2 0.5 1": 41, "brick_2x2 0.75 2": 31, "brick_2x2 1.0 1": 30, "brick_2x2 1.0 2": 17, "brick_4x2 0.5 1": 23, "brick_4x2 0.5 2": 2, "brick_4x2 0.625 2": 8, "brick_4x2 0.75 1": 4, "brick_4x2 0.75 2": 15, "brick_4x2 0.75 3": 5, "brick_4x2 0.875 2": 7, "brick_4x2 0.875 3": 6, "brick_4x2 1.0 1": 6, "brick_4x2 1.0 2": 13, "brick_4x2 1.0 3": 1}
           2: {"brick_2x2 0.5 1": 28, "brick_2x2 0.5 2": 1, "brick_2x2 0.75 2": 8, "brick_2x2 1.0 1": 53, "brick_2x2 1.0 2": 15, "brick_2x2 1.0 3": 2, "brick_4x2 0.5 1": 21, "brick_4x2 0.5 2": 3, "brick_4x2 0.625 2": 1, "brick_4x2 0.625 3": 1, "brick_4x2 0.75 1": 2, "brick_4x2 0.75 2": 8, "brick_4x2 0.75 3": 1, "brick_4x2 0.875 2": 1, "brick_4x2 0.875 3": 7, "brick_4x2 1.0 1": 12, "brick_4x2 1.0 2": 8, "brick_4x2 1.0 3": 5, "brick_4x2 1.0 4": 1}
   4:
+    env:
+      max_steps: 100000
     bricks: [6, 12]
     layers: [2, 5]
     min_overhanging_bricks: 1   # every released tier-4 task has a brick < 100 % supported

@@ -1,0 +1,359 @@
+"""``wbm_gen/Assembly-v0``: a WorkBenchMark task as a Gymnasium environment on the simulated Franka Panda.
+
+Observation (a ``spaces.Dict``; robosuite/LIBERO names, so policy code written for them maps onto it):
+
+======================== ============== ======= ===========================================================
+key                      shape          dtype   meaning
+======================== ============== ======= ===========================================================
+``agentview_image``      (H, W, 3)      uint8   fixed camera in front of the robot (``obs_mode="rgb"``)
+``eye_in_hand_image``    (H, W, 3)      uint8   camera on the hand, looking along the fingers (rgb)
+``<camera>_depth``       (H, W, 1)      float32 depth in m (rgb, ``depth=True``)
+``<camera>_segmentation`` (H, W, 1)     int32   MuJoCo geom id per pixel, -1 background (rgb, ``segmentation=True``)
+``robot0_eef_pos``       (3,)           float64 fingertip point (midway between the fingertips, lower end), world m
+``robot0_eef_quat``      (4,)           float64 its orientation, quaternion (x, y, z, w) as robosuite
+``robot0_gripper_qpos``  (2,)           float64 finger joints, m each (0 closed .. 0.04 open)
+``robot0_joint_pos``     (7,)           float64 arm joints, rad
+``robot0_joint_vel``     (7,)           float64 arm joint velocities, rad/s
+``robot0_eef_force``     (3,)           float64 wrist force, N (sensor frame: z up with the hand down)
+``robot0_eef_torque``    (3,)           float64 wrist torque, N m (same frame)
+``bricks_pos``           (B, 3)         float64 perceived footprint centre, bottom face, m (``obs_mode="state"``)
+``bricks_yaw``           (B,)           float64 perceived heading of each brick's x axis, rad (state)
+``bricks_tilt``          (B,)           float64 perceived angle of its up axis from vertical, rad (state)
+``bricks_present``       (B,)           int8    1 for a brick of this task, 0 for padding (state)
+======================== ============== ======= ===========================================================
+
+Bricks are in ``info["bricks"]`` order (the task's ``initial_blocks``), padded to ``B`` = ``max_bricks``.
+Their poses come from the perception module (``oracle``: exact; ``noisy``: seeded Gaussian errors per
+observation), never from the true state; state mode never renders.
+
+Action: ``Box(-1, 1, (7,))`` = ``[dx, dy, dz, dax, day, daz, grip]``, robosuite's OSC_POSE semantics at
+20 Hz (:mod:`wbm_gen.sim.controller`): up to 5 cm and 0.5 rad (axis-angle, world frame) per step from
+the commanded fingertip pose; grip -1 open, +1 closed.
+
+Reward: 1.0 on success (every target brick within the scoring tolerances, the product exactly the
+target, the robot not touching it: :func:`wbm_gen.scoring.score_task` on the state now), else 0;
+``reward_type="dense"`` gives the fraction of target connections realised (the scorer's accuracy).
+``terminated`` on success; ``truncated`` at the tier's step budget (``env.max_steps`` in the tier
+profile, ``wbm_gen/data/tiers/released.yaml``).
+
+``info``: at reset ``instruction`` (the task in plain language), ``task`` (key, tier, target bricks),
+``bricks`` (observation order: name, type, colour), ``robot`` (rates, action scales, gripper stroke,
+wrist range), ``perception``, ``max_steps``; every step also ``step``, ``sim_time``, ``success``,
+``bricks_placed`` (target bricks at their target pose), ``accuracy`` and ``events`` (new this step:
+the controller's joint-limit / unreachable goals and the monitor's fast or lost bricks and robot-brick
+contacts).
+"""
+
+from __future__ import annotations
+
+import math
+import time
+import zlib
+from pathlib import Path
+from typing import Any, Sequence
+
+import gymnasium as gym
+import numpy as np
+from gymnasium import spaces
+
+from ..model.errors import UsageError
+from ..model.profile import WorkspaceProfile, load_profile, load_tier_profile
+from ..model.task import Task
+from ..model.taskset import TaskRef, TaskSet, load_taskset, task_key, tier_from_path
+
+ENV_ID = "wbm_gen/Assembly-v0"
+OBS_MODES = ("rgb", "state")
+REWARD_TYPES = ("sparse", "dense")
+CAMERAS = ("agentview", "eye_in_hand")
+PROPRIO = {"robot0_eef_pos": 3, "robot0_eef_quat": 4, "robot0_gripper_qpos": 2, "robot0_joint_pos": 7,
+           "robot0_joint_vel": 7, "robot0_eef_force": 3, "robot0_eef_torque": 3}
+
+
+def step_budget(tier: int | None, tier_profile: str | Path = "released") -> int:
+    """The tier's episode step budget (``tiers.N.env.max_steps`` of the tier profile); an untiered task gets
+    the largest budget of the profile.
+
+    Raises:
+        ProfileError: the profile has no budget for that tier.
+    """
+    from ..model.errors import ProfileError
+
+    prof = load_tier_profile(tier_profile)
+    budgets = {k: (v.get("env") or {}).get("max_steps") for k, v in (prof.data.get("tiers") or {}).items()}
+    budgets = {k: int(v) for k, v in budgets.items() if v is not None}
+    if tier is None and budgets:
+        return max(budgets.values())
+    if tier not in budgets:
+        raise ProfileError(f"no step budget for tier {tier}", file=prof.source, path=f"$.tiers.{tier}.env.max_steps",
+                           hint="add 'env: {max_steps: N}' to the tier, or pass max_steps=")
+    return budgets[tier]
+
+
+class _Entry:
+    """One task the environment can lay out: key, tier, and the task (loaded and checked on first use)."""
+
+    def __init__(self, key: str, tier: int | None, path: str | None, task: Task | None = None):
+        self.key, self.tier, self.path, self._task = key, tier, path, task
+
+    def task(self, profile: WorkspaceProfile) -> Task:
+        if self._task is None:
+            from ..validators.precheck import load_checked_task
+
+            self._task = load_checked_task(self.path, profile)
+        if self._task.initial_blocks is None:
+            from ..model.errors import TaskError
+
+            raise TaskError("has no initial_blocks (a target-only solver input): give its ground_truth twin",
+                            file=self.path, path="$")
+        return self._task
+
+
+def _entries(task: Any, tasks: Any, profile: WorkspaceProfile) -> list[_Entry]:
+    if (task is None) == (tasks is None):
+        raise UsageError("give exactly one of task= (a task file or Task) and tasks= (a task set or paths)")
+    if task is not None:
+        if isinstance(task, Task):
+            from ..validators.precheck import check_task
+
+            key = task_key(task.path) if task.path else "task"
+            return [_Entry(key, tier_from_path(task.path) if task.path else None, task.path,
+                           check_task(task, profile))]
+        if isinstance(task, TaskRef):
+            return [_Entry(task.key, task.tier, str(task.path))]
+        tasks = [task]
+    ts = tasks if isinstance(tasks, TaskSet) else load_taskset(tasks)
+    if len(ts) == 0:
+        raise UsageError("the task set is empty")
+    return [_Entry(t.key, t.tier, str(t.path)) for t in ts]
+
+
+def _image_size(image_size: int | Sequence[int]) -> tuple[int, int]:
+    hw = (image_size, image_size) if isinstance(image_size, int) else tuple(image_size)
+    if len(hw) != 2 or not all(isinstance(v, (int, np.integer)) and 8 <= v <= 4096 for v in hw):
+        raise UsageError(f"image_size must be an int or (height, width), each 8..4096 pixels, got {image_size!r}")
+    return int(hw[0]), int(hw[1])
+
+
+class AssemblyEnv(gym.Env):
+    """A WorkBenchMark task on the simulated Panda (see the module docstring for the exact spec).
+
+    Args:
+        task: A ground-truth task file, :class:`~wbm_gen.model.Task` or :class:`~wbm_gen.model.TaskRef`.
+        tasks: A :class:`~wbm_gen.model.TaskSet` or paths (files, folders, release roots, globs); each
+            ``reset`` picks one with the environment's seeded generator (``options={"task": key}`` names one).
+        obs_mode: ``rgb`` (camera images + proprioception) or ``state`` (proprioception + perceived brick poses;
+            never renders).
+        image_size: Camera image size, an int or (height, width).
+        depth, segmentation: Add depth / segmentation images (rgb mode).
+        reward_type: ``sparse`` (1 on success) or ``dense`` (fraction of target connections realised).
+        max_steps: Step budget (default: the tier's, :func:`step_budget`).
+        max_bricks: Rows of the brick arrays (default: the most bricks of any task given).
+        perception: ``oracle`` | ``noisy``; ``pose_noise_mm`` / ``yaw_noise_deg`` its errors (default 1 / 1).
+        jitter: Jitter each reset's pick layout by up to 1 mm / 1 deg, seeded by the environment's generator
+            (``options={"layout_seed": S}`` jitters exactly as ``wbm-gen run --seed S``).
+        profile: Workspace profile (default: the shipped one).
+        sim_params: Simulation parameters (:class:`wbm_gen.sim.SimParams`; default: the shipped ones).
+        tier_profile: Tier profile holding the step budgets.
+        render_mode: ``rgb_array`` (``render()`` returns the agent view).
+    """
+
+    metadata = {"render_modes": ["rgb_array"], "render_fps": 20}
+
+    def __init__(self, task: Any = None, tasks: Any = None, *, obs_mode: str = "rgb",
+                 image_size: int | Sequence[int] = 128, depth: bool = False, segmentation: bool = False,
+                 reward_type: str = "sparse", max_steps: int | None = None, max_bricks: int | None = None,
+                 perception: str = "oracle", pose_noise_mm: float | None = None, yaw_noise_deg: float | None = None,
+                 jitter: bool = False, profile: WorkspaceProfile | None = None, sim_params: Any = None,
+                 tier_profile: str | Path = "released", render_mode: str | None = "rgb_array"):
+        from ..sim.runner import check_perception
+
+        if obs_mode not in OBS_MODES:
+            raise UsageError(f"obs_mode must be one of {', '.join(OBS_MODES)}, not {obs_mode!r}")
+        if reward_type not in REWARD_TYPES:
+            raise UsageError(f"reward_type must be one of {', '.join(REWARD_TYPES)}, not {reward_type!r}")
+        if render_mode not in (None, "rgb_array"):
+            raise UsageError(f"render_mode must be 'rgb_array' or None, not {render_mode!r}")
+        if max_steps is not None and not (isinstance(max_steps, (int, np.integer)) and max_steps >= 1):
+            raise UsageError(f"max_steps must be an integer >= 1, got {max_steps!r}")
+        self.obs_mode, self.reward_type, self.render_mode = obs_mode, reward_type, render_mode
+        self.height, self.width = _image_size(image_size)
+        self.depth, self.segmentation = bool(depth), bool(segmentation)
+        self.profile = profile or load_profile()
+        self.sim_params = sim_params
+        self.tier_profile = tier_profile
+        self.perception = perception
+        self.noise = check_perception(perception, pose_noise_mm, yaw_noise_deg)
+        self.jitter = bool(jitter)
+        self._max_steps = max_steps
+        self.entries = _entries(task, tasks, self.profile)
+        most = max(len(e.task(self.profile).initial_blocks) for e in self.entries)
+        if max_bricks is not None and most > max_bricks:
+            raise UsageError(f"max_bricks={max_bricks} is fewer than the {most} bricks of a task given")
+        self.max_bricks = int(max_bricks or most)
+        self.action_space = spaces.Box(-1.0, 1.0, (7,), np.float32)
+        self.observation_space = self._space()
+        self._episode = None
+        self._entry: _Entry | None = None
+        self._frame: tuple[int, np.ndarray] | None = None
+
+    # --------------------------------------------------------------- spaces
+    def _space(self) -> spaces.Dict:
+        f = lambda *shape: spaces.Box(-np.inf, np.inf, shape, np.float64)  # noqa: E731
+        d: dict[str, spaces.Space] = {}
+        if self.obs_mode == "rgb":
+            for cam in CAMERAS:
+                d[f"{cam}_image"] = spaces.Box(0, 255, (self.height, self.width, 3), np.uint8)
+                if self.depth:
+                    d[f"{cam}_depth"] = spaces.Box(0.0, np.inf, (self.height, self.width, 1), np.float32)
+                if self.segmentation:
+                    d[f"{cam}_segmentation"] = spaces.Box(-1, 2**31 - 1, (self.height, self.width, 1), np.int32)
+        for k, n in PROPRIO.items():
+            d[k] = f(n)
+        if self.obs_mode == "state":
+            b = self.max_bricks
+            d["bricks_pos"], d["bricks_yaw"], d["bricks_tilt"] = f(b, 3), f(b), f(b)
+            d["bricks_present"] = spaces.Box(0, 1, (b,), np.int8)
+        return spaces.Dict(d)
+
+    # ---------------------------------------------------------------- reset
+    def reset(self, *, seed: int | None = None, options: dict[str, Any] | None = None):
+        """Lay out a task (the one given, or one of the set drawn with the seeded generator) and observe it.
+
+        ``options``: ``task`` (a key of the set), ``layout_seed`` (jitter the pick layout as
+        ``wbm-gen run --seed``), ``perception_seed`` (the noisy perception's seed; default: drawn).
+        """
+        from ..sim.episode import PolicyEpisode
+        from ..sim.runner import jitter_initial
+
+        super().reset(seed=seed)
+        opts = dict(options or {})
+        self.close()
+        if "task" in opts:
+            hits = [e for e in self.entries if e.key == opts["task"]]
+            if not hits:
+                raise UsageError(f"no task {opts['task']!r} in this environment's set")
+            entry = hits[0]
+        else:
+            entry = self.entries[int(self.np_random.integers(len(self.entries)))] if len(self.entries) > 1 \
+                else self.entries[0]
+        task = entry.task(self.profile)
+        draw = int(self.np_random.integers(2**31))
+        layout = opts.get("layout_seed", draw if self.jitter else None)
+        seen_seed = int(opts.get("perception_seed", draw))
+        self._entry = entry
+        self._episode = PolicyEpisode(jitter_initial(task, layout, self.profile), self.profile, self.sim_params,
+                                      perception=self.perception, seed=seen_seed, key=entry.key,
+                                      pose_noise_mm=self.noise[0], yaw_noise_deg=self.noise[1],
+                                      width=self.width, height=self.height)
+        self._steps = 0
+        self._seen_events = 0
+        self._score_key: Any = None
+        self._score: Any = None
+        self._t0 = time.perf_counter()
+        self.max_steps = self._max_steps or step_budget(entry.tier, self.tier_profile)
+        obs = self._observe()
+        return obs, self._reset_info(task)
+
+    def _reset_info(self, task: Task) -> dict[str, Any]:
+        from .instruction import instruction
+
+        e, ep = self._entry, self._episode
+        kinds = {b.name: b for b in task.initial_blocks}
+        s = self._outcome()
+        return {"instruction": instruction(task, self.profile),
+                "task": {"key": e.key, "tier": e.tier, "path": e.path, "blocks": [b.to_dict() for b in task.blocks]},
+                "bricks": [{"name": n, "type": kinds[n].type, "color": kinds[n].color} for n in ep.bricks],
+                "robot": ep.robot_spec(), "perception": ep.perception.describe(), "max_steps": self.max_steps,
+                **self._metrics(s, [])}
+
+    # ----------------------------------------------------------------- step
+    def step(self, action):
+        if self._episode is None:
+            raise UsageError("call reset() before step()")
+        a = np.asarray(action, dtype=float).reshape(-1)
+        control = self._episode.step(a)
+        self._steps += 1
+        obs = self._observe()
+        s = self._outcome()
+        events = [ev.to_dict() for ev in control]
+        mon = self._episode.monitor.events
+        events += [ev.to_dict() for ev in mon[self._seen_events:]]
+        self._seen_events = len(mon)
+        reward = 1.0 if s.success else (float(s.accuracy) if self.reward_type == "dense" else 0.0)
+        terminated = bool(s.success)
+        truncated = not terminated and self._steps >= self.max_steps
+        return obs, reward, terminated, truncated, self._metrics(s, events)
+
+    def _metrics(self, s, events: list[dict[str, Any]]) -> dict[str, Any]:
+        return {"step": self._steps, "sim_time": round(self._episode.time, 4), "success": bool(s.success),
+                "bricks_placed": int(s.bricks_ok), "accuracy": float(s.accuracy), "events": events}
+
+    def _observe(self) -> dict[str, np.ndarray]:
+        ep = self._episode
+        obs: dict[str, np.ndarray] = {}
+        if self.obs_mode == "rgb":
+            obs.update(ep.images(CAMERAS, self.depth, self.segmentation))
+            self._frame = (self._steps, obs["agentview_image"])
+        obs.update(ep.proprioception())
+        if self.obs_mode == "state":
+            b = self.max_bricks
+            pos, yaw, tilt = np.zeros((b, 3)), np.zeros(b), np.zeros(b)
+            present = np.zeros(b, np.int8)
+            seen = ep.perceived()
+            for k, name in enumerate(ep.bricks):
+                o = seen[name]
+                pos[k], yaw[k], tilt[k], present[k] = o.pos, math.radians(o.yaw), math.radians(o.tilt), 1
+            obs.update(bricks_pos=pos, bricks_yaw=yaw, bricks_tilt=tilt, bricks_present=present)
+        return obs
+
+    # -------------------------------------------------------------- outcome
+    def final_state(self, system: str = "wbm-gen env", wall_s: float | None = None, planning_s: float | None = None):
+        """The state now in the scorer's format (:class:`~wbm_gen.model.final_state.FinalState`); ``wall_s``
+        defaults to the time since the reset."""
+        wall = time.perf_counter() - self._t0 if wall_s is None else wall_s
+        return self._episode.final_state(self._entry.key, system, wall_s=wall, planning_s=planning_s)
+
+    def _outcome(self):
+        """The scorer's verdict on the state now; scored again only when the state the scorer reads changed."""
+        from ..scoring import score_task
+
+        final = self._episode.final_state(self._entry.key, "")
+        key = (final.blocks, final.robot_contact)
+        if key != self._score_key:
+            self._score = score_task(self._entry.task(self.profile), final, self.profile, task=self._entry.key,
+                                     tier=self._entry.tier)
+            self._score_key = key
+        return self._score
+
+    @property
+    def episode(self):
+        """The running :class:`wbm_gen.sim.episode.PolicyEpisode` (for runners and tests; a policy never sees it)."""
+        return self._episode
+
+    @property
+    def task_entry(self) -> tuple[str, int | None, str | None]:
+        """(key, tier, path) of the task laid out."""
+        e = self._entry
+        return e.key, e.tier, e.path
+
+    # --------------------------------------------------------------- render
+    def render(self):
+        """The agent view now, (H, W, 3) uint8 (rendered on demand; in rgb mode the observation's frame)."""
+        if self._episode is None:
+            raise UsageError("call reset() before render()")
+        if self._frame is not None and self._frame[0] == self._steps:
+            return self._frame[1]
+        img = self._episode.images(("agentview",))["agentview_image"]
+        self._frame = (self._steps, img)
+        return img
+
+    def close(self):
+        if self._episode is not None:
+            self._episode.close()
+        self._frame = None
+
+
+def episode_seed(seed: int | None, key: str, episode: int) -> int:
+    """The reset seed of episode ``episode`` of task ``key``: ``SeedSequence([seed or 0, crc32(key), episode])``."""
+    ss = np.random.SeedSequence([0 if seed is None else int(seed), zlib.crc32(key.encode("utf-8")), int(episode)])
+    return int(ss.generate_state(1)[0])

@@ -1,0 +1,201 @@
+"""The Panda as a policy sees it: :class:`PandaControl`'s interface driven by observations and 20 Hz actions.
+
+The honest executor (:mod:`.executor`) drives a :class:`~.gripper.Robot`. On the runner's Panda that is
+:class:`.panda.PandaControl`, which turns the executor's calls (move the hand, open, grip, wait) into
+bounded delta actions of :class:`.controller.ArmController` while the physics runs. Here the same
+class runs with an :class:`ObservedController` in place of the arm controller: every 20 Hz action is
+handed to ``send`` (an environment's ``step``, in another thread), which returns the next observation;
+the hand pose, finger width, wrist force/torque, joint 7 and the robot's clock come from observations
+only, and brick poses from an :class:`ObservedPerception` over the observation's perceived poses. So the
+executor, unchanged, is a closed-loop policy on the environment's action space.
+
+One difference from the runner: reads between two control ticks (the press loop reads the wrist every
+5 physics steps) see the observation at the end of the tick (the only one a policy has).
+"""
+
+from __future__ import annotations
+
+import math
+from types import SimpleNamespace
+from typing import Any, Callable, Iterable, Mapping, Sequence
+
+import numpy as np
+
+from ..model.errors import UsageError
+from .controller import ArmController, ControlEvent, _as_action
+from .panda import PandaControl
+from .params import SimParams
+from .perception import NOISY, ORACLE, Observed
+from .scene import import_mujoco
+
+Obs = Mapping[str, np.ndarray]
+
+
+def eef_rotation(obs: Obs) -> np.ndarray:
+    """The fingertip frame's rotation matrix from ``robot0_eef_quat`` (x, y, z, w)."""
+    x, y, z, w = (float(v) for v in obs["robot0_eef_quat"])
+    R = np.zeros(9)
+    import_mujoco().mju_quat2Mat(R, np.array([w, x, y, z]))
+    return R.reshape(3, 3)
+
+
+class ObservedController(ArmController):
+    """:class:`ArmController`'s commanded-pose bookkeeping and ``delta_towards`` / ``run_policy``, with the
+    physics elsewhere: :meth:`apply` sends the action and waits for the observation after it.
+
+    The commanded pose starts at the measured one and integrates the actions, as the real controller's
+    does while its goals are reachable (a goal the real one cannot reach is not visible here).
+
+    Args:
+        robot: ``info["robot"]`` of the environment (control rate, physics step, action scales, stroke).
+        params: Simulation parameters (the ``controller`` section: tolerances ``PandaControl`` uses).
+        send: Applies one action and returns the observation after it.
+        obs: The observation now.
+    """
+
+    def __init__(self, robot: Mapping[str, Any], params: SimParams, send: Callable[[np.ndarray], Obs], obs: Obs):
+        import mink
+
+        self.mink = mink
+        self.c = params.controller
+        self.on_step = None
+        self.hz = float(robot["control_hz"])
+        self.substeps = int(robot["substeps"])
+        self.timestep = float(robot["physics_timestep"])
+        self.max_dpos, self.max_drot = float(robot["max_dpos"]), float(robot["max_drot"])
+        self.finger_max = float(robot["max_opening"]) / 2
+        self.events: list[ControlEvent] = []
+        self.actions = 0
+        self.steps = 0
+        self._send = send
+        self.obs = obs
+        self.cmd_pos, self.cmd_rot = self.measured_pose()
+        self.grip = self.grip_for_opening(float(np.sum(obs["robot0_gripper_qpos"])))
+        self._phase = self.substeps
+
+    @property
+    def time(self) -> float:
+        """The robot's clock (s): physics steps run since the start."""
+        return self.steps * self.timestep
+
+    @property
+    def dt(self) -> float:
+        return self.substeps * self.timestep
+
+    def measured_pose(self) -> tuple[np.ndarray, np.ndarray]:
+        """Fingertip position and rotation from the latest observation."""
+        return np.array(self.obs["robot0_eef_pos"], float), eef_rotation(self.obs)
+
+    def apply(self, action: Sequence[float]) -> list[ControlEvent]:
+        """Move the commanded pose by the action (as the controller does), send it and take the next observation."""
+        a = _as_action(action)
+        w = a[3:6] * self.max_drot
+        self.cmd_pos = self.cmd_pos + a[:3] * self.max_dpos
+        if np.any(w):
+            self.cmd_rot = self.mink.SO3.exp(w).as_matrix() @ self.cmd_rot
+        self.grip = float(a[6])
+        self.obs = self._send(a)
+        self.actions += 1
+        return []
+
+    def run(self, n: int) -> None:
+        """``n`` physics steps pass (the environment ran them with the last action)."""
+        self._phase += n
+        self.steps += n
+
+    def step(self, action: Sequence[float]) -> list[ControlEvent]:
+        out = self.apply(action)
+        self._phase = 0
+        self.run(self.substeps)
+        return out
+
+
+class ObservedPanda(PandaControl):
+    """:class:`PandaControl` on an :class:`ObservedController`: the executor's robot inside a policy.
+
+    Args:
+        ctl: The controller carrying the observations.
+        robot: ``info["robot"]`` (the wrist joint's range for the heading rule).
+        params: Simulation parameters (``gripper``, ``controller``).
+    """
+
+    def __init__(self, ctl: ObservedController, robot: Mapping[str, Any], params: SimParams):
+        # PandaControl reads the scene for its parameters, physics step and joint 7 only: those come from here
+        self.scene = SimpleNamespace(params=params, model=SimpleNamespace(opt=SimpleNamespace(timestep=ctl.timestep)),
+                                     data=_JointView(ctl))
+        self.ctl = ctl
+        self.max_opening = 2 * ctl.finger_max
+        self.yaw = self.hand_yaw
+        self._q7 = 6
+        self._q7_range = tuple(float(v) for v in robot["wrist_joint_range"])
+        self._dq7_dyaw = -1.0
+        self._goal = ctl.cmd_pos.copy()
+        self._speed = None
+
+    @property
+    def time(self) -> float:
+        return self.ctl.time
+
+    @property
+    def opening(self) -> float:
+        """Finger-to-finger distance (m) from the observed finger joints."""
+        return float(np.sum(self.ctl.obs["robot0_gripper_qpos"]))
+
+    def wrench(self) -> tuple[np.ndarray, np.ndarray]:
+        """Observed wrist force (N) and torque (N m)."""
+        o = self.ctl.obs
+        return np.array(o["robot0_eef_force"], float), np.array(o["robot0_eef_torque"], float)
+
+
+class _JointView:
+    """``scene.data`` for :class:`PandaControl`'s heading rule: ``qpos`` is the observed arm joints."""
+
+    def __init__(self, ctl: ObservedController):
+        self._ctl = ctl
+
+    @property
+    def qpos(self) -> np.ndarray:
+        return np.asarray(self._ctl.obs["robot0_joint_pos"], float)
+
+
+class ObservedPerception:
+    """The perception module's reports as carried by the state observation (``bricks_*``).
+
+    Args:
+        names: Brick names in observation order (``info["bricks"]``).
+        latest: Returns the latest observation.
+        described: ``info["perception"]`` (its noise sets how the executor averages repeated looks).
+    """
+
+    def __init__(self, names: Iterable[str], latest: Callable[[], Obs], described: Mapping[str, Any] | None = None):
+        self._names = list(names)
+        self._latest = latest
+        d = dict(described or {"name": ORACLE})
+        self.name = d.get("name", ORACLE)
+        self.pose_sigma = float(d.get("pose_noise_mm", 0.0)) / 1000.0 if self.name == NOISY else 0.0
+        self.count = 0
+
+    @property
+    def names(self) -> list[str]:
+        return list(self._names)
+
+    def observe(self, names: Iterable[str] | None = None) -> dict[str, Observed]:
+        """The latest observation's poses of ``names`` (default: every brick in view).
+
+        Raises:
+            UsageError: a name is not in view, or the observation has no brick poses (not state mode).
+        """
+        o = self._latest()
+        if "bricks_pos" not in o:
+            raise UsageError("the scripted policy needs brick poses: use obs_mode='state' (--obs state)")
+        want = self.names if names is None else list(names)
+        unknown = [n for n in want if n not in self._names]
+        if unknown:
+            raise UsageError(f"no brick named {', '.join(map(repr, unknown))} in view")
+        self.count += 1
+        idx = {n: k for k, n in enumerate(self._names)}
+        return {n: Observed(np.array(o["bricks_pos"][idx[n]], float), math.degrees(float(o["bricks_yaw"][idx[n]])),
+                            math.degrees(float(o["bricks_tilt"][idx[n]]))) for n in want}
+
+    def describe(self) -> dict:
+        return {"name": self.name, "pose_noise_mm": self.pose_sigma * 1000.0, "note": "from the observation"}
