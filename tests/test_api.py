@@ -13,7 +13,8 @@ import pytest
 import wbm_gen
 
 README = Path(__file__).resolve().parents[1] / "README.md"
-API = ["load_task", "load_taskset", "validate", "graph", "solve", "check_plan", "generate", "score", "run"]
+API = ["load_task", "load_taskset", "validate", "graph", "solve", "check_plan", "generate", "score", "run",
+       "evaluate"]
 
 
 def _library_example() -> str:

@@ -16,7 +16,7 @@ __version__ = "0.1.0"
 
 #: Public name -> module it lives in (imported lazily by :func:`__getattr__`).
 _API = {name: "api" for name in ("load_task", "load_taskset", "validate", "graph", "solve", "check_plan",
-                                 "generate", "score", "run")}
+                                 "generate", "score", "run", "evaluate")}
 _API.update({name: "model" for name in ("Brick", "Task", "TaskSet", "TaskRef", "WorkspaceProfile", "WbmError",
                                         "LoadError", "TaskError", "UsageError", "OutputExistsError",
                                         "assembly_graph", "load_profile", "load_tier_profile")})

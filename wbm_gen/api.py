@@ -4,7 +4,7 @@ Every function follows the command line's rules: it never overwrites an existing
 unless ``force=True``, returns a typed record, and raises only :class:`wbm_gen.WbmError`
 subclasses (``UsageError`` for a wrong call, ``LoadError``/``TaskError``/... for bad input,
 ``OutputExistsError`` for an existing output). ``import wbm_gen`` imports none of the heavy
-parts; :func:`run` imports MuJoCo when it is called.
+parts; :func:`run` and :func:`evaluate` import MuJoCo when they are called.
 """
 
 from __future__ import annotations
@@ -22,6 +22,7 @@ if TYPE_CHECKING:  # the records each function returns
     from .model.task import Task
     from .model.taskset import TaskSet
     from .planner.verify import PlanCheck
+    from .env.evaluate import EpisodeRecord
     from .sim.runner import RunRecord
     from .validators import ValidationReport
 
@@ -182,3 +183,27 @@ def run(tasks: "PathLike | Sequence[PathLike] | TaskSet", plans: PathLike | None
     paths = tasks if not isinstance(tasks, (str, Path)) else [tasks]
     return run_files(paths, plans, workers=workers, out_dir=out_dir, render=render, seed=seed, force=force,
                      progress=progress)
+
+
+def evaluate(tasks: "PathLike | Sequence[PathLike] | TaskSet", policy: Any = "scripted", *,
+             episodes_per_task: int = 1, obs_mode: str = "state", out_dir: PathLike | None = None, workers: int = 1,
+             video: bool = False, seed: int | None = None, force: bool = False, max_steps: int | None = None,
+             progress: Callable[[int, int], None] | None = None) -> "list[EpisodeRecord]":
+    """Run a policy in the Gymnasium environment on every task and score each episode (``wbm-gen eval``).
+
+    Args:
+        tasks: Task paths (a release root: each task once, from its ground truth) or a TaskSet.
+        policy: ``scripted`` | ``random`` | ``module:attr`` | an object with ``reset(info)`` and ``act(obs)``,
+            or a callable ``obs -> action`` (objects given in code need ``workers=1``).
+        episodes_per_task: Episodes per task. obs_mode: ``state`` | ``rgb``.
+        out_dir: Write ``<key>.final.yaml``, ``<key>.run.json`` (and with ``video`` ``<key>.mp4``) here.
+        workers: Processes. seed: Jitter the layouts and seed every draw. force: Overwrite existing outputs.
+        max_steps: Step budget per episode (default: the tier's). progress: Called with (done, total).
+
+    Returns:
+        One :class:`wbm_gen.env.evaluate.EpisodeRecord` per episode, in task order.
+    """
+    from .env.evaluate import evaluate as _evaluate
+
+    return _evaluate(tasks, policy, episodes_per_task=episodes_per_task, obs_mode=obs_mode, workers=workers,
+                     out_dir=out_dir, video=video, seed=seed, force=force, max_steps=max_steps, progress=progress)

@@ -17,8 +17,11 @@ from __future__ import annotations
 import gymnasium as gym
 
 from .assembly import ENV_ID, AssemblyEnv, step_budget
+from .evaluate import EpisodeRecord, evaluate, render_report
+from .policies import Policy, RandomPolicy, ScriptedPolicy, resolve_policy
 
 if ENV_ID not in gym.registry:
     gym.register(id=ENV_ID, entry_point="wbm_gen.env.assembly:AssemblyEnv")
 
-__all__ = ["ENV_ID", "AssemblyEnv", "step_budget"]
+__all__ = ["ENV_ID", "AssemblyEnv", "EpisodeRecord", "Policy", "RandomPolicy", "ScriptedPolicy", "evaluate",
+           "render_report", "resolve_policy", "step_budget"]

@@ -22,6 +22,8 @@ key                      shape          dtype   meaning
 ``bricks_present``       (B,)           int8    1 for a brick of this task, 0 for padding (state)
 ======================== ============== ======= ===========================================================
 
+(``brick_poses=True`` adds the ``bricks_*`` keys in rgb mode too.)
+
 Bricks are in ``info["bricks"]`` order (the task's ``initial_blocks``), padded to ``B`` = ``max_bricks``.
 Their poses come from the perception module (``oracle``: exact; ``noisy``: seeded Gaussian errors per
 observation), never from the true state; state mode never renders.
@@ -149,6 +151,8 @@ class AssemblyEnv(gym.Env):
         max_steps: Step budget (default: the tier's, :func:`step_budget`).
         max_bricks: Rows of the brick arrays (default: the most bricks of any task given).
         perception: ``oracle`` | ``noisy``; ``pose_noise_mm`` / ``yaw_noise_deg`` its errors (default 1 / 1).
+        brick_poses: Add the perceived brick poses (``bricks_*``) to the observation (default: in state mode
+            only; with rgb, e.g. to record a scripted policy's demonstrations with images).
         jitter: Jitter each reset's pick layout by up to 1 mm / 1 deg, seeded by the environment's generator
             (``options={"layout_seed": S}`` jitters exactly as ``wbm-gen run --seed S``).
         profile: Workspace profile (default: the shipped one).
@@ -163,7 +167,8 @@ class AssemblyEnv(gym.Env):
                  image_size: int | Sequence[int] = 128, depth: bool = False, segmentation: bool = False,
                  reward_type: str = "sparse", max_steps: int | None = None, max_bricks: int | None = None,
                  perception: str = "oracle", pose_noise_mm: float | None = None, yaw_noise_deg: float | None = None,
-                 jitter: bool = False, profile: WorkspaceProfile | None = None, sim_params: Any = None,
+                 jitter: bool = False, brick_poses: bool | None = None, profile: WorkspaceProfile | None = None,
+                 sim_params: Any = None,
                  tier_profile: str | Path = "released", render_mode: str | None = "rgb_array"):
         from ..sim.runner import check_perception
 
@@ -184,6 +189,7 @@ class AssemblyEnv(gym.Env):
         self.perception = perception
         self.noise = check_perception(perception, pose_noise_mm, yaw_noise_deg)
         self.jitter = bool(jitter)
+        self.brick_poses = obs_mode == "state" if brick_poses is None else bool(brick_poses)
         self._max_steps = max_steps
         self.entries = _entries(task, tasks, self.profile)
         most = max(len(e.task(self.profile).initial_blocks) for e in self.entries)
@@ -209,7 +215,7 @@ class AssemblyEnv(gym.Env):
                     d[f"{cam}_segmentation"] = spaces.Box(-1, 2**31 - 1, (self.height, self.width, 1), np.int32)
         for k, n in PROPRIO.items():
             d[k] = f(n)
-        if self.obs_mode == "state":
+        if self.brick_poses:
             b = self.max_bricks
             d["bricks_pos"], d["bricks_yaw"], d["bricks_tilt"] = f(b, 3), f(b), f(b)
             d["bricks_present"] = spaces.Box(0, 1, (b,), np.int8)
@@ -295,7 +301,7 @@ class AssemblyEnv(gym.Env):
             obs.update(ep.images(CAMERAS, self.depth, self.segmentation))
             self._frame = (self._steps, obs["agentview_image"])
         obs.update(ep.proprioception())
-        if self.obs_mode == "state":
+        if self.brick_poses:
             b = self.max_bricks
             pos, yaw, tilt = np.zeros((b, 3)), np.zeros(b), np.zeros(b)
             present = np.zeros(b, np.int8)

@@ -1,0 +1,131 @@
+"""The environment: Gymnasium's own checker, determinism, the observation spec, budgets, never rendering in state mode."""
+
+from __future__ import annotations
+
+import numpy as np
+import pytest
+from gymnasium.utils.env_checker import check_env
+
+import gymnasium as gym
+import wbm_gen.env
+from wbm_gen.env.assembly import CAMERAS, PROPRIO, AssemblyEnv, step_budget
+from wbm_gen.model.errors import UsageError
+
+
+@pytest.mark.parametrize("mode", ["state", "rgb"])
+def test_gymnasium_check_env_passes(tier1, mode):
+    # the checker resets with seeds, compares the observations of equal seeds, samples actions from the
+    # space and checks every observation against the space: it raises on any mismatch
+    env = AssemblyEnv(task=tier1, obs_mode=mode, image_size=32)
+    check_env(env, skip_render_check=False)
+    obs, _ = env.reset(seed=0)
+    if mode == "rgb":
+        # the agent view sees a scene (table, plates, bricks, arm), not one flat colour
+        assert obs["agentview_image"].std() > 5 and obs["eye_in_hand_image"].std() > 5
+    env.close()
+
+
+def test_registered_on_import(tier1):
+    assert wbm_gen.env.ENV_ID == "wbm_gen/Assembly-v0"
+    env = gym.make("wbm_gen/Assembly-v0", task=str(tier1), obs_mode="state")
+    assert isinstance(env.unwrapped, AssemblyEnv)
+    env.close()
+
+
+def _rollout(path, seed, actions):
+    env = AssemblyEnv(task=path, obs_mode="state", perception="noisy")
+    obs, _ = env.reset(seed=seed)
+    out, rewards = [obs], []
+    for a in actions:
+        obs, r, *_ = env.step(a)
+        out.append(obs)
+        rewards.append(r)
+    return out, rewards
+
+
+def test_same_seed_and_actions_give_identical_observations_and_rewards(tier1):
+    actions = np.random.default_rng(5).uniform(-1, 1, (25, 7))
+    a, ra = _rollout(tier1, 3, actions)
+    b, rb = _rollout(tier1, 3, actions)
+    assert ra == rb
+    for oa, ob in zip(a, b):
+        assert oa.keys() == ob.keys()
+        for k in oa:
+            assert np.array_equal(oa[k], ob[k]), k
+    # the seed matters (the noisy perception draws from it): another seed perceives the bricks elsewhere,
+    # so the equality above is not a test that cannot fail
+    c, _ = _rollout(tier1, 4, actions[:1])
+    assert not np.array_equal(a[0]["bricks_pos"], c[0]["bricks_pos"])
+
+
+def test_state_mode_never_renders(tier1, monkeypatch):
+    from wbm_gen.sim.episode import PolicyEpisode
+
+    def boom(*args, **kwargs):
+        raise AssertionError("state mode rendered")
+
+    monkeypatch.setattr(PolicyEpisode, "images", boom)
+    env = AssemblyEnv(task=tier1, obs_mode="state")
+    obs, info = env.reset(seed=0)
+    for _ in range(3):
+        obs, *_ = env.step(np.zeros(7))
+    assert not any(k.endswith("_image") for k in obs)
+
+
+def test_observation_keys_are_the_documented_spec(tier1):
+    # the module docstring's table (and the README's) lists exactly these keys
+    state = AssemblyEnv(task=tier1, obs_mode="state").observation_space
+    rgb = AssemblyEnv(task=tier1, obs_mode="rgb", image_size=(24, 40), depth=True, segmentation=True).observation_space
+    bricks = {"bricks_pos", "bricks_yaw", "bricks_tilt", "bricks_present"}
+    assert set(state) == set(PROPRIO) | bricks
+    cams = {f"{c}_{k}" for c in CAMERAS for k in ("image", "depth", "segmentation")}
+    assert set(rgb) == set(PROPRIO) | cams
+    assert rgb["agentview_image"].shape == (24, 40, 3) and rgb["eye_in_hand_depth"].shape == (24, 40, 1)
+    # tier1/task_001 has two bricks: two rows
+    assert state["bricks_pos"].shape == (2, 3)
+
+
+def test_reset_info_and_first_metrics(tier1):
+    env = AssemblyEnv(task=tier1, obs_mode="state", reward_type="dense")
+    obs, info = env.reset(seed=0)
+    assert info["task"]["key"] == "tier1/task_001" and info["task"]["tier"] == 1
+    assert [b["name"] for b in info["bricks"]] == ["4x2_brick_1", "4x2_brick_2"]
+    assert info["instruction"].startswith("Build this structure of 2 Duplo bricks")
+    # the bricks start on the pick plates: none placed, no connection realised
+    assert info["bricks_placed"] == 0 and info["accuracy"] == 0.0 and not info["success"]
+    # perceived (oracle) = the file's initial_blocks: 4x2_brick_1 at (0.3776, -0.114, 0.0495)
+    assert np.allclose(obs["bricks_pos"][0], [0.3776, -0.114, 0.0495], atol=2e-4)
+    assert list(obs["bricks_present"]) == [1, 1]
+    _, r, term, trunc, step_info = env.step(np.zeros(7))
+    assert (r, term, trunc) == (0.0, False, False) and step_info["step"] == 1
+
+
+def test_truncated_exactly_at_the_budget(tier1):
+    env = AssemblyEnv(task=tier1, obs_mode="state", max_steps=3)
+    env.reset(seed=0)
+    ends = [env.step(np.zeros(7))[3] for _ in range(3)]
+    assert ends == [False, False, True]
+
+
+def test_tier_budgets_live_in_the_tier_profile():
+    import yaml
+
+    from wbm_gen.model.profile import load_tier_profile
+
+    raw = yaml.safe_load(open(load_tier_profile("released").source))
+    for tier in (1, 2, 3, 4):
+        assert step_budget(tier) == raw["tiers"][tier]["env"]["max_steps"]
+    # budgets grow with the tiers' brick counts; an untiered task gets the largest
+    assert [step_budget(t) for t in (1, 2, 3, 4)] == sorted(step_budget(t) for t in (1, 2, 3, 4))
+    assert step_budget(None) == step_budget(4)
+
+
+def test_bad_arguments_are_usage_errors(tier1):
+    with pytest.raises(UsageError, match="obs_mode"):
+        AssemblyEnv(task=tier1, obs_mode="pixels")
+    with pytest.raises(UsageError, match="exactly one"):
+        AssemblyEnv()
+    with pytest.raises(UsageError, match="max_bricks"):
+        AssemblyEnv(task=tier1, max_bricks=1)
+    with pytest.raises(UsageError, match="image_size"):
+        AssemblyEnv(task=tier1, image_size=(0, 10))
