@@ -19,7 +19,7 @@ from __future__ import annotations
 import argparse
 import sys
 
-from .common import EXIT_FAIL, EXIT_OK, WORKERS, finite_float, int_range, out
+from .common import EXIT_FAIL, EXIT_OK, WORKERS, add_perception_args, check_perception_args, int_range, out
 
 
 def run(args: argparse.Namespace) -> int:
@@ -30,11 +30,7 @@ def run(args: argparse.Namespace) -> int:
         from ..generators.run import progress_bar
 
         show = progress_bar()
-    if args.perception != "noisy" and (args.pose_noise_mm is not None or args.yaw_noise_deg is not None):
-        from ..model.errors import UsageError
-
-        raise UsageError("--pose-noise-mm and --yaw-noise-deg set the noisy perception's errors: "
-                         "add --perception noisy")
+    check_perception_args(args)
     records = evaluate(args.paths, args.policy, episodes_per_task=args.episodes_per_task, obs_mode=args.obs,
                        workers=args.workers, out_dir=args.output, video=args.video, seed=args.seed, force=args.force,
                        progress=show, image_size=args.image_size, max_steps=args.max_steps,
@@ -69,12 +65,7 @@ def register(subparsers) -> None:
     p.add_argument("--video", action="store_true", help="with -o, an mp4 of the agent view per episode")
     p.add_argument("--seed", type=int_range(0), default=None, metavar="S",
                    help="jitter the pick layouts as 'run --seed' does and seed every draw (default: no jitter, 0)")
-    p.add_argument("--perception", choices=("oracle", "noisy"), default="oracle",
-                   help="where the state observation's brick poses come from (default: %(default)s)")
-    p.add_argument("--pose-noise-mm", type=finite_float(0.0, 100.0), default=None, metavar="S",
-                   help="noisy perception: standard deviation of the x and of the y error, mm (default: 1)")
-    p.add_argument("--yaw-noise-deg", type=finite_float(0.0, 100.0), default=None, metavar="D",
-                   help="noisy perception: standard deviation of the yaw error, deg (default: 1)")
+    add_perception_args(p, "the state observation's brick poses")
     p.add_argument("--format", choices=("text", "json", "markdown"), default="text",
                    help="output format (default: %(default)s)")
     p.add_argument("--force", action="store_true", help="overwrite existing final states, step logs and videos")

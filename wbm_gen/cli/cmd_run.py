@@ -28,8 +28,8 @@ import argparse
 import json
 import sys
 
-from .common import (EXIT_FAIL, EXIT_OK, WORKERS, add_profile_arg, existing_paths, finite_float, int_range,
-                     load_option_file, out, profile_from_args)
+from .common import (EXIT_FAIL, EXIT_OK, WORKERS, add_perception_args, add_profile_arg, check_perception_args,
+                     existing_paths, int_range, load_option_file, out, profile_from_args)
 
 
 def run(args: argparse.Namespace) -> int:
@@ -46,9 +46,7 @@ def run(args: argparse.Namespace) -> int:
         load_option_file("--sim-params", load_sim_params, args.sim_params)  # exit 2 before any task runs
     if args.render and not args.output:
         raise UsageError("--render writes pictures next to the final states: give -o DIR")
-    if args.perception != "noisy" and (args.pose_noise_mm is not None or args.yaw_noise_deg is not None):
-        raise UsageError("--pose-noise-mm and --yaw-noise-deg set the noisy perception's errors: "
-                         "add --perception noisy")
+    check_perception_args(args)
     show = None
     if not args.quiet and sys.stderr.isatty():
         from ..generators.run import progress_bar
@@ -84,14 +82,7 @@ def register(subparsers) -> None:
                    help="what executes the plan: the mocap-driven idealised hand, or the Franka Panda arm through "
                         "its 20 Hz delta-pose controller (default: %(default)s, until the Panda reaches 95 %% "
                         "per tier)")
-    p.add_argument("--perception", choices=("oracle", "noisy"), default="oracle",
-                   help="where the executor's brick poses come from: exact (oracle) or with seeded Gaussian "
-                        "errors per observation (noisy; drawn from --seed, default 0, and the task key) "
-                        "(default: %(default)s)")
-    p.add_argument("--pose-noise-mm", type=finite_float(0.0, 100.0), default=None, metavar="S",
-                   help="noisy perception: standard deviation of the x and of the y error, mm (default: 1)")
-    p.add_argument("--yaw-noise-deg", type=finite_float(0.0, 100.0), default=None, metavar="D",
-                   help="noisy perception: standard deviation of the yaw error, deg (default: 1)")
+    add_perception_args(p, "the executor's brick poses")
     p.add_argument("--format", choices=("text", "json", "markdown"), default="text",
                    help="output format (default: %(default)s)")
     p.add_argument("--sim-params", metavar="FILE", default=None,

@@ -102,6 +102,25 @@ def add_format_arg(p: argparse.ArgumentParser, choices=("text", "json")) -> None
     p.add_argument("--format", choices=choices, default=choices[0], help="output format (default: %(default)s)")
 
 
+def add_perception_args(p: argparse.ArgumentParser, whose: str) -> None:
+    """``--perception oracle|noisy``, ``--pose-noise-mm``, ``--yaw-noise-deg`` (``run``, ``eval``); ``whose``
+    says what the brick poses are for (e.g. "the executor's brick poses")."""
+    p.add_argument("--perception", choices=("oracle", "noisy"), default="oracle",
+                   help=f"where {whose} come from: exact (oracle) or with seeded Gaussian errors per observation "
+                        "(noisy; drawn from --seed, default 0, and the task key) (default: %(default)s)")
+    p.add_argument("--pose-noise-mm", type=finite_float(0.0, 100.0), default=None, metavar="S",
+                   help="noisy perception: standard deviation of the x and of the y error, mm (default: 1)")
+    p.add_argument("--yaw-noise-deg", type=finite_float(0.0, 100.0), default=None, metavar="D",
+                   help="noisy perception: standard deviation of the yaw error, deg (default: 1)")
+
+
+def check_perception_args(args: argparse.Namespace) -> None:
+    """A noise given without ``--perception noisy`` is a usage error (it would be silently ignored)."""
+    if args.perception != "noisy" and (args.pose_noise_mm is not None or args.yaw_noise_deg is not None):
+        raise UsageError("--pose-noise-mm and --yaw-noise-deg set the noisy perception's errors: "
+                         "add --perception noisy")
+
+
 def profile_from_args(args: argparse.Namespace):
     """Load the ``--profile`` file, or the default; a bad profile is a usage error."""
     return load_option_file("--profile", load_profile, getattr(args, "profile", None))
