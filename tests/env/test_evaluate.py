@@ -62,6 +62,9 @@ def test_bad_policy_is_one_usage_line(tier1, capsys):
     assert main(["eval", str(tier1), "--policy", "no_such_module_xyz:P"]) == 2
     err = capsys.readouterr().err.strip().splitlines()
     assert len(err) == 1 and "cannot import module 'no_such_module_xyz'" in err[0]
+    # the scripted policy perceives bricks through state observations only: refused before anything runs
+    assert main(["eval", str(tier1), "--policy", "scripted", "--obs", "rgb"]) == 2
+    assert "use --obs state" in capsys.readouterr().err
 
 
 def test_random_policy_runs_and_scores_zero(tier1):

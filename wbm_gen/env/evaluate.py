@@ -262,6 +262,9 @@ def evaluate(paths: Any, policy: Any = "scripted", *, episodes_per_task: int = 1
     if workers > 1 and not isinstance(policy, str):
         raise UsageError("a policy object given in code runs in this process only: use workers=1, or name it "
                          "as module:attribute")
+    if policy == "scripted" and obs_mode != "state":
+        raise UsageError("the scripted policy plans from perceived brick poses, which only state observations "
+                         "carry: use --obs state (obs_mode='state')")
     check_perception(perception, pose_noise_mm, yaw_noise_deg)
     _policy(policy, seed)  # a policy that does not load is one usage error, before anything runs
     tasks = paths if isinstance(paths, TaskSet) else load_taskset(paths)
