@@ -129,3 +129,21 @@ def test_bad_arguments_are_usage_errors(tier1):
         AssemblyEnv(task=tier1, max_bricks=1)
     with pytest.raises(UsageError, match="image_size"):
         AssemblyEnv(task=tier1, image_size=(0, 10))
+
+
+def test_a_task_set_is_drawn_from_the_seed(dataset):
+    gt = dataset / "ground_truth"
+    env = AssemblyEnv(tasks=[gt / "tier1" / "task_001.yaml", gt / "tier2" / "task_001.yaml"], obs_mode="state")
+    # the brick arrays have a row for each brick of the largest task (tier2/task_001 has more than two)
+    assert env.max_bricks == max(len(e.task(env.profile).initial_blocks) for e in env.entries) > 2
+    picks = []
+    for seed in range(6):
+        _, info = env.reset(seed=seed)
+        picks.append(info["task"]["key"])
+        _, again = env.reset(seed=seed)
+        assert again["task"]["key"] == picks[-1]  # the same seed lays out the same task
+    assert set(picks) == {"tier1/task_001", "tier2/task_001"}
+    obs, info = env.reset(seed=0, options={"task": "tier2/task_001"})
+    assert info["task"]["key"] == "tier2/task_001" and obs["bricks_present"].sum() == len(info["bricks"])
+    with pytest.raises(UsageError, match="no task"):
+        env.reset(options={"task": "tier9/task_001"})

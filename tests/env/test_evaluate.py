@@ -102,3 +102,16 @@ def test_the_readme_policy_example_runs(dataset, tmp_path, monkeypatch, capsys):
     assert lines[0].startswith("1. the green 4x2 brick 4x2_brick_1: layer 0")
     # it never grips: the budget runs out (40 steps), nothing is built, no connection realised
     assert lines[1].split() == ["40", "False", "0.0"]
+
+
+def test_the_readme_observation_table_is_the_space(tier1):
+    from wbm_gen.env.assembly import AssemblyEnv
+
+    text = README.read_text(encoding="utf-8")
+    section = text[text.index("## Evaluate your policy"):text.index("| action | range | meaning |")]
+    documented = set()
+    for row in re.findall(r"^\| (`[^|]+)\|", section, re.M):
+        documented.update(re.findall(r"`([a-z0-9_]+)`", row))
+    rgb = AssemblyEnv(task=tier1, obs_mode="rgb", depth=True, segmentation=True).observation_space
+    state = AssemblyEnv(task=tier1, obs_mode="state").observation_space
+    assert documented == set(rgb) | set(state)
