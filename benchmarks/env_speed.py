@@ -12,12 +12,16 @@ Prints
    environment, :class:`wbm_gen.env.policies.ScriptedPolicy`) in state mode, and in rgb mode with the
    brick poses added (``brick_poses=True``: the scripted policy needs them; both cameras rendered every step).
 
-Measured here (2 shared cores, software EGL, mujoco 4.0.1; timings vary 2-3x with the other jobs):
+Measured here (2 cores shared with two other engineers' jobs, software EGL, mujoco 4.0.1; timings vary
+2-3x with the load):
 
-- state mode: 156 steps/s (tier1/task_001, 300 random steps); rgb, two 128 x 128 cameras: 8.4 steps/s
-  (the renders are ~94 % of a step: ~55 ms per frame for the Panda's meshes);
-- one scripted tier4/task_002 episode (3,902 steps, 195 s simulated): 31.4 s in state mode; in rgb mode
-  ~470 s extrapolated from 300 of its steps (1.55 s per 10 steps), not run to the end.
+- state mode: 102 env steps/s (tier1/task_001, 300 random steps; 311 steps/s on a quieter machine
+  earlier the same day); rgb mode, both cameras at 128 x 128: 10.2 steps/s (the two renders are ~90 % of
+  a step);
+- one scripted tier4/task_002 episode (3,902 steps, 195.1 s simulated; the executor fails it, as
+  ``wbm-gen run --robot panda`` fails most tier-4 tasks today): 35.7 s wall in state mode, 335.5 s in
+  rgb mode with the brick poses added; the same 3,902 steps and the same end in both (rendering does
+  not touch the physics).
 """
 
 from __future__ import annotations
