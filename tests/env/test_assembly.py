@@ -118,6 +118,8 @@ def test_tier_budgets_live_in_the_tier_profile():
     # budgets grow with the tiers' brick counts; an untiered task gets the largest
     assert [step_budget(t) for t in (1, 2, 3, 4)] == sorted(step_budget(t) for t in (1, 2, 3, 4))
     assert step_budget(None) == step_budget(4)
+    # the paper's profile carries the same budgets (it states brick counts only)
+    assert [step_budget(t, "paper") for t in (1, 2, 3, 4)] == [step_budget(t) for t in (1, 2, 3, 4)]
 
 
 def test_bad_arguments_are_usage_errors(tier1):
