@@ -37,20 +37,31 @@ def _pair(robot):
     data = mj.MjData(robot.model)
     data.qpos[:] = robot.home
     real = ArmController(robot.model, data, robot)
-    spec = {"control_hz": real.hz, "substeps": real.substeps, "physics_timestep": float(robot.model.opt.timestep),
-            "max_dpos": real.max_dpos, "max_drot": real.max_drot, "max_opening": 2 * real.finger_max,
-            "wrist_joint_range": list(robot.model.joint(robot.arm_joints[-1]).range)}
 
     def send(a):
         real.step(a)
         return _obs(real, data, robot)
 
-    return real, ObservedController(spec, load_sim_params(), send, _obs(real, data, robot)), spec
+    return real, ObservedController(load_sim_params(), send, _obs(real, data, robot))
 
 
 def test_quaternion_order_round_trips(robot):
-    real, shadow, _ = _pair(robot)
+    real, shadow = _pair(robot)
     assert np.allclose(eef_rotation(shadow.obs), real.measured_pose()[1], atol=1e-12)
+
+
+def test_a_goal_out_of_reach_is_replaced_as_the_controller_replaces_it(robot):
+    # 2 m out along x in 5 cm steps: past the arm's reach (~0.85 m), where the controller keeps the pose its IK
+    # reached and says so; the shadow runs the same IK from the same joints and must make the same calls
+    real, shadow = _pair(robot)
+    start = shadow.cmd_pos.copy()
+    for _ in range(40):
+        shadow.step([1, 0, 0, 0, 0, 0, 0])
+    kinds = [e.kind for e in real.events if not e.goal_reached]
+    assert kinds and [e.kind for e in shadow.events if not e.goal_reached] == kinds
+    assert np.allclose(shadow.cmd_pos, real.cmd_pos, atol=1e-9)
+    # not the sum of the actions (2 m further along x): the commands were cut back to what the IK reached
+    assert np.linalg.norm(shadow.cmd_pos - (start + [2.0, 0, 0])) > 0.5
 
 
 @settings(max_examples=6, deadline=None)
@@ -58,7 +69,7 @@ def test_quaternion_order_round_trips(robot):
 def test_the_commanded_pose_follows_the_controllers(robot, actions):
     # small deltas from the ready pose stay in reach: the real controller keeps every goal, and the shadow's
     # integration of the same actions must land on the same commanded pose (and the same grip)
-    real, shadow, _ = _pair(robot)
+    real, shadow = _pair(robot)
     for a in actions:
         shadow.step(a)
         assert not [e for e in real.events if not e.goal_reached]
@@ -71,8 +82,8 @@ def test_the_commanded_pose_follows_the_controllers(robot, actions):
 
 def test_the_hand_interface_moves_the_real_arm(robot):
     # PandaControl's move_to on the shadow drives the real arm there through actions alone
-    real, shadow, spec = _pair(robot)
-    hand = ObservedPanda(shadow, spec, load_sim_params())
+    real, shadow = _pair(robot)
+    hand = ObservedPanda(shadow, load_sim_params())
     goal = hand.hand_pos + np.array([0.05, -0.03, -0.04])
     left = hand.move_to(goal, None, speed=0.25)
     assert left <= 0.001

@@ -159,8 +159,8 @@ class ScriptedPolicy:
 
         try:
             info = self.info
-            ctl = ObservedController(info["robot"], self.params, self._send, obs0)
-            robot = ObservedPanda(ctl, info["robot"], self.params)
+            ctl = ObservedController(self.params, self._send, obs0, self.profile)
+            robot = ObservedPanda(ctl, self.params)
             seen = ObservedPerception([b["name"] for b in info["bricks"]], lambda: ctl.obs, info.get("perception"))
             if "bricks_pos" not in obs0:
                 seen.observe()  # the one clear refusal: no brick poses in this observation mode

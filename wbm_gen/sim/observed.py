@@ -10,7 +10,9 @@ only, and brick poses from an :class:`ObservedPerception` over the observation's
 executor, unchanged, is a closed-loop policy on the environment's action space.
 
 One difference from the runner: reads between two control ticks (the press loop reads the wrist every
-5 physics steps) see the observation at the end of the tick (the only one a policy has).
+5 physics steps) see the observation at the end of the tick (the only one a policy has), and the
+robot's clock counts the physics steps the executor waited, so it may trail the environment's by less
+than one control period.
 """
 
 from __future__ import annotations
@@ -26,6 +28,7 @@ from .controller import ArmController, ControlEvent, _as_action
 from .panda import PandaControl
 from .params import SimParams
 from .perception import NOISY, ORACLE, Observed
+from .robot import build_robot
 from .scene import import_mujoco
 
 Obs = Mapping[str, np.ndarray]
@@ -40,74 +43,52 @@ def eef_rotation(obs: Obs) -> np.ndarray:
 
 
 class ObservedController(ArmController):
-    """:class:`ArmController`'s commanded-pose bookkeeping and ``delta_towards`` / ``run_policy``, with the
-    physics elsewhere: :meth:`apply` sends the action and waits for the observation after it.
+    """:class:`ArmController` itself, on a robot-only copy of the arm, with the physics elsewhere: :meth:`apply`
+    runs the controller's own step (the IK of the goal, the commanded pose, the events), sends the action
+    and takes the observation after it; its measured pose is the observation's.
 
-    The commanded pose starts at the measured one and integrates the actions, as the real controller's
-    does while its goals are reachable (a goal the real one cannot reach is not visible here).
+    The copy starts from the observed joints, so its IK state, commanded pose and decisions (a goal out
+    of reach is replaced by the pose the IK reached, with an ``unreachable`` or ``joint_limit`` event) are
+    those of the environment's controller, computed from the same numbers: a policy holding it knows the
+    commanded pose a delta action is added to.
 
     Args:
-        robot: ``info["robot"]`` of the environment (control rate, physics step, action scales, stroke).
-        params: Simulation parameters (the ``controller`` section: tolerances ``PandaControl`` uses).
+        params: Simulation parameters (the ``controller`` section; the environment's).
         send: Applies one action and returns the observation after it.
         obs: The observation now.
+        profile: Workspace profile (where the robot stands; default: the shipped one).
     """
 
-    def __init__(self, robot: Mapping[str, Any], params: SimParams, send: Callable[[np.ndarray], Obs], obs: Obs):
-        import mink
-
-        self.mink = mink
-        self.c = params.controller
-        self.on_step = None
-        self.hz = float(robot["control_hz"])
-        self.substeps = int(robot["substeps"])
-        self.timestep = float(robot["physics_timestep"])
-        self.max_dpos, self.max_drot = float(robot["max_dpos"]), float(robot["max_drot"])
-        self.finger_max = float(robot["max_opening"]) / 2
-        self.events: list[ControlEvent] = []
-        self.actions = 0
+    def __init__(self, params: SimParams, send: Callable[[np.ndarray], Obs], obs: Obs, profile=None):
+        mj = import_mujoco()
+        kin = build_robot(profile)
+        data = mj.MjData(kin.model)
+        data.qpos[kin.arm_qpos] = obs["robot0_joint_pos"]
+        data.qpos[[kin.model.joint(n).qposadr[0] for n in kin.finger_joints]] = obs["robot0_gripper_qpos"]
+        self.obs = obs  # before the controller's reset reads the measured pose
         self.steps = 0
         self._send = send
-        self.obs = obs
-        self.cmd_pos, self.cmd_rot = self.measured_pose()
-        self.grip = self.grip_for_opening(float(np.sum(obs["robot0_gripper_qpos"])))
-        self._phase = self.substeps
+        super().__init__(kin.model, data, kin, params)
 
     @property
     def time(self) -> float:
         """The robot's clock (s): physics steps run since the start."""
-        return self.steps * self.timestep
-
-    @property
-    def dt(self) -> float:
-        return self.substeps * self.timestep
+        return self.steps * float(self.model.opt.timestep)
 
     def measured_pose(self) -> tuple[np.ndarray, np.ndarray]:
         """Fingertip position and rotation from the latest observation."""
         return np.array(self.obs["robot0_eef_pos"], float), eef_rotation(self.obs)
 
     def apply(self, action: Sequence[float]) -> list[ControlEvent]:
-        """Move the commanded pose by the action (as the controller does), send it and take the next observation."""
-        a = _as_action(action)
-        w = a[3:6] * self.max_drot
-        self.cmd_pos = self.cmd_pos + a[:3] * self.max_dpos
-        if np.any(w):
-            self.cmd_rot = self.mink.SO3.exp(w).as_matrix() @ self.cmd_rot
-        self.grip = float(a[6])
-        self.obs = self._send(a)
-        self.actions += 1
-        return []
+        """The controller's step on the goal (no physics), then send the action and take the next observation."""
+        out = super().apply(action)
+        self.obs = self._send(_as_action(action))
+        return out
 
     def run(self, n: int) -> None:
         """``n`` physics steps pass (the environment ran them with the last action)."""
         self._phase += n
         self.steps += n
-
-    def step(self, action: Sequence[float]) -> list[ControlEvent]:
-        out = self.apply(action)
-        self._phase = 0
-        self.run(self.substeps)
-        return out
 
 
 class ObservedPanda(PandaControl):
@@ -115,19 +96,17 @@ class ObservedPanda(PandaControl):
 
     Args:
         ctl: The controller carrying the observations.
-        robot: ``info["robot"]`` (the wrist joint's range for the heading rule).
         params: Simulation parameters (``gripper``, ``controller``).
     """
 
-    def __init__(self, ctl: ObservedController, robot: Mapping[str, Any], params: SimParams):
+    def __init__(self, ctl: ObservedController, params: SimParams):
         # PandaControl reads the scene for its parameters, physics step and joint 7 only: those come from here
-        self.scene = SimpleNamespace(params=params, model=SimpleNamespace(opt=SimpleNamespace(timestep=ctl.timestep)),
-                                     data=_JointView(ctl))
+        self.scene = SimpleNamespace(params=params, model=ctl.model, data=_JointView(ctl))
         self.ctl = ctl
         self.max_opening = 2 * ctl.finger_max
         self.yaw = self.hand_yaw
         self._q7 = 6
-        self._q7_range = tuple(float(v) for v in robot["wrist_joint_range"])
+        self._q7_range = tuple(float(v) for v in ctl.model.joint(ctl.robot.arm_joints[-1]).range)
         self._dq7_dyaw = -1.0
         self._goal = ctl.cmd_pos.copy()
         self._speed = None
