@@ -22,7 +22,8 @@ Modules: :mod:`.params` (``wbm_gen/data/sim.yaml``), :mod:`.scene` (MJCF from th
 catalog), :mod:`.gripper`, :mod:`.executor` (the paper's state machine),
 :mod:`.perception` (oracle / noisy brick poses), :mod:`.events` (the runner's monitor),
 :mod:`.runner` (run, final state, score, tables), :mod:`.render`, :mod:`.physics`
-(clutch force, drift, speed).
+(clutch force, drift, speed), :mod:`.episode` (a policy-driven episode with cameras, for
+:mod:`wbm_gen.env`), :mod:`.observed` (the executor's robot driven by observations: the scripted policy).
 """
 
 from .executor import Executor, StepOutcome
