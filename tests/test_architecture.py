@@ -20,9 +20,11 @@ ALLOWED = {
     "analysis": {"model", "analysis"},
     "generators": {"model", "validators", "planner", "generators"},
     "sim": {"model", "validators", "planner", "scoring", "sim"},
+    # the environment sits on the runner; it borrows the generator's output lock for wbm-gen eval -o
+    "env": {"model", "validators", "planner", "scoring", "generators", "sim", "env"},
     # demonstration datasets sit on the env (issue 12), which sits on sim
     "demos": {"model", "validators", "planner", "scoring", "sim", "env", "demos"},
-    "cli": {"model", "validators", "planner", "scoring", "analysis", "generators", "sim", "demos", "cli"},
+    "cli": {"model", "validators", "planner", "scoring", "analysis", "generators", "sim", "env", "demos", "cli"},
 }
 
 

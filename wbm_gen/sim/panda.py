@@ -133,11 +133,13 @@ def _stiffen_arm(spec: Any, robot_arm_joints: Sequence[str], params: SimParams) 
 
 
 def build_panda_scene(task: Task, profile: WorkspaceProfile | None = None, params: SimParams | None = None,
-                      spawn: str = INITIAL, plate_cells: set[tuple[int, int]] | None = None) -> PandaScene:
+                      spawn: str = INITIAL, plate_cells: set[tuple[int, int]] | None = None,
+                      edit: Callable[[Any], None] | None = None) -> PandaScene:
     """Compile a task's scene with the Panda at the profile's base, arm in its ready pose, fingers open.
 
     Args:
         task, profile, params, spawn, plate_cells: As for :func:`.scene.build_scene`.
+        edit: Called with the composed ``MjSpec`` just before it is compiled (e.g. to add cameras).
 
     Raises:
         UsageError / TaskError: as :func:`.scene.scene_xml`. SimError: the Panda's assets are missing.
@@ -152,6 +154,8 @@ def build_panda_scene(task: Task, profile: WorkspaceProfile | None = None, param
     attach_panda(spec, base)
     _pad_fingers(spec, prof, prm)
     _stiffen_arm(spec, [PREFIX + n for n in ARM_JOINTS], prm)
+    if edit is not None:
+        edit(spec)
     model = spec.compile()
     data = mj.MjData(model)
     robot = robot_from_model(model, base)
@@ -189,11 +193,14 @@ class PandaControl:
         self._force = int(m.sensor_adr[m.sensor(PREFIX + "wrist_force").id])
         self._torque = int(m.sensor_adr[m.sensor(PREFIX + "wrist_torque").id])
         self._fq = [m.joint(n).qposadr[0] for n in scene.robot.finger_joints]
+        self._start_motion()
+
+    def _start_motion(self) -> None:
+        """The motion state, from the controller (``self.ctl``) as it stands: no move under way, heading as measured."""
         self.max_opening = 2 * self.ctl.finger_max
         self.yaw = self.hand_yaw
         self._cyaw = self.yaw  # the heading commanded so far, continuous (steps towards self.yaw)
-        wrist = scene.robot.arm_joints[-1]
-        self._q7_range = tuple(float(v) for v in m.joint(wrist).range)
+        self._q7_range = tuple(float(v) for v in self.ctl.model.joint(self.ctl.robot.arm_joints[-1]).range)
         self._goal = self.ctl.cmd_pos.copy()
         self._speed: float | None = None
         self._v = 0.0  # the speed of the current move_to's last tick (m/s)
