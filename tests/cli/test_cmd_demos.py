@@ -20,12 +20,27 @@ def gen(dataset, tmp_path):
     return root
 
 
-def test_without_the_env_the_scripted_policy_is_a_usage_error(gen, tmp_path, capsys):
-    assert main(["demos", str(gen), "-o", str(tmp_path / "d"), "--holdout", "none"]) == 2
-    err = capsys.readouterr().err
-    assert err.startswith("wbm-gen: error: the scripted policy (issue 12) is not available")
-    assert len(err.strip().splitlines()) == 1
-    assert sorted(p.name for p in tmp_path.iterdir()) == ["gen"]  # nothing left behind
+def test_the_scripted_policy_writes_a_state_only_tier1_episode_that_reads_back(dataset, tmp_path, capsys):
+    """The default producer: the env's scripted policy on the Panda, recorded at the controller's 20 Hz."""
+    import pyarrow.parquet as pq
+
+    d = tmp_path / "d"
+    task = dataset / "ground_truth" / "tier1" / "task_001.yaml"
+    assert main(["demos", str(task), "-o", str(d), "--holdout", "none", "--cameras", "none"]) == 0
+    assert "1 of 1 episodes succeeded (100.0%)" in capsys.readouterr().out
+    info = json.loads((d / "meta" / "info.json").read_text())
+    rows = pq.read_table(d / "data" / "chunk-000" / "file-000.parquet").to_pylist()
+    # 20 Hz rows: the timestamps step by 1/20 s; state = eef pos 3 + quat 4 + fingers 2 + joints 7 + velocities 7
+    assert info["fps"] == 20 and len(rows) == info["total_frames"] > 100
+    assert [r["frame_index"] for r in rows] == list(range(len(rows)))
+    assert all(abs(r["timestamp"] - r["frame_index"] / 20) < 1e-6 for r in rows)
+    assert len(rows[0]["observation.state"]) == 23 and len(rows[0]["action"]) == 7
+    assert main(["demos-info", str(d)]) == 0
+    # the actions are the controller's 20 Hz deltas: another recording rate is refused, and nothing is written
+    assert main(["demos", str(task), "-o", str(tmp_path / "e"), "--holdout", "none", "--cameras", "none",
+                 "--fps", "10"]) == 2
+    assert "the scripted policy acts at the controller's 20 Hz" in capsys.readouterr().err
+    assert not (tmp_path / "e").exists()
 
 
 def test_release_tasks_are_refused_by_the_default_holdout(gen, tmp_path, capsys):

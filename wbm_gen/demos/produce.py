@@ -45,25 +45,60 @@ _CAMERA = re.compile(r"^[A-Za-z0-9_-]{1,64}$")
 EpisodeFn = Callable[[TaskRef, int, tuple, int, int], Episode]
 
 
+#: What ``observation.state`` holds (the env's proprioception, robosuite/LIBERO names), in order.
+STATE_KEYS = ("robot0_eef_pos", "robot0_eef_quat", "robot0_gripper_qpos", "robot0_joint_pos", "robot0_joint_vel")
+
+
 def scripted_episode(task_ref: TaskRef, episode_seed: int, cameras: tuple[str, ...], size: int, fps: int) -> Episode:
     """One episode of the env's scripted policy on ``task_ref`` (the producer ``wbm-gen demos`` uses).
 
+    The task's :class:`wbm_gen.env.AssemblyEnv` (rgb observations at ``size`` px with ``cameras``, else state
+    observations; the perceived brick poses the policy acts on either way) is reset with ``episode_seed``
+    (the perception's seed too) and stepped with :class:`wbm_gen.env.policies.ScriptedPolicy` until it
+    succeeds, the policy has run its plan, or the tier's step budget ends. Row t of the episode is the
+    observation the policy chose action t from, and action t.
+
     Raises:
-        UsageError: the env and its scripted policy (issue 12, ``wbm_gen.env``) are not available.
+        UsageError: ``fps`` is not the controller's rate (the actions are 20 Hz deltas: a row per action).
     """
+    from ..env.assembly import AssemblyEnv, PROPRIO
+    from ..env.policies import ScriptedPolicy
+    from ..sim.params import load_sim_params
+
+    prm = load_sim_params()
+    hz = float(prm.controller["control_hz"])
+    if abs(fps - hz) > 1e-9:
+        raise UsageError(f"--fps {fps}: the scripted policy acts at the controller's {hz:g} Hz, one row per action",
+                         hint=f"use --fps {hz:g}")
+    env = AssemblyEnv(task=task_ref.path, obs_mode="rgb" if cameras else "state", image_size=size,
+                      brick_poses=True, render_mode=None, sim_params=prm)
+    policy = ScriptedPolicy(params=prm)
     try:
-        from ..env import policies  # noqa: F401
-    except ImportError:
-        raise UsageError("the scripted policy (issue 12) is not available",
-                         hint="wbm_gen.env is not installed yet; --producer synthetic writes kinematic episodes "
-                              "without physics") from None
-    # Issue 12's env plugs in here: build the task's env with the cameras at size px and fps, reset it with
-    # seed=episode_seed, then step the scripted policy to the end, recording per control step the observation
-    # the action was chosen from (state vector, camera frames) and the action itself, so row t of the dataset
-    # is (observation t, action t); return Episode(instruction, np.float32 states, state names, np.float32
-    # actions, {camera: uint8 (T, size, size, 3)}, success=the env's verdict, task_sha256=file_sha256(task_ref.path),
-    # plan=the executed plan's to_dict() with planning_ms None). make_dataset fills key, tier, seed and index.
-    raise UsageError("the scripted policy (issue 12) is not wired into wbm-gen demos yet")
+        obs, info = env.reset(seed=episode_seed, options={"perception_seed": episode_seed})
+        policy.reset({**info, "episode_seed": episode_seed})
+        states, actions, frames = [], [], {c: [] for c in cameras}
+        success, detail = False, ""
+        while True:
+            action = np.asarray(policy.act(obs), dtype=np.float32)
+            states.append(np.concatenate([np.asarray(obs[k], np.float32).reshape(-1) for k in STATE_KEYS]))
+            actions.append(action)
+            for c in cameras:
+                frames[c].append(obs[f"{c}_image"])
+            obs, _, terminated, truncated, step_info = env.step(action)
+            if terminated or truncated or policy.done:
+                success = bool(step_info["success"])
+                if not success:
+                    detail = (f"not built after {len(actions)} steps ({step_info['bricks_placed']} bricks within "
+                              f"tolerance{', step budget spent' if truncated else ''})")
+                break
+        names = tuple(f"{k}.{i}" for k in STATE_KEYS for i in range(PROPRIO[k]))
+        plan = policy.plan.to_dict() if policy.plan is not None else None
+        return Episode(info["instruction"], np.stack(states), names, np.stack(actions),
+                       {c: np.stack(v).astype(np.uint8) for c, v in frames.items()}, success=success,
+                       task_sha256=file_sha256(task_ref.path), plan=plan, detail=detail)
+    finally:
+        policy.close()
+        env.close()
 
 
 def _synthetic(task_ref: TaskRef, episode_seed: int, cameras: tuple[str, ...], size: int, fps: int) -> Episode:
