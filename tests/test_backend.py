@@ -49,3 +49,23 @@ def test_refusals(monkeypatch):
     monkeypatch.setitem(sys.modules, "ray", None)  # what Python does for a package that is not installed
     with pytest.raises(UsageError, match=r"pip install -e '\.\[ray\]'"):
         list(map_jobs(_slow_square, [1], backend="ray"))
+
+
+def test_run_and_eval_take_the_same_backend_switch_and_give_the_same_records(dataset, tmp_path, capsys):
+    """``wbm-gen run`` and ``wbm-gen eval`` on a local Ray cluster: the same final states as local processes."""
+    import yaml
+
+    from wbm_gen.cli.main import main
+
+    task = str(dataset / "ground_truth" / "tier1" / "task_001.yaml")
+    finals = {}
+    for backend in ("local", "ray"):
+        for cmd in (["run", task, "--robot", "hand"], ["eval", task, "--policy", "random", "--max-steps", "20"]):
+            out = tmp_path / f"{cmd[0]}-{backend}"
+            assert main([*cmd, "--backend", backend, "--workers", "1", "-o", str(out), "-q", "--format", "json"]) == 0
+            capsys.readouterr()
+            final = yaml.safe_load((out / "tier1" / "task_001.final.yaml").read_text())
+            final.pop("timing", None)  # wall time differs
+            finals[cmd[0], backend] = final
+    assert finals["run", "local"] == finals["run", "ray"]
+    assert finals["eval", "local"] == finals["eval", "ray"]

@@ -22,7 +22,7 @@ import argparse
 import json
 import sys
 
-from .common import EXIT_FAIL, EXIT_OK, WORKERS, add_format_arg, existing_paths, int_range, out
+from .common import EXIT_FAIL, EXIT_OK, WORKERS, add_backend_args, add_format_arg, existing_paths, int_range, out
 
 
 def _cameras(text: str) -> tuple[str, ...]:
@@ -100,11 +100,7 @@ def register(subparsers) -> None:
     p.add_argument("--seed", type=int_range(0), default=0, metavar="S",
                    help="run seed; episode i of task N of tier T draws from SeedSequence([S, T, N, i]) "
                         "(default: %(default)s)")
-    p.add_argument("--backend", choices=("local", "ray"), default="local",
-                   help="local worker processes, or one Ray task per episode (pip install -e '.[ray]') "
-                        "(default: %(default)s)")
-    p.add_argument("--ray-address", metavar="ADDR", default=None,
-                   help="an existing Ray cluster (default: start a local one with --workers CPUs)")
+    add_backend_args(p, "episode")
     p.add_argument("--workers", type=WORKERS, default=1, metavar="N", help="worker processes or CPUs (default: 1)")
     p.add_argument("--producer", choices=("scripted", "synthetic"), default="scripted",
                    help="where episodes come from: the env's scripted policy, or the plan flown without physics "

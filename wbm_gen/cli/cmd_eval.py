@@ -19,7 +19,8 @@ from __future__ import annotations
 import argparse
 import sys
 
-from .common import EXIT_FAIL, EXIT_OK, WORKERS, add_perception_args, check_perception_args, int_range, out
+from .common import (EXIT_FAIL, EXIT_OK, WORKERS, add_backend_args, add_perception_args, check_perception_args,
+                     int_range, out)
 
 
 def run(args: argparse.Namespace) -> int:
@@ -35,7 +36,7 @@ def run(args: argparse.Namespace) -> int:
                        workers=args.workers, out_dir=args.output, video=args.video, seed=args.seed, force=args.force,
                        progress=show, image_size=args.image_size, max_steps=args.max_steps,
                        perception=args.perception, pose_noise_mm=args.pose_noise_mm,
-                       yaw_noise_deg=args.yaw_noise_deg)
+                       yaw_noise_deg=args.yaw_noise_deg, backend=args.backend, ray_address=args.ray_address)
     out(render_report(records, args.format))
     return EXIT_FAIL if any(r.status == ERROR for r in records) else EXIT_OK
 
@@ -61,6 +62,7 @@ def register(subparsers) -> None:
     p.add_argument("--max-steps", type=int_range(1), default=None, metavar="N",
                    help="step budget per episode (default: the tier's, from the tier profile)")
     p.add_argument("--workers", type=WORKERS, default=1, metavar="N", help="worker processes (default: 1)")
+    add_backend_args(p, "episode")
     p.add_argument("-o", "--output", metavar="DIR", help="write final states, step logs and videos here")
     p.add_argument("--video", action="store_true", help="with -o, an mp4 of the agent view per episode")
     p.add_argument("--seed", type=int_range(0), default=None, metavar="S",

@@ -28,8 +28,8 @@ import argparse
 import json
 import sys
 
-from .common import (EXIT_FAIL, EXIT_OK, WORKERS, add_perception_args, add_profile_arg, check_perception_args,
-                     existing_paths, int_range, load_option_file, out, profile_from_args)
+from .common import (EXIT_FAIL, EXIT_OK, WORKERS, add_backend_args, add_perception_args, add_profile_arg,
+                     check_perception_args, existing_paths, int_range, load_option_file, out, profile_from_args)
 
 
 def run(args: argparse.Namespace) -> int:
@@ -55,7 +55,8 @@ def run(args: argparse.Namespace) -> int:
     records = run_files(args.paths, args.plans, workers=args.workers, out_dir=args.output, render=args.render,
                         seed=args.seed, profile_path=args.profile, force=args.force, progress=show,
                         sim_params_path=args.sim_params, perception=args.perception,
-                        pose_noise_mm=args.pose_noise_mm, yaw_noise_deg=args.yaw_noise_deg, robot=args.robot)
+                        pose_noise_mm=args.pose_noise_mm, yaw_noise_deg=args.yaw_noise_deg, robot=args.robot,
+                        backend=args.backend, ray_address=args.ray_address)
     if args.format == "json":
         out(json.dumps({"tasks": [r.to_dict() for r in records], "tiers": summary_rows(records)}, indent=2))
     else:
@@ -74,6 +75,7 @@ def register(subparsers) -> None:
     p.add_argument("paths", nargs="+", metavar="PATH", help="ground-truth task files, folders, release roots or globs")
     p.add_argument("--plans", metavar="DIR", help="plan files as written by 'wbm-gen solve -o DIR' (default: solve)")
     p.add_argument("--workers", type=WORKERS, default=1, metavar="N", help="worker processes (default: 1)")
+    add_backend_args(p, "task")
     p.add_argument("-o", "--output", metavar="DIR", help="write final states, run records and pictures here")
     p.add_argument("--render", action="store_true",
                    help="with -o, a before|after picture per task (the whole scene, then close on the product)")

@@ -141,3 +141,12 @@ def out(text: str) -> None:
 def err(text: str) -> None:
     """Write to stderr, ending with exactly one newline."""
     sys.stderr.write(text if text.endswith("\n") else text + "\n")
+
+
+def add_backend_args(p: argparse.ArgumentParser, unit: str = "task") -> None:
+    """``--backend local|ray`` and ``--ray-address`` (run, eval, demos): where the ``--workers`` jobs run."""
+    p.add_argument("--backend", choices=("local", "ray"), default="local",
+                   help=f"local worker processes, or one Ray task per {unit} (pip install -e '.[ray]') "
+                        "(default: %(default)s)")
+    p.add_argument("--ray-address", metavar="ADDR", default=None,
+                   help="an existing Ray cluster (default: start a local one with --workers CPUs)")

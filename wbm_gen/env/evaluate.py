@@ -28,6 +28,7 @@ import numpy as np
 
 from ..model.errors import UsageError, WbmError
 from ..model.io import dump_json, refuse_overwrite, write_atomic_many
+from ..backend import check_backend, completed_jobs
 from ..model.taskset import TaskSet, load_taskset
 from .assembly import OBS_MODES, AssemblyEnv, episode_seed
 from .policies import policy_name, resolve_policy
@@ -223,7 +224,8 @@ def evaluate(paths: Any, policy: Any = "scripted", *, episodes_per_task: int = 1
              workers: int = 1, out_dir: str | Path | None = None, video: bool = False, seed: int | None = None,
              force: bool = False, progress: Callable[[int, int], None] | None = None, image_size: int = 128,
              max_steps: int | None = None, perception: str = "oracle", pose_noise_mm: float | None = None,
-             yaw_noise_deg: float | None = None) -> list[EpisodeRecord]:
+             yaw_noise_deg: float | None = None, backend: str = "local",
+             ray_address: str | None = None) -> list[EpisodeRecord]:
     """Run ``policy`` on every task of ``paths`` for ``episodes_per_task`` episodes each, and score them.
 
     Args:
@@ -241,6 +243,7 @@ def evaluate(paths: Any, policy: Any = "scripted", *, episodes_per_task: int = 1
         image_size: Camera image size (rgb mode, video).
         max_steps: Step budget per episode (default: the tier's).
         perception, pose_noise_mm, yaw_noise_deg: As for ``wbm-gen run``.
+        backend, ray_address: ``local`` processes or ``ray`` (one Ray task per episode; :mod:`wbm_gen.backend`).
 
     Returns:
         One record per episode, in task order then episode order.
@@ -259,7 +262,8 @@ def evaluate(paths: Any, policy: Any = "scripted", *, episodes_per_task: int = 1
         raise UsageError(f"observation mode must be one of {', '.join(OBS_MODES)}, not {obs_mode!r}")
     if video and out_dir is None:
         raise UsageError("--video writes an mp4 per episode next to its final state: give -o DIR (out_dir=)")
-    if workers > 1 and not isinstance(policy, str):
+    check_backend(backend, workers, ray_address)
+    if (workers > 1 or backend != "local") and not isinstance(policy, str):
         raise UsageError("a policy object given in code runs in this process only: use workers=1, or name it "
                          "as module:attribute")
     if policy == "scripted" and obs_mode != "state":
@@ -279,7 +283,7 @@ def evaluate(paths: Any, policy: Any = "scripted", *, episodes_per_task: int = 1
                          "perception": (perception, pose_noise_mm, yaw_noise_deg), "video": video,
                          "out_dir": None if out_dir is None else str(out_dir), "force": force})
     if out_dir is None:
-        return _run_jobs(jobs, workers, progress)
+        return _run_jobs(jobs, workers, progress, backend, ray_address)
     if not force:
         for j in jobs:
             for p in _outputs(Path(out_dir), j["name"], video):
@@ -287,30 +291,22 @@ def evaluate(paths: Any, policy: Any = "scripted", *, episodes_per_task: int = 1
     from ..generators.run import _OutputLock
 
     with _OutputLock(Path(out_dir)) as lock:
-        out = _run_jobs(jobs, workers, progress)
+        out = _run_jobs(jobs, workers, progress, backend, ray_address)
         lock.wrote = any(r.final_state for r in out)
     return out
 
 
-def _run_jobs(jobs: list[dict[str, Any]], workers: int, progress) -> list[EpisodeRecord]:
+def _run_jobs(jobs: list[dict[str, Any]], workers: int, progress, backend: str = "local",
+              ray_address: str | None = None) -> list[EpisodeRecord]:
     out: list[EpisodeRecord | None] = [None] * len(jobs)
-
-    def done(k: int, rec: EpisodeRecord, n: int) -> None:
+    # big tasks first, so the last worker is not left alone with a 12-brick task
+    order = sorted(range(len(jobs)), key=lambda k: -Path(jobs[k]["path"]).stat().st_size)
+    parallel = workers > 1 or backend != "local"
+    for n, (k, rec) in enumerate(completed_jobs(run_episode, jobs, backend=backend, workers=workers,
+                                                ray_address=ray_address, order=order if parallel else None), 1):
         out[k] = rec
         if progress:
             progress(n, len(jobs))
-
-    if workers <= 1 or len(jobs) <= 1:
-        for k, job in enumerate(jobs):
-            done(k, run_episode(job), k + 1)
-    else:
-        import multiprocessing as mp
-
-        # big tasks first, so the last worker is not left alone with a 12-brick task
-        order = sorted(range(len(jobs)), key=lambda k: -Path(jobs[k]["path"]).stat().st_size)
-        with mp.get_context("spawn").Pool(workers) as pool:
-            for n, (k, rec) in enumerate(zip(order, pool.imap(run_episode, [jobs[k] for k in order])), 1):
-                done(k, rec, n)
     return [r for r in out if r is not None]
 
 

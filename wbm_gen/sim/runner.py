@@ -11,7 +11,7 @@ from typing import Any, Callable, Sequence
 
 import numpy as np
 
-from ..backend import completed_jobs
+from ..backend import check_backend, completed_jobs
 from ..model.errors import PlanError, TaskError, UsageError, WbmError
 from ..model.final_state import FinalState
 from ..model.io import dump_json, refuse_overwrite, write_atomic_many
@@ -374,7 +374,8 @@ def run_files(paths: Sequence[str | Path] | TaskSet, plans_dir: str | Path | Non
               profile_path: str | None = None, force: bool = False,
               progress: Callable[[int, int], None] | None = None,
               sim_params_path: str | None = None, perception: str = ORACLE, pose_noise_mm: float | None = None,
-              yaw_noise_deg: float | None = None, robot: str = ROBOT) -> list[RunRecord]:
+              yaw_noise_deg: float | None = None, robot: str = ROBOT, backend: str = "local",
+              ray_address: str | None = None) -> list[RunRecord]:
     """Run every task of a set (its ground-truth files), in ``workers`` processes; records in task order.
 
     ``paths`` are task files, folders, release roots or globs (see
@@ -384,6 +385,8 @@ def run_files(paths: Sequence[str | Path] | TaskSet, plans_dir: str | Path | Non
     them. A task whose plan file is missing from ``plans_dir`` is an ``error`` record, not a
     silent solve. Outputs are named by task key: ``out_dir/tierN/task_NNN.final.yaml``.
     ``perception``, ``pose_noise_mm``, ``yaw_noise_deg``, ``robot``: as for :func:`run_task`.
+    ``backend``: ``local`` (processes) or ``ray`` (one Ray task per task, on a local cluster of ``workers``
+    CPUs or the one at ``ray_address``; :mod:`wbm_gen.backend`); the records are the same either way.
 
     Raises:
         UsageError: a path is missing, two inputs are the same task, a task is known only from a
@@ -395,6 +398,7 @@ def run_files(paths: Sequence[str | Path] | TaskSet, plans_dir: str | Path | Non
     """
     if workers < 1:
         raise UsageError(f"workers must be at least 1, got {workers}")
+    check_backend(backend, workers, ray_address)
     check_perception(perception, pose_noise_mm, yaw_noise_deg)
     check_robot(robot)
     if sim_params_path:
@@ -415,8 +419,9 @@ def run_files(paths: Sequence[str | Path] | TaskSet, plans_dir: str | Path | Non
     out: list[RunRecord | None] = [None] * len(jobs)
     # big tasks first so the last worker is not left with a 12-brick task alone
     order = sorted(range(len(jobs)), key=lambda k: -Path(jobs[k][0]).stat().st_size)
-    for done, (k, res) in enumerate(completed_jobs(_worker, jobs, workers=workers,
-                                                   order=order if workers > 1 else None), 1):
+    for done, (k, res) in enumerate(completed_jobs(_worker, jobs, workers=workers, backend=backend,
+                                                   ray_address=ray_address,
+                                                   order=order if workers > 1 or backend != "local" else None), 1):
         out[k] = res
         if progress:
             progress(done, len(jobs))
