@@ -18,7 +18,7 @@ runs:
       sha256: 56b0c31c080a7571ed7372d6c0ec5b86ba5010e794f86c6bb5d1d9a4ed16634d
     tier_profile:
       name: released
-      sha256: 05f4d3f1503756ee2fa18725bd9d3487b30857e8b547794113d60f3bc686284f
+      sha256: 39ee5355fc4b95ef717770d8dd1ce006e99717c0f135a8cccfd61ed02c5016ab
     status: complete
     completed: 100
     tasks:
@@ -2139,7 +2139,7 @@ runs:
       sha256: 56b0c31c080a7571ed7372d6c0ec5b86ba5010e794f86c6bb5d1d9a4ed16634d
     tier_profile:
       name: released
-      sha256: 05f4d3f1503756ee2fa18725bd9d3487b30857e8b547794113d60f3bc686284f
+      sha256: 39ee5355fc4b95ef717770d8dd1ce006e99717c0f135a8cccfd61ed02c5016ab
     status: complete
     completed: 100
     tasks:
@@ -4260,7 +4260,7 @@ runs:
       sha256: 56b0c31c080a7571ed7372d6c0ec5b86ba5010e794f86c6bb5d1d9a4ed16634d
     tier_profile:
       name: released
-      sha256: 05f4d3f1503756ee2fa18725bd9d3487b30857e8b547794113d60f3bc686284f
+      sha256: 39ee5355fc4b95ef717770d8dd1ce006e99717c0f135a8cccfd61ed02c5016ab
     status: complete
     completed: 100
     tasks:
@@ -6381,7 +6381,7 @@ runs:
       sha256: 56b0c31c080a7571ed7372d6c0ec5b86ba5010e794f86c6bb5d1d9a4ed16634d
     tier_profile:
       name: released
-      sha256: 05f4d3f1503756ee2fa18725bd9d3487b30857e8b547794113d60f3bc686284f
+      sha256: 39ee5355fc4b95ef717770d8dd1ce006e99717c0f135a8cccfd61ed02c5016ab
     status: complete
     completed: 100
     tasks:

@@ -1,4 +1,4 @@
-"""Bundled MuJoCo runner: physical Duplo scenes, a mocap parallel gripper, a plan executor, scored runs.
+"""Bundled MuJoCo runner: physical Duplo scenes, the Franka Panda (or an idealised mocap hand), a plan executor, scored runs.
 
 The only package that imports mujoco (lazily, inside functions; ``MUJOCO_GL``
 defaults to ``egl`` so pictures work without a display). Bricks hold by stud
@@ -18,8 +18,12 @@ Driving the scene with your own executor or policy::
     ...; scene.run_for(1.0)                 # let it settle
     final = [scene.brick_observed(n) for n in scene.bricks]   # Brick poses for a FinalState
 
+The Panda is driven the same way: ``build_panda_scene(task)`` and ``PandaControl(scene)`` (the hand's
+interface, through the 20 Hz delta-pose controller of :mod:`.controller`).
+
 Modules: :mod:`.params` (``wbm_gen/data/sim.yaml``), :mod:`.scene` (MJCF from the
-catalog), :mod:`.gripper`, :mod:`.executor` (the paper's state machine),
+catalog), :mod:`.gripper`, :mod:`.robot` (the Panda's model), :mod:`.controller`, :mod:`.panda`,
+:mod:`.reach` (reachability), :mod:`.executor` (the paper's state machine), :mod:`.triage`,
 :mod:`.perception` (oracle / noisy brick poses), :mod:`.events` (the runner's monitor),
 :mod:`.runner` (run, final state, score, tables), :mod:`.render`, :mod:`.physics`
 (clutch force, drift, speed), :mod:`.episode` (a policy-driven episode with cameras, for

@@ -3,7 +3,7 @@
 # env.max_steps: the environment's step budgets, the released profile's (measured there).
 name: paper
 tiers:
-  1: {bricks: [2, 2], env: {max_steps: 1500}}
-  2: {bricks: [3, 5], env: {max_steps: 3000}}
-  3: {bricks: [3, 12], env: {max_steps: 13000}}
-  4: {bricks: [3, 12], env: {max_steps: 18500}}
+  1: {bricks: [2, 2], env: {max_steps: 2000}}
+  2: {bricks: [3, 5], env: {max_steps: 4500}}
+  3: {bricks: [3, 12], env: {max_steps: 9000}}
+  4: {bricks: [3, 12], env: {max_steps: 11500}}

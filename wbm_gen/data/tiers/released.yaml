@@ -28,9 +28,10 @@ generator:
 tiers:
   1:
     env:
-      # 20 Hz steps before an episode is truncated: 2.5x the scripted policy's longest episode measured
-      # (wbm-gen eval --policy scripted, state mode), rounded to 500; tier 1: 20 tasks (001-020), 594-609 steps, all succeeded
-      max_steps: 1500
+      # 20 Hz steps before an episode is truncated: 2.5x the scripted executor's longest episode on the
+      # release (wbm-gen run --robot panda, oracle perception: simulated seconds x 20), rounded up to 500;
+      # tier 1: 798 steps
+      max_steps: 2000
     bricks: [2, 2]
     layers: [2, 2]
     centered_at: [0.0, 0.148]   # every brick's centre
@@ -53,9 +54,10 @@ tiers:
           1: {"brick_2x2 1.0 1": 48, "brick_4x2 1.0 1": 52}
   2:
     env:
-      # 20 Hz steps before an episode is truncated: 2.5x the scripted policy's longest episode measured
-      # (wbm-gen eval --policy scripted, state mode), rounded to 500; tier 2: 20 tasks (001-020), 596-1247 steps, all succeeded
-      max_steps: 3000
+      # 20 Hz steps before an episode is truncated: 2.5x the scripted executor's longest episode on the
+      # release (wbm-gen run --robot panda, oracle perception: simulated seconds x 20), rounded up to 500;
+      # tier 2: 1,687 steps
+      max_steps: 4500
     bricks: [2, 4]
     layers: [2, 4]
     single_column: true         # one brick per layer, each resting on exactly one brick
@@ -83,9 +85,10 @@ tiers:
           2: {"brick_2x2 0.5 1": 51, "brick_2x2 1.0 1": 29, "brick_4x2 0.5 1": 20}
   3:
     env:
-      # 20 Hz steps before an episode is truncated: 2.5x the scripted policy's longest episode measured
-      # (wbm-gen eval --policy scripted, state mode), rounded to 500; tier 3: tasks 001-003, 2321-5162 steps (failed episodes, with their grasp retries)
-      max_steps: 13000
+      # 20 Hz steps before an episode is truncated: 2.5x the scripted executor's longest episode on the
+      # release (wbm-gen run --robot panda, oracle perception: simulated seconds x 20), rounded up to 500;
+      # tier 3: 3,583 steps
+      max_steps: 9000
     bricks: [4, 11]
     layers: [2, 5]
     generator:
@@ -110,9 +113,10 @@ tiers:
           2: {"brick_2x2 0.5 1": 28, "brick_2x2 0.5 2": 1, "brick_2x2 0.75 2": 8, "brick_2x2 1.0 1": 53, "brick_2x2 1.0 2": 15, "brick_2x2 1.0 3": 2, "brick_4x2 0.5 1": 21, "brick_4x2 0.5 2": 3, "brick_4x2 0.625 2": 1, "brick_4x2 0.625 3": 1, "brick_4x2 0.75 1": 2, "brick_4x2 0.75 2": 8, "brick_4x2 0.75 3": 1, "brick_4x2 0.875 2": 1, "brick_4x2 0.875 3": 7, "brick_4x2 1.0 1": 12, "brick_4x2 1.0 2": 8, "brick_4x2 1.0 3": 5, "brick_4x2 1.0 4": 1}
   4:
     env:
-      # 20 Hz steps before an episode is truncated: 2.5x the scripted policy's longest episode measured
-      # (wbm-gen eval --policy scripted, state mode), rounded to 500; tier 4: tasks 002, 003, 007, 3626-7441 steps (failed episodes; 007 has 12 bricks)
-      max_steps: 18500
+      # 20 Hz steps before an episode is truncated: 2.5x the scripted executor's longest episode on the
+      # release (wbm-gen run --robot panda, oracle perception: simulated seconds x 20), rounded up to 500;
+      # tier 4: 4,517 steps
+      max_steps: 11500
     bricks: [6, 12]
     layers: [2, 5]
     min_overhanging_bricks: 1   # every released tier-4 task has a brick < 100 % supported
