@@ -1,7 +1,7 @@
 """Benchmark: demonstration episodes per CPU-hour per tier, with and without cameras; 10,000 tier-3 episodes projected.
 
 Run: ``python benchmarks/demos.py [--producer scripted|synthetic] [--tasks 3] [--episodes-per-task 1]
-[--size 128] [--dataset DIR]``.
+[--size 128] [--tiers 1,2,3,4] [--camera-tiers T,...] [--dataset DIR]``.
 
 For each tier, ``make_dataset`` runs the producer on the first ``--tasks`` released ground-truth tasks of the
 tier in this process (one worker, so the process's CPU time is the whole cost, encoder threads included) and
@@ -55,15 +55,20 @@ def main() -> int:
     ap.add_argument("--episodes-per-task", type=int, default=1)
     ap.add_argument("--size", type=int, default=128)
     ap.add_argument("--tiers", default="1,2,3,4")
+    ap.add_argument("--camera-tiers", default=None,
+                    help="tiers also measured with cameras (default: every tier of --tiers); a tier-3 figure "
+                         "without its own camera run is projected from the camera cost per frame measured here")
     args = ap.parse_args()
     root = Path(args.dataset)
     per_episode: dict[tuple[int, bool], float] = {}
+    frames_of: dict[tuple[int, bool], float] = {}
+    cam_tiers = {int(t) for t in (args.camera_tiers or args.tiers).split(",")}
     print(f"producer {args.producer}, {args.tasks} tasks x {args.episodes_per_task} episodes per tier, "
           f"{args.size} px, cameras {','.join(DEFAULT_CAMERAS)} or none")
     print(f"{'tier':>4} {'cameras':>8} {'episodes':>8} {'frames/ep':>9} {'CPU s/ep':>9} {'ep/CPU-h':>9}")
     for tier in (int(t) for t in args.tiers.split(",")):
         tasks = sorted((root / "ground_truth" / f"tier{tier}").glob("task_*.yaml"))[:args.tasks]
-        for with_cameras in (True, False):
+        for with_cameras in ((True, False) if tier in cam_tiers else (False,)):
             try:
                 cpu, n, frames = _measure(tasks, args.producer, DEFAULT_CAMERAS if with_cameras else (), args.size,
                                           args.episodes_per_task)
@@ -71,12 +76,22 @@ def main() -> int:
                 print(f"wbm-gen: error: {exc}", file=sys.stderr)
                 return 2
             per_episode[tier, with_cameras] = cpu / n
+            frames_of[tier, with_cameras] = frames / n
             print(f"{tier:>4} {'yes' if with_cameras else 'no':>8} {n:>8} {frames / n:>9.0f} {cpu / n:>9.3f} "
                   f"{3600 * n / cpu:>9.0f}")
+    how = "measured"
+    if (3, True) not in per_episode and (3, False) in per_episode:
+        both = [t for t in cam_tiers if (t, True) in per_episode and (t, False) in per_episode]
+        if both:
+            # cameras cost per frame (rendering both views, encoding), from the tiers run both ways
+            per_frame = sum((per_episode[t, True] - per_episode[t, False]) / frames_of[t, True] for t in both) / len(both)
+            per_episode[3, True] = per_episode[3, False] + per_frame * frames_of[3, False]
+            how = (f"projected: tier-3 state-only cost + {frames_of[3, False]:.0f} frames x {per_frame:.3f} CPU-s "
+                   f"of cameras per frame (measured on tier {', '.join(map(str, sorted(both)))})")
     if (3, True) in per_episode:
         s = 10_000 * per_episode[3, True]
         print(f"10,000 tier-3 episodes with cameras: {s:,.0f} CPU-s = {s / 3600:.1f} CPU-hours "
-              f"({s / 3600 / 2:.1f} h on this 2-core machine)")
+              f"({s / 3600 / 2:.1f} h on this 2-core machine); {how}")
     return 0
 
 
