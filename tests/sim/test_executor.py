@@ -177,3 +177,29 @@ def test_with_noisy_perception_a_supporter_shift_counts_only_beyond_four_standar
     ex.tracked[sup.name] = (np.add(sup.pos[:2], (0.0, 0.0006)), 100)
     sx, sy = ex._support_shift(steps["4x2_brick_3"])
     assert sx == 0.0 and abs(sy - 0.0006) < 1e-12
+
+
+def test_the_set_down_aims_away_from_placed_neighbours_on_its_layer(gt, profile):
+    """Hand-derived: tier3/task_004's 2x2_brick_1 at y 0.164 sits one body gap beside 2x2_brick_2 at y 0.132
+    (2x2 bodies 31.8 mm on a 32 mm pitch): with brick 2 placed it is aimed +y, away from it, by the clearance."""
+    from wbm_gen.model.task import Brick, Task
+    from wbm_gen.sim import Executor, load_sim_params
+
+    prm = load_sim_params()
+    c = float(prm.executor["neighbour_clearance"])
+    task = load_task(gt(3, "task_004"))
+    ex = Executor(None, None, task, profile, prm)
+    targets = {b.name: b for b in task.blocks}
+    assert ex._neighbour_shift("2x2_brick_1") == (0.0, 0.0)  # nothing placed yet
+    ex.placed["2x2_brick_2"] = targets["2x2_brick_2"]
+    assert ex._neighbour_shift("2x2_brick_1") == (0.0, c)
+    # the layer above rests on them: it is not beside them
+    ex.placed["2x2_brick_1"] = targets["2x2_brick_1"]
+    assert ex._neighbour_shift("2x2_brick_3") == (0.0, 0.0)
+    # a brick between two placed ones along x: the pushes cancel; with one of them only, it is pushed away from it
+    row = [Brick(f"b{i}", "brick_2x2", "red", (0.032 * i, 0.148, 0.0), (0, 0, 0)) for i in range(3)]
+    ex = Executor(None, None, Task(tuple(row), None, None), profile, prm)
+    ex.placed = {"b0": row[0], "b2": row[2]}
+    assert ex._neighbour_shift("b1") == (0.0, 0.0)
+    del ex.placed["b2"]
+    assert ex._neighbour_shift("b1") == (c, 0.0)

@@ -313,7 +313,8 @@ class Executor:
         # the offset turns with the hand on the way
         off = np.array([*rotate_xy(held_offset[0], held_offset[1], turn), held_offset[2]])
         sx, sy = self._support_shift(step)
-        aim = (step.pos[0] + sx, step.pos[1] + sy)
+        nx, ny = self._neighbour_shift(step.name)
+        aim = (step.pos[0] + sx + nx, step.pos[1] + sy + ny)
         hx, hy = aim[0] - off[0], aim[1] - off[1]
         seat_hand_z = step.pos[2] - off[2]
         self._enter(out, "move")
@@ -380,18 +381,52 @@ class Executor:
         out.sim_time = r.time
         return out
 
+    def _neighbour_shift(self, name: str) -> tuple[float, float]:
+        """A shift (m) of the set-down aim away from placed bricks beside the target on its layer.
+
+        Side by side, Duplo bodies are one body gap (0.2 mm) apart: a brick set down a fraction of a
+        millimetre towards a neighbour lands on the neighbour's top edge and tips (measured on the Panda
+        with 1 mm perception noise: 20 of 60 tasks). Aimed ``neighbour_clearance`` away from each
+        neighbour closer than a millimetre, the brick comes down clear of it and the stud chamfers pull it
+        home as it seats (they centre up to about 1 mm). Neighbours on both sides of an axis cancel.
+        """
+        target = self._targets.get(name)
+        if target is None:
+            return 0.0, 0.0
+        prof, H = self.prof, self.prof.layer_height
+        me = footprint(target, prof)
+        push = [0.0, 0.0]
+        for other in self.placed.values():
+            if abs(other.pos[2] - target.pos[2]) > H / 2:
+                continue
+            r = footprint(other, prof)
+            overlap_x = min(me.xmax, r.xmax) - max(me.xmin, r.xmin)
+            overlap_y = min(me.ymax, r.ymax) - max(me.ymin, r.ymin)
+            if overlap_y > 0 and -0.001 < max(r.xmin - me.xmax, me.xmin - r.xmax) < 0.001:
+                push[0] += 1.0 if r.xmax <= me.xmin + 0.001 else -1.0
+            if overlap_x > 0 and -0.001 < max(r.ymin - me.ymax, me.ymin - r.ymax) < 0.001:
+                push[1] += 1.0 if r.ymax <= me.ymin + 0.001 else -1.0
+        c = float(self.e["neighbour_clearance"])
+        return tuple(c * float(np.clip(v, -1.0, 1.0)) for v in push)
+
     def _held_offset(self, name: str, prior: np.ndarray) -> np.ndarray:
         """Where the held brick sits below the measured hand (m), from one new observation and the grasp's estimate.
 
         A brick creeps in the grip while it is carried (measured on the Panda: 0.4-0.6 mm along the fingers
-        over a 0.6 m transit), and a brick 0.2 mm off towards a neighbour lands on its edge: the body gap. The
-        observation and the estimate made at the grasp (``prior``, turned with the hand) are weighted by
-        their variances: the perception's noise, and ``held_creep`` for the estimate (exact perception: the
-        observation alone; 1 mm noise: mostly the estimate).
+        over a 0.6 m transit), and a brick 0.2 mm off towards a neighbour lands on its edge: the body gap.
+        ``held_looks`` observations, ``held_look_dt`` apart with the hand still (a camera's frames), are
+        averaged; that and the estimate made at the grasp (``prior``, turned with the hand) are weighted
+        by their variances: the perception's noise over the looks, and ``held_creep`` for the estimate
+        (exact perception: the observation alone).
         """
-        seen = self.perception.observe([name])[name]
-        measured = np.asarray(seen.pos, float) - self.robot.hand_pos
-        creep, sigma = float(self.e["held_creep"]), self._sigma
+        looks = max(1, int(self.e["held_looks"]))
+        measured = np.zeros(3)
+        for k in range(looks):
+            if k:
+                self.robot.wait(float(self.e["held_look_dt"]))
+            seen = self.perception.observe([name])[name]
+            measured += (np.asarray(seen.pos, float) - self.robot.hand_pos) / looks
+        creep, sigma = float(self.e["held_creep"]), self._sigma / math.sqrt(looks)
         w = creep ** 2 / (creep ** 2 + sigma ** 2) if creep > 0 else 0.0
         return (1.0 - w) * np.asarray(prior, float) + w * measured
 
