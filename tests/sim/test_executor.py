@@ -185,10 +185,18 @@ def test_the_set_down_aims_away_from_placed_neighbours_on_its_layer(gt, profile)
     from wbm_gen.model.task import Brick, Task
     from wbm_gen.sim import Executor, load_sim_params
 
+    from wbm_gen.sim.perception import NoisyPerception
+
     prm = load_sim_params()
-    c = float(prm.executor["neighbour_clearance"])
     task = load_task(gt(3, "task_004"))
-    ex = Executor(None, None, task, profile, prm)
+    # exact perception: the looks at the held brick leave nothing to clear
+    assert Executor(None, None, task, profile, prm)._neighbour_shift("2x2_brick_1") == (0.0, 0.0)
+    # 1 mm noise, 20 looks: 0.224 mm averaged, with the grasp's 1 mm estimate 0.218 mm; twice that tops the 0.4 mm
+    noisy = NoisyPerception.__new__(NoisyPerception)
+    noisy.pose_sigma = 0.001
+    c = float(prm.executor["neighbour_clearance"])
+    assert 2 * 0.218e-3 > c
+    ex = Executor(None, noisy, task, profile, prm)
     targets = {b.name: b for b in task.blocks}
     assert ex._neighbour_shift("2x2_brick_1") == (0.0, 0.0)  # nothing placed yet
     ex.placed["2x2_brick_2"] = targets["2x2_brick_2"]
@@ -198,7 +206,7 @@ def test_the_set_down_aims_away_from_placed_neighbours_on_its_layer(gt, profile)
     assert ex._neighbour_shift("2x2_brick_3") == (0.0, 0.0)
     # a brick between two placed ones along x: the pushes cancel; with one of them only, it is pushed away from it
     row = [Brick(f"b{i}", "brick_2x2", "red", (0.032 * i, 0.148, 0.0), (0, 0, 0)) for i in range(3)]
-    ex = Executor(None, None, Task(tuple(row), None, None), profile, prm)
+    ex = Executor(None, noisy, Task(tuple(row), None, None), profile, prm)
     ex.placed = {"b0": row[0], "b2": row[2]}
     assert ex._neighbour_shift("b1") == (0.0, 0.0)
     del ex.placed["b2"]

@@ -121,13 +121,14 @@ executor:
                              # and 3 mm aside on tier3/task_008; sliding a brick on the plate needs ~0.04 N)
   pick_margin: 0.005         # chosen: m per side an open finger keeps beyond the brick face and the clearance at a pick:
                              # room for 5 sigma of a 1 mm perception error (a 4x2's long side then needs 77.8 of the 80 mm stroke)
-  held_creep: 0.0005         # notes: m: how far a held brick creeps in the grip on the way to its target (Panda: 0.4-0.6 mm over a
-                             # 0.6 m transit, tier3/task_004); weighs the look at the held brick against the grasp's estimate
-  held_looks: 10             # chosen: observations of the held brick averaged above its target (a camera's frames; with the
-                             # noisy perception's independent draws per look, 1 mm noise becomes 0.3 mm)
+  held_creep: 0.001          # notes: m: how far a held brick creeps in the grip on the way to its target (Panda: 0.4-0.8 mm over a
+                             # 0.6 m transit, tier3/task_004, tier4/task_010); weighs the looks at the held brick against the
+                             # grasp's estimate
+  held_looks: 20             # chosen: observations of the held brick averaged above its target (a camera's frames; with the
+                             # noisy perception's independent draws per look, 1 mm noise becomes 0.22 mm)
   held_look_dt: 0.05         # chosen: s between those looks (a 20 Hz camera), the hand holding still
-  neighbour_clearance: 0.0004  # chosen: m the set-down aims away from a placed neighbour on its layer (two body gaps; within
-                             # the ~1 mm the stud chamfers centre)
+  neighbour_clearance: 0.0004  # chosen: m at most the set-down aims away from a placed neighbour on its layer (two body gaps;
+                             # within the ~1 mm the stud chamfers centre); two standard deviations of the held brick's place below that
   moved_tol: 0.001           # chosen (a quarter of the scorer's 4 mm): m: a placed brick observed to move farther during a
                              # step is listed as moved (at least 3 sigma of the perception's noise on a difference)
 

@@ -386,9 +386,10 @@ class Executor:
 
         Side by side, Duplo bodies are one body gap (0.2 mm) apart: a brick set down a fraction of a
         millimetre towards a neighbour lands on the neighbour's top edge and tips (measured on the Panda
-        with 1 mm perception noise: 20 of 60 tasks). Aimed ``neighbour_clearance`` away from each
-        neighbour closer than a millimetre, the brick comes down clear of it and the stud chamfers pull it
-        home as it seats (they centre up to about 1 mm). Neighbours on both sides of an axis cancel.
+        with 1 mm perception noise: 20 of 60 tasks). Aimed away from each neighbour closer than a millimetre
+        by two standard deviations of the held brick's estimated place (at most ``neighbour_clearance``;
+        nothing with exact perception), the brick comes down clear of it and the stud chamfers pull it home
+        as it seats (they centre up to about 1 mm). Neighbours on both sides of an axis cancel.
         """
         target = self._targets.get(name)
         if target is None:
@@ -406,8 +407,19 @@ class Executor:
                 push[0] += 1.0 if r.xmax <= me.xmin + 0.001 else -1.0
             if overlap_x > 0 and -0.001 < max(r.ymin - me.ymax, me.ymin - r.ymax) < 0.001:
                 push[1] += 1.0 if r.ymax <= me.ymin + 0.001 else -1.0
-        c = float(self.e["neighbour_clearance"])
+        # as far as the held brick's estimated place is uncertain (two standard deviations), at most the clearance:
+        # with exact perception the look at the held brick leaves nothing to clear
+        c = min(float(self.e["neighbour_clearance"]), 2.0 * self._held_sigma())
         return tuple(c * float(np.clip(v, -1.0, 1.0)) for v in push)
+
+    def _held_sigma(self) -> float:
+        """Standard deviation (m, per axis) of the held brick's place after :meth:`_held_offset`: the averaged looks'
+        noise combined with the grasp's estimate (``held_creep``)."""
+        looks = max(1, int(self.e["held_looks"]))
+        creep, sigma = float(self.e["held_creep"]), self._sigma / math.sqrt(looks)
+        if sigma == 0.0 or creep == 0.0:
+            return min(sigma, creep) if creep > 0 else sigma
+        return creep * sigma / math.hypot(creep, sigma)
 
     def _held_offset(self, name: str, prior: np.ndarray) -> np.ndarray:
         """Where the held brick sits below the measured hand (m), from one new observation and the grasp's estimate.
