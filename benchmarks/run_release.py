@@ -11,7 +11,12 @@ Panda, <= 30 min with the hand) and the real-time factor (simulated / wall secon
 run alone (targets: >= 2x Panda, >= 3x hand). Records go to ``-o`` (default a temp folder) as
 ``<tier>/<task>.final.yaml`` and ``.run.json``; ``summary.json`` holds all of them.
 
-Measured (2026-12-13, whole release, 2 workers, 2-core machine): 10.3 min wall
+Measured (2026-12-16, ``--robot panda``, whole release, 2 workers, 2-core machine): 17.9 min wall (34,796 s
+simulated); success 100 / 99 / 100 / 99 % of the certified tasks per tier; failures by triage class: planner 3
+(tier3/079, tier4/001, tier4/051 certified infeasible), executor 2 (tier2/090, tier4/066); 12-brick
+tier4/task_007 alone 203.0 s simulated in 13.6 s wall = 14.95x real time.
+
+Measured (2026-12-13, the hand, whole release, 2 workers, 2-core machine): 10.3 min wall
 (14,600 s simulated); success 100 % of the tasks that ran in every tier, mean accuracy
 1.000, violations 0.000; tier3/079, tier4/001, tier4/051 certified infeasible (planner),
 reported, not run. 12-brick tier4/task_007 alone: 86.4 s simulated in 9.6 s wall = 9.0x
