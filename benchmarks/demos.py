@@ -31,7 +31,9 @@ from pathlib import Path
 
 from wbm_gen.demos.produce import DEFAULT_CAMERAS, PRODUCERS, make_dataset
 from wbm_gen.model.dataset import default_dataset
+from wbm_gen.model import load_task
 from wbm_gen.model.errors import WbmError
+from wbm_gen.planner import solve
 
 
 def _measure(tasks: list[Path], producer: str, cameras: tuple[str, ...], size: int, k: int) -> tuple[float, int, int]:
@@ -67,7 +69,9 @@ def main() -> int:
           f"{args.size} px, cameras {','.join(DEFAULT_CAMERAS)} or none")
     print(f"{'tier':>4} {'cameras':>8} {'episodes':>8} {'frames/ep':>9} {'CPU s/ep':>9} {'ep/CPU-h':>9}")
     for tier in (int(t) for t in args.tiers.split(",")):
-        tasks = sorted((root / "ground_truth" / f"tier{tier}").glob("task_*.yaml"))[:args.tasks]
+        # certified tasks only: an infeasible one has no plan to demonstrate (tier4/task_001)
+        tasks = [f for f in sorted((root / "ground_truth" / f"tier{tier}").glob("task_*.yaml"))
+                 if solve(load_task(f)).certified][:args.tasks]
         for with_cameras in ((True, False) if tier in cam_tiers else (False,)):
             try:
                 cpu, n, frames = _measure(tasks, args.producer, DEFAULT_CAMERAS if with_cameras else (), args.size,

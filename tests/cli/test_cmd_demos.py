@@ -33,7 +33,8 @@ def test_the_scripted_policy_writes_a_state_only_tier1_episode_that_reads_back(d
     # 20 Hz rows: the timestamps step by 1/20 s; state = eef pos 3 + quat 4 + fingers 2 + joints 7 + velocities 7
     assert info["fps"] == 20 and len(rows) == info["total_frames"] > 100
     assert [r["frame_index"] for r in rows] == list(range(len(rows)))
-    assert all(abs(r["timestamp"] - r["frame_index"] / 20) < 1e-6 for r in rows)
+    # float32 timestamps (LeRobot's dtype): one ulp at 64 s is 7.6e-6 s
+    assert all(abs(r["timestamp"] - r["frame_index"] / 20) < 2e-5 for r in rows)
     assert len(rows[0]["observation.state"]) == 23 and len(rows[0]["action"]) == 7
     assert main(["demos-info", str(d)]) == 0
     # the actions are the controller's 20 Hz deltas: another recording rate is refused, and nothing is written

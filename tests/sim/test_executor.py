@@ -51,7 +51,8 @@ def test_plan_placing_a_brick_before_its_support_scores_low_and_names_the_step(g
     assert rec.status == "ran"
     first = rec.first_failed_step()
     assert first is not None and first.step == plan.steps[-1].step and first.name == plan.steps[-1].name
-    assert first.status in ("not_seated", "misplaced") and first.detail
+    # set down with nothing under it, the brick drops to the plate: high, off, or tipped, as it happens to land
+    assert first.status in ("not_seated", "misplaced", "tilted") and first.detail
     assert rec.score["success"] is False and rec.score["accuracy"] < 1.0
 
 
