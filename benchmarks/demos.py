@@ -10,14 +10,13 @@ writes the LeRobot dataset, twice: with the two default cameras (``agentview``, 
 and frames per episode, then the CPU time 10,000 tier-3 episodes with cameras would take. The held-out check
 is off here (the release is both the input and the default held-out set); it is not part of the cost.
 
-Measured on the 2-core dev machine (2026-12-16, shared with two other sessions), ``--producer synthetic``
-(the plan flown without physics: the cost of the pipeline itself: drawing, encoding, writing), 3 tasks per
-tier, 128 px: with cameras 0.48 / 0.64 / 1.36 / 1.11 s per episode for tiers 1-4 (62 / 99 / 191 / 202
-frames; ~7,450 / 5,630 / 2,650 / 3,230 episodes per CPU-hour; tier 4 wrote 2 of 3: tier4/task_001 is certified
-infeasible), state-only 0.006-0.010 s (~350,000-600,000 per CPU-hour); 10,000 tier-3 episodes with cameras
-13,600 CPU-s = 3.8 CPU-hours. With the default ``--producer scripted`` it stops with the env's absence (exit 2).
-The scripted policy in the env adds the physics and MuJoCo's rendering (0.1-0.25 s per 128 px frame in
-software EGL with the Panda, robot-notes.md), which will dominate.
+Measured on the 2-core dev machine (2026-12-16), ``--producer scripted --tasks 1 --camera-tiers 1`` (the env's
+scripted policy on the Panda, one certified release task per tier, 128 px): with both cameras tier 1 50.7 CPU-s per
+episode (662 frames, 71 episodes per CPU-hour); state-only 2.6 / 4.3 / 9.9 / 13.3 CPU-s (662 / 989 / 1,654 / 2,027
+frames; 1,364 / 845 / 365 / 270 per CPU-hour) for tiers 1-4; cameras 0.073 CPU-s per frame (software EGL rendering of
+both views, and encoding); 10,000 tier-3 episodes with cameras projected at 1.30 M CPU-s = 361 CPU-hours.
+``--producer synthetic`` (the plan flown without physics: the pipeline's own cost, drawing, encoding, writing), 3 tasks
+per tier: with cameras 0.48 / 0.64 / 1.36 / 1.11 s per episode for tiers 1-4, state-only 0.006-0.010 s.
 """
 
 from __future__ import annotations
