@@ -210,5 +210,12 @@ def test_the_set_down_aims_away_from_placed_neighbours_on_its_layer(gt, profile)
     ex = Executor(None, noisy, Task(tuple(row), None, None), profile, prm)
     ex.placed = {"b0": row[0], "b2": row[2]}
     assert ex._neighbour_shift("b1") == (0.0, 0.0)
+    # between two neighbours there is no side to aim away from: the held brick is looked at longer
+    looks, between = int(prm.executor["held_looks"]), int(prm.executor["held_looks_between"])
+    assert between > looks and ex._looks("b1") == between
     del ex.placed["b2"]
-    assert ex._neighbour_shift("b1") == (c, 0.0)
+    assert ex._neighbour_shift("b1") == (c, 0.0) and ex._looks("b1") == looks
+    # with exact perception the looks do not depend on the neighbours
+    exact = Executor(None, None, Task(tuple(row), None, None), profile, prm)
+    exact.placed = {"b0": row[0], "b2": row[2]}
+    assert exact._looks("b1") == looks

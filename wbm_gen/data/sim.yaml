@@ -126,6 +126,8 @@ executor:
                              # grasp's estimate
   held_looks: 20             # chosen: observations of the held brick averaged above its target (a camera's frames; with the
                              # noisy perception's independent draws per look, 1 mm noise becomes 0.22 mm)
+  held_looks_between: 80     # chosen: as held_looks, for a brick going between two placed neighbours (0.1 mm each side:
+                             # 1 mm noise over 80 looks is 0.11 mm; over 20, 0.22 mm tipped tier4/task_008 and 012)
   held_look_dt: 0.05         # chosen: s between those looks (a 20 Hz camera), the hand holding still
   neighbour_clearance: 0.0004  # chosen: m at most the set-down aims away from a placed neighbour on its layer (two body gaps;
                              # within the ~1 mm the stud chamfers centre); two standard deviations of the held brick's place below that

@@ -391,31 +391,43 @@ class Executor:
         nothing with exact perception), the brick comes down clear of it and the stud chamfers pull it home
         as it seats (they centre up to about 1 mm). Neighbours on both sides of an axis cancel.
         """
+        push, _ = self._neighbours(name)
+        # as far as the held brick's estimated place is uncertain (two standard deviations), at most the clearance:
+        # with exact perception the look at the held brick leaves nothing to clear
+        c = min(float(self.e["neighbour_clearance"]), 2.0 * self._held_sigma(self._looks(name)))
+        return tuple(c * float(np.clip(v, -1.0, 1.0)) for v in push)
+
+    def _neighbours(self, name: str) -> tuple[list[float], bool]:
+        """Placed bricks beside target ``name`` on its layer (closer than 1 mm): the push away from them per axis
+        (+1 for each on the low side, -1 on the high side), and whether some axis has them on both sides."""
         target = self._targets.get(name)
         if target is None:
-            return 0.0, 0.0
+            return [0.0, 0.0], False
         prof, H = self.prof, self.prof.layer_height
         me = footprint(target, prof)
-        push = [0.0, 0.0]
+        push, sides = [0.0, 0.0], [set(), set()]
         for other in self.placed.values():
             if abs(other.pos[2] - target.pos[2]) > H / 2:
                 continue
             r = footprint(other, prof)
             overlap_x = min(me.xmax, r.xmax) - max(me.xmin, r.xmin)
             overlap_y = min(me.ymax, r.ymax) - max(me.ymin, r.ymin)
-            if overlap_y > 0 and -0.001 < max(r.xmin - me.xmax, me.xmin - r.xmax) < 0.001:
-                push[0] += 1.0 if r.xmax <= me.xmin + 0.001 else -1.0
-            if overlap_x > 0 and -0.001 < max(r.ymin - me.ymax, me.ymin - r.ymax) < 0.001:
-                push[1] += 1.0 if r.ymax <= me.ymin + 0.001 else -1.0
-        # as far as the held brick's estimated place is uncertain (two standard deviations), at most the clearance:
-        # with exact perception the look at the held brick leaves nothing to clear
-        c = min(float(self.e["neighbour_clearance"]), 2.0 * self._held_sigma())
-        return tuple(c * float(np.clip(v, -1.0, 1.0)) for v in push)
+            for axis, overlap, gap, low in ((0, overlap_y, max(r.xmin - me.xmax, me.xmin - r.xmax), r.xmax <= me.xmin + 0.001),
+                                            (1, overlap_x, max(r.ymin - me.ymax, me.ymin - r.ymax), r.ymax <= me.ymin + 0.001)):
+                if overlap > 0 and -0.001 < gap < 0.001:
+                    push[axis] += 1.0 if low else -1.0
+                    sides[axis].add(low)
+        return push, any(len(sd) == 2 for sd in sides)
 
-    def _held_sigma(self) -> float:
-        """Standard deviation (m, per axis) of the held brick's place after :meth:`_held_offset`: the averaged looks'
-        noise combined with the grasp's estimate (``held_creep``)."""
-        looks = max(1, int(self.e["held_looks"]))
+    def _looks(self, name: str) -> int:
+        """Looks at the held brick above its target: ``held_looks``, or ``held_looks_between`` for a brick that
+        goes between placed neighbours (no side to aim away from: the body gap alone, 0.1 mm each side)."""
+        between = self._sigma > 0 and self._neighbours(name)[1]
+        return max(1, int(self.e["held_looks_between" if between else "held_looks"]))
+
+    def _held_sigma(self, looks: int) -> float:
+        """Standard deviation (m, per axis) of the held brick's place after :meth:`_held_offset` with ``looks``: the
+        averaged looks' noise combined with the grasp's estimate (``held_creep``)."""
         creep, sigma = float(self.e["held_creep"]), self._sigma / math.sqrt(looks)
         if sigma == 0.0 or creep == 0.0:
             return min(sigma, creep) if creep > 0 else sigma
@@ -426,12 +438,12 @@ class Executor:
 
         A brick creeps in the grip while it is carried (measured on the Panda: 0.4-0.6 mm along the fingers
         over a 0.6 m transit), and a brick 0.2 mm off towards a neighbour lands on its edge: the body gap.
-        ``held_looks`` observations, ``held_look_dt`` apart with the hand still (a camera's frames), are
+        :meth:`_looks` observations, ``held_look_dt`` apart with the hand still (a camera's frames), are
         averaged; that and the estimate made at the grasp (``prior``, turned with the hand) are weighted
         by their variances: the perception's noise over the looks, and ``held_creep`` for the estimate
         (exact perception: the observation alone).
         """
-        looks = max(1, int(self.e["held_looks"]))
+        looks = self._looks(name)
         measured = np.zeros(3)
         for k in range(looks):
             if k:
