@@ -11,8 +11,11 @@ certified feasible (certified-infeasible tasks are counted apart). The perceptio
 seed 0 and the task key, so a level is the same draw every time. The issue's target: >= 90 % of the
 certified tasks of each tier at 1 mm / 1 deg.
 
-Measured (2026-12-16, 2-core machine, 2 workers, shared with other jobs): see the closing note of issue 11
-for the figures of the run made there (tiers and limits stated with them).
+Measured (2026-12-16, 2-core machine, 2 workers, Panda): ``--tiers 1,2,3,4 --limit 20 --sample-12 10 --levels 1``:
+10/10, 10/10, 19/20, 19/19 (tier4/task_001 infeasible) = 100 / 100 / 95.0 / 100 % at 1 mm / 1 deg, 3.3 min wall;
+level 0 is the oracle release run (benchmarks/run_release.py: 100 / 99 / 100 / 99 %).
+``--limit 10 --sample-12 5 --levels 2,3``: 2 mm 100 / 100 / 80.0 / 88.9 %, 3 mm 80.0 / 80.0 / 70.0 / 44.4 %
+(3.3 min per level).
 """
 
 from __future__ import annotations
