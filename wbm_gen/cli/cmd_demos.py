@@ -20,9 +20,9 @@ from __future__ import annotations
 
 import argparse
 import json
-import sys
 
-from .common import EXIT_FAIL, EXIT_OK, WORKERS, add_backend_args, add_format_arg, existing_paths, int_range, out
+from .common import (EXIT_FAIL, EXIT_OK, WORKERS, add_backend_args, add_format_arg, existing_paths, int_range, out,
+                     progress_from_args)
 
 
 def _cameras(text: str) -> tuple[str, ...]:
@@ -38,11 +38,7 @@ def run_demos(args: argparse.Namespace) -> int:
     holdout = None
     if args.holdout is not None:
         holdout = [] if args.holdout == ["none"] else existing_paths(args.holdout)
-    show = None
-    if not args.quiet and sys.stderr.isatty():
-        from ..generators.run import progress_bar
-
-        show = progress_bar()
+    show = progress_from_args(args)
     res = make_dataset(args.paths, args.output, PRODUCERS[args.producer], episodes_per_task=args.episodes_per_task,
                        cameras=_cameras(args.cameras), size=args.size, fps=args.fps, seed=args.seed,
                        backend=args.backend, workers=args.workers, ray_address=args.ray_address, resume=args.resume,

@@ -17,20 +17,15 @@ Exit codes: 0 every episode ran (whatever its score), 1 any could not, 2 usage o
 from __future__ import annotations
 
 import argparse
-import sys
 
 from .common import (EXIT_FAIL, EXIT_OK, WORKERS, add_backend_args, add_perception_args, check_perception_args,
-                     int_range, out)
+                     int_range, out, progress_from_args)
 
 
 def run(args: argparse.Namespace) -> int:
     from ..env.evaluate import ERROR, evaluate, render_report
 
-    show = None
-    if not args.quiet and sys.stderr.isatty():
-        from ..generators.run import progress_bar
-
-        show = progress_bar()
+    show = progress_from_args(args)
     check_perception_args(args)
     records = evaluate(args.paths, args.policy, episodes_per_task=args.episodes_per_task, obs_mode=args.obs,
                        workers=args.workers, out_dir=args.output, video=args.video, seed=args.seed, force=args.force,

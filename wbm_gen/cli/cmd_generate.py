@@ -7,11 +7,10 @@ import sys
 
 from ..generators import GenOptions, generate
 from ..generators.pick import INITIAL_YAWS, LAYOUTS
-from ..generators.run import progress_bar
 from ..generators.task import MAX_ATTEMPTS
 from ..model.plan import PRESS_MODELS
 from ..model.table import render_table
-from .common import EXIT_OK, WORKERS, int_range, load_option_file, out, profile_from_args
+from .common import EXIT_OK, WORKERS, int_range, load_option_file, out, profile_from_args, progress_from_args
 
 #: Most tasks per run (and highest --start): the index list and one manifest entry per task are held
 #: in memory, and 10^6 tier-4 tasks already take about a day on two cores.
@@ -66,7 +65,7 @@ def run(args: argparse.Namespace) -> int:
     load_option_file("--tier-profile", _check_tier_profile, args.tier_profile)
     options = GenOptions(layout=args.layout, initial_yaw=args.initial_yaw, distractors=args.distractors,
                          press_model=args.press_model, max_attempts=args.max_attempts)
-    show = progress_bar() if not args.quiet and sys.stderr.isatty() else None
+    show = progress_from_args(args)
     try:
         res = generate(args.tier, args.n, args.seed, args.out, profile_path=args.profile,
                        tier_profile=args.tier_profile, options=options, workers=args.workers, force=args.force,

@@ -26,10 +26,10 @@ from __future__ import annotations
 
 import argparse
 import json
-import sys
 
 from .common import (EXIT_FAIL, EXIT_OK, WORKERS, add_backend_args, add_perception_args, add_profile_arg,
-                     check_perception_args, existing_paths, int_range, load_option_file, out, profile_from_args)
+                     check_perception_args, existing_paths, int_range, load_option_file, out, profile_from_args,
+                     progress_from_args)
 
 
 def run(args: argparse.Namespace) -> int:
@@ -47,11 +47,7 @@ def run(args: argparse.Namespace) -> int:
     if args.render and not args.output:
         raise UsageError("--render writes pictures next to the final states: give -o DIR")
     check_perception_args(args)
-    show = None
-    if not args.quiet and sys.stderr.isatty():
-        from ..generators.run import progress_bar
-
-        show = progress_bar()
+    show = progress_from_args(args)
     records = run_files(args.paths, args.plans, workers=args.workers, out_dir=args.output, render=args.render,
                         seed=args.seed, profile_path=args.profile, force=args.force, progress=show,
                         sim_params_path=args.sim_params, perception=args.perception,

@@ -150,3 +150,14 @@ def add_backend_args(p: argparse.ArgumentParser, unit: str = "task") -> None:
                         "(default: %(default)s)")
     p.add_argument("--ray-address", metavar="ADDR", default=None,
                    help="an existing Ray cluster (default: start a local one with --workers CPUs)")
+
+
+def progress_from_args(args: argparse.Namespace):
+    """The progress bar of a long command (run, eval, demos, generate): on a terminal, unless ``-q``; else None."""
+    import sys
+
+    if getattr(args, "quiet", False) or not sys.stderr.isatty():
+        return None
+    from ..generators.run import progress_bar
+
+    return progress_bar()

@@ -302,8 +302,11 @@ class PandaControl:
         """
         near = self.yaw + wrap(yaw - self.yaw, 180.0)
         far = near - math.copysign(180.0, near - self.yaw) if near != self.yaw else near + 180.0
-        m_near, m_far = self._wrist_room(pos, near), self._wrist_room(pos, far)
         tie = abs(abs(near - self.yaw) - 90.0) < 1e-6
+        m_near = self._wrist_room(pos, near)
+        if not tie and m_near >= WRIST_MARGIN:
+            return near  # the usual case: the far heading's chained IK is not needed
+        m_far = self._wrist_room(pos, far)
         if (tie and m_far > m_near) or (m_near < WRIST_MARGIN < m_far):
             return far
         return near
