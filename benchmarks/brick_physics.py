@@ -26,7 +26,7 @@ from pathlib import Path
 
 from wbm_gen.model.dataset import default_dataset
 from wbm_gen.model import load_profile, load_task
-from wbm_gen.sim.physics import pull_apart_force, spawned_drift
+from wbm_gen.sim.world.physics import pull_apart_force, spawned_drift
 
 
 def _drift(job: tuple[str, float]) -> tuple[str, int, object]:

@@ -30,7 +30,7 @@ os.environ.setdefault("MUJOCO_GL", "egl")
 
 from wbm_gen.model.dataset import default_dataset  # noqa: E402
 from wbm_gen.model.table import render_table  # noqa: E402
-from wbm_gen.sim.runner import INFEASIBLE, RAN, run_files  # noqa: E402
+from wbm_gen.sim.run.runner import INFEASIBLE, RAN, run_files  # noqa: E402
 
 
 def _tasks(dataset: Path, tier: int, limit: int | None, sample: int | None) -> list[Path]:

@@ -13,7 +13,7 @@ Stage 1 checks every candidate on ``--sample`` tasks per tier and ranks them: mo
 then those whose four grid neighbours reach every pose too (a base a few centimetres off still
 works), then the widest mean joint margin; stage 2 checks the ``--top`` best (and any ``--base``
 given) on the whole release. Each line prints, per candidate base,
-reached/total poses (pick, place and each one's pre-grasp: :mod:`wbm_gen.sim.reach`), tasks
+reached/total poses (pick, place and each one's pre-grasp: :mod:`wbm_gen.sim.robots.reach`), tasks
 with every pose reached, and the time. Only certified tasks are checked (their plans come
 from ``wbm_gen.planner.solve``).
 """
@@ -33,8 +33,8 @@ from wbm_gen.model.geometry import footprint
 from wbm_gen.model.profile import RobotMount
 from wbm_gen.model.taskset import load_taskset
 from wbm_gen.planner import solve
-from wbm_gen.sim.reach import ReachSolver, check_reach
-from wbm_gen.sim.robot import build_robot
+from wbm_gen.sim.robots.reach import ReachSolver, check_reach
+from wbm_gen.sim.robots.kinematics import build_robot
 
 #: Radius (m) of link 0's footprint: its collision mesh spans x -0.089..0.090, y -0.097..0.093 in its frame.
 BASE_RADIUS = 0.1

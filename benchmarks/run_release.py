@@ -6,7 +6,7 @@ Run: ``MUJOCO_GL=egl python benchmarks/run_release.py [--robot panda|hand] [--da
 Prints the per-tier table (success, accuracy, violations over the tasks that
 ran; certified-infeasible tasks are reported, not run), every failure with its
 first bad step, the failures per triage class (planner, physics, control, executor:
-``wbm_gen.sim.triage``), the total wall time (targets for 400 tasks on 2 cores: <= 45 min with the
+``wbm_gen.sim.run.triage``), the total wall time (targets for 400 tasks on 2 cores: <= 45 min with the
 Panda, <= 30 min with the hand) and the real-time factor (simulated / wall seconds) of a 12-brick task
 run alone (targets: >= 2x Panda, >= 3x hand). Records go to ``-o`` (default a temp folder) as
 ``<tier>/<task>.final.yaml`` and ``.run.json``; ``summary.json`` holds all of them.
@@ -38,8 +38,8 @@ os.environ.setdefault("MUJOCO_GL", "egl")
 
 from wbm_gen.model.dataset import default_dataset
 from wbm_gen.model import load_task  # noqa: E402
-from wbm_gen.sim.runner import render_table, run_files, run_task  # noqa: E402
-from wbm_gen.sim.triage import CLASSES, triage  # noqa: E402
+from wbm_gen.sim.run.runner import render_table, run_files, run_task  # noqa: E402
+from wbm_gen.sim.run.triage import CLASSES, triage  # noqa: E402
 
 
 def main() -> int:

@@ -64,7 +64,7 @@ def test_api_run_task_and_write_png_refuse_by_default(dataset, tmp_path):
     import numpy as np
 
     from wbm_gen.sim import run_task
-    from wbm_gen.sim.render import write_png
+    from wbm_gen.sim.world.render import write_png
 
     (tmp_path / "tier1").mkdir()
     (tmp_path / "tier1" / "task_001.run.json").write_text("{}")

@@ -25,7 +25,7 @@ if TYPE_CHECKING:  # the records each function returns
     from .model.taskset import TaskSet
     from .planner.verify import PlanCheck
     from .env.evaluate import EpisodeRecord
-    from .sim.runner import RunRecord
+    from .sim.run.runner import RunRecord
     from .validators import ValidationReport
 
 PathLike = str | Path
@@ -180,7 +180,7 @@ def run(tasks: "PathLike | Sequence[PathLike] | TaskSet", plans: PathLike | None
     Returns:
         One :class:`wbm_gen.sim.RunRecord` per task, in task order.
     """
-    from .sim.runner import run_files
+    from .sim.run.runner import run_files
 
     paths = tasks if not isinstance(tasks, (str, Path)) else [tasks]
     return run_files(paths, plans, workers=workers, out_dir=out_dir, render=render, seed=seed, force=force,

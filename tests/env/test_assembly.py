@@ -59,7 +59,7 @@ def test_same_seed_and_actions_give_identical_observations_and_rewards(tier1):
 
 
 def test_state_mode_never_renders(tier1, monkeypatch):
-    from wbm_gen.sim.episode import PolicyEpisode
+    from wbm_gen.env.episode import PolicyEpisode
 
     def boom(*args, **kwargs):
         raise AssertionError("state mode rendered")

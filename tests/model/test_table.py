@@ -9,7 +9,7 @@ from hypothesis import given, settings
 from hypothesis import strategies as st
 
 from wbm_gen.model.table import render_table
-from wbm_gen.sim.runner import render_table as run_table
+from wbm_gen.sim.run.runner import render_table as run_table
 
 
 def test_text_hand_written():

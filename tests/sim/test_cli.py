@@ -186,7 +186,7 @@ def test_the_robot_options_of_run_and_render_are_the_runners_robots():
     import argparse
 
     from wbm_gen.cli.main import build_parser
-    from wbm_gen.sim.runner import ROBOT, ROBOTS
+    from wbm_gen.sim.run.runner import ROBOT, ROBOTS
 
     sub = next(a for a in build_parser()._actions if isinstance(a, argparse._SubParsersAction))
     for cmd in ("run", "render"):

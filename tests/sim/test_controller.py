@@ -10,10 +10,10 @@ from hypothesis import given, settings
 from hypothesis import strategies as st
 
 from wbm_gen.model.errors import UsageError
-from wbm_gen.sim.controller import JOINT_LIMIT, ArmController
-from wbm_gen.sim.params import load_sim_params
+from wbm_gen.sim.control.arm import JOINT_LIMIT, ArmController
+from wbm_gen.sim.world.params import load_sim_params
 from wbm_gen.model.rotation import rotation_angle as _rot_error
-from wbm_gen.sim.robot import build_robot
+from wbm_gen.sim.robots.kinematics import build_robot
 
 HOLD_OPEN = [0.0] * 6 + [-1.0]
 
@@ -145,7 +145,7 @@ def test_a_goal_beyond_reach_stops_at_the_joint_limits_and_says_so(robot):
 
 
 def test_move_to_converges_within_tolerance(robot):
-    from wbm_gen.sim.robot import hand_down_quat
+    from wbm_gen.sim.robots.kinematics import hand_down_quat
 
     ctl, _ = _fresh(robot)
     p0, _ = ctl.measured_pose()
@@ -160,7 +160,7 @@ def test_move_to_converges_within_tolerance(robot):
 def test_velocity_feedforward_removes_the_servo_lag(robot, feedforward):
     import mujoco as mj
 
-    from wbm_gen.sim.params import with_overrides
+    from wbm_gen.sim.world.params import with_overrides
 
     prm = with_overrides(load_sim_params(), {"controller": {"velocity_feedforward": feedforward}})
     data = mj.MjData(robot.model)

@@ -75,7 +75,7 @@ def test_certified_infeasible_task_is_reported_not_run(gt, profile):
 
 
 def test_seed_jitters_the_initial_layout_reproducibly_and_none_leaves_it(gt, profile):
-    from wbm_gen.sim.runner import jitter_initial
+    from wbm_gen.sim.run.runner import jitter_initial
 
     task = load_task(gt(1, "task_001"))
     assert jitter_initial(task, None, profile) is task
@@ -129,8 +129,8 @@ def test_a_generated_task_runs_with_its_generated_plan_which_records_no_planning
 def test_a_brick_is_aimed_at_where_its_supporters_are_perceived(gt, profile):
     import numpy as np
 
-    from wbm_gen.sim.perception import Observed
-    from wbm_gen.sim.scene import import_mujoco
+    from wbm_gen.sim.sensors.perception import Observed
+    from wbm_gen.sim.world.scene import import_mujoco
 
     mujoco = import_mujoco()
 
@@ -160,7 +160,7 @@ def test_with_noisy_perception_a_supporter_shift_counts_only_beyond_four_standar
     import numpy as np
 
     from wbm_gen.sim import Executor, GripperControl, build_scene, load_sim_params
-    from wbm_gen.sim.perception import NoisyPerception, perception_rng
+    from wbm_gen.sim.sensors.perception import NoisyPerception, perception_rng
 
     task = load_task(gt(2, "task_079"))
     plan = solve(task, profile)
@@ -186,7 +186,7 @@ def test_the_set_down_aims_away_from_placed_neighbours_on_its_layer(gt, profile)
     from wbm_gen.model.task import Brick, Task
     from wbm_gen.sim import Executor, load_sim_params
 
-    from wbm_gen.sim.perception import NoisyPerception
+    from wbm_gen.sim.sensors.perception import NoisyPerception
 
     prm = load_sim_params()
     task = load_task(gt(3, "task_004"))

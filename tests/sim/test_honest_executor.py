@@ -14,8 +14,8 @@ from wbm_gen.model import load_task
 from wbm_gen.planner import solve
 from wbm_gen.sim import Executor, GripperControl, Perception, build_scene, load_sim_params, run_task
 from wbm_gen.sim import runner
-from wbm_gen.sim.events import EventMonitor
-from wbm_gen.sim.scene import TARGET, import_mujoco
+from wbm_gen.sim.run.events import EventMonitor
+from wbm_gen.sim.world.scene import TARGET, import_mujoco
 
 EXECUTOR = Path(__file__).resolve().parents[2] / "wbm_gen" / "sim" / "executor.py"
 
@@ -278,7 +278,7 @@ def test_the_executed_seat_press_is_the_plans_press_location(gt, profile, tmp_pa
 
 
 def test_placed_bricks_are_tracked_over_noisy_observations_and_reset_when_they_move(gt, profile):
-    from wbm_gen.sim.perception import NoisyPerception, perception_rng
+    from wbm_gen.sim.sensors.perception import NoisyPerception, perception_rng
 
     mujoco = import_mujoco()
     task = load_task(gt(1, "task_001"))

@@ -7,10 +7,10 @@ import pytest
 from hypothesis import given, settings
 from hypothesis import strategies as st
 
-from wbm_gen.sim.controller import ArmController
-from wbm_gen.sim.observed import ObservedController, ObservedPanda, eef_rotation
-from wbm_gen.sim.params import load_sim_params
-from wbm_gen.sim.robot import build_robot
+from wbm_gen.sim.control.arm import ArmController
+from wbm_gen.sim.control.observed import ObservedController, ObservedPanda, eef_rotation
+from wbm_gen.sim.world.params import load_sim_params
+from wbm_gen.sim.robots.kinematics import build_robot
 
 
 @pytest.fixture(scope="module")

@@ -15,8 +15,8 @@ from wbm_gen.model.profile import load_profile
 from wbm_gen.planner.search import solve
 from wbm_gen.scoring.metrics import score_task
 from wbm_gen.scoring.tolerances import load_tolerances
-from wbm_gen.sim.gripper import GripperControl
-from wbm_gen.sim.panda import PandaControl, build_panda_scene, run_scripted
+from wbm_gen.sim.robots.mocap_hand import GripperControl
+from wbm_gen.sim.robots.panda import PandaControl, build_panda_scene, run_scripted
 
 #: The interface the honest executor drives a robot through (branch `honest`, gripper.Robot, typed from it).
 ROBOT_INTERFACE = ("name", "max_opening", "time", "target", "hand_pos", "hand_yaw", "opening", "wrench", "wait",

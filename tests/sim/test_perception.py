@@ -11,7 +11,7 @@ from hypothesis import given, settings, strategies as st
 from wbm_gen.model import UsageError, load_task
 from wbm_gen.model.rotation import tilt_of_quat, yaw_of_quat
 from wbm_gen.sim import build_scene, make_perception
-from wbm_gen.sim.perception import NoisyPerception, Perception, perception_rng
+from wbm_gen.sim.sensors.perception import NoisyPerception, Perception, perception_rng
 
 
 @pytest.fixture(scope="module")

@@ -6,8 +6,8 @@ import numpy as np
 
 from wbm_gen.model import Brick, load_task, make_task
 from wbm_gen.sim import build_scene
-from wbm_gen.sim.physics import pull_apart_force, spawned_drift
-from wbm_gen.sim.scene import TARGET
+from wbm_gen.sim.world.physics import pull_apart_force, spawned_drift
+from wbm_gen.sim.world.scene import TARGET
 
 
 def test_two_brick_stack_stays_seated_after_one_second(gt, profile):

@@ -11,9 +11,9 @@ import pytest
 from wbm_gen.model import load_task
 from wbm_gen.model.errors import TaskError
 from wbm_gen.planner import solve
-from wbm_gen.sim.reach import (PICK, PLACE, POS_TOL, PREGRASP, ROT_TOL, PoseTarget, ReachSolver, check_reach,
+from wbm_gen.sim.robots.reach import (PICK, PLACE, POS_TOL, PREGRASP, ROT_TOL, PoseTarget, ReachSolver, check_reach,
                                task_targets)
-from wbm_gen.sim.robot import build_robot, forward, hand_down_quat
+from wbm_gen.sim.robots.kinematics import build_robot, forward, hand_down_quat
 
 
 @pytest.fixture(scope="module")

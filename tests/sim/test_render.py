@@ -5,10 +5,10 @@ from __future__ import annotations
 import numpy as np
 
 from wbm_gen.model import load_task
-from wbm_gen.sim.params import load_sim_params
-from wbm_gen.sim.render import render_image
-from wbm_gen.sim.runner import AFTER_CAMERA, BEFORE_CAMERA, make_scene
-from wbm_gen.sim.scene import INITIAL, TARGET
+from wbm_gen.sim.world.params import load_sim_params
+from wbm_gen.sim.world.render import render_image
+from wbm_gen.sim.run.runner import AFTER_CAMERA, BEFORE_CAMERA, make_scene
+from wbm_gen.sim.world.scene import INITIAL, TARGET
 
 W, H = 160, 120
 

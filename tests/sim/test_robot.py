@@ -12,7 +12,7 @@ from hypothesis import strategies as st
 from wbm_gen.model import load_task
 from wbm_gen.model.errors import ProfileError
 from wbm_gen.model.profile import RobotMount, load_profile, profile_from_mapping
-from wbm_gen.sim.robot import PREFIX, ZERO_OFFSET, build_robot, forward, hand_down_quat
+from wbm_gen.sim.robots.kinematics import PREFIX, ZERO_OFFSET, build_robot, forward, hand_down_quat
 
 #: Franka Emika Panda datasheet joint limits (rad), Franka Control Interface documentation,
 #: "Robot and interface specifications", q_min / q_max, typed from the table (not from robot.py):

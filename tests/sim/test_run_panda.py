@@ -24,7 +24,7 @@ def test_run_robot_panda_succeeds_on_tier1_and_records_the_robot(gt, tmp_path, c
     assert "Panda" in load_final_state(tmp_path / "tier1" / "task_001.final.yaml").system
     # a 4x2 brick on a plate: the arm carries it without touching anything else
     assert [e for e in task["events"] if e["kind"] == "hand_contact"] == []
-    from wbm_gen.sim.runner import render_table
+    from wbm_gen.sim.run.runner import render_table
 
     assert "\nrobot: panda (Franka Panda arm" in render_table(doc["tasks"])  # the text table names it too
 
@@ -38,7 +38,7 @@ def test_run_robot_hand_runs_the_idealised_hand(gt, tmp_path, capsys):
 
 
 def test_an_unknown_robot_is_a_usage_error_everywhere(gt, capsys):
-    from wbm_gen.sim.runner import run_files, run_task
+    from wbm_gen.sim.run.runner import run_files, run_task
 
     assert main(["run", str(gt(1, "task_001")), "--robot", "ur5", "-q"]) == 2
     rec = run_task(gt(1, "task_001"), robot="ur5")
@@ -50,7 +50,7 @@ def test_an_unknown_robot_is_a_usage_error_everywhere(gt, capsys):
 @pytest.fixture(scope="module")
 def panda_scene(dataset):
     from wbm_gen.model.profile import load_profile
-    from wbm_gen.sim.panda import build_panda_scene
+    from wbm_gen.sim.robots.panda import build_panda_scene
     from wbm_gen.validators.precheck import load_checked_task
 
     prof = load_profile()
@@ -60,8 +60,8 @@ def panda_scene(dataset):
 
 def _brick_inside_link7(scene) -> str:
     """Put the first brick's centre at a colliding geom of link 7 (so they must touch) and recompute contacts."""
-    from wbm_gen.sim.robot import PREFIX
-    from wbm_gen.sim.scene import import_mujoco
+    from wbm_gen.sim.robots.kinematics import PREFIX
+    from wbm_gen.sim.world.scene import import_mujoco
 
     mj = import_mujoco()
     m, d = scene.model, scene.data
@@ -75,7 +75,7 @@ def _brick_inside_link7(scene) -> str:
 
 
 def test_the_monitor_sees_an_arm_link_touching_a_brick_outside_a_press(panda_scene):
-    from wbm_gen.sim.events import EventMonitor, robot_body_ids
+    from wbm_gen.sim.run.events import EventMonitor, robot_body_ids
 
     name = _brick_inside_link7(panda_scene)
     # the Panda's bodies, all of them (10: link0-7 and two fingers; the hand's names do not exist here)
@@ -97,8 +97,8 @@ def test_the_monitor_sees_an_arm_link_touching_a_brick_outside_a_press(panda_sce
 
 def test_robot_body_ids_of_the_hand_scene_are_the_hand_and_its_fingers(dataset):
     from wbm_gen.model.profile import load_profile
-    from wbm_gen.sim.events import robot_body_ids
-    from wbm_gen.sim.scene import build_scene
+    from wbm_gen.sim.run.events import robot_body_ids
+    from wbm_gen.sim.world.scene import build_scene
     from wbm_gen.validators.precheck import load_checked_task
 
     prof = load_profile()

@@ -4,7 +4,7 @@ from __future__ import annotations
 
 import yaml
 
-from wbm_gen.sim.runner import run_files
+from wbm_gen.sim.run.runner import run_files
 
 # measured on the host, not simulated: they differ from run to run whatever the workers
 WALL_CLOCK = {"wall_s", "planning_s", "real_time_factor"}

@@ -11,7 +11,7 @@ import pytest
 
 from wbm_gen.model import Brick, SimError, TaskError, load_task, make_task
 from wbm_gen.sim import build_scene, load_sim_params, scene_xml
-from wbm_gen.sim.scene import TARGET
+from wbm_gen.sim.world.scene import TARGET
 
 
 def test_scene_compiles_for_a_released_task_with_bricks_in_their_poses(gt, profile):
@@ -177,7 +177,7 @@ def test_every_simulation_parameter_names_a_source():
 
 
 def test_rendered_image_is_not_blank(gt, profile):
-    from wbm_gen.sim.render import png_bytes, render_image
+    from wbm_gen.sim.world.render import png_bytes, render_image
 
     scene = build_scene(load_task(gt(1, "task_001")), profile, spawn=TARGET)
     try:

@@ -6,7 +6,7 @@ from dataclasses import replace
 
 import pytest
 
-from wbm_gen.sim.triage import CONTROL, EXECUTOR, PHYSICS, PLANNER, triage
+from wbm_gen.sim.run.triage import CONTROL, EXECUTOR, PHYSICS, PLANNER, triage
 
 
 def _record(steps, *, success=False, events=(), warnings=None, status="ran"):
@@ -65,7 +65,7 @@ def test_the_first_bad_step_names_the_executor_class():
 def test_a_real_failed_run_is_triaged_in_its_record_and_on_its_failure_line(gt, profile):
     from wbm_gen.planner import solve
     from wbm_gen.model import load_task
-    from wbm_gen.sim.runner import render_table, run_task
+    from wbm_gen.sim.run.runner import render_table, run_task
 
     path = gt(1, "task_001")
     plan = solve(load_task(path), profile)
@@ -80,9 +80,9 @@ def test_a_real_failed_run_is_triaged_in_its_record_and_on_its_failure_line(gt, 
 @pytest.mark.parametrize("kind", ["unreachable", "joint_limit"])
 def test_the_monitor_adds_controller_events_with_the_state_they_happened_in(kind, gt, profile):
     from wbm_gen.model import load_task
-    from wbm_gen.sim.controller import ControlEvent
-    from wbm_gen.sim.events import EventMonitor
-    from wbm_gen.sim.scene import build_scene
+    from wbm_gen.sim.control.arm import ControlEvent
+    from wbm_gen.sim.run.events import EventMonitor
+    from wbm_gen.sim.world.scene import build_scene
 
     scene = build_scene(load_task(gt(1, "task_001")), profile)
     mon = EventMonitor(scene)

@@ -25,9 +25,9 @@ def run(args: argparse.Namespace) -> int:
     from ..model import load_task
     from ..model.io import refuse_overwrite
     from ..model.errors import UsageError
-    from ..sim.render import render_image, side_by_side, write_png
-    from ..sim.runner import AFTER_CAMERA, BEFORE_CAMERA, make_scene
-    from ..sim.scene import INITIAL, TARGET
+    from ..sim.world.render import render_image, side_by_side, write_png
+    from ..sim.run.runner import AFTER_CAMERA, BEFORE_CAMERA, make_scene
+    from ..sim.world.scene import INITIAL, TARGET
 
     prof = profile_from_args(args)
     (path,) = existing_paths([args.task])  # a missing or unnameable TASK is a usage error, as in every command
@@ -37,7 +37,7 @@ def run(args: argparse.Namespace) -> int:
     if INITIAL in views and task.initial_blocks is None:
         raise UsageError(f"{args.task}: has no initial_blocks; use --view target")
     # no OpenGL context is a SimError: main() prints it as one line, exit 1
-    from ..sim.params import load_sim_params
+    from ..sim.world.params import load_sim_params
 
     prm = load_sim_params()
     camera = {INITIAL: BEFORE_CAMERA, TARGET: AFTER_CAMERA}

@@ -12,7 +12,7 @@ settles, and ``<out>/<tierN>/<task>.final.yaml`` (scoring format) and
 scored. Tasks certified infeasible are reported, not run.
 
 ``--format json`` prints ``{"tasks": [RunRecord.to_dict() ...], "tiers": [row ...]}``
-(see :func:`wbm_gen.sim.runner.summary_rows`).
+(see :func:`wbm_gen.sim.run.runner.summary_rows`).
 
 Existing outputs are not overwritten without ``--force``: the command stops
 before simulating anything (exit 2).
@@ -34,13 +34,13 @@ from .common import (EXIT_FAIL, EXIT_OK, WORKERS, add_backend_args, add_percepti
 
 def run(args: argparse.Namespace) -> int:
     from ..model.errors import UsageError
-    from ..sim.runner import ERROR, render_table, run_files, summary_rows
+    from ..sim.run.runner import ERROR, render_table, run_files, summary_rows
 
     profile_from_args(args)
     if args.plans is not None:
         existing_paths([args.plans])
     if args.sim_params is not None:
-        from ..sim.params import load_sim_params
+        from ..sim.world.params import load_sim_params
 
         existing_paths([args.sim_params])
         load_option_file("--sim-params", load_sim_params, args.sim_params)  # exit 2 before any task runs

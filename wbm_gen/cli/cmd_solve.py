@@ -16,8 +16,8 @@ row per tier with counts and medians. ``--format json`` prints one object:
 
 ``--robot panda`` then checks, for each certified task, that the Franka Panda at the profile's
 ``robot`` base reaches every pick and place pose and each one's pre-grasp
-(:mod:`wbm_gen.sim.reach`): text output adds the tasks with unreachable poses and per-tier counts,
-JSON a ``"reach"`` object (:meth:`wbm_gen.sim.reach.ReachBatch.to_dict`).
+(:mod:`wbm_gen.sim.robots.reach`): text output adds the tasks with unreachable poses and per-tier counts,
+JSON a ``"reach"`` object (:meth:`wbm_gen.sim.robots.reach.ReachBatch.to_dict`).
 
 Exit codes: 0 every task certified (and, with ``--robot``, every pose reached), 1 any infeasible,
 unreadable or unreachable, 2 usage.
@@ -93,9 +93,9 @@ def run(args: argparse.Namespace) -> int:
 
 
 def _reach(batch: "BatchResult", profile):
-    """``--robot``: the reachability of every certified task's pick and place poses (wbm_gen.sim.reach)."""
+    """``--robot``: the reachability of every certified task's pick and place poses (wbm_gen.sim.robots.reach)."""
     from ..model.task import load_task
-    from ..sim.reach import check_reach_batch  # mujoco and mink: only when asked
+    from ..sim.robots.reach import check_reach_batch  # mujoco and mink: only when asked
 
     # the pick poses come from the ground truth (initial_blocks); a target-only task gets its places checked
     items = [(o.input.key, o.input.tier, load_task(o.input.path), o.plan) for o in batch.outcomes

@@ -63,7 +63,7 @@ def scripted_episode(task_ref: TaskRef, episode_seed: int, cameras: tuple[str, .
     """
     from ..env.assembly import AssemblyEnv, PROPRIO
     from ..env.policies import ScriptedPolicy
-    from ..sim.params import load_sim_params
+    from ..sim.world.params import load_sim_params
 
     prm = load_sim_params()
     hz = float(prm.controller["control_hz"])

@@ -29,7 +29,7 @@ Their poses come from the perception module (``oracle``: exact; ``noisy``: seede
 observation), never from the true state; state mode never renders.
 
 Action: ``Box(-1, 1, (7,))`` = ``[dx, dy, dz, dax, day, daz, grip]``, robosuite's OSC_POSE semantics at
-20 Hz (:mod:`wbm_gen.sim.controller`): up to 5 cm and 0.5 rad (axis-angle, world frame) per step from
+20 Hz (:mod:`wbm_gen.sim.control.arm`): up to 5 cm and 0.5 rad (axis-angle, world frame) per step from
 the commanded fingertip pose; grip -1 open, +1 closed.
 
 Reward: 1.0 on success (every target brick within the scoring tolerances, the product exactly the
@@ -170,7 +170,7 @@ class AssemblyEnv(gym.Env):
                  jitter: bool = False, brick_poses: bool | None = None, profile: WorkspaceProfile | None = None,
                  sim_params: Any = None,
                  tier_profile: str | Path = "released", render_mode: str | None = "rgb_array"):
-        from ..sim.runner import check_perception
+        from ..sim.run.runner import check_perception
 
         if obs_mode not in OBS_MODES:
             raise UsageError(f"obs_mode must be one of {', '.join(OBS_MODES)}, not {obs_mode!r}")
@@ -228,8 +228,8 @@ class AssemblyEnv(gym.Env):
         ``options``: ``task`` (a key of the set), ``layout_seed`` (jitter the pick layout as
         ``wbm-gen run --seed``), ``perception_seed`` (the noisy perception's seed; default: drawn).
         """
-        from ..sim.episode import PolicyEpisode
-        from ..sim.runner import jitter_initial
+        from .episode import PolicyEpisode
+        from ..sim.run.runner import jitter_initial
 
         super().reset(seed=seed)
         opts = dict(options or {})
@@ -333,7 +333,7 @@ class AssemblyEnv(gym.Env):
 
     @property
     def episode(self):
-        """The running :class:`wbm_gen.sim.episode.PolicyEpisode` (for runners and tests; a policy never sees it)."""
+        """The running :class:`wbm_gen.env.episode.PolicyEpisode` (for runners and tests; a policy never sees it)."""
         return self._episode
 
     @property

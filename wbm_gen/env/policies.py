@@ -4,9 +4,9 @@ A policy is any object with ``reset(info)`` (called with the reset's ``info`` be
 ``act(obs) -> action`` (a 7-vector in [-1, 1]), or a plain callable ``f(obs) -> action``. A policy may
 set ``done = True`` to end its episode early (the scripted one does when its plan is finished).
 
-- ``scripted``: the honest plan executor (:mod:`wbm_gen.sim.executor`) as a closed-loop policy. It
+- ``scripted``: the honest plan executor (:mod:`wbm_gen.sim.executor.process`) as a closed-loop policy. It
   plans from ``info["task"]`` (the target), and runs the executor, unchanged, in a worker thread on an
-  :class:`~wbm_gen.sim.observed.ObservedPanda`: each 20 Hz action the executor's robot would send to the
+  :class:`~wbm_gen.sim.control.observed.ObservedPanda`: each 20 Hz action the executor's robot would send to the
   arm controller is handed back from :meth:`ScriptedPolicy.act`, and the executor resumes with the next
   observation. Proprioception and brick poses come from the observation only (state mode).
 - ``random``: uniform actions from a numpy Generator seeded by ``info["episode_seed"]`` (else its own seed).
@@ -92,7 +92,7 @@ class ScriptedPolicy:
 
     def __init__(self, profile=None, params=None):
         from ..model.profile import load_profile
-        from ..sim.params import load_sim_params
+        from ..sim.world.params import load_sim_params
 
         self.profile = profile or load_profile()
         self.params = params or load_sim_params()
@@ -154,8 +154,8 @@ class ScriptedPolicy:
         return obs
 
     def _execute(self, obs0: Mapping[str, np.ndarray]) -> None:
-        from ..sim.executor import Executor
-        from ..sim.observed import ObservedController, ObservedPanda, ObservedPerception
+        from ..sim.executor.process import Executor
+        from ..sim.control.observed import ObservedController, ObservedPanda, ObservedPerception
 
         try:
             info = self.info

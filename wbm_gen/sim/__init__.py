@@ -30,12 +30,12 @@ catalog), :mod:`.gripper`, :mod:`.robot` (the Panda's model), :mod:`.controller`
 :mod:`wbm_gen.env`), :mod:`.observed` (the executor's robot driven by observations: the scripted policy).
 """
 
-from .executor import Executor, StepOutcome
-from .gripper import GripperControl, Robot
-from .params import SimParams, load_sim_params, with_overrides
-from .perception import NoisyPerception, Perception, make_perception
-from .runner import RunRecord, final_state_of, render_table, run_files, run_task, summary_rows
-from .scene import Scene, build_scene, scene_xml
+from .executor.process import Executor, StepOutcome
+from .robots.mocap_hand import GripperControl, Robot
+from .world.params import SimParams, load_sim_params, with_overrides
+from .sensors.perception import NoisyPerception, Perception, make_perception
+from .run.runner import RunRecord, final_state_of, render_table, run_files, run_task, summary_rows
+from .world.scene import Scene, build_scene, scene_xml
 
 __all__ = ["Executor", "GripperControl", "NoisyPerception", "Perception", "Robot", "RunRecord", "Scene", "SimParams",
            "StepOutcome", "make_perception",

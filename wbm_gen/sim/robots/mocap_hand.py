@@ -13,8 +13,8 @@ from typing import Callable, Protocol, Sequence
 
 import numpy as np
 
-from ..model.rotation import yaw_of_quat, yaw_quat
-from .scene import Scene
+from ...model.rotation import yaw_of_quat, yaw_quat
+from ..world.scene import Scene
 
 
 class Robot(Protocol):

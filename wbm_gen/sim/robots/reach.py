@@ -28,16 +28,16 @@ from typing import Any, Sequence
 
 import numpy as np
 
-from ..model.errors import TaskError
-from ..model.grasp import closing_axis_local, hand_yaw
-from ..model.plan import CERTIFIED, Plan
-from ..model.profile import RobotMount, WorkspaceProfile, load_profile
-from ..model.rotation import rotation_angle
-from ..model.task import Brick, Task
-from ..scoring.pose import wrap
-from .params import SimParams, load_sim_params
-from .robot import Robot, build_robot, hand_down_quat
-from .scene import import_mujoco
+from ...model.errors import TaskError
+from ...model.grasp import closing_axis_local, hand_yaw
+from ...model.plan import CERTIFIED, Plan
+from ...model.profile import RobotMount, WorkspaceProfile, load_profile
+from ...model.rotation import rotation_angle
+from ...model.task import Brick, Task
+from ...scoring.pose import wrap
+from ..world.params import SimParams, load_sim_params
+from .kinematics import Robot, build_robot, hand_down_quat
+from ..world.scene import import_mujoco
 
 PICK, PLACE = "pick", "place"
 GRASP, PREGRASP = "grasp", "pregrasp"

@@ -36,9 +36,9 @@ from typing import TYPE_CHECKING, Any, Sequence
 
 import numpy as np
 
-from ..model.errors import ProfileError, SimError
-from ..model.profile import RobotMount, WorkspaceProfile, load_profile
-from .scene import import_mujoco
+from ...model.errors import ProfileError, SimError
+from ...model.profile import RobotMount, WorkspaceProfile, load_profile
+from ..world.scene import import_mujoco
 
 if TYPE_CHECKING:
     import mujoco

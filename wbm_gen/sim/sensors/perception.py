@@ -20,8 +20,8 @@ from typing import Iterable, NamedTuple
 
 import numpy as np
 
-from ..model.errors import UsageError
-from ..model.rotation import tilt_of_quat, yaw_of_quat
+from ...model.errors import UsageError
+from ...model.rotation import tilt_of_quat, yaw_of_quat
 
 ORACLE, NOISY = "oracle", "noisy"
 KINDS = (ORACLE, NOISY)
@@ -39,7 +39,7 @@ class Perception:
     """Exact brick poses read from the simulator (``oracle``).
 
     Args:
-        scene: The simulated scene (a :class:`wbm_gen.sim.scene.Scene`).
+        scene: The simulated scene (a :class:`wbm_gen.sim.world.scene.Scene`).
     """
 
     name = ORACLE

@@ -23,15 +23,15 @@ from typing import Any, Callable, Sequence
 
 import numpy as np
 
-from ..model.profile import WorkspaceProfile, load_profile
-from ..model.task import Task
-from ..scoring.pose import wrap
-from .controller import ArmController, ControlEvent
-from .gripper import GripperControl
-from .params import SimParams, load_sim_params
-from ..model.rotation import rotation_angle
-from .robot import ARM_JOINTS, FINGERTIP_Z, PREFIX, Robot, attach_panda, build_robot, hand_down_quat, mount, robot_from_model
-from .scene import INITIAL, Scene, import_mujoco, scene_xml
+from ...model.profile import WorkspaceProfile, load_profile
+from ...model.task import Task
+from ...scoring.pose import wrap
+from ..control.arm import ArmController, ControlEvent
+from .mocap_hand import GripperControl
+from ..world.params import SimParams, load_sim_params
+from ...model.rotation import rotation_angle
+from .kinematics import ARM_JOINTS, FINGERTIP_Z, PREFIX, Robot, attach_panda, build_robot, hand_down_quat, mount, robot_from_model
+from ..world.scene import INITIAL, Scene, import_mujoco, scene_xml
 
 #: What the idealised hand adds to a scene (bodies under the world, then the rest by name).
 _HAND_BODIES = ("hand_target", "flange", "hand")

@@ -23,13 +23,13 @@ from typing import Any, Callable, Iterable, Mapping, Sequence
 
 import numpy as np
 
-from ..model.errors import UsageError
-from .controller import ArmController, ControlEvent, _as_action
-from .panda import PandaControl
-from .params import SimParams
-from .perception import NOISY, ORACLE, Observed
-from .robot import build_robot
-from .scene import import_mujoco
+from ...model.errors import UsageError
+from .arm import ArmController, ControlEvent, _as_action
+from ..robots.panda import PandaControl
+from ..world.params import SimParams
+from ..sensors.perception import NOISY, ORACLE, Observed
+from ..robots.kinematics import build_robot
+from ..world.scene import import_mujoco
 
 Obs = Mapping[str, np.ndarray]
 

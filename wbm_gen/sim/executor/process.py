@@ -28,18 +28,18 @@ from typing import Any, Callable
 
 import numpy as np
 
-from ..model.geometry import cell_center, cells, footprint
-from ..model.graph import assembly_graph
-from ..model.grasp import closing_axis_local, hand_yaw
-from ..model.plan import Plan, PlanStep
-from ..model.profile import WorkspaceProfile
-from ..model.rotation import rotate_xy
-from ..model.task import Brick, Task
-from ..scoring.pose import planar_distance, symmetry, wrap, yaw_residual
-from ..scoring.tolerances import load_tolerances
-from .gripper import Robot
-from .params import SimParams
-from .perception import Observed, Perception
+from ...model.geometry import cell_center, cells, footprint
+from ...model.graph import assembly_graph
+from ...model.grasp import closing_axis_local, hand_yaw
+from ...model.plan import Plan, PlanStep
+from ...model.profile import WorkspaceProfile
+from ...model.rotation import rotate_xy
+from ...model.task import Brick, Task
+from ...scoring.pose import planar_distance, symmetry, wrap, yaw_residual
+from ...scoring.tolerances import load_tolerances
+from ..robots.mocap_hand import Robot
+from ..world.params import SimParams
+from ..sensors.perception import Observed, Perception
 
 
 @dataclass

@@ -17,11 +17,11 @@ from typing import Iterable, Sequence
 
 import numpy as np
 
-from ..model.errors import ProfileError, TaskError, UsageError
-from ..model.geometry import cells, cell_center
-from ..model.profile import WorkspaceProfile, load_profile
-from ..model.rotation import quat_to_rpy, rpy_to_quat
-from ..model.task import Brick, Task
+from ...model.errors import ProfileError, TaskError, UsageError
+from ...model.geometry import cells, cell_center
+from ...model.profile import WorkspaceProfile, load_profile
+from ...model.rotation import quat_to_rpy, rpy_to_quat
+from ...model.task import Brick, Task
 from .params import SimParams, load_sim_params
 
 #: RGBA of the catalog colours.

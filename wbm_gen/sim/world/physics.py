@@ -7,8 +7,8 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from ..model.profile import WorkspaceProfile, load_profile
-from ..model.task import Brick, Task, make_task
+from ...model.profile import WorkspaceProfile, load_profile
+from ...model.task import Brick, Task, make_task
 from .params import SimParams, load_sim_params, with_overrides
 from .scene import TARGET, build_scene, import_mujoco
 

@@ -27,11 +27,11 @@ import numpy as np
 from ..model.final_state import FinalState
 from ..model.profile import WorkspaceProfile, load_profile
 from ..model.task import Task
-from .controller import ArmController, ControlEvent
-from .params import SimParams, load_sim_params
-from .perception import ORACLE, Observed, make_perception
-from .robot import FLANGE_Z, PREFIX, build_robot
-from .scene import _look_at, import_mujoco
+from ..sim.control.arm import ArmController, ControlEvent
+from ..sim.world.params import SimParams, load_sim_params
+from ..sim.sensors.perception import ORACLE, Observed, make_perception
+from ..sim.robots.kinematics import FLANGE_Z, PREFIX, build_robot
+from ..sim.world.scene import _look_at, import_mujoco
 
 AGENTVIEW, EYE_IN_HAND = "agentview", "eye_in_hand"
 CAMERAS = (AGENTVIEW, EYE_IN_HAND)
@@ -81,8 +81,8 @@ class PolicyEpisode:
     def __init__(self, task: Task, profile: WorkspaceProfile | None = None, params: SimParams | None = None, *,
                  perception: str = ORACLE, seed: int | None = None, key: str = "", pose_noise_mm: float = 0.0,
                  yaw_noise_deg: float = 0.0, width: int = 128, height: int = 128):
-        from .events import EventMonitor
-        from .panda import build_panda_scene
+        from ..sim.run.events import EventMonitor
+        from ..sim.robots.panda import build_panda_scene
 
         self.profile = profile or load_profile()
         self.params = params or load_sim_params()
@@ -203,7 +203,7 @@ class PolicyEpisode:
                     planning_s: float | None = None) -> FinalState:
         """The state now in the scorer's format (the runner's :func:`.runner.final_state_of`: every brick's
         simulated pose, whether the robot touches one), naming ``system``."""
-        from .runner import RAN, RunRecord, final_state_of
+        from ..sim.run.runner import RAN, RunRecord, final_state_of
 
         rec = RunRecord(key, None, "", RAN, wall_s=wall_s, planning_s=planning_s, robot="panda",
                         perception={"name": self.perception.name})

@@ -7,8 +7,8 @@ from importlib import resources
 from pathlib import Path
 from typing import Any, Mapping
 
-from ..model.errors import ProfileError
-from ..model.io import Document, child_path, is_finite_number, load_yaml_file, load_yaml_text
+from ...model.errors import ProfileError
+from ...model.io import Document, child_path, is_finite_number, load_yaml_file, load_yaml_text
 
 _SECTIONS = ("solver", "contact", "brick", "plate", "pick_plate", "table", "gripper", "executor", "events",
              "controller", "render")

@@ -8,7 +8,7 @@ from pathlib import Path
 
 import numpy as np
 
-from ..model.errors import SimError
+from ...model.errors import SimError
 from .scene import Scene, import_mujoco
 
 
@@ -64,6 +64,6 @@ def write_png(path: str | Path, image: np.ndarray, force: bool = False) -> None:
     Raises:
         OutputExistsError: ``path`` exists and ``force`` is False.
     """
-    from ..model.io import write_atomic
+    from ...model.io import write_atomic
 
     write_atomic(path, png_bytes(image), force=force)

@@ -29,11 +29,11 @@ from typing import Any, Callable, Sequence
 
 import numpy as np
 
-from ..model.errors import UsageError
-from .params import SimParams, load_sim_params
-from ..model.rotation import rotation_angle
-from .robot import Robot, build_robot
-from .scene import import_mujoco
+from ...model.errors import UsageError
+from ..world.params import SimParams, load_sim_params
+from ...model.rotation import rotation_angle
+from ..robots.kinematics import Robot, build_robot
+from ..world.scene import import_mujoco
 
 #: Length of an action.
 ACTION_DIM = 7

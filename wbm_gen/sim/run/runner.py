@@ -11,20 +11,20 @@ from typing import Any, Callable, Sequence
 
 import numpy as np
 
-from ..backend import check_backend, completed_jobs
-from ..model.errors import PlanError, TaskError, UsageError, WbmError
-from ..model.final_state import FinalState
-from ..model.io import dump_json, refuse_overwrite, write_atomic_many
-from ..model.plan import Plan, load_plan
-from ..model.profile import WorkspaceProfile, load_profile
-from ..model import table
-from ..model.task import Brick, Task
-from ..model.taskset import TaskSet, load_taskset, refuse_target_only, task_key, tier_from_path
-from ..validators.precheck import load_checked_task
-from .executor import Executor, StepOutcome, pose_errors
-from .params import SimParams, load_sim_params
-from .perception import KINDS, NOISY, ORACLE
-from .scene import INITIAL
+from ...backend import check_backend, completed_jobs
+from ...model.errors import PlanError, TaskError, UsageError, WbmError
+from ...model.final_state import FinalState
+from ...model.io import dump_json, refuse_overwrite, write_atomic_many
+from ...model.plan import Plan, load_plan
+from ...model.profile import WorkspaceProfile, load_profile
+from ...model import table
+from ...model.task import Brick, Task
+from ...model.taskset import TaskSet, load_taskset, refuse_target_only, task_key, tier_from_path
+from ...validators.precheck import load_checked_task
+from ..executor.process import Executor, StepOutcome, pose_errors
+from ..world.params import SimParams, load_sim_params
+from ..sensors.perception import KINDS, NOISY, ORACLE
+from ..world.scene import INITIAL
 
 #: Cameras of ``run --render``'s before | after picture: the whole scene, then close on the product.
 BEFORE_CAMERA, AFTER_CAMERA = "external", "target"
@@ -81,10 +81,10 @@ def make_scene(task: Task, profile: WorkspaceProfile, params: SimParams, robot: 
     """The task's scene with ``robot`` in it: the hand's (:func:`.scene.build_scene`) or the Panda's
     (:func:`.panda.build_panda_scene`), bricks spawned at ``spawn`` (``initial`` or ``target``)."""
     if robot == "panda":
-        from .panda import build_panda_scene
+        from ..robots.panda import build_panda_scene
 
         return build_panda_scene(task, profile, params, spawn=spawn)
-    from .scene import build_scene
+    from ..world.scene import build_scene
 
     return build_scene(task, profile, params, spawn=spawn)
 
@@ -92,18 +92,18 @@ def make_scene(task: Task, profile: WorkspaceProfile, params: SimParams, robot: 
 def make_robot(scene, on_step: Callable[[], None] | None = None):
     """The robot the executor drives on ``scene``, the one the scene holds (:func:`make_scene`): the mocap hand,
     or :class:`.panda.PandaControl` on a :class:`.panda.PandaScene`; ``on_step`` runs after every physics step."""
-    from .panda import PandaControl, PandaScene
+    from ..robots.panda import PandaControl, PandaScene
 
     if isinstance(scene, PandaScene):
         return PandaControl(scene, on_step)
-    from .gripper import GripperControl
+    from ..robots.mocap_hand import GripperControl
 
     return GripperControl(scene, on_step)
 
 
 def step_truth(scene, step, profile: WorkspaceProfile, tol) -> dict[str, Any]:
     """Diagnostics of a step from the simulator's true state (recorded, never decided on)."""
-    from ..model.rotation import tilt_of_quat, yaw_of_quat
+    from ...model.rotation import tilt_of_quat, yaw_of_quat
 
     pos, q = scene.brick_pose(step.name)
     exy, ez, eyaw, tilt = pose_errors(step, pos, yaw_of_quat(q), tilt_of_quat(q), profile)
@@ -279,7 +279,7 @@ def run_task(path: str | Path, plan: Plan | str | Path | None = None, *, profile
             raise TaskError("has no initial_blocks (a target-only solver input): run its ground_truth twin, "
                             "or the release root that holds both", file=str(p), path="$")
         if plan is None:
-            from ..planner import solve
+            from ...planner import solve
 
             plan_obj = solve(task, prof, task_path=str(p))
             rec.plan_source = "solved"
@@ -303,12 +303,12 @@ def run_task(path: str | Path, plan: Plan | str | Path | None = None, *, profile
     scene = make_scene(jitter_initial(task, seed, prof), prof, prm, robot)
     images = []
     if render:
-        from .render import render_image
+        from ..world.render import render_image
 
         images.append(render_image(scene, BEFORE_CAMERA))
-    from ..scoring.tolerances import load_tolerances
+    from ...scoring.tolerances import load_tolerances
     from .events import EventMonitor
-    from .perception import make_perception
+    from ..sensors.perception import make_perception
 
     seen = make_perception(perception, scene, seed=seed, key=rec.task, pose_noise_mm=pose_mm, yaw_noise_deg=yaw_deg)
     rec.perception["note"] = seen.describe()["note"]
@@ -331,7 +331,7 @@ def run_task(path: str | Path, plan: Plan | str | Path | None = None, *, profile
     rec.wall_s = time.perf_counter() - t0
     final = final_state_of(scene, rec)
     if score:
-        from ..scoring import score_task
+        from ...scoring import score_task
 
         try:
             rec.score = score_task(task, final, prof, task=rec.task, tier=rec.tier).to_dict()
@@ -345,7 +345,7 @@ def run_task(path: str | Path, plan: Plan | str | Path | None = None, *, profile
             rec.score["final_state"] = str(fpath)
         files: list[tuple[Path, str | bytes]] = [(fpath, final.dumps())]
         if render:
-            from .render import png_bytes, render_image, side_by_side
+            from ..world.render import png_bytes, render_image, side_by_side
 
             images.append(render_image(scene, AFTER_CAMERA))
             ipath = out / (rec.task + ".png")
