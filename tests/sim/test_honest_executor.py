@@ -13,7 +13,7 @@ import pytest
 from wbm_gen.model import load_task
 from wbm_gen.planner import solve
 from wbm_gen.sim import Executor, GripperControl, Perception, build_scene, load_sim_params, run_task
-from wbm_gen.sim import runner
+from wbm_gen.sim.run import runner
 from wbm_gen.sim.run.events import EventMonitor
 from wbm_gen.sim.world.scene import TARGET, import_mujoco
 
@@ -91,7 +91,8 @@ def test_the_panda_control_reads_no_brick_state():
     """The Panda's side of the executor (PandaControl and the controller under it) steps the real MjData, so
     it cannot be handed a guarded scene: its source is checked instead. It reads the arm's and fingers'
     joints, the fingertip site and the wrist sensor, and no brick body, contact or velocity of the scene."""
-    from wbm_gen.sim import controller, panda
+    from wbm_gen.sim.control import arm as controller
+    from wbm_gen.sim.robots import panda
 
     forbidden = {"bricks", "brick_pose", "brick_observed", "xpos", "xquat", "xmat", "qvel", "contact", "cvel",
                  "hand_touches", "warnings", "perception"}
