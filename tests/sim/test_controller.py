@@ -28,7 +28,7 @@ def _fresh(robot):
 
     data = mj.MjData(robot.model)
     data.qpos[:] = robot.home
-    return ArmController(robot.model, data, robot), data
+    return ArmController.on_model(robot.model, data, robot), data
 
 
 def _rz(a: float) -> np.ndarray:
@@ -102,7 +102,7 @@ def test_a_translation_goal_is_the_commanded_pose_plus_the_clipped_delta(robot, 
     want = np.clip(a, -1, 1) * 0.05  # at most 5 cm per axis, well inside the reach around the ready pose
     assert ctl.cmd_pos - p0 == pytest.approx(want, abs=1e-12)
     # the IK solved it: the robot-only kinematics are at the goal
-    assert np.linalg.norm(robot.ee_pose(ctl.config.data)[0] - ctl.cmd_pos) < 1e-4
+    assert np.linalg.norm(robot.ee_pose(ctl.ik.config.data)[0] - ctl.cmd_pos) < 1e-4
 
 
 def test_nan_and_wrong_length_are_usage_errors(robot):
@@ -165,7 +165,7 @@ def test_velocity_feedforward_removes_the_servo_lag(robot, feedforward):
     prm = with_overrides(load_sim_params(), {"controller": {"velocity_feedforward": feedforward}})
     data = mj.MjData(robot.model)
     data.qpos[:] = robot.home
-    ctl = ArmController(robot.model, data, robot, prm)
+    ctl = ArmController.on_model(robot.model, data, robot, prm)
     for _ in range(10):  # 0.5 s at 0.25 m/s along y
         ctl.step([0.0, 0.25, 0.0, 0.0, 0.0, 0.0, -1.0])
     lag = ctl.tracking_error()[0]

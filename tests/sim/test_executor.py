@@ -23,7 +23,9 @@ def test_tier1_task_runs_end_to_end_and_every_brick_is_at_its_target(gt, profile
     rec = run_task(path, out_dir=tmp_path, profile=profile)
     assert rec.status == "ran" and rec.plan_source == "solved"
     assert [s.status for s in rec.steps] == ["placed", "placed"]
-    assert all(s.states == STATES for s in rec.steps)
+    # a seat press that stops at press_force_max short of the seat is followed by a press at the press location
+    assert all(s.states in (STATES, STATES + ["repress", "observe"]) for s in rec.steps)
+    assert all(s.repressed == (s.states != STATES) for s in rec.steps)
     task = load_task(path)
     final = load_final_state(rec.final_state)
     by_name = {b.name: b for b in final.blocks}
@@ -95,12 +97,19 @@ def test_a_tipped_cantilever_is_pressed_back_down_where_it_rests(gt, profile):
     assert rec.score["success"] is True, rec.score["failures"]
 
 
-def _executor(task, profile):
-    """An executor on a fresh scene of ``task``, wired as the runner wires it (oracle perception)."""
-    from wbm_gen.sim import Executor, GripperControl, Perception, build_scene, load_sim_params
+def _executor(task, profile, sigma: float = 0.0):
+    """An executor on a fresh scene of ``task`` (its robot state never updated: these tests drive no robot)."""
+    from wbm_gen.sim import Executor, build_scene, load_sim_params
+    from wbm_gen.sim.control.driver import RobotState
 
     scene = build_scene(task, profile)
-    return Executor(GripperControl(scene), Perception(scene), task, profile, load_sim_params()), scene
+    return Executor(RobotState(0.05, 0.08), task, profile, load_sim_params(), pose_sigma=sigma), scene
+
+
+def _observe(ex, perception) -> None:
+    from sim_helpers import observe_with
+
+    observe_with(ex, perception)
 
 
 def test_support_point_is_over_the_rested_studs_farthest_from_the_overhang(gt, profile):
@@ -144,7 +153,9 @@ def test_a_brick_is_aimed_at_where_its_supporters_are_perceived(gt, profile):
     # put the supporter where its target is, 0.6 mm off in y (as a sagging cantilever would be)
     sc.data.qpos[adr:adr + 3] = np.add(task.blocks[1].pos, (0.0, 0.0006, 0.0))
     mujoco.mj_forward(sc.model, sc.data)
-    ex.observe()
+    from wbm_gen.sim import Perception
+
+    _observe(ex, Perception(sc))
     sx, sy = ex._support_shift(steps["4x2_brick_3"])
     assert abs(sx) < 1e-9 and abs(sy - 0.0006) < 1e-9
     # the aim follows the perception, not the simulator: a perceived 0.3 mm in x is what counts
@@ -153,24 +164,21 @@ def test_a_brick_is_aimed_at_where_its_supporters_are_perceived(gt, profile):
     assert abs(sx - 0.0003) < 1e-9 and abs(sy) < 1e-9
     # a supporter far off (it fell) does not drag the aim along: the shift is capped
     ex.seen["2x2_brick_2"] = Observed(np.add(task.blocks[1].pos, (0.05, 0.0, 0.0)), 0.0, 0.0)
-    assert ex._support_shift(steps["4x2_brick_3"])[0] == sc.params.executor["support_shift_max"]
+    assert ex._support_shift(steps["4x2_brick_3"])[0] == 0.002  # executor.support_shift_max in sim.yaml
 
 
 def test_with_noisy_perception_a_supporter_shift_counts_only_beyond_four_standard_errors(gt, profile):
     import numpy as np
 
-    from wbm_gen.sim import Executor, GripperControl, build_scene, load_sim_params
     from wbm_gen.sim.sensors.perception import NoisyPerception, perception_rng
 
     task = load_task(gt(2, "task_079"))
     plan = solve(task, profile)
-    scene = build_scene(task, profile)
-    ex = Executor(GripperControl(scene), NoisyPerception(scene, perception_rng(0, "k"), 1.0, 1.0), task, profile,
-                  load_sim_params())
+    ex, scene = _executor(task, profile, sigma=0.001)
     steps = {s.name: s for s in plan.steps}
     sup = task.blocks[1]  # 2x2_brick_2, what 4x2_brick_3 rests on
     ex.placed = {sup.name: sup}
-    ex.observe()
+    _observe(ex, NoisyPerception(scene, perception_rng(0, "k"), 1.0, 1.0))
     # one look 1.5 mm off: within 4 standard errors (4 x 1 mm): noise, not a sag
     ex.tracked[sup.name] = (np.add(sup.pos[:2], (0.0, 0.0015)), 1)
     assert ex._support_shift(steps["4x2_brick_3"]) == (0.0, 0.0)
@@ -185,19 +193,17 @@ def test_the_set_down_aims_away_from_placed_neighbours_on_its_layer(gt, profile)
     (2x2 bodies 31.8 mm on a 32 mm pitch): with brick 2 placed it is aimed +y, away from it, by the clearance."""
     from wbm_gen.model.task import Brick, Task
     from wbm_gen.sim import Executor, load_sim_params
-
-    from wbm_gen.sim.sensors.perception import NoisyPerception
+    from wbm_gen.sim.control.driver import RobotState
 
     prm = load_sim_params()
     task = load_task(gt(3, "task_004"))
+    state = RobotState(0.05, 0.08)
     # exact perception: the looks at the held brick leave nothing to clear
-    assert Executor(None, None, task, profile, prm)._neighbour_shift("2x2_brick_1") == (0.0, 0.0)
+    assert Executor(state, task, profile, prm)._neighbour_shift("2x2_brick_1") == (0.0, 0.0)
     # 1 mm noise, 20 looks: 0.224 mm averaged, with the grasp's 1 mm estimate 0.218 mm; twice that tops the 0.4 mm
-    noisy = NoisyPerception.__new__(NoisyPerception)
-    noisy.pose_sigma = 0.001
     c = float(prm.executor["neighbour_clearance"])
     assert 2 * 0.218e-3 > c
-    ex = Executor(None, noisy, task, profile, prm)
+    ex = Executor(state, task, profile, prm, pose_sigma=0.001)
     targets = {b.name: b for b in task.blocks}
     assert ex._neighbour_shift("2x2_brick_1") == (0.0, 0.0)  # nothing placed yet
     ex.placed["2x2_brick_2"] = targets["2x2_brick_2"]
@@ -207,7 +213,7 @@ def test_the_set_down_aims_away_from_placed_neighbours_on_its_layer(gt, profile)
     assert ex._neighbour_shift("2x2_brick_3") == (0.0, 0.0)
     # a brick between two placed ones along x: the pushes cancel; with one of them only, it is pushed away from it
     row = [Brick(f"b{i}", "brick_2x2", "red", (0.032 * i, 0.148, 0.0), (0, 0, 0)) for i in range(3)]
-    ex = Executor(None, noisy, Task(tuple(row), None, None), profile, prm)
+    ex = Executor(state, Task(tuple(row), None, None), profile, prm, pose_sigma=0.001)
     ex.placed = {"b0": row[0], "b2": row[2]}
     assert ex._neighbour_shift("b1") == (0.0, 0.0)
     # between two neighbours there is no side to aim away from: the held brick is looked at longer
@@ -216,6 +222,6 @@ def test_the_set_down_aims_away_from_placed_neighbours_on_its_layer(gt, profile)
     del ex.placed["b2"]
     assert ex._neighbour_shift("b1") == (c, 0.0) and ex._looks("b1") == looks
     # with exact perception the looks do not depend on the neighbours
-    exact = Executor(None, None, Task(tuple(row), None, None), profile, prm)
+    exact = Executor(state, Task(tuple(row), None, None), profile, prm)
     exact.placed = {"b0": row[0], "b2": row[2]}
     assert exact._looks("b1") == looks

@@ -4,128 +4,135 @@ certified press; knocked bricks in the step record; the runner's event monitor; 
 from __future__ import annotations
 
 import ast
+import gc
 import math
 from pathlib import Path
 
 import numpy as np
 import pytest
 
+from sim_helpers import Wired, observe_with
 from wbm_gen.model import load_task
 from wbm_gen.planner import solve
-from wbm_gen.sim import Executor, GripperControl, Perception, build_scene, load_sim_params, run_task
+from wbm_gen.sim import build_scene, load_sim_params, make_robot, run_task
+from wbm_gen.sim.control.commands import Close, Move, Wait
+from wbm_gen.sim.control.driver import run_commands
+from wbm_gen.sim.robots.panda import build_panda_scene
 from wbm_gen.sim.run import runner
 from wbm_gen.sim.run.events import EventMonitor
+from wbm_gen.sim.sensors.view import HonestyError
 from wbm_gen.sim.world.scene import TARGET, import_mujoco
 
-EXECUTOR = Path(__file__).resolve().parents[2] / "wbm_gen" / "sim" / "executor.py"
+EXECUTOR = Path(__file__).resolve().parents[2] / "wbm_gen" / "sim" / "executor"
 
 
-class _Rows:
-    """Rows of a MjData array, readable only at the ``allowed`` indices."""
-
-    def __init__(self, array, allowed, what):
-        self._a, self._allowed, self._what = array, set(allowed), what
-
-    def __getitem__(self, idx):
-        if isinstance(idx, (int, np.integer)) and int(idx) in self._allowed:
-            return self._a[idx]
-        raise AssertionError(f"the robot read {self._what}[{idx!r}]")
+def _add_brick_sensor(spec) -> None:
+    """A position sensor on a brick: the scene then has sensor data that is not the robot's."""
+    spec.add_sensor(name="brick_probe", type=import_mujoco().mjtSensor.mjSENS_FRAMEPOS, objname="brick:4x2_brick_1",
+                    objtype=import_mujoco().mjtObj.mjOBJ_BODY)
 
 
-class _Guarded:
-    """A view of a MuJoCo object that lets through only ``allowed`` attributes (and guarded ``rows``)."""
-
-    def __init__(self, obj, allowed, rows=None, what="data"):
-        self.__dict__.update(_o=obj, _allowed=set(allowed), _rows=rows or {}, _what=what)
-
-    def __getattr__(self, name):
-        if name in self._rows:
-            return _Rows(getattr(self._o, name), self._rows[name], f"{self._what}.{name}")
-        if name in self._allowed:
-            return getattr(self._o, name)
-        raise AssertionError(f"the robot read {self._what}.{name}")
-
-
-class GuardedScene:
-    """What the robot may reach of a scene: actuators, the wrist sensor, the hand body's pose, the finger
-    joints, and stepping. Any brick pose (``brick_pose``, ``xpos`` of a brick, its ``qpos``) raises."""
-
-    def __init__(self, scene):
-        m = scene.model
-        hand = m.body("hand").id
-        fingers = [int(m.joint(n).qposadr[0]) for n in ("finger_left", "finger_right")]
-        data = _Guarded(scene.data, {"mocap_pos", "mocap_quat", "ctrl", "sensordata", "time"},
-                        {"xpos": [hand], "xquat": [hand], "qpos": fingers})
-        model = _Guarded(m, {"body_mocapid", "body", "joint", "actuator", "actuator_ctrlrange", "sensor",
-                             "sensor_adr", "opt"}, what="model")
-        self.__dict__.update(_scene=scene, data=data, model=model, params=scene.params, profile=scene.profile)
-
-    def step(self, n: int = 1) -> None:
-        self._scene.step(n)
-
-    def __getattr__(self, name):
-        raise AssertionError(f"the robot read scene.{name}")
-
-
-def test_the_guard_bites(gt, profile):
-    scene = build_scene(load_task(gt(1, "task_001")), profile)
-    g = GuardedScene(scene)
+def _bypasses(robot, scene):
+    """The seven ways round the robot's view a robot's code could try (issue 17), each given its own view."""
+    mj = import_mujoco()
+    m = scene.model
     brick = scene.bricks["4x2_brick_1"]
-    for reach in (lambda: g.brick_pose("4x2_brick_1"), lambda: g.data.xpos[brick], lambda: g.data.qpos[0],
-                  lambda: g.data.contact, lambda: g.model.body_pos, lambda: g.bricks):
-        with pytest.raises(AssertionError, match="the robot read"):
+    adr = int(m.jnt_qposadr[m.body_jntadr[brick]])
+    probe = [int(m.sensor(i).adr[0]) for i in range(m.nsensor) if m.sensor(i).name == "brick_probe"]
+    v = robot.view
+    out = {"qpos of a brick": lambda: v.qpos[adr], "geom_xpos": lambda: v.geom_xpos,
+           "xipos": lambda: v.xipos, "cfrc_ext": lambda: v.cfrc_ext,
+           "mj_contactForce": lambda: mj.mj_contactForce(m, v, 0, np.zeros(6)),
+           'getattr(data, "x" + "pos")': lambda: getattr(v, "x" + "pos")[brick]}
+    if probe:
+        out["a brick's sensordata"] = lambda: v.sensordata[probe[0]]
+    return out
+
+
+@pytest.mark.parametrize("robot_name", ["panda", "hand"])
+def test_every_way_round_the_robots_view_raises(gt, profile, robot_name):
+    task = load_task(gt(1, "task_001"))
+    if robot_name == "panda":
+        scene = build_panda_scene(task, profile, edit=_add_brick_sensor)
+    else:
+        scene = build_scene(task, profile)
+    robot = make_robot(scene)
+    tried = _bypasses(robot, scene)
+    assert len(tried) == (7 if robot_name == "panda" else 6)
+    for what, reach in tried.items():
+        with pytest.raises((HonestyError, TypeError)):
             reach()
-    assert np.array_equal(g.data.xpos[scene.model.body("hand").id], scene.data.xpos[scene.model.body("hand").id])
+            pytest.fail(f"{what} was read")
+    # the robot's own entries are there: its proprioception is built from them
+    assert np.all(np.isfinite(robot.proprioception()["robot0_eef_pos"]))
+    # and the robot keeps no handle on the scene or its data
+    assert not [k for k, val in vars(robot).items() if val is scene or val is scene.data]
 
 
-def test_the_executor_reaches_no_brick_pose_but_through_perception(gt, profile, monkeypatch):
-    # the runner's wiring, with the robot given a scene whose brick states raise: only the perception
-    # module and the event monitor (both handed the real scene by the runner) read them
-    monkeypatch.setattr(runner, "make_robot", lambda scene, on_step=None: GripperControl(GuardedScene(scene), on_step))
-    rec = run_task(gt(2, "task_004"), profile=profile, robot="hand")
-    assert rec.status == "ran" and rec.score["success"] is True, (rec.error, rec.score)
-    assert all(s.status == "placed" for s in rec.steps)
+def test_the_executor_holds_no_robot_perception_or_simulator(gt, profile):
+    w = Wired(load_task(gt(1, "task_001")), profile)
+    ex = w.ex
+    with pytest.raises(AttributeError):
+        getattr(ex.robot, "sc" + "ene")
+    with pytest.raises(AttributeError):
+        vars(ex.perception)["_scene"]
+    # nothing the executor can reach is a MuJoCo state: it holds plan, target, profile and the robot's state
+    assert _reachable_mujoco(ex) == []
 
 
-def test_the_panda_control_reads_no_brick_state():
-    """The Panda's side of the executor (PandaControl and the controller under it) steps the real MjData, so
-    it cannot be handed a guarded scene: its source is checked instead. It reads the arm's and fingers'
-    joints, the fingertip site and the wrist sensor, and no brick body, contact or velocity of the scene."""
-    from wbm_gen.sim.control import arm as controller
-    from wbm_gen.sim.robots import panda
+def _reachable_mujoco(root) -> list:
+    """Every MjData or MjModel reachable from ``root`` through object references (a brute-force walk)."""
+    import mujoco
 
-    forbidden = {"bricks", "brick_pose", "brick_observed", "xpos", "xquat", "xmat", "qvel", "contact", "cvel",
-                 "hand_touches", "warnings", "perception"}
-    for module, cls in ((panda, "PandaControl"), (controller, "ArmController")):
-        tree = ast.parse(Path(module.__file__).read_text(encoding="utf-8"))
-        (node,) = [n for n in tree.body if isinstance(n, ast.ClassDef) and n.name == cls]
-        used = {n.attr for n in ast.walk(node) if isinstance(n, ast.Attribute)}
-        assert used & forbidden == set(), (cls, used & forbidden)
+    seen, stack, found = set(), [root], []
+    while stack:
+        o = stack.pop()
+        if id(o) in seen or isinstance(o, (type, type(gc), str, bytes, int, float)):
+            continue
+        seen.add(id(o))
+        if isinstance(o, (mujoco.MjData, mujoco.MjModel)):
+            found.append(o)
+            continue
+        stack.extend(gc.get_referents(o))
+    return found
+
+
+def test_the_scripted_policy_reaches_no_scene(gt, profile):
+    """The env's scripted policy, after an episode's first steps: the only MuJoCo state it can reach is its own
+    robot-only arm model for the wrist planner's IK (no brick in it)."""
+    from wbm_gen.env import AssemblyEnv
+    from wbm_gen.env.policies import ScriptedPolicy
+
+    env = AssemblyEnv(gt(1, "task_001"), obs_mode="state")
+    obs, info = env.reset(seed=0)
+    policy = ScriptedPolicy(profile)
+    policy.reset(info)
+    for _ in range(30):
+        obs, *_ = env.step(policy.act(obs))
+    found = _reachable_mujoco(policy)
+    env.close()
+    models = {id(o): o for o in found if hasattr(o, "nbody")}
+    assert models and all(not any(o.body(i).name.startswith("brick:") for i in range(o.nbody)) for o in models.values())
+    datas = [o for o in found if not hasattr(o, "nbody")]
+    assert all(d.qpos.size == 9 for d in datas)  # the arm's 7 joints and 2 fingers, nothing else
 
 
 def test_executor_source_names_no_simulator_state():
-    tree = ast.parse(EXECUTOR.read_text(encoding="utf-8"))
-    imported = {a.name for n in ast.walk(tree) if isinstance(n, ast.Import) for a in n.names}
-    imported |= {n.module or "" for n in ast.walk(tree) if isinstance(n, ast.ImportFrom)}
-    assert not {m for m in imported if m.endswith("scene") or "mujoco" in m}, imported
-    forbidden = {"scene", "data", "model", "brick_pose", "brick_observed", "xpos", "xquat", "qpos", "qvel",
-                 "contact", "bricks", "hand_touches", "warnings"}
-    used = {n.attr for n in ast.walk(tree) if isinstance(n, ast.Attribute)}
-    used |= {n.id for n in ast.walk(tree) if isinstance(n, ast.Name)}
-    assert used & forbidden == set()
+    for path in EXECUTOR.glob("*.py"):
+        tree = ast.parse(path.read_text(encoding="utf-8"))
+        imported = {a.name for n in ast.walk(tree) if isinstance(n, ast.Import) for a in n.names}
+        imported |= {n.module or "" for n in ast.walk(tree) if isinstance(n, ast.ImportFrom)}
+        assert not {m for m in imported if m.endswith("scene") or "mujoco" in m}, (path.name, imported)
+        forbidden = {"scene", "data", "model", "brick_pose", "brick_observed", "xpos", "xquat", "qpos", "qvel",
+                     "contact", "bricks", "hand_touches", "warnings", "perception"}
+        used = {n.attr for n in ast.walk(tree) if isinstance(n, ast.Attribute)}
+        used |= {n.id for n in ast.walk(tree) if isinstance(n, ast.Name)}
+        assert used & forbidden == set(), path.name
 
 
 def _wired(task, profile, on_phase=None):
-    scene = build_scene(task, profile)
-    monitor = EventMonitor(scene)
-
-    def phase(state, brick):
-        monitor.phase(state, brick)
-        if on_phase is not None:
-            on_phase(scene, state, brick)
-
-    ex = Executor(GripperControl(scene, monitor), Perception(scene), task, profile, load_sim_params(), phase)
-    return ex, scene, monitor
+    w = Wired(task, profile, on_phase)
+    return w, w.scene, w.monitor
 
 
 def test_a_brick_knocked_over_during_a_step_shows_in_its_record(gt, profile):
@@ -145,10 +152,10 @@ def test_a_brick_knocked_over_during_a_step_shows_in_its_record(gt, profile):
             mujoco.mj_forward(m, d)
             done.append(True)
 
-    ex, _, _ = _wired(task, profile, knock)
-    one = ex.run_step(first)
+    w, _, _ = _wired(task, profile, knock)
+    one = w.run(w.ex.run_step(first))
     assert one.ok and one.moved == {} and one.disturbed == []
-    two = ex.run_step(second)
+    two = w.run(w.ex.run_step(second))
     assert done
     # 9 cm away and on its side (tilt ~90 deg): moved, and out of its tolerances as observed
     assert two.moved[first.name]["mm"] > 80 and two.moved[first.name]["tilt_deg"] > 60
@@ -183,23 +190,27 @@ def test_every_move_across_is_above_the_structure_plus_a_held_brick_plus_the_mar
     top, plus a brick in the hand, plus ``executor.clearance_z`` -- by the true state, read here by the test."""
     task = load_task(gt(3, "task_004"))  # four bricks, three layers
     plan = solve(task, profile)
-    ex, scene, monitor = _wired(task, profile)
-    H, margin = profile.layer_height, float(ex.e["clearance_z"])
-    robot, checked = ex.robot, []
-    move = robot.move_to
+    w, scene, monitor = _wired(task, profile)
+    ex, state = w.ex, w.driver.state
+    H, margin = profile.layer_height, float(load_sim_params().executor["clearance_z"])
+    checked = []
 
-    def watched(pos, yaw=None, speed=0.25, **kw):
-        start = robot.target.copy()
-        out = move(pos, yaw, speed, **kw)
-        if np.linalg.norm(np.asarray(pos[:2]) - start[:2]) > 0.005:
-            placed = [scene.brick_pose(n)[0][2] + H for n in ex.placed]
-            top = max(placed, default=profile.assembly_z)
-            assert min(start[2], pos[2]) >= top + H + margin - 1e-6, (start, pos, top)
-            checked.append(top)
-        return out
+    def watched(process):
+        out = None
+        while True:
+            try:
+                cmd = process.send(out)
+            except StopIteration as stop:
+                return stop.value
+            start = state.target.copy()
+            out = yield cmd
+            if isinstance(cmd, Move) and np.linalg.norm(np.asarray(cmd.pos[:2]) - start[:2]) > 0.005:
+                placed = [scene.brick_pose(n)[0][2] + H for n in ex.placed]
+                top = max(placed, default=profile.assembly_z)
+                assert min(start[2], cmd.pos[2]) >= top + H + margin - 1e-6, (start, cmd.pos, top)
+                checked.append(top)
 
-    robot.move_to = watched
-    outcomes = ex.run_plan(plan)
+    outcomes = w.run(watched(ex.run_plan(plan)))
     assert all(o.ok for o in outcomes)
     # moves were checked over a growing structure: up to the top of the brick placed before the last
     below_last = max(st.pos[2] + H for st in plan.steps[:-1])
@@ -212,12 +223,12 @@ def test_hand_contact_with_the_structure_is_an_event_outside_a_press_only(gt, pr
     for state, expected in (("move", True), ("press", False)):
         scene = build_scene(task, profile, spawn=TARGET)
         monitor = EventMonitor(scene)
-        hand = GripperControl(scene, monitor)
+        hand = make_robot(scene, runner.physics_with(scene, monitor))
         monitor.phase(state, "another_brick")
-        hand.close()
-        hand.move_to((top.pos[0], top.pos[1], 0.1))
         # closed fingertips pushed 1 mm into the top brick's top face (the pads pass between its studs)
-        hand.move_to((top.pos[0], top.pos[1], top.pos[2] + profile.layer_height - 0.001), speed=0.05)
+        run_commands(hand, scene.params, [Close(), Move((top.pos[0], top.pos[1], 0.1)),
+                                          Move((top.pos[0], top.pos[1], top.pos[2] + profile.layer_height - 0.001),
+                                               speed=0.05)])
         kinds = {(e.kind, e.brick) for e in monitor.events}
         assert (("hand_contact", top.name) in kinds) is expected, (state, kinds)
 
@@ -225,20 +236,21 @@ def test_hand_contact_with_the_structure_is_an_event_outside_a_press_only(gt, pr
 def test_the_wrist_sensor_reads_the_hand_weight_and_a_push_from_below(gt, profile):
     task = load_task(gt(1, "task_001"))
     scene = build_scene(task, profile, spawn=TARGET)
-    hand = GripperControl(scene)
-    hand.wait(0.3)
+    hand = make_robot(scene)
+    run_commands(hand, scene.params, [Wait(0.3)])
     g = scene.params.gripper
     # in free air the flange carries the hand and both fingers: (0.73 + 2 * 0.015) kg * 9.81 = 7.456 N, up
     weight = (g["hand_mass"] + 2 * g["finger_mass"]) * 9.81
-    assert abs(hand.wrench()[0][2] - weight) < 0.05
+    assert abs(hand.proprioception()["robot0_eef_force"][2] - weight) < 0.05
     top = task.blocks[1]
-    hand.close()
     face = top.pos[2] + profile.layer_height
-    hand.move_to((top.pos[0], top.pos[1], face + 0.01))
-    hand.move_to((top.pos[0], top.pos[1], face - 0.003), speed=0.02, max_settle=0.0)
-    hand.wait(0.2)
-    assert weight - hand.wrench()[0][2] > 2.0  # the brick pushes back up: the reading drops
-    assert abs(hand.hand_pos[2] - face) < 0.0015 and hand.target[2] < hand.hand_pos[2] - 0.001  # stalled on the face
+    driver, _ = run_commands(hand, scene.params, [Close(), Move((top.pos[0], top.pos[1], face + 0.01)),
+                                                  Move((top.pos[0], top.pos[1], face - 0.003), speed=0.02,
+                                                       max_settle=0.0), Wait(0.2)])
+    obs = hand.proprioception()
+    assert weight - obs["robot0_eef_force"][2] > 2.0  # the brick pushes back up: the reading drops
+    # stalled on the face: the hand there, its goal below it
+    assert abs(obs["robot0_eef_pos"][2] - face) < 0.0015 and driver.state.target[2] < obs["robot0_eef_pos"][2] - 0.001
 
 
 OFF_CENTRE = """\
@@ -284,13 +296,13 @@ def test_placed_bricks_are_tracked_over_noisy_observations_and_reset_when_they_m
     mujoco = import_mujoco()
     task = load_task(gt(1, "task_001"))
     scene = build_scene(task, profile)
-    ex = Executor(GripperControl(scene), NoisyPerception(scene, perception_rng(1, "track"), 1.0, 1.0), task,
-                  profile, load_sim_params())
+    seen = NoisyPerception(scene, perception_rng(1, "track"), 1.0, 1.0)
+    ex = Wired(task, profile, scene=scene, perception=seen, pose_sigma=0.001).ex
     name = "4x2_brick_1"
     ex.placed = {name: task.blocks[0]}
     true = scene.brick_pose(name)[0][:2]
     for _ in range(100):
-        ex.observe()
+        observe_with(ex, seen)
     mean, k = ex.tracked[name]
     # 100 looks at 1 mm per axis: the mean is within 5 standard errors (5 * 1 mm / 10) of the truth
     assert k == 100 and np.all(np.abs(mean - true) < 0.0005)
@@ -298,5 +310,5 @@ def test_placed_bricks_are_tracked_over_noisy_observations_and_reset_when_they_m
     adr = m.jnt_qposadr[m.body_jntadr[scene.bricks[name]]]
     d.qpos[adr] += 0.02  # it is knocked 2 cm along x: far beyond 3 * sqrt(2) sigma = 4.2 mm
     mujoco.mj_forward(m, d)
-    ex.observe()
+    observe_with(ex, seen)
     assert ex.tracked[name][1] == 1 and abs(ex.tracked[name][0][0] - true[0] - 0.02) < 0.005

@@ -1,8 +1,7 @@
-"""The Panda task scene and PandaControl: the hand's interface on the arm, tested in physics."""
+"""The Panda task scene and the Panda robot, driven by motion commands through the motion driver, in physics."""
 
 from __future__ import annotations
 
-import inspect
 import math
 import time
 
@@ -15,12 +14,12 @@ from wbm_gen.model.profile import load_profile
 from wbm_gen.planner.search import solve
 from wbm_gen.scoring.metrics import score_task
 from wbm_gen.scoring.tolerances import load_tolerances
-from wbm_gen.sim.robots.mocap_hand import GripperControl
-from wbm_gen.sim.robots.panda import PandaControl, build_panda_scene, run_scripted
-
-#: The interface the honest executor drives a robot through (branch `honest`, gripper.Robot, typed from it).
-ROBOT_INTERFACE = ("name", "max_opening", "time", "target", "hand_pos", "hand_yaw", "opening", "wrench", "wait",
-                   "set_target", "move_to", "open", "grip", "close")
+from wbm_gen.sim.control.commands import Close, Move, Open, SetTarget, Wait
+from wbm_gen.sim.control.driver import run_commands
+from wbm_gen.sim.run.scripted import run_scripted
+from wbm_gen.sim.robots import make_robot
+from wbm_gen.sim.robots.base import PROPRIO_KEYS
+from wbm_gen.sim.robots.panda import build_panda_scene
 
 
 @pytest.fixture(scope="module")
@@ -54,77 +53,77 @@ def test_the_scene_has_the_panda_and_no_mocap_hand(scene, task):
         assert (m.actuator_gainprm[a][0], m.actuator_biasprm[a][1]) == (kp, -kp)
 
 
-def test_the_interface_is_the_hands(scene):
-    r = PandaControl(scene)
-    for n in ROBOT_INTERFACE:
-        assert hasattr(r, n), n
+def _heading(obs) -> float:
+    """The closing axis's heading (deg) from robosuite's (x, y, z, w) quaternion, by hand: R[1,0], R[0,0]."""
+    x, y, z, w = obs["robot0_eef_quat"]
+    return math.degrees(math.atan2(2 * (x * y + z * w), 1 - 2 * (y * y + z * z)))
+
+
+def test_the_robot_reports_robosuites_proprioception(scene):
+    r = make_robot(scene)
     assert r.name == "panda"
-    # the finger commands are the hand's own (so they behave alike through command_opening and _step),
-    # the motion commands the Panda's, taking the hand's parameters with the hand's defaults
-    for n in ("open", "grip", "close"):
-        assert getattr(PandaControl, n) is getattr(GripperControl, n), n
-    for n in ("wait", "set_target", "move_to", "commanded_opening", "command_opening", "_step"):
-        assert getattr(PandaControl, n) is not getattr(GripperControl, n), n
-    for n in ("wait", "set_target", "move_to", "command_opening", "_step"):
-        mine = inspect.signature(getattr(PandaControl, n)).parameters
-        hand = inspect.signature(getattr(GripperControl, n)).parameters
-        assert [(p.name, p.default) for p in mine.values()] == [(p.name, p.default) for p in hand.values()], n
+    obs = r.proprioception()
+    assert {k: v.shape for k, v in obs.items()} == {k: (n,) for k, n in PROPRIO_KEYS.items()}
+    # at rest the commanded pose is the measured one, and the commanded joints the measured joints
+    assert np.linalg.norm(obs["robot0_eef_pos_cmd"] - obs["robot0_eef_pos"]) < 1e-9
+    assert np.allclose(obs["robot0_joint_pos_cmd"], obs["robot0_joint_pos"])
 
 
 def test_proprioception_at_rest(scene):
-    r = PandaControl(scene)
-    r.wait(0.5)
-    assert r.opening == pytest.approx(0.08, abs=1e-3)  # 2 x 40 mm, fully open (datasheet 80 mm stroke)
-    assert r.max_opening == pytest.approx(0.08)
-    force, torque = r.wrench()
+    r = make_robot(scene)
+    run_commands(r, scene.params, [Wait(0.5)])
+    obs = r.proprioception()
+    assert float(np.sum(obs["robot0_gripper_qpos"])) == pytest.approx(0.08, abs=1e-3)  # 2 x 40 mm: the 80 mm stroke
+    assert r.spec()["max_opening"] == pytest.approx(0.08)
+    force, torque = obs["robot0_eef_force"], obs["robot0_eef_torque"]
     # the sensor carries link 7, the hand and the fingers: their mass (MuJoCo's subtree mass) times g, +z
     m = scene.model
     weight = m.body_subtreemass[m.body("panda/panda0_link7").id] * 9.81
     assert force[2] == pytest.approx(weight, abs=0.2)
     assert np.abs(force[:2]).max() < 0.2
     assert np.all(np.isfinite(torque))
-    # the commanded position is the measured one at rest
-    assert np.linalg.norm(r.target - r.hand_pos) < 1e-3
+    assert np.linalg.norm(obs["robot0_eef_pos_cmd"] - obs["robot0_eef_pos"]) < 1e-3
 
 
-def test_move_to_reaches_a_pose_and_yaw(scene):
-    r = PandaControl(scene)
-    start = r.hand_pos
+def test_move_reaches_a_pose_and_yaw(scene):
+    r = make_robot(scene)
+    start = r.proprioception()["robot0_eef_pos"]
     goal = start + np.array([-0.1, -0.05, -0.1])
-    left = r.move_to(goal, 90.0, speed=0.3)
+    driver, (left,) = run_commands(r, scene.params, [Move(goal, 90.0, speed=0.3)])
     assert left <= 1e-3
-    assert r.hand_yaw == pytest.approx(90.0, abs=0.5)
-    # 0.15 m at 0.3 m/s is 0.5 s of commanded motion; the settle is bounded by max_settle (0.4 s)
-    assert r.time <= 0.5 + 2.0 + 0.4 + 0.05
+    assert _heading(r.proprioception()) == pytest.approx(90.0, abs=0.58)  # within controller.move_rot_tol
+    # 0.15 m at 0.3 m/s is 0.5 s of commanded motion (+ the trapezoid's ramps); the settle is bounded by 0.4 s
+    assert driver.state.time <= 0.5 + 2.0 + 0.4 + 0.05
     assert not [e for e in r.events if not e.goal_reached]
 
 
 def test_a_yaw_is_taken_modulo_a_half_turn_nearest_the_current_heading(scene):
-    r = PandaControl(scene)
-    start = r.hand_yaw  # the ready pose's heading, 144.1 deg at the profile's base
+    r = make_robot(scene)
+    start = _heading(r.proprioception())  # the ready pose's heading, 144.1 deg at the profile's base
     assert start == pytest.approx(144.1, abs=0.5)
+    here = r.proprioception()["robot0_eef_pos"]
     # yaw 0 and 180 are the same grasp for a parallel hand: 180 is 36 deg away, 0 is 144 deg away
-    assert r.move_to(r.hand_pos, 0.0, speed=0.3, max_settle=1.0) <= 1e-3
+    _, (left,) = run_commands(r, scene.params, [Move(here, 0.0, speed=0.3, max_settle=1.0)])
+    assert left <= 1e-3
     # settled within controller.move_rot_tol, 0.01 rad = 0.57 deg
-    assert abs(abs(r.hand_yaw) - 180.0) <= 0.58
+    assert abs(abs(_heading(r.proprioception())) - 180.0) <= 0.58
 
 
-def test_short_waits_keep_the_20_hz_control_rate(scene):
-    r = PandaControl(scene)
-    r.set_target(r.hand_pos + [0.0, 0.0, 0.02])
-    for _ in range(10):
-        r.wait(0.01)  # the honest executor's press loop reads the wrist every 10 ms
-    # 0.1 s = 50 physics steps; the controller acts at steps 0 and 25 only (20 Hz), not once per wait
-    assert r.ctl.actions == 2
-    assert scene.data.time == pytest.approx(0.1)
+def test_every_wait_is_whole_control_ticks(scene):
+    r = make_robot(scene)
+    here = r.proprioception()["robot0_eef_pos"]
+    run_commands(r, scene.params, [SetTarget(here + [0.0, 0.0, 0.02])] + [Wait(0.01)] * 4 + [Wait(0.1)])
+    # 20 Hz: a wait shorter than a tick is one tick (4 x 50 ms), 0.1 s is two: 6 actions, 150 physics steps
+    assert r.ctl.actions == 6
+    assert scene.data.time == pytest.approx(0.3)
 
 
 def test_close_on_nothing_and_open(scene):
-    r = PandaControl(scene)
-    assert r.close(0.5) < 0.002  # the fingers meet
+    r = make_robot(scene)
+    _, (closed, _) = run_commands(r, scene.params, [Close(0.5), Open(0.05, 1.0)])
+    assert closed < 0.002  # the fingers meet
     # open ramps at gripper.close_speed (0.1 m/s): 0.5 s to command 5 cm, then the servo settles
-    r.open(0.05, 1.0)
-    assert r.opening == pytest.approx(0.05, abs=1e-3)
+    assert float(np.sum(r.proprioception()["robot0_gripper_qpos"])) == pytest.approx(0.05, abs=1e-3)
 
 
 def test_the_panda_picks_and_places_a_tier1_task(task):
@@ -154,13 +153,13 @@ def test_the_panda_picks_and_places_a_tier1_task(task):
 
 
 def test_joint7_turns_the_heading_the_other_way(scene):
-    """The sign PandaControl's wrist-room rule assumes: +dq7 turns the downward hand by -dq7 in heading."""
+    """The sign the driver's wrist-room rule assumes: +dq7 turns the downward hand by -dq7 in heading."""
     import mujoco as mj
 
-    r = PandaControl(scene)
+    r = make_robot(scene)
     m, d = scene.model, scene.data
     a = m.joint("panda/joint7").qposadr[0]
-    h0 = r.hand_yaw
+    h0 = _heading(r.proprioception())
     d.qpos[a] += 0.1
     mj.mj_forward(m, d)
-    assert r.hand_yaw - h0 == pytest.approx(-math.degrees(0.1), abs=1e-4)  # the site z axis is link 7's, down
+    assert _heading(r.proprioception()) - h0 == pytest.approx(-math.degrees(0.1), abs=1e-4)  # the site z axis is link 7's, down

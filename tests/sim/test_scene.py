@@ -108,7 +108,6 @@ SOURCES = {
     "executor.seat_check_tol": "tuned",
     "executor.seat_force": "chosen",
     "executor.engage_force": "tuned", "executor.centre_force": "tuned", "executor.press_force_max": "chosen",
-    "executor.control_dt": "chosen",
     "executor.grasp_width_tol": "chosen",
     "executor.press_centre_tol": "chosen",
     "executor.moved_tol": "chosen",

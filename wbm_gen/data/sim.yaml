@@ -104,7 +104,6 @@ executor:
   grasp_check_lift: 0.01     # chosen: m lifted before checking the brick came along
   grasp_check_tol: 0.004     # chosen (the scorer's 4 mm planar tolerance): m a held brick may lag the hand and still count as grasped
   seated_tol: 0.001          # chosen (half the scorer's +-2 mm seat tolerance): m: a brick observed higher than this above its seat is pressed again at press_location
-  control_dt: 0.01           # chosen: s between the press loop's force readings (5 physics steps, 100 Hz)
   seat_force: 2.0            # chosen: N of upward push on the wrist (over its reading before the press) that, with the hand
                              # at the seat height, says the brick bottomed out on its studs (a brick weighs 0.1-0.2 N;
                              # seating pushes peak at 9-30 N on tier2/task_079)

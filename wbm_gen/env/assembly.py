@@ -16,6 +16,9 @@ key                      shape          dtype   meaning
 ``robot0_joint_vel``     (7,)           float64 arm joint velocities, rad/s
 ``robot0_eef_force``     (3,)           float64 wrist force, N (sensor frame: z up with the hand down)
 ``robot0_eef_torque``    (3,)           float64 wrist torque, N m (same frame)
+``robot0_eef_pos_cmd``   (3,)           float64 the controller's commanded fingertip point (libfranka's O_T_EE_c), m
+``robot0_eef_quat_cmd``  (4,)           float64 its commanded orientation, quaternion (x, y, z, w)
+``robot0_joint_pos_cmd`` (7,)           float64 the controller's commanded arm joints (libfranka's q_d), rad
 ``bricks_pos``           (B, 3)         float64 perceived footprint centre, bottom face, m (``obs_mode="state"``)
 ``bricks_yaw``           (B,)           float64 perceived heading of each brick's x axis, rad (state)
 ``bricks_tilt``          (B,)           float64 perceived angle of its up axis from vertical, rad (state)
@@ -68,7 +71,8 @@ OBS_MODES = ("rgb", "state")
 REWARD_TYPES = ("sparse", "dense")
 CAMERAS = ("agentview", "eye_in_hand")
 PROPRIO = {"robot0_eef_pos": 3, "robot0_eef_quat": 4, "robot0_gripper_qpos": 2, "robot0_joint_pos": 7,
-           "robot0_joint_vel": 7, "robot0_eef_force": 3, "robot0_eef_torque": 3}
+           "robot0_joint_vel": 7, "robot0_eef_force": 3, "robot0_eef_torque": 3, "robot0_eef_pos_cmd": 3,
+           "robot0_eef_quat_cmd": 4, "robot0_joint_pos_cmd": 7}
 
 
 def step_budget(tier: int | None, tier_profile: str | Path = "released") -> int:

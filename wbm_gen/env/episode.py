@@ -3,12 +3,12 @@
 The Gymnasium environment (:mod:`wbm_gen.env`) never imports mujoco; this module holds everything
 that touches the simulator for it:
 
-- :func:`add_policy_cameras`: an ``agentview`` camera (fixed, in front of the robot, looking at both
-  plates) and an ``eye_in_hand`` camera (on link 7 beside the hand, looking along the fingers), the
-  two views robosuite/LIBERO policies observe;
-- :class:`PolicyEpisode`: the task's Panda scene (:func:`.panda.build_panda_scene`) with those cameras,
-  the 20 Hz delta-pose controller (:class:`.controller.ArmController`), the runner's event monitor and a
-  perception module; :meth:`PolicyEpisode.step` applies one action, :meth:`~PolicyEpisode.proprioception`,
+- the policy cameras (:func:`wbm_gen.sim.sensors.cameras.add_policy_cameras`): an ``agentview`` camera
+  (fixed, in front of the robot, looking at both plates) and an ``eye_in_hand`` camera (on link 7 beside
+  the hand, looking along the fingers), the two views robosuite/LIBERO policies observe;
+- :class:`PolicyEpisode`: the task's Panda scene with those cameras, the robot
+  (:class:`wbm_gen.sim.robots.panda.Panda`, the runner's, with its 20 Hz delta-pose controller), the
+  runner's event monitor and a perception module; :meth:`PolicyEpisode.step` applies one action, :meth:`~PolicyEpisode.proprioception`,
   :meth:`~PolicyEpisode.perceived` and :meth:`~PolicyEpisode.images` are what an observation may hold,
   :meth:`~PolicyEpisode.final_state` the scorer's input (the simulator's true poses, as the runner's).
 
@@ -26,10 +26,9 @@ import numpy as np
 from ..model.final_state import FinalState
 from ..model.profile import WorkspaceProfile, load_profile
 from ..model.task import Task
-from ..sim.control.arm import ArmController, ControlEvent
+from ..sim.control.arm import ControlEvent
 from ..sim.world.params import SimParams, load_sim_params
 from ..sim.sensors.perception import ORACLE, Observed, make_perception
-from ..sim.robots.kinematics import PREFIX, build_robot
 from ..sim.world.scene import import_mujoco
 from ..sim.sensors.cameras import AGENTVIEW, CAMERAS, EYE_IN_HAND, add_policy_cameras  # noqa: F401  (re-exported)
 
@@ -47,28 +46,20 @@ class PolicyEpisode:
     def __init__(self, task: Task, profile: WorkspaceProfile | None = None, params: SimParams | None = None, *,
                  perception: str = ORACLE, seed: int | None = None, key: str = "", pose_noise_mm: float = 0.0,
                  yaw_noise_deg: float = 0.0, width: int = 128, height: int = 128):
+        from ..sim.robots import make_robot, make_scene
         from ..sim.run.events import EventMonitor
-        from ..sim.robots.panda import build_panda_scene
+        from ..sim.run.runner import physics_with
 
         self.profile = profile or load_profile()
         self.params = params or load_sim_params()
-        self.scene = build_panda_scene(task, self.profile, self.params,
-                                       edit=lambda spec: add_policy_cameras(spec, self.profile))
-        m = self.scene.model
+        self.scene = make_scene(task, self.profile, self.params, "panda",
+                                edit=lambda spec: add_policy_cameras(spec, self.profile))
         self.monitor = EventMonitor(self.scene)
         # the monitor cannot know which brick a policy means to handle: every robot-brick contact is an event
         self.monitor.phase("policy", "")
-        robot = self.scene.robot
-        self.ctl = ArmController(m, self.scene.data, build_robot(self.profile, base=robot.base), self.params,
-                                 self.monitor)
+        self.robot = make_robot(self.scene, physics_with(self.scene, self.monitor))
         self.perception = make_perception(perception, self.scene, seed=seed, key=key, pose_noise_mm=pose_noise_mm,
                                           yaw_noise_deg=yaw_noise_deg)
-        self._q = np.array([m.joint(n).qposadr[0] for n in robot.arm_joints])
-        self._dq = np.array([m.joint(n).dofadr[0] for n in robot.arm_joints])
-        self._fq = np.array([m.joint(n).qposadr[0] for n in robot.finger_joints])
-        self._force = int(m.sensor_adr[m.sensor(PREFIX + "wrist_force").id])
-        self._torque = int(m.sensor_adr[m.sensor(PREFIX + "wrist_torque").id])
-        self.wrist_range = tuple(float(v) for v in m.joint(robot.arm_joints[-1]).range)
         self.width, self.height = int(width), int(height)
         self._renderer = None
         self._depth = self._seg = None
@@ -86,30 +77,19 @@ class PolicyEpisode:
 
     def robot_spec(self) -> dict[str, Any]:
         """What a policy may know of the robot: its rates, action scales, gripper stroke and wrist range."""
-        c = self.ctl
-        return {"control_hz": c.hz, "physics_timestep": float(self.scene.model.opt.timestep),
-                "substeps": c.substeps, "max_dpos": c.max_dpos, "max_drot": c.max_drot,
-                "max_opening": 2 * c.finger_max, "wrist_joint_range": list(self.wrist_range)}
+        return dict(self.robot.spec())
 
     # ---------------------------------------------------------------- control
     def step(self, action: Sequence[float]) -> list[ControlEvent]:
-        """One 20 Hz control step (:meth:`.controller.ArmController.step`): the action's events."""
-        return self.ctl.step(action)
+        """One 20 Hz control step of the robot: the action's events."""
+        return self.robot.step(action)
 
     # ------------------------------------------------------------ observation
     def proprioception(self) -> dict[str, np.ndarray]:
-        """The robot's own state, robosuite's names: fingertip pose (quaternion x, y, z, w), fingers, joints,
-        and the wrist force/torque (sensor frame, z up when the hand points down)."""
-        d = self.scene.data
-        pos, R = self.ctl.measured_pose()
-        q = np.zeros(4)
-        import_mujoco().mju_mat2Quat(q, R.reshape(-1))
-        sd = d.sensordata
-        return {"robot0_eef_pos": pos, "robot0_eef_quat": np.array([q[1], q[2], q[3], q[0]]),
-                "robot0_gripper_qpos": d.qpos[self._fq].copy(), "robot0_joint_pos": d.qpos[self._q].copy(),
-                "robot0_joint_vel": d.qvel[self._dq].copy(),
-                "robot0_eef_force": np.array(sd[self._force:self._force + 3]),
-                "robot0_eef_torque": np.array(sd[self._torque:self._torque + 3])}
+        """The robot's own state, robosuite's names (:data:`wbm_gen.sim.robots.base.PROPRIO_KEYS`): fingertip pose
+        (quaternion x, y, z, w), fingers, joints, the wrist force/torque (sensor frame, z up when the hand points
+        down), and the controller's commanded pose and joints."""
+        return self.robot.proprioception()
 
     def perceived(self) -> dict[str, Observed]:
         """Every brick as the perception module reports it now (the true state never leaves this module)."""

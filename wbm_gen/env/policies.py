@@ -4,11 +4,11 @@ A policy is any object with ``reset(info)`` (called with the reset's ``info`` be
 ``act(obs) -> action`` (a 7-vector in [-1, 1]), or a plain callable ``f(obs) -> action``. A policy may
 set ``done = True`` to end its episode early (the scripted one does when its plan is finished).
 
-- ``scripted``: the honest plan executor (:mod:`wbm_gen.sim.executor.process`) as a closed-loop policy. It
-  plans from ``info["task"]`` (the target), and runs the executor, unchanged, in a worker thread on an
-  :class:`~wbm_gen.sim.control.observed.ObservedPanda`: each 20 Hz action the executor's robot would send to the
-  arm controller is handed back from :meth:`ScriptedPolicy.act`, and the executor resumes with the next
-  observation. Proprioception and brick poses come from the observation only (state mode).
+- ``scripted``: the honest plan executor (:mod:`wbm_gen.sim.executor`) as a closed-loop policy. It
+  plans from ``info["task"]`` (the target) and drives the executor through the runner's own motion driver
+  (:class:`wbm_gen.sim.control.driver.MotionDriver`): each :meth:`ScriptedPolicy.act` hands the driver the
+  observation and returns the one action it makes of it, synchronously (no thread). Proprioception and
+  brick poses come from the observation only (state mode).
 - ``random``: uniform actions from a numpy Generator seeded by ``info["episode_seed"]`` (else its own seed).
 - ``module:attr``: an object, class (instantiated without arguments) or callable on the Python path.
 """
@@ -16,9 +16,8 @@ set ``done = True`` to end its episode early (the scripted one does when its pla
 from __future__ import annotations
 
 import importlib
-import queue
-import threading
-from typing import Any, Callable, Mapping, Protocol, runtime_checkable
+import math
+from typing import Any, Callable, Iterable, Mapping, Protocol, runtime_checkable
 
 import numpy as np
 
@@ -68,11 +67,37 @@ class RandomPolicy:
         return self.rng.uniform(-1.0, 1.0, 7)
 
 
-class _Stop(Exception):
-    """Unwinds the executor's thread when an episode ends before its plan does."""
+class ObservedPerception:
+    """The perception module's reports as the state observation carries them (``bricks_*``).
 
+    Args:
+        names: Brick names in observation order (``info["bricks"]``).
+        latest: Returns the latest observation.
+    """
 
-_DONE = object()
+    def __init__(self, names: Iterable[str], latest: Callable[[], Mapping[str, np.ndarray]]):
+        self._names = list(names)
+        self._index = {n: k for k, n in enumerate(self._names)}
+        self._latest = latest
+
+    def observe(self, names: Iterable[str] | None = None) -> dict:
+        """The latest observation's poses of ``names`` (default: every brick in view).
+
+        Raises:
+            UsageError: a name is not in view, or the observation has no brick poses (not state mode).
+        """
+        from ..sim.sensors.perception import Observed
+
+        o = self._latest()
+        if "bricks_pos" not in o:
+            raise UsageError("the scripted policy needs brick poses: use obs_mode='state' (--obs state)")
+        want = self._names if names is None else list(names)
+        unknown = [n for n in want if n not in self._index]
+        if unknown:
+            raise UsageError(f"no brick named {', '.join(map(repr, unknown))} in view")
+        idx = self._index
+        return {n: Observed(np.array(o["bricks_pos"][idx[n]], float), math.degrees(float(o["bricks_yaw"][idx[n]])),
+                            math.degrees(float(o["bricks_tilt"][idx[n]]))) for n in want}
 
 
 class ScriptedPolicy:
@@ -96,21 +121,24 @@ class ScriptedPolicy:
 
         self.profile = profile or load_profile()
         self.params = params or load_sim_params()
-        self._thread: threading.Thread | None = None
         self.done = False
         self.outcomes: list = []
         self.plan = None
         self.planning_s: float | None = None
+        self._driver = None
+        self._planner = None
 
     def reset(self, info: Mapping[str, Any]) -> None:
-        """Stop a plan still running, and solve the new episode's target."""
+        """Solve the new episode's target and start the executor on it."""
         import time
 
         from ..model.task import Brick, Task
         from ..planner import solve
+        from ..sim.control.arm import WristPlanner
+        from ..sim.control.driver import MotionDriver
+        from ..sim.executor.process import Executor
+        from ..sim.robots.kinematics import build_robot
 
-        self.close()
-        self.info = info
         t = info["task"]
         task = Task(tuple(Brick(b["name"], b["type"], b["color"], tuple(b["pos"]), tuple(b["rotation"]))
                           for b in t["blocks"]), None, t.get("path"))
@@ -120,65 +148,36 @@ class ScriptedPolicy:
         self.planning_s = time.perf_counter() - t0
         self.done = not self.plan.certified
         self.outcomes = []
-        self._to_exec: queue.Queue = queue.Queue(maxsize=1)
-        self._from_exec: queue.Queue = queue.Queue(maxsize=1)
         self._hold = np.zeros(7)
         self._hold[6] = -1.0
+        self._obs: Mapping[str, np.ndarray] = {}
+        if self._planner is None:
+            self._planner = WristPlanner(build_robot(self.profile), self.params)
+        seen = ObservedPerception([b["name"] for b in info["bricks"]], lambda: self._obs)
+        self._driver = MotionDriver(info["robot"], self.params, seen, self._planner)
+        p = info.get("perception") or {}
+        sigma = float(p.get("pose_noise_mm", 0.0)) / 1000.0 if p.get("name") == "noisy" else 0.0
+        ex = Executor(self._driver.state, task, self.profile, self.params, pose_sigma=sigma)
+        self._driver.start(ex.run_plan(self.plan))
 
     def act(self, obs: Mapping[str, np.ndarray]) -> np.ndarray:
+        """The driver's action for this observation (the pose held, fingers as they were, once the plan is done)."""
         if self.done:
             return self._hold.copy()
-        if self._thread is None:
-            self._thread = threading.Thread(target=self._execute, args=(obs,), daemon=True, name="scripted-policy")
-            self._thread.start()
-        else:
-            self._to_exec.put(obs)
-        item = self._from_exec.get()
-        if item is _DONE:
+        if "bricks_pos" not in obs:
+            raise UsageError("the scripted policy needs brick poses: use obs_mode='state' (--obs state)")
+        self._obs = obs
+        action = self._driver.next_action(obs)
+        if action is None:
             self.done = True
-            self._thread.join()
+            self.outcomes = self._driver.result or []
             return self._hold.copy()
-        if isinstance(item, BaseException):
-            self.done = True
-            self._thread.join()
-            raise item
         self._hold = np.zeros(7)
-        self._hold[6] = item[6]
-        return item
-
-    def _send(self, action: np.ndarray):
-        self._from_exec.put(np.array(action, dtype=float))
-        obs = self._to_exec.get()
-        if obs is _DONE:
-            raise _Stop()
-        return obs
-
-    def _execute(self, obs0: Mapping[str, np.ndarray]) -> None:
-        from ..sim.executor.process import Executor
-        from ..sim.control.observed import ObservedController, ObservedPanda, ObservedPerception
-
-        try:
-            info = self.info
-            ctl = ObservedController(self.params, self._send, obs0, self.profile)
-            robot = ObservedPanda(ctl, self.params)
-            seen = ObservedPerception([b["name"] for b in info["bricks"]], lambda: ctl.obs, info.get("perception"))
-            if "bricks_pos" not in obs0:
-                seen.observe()  # the one clear refusal: no brick poses in this observation mode
-            ex = Executor(robot, seen, self.task, self.profile, self.params)
-            self.outcomes = ex.run_plan(self.plan)
-            self._from_exec.put(_DONE)
-        except _Stop:
-            return
-        except BaseException as exc:  # noqa: BLE001 - handed to the caller's thread, raised there
-            self._from_exec.put(exc)
+        self._hold[6] = action[6]
+        return action
 
     def close(self) -> None:
-        """Stop the executor's thread if an episode ended before the plan did."""
-        th = self._thread
-        if th is not None and th.is_alive():
-            self._to_exec.put(_DONE)
-            th.join()
-        self._thread = None
+        """Nothing to stop: the policy runs in the caller's thread."""
 
 
 def resolve_policy(spec: Any, *, seed: int | None = 0, profile=None, params=None):

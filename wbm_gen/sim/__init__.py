@@ -1,43 +1,43 @@
 """Bundled MuJoCo runner: physical Duplo scenes, the Franka Panda (or an idealised mocap hand), a plan executor, scored runs.
 
-The only package that imports mujoco (lazily, inside functions; ``MUJOCO_GL``
-defaults to ``egl`` so pictures work without a display). Bricks hold by stud
-physics alone: no teleporting, snapping, welds or kinematic attachment.
+The only package that imports mujoco (lazily, inside functions; ``MUJOCO_GL`` defaults to ``egl`` so
+pictures work without a display). Bricks hold by stud physics alone: no teleporting, snapping, welds or
+kinematic attachment. Layers, each importing only those before it:
 
-Driving the scene with your own executor or policy::
+- :mod:`.world`: the task's scene (table, plates, bricks, cameras) with a robot attached, the simulation
+  parameters (``wbm_gen/data/sim.yaml``), physics checks, pictures;
+- :mod:`.robots`: one :class:`~.robots.base.Robot` interface, the Panda and the mocap hand, a registry by name;
+- :mod:`.control`: the arm's and the hand's 20 Hz delta-pose controllers, the motion commands, and the motion
+  driver that turns an executor's commands into one action per tick;
+- :mod:`.sensors`: the whitelisting simulator view a robot sees through, perception, cameras;
+- :mod:`.executor`: the plan executor, a decision process (a generator of commands), its geometry and outcomes;
+- :mod:`.run`: the runner (run, final state, score, tables), the event monitor, failure triage.
 
-    from wbm_gen.model import load_task
-    from wbm_gen.sim import GripperControl, build_scene
+Driving the scene with the executor, as the runner does::
 
-    scene = build_scene(load_task("ground_truth/tier1/task_001.yaml"))   # bricks on the pick plates
-    hand = GripperControl(scene)            # mocap-driven Franka-Hand-like gripper
-    pos, quat = scene.brick_pose("4x2_brick_1")   # ground truth; an executor uses a Perception instead
-    hand.move_to((pos[0], pos[1], 0.15), yaw=0.0)  # hand origin = fingertips' lower end, centred
-    hand.open(0.068); hand.move_to((pos[0], pos[1], pos[2] + 0.0191 - 0.012))
-    hand.grip(0.0638)                       # spring grip of ``gripper.grip_force`` N per finger
-    ...; scene.run_for(1.0)                 # let it settle
-    final = [scene.brick_observed(n) for n in scene.bricks]   # Brick poses for a FinalState
+    from wbm_gen.model import load_profile, load_task
+    from wbm_gen.planner import solve
+    from wbm_gen.sim import Executor, MotionDriver, drive, load_sim_params, make_perception, make_robot, make_scene
 
-The Panda is driven the same way: ``build_panda_scene(task)`` and ``PandaControl(scene)`` (the hand's
-interface, through the 20 Hz delta-pose controller of :mod:`.controller`).
-
-Modules: :mod:`.params` (``wbm_gen/data/sim.yaml``), :mod:`.scene` (MJCF from the
-catalog), :mod:`.gripper`, :mod:`.robot` (the Panda's model), :mod:`.controller`, :mod:`.panda`,
-:mod:`.reach` (reachability), :mod:`.executor` (the paper's state machine), :mod:`.triage`,
-:mod:`.perception` (oracle / noisy brick poses), :mod:`.events` (the runner's monitor),
-:mod:`.runner` (run, final state, score, tables), :mod:`.render`, :mod:`.physics`
-(clutch force, drift, speed), :mod:`.episode` (a policy-driven episode with cameras, for
-:mod:`wbm_gen.env`), :mod:`.observed` (the executor's robot driven by observations: the scripted policy).
+    task, profile, params = load_task("ground_truth/tier1/task_001.yaml"), load_profile(), load_sim_params()
+    scene = make_scene(task, profile, params)       # the Panda at the profile's base, bricks on the pick plates
+    robot = make_robot(scene)                       # it sees only its own joints, sensors and sites
+    driver = MotionDriver(robot.spec(), params, make_perception("oracle", scene), robot.planner())
+    driver.start(Executor(driver.state, task, profile, params).run_plan(solve(task)))
+    outcomes = drive(driver, robot.proprioception, robot.step)   # one action per 20 Hz tick
 """
 
-from .executor.process import Executor, StepOutcome
-from .robots.mocap_hand import GripperControl, Robot
-from .world.params import SimParams, load_sim_params, with_overrides
-from .sensors.perception import NoisyPerception, Perception, make_perception
+from .control.driver import MotionDriver, drive
+from .executor.outcome import StepOutcome
+from .executor.process import Executor
+from .robots import make_robot, make_scene
+from .robots.base import Robot
 from .run.runner import RunRecord, final_state_of, render_table, run_files, run_task, summary_rows
+from .sensors.perception import NoisyPerception, Perception, make_perception
+from .world.params import SimParams, load_sim_params, with_overrides
 from .world.scene import Scene, build_scene, scene_xml
 
-__all__ = ["Executor", "GripperControl", "NoisyPerception", "Perception", "Robot", "RunRecord", "Scene", "SimParams",
-           "StepOutcome", "make_perception",
-           "build_scene", "final_state_of", "load_sim_params", "render_table", "run_files", "run_task",
-           "scene_xml", "summary_rows", "with_overrides"]
+__all__ = ["Executor", "MotionDriver", "NoisyPerception", "Perception", "Robot", "RunRecord", "Scene", "SimParams",
+           "StepOutcome", "build_scene", "drive", "final_state_of", "load_sim_params", "make_perception",
+           "make_robot", "make_scene", "render_table", "run_files", "run_task", "scene_xml", "summary_rows",
+           "with_overrides"]

@@ -8,11 +8,14 @@ the fingers fully, +1 closes them (linearly in between). The goal is the *comman
 delta (so a zero action holds the pose exactly, with no drift from the measured one), the fingertip
 site's pose (:mod:`.robot`).
 
-It is implemented as differential inverse kinematics (mink, a QP with the joint limits as constraints)
-on a robot-only copy of the arm's kinematics, driving the Panda's position servos: each action solves
-the joint positions of the goal, and the servo targets move there linearly over the control period
-(``1 / control_hz`` = 25 physics steps of 2 ms). The arm is gravity-compensated by its bodies'
-``gravcomp`` (:mod:`.robot`); there is no mocap on the robot. A goal that the IK cannot reach within
+It is implemented as differential inverse kinematics (mink, a QP with the joint limits as constraints,
+:class:`IK`) on a robot-only copy of the arm's kinematics, driving the Panda's position servos: each action
+solves the joint positions of the goal, and the servo targets move there linearly over the control period
+(``1 / control_hz`` = 25 physics steps of 2 ms, :meth:`ArmController.substep` before each). The arm is
+gravity-compensated by its bodies' ``gravcomp`` (:mod:`..robots.kinematics`); there is no mocap on the robot.
+The controller reads and writes the simulator only through a :class:`~..sensors.view.SimView` of the arm's
+own joints, actuators and fingertip site; the physics is stepped by whoever owns it (a ``step_physics``
+callable). A goal that the IK cannot reach within
 ``reach_tol`` (beyond the workspace, or past a joint limit) is not kept: the commanded pose becomes the
 pose the IK reached, so the controller never winds up, and the step reports an event
 (``joint_limit`` when a joint sits on its clamp, else ``unreachable``).
@@ -110,29 +113,120 @@ def _quat_to_mat(quat: Sequence[float]) -> np.ndarray:
     return R.reshape(3, 3)
 
 
+class IK:
+    """Differential inverse kinematics of the fingertip site on a robot-only model (mink, joint limits as constraints).
+
+    Args:
+        robot: Robot-only kinematics.
+        c: The ``controller`` parameters (iterations, tolerances, damping, posture cost, limit margin).
+    """
+
+    def __init__(self, robot: Robot, c: Any):
+        import mink
+
+        self.mink, self.robot, self.c = mink, robot, c
+        m = robot.model
+        self.q_index = robot.arm_qpos
+        self.site = m.site(robot.ee_site).id
+        self.config = mink.Configuration(m, robot.home.copy())
+        self.task = mink.FrameTask(robot.ee_site, "site", position_cost=1.0, orientation_cost=1.0, gain=1.0)
+        # a light pull towards the ready pose settles the 7th (redundant) degree of freedom
+        self.posture = mink.PostureTask(m, cost=float(c["posture_cost"]))
+        self.posture.set_target(robot.home)
+        margin = float(c["limit_margin"])
+        limit = mink.ConfigurationLimit(m)
+        limit.lower[self.q_index] = robot.limits[:, 0] + margin
+        limit.upper[self.q_index] = robot.limits[:, 1] - margin
+        self.lo, self.hi = limit.lower[self.q_index].copy(), limit.upper[self.q_index].copy()
+        self.limits = [limit]
+
+    def set_arm(self, q_arm: Sequence[float]) -> None:
+        """Start the next solve from arm joints ``q_arm`` (the rest of the robot at home)."""
+        q = self.robot.home.copy()
+        q[self.q_index] = q_arm
+        self.config.update(q)
+
+    def solve(self, pos: np.ndarray, rot: np.ndarray) -> tuple[np.ndarray, float, float]:
+        """Joint positions for the site pose from the configuration now; returns (arm q, position error, rotation
+        error) and leaves the configuration at the solution."""
+        mink, cfg, c = self.mink, self.config, self.c
+        self.task.set_target(mink.SE3.from_rotation_and_translation(mink.SO3.from_matrix(rot), pos))
+        ptol, rtol = float(c["ik_pos_tol"]), float(c["ik_rot_tol"])
+        sid = self.site
+        perr = rerr = math.inf
+        for _ in range(int(c["ik_iterations"]) + 1):
+            d = cfg.data
+            perr = float(np.linalg.norm(d.site_xpos[sid] - pos))
+            rerr = rotation_angle(d.site_xmat[sid].reshape(3, 3), rot)
+            if perr < ptol and rerr < rtol:
+                break
+            try:
+                v = mink.solve_ik(cfg, [self.task, self.posture], 1.0, "daqp", damping=float(c["ik_damping"]),
+                                  limits=self.limits)
+            except mink.NoSolutionFound:
+                break
+            cfg.integrate_inplace(v, 1.0)
+        q = cfg.q[self.q_index].copy()
+        # integration may overshoot a bound by rounding: the servos never get a target past the clamp
+        return np.clip(q, self.lo, self.hi), perr, rerr
+
+    def reached(self, perr: float, rerr: float) -> bool:
+        """Whether a solve's errors are within ``reach_tol`` / ``reach_rot_tol``."""
+        return perr <= float(self.c["reach_tol"]) and rerr <= float(self.c["reach_rot_tol"])
+
+
+class WristPlanner:
+    """The Panda's heading planner for the motion driver: how much room joint 7 keeps along a path (its own IK).
+
+    Args:
+        robot: Robot-only kinematics at the arm's base.
+        params: Simulation parameters (``controller``).
+    """
+
+    def __init__(self, robot: Robot, params: SimParams):
+        self.ik = IK(robot, params.controller)
+        self.q7_range = tuple(float(v) for v in robot.model.joint(robot.arm_joints[-1]).range)
+
+    def wrist_room(self, q_start: np.ndarray, poses: Sequence[tuple[np.ndarray, np.ndarray]]) -> float:
+        """Joint 7's least distance (rad) to a limit as the arm follows ``poses`` from joints ``q_start`` (each IK
+        from the last); -inf if it misses one (another joint on its limit, say).
+
+        At the end alone is not enough: a move across the table from the plate to a far pick slot met joint 7's
+        limit halfway (tier4/task_041: the arm then folded, joint 2 on its limit too).
+        """
+        self.ik.set_arm(q_start)
+        lo, hi = self.q7_range
+        room = math.inf
+        for pos, rot in poses:
+            q, perr, rerr = self.ik.solve(np.asarray(pos, float), np.asarray(rot, float))
+            if not self.ik.reached(perr, rerr):
+                return -math.inf
+            room = min(room, float(q[-1]) - lo, hi - float(q[-1]))
+        return room
+
+
 class ArmController:
     """Delta end-effector pose + gripper control of the Panda in a MuJoCo model (see the module docstring).
 
     Args:
-        model: The physics model holding the Panda (a task scene, or :func:`.robot.build_robot`'s own model).
-        data: Its state; the arm's commanded pose starts at the measured one.
-        robot: Robot-only kinematics at the same base, for the IK (default: :func:`.robot.build_robot`
-            at ``base`` or the profile's base).
+        model: The physics model holding the Panda (a task scene, or :func:`..robots.kinematics.build_robot`'s own).
+        view: The arm's view of the simulator state (:func:`arm_view`); the commanded pose starts at the measured one.
+        robot: Robot-only kinematics at the same base, for the IK (default: :func:`..robots.kinematics.build_robot`).
         params: Simulation parameters (the ``controller`` section).
-        on_step: Called after every physics step (e.g. an event monitor or a frame recorder).
+        step_physics: Advances the physics one timestep (and whatever watches it); needed by :meth:`run`,
+            :meth:`step` and :meth:`move_to` only.
     """
 
-    def __init__(self, model: Any, data: Any, robot: Robot | None = None, params: SimParams | None = None,
-                 on_step: Callable[[], None] | None = None):
+    def __init__(self, model: Any, view: Any, robot: Robot | None = None, params: SimParams | None = None,
+                 step_physics: Callable[[], None] | None = None):
         import mink
 
-        self.mj = import_mujoco()
         self.mink = mink
-        self.model, self.data = model, data
+        self.model, self.view = model, view
         self.robot = robot or build_robot()
         c = (params or load_sim_params()).controller
         self.c = c
-        self.on_step = on_step
+        self._step_physics = step_physics
         self.hz = float(c["control_hz"])
         self.substeps = max(1, int(round(1.0 / (self.hz * model.opt.timestep))))
         self.max_dpos, self.max_drot = float(c["max_dpos"]), float(c["max_drot"])
@@ -150,49 +244,57 @@ class ArmController:
         self._lead = lead if bool(c["velocity_feedforward"]) else np.zeros_like(lead)
         self._ctrl_lo, self._ctrl_hi = model.actuator_ctrlrange[self._act].T.copy()
         # IK on the robot-only model: its configuration is the controller's joint command
-        m = r.model
-        self._ik_q = r.arm_qpos
-        self._ik_site = m.site(r.ee_site).id
-        self.config = mink.Configuration(m, r.home.copy())
-        self.task = mink.FrameTask(r.ee_site, "site", position_cost=1.0, orientation_cost=1.0, gain=1.0)
-        # a light pull towards the ready pose settles the 7th (redundant) degree of freedom
-        self.posture = mink.PostureTask(m, cost=float(c["posture_cost"]))
-        self.posture.set_target(r.home)
-        margin = float(c["limit_margin"])
-        limit = mink.ConfigurationLimit(m)
-        limit.lower[self._ik_q] = r.limits[:, 0] + margin
-        limit.upper[self._ik_q] = r.limits[:, 1] - margin
-        self._lo, self._hi = limit.lower[self._ik_q].copy(), limit.upper[self._ik_q].copy()
-        self.limits = [limit]
+        self.ik = IK(r, c)
+        self._lo, self._hi = self.ik.lo, self.ik.hi
         self.events: list[ControlEvent] = []
         #: Actions applied so far (one per control tick).
         self.actions = 0
-        self.grip = self.grip_for_opening(float(data.qpos[self._fq].sum()))
+        self.grip = self.grip_for_opening(float(view.qpos[self._fq].sum()))
         self.reset()
+
+    @classmethod
+    def on_model(cls, model: Any, data: Any, robot: Robot | None = None, params: SimParams | None = None,
+                 on_step: Callable[[], None] | None = None) -> "ArmController":
+        """The controller of the Panda in ``model`` / ``data`` (a robot-only model, or a scene holding the Panda),
+        with the arm's own view of ``data`` and ``mj_step`` (then ``on_step``) as its physics step."""
+        from ..sensors.view import SimView, robot_entries
+        from ..world.scene import import_mujoco
+
+        mj = import_mujoco()
+        kin = robot or build_robot()
+        joints = kin.arm_joints + kin.finger_joints
+        by_joint = {int(model.actuator_trnid[i][0]): i for i in range(model.nu)}
+        view = SimView(data, robot_entries(model, joints=joints, sites=(kin.ee_site,),
+                                           actuators=[model.actuator(by_joint[model.joint(n).id]).name for n in joints]))
+
+        def step() -> None:
+            mj.mj_step(model, data)
+            if on_step is not None:
+                on_step()
+        mj.mj_forward(model, data)
+        return cls(model, view, kin, params, step)
 
     # ------------------------------------------------------------------ state
     def reset(self) -> None:
         """Take the measured arm state as the command: joint targets, commanded pose, gripper unchanged."""
-        self.mj.mj_forward(self.model, self.data)
-        q = self.robot.home.copy()
-        q[self._ik_q] = self.data.qpos[self._q]
-        self.config.update(q)
-        self.q_cmd = self.data.qpos[self._q].copy()
+        self.ik.set_arm(self.view.qpos[self._q])
+        self.q_cmd = self.view.qpos[self._q]
         self._q_from = self.q_cmd.copy()
         self.cmd_pos, self.cmd_rot = self.measured_pose()
         self._phase = self.substeps
         self._q_ref = self.q_cmd.copy()
-        self.data.ctrl[self._act] = self.q_cmd
-        self.data.ctrl[self._fact] = self.finger_target(self.grip)
+        self.view.ctrl[self._act] = self.q_cmd
+        self.view.ctrl[self._fact] = self.finger_target(self.grip)
 
     def measured_pose(self) -> tuple[np.ndarray, np.ndarray]:
         """The fingertip site's position (m) and rotation matrix in the physics state."""
-        d = self.data
-        return d.site_xpos[self._site].copy(), d.site_xmat[self._site].reshape(3, 3).copy()
+        v = self.view
+        return v.site_xpos[self._site], v.site_xmat[self._site].reshape(3, 3)
 
     @property
     def time(self) -> float:
-        return float(self.data.time)
+        """Simulated time (s)."""
+        return self.view.time
 
     @property
     def dt(self) -> float:
@@ -205,48 +307,6 @@ class ArmController:
         return float(np.linalg.norm(p - self.cmd_pos)), rotation_angle(R, self.cmd_rot)
 
     # ---------------------------------------------------------------- control
-    def _ik(self, pos: np.ndarray, rot: np.ndarray) -> tuple[np.ndarray, float, float]:
-        """Joint positions for the site pose from the last command; returns (arm q, position error, rotation error)."""
-        mink, cfg, c = self.mink, self.config, self.c
-        self.task.set_target(mink.SE3.from_rotation_and_translation(mink.SO3.from_matrix(rot), pos))
-        ptol, rtol = float(c["ik_pos_tol"]), float(c["ik_rot_tol"])
-        sid = self._ik_site
-        perr = rerr = math.inf
-        for _ in range(int(c["ik_iterations"]) + 1):
-            d = cfg.data
-            perr = float(np.linalg.norm(d.site_xpos[sid] - pos))
-            rerr = rotation_angle(d.site_xmat[sid].reshape(3, 3), rot)
-            if perr < ptol and rerr < rtol:
-                break
-            try:
-                v = mink.solve_ik(cfg, [self.task, self.posture], 1.0, "daqp", damping=float(c["ik_damping"]),
-                                  limits=self.limits)
-            except mink.NoSolutionFound:
-                break
-            cfg.integrate_inplace(v, 1.0)
-        q = cfg.q[self._ik_q].copy()
-        # integration may overshoot a bound by rounding: the servos never get a target past the clamp
-        q = np.clip(q, self._lo, self._hi)
-        return q, perr, rerr
-
-    def solve_path(self, poses: Sequence[tuple[Sequence[float], np.ndarray]]) -> tuple[list[np.ndarray], bool]:
-        """Arm joint positions along fingertip poses (position, rotation matrix), each IK starting from the last,
-        from the commanded configuration, without commanding them: how the arm would follow that path.
-
-        Returns:
-            (joint positions per pose, whether every pose was reached within ``reach_tol`` / ``reach_rot_tol``).
-        """
-        saved = self.config.q.copy()
-        qs, ok = [], True
-        try:
-            for pos, rot in poses:
-                q, perr, rerr = self._ik(np.asarray(pos, float), np.asarray(rot, float))
-                qs.append(q)
-                ok = ok and perr <= float(self.c["reach_tol"]) and rerr <= float(self.c["reach_rot_tol"])
-        finally:
-            self.config.update(saved)
-        return qs, ok
-
     def apply(self, action: Sequence[float]) -> list[ControlEvent]:
         """Set a new goal from ``action`` (no physics step): IK, servo targets, gripper.
 
@@ -257,13 +317,13 @@ class ArmController:
         goal_pos = self.cmd_pos + a[:3] * self.max_dpos
         w = a[3:6] * self.max_drot
         goal_rot = self.mink.SO3.exp(w).as_matrix() @ self.cmd_rot if np.any(w) else self.cmd_rot
-        q, perr, rerr = self._ik(goal_pos, goal_rot)
+        q, perr, rerr = self.ik.solve(goal_pos, goal_rot)
         at_limit = tuple(n for n, v, lo, hi in zip(self.robot.arm_joints, q, self._lo, self._hi)
                          if v <= lo + LIMIT_EPS or v >= hi - LIMIT_EPS)
         out: list[ControlEvent] = []
-        if perr > float(self.c["reach_tol"]) or rerr > float(self.c["reach_rot_tol"]):
+        if not self.ik.reached(perr, rerr):
             # keep what the arm can do, not the goal: no wind-up past the workspace or a limit
-            pos, rot = self.robot.ee_pose(self.config.data)
+            pos, rot = self.robot.ee_pose(self.ik.config.data)
             kind = JOINT_LIMIT if at_limit else UNREACHABLE
             why = f"joint(s) {', '.join(at_limit)} at their limits" if at_limit else "out of reach"
             out.append(ControlEvent(kind, self.time, at_limit, perr,
@@ -278,7 +338,7 @@ class ArmController:
         self._q_from = self._q_ref.copy()
         self.q_cmd = q
         self.grip = float(a[6])
-        self.data.ctrl[self._fact] = self.finger_target(self.grip)
+        self.view.ctrl[self._fact] = self.finger_target(self.grip)
         self.events += out
         self.actions += 1
         return out
@@ -291,37 +351,25 @@ class ArmController:
         """The gripper value whose finger targets are ``width`` (m, finger to finger) apart (clipped to the stroke)."""
         return float(np.clip(1.0 - 2.0 * (width / 2.0) / self.finger_max, -1.0, 1.0))
 
+    def substep(self) -> None:
+        """Before a physics step: the servo targets one step further along the line from the previous command to
+        the new one (reached at the end of the control period)."""
+        k = self._phase + 1
+        a = min(1.0, k / self.substeps)
+        self._q_ref = self._q_from + a * (self.q_cmd - self._q_from)
+        # velocity feed-forward: a servo with joint damping d and gain kp lags a ramp by (d / kp) * qdot;
+        # leading the target by that much cancels it (no lead once the ramp has ended)
+        qdot = (self.q_cmd - self._q_from) / self.dt if k <= self.substeps else 0.0
+        self.view.ctrl[self._act] = np.clip(self._q_ref + self._lead * qdot, self._ctrl_lo, self._ctrl_hi)
+        self._phase = k
+
     def run(self, n: int) -> None:
-        """Advance ``n`` physics steps, the servo targets moving linearly from the previous command to the new one
-        over each control period."""
-        mj, m, d = self.mj, self.model, self.data
+        """Advance ``n`` physics steps under the current command."""
+        if self._step_physics is None:
+            raise UsageError("this controller was made without step_physics: it cannot advance the physics")
         for _ in range(n):
-            k = self._phase + 1
-            a = min(1.0, k / self.substeps)
-            self._q_ref = self._q_from + a * (self.q_cmd - self._q_from)
-            # velocity feed-forward: a servo with joint damping d and gain kp lags a ramp by (d / kp) * qdot;
-            # leading the target by that much cancels it (no lead once the ramp has ended)
-            qdot = (self.q_cmd - self._q_from) / self.dt if k <= self.substeps else 0.0
-            d.ctrl[self._act] = np.clip(self._q_ref + self._lead * qdot, self._ctrl_lo, self._ctrl_hi)
-            mj.mj_step(m, d)
-            self._phase = k
-            if self.on_step is not None:
-                self.on_step()
-
-    def run_policy(self, n: int, policy: Callable[[], Sequence[float]]) -> list[ControlEvent]:
-        """Advance ``n`` physics steps, asking ``policy()`` for a new action at every control tick (20 Hz).
-
-        The control clock carries over between calls, so short waits (a few physics steps) keep the 20 Hz rate.
-        """
-        out: list[ControlEvent] = []
-        while n > 0:
-            if self._phase >= self.substeps:
-                out += self.apply(policy())
-                self._phase = 0
-            k = min(n, self.substeps - self._phase)
-            self.run(k)
-            n -= k
-        return out
+            self.substep()
+            self._step_physics()
 
     def step(self, action: Sequence[float]) -> list[ControlEvent]:
         """One 20 Hz control step: :meth:`apply` the action, then run the physics for one control period."""

@@ -21,32 +21,17 @@ from ...model import table
 from ...model.task import Brick, Task
 from ...model.taskset import TaskSet, load_taskset, refuse_target_only, task_key, tier_from_path
 from ...validators.precheck import load_checked_task
-from ..executor.process import Executor, StepOutcome, pose_errors
+from ..executor.geometry import pose_errors
+from ..executor.outcome import StepOutcome
+from ..robots import DEFAULT, ROBOTS, check_robot, make_robot, make_scene  # noqa: F401  (re-exported)
 from ..world.params import SimParams, load_sim_params
 from ..sensors.perception import KINDS, NOISY, ORACLE
-from ..world.scene import INITIAL
 
 #: Cameras of ``run --render``'s before | after picture: the whole scene, then close on the product.
 BEFORE_CAMERA, AFTER_CAMERA = "external", "target"
 
 RAN, INFEASIBLE, ERROR = "ran", "infeasible", "error"
-#: The robot a run drives unless told: the Franka Panda (:mod:`.panda`); ``hand`` is the mocap-driven
-#: idealised gripper of :mod:`.gripper` (faster, and what the runner measured before the arm).
-ROBOT = "panda"
-#: The robots a run can drive, with how the outputs describe them.
-ROBOTS = {"hand": "mocap-driven idealised Franka-Hand gripper",
-          "panda": "Franka Panda arm (gymnasium-robotics assets) through the 20 Hz delta-pose controller"}
-
-
-def check_robot(robot: str) -> str:
-    """``robot`` if it is one of :data:`ROBOTS`.
-
-    Raises:
-        UsageError: any other name.
-    """
-    if robot not in ROBOTS:
-        raise UsageError(f"robot must be one of {', '.join(ROBOTS)}, not {robot!r}")
-    return robot
+ROBOT = DEFAULT
 
 
 def system_name(perception: str, robot: str = ROBOT) -> str:
@@ -77,28 +62,16 @@ def check_perception(perception: str, pose_noise_mm: float | None, yaw_noise_deg
     return out[0], out[1]
 
 
-def make_scene(task: Task, profile: WorkspaceProfile, params: SimParams, robot: str = ROBOT, spawn: str = INITIAL):
-    """The task's scene with ``robot`` in it: the hand's (:func:`.scene.build_scene`) or the Panda's
-    (:func:`.panda.build_panda_scene`), bricks spawned at ``spawn`` (``initial`` or ``target``)."""
-    if robot == "panda":
-        from ..robots.panda import build_panda_scene
+def physics_with(scene, watcher: Callable[[], None] | None) -> Callable[[], None]:
+    """One physics step of ``scene``, then ``watcher`` (the event monitor, a frame recorder), as a robot steps it."""
+    step = scene.step
+    if watcher is None:
+        return step
 
-        return build_panda_scene(task, profile, params, spawn=spawn)
-    from ..world.scene import build_scene
-
-    return build_scene(task, profile, params, spawn=spawn)
-
-
-def make_robot(scene, on_step: Callable[[], None] | None = None):
-    """The robot the executor drives on ``scene``, the one the scene holds (:func:`make_scene`): the mocap hand,
-    or :class:`.panda.PandaControl` on a :class:`.panda.PandaScene`; ``on_step`` runs after every physics step."""
-    from ..robots.panda import PandaControl, PandaScene
-
-    if isinstance(scene, PandaScene):
-        return PandaControl(scene, on_step)
-    from ..robots.mocap_hand import GripperControl
-
-    return GripperControl(scene, on_step)
+    def physics_step() -> None:
+        step()
+        watcher()
+    return physics_step
 
 
 def step_truth(scene, step, profile: WorkspaceProfile, tol) -> dict[str, Any]:
@@ -307,14 +280,15 @@ def run_task(path: str | Path, plan: Plan | str | Path | None = None, *, profile
 
         images.append(render_image(scene, BEFORE_CAMERA))
     from ...scoring.tolerances import load_tolerances
-    from .events import EventMonitor
+    from ..control.driver import MotionDriver, drive
+    from ..executor.process import Executor
     from ..sensors.perception import make_perception
+    from .events import EventMonitor
 
     seen = make_perception(perception, scene, seed=seed, key=rec.task, pose_noise_mm=pose_mm, yaw_noise_deg=yaw_deg)
     rec.perception["note"] = seen.describe()["note"]
     monitor = EventMonitor(scene)
-    arm = make_robot(scene, monitor)
-    ex = Executor(arm, seen, task, prof, prm, on_phase=monitor.phase)
+    arm = make_robot(scene, physics_with(scene, monitor))
     tol = load_tolerances()
 
     def after_step(o: StepOutcome) -> None:
@@ -323,7 +297,10 @@ def run_task(path: str | Path, plan: Plan | str | Path | None = None, *, profile
         if on_step is not None:
             on_step(o)
 
-    rec.steps = ex.run_plan(plan_obj, after_step)
+    driver = MotionDriver(arm.spec(), prm, seen, arm.planner(), on_phase=monitor.phase, on_report=after_step)
+    ex = Executor(driver.state, task, prof, prm, pose_sigma=pose_mm / 1000.0)
+    driver.start(ex.run_plan(plan_obj))
+    rec.steps = drive(driver, arm.proprioception, arm.step)
     rec.sim_s = scene.time
     rec.physics_warnings = scene.warnings()
     rec.events = [ev.to_dict() for ev in monitor.finish(rec.physics_warnings, getattr(arm, "events", ()))]

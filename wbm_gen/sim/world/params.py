@@ -2,7 +2,9 @@
 
 from __future__ import annotations
 
+import dataclasses
 from dataclasses import dataclass
+from functools import cached_property
 from importlib import resources
 from pathlib import Path
 from typing import Any, Mapping
@@ -18,9 +20,9 @@ _SECTIONS = ("solver", "contact", "brick", "plate", "pick_plate", "table", "grip
 # divides by zero mid-run, a zero mass fails MuJoCo's compiler); a stud polygon needs 3 sides.
 _INTEGER = {("solver", "iterations"), ("solver", "ls_iterations"), ("contact", "condim"),
             ("brick", "stud_segments"), ("plate", "collision_margin_studs"), ("executor", "straighten_rounds"),
-            ("executor", "retries"), ("events", "check_every"), ("controller", "ik_iterations"), ("render", "width"),
+            ("executor", "retries"), ("executor", "held_looks"), ("executor", "held_looks_between"), ("events", "check_every"), ("controller", "ik_iterations"), ("render", "width"),
             ("render", "height")}
-_POSITIVE = {("solver", "timestep"), ("executor", "speed"), ("executor", "vertical_speed"), ("executor", "control_dt"),
+_POSITIVE = {("solver", "timestep"), ("executor", "speed"), ("executor", "vertical_speed"),
              ("events", "check_every"), ("events", "max_speed"), ("brick", "density"),
              ("controller", "control_hz"), ("controller", "max_dpos"), ("controller", "max_drot"),
              ("gripper", "hand_mass"), ("gripper", "finger_mass"), ("gripper", "flange_mass"), ("render", "width"), ("render", "height"),
@@ -46,6 +48,57 @@ class SimParams:
             return self.__dict__["data"][section]
         except KeyError:
             raise AttributeError(section) from None
+
+    @cached_property
+    def executor_params(self) -> "ExecutorParams":
+        """The ``executor`` section, typed."""
+        return _typed(ExecutorParams, self.data["executor"])
+
+
+def _typed(cls: type, section: Mapping[str, Any]):
+    """``cls`` built from a checked section: integers stay integers, numbers become floats."""
+    kinds = {f.name: f.type for f in dataclasses.fields(cls)}
+    conv = {"int": int, "float": float, "bool": bool}
+    return cls(**{k: conv[kinds[k]](v) for k, v in section.items() if k in kinds})
+
+
+@dataclass(frozen=True)
+class ExecutorParams:
+    """The plan executor's settings (``executor`` in ``sim.yaml``; each key's origin is commented there).
+
+    Speeds are m/s, distances m, forces N, times s, angles deg.
+    """
+
+    speed: float
+    vertical_speed: float
+    clearance_z: float
+    pregrasp_z: float
+    press_depth: float
+    press_time: float
+    seat_check_tol: float
+    straighten_tilt: float
+    support_shift_max: float
+    straighten_rounds: int
+    grip_time: float
+    settle_time: float
+    retries: int
+    grasp_check_lift: float
+    grasp_check_tol: float
+    seated_tol: float
+    seat_force: float
+    press_force_max: float
+    engage_force: float
+    grasp_width_tol: float
+    press_centre_tol: float
+    centre_squeeze: bool
+    centre_force: float
+    pick_margin: float
+    held_creep: float
+    held_looks: int
+    held_looks_between: int
+    held_look_dt: float
+    neighbour_clearance: float
+    moved_tol: float
 
 
 _DEFAULT: SimParams | None = None
