@@ -5,6 +5,8 @@ from __future__ import annotations
 from dataclasses import asdict, dataclass, field
 from typing import Any
 
+import numpy as np
+
 
 @dataclass
 class StepOutcome:
@@ -64,3 +66,17 @@ class StepOutcome:
             if d[k] is not None:
                 d[k] = round(d[k], 6)
         return d
+
+
+@dataclass
+class Grasp:
+    """A held brick: where it sits below the hand (m, at the pick's heading) and the turn to the place heading."""
+
+    offset: np.ndarray
+    turn: float
+
+
+def press_record(why: str, at, through_grip: bool, force: float, seated: bool) -> dict[str, Any]:
+    """One push applied, as :attr:`StepOutcome.presses` records it."""
+    return {"why": why, "at": [round(float(v), 6) for v in at], "through_grip": through_grip,
+            "force_n": round(float(force), 3), "seated": bool(seated)}

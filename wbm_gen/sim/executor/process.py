@@ -1,11 +1,9 @@
 """The plan executor: the paper's per-step state machine as a decision process that yields motion commands.
 
-The executor sees the plan (and the task's target), the robot's proprioception (a
-:class:`~wbm_gen.sim.control.driver.RobotState`: the hand's commanded and measured pose, the finger width,
-the wrist force, the clock) and what it asks the perception for (an ``Observe`` command). It holds no
-robot, no perception and no simulator: :meth:`Executor.run_plan` is a generator of
-:mod:`~wbm_gen.sim.control.commands` that a :class:`~wbm_gen.sim.control.driver.MotionDriver` carries out,
-in the runner and in the environment's scripted policy alike.
+It sees the plan and target, the robot's proprioception (a :class:`~wbm_gen.sim.control.driver.RobotState`)
+and what it asks the perception for (``Observe``); it holds no robot, perception or simulator.
+:meth:`Executor.run_plan` is a generator of :mod:`~wbm_gen.sim.control.commands` that a
+:class:`~wbm_gen.sim.control.driver.MotionDriver` carries out, in the runner and the env's scripted policy alike.
 
 Phases per plan step: :meth:`~Executor.pick` (``observe`` -> ``pregrasp`` -> [``centre``] -> ``open`` ->
 ``descend`` -> ``grasp`` -> ``lift``, retried when the fingers say the brick did not come along),
@@ -20,39 +18,29 @@ high; ``straighten`` placed bricks found tilted; judge the step by the scoring t
 from __future__ import annotations
 
 import math
-from dataclasses import dataclass
 from typing import Any, Generator
 
 import numpy as np
 
-from ...model.graph import assembly_graph
-from ...model.grasp import closing_axis_local, hand_yaw
+from ...model.grasp import hand_yaw
 from ...model.plan import Plan, PlanStep
 from ...model.profile import WorkspaceProfile
 from ...model.rotation import rotate_xy
-from ...model.task import Brick, Task
+from ...model.task import Task
 from ...scoring.pose import planar_distance, wrap
-from ...scoring.tolerances import load_tolerances
 from ..control.commands import Close, Grip, Move, Observe, Open, Phase, Report, SetTarget, Wait
 from ..control.driver import RobotState
 from ..sensors.perception import Observed
-from ..world.params import ExecutorParams, SimParams
+from ..world.params import SimParams
 from . import geometry as geo
-from .outcome import StepOutcome
+from .belief import Belief
+from .outcome import Grasp, StepOutcome, press_record
 
-#: A generator of motion commands returning ``T`` (what the executor's phases are).
+#: A generator of motion commands (what the executor's phases are); its return value is the phase's result.
 Process = Generator[Any, Any, Any]
 
 
-@dataclass
-class _Grasp:
-    """A held brick: where it sits below the hand (m, at the pick's heading) and the turn to the place heading."""
-
-    offset: np.ndarray
-    turn: float
-
-
-class Executor:
+class Executor(Belief):
     """Runs plan steps as commands, deciding from proprioception and perception alone.
 
     Args:
@@ -69,21 +57,8 @@ class Executor:
 
     def __init__(self, robot: RobotState, task: Task, profile: WorkspaceProfile, params: SimParams,
                  pose_sigma: float = 0.0):
+        super().__init__(task, profile, params, pose_sigma)
         self.robot = robot
-        self.e: ExecutorParams = params.executor_params
-        self.prof = profile
-        self.tol = load_tolerances()
-        self._targets = {b.name: b for b in task.blocks}
-        self._graph = assembly_graph(task, profile)  # edge u -> v: v rests on u
-        #: Target bricks of the steps run so far, by name (what the executor believes is placed).
-        self.placed: dict[str, Brick] = {}
-        #: The latest observation of every brick in view.
-        self.seen: dict[str, Observed] = {}
-        #: Placed bricks' planar position averaged over the observations since they last moved (mean, count):
-        #: a still brick seen again and again is known better than any one noisy look at it.
-        self.tracked: dict[str, tuple[np.ndarray, int]] = {}
-        self._sigma = float(pose_sigma)
-        self._brick = ""
 
     # ----------------------------------------------------------------- helpers
     def _enter(self, out: StepOutcome | None, state: str) -> Process:
@@ -93,17 +68,8 @@ class Executor:
 
     def observe(self) -> Process:
         """A new observation of every brick in view (kept as :attr:`seen`; placed bricks also in :attr:`tracked`)."""
-        self.seen = yield Observe()
-        lim = geo.moved_limit(self._sigma, self.e.moved_tol)
-        for n in self.placed:
-            o = self.seen.get(n)
-            if o is not None:
-                self.tracked[n] = geo.tracked_update(self.tracked, n, np.asarray(o.pos[:2], float), lim)
+        self.take((yield Observe()))
         return self.seen
-
-    def transport_z(self) -> float:
-        """Hand height for horizontal moves: the tallest perceived structure, plus a held brick, plus ``clearance_z``."""
-        return geo.top_of_structure(self.seen.values(), self.prof) + self.e.clearance_z + self.prof.layer_height
 
     def transit(self, xy, yaw: float | None, z: float | None = None) -> Process:
         """Rise straight up to at least ``z`` (default :meth:`transport_z`), then move across to ``xy`` at that height.
@@ -247,14 +213,6 @@ class Executor:
         return out
 
     # ------------------------------------------------------------------ phases
-    def _closing(self, step: PlanStep) -> tuple[str, float, float]:
-        """(the brick-local axis the fingers close on, the brick's width across it m, the hand's yaw at the place)."""
-        prof = self.prof
-        # the brick-local axis the fingers close on is the one that lies along the grasp axis at the target
-        local = closing_axis_local(step.grasp.axis, step.rotation[2])
-        nominal = prof.brick_types[step.type].studs[{"x": 0, "y": 1}[local]] * prof.stud_pitch - prof.body_gap
-        return local, nominal, hand_yaw(step.grasp.axis)
-
     def pick(self, out: StepOutcome, step: PlanStep) -> Process:
         """Grasp the step's brick where it is perceived, retrying when the fingers say it did not come along.
 
@@ -285,7 +243,7 @@ class Executor:
             if squeezed:
                 yield from self._centre(out, step, local, above, pick_yaw)
             yield from self._enter(out, "open")
-            yield Open(self._pick_opening(nominal), e.grip_time)
+            yield Open(self.pick_opening(self.robot.max_opening, nominal), e.grip_time)
             yield from self._enter(out, "descend")
             yield Move((o.pos[0], o.pos[1], top - grip_depth), pick_yaw, e.vertical_speed)
             yield from self._enter(out, "grasp")
@@ -303,14 +261,14 @@ class Executor:
             yield Move((o.pos[0], o.pos[1], top - grip_depth + e.grasp_check_lift), None, e.vertical_speed)
             lifted = r.opening
             if abs(width - nominal) < e.grasp_width_tol and abs(lifted - nominal) < e.grasp_width_tol:
-                return _Grasp(rel, turn)
+                return Grasp(rel, turn)
             out.detail = (f"grasp attempt {attempt} failed: fingers at {width * 1000:.1f} mm, "
                           f"{lifted * 1000:.1f} mm after the lift, for a {nominal * 1000:.1f} mm brick")
             yield Open(opening, e.grip_time)
             yield Move((*r.target[:2], top + e.pregrasp_z), None, e.vertical_speed)
         return None
 
-    def carry(self, out: StepOutcome, step: PlanStep, grasp: _Grasp) -> Process:
+    def carry(self, out: StepOutcome, step: PlanStep, grasp: Grasp) -> Process:
         """Carry the held brick above its target, aimed at its perceived supporters (and away from placed neighbours
         by the held brick's uncertainty), look at it once more, and come down to just above the seat.
 
@@ -349,17 +307,17 @@ class Executor:
         yield from self._enter(out, "press")
         if through_grip:
             force, seated = yield from self._lower_until_seated((hx, hy), seat_hand_z, e.press_depth)
-            out.presses.append(_press_record("seat", (*aim, top_z), True, force, seated))
+            out.presses.append(press_record("seat", (*aim, top_z), True, force, seated))
         else:
             force, home = yield from self._lower_until_engaged((hx, hy), seat_hand_z)
-            out.presses.append(_press_record("set_down", (*aim, top_z), True, force, home))
+            out.presses.append(press_record("set_down", (*aim, top_z), True, force, home))
         yield from self._enter(out, "release")
         yield Open(opening, e.grip_time)
         yield Move((hx, hy, seat_hand_z + 0.02), None, e.vertical_speed)
         if not through_grip:
             yield from self._enter(out, "press")
             force, seated = yield from self.press_at(step.press_location)
-            out.presses.append(_press_record("seat", step.press_location, False, force, seated))
+            out.presses.append(press_record("seat", step.press_location, False, force, seated))
         if step.name in self._targets:
             self.placed[step.name] = self._targets[step.name]
 
@@ -374,7 +332,7 @@ class Executor:
             yield from self._enter(out, "repress")
             out.repressed = True
             force, seated = yield from self.press_at(step.press_location)
-            out.presses.append(_press_record("repress", step.press_location, False, force, seated))
+            out.presses.append(press_record("repress", step.press_location, False, force, seated))
             yield from self._enter(out, "observe")
             yield from self.observe()
             errors = self._errors(step)
@@ -388,39 +346,13 @@ class Executor:
             for name in tilted:
                 loc = self._support_point(name)
                 force, seated = yield from self.press_at(loc)
-                out.presses.append(_press_record("straighten", loc, False, force, seated))
+                out.presses.append(press_record("straighten", loc, False, force, seated))
             yield from self._enter(out, "observe")
             yield from self.observe()
             errors = self._errors(step)
         out.error_xy, out.error_z, out.error_yaw, out.tilt = errors
         self._judge(out, *errors)
         self._record_moves(out, before)
-
-    # ------------------------------------------------------------- decisions
-    def _neighbour_shift(self, name: str) -> tuple[float, float]:
-        """A shift (m) of the set-down aim away from placed bricks beside the target on its layer.
-
-        Side by side, Duplo bodies are one body gap (0.2 mm) apart: a brick set down a fraction of a millimetre
-        towards a neighbour lands on the neighbour's top edge and tips (measured on the Panda with 1 mm perception
-        noise: 20 of 60 tasks). Aimed away from each neighbour closer than a millimetre by two standard deviations
-        of the held brick's estimated place (at most ``neighbour_clearance``; nothing with exact perception), the
-        brick comes down clear of it and the stud chamfers pull it home as it seats (they centre up to about
-        1 mm). Neighbours on both sides of an axis cancel.
-        """
-        target = self._targets.get(name)
-        if target is None:
-            return 0.0, 0.0
-        push, _ = geo.neighbours(target, self.placed.values(), self.prof)
-        c = min(self.e.neighbour_clearance, 2.0 * geo.held_sigma(self._sigma, self.e.held_creep, self._looks(name)))
-        return tuple(c * float(np.clip(v, -1.0, 1.0)) for v in push)
-
-    def _looks(self, name: str) -> int:
-        """Looks at the held brick above its target: ``held_looks``, or ``held_looks_between`` for a brick that
-        goes between placed neighbours (no side to aim away from: the body gap alone, 0.1 mm each side)."""
-        target = self._targets.get(name)
-        between = (self._sigma > 0 and target is not None
-                   and geo.neighbours(target, self.placed.values(), self.prof)[1])
-        return max(1, self.e.held_looks_between if between else self.e.held_looks)
 
     def _held_offset(self, name: str, prior: np.ndarray) -> Process:
         """Where the held brick sits below the measured hand (m), from new observations and the grasp's estimate.
@@ -442,10 +374,6 @@ class Executor:
         w = geo.look_weight(self._sigma, self.e.held_creep, looks)
         return (1.0 - w) * np.asarray(prior, float) + w * measured
 
-    def _pick_opening(self, width: float) -> float:
-        """Finger opening at a pick for a brick ``width`` across: room for the clearance and the perception error."""
-        return min(self.robot.max_opening, width + 2 * (self.prof.gripper.clearance + self.e.pick_margin))
-
     def _centre(self, out: StepOutcome, step: PlanStep, local: str, above, pick_yaw: float) -> Process:
         """Squeeze the brick across the grasp axis and let go: it slides to the hand's centre line, square to it.
 
@@ -457,7 +385,7 @@ class Executor:
         across = pick_yaw + 90.0
         yield from self._enter(out, "centre")
         yield Move(above, across, e.speed)
-        yield Open(self._pick_opening(other), e.grip_time)
+        yield Open(self.pick_opening(self.robot.max_opening, other), e.grip_time)
         grip_z = above[2] - e.pregrasp_z - prof.gripper.grip_depth  # the grasp's depth below the top
         yield Move((above[0], above[1], grip_z), across, e.vertical_speed)
         # a light squeeze: sliding a brick on the plate takes a few tens of mN, and a full grip's elastic
@@ -468,88 +396,6 @@ class Executor:
         yield Open(other + 0.001, e.grip_time)
         # then clear of both faces before rising: an arm's hand drifts a fraction of a millimetre sideways as it
         # rises, and a pad still touching drags the brick along (measured on the Panda: 0.8 mm, tier1/task_006)
-        yield Open(self._pick_opening(other), e.grip_time)
+        yield Open(self.pick_opening(self.robot.max_opening, other), e.grip_time)
         yield Move(above, across, e.vertical_speed)
         yield Move(above, pick_yaw, e.speed)
-
-    def _errors(self, step: PlanStep) -> tuple[float, float, float, float]:
-        o = self.seen[step.name]
-        return geo.pose_errors(step, o.pos, o.yaw, o.tilt, self.prof)
-
-    def _judge(self, out: StepOutcome, exy: float, ez: float, eyaw: float, tilt: float) -> None:
-        """``placed`` iff the brick is within the scoring tolerances as observed; else say how it is off."""
-        t = self.tol
-        if geo.within((exy, ez, eyaw, tilt), t):
-            out.status = "placed"
-        elif tilt > t.tilt:
-            out.status, out.detail = "tilted", f"tilted {tilt:.1f} deg as observed"
-        elif exy > t.planar or eyaw > t.yaw:
-            out.status, out.detail = "misplaced", f"{exy * 1000:.1f} mm / {eyaw:.1f} deg off its target as observed"
-        else:
-            out.status = "not_seated"
-            out.detail = (f"{ez * 1000:+.1f} mm from its seat as observed (resting on stud tops or on nothing: "
-                          f"is what it rests on placed?)")
-
-    def _record_moves(self, out: StepOutcome, before: dict[str, Observed]) -> None:
-        """Which bricks placed before this step moved during it (observed), and which left their tolerances."""
-        lim = geo.moved_limit(self._sigma, self.e.moved_tol)
-        for n, b in before.items():
-            a = self.seen.get(n)
-            if a is None:
-                continue
-            d = float(np.linalg.norm(a.pos - b.pos))
-            if d > lim or a.tilt - b.tilt > self.e.straighten_tilt:
-                out.moved[n] = {"mm": round(d * 1000, 3), "tilt_deg": round(a.tilt, 3)}
-        for n in before:
-            a = self.seen.get(n)
-            if a is None or not geo.within(geo.pose_errors(self.placed[n], a.pos, a.yaw, a.tilt, self.prof), self.tol):
-                out.disturbed.append(n)
-        if out.disturbed and out.status == "placed":
-            out.detail = f"placed, but {', '.join(out.disturbed)} left its target as observed"
-
-    def _support_shift(self, step: PlanStep) -> tuple[float, float]:
-        """Mean planar offset (m) of the placed bricks the step's brick will rest on, as perceived, from their targets.
-
-        The brick is aimed at its supporters' studs as they are perceived, not at their nominal places: a sagging
-        cantilever sits a fraction of a millimetre off, and a brick aimed at the nominal pose then lands on the
-        stud tops. Capped at ``support_shift_max``. With a noisy perception the supporters' averaged positions
-        (:attr:`tracked`) are used, and a component within four standard errors of zero is taken as zero: the
-        noise, not a sag (a sag is a fraction of a millimetre, and an aim 1.4 mm off lands on the stud tops: at
-        three standard errors that happened once in 40 tasks at 1 mm noise, tier3/task_002).
-        """
-        names = [n for n in self._placed_supporters(step.name) if n in self.seen]
-        if not names:
-            return 0.0, 0.0
-        if self._sigma > 0:
-            shifts = [self.tracked[n][0] - np.asarray(self.placed[n].pos[:2]) for n in names]
-            # the mean of k tracked means, each of n_i looks: sigma / k * sqrt(sum 1 / n_i)
-            se = self._sigma / len(names) * math.sqrt(sum(1.0 / self.tracked[n][1] for n in names))
-        else:
-            shifts = [self.seen[n].pos[:2] - np.asarray(self.placed[n].pos[:2]) for n in names]
-            se = 0.0
-        sx, sy = (float(v) if abs(v) > 4 * se else 0.0 for v in np.mean(shifts, axis=0))
-        cap = self.e.support_shift_max
-        return float(np.clip(sx, -cap, cap)), float(np.clip(sy, -cap, cap))
-
-    def _placed_supporters(self, name: str) -> list[str]:
-        """Placed bricks that brick ``name`` rests on in the target (none for a layer-0 or unknown brick)."""
-        if name not in self._graph:
-            return []
-        return [u for u in self._graph.predecessors(name) if u in self.placed]
-
-    def _tilted(self) -> list[str]:
-        """Placed bricks perceived tilted more than ``straighten_tilt``, lowest first."""
-        lim = self.e.straighten_tilt
-        out = [n for n in self.placed if n in self.seen and self.seen[n].tilt > lim]
-        return sorted(out, key=lambda n: self.placed[n].pos[2])
-
-    def _support_point(self, name: str) -> tuple[float, float, float]:
-        """Where to press a tilted placed brick down (:func:`.geometry.support_point`)."""
-        supporters = [self.placed[u] for u in self._placed_supporters(name)]
-        return geo.support_point(self.placed[name], supporters, self.placed.values(),
-                                 self._graph.nodes[name]["layer"] == 0, self.prof)
-
-
-def _press_record(why: str, at, through_grip: bool, force: float, seated: bool) -> dict[str, Any]:
-    return {"why": why, "at": [round(float(v), 6) for v in at], "through_grip": through_grip,
-            "force_n": round(float(force), 3), "seated": bool(seated)}

@@ -5,7 +5,6 @@ from __future__ import annotations
 import math
 import time
 import zlib
-from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any, Callable, Sequence
 
@@ -17,12 +16,13 @@ from ...model.final_state import FinalState
 from ...model.io import dump_json, refuse_overwrite, write_atomic_many
 from ...model.plan import Plan, load_plan
 from ...model.profile import WorkspaceProfile, load_profile
-from ...model import table
 from ...model.task import Brick, Task
 from ...model.taskset import TaskSet, load_taskset, refuse_target_only, task_key, tier_from_path
 from ...validators.precheck import load_checked_task
 from ..executor.geometry import pose_errors
 from ..executor.outcome import StepOutcome
+from .record import ERROR, INFEASIBLE, RAN, ROBOT, RunRecord  # noqa: F401  (re-exported)
+from .report import render_table, summary_rows  # noqa: F401  (re-exported)
 from ..robots import DEFAULT, ROBOTS, check_robot, make_robot, make_scene  # noqa: F401  (re-exported)
 from ..world.params import SimParams, load_sim_params
 from ..sensors.perception import KINDS, NOISY, ORACLE
@@ -30,8 +30,6 @@ from ..sensors.perception import KINDS, NOISY, ORACLE
 #: Cameras of ``run --render``'s before | after picture: the whole scene, then close on the product.
 BEFORE_CAMERA, AFTER_CAMERA = "external", "target"
 
-RAN, INFEASIBLE, ERROR = "ran", "infeasible", "error"
-ROBOT = DEFAULT
 
 
 def system_name(perception: str, robot: str = ROBOT) -> str:
@@ -83,79 +81,6 @@ def step_truth(scene, step, profile: WorkspaceProfile, tol) -> dict[str, Any]:
     ok = exy <= tol.planar and abs(ez) <= tol.seat_z and eyaw <= tol.yaw and tilt <= tol.tilt
     return {"error_xy": round(exy, 6), "error_z": round(ez, 6), "error_yaw": round(eyaw, 4), "tilt": round(tilt, 4),
             "within_tolerance": bool(ok)}
-
-
-@dataclass
-class RunRecord:
-    """One task's run.
-
-    Attributes:
-        task: Task key (``tierN/task_NNN``).
-        tier: Tier number, or None.
-        path: Task file.
-        status: ``ran`` | ``infeasible`` (certified infeasible: reported, not run) | ``error``.
-        plan_source: ``solved`` or the plan file used.
-        steps: Per-step outcomes.
-        sim_s: Simulated time (s).
-        wall_s: Wall time of the whole task (s).
-        planning_s: Planning time (s): the solve, or the plan file's ``planning_ms``; None when the
-            plan file records none (``wbm-gen generate`` leaves it out so its files are reproducible).
-        final_state: Final-state file written, if any.
-        score: The scorer's ``TaskScore`` as a dict, when scored.
-        images: Pictures written.
-        error: What went wrong, for ``error`` / ``infeasible``.
-        robot: The robot that ran it (``hand``: the mocap-driven idealised hand; ``panda``: the Franka Panda arm).
-        perception: Where the executor's brick poses came from: ``name`` (``oracle`` | ``noisy``),
-            ``pose_noise_mm``, ``yaw_noise_deg``, ``seed`` and a ``note``.
-        physics_warnings: MuJoCo warnings raised during the run (name -> count), e.g. ``bad_qacc``
-            when the physics diverged and MuJoCo reset the state.
-        events: What the runner's monitor saw (see :mod:`.events`): fast bricks, bricks off the
-            table, hand contacts outside a grasp or press, the arm controller's missed goals and joint-limit
-            hits, MuJoCo warnings.
-
-    ``to_dict()`` adds ``triage``: for a run that did not succeed, ``{"class": planner|physics|control|executor,
-    "why": ...}`` (:func:`.triage.triage`), else None.
-    """
-
-    task: str
-    tier: int | None
-    path: str
-    status: str
-    plan_source: str = ""
-    steps: list[StepOutcome] = field(default_factory=list)
-    sim_s: float = 0.0
-    wall_s: float = 0.0
-    planning_s: float | None = 0.0
-    final_state: str | None = None
-    score: dict[str, Any] | None = None
-    images: list[str] = field(default_factory=list)
-    error: str | None = None
-    robot: str = ROBOT
-    perception: dict[str, Any] = field(default_factory=lambda: {"name": ORACLE})
-    physics_warnings: dict[str, int] = field(default_factory=dict)
-    events: list[dict[str, Any]] = field(default_factory=list)
-
-    def first_failed_step(self) -> StepOutcome | None:
-        """The first step whose brick was not placed, or that knocked a placed brick out of tolerance."""
-        return next((s for s in self.steps if not s.ok), None)
-
-    def to_dict(self) -> dict[str, Any]:
-        from .triage import triage
-
-        d = self._fields()
-        t = triage(d)
-        d["triage"] = None if t is None else {"class": t[0], "why": t[1]}
-        return d
-
-    def _fields(self) -> dict[str, Any]:
-        return {"task": self.task, "tier": self.tier, "path": self.path, "status": self.status,
-                "plan_source": self.plan_source, "robot": self.robot, "perception": self.perception,
-                "sim_s": round(self.sim_s, 3), "wall_s": round(self.wall_s, 3),
-                "planning_s": None if self.planning_s is None else round(self.planning_s, 6), "real_time_factor":
-                    round(self.sim_s / self.wall_s, 2) if self.wall_s else None,
-                "steps": [s.to_dict() for s in self.steps], "final_state": self.final_state,
-                "score": self.score, "images": self.images, "error": self.error,
-                "physics_warnings": self.physics_warnings, "events": self.events}
 
 
 def refuse_existing_outputs(key: str, out_dir: str | Path, render: bool) -> None:
@@ -403,87 +328,3 @@ def run_files(paths: Sequence[str | Path] | TaskSet, plans_dir: str | Path | Non
         if progress:
             progress(done, len(jobs))
     return [r for r in out if r is not None]
-
-
-def _as_dicts(records: Sequence[RunRecord | dict[str, Any]]) -> list[dict[str, Any]]:
-    return [r.to_dict() if isinstance(r, RunRecord) else r for r in records]
-
-
-def summary_rows(records: Sequence[RunRecord | dict[str, Any]]) -> list[dict[str, Any]]:
-    """Per-tier rows: tasks, ran, infeasible, errors, success rate and mean accuracy / violations over run tasks."""
-    records = _as_dicts(records)
-    groups: dict[Any, list[dict[str, Any]]] = {}
-    for r in records:
-        groups.setdefault(r["tier"], []).append(r)
-    rows = []
-    for tier in sorted(groups, key=lambda t: (t is None, t or 0)):
-        rows.append(_row(tier, groups[tier]))
-    rows.append(_row("total", list(records)))
-    return rows
-
-
-def _row(tier, rs):
-    scored = [r["score"] for r in rs if r["status"] == RAN and r["score"]]
-    mean = (lambda xs: (sum(xs) / len(xs)) if xs else None)
-    return {"tier": tier, "tasks": len(rs), "ran": sum(r["status"] == RAN for r in rs),
-            "infeasible": sum(r["status"] == INFEASIBLE for r in rs), "errors": sum(r["status"] == ERROR for r in rs),
-            "success": mean([1.0 if s["success"] else 0.0 for s in scored]),
-            "accuracy": mean([s["accuracy"] for s in scored]),
-            "violations": mean([s["stability_violation_rate"] for s in scored]),
-            "sim_s": sum(r["sim_s"] for r in rs), "wall_s": sum(r["wall_s"] for r in rs)}
-
-
-def render_table(records: Sequence[RunRecord | dict[str, Any]], fmt: str = "text") -> str:
-    """The per-tier table (``text`` | ``markdown``), then one line per task that did not succeed, with its
-    triage class (:mod:`.triage`)."""
-    from .triage import first_bad_step, triage
-
-    records = _as_dicts(records)
-    rows = summary_rows(records)
-    pct = (lambda v: "-" if v is None else f"{100 * v:.1f}%")
-    num = (lambda v: "-" if v is None else f"{v:.3f}")
-    head = ["tier", "tasks", "ran", "infeasible", "errors", "success", "accuracy", "violations", "sim s", "wall s"]
-    body = [[str(r["tier"]), str(r["tasks"]), str(r["ran"]), str(r["infeasible"]), str(r["errors"]),
-             pct(r["success"]), num(r["accuracy"]), num(r["violations"]), f"{r['sim_s']:.1f}", f"{r['wall_s']:.1f}"]
-            for r in rows]
-    lines = table.render_table(head, body, fmt, align="r")
-    notes = []
-    for r in records:
-        if r["status"] == ERROR:
-            notes.append(f"{r['task']}: error: {r['error']}")
-        elif r["status"] == INFEASIBLE:
-            notes.append(f"{r['task']}: certified infeasible, not run: {r['error']}")
-        elif r["score"] and not r["score"]["success"]:
-            bad = first_bad_step(r)
-            where = f"step {bad['step']} ({bad['name']}): {bad['status']}: {bad['detail']}" if bad else \
-                "every step placed as observed; the structure moved afterwards"
-            warn = r.get("physics_warnings") or {}
-            extra = f"; MuJoCo warnings {', '.join(f'{k} x{v}' for k, v in sorted(warn.items()))}" if warn else ""
-            evs = [e for e in r.get("events") or [] if e["kind"] != "mujoco_warning"]
-            if evs:
-                shown = "; ".join(_event_line(e) for e in evs[:3])
-                extra += f"; events: {shown}" + (f" and {len(evs) - 3} more" if len(evs) > 3 else "")
-            t = triage(r)
-            cls = f" [{t[0]}]" if t else ""
-            notes.append(f"{r['task']}: failed{cls} (accuracy {r['score']['accuracy']:.2f}); first bad {where}{extra}")
-    if notes:
-        lines += ["", *notes]
-    lines.append("")
-    kinds = sorted({_perception_line(r) for r in records if r["status"] == RAN}) or [_perception_line({})]
-    robots = sorted({r.get("robot", ROBOT) for r in records}) or [ROBOT]
-    lines += [f"robot: {name} ({ROBOTS.get(name, '?')})" for name in robots] + [f"perception: {k}" for k in kinds]
-    return "\n".join(lines)
-
-
-def _event_line(e: dict[str, Any]) -> str:
-    from .events import Event
-
-    return Event(e["kind"], e["brick"], e["t0"], e["t1"], e["value"], e.get("state", "")).line()
-
-
-def _perception_line(r: dict[str, Any]) -> str:
-    p = r.get("perception") or {"name": ORACLE}
-    if p.get("name") == NOISY:
-        return (f"noisy: exact poses plus seeded Gaussian errors, {p['pose_noise_mm']:g} mm per axis and "
-                f"{p['yaw_noise_deg']:g} deg, per observation (seed {p.get('seed')})")
-    return "oracle: exact brick poses read from the simulator (through the perception module)"
