@@ -53,8 +53,13 @@ def _struct(obj) -> dict:
     return out
 
 
-def digest(model) -> dict:
-    """Counts (``n*`` sizes) and a short hash per field group (``body``, ``geom``, ``opt`` ...) of a model."""
+#: The start state of a scene's data (after ``mj_forward``): the robot's start pose, every body's pose.
+_STATE = ("qpos", "qvel", "ctrl", "mocap_pos", "mocap_quat", "xpos", "xquat", "sensordata")
+
+
+def digest(scene) -> dict:
+    """Counts (``n*`` sizes) and a short hash per field group (``body``, ``geom``, ``opt`` ...) of a scene's model, and its start state."""
+    model, data = scene.model, scene.data
     sizes, groups = {}, {}
     for k in sorted(dir(model)):
         if k.startswith("_") or k in _LOCAL or k.endswith("_pathadr"):
@@ -66,6 +71,7 @@ def digest(model) -> dict:
         elif isinstance(v, np.ndarray):
             groups.setdefault(k.split("_")[0], []).append((k, _canonical(v)))
     groups["names"] = [("names", bytes(model.names))]
+    groups["state"] = [(k, _canonical(getattr(data, k))) for k in _STATE]
     structs = {"opt": model.opt, "stat": model.stat}
     structs.update({f"vis.{k}": getattr(model.vis, k) for k in ("global_", "quality", "headlight", "map", "scale", "rgba")})
     for name, obj in structs.items():
@@ -80,7 +86,7 @@ def digest(model) -> dict:
 
 
 def build(dataset: Path, tier: int, task: str, spawn: str, robot: str, variant: str):
-    """The compiled model of one case, through the public scene builders (the same calls before and after)."""
+    """The scene of one case, through the public scene builders (the same calls before and after)."""
     from wbm_gen.model import load_task
     from wbm_gen.model.profile import load_profile
     from wbm_gen.sim.world.params import load_sim_params, with_overrides
@@ -95,14 +101,14 @@ def build(dataset: Path, tier: int, task: str, spawn: str, robot: str, variant: 
     if robot == "hand":
         from wbm_gen.sim.world.scene import build_scene
 
-        return build_scene(t, prof, prm, spawn, **kw).model
+        return build_scene(t, prof, prm, spawn, **kw)
     from wbm_gen.sim.robots.panda_model import build_panda_scene
 
     if variant == "cameras":
         from wbm_gen.sim.sensors.cameras import add_policy_cameras
 
         kw["edit"] = lambda spec: add_policy_cameras(spec, prof)
-    return build_panda_scene(t, prof, prm, spawn, **kw).model
+    return build_panda_scene(t, prof, prm, spawn, **kw)
 
 
 def main(argv: list[str] | None = None) -> int:

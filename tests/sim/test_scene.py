@@ -10,8 +10,8 @@ import numpy as np
 import pytest
 
 from wbm_gen.model import Brick, SimError, TaskError, load_task, make_task
-from wbm_gen.sim import build_scene, load_sim_params, scene_xml
-from wbm_gen.sim.world.scene import TARGET
+from wbm_gen.sim import build_scene, load_sim_params
+from wbm_gen.sim.world.scene import TARGET, import_mujoco
 
 
 def test_scene_compiles_for_a_released_task_with_bricks_in_their_poses(gt, profile):
@@ -50,15 +50,16 @@ def test_bricks_are_hollow_with_studs_walls_and_tubes_from_the_catalog(profile):
 
 def test_plate_studs_have_collision_only_under_the_target(profile):
     task = make_task([Brick("a", "brick_2x2", "red", (0.008, 0.156, 0.0), (0, 0, 0))])
-    xml = scene_xml(task, profile, spawn=TARGET)
-    live = xml.count('class="static" type="mesh" mesh="stud"')
-    visual = xml.count('class="visual" type="mesh" mesh="stud"')
-    assert live == 16 and live + visual == 24 * 24  # 2x2 cells plus a one-stud margin
+    m = build_scene(task, profile, spawn=TARGET).model
+    plate = m.body("assembly_plate").id
+    studs = [g for g in range(m.ngeom) if m.geom_bodyid[g] == plate and m.geom_type[g] == import_mujoco().mjtGeom.mjGEOM_MESH]
+    live = [g for g in studs if m.geom_contype[g] or m.geom_conaffinity[g]]
+    assert len(live) == 16 and len(studs) == 24 * 24  # 2x2 cells plus a one-stud margin
 
 
 def test_spawn_initial_needs_initial_blocks(profile):
     with pytest.raises(TaskError, match="initial_blocks"):
-        scene_xml(make_task([Brick("a", "brick_2x2", "red", (0.008, 0.156, 0.0), (0, 0, 0))]), profile)
+        build_scene(make_task([Brick("a", "brick_2x2", "red", (0.008, 0.156, 0.0), (0, 0, 0))]), profile)
 
 
 # The sources sim.yaml may cite: its header defines "notes" (the design notes, measured here) and "tuned"
@@ -202,7 +203,8 @@ def test_overrides_copy_the_parameters_and_reach_the_compiled_model(profile):
     awake = with_overrides(base, {"solver": {"sleep": False}})
     assert base.solver["sleep"] is True and awake.solver["sleep"] is False
     task = make_task([Brick("a", "brick_2x2", "red", (0.008, 0.156, 0.0), (0, 0, 0))])
-    assert '<flag sleep="enable"/>' in scene_xml(task, profile, base, spawn="target")
-    assert '<flag sleep="disable"/>' in scene_xml(task, profile, awake, spawn="target")
+    sleep = int(import_mujoco().mjtEnableBit.mjENBL_SLEEP)
+    assert build_scene(task, profile, base, spawn="target").model.opt.enableflags & sleep
+    assert not build_scene(task, profile, awake, spawn="target").model.opt.enableflags & sleep
     with pytest.raises(ProfileError, match="unknown section 'solvr'"):
         with_overrides(base, {"solvr": {"sleep": False}})

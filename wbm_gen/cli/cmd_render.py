@@ -16,7 +16,7 @@ import argparse
 
 from .common import EXIT_OK, add_profile_arg, existing_paths, int_range, profile_from_args
 
-#: Largest image: the scene's offscreen framebuffer (offwidth x offheight in wbm_gen/sim/scene.py);
+#: Largest image: the scene's offscreen framebuffer (``OFFSCREEN`` in wbm_gen/sim/world/compose.py);
 #: MuJoCo refuses a bigger renderer.
 MAX_WIDTH, MAX_HEIGHT = 1920, 1080
 

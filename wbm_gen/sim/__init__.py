@@ -35,9 +35,9 @@ from .robots.mocap_hand import GripperControl, Robot
 from .world.params import SimParams, load_sim_params, with_overrides
 from .sensors.perception import NoisyPerception, Perception, make_perception
 from .run.runner import RunRecord, final_state_of, render_table, run_files, run_task, summary_rows
-from .world.scene import Scene, build_scene, scene_xml
+from .world.scene import Scene, build_scene
 
 __all__ = ["Executor", "GripperControl", "NoisyPerception", "Perception", "Robot", "RunRecord", "Scene", "SimParams",
            "StepOutcome", "make_perception",
            "build_scene", "final_state_of", "load_sim_params", "render_table", "run_files", "run_task",
-           "scene_xml", "summary_rows", "with_overrides"]
+           "summary_rows", "with_overrides"]

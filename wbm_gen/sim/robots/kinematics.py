@@ -22,7 +22,7 @@ What this module adds to the package's model, and why:
   the flange, its z axis pointing back out of the hand (up when the hand points down);
 - a base pose from the workspace profile's ``robot`` section and a floor.
 
-mujoco is imported inside functions only (:func:`.scene.import_mujoco`).
+mujoco is imported inside functions only (:func:`..world.common.import_mujoco`).
 """
 
 from __future__ import annotations
@@ -38,7 +38,7 @@ import numpy as np
 
 from ...model.errors import ProfileError, SimError
 from ...model.profile import RobotMount, WorkspaceProfile, load_profile
-from ..world.scene import import_mujoco
+from ..world.common import import_mujoco
 
 if TYPE_CHECKING:
     import mujoco

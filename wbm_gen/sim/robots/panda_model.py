@@ -1,12 +1,9 @@
 """The Panda's task scene: the task's world with the Franka Panda attached at the profile's base.
 
-The scene is composed with ``mujoco.MjSpec``: the task's bricks, plates and table come from
-:func:`..world.scene.scene_xml` (so they are exactly the hand scene's), the idealised hand and everything
-that belongs to it (its mocap target, weld, finger actuators, wrist sensors, finger exclude) is
-removed, and the Panda of :mod:`.kinematics` is attached at the profile's base with
-:func:`.kinematics.attach_panda`. Two things of the Panda are set to the hand's tuned values, so a grip
-behaves the same on both: its finger collision geoms are pads (they touch a brick's solid grip hull,
-not its thin walls; the scene's ``pad`` contact parameters, ``gripper.pad_*``), and its finger
+The Panda of :mod:`.kinematics` is attached to the composed world (:func:`..world.compose.compose_world`)
+with :func:`.kinematics.attach_panda`. Two things of the Panda are set to the idealised hand's tuned
+values, so a grip behaves the same on both: its finger collision geoms are pads (they touch a brick's
+solid grip hull, not its thin walls; the world's pad contact, ``gripper.pad_*``), and its finger
 servos are the hand's spring grip (``gripper.finger_kp``).
 """
 
@@ -15,26 +12,20 @@ from __future__ import annotations
 from dataclasses import dataclass, field
 from typing import Any, Callable, Sequence
 
-
-from ...model.profile import WorkspaceProfile, load_profile
+from ...model.profile import WorkspaceProfile
 from ...model.task import Task
-from ..world.params import SimParams, load_sim_params
+from ..world.common import STATIC, import_mujoco, pad_geom
+from ..world.params import SimParams
+from ..world.scene import INITIAL, Scene, build_scene
 from .kinematics import ARM_JOINTS, FINGERTIP_Z, PREFIX, Robot, attach_panda, mount, robot_from_model
-from ..world.scene import INITIAL, Scene, import_mujoco, scene_xml
 
-#: What the idealised hand adds to a scene (bodies under the world, then the rest by name).
-_HAND_BODIES = ("hand_target", "flange", "hand")
-_HAND_ACTUATORS = ("finger_left", "finger_right")
-_HAND_SENSORS = ("wrist_force", "wrist_torque")
-#: Collision bits of the scene's pad class (scene.py): a pad touches brick grip hulls (2) and the static world (4).
-_PAD_CONTYPE, _PAD_CONAFFINITY = 2, 4
 #: Where the finger bodies sit on link 7 (chain.xml: pos 0 0 0.1654).
 _FINGER_ROOT_Z = 0.1654
 
 
 @dataclass
 class PandaScene(Scene):
-    """A :class:`.scene.Scene` whose robot is the Panda.
+    """A :class:`..world.scene.Scene` whose robot is the Panda, arm in its ready pose, fingers open.
 
     Attributes:
         robot: Handles of the Panda in this scene's model.
@@ -42,28 +33,28 @@ class PandaScene(Scene):
 
     robot: Robot | None = field(default=None, repr=False)
 
+    @classmethod
+    def attach_robot(cls, spec: Any, profile: WorkspaceProfile, params: SimParams) -> None:
+        """Attach the Panda at the profile's base, pad its fingers and stiffen its servos.
+
+        Raises:
+            SimError: the Panda's assets are missing. ProfileError: the profile has no ``robot`` section.
+        """
+        attach_panda(spec, mount(profile))
+        _pad_fingers(spec, profile, params)
+        _stiffen_arm(spec, [PREFIX + n for n in ARM_JOINTS], params)
+
+    def start(self) -> None:
+        """Find the Panda's handles (:attr:`robot`) and set its joints to the ready pose, fingers open."""
+        self.robot = robot = robot_from_model(self.model, mount(self.profile))
+        for n in robot.arm_joints + robot.finger_joints:
+            a = self.model.joint(n).qposadr[0]
+            self.data.qpos[a] = robot.home[a]
+
     def robot_body_ids(self) -> list[int]:
         """Body ids of the arm, the hand and its fingers (every body the Panda attached)."""
         m = self.model
         return [i for i in range(m.nbody) if m.body(i).name.startswith(PREFIX)]
-
-
-def _remove_hand(spec: Any) -> None:
-    """Delete the idealised hand from a scene spec (whichever of its layouts the scene has)."""
-    for name in _HAND_BODIES:
-        body = spec.body(name)
-        if body is not None and body.parent is not None and body.parent.name == "world":
-            spec.delete(body)
-    for eq in list(spec.equalities):
-        spec.delete(eq)
-    for ex in list(spec.excludes):
-        spec.delete(ex)
-    for act in list(spec.actuators):
-        if act.name in _HAND_ACTUATORS:
-            spec.delete(act)
-    for sen in list(spec.sensors):
-        if sen.name in _HAND_SENSORS:
-            spec.delete(sen)
 
 
 def _pad_fingers(spec: Any, profile: WorkspaceProfile, params: SimParams) -> None:
@@ -76,21 +67,19 @@ def _pad_fingers(spec: Any, profile: WorkspaceProfile, params: SimParams) -> Non
     inner face on the closing plane at zero opening and its lower end at the fingertip site, with the
     scene's pad contact (``gripper.pad_*``). The capsules keep colliding with the static world only.
     """
-    gp, c, pg = params.gripper, params.contact, profile.gripper
+    gp, pg = params.gripper, profile.gripper
     length = float(gp["finger_length"])
     for side, sign in (("leftfinger", 1.0), ("rightfinger", -1.0)):
         body = spec.body(f"{PREFIX}panda0_{side}")
         for g in body.geoms:
             if g.contype or g.conaffinity:
-                g.contype, g.conaffinity = 0, _PAD_CONAFFINITY
+                g.contype, g.conaffinity = 0, STATIC
         # finger frame: the finger slides along +-y (left +y opens), the fingertips end at z = FINGERTIP_Z - 0.1654
         tip = FINGERTIP_Z - _FINGER_ROOT_Z
         body.add_geom(name=f"pad_{side}", type=import_mujoco().mjtGeom.mjGEOM_BOX,
                       pos=[0.0, sign * pg.finger_thickness / 2, tip - length / 2],
-                      size=[pg.finger_width / 2, pg.finger_thickness / 2, length / 2],
-                      contype=_PAD_CONTYPE, conaffinity=_PAD_CONAFFINITY, priority=1,
-                      friction=list(gp["pad_friction"]), solimp=list(gp["pad_solimp"]), solref=list(gp["pad_solref"]),
-                      condim=int(c["condim"]), mass=0.0, group=3, rgba=[0.15, 0.15, 0.15, 1.0],
+                      size=[pg.finger_width / 2, pg.finger_thickness / 2, length / 2], **pad_geom(params),
+                      mass=0.0, group=3,
                       # not the finger class's 1 mm margin: it holds a pad 0.5 mm off the brick (measured:
                       # the fingers stopped 1.1 mm wider than the brick)
                       margin=0.0, gap=0.0)
@@ -119,34 +108,10 @@ def _stiffen_arm(spec: Any, robot_arm_joints: Sequence[str], params: SimParams) 
 def build_panda_scene(task: Task, profile: WorkspaceProfile | None = None, params: SimParams | None = None,
                       spawn: str = INITIAL, plate_cells: set[tuple[int, int]] | None = None,
                       edit: Callable[[Any], None] | None = None) -> PandaScene:
-    """Compile a task's scene with the Panda at the profile's base, arm in its ready pose, fingers open.
-
-    Args:
-        task, profile, params, spawn, plate_cells: As for :func:`.scene.build_scene`.
-        edit: Called with the composed ``MjSpec`` just before it is compiled (e.g. to add cameras).
+    """Compile a task's scene with the Panda at the profile's base: :func:`..world.scene.build_scene` with ``robot="panda"``.
 
     Raises:
-        UsageError / TaskError: as :func:`.scene.scene_xml`. SimError: the Panda's assets are missing.
-        ProfileError: the profile has no ``robot`` section.
+        UsageError / TaskError: as :func:`..world.compose.compose_world`. SimError: the Panda's assets are
+        missing. ProfileError: the profile has no ``robot`` section.
     """
-    mj = import_mujoco()
-    prof = profile or load_profile()
-    prm = params or load_sim_params()
-    base = mount(prof)
-    spec = mj.MjSpec.from_string(scene_xml(task, prof, prm, spawn, plate_cells))
-    _remove_hand(spec)
-    attach_panda(spec, base)
-    _pad_fingers(spec, prof, prm)
-    _stiffen_arm(spec, [PREFIX + n for n in ARM_JOINTS], prm)
-    if edit is not None:
-        edit(spec)
-    model = spec.compile()
-    data = mj.MjData(model)
-    robot = robot_from_model(model, base)
-    for n in robot.arm_joints + robot.finger_joints:
-        a = model.joint(n).qposadr[0]
-        data.qpos[a] = robot.home[a]
-    mj.mj_forward(model, data)
-    bricks = task.initial_blocks if spawn == INITIAL else task.blocks
-    ids = {b.name: model.body(f"brick:{b.name}").id for b in bricks}
-    return PandaScene(task, prof, prm, model, data, ids, spawn, "", robot)
+    return build_scene(task, profile, params, spawn, plate_cells, robot=PandaScene, edit=edit)

@@ -25,9 +25,12 @@ from typing import Any, Sequence
 
 import numpy as np
 
+from ..world.compose import TABLE_X
+
 #: Executor states in which the hand may touch the structure (it is pressing on it).
 PRESSING = ("press", "repress", "straighten")
-#: The idealised hand's bodies (scene.scene_xml).
+
+
 def robot_body_ids(scene) -> list[int]:
     """Body ids of the scene's robot: the hand's, or the Panda's links and fingers (``Scene.robot_body_ids``)."""
     return list(scene.robot_body_ids())
@@ -93,8 +96,8 @@ class EventMonitor:
         self._is_brick[self._bodies] = np.arange(len(self._bodies))
         tx, ty, _ = scene.params.table["size"]
         top = scene.profile.assembly_z - float(scene.params.plate["thickness"])
-        # the table box is centred at x 0.3 (scene.scene_xml); a brick off its top or below it has left
-        self._box = (0.3 - tx, 0.3 + tx, -ty, ty, top - 0.01)
+        # a brick off the table's top or below it has left
+        self._box = (TABLE_X - tx, TABLE_X + tx, -ty, ty, top - 0.01)
         self.events: list[Event] = []
         self._open: dict[tuple[str, str], Event] = {}
         self._n = 0

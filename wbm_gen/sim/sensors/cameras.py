@@ -9,7 +9,8 @@ import numpy as np
 
 from ...model.profile import WorkspaceProfile
 from ..robots.kinematics import FLANGE_Z, PREFIX
-from ..world.scene import _look_at, import_mujoco
+from ..world.common import g6v, import_mujoco
+from ..world.compose import look_at
 
 AGENTVIEW, EYE_IN_HAND = "agentview", "eye_in_hand"
 CAMERAS = (AGENTVIEW, EYE_IN_HAND)
@@ -32,7 +33,7 @@ def add_policy_cameras(spec: Any, profile: WorkspaceProfile) -> None:
     ys = [(ap.ymin + ap.ymax) / 2] + [(p.ymin + p.ymax) / 2 for p in picks]
     target = (float(np.mean(xs)), float(np.mean(ys)), profile.assembly_z)
     pos = (base.base_pos[0] + AGENTVIEW_DISTANCE * hx, base.base_pos[1] + AGENTVIEW_DISTANCE * hy, AGENTVIEW_HEIGHT)
-    right, up = np.array([float(v) for v in _look_at(pos, target).split()]).reshape(2, 3)
+    right, up = np.reshape(g6v(look_at(pos, target)), (2, 3))
     quat = np.zeros(4)
     # a camera's frame: x right, y up, z backwards (it looks along -z)
     import_mujoco().mju_mat2Quat(quat, np.column_stack([right, up, np.cross(right, up)]).reshape(-1))
