@@ -10,7 +10,6 @@ from __future__ import annotations
 import argparse
 import hashlib
 import json
-import os
 import sys
 from pathlib import Path
 
@@ -114,13 +113,16 @@ def build(dataset: Path, tier: int, task: str, spawn: str, robot: str, variant: 
 def main(argv: list[str] | None = None) -> int:
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("--write", metavar="FILE", required=True, help="JSON file of the digests of every case")
-    ap.add_argument("--dataset", default=os.environ.get("WBM_DATASET", "/work/shared/workbenchmark-dataset"))
+    ap.add_argument("--dataset", default=None, help="the released set (default: $WBM_DATASET or the usual place)")
     ap.add_argument("--source", default="", help="what built the models (recorded in the file)")
     args = ap.parse_args(argv)
     import mujoco
 
+    from wbm_gen.model.dataset import default_dataset
+
+    dataset = Path(args.dataset) if args.dataset else default_dataset()
     out = {"mujoco": mujoco.__version__, "source": args.source,
-           "cases": {cid: digest(build(Path(args.dataset), *rest)) for cid, *rest in CASES}}
+           "cases": {cid: digest(build(dataset, *rest)) for cid, *rest in CASES}}
     Path(args.write).write_text(json.dumps(out, indent=0, sort_keys=True) + "\n")
     return 0
 

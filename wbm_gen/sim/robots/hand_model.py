@@ -1,10 +1,4 @@
-"""The idealised mocap hand's model: a Franka-Hand-like gripper welded softly to a mocap target, attached to a task's world.
-
-The hand origin is midway between the fingertips, at their lower end. The mocap weld drags a light
-flange; the hand hangs from it through the wrist force/torque sensor (a child body without a joint),
-so the sensor reads what the flange transmits: the hand's weight, a held brick, and every contact
-on the hand or fingers. :class:`.mocap_hand.GripperControl` drives it.
-"""
+"""The idealised mocap hand's model (a Franka-Hand-like gripper welded softly to a mocap target), attached to a task's world."""
 
 from __future__ import annotations
 
@@ -28,6 +22,11 @@ def attach_hand(spec: Any, profile: WorkspaceProfile, params: SimParams) -> None
     Also its finger position servos (actuators ``finger_left`` / ``finger_right``, a spring grip of
     ``gripper.finger_kp`` up to twice ``gripper.grip_force``), the wrist sensors ``wrist_force`` /
     ``wrist_torque`` at site ``wrist``, the ``wrist`` camera and the fingers' mutual contact exclude.
+
+    The hand origin is midway between the fingertips, at their lower end. The mocap weld drags a light
+    flange; the hand hangs from it through the wrist force/torque sensor (a child body without a joint),
+    so the sensor reads what the flange transmits: the hand's weight, a held brick, and every contact on
+    the hand or fingers. :class:`.mocap_hand.GripperControl` drives it.
     """
     mj = import_mujoco()
     gp, pg = params.gripper, profile.gripper

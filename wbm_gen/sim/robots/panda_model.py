@@ -1,11 +1,4 @@
-"""The Panda's task scene: the task's world with the Franka Panda attached at the profile's base.
-
-The Panda of :mod:`.kinematics` is attached to the composed world (:func:`..world.compose.compose_world`)
-with :func:`.kinematics.attach_panda`. Two things of the Panda are set to the idealised hand's tuned
-values, so a grip behaves the same on both: its finger collision geoms are pads (they touch a brick's
-solid grip hull, not its thin walls; the world's pad contact, ``gripper.pad_*``), and its finger
-servos are the hand's spring grip (``gripper.finger_kp``).
-"""
+"""The Panda's task scene: the task's world with the Franka Panda attached at the profile's base."""
 
 from __future__ import annotations
 
@@ -35,7 +28,11 @@ class PandaScene(Scene):
 
     @classmethod
     def attach_robot(cls, spec: Any, profile: WorkspaceProfile, params: SimParams) -> None:
-        """Attach the Panda at the profile's base, pad its fingers and stiffen its servos.
+        """Attach the Panda of :mod:`.kinematics` at the profile's base, pad its fingers and stiffen its servos.
+
+        Two things of the Panda are set to the idealised hand's tuned values, so a grip behaves the same on
+        both: its finger collision geoms are pads (they touch a brick's solid grip hull, not its thin walls),
+        and its finger servos are the hand's spring grip (``gripper.finger_kp``).
 
         Raises:
             SimError: the Panda's assets are missing. ProfileError: the profile has no ``robot`` section.
@@ -65,7 +62,7 @@ def _pad_fingers(spec: Any, profile: WorkspaceProfile, params: SimParams) -> Non
     tier1/task_001). A Franka fingertip is a flat rubber pad; each finger gets a box pad of the
     profile's finger width and thickness along the finger's length (``gripper.finger_length``), its
     inner face on the closing plane at zero opening and its lower end at the fingertip site, with the
-    scene's pad contact (``gripper.pad_*``). The capsules keep colliding with the static world only.
+    world's pad contact (:func:`..world.common.pad_geom`). The capsules keep colliding with the static world only.
     """
     gp, pg = params.gripper, profile.gripper
     length = float(gp["finger_length"])

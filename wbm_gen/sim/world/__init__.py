@@ -1,1 +1,1 @@
-"""world"""
+"""The task's world: parameters, its composition (table, plates, bricks, lights, cameras), the compiled scene, physics checks, pictures."""

@@ -1,11 +1,4 @@
-"""Hollow Duplo bricks from the catalog: their collision geometry and their bodies in a scene spec.
-
-Brick frame: origin at the footprint centre on the bottom face (the task's ``pos``), yaw about z.
-A brick is a top slab with studs (convex chamfered meshes), four side walls and underside tubes at
-the inner stud-grid corners. Walls and tubes squeeze the studs below them by ``wall_interference``
-/ ``tube_interference`` from both sides, so a seated brick is held by contact friction alone (no
-weld, snap or kinematic attachment).
-"""
+"""Hollow Duplo bricks from the catalog: their collision geometry and their bodies in a scene spec."""
 
 from __future__ import annotations
 
@@ -53,7 +46,14 @@ def add_stud_mesh(spec: Any, profile: WorkspaceProfile, params: SimParams) -> No
 
 @dataclass
 class BrickGeometry:
-    """The collision boxes, tubes and studs of one catalog type, in the brick frame."""
+    """The collision boxes, tubes and studs of one catalog type, in the brick frame.
+
+    Brick frame: origin at the footprint centre on the bottom face (the task's ``pos``), yaw about z.
+    A brick is a top slab with studs (convex chamfered meshes), four side walls and underside tubes at
+    the inner stud-grid corners. Walls and tubes squeeze the studs below them by ``wall_interference``
+    / ``tube_interference`` from both sides, so a seated brick is held by contact friction alone (no
+    weld, snap or kinematic attachment).
+    """
 
     boxes: list[tuple[tuple[float, float, float], tuple[float, float, float]]]  # (pos, half sizes)
     tubes: list[tuple[float, float]]

@@ -8,6 +8,7 @@ from typing import Any, Callable
 
 import numpy as np
 
+from ...model.errors import UsageError
 from ...model.profile import WorkspaceProfile, load_profile
 from ...model.rotation import quat_to_rpy
 from ...model.task import Brick, Task
@@ -15,7 +16,7 @@ from .common import import_mujoco
 from .compose import INITIAL, TARGET, compose_world, spawned_bricks
 from .params import SimParams, load_sim_params
 
-__all__ = ["INITIAL", "ROBOTS", "TARGET", "Scene", "build_scene", "import_mujoco"]
+__all__ = ["INITIAL", "ROBOTS", "TARGET", "Scene", "build_scene", "import_mujoco", "scene_type"]
 
 #: The robots a scene can hold: name -> ``module:class`` of its :class:`Scene` subclass under
 #: ``wbm_gen.sim.robots`` (imported when asked for; a new robot adds itself here).
@@ -119,10 +120,12 @@ def scene_type(robot: str | type[Scene]) -> type[Scene]:
     """The :class:`Scene` subclass of a robot named in :data:`ROBOTS` (a class is returned as it is).
 
     Raises:
-        KeyError: an unknown robot name.
+        UsageError: an unknown robot name.
     """
     if isinstance(robot, type):
         return robot
+    if robot not in ROBOTS:
+        raise UsageError(f"unknown robot {robot!r}; known: {', '.join(ROBOTS)}")
     module, name = ROBOTS[robot].split(":")
     return getattr(importlib.import_module(f"..robots.{module}", __package__), name)
 
@@ -143,7 +146,8 @@ def build_scene(task: Task, profile: WorkspaceProfile | None = None, params: Sim
         The robot's :class:`Scene` (``robot="panda"``: a :class:`..robots.panda_model.PandaScene`).
 
     Raises:
-        UsageError / TaskError: as :func:`.compose.compose_world`. KeyError: an unknown robot name.
+        UsageError: an unknown robot, or as :func:`.compose.compose_world`. TaskError: as
+        :func:`.compose.compose_world`.
 
     Example:
         >>> scene = build_scene(load_task("ground_truth/tier1/task_001.yaml"))  # doctest: +SKIP
