@@ -1,8 +1,9 @@
-"""Digests of compiled task scenes (``MjModel``), so a change to how scenes are composed can be proven to build the same model.
+"""Digests of compiled task scenes (``MjModel`` and start state), so a change to how scenes are composed can be proven to build the same one.
 
 ``python tests/sim/model_digest.py --write FILE`` writes the digests of :data:`CASES` from whichever
-``wbm_gen`` is on the path; tests/data/world_digests.json was written so from commit c99f8b8, whose
-scenes were MJCF text (``scene_xml``), and ``tests/sim/test_world.py`` compares today's scenes with it.
+``wbm_gen`` is on the path. tests/data/world_digests.json was written so from commit c99f8b8, whose
+scenes were MJCF text (``scene_xml``), with ``git archive c99f8b8 | tar -x -C /tmp/base`` and
+``PYTHONPATH=/tmp/base``; ``tests/sim/test_world.py`` compares today's scenes with it.
 """
 
 from __future__ import annotations
@@ -123,7 +124,9 @@ def main(argv: list[str] | None = None) -> int:
     dataset = Path(args.dataset) if args.dataset else default_dataset()
     out = {"mujoco": mujoco.__version__, "source": args.source,
            "cases": {cid: digest(build(dataset, *rest)) for cid, *rest in CASES}}
-    Path(args.write).write_text(json.dumps(out, indent=0, sort_keys=True) + "\n")
+    cases = ",\n".join(f" {json.dumps(k)}: {json.dumps(v, sort_keys=True)}" for k, v in out.pop("cases").items())
+    head = json.dumps(out, sort_keys=True)[:-1]
+    Path(args.write).write_text(f'{head}, "cases": {{\n{cases}\n}}}}\n')  # a line a case
     return 0
 
 
