@@ -35,9 +35,9 @@ from .robots.base import Robot
 from .run.runner import RunRecord, final_state_of, render_table, run_files, run_task, summary_rows
 from .sensors.perception import NoisyPerception, Perception, make_perception
 from .world.params import SimParams, load_sim_params, with_overrides
-from .world.scene import Scene, build_scene, scene_xml
+from .world.scene import Scene, build_scene
 
 __all__ = ["Executor", "MotionDriver", "NoisyPerception", "Perception", "Robot", "RunRecord", "Scene", "SimParams",
            "StepOutcome", "build_scene", "drive", "final_state_of", "load_sim_params", "make_perception",
-           "make_robot", "make_scene", "render_table", "run_files", "run_task", "scene_xml", "summary_rows",
+           "make_robot", "make_scene", "render_table", "run_files", "run_task", "summary_rows",
            "with_overrides"]
