@@ -27,7 +27,7 @@ def test_scripted_policy_solves_a_tier1_release_task(tier1):
 
 
 def test_scripted_policy_needs_brick_poses():
-    from wbm_gen.sim.control.observed import ObservedPerception
+    from wbm_gen.env.policies import ObservedPerception
 
     seen = ObservedPerception(["a"], lambda: {"robot0_eef_pos": np.zeros(3)})
     with pytest.raises(UsageError, match="obs_mode='state'"):

@@ -71,5 +71,5 @@ def test_an_unknown_robot_is_a_usage_error(gt, profile):
     from wbm_gen.model import UsageError, load_task
     from wbm_gen.sim.world.scene import build_scene
 
-    with pytest.raises(UsageError, match="unknown robot 'ur5'; known: hand, panda"):
+    with pytest.raises(UsageError, match="robot must be one of hand, panda, not 'ur5'"):
         build_scene(load_task(gt(1, "task_001")), profile, robot="ur5")

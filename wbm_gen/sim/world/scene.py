@@ -8,7 +8,6 @@ from typing import Any, Callable
 
 import numpy as np
 
-from ...model.errors import UsageError
 from ...model.profile import WorkspaceProfile, load_profile
 from ...model.rotation import quat_to_rpy
 from ...model.task import Brick, Task
@@ -16,11 +15,8 @@ from .common import import_mujoco
 from .compose import INITIAL, TARGET, compose_world, spawned_bricks
 from .params import SimParams, load_sim_params
 
-__all__ = ["INITIAL", "ROBOTS", "TARGET", "Scene", "build_scene", "import_mujoco", "scene_type"]
+__all__ = ["INITIAL", "TARGET", "Scene", "build_scene", "import_mujoco", "scene_type"]
 
-#: The robots a scene can hold: name -> ``module:class`` of its :class:`Scene` subclass under
-#: ``wbm_gen.sim.robots`` (imported when asked for; a new robot adds itself here).
-ROBOTS = {"hand": "hand_model:HandScene", "panda": "panda_model:PandaScene"}
 
 
 @dataclass
@@ -117,16 +113,17 @@ class Scene:
 
 
 def scene_type(robot: str | type[Scene]) -> type[Scene]:
-    """The :class:`Scene` subclass of a robot named in :data:`ROBOTS` (a class is returned as it is).
+    """The :class:`Scene` subclass of a robot named in the robots' registry (:data:`wbm_gen.sim.robots.ROBOTS`; a
+    class is returned as it is).
 
     Raises:
         UsageError: an unknown robot name.
     """
     if isinstance(robot, type):
         return robot
-    if robot not in ROBOTS:
-        raise UsageError(f"unknown robot {robot!r}; known: {', '.join(ROBOTS)}")
-    module, name = ROBOTS[robot].split(":")
+    from ..robots import robot_entry  # the registry sits above the world: asked for by name only
+
+    module, name = robot_entry(robot).scene.split(":")
     return getattr(importlib.import_module(f"..robots.{module}", __package__), name)
 
 
