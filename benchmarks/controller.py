@@ -8,7 +8,7 @@ Prints
    tier-1 task scene (bricks, plates, contacts), as the median over ``--repeat`` steps of a move;
 2. the tracking error (measured minus commanded fingertip pose) while moving at 0.25 m/s and after
    settling;
-3. per tier-1 task, a scripted two-brick pick and place (:func:`wbm_gen.sim.robots.panda.pick_and_place`,
+3. per tier-1 task, a scripted two-brick pick and place (:func:`wbm_gen.sim.run.scripted.pick_and_place`,
    pick poses from the task file as oracle perception would give them, the solver's plan order and
    grasps), each brick's error against the scorer's tolerances, the scorer's verdict and the
    real-time factor; then the number of successes.
@@ -43,7 +43,7 @@ def step_cost(repeat: int, dataset: Path) -> None:
     data.qpos[:] = robot.home
     scene = build_panda_scene(load_task(dataset / "ground_truth" / "tier1" / "task_001.yaml"))
     for label, model, d in (("bare arm", robot.model, data), ("tier1/task_001 scene", scene.model, scene.data)):
-        ctl = ArmController(model, d, robot)
+        ctl = ArmController.on_model(model, d, robot)
         times, track = [], []
         for k in range(repeat):
             # a back-and-forth sweep at 0.25 m/s (12.5 mm per step) along y
@@ -67,7 +67,7 @@ def pick_place(tasks: list[str], dataset: Path) -> None:
     from wbm_gen.model.profile import load_profile
     from wbm_gen.planner.search import solve
     from wbm_gen.scoring.metrics import score_task
-    from wbm_gen.sim.robots.panda import run_scripted
+    from wbm_gen.sim.run.scripted import run_scripted
 
     prof = load_profile()
     ok = 0
