@@ -81,7 +81,7 @@ SOURCES = {
     "table.color": "visual only",
     "gripper.hand_mass": "datasheet", "gripper.finger_mass": "Franka", "gripper.finger_length": "Franka",
     "gripper.grip_force": "tuned", "gripper.finger_kp": "tuned", "gripper.finger_damping": "tuned",
-    "gripper.finger_armature": "tuned", "gripper.close_speed": "chosen", "gripper.settle_yaw": "chosen", "gripper.pad_friction": "Franka", "gripper.pad_solimp": "tuned",
+    "gripper.finger_armature": "tuned", "gripper.close_speed": "chosen", "gripper.pad_friction": "Franka", "gripper.pad_solimp": "tuned",
     "gripper.pad_solref": "notes", "gripper.weld_solref": "tuned", "gripper.palm_height": "Franka",
     "executor.speed": "tuned", "executor.press_time": "tuned",
     "render.width": "notes", "render.fovy": "MuJoCo",
@@ -207,3 +207,25 @@ def test_overrides_copy_the_parameters_and_reach_the_compiled_model(profile):
     assert not build_scene(task, profile, awake, spawn="target").model.opt.enableflags & sleep
     with pytest.raises(ProfileError, match="unknown section 'solvr'"):
         with_overrides(base, {"solvr": {"sleep": False}})
+
+
+def test_typed_sections_are_the_files_keys_with_their_values():
+    """Each typed section has exactly the shipped file's keys, read independently with yaml, with the same values."""
+    import dataclasses
+    from importlib import resources
+
+    import yaml
+
+    shipped = yaml.safe_load(resources.files("wbm_gen.data").joinpath("sim.yaml").read_text())
+    prm = load_sim_params()
+    for section, typed in (("executor", prm.executor_params), ("controller", prm.controller_params),
+                           ("gripper", prm.gripper_params), ("events", prm.events_params)):
+        got = dataclasses.asdict(typed)
+        assert set(got) == set(shipped[section]), section
+        for k, v in shipped[section].items():
+            assert got[k] == (tuple(v) if isinstance(v, list) else v), (section, k)
+            assert type(got[k]) is (tuple if isinstance(v, list) else float if type(v) is int and
+                                    not isinstance(v, bool) and k not in ("retries", "straighten_rounds",
+                                                                          "held_looks", "held_looks_between",
+                                                                          "check_every", "ik_iterations")
+                                    else type(v)), (section, k)

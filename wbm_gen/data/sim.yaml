@@ -72,7 +72,6 @@ gripper:
                              # 12 g brick oscillate; 20 N holds (48 N of friction) with a 0.45 mm squeeze
   finger_kp: 2000.0          # N/m: the grip is a spring, target = brick width - 2*grip_force/kp (tuned: a force-
                              # saturated actuator pushing a constant force into the contact limit-cycles)
-  settle_yaw: 0.5            # chosen: deg: a move ends once the hand is this close to the commanded yaw (and settle_tol in position)
   close_speed: 0.1           # chosen: m/s the finger-to-finger command closes at before a grip's squeeze (Franka Hand:
                              # up to 0.1 m/s per finger is its datasheet's 0.05 m/s x 2): a brick met off-centre slides along
   finger_damping: 30.0       # N s/m (tuned with finger_kp: the grip settles in ~60 ms without chatter)

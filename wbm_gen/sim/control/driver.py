@@ -92,7 +92,7 @@ class MotionDriver:
         self.dt = 1.0 / float(robot["control_hz"])
         self.max_dpos, self.max_drot = float(robot["max_dpos"]), float(robot["max_drot"])
         self.finger_max = float(robot["max_opening"]) / 2.0
-        self.c, self.gp = params.controller, params.gripper
+        self.c, self.gp = params.controller_params, params.gripper_params
         self.perception = perception
         self.planner = planner
         self.on_phase, self.on_report = on_phase, on_report
@@ -209,7 +209,7 @@ class MotionDriver:
         (approached at the controller's top speed)."""
         if self._speed is None:
             return None
-        acc, dt = float(self.c["move_accel"]), self.dt
+        acc, dt = self.c.move_accel, self.dt
         left = float(np.linalg.norm(self.state.target - self.state.cmd_pos))
         v = min(self._speed, self._v + acc * dt, math.sqrt(2.0 * acc * left))
         self._v = max(v, acc * dt)  # never stalls short of the goal
@@ -263,7 +263,7 @@ class MotionDriver:
             yield self._action()
             if self.cut_back:
                 break  # out of reach: the controller has stopped where it could
-        rot_tol = float(self.c["move_rot_tol"])
+        rot_tol = self.c.move_rot_tol
         t = 0.0
         while True:
             left = float(np.linalg.norm(st.hand_pos - st.target))
@@ -292,7 +292,7 @@ class MotionDriver:
         go first, and the other drags the object along by its friction."""
         goal = 2.0 * self.finger_max if cmd.width is None else float(cmd.width)
         w, t = self.commanded_opening, 0.0
-        rate = float(self.gp["close_speed"]) * self.dt
+        rate = self.gp.close_speed * self.dt
         while w < goal - 1e-12:
             w = min(goal, w + rate)
             self.command_opening(w)
@@ -304,10 +304,10 @@ class MotionDriver:
     def _grip(self, cmd: Grip) -> Iterator[Action]:
         """Close at ``gripper.close_speed`` to ``2 * force / finger_kp`` inside the object: the finger servo is then
         a spring pressing with about ``force``; a finger that meets an off-centre object first pushes it along."""
-        f = float(self.gp["grip_force"]) if cmd.force is None else float(cmd.force)
-        goal = max(0.0, float(cmd.width) - 2 * f / float(self.gp["finger_kp"]))
+        f = self.gp.grip_force if cmd.force is None else float(cmd.force)
+        goal = max(0.0, float(cmd.width) - 2 * f / self.gp.finger_kp)
         w, t = self.state.opening, 0.0
-        rate = float(self.gp["close_speed"]) * self.dt
+        rate = self.gp.close_speed * self.dt
         while w > goal:
             w = max(goal, w - rate)
             self.command_opening(w)

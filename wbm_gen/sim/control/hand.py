@@ -52,11 +52,11 @@ class HandController:
         import mink
 
         self._exp = lambda w: mink.SO3.exp(w).as_matrix()
-        c = params.controller
+        c = params.controller_params
         self.model, self.view, self.c = model, view, c
-        self.hz = float(c["control_hz"])
+        self.hz = c.control_hz
         self.substeps = max(1, int(round(1.0 / (self.hz * model.opt.timestep))))
-        self.max_dpos, self.max_drot = float(c["max_dpos"]), float(c["max_drot"])
+        self.max_dpos, self.max_drot = c.max_dpos, c.max_drot
         self._step_physics = step_physics
         self._mocap = int(model.body_mocapid[model.body("hand_target").id])
         self._hand = model.body("hand").id

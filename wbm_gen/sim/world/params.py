@@ -54,12 +54,28 @@ class SimParams:
         """The ``executor`` section, typed."""
         return _typed(ExecutorParams, self.data["executor"])
 
+    @cached_property
+    def controller_params(self) -> "ControllerParams":
+        """The ``controller`` section, typed."""
+        return _typed(ControllerParams, self.data["controller"])
+
+    @cached_property
+    def gripper_params(self) -> "GripperParams":
+        """The ``gripper`` section, typed."""
+        return _typed(GripperParams, self.data["gripper"])
+
+    @cached_property
+    def events_params(self) -> "EventsParams":
+        """The ``events`` section, typed."""
+        return _typed(EventsParams, self.data["events"])
+
 
 def _typed(cls: type, section: Mapping[str, Any]):
     """``cls`` built from a checked section: integers stay integers, numbers become floats."""
     kinds = {f.name: f.type for f in dataclasses.fields(cls)}
-    conv = {"int": int, "float": float, "bool": bool}
-    return cls(**{k: conv[kinds[k]](v) for k, v in section.items() if k in kinds})
+    conv = {"int": int, "float": float, "bool": bool, "tuple[float, ...]": lambda v: tuple(float(c) for c in v)}
+    # every key of the (checked) section is a field and every field a key: a key left untyped is a bug here
+    return cls(**{k: conv[kinds[k]](v) for k, v in section.items()})
 
 
 @dataclass(frozen=True)
@@ -205,3 +221,55 @@ def with_overrides(params: SimParams, changes: Mapping[str, Mapping[str, Any]]) 
         data[section].update(values)
     return SimParams(data, params.source)
 
+
+@dataclass(frozen=True)
+class ControllerParams:
+    """The arm's 20 Hz delta-pose controller (``controller`` in ``sim.yaml``): robosuite's OSC_POSE scales and rate,
+    the IK's settings, the move tolerances. Lengths m, angles rad, gains N m/rad."""
+
+    servo_kp: tuple[float, ...]
+    control_hz: float
+    max_dpos: float
+    max_drot: float
+    ik_iterations: int
+    ik_pos_tol: float
+    ik_rot_tol: float
+    ik_damping: float
+    posture_cost: float
+    limit_margin: float
+    reach_tol: float
+    reach_rot_tol: float
+    move_pos_tol: float
+    move_rot_tol: float
+    velocity_feedforward: bool
+    move_accel: float
+    move_settle: float
+
+
+@dataclass(frozen=True)
+class GripperParams:
+    """The hand and its fingers (``gripper`` in ``sim.yaml``): masses kg, lengths m, forces N, spring N/m."""
+
+    hand_mass: float
+    flange_mass: float
+    finger_mass: float
+    finger_length: float
+    grip_force: float
+    finger_kp: float
+    close_speed: float
+    finger_damping: float
+    finger_armature: float
+    pad_friction: tuple[float, ...]
+    pad_solimp: tuple[float, ...]
+    pad_solref: tuple[float, ...]
+    weld_solref: tuple[float, ...]
+    palm_height: float
+
+
+@dataclass(frozen=True)
+class EventsParams:
+    """The runner's event monitor (``events`` in ``sim.yaml``)."""
+
+    max_speed: float
+    check_every: int
+    merge_gap: float
