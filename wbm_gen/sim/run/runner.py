@@ -161,8 +161,7 @@ def run_task(path: str | Path, plan: Plan | str | Path | None = None, *, profile
     """
     t0 = time.perf_counter()
     p = Path(path)
-    key = key or task_key(p)
-    rec = RunRecord(key, tier_from_path(p), str(p), ERROR, robot=robot)
+    rec = RunRecord(key or task_key(p), tier_from_path(p), str(p), ERROR, robot=robot)
     prof = profile or load_profile()
     prm = params or load_sim_params()
     try:
@@ -172,30 +171,14 @@ def run_task(path: str | Path, plan: Plan | str | Path | None = None, *, profile
                           "seed": (0 if seed is None else seed) if perception == NOISY else None}
         if out_dir is not None and not force:
             refuse_existing_outputs(rec.task, out_dir, render)  # before simulating: a refusal costs nothing
-        task = load_checked_task(p, prof)
-        if task.initial_blocks is None:
-            raise TaskError("has no initial_blocks (a target-only solver input): run its ground_truth twin, "
-                            "or the release root that holds both", file=str(p), path="$")
-        if plan is None:
-            from ...planner import solve
-
-            plan_obj = solve(task, prof, task_path=str(p))
-            rec.plan_source = "solved"
-        elif isinstance(plan, Plan):
-            plan_obj, rec.plan_source = plan, "given"
-        else:
-            plan_obj, rec.plan_source = load_plan(plan), str(plan)
-        if plan_obj.blocks_sha256 != task.blocks_sha256():
-            raise PlanError(f"plan {rec.plan_source} is for another target (blocks_sha256 differs)", file=str(p),
-                            hint="solve this task again, or pass the plans folder made for it")
-        rec.planning_s = None if plan_obj.planning_ms is None else plan_obj.planning_ms / 1000.0
-        if not plan_obj.certified:
-            rec.status = INFEASIBLE
-            rec.error = plan_obj.reason.message if plan_obj.reason else "certified infeasible"
-            rec.wall_s = time.perf_counter() - t0
-            return rec
+        task, plan_obj = _task_and_plan(p, plan, prof, rec)
     except WbmError as exc:
         rec.error = str(exc)
+        rec.wall_s = time.perf_counter() - t0
+        return rec
+    if not plan_obj.certified:
+        rec.status = INFEASIBLE
+        rec.error = plan_obj.reason.message if plan_obj.reason else "certified infeasible"
         rec.wall_s = time.perf_counter() - t0
         return rec
     scene = make_scene(jitter_initial(task, seed, prof), prof, prm, robot)
@@ -204,32 +187,11 @@ def run_task(path: str | Path, plan: Plan | str | Path | None = None, *, profile
         from ..world.render import render_image
 
         images.append(render_image(scene, BEFORE_CAMERA))
-    from ...scoring.tolerances import load_tolerances
-    from ..control.driver import MotionDriver, drive
-    from ..executor.process import Executor
     from ..sensors.perception import make_perception
-    from .events import EventMonitor
 
     seen = make_perception(perception, scene, seed=seed, key=rec.task, pose_noise_mm=pose_mm, yaw_noise_deg=yaw_deg)
     rec.perception["note"] = seen.describe()["note"]
-    monitor = EventMonitor(scene)
-    arm = make_robot(scene, physics_with(scene, monitor))
-    tol = load_tolerances()
-
-    def after_step(o: StepOutcome) -> None:
-        if o.status not in ("missing", "grasp_failed"):
-            o.truth = step_truth(scene, plan_obj.steps[o.step - 1], prof, tol)
-        if on_step is not None:
-            on_step(o)
-
-    driver = MotionDriver(arm.spec(), prm, seen, arm.planner(), on_phase=monitor.phase, on_report=after_step)
-    ex = Executor(driver.state, task, prof, prm, pose_sigma=pose_mm / 1000.0)
-    driver.start(ex.run_plan(plan_obj))
-    rec.steps = drive(driver, arm.proprioception, arm.step)
-    rec.sim_s = scene.time
-    rec.physics_warnings = scene.warnings()
-    rec.events = [ev.to_dict() for ev in monitor.finish(rec.physics_warnings, getattr(arm, "events", ()))]
-    rec.status = RAN
+    _execute(scene, task, plan_obj, seen, pose_mm / 1000.0, rec, on_step)
     rec.wall_s = time.perf_counter() - t0
     final = final_state_of(scene, rec)
     if score:
@@ -240,26 +202,89 @@ def run_task(path: str | Path, plan: Plan | str | Path | None = None, *, profile
         except WbmError as exc:
             rec.error = f"scoring failed: {exc}"
     if out_dir is not None:
-        out = Path(out_dir)
-        fpath = out / (rec.task + ".final.yaml")
-        rec.final_state = str(fpath)
-        if rec.score is not None:
-            rec.score["final_state"] = str(fpath)
-        files: list[tuple[Path, str | bytes]] = [(fpath, final.dumps())]
         if render:
-            from ..world.render import png_bytes, render_image, side_by_side
+            from ..world.render import render_image
 
             images.append(render_image(scene, AFTER_CAMERA))
-            ipath = out / (rec.task + ".png")
-            files.append((ipath, png_bytes(side_by_side(images))))
-            rec.images.append(str(ipath))
-        files.append((out / (rec.task + ".run.json"), dump_json(rec.to_dict())))
-        # one unit: a task's final state never lies on disk without its run record (or the reverse)
-        try:
-            write_atomic_many(files, force=force)
-        except WbmError as exc:  # e.g. a full disk: the run happened, its outputs are not there
-            rec.status, rec.error, rec.final_state, rec.images = ERROR, f"outputs not written: {exc}", None, []
+        _write_outputs(rec, final, images, Path(out_dir), force)
     return rec
+
+
+def _task_and_plan(p: Path, plan: Plan | str | Path | None, prof: WorkspaceProfile, rec: RunRecord) -> tuple[Task, Plan]:
+    """The checked task and its plan (solved, given, or read; it must be this task's): sets ``rec.plan_source``
+    and ``rec.planning_s``.
+
+    Raises:
+        WbmError: the task fails the run's checks or is target-only, the plan is unreadable or for another task.
+    """
+    task = load_checked_task(p, prof)
+    if task.initial_blocks is None:
+        raise TaskError("has no initial_blocks (a target-only solver input): run its ground_truth twin, "
+                        "or the release root that holds both", file=str(p), path="$")
+    if plan is None:
+        from ...planner import solve
+
+        plan_obj, rec.plan_source = solve(task, prof, task_path=str(p)), "solved"
+    elif isinstance(plan, Plan):
+        plan_obj, rec.plan_source = plan, "given"
+    else:
+        plan_obj, rec.plan_source = load_plan(plan), str(plan)
+    if plan_obj.blocks_sha256 != task.blocks_sha256():
+        raise PlanError(f"plan {rec.plan_source} is for another target (blocks_sha256 differs)", file=str(p),
+                        hint="solve this task again, or pass the plans folder made for it")
+    rec.planning_s = None if plan_obj.planning_ms is None else plan_obj.planning_ms / 1000.0
+    return task, plan_obj
+
+
+def _execute(scene, task: Task, plan: Plan, perception, pose_sigma: float, rec: RunRecord,
+             on_step: Callable[[StepOutcome], None] | None) -> None:
+    """The executor through the motion driver on the scene's robot, the event monitor watching every physics step;
+    fills ``rec``'s steps (with the true state's diagnostics), simulated time, warnings and events."""
+    from ...scoring.tolerances import load_tolerances
+    from ..control.driver import MotionDriver, drive
+    from ..executor.process import Executor
+    from .events import EventMonitor
+
+    prof, prm = scene.profile, scene.params
+    monitor = EventMonitor(scene)
+    arm = make_robot(scene, physics_with(scene, monitor))
+    tol = load_tolerances()
+
+    def after_step(o: StepOutcome) -> None:
+        if o.status not in ("missing", "grasp_failed"):
+            o.truth = step_truth(scene, plan.steps[o.step - 1], prof, tol)
+        if on_step is not None:
+            on_step(o)
+
+    driver = MotionDriver(arm.spec(), prm, perception, arm.planner(), on_phase=monitor.phase, on_report=after_step)
+    driver.start(Executor(driver.state, task, prof, prm, pose_sigma=pose_sigma).run_plan(plan))
+    rec.steps = drive(driver, arm.proprioception, arm.step)
+    rec.sim_s = scene.time
+    rec.physics_warnings = scene.warnings()
+    rec.events = [ev.to_dict() for ev in monitor.finish(rec.physics_warnings, arm.events)]
+    rec.status = RAN
+
+
+def _write_outputs(rec: RunRecord, final: FinalState, images: list, out: Path, force: bool) -> None:
+    """``<key>.final.yaml``, ``<key>.run.json`` (and ``<key>.png`` of ``images``) as one unit; a failure to write
+    turns the record into an error."""
+    fpath = out / (rec.task + ".final.yaml")
+    rec.final_state = str(fpath)
+    if rec.score is not None:
+        rec.score["final_state"] = str(fpath)
+    files: list[tuple[Path, str | bytes]] = [(fpath, final.dumps())]
+    if images:
+        from ..world.render import png_bytes, side_by_side
+
+        ipath = out / (rec.task + ".png")
+        files.append((ipath, png_bytes(side_by_side(images))))
+        rec.images.append(str(ipath))
+    files.append((out / (rec.task + ".run.json"), dump_json(rec.to_dict())))
+    # one unit: a task's final state never lies on disk without its run record (or the reverse)
+    try:
+        write_atomic_many(files, force=force)
+    except WbmError as exc:  # e.g. a full disk: the run happened, its outputs are not there
+        rec.status, rec.error, rec.final_state, rec.images = ERROR, f"outputs not written: {exc}", None, []
 
 
 def _worker(job: tuple) -> RunRecord:

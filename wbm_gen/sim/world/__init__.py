@@ -1,1 +1,1 @@
-"""The task's world: parameters, its composition (table, plates, bricks, lights, cameras), the compiled scene, physics checks, pictures."""
+"""The task's world: the scene composed with MjSpec (table, plates, bricks, cameras) with a robot attached, the simulation parameters, physics checks, pictures."""
