@@ -38,7 +38,7 @@ class PolicyEpisode:
     Args:
         task: The task (with ``initial_blocks``: the bricks start on the pick plates).
         profile, params: Workspace profile and simulation parameters (default: the shipped ones).
-        perception: ``oracle`` | ``noisy`` (:mod:`.perception`), seeded from ``seed`` and ``key``.
+        perception: ``oracle`` | ``noisy`` (:mod:`wbm_gen.sim.sensors.perception`), seeded from ``seed`` and ``key``.
         seed, key, pose_noise_mm, yaw_noise_deg: As for :func:`.perception.make_perception`.
         width, height: Camera image size (pixels).
     """

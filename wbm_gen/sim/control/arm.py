@@ -6,7 +6,7 @@ usage error); the first three scale to at most ``max_dpos`` (5 cm) of translatio
 at most ``max_drot`` (0.5 rad) of rotation, an axis-angle vector in the world frame; ``grip`` -1 opens
 the fingers fully, +1 closes them (linearly in between). The goal is the *commanded* pose plus the
 delta (so a zero action holds the pose exactly, with no drift from the measured one), the fingertip
-site's pose (:mod:`.robot`).
+site's pose (:mod:`..robots.kinematics`).
 
 It is implemented as differential inverse kinematics (mink, a QP with the joint limits as constraints,
 :class:`IK`) on a robot-only copy of the arm's kinematics, driving the Panda's position servos: each action

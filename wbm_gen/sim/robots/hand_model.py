@@ -26,7 +26,7 @@ def attach_hand(spec: Any, profile: WorkspaceProfile, params: SimParams) -> None
     The hand origin is midway between the fingertips, at their lower end. The mocap weld drags a light
     flange; the hand hangs from it through the wrist force/torque sensor (a child body without a joint),
     so the sensor reads what the flange transmits: the hand's weight, a held brick, and every contact on
-    the hand or fingers. :class:`.mocap_hand.GripperControl` drives it.
+    the hand or fingers. :class:`.mocap_hand.MocapHand` drives it.
     """
     mj = import_mujoco()
     gp, pg = params.gripper, profile.gripper

@@ -13,7 +13,7 @@ What this module adds to the package's model, and why:
   -0.4 rad and keeps its own ranges for joints 6 and 7), expressed in this model's joint zeros
   (:data:`ZERO_OFFSET`), and the arm actuators' control ranges clipped to them;
 - a site ``panda/fingertips`` midway between the fingertips at their lower end (the point the
-  idealised hand of :mod:`.gripper` calls the hand origin), whose x axis is the fingers' closing
+  idealised hand of :mod:`.mocap_hand` calls the hand origin), whose x axis is the fingers' closing
   axis and whose z axis points out of the hand, so "hand pointing down at yaw psi" is the
   rotation :func:`hand_down_quat`;
 - gravity compensation on every body of the arm and hand (``gravcomp``: a real Franka compensates
@@ -63,7 +63,7 @@ WRIST_SITE = "wrist"
 FLANGE_Z = 0.107
 #: The wrist site is turned half a turn about x: its z axis points from the fingers back to the arm,
 #: so with the hand pointing down it is world +z and a push from below lowers the force's z (the
-#: idealised hand's sensor convention, :mod:`.gripper`).
+#: idealised hand's sensor convention, :mod:`.hand_model`).
 _WRIST_QUAT = (0.0, 1.0, 0.0, 0.0)
 
 #: Joint limits (rad) of the Franka Emika Panda datasheet ("Robot and interface specifications",

@@ -1,10 +1,10 @@
 """Reachability of a task's pick and place poses by the Panda, hand pointing down (mink IK within joint limits).
 
-For every plan step the hand must reach, with the fingertip site of :mod:`.robot`:
+For every plan step the hand must reach, with the fingertip site of :mod:`.kinematics`:
 
 - ``pick``: the brick's initial pose (``initial_blocks``), fingertips ``gripper.grip_depth`` below
   its top face, closing across the brick-local axis the plan's grasp closes on at the target
-  (the executor's rule, :mod:`.executor`);
+  (the executor's rule, :mod:`..executor.process`);
 - ``place``: the brick's target pose at the same height, closing along the plan's grasp axis;
 - each one's pre-grasp, ``executor.pregrasp_z`` above the brick's top face at the same yaw
   (the hand comes straight down from there).

@@ -146,12 +146,12 @@ def run_task(path: str | Path, plan: Plan | str | Path | None = None, *, profile
         force: Overwrite existing outputs (default: refuse, before simulating).
         on_step: Called with each step's outcome.
         key: Task key naming the outputs (default: :func:`wbm_gen.model.taskset.task_key` of ``path``).
-        perception: ``oracle`` (exact poses) or ``noisy`` (see :mod:`.perception`); its generator
+        perception: ``oracle`` (exact poses) or ``noisy`` (see :mod:`..sensors.perception`); its generator
             comes from ``seed`` (0 when None) and the task key.
         pose_noise_mm: Noisy perception's planar standard deviation per axis (mm; default 1).
         yaw_noise_deg: Noisy perception's yaw standard deviation (deg; default 1).
         robot: ``hand`` (the mocap hand) or ``panda`` (the Panda scene, driven through
-            :class:`.panda.PandaControl`); the executor is the same.
+            :class:`..robots.panda.Panda`); the executor is the same.
 
     Returns:
         The run record; user-caused problems (unreadable task, one that fails the checks a run
