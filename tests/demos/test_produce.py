@@ -159,10 +159,15 @@ def _gone(group: int, seconds: float = 10.0) -> None:
     pytest.fail(f"processes of group {group} outlived the run by {seconds} s")
 
 
+#: Episodes per task of the interrupted run: measured here, 2 x 10 synthetic episodes take 1.7-1.9 s from
+#: the first journalled one to the end (assembly included), well past the longest wait below.
+EPISODES = 10
+
+
 @pytest.mark.parametrize("delay", [0.0, 0.4])
 def test_ctrl_c_then_resume_completes_the_dataset_with_nothing_lost_or_duplicated(tier1_set, tmp_path, delay):
-    args = ["demos", str(tier1_set), "--producer", "synthetic", "--episodes-per-task", "6", "--cameras", "agentview",
-            "--size", str(SIZE), "--holdout", "none", "--workers", "2", "-q"]
+    args = ["demos", str(tier1_set), "--producer", "synthetic", "--episodes-per-task", str(EPISODES),
+            "--cameras", "agentview", "--size", str(SIZE), "--holdout", "none", "--workers", "2", "-q"]
     whole = tmp_path / "whole"
     subprocess.run([*CMD, *args, "-o", str(whole)], check=True, timeout=300, capture_output=True)
     out = tmp_path / "cut"
@@ -170,23 +175,20 @@ def test_ctrl_c_then_resume_completes_the_dataset_with_nothing_lost_or_duplicate
                             stderr=subprocess.PIPE, text=True)
     # from the first journalled episode (the run is then under way in both workers), plus 0 or 0.4 s
     _wait_for_entry(journal_dir(out), proc)
+    assert proc.poll() is None, "the run ended before its first journalled episode was seen"
     time.sleep(delay)
-    try:
-        os.killpg(proc.pid, signal.SIGINT)  # what a terminal's Ctrl-C does: the whole foreground group
-    except ProcessLookupError:
-        pass
+    os.killpg(proc.pid, signal.SIGINT)  # what a terminal's Ctrl-C does: the whole foreground group
     rc = proc.wait(timeout=60)
     err = proc.stderr.read()
-    assert (rc, err) in {(0, ""), (130, "wbm-gen: interrupted\n")}, err
+    assert (rc, err) == (130, "wbm-gen: interrupted\n"), (rc, err)
     _gone(proc.pid)
-    if rc == 130:
-        assert not out.exists() and journal_dir(out).is_dir()
-        kept = sorted(p.relative_to(journal_dir(out)).as_posix() for p in journal_dir(out).rglob("*.npz"))
-        assert 1 <= len(kept) <= 12  # what had finished; an interrupt during assembly leaves all 12
+    assert not out.exists() and journal_dir(out).is_dir()
+    kept = sorted(p.relative_to(journal_dir(out)).as_posix() for p in journal_dir(out).rglob("*.npz"))
+    assert 1 <= len(kept) <= 2 * EPISODES  # what had finished; an interrupt during assembly leaves them all
     subprocess.run([*CMD, *args, "-o", str(out), "--resume"], check=True, timeout=300, capture_output=True)
     lines = [json.loads(x) for x in (out / "meta" / "wbm_gen" / "episodes.jsonl").read_text().splitlines()]
     assert sorted((r["task_key"], r["task_episode"]) for r in lines) == \
-        [(f"tier1/task_00{t}", i) for t in (1, 2) for i in range(6)]
+        [(f"tier1/task_00{t}", i) for t in (1, 2) for i in range(EPISODES)]
     for rel in PARQUETS + ("meta/info.json", "meta/stats.json", "meta/wbm_gen/episodes.jsonl", "meta/wbm_gen/run.json"):
         assert (out / rel).read_bytes() == (whole / rel).read_bytes(), rel
     assert not journal_dir(out).exists()
