@@ -34,15 +34,39 @@ def test_scripted_policy_needs_brick_poses():
         seen.observe()
 
 
+def _actions(policy, info, n):
+    policy.reset(info)
+    return np.array([policy.act({}) for _ in range(n)])
+
+
 def test_random_policy_is_seeded_per_episode():
     p = RandomPolicy(seed=1)
-    p.reset({"episode_seed": 7})
-    a = [p.act({}) for _ in range(3)]
-    p.reset({"episode_seed": 7})
-    assert np.array_equal(a, [p.act({}) for _ in range(3)])
-    # numpy's own Generator with that seed draws the same uniform actions
-    assert np.array_equal(a[0], np.random.default_rng(7).uniform(-1, 1, 7))
-    assert all(np.all(np.abs(x) <= 1) for x in a)
+    a = _actions(p, {"episode_seed": 7}, 5)
+    assert a.shape == (5, 7) and a.dtype == np.float64
+    # reset reseeds: the same episode seed, after other draws and from another object, gives the same actions
+    p.act({})
+    assert np.array_equal(_actions(p, {"episode_seed": 7}, 5), a)
+    assert np.array_equal(_actions(RandomPolicy(seed=99), {"episode_seed": 7}, 5), a)
+    # another episode seed, another sequence; successive actions of one episode differ too
+    assert not np.array_equal(_actions(p, {"episode_seed": 8}, 5), a)
+    assert len({tuple(x) for x in a}) == 5
+    # without an episode seed the constructor's seed is used, so two policies of one seed agree and of two differ
+    assert np.array_equal(_actions(RandomPolicy(seed=3), {}, 5), _actions(RandomPolicy(seed=3), {}, 5))
+    assert not np.array_equal(_actions(RandomPolicy(seed=3), {}, 5), _actions(RandomPolicy(seed=4), {}, 5))
+
+
+def test_random_policy_draws_uniformly_in_the_action_box():
+    from scipy import stats
+
+    a = _actions(RandomPolicy(), {"episode_seed": 11}, 4000)
+    assert np.all(a >= -1) and np.all(a <= 1)
+    # each of the 7 components, and all of them pooled, pass a Kolmogorov-Smirnov test against U(-1, 1);
+    # with the fixed seed this is deterministic, and a shifted or narrowed range fails it by far
+    for column in (*a.T, a.ravel()):
+        assert stats.kstest(column, stats.uniform(loc=-1, scale=2).cdf).pvalue > 0.001
+    # the components are drawn independently: no correlation between any two beyond sampling noise (|r| ~ 1/sqrt(n))
+    r = np.corrcoef(a.T)
+    assert np.max(np.abs(r - np.eye(7))) < 4 / np.sqrt(len(a))
 
 
 class _Still:
