@@ -4,6 +4,7 @@ from __future__ import annotations
 
 import numpy as np
 import pytest
+import yaml
 from gymnasium.utils.env_checker import check_env
 
 import gymnasium as gym
@@ -107,19 +108,15 @@ def test_truncated_exactly_at_the_budget(tier1):
     assert ends == [False, False, True]
 
 
-def test_tier_budgets_live_in_the_tier_profile():
-    import yaml
+#: The step budgets the README documents for tiers 1-4 (100 / 225 / 450 / 575 s at 20 Hz).
+BUDGETS = {1: 2000, 2: 4500, 3: 9000, 4: 11500}
 
-    from wbm_gen.model.profile import load_tier_profile
 
-    raw = yaml.safe_load(open(load_tier_profile("released").source))
-    for tier in (1, 2, 3, 4):
-        assert step_budget(tier) == raw["tiers"][tier]["env"]["max_steps"]
-    # budgets grow with the tiers' brick counts; an untiered task gets the largest
-    assert [step_budget(t) for t in (1, 2, 3, 4)] == sorted(step_budget(t) for t in (1, 2, 3, 4))
-    assert step_budget(None) == step_budget(4)
+def test_tier_budgets_are_the_documented_ones():
+    assert {t: step_budget(t) for t in BUDGETS} == BUDGETS
+    assert step_budget(None) == 11500  # an untiered task gets the largest
     # the paper's profile carries the same budgets (it states brick counts only)
-    assert [step_budget(t, "paper") for t in (1, 2, 3, 4)] == [step_budget(t) for t in (1, 2, 3, 4)]
+    assert {t: step_budget(t, "paper") for t in BUDGETS} == BUDGETS
 
 
 def test_bad_arguments_are_usage_errors(tier1):
@@ -136,8 +133,11 @@ def test_bad_arguments_are_usage_errors(tier1):
 def test_a_task_set_is_drawn_from_the_seed(dataset):
     gt = dataset / "ground_truth"
     env = AssemblyEnv(tasks=[gt / "tier1" / "task_001.yaml", gt / "tier2" / "task_001.yaml"], obs_mode="state")
-    # the brick arrays have a row for each brick of the largest task (tier2/task_001 has more than two)
-    assert env.max_bricks == max(len(e.task(env.profile).initial_blocks) for e in env.entries) > 2
+    # the brick arrays have a row for each brick of the largest task: tier2/task_001 has three (a 4x2 and two
+    # 2x2 bricks), tier1/task_001 two, as the files themselves list them
+    assert [len(yaml.safe_load((gt / t / "task_001.yaml").read_text())["initial_blocks"])
+            for t in ("tier1", "tier2")] == [2, 3]
+    assert env.max_bricks == 3 and env.observation_space["bricks_pos"].shape == (3, 3)
     picks = []
     for seed in range(6):
         _, info = env.reset(seed=seed)
@@ -146,6 +146,9 @@ def test_a_task_set_is_drawn_from_the_seed(dataset):
         assert again["task"]["key"] == picks[-1]  # the same seed lays out the same task
     assert set(picks) == {"tier1/task_001", "tier2/task_001"}
     obs, info = env.reset(seed=0, options={"task": "tier2/task_001"})
-    assert info["task"]["key"] == "tier2/task_001" and obs["bricks_present"].sum() == len(info["bricks"])
+    assert info["task"]["key"] == "tier2/task_001" and list(obs["bricks_present"]) == [1, 1, 1]
+    assert env.max_steps == info["max_steps"] == BUDGETS[2]  # each episode has its own task's tier budget
+    obs, info = env.reset(seed=0, options={"task": "tier1/task_001"})
+    assert list(obs["bricks_present"]) == [1, 1, 0] and env.max_steps == BUDGETS[1]  # a padding row
     with pytest.raises(UsageError, match="no task"):
         env.reset(options={"task": "tier9/task_001"})
