@@ -2,8 +2,13 @@
 
 from __future__ import annotations
 
+import functools
 import random
 from dataclasses import replace
+from pathlib import Path
+
+import pytest
+import yaml
 
 from hypothesis import HealthCheck, given, settings
 from hypothesis import strategies as st
@@ -36,6 +41,69 @@ def build(task, deltas, drops):
     return out
 
 
+#: Studs along a brick's own x and y, the stud pitch and the layer height (m): Duplo's, as the profile states them.
+STUDS = {"brick_4x2": (4, 2), "brick_2x2": (2, 2)}
+PITCH, LAYER = 0.016, 0.0191
+
+
+@functools.cache
+def _connections(path) -> int:
+    """The target connections of a ground-truth file by brute force over its brick pairs, read with yaml alone:
+    each brick on the plate (layer 0) is one, and each pair where one brick is a layer above the other and
+    their footprints (yaw a multiple of 90 deg) overlap is one."""
+    rects = []
+    for b in yaml.safe_load(Path(path).read_text())["blocks"]:
+        sx, sy = STUDS[b["type"]]
+        if round(b["rotation"][2] / 90) % 2:
+            sx, sy = sy, sx
+        x, y, z = b["pos"]
+        rects.append((x - sx * PITCH / 2, x + sx * PITCH / 2, y - sy * PITCH / 2, y + sy * PITCH / 2, round(z / LAYER)))
+    n = sum(1 for r in rects if r[4] == 0)
+    for u in rects:
+        for v in rects:
+            if v[4] == u[4] + 1 and min(u[1], v[1]) - max(u[0], v[0]) > 1e-6 and min(u[3], v[3]) - max(u[2], v[2]) > 1e-6:
+                n += 1
+    return n
+
+
+def _moved(b, dx=0.0, dy=0.0, dz=0.0):
+    return replace(b, pos=(b.pos[0] + dx, b.pos[1] + dy, b.pos[2] + dz))
+
+
+def test_accuracy_of_hand_derived_cases(gt, score):
+    # tier2/task_001 is a tower: a 4x2 on the plate, a 2x2 on it, a 2x2 on that one (one stud row shared), so
+    # three connections: plate -> 1, 1 -> 2, 2 -> 3
+    t = gt("tier2/task_001")
+    b1, b2, b3 = t.blocks
+    cases = [
+        ([b1, b2, b3], 3),                                    # as built: all three
+        ([b1, b2], 2),                                        # top brick missing: 2 -> 3 fails
+        ([b1, b3], 1),                                        # middle missing: 1 -> 2 and 2 -> 3 fail
+        ([b1, b2, _moved(b3, 0.016)], 2),                     # top a stud off: its relative pose is wrong
+        ([b1, b2, _moved(b3, dz=0.0045)], 2),                 # top resting on the stud tops: not pressed in
+        ([_moved(b1, 0.4, -0.4), b2, b3], 1),                 # bottom far away: plate and 1 -> 2 fail, 2 -> 3 holds
+        ([_moved(b, 0.016) for b in (b1, b2, b3)], 2),        # the whole tower a stud off: only the plate one fails
+        ([], 0),
+    ]
+    for bricks, ok in cases:
+        s = score(t, bricks)
+        assert (s.connections, s.connections_ok) == (3, ok)
+        assert s.accuracy == pytest.approx(ok / 3, abs=1e-12)
+    # tier1/task_001: two stacked 4x2 bricks, two connections; without the top brick half of them
+    t = gt("tier1/task_001")
+    assert score(t, t.blocks[:1]).accuracy == 0.5
+
+
+def test_connection_counts_of_the_sampled_tasks(gt, score, dataset):
+    # the brute-force count, checked by hand for two tasks: tier1/task_001 is two stacked bricks (plate -> 1, 1 -> 2);
+    # tier2/task_007 a 4x2 on the plate, a 2x2 a stud off its centre on it and a 2x2 on that one sharing one stud
+    # column (plate -> 1, 1 -> 2, 2 -> 3)
+    counts = {k: _connections(dataset / "ground_truth" / f"{k}.yaml") for k in KEYS}
+    assert counts["tier1/task_001"] == 2 and counts["tier2/task_007"] == 3
+    for k, n in counts.items():
+        assert score(gt(k), gt(k).blocks).connections == n, k
+
+
 @SETTINGS
 @given(perturbed)
 def test_invariant_under_renaming_and_reordering(gt, score, case):
@@ -53,13 +121,15 @@ def test_invariant_under_renaming_and_reordering(gt, score, case):
 
 @SETTINGS
 @given(perturbed)
-def test_accuracy_is_a_fraction_and_1_only_when_every_connection_matches(gt, score, case):
+def test_accuracy_is_a_fraction_and_1_only_when_every_connection_matches(dataset, gt, score, case):
     key, deltas, drops, _ = case
     task = gt(key)
     bricks = build(task, deltas, drops)
     s = score(task, bricks)
     assert 0.0 <= s.accuracy <= 1.0 and 0.0 <= s.stability_violation_rate <= 1.0
-    assert s.accuracy == s.connections_ok / s.connections
+    # a fraction of the task's connections, counted from the file's geometry alone (see _connections)
+    total = _connections(dataset / "ground_truth" / f"{key}.yaml")
+    assert s.connections == total and abs(s.accuracy * total - round(s.accuracy * total)) < 1e-9
     assert (s.accuracy == 1.0) == (s.connections_ok == s.connections)
     breaks = False
     for b, d, drop in zip(task.blocks, deltas, drops):
