@@ -198,7 +198,18 @@ def test_a_unit_is_written_whole_or_not_at_all(tmp_path_factory, blobs, fail_at)
         assert all(p.read_bytes() == b for p, b in items)
 
 
-def test_sigint_is_held_until_the_block_ends():
+@pytest.fixture
+def ctrl_c_raises():
+    """SIGINT raising KeyboardInterrupt, Python's interactive default, whatever this process started with (a
+    process started in the background by a non-interactive shell, ``cmd &``, inherits SIGINT ignored)."""
+    previous = signal.signal(signal.SIGINT, signal.default_int_handler)
+    try:
+        yield
+    finally:
+        signal.signal(signal.SIGINT, previous)
+
+
+def test_sigint_is_held_until_the_block_ends(ctrl_c_raises):
     reached_end = False
     with pytest.raises(KeyboardInterrupt):
         with sigint_deferred():
@@ -207,3 +218,4 @@ def test_sigint_is_held_until_the_block_ends():
                 pass
             reached_end = True
     assert reached_end
+    assert signal.getsignal(signal.SIGINT) is signal.default_int_handler  # the block put the handler back
