@@ -25,6 +25,12 @@ CMD = [sys.executable, "-m", "wbm_gen.cli.entry"]
 PARQUETS = ("data/chunk-000/file-000.parquet", "meta/episodes/chunk-000/file-000.parquet", "meta/tasks.parquet")
 
 
+def _ctrl_c_default() -> None:
+    """In the child before it runs: SIGINT's default action, even where this test run was started with SIGINT
+    ignored (``cmd &`` in a non-interactive shell), which the child would inherit and so never be interrupted."""
+    signal.signal(signal.SIGINT, signal.SIG_DFL)
+
+
 def _tables(root):
     return {rel: pq.read_table(root / rel) for rel in PARQUETS}
 
@@ -171,8 +177,8 @@ def test_ctrl_c_then_resume_completes_the_dataset_with_nothing_lost_or_duplicate
     whole = tmp_path / "whole"
     subprocess.run([*CMD, *args, "-o", str(whole)], check=True, timeout=300, capture_output=True)
     out = tmp_path / "cut"
-    proc = subprocess.Popen([*CMD, *args, "-o", str(out)], start_new_session=True, stdout=subprocess.DEVNULL,
-                            stderr=subprocess.PIPE, text=True)
+    proc = subprocess.Popen([*CMD, *args, "-o", str(out)], start_new_session=True, preexec_fn=_ctrl_c_default,
+                            stdout=subprocess.DEVNULL, stderr=subprocess.PIPE, text=True)
     # from the first journalled episode (the run is then under way in both workers), plus 0 or 0.4 s
     _wait_for_entry(journal_dir(out), proc)
     assert proc.poll() is None, "the run ended before its first journalled episode was seen"

@@ -25,6 +25,12 @@ ARGS = ["generate", "--tier", "3", "-n", "80", "--seed", "5", "--workers", "2", 
 MAX_DELAY = 0.5
 
 
+def _ctrl_c_default() -> None:
+    """In the child before it runs: SIGINT's default action, even where this test run was started with SIGINT
+    ignored (``cmd &`` in a non-interactive shell), which the child would inherit and so never be interrupted."""
+    signal.signal(signal.SIGINT, signal.SIG_DFL)
+
+
 class _Files(dict):
     """A folder's files by relative path; a short repr keeps hypothesis' failure report readable."""
 
@@ -50,8 +56,8 @@ def _wait_for(path, proc, seconds=120.0):
 def test_ctrl_c_at_any_moment_leaves_whole_tasks_and_resume_completes_the_run(tmp_path_factory, uninterrupted,
                                                                               delay):
     out = tmp_path_factory.mktemp("cut") / "o"
-    proc = subprocess.Popen([*CMD, *ARGS, "-o", str(out)], start_new_session=True, stdout=subprocess.DEVNULL,
-                            stderr=subprocess.PIPE, text=True)
+    proc = subprocess.Popen([*CMD, *ARGS, "-o", str(out)], start_new_session=True, preexec_fn=_ctrl_c_default,
+                            stdout=subprocess.DEVNULL, stderr=subprocess.PIPE, text=True)
     # from the moment the run holds its folder (Python's own start-up is test_os_edges' business), plus
     # 0-0.5 s: the first task is written ~0.2 s from there, so some examples land before it and the others
     # between tasks or while writing one; none may land after the run ended (see ARGS)
