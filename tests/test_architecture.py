@@ -14,19 +14,21 @@ PKG = Path(__file__).resolve().parents[1] / "wbm_gen"
 #: input their verdict would be meaningless on (issue 10, item 6).
 ALLOWED = {
     "model": {"model"},
+    # how commands run (worker pool, output lock, Ctrl-C, seeds): on the model only, under everything that fans out
+    "runtime": {"model", "runtime"},
     "validators": {"model", "validators"},
-    "planner": {"model", "validators", "planner"},
+    "planner": {"model", "validators", "runtime", "planner"},
     "scoring": {"model", "validators", "scoring"},
     "analysis": {"model", "analysis"},
-    "generators": {"model", "validators", "planner", "generators"},
-    "sim": {"model", "validators", "planner", "scoring", "sim"},
-    # the environment sits on the runner; it borrows the generator's output lock for wbm-gen eval -o
-    "env": {"model", "validators", "planner", "scoring", "generators", "sim", "env"},
+    "generators": {"model", "validators", "planner", "runtime", "generators"},
+    "sim": {"model", "validators", "planner", "scoring", "runtime", "sim"},
+    # the environment sits on the runner
+    "env": {"model", "validators", "planner", "scoring", "runtime", "sim", "env"},
     # demonstration datasets sit on the env (issue 12), which sits on sim
-    "demos": {"model", "validators", "planner", "scoring", "sim", "env", "demos"},
-    "cli": {"model", "validators", "planner", "scoring", "analysis", "generators", "sim", "env", "demos", "cli"},
+    "demos": {"model", "validators", "planner", "scoring", "runtime", "sim", "env", "demos"},
+    "cli": {"model", "validators", "planner", "scoring", "analysis", "generators", "runtime", "sim", "env", "demos",
+            "cli"},
 }
-
 
 def _imports(path: Path) -> set[str]:
     """wbm_gen sub-packages imported by a module (absolute or relative)."""

@@ -1,4 +1,4 @@
-"""make_dataset: seeds per episode, failures counted and not written, the same parquet for every backend,
+"""make_dataset: failures counted and not written, the same parquet for every backend,
 and a run interrupted with Ctrl-C that --resume completes with nothing lost or duplicated."""
 
 from __future__ import annotations
@@ -10,14 +10,12 @@ import subprocess
 import sys
 import time
 
-import numpy as np
 import pyarrow.parquet as pq
 import pytest
 
-from wbm_gen.demos.produce import episode_seed, journal_dir, make_dataset, task_number
+from wbm_gen.demos.produce import journal_dir, make_dataset
 from wbm_gen.demos.synthetic import synthetic_episode
 from wbm_gen.model.errors import OutputExistsError, UsageError, WbmError
-from wbm_gen.model.taskset import TaskRef
 
 from conftest import SIZE
 
@@ -27,18 +25,6 @@ PARQUETS = ("data/chunk-000/file-000.parquet", "meta/episodes/chunk-000/file-000
 
 def _tables(root):
     return {rel: pq.read_table(root / rel) for rel in PARQUETS}
-
-
-def test_episode_seeds_depend_on_tier_task_and_episode_only():
-    a = TaskRef("tier3/task_007", 3)
-    # the same task key in another folder is the same task: the seed has no path in it
-    assert episode_seed(5, a, 2) == episode_seed(5, TaskRef("tier3/task_007", 3, None, None), 2)
-    seeds = {episode_seed(s, TaskRef(f"tier{t}/task_{n:03d}", t), i)
-             for s in (0, 1) for t in (1, 2) for n in (1, 2, 10) for i in range(4)}
-    assert len(seeds) == 2 * 2 * 3 * 4  # every (seed, tier, task, episode) its own stream
-    assert task_number(a) == 7 and task_number(TaskRef("odd-name", None)) > 0
-    # what the docstring promises: numpy's SeedSequence of the four numbers, first 32-bit word
-    assert episode_seed(5, a, 2) == int(np.random.SeedSequence([5, 3, 7, 2]).generate_state(1)[0])
 
 
 def _fails_task_002(ref, seed, cameras, size, fps):

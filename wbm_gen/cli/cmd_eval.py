@@ -61,7 +61,8 @@ def register(subparsers) -> None:
     p.add_argument("-o", "--output", metavar="DIR", help="write final states, step logs and videos here")
     p.add_argument("--video", action="store_true", help="with -o, an mp4 of the agent view per episode")
     p.add_argument("--seed", type=int_range(0), default=None, metavar="S",
-                   help="jitter the pick layouts as 'run --seed' does and seed every draw (default: no jitter, 0)")
+                   help="run seed: each episode's draws and pick-layout jitter come from its own seed, so episode i "
+                        "replays episode i of 'wbm-gen demos --seed S' (default: no jitter, draws from 0)")
     add_perception_args(p, "the state observation's brick poses")
     p.add_argument("--format", choices=("text", "json", "markdown"), default="text",
                    help="output format (default: %(default)s)")

@@ -10,7 +10,8 @@ from ..generators.pick import INITIAL_YAWS, LAYOUTS
 from ..generators.task import MAX_ATTEMPTS
 from ..model.plan import PRESS_MODELS
 from ..model.table import render_table
-from .common import EXIT_OK, WORKERS, int_range, load_option_file, out, profile_from_args, progress_from_args
+from .common import (EXIT_OK, WORKERS, add_backend_args, int_range, load_option_file, out, profile_from_args,
+                     progress_from_args)
 
 #: Most tasks per run (and highest --start): the index list and one manifest entry per task are held
 #: in memory, and 10^6 tier-4 tasks already take about a day on two cores.
@@ -42,6 +43,7 @@ def register(sub: argparse._SubParsersAction) -> None:
     p.add_argument("--max-attempts", type=int_range(1), default=MAX_ATTEMPTS, metavar="N",
                    help="draws per task before giving up (default: %(default)s)")
     p.add_argument("--workers", type=WORKERS, metavar="N", help="processes (default: CPU count, at most 4)")
+    add_backend_args(p, "task")
     p.add_argument("--profile", metavar="FILE", help="workspace profile YAML (default: the shipped one)")
     p.add_argument("--tier-profile", default="released", metavar="NAME|FILE",
                    help="tier rules and generator settings (default: %(default)s)")
@@ -69,7 +71,8 @@ def run(args: argparse.Namespace) -> int:
     try:
         res = generate(args.tier, args.n, args.seed, args.out, profile_path=args.profile,
                        tier_profile=args.tier_profile, options=options, workers=args.workers, force=args.force,
-                       start=args.start, resume=args.resume, progress=show)
+                       start=args.start, resume=args.resume, backend=args.backend, ray_address=args.ray_address,
+                       progress=show)
     except KeyboardInterrupt:
         if show:
             sys.stderr.write("\n")  # the interruption's line below the progress bar, not on it

@@ -36,7 +36,8 @@ from ..model.table import render_table
 
 if TYPE_CHECKING:
     from ..planner.batch import BatchResult
-from .common import EXIT_FAIL, EXIT_OK, WORKERS, add_format_arg, add_profile_arg, out, profile_from_args
+from .common import (EXIT_FAIL, EXIT_OK, WORKERS, add_backend_args, add_format_arg, add_profile_arg, out,
+                     profile_from_args)
 
 
 def _fmt(v, spec: str = "") -> str:
@@ -76,7 +77,7 @@ def run(args: argparse.Namespace) -> int:
 
     batch = solve_files(args.paths, out_dir=args.output, press_model=args.press_model,
                         count_orders=args.count_orders, workers=args.workers, force=args.force,
-                        profile_path=args.profile)
+                        profile_path=args.profile, backend=args.backend, ray_address=args.ray_address)
     reach = _reach(batch, prof) if args.robot else None
     if args.format == "json":
         doc = batch.to_dict()
@@ -116,6 +117,7 @@ def register(subparsers) -> None:
     p.add_argument("--count-orders", action="store_true",
                    help="count feasible assembly orders exactly (tasks up to 20 bricks)")
     p.add_argument("--workers", type=WORKERS, default=1, metavar="N", help="worker processes (default: 1)")
+    add_backend_args(p, "task")
     p.add_argument("--force", action="store_true", help="overwrite existing plan files")
     p.add_argument("--robot", choices=("panda",), default=None,
                    help="also check that this arm, at the profile's robot base, reaches every pick and place "

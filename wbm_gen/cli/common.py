@@ -144,7 +144,8 @@ def err(text: str) -> None:
 
 
 def add_backend_args(p: argparse.ArgumentParser, unit: str = "task") -> None:
-    """``--backend local|ray`` and ``--ray-address`` (run, eval, demos): where the ``--workers`` jobs run."""
+    """``--backend local|ray`` and ``--ray-address`` (generate, solve, run, eval, demos): where the ``--workers``
+    jobs run (:mod:`wbm_gen.runtime.pool`)."""
     p.add_argument("--backend", choices=("local", "ray"), default="local",
                    help=f"local worker processes, or one Ray task per {unit} (pip install -e '.[ray]') "
                         "(default: %(default)s)")

@@ -31,7 +31,9 @@ class Episode:
         plan: The plan it executed, as plain data (:meth:`wbm_gen.model.plan.Plan.to_dict`), or None.
         detail: Why it failed, or a note (empty when there is nothing to say).
         task_episode: Which episode of its task this is (0, 1, ...); set by :func:`.produce.make_dataset`.
-        seed: The episode's seed (see :func:`.produce.episode_seed`); set by :func:`.produce.make_dataset`.
+        seed: The episode's seed (:func:`wbm_gen.runtime.seeds.episode_seed`); set by :func:`.produce.make_dataset`.
+        final_state: Where the episode left the bricks, a final-state document without timing
+            (:meth:`wbm_gen.model.final_state.FinalState.to_dict`), or None (a producer without a simulator).
     """
 
     instruction: str
@@ -47,6 +49,7 @@ class Episode:
     detail: str = ""
     task_episode: int = 0
     seed: int | None = None
+    final_state: dict[str, Any] | None = None
 
     @classmethod
     def failure(cls, detail: str, *, task_key: str = "", tier: int | None = None, **meta: Any) -> "Episode":
@@ -89,11 +92,15 @@ class Episode:
         return out
 
     def meta(self) -> dict[str, Any]:
-        """Everything but the arrays, as plain JSON-able data (the journal and ``meta/wbm_gen`` keep it)."""
-        return {"task_key": self.task_key, "tier": self.tier, "task_sha256": self.task_sha256,
-                "instruction": self.instruction, "success": bool(self.success), "length": self.length,
-                "state_names": list(self.state_names), "cameras": sorted(self.images), "plan": self.plan,
-                "detail": self.detail, "task_episode": self.task_episode, "seed": self.seed}
+        """Everything but the arrays, as plain JSON-able data (the journal and ``meta/wbm_gen`` keep it);
+        ``final_state`` only when there is one."""
+        out = {"task_key": self.task_key, "tier": self.tier, "task_sha256": self.task_sha256,
+               "instruction": self.instruction, "success": bool(self.success), "length": self.length,
+               "state_names": list(self.state_names), "cameras": sorted(self.images), "plan": self.plan,
+               "detail": self.detail, "task_episode": self.task_episode, "seed": self.seed}
+        if self.final_state is not None:
+            out["final_state"] = self.final_state
+        return out
 
     def to_bytes(self) -> bytes:
         """The episode as one ``.npz`` (arrays, and the metadata as JSON); :meth:`from_bytes` reads it back."""
@@ -116,4 +123,4 @@ class Episode:
             images = {cam: z[f"image.{cam}"] for cam in meta["cameras"]}
             return cls(meta["instruction"], z["state"], tuple(meta["state_names"]), z["action"], images,
                        meta["success"], meta["task_key"], meta["tier"], meta["task_sha256"], meta["plan"],
-                       meta["detail"], meta["task_episode"], meta["seed"])
+                       meta["detail"], meta["task_episode"], meta["seed"], meta.get("final_state"))

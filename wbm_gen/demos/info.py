@@ -38,6 +38,11 @@ class DemosInfo:
         tasks_per_tier: Tier (``None``: untiered) -> distinct tasks with episodes.
         episodes_per_tier: Tier -> episodes.
         attempted: Episodes the producer ran (from ``meta/wbm_gen/run.json``), or None.
+        run_seed: The run's ``--seed`` (from ``meta/wbm_gen/run.json``), or None.
+        seeds: Per episode, in order: ``episode_index``, ``task`` (key), ``task_episode`` (which episode of
+            the task) and ``seed`` (:func:`wbm_gen.runtime.seeds.episode_seed`), from
+            ``meta/wbm_gen/episodes.jsonl``; ``wbm-gen eval TASK --seed <run_seed>`` replays episode
+            ``task_episode`` of a task.
         findings: ``file: what disagrees``, one a line.
     """
 
@@ -49,6 +54,8 @@ class DemosInfo:
     tasks_per_tier: dict[Any, int] = field(default_factory=dict)
     episodes_per_tier: dict[Any, int] = field(default_factory=dict)
     attempted: int | None = None
+    run_seed: int | None = None
+    seeds: list[dict[str, Any]] = field(default_factory=list)
     findings: list[str] = field(default_factory=list)
 
     @property
@@ -60,10 +67,11 @@ class DemosInfo:
         return {"root": str(self.root), "episodes": self.episodes, "frames": self.frames, "fps": self.fps,
                 "cameras": self.cameras, "tasks_per_tier": {str(k): v for k, v in self.tasks_per_tier.items()},
                 "episodes_per_tier": {str(k): v for k, v in self.episodes_per_tier.items()},
-                "attempted": self.attempted, "success_rate": self.success_rate, "findings": self.findings}
+                "attempted": self.attempted, "success_rate": self.success_rate, "run_seed": self.run_seed,
+                "seeds": self.seeds, "findings": self.findings}
 
     def render(self) -> str:
-        """The text report: totals, one line per tier, the findings."""
+        """The text report: totals, one line per tier, one per episode (its task and seed), the findings."""
         rate = "not recorded" if self.success_rate is None else \
             f"{self.episodes} of {self.attempted} ({100 * self.success_rate:.1f}%)"
         lines = [f"{self.root}: {self.episodes} episodes, {self.frames} frames at {self.fps} fps, cameras: "
@@ -71,6 +79,10 @@ class DemosInfo:
         for tier in sorted(self.episodes_per_tier, key=lambda t: (t is None, t or 0)):
             lines.append(f"  tier {tier if tier is not None else '-'}: {self.tasks_per_tier.get(tier, 0)} tasks, "
                          f"{self.episodes_per_tier[tier]} episodes")
+        if self.seeds:
+            lines.append("  episode seeds" + ("" if self.run_seed is None else f" (run seed {self.run_seed})") + ":")
+            lines += [f"    episode {e['episode_index']}: {e['task']} episode {e['task_episode']}, seed {e['seed']}"
+                      for e in self.seeds]
         lines += self.findings
         lines.append("ok: every file agrees with meta/info.json" if not self.findings
                      else f"{len(self.findings)} finding{'s' if len(self.findings) > 1 else ''}")
@@ -257,10 +269,14 @@ def _wbm_meta(root: Path, out: DemosInfo, find) -> None:
         rec = json.loads(ln)
         tiers[rec.get("tier")] += 1
         tasks.setdefault(rec.get("tier"), set()).add(rec.get("task_key"))
+        out.seeds.append({"episode_index": rec.get("episode_index"), "task": rec.get("task_key"),
+                          "task_episode": rec.get("task_episode"), "seed": rec.get("seed")})
     if len(lines) != out.episodes:
         find(f"{p}: {len(lines)} episodes, meta/info.json total_episodes {out.episodes}")
     out.episodes_per_tier = dict(tiers)
     out.tasks_per_tier = {t: len(v) for t, v in tasks.items()}
     run = root / WBM_RUN_PATH
     if run.is_file():
-        out.attempted = json.loads(run.read_text("utf-8")).get("attempted")
+        made = json.loads(run.read_text("utf-8"))
+        out.attempted = made.get("attempted")
+        out.run_seed = (made.get("config") or {}).get("seed")

@@ -8,7 +8,8 @@ parquet or 200 MB of video, which these datasets reach only beyond ~10^5 frames)
     meta/tasks.parquet                                   task_index, indexed by the task string (pandas index metadata)
     meta/episodes/chunk-000/file-000.parquet             one row per episode: indices, timestamps, per-episode stats
     meta/stats.json                                      the stats over all frames
-    meta/wbm_gen/episodes.jsonl                          per episode: task key, tier, task file sha256, seed, plan
+    meta/wbm_gen/episodes.jsonl                          per episode: task key, tier, task file sha256, seed, plan,
+                                                         final state (scripted)
     meta/wbm_gen/run.json                                how the dataset was made, and the episodes that failed
     data/chunk-000/file-000.parquet                      one row per frame, one row group per episode
     videos/observation.images.<camera>/chunk-000/file-000.mp4   the episodes' frames back to back

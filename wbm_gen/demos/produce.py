@@ -6,7 +6,7 @@ fps) -> Episode`` (:class:`.episode.Episode`): it runs one episode of one task, 
 recording at ``fps``. :func:`scripted_episode` (the env's scripted policy, issue 12) is what ``wbm-gen demos``
 runs; :func:`.synthetic.synthetic_episode` flies the plan without physics, for tests and benchmarks.
 
-:func:`make_dataset` runs every (task, episode) job on a backend (:mod:`wbm_gen.backend`) and records each
+:func:`make_dataset` runs every (task, episode) job on a backend (:mod:`wbm_gen.runtime.pool`) and records each
 finished episode in a journal beside the output, ``DIR.partial/``: ``run.json`` (the configuration), and per
 job ``episodes/<tierN>/<task>/eNNNN.npz`` (a success) or ``eNNNN.failed.json`` (a failure and why), each
 written atomically as it arrives. Ctrl-C leaves whole entries only; ``resume=True`` runs just the jobs
@@ -21,7 +21,6 @@ import json
 import re
 import shutil
 import time
-import zlib
 from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any, Callable, Sequence
@@ -29,10 +28,11 @@ from typing import Any, Callable, Sequence
 import numpy as np
 
 from .. import __version__
-from ..backend import check_backend, completed_jobs
 from ..model.errors import LoadError, OutputExistsError, UsageError, WbmError
 from ..model.io import dump_json, file_sha256, read_text, write_atomic
 from ..model.taskset import TaskRef, TaskSet, load_taskset, refuse_target_only
+from ..runtime.pool import check_backend, completed_jobs
+from ..runtime.seeds import episode_seed
 from .episode import Episode
 from .holdout import Overlap, default_holdout, overlaps, refuse_overlaps
 from .lerobot import ROBOT_TYPE, WBM_RUN_PATH, WrittenDataset, write_dataset
@@ -54,14 +54,16 @@ def scripted_episode(task_ref: TaskRef, episode_seed: int, cameras: tuple[str, .
 
     The task's :class:`wbm_gen.env.AssemblyEnv` (rgb observations at ``size`` px with ``cameras``, else state
     observations; the perceived brick poses the policy acts on either way) is reset with ``episode_seed``
-    (the perception's seed too) and stepped with :class:`wbm_gen.env.policies.ScriptedPolicy` until it
-    succeeds, the policy has run its plan, or the tier's step budget ends. Row t of the episode is the
-    observation the policy chose action t from, and action t.
+    (the perception's and the pick-layout jitter's seed too: :func:`wbm_gen.env.assembly.reset_options`) and
+    stepped with :class:`wbm_gen.env.policies.ScriptedPolicy` until it succeeds, the policy has run its plan,
+    or the tier's step budget ends, exactly as ``wbm-gen eval --policy scripted`` runs the episode. Row t of
+    the episode is the observation the policy chose action t from, and action t (float32, as executed);
+    the episode keeps the final state it left.
 
     Raises:
         UsageError: ``fps`` is not the controller's rate (the actions are 20 Hz deltas: a row per action).
     """
-    from ..env.assembly import AssemblyEnv, PROPRIO
+    from ..env.assembly import PROPRIO, AssemblyEnv, reset_options
     from ..env.policies import ScriptedPolicy
     from ..sim.params import load_sim_params
 
@@ -74,7 +76,7 @@ def scripted_episode(task_ref: TaskRef, episode_seed: int, cameras: tuple[str, .
                       brick_poses=True, render_mode=None, sim_params=prm)
     policy = ScriptedPolicy(params=prm)
     try:
-        obs, info = env.reset(seed=episode_seed, options={"perception_seed": episode_seed})
+        obs, info = env.reset(seed=episode_seed, options=reset_options(episode_seed))
         policy.reset({**info, "episode_seed": episode_seed})
         states, actions, frames = [], [], {c: [] for c in cameras}
         success, detail = False, ""
@@ -93,9 +95,11 @@ def scripted_episode(task_ref: TaskRef, episode_seed: int, cameras: tuple[str, .
                 break
         names = tuple(f"{k}.{i}" for k in STATE_KEYS for i in range(PROPRIO[k]))
         plan = policy.plan.to_dict() if policy.plan is not None else None
+        final = env.final_state("wbm-gen demos (policy scripted, Franka Panda)").to_dict()
+        final.pop("timing", None)  # wall time: the record would differ per run
         return Episode(info["instruction"], np.stack(states), names, np.stack(actions),
                        {c: np.stack(v).astype(np.uint8) for c, v in frames.items()}, success=success,
-                       task_sha256=file_sha256(task_ref.path), plan=plan, detail=detail)
+                       task_sha256=file_sha256(task_ref.path), plan=plan, detail=detail, final_state=final)
     finally:
         policy.close()
         env.close()
@@ -109,19 +113,6 @@ def _synthetic(task_ref: TaskRef, episode_seed: int, cameras: tuple[str, ...], s
 
 #: The producers ``wbm-gen demos --producer`` offers.
 PRODUCERS: dict[str, EpisodeFn] = {"scripted": scripted_episode, "synthetic": _synthetic}
-
-
-def task_number(ref: TaskRef) -> int:
-    """The NNN of a ``task_NNN`` key, else the key's crc32 (a stable number for any other name)."""
-    m = re.search(r"(\d+)$", ref.key.rsplit("/", 1)[-1])
-    return int(m.group(1)) if m else zlib.crc32(ref.key.encode("utf-8"))
-
-
-def episode_seed(seed: int, ref: TaskRef, episode: int) -> int:
-    """Episode ``episode`` of task ``ref``'s seed: from ``SeedSequence([seed, tier, task number, episode])``
-    (tier 0 for an untiered task), as a 32-bit int (what ``gymnasium.Env.reset(seed=...)`` takes)."""
-    ss = np.random.SeedSequence([seed, ref.tier or 0, task_number(ref), episode])
-    return int(ss.generate_state(1, np.uint32)[0])
 
 
 @dataclass
@@ -247,7 +238,7 @@ def make_dataset(tasks: Sequence[str | Path] | TaskSet, out_dir: str | Path, epi
         size: Image height and width, px (even).
         fps: Control and recording rate.
         seed: The run seed.
-        backend: ``local`` | ``ray`` (see :mod:`wbm_gen.backend`).
+        backend: ``local`` | ``ray`` (see :mod:`wbm_gen.runtime.pool`).
         workers: Local processes, or CPUs of a local Ray cluster.
         ray_address: An existing Ray cluster.
         resume: Continue the run journalled in ``DIR.partial`` (a complete dataset made the same way is left
@@ -315,7 +306,7 @@ def make_dataset(tasks: Sequence[str | Path] | TaskSet, out_dir: str | Path, epi
             if ok.exists() or failed.exists():
                 result.resumed += 1
             else:
-                jobs.append((episode_fn, ref, i, episode_seed(seed, ref, i), cams, size, fps))
+                jobs.append((episode_fn, ref, i, episode_seed(seed, ref.key, i), cams, size, fps))
     done_count = result.resumed
     try:
         for _, ep in completed_jobs(_job, jobs, backend=backend, workers=workers, ray_address=ray_address):

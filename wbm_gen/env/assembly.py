@@ -50,7 +50,6 @@ from __future__ import annotations
 
 import math
 import time
-import zlib
 from pathlib import Path
 from typing import Any, Sequence
 
@@ -359,7 +358,17 @@ class AssemblyEnv(gym.Env):
         self._frame = None
 
 
-def episode_seed(seed: int | None, key: str, episode: int) -> int:
-    """The reset seed of episode ``episode`` of task ``key``: ``SeedSequence([seed or 0, crc32(key), episode])``."""
-    ss = np.random.SeedSequence([0 if seed is None else int(seed), zlib.crc32(key.encode("utf-8")), int(episode)])
-    return int(ss.generate_state(1)[0])
+def reset_options(seed: int, jitter: bool = True) -> dict[str, Any]:
+    """The :meth:`AssemblyEnv.reset` options of an episode whose seed is ``seed``
+    (:func:`wbm_gen.runtime.seeds.episode_seed`): its perception draws from that seed, and so does its pick
+    layout's jitter (as ``wbm-gen run --seed`` jitters; none when ``jitter`` is False). ``wbm-gen eval``
+    and ``wbm-gen demos`` reset their episodes with these, so ``eval --seed S`` replays ``demos --seed S``.
+
+    Args:
+        seed: The episode's seed.
+        jitter: Jitter the pick layout (``wbm-gen eval`` without ``--seed`` does not).
+    """
+    options: dict[str, Any] = {"perception_seed": int(seed)}
+    if jitter:
+        options["layout_seed"] = int(seed)
+    return options

@@ -1,15 +1,18 @@
 """Evaluate a policy on a task set: episodes on :class:`~.assembly.AssemblyEnv`, final states, step logs, scores.
 
 Per task and episode ``k`` (``episodes_per_task`` K), the environment is reset with the seed
-:func:`~.assembly.episode_seed` ``(seed, key, k)``, the policy is reset with the reset's ``info`` (plus
-``episode_seed``) and acts until the episode terminates (success), is truncated (the tier's step budget)
-or the policy says it is ``done``. The state at the end is scored with the scorer
+:func:`wbm_gen.runtime.seeds.episode_seed` ``(seed, key, k)`` and :func:`~.assembly.reset_options`, the policy is reset
+with the reset's ``info`` (plus ``episode_seed``) and acts (float32 actions, the action space's dtype) until
+the episode terminates (success), is truncated (the tier's step budget) or the policy says it is ``done``.
+Episode ``k`` of a task with ``--seed S`` is episode ``k`` of ``wbm-gen demos --seed S``: the scripted
+policy takes the same actions and leaves the same final state. The state at the end is scored with the scorer
 (:func:`wbm_gen.scoring.score_task`) and, with ``out_dir``, written as ``<key>.final.yaml`` (the scorer's
 format: ``wbm-gen score`` reads it), ``<key>.run.json`` (the episode record and its step log) and with
 ``video`` ``<key>.mp4`` (the agent view at 20 fps), under ``out_dir/episode_<k>/`` when K > 1.
 
-The rules are ``wbm-gen run``'s: ``--seed S`` jitters the pick layout as ``run --seed S`` does (none
-without it) and seeds every draw (perception noise, the random policy); outputs are refused before
+The rules are ``wbm-gen run``'s: ``--seed S`` jitters each episode's pick layout (as ``run --seed`` does,
+with the episode's seed; none without ``--seed``) and seeds every draw (perception noise, the random
+policy); outputs are refused before
 anything runs unless ``force``; each episode's files are written as one atomic unit; one evaluation at a
 time writes into a folder (``.wbm-gen.lock``); episodes run in ``workers`` spawned processes, records in
 task order.
@@ -28,9 +31,11 @@ import numpy as np
 
 from ..model.errors import UsageError, WbmError
 from ..model.io import dump_json, refuse_overwrite, write_atomic_many
-from ..backend import check_backend, completed_jobs
 from ..model.taskset import TaskSet, load_taskset
-from .assembly import OBS_MODES, AssemblyEnv, episode_seed
+from ..runtime.lock import OutputLock
+from ..runtime.pool import check_backend, completed_jobs
+from ..runtime.seeds import episode_seed
+from .assembly import OBS_MODES, AssemblyEnv, reset_options
 from .policies import policy_name, resolve_policy
 
 RAN, ERROR = "ran", "error"
@@ -155,14 +160,12 @@ def run_episode(job: dict[str, Any]) -> EpisodeRecord:
                           max_steps=job["max_steps"], perception=job["perception"][0],
                           pose_noise_mm=job["perception"][1], yaw_noise_deg=job["perception"][2],
                           render_mode="rgb_array")
-        options = {"perception_seed": rec.seed}
-        if job["seed"] is not None:
-            options["layout_seed"] = job["seed"]  # jittered as 'wbm-gen run --seed S' jitters it
-        obs, info = env.reset(seed=rec.seed, options=options)
+        obs, info = env.reset(seed=rec.seed, options=reset_options(rec.seed, jitter=job["seed"] is not None))
         frames = [env.render()] if job["video"] else []
         policy.reset({**info, "episode_seed": rec.seed})
         while True:
-            action = np.asarray(policy.act(obs), dtype=float)
+            # the action space's dtype: the env is stepped with exactly what a dataset of the episode records
+            action = np.asarray(policy.act(obs), dtype=np.float32)
             obs, reward, terminated, truncated, info = env.step(action)
             rec.steps += 1
             rec.reward += float(reward)
@@ -237,13 +240,14 @@ def evaluate(paths: Any, policy: Any = "scripted", *, episodes_per_task: int = 1
         workers: Processes (spawned; each makes its own policy once).
         out_dir: Where the final states, records and videos go (None: nothing is written).
         video: Also write ``<key>.mp4`` of the agent view (needs ``out_dir``; renders every step).
-        seed: Jitter the pick layouts as ``wbm-gen run --seed`` and seed every draw (None: no jitter, seed 0).
+        seed: The run seed: every episode's draws and pick-layout jitter come from its
+            :func:`~wbm_gen.runtime.seeds.episode_seed` (None: no jitter, seed 0 for the draws).
         force: Overwrite existing outputs.
         progress: Called with (done, total) after each episode.
         image_size: Camera image size (rgb mode, video).
         max_steps: Step budget per episode (default: the tier's).
         perception, pose_noise_mm, yaw_noise_deg: As for ``wbm-gen run``.
-        backend, ray_address: ``local`` processes or ``ray`` (one Ray task per episode; :mod:`wbm_gen.backend`).
+        backend, ray_address: ``local`` processes or ``ray`` (one Ray task per episode; :mod:`wbm_gen.runtime.pool`).
 
     Returns:
         One record per episode, in task order then episode order.
@@ -288,9 +292,7 @@ def evaluate(paths: Any, policy: Any = "scripted", *, episodes_per_task: int = 1
         for j in jobs:
             for p in _outputs(Path(out_dir), j["name"], video):
                 refuse_overwrite(p)
-    from ..generators.run import _OutputLock
-
-    with _OutputLock(Path(out_dir)) as lock:
+    with OutputLock(Path(out_dir)) as lock:
         out = _run_jobs(jobs, workers, progress, backend, ray_address)
         lock.wrote = any(r.final_state for r in out)
     return out

@@ -5,22 +5,22 @@ from __future__ import annotations
 import hashlib
 import os
 import re
-import signal
 import statistics
 import sys
 import time
-from concurrent.futures import ProcessPoolExecutor
 from contextlib import closing
 from dataclasses import asdict, dataclass, field, replace
 from pathlib import Path
-from typing import Any, Callable, Iterator
+from typing import Any, Callable
 
 from .. import __version__
 from ..model.errors import LoadError, OutputExistsError, UsageError, WbmError
 from ..model.io import file_sha256 as _sha  # a written file's sha256, as the manifest records it
-from ..model.io import (dump_yaml, load_yaml_file, os_reason, read_text, refuse_overwrite, sigint_deferred,
+from ..model.io import (dump_yaml, load_yaml_file, read_text, refuse_overwrite, sigint_deferred,
                         write_atomic, write_atomic_many)
 from ..model.profile import load_profile, load_tier_profile
+from ..runtime.lock import LOCK, OutputLock
+from ..runtime.pool import check_backend, map_jobs
 from .families import check_families
 from .params import load_generator_params
 from .task import GeneratedTask, GenOptions, generate_task
@@ -28,8 +28,6 @@ from .task import GeneratedTask, GenOptions, generate_task
 MANIFEST = "manifest.yaml"
 #: The manifest is rewritten after this many new tasks, so even a killed run says how far it got.
 MANIFEST_EVERY = 25
-#: Held (flock) by the one run writing into a folder; removed when it ends.
-LOCK = ".wbm-gen.lock"
 
 
 def default_out_dir(tier: int, seed: int) -> Path:
@@ -114,56 +112,10 @@ def _job(args: tuple) -> GeneratedTask:
     return generate_task(tier, seed, index, load_profile(profile_path), tier_profile, options)
 
 
-def _ignore_sigint() -> None:
-    """Worker start: Ctrl-C is the parent's to handle (it stops the workers and records the run)."""
-    signal.signal(signal.SIGINT, signal.SIG_IGN)
-
-
-def _stop_workers(ex: ProcessPoolExecutor) -> None:
-    """End the workers now, not after their current task (they ignore SIGINT)."""
-    ex.shutdown(wait=False, cancel_futures=True)
-    terminate = getattr(ex, "terminate_workers", None)  # Python >= 3.14
-    if terminate is not None:
-        terminate()
-        return
-    for proc in list((getattr(ex, "_processes", None) or {}).values()):
-        proc.terminate()
-
-
-def _results(jobs: list[tuple], workers: int) -> Iterator[GeneratedTask]:
-    """Generated tasks in job order, from ``workers`` processes (1: in this process).
-
-    Closing the iterator early (Ctrl-C, an error) terminates the workers.
-    """
-    if workers <= 1:
-        for j in jobs:
-            yield _job(j)
-        return
-    import multiprocessing
-
-    from .. import planner, validators  # noqa: F401  (imported once here, inherited by forked workers)
-
-    methods = multiprocessing.get_all_start_methods()
-    ex = ProcessPoolExecutor(max_workers=workers, initializer=_ignore_sigint,
-                             mp_context=multiprocessing.get_context("fork" if "fork" in methods else None))
-    finished = False
-    try:
-        # the workers fork inside map(): they inherit the holding handler, so a Ctrl-C before their
-        # initializer sets SIG_IGN is held (and dropped) there instead of raising in a half-started worker
-        with sigint_deferred():
-            results = ex.map(_job, jobs, chunksize=1)
-        yield from results
-        finished = True
-    finally:
-        if not finished:
-            _stop_workers(ex)
-        ex.shutdown(wait=True, cancel_futures=True)
-
-
 def generate(tier: int, n: int, seed: int, out_dir: str | Path | None = None, *, profile_path: str | None = None,
              tier_profile: str = "released", options: GenOptions = GenOptions(), workers: int | None = None,
-             force: bool = False, start: int = 1, resume: bool = False,
-             progress: Callable[[int, int], None] | None = None) -> GenerationResult:
+             force: bool = False, start: int = 1, resume: bool = False, backend: str = "local",
+             ray_address: str | None = None, progress: Callable[[int, int], None] | None = None) -> GenerationResult:
     """Generate ``n`` tasks of ``tier`` and write them in the released layout under ``out_dir``.
 
     Writes ``benchmark_tasks/tierN/task_NNN.yaml`` (target only),
@@ -186,10 +138,13 @@ def generate(tier: int, n: int, seed: int, out_dir: str | Path | None = None, *,
         profile_path: Workspace profile YAML (default: shipped).
         tier_profile: Tier profile name or YAML path (default: ``released``).
         options: Layout, distractors, press model, attempt bound.
-        workers: Processes (default: the CPU count, at most 4); the files do not depend on it.
+        workers: Processes, or the CPUs of a Ray cluster started here (default: the CPU count, at most 4);
+            the files do not depend on it.
         force: Overwrite existing files (with ``resume``: regenerate tasks whose files were changed).
         start: Index of the first task.
         resume: Continue the run recorded in the manifest (from the start if none is recorded).
+        backend, ray_address: Where the tasks are drawn: ``local`` processes (forked) or ``ray``
+            (:mod:`wbm_gen.runtime.pool`); the files do not depend on it.
         progress: Called with (done, total) after each task.
 
     Raises:
@@ -201,8 +156,7 @@ def generate(tier: int, n: int, seed: int, out_dir: str | Path | None = None, *,
     t0 = time.perf_counter()
     if n < 1 or seed < 0 or start < 1 or options.distractors < 0 or options.max_attempts < 1:
         raise UsageError("need -n >= 1, --seed >= 0, --start >= 1, --distractors >= 0 and --max-attempts >= 1")
-    if workers is not None and workers < 1:
-        raise UsageError("--workers must be >= 1")
+    check_backend(backend, 1 if workers is None else workers, ray_address)
     try:
         profile = load_profile(profile_path)
         tp = load_tier_profile(tier_profile)
@@ -226,7 +180,7 @@ def generate(tier: int, n: int, seed: int, out_dir: str | Path | None = None, *,
                               "sha256": _text_sha(_profile_text(profile.source, "workspace.yaml"))},
         "tier_profile": {"name": tp.name, "sha256": _text_sha(_profile_text(tp.source, f"tiers/{tp.name}.yaml"))},
         "status": "running", "completed": 0, "tasks": []}
-    with _OutputLock(out) as lock:
+    with OutputLock(out) as lock:
         runs = _read_runs(manifest_path, replace_corrupt=force and not resume)
         manifest: dict[str, Any] = {"generator": "wbm-gen", "version": __version__, "runs": runs}
         done: dict[int, dict] = {}
@@ -258,7 +212,10 @@ def generate(tier: int, n: int, seed: int, out_dir: str | Path | None = None, *,
 
         jobs = [(tier, seed, i, profile_path, tier_profile, options) for i in todo]
         try:
-            with closing(_results(jobs, workers)) as results:
+            if workers > 1 and backend == "local":
+                from .. import planner, validators  # noqa: F401  (imported once here, inherited by forked workers)
+            with closing(map_jobs(_job, jobs, workers=workers, backend=backend, ray_address=ray_address,
+                                  start_method="fork")) as results:
                 for k, gt in enumerate(results, start=1):
                     files, entry = _task_files(gt)
                     with sigint_deferred():  # on disk and recorded together, or neither
@@ -280,92 +237,6 @@ def generate(tier: int, n: int, seed: int, out_dir: str | Path | None = None, *,
         write_manifest("complete")
     result.seconds = time.perf_counter() - t0
     return result
-
-
-class _OutputLock:
-    """The output folder, held by one run: ``OUT/.wbm-gen.lock`` (flock, with this pid in it).
-
-    The kernel drops a flock when its process dies, so a lock file left by a killed run is taken
-    over at once. Folders this run created are removed again if it ends without writing anything.
-    """
-
-    def __init__(self, out: Path):
-        self.out = out
-        self.path = out / LOCK
-        self.fd: int | None = None
-        self.created: list[Path] = []
-        self.wrote = False
-
-    def __enter__(self) -> "_OutputLock":
-        try:
-            with sigint_deferred():  # quick (the flock does not wait); a Ctrl-C here must not strand the lock
-                self._acquire()
-        except BaseException:  # incl. the Ctrl-C held above, raised as the block ends: no __exit__ follows
-            self.__exit__()
-            raise
-        return self
-
-    def _acquire(self) -> None:
-        import fcntl
-
-        missing = [a for a in [self.out, *self.out.parents] if not a.exists()]
-        try:
-            self.out.mkdir(parents=True, exist_ok=True)
-        except OSError as exc:
-            reason, hint = os_reason(exc)
-            raise LoadError(f"cannot create the output folder: {reason}", file=str(self.out), hint=hint) from None
-        self.created = missing
-        while True:
-            try:
-                fd = os.open(self.path, os.O_RDWR | os.O_CREAT | getattr(os, "O_CLOEXEC", 0), 0o666)
-            except OSError as exc:
-                reason, hint = os_reason(exc)
-                raise LoadError(f"cannot create the lock file: {reason}", file=str(self.path), hint=hint) from None
-            try:
-                fcntl.flock(fd, fcntl.LOCK_EX | fcntl.LOCK_NB)
-            except BlockingIOError:
-                holder = os.read(fd, 32).decode("ascii", "replace").strip()
-                os.close(fd)
-                raise WbmError(f"another wbm-gen run{f' (pid {holder})' if holder.isdigit() else ''} is writing "
-                               f"into {self.out}; nothing written", file=str(self.path),
-                               hint="wait for it to end, or write to another -o") from None
-            try:  # the holder before us may have removed the file between our open and our flock
-                if os.stat(self.path).st_ino == os.fstat(fd).st_ino:
-                    break
-            except FileNotFoundError:
-                pass
-            os.close(fd)
-        self.fd = fd
-        os.ftruncate(fd, 0)
-        os.write(fd, f"{os.getpid()}\n".encode())
-
-    def __exit__(self, *exc: Any) -> None:
-        with sigint_deferred():
-            if self.fd is not None:  # ours to remove only while we hold it
-                try:
-                    os.unlink(self.path)  # before unlocking: a run that opened it meanwhile retries afresh
-                except OSError:
-                    pass
-                os.close(self.fd)
-                self.fd = None
-            if not self.wrote:
-                self._remove_created()
-
-    def _remove_created(self) -> None:
-        """Remove the folders this run created, if nothing but empty folders is in them (a write that
-        failed before any task was complete leaves its ``benchmark_tasks/tierN`` behind)."""
-        if not self.created:
-            return
-        for root, _, _ in sorted(os.walk(self.out), key=lambda w: -len(Path(w[0]).parts)):
-            try:
-                os.rmdir(root)
-            except OSError:
-                pass
-        for d in self.created[1:]:  # the output folder's own missing parents, deepest first
-            try:
-                d.rmdir()
-            except OSError:
-                break
 
 
 _HEX64 = re.compile(r"^[0-9a-f]{64}$")

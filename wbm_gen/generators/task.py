@@ -5,13 +5,12 @@ from __future__ import annotations
 from dataclasses import dataclass, replace
 from functools import lru_cache
 
-import numpy as np
-
 from ..model.errors import UsageError
 from ..model.findings import ERROR
 from ..model.plan import Plan
 from ..model.profile import TierProfile, WorkspaceProfile, load_profile, load_tier_profile
 from ..model.task import Task
+from ..runtime.seeds import task_generator
 from .families import sampler
 from .params import GeneratorParams, load_generator_params
 from .pick import layout
@@ -106,7 +105,7 @@ def generate_task(tier: int, seed: int, index: int, profile: WorkspaceProfile | 
     spec = params.tiers[tier]
     sample = sampler(spec.family)
     kwargs = {} if options.press_model is None else {"press_model": options.press_model}
-    rng = np.random.default_rng(np.random.SeedSequence([int(seed), int(tier), int(index)]))
+    rng = task_generator(seed, tier, index)
     shape = draw_shape(rng, spec)
     for attempt in range(1, options.max_attempts + 1):
         if attempt % SHAPE_ATTEMPTS == 0:

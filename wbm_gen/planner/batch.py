@@ -3,16 +3,16 @@
 from __future__ import annotations
 
 import statistics
-from concurrent.futures import ProcessPoolExecutor
 from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any, Iterable, Sequence
 
-from ..model.errors import UsageError, WbmError
+from ..model.errors import WbmError
 from ..model.io import refuse_overwrite, write_atomic
 from ..model.plan import CERTIFIED, Plan
 from ..model.profile import load_profile
 from ..model.taskset import TaskRef, TaskSet, load_taskset
+from ..runtime.pool import check_backend, map_jobs
 from ..validators.precheck import load_checked_task
 from .checks import DEFAULT_PRESS_MODEL, check_press_model
 from .search import MAX_COUNT_BRICKS, solve
@@ -115,7 +115,8 @@ def _solve_file(job: tuple[str, str | None, str, bool, int]) -> tuple[Plan | Non
 def solve_files(paths: Sequence[str | Path], out_dir: str | Path | None = None,
                 press_model: str = DEFAULT_PRESS_MODEL, count_orders: bool = False, workers: int = 1,
                 force: bool = False, profile_path: str | None = None,
-                max_count_bricks: int = MAX_COUNT_BRICKS) -> BatchResult:
+                max_count_bricks: int = MAX_COUNT_BRICKS, backend: str = "local",
+                ray_address: str | None = None) -> BatchResult:
     """Solve every task under ``paths`` and optionally write the plans.
 
     Each task is solved once (a release root's ``benchmark_tasks`` / ``ground_truth`` twins are
@@ -129,10 +130,12 @@ def solve_files(paths: Sequence[str | Path], out_dir: str | Path | None = None,
         out_dir: Folder for plan files, ``out_dir/<task key>.plan.yaml``; None writes nothing.
         press_model: ``center`` | ``supported`` | ``none``.
         count_orders: Count feasible orders (tasks up to ``max_count_bricks`` bricks).
-        workers: Worker processes (1 = in this process).
+        workers: Worker processes (1 = in this process), or the CPUs of a Ray cluster started here.
         force: Overwrite existing plan files.
         profile_path: Workspace profile file (None: the shipped one).
         max_count_bricks: Order-counting limit.
+        backend, ray_address: ``local`` processes (forked) or ``ray`` (:mod:`wbm_gen.runtime.pool`); the
+            plans do not depend on it.
 
     Raises:
         UsageError: bad arguments, missing paths, or two inputs that are the same task.
@@ -140,8 +143,7 @@ def solve_files(paths: Sequence[str | Path], out_dir: str | Path | None = None,
         ProfileError, LoadError: the profile cannot be used.
     """
     check_press_model(press_model)
-    if workers < 1:
-        raise UsageError(f"--workers must be at least 1, got {workers}")
+    check_backend(backend, workers, ray_address)
     load_profile(profile_path)  # fail once, up front, on a bad profile
     inputs = list(paths if isinstance(paths, TaskSet) else load_taskset(paths))
     targets: list[Path | None] = [None] * len(inputs)
@@ -150,11 +152,8 @@ def solve_files(paths: Sequence[str | Path], out_dir: str | Path | None = None,
             targets[k] = plan_path_for(inp, Path(out_dir))
             refuse_overwrite(targets[k], force)
     jobs = [(str(i.solver_input), profile_path, press_model, count_orders, max_count_bricks) for i in inputs]
-    if workers == 1 or len(jobs) <= 1:
-        results = [_solve_file(j) for j in jobs]
-    else:
-        with ProcessPoolExecutor(max_workers=workers) as ex:
-            results = list(ex.map(_solve_file, jobs, chunksize=max(1, len(jobs) // (workers * 8))))
+    results = list(map_jobs(_solve_file, jobs, workers=workers, backend=backend, ray_address=ray_address,
+                            start_method="fork"))
     batch = BatchResult(press_model, count_orders)
     for inp, target, (plan, error) in zip(inputs, targets, results):
         o = TaskOutcome(inp, plan, error)

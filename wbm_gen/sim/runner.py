@@ -11,7 +11,7 @@ from typing import Any, Callable, Sequence
 
 import numpy as np
 
-from ..backend import check_backend, completed_jobs
+from ..runtime.pool import check_backend, completed_jobs
 from ..model.errors import PlanError, TaskError, UsageError, WbmError
 from ..model.final_state import FinalState
 from ..model.io import dump_json, refuse_overwrite, write_atomic_many

@@ -1,4 +1,4 @@
-"""wbm_gen.backend: every job once, results in job order whatever order they finish in, refusals as usage errors."""
+"""wbm_gen.runtime.pool: every job once, results in job order whatever order they finish in, refusals as usage errors."""
 
 from __future__ import annotations
 
@@ -7,7 +7,7 @@ import time
 
 import pytest
 
-from wbm_gen.backend import check_backend, completed_jobs, map_jobs
+from wbm_gen.runtime.pool import check_backend, completed_jobs, map_jobs
 from wbm_gen.model.errors import UsageError
 
 
