@@ -9,20 +9,28 @@ from hypothesis import given, settings, strategies as st
 from wbm_gen.demos.episode import ACTION_NAMES, Episode
 
 
-def _episode(t: int, s: int, cams: dict[str, np.ndarray] | None = None) -> Episode:
+FINAL = {"format": "wbm-final-state/1", "task": "tier2/task_004", "robot_contact": False,
+         "blocks": [{"name": "2x2_brick_1", "type": "brick_2x2", "color": "red", "pos": [0.0, 0.1, 0.0],
+                     "rotation": [0.0, 0.0, 90.0]}]}
+
+
+def _episode(t: int, s: int, cams: dict[str, np.ndarray] | None = None, final: dict | None = None) -> Episode:
     rng = np.random.default_rng(t * 31 + s)
     return Episode("build it", rng.normal(size=(t, s)).astype(np.float32), tuple(f"s{i}" for i in range(s)),
                    rng.uniform(-1, 1, (t, 7)).astype(np.float32), cams or {}, task_key="tier2/task_004", tier=2,
-                   task_sha256="ab" * 32, plan={"steps": [{"name": "2x2_brick_1"}]}, task_episode=3, seed=77)
+                   task_sha256="ab" * 32, plan={"steps": [{"name": "2x2_brick_1"}]}, task_episode=3, seed=77,
+                   final_state=final)
 
 
 @settings(max_examples=25, deadline=None)
-@given(st.integers(1, 30), st.integers(1, 9), st.booleans())
-def test_journal_bytes_round_trip_exactly(t, s, with_camera):
+@given(st.integers(1, 30), st.integers(1, 9), st.booleans(), st.booleans())
+def test_journal_bytes_round_trip_exactly(t, s, with_camera, with_final):
     cams = {"agentview": np.random.default_rng(t).integers(0, 256, (t, 8, 8, 3), dtype=np.uint8)} if with_camera else {}
-    ep = _episode(t, s, cams)
+    ep = _episode(t, s, cams, FINAL if with_final else None)
     back = Episode.from_bytes(ep.to_bytes())
     assert back.meta() == ep.meta()
+    assert back.final_state == (FINAL if with_final else None)
+    assert ("final_state" in back.meta()) is with_final  # a producer without one writes no key
     assert np.array_equal(back.state, ep.state) and back.state.dtype == np.float32
     assert np.array_equal(back.action, ep.action)
     assert set(back.images) == set(cams) and all(np.array_equal(back.images[c], cams[c]) for c in cams)

@@ -121,6 +121,6 @@ def test_episodes_per_task_go_to_their_own_folders(tier1, tmp_path):
     recs = evaluate(str(tier1), "random", episodes_per_task=2, max_steps=5, out_dir=tmp_path, seed=2)
     assert [r.name for r in recs] == ["episode_0/tier1/task_001", "episode_1/tier1/task_001"]
     assert all((tmp_path / f"episode_{k}" / "tier1" / "task_001.final.yaml").is_file() for k in (0, 1))
-    # each episode resets with its own seed (SeedSequence([2, crc32(key), k])), so the random policy acts apart
+    # each episode resets with its own seed (runtime.seeds.episode_seed(2, key, k)), so the random policy acts apart
     logs = [json.loads((tmp_path / f"{r.name}.run.json").read_text())["log"] for r in recs]
     assert recs[0].seed != recs[1].seed and logs[0][0]["action"] != logs[1][0]["action"]
