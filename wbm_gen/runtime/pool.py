@@ -167,14 +167,17 @@ def _local_jobs(fn: Callable[[Any], R], jobs: Sequence[Any], order: list[int], w
 
 
 def _stop_workers(ex: Any) -> None:
-    """End the workers now, not after their current job (they ignore SIGINT)."""
-    ex.shutdown(wait=False, cancel_futures=True)
+    """End the workers now, not after their current job (they ignore SIGINT), and reap them."""
+    procs = list((getattr(ex, "_processes", None) or {}).values())
     terminate = getattr(ex, "terminate_workers", None)  # Python >= 3.14
     if terminate is not None:
         terminate()
-        return
-    for proc in list((getattr(ex, "_processes", None) or {}).values()):
-        proc.terminate()
+    else:
+        ex.shutdown(wait=False, cancel_futures=True)
+        for proc in procs:
+            proc.terminate()
+    for proc in procs:
+        proc.join(10)
 
 
 def _ray():
