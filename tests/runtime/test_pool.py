@@ -1,4 +1,4 @@
-"""wbm_gen.runtime.pool: every job once, results in job order whatever order they finish in, refusals as usage errors."""
+"""wbm_gen.runtime.pool: every job once, in job order however they finish; workers ended, refusals as usage errors."""
 
 from __future__ import annotations
 

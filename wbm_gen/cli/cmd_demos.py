@@ -94,8 +94,9 @@ def register(subparsers) -> None:
     p.add_argument("--fps", type=int_range(1, 1000), default=20, metavar="HZ",
                    help="control and recording rate (default: %(default)s)")
     p.add_argument("--seed", type=int_range(0), default=0, metavar="S",
-                   help="run seed; episode i of task N of tier T draws from SeedSequence([S, T, N, i]) "
-                        "(default: %(default)s)")
+                   help="run seed; episode i of task N of tier T draws from SeedSequence([S, T, N, i]) (its "
+                        "perception and pick-layout jitter too), and 'wbm-gen eval --policy scripted --seed S' "
+                        "replays it (default: %(default)s)")
     add_backend_args(p, "episode")
     p.add_argument("--workers", type=WORKERS, default=1, metavar="N", help="worker processes or CPUs (default: 1)")
     p.add_argument("--producer", choices=("scripted", "synthetic"), default="scripted",

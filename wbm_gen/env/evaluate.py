@@ -1,21 +1,22 @@
 """Evaluate a policy on a task set: episodes on :class:`~.assembly.AssemblyEnv`, final states, step logs, scores.
 
 Per task and episode ``k`` (``episodes_per_task`` K), the environment is reset with the seed
-:func:`wbm_gen.runtime.seeds.episode_seed` ``(seed, key, k)`` and :func:`~.assembly.reset_options`, the policy is reset
-with the reset's ``info`` (plus ``episode_seed``) and acts (float32 actions, the action space's dtype) until
-the episode terminates (success), is truncated (the tier's step budget) or the policy says it is ``done``.
-Episode ``k`` of a task with ``--seed S`` is episode ``k`` of ``wbm-gen demos --seed S``: the scripted
-policy takes the same actions and leaves the same final state. The state at the end is scored with the scorer
-(:func:`wbm_gen.scoring.score_task`) and, with ``out_dir``, written as ``<key>.final.yaml`` (the scorer's
-format: ``wbm-gen score`` reads it), ``<key>.run.json`` (the episode record and its step log) and with
-``video`` ``<key>.mp4`` (the agent view at 20 fps), under ``out_dir/episode_<k>/`` when K > 1.
+:func:`wbm_gen.runtime.seeds.episode_seed` ``(seed, key, k)`` and :func:`~.assembly.reset_options`, the
+policy is reset with the reset's ``info`` (plus ``episode_seed``) and acts (float32 actions, the action
+space's dtype) until the episode terminates (success), is truncated (the tier's step budget) or the policy
+says it is ``done``. Episode ``k`` of a task with ``--seed S`` is episode ``k`` of ``wbm-gen demos --seed
+S``: the scripted policy takes the same actions and leaves the same final state. The state at the end is
+scored with the scorer (:func:`wbm_gen.scoring.score_task`) and, with ``out_dir``, written as
+``<key>.final.yaml`` (the scorer's format: ``wbm-gen score`` reads it), ``<key>.run.json`` (the episode
+record and its step log) and with ``video`` ``<key>.mp4`` (the agent view at 20 fps), under
+``out_dir/episode_<k>/`` when K > 1.
 
 The rules are ``wbm-gen run``'s: ``--seed S`` jitters each episode's pick layout (as ``run --seed`` does,
 with the episode's seed; none without ``--seed``) and seeds every draw (perception noise, the random
-policy); outputs are refused before
-anything runs unless ``force``; each episode's files are written as one atomic unit; one evaluation at a
-time writes into a folder (``.wbm-gen.lock``); episodes run in ``workers`` spawned processes, records in
-task order.
+policy); outputs are refused before anything runs unless ``force``; each episode's files are written as
+one atomic unit; one evaluation at a time writes into a folder (``.wbm-gen.lock``,
+:class:`wbm_gen.runtime.lock.OutputLock`); episodes run in ``workers`` spawned processes, records in task
+order.
 """
 
 from __future__ import annotations
@@ -247,7 +248,8 @@ def evaluate(paths: Any, policy: Any = "scripted", *, episodes_per_task: int = 1
         image_size: Camera image size (rgb mode, video).
         max_steps: Step budget per episode (default: the tier's).
         perception, pose_noise_mm, yaw_noise_deg: As for ``wbm-gen run``.
-        backend, ray_address: ``local`` processes or ``ray`` (one Ray task per episode; :mod:`wbm_gen.runtime.pool`).
+        backend, ray_address: ``local`` processes or ``ray`` (one Ray task per episode;
+            :mod:`wbm_gen.runtime.pool`).
 
     Returns:
         One record per episode, in task order then episode order.

@@ -1,21 +1,4 @@
-"""The worker pool every fanning-out command uses: this machine's processes, or a Ray cluster.
-
-``generate``, ``solve``, ``run``, ``eval`` and ``demos`` hand their jobs to :func:`completed_jobs` (as each
-finishes) or :func:`map_jobs` (in job order). A job is a picklable argument of a picklable top-level
-function, and carries its own seed, so a command's output does not depend on the backend or the worker count.
-
-- ``local`` (the default): ``workers`` processes of this machine, or this process for one worker or one job.
-  Workers are ``spawn``-ed (they hold no state of the parent: a MuJoCo context or an EGL display is never
-  shared) unless the caller asks for ``fork`` (quick to start; for pure-Python work: generate, solve).
-- ``ray``: one Ray task per job on the cluster at ``ray_address`` (an existing ``ray start`` head), or on a
-  local cluster of ``workers`` CPUs started here and stopped again at the end. Ray is an optional extra
-  (``pip install -e '.[ray]'``), imported only here and only for this backend.
-
-Ctrl-C: workers ignore it (:func:`.signals.ignore_sigint`); the parent takes it, ends the work still
-running (local workers are terminated, not waited for) and lets ``KeyboardInterrupt`` go on to the command
-line, which exits 130. Closing the iterator early (an error in a job, a caller that stops reading) does
-the same.
-"""
+"""The worker pool every fanning-out command uses (generate, solve, run, eval, demos): local processes or Ray."""
 
 from __future__ import annotations
 
@@ -60,10 +43,25 @@ def completed_jobs(fn: Callable[[Any], R], jobs: Sequence[Any], *, backend: str 
                    start_method: str = "spawn") -> Iterator[tuple[int, R]]:
     """``(k, fn(jobs[k]))`` for every job, as each finishes (for progress bars and journals).
 
+    A job is a picklable argument of a picklable top-level function and carries its own seed, so what a
+    command makes of the results does not depend on the backend or the worker count.
+
+    - ``local``: ``workers`` processes of this machine, or this process for one worker or one job. Workers
+      are ``spawn``-ed (they hold no state of the parent: a MuJoCo context or an EGL display is never
+      shared) unless ``start_method`` is ``fork`` (quick to start; for pure-Python work: generate, solve).
+    - ``ray``: one Ray task per job on the cluster at ``ray_address`` (an existing ``ray start`` head), or on
+      a local cluster of ``workers`` CPUs started here and stopped again at the end. Ray is an optional extra
+      (``pip install -e '.[ray]'``), imported only for this backend.
+
+    Ctrl-C: workers ignore it (:func:`.signals.ignore_sigint`); the parent takes it, ends the work still
+    running (local workers are terminated, not waited for) and lets ``KeyboardInterrupt`` go on to the
+    command line, which exits 130. Closing the iterator early (an error in a job, a caller that stops
+    reading) ends the work the same way.
+
     Args:
         fn: A picklable top-level function of one job.
         jobs: The jobs (picklable).
-        backend: ``local`` or ``ray`` (see the module).
+        backend: ``local`` or ``ray``.
         workers: Local processes, or the CPUs of a Ray cluster started here.
         ray_address: An existing Ray cluster (``ray://host:10001`` or ``host:6379``); None starts a local one.
         order: The order to submit jobs in (e.g. the longest first), default the job order.
