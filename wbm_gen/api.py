@@ -143,7 +143,8 @@ def generate(tier: int, n: int, seed: int, out_dir: PathLike | None = None, *, f
         force: Overwrite existing files.
         workers: Processes (the files do not depend on it).
         **options: Further keywords of :func:`wbm_gen.generators.run.generate` (``start``,
-            ``resume``, ``tier_profile``, ``profile_path``, ``options``, ``progress``).
+            ``resume``, ``tier_profile``, ``profile_path``, ``options``, ``backend``, ``ray_address``,
+            ``progress``).
 
     Returns:
         A :class:`wbm_gen.generators.run.GenerationResult` (``.tasks``, ``.manifest``, ``.summary()``).

@@ -4,7 +4,7 @@ from __future__ import annotations
 
 import numpy as np
 
-from wbm_gen.runtime.seeds import episode_seed, perception_generator, task_generator, task_number
+from wbm_gen.runtime.seeds import episode_seed, layout_generator, perception_generator, task_generator, task_number
 
 
 def test_the_seeds_of_datasets_made_before_the_one_formula_are_kept():
@@ -26,13 +26,15 @@ def test_an_episode_seed_depends_on_the_run_seed_the_task_key_and_the_episode_on
     assert task_number("odd-name") == task_number("odd-name") > 0  # a stable number, not hash()
 
 
-def test_the_perception_draws_apart_from_the_environment_and_reproducibly():
+def test_the_perception_and_the_layout_draw_apart_from_the_environment_and_reproducibly():
     seed = episode_seed(2, "tier1/task_001", 0)
     env = np.random.default_rng(seed).normal(size=4)  # what the env's reset(seed=...) and the random policy use
-    a, b = perception_generator(seed).normal(size=4), perception_generator(seed).normal(size=4)
-    assert np.array_equal(a, b)
-    assert not np.allclose(a, env)
-    assert not np.allclose(a, perception_generator(seed + 1).normal(size=4))
+    for stream in (perception_generator, layout_generator):
+        a, b = stream(seed).normal(size=4), stream(seed).normal(size=4)
+        assert np.array_equal(a, b)
+        assert not np.allclose(a, env)
+        assert not np.allclose(a, stream(seed + 1).normal(size=4))
+    assert not np.allclose(perception_generator(seed).normal(size=4), layout_generator(seed).normal(size=4))
 
 
 def test_a_generated_task_draws_from_its_seed_tier_and_index():

@@ -4,8 +4,9 @@ from __future__ import annotations
 
 from .lock import LOCK, OutputLock
 from .pool import BACKENDS, START_METHODS, check_backend, completed_jobs, map_jobs
-from .seeds import episode_seed, perception_generator, task_generator, task_number
+from .seeds import episode_seed, layout_generator, perception_generator, task_generator, task_number
 from .signals import ignore_sigint, sigint_deferred
 
 __all__ = ["BACKENDS", "LOCK", "OutputLock", "START_METHODS", "check_backend", "completed_jobs", "episode_seed",
-           "ignore_sigint", "map_jobs", "perception_generator", "sigint_deferred", "task_generator", "task_number"]
+           "ignore_sigint", "layout_generator", "map_jobs", "perception_generator", "sigint_deferred",
+           "task_generator", "task_number"]

@@ -11,8 +11,9 @@ from ..model.taskset import key_tier
 
 #: The trailing number of a key's last part (``tier1/task_007`` -> 7).
 _NUMBER = re.compile(r"(\d+)$")
-#: Where the perception's draws part from the others of an episode (numpy's SeedSequence spawn key).
-_PERCEPTION_STREAM = 1
+#: Where the perception's and the pick-layout jitter's draws part from the others of an episode (numpy
+#: SeedSequence spawn keys; the episode's own ``SeedSequence(seed)`` is the environment's and the policy's).
+_PERCEPTION_STREAM, _LAYOUT_STREAM = 1, 2
 
 
 def task_number(key: str) -> int:
@@ -48,6 +49,10 @@ def episode_seed(seed: int | None, key: str, episode: int = 0) -> int:
     return int(ss.generate_state(1, np.uint32)[0])
 
 
+def _stream(seed: int, stream: int) -> np.random.Generator:
+    return np.random.default_rng(np.random.SeedSequence(int(seed), spawn_key=(stream,)))
+
+
 def perception_generator(seed: int) -> np.random.Generator:
     """The numpy Generator of an episode's perception noise, from the episode's seed (:func:`episode_seed`).
 
@@ -57,7 +62,18 @@ def perception_generator(seed: int) -> np.random.Generator:
     Args:
         seed: The episode's seed (for ``wbm-gen run --seed S``, ``episode_seed(S, key)``: episode 0).
     """
-    return np.random.default_rng(np.random.SeedSequence(int(seed), spawn_key=(_PERCEPTION_STREAM,)))
+    return _stream(seed, _PERCEPTION_STREAM)
+
+
+def layout_generator(seed: int) -> np.random.Generator:
+    """The numpy Generator of an episode's pick-layout jitter, from the episode's seed (:func:`episode_seed`):
+    ``SeedSequence(seed, spawn_key=(2,))``, apart from the perception's and the environment's draws, and
+    free of the task file's path (the same task under another path jitters alike).
+
+    Args:
+        seed: The episode's seed (for ``wbm-gen run --seed S``, ``episode_seed(S, key)``: episode 0).
+    """
+    return _stream(seed, _LAYOUT_STREAM)
 
 
 def task_generator(seed: int, tier: int, index: int) -> np.random.Generator:
@@ -66,4 +82,4 @@ def task_generator(seed: int, tier: int, index: int) -> np.random.Generator:
     return np.random.default_rng(np.random.SeedSequence([int(seed), int(tier), int(index)]))
 
 
-__all__ = ["episode_seed", "perception_generator", "task_generator", "task_number"]
+__all__ = ["episode_seed", "layout_generator", "perception_generator", "task_generator", "task_number"]
