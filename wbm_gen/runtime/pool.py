@@ -3,8 +3,8 @@
 from __future__ import annotations
 
 import itertools
-from contextlib import closing, nullcontext
-from typing import Any, Callable, ContextManager, Hashable, Iterator, Sequence, TypeVar
+from contextlib import closing
+from typing import Any, Callable, Hashable, Iterator, Sequence, TypeVar
 
 from ..model.errors import UsageError, WbmError
 from .signals import ignore_sigint, sigint_deferred
@@ -110,14 +110,12 @@ def map_jobs(fn: Callable[[Any], R], jobs: Sequence[Any], **how: Any) -> Iterato
 
 
 def _windowed(submit: Callable[[int], Hashable], wait_one: Callable[[dict], Hashable], get: Callable[[Any], Any],
-              order: Sequence[int], window: int, pending: dict, starting: ContextManager = nullcontext()
-              ) -> Iterator[tuple[int, Any]]:
+              order: Sequence[int], window: int, pending: dict) -> Iterator[tuple[int, Any]]:
     """Keep at most ``window`` jobs in flight (``pending``: handle -> job index, the caller's to cancel), and
-    yield ``(k, result)`` as each comes back; the first ``window`` are submitted inside ``starting``."""
+    yield ``(k, result)`` as each comes back."""
     queue = iter(order)
-    with starting:
-        for k in itertools.islice(queue, window):
-            pending[submit(k)] = k
+    for k in itertools.islice(queue, window):
+        pending[submit(k)] = k
     while pending:
         handle = wait_one(pending)
         k = pending.pop(handle)
@@ -130,52 +128,114 @@ def _windowed(submit: Callable[[int], Hashable], wait_one: Callable[[dict], Hash
 
 def _local_jobs(fn: Callable[[Any], R], jobs: Sequence[Any], order: list[int], workers: int,
                 start_method: str) -> Iterator[tuple[int, R]]:
-    import multiprocessing
-    from concurrent.futures import FIRST_COMPLETED, ProcessPoolExecutor, wait
-    from concurrent.futures.process import BrokenProcessPool
-
-    method = start_method if start_method in multiprocessing.get_all_start_methods() else "spawn"
-    ex = ProcessPoolExecutor(max_workers=workers, mp_context=multiprocessing.get_context(method),
-                             initializer=ignore_sigint)
-
-    def wait_one(pending: dict) -> Any:
-        done, _ = wait(pending, return_when=FIRST_COMPLETED)
-        return next(f for f in pending if f in done)  # the earliest submitted of those done
-
-    def get(future: Any) -> Any:
-        try:
-            return future.result()
-        except BrokenProcessPool:
-            raise WbmError("a worker process died while running a job (killed, out of memory, or a crash in "
-                           "native code); nothing more was run", hint="run again with --workers 1 to see the "
-                                                                      "failure in this process") from None
-
-    pending: dict = {}
+    pool = _Workers(fn, workers, start_method)
     finished = False
     try:
-        # the first jobs start the workers: forked ones inherit the holding handler, so a Ctrl-C before their
-        # initializer ignores SIGINT is held (and dropped) there instead of raising in a half-started worker
-        yield from _windowed(lambda k: ex.submit(fn, jobs[k]), wait_one, get, order, 2 * workers, pending,
-                             sigint_deferred())
+        yield from _windowed(lambda k: pool.submit(jobs[k]), pool.wait_one, pool.get, order, workers, {})
         finished = True
     finally:
-        if not finished:
-            _stop_workers(ex)
-        ex.shutdown(wait=True, cancel_futures=True)
+        pool.stop(finished)
 
 
-def _stop_workers(ex: Any) -> None:
-    """End the workers now, not after their current job (they ignore SIGINT), and reap them."""
-    procs = list((getattr(ex, "_processes", None) or {}).values())
-    terminate = getattr(ex, "terminate_workers", None)  # Python >= 3.14
-    if terminate is not None:
-        terminate()
-    else:
-        ex.shutdown(wait=False, cancel_futures=True)
-        for proc in procs:
-            proc.terminate()
-    for proc in procs:
-        proc.join(10)
+class _Workers:
+    """``n`` worker processes running ``fn``, each with a pipe of its own (no shared queue, no helper thread):
+    a worker that dies closes its pipe, so the parent hears of it at once and never waits for ever, and the
+    parent ends its workers without a thread left to join at exit."""
+
+    def __init__(self, fn: Callable[[Any], Any], n: int, start_method: str):
+        import multiprocessing
+
+        method = start_method if start_method in multiprocessing.get_all_start_methods() else "spawn"
+        ctx = multiprocessing.get_context(method)
+        self.procs: dict[Any, Any] = {}
+        self.idle: list[Any] = []
+        # forked workers inherit the holding handler, so a Ctrl-C before they ignore SIGINT is held (and dropped)
+        # there instead of raising in a half-started worker; in the parent it takes effect once all are started
+        with sigint_deferred():
+            for _ in range(n):
+                parent, child = ctx.Pipe()
+                proc = ctx.Process(target=_serve, args=(fn, child), daemon=True, name="wbm-gen-worker")
+                self.procs[parent] = proc
+                proc.start()
+                child.close()
+                self.idle.append(parent)
+
+    def submit(self, job: Any) -> Any:
+        conn = self.idle.pop()
+        conn.send(job)
+        return conn
+
+    def wait_one(self, pending: dict) -> Any:
+        from multiprocessing.connection import wait
+
+        ready = set(wait(list(pending)))
+        return next(c for c in pending if c in ready)  # the earliest submitted of those ready
+
+    def get(self, conn: Any) -> Any:
+        try:
+            ok, value, tb = conn.recv()
+        except (EOFError, OSError):
+            code = self.procs[conn].exitcode
+            raise WbmError("a worker process died while running a job (" +
+                           (f"signal {-code}" if code and code < 0 else f"exit code {code}") +
+                           ": killed, out of memory, or a crash in native code); nothing more was run",
+                           hint="run again with --workers 1 to see the failure in this process") from None
+        self.idle.append(conn)
+        if not ok:
+            raise value from _RemoteTraceback(tb)
+        return value
+
+    def stop(self, finished: bool) -> None:
+        """End every worker: idle ones of a finished run are told to, others terminated (they ignore SIGINT)."""
+        for conn, proc in self.procs.items():
+            if finished and conn in self.idle:
+                try:
+                    conn.send(None)
+                    continue
+                except OSError:
+                    pass
+            if proc.is_alive():
+                proc.terminate()
+        for conn, proc in self.procs.items():
+            proc.join(10)
+            if proc.is_alive():
+                proc.kill()
+                proc.join()
+            conn.close()
+
+
+class _RemoteTraceback(Exception):
+    """Where a job failed in its worker: the ``__cause__`` of the job's exception, raised again here."""
+
+    def __init__(self, tb: str):
+        super().__init__(tb)
+        self.tb = tb
+
+    def __str__(self) -> str:
+        return self.tb
+
+
+def _serve(fn: Callable[[Any], Any], conn: Any) -> None:
+    """A worker's life: ignore Ctrl-C, then run each job the parent sends until it sends None or goes away."""
+    import traceback
+
+    ignore_sigint()
+    while True:
+        try:
+            job = conn.recv()
+        except (EOFError, OSError):
+            return
+        if job is None:
+            return
+        try:
+            out = (True, fn(job), None)
+        except Exception as exc:  # noqa: BLE001  (the job's failure is the parent's to raise)
+            out = (False, exc, traceback.format_exc())
+        try:
+            conn.send(out)
+        except Exception as exc:  # noqa: BLE001  (a result or an exception that does not pickle)
+            conn.send((False, WbmError(f"a job's result could not be sent back from its worker: "
+                                       f"{type(exc).__name__}: {exc}"), traceback.format_exc()))
 
 
 def _ray():
