@@ -151,14 +151,18 @@ class _Workers:
         self.idle: list[Any] = []
         # forked workers inherit the holding handler, so a Ctrl-C before they ignore SIGINT is held (and dropped)
         # there instead of raising in a half-started worker; in the parent it takes effect once all are started
-        with sigint_deferred():
-            for _ in range(n):
-                parent, child = ctx.Pipe()
-                proc = ctx.Process(target=_serve, args=(fn, child), daemon=True, name="wbm-gen-worker")
-                self.procs[parent] = proc
-                proc.start()
-                child.close()
-                self.idle.append(parent)
+        try:
+            with sigint_deferred():
+                for _ in range(n):
+                    parent, child = ctx.Pipe()
+                    proc = ctx.Process(target=_serve, args=(fn, child), daemon=True, name="wbm-gen-worker")
+                    self.procs[parent] = proc
+                    proc.start()
+                    child.close()
+                    self.idle.append(parent)
+        except BaseException:  # incl. the Ctrl-C held above, raised as the block ends: no worker outlives it
+            self.stop(False)
+            raise
 
     def submit(self, job: Any) -> Any:
         conn = self.idle.pop()
@@ -194,9 +198,12 @@ class _Workers:
                     continue
                 except OSError:
                     pass
-            if proc.is_alive():
+            if proc.pid is not None and proc.is_alive():
                 proc.terminate()
         for conn, proc in self.procs.items():
+            if proc.pid is None:  # never started
+                conn.close()
+                continue
             proc.join(10)
             if proc.is_alive():
                 proc.kill()
