@@ -10,7 +10,7 @@ from typing import Any, Callable, Sequence
 
 import numpy as np
 
-from ...backend import check_backend, completed_jobs
+from ...runtime.pool import check_backend, completed_jobs
 from ...model.errors import PlanError, TaskError, UsageError, WbmError
 from ...model.final_state import FinalState
 from ...model.io import dump_json, refuse_overwrite, write_atomic_many
@@ -313,7 +313,7 @@ def run_files(paths: Sequence[str | Path] | TaskSet, plans_dir: str | Path | Non
     silent solve. Outputs are named by task key: ``out_dir/tierN/task_NNN.final.yaml``.
     ``perception``, ``pose_noise_mm``, ``yaw_noise_deg``, ``robot``: as for :func:`run_task`.
     ``backend``: ``local`` (processes) or ``ray`` (one Ray task per task, on a local cluster of ``workers``
-    CPUs or the one at ``ray_address``; :mod:`wbm_gen.backend`); the records are the same either way.
+    CPUs or the one at ``ray_address``; :mod:`wbm_gen.runtime.pool`); the records are the same either way.
 
     Raises:
         UsageError: a path is missing, two inputs are the same task, a task is known only from a
