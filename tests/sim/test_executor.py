@@ -170,7 +170,8 @@ def test_a_brick_is_aimed_at_where_its_supporters_are_perceived(gt, profile):
 def test_with_noisy_perception_a_supporter_shift_counts_only_beyond_four_standard_errors(gt, profile):
     import numpy as np
 
-    from wbm_gen.sim.sensors.perception import NoisyPerception, perception_rng
+    from wbm_gen.runtime.seeds import perception_generator
+    from wbm_gen.sim.sensors.perception import NoisyPerception
 
     task = load_task(gt(2, "task_079"))
     plan = solve(task, profile)
@@ -178,7 +179,7 @@ def test_with_noisy_perception_a_supporter_shift_counts_only_beyond_four_standar
     steps = {s.name: s for s in plan.steps}
     sup = task.blocks[1]  # 2x2_brick_2, what 4x2_brick_3 rests on
     ex.placed = {sup.name: sup}
-    _observe(ex, NoisyPerception(scene, perception_rng(0, "k"), 1.0, 1.0))
+    _observe(ex, NoisyPerception(scene, perception_generator(0), 1.0, 1.0))
     # one look 1.5 mm off: within 4 standard errors (4 x 1 mm): noise, not a sag
     ex.tracked[sup.name] = (np.add(sup.pos[:2], (0.0, 0.0015)), 1)
     assert ex._support_shift(steps["4x2_brick_3"]) == (0.0, 0.0)

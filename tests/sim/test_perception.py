@@ -11,7 +11,8 @@ from hypothesis import given, settings, strategies as st
 from wbm_gen.model import UsageError, load_task
 from wbm_gen.model.rotation import tilt_of_quat, yaw_of_quat
 from wbm_gen.sim import build_scene, make_perception
-from wbm_gen.sim.sensors.perception import NoisyPerception, Perception, perception_rng
+from wbm_gen.runtime.seeds import perception_generator
+from wbm_gen.sim.sensors.perception import NoisyPerception, Perception
 
 
 @pytest.fixture(scope="module")
@@ -35,9 +36,11 @@ def test_observe_takes_names_and_refuses_an_unknown_one(scene):
         p.observe(["nope"])
 
 
-def test_noisy_perception_is_deterministic_per_seed_and_key_and_leaves_the_simulation_alone(scene):
+def test_noisy_perception_is_deterministic_per_episode_seed_and_leaves_the_simulation_alone(scene):
+    from wbm_gen.runtime.seeds import episode_seed
+
     def draws(seed, key):
-        p = make_perception("noisy", scene, seed=seed, key=key, pose_noise_mm=1.0, yaw_noise_deg=1.0)
+        p = make_perception("noisy", scene, seed=episode_seed(seed, key), pose_noise_mm=1.0, yaw_noise_deg=1.0)
         return [(o.pos.tolist(), o.yaw) for _ in range(5) for o in p.observe().values()]
 
     qpos = scene.data.qpos.copy()
@@ -51,7 +54,7 @@ def test_noisy_perception_is_deterministic_per_seed_and_key_and_leaves_the_simul
 
 def test_noisy_errors_have_the_requested_sigma_and_leave_height_and_tilt_exact(scene):
     sigma_mm, sigma_deg, n = 1.5, 2.0, 3000
-    p = NoisyPerception(scene, perception_rng(7, "stats"), sigma_mm, sigma_deg)
+    p = NoisyPerception(scene, perception_generator(7), sigma_mm, sigma_deg)
     pos, q = scene.brick_pose("4x2_brick_1")
     yaw, tilt = yaw_of_quat(q), tilt_of_quat(q)
     obs = [p.observe(["4x2_brick_1"])["4x2_brick_1"] for _ in range(n)]
@@ -88,8 +91,8 @@ def test_zero_noise_is_the_oracle_and_bad_choices_are_usage_errors(scene):
 def test_noise_scales_with_its_sigma_draw_for_draw(scene, seed, s1, s2):
     # the same generator draws the same standard normals: the reported error is sigma times them, so
     # the errors at two sigmas are in the ratio of the sigmas, and height and tilt never move
-    a = NoisyPerception(scene, perception_rng(seed, "k"), s1, s1).observe()
-    b = NoisyPerception(scene, perception_rng(seed, "k"), s2, s2).observe()
+    a = NoisyPerception(scene, perception_generator(seed), s1, s1).observe()
+    b = NoisyPerception(scene, perception_generator(seed), s2, s2).observe()
     exact = Perception(scene).observe()
     for n in exact:
         ea, eb = a[n].pos - exact[n].pos, b[n].pos - exact[n].pos

@@ -173,7 +173,7 @@ class AssemblyEnv(gym.Env):
                  jitter: bool = False, brick_poses: bool | None = None, profile: WorkspaceProfile | None = None,
                  sim_params: Any = None,
                  tier_profile: str | Path = "released", render_mode: str | None = "rgb_array"):
-        from ..sim.run.runner import check_perception
+        from ..sim.sensors.perception import check_perception
 
         if obs_mode not in OBS_MODES:
             raise UsageError(f"obs_mode must be one of {', '.join(OBS_MODES)}, not {obs_mode!r}")
@@ -232,7 +232,7 @@ class AssemblyEnv(gym.Env):
         ``wbm-gen run --seed``), ``perception_seed`` (the noisy perception's seed; default: drawn).
         """
         from .episode import PolicyEpisode
-        from ..sim.run.runner import jitter_initial
+        from ..sim.world.layout import jitter_initial
 
         super().reset(seed=seed)
         opts = dict(options or {})
@@ -251,7 +251,7 @@ class AssemblyEnv(gym.Env):
         seen_seed = int(opts.get("perception_seed", draw))
         self._entry = entry
         self._episode = PolicyEpisode(jitter_initial(task, layout, self.profile), self.profile, self.sim_params,
-                                      perception=self.perception, seed=seen_seed, key=entry.key,
+                                      perception=self.perception, seed=seen_seed,
                                       pose_noise_mm=self.noise[0], yaw_noise_deg=self.noise[1],
                                       width=self.width, height=self.height)
         self._steps = 0

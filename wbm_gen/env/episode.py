@@ -39,12 +39,12 @@ class PolicyEpisode:
         task: The task (with ``initial_blocks``: the bricks start on the pick plates).
         profile, params: Workspace profile and simulation parameters (default: the shipped ones).
         perception: ``oracle`` | ``noisy`` (:mod:`wbm_gen.sim.sensors.perception`), seeded from ``seed`` and ``key``.
-        seed, key, pose_noise_mm, yaw_noise_deg: As for :func:`.perception.make_perception`.
+        seed, pose_noise_mm, yaw_noise_deg: As for :func:`.perception.make_perception`.
         width, height: Camera image size (pixels).
     """
 
     def __init__(self, task: Task, profile: WorkspaceProfile | None = None, params: SimParams | None = None, *,
-                 perception: str = ORACLE, seed: int | None = None, key: str = "", pose_noise_mm: float = 0.0,
+                 perception: str = ORACLE, seed: int | None = None, pose_noise_mm: float = 0.0,
                  yaw_noise_deg: float = 0.0, width: int = 128, height: int = 128):
         from ..sim.robots import make_robot, make_scene
         from ..sim.run.events import EventMonitor
@@ -58,7 +58,7 @@ class PolicyEpisode:
         # the monitor cannot know which brick a policy means to handle: every robot-brick contact is an event
         self.monitor.phase("policy", "")
         self.robot = make_robot(self.scene, physics_with(self.scene, self.monitor))
-        self.perception = make_perception(perception, self.scene, seed=seed, key=key, pose_noise_mm=pose_noise_mm,
+        self.perception = make_perception(perception, self.scene, seed=seed, pose_noise_mm=pose_noise_mm,
                                           yaw_noise_deg=yaw_noise_deg)
         self.width, self.height = int(width), int(height)
         self._renderer = None

@@ -258,7 +258,7 @@ def evaluate(paths: Any, policy: Any = "scripted", *, episodes_per_task: int = 1
         UsageError: bad arguments, a policy that cannot be loaded, paths that hold no task.
         OutputExistsError: an output exists and ``force`` is False (before anything runs).
     """
-    from ..sim.run.runner import check_perception
+    from ..sim.sensors.perception import check_perception
 
     if not (isinstance(episodes_per_task, int) and episodes_per_task >= 1):
         raise UsageError(f"episodes per task must be an integer >= 1, got {episodes_per_task!r}")

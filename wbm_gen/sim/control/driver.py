@@ -136,10 +136,12 @@ class MotionDriver:
             self._asked = None
             self.finished = True
             return None
-        a = np.clip(action, -1.0, 1.0)
+        # the action space's own type: what a policy sends and a dataset records, so the runner's actions are the
+        # environment's to the bit
+        a = np.clip(action, -1.0, 1.0).astype(np.float32).astype(float)
         self._asked = (st.cmd_pos + a[:3] * self.max_dpos,
                        _exp(a[3:6] * self.max_drot) @ st.cmd_rot if np.any(a[3:6]) else st.cmd_rot)
-        return a
+        return a.astype(np.float32)
 
     def _begin(self) -> None:
         st = self.state

@@ -2,13 +2,10 @@
 
 from __future__ import annotations
 
-import math
 import time
-import zlib
 from pathlib import Path
 from typing import Any, Callable, Sequence
 
-import numpy as np
 
 from ...runtime.pool import check_backend, completed_jobs
 from ...model.errors import PlanError, TaskError, UsageError, WbmError
@@ -16,7 +13,7 @@ from ...model.final_state import FinalState
 from ...model.io import dump_json, refuse_overwrite, write_atomic_many
 from ...model.plan import Plan, load_plan
 from ...model.profile import WorkspaceProfile, load_profile
-from ...model.task import Brick, Task
+from ...model.task import Task
 from ...model.taskset import TaskSet, load_taskset, refuse_target_only, task_key, tier_from_path
 from ...validators.precheck import load_checked_task
 from ..executor.geometry import pose_errors
@@ -25,7 +22,9 @@ from .record import ERROR, INFEASIBLE, RAN, ROBOT, RunRecord  # noqa: F401  (re-
 from .report import render_table, summary_rows  # noqa: F401  (re-exported)
 from ..robots import DEFAULT, ROBOTS, check_robot, make_robot, make_scene  # noqa: F401  (re-exported)
 from ..world.params import SimParams, load_sim_params
-from ..sensors.perception import KINDS, NOISY, ORACLE
+from ..sensors.perception import KINDS, NOISY, ORACLE, check_perception  # noqa: F401  (re-exported)
+from ..world.layout import jitter_initial  # noqa: F401  (re-exported)
+from ...runtime.seeds import episode_seed
 
 #: Cameras of ``run --render``'s before | after picture: the whole scene, then close on the product.
 BEFORE_CAMERA, AFTER_CAMERA = "external", "target"
@@ -36,28 +35,6 @@ def system_name(perception: str, robot: str = ROBOT) -> str:
     """The final state's ``system``: the runner, its robot and its perception."""
     what = {"hand": "mocap Franka-Hand gripper", "panda": "Franka Panda arm"}[robot]
     return f"wbm-gen mujoco runner ({what}, {perception} perception)"
-
-
-def check_perception(perception: str, pose_noise_mm: float | None, yaw_noise_deg: float | None) -> tuple[float, float]:
-    """The (pose mm, yaw deg) noise of a perception choice: 1 / 1 for ``noisy`` unless given, 0 / 0 for ``oracle``.
-
-    Raises:
-        UsageError: unknown perception, noise given for ``oracle``, or a noise that is not a finite number >= 0.
-    """
-    if perception not in KINDS:
-        raise UsageError(f"perception must be one of {', '.join(KINDS)}, not {perception!r}")
-    if perception == ORACLE:
-        if pose_noise_mm or yaw_noise_deg:
-            raise UsageError("a pose or yaw noise needs the noisy perception: add --perception noisy "
-                             "(perception='noisy')")
-        return 0.0, 0.0
-    out = []
-    for label, v in (("pose noise (mm)", pose_noise_mm), ("yaw noise (deg)", yaw_noise_deg)):
-        v = 1.0 if v is None else v
-        if not (isinstance(v, (int, float)) and math.isfinite(v) and 0 <= v <= 100):
-            raise UsageError(f"{label} must be a finite number in [0, 100], got {v!r}")
-        out.append(float(v))
-    return out[0], out[1]
 
 
 def physics_with(scene, watcher: Callable[[], None] | None) -> Callable[[], None]:
@@ -99,21 +76,6 @@ def find_plan(key: str, plans_dir: Path) -> Path | None:
             return p
     hits = sorted(plans_dir.rglob(key.rsplit("/", 1)[-1] + ".plan.*"))
     return hits[0] if len(hits) == 1 else None
-
-
-def jitter_initial(task: Task, seed: int | None, profile: WorkspaceProfile) -> Task:
-    """The task with its initial bricks moved by up to 1 mm and 1 deg (seeded); unchanged for seed None."""
-    if seed is None or task.initial_blocks is None:
-        return task
-    # crc32, not hash(): str hashes change between processes
-    rng = np.random.default_rng(np.random.SeedSequence([seed, zlib.crc32((task.path or "").encode("utf-8"))]))
-    moved = []
-    for b in task.initial_blocks:
-        dx, dy = rng.uniform(-0.001, 0.001, 2)
-        dyaw = float(rng.uniform(-1.0, 1.0))
-        moved.append(Brick(b.name, b.type, b.color, (b.pos[0] + dx, b.pos[1] + dy, b.pos[2]),
-                           (b.rotation[0], b.rotation[1], b.rotation[2] + dyaw)))
-    return Task(task.blocks, tuple(moved), task.path, task.document)
 
 
 def final_state_of(scene, record: RunRecord) -> FinalState:
@@ -181,7 +143,9 @@ def run_task(path: str | Path, plan: Plan | str | Path | None = None, *, profile
         rec.error = plan_obj.reason.message if plan_obj.reason else "certified infeasible"
         rec.wall_s = time.perf_counter() - t0
         return rec
-    scene = make_scene(jitter_initial(task, seed, prof), prof, prm, robot)
+    # the run's episode 0 of the task: its pick-layout jitter and perception draws are eval's episode 0 with --seed
+    ep_seed = episode_seed(seed, rec.task)
+    scene = make_scene(jitter_initial(task, None if seed is None else ep_seed, prof), prof, prm, robot)
     images = []
     if render:
         from ..world.render import render_image
@@ -189,7 +153,7 @@ def run_task(path: str | Path, plan: Plan | str | Path | None = None, *, profile
         images.append(render_image(scene, BEFORE_CAMERA))
     from ..sensors.perception import make_perception
 
-    seen = make_perception(perception, scene, seed=seed, key=rec.task, pose_noise_mm=pose_mm, yaw_noise_deg=yaw_deg)
+    seen = make_perception(perception, scene, seed=ep_seed, pose_noise_mm=pose_mm, yaw_noise_deg=yaw_deg)
     rec.perception["note"] = seen.describe()["note"]
     _execute(scene, task, plan_obj, seen, pose_mm / 1000.0, rec, on_step)
     rec.wall_s = time.perf_counter() - t0

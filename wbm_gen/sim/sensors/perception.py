@@ -7,21 +7,23 @@
 - ``oracle``: the simulator's exact pose (and the run output says so);
 - ``noisy``: the exact pose with seeded Gaussian errors per observation, independent draws for
   x and y (``pose_noise_mm`` each) and yaw (``yaw_noise_deg``); height and tilt stay exact. It
-  perturbs what it reports, never the simulation. Its numpy Generator comes from
-  ``SeedSequence([seed, crc32(task key)])``, so a run is reproducible and tasks draw apart.
+  perturbs what it reports, never the simulation. Its numpy Generator is the episode seed's perception
+  stream (:func:`wbm_gen.runtime.seeds.perception_generator`), so a run is reproducible, tasks draw apart,
+  and ``wbm-gen run --seed S`` draws what episode 0 of ``wbm-gen eval --seed S`` draws.
 
 Only this module (and the runner's event monitor) reads brick poses from the simulator.
 """
 
 from __future__ import annotations
 
-import zlib
+import math
 from typing import Iterable, NamedTuple
 
 import numpy as np
 
 from ...model.errors import UsageError
 from ...model.rotation import tilt_of_quat, yaw_of_quat
+from ...runtime.seeds import perception_generator
 
 ORACLE, NOISY = "oracle", "noisy"
 KINDS = (ORACLE, NOISY)
@@ -109,15 +111,32 @@ class NoisyPerception(Perception):
                 "note": "noisy: exact poses plus seeded Gaussian x, y and yaw errors, drawn per observation"}
 
 
-def perception_rng(seed: int | None, key: str) -> np.random.Generator:
-    """The Generator of a task's perception: ``SeedSequence([seed or 0, crc32(key)])`` (crc32: str hashes vary by process)."""
-    return np.random.default_rng(np.random.SeedSequence([0 if seed is None else int(seed),
-                                                         zlib.crc32(key.encode("utf-8"))]))
+def check_perception(perception: str, pose_noise_mm: float | None, yaw_noise_deg: float | None) -> tuple[float, float]:
+    """The (pose mm, yaw deg) noise of a perception choice: 1 / 1 for ``noisy`` unless given, 0 / 0 for ``oracle``.
+
+    Raises:
+        UsageError: unknown perception, noise given for ``oracle``, or a noise that is not a finite number >= 0.
+    """
+    if perception not in KINDS:
+        raise UsageError(f"perception must be one of {', '.join(KINDS)}, not {perception!r}")
+    if perception == ORACLE:
+        if pose_noise_mm or yaw_noise_deg:
+            raise UsageError("a pose or yaw noise needs the noisy perception: add --perception noisy "
+                             "(perception='noisy')")
+        return 0.0, 0.0
+    out = []
+    for label, v in (("pose noise (mm)", pose_noise_mm), ("yaw noise (deg)", yaw_noise_deg)):
+        v = 1.0 if v is None else v
+        if not (isinstance(v, (int, float)) and math.isfinite(v) and 0 <= v <= 100):
+            raise UsageError(f"{label} must be a finite number in [0, 100], got {v!r}")
+        out.append(float(v))
+    return out[0], out[1]
 
 
-def make_perception(kind: str, scene, *, seed: int | None = None, key: str = "", pose_noise_mm: float = 1.0,
+def make_perception(kind: str, scene, *, seed: int | None = None, pose_noise_mm: float = 1.0,
                     yaw_noise_deg: float = 1.0) -> Perception:
-    """A perception of ``kind`` (``oracle`` | ``noisy``) on ``scene``.
+    """A perception of ``kind`` (``oracle`` | ``noisy``) on ``scene``; a noisy one draws from the episode seed
+    ``seed``'s perception stream (:func:`wbm_gen.runtime.seeds.perception_generator`; None counts as 0).
 
     Raises:
         UsageError: unknown kind, or a negative or non-finite noise.
@@ -129,4 +148,4 @@ def make_perception(kind: str, scene, *, seed: int | None = None, key: str = "",
     for label, v in (("pose_noise_mm", pose_noise_mm), ("yaw_noise_deg", yaw_noise_deg)):
         if not (np.isfinite(v) and v >= 0):
             raise UsageError(f"{label} must be a finite number >= 0, got {v!r}")
-    return NoisyPerception(scene, perception_rng(seed, key), pose_noise_mm, yaw_noise_deg)
+    return NoisyPerception(scene, perception_generator(0 if seed is None else seed), pose_noise_mm, yaw_noise_deg)
