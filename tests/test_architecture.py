@@ -82,3 +82,23 @@ def test_every_subpackage_is_shipped():
     found = {"wbm_gen." + p.parent.relative_to(PKG).as_posix().replace("/", ".") if p.parent != PKG else "wbm_gen"
              for p in PKG.rglob("__init__.py")}
     assert found | {"wbm_gen.schema"} == listed
+
+
+def test_no_threads_in_the_simulator_or_the_environment():
+    """One executor path, synchronous: the runner and the env's scripted policy drive the executor in the caller's
+    thread (issue 17), so nothing in sim/ or env/ imports threading or queue."""
+    offenders = []
+    for layer in ("sim", "env"):
+        for path in (PKG / layer).rglob("*.py"):
+            tree = ast.parse(path.read_text())
+            names = {a.name.split(".")[0] for n in ast.walk(tree) if isinstance(n, ast.Import) for a in n.names}
+            names |= {(n.module or "").split(".")[0] for n in ast.walk(tree) if isinstance(n, ast.ImportFrom)}
+            if names & {"threading", "queue", "concurrent", "_thread"}:
+                offenders.append(path.relative_to(PKG).as_posix())
+    assert offenders == []
+
+
+def test_sim_env_and_demos_modules_stay_under_400_lines():
+    long = {p.relative_to(PKG).as_posix(): n for layer in ("sim", "env", "demos") for p in (PKG / layer).rglob("*.py")
+            if (n := len(p.read_text().splitlines())) > 400}
+    assert long == {}

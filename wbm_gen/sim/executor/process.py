@@ -83,10 +83,6 @@ class Executor(Belief):
             yield Move((here[0], here[1], z), None, self.e.vertical_speed * 2)
         yield Move((xy[0], xy[1], z), yaw, self.e.speed)
 
-    def _press_force(self, tare: float) -> float:
-        """Upward push on the hand (N) since ``tare`` (the wrist's z force before contact)."""
-        return tare - float(self.robot.force[2])
-
     def _lower_until_seated(self, xy, seat_z: float, depth: float) -> Process:
         """Lower the hand at a quarter of the vertical speed until the wrist force says the studs are home.
 
@@ -110,7 +106,7 @@ class Executor(Belief):
             z = max(z_min, z - dz)
             yield SetTarget((xy[0], xy[1], z))
             yield Wait(r.dt)
-            f = self._press_force(tare)
+            f = self.robot.push_since(tare)
             peak = max(peak, f)
             if f >= e.seat_force and r.hand_pos[2] - seat_z < e.seat_check_tol:
                 seated = True
@@ -118,7 +114,7 @@ class Executor(Belief):
             if f >= e.press_force_max:
                 break
         yield Wait(e.press_time)
-        return max(peak, self._press_force(tare)), seated
+        return max(peak, self.robot.push_since(tare)), seated
 
     def _lower_until_engaged(self, xy, seat_z: float) -> Process:
         """Lower a held brick onto its studs until the wrist feels ``engage_force`` or the hand is at the seat.
@@ -135,7 +131,7 @@ class Executor(Belief):
             z = max(seat_z, z - dz)
             yield SetTarget((xy[0], xy[1], z))
             yield Wait(r.dt)
-            peak = max(peak, self._press_force(tare))
+            peak = max(peak, self.robot.push_since(tare))
             if peak >= e.engage_force:
                 break
         return peak, bool(r.hand_pos[2] - seat_z < e.seat_check_tol)

@@ -75,3 +75,8 @@ class RobotState:
     def wrench(self) -> tuple[np.ndarray, np.ndarray]:
         """Wrist force (N) and torque (N m)."""
         return self.force.copy(), self.torque.copy()
+
+    def push_since(self, tare: float) -> float:
+        """Upward push on the hand (N) since the wrist's z force read ``tare`` (before contact): a push from below
+        lowers the reading."""
+        return tare - float(self.force[2])
