@@ -69,6 +69,30 @@ def test_every_way_round_the_robots_view_raises(gt, profile, robot_name):
     assert not [k for k, val in vars(robot).items() if val is scene or val is scene.data]
 
 
+def test_the_view_checks_every_form_of_index(gt, profile):
+    """The view's checks take a fast path for ints, slices and index arrays: each form still sees only the robot's
+    rows, whatever the sign or type of the index, for reads and writes alike."""
+    scene = build_panda_scene(load_task(gt(1, "task_001")), profile)
+    robot = make_robot(scene)
+    v, d = robot.view, scene.data
+    own = sorted(robot.ctl._q.tolist())  # the arm's qpos addresses
+    brick = int(scene.model.jnt_qposadr[scene.model.body_jntadr[scene.bricks["4x2_brick_1"]]])
+    n = d.qpos.size
+    assert v.qpos[own[0]] == d.qpos[own[0]] and v.qpos[np.int64(own[1])] == d.qpos[own[1]]
+    np.testing.assert_array_equal(v.qpos[np.array(own)], d.qpos[own])
+    np.testing.assert_array_equal(v.qpos[own[0]:own[-1] + 1], d.qpos[own[0]:own[-1] + 1])
+    for idx in (brick, np.int32(brick), brick - n, [own[0], brick], np.array([brick]), slice(brick, brick + 3),
+                slice(None), slice(None, None, -1), ..., None, np.arange(n) == brick):
+        with pytest.raises(HonestyError):
+            v.qpos[idx]
+    with pytest.raises(IndexError):  # beyond the array: numpy's own refusal, as before
+        v.qpos[n]
+    act = int(robot.ctl._act[0])
+    v.ctrl[act] = d.ctrl[act]
+    with pytest.raises(HonestyError):
+        v.qpos[own[0]] = 0.0  # read-only
+
+
 def test_the_executor_holds_no_robot_perception_or_simulator(gt, profile):
     w = Wired(load_task(gt(1, "task_001")), profile)
     ex = w.ex

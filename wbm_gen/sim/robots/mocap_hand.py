@@ -75,7 +75,11 @@ class MocapHand:
 
 
 def _stepper(scene: Any) -> Callable[[], None]:
-    """One physics step of ``scene`` (a closure: the robot keeps no handle on the scene)."""
+    """One physics step of ``scene`` (a closure: the robot keeps no handle on the scene; ``mj_step`` bound once)."""
+    from ..world.scene import import_mujoco
+
+    mj_step, model, data = import_mujoco().mj_step, scene.model, scene.data
+
     def step() -> None:
-        scene.step()
+        mj_step(model, data)
     return step

@@ -86,15 +86,22 @@ class EventMonitor:
         self._bodies = np.array([scene.bricks[n] for n in self._names], dtype=int)
         self._index = {int(b): k for k, b in enumerate(self._bodies)}
         self._dof = np.array([int(m.jnt_dofadr[m.body_jntadr[b]]) for b in self._bodies], dtype=int)
+        #: Each brick's linear-velocity dofs, (bricks, 3): the speed check indexes them all at once.
+        self._vel = self._dof[:, None] + np.arange(3)
         hand = robot_body_ids(scene)
         self._is_hand = np.zeros(m.nbody, bool)
         self._is_hand[hand] = True
+        #: Whether each geom is the robot's (its body's flag): the contact check maps contact geoms in one index.
+        self._geom_hand = self._is_hand[m.geom_bodyid]
         self._is_brick = np.full(m.nbody, -1, int)
         self._is_brick[self._bodies] = np.arange(len(self._bodies))
         tx, ty, _ = scene.params.table["size"]
         top = scene.profile.assembly_z - float(scene.params.plate["thickness"])
         # the table box is centred at x 0.3 (scene.scene_xml); a brick off its top or below it has left
         self._box = (0.3 - tx, 0.3 + tx, -ty, ty, top - 0.01)
+        #: The box's lower corner (x, y, lowest z) and its upper x and y, for the quick in-box test.
+        self._lo = np.array([0.3 - tx, -ty, top - 0.01])
+        self._hi = np.array([0.3 + tx, ty])
         self.events: list[Event] = []
         self._open: dict[tuple[str, str], Event] = {}
         self._n = 0
@@ -127,21 +134,27 @@ class EventMonitor:
             return
         d = self.scene.data
         t = float(d.time)
-        v = np.linalg.norm(d.qvel[self._dof[:, None] + np.arange(3)], axis=1)
-        for k in np.flatnonzero(v > self.max_speed):
-            self._note("brick_fast", self._names[k], t, float(v[k]))
+        # the speed as np.linalg.norm computes it (the square root of the summed squares), in fewer numpy calls:
+        # this check runs every few physics steps and mostly finds nothing
+        q = d.qvel[self._vel]
+        v = np.sqrt(np.add.reduce(q * q, axis=1))
+        if (v > self.max_speed).any():
+            for k in np.flatnonzero(v > self.max_speed):
+                self._note("brick_fast", self._names[k], t, float(v[k]))
         p = d.xpos[self._bodies]
-        x0, x1, y0, y1, zmin = self._box
-        out = np.maximum.reduce([x0 - p[:, 0], p[:, 0] - x1, y0 - p[:, 1], p[:, 1] - y1, zmin - p[:, 2]])
-        for k in np.flatnonzero(out > 0):
-            self._note("left_workspace", self._names[k], t, float(out[k]))
+        # a brick is outside (some distance out > 0) exactly when a coordinate passes a bound: only then are the
+        # distances worked out
+        if (p < self._lo).any() or (p[:, :2] > self._hi).any():
+            x0, x1, y0, y1, zmin = self._box
+            out = np.maximum.reduce([x0 - p[:, 0], p[:, 0] - x1, y0 - p[:, 1], p[:, 1] - y1, zmin - p[:, 2]])
+            for k in np.flatnonzero(out > 0):
+                self._note("left_workspace", self._names[k], t, float(out[k]))
         if d.ncon and self.state not in PRESSING:
-            m = self.scene.model
             g = d.contact.geom[:d.ncon]
-            b = m.geom_bodyid[g]
-            hand = self._is_hand[b]
+            hand = self._geom_hand[g]
             pair = hand[:, 0] ^ hand[:, 1]
             if pair.any():
+                b = self.scene.model.geom_bodyid[g]
                 other = np.where(hand[:, 0], b[:, 1], b[:, 0])[pair]
                 for body in set(int(x) for x in other):
                     k = self._is_brick[body]

@@ -63,13 +63,21 @@ def check_perception(perception: str, pose_noise_mm: float | None, yaw_noise_deg
 
 
 def physics_with(scene, watcher: Callable[[], None] | None) -> Callable[[], None]:
-    """One physics step of ``scene``, then ``watcher`` (the event monitor, a frame recorder), as a robot steps it."""
-    step = scene.step
+    """One physics step of ``scene``, then ``watcher`` (the event monitor, a frame recorder), as a robot steps it.
+
+    ``mj_step`` is bound here once, not looked up through ``scene.step`` per step: a robot calls this 25 times per
+    20 Hz tick, and the lookup (with its ``MUJOCO_GL`` check) cost a tenth of the step.
+    """
+    from ..world.scene import import_mujoco
+
+    mj_step, model, data = import_mujoco().mj_step, scene.model, scene.data
     if watcher is None:
-        return step
+        def physics_step() -> None:
+            mj_step(model, data)
+        return physics_step
 
     def physics_step() -> None:
-        step()
+        mj_step(model, data)
         watcher()
     return physics_step
 

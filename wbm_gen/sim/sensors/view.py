@@ -4,9 +4,10 @@ Whatever drives the arm (the controller, the robot's proprioception) gets a :cla
 ``MjData``: the robot's own joints (``qpos``, ``qvel``), actuators (``ctrl``), sensors (``sensordata``),
 sites (``site_xpos``, ``site_xmat``), bodies (``xpos``, ``xquat``), mocap targets and the clock. An index
 outside the robot's entries raises :class:`HonestyError`, and so does any other attribute of the state
-(``geom_xpos``, ``xipos``, ``cfrc_ext``, ``contact`` ...). The data itself is held in a closure, not in an
-attribute, and the view is not an ``MjData``, so MuJoCo functions that read the state
-(``mj_contactForce``) cannot be called with it.
+(``geom_xpos``, ``xipos``, ``cfrc_ext``, ``contact`` ...). The view keeps the state's whitelisted arrays
+privately (no attribute holds the ``MjData``), and it is not an ``MjData``, so MuJoCo functions that read
+the state (``mj_contactForce``) cannot be called with it. Checking an index costs one lookup in a mask of
+the robot's rows: the controller reads and writes through the view at every physics step.
 """
 
 from __future__ import annotations
@@ -68,34 +69,49 @@ def robot_entries(model: Any, *, joints: Iterable[str] = (), actuators: Iterable
 
 
 class _Guarded:
-    """An array of the state of which only some rows may be read (and, if writable, written)."""
+    """An array of the state of which only some rows may be read (and, if writable, written).
 
-    __slots__ = ("_read", "_write", "_rows", "_what")
+    Args:
+        array: The simulator's array (a view of its memory: reads and writes go through to the state).
+        writable: Whether the robot may write its rows.
+        rows: The robot's rows.
+        what: The array's name, for messages.
+    """
 
-    def __init__(self, read, write, rows: frozenset[int], what: str):
-        self._read, self._write, self._rows, self._what = read, write, rows, what
+    __slots__ = ("_array", "_writable", "_rows", "_ok", "_what")
+
+    def __init__(self, array: np.ndarray, writable: bool, rows: frozenset[int], what: str):
+        self._array, self._writable, self._rows, self._what = array, writable, rows, what
+        # which rows are the robot's, indexed exactly as the array is: the check of every read and write (each
+        # physics step reads and writes a few) costs one index of this mask, not a set built from an arange
+        self._ok = np.zeros(len(array), bool)
+        self._ok[sorted(rows)] = True
 
     def _check(self, idx: Any) -> None:
-        n = len(self._read())
-        picked = np.arange(n)[idx]
-        bad = sorted({int(i) for i in np.atleast_1d(picked)} - self._rows)
+        try:
+            if self._ok[idx].all():
+                return
+        except IndexError:
+            pass  # out of bounds, or not a 1-D index: the full check below raises as numpy would
+        picked = np.arange(len(self._array))[idx]
+        bad = sorted({int(i) for i in np.ravel(picked)} - self._rows)
         if bad:
             raise HonestyError(f"{self._what}[{bad[0]}] is not the robot's own: a robot reads only its own "
                                f"joints, actuators, sensors, sites and bodies")
 
     def __getitem__(self, idx: Any) -> Any:
         self._check(idx)
-        v = self._read()[idx]
+        v = self._array[idx]
         return v.copy() if isinstance(v, np.ndarray) else v
 
     def __setitem__(self, idx: Any, value: Any) -> None:
-        if self._write is None:
+        if not self._writable:
             raise HonestyError(f"{self._what} is read-only for a robot")
         self._check(idx)
-        self._write(idx, value)
+        self._array[idx] = value
 
     def __len__(self) -> int:
-        return len(self._read())
+        return len(self._array)
 
     def __array__(self, *args: Any, **kwargs: Any):
         raise HonestyError(f"{self._what} cannot be read whole by a robot: index its own entries")
@@ -115,20 +131,14 @@ class SimView:
     __slots__ = ("_arrays", "_clock")
 
     def __init__(self, data: Any, allowed: Allowed):
-        def reader(name):
-            return lambda: getattr(data, name)
-
-        def writer(name):
-            def write(idx, value):
-                getattr(data, name)[idx] = value
-            return write
-
         spec = {"qpos": ("qpos", allowed.qpos, False), "qvel": ("qvel", allowed.qvel, False),
                 "ctrl": ("ctrl", allowed.ctrl, True), "sensordata": ("sensordata", allowed.sensordata, False),
                 "site_xpos": ("site_xpos", allowed.site, False), "site_xmat": ("site_xmat", allowed.site, False),
                 "xpos": ("xpos", allowed.body, False), "xquat": ("xquat", allowed.body, False),
                 "mocap_pos": ("mocap_pos", allowed.mocap, True), "mocap_quat": ("mocap_quat", allowed.mocap, True)}
-        arrays = {k: _Guarded(reader(src), writer(src) if w else None, rows, k) for k, (src, rows, w) in spec.items()}
+        # each array is taken from the data once: an MjData's arrays are views of its fixed buffers, so the views
+        # stay the state's for the data's life (and getattr per read was a tenth of a guarded read)
+        arrays = {k: _Guarded(getattr(data, src), w, rows, k) for k, (src, rows, w) in spec.items()}
         object.__setattr__(self, "_arrays", arrays)
         object.__setattr__(self, "_clock", lambda: float(data.time))
 
