@@ -175,3 +175,40 @@ def test_velocity_feedforward_removes_the_servo_lag(robot, feedforward):
         assert lag < 0.002
     else:
         assert 0.015 < lag < 0.035
+
+
+def test_the_ik_step_is_minks_to_the_last_bit(robot):
+    """The controller's IK step (:class:`wbm_gen.sim.control.ik.QPStep`) against ``mink.solve_ik`` on the same
+    configuration and target: near goals, goals out of reach, joints on and past their limits."""
+    import mink
+
+    from wbm_gen.sim.control.ik import IK
+
+    ik = IK(robot, load_sim_params().controller)
+    assert ik._step is not None  # this install has mink's native Lie operations: the fast step is in use
+    G = ik._step._G.copy()
+    rng = np.random.default_rng(7)
+    lo, hi = robot.limits[:, 0], robot.limits[:, 1]
+    home_pos, home_rot = robot.ee_pose(ik.config.data)
+    compared = raised = 0
+    for k in range(150):
+        # joints anywhere in (and, one case in five, a little past) their range; goals from 1 cm to 1.5 m away
+        q = lo + (hi - lo) * rng.uniform(-0.05 if k % 5 == 0 else 0.0, 1.05 if k % 5 == 0 else 1.0, 7)
+        ik.set_arm(q)
+        pos = home_pos + rng.normal(0.0, [0.01, 0.1, 0.5][k % 3], 3)
+        rot = mink.SO3.exp(rng.normal(0.0, 0.8, 3)).as_matrix() @ home_rot
+        ik.task.set_target(mink.SE3.from_rotation_and_translation(mink.SO3.from_matrix(rot), pos))
+        for _ in range(3):  # a few steps along, as a solve takes them
+            try:
+                want = mink.solve_ik(ik.config, [ik.task, ik.posture], 1.0, "daqp", damping=ik.damping,
+                                     limits=ik.limits)
+            except mink.NoSolutionFound:
+                with pytest.raises(mink.NoSolutionFound):
+                    ik.qp_step()
+                raised += 1
+                break
+            got = ik.qp_step()
+            assert got.dtype == want.dtype and np.array_equal(got, want), (k, got - want)
+            compared += 1
+            ik.config.integrate_inplace(want, 1.0)
+    assert compared > 300 and np.array_equal(ik._step._G, G)  # and the constant constraints stay constant

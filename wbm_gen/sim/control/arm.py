@@ -9,7 +9,7 @@ delta (so a zero action holds the pose exactly, with no drift from the measured 
 site's pose (:mod:`.robot`).
 
 It is implemented as differential inverse kinematics (mink, a QP with the joint limits as constraints,
-:class:`IK`) on a robot-only copy of the arm's kinematics, driving the Panda's position servos: each action
+:class:`.ik.IK`) on a robot-only copy of the arm's kinematics, driving the Panda's position servos: each action
 solves the joint positions of the goal, and the servo targets move there linearly over the control period
 (``1 / control_hz`` = 25 physics steps of 2 ms, :meth:`ArmController.substep` before each). The arm is
 gravity-compensated by its bodies' ``gravcomp`` (:mod:`..robots.kinematics`); there is no mocap on the robot.
@@ -37,6 +37,7 @@ from ..world.params import SimParams, load_sim_params
 from ...model.rotation import rotation_angle
 from ..robots.kinematics import Robot, build_robot
 from ..world.scene import import_mujoco
+from .ik import IK
 
 #: Length of an action.
 ACTION_DIM = 7
@@ -113,68 +114,6 @@ def _quat_to_mat(quat: Sequence[float]) -> np.ndarray:
     return R.reshape(3, 3)
 
 
-class IK:
-    """Differential inverse kinematics of the fingertip site on a robot-only model (mink, joint limits as constraints).
-
-    Args:
-        robot: Robot-only kinematics.
-        c: The ``controller`` parameters (iterations, tolerances, damping, posture cost, limit margin).
-    """
-
-    def __init__(self, robot: Robot, c: Any):
-        import mink
-
-        self.mink, self.robot, self.c = mink, robot, c
-        m = robot.model
-        self.q_index = robot.arm_qpos
-        self.site = m.site(robot.ee_site).id
-        self.config = mink.Configuration(m, robot.home.copy())
-        self.task = mink.FrameTask(robot.ee_site, "site", position_cost=1.0, orientation_cost=1.0, gain=1.0)
-        # a light pull towards the ready pose settles the 7th (redundant) degree of freedom
-        self.posture = mink.PostureTask(m, cost=float(c["posture_cost"]))
-        self.posture.set_target(robot.home)
-        margin = float(c["limit_margin"])
-        limit = mink.ConfigurationLimit(m)
-        limit.lower[self.q_index] = robot.limits[:, 0] + margin
-        limit.upper[self.q_index] = robot.limits[:, 1] - margin
-        self.lo, self.hi = limit.lower[self.q_index].copy(), limit.upper[self.q_index].copy()
-        self.limits = [limit]
-
-    def set_arm(self, q_arm: Sequence[float]) -> None:
-        """Start the next solve from arm joints ``q_arm`` (the rest of the robot at home)."""
-        q = self.robot.home.copy()
-        q[self.q_index] = q_arm
-        self.config.update(q)
-
-    def solve(self, pos: np.ndarray, rot: np.ndarray) -> tuple[np.ndarray, float, float]:
-        """Joint positions for the site pose from the configuration now; returns (arm q, position error, rotation
-        error) and leaves the configuration at the solution."""
-        mink, cfg, c = self.mink, self.config, self.c
-        self.task.set_target(mink.SE3.from_rotation_and_translation(mink.SO3.from_matrix(rot), pos))
-        ptol, rtol = float(c["ik_pos_tol"]), float(c["ik_rot_tol"])
-        sid = self.site
-        perr = rerr = math.inf
-        for _ in range(int(c["ik_iterations"]) + 1):
-            d = cfg.data
-            perr = float(np.linalg.norm(d.site_xpos[sid] - pos))
-            rerr = rotation_angle(d.site_xmat[sid].reshape(3, 3), rot)
-            if perr < ptol and rerr < rtol:
-                break
-            try:
-                v = mink.solve_ik(cfg, [self.task, self.posture], 1.0, "daqp", damping=float(c["ik_damping"]),
-                                  limits=self.limits)
-            except mink.NoSolutionFound:
-                break
-            cfg.integrate_inplace(v, 1.0)
-        q = cfg.q[self.q_index].copy()
-        # integration may overshoot a bound by rounding: the servos never get a target past the clamp
-        return np.clip(q, self.lo, self.hi), perr, rerr
-
-    def reached(self, perr: float, rerr: float) -> bool:
-        """Whether a solve's errors are within ``reach_tol`` / ``reach_rot_tol``."""
-        return perr <= float(self.c["reach_tol"]) and rerr <= float(self.c["reach_rot_tol"])
-
-
 class WristPlanner:
     """The Panda's heading planner for the motion driver: how much room joint 7 keeps along a path (its own IK).
 
@@ -229,6 +168,7 @@ class ArmController:
         self._step_physics = step_physics
         self.hz = float(c["control_hz"])
         self.substeps = max(1, int(round(1.0 / (self.hz * model.opt.timestep))))
+        self._dt = self.substeps * float(model.opt.timestep)
         self.max_dpos, self.max_drot = float(c["max_dpos"]), float(c["max_drot"])
         r = self.robot
         # the physics model's handles, by name (a scene numbers its joints and actuators differently)
@@ -280,6 +220,7 @@ class ArmController:
         self.ik.set_arm(self.view.qpos[self._q])
         self.q_cmd = self.view.qpos[self._q]
         self._q_from = self.q_cmd.copy()
+        self._ramp()
         self.cmd_pos, self.cmd_rot = self.measured_pose()
         self._phase = self.substeps
         self._q_ref = self.q_cmd.copy()
@@ -299,7 +240,7 @@ class ArmController:
     @property
     def dt(self) -> float:
         """Control period (s)."""
-        return self.substeps * float(self.model.opt.timestep)
+        return self._dt
 
     def tracking_error(self) -> tuple[float, float]:
         """Measured minus commanded fingertip pose: (distance m, rotation angle rad)."""
@@ -337,6 +278,7 @@ class ArmController:
                                         f"joint(s) {', '.join(at_limit)} at their limits (goal reached)", True))
         self._q_from = self._q_ref.copy()
         self.q_cmd = q
+        self._ramp()
         self.grip = float(a[6])
         self.view.ctrl[self._fact] = self.finger_target(self.grip)
         self.events += out
@@ -351,16 +293,24 @@ class ArmController:
         """The gripper value whose finger targets are ``width`` (m, finger to finger) apart (clipped to the stroke)."""
         return float(np.clip(1.0 - 2.0 * (width / 2.0) / self.finger_max, -1.0, 1.0))
 
+    def _ramp(self) -> None:
+        """This tick's servo ramp from ``_q_from`` to ``q_cmd``: its step and its velocity (both the same every
+        substep of the tick, so computed once per tick, not per physics step)."""
+        self._dq = self.q_cmd - self._q_from
+        self._qdot = self._dq / self._dt
+
     def substep(self) -> None:
         """Before a physics step: the servo targets one step further along the line from the previous command to
         the new one (reached at the end of the control period)."""
         k = self._phase + 1
         a = min(1.0, k / self.substeps)
-        self._q_ref = self._q_from + a * (self.q_cmd - self._q_from)
+        self._q_ref = self._q_from + a * self._dq
         # velocity feed-forward: a servo with joint damping d and gain kp lags a ramp by (d / kp) * qdot;
         # leading the target by that much cancels it (no lead once the ramp has ended)
-        qdot = (self.q_cmd - self._q_from) / self.dt if k <= self.substeps else 0.0
-        self.view.ctrl[self._act] = np.clip(self._q_ref + self._lead * qdot, self._ctrl_lo, self._ctrl_hi)
+        qdot = self._qdot if k <= self.substeps else 0.0
+        # np.clip's min(max(x, lo), hi), without its Python-level dispatch (this runs every physics step)
+        self.view.ctrl[self._act] = np.minimum(np.maximum(self._q_ref + self._lead * qdot, self._ctrl_lo),
+                                               self._ctrl_hi)
         self._phase = k
 
     def run(self, n: int) -> None:
