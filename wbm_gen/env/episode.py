@@ -63,6 +63,8 @@ class PolicyEpisode:
         self.width, self.height = int(width), int(height)
         self._renderer = None
         self._depth = self._seg = None
+        #: brick name -> (its pose's bytes, the brick as observed then): see :meth:`observed_bricks`
+        self._observed: dict[str, tuple[bytes, Any]] = {}
 
     # ------------------------------------------------------------------ facts
     @property
@@ -145,6 +147,22 @@ class PolicyEpisode:
         """MuJoCo warnings so far (name -> count)."""
         return self.scene.warnings()
 
+    def observed_bricks(self) -> list[Any]:
+        """Every brick as :meth:`~wbm_gen.sim.world.scene.Scene.brick_observed` gives it now (the scorer's input).
+
+        The environment scores the state after every step; a brick whose simulated pose is bit-for-bit the last
+        one's (at rest, or asleep) is not converted to a task brick again: the conversion (an exact quaternion to
+        roll-pitch-yaw) was a fifth of a scripted policy's step.
+        """
+        d, out = self.scene.data, []
+        for name, body in self.scene.bricks.items():
+            pose = d.xpos[body].tobytes() + d.xquat[body].tobytes()
+            seen = self._observed.get(name)
+            if seen is None or seen[0] != pose:
+                seen = self._observed[name] = (pose, self.scene.brick_observed(name))
+            out.append(seen[1])
+        return out
+
     def final_state(self, key: str, system: str, wall_s: float = 0.0,
                     planning_s: float | None = None) -> FinalState:
         """The state now in the scorer's format (the runner's :func:`.runner.final_state_of`: every brick's
@@ -153,4 +171,4 @@ class PolicyEpisode:
 
         rec = RunRecord(key, None, "", RAN, wall_s=wall_s, planning_s=planning_s, robot="panda",
                         perception={"name": self.perception.name})
-        return dataclasses.replace(final_state_of(self.scene, rec), system=system)
+        return dataclasses.replace(final_state_of(self.scene, rec, self.observed_bricks()), system=system)

@@ -294,23 +294,32 @@ class ArmController:
         return float(np.clip(1.0 - 2.0 * (width / 2.0) / self.finger_max, -1.0, 1.0))
 
     def _ramp(self) -> None:
-        """This tick's servo ramp from ``_q_from`` to ``q_cmd``: its step and its velocity (both the same every
-        substep of the tick, so computed once per tick, not per physics step)."""
-        self._dq = self.q_cmd - self._q_from
-        self._qdot = self._dq / self._dt
+        """The servo targets of every physics step of this tick, worked out at once when the command changes.
+
+        Substep ``k`` (1 .. ``substeps``) aims at ``q_from + min(1, k / substeps) * (q_cmd - q_from)``, led by the
+        velocity feed-forward; a step past the ramp (``run`` beyond a tick) aims at its end with no lead. Row
+        ``k - 1`` of :attr:`_refs` / :attr:`_targets` is substep ``k``'s, the last row the one past the ramp: the
+        same arithmetic per element as working each substep out alone, done in a few array operations per tick
+        instead of a few per physics step.
+        """
+        n = self.substeps
+        dq = self.q_cmd - self._q_from
+        qdot = dq / self._dt
+        a = np.array([min(1.0, k / n) for k in range(1, n + 1)] + [1.0])
+        self._refs = self._q_from + a[:, None] * dq
+        # velocity feed-forward: a servo with joint damping d and gain kp lags a ramp by (d / kp) * qdot;
+        # leading the target by that much cancels it (no lead once the ramp has ended)
+        lead = np.concatenate([np.broadcast_to(self._lead * qdot, (n, qdot.size)), (self._lead * 0.0)[None]])
+        # np.clip(x, lo, hi) is min(max(x, lo), hi)
+        self._targets = np.minimum(np.maximum(self._refs + lead, self._ctrl_lo), self._ctrl_hi)
 
     def substep(self) -> None:
         """Before a physics step: the servo targets one step further along the line from the previous command to
         the new one (reached at the end of the control period)."""
         k = self._phase + 1
-        a = min(1.0, k / self.substeps)
-        self._q_ref = self._q_from + a * self._dq
-        # velocity feed-forward: a servo with joint damping d and gain kp lags a ramp by (d / kp) * qdot;
-        # leading the target by that much cancels it (no lead once the ramp has ended)
-        qdot = self._qdot if k <= self.substeps else 0.0
-        # np.clip's min(max(x, lo), hi), without its Python-level dispatch (this runs every physics step)
-        self.view.ctrl[self._act] = np.minimum(np.maximum(self._q_ref + self._lead * qdot, self._ctrl_lo),
-                                               self._ctrl_hi)
+        row = min(k, self.substeps + 1) - 1
+        self._q_ref = self._refs[row]
+        self.view.ctrl[self._act] = self._targets[row]
         self._phase = k
 
     def run(self, n: int) -> None:

@@ -41,11 +41,15 @@ class PandaScene(Scene):
     """
 
     robot: Robot | None = field(default=None, repr=False)
+    _robot_bodies: list[int] | None = field(default=None, init=False, repr=False, compare=False)
 
     def robot_body_ids(self) -> list[int]:
         """Body ids of the arm, the hand and its fingers (every body the Panda attached)."""
-        m = self.model
-        return [i for i in range(m.nbody) if m.body(i).name.startswith(PREFIX)]
+        # found by name once per scene: the environment asks at every step whether the robot touches a brick
+        if self._robot_bodies is None:
+            m = self.model
+            self._robot_bodies = [i for i in range(m.nbody) if m.body(i).name.startswith(PREFIX)]
+        return list(self._robot_bodies)
 
 
 def _remove_hand(spec: Any) -> None:

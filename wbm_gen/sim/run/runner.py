@@ -199,9 +199,12 @@ def jitter_initial(task: Task, seed: int | None, profile: WorkspaceProfile) -> T
     return Task(task.blocks, tuple(moved), task.path, task.document)
 
 
-def final_state_of(scene, record: RunRecord) -> FinalState:
-    """The observed end state: every brick's simulated pose, the times, and whether the hand touches a brick."""
-    blocks = [scene.brick_observed(n) for n in scene.bricks]
+def final_state_of(scene, record: RunRecord, blocks: Sequence[Brick] | None = None) -> FinalState:
+    """The observed end state: every brick's simulated pose, the times, and whether the hand touches a brick.
+
+    ``blocks``: the bricks as :meth:`Scene.brick_observed` gives them now, if the caller has them already.
+    """
+    blocks = [scene.brick_observed(n) for n in scene.bricks] if blocks is None else list(blocks)
     return FinalState.from_bricks(record.task, blocks, planning_s=None if record.planning_s is None else round(record.planning_s, 6),
                                   wall_s=round(record.wall_s, 3), robot_contact=bool(scene.hand_touches()),
                                   system=system_name(record.perception.get("name", ORACLE), record.robot),
