@@ -6,13 +6,15 @@ site, a light posture task (it settles the redundant 7th joint) and the joint li
 per action, up to 21 steps each (a random action is often out of reach), so the step is the env's largest cost.
 
 :class:`QPStep` is that step with exactly mink's arithmetic (the same native Lie-group operations, the same numpy
-expressions in the same order, the same DAQP call as qpsolvers makes), but with the constant parts built once:
-the posture task's weighted Jacobian, the limit's constraint matrix, the solver's sense and lower-bound arrays.
-It skips what does not change the result: mink's limit check before each step (it only logs) and qpsolvers'
-problem object and dispatch. A step is measured at about a fifth of ``mink.solve_ik``'s time, and
-``tests/sim/test_controller.py`` checks it against ``mink.solve_ik`` to the last bit. Where mink would compute
-differently (no native Lie operations, a free joint in the posture task, ball-joint limits), :meth:`QPStep.make`
-returns None and the solver calls ``mink.solve_ik`` itself.
+expressions in the same order, the same DAQP call as qpsolvers makes), without mink's per-call overhead: the
+constant parts (the posture task's weighted Jacobian, the limit's constraint matrix, the solver's sense and
+lower-bound arrays) are built once, and what cannot change a bit is skipped: mink's limit check before each step
+(it only logs), qpsolvers' problem object and dispatch, and the products and sums by the IK's unit gains and
+costs and zero Levenberg-Marquardt terms (a product by 1.0, a sum with 0.0 and a negation are exact). A step takes
+about a third of ``mink.solve_ik``'s time, and ``tests/sim/test_controller.py`` checks it against ``mink.solve_ik``
+to the last bit. Where mink would compute differently (no native Lie operations, a free joint in the posture
+task, ball-joint limits, gains or costs other than the IK's), :meth:`QPStep.make` returns None and the solver
+calls ``mink.solve_ik`` itself.
 """
 
 from __future__ import annotations
@@ -34,7 +36,8 @@ class QPStep:
     """One ``mink.solve_ik(configuration, [frame, posture], 1.0, "daqp", damping=..., limits=[limit])`` (see the
     module docstring); calling it returns the velocity, or raises ``mink.NoSolutionFound`` as mink does.
 
-    Made by :meth:`make`, which checks that the problem is one this step computes exactly as mink does.
+    Made by :meth:`make`, which checks that the problem is one this step computes exactly as mink does; the tasks'
+    costs and gains and the limit's gain are taken as they are then (the IK never changes them).
     """
 
     def __init__(self, configuration: Any, frame: Any, posture: Any, limit: Any, damping: float):
@@ -51,6 +54,8 @@ class QPStep:
         # the parts mink rebuilds every step from constants: the posture task's Jacobian is the identity
         # (weighted by its cost), the limit's constraints are +-(its projection)
         self._posture_jac = posture.cost[:, None] * np.eye(self.nv)
+        # mink weights the posture error by cost * (-gain * e); with gain 1 that is (-cost) * e, to the bit
+        self._posture_weight = -posture.cost
         self._G = np.vstack([limit.projection_matrix, -limit.projection_matrix])
         rows = self._G.shape[0]
         self._lower, self._sense = np.full(rows, _NO_LOWER_BOUND), np.zeros(rows, dtype=c_int)
@@ -66,6 +71,11 @@ class QPStep:
                 or not isinstance(limit, mink.ConfigurationLimit) or limit.projection_matrix is None
                 or len(limit._ball_qposadr) or configuration.model.neq):
             return None
+        nv = configuration.model.nv
+        # the unit gains and costs and zero Levenberg-Marquardt terms whose products and sums the step skips
+        if not (frame.gain == 1.0 and np.all(frame.cost == 1.0) and frame.lm_damping == 0.0 and posture.gain == 1.0
+                and posture.lm_damping == 0.0 and np.array_equal(limit.indices, np.arange(nv))):
+            return None
         return cls(configuration, frame, posture, limit, damping)
 
     def __call__(self) -> np.ndarray:
@@ -73,45 +83,38 @@ class QPStep:
         import mink
 
         nat, mj, nv = self._native, self._mj, self.nv
-        cfg, ft, pt, lim = self.configuration, self.frame, self.posture, self.limit
+        cfg, lim = self.configuration, self.limit
         m, d, sid = cfg.model, cfg.data, self._site
-        # frame task (FrameTask._error_and_jacobian, then Task._weighted_residual)
+        # frame task (FrameTask._error_and_jacobian; its weighting by cost 1 and gain 1 is a negation)
         xmat = d.site_xmat[sid]
         frame = nat.xmat_xpos_to_wxyz_xyz(xmat, d.site_xpos[sid])
         jac = np.empty((6, nv))
         mj.mj_jacSite(m, d, jac[:3], jac[3:], sid)
         jac = nat.se3_rotation_adjoint_from_xmat(xmat) @ jac
-        target = ft.transform_target_to_world.wxyz_xyz
-        error = nat.se3_rminus(target, frame)
-        jacobian = -nat.se3_jlog(nat.se3_inverse_multiply(target, frame)) @ jac
-        e1 = ft.cost * (-ft.gain * error)
-        w1 = ft.cost[:, None] * jacobian
-        mu1 = ft.lm_damping * float(e1 @ e1)
+        target = self.frame.transform_target_to_world.wxyz_xyz
+        e1 = -nat.se3_rminus(target, frame)
+        w1 = -nat.se3_jlog(nat.se3_inverse_multiply(target, frame)) @ jac
         # posture task (PostureTask.compute_error; its Jacobian is constant)
         q = d.qpos.copy()
         e2 = np.empty(nv)
-        mj.mj_differentiatePos(m, e2, 1.0, pt.target_q, q)
-        e2 = pt.cost * (-pt.gain * e2)
-        mu2 = pt.lm_damping * float(e2 @ e2)
-        # the objective (solve_ik._compute_qp_objective)
+        mj.mj_differentiatePos(m, e2, 1.0, self.posture.target_q, q)
+        e2 = self._posture_weight * e2
+        # the objective (solve_ik._compute_qp_objective; both tasks' Levenberg-Marquardt terms are 0)
         W = np.concatenate([w1, self._posture_jac])  # np.vstack of two 2-D arrays
         H = W.T @ W
         c = -(np.concatenate([e1, e2]) @ W)
-        mu = 0.0
-        mu += mu1
-        mu += mu2
-        H.flat[:: nv + 1] += self.damping + mu
-        # the limits (ConfigurationLimit.compute_qp_inequalities)
+        H.ravel()[:: nv + 1] += self.damping  # H.flat[::nv + 1] += damping + 0.0
+        # the limits (ConfigurationLimit.compute_qp_inequalities; every dof is limited, so no index is needed)
         up, down = np.empty(nv), np.empty(nv)
         mj.mj_differentiatePos(m, up, 1.0, q, lim.upper)
         mj.mj_differentiatePos(m, down, 1.0, lim.lower, q)
-        h = np.concatenate([lim.gain * up[lim.indices], lim.gain * down[lim.indices]])  # np.hstack of 1-D arrays
+        h = np.concatenate([lim.gain * up, lim.gain * down])  # np.hstack of 1-D arrays
         # qpsolvers' DAQP call for inequalities only (fresh bound and sense arrays each call, as qpsolvers makes them:
         # DAQP may write its active set into the sense array)
         x, _, exitflag, _ = self._solve(H, c, self._G, h, self._lower.copy(), self._sense.copy(), primal_start=None)
         if exitflag <= 0:
             raise mink.NoSolutionFound("daqp")
-        return x / 1.0
+        return x  # mink's x / dt with dt 1
 
 
 class IK:
@@ -172,7 +175,8 @@ class IK:
         d = cfg.data
         perr = rerr = math.inf
         for _ in range(self.iterations + 1):
-            perr = float(np.linalg.norm(d.site_xpos[sid] - pos))
+            off = d.site_xpos[sid] - pos
+            perr = math.sqrt(off.dot(off))  # np.linalg.norm of a vector, as it computes it
             rerr = rotation_angle(d.site_xmat[sid].reshape(3, 3), rot)
             if perr < ptol and rerr < rtol:
                 break

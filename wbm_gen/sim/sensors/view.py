@@ -89,10 +89,12 @@ class _Guarded:
 
     def _check(self, idx: Any) -> None:
         try:
-            if self._ok[idx].all():
-                return
+            ok = self._ok[idx]
         except IndexError:
             pass  # out of bounds, or not a 1-D index: the full check below raises as numpy would
+        else:
+            if np.count_nonzero(ok) == ok.size:  # every row picked is the robot's (ndarray.all costs twice this)
+                return
         picked = np.arange(len(self._array))[idx]
         bad = sorted({int(i) for i in np.ravel(picked)} - self._rows)
         if bad:
