@@ -72,6 +72,43 @@ def test_state_mode_never_renders(tier1, monkeypatch):
     assert not any(k.endswith("_image") for k in obs)
 
 
+def _fresh_pictures(episode, depth=True, segmentation=True):
+    """The episode's pictures now from a renderer made for its own model, as mujoco.Renderer draws them."""
+    import mujoco
+
+    r = mujoco.Renderer(episode.scene.model, height=episode.height, width=episode.width)
+    out = {}
+    for cam in CAMERAS:
+        r.update_scene(episode.scene.data, camera=cam)
+        out[f"{cam}_image"] = r.render()
+        r.enable_depth_rendering()
+        out[f"{cam}_depth"] = r.render()[..., None]
+        r.disable_depth_rendering()
+        r.enable_segmentation_rendering()
+        out[f"{cam}_segmentation"] = r.render()[..., :1]
+        r.disable_segmentation_rendering()
+    r.close()
+    return out
+
+
+def test_the_renderer_kept_across_resets_draws_what_a_new_one_draws(dataset, tier1):
+    """The env keeps its cameras' renderer from one episode to the next while the scene renders alike (the same
+    task, jittered); its pictures are a fresh renderer's pixel for pixel, and another task gets a new renderer."""
+    other = dataset / "ground_truth" / "tier1" / "task_002.yaml"
+    env = AssemblyEnv(tasks=[tier1, other], obs_mode="rgb", image_size=(40, 48), depth=True, segmentation=True,
+                      jitter=True)
+    env.reset(seed=0, options={"task": "tier1/task_001"})
+    first = env._cameras._renderer
+    for seed, task in ((1, "tier1/task_001"), (2, "tier1/task_001"), (3, "tier1/task_002")):
+        obs, _ = env.reset(seed=seed, options={"task": task})
+        for _ in range(3):
+            obs, *_ = env.step(np.random.default_rng(seed).uniform(-1, 1, 7))
+        assert (env._cameras._renderer is first) is (task == "tier1/task_001"), seed
+        for k, picture in _fresh_pictures(env.episode).items():
+            assert np.array_equal(obs[k], picture), (seed, k)
+    env.close()
+
+
 def test_observation_keys_are_the_documented_spec(tier1):
     # the module docstring's table (and the README's) lists exactly these keys
     state = AssemblyEnv(task=tier1, obs_mode="state").observation_space

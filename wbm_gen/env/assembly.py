@@ -205,6 +205,8 @@ class AssemblyEnv(gym.Env):
         self._episode = None
         self._entry: _Entry | None = None
         self._frame: tuple[int, np.ndarray] | None = None
+        # the cameras' renderer outlives an episode: the next one reuses it if its scene renders alike
+        self._cameras: Any = None
 
     # --------------------------------------------------------------- spaces
     def _space(self) -> spaces.Dict:
@@ -237,7 +239,7 @@ class AssemblyEnv(gym.Env):
 
         super().reset(seed=seed)
         opts = dict(options or {})
-        self.close()
+        self._close_episode()
         if "task" in opts:
             hits = [e for e in self.entries if e.key == opts["task"]]
             if not hits:
@@ -251,10 +253,14 @@ class AssemblyEnv(gym.Env):
         layout = opts.get("layout_seed", draw if self.jitter else None)
         seen_seed = int(opts.get("perception_seed", draw))
         self._entry = entry
+        if self._cameras is None:
+            from ..sim.sensors.cameras import CameraRenderer
+
+            self._cameras = CameraRenderer(self.width, self.height)
         self._episode = PolicyEpisode(jitter_initial(task, layout, self.profile), self.profile, self.sim_params,
                                       perception=self.perception, seed=seen_seed, key=entry.key,
                                       pose_noise_mm=self.noise[0], yaw_noise_deg=self.noise[1],
-                                      width=self.width, height=self.height)
+                                      width=self.width, height=self.height, renderer=self._cameras)
         self._steps = 0
         self._seen_events = 0
         self._score_key: Any = None
@@ -357,10 +363,16 @@ class AssemblyEnv(gym.Env):
         self._frame = (self._steps, img)
         return img
 
-    def close(self):
+    def _close_episode(self) -> None:
         if self._episode is not None:
             self._episode.close()
         self._frame = None
+
+    def close(self):
+        """End the episode and free the cameras' renderer."""
+        self._close_episode()
+        if self._cameras is not None:
+            self._cameras.close()
 
 
 def episode_seed(seed: int | None, key: str, episode: int) -> int:

@@ -29,8 +29,8 @@ from ..model.task import Task
 from ..sim.control.arm import ControlEvent
 from ..sim.world.params import SimParams, load_sim_params
 from ..sim.sensors.perception import ORACLE, Observed, make_perception
-from ..sim.world.scene import import_mujoco
-from ..sim.sensors.cameras import AGENTVIEW, CAMERAS, EYE_IN_HAND, add_policy_cameras  # noqa: F401  (re-exported)
+from ..sim.sensors.cameras import (AGENTVIEW, CAMERAS, EYE_IN_HAND, CameraRenderer,  # noqa: F401  (re-exported)
+                                   add_policy_cameras)
 
 class PolicyEpisode:
     """A task's Panda scene stepped by 20 Hz actions, with cameras, events and perception.
@@ -41,11 +41,14 @@ class PolicyEpisode:
         perception: ``oracle`` | ``noisy`` (:mod:`.perception`), seeded from ``seed`` and ``key``.
         seed, key, pose_noise_mm, yaw_noise_deg: As for :func:`.perception.make_perception`.
         width, height: Camera image size (pixels).
+        renderer: The cameras' renderer to draw with (of that size; kept by the caller across episodes, it is not
+            closed with this one); default: one of its own, made at the first picture.
     """
 
     def __init__(self, task: Task, profile: WorkspaceProfile | None = None, params: SimParams | None = None, *,
                  perception: str = ORACLE, seed: int | None = None, key: str = "", pose_noise_mm: float = 0.0,
-                 yaw_noise_deg: float = 0.0, width: int = 128, height: int = 128):
+                 yaw_noise_deg: float = 0.0, width: int = 128, height: int = 128,
+                 renderer: CameraRenderer | None = None):
         from ..sim.robots import make_robot, make_scene
         from ..sim.run.events import EventMonitor
         from ..sim.run.runner import physics_with
@@ -61,8 +64,7 @@ class PolicyEpisode:
         self.perception = make_perception(perception, self.scene, seed=seed, key=key, pose_noise_mm=pose_noise_mm,
                                           yaw_noise_deg=yaw_noise_deg)
         self.width, self.height = int(width), int(height)
-        self._renderer = None
-        self._depth = self._seg = None
+        self._renderer, self._owns_renderer = renderer, renderer is None
         #: brick name -> (its pose's bytes, the brick as observed then): see :meth:`observed_bricks`
         self._observed: dict[str, tuple[bytes, Any]] = {}
 
@@ -105,38 +107,16 @@ class PolicyEpisode:
         Raises:
             SimError: no OpenGL backend (set MUJOCO_GL=egl or osmesa).
         """
-        r = self._get_renderer()
-        d = self.scene.data
-        out: dict[str, np.ndarray] = {}
-        for cam in cameras:
-            r.update_scene(d, camera=cam)
-            out[f"{cam}_image"] = r.render().copy()
-            if depth:
-                r.enable_depth_rendering()
-                out[f"{cam}_depth"] = r.render().astype(np.float32)[..., None]
-                r.disable_depth_rendering()
-            if segmentation:
-                r.enable_segmentation_rendering()
-                out[f"{cam}_segmentation"] = r.render()[..., :1].astype(np.int32)
-                r.disable_segmentation_rendering()
-        return out
-
-    def _get_renderer(self):
         if self._renderer is None:
-            from ..model.errors import SimError
-
-            try:
-                self._renderer = import_mujoco().Renderer(self.scene.model, height=self.height, width=self.width)
-            except Exception as exc:  # the GL context is created here; say what to set
-                raise SimError(f"cannot create an OpenGL context ({exc}); set MUJOCO_GL=egl or MUJOCO_GL=osmesa "
-                               "before starting Python") from None
-        return self._renderer
+            self._renderer = CameraRenderer(self.width, self.height)
+        return self._renderer.images(self.scene.model, self.scene.data, cameras, depth, segmentation)
 
     def close(self) -> None:
-        """Free the renderer (osmesa prints a ctypes error at exit if it is left open)."""
-        if self._renderer is not None:
+        """Free the renderer, unless it was lent by the caller (:class:`~wbm_gen.env.assembly.AssemblyEnv` keeps one
+        across its episodes)."""
+        if self._renderer is not None and self._owns_renderer:
             self._renderer.close()
-            self._renderer = None
+        self._renderer = None
 
     # ---------------------------------------------------------------- outcome
     def events(self) -> list[dict[str, Any]]:

@@ -1,9 +1,10 @@
-"""The policy cameras: a fixed ``agentview`` in front of the robot and an ``eye_in_hand`` on its wrist (robosuite/LIBERO names)."""
+"""The policy cameras: a fixed ``agentview`` in front of the robot and an ``eye_in_hand`` on its wrist (robosuite/LIBERO
+names), and their renderer (:class:`CameraRenderer`, kept across episodes that render alike)."""
 
 from __future__ import annotations
 
 import math
-from typing import Any
+from typing import Any, Sequence
 
 import numpy as np
 
@@ -43,3 +44,96 @@ def add_policy_cameras(spec: Any, profile: WorkspaceProfile) -> None:
     # half a turn about x: the camera's -z (its view direction) is link 7's +z, along the fingers
     link7.add_camera(name=EYE_IN_HAND, pos=[-EYE_OFFSET * s, EYE_OFFSET * s, FLANGE_Z + 0.015],
                      quat=[0.0, 1.0, 0.0, 0.0], fovy=EYE_FOVY)
+
+
+#: MjModel arrays that differ between two builds of one task with its bricks laid out apart (jittered): initial
+#: placements and what is derived from them. MuJoCo's scene update reads none of them for fixed cameras and
+#: lights (it takes poses from the data), so a renderer made for one such build draws the other exactly alike.
+_PLACEMENT = frozenset({"body_pos", "body_quat", "qpos0", "qpos_spring", "body_invweight0", "dof_M0",
+                        "dof_invweight0", "dof_length", "cam_poscom0", "light_poscom0"})
+
+
+def render_digest(model: Any) -> str:
+    """A digest of everything of ``model`` a picture can depend on: every array but the :data:`_PLACEMENT` ones
+    (those too if a camera or light follows a centre of mass), the names, and the visual, statistic and option
+    settings."""
+    import hashlib
+
+    h = hashlib.sha256()
+    moving = bool(np.any(model.cam_mode) or np.any(model.light_mode))
+    for name in sorted(dir(model)):
+        if name.startswith("_") or (name in _PLACEMENT and not moving):
+            continue
+        value = getattr(model, name, None)
+        if isinstance(value, np.ndarray):
+            h.update(name.encode())
+            h.update(str((value.dtype, value.shape)).encode())
+            h.update(np.ascontiguousarray(value).tobytes())
+    for part in ("vis", "stat", "opt"):
+        h.update(repr(getattr(model, part)).encode())
+    return h.hexdigest()
+
+
+class CameraRenderer:
+    """Pictures of a scene's cameras through one ``mujoco.Renderer`` (its GL context and MuJoCo render context),
+    kept from one scene to the next while they render alike (:func:`render_digest`).
+
+    Making a renderer uploads every mesh (the Panda's are 130,000 triangles) and its first pictures compile
+    llvmpipe's shaders: about half a second of an rgb-mode environment reset, saved when the next episode lays out
+    the same task.
+
+    Args:
+        width, height: Picture size (pixels).
+    """
+
+    def __init__(self, width: int, height: int):
+        self.width, self.height = int(width), int(height)
+        self._renderer: Any = None
+        self._digest: str | None = None
+
+    def _for(self, model: Any) -> Any:
+        if self._renderer is not None and self._digest is not None and self._model is not model:
+            if render_digest(model) != self._digest:
+                self.close()
+            else:
+                self._model = model
+        if self._renderer is None:
+            from ...model.errors import SimError
+
+            try:
+                self._renderer = import_mujoco().Renderer(model, height=self.height, width=self.width)
+            except Exception as exc:  # the GL context is created here; say what to set
+                raise SimError(f"cannot create an OpenGL context ({exc}); set MUJOCO_GL=egl or MUJOCO_GL=osmesa "
+                               "before starting Python") from None
+            self._model, self._digest = model, render_digest(model)
+        return self._renderer
+
+    def images(self, model: Any, data: Any, cameras: Sequence[str] = CAMERAS, depth: bool = False,
+               segmentation: bool = False) -> dict[str, np.ndarray]:
+        """``<camera>_image`` (H, W, 3) uint8 per camera; with ``depth`` ``<camera>_depth`` (H, W, 1) float32 m,
+        with ``segmentation`` ``<camera>_segmentation`` (H, W, 1) int32 geom ids (-1: background).
+
+        Raises:
+            SimError: no OpenGL backend (set MUJOCO_GL=egl or osmesa).
+        """
+        r = self._for(model)
+        out: dict[str, np.ndarray] = {}
+        for cam in cameras:
+            r.update_scene(data, camera=cam)
+            out[f"{cam}_image"] = r.render()
+            if depth:
+                r.enable_depth_rendering()
+                out[f"{cam}_depth"] = r.render().astype(np.float32)[..., None]
+                r.disable_depth_rendering()
+            if segmentation:
+                r.enable_segmentation_rendering()
+                out[f"{cam}_segmentation"] = r.render()[..., :1].astype(np.int32)
+                r.disable_segmentation_rendering()
+        return out
+
+    def close(self) -> None:
+        """Free the renderer (osmesa prints a ctypes error at exit if it is left open)."""
+        if self._renderer is not None:
+            self._renderer.close()
+        self._renderer = self._digest = None
+        self._model = None
