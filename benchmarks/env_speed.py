@@ -2,7 +2,7 @@
 
 Run: ``MUJOCO_GL=egl python benchmarks/env_speed.py [--baseline REV] [--repeat 3] [--dataset DIR] [--steps 300]
 [--rgb-steps 100] [--size 128] [--task tier4/task_002] [--run-task tier1/task_001] [--release] [--workers 2]
-[--skip-rgb-episode]``.
+[--only state,rgb,scripted,run,release] [--skip-rgb-episode]``.
 
 Measures
 
@@ -172,7 +172,7 @@ def side_by_side(a: argparse.Namespace) -> None:
                           text=True).stdout.strip()
     dirty = subprocess.run(["git", "-C", str(ROOT), "status", "--porcelain", "--untracked-files=no"],
                            capture_output=True, text=True).stdout.strip()
-    kinds = [k for k, *_ in MEASUREMENTS if k != "release" or a.release]
+    kinds = [k for k, *_ in MEASUREMENTS if (k != "release" or a.release) and (not a.only or k in a.only.split(","))]
     results: dict[tuple[str, str], list[dict]] = {}
     load0 = os.getloadavg()
     try:
@@ -246,6 +246,7 @@ def main() -> None:
     ap.add_argument("--workers", type=int, default=2, help="processes of the release run")
     ap.add_argument("--baseline", metavar="REV", help="measure REV (a git revision or a tree) side by side")
     ap.add_argument("--repeat", type=int, default=3, help="alternating runs per tree (with --baseline)")
+    ap.add_argument("--only", help="with --baseline: these measurements only, comma-separated (state,rgb,...)")
     ap.add_argument("--skip-rgb-episode", action="store_true",
                     help="extrapolate the rgb episode from --steps of it instead of running it to the end")
     ap.add_argument("--worker", help=argparse.SUPPRESS)

@@ -90,8 +90,9 @@ def tilt_heading(rpy_deg: Sequence[float]) -> tuple[float, float]:
 
 def rotation_angle(R: Sequence[Sequence[float]], target: Sequence[Sequence[float]]) -> float:
     """Angle (rad) of the rotation taking rotation matrix ``target`` to ``R`` (acos((tr(target^T R) - 1) / 2))."""
-    # tr(target^T R) is the sum of the elementwise product
-    tr = float(np.sum(np.asarray(target, dtype=float) * np.asarray(R, dtype=float)))
+    # tr(target^T R) is the sum of the elementwise product (np.add.reduce is np.sum's reduction without its
+    # Python-level dispatch: the arm's IK calls this at every step of every solve)
+    tr = float(np.add.reduce(np.asarray(target, dtype=float) * np.asarray(R, dtype=float), axis=None))
     return math.acos(max(-1.0, min(1.0, (tr - 1.0) / 2.0)))
 
 

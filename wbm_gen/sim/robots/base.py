@@ -51,8 +51,14 @@ PROPRIO_KEYS = {"robot0_eef_pos": 3, "robot0_eef_quat": 4, "robot0_gripper_qpos"
 
 def quat_xyzw(R: np.ndarray) -> np.ndarray:
     """Quaternion (x, y, z, w) of a rotation matrix, robosuite's order."""
-    from ..world.scene import import_mujoco
+    global _mat2quat
+    if _mat2quat is None:  # mujoco is imported on first use (sim/ imports it lazily), then kept: twice per tick
+        from ..world.scene import import_mujoco
 
+        _mat2quat = import_mujoco().mju_mat2Quat
     q = np.zeros(4)
-    import_mujoco().mju_mat2Quat(q, np.asarray(R, float).reshape(-1))
-    return np.array([q[1], q[2], q[3], q[0]])
+    _mat2quat(q, np.asarray(R, float).reshape(-1))
+    return q[[1, 2, 3, 0]]
+
+
+_mat2quat = None
