@@ -9,7 +9,7 @@ delta (so a zero action holds the pose exactly, with no drift from the measured 
 site's pose (:mod:`..robots.kinematics`).
 
 It is implemented as differential inverse kinematics (mink, a QP with the joint limits as constraints,
-:class:`IK`) on a robot-only copy of the arm's kinematics, driving the Panda's position servos: each action
+:class:`.ik.IK`) on a robot-only copy of the arm's kinematics, driving the Panda's position servos: each action
 solves the joint positions of the goal, and the servo targets move there linearly over the control period
 (``1 / control_hz`` = 25 physics steps of 2 ms, :meth:`ArmController.substep` before each). The arm is
 gravity-compensated by its bodies' ``gravcomp`` (:mod:`..robots.kinematics`); there is no mocap on the robot.
@@ -36,8 +36,8 @@ from ...model.errors import UsageError
 from ..world.params import SimParams, load_sim_params
 from ...model.rotation import rotation_angle
 from ..robots.kinematics import Robot, build_robot
-from .ik import IK, WristPlanner  # noqa: F401  (re-exported)
 from ..world.scene import import_mujoco
+from .ik import IK, WristPlanner  # noqa: F401  (WristPlanner re-exported)
 
 #: Length of an action.
 ACTION_DIM = 7
@@ -138,6 +138,7 @@ class ArmController:
         self._step_physics = step_physics
         self.hz = float(c["control_hz"])
         self.substeps = max(1, int(round(1.0 / (self.hz * model.opt.timestep))))
+        self._dt = self.substeps * float(model.opt.timestep)
         self.max_dpos, self.max_drot = float(c["max_dpos"]), float(c["max_drot"])
         r = self.robot
         # the physics model's handles, by name (a scene numbers its joints and actuators differently)
@@ -189,6 +190,7 @@ class ArmController:
         self.ik.set_arm(self.view.qpos[self._q])
         self.q_cmd = self.view.qpos[self._q]
         self._q_from = self.q_cmd.copy()
+        self._ramp()
         self.cmd_pos, self.cmd_rot = self.measured_pose()
         self._phase = self.substeps
         self._q_ref = self.q_cmd.copy()
@@ -208,7 +210,7 @@ class ArmController:
     @property
     def dt(self) -> float:
         """Control period (s)."""
-        return self.substeps * float(self.model.opt.timestep)
+        return self._dt
 
     def tracking_error(self) -> tuple[float, float]:
         """Measured minus commanded fingertip pose: (distance m, rotation angle rad)."""
@@ -246,6 +248,7 @@ class ArmController:
                                         f"joint(s) {', '.join(at_limit)} at their limits (goal reached)", True))
         self._q_from = self._q_ref.copy()
         self.q_cmd = q
+        self._ramp()
         self.grip = float(a[6])
         self.view.ctrl[self._fact] = self.finger_target(self.grip)
         self.events += out
@@ -260,16 +263,33 @@ class ArmController:
         """The gripper value whose finger targets are ``width`` (m, finger to finger) apart (clipped to the stroke)."""
         return float(np.clip(1.0 - 2.0 * (width / 2.0) / self.finger_max, -1.0, 1.0))
 
+    def _ramp(self) -> None:
+        """The servo targets of every physics step of this tick, worked out at once when the command changes.
+
+        Substep ``k`` (1 .. ``substeps``) aims at ``q_from + min(1, k / substeps) * (q_cmd - q_from)``, led by the
+        velocity feed-forward; a step past the ramp (``run`` beyond a tick) aims at its end with no lead. Row
+        ``k - 1`` of :attr:`_refs` / :attr:`_targets` is substep ``k``'s, the last row the one past the ramp: the
+        same arithmetic per element as working each substep out alone, done in a few array operations per tick
+        instead of a few per physics step.
+        """
+        n = self.substeps
+        dq = self.q_cmd - self._q_from
+        qdot = dq / self._dt
+        a = np.array([min(1.0, k / n) for k in range(1, n + 1)] + [1.0])
+        self._refs = self._q_from + a[:, None] * dq
+        # velocity feed-forward: a servo with joint damping d and gain kp lags a ramp by (d / kp) * qdot;
+        # leading the target by that much cancels it (no lead once the ramp has ended)
+        lead = np.concatenate([np.broadcast_to(self._lead * qdot, (n, qdot.size)), (self._lead * 0.0)[None]])
+        # np.clip(x, lo, hi) is min(max(x, lo), hi)
+        self._targets = np.minimum(np.maximum(self._refs + lead, self._ctrl_lo), self._ctrl_hi)
+
     def substep(self) -> None:
         """Before a physics step: the servo targets one step further along the line from the previous command to
         the new one (reached at the end of the control period)."""
         k = self._phase + 1
-        a = min(1.0, k / self.substeps)
-        self._q_ref = self._q_from + a * (self.q_cmd - self._q_from)
-        # velocity feed-forward: a servo with joint damping d and gain kp lags a ramp by (d / kp) * qdot;
-        # leading the target by that much cancels it (no lead once the ramp has ended)
-        qdot = (self.q_cmd - self._q_from) / self.dt if k <= self.substeps else 0.0
-        self.view.ctrl[self._act] = np.clip(self._q_ref + self._lead * qdot, self._ctrl_lo, self._ctrl_hi)
+        row = min(k, self.substeps + 1) - 1
+        self._q_ref = self._refs[row]
+        self.view.ctrl[self._act] = self._targets[row]
         self._phase = k
 
     def run(self, n: int) -> None:

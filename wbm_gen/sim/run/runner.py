@@ -13,7 +13,7 @@ from ...model.final_state import FinalState
 from ...model.io import dump_json, refuse_overwrite, write_atomic_many
 from ...model.plan import Plan, load_plan
 from ...model.profile import WorkspaceProfile, load_profile
-from ...model.task import Task
+from ...model.task import Brick, Task
 from ...model.taskset import TaskSet, load_taskset, refuse_target_only, task_key, tier_from_path
 from ...validators.precheck import load_checked_task
 from ..executor.geometry import pose_errors
@@ -38,13 +38,21 @@ def system_name(perception: str, robot: str = ROBOT) -> str:
 
 
 def physics_with(scene, watcher: Callable[[], None] | None) -> Callable[[], None]:
-    """One physics step of ``scene``, then ``watcher`` (the event monitor, a frame recorder), as a robot steps it."""
-    step = scene.step
+    """One physics step of ``scene``, then ``watcher`` (the event monitor, a frame recorder), as a robot steps it.
+
+    ``mj_step`` is bound here once, not looked up through ``scene.step`` per step: a robot calls this 25 times per
+    20 Hz tick, and the lookup (with its ``MUJOCO_GL`` check) cost a tenth of the step.
+    """
+    from ..world.scene import import_mujoco
+
+    mj_step, model, data = import_mujoco().mj_step, scene.model, scene.data
     if watcher is None:
-        return step
+        def physics_step() -> None:
+            mj_step(model, data)
+        return physics_step
 
     def physics_step() -> None:
-        step()
+        mj_step(model, data)
         watcher()
     return physics_step
 
@@ -78,9 +86,12 @@ def find_plan(key: str, plans_dir: Path) -> Path | None:
     return hits[0] if len(hits) == 1 else None
 
 
-def final_state_of(scene, record: RunRecord) -> FinalState:
-    """The observed end state: every brick's simulated pose, the times, and whether the hand touches a brick."""
-    blocks = [scene.brick_observed(n) for n in scene.bricks]
+def final_state_of(scene, record: RunRecord, blocks: Sequence[Brick] | None = None) -> FinalState:
+    """The observed end state: every brick's simulated pose, the times, and whether the hand touches a brick.
+
+    ``blocks``: the bricks as :meth:`Scene.brick_observed` gives them now, if the caller has them already.
+    """
+    blocks = [scene.brick_observed(n) for n in scene.bricks] if blocks is None else list(blocks)
     return FinalState.from_bricks(record.task, blocks, planning_s=None if record.planning_s is None else round(record.planning_s, 6),
                                   wall_s=round(record.wall_s, 3), robot_contact=bool(scene.hand_touches()),
                                   system=system_name(record.perception.get("name", ORACLE), record.robot),
