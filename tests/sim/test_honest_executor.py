@@ -75,7 +75,7 @@ def test_the_view_checks_every_form_of_index(gt, profile):
     scene = build_panda_scene(load_task(gt(1, "task_001")), profile)
     robot = make_robot(scene)
     v, d = robot.view, scene.data
-    own = sorted(robot.ctl._q.tolist())  # the arm's qpos addresses
+    own = sorted(robot.ctl.arm_qpos.tolist())  # the arm's qpos addresses
     brick = int(scene.model.jnt_qposadr[scene.model.body_jntadr[scene.bricks["4x2_brick_1"]]])
     n = d.qpos.size
     assert v.qpos[own[0]] == d.qpos[own[0]] and v.qpos[np.int64(own[1])] == d.qpos[own[1]]

@@ -38,6 +38,7 @@ from ...model.rotation import rotation_angle
 from ..robots.kinematics import Robot, build_robot
 from ..world.scene import import_mujoco
 from .ik import IK, WristPlanner  # noqa: F401  (WristPlanner re-exported)
+from .stepping import Stepping
 
 #: Length of an action.
 ACTION_DIM = 7
@@ -93,7 +94,7 @@ class MoveResult:
     events: list[ControlEvent] = field(default_factory=list)
 
 
-def _as_action(action: Sequence[float]) -> np.ndarray:
+def as_action(action: Sequence[float]) -> np.ndarray:
     """The action as a float array clipped to [-1, 1].
 
     Raises:
@@ -114,7 +115,7 @@ def _quat_to_mat(quat: Sequence[float]) -> np.ndarray:
     return R.reshape(3, 3)
 
 
-class ArmController:
+class ArmController(Stepping):
     """Delta end-effector pose + gripper control of the Panda in a MuJoCo model (see the module docstring).
 
     Args:
@@ -142,8 +143,8 @@ class ArmController:
         self.max_dpos, self.max_drot = float(c["max_dpos"]), float(c["max_drot"])
         r = self.robot
         # the physics model's handles, by name (a scene numbers its joints and actuators differently)
-        self._q = np.array([model.joint(n).qposadr[0] for n in r.arm_joints])
-        self._fq = np.array([model.joint(n).qposadr[0] for n in r.finger_joints])
+        self.arm_qpos = np.array([model.joint(n).qposadr[0] for n in r.arm_joints])
+        self.finger_qpos = np.array([model.joint(n).qposadr[0] for n in r.finger_joints])
         by_joint = {int(model.actuator_trnid[i][0]): i for i in range(model.nu)}
         self._act = np.array([by_joint[model.joint(n).id] for n in r.arm_joints])
         self._fact = np.array([by_joint[model.joint(n).id] for n in r.finger_joints])
@@ -159,7 +160,7 @@ class ArmController:
         self.events: list[ControlEvent] = []
         #: Actions applied so far (one per control tick).
         self.actions = 0
-        self.grip = self.grip_for_opening(float(view.qpos[self._fq].sum()))
+        self.grip = self.grip_for_opening(float(view.qpos[self.finger_qpos].sum()))
         self.reset()
 
     @classmethod
@@ -187,8 +188,8 @@ class ArmController:
     # ------------------------------------------------------------------ state
     def reset(self) -> None:
         """Take the measured arm state as the command: joint targets, commanded pose, gripper unchanged."""
-        self.ik.set_arm(self.view.qpos[self._q])
-        self.q_cmd = self.view.qpos[self._q]
+        self.ik.set_arm(self.view.qpos[self.arm_qpos])
+        self.q_cmd = self.view.qpos[self.arm_qpos]
         self._q_from = self.q_cmd.copy()
         self._ramp()
         self.cmd_pos, self.cmd_rot = self.measured_pose()
@@ -224,7 +225,7 @@ class ArmController:
         Returns:
             The events of this step (also appended to :attr:`events`).
         """
-        a = _as_action(action)
+        a = as_action(action)
         goal_pos = self.cmd_pos + a[:3] * self.max_dpos
         w = a[3:6] * self.max_drot
         goal_rot = self.mink.SO3.exp(w).as_matrix() @ self.cmd_rot if np.any(w) else self.cmd_rot
@@ -291,21 +292,6 @@ class ArmController:
         self._q_ref = self._refs[row]
         self.view.ctrl[self._act] = self._targets[row]
         self._phase = k
-
-    def run(self, n: int) -> None:
-        """Advance ``n`` physics steps under the current command."""
-        if self._step_physics is None:
-            raise UsageError("this controller was made without step_physics: it cannot advance the physics")
-        for _ in range(n):
-            self.substep()
-            self._step_physics()
-
-    def step(self, action: Sequence[float]) -> list[ControlEvent]:
-        """One 20 Hz control step: :meth:`apply` the action, then run the physics for one control period."""
-        out = self.apply(action)
-        self._phase = 0
-        self.run(self.substeps)
-        return out
 
     # ------------------------------------------------------------ move_to
     def _steps_to(self, pos: np.ndarray, rot: np.ndarray, speed: float | None,

@@ -14,9 +14,9 @@ from typing import Any, Callable, Sequence
 
 import numpy as np
 
-from ...model.errors import UsageError
 from ..world.params import SimParams
-from .arm import ControlEvent, _as_action
+from .arm import ControlEvent, as_action
+from .stepping import Stepping
 
 #: The hand body's frame to its fingertip frame (and back): a half turn about x (the body's z is up).
 FLIP = np.diag([1.0, -1.0, -1.0])
@@ -38,7 +38,7 @@ def _quat_to_mat(q: Sequence[float]) -> np.ndarray:
     return R.reshape(3, 3)
 
 
-class HandController:
+class HandController(Stepping):
     """Delta end-effector pose + gripper control of the mocap hand (see the module docstring).
 
     Args:
@@ -60,7 +60,7 @@ class HandController:
         self._step_physics = step_physics
         self._mocap = int(model.body_mocapid[model.body("hand_target").id])
         self._hand = model.body("hand").id
-        self._fq = np.array([model.joint(n).qposadr[0] for n in ("finger_left", "finger_right")])
+        self.finger_qpos = np.array([model.joint(n).qposadr[0] for n in ("finger_left", "finger_right")])
         self._fact = np.array([model.actuator(n).id for n in ("finger_left", "finger_right")])
         self.finger_max = float(model.actuator_ctrlrange[self._fact[0]][1])
         self.events: list[ControlEvent] = []
@@ -71,7 +71,7 @@ class HandController:
         q = _mat_to_quat(self.cmd_rot @ FLIP)
         self._quats = (q, q)
         self._phase = self.substeps
-        self.grip = float(np.clip(1.0 - float(view.qpos[self._fq].sum()) / self.finger_max, -1.0, 1.0))
+        self.grip = float(np.clip(1.0 - float(view.qpos[self.finger_qpos].sum()) / self.finger_max, -1.0, 1.0))
 
     @property
     def dt(self) -> float:
@@ -90,7 +90,7 @@ class HandController:
 
     def apply(self, action: Sequence[float]) -> list[ControlEvent]:
         """Set a new goal from ``action`` (no physics step): the mocap target's line for this tick, the fingers."""
-        a = _as_action(action)
+        a = as_action(action)
         self._from = (self.cmd_pos.copy(), self.cmd_rot.copy())
         self.cmd_pos = self.cmd_pos + a[:3] * self.max_dpos
         w = a[3:6] * self.max_drot
@@ -115,17 +115,3 @@ class HandController:
         q = (1.0 - a) * q0 + a * q1
         v.mocap_quat[self._mocap] = q / np.linalg.norm(q)
         self._phase = k
-
-    def run(self, n: int) -> None:
-        """Advance ``n`` physics steps under the current command."""
-        if self._step_physics is None:
-            raise UsageError("this controller was made without step_physics: it cannot advance the physics")
-        for _ in range(n):
-            self.substep()
-            self._step_physics()
-
-    def step(self, action: Sequence[float]) -> list[ControlEvent]:
-        """One control step: :meth:`apply` the action, then run the physics for one control period."""
-        out = self.apply(action)
-        self.run(self.substeps)
-        return out

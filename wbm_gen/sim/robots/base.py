@@ -62,3 +62,23 @@ def quat_xyzw(R: np.ndarray) -> np.ndarray:
 
 
 _mat2quat = None
+
+
+class ControlledRobot:
+    """What the shipped robots share: a 20 Hz controller (``ctl``) and a physics timestep (``timestep``)."""
+
+    wrist_range: tuple[float, float] | None = None
+
+    @property
+    def events(self) -> list:
+        """The controller's events so far (joint-limit hits, unreachable goals; none for the hand)."""
+        return self.ctl.events
+
+    def spec(self) -> dict[str, Any]:
+        c = self.ctl
+        return {"control_hz": c.hz, "physics_timestep": self.timestep, "substeps": c.substeps,
+                "max_dpos": c.max_dpos, "max_drot": c.max_drot, "max_opening": 2 * c.finger_max,
+                "wrist_joint_range": None if self.wrist_range is None else list(self.wrist_range)}
+
+    def step(self, action: Sequence[float]) -> list:
+        return self.ctl.step(action)

@@ -8,13 +8,13 @@ joints and actuators and wrist sensors.
 
 from __future__ import annotations
 
-from typing import Any, Callable, Sequence
+from typing import Any, Callable
 
 import numpy as np
 
 from ..control.hand import HandController
 from ..sensors.view import SimView, robot_entries
-from .base import quat_xyzw
+from .base import ControlledRobot, quat_xyzw
 
 #: The hand's joints (a free joint and two finger slides), actuators and sensors in the scene.
 JOINTS = ("hand", "finger_left", "finger_right")
@@ -22,7 +22,7 @@ ACTUATORS = ("finger_left", "finger_right")
 SENSORS = ("wrist_force", "wrist_torque")
 
 
-class MocapHand:
+class MocapHand(ControlledRobot):
     """The idealised hand of a task scene (see the module docstring).
 
     Args:
@@ -44,30 +44,16 @@ class MocapHand:
         self._torque = int(m.sensor("wrist_torque").adr[0])
         self.timestep = float(m.opt.timestep)
 
-    @property
-    def events(self) -> list:
-        """None ever: the hand reaches every pose."""
-        return self.ctl.events
-
-    def spec(self) -> dict[str, Any]:
-        c = self.ctl
-        return {"control_hz": c.hz, "physics_timestep": self.timestep, "substeps": c.substeps,
-                "max_dpos": c.max_dpos, "max_drot": c.max_drot, "max_opening": 2 * c.finger_max,
-                "wrist_joint_range": None}
-
     def proprioception(self) -> dict[str, np.ndarray]:
         c, v = self.ctl, self.view
         pos, R = c.measured_pose()
         sd = v.sensordata
         none = np.zeros(0)
-        return {"robot0_eef_pos": pos, "robot0_eef_quat": quat_xyzw(R), "robot0_gripper_qpos": v.qpos[c._fq],
+        return {"robot0_eef_pos": pos, "robot0_eef_quat": quat_xyzw(R), "robot0_gripper_qpos": v.qpos[c.finger_qpos],
                 "robot0_joint_pos": none, "robot0_joint_vel": none,
                 "robot0_eef_force": sd[self._force:self._force + 3], "robot0_eef_torque": sd[self._torque:self._torque + 3],
                 "robot0_eef_pos_cmd": c.cmd_pos.copy(), "robot0_eef_quat_cmd": quat_xyzw(c.cmd_rot),
                 "robot0_joint_pos_cmd": none}
-
-    def step(self, action: Sequence[float]) -> list:
-        return self.ctl.step(action)
 
     def planner(self) -> None:
         """No wrist limit: every heading is fine."""

@@ -8,19 +8,19 @@ commanded pose and joints, which a real Franka's interface reports too.
 
 from __future__ import annotations
 
-from typing import Any, Callable, Sequence
+from typing import Callable
 
 import numpy as np
 
 from ..control.arm import ArmController, WristPlanner
 from ..sensors.view import SimView, robot_entries
-from .base import quat_xyzw
+from .base import ControlledRobot, quat_xyzw
 from .kinematics import PREFIX, build_robot
 from .mocap_hand import _stepper
 from .panda_model import PandaScene, build_panda_scene  # noqa: F401  (re-exported)
 
 
-class Panda:
+class Panda(ControlledRobot):
     """The Panda of a :class:`~.panda_model.PandaScene` (see the module docstring).
 
     Args:
@@ -46,29 +46,15 @@ class Panda:
         self.timestep = float(m.opt.timestep)
         self.wrist_range = tuple(float(v) for v in m.joint(r.arm_joints[-1]).range)
 
-    @property
-    def events(self) -> list:
-        """The controller's events so far (joint-limit hits, unreachable goals)."""
-        return self.ctl.events
-
-    def spec(self) -> dict[str, Any]:
-        c = self.ctl
-        return {"control_hz": c.hz, "physics_timestep": self.timestep, "substeps": c.substeps,
-                "max_dpos": c.max_dpos, "max_drot": c.max_drot, "max_opening": 2 * c.finger_max,
-                "wrist_joint_range": list(self.wrist_range)}
-
     def proprioception(self) -> dict[str, np.ndarray]:
         c, v = self.ctl, self.view
         pos, R = c.measured_pose()
         sd = v.sensordata
-        return {"robot0_eef_pos": pos, "robot0_eef_quat": quat_xyzw(R), "robot0_gripper_qpos": v.qpos[c._fq],
-                "robot0_joint_pos": v.qpos[c._q], "robot0_joint_vel": v.qvel[self._dq],
+        return {"robot0_eef_pos": pos, "robot0_eef_quat": quat_xyzw(R), "robot0_gripper_qpos": v.qpos[c.finger_qpos],
+                "robot0_joint_pos": v.qpos[c.arm_qpos], "robot0_joint_vel": v.qvel[self._dq],
                 "robot0_eef_force": sd[self._force:self._force + 3], "robot0_eef_torque": sd[self._torque:self._torque + 3],
                 "robot0_eef_pos_cmd": c.cmd_pos.copy(), "robot0_eef_quat_cmd": quat_xyzw(c.cmd_rot),
                 "robot0_joint_pos_cmd": c.q_cmd.copy()}
-
-    def step(self, action: Sequence[float]) -> list:
-        return self.ctl.step(action)
 
     def planner(self) -> WristPlanner:
         """Joint 7's room along a path, from the arm's own kinematics (a separate IK)."""
