@@ -35,7 +35,7 @@ import numpy as np
 from ...model.errors import UsageError
 from ..world.params import SimParams, load_sim_params
 from ...model.rotation import rotation_angle
-from ..robots.kinematics import Robot, build_robot
+from ..robots.kinematics import Kinematics, build_robot
 from ..world.scene import import_mujoco
 from .ik import IK, WristPlanner  # noqa: F401  (WristPlanner re-exported)
 from .stepping import Stepping
@@ -127,7 +127,7 @@ class ArmController(Stepping):
             :meth:`step` and :meth:`move_to` only.
     """
 
-    def __init__(self, model: Any, view: Any, robot: Robot | None = None, params: SimParams | None = None,
+    def __init__(self, model: Any, view: Any, robot: Kinematics | None = None, params: SimParams | None = None,
                  step_physics: Callable[[], None] | None = None):
         import mink
 
@@ -164,7 +164,7 @@ class ArmController(Stepping):
         self.reset()
 
     @classmethod
-    def on_model(cls, model: Any, data: Any, robot: Robot | None = None, params: SimParams | None = None,
+    def on_model(cls, model: Any, data: Any, robot: Kinematics | None = None, params: SimParams | None = None,
                  on_step: Callable[[], None] | None = None) -> "ArmController":
         """The controller of the Panda in ``model`` / ``data`` (a robot-only model, or a scene holding the Panda),
         with the arm's own view of ``data`` and ``mj_step`` (then ``on_step``) as its physics step."""

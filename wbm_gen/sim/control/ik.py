@@ -26,7 +26,7 @@ from typing import Any, Sequence
 import numpy as np
 
 from ...model.rotation import rotation_angle
-from ..robots.kinematics import Robot
+from ..robots.kinematics import Kinematics
 from ..world.params import SimParams
 
 #: What qpsolvers passes DAQP as the lower bound of a one-sided inequality.
@@ -126,7 +126,7 @@ class IK:
         c: The ``controller`` parameters (iterations, tolerances, damping, posture cost, limit margin).
     """
 
-    def __init__(self, robot: Robot, c: Any):
+    def __init__(self, robot: Kinematics, c: Any):
         import mink
 
         self.mink, self.robot, self.c = mink, robot, c
@@ -203,7 +203,7 @@ class WristPlanner:
         params: Simulation parameters (``controller``).
     """
 
-    def __init__(self, robot: Robot, params: SimParams):
+    def __init__(self, robot: Kinematics, params: SimParams):
         self.ik = IK(robot, params.controller)
         self.q7_range = tuple(float(v) for v in robot.model.joint(robot.arm_joints[-1]).range)
 

@@ -193,7 +193,7 @@ def attach_panda(world: "mujoco.MjSpec", base: RobotMount) -> None:
 
 
 @dataclass
-class Robot:
+class Kinematics:
     """A compiled Panda (with a floor) and the names and numbers later code needs.
 
     Attributes:
@@ -236,7 +236,7 @@ class Robot:
         return float(np.min(np.minimum(q - self.limits[:, 0], self.limits[:, 1] - q)))
 
 
-def build_robot(profile: WorkspaceProfile | None = None, base: RobotMount | None = None) -> Robot:
+def build_robot(profile: WorkspaceProfile | None = None, base: RobotMount | None = None) -> Kinematics:
     """Compose the Panda at its base pose on a floor (the table plane) and compile it.
 
     Args:
@@ -258,8 +258,8 @@ def build_robot(profile: WorkspaceProfile | None = None, base: RobotMount | None
     return robot_from_model(world.compile(), base)
 
 
-def robot_from_model(model: Any, base: RobotMount) -> Robot:
-    """The :class:`Robot` handles of a compiled model that contains the Panda (attached with :func:`attach_panda`).
+def robot_from_model(model: Any, base: RobotMount) -> Kinematics:
+    """The :class:`Kinematics` handles of a compiled model that contains the Panda (attached with :func:`attach_panda`).
 
     The model may hold more than the robot (a task scene): every handle is looked up by name.
     """
@@ -271,10 +271,10 @@ def robot_from_model(model: Any, base: RobotMount) -> Robot:
         home[model.joint(n).qposadr[0]] = q - off
     for n in fingers:
         home[model.joint(n).qposadr[0]] = FINGER_RANGE[1]
-    return Robot(model, base, arm, fingers, PREFIX + EE_SITE, limits, home)
+    return Kinematics(model, base, arm, fingers, PREFIX + EE_SITE, limits, home)
 
 
-def forward(robot: Robot, qpos: Sequence[float]) -> tuple[np.ndarray, np.ndarray]:
+def forward(robot: Kinematics, qpos: Sequence[float]) -> tuple[np.ndarray, np.ndarray]:
     """Fingertip site pose (position, rotation matrix) at ``qpos``, by MuJoCo's own ``mj_forward``."""
     mj = import_mujoco()
     data = mj.MjData(robot.model)

@@ -10,7 +10,7 @@ from ...model.task import Task
 from ..world.common import STATIC, import_mujoco, pad_geom
 from ..world.params import SimParams
 from ..world.scene import INITIAL, Scene, build_scene
-from .kinematics import ARM_JOINTS, FINGERTIP_Z, PREFIX, Robot, attach_panda, mount, robot_from_model
+from .kinematics import ARM_JOINTS, FINGERTIP_Z, PREFIX, Kinematics, attach_panda, mount, robot_from_model
 
 #: Where the finger bodies sit on link 7 (chain.xml: pos 0 0 0.1654).
 _FINGER_ROOT_Z = 0.1654
@@ -24,7 +24,7 @@ class PandaScene(Scene):
         robot: Handles of the Panda in this scene's model.
     """
 
-    robot: Robot | None = field(default=None, repr=False)
+    robot: Kinematics | None = field(default=None, repr=False)
     _robot_bodies: list[int] | None = field(default=None, init=False, repr=False, compare=False)
 
     @classmethod

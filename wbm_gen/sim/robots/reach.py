@@ -35,7 +35,7 @@ from ...model.rotation import rotation_angle
 from ...model.task import Brick, Task
 from ...scoring.pose import wrap
 from ..world.params import SimParams, load_sim_params
-from .kinematics import Robot, build_robot, hand_down_quat
+from .kinematics import Kinematics, build_robot, hand_down_quat
 from ..world.scene import import_mujoco
 
 from .reach_report import (GRASP, MIN_MARGIN, PICK, PLACE, POS_TOL, PREGRASP, ROT_TOL,  # noqa: F401
@@ -58,7 +58,7 @@ class ReachSolver:
         seed: Seed of the random initial guesses (numpy Generator).
     """
 
-    def __init__(self, robot: Robot | None = None, pos_tol: float = POS_TOL, rot_tol: float = ROT_TOL,
+    def __init__(self, robot: Kinematics | None = None, pos_tol: float = POS_TOL, rot_tol: float = ROT_TOL,
                  iterations: int = 150, min_margin: float = MIN_MARGIN, n_random: int = 4, seed: int = 0):
         import mink
 
