@@ -25,7 +25,7 @@ CASES += [("tier1/task_001:initial:panda:cameras", 1, "task_001", "initial", "pa
           ("tier2/task_005:target:hand:awake", 2, "task_005", "target", "hand", "awake"),
           ("tier3/task_010:initial:panda:cells", 3, "task_010", "initial", "panda", "cells")]
 #: Fields that name files on this machine (the Panda's mesh folder) rather than describe the model.
-_LOCAL = ("paths", "npaths")
+_LOCAL = ("paths", "npaths", "nbuffer")
 #: Significant bits kept of a float (about 12 decimal digits), and what counts as zero.
 _BITS, _TINY = 40, 1e-12
 
