@@ -138,11 +138,9 @@ events:
   merge_gap: 0.1             # chosen: s: detections of one kind and brick closer than this are one event
 
 controller:
-  # The Panda's delta end-effector pose + gripper controller (wbm_gen/sim/controller.py), robosuite's
-  # OSC_POSE semantics, implemented as differential IK (mink) driving the arm's position servos.
-  servo_kp: [17400, 17400, 17400, 17400, 2400, 2400, 2400]  # tuned: Nm/rad of the arm's joint position servos, 20x the
-                             # package's 870 / 120 (which let a 30 N push on the hand move it 15-26 mm, and a press slid the
-                             # hand along the brick); 20x: 0.7-1.3 mm, stable (diag: a 30 N push held at three poses)
+  # The Panda's delta end-effector pose + gripper controller (wbm_gen/sim/control/arm.py), robosuite's
+  # OSC_POSE semantics, implemented as differential IK (mink) whose joint goals a jerk-limited trajectory
+  # generator (ruckig) turns into the joint impedance controller's set points (the 'arm' section).
   control_hz: 20.0           # robosuite: OSC_POSE's default control_freq (20 Hz policy rate; 25 physics steps of 2 ms)
   max_dpos: 0.05             # robosuite: OSC_POSE default output_max, m of translation per control step at |action| = 1
   max_drot: 0.5              # robosuite: OSC_POSE default output_max, rad of rotation per control step at |action| = 1
@@ -157,13 +155,41 @@ controller:
   reach_rot_tol: 0.01        # chosen: rad, as reach_tol (the reachability check's ROT_TOL)
   move_pos_tol: 0.001        # chosen: m: move_to is done when the measured fingertips are this close (the reach check's 1 mm)
   move_rot_tol: 0.01         # chosen: rad, as move_pos_tol
-  velocity_feedforward: false  # tuned: leading the servo targets by (joint damping / kp) * velocity cuts the lag behind
-                             # the command at 0.25 m/s from 24 mm to 0.06 mm (benchmarks/controller.py), but dropping the
-                             # lead at a stop (4.4 cm at 0.4 m/s) jolts a held brick 2 mm along the pads: tier1/task_001
-                             # then lands on the stud tops. Off until the lead is ramped down
   move_accel: 1.0            # chosen: m/s^2 a scripted move speeds up and slows down at (the Franka allows 13): a move started
                              # at full speed jerked a held brick 0.4-0.6 mm along the fingers (tier3/task_004)
   move_settle: 1.0           # chosen: s move_to keeps issuing deltas after the nominal travel time before it gives up
+
+arm:
+  # The Franka Emika Panda as the real robot is: its interface's limits, its joint impedance and its joint
+  # friction (issue 18). Limits are libfranka's constants (include/franka/rate_limiting.h; the FCI
+  # documentation's "Robot and interface specifications", Panda): the interface rejects a command past them.
+  max_joint_velocity: [2.175, 2.175, 2.175, 2.175, 2.61, 2.61, 2.61]        # libfranka: rad/s
+  max_joint_acceleration: [15.0, 7.5, 10.0, 12.5, 15.0, 20.0, 20.0]         # libfranka: rad/s^2
+  max_joint_jerk: [7500.0, 3750.0, 5000.0, 6250.0, 7500.0, 10000.0, 10000.0]  # libfranka: rad/s^3
+  max_joint_torque: [87.0, 87.0, 87.0, 87.0, 12.0, 12.0, 12.0]              # libfranka: N m, gravity included
+  max_torque_rate: 1000.0            # libfranka: N m/s per joint
+  max_translation: [1.7, 13.0, 6500.0]   # libfranka: Cartesian velocity m/s, acceleration m/s^2, jerk m/s^3
+  max_rotation: [2.5, 25.0, 12500.0]     # libfranka: rad/s, rad/s^2, rad/s^3
+  max_grasp_force: [70.0, 140.0]     # Franka Hand datasheet: N continuous, N peak
+  limit_fraction: 0.9                # chosen: the trajectory generator plans at this fraction of each joint limit, the
+                                     # margin libfranka's own examples keep for the arm's tracking of its command
+  # Joint impedance: libfranka's Robot::setJointImpedance defaults (N m/rad, the values the arm boots with), the
+  # largest of the interface's usual range; a joint impedance controller, not a position servo
+  joint_stiffness: [3000.0, 3000.0, 3000.0, 2500.0, 2500.0, 2000.0, 2000.0]
+  damping_ratio: 1.0                 # chosen: critical damping of each joint on its own inertia at the ready pose
+  # Joint friction identified on a real Panda: tau_f(dq) = p1 / (1 + exp(-p2 (dq + p3))) - p1 / (1 + exp(-p2 p3)),
+  # C. Gaz, M. Cognetti, A. Oliva, P. Robuffo Giordano, A. De Luca, "Dynamic Identification of the Franka Emika
+  # Panda Robot With Retrieval of Feasible Parameters Using Penalty-Based Optimization", IEEE RA-L 4(4), 2019
+  # (their published model, github.com/marcocognetti/FrankaEmikaPandaDynModel). MuJoCo models it as Coulomb
+  # friction (frictionloss) plus viscous damping fitted to that curve (wbm_gen/sim/robots/friction.py)
+  friction_p1: [0.54615, 0.87224, 0.64068, 1.2794, 0.83904, 0.30301, 0.56489]      # Gaz et al. 2019: N m
+  friction_p2: [5.1181, 9.0657, 10.136, 5.5903, 8.3469, 17.133, 10.336]           # Gaz et al. 2019: s/rad
+  friction_p3: [0.039533, 0.025882, -0.04607, 0.036194, 0.026226, -0.021047, 0.0035526]  # Gaz et al. 2019: rad/s
+  friction_fit_speed: 1.0            # chosen: rad/s: the Coulomb + viscous fit covers joint speeds up to this (the
+                                     # executor's moves stay under 1 rad/s)
+  # Reflected rotor inertia (kg m^2) Franka gives for its FR3 drives (drake's franka_description README); the Panda's
+  # drives are of the same kind. Without it the light wrist links make a stiff impedance ring
+  armature: [0.605721456, 0.605721456, 0.462474144, 0.462474144, 0.205544064, 0.205544064, 0.205544064]
 
 render:
   width: 640                 # notes: 640x480 frames measured at ~150 ms

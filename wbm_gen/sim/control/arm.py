@@ -9,10 +9,15 @@ delta (so a zero action holds the pose exactly, with no drift from the measured 
 site's pose (:mod:`..robots.kinematics`).
 
 It is implemented as differential inverse kinematics (mink, a QP with the joint limits as constraints,
-:class:`.ik.IK`) on a robot-only copy of the arm's kinematics, driving the Panda's position servos: each action
-solves the joint positions of the goal, and the servo targets move there linearly over the control period
-(``1 / control_hz`` = 25 physics steps of 2 ms, :meth:`ArmController.substep` before each). The arm is
-gravity-compensated by its bodies' ``gravcomp`` (:mod:`..robots.kinematics`); there is no mocap on the robot.
+:class:`.ik.IK`) on a robot-only copy of the arm's kinematics, driving the Panda's joint impedance
+(:mod:`..robots.drives`: libfranka's default stiffness, gravity paid by the motors within their torque
+limits): each action solves the joint positions of the goal; the trajectory generator
+(:class:`.trajectory.JointTrajectory`) plans a jerk-limited path there within the real arm's joint limits, and
+every physics step (``1 / control_hz`` = 25 steps of 2 ms per tick, :meth:`ArmController.substep` before each)
+sets the impedance's set point on it, ``K (q_d - q) + D (dq_d - dq)``. The rotation a tick asks for is capped at
+the arm's Cartesian rotation speed (``arm.max_rotation``; the translation cap, 1.7 m/s, is above ``max_dpos``
+per tick). A goal the limits cannot reach within the tick is cut back to where the trajectory gets (a
+``cut_back`` event); there is no mocap on the robot.
 The controller reads and writes the simulator only through a :class:`~..sensors.view.SimView` of the arm's
 own joints, actuators and fingertip site; the physics is stepped by whoever owns it (a ``step_physics``
 callable). A goal that the IK cannot reach within
@@ -39,10 +44,11 @@ from ..robots.kinematics import Kinematics, build_robot
 from ..world.scene import import_mujoco
 from .ik import IK, WristPlanner  # noqa: F401  (WristPlanner re-exported)
 from .stepping import Stepping
+from .trajectory import JointTrajectory
 
 #: Length of an action.
 ACTION_DIM = 7
-JOINT_LIMIT, UNREACHABLE = "joint_limit", "unreachable"
+JOINT_LIMIT, UNREACHABLE, CUT_BACK = "joint_limit", "unreachable", "cut_back"
 #: A joint this close (rad) to its clamp is at the limit: mink's limit constraint lets a joint approach
 #: its bound geometrically (by a fixed fraction of the remaining gap per IK step), so a joint pinned
 #: there sits a fraction of a milliradian short of it (measured 0.9 mrad reaching 2 m out).
@@ -54,7 +60,8 @@ class ControlEvent:
     """Something the caller should know about a control step.
 
     Attributes:
-        kind: ``joint_limit`` (a joint was clamped at its limit) | ``unreachable`` (the goal is out of reach).
+        kind: ``joint_limit`` (a joint was clamped at its limit) | ``unreachable`` (the goal is out of reach) |
+            ``cut_back`` (the arm's velocity, acceleration or jerk limits kept it from the goal within the tick).
         time: Simulated time (s) at the step.
         joints: Names of the arm joints at their limits (may be empty for ``unreachable``).
         error: Distance (m) between the goal and the pose the IK reached.
@@ -150,10 +157,16 @@ class ArmController(Stepping):
         self._fact = np.array([by_joint[model.joint(n).id] for n in r.finger_joints])
         self.finger_max = float(model.actuator_ctrlrange[self._fact[0]][1])
         self._site = model.site(r.ee_site).id
-        dofs = [model.joint(n).dofadr[0] for n in r.arm_joints]
-        lead = model.dof_damping[dofs] / model.actuator_gainprm[self._act, 0]
-        self._lead = lead if bool(c["velocity_feedforward"]) else np.zeros_like(lead)
-        self._ctrl_lo, self._ctrl_hi = model.actuator_ctrlrange[self._act].T.copy()
+        # the impedance's damping D over its stiffness K: the set point leads by (D / K) dq_d, so the actuator's
+        # K (ctrl - q) - D dq is K (q_d - q) + D (dq_d - dq)
+        self._lead = -model.actuator_biasprm[self._act, 2] / model.actuator_gainprm[self._act, 0]
+        self.arm_params = (params or load_sim_params()).arm_params
+        self.traj = JointTrajectory(self.arm_params, float(model.opt.timestep), self._dt)
+        f = self.arm_params.limit_fraction
+        self._max_step_pos = f * self.arm_params.max_translation[0] * self._dt
+        self._max_step_rot = f * self.arm_params.max_rotation[0] * self._dt
+        self._fk = import_mujoco().MjData(self.robot.model)
+        self._fk_qpos = self.robot.arm_qpos
         # IK on the robot-only model: its configuration is the controller's joint command
         self.ik = IK(r, c)
         self._lo, self._hi = self.ik.lo, self.ik.hi
@@ -190,11 +203,9 @@ class ArmController(Stepping):
         """Take the measured arm state as the command: joint targets, commanded pose, gripper unchanged."""
         self.ik.set_arm(self.view.qpos[self.arm_qpos])
         self.q_cmd = self.view.qpos[self.arm_qpos]
-        self._q_from = self.q_cmd.copy()
-        self._ramp()
+        self.traj.reset(self.q_cmd)
         self.cmd_pos, self.cmd_rot = self.measured_pose()
         self._phase = self.substeps
-        self._q_ref = self.q_cmd.copy()
         self.view.ctrl[self._act] = self.q_cmd
         self.view.ctrl[self._fact] = self.finger_target(self.grip)
 
@@ -226,13 +237,19 @@ class ArmController(Stepping):
             The events of this step (also appended to :attr:`events`).
         """
         a = as_action(action)
-        goal_pos = self.cmd_pos + a[:3] * self.max_dpos
-        w = a[3:6] * self.max_drot
+        out: list[ControlEvent] = []
+        dp, w = a[:3] * self.max_dpos, a[3:6] * self.max_drot
+        over = max(float(np.linalg.norm(dp)) / self._max_step_pos, float(np.linalg.norm(w)) / self._max_step_rot)
+        if over > 1.0:
+            # the arm's Cartesian speed: a faster tick is cut back along its own direction
+            dp, w = dp / over, w / over
+            out.append(ControlEvent(CUT_BACK, self.time, (), 0.0, f"Cartesian speed cut back {over:.2f}x"
+                                    " (arm.max_translation / max_rotation)", True))
+        goal_pos = self.cmd_pos + dp
         goal_rot = self.mink.SO3.exp(w).as_matrix() @ self.cmd_rot if np.any(w) else self.cmd_rot
         q, perr, rerr = self.ik.solve(goal_pos, goal_rot)
         at_limit = tuple(n for n, v, lo, hi in zip(self.robot.arm_joints, q, self._lo, self._hi)
                          if v <= lo + LIMIT_EPS or v >= hi - LIMIT_EPS)
-        out: list[ControlEvent] = []
         if not self.ik.reached(perr, rerr):
             # keep what the arm can do, not the goal: no wind-up past the workspace or a limit
             pos, rot = self.robot.ee_pose(self.ik.config.data)
@@ -247,9 +264,18 @@ class ArmController(Stepping):
             if at_limit:
                 out.append(ControlEvent(JOINT_LIMIT, self.time, at_limit, perr,
                                         f"joint(s) {', '.join(at_limit)} at their limits (goal reached)", True))
-        self._q_from = self._q_ref.copy()
+        q_from = self.traj.now.q
+        frac = self.traj.plan(q, (q - self.q_cmd) / self._dt)
+        if frac < 1.0:
+            # the joint limits cannot get there within the tick: the command is the part of the step they allow
+            miss = float(np.max(np.abs(q - q_from)) * (1.0 - frac))
+            q = q_from + frac * (q - q_from)
+            self.ik.set_arm(q)
+            self.cmd_pos, self.cmd_rot = self._forward(q)
+            out.append(ControlEvent(CUT_BACK, self.time, (), miss,
+                                    f"joint step cut back to {frac:.3f} of itself by the arm's velocity, acceleration"
+                                    f" and jerk limits (up to {miss:.4f} rad short)", True))
         self.q_cmd = q
-        self._ramp()
         self.grip = float(a[6])
         self.view.ctrl[self._fact] = self.finger_target(self.grip)
         self.events += out
@@ -264,34 +290,22 @@ class ArmController(Stepping):
         """The gripper value whose finger targets are ``width`` (m, finger to finger) apart (clipped to the stroke)."""
         return float(np.clip(1.0 - 2.0 * (width / 2.0) / self.finger_max, -1.0, 1.0))
 
-    def _ramp(self) -> None:
-        """The servo targets of every physics step of this tick, worked out at once when the command changes.
+    def _forward(self, q: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+        """Fingertip pose at arm joints ``q`` on the robot-only kinematics."""
+        self._fk.qpos[self._fk_qpos] = q
+        import_mujoco().mj_kinematics(self.robot.model, self._fk)
+        return self.robot.ee_pose(self._fk)
 
-        Substep ``k`` (1 .. ``substeps``) aims at ``q_from + min(1, k / substeps) * (q_cmd - q_from)``, led by the
-        velocity feed-forward; a step past the ramp (``run`` beyond a tick) aims at its end with no lead. Row
-        ``k - 1`` of :attr:`_refs` / :attr:`_targets` is substep ``k``'s, the last row the one past the ramp: the
-        same arithmetic per element as working each substep out alone, done in a few array operations per tick
-        instead of a few per physics step.
-        """
-        n = self.substeps
-        dq = self.q_cmd - self._q_from
-        qdot = dq / self._dt
-        a = np.array([min(1.0, k / n) for k in range(1, n + 1)] + [1.0])
-        self._refs = self._q_from + a[:, None] * dq
-        # velocity feed-forward: a servo with joint damping d and gain kp lags a ramp by (d / kp) * qdot;
-        # leading the target by that much cancels it (no lead once the ramp has ended)
-        lead = np.concatenate([np.broadcast_to(self._lead * qdot, (n, qdot.size)), (self._lead * 0.0)[None]])
-        # np.clip(x, lo, hi) is min(max(x, lo), hi)
-        self._targets = np.minimum(np.maximum(self._refs + lead, self._ctrl_lo), self._ctrl_hi)
+    @property
+    def setpoint(self):
+        """The trajectory's set point now (:class:`.trajectory.SetPoint`: position, velocity, acceleration)."""
+        return self.traj.now
 
     def substep(self) -> None:
-        """Before a physics step: the servo targets one step further along the line from the previous command to
-        the new one (reached at the end of the control period)."""
-        k = self._phase + 1
-        row = min(k, self.substeps + 1) - 1
-        self._q_ref = self._refs[row]
-        self.view.ctrl[self._act] = self._targets[row]
-        self._phase = k
+        """Before a physics step: the impedance's set point one step further along the planned trajectory."""
+        sp = self.traj.advance()
+        self.view.ctrl[self._act] = sp.q + self._lead * sp.dq
+        self._phase += 1
 
     # ------------------------------------------------------------ move_to
     def _steps_to(self, pos: np.ndarray, rot: np.ndarray, speed: float | None,

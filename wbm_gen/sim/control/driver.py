@@ -44,6 +44,10 @@ WAYPOINT = (0.1, 45.0)
 _AT_GOAL = (1e-7, 1e-6)
 #: The controller cut a goal back when its commanded pose lands farther than this (m, rad) from the asked one.
 _CUT_BACK = (1e-6, 1e-5)
+#: A move has stalled (its goal is out of reach) when the commanded pose was cut back and moved less than this
+#: (m, rad) for this many ticks in a row; the arm's motion limits cut a step back too, but for a tick or two
+#: (while it speeds up or brakes), and the command still moves on
+_STALL = (1e-5, 1e-4, 3)
 
 Obs = Mapping[str, np.ndarray]
 Action = np.ndarray
@@ -102,8 +106,11 @@ class MotionDriver:
         self.result: Any = None
         self._gen: Iterator[Action] | None = None
         self._process: Generator | None = None
-        self._asked: tuple[np.ndarray, np.ndarray] | None = None
+        self._asked: tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray] | None = None
         self.cut_back = False
+        #: The last move's goal is out of reach: the commanded pose has been cut back and stood still (:data:`_STALL`).
+        self.stalled = False
+        self._still = 0
         #: The process has ended (its return value is :attr:`result`).
         self.finished = False
 
@@ -118,9 +125,13 @@ class MotionDriver:
         st = self.state
         st.update(obs)
         if self._asked is not None:
-            pos, rot = self._asked
+            pos, rot, pos0, rot0 = self._asked
             self.cut_back = (float(np.linalg.norm(st.cmd_pos - pos)) > _CUT_BACK[0]
                              or rotation_angle(st.cmd_rot, rot) > _CUT_BACK[1])
+            still = (float(np.linalg.norm(st.cmd_pos - pos0)) < _STALL[0]
+                     and rotation_angle(st.cmd_rot, rot0) < _STALL[1])
+            self._still = self._still + 1 if (self.cut_back and still) else 0
+            self.stalled = self._still >= _STALL[2]
         if self._gen is None:
             if self._process is None:
                 return None
@@ -140,7 +151,8 @@ class MotionDriver:
         # environment's to the bit
         a = np.clip(action, -1.0, 1.0).astype(np.float32).astype(float)
         self._asked = (st.cmd_pos + a[:3] * self.max_dpos,
-                       _exp(a[3:6] * self.max_drot) @ st.cmd_rot if np.any(a[3:6]) else st.cmd_rot)
+                       _exp(a[3:6] * self.max_drot) @ st.cmd_rot if np.any(a[3:6]) else st.cmd_rot,
+                       st.cmd_pos.copy(), st.cmd_rot.copy())
         return a.astype(np.float32)
 
     def _begin(self) -> None:
@@ -263,7 +275,7 @@ class MotionDriver:
         t0 = st.time
         while not self._at_goal() and st.time - t0 < limit:
             yield self._action()
-            if self.cut_back:
+            if self.stalled:
                 break  # out of reach: the controller has stopped where it could
         rot_tol = self.c.move_rot_tol
         t = 0.0

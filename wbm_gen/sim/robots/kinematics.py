@@ -17,7 +17,8 @@ What this module adds to the package's model, and why:
   axis and whose z axis points out of the hand, so "hand pointing down at yaw psi" is the
   rotation :func:`hand_down_quat`;
 - gravity compensation on every body of the arm and hand (``gravcomp``: a real Franka compensates
-  in firmware), so the position servos hold a pose without a steady-state sag;
+  in firmware), paid by the motors within their torque limits, and the rest of a real Franka's drives
+  (:mod:`.drives`: joint impedance, identified friction, reflected inertia);
 - a wrist force/torque sensor (:data:`WRIST_SITE`, sensors ``wrist_force`` / ``wrist_torque``) at
   the flange, its z axis pointing back out of the hand (up when the hand points down);
 - a base pose from the workspace profile's ``robot`` section and a floor.
@@ -164,7 +165,7 @@ def panda_spec() -> "mujoco.MjSpec":
     spec.add_sensor(name="wrist_force", type=mj.mjtSensor.mjSENS_FORCE, objtype=site, objname=WRIST_SITE)
     spec.add_sensor(name="wrist_torque", type=mj.mjtSensor.mjSENS_TORQUE, objtype=site, objname=WRIST_SITE)
     for body in spec.bodies:
-        # passive gravity compensation (added to qfrc_passive): the servos see no load in free air
+        # gravity compensation, which .drives turns into the motors' (actgravcomp): inside their torque limits
         body.gravcomp = 1.0
     return spec
 
@@ -182,9 +183,14 @@ def mount(profile: WorkspaceProfile | None = None) -> RobotMount:
     return prof.robot
 
 
-def attach_panda(world: "mujoco.MjSpec", base: RobotMount) -> None:
-    """Attach the Panda (:func:`panda_spec`) to ``world`` at ``base``; its names get :data:`PREFIX`."""
+def attach_panda(world: "mujoco.MjSpec", base: RobotMount, params: Any = None) -> None:
+    """Attach the Panda (:func:`panda_spec`) with a real Franka's drives (:mod:`.drives`, from ``params``' ``arm``
+    section, default the shipped ``sim.yaml``) to ``world`` at ``base``; its names get :data:`PREFIX`."""
+    from ..world.params import load_sim_params
+    from .drives import apply_drives
+
     robot = panda_spec()
+    apply_drives(robot, (params or load_sim_params()).arm_params, ARM_JOINTS)
     # the package reserves 5 user numbers per actuator; the parent must agree or attaching warns
     world.nuser_actuator = robot.nuser_actuator
     h = math.radians(base.base_yaw) / 2

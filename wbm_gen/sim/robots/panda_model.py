@@ -3,14 +3,14 @@
 from __future__ import annotations
 
 from dataclasses import dataclass, field
-from typing import Any, Callable, Sequence
+from typing import Any, Callable
 
 from ...model.profile import WorkspaceProfile
 from ...model.task import Task
 from ..world.common import STATIC, import_mujoco, pad_geom
 from ..world.params import SimParams
 from ..world.scene import INITIAL, Scene, build_scene
-from .kinematics import ARM_JOINTS, FINGERTIP_Z, PREFIX, Kinematics, attach_panda, mount, robot_from_model
+from .kinematics import FINGERTIP_Z, PREFIX, Kinematics, attach_panda, mount, robot_from_model
 
 #: Where the finger bodies sit on link 7 (chain.xml: pos 0 0 0.1654).
 _FINGER_ROOT_Z = 0.1654
@@ -29,7 +29,7 @@ class PandaScene(Scene):
 
     @classmethod
     def attach_robot(cls, spec: Any, profile: WorkspaceProfile, params: SimParams) -> None:
-        """Attach the Panda of :mod:`.kinematics` at the profile's base, pad its fingers and stiffen its servos.
+        """Attach the Panda of :mod:`.kinematics` (a real Franka's drives, :mod:`.drives`) at the profile's base and pad its fingers.
 
         Two things of the Panda are set to the idealised hand's tuned values, so a grip behaves the same on
         both: its finger collision geoms are pads (they touch a brick's solid grip hull, not its thin walls),
@@ -38,9 +38,8 @@ class PandaScene(Scene):
         Raises:
             SimError: the Panda's assets are missing. ProfileError: the profile has no ``robot`` section.
         """
-        attach_panda(spec, mount(profile))
+        attach_panda(spec, mount(profile), params)
         _pad_fingers(spec, profile, params)
-        _stiffen_arm(spec, [PREFIX + n for n in ARM_JOINTS], params)
 
     def start(self) -> None:
         """Find the Panda's handles (:attr:`robot`) and set its joints to the ready pose, fingers open."""
@@ -87,21 +86,6 @@ def _pad_fingers(spec: Any, profile: WorkspaceProfile, params: SimParams) -> Non
     kp = float(gp["finger_kp"])
     for act in spec.actuators:
         if act.target in (f"{PREFIX}finger_left", f"{PREFIX}finger_right"):
-            act.gainprm[0] = kp
-            act.biasprm[1] = -kp
-
-
-def _stiffen_arm(spec: Any, robot_arm_joints: Sequence[str], params: SimParams) -> None:
-    """Set the arm's position servos to ``controller.servo_kp`` (Nm/rad per joint; the torque limits stay the datasheet's).
-
-    The package's servos (870 / 120 Nm/rad) let a 30 N push on the hand move it 15-26 mm, sideways too: a
-    press through the grip slid the hand along the brick and left it on the stud tops.
-    """
-    gains = [float(v) for v in params.controller["servo_kp"]]
-    by_joint = dict(zip(robot_arm_joints, gains))
-    for act in spec.actuators:
-        kp = by_joint.get(act.target)
-        if kp is not None:
             act.gainprm[0] = kp
             act.biasprm[1] = -kp
 

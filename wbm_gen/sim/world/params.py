@@ -13,7 +13,7 @@ from ...model.errors import ProfileError
 from ...model.io import Document, child_path, is_finite_number, load_yaml_file, load_yaml_text
 
 _SECTIONS = ("solver", "contact", "brick", "plate", "pick_plate", "table", "gripper", "executor", "events",
-             "controller", "render")
+             "controller", "arm", "render")
 
 # What a value may be, beyond the kind of the shipped value (a user's file is checked against the
 # shipped one). Counts are integers; divisors and masses must be > 0 (a zero speed or timestep
@@ -22,7 +22,7 @@ _INTEGER = {("solver", "iterations"), ("solver", "ls_iterations"), ("contact", "
             ("brick", "stud_segments"), ("plate", "collision_margin_studs"), ("executor", "straighten_rounds"),
             ("executor", "retries"), ("executor", "held_looks"), ("executor", "held_looks_between"), ("events", "check_every"), ("controller", "ik_iterations"), ("render", "width"),
             ("render", "height")}
-_POSITIVE = {("solver", "timestep"), ("executor", "speed"), ("executor", "vertical_speed"),
+_POSITIVE = {("solver", "timestep"), ("arm", "limit_fraction"), ("arm", "friction_fit_speed"), ("executor", "speed"), ("executor", "vertical_speed"),
              ("events", "check_every"), ("events", "max_speed"), ("brick", "density"),
              ("controller", "control_hz"), ("controller", "max_dpos"), ("controller", "max_drot"),
              ("gripper", "hand_mass"), ("gripper", "finger_mass"), ("gripper", "flange_mass"), ("render", "width"), ("render", "height"),
@@ -58,6 +58,11 @@ class SimParams:
     def controller_params(self) -> "ControllerParams":
         """The ``controller`` section, typed."""
         return _typed(ControllerParams, self.data["controller"])
+
+    @cached_property
+    def arm_params(self) -> "ArmParams":
+        """The ``arm`` section, typed."""
+        return _typed(ArmParams, self.data["arm"])
 
     @cached_property
     def gripper_params(self) -> "GripperParams":
@@ -227,7 +232,6 @@ class ControllerParams:
     """The arm's 20 Hz delta-pose controller (``controller`` in ``sim.yaml``): robosuite's OSC_POSE scales and rate,
     the IK's settings, the move tolerances. Lengths m, angles rad, gains N m/rad."""
 
-    servo_kp: tuple[float, ...]
     control_hz: float
     max_dpos: float
     max_drot: float
@@ -241,9 +245,32 @@ class ControllerParams:
     reach_rot_tol: float
     move_pos_tol: float
     move_rot_tol: float
-    velocity_feedforward: bool
     move_accel: float
     move_settle: float
+
+
+@dataclass(frozen=True)
+class ArmParams:
+    """The Panda as the real robot is (``arm`` in ``sim.yaml``): the interface's limits per joint (rad, s, N m) and in
+    Cartesian space (velocity, acceleration, jerk), the grasp force (continuous, peak N), the joint impedance (N m/rad)
+    and damping ratio, the identified joint friction (Gaz et al. 2019), the drives' reflected inertia (kg m^2)."""
+
+    max_joint_velocity: tuple[float, ...]
+    max_joint_acceleration: tuple[float, ...]
+    max_joint_jerk: tuple[float, ...]
+    max_joint_torque: tuple[float, ...]
+    max_torque_rate: float
+    max_translation: tuple[float, ...]
+    max_rotation: tuple[float, ...]
+    max_grasp_force: tuple[float, ...]
+    limit_fraction: float
+    joint_stiffness: tuple[float, ...]
+    damping_ratio: float
+    friction_p1: tuple[float, ...]
+    friction_p2: tuple[float, ...]
+    friction_p3: tuple[float, ...]
+    friction_fit_speed: float
+    armature: tuple[float, ...]
 
 
 @dataclass(frozen=True)

@@ -1,0 +1,148 @@
+"""The one trajectory generator between the 20 Hz joint goals and the joint impedance: jerk-limited, at the physics rate.
+
+A real Franka takes a new joint set point every millisecond and rejects one whose velocity, acceleration or jerk
+is past its limits (libfranka's ``rate_limiting.h``). Each control tick the controller hands this generator a joint
+goal and the velocity the goal stream moves at; :meth:`JointTrajectory.plan` asks ruckig (Berscheid and Kroeger,
+"Jerk-limited Real-time Trajectory Generation with Arbitrary Target States", RSS 2021; the ``ruckig`` package)
+for the time-optimal trajectory from the current set point (position, velocity, acceleration: the command stays
+continuous) to that goal, taking at least the control period, within ``limit_fraction`` of every joint's
+velocity, acceleration and jerk limit. :meth:`JointTrajectory.advance` samples it every physics step. A goal that
+cannot be reached within the period under the limits is not forced: the trajectory keeps to the limits, the
+largest fraction of the step that fits is planned and the caller cuts its goal back to it.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+from typing import Sequence
+
+import numpy as np
+
+from ..world.params import ArmParams
+
+
+@dataclass(frozen=True)
+class SetPoint:
+    """The joint set point of one physics step: position (rad), velocity (rad/s), acceleration (rad/s^2)."""
+
+    q: np.ndarray
+    dq: np.ndarray
+    ddq: np.ndarray
+
+
+class JointTrajectory:
+    """Jerk-limited joint set points for ``n`` joints (see the module docstring).
+
+    Args:
+        arm: The ``arm`` parameters (limits and the fraction of them planned with).
+        timestep: The physics step (s) the set points are sampled at.
+        period: The control period (s): the shortest time a plan takes.
+    """
+
+    def __init__(self, arm: ArmParams, timestep: float, period: float):
+        import ruckig
+
+        self._ruckig = ruckig
+        f = float(arm.limit_fraction)
+        self.max_velocity = f * np.asarray(arm.max_joint_velocity, float)
+        self.max_acceleration = f * np.asarray(arm.max_joint_acceleration, float)
+        self.max_jerk = f * np.asarray(arm.max_joint_jerk, float)
+        n = self.max_velocity.size
+        self._otg = ruckig.Ruckig(n)
+        self._inp = ruckig.InputParameter(n)
+        self._inp.max_velocity = self.max_velocity.tolist()
+        self._inp.max_acceleration = self.max_acceleration.tolist()
+        self._inp.max_jerk = self.max_jerk.tolist()
+        # a straight line in joint space where the states allow it (ruckig falls back to time synchronisation)
+        self._inp.synchronization = ruckig.Synchronization.Phase
+        self._traj = ruckig.Trajectory(n)
+        self.timestep, self.period = float(timestep), float(period)
+        self.duration = 0.0
+        self._t = 0.0
+        self._hold: SetPoint | None = None
+        self.now = SetPoint(np.zeros(n), np.zeros(n), np.zeros(n))
+
+    def reset(self, q: Sequence[float]) -> None:
+        """Hold still at ``q``: no plan, zero velocity and acceleration."""
+        q = np.array(q, float)
+        self.now = SetPoint(q, np.zeros_like(q), np.zeros_like(q))
+        self._hold = self.now
+        self.duration, self._t = 0.0, 0.0
+
+    def plan(self, goal: Sequence[float], velocity: Sequence[float]) -> float:
+        """Plan from the current set point towards ``goal`` (rad), arriving with ``velocity`` (rad/s, clipped to the
+        planned limit) at zero acceleration, in at least one control period.
+
+        If the whole step cannot be made within the period, the largest fraction ``s`` of it that can (the goal
+        ``q + s (goal - q)`` reached at ``s * velocity``, by bisection) is planned instead.
+
+        Returns:
+            ``s``: 1.0 when the goal is reached within the period; less when the limits cut the step back (0.0:
+            not even a sliver of it fits, e.g. while braking from a faster motion; the plan then takes longer).
+        """
+        start = self.now.q
+        goal, velocity = np.asarray(goal, float), np.asarray(velocity, float)
+        if self._try(goal, velocity):
+            return 1.0
+        lo, hi = 0.0, 1.0
+        for _ in range(12):  # 1/4096 of the step
+            mid = (lo + hi) / 2
+            if self._try(start + mid * (goal - start), mid * velocity):
+                lo = mid
+            else:
+                hi = mid
+        if lo == 0.0 or not self._try(start + lo * (goal - start), lo * velocity):
+            # nothing fits within the period: the shortest plan to a standstill at the set point's own goal
+            self._try(start + lo * (goal - start), lo * velocity)
+        return lo
+
+    def _try(self, goal: np.ndarray, velocity: np.ndarray) -> bool:
+        """Plan to ``goal`` at ``velocity``; whether it takes no longer than the period."""
+        inp, now = self._inp, self.now
+        inp.current_position, inp.current_velocity, inp.current_acceleration = (
+            now.q.tolist(), now.dq.tolist(), now.ddq.tolist())
+        inp.target_position = goal.tolist()
+        inp.target_velocity = np.clip(velocity, -self.max_velocity, self.max_velocity).tolist()
+        inp.target_acceleration = [0.0] * self.max_velocity.size
+        inp.minimum_duration = self.period
+        if not self._calculate():
+            # a moving target that no trajectory reaches within the limits: come to rest at the goal instead
+            inp.target_velocity = [0.0] * self.max_velocity.size
+            if not self._calculate():
+                raise RuntimeError(f"ruckig found no trajectory from {now} to {goal.tolist()}")
+        self._hold, self._t = None, 0.0
+        self.duration = float(self._traj.duration)
+        return self.duration <= self.period + 1e-9
+
+    def _calculate(self) -> bool:
+        """Whether ruckig found a trajectory for the current input (it raises on some inputs, returns errors on others)."""
+        ru = self._ruckig
+        try:
+            return self._otg.calculate(self._inp, self._traj) in (ru.Result.Working, ru.Result.Finished)
+        except ru.RuckigError:
+            return False
+
+    def at(self, t: float) -> SetPoint:
+        """The planned set point ``t`` s after the plan started (its end state beyond the end)."""
+        if self._hold is not None:
+            return self._hold
+        q, dq, ddq = self._traj.at_time(min(t, self.duration))
+        return SetPoint(np.asarray(q), np.asarray(dq), np.asarray(ddq))
+
+    def advance(self) -> SetPoint:
+        """The set point one physics step on (also :attr:`now`).
+
+        Past the plan's end with no new goal (the physics run on between ticks), a goal reached moving is not
+        left to drift: the generator brings the set point to rest at it, within the limits.
+        """
+        self._t += self.timestep
+        if self._hold is None and self._t > self.duration + 1e-12:
+            end = self.at(self.duration)
+            if np.any(end.dq != 0.0):
+                self.now = end
+                self.plan(end.q, np.zeros_like(end.q))
+                self._t = self.timestep
+            else:
+                self._hold = end
+        self.now = self.at(self._t)
+        return self.now
