@@ -44,6 +44,7 @@ from ..robots.kinematics import Kinematics, build_robot
 from ..world.scene import import_mujoco
 from .ik import IK, WristPlanner  # noqa: F401  (WristPlanner re-exported)
 from .stepping import Stepping
+from .cartesian import CartesianRates
 from .trajectory import JointTrajectory
 
 #: Length of an action.
@@ -161,7 +162,13 @@ class ArmController(Stepping):
         # K (ctrl - q) - D dq is K (q_d - q) + D (dq_d - dq)
         self._lead = -model.actuator_biasprm[self._act, 2] / model.actuator_gainprm[self._act, 0]
         self.arm_params = (params or load_sim_params()).arm_params
-        self.traj = JointTrajectory(self.arm_params, float(model.opt.timestep), self._dt)
+        from ..robots.drives import joint_inertia
+
+        self.cartesian = CartesianRates(self.robot, self.arm_params, float(model.opt.timestep))
+        self.traj = JointTrajectory(self.arm_params, float(model.opt.timestep), self._dt,
+                                    inertia=joint_inertia(self.arm_params), check=self.cartesian.ratio)
+        self._M = np.zeros((self.robot.model.nv, self.robot.model.nv))
+        self._dofs = self.robot.arm_dof
         f = self.arm_params.limit_fraction
         self._max_step_pos = f * self.arm_params.max_translation[0] * self._dt
         self._max_step_rot = f * self.arm_params.max_rotation[0] * self._dt
@@ -204,6 +211,7 @@ class ArmController(Stepping):
         self.ik.set_arm(self.view.qpos[self.arm_qpos])
         self.q_cmd = self.view.qpos[self.arm_qpos]
         self.traj.reset(self.q_cmd)
+        self.cartesian.reset(self.q_cmd)
         self.cmd_pos, self.cmd_rot = self.measured_pose()
         self._phase = self.substeps
         self.view.ctrl[self._act] = self.q_cmd
@@ -265,7 +273,9 @@ class ArmController(Stepping):
                 out.append(ControlEvent(JOINT_LIMIT, self.time, at_limit, perr,
                                         f"joint(s) {', '.join(at_limit)} at their limits (goal reached)", True))
         q_from = self.traj.now.q
+        self.traj.set_inertia(self._coupled_inertia(q_from))
         frac = self.traj.plan(q, (q - self.q_cmd) / self._dt)
+        self.cartesian.commit()
         if frac < 1.0:
             # the joint limits cannot get there within the tick: the command is the part of the step they allow
             miss = float(np.max(np.abs(q - q_from)) * (1.0 - frac))
@@ -289,6 +299,16 @@ class ArmController(Stepping):
     def grip_for_opening(self, width: float) -> float:
         """The gripper value whose finger targets are ``width`` (m, finger to finger) apart (clipped to the stroke)."""
         return float(np.clip(1.0 - 2.0 * (width / 2.0) / self.finger_max, -1.0, 1.0))
+
+    def _coupled_inertia(self, q: np.ndarray) -> np.ndarray:
+        """Per arm joint, the row sum of the joint-space inertia's magnitudes (kg m^2) at joints ``q``."""
+        mj, m, d = import_mujoco(), self.robot.model, self._fk
+        d.qpos[self._fk_qpos] = q
+        mj.mj_kinematics(m, d)
+        mj.mj_comPos(m, d)
+        mj.mj_crb(m, d)
+        mj.mj_fullM(m, d, self._M)
+        return np.abs(self._M[np.ix_(self._dofs, self._dofs)]).sum(axis=1)
 
     def _forward(self, q: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
         """Fingertip pose at arm joints ``q`` on the robot-only kinematics."""

@@ -14,11 +14,17 @@ largest fraction of the step that fits is planned and the caller cuts its goal b
 from __future__ import annotations
 
 from dataclasses import dataclass
-from typing import Sequence
+from typing import Callable, Sequence
 
 import numpy as np
 
 from ..world.params import ArmParams
+
+
+#: The Cartesian check slows a tick's plan to no less than this fraction of the joints' limits.
+_MIN_SCALE = 0.2
+#: The Cartesian check looks this many control periods into a plan that runs past its tick.
+_LOOK_AHEAD = 4
 
 
 @dataclass(frozen=True)
@@ -39,7 +45,8 @@ class JointTrajectory:
         period: The control period (s): the shortest time a plan takes.
     """
 
-    def __init__(self, arm: ArmParams, timestep: float, period: float):
+    def __init__(self, arm: ArmParams, timestep: float, period: float, inertia: Sequence[float] | None = None,
+                 check: Callable[[list[SetPoint], int], float] | None = None):
         import ruckig
 
         self._ruckig = ruckig
@@ -47,12 +54,16 @@ class JointTrajectory:
         self.max_velocity = f * np.asarray(arm.max_joint_velocity, float)
         self.max_acceleration = f * np.asarray(arm.max_joint_acceleration, float)
         self.max_jerk = f * np.asarray(arm.max_joint_jerk, float)
+        self._jerk_limit = self.max_jerk.copy()
+        self._rate = f * float(arm.max_torque_rate)
+        self._check = check
         n = self.max_velocity.size
+        self.now = SetPoint(np.zeros(n), np.zeros(n), np.zeros(n))
         self._otg = ruckig.Ruckig(n)
         self._inp = ruckig.InputParameter(n)
-        self._inp.max_velocity = self.max_velocity.tolist()
-        self._inp.max_acceleration = self.max_acceleration.tolist()
-        self._inp.max_jerk = self.max_jerk.tolist()
+        self._limits(1.0)
+        if inertia is not None:
+            self.set_inertia(inertia)
         # a straight line in joint space where the states allow it (ruckig falls back to time synchronisation)
         self._inp.synchronization = ruckig.Synchronization.Phase
         self._traj = ruckig.Trajectory(n)
@@ -61,6 +72,16 @@ class JointTrajectory:
         self._t = 0.0
         self._hold: SetPoint | None = None
         self.now = SetPoint(np.zeros(n), np.zeros(n), np.zeros(n))
+
+    def set_inertia(self, inertia: Sequence[float]) -> None:
+        """Bound each joint's jerk so that inertia times jerk stays inside the drives' torque rate limit.
+
+        ``inertia``: per joint, the row sum of the joint-space inertia's magnitudes (kg m^2) at the current pose
+        (each joint's own inertia plus its coupling to the others). The arm's torque changes by about the inertia
+        times the commanded jerk: libfranka's 1,000 N m/s allows a shoulder joint a sixth of its jerk limit.
+        """
+        self.max_jerk = np.minimum(self._jerk_limit, self._rate / np.asarray(inertia, float))
+        self._inp.max_jerk = self.max_jerk.tolist()
 
     def reset(self, q: Sequence[float]) -> None:
         """Hold still at ``q``: no plan, zero velocity and acceleration."""
@@ -80,8 +101,45 @@ class JointTrajectory:
             ``s``: 1.0 when the goal is reached within the period; less when the limits cut the step back (0.0:
             not even a sliver of it fits, e.g. while braking from a faster motion; the plan then takes longer).
         """
-        start = self.now.q
         goal, velocity = np.asarray(goal, float), np.asarray(velocity, float)
+        scale, s = 1.0, self._plan(goal, velocity)
+        for _ in range(4):
+            r = 1.0 if self._check is None else self._check(self.samples(), self.steps_per_period)
+            if r <= 1.0 or scale <= _MIN_SCALE:
+                break
+            # a motion within every joint's limits can still turn or speed the fingertips past the arm's Cartesian
+            # limits (several joints adding up): plan it again with the joints' limits scaled down by that much
+            scale = max(_MIN_SCALE, scale / (r * 1.02))
+            self._limits(scale)
+            try:
+                s = self._plan(goal, velocity)
+            except RuntimeError:
+                break  # the set point is already faster than the scaled limits allow: keep the last plan's limits
+        self._limits(1.0)
+        return s
+
+    def samples(self) -> list[SetPoint]:
+        """The current plan's set points at its physics steps: one control period's, and when the plan runs longer
+        (a step cut back ends the tick mid-motion), the rest of it up to :data:`_LOOK_AHEAD` periods."""
+        n = int(round(min(max(self.duration, self.period), _LOOK_AHEAD * self.period) / self.timestep))
+        return [self.at(k * self.timestep) for k in range(1, n + 1)]
+
+    @property
+    def steps_per_period(self) -> int:
+        """Physics steps in one control period."""
+        return int(round(self.period / self.timestep))
+
+    def _limits(self, scale: float) -> None:
+        """Plan within ``scale`` of the limits (never below the set point's own speed and acceleration: ruckig
+        takes no start state outside its limits)."""
+        inp, now = self._inp, self.now
+        self._vmax = np.maximum(scale * self.max_velocity, np.abs(now.dq) * 1.001)
+        inp.max_velocity = self._vmax.tolist()
+        inp.max_acceleration = np.maximum(scale * self.max_acceleration, np.abs(now.ddq) * 1.001).tolist()
+        inp.max_jerk = (scale * self.max_jerk).tolist()
+
+    def _plan(self, goal: np.ndarray, velocity: np.ndarray) -> float:
+        start = self.now.q
         if self._try(goal, velocity):
             return 1.0
         lo, hi = 0.0, 1.0
@@ -91,10 +149,29 @@ class JointTrajectory:
                 lo = mid
             else:
                 hi = mid
-        if lo == 0.0 or not self._try(start + lo * (goal - start), lo * velocity):
-            # nothing fits within the period: the shortest plan to a standstill at the set point's own goal
+        if lo == 0.0:
+            # nothing fits within the period (the set point moves faster, or elsewhere, than the goal allows): brake to
+            # a standstill wherever that ends, all joints together; the next tick's plan goes on from there
+            self._stop()
+        elif not self._try(start + lo * (goal - start), lo * velocity):
             self._try(start + lo * (goal - start), lo * velocity)
         return lo
+
+    def _stop(self) -> None:
+        ru, inp, now = self._ruckig, self._inp, self.now
+        inp.current_position, inp.current_velocity, inp.current_acceleration = (
+            now.q.tolist(), now.dq.tolist(), now.ddq.tolist())
+        inp.control_interface = ru.ControlInterface.Velocity
+        inp.target_velocity = [0.0] * self.max_velocity.size
+        inp.target_acceleration = [0.0] * self.max_velocity.size
+        inp.minimum_duration = None
+        try:
+            if not self._calculate():
+                raise RuntimeError(f"ruckig found no way to stop from {now}")
+        finally:
+            inp.control_interface = ru.ControlInterface.Position
+        self._hold, self._t = None, 0.0
+        self.duration = float(self._traj.duration)
 
     def _try(self, goal: np.ndarray, velocity: np.ndarray) -> bool:
         """Plan to ``goal`` at ``velocity``; whether it takes no longer than the period."""
@@ -102,7 +179,7 @@ class JointTrajectory:
         inp.current_position, inp.current_velocity, inp.current_acceleration = (
             now.q.tolist(), now.dq.tolist(), now.ddq.tolist())
         inp.target_position = goal.tolist()
-        inp.target_velocity = np.clip(velocity, -self.max_velocity, self.max_velocity).tolist()
+        inp.target_velocity = np.clip(velocity, -self._vmax, self._vmax).tolist()
         inp.target_acceleration = [0.0] * self.max_velocity.size
         inp.minimum_duration = self.period
         if not self._calculate():
@@ -119,7 +196,7 @@ class JointTrajectory:
         ru = self._ruckig
         try:
             return self._otg.calculate(self._inp, self._traj) in (ru.Result.Working, ru.Result.Finished)
-        except ru.RuckigError:
+        except (ru.RuckigError, ValueError):  # an error code the binding has no name for raises ValueError
             return False
 
     def at(self, t: float) -> SetPoint:

@@ -45,10 +45,17 @@ def _link_inertia_at_ready(joints: tuple[str, ...]) -> tuple[float, ...]:
     return tuple(float(M[model.joint(n).dofadr[0], model.joint(n).dofadr[0]]) for n in joints)
 
 
-def joint_damping(arm: ArmParams, joints: tuple[str, ...]) -> np.ndarray:
-    """The impedance's damping ``D`` (N m s/rad) per joint: ``2 zeta sqrt(K (M_ii + armature_i))`` at the ready pose."""
-    m = np.asarray(_link_inertia_at_ready(joints)) + np.asarray(arm.armature)
-    return 2.0 * arm.damping_ratio * np.sqrt(np.asarray(arm.joint_stiffness) * m)
+def joint_inertia(arm: ArmParams, joints: tuple[str, ...] | None = None) -> np.ndarray:
+    """Each arm joint's own inertia (kg m^2) at the ready pose: the links' (the joint-space inertia's diagonal) plus
+    the drive's reflected inertia. ``joints``: the Panda spec's arm joint names (default :data:`.kinematics.ARM_JOINTS`)."""
+    from .kinematics import ARM_JOINTS
+
+    return np.asarray(_link_inertia_at_ready(tuple(joints or ARM_JOINTS))) + np.asarray(arm.armature)
+
+
+def joint_damping(arm: ArmParams, joints: tuple[str, ...] | None = None) -> np.ndarray:
+    """The impedance's damping ``D`` (N m s/rad) per joint: ``2 zeta sqrt(K M_ii)``, ``M_ii`` :func:`joint_inertia`."""
+    return 2.0 * arm.damping_ratio * np.sqrt(np.asarray(arm.joint_stiffness) * joint_inertia(arm, joints))
 
 
 def apply_drives(spec: Any, arm: ArmParams, joints: tuple[str, ...]) -> None:

@@ -118,6 +118,10 @@ class EventMonitor:
         self.state, self.brick = state, brick
         self._phases.append((float(self.scene.data.time), f"{state} {brick}".strip()))
 
+    def state_at(self, t: float) -> str:
+        """The executor state (with its brick) at simulated time ``t``, e.g. ``press 2x2_brick_3``."""
+        return self._state_at(t)
+
     def _state_at(self, t: float) -> str:
         k = bisect.bisect_right([p[0] for p in self._phases], t) - 1
         return self._phases[k][1] if k >= 0 else ""

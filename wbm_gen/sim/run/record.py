@@ -40,7 +40,10 @@ class RunRecord:
             when the physics diverged and MuJoCo reset the state.
         events: What the runner's monitor saw (see :mod:`.events`): fast bricks, bricks off the
             table, hand contacts outside a grasp or press, the arm controller's missed goals and joint-limit
-            hits, MuJoCo warnings.
+            hits, MuJoCo warnings; the limits report's ``limit_exceeded`` crossings.
+        limits: The limits report of an arm with joints (:meth:`.limits.LimitsMonitor.report`: per joint the peak
+            velocity, acceleration, jerk, motor torque with gravity, torque rate and their ratios to a real Franka's
+            limits, the Cartesian ones, the grasp force), or None (the idealised hand).
 
     ``to_dict()`` adds ``triage``: for a run that did not succeed, ``{"class": planner|physics|control|executor,
     "why": ...}`` (:func:`.triage.triage`), else None.
@@ -63,6 +66,7 @@ class RunRecord:
     perception: dict[str, Any] = field(default_factory=lambda: {"name": ORACLE})
     physics_warnings: dict[str, int] = field(default_factory=dict)
     events: list[dict[str, Any]] = field(default_factory=list)
+    limits: dict[str, Any] | None = None
 
     def first_failed_step(self) -> StepOutcome | None:
         """The first step whose brick was not placed, or that knocked a placed brick out of tolerance."""
@@ -84,4 +88,4 @@ class RunRecord:
                     round(self.sim_s / self.wall_s, 2) if self.wall_s else None,
                 "steps": [s.to_dict() for s in self.steps], "final_state": self.final_state,
                 "score": self.score, "images": self.images, "error": self.error,
-                "physics_warnings": self.physics_warnings, "events": self.events}
+                "physics_warnings": self.physics_warnings, "events": self.events, "limits": self.limits}

@@ -222,7 +222,14 @@ def _execute(scene, task: Task, plan: Plan, perception, pose_sigma: float, rec: 
 
     prof, prm = scene.profile, scene.params
     monitor = EventMonitor(scene)
-    arm = make_robot(scene, physics_with(scene, monitor))
+    watchers = [monitor]
+    arm = make_robot(scene, physics_with(scene, lambda: [w() for w in watchers]))
+    limits = None
+    if hasattr(arm.ctl, "setpoint"):  # an arm with joints (the Panda): a real Franka's limits apply
+        from .limits import LimitsMonitor
+
+        limits = LimitsMonitor(scene, arm.ctl)
+        watchers.append(limits)
     tol = load_tolerances()
 
     def after_step(o: StepOutcome) -> None:
@@ -236,7 +243,13 @@ def _execute(scene, task: Task, plan: Plan, perception, pose_sigma: float, rec: 
     rec.steps = drive(driver, arm.proprioception, arm.step)
     rec.sim_s = scene.time
     rec.physics_warnings = scene.warnings()
-    rec.events = [ev.to_dict() for ev in monitor.finish(rec.physics_warnings, arm.events)]
+    events = monitor.finish(rec.physics_warnings, arm.events)
+    if limits is not None:
+        rec.limits = limits.report()
+        for ev in limits.events:
+            ev.state = monitor.state_at(ev.t0)
+        events = sorted(events + limits.events, key=lambda ev: ev.t0)
+    rec.events = [ev.to_dict() for ev in events]
     rec.status = RAN
 
 
