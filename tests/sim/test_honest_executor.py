@@ -241,14 +241,15 @@ def test_every_move_across_is_above_the_structure_plus_a_held_brick_plus_the_mar
     assert len(checked) >= 2 * len(plan.steps) and max(checked) >= below_last - 0.001
 
 
-def test_hand_contact_with_the_structure_is_an_event_outside_a_press_only(gt, profile):
+def test_hand_contact_with_the_structure_is_an_event_unless_it_is_the_brick_pressed(gt, profile):
     task = load_task(gt(1, "task_001"))
     top = task.blocks[1]
-    for state, expected in (("move", True), ("press", False)):
+    for state, brick, expected in (("move", "another_brick", True), ("press", "another_brick", True),
+                                   ("press", top.name, False)):
         scene = build_scene(task, profile, spawn=TARGET)
         monitor = EventMonitor(scene)
         hand = make_robot(scene, runner.physics_with(scene, monitor))
-        monitor.phase(state, "another_brick")
+        monitor.phase(state, brick)
         # closed fingertips pushed 1 mm into the top brick's top face (the pads pass between its studs)
         run_commands(hand, scene.params, [Close(), Move((top.pos[0], top.pos[1], 0.1)),
                                           Move((top.pos[0], top.pos[1], top.pos[2] + profile.layer_height - 0.001),

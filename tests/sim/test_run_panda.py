@@ -74,7 +74,7 @@ def _brick_inside_link7(scene) -> str:
     return name
 
 
-def test_the_monitor_sees_an_arm_link_touching_a_brick_outside_a_press(panda_scene):
+def test_the_monitor_sees_an_arm_link_touching_a_brick_the_state_does_not_handle(panda_scene):
     from wbm_gen.sim.run.events import EventMonitor, robot_body_ids
 
     name = _brick_inside_link7(panda_scene)
@@ -91,7 +91,9 @@ def test_the_monitor_sees_an_arm_link_touching_a_brick_outside_a_press(panda_sce
 
     (ev,) = seen("move", "some_other_brick")
     assert ev.brick == name and ev.state == "move some_other_brick"
-    assert seen("press", "some_other_brick") == []  # pressing on the structure is contact by design
+    # a press touches the brick it presses by design, and no other
+    assert [e.brick for e in seen("press", "some_other_brick")] == [name]
+    assert seen("press", name) == []
     assert seen("move", name) == []  # the brick the step handles is held
 
 

@@ -76,8 +76,10 @@ class Observe:
 
 @dataclass(frozen=True)
 class Phase:
-    """The executor enters ``state`` handling ``brick`` (for whoever watches: the runner's event monitor tells
-    expected contacts from collisions by it). Takes no time; returns None."""
+    """The executor enters ``state`` handling ``brick``: the one brick the robot may touch in it (the step's brick
+    grasped, held, let go or pressed; in ``straighten`` the placed brick pressed, one ``Phase`` per press). For
+    whoever watches: the runner's event monitor tells expected contacts from collisions by it. Takes no time;
+    returns None."""
 
     state: str
     brick: str = ""

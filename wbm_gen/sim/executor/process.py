@@ -337,9 +337,10 @@ class Executor(Belief):
             if not tilted:
                 break
             # seating a brick on a cantilever can tip the cantilever: press it back down where it rests
-            yield from self._enter(out, "straighten")
+            out.states.append("straighten")
             out.straightened += [n for n in tilted if n not in out.straightened]
             for name in tilted:
+                yield Phase("straighten", name)  # the brick this press handles: the watcher expects touching it
                 loc = self._support_point(name)
                 force, seated = yield from self.press_at(loc)
                 out.presses.append(press_record("straighten", loc, False, force, seated))

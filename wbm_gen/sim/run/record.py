@@ -38,9 +38,11 @@ class RunRecord:
             ``pose_noise_mm``, ``yaw_noise_deg``, ``seed`` and a ``note``.
         physics_warnings: MuJoCo warnings raised during the run (name -> count), e.g. ``bad_qacc``
             when the physics diverged and MuJoCo reset the state.
-        events: What the runner's monitor saw (see :mod:`.events`): fast bricks, bricks off the
-            table, hand contacts outside a grasp or press, the arm controller's missed goals and joint-limit
-            hits, MuJoCo warnings.
+        events: What the runner's monitor saw (see :mod:`.events`): fast bricks, bricks off the table, robot
+            contacts with a brick the executor's state does not handle, the arm controller's missed goals and
+            joint-limit hits, MuJoCo warnings.
+        presses: The robot's true push on the brick each pressing state pressed (:class:`.events.Press` as
+            dicts: ``state``, ``brick``, ``t0``, ``t1``, peak ``force_n``, ``t_peak``, ``checks``), in order.
 
     ``to_dict()`` adds ``triage``: for a run that did not succeed, ``{"class": planner|physics|control|executor,
     "why": ...}`` (:func:`.triage.triage`), else None.
@@ -63,6 +65,7 @@ class RunRecord:
     perception: dict[str, Any] = field(default_factory=lambda: {"name": ORACLE})
     physics_warnings: dict[str, int] = field(default_factory=dict)
     events: list[dict[str, Any]] = field(default_factory=list)
+    presses: list[dict[str, Any]] = field(default_factory=list)
 
     def first_failed_step(self) -> StepOutcome | None:
         """The first step whose brick was not placed, or that knocked a placed brick out of tolerance."""
@@ -84,4 +87,5 @@ class RunRecord:
                     round(self.sim_s / self.wall_s, 2) if self.wall_s else None,
                 "steps": [s.to_dict() for s in self.steps], "final_state": self.final_state,
                 "score": self.score, "images": self.images, "error": self.error,
-                "physics_warnings": self.physics_warnings, "events": self.events}
+                "physics_warnings": self.physics_warnings, "events": self.events,
+                "presses": self.presses}

@@ -237,6 +237,7 @@ def _execute(scene, task: Task, plan: Plan, perception, pose_sigma: float, rec: 
     rec.sim_s = scene.time
     rec.physics_warnings = scene.warnings()
     rec.events = [ev.to_dict() for ev in monitor.finish(rec.physics_warnings, arm.events)]
+    rec.presses = [pr.to_dict() for pr in monitor.presses]
     rec.status = RAN
 
 
