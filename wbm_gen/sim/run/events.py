@@ -20,15 +20,19 @@ back down where it rests (one ``Phase`` per brick pressed). A robot contact with
 contact with any other brick is a ``hand_contact``, a press included: a press onto a brick's top necessarily
 touches that brick, touching its neighbours is a collision. In ``observe`` (the robot stands and looks) and
 ``park`` the robot handles no brick: every contact is an event, the step's own brick too. A contact is a robot
-geom against a brick geom: the held brick against its neighbours is brick on brick, never a robot contact.
+geom against a brick geom: the held brick against its neighbours is brick on brick, never a robot contact. A
+pressing state covers all of its press, the closed fingers' move across to the press location too. A state
+that names no brick (the env's ``policy``: the monitor cannot know what a policy means to handle) expects none.
 
 Press forces. In a pressing state (:data:`PRESSING`) the monitor also records the push the robot puts on the
 brick it presses: the downward component of the net contact force of every robot-on-that-brick contact
 (``mj_contactForce``, read only: the simulation is not changed), one record per ``Phase`` of a pressing state
-(:attr:`EventMonitor.presses`, :class:`Press`), with its peak over the checks. The net vertical force, not the
-sum of normal forces: through the grip the pads' normals are horizontal (the squeeze) and the push goes through
-friction; with closed fingers on a top face the two are the same. It is sampled at the checks (10 ms), so a
-spike between two checks is missed; the executor reads its wrist once per 50 ms control tick.
+(:attr:`EventMonitor.presses`, :class:`Press`; a set-down and the press after it are two), with its peak over
+the checks. With the hand still it is what the wrist sensor stops carrying (less a held brick's weight, which the
+executor tares off; ``tests/sim/test_events.py``). The net vertical force, not the sum of normal forces:
+through the grip the pads' normals are horizontal (the squeeze) and the push goes through friction; with closed
+fingers on a top face the two are the same. It is sampled at the checks (10 ms), so a spike between two checks
+is missed; the executor reads its wrist once per 50 ms control tick and so sees a lower peak.
 
 Consecutive detections of one (kind, brick) are one event with its first and last time and
 the peak value. The executor never sees any of it: it decides from perception and
