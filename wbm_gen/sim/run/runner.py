@@ -250,6 +250,7 @@ def _execute(scene, task: Task, plan: Plan, perception, pose_sigma: float, rec: 
             ev.state = monitor.state_at(ev.t0)
         events = sorted(events + limits.events, key=lambda ev: ev.t0)
     rec.events = [ev.to_dict() for ev in events]
+    rec.presses = [pr.to_dict() for pr in monitor.presses]
     rec.status = RAN
 
 
