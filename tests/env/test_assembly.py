@@ -114,7 +114,7 @@ def test_observation_keys_are_the_documented_spec(tier1):
     # the module docstring's table (and the README's) lists exactly these keys
     state = AssemblyEnv(task=tier1, obs_mode="state").observation_space
     rgb = AssemblyEnv(task=tier1, obs_mode="rgb", image_size=(24, 40), depth=True, segmentation=True).observation_space
-    bricks = {"bricks_pos", "bricks_yaw", "bricks_tilt", "bricks_present"}
+    bricks = {"bricks_pos", "bricks_yaw", "bricks_tilt", "bricks_present", "bricks_age"}
     assert set(state) == set(PROPRIO) | bricks
     cams = {f"{c}_{k}" for c in CAMERAS for k in ("image", "depth", "segmentation")}
     assert set(rgb) == set(PROPRIO) | cams

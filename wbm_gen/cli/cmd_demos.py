@@ -19,10 +19,12 @@ every file against ``meta/info.json`` (exit 1 on a finding). ``--format json`` p
 from __future__ import annotations
 
 import argparse
+import functools
 import json
 
-from .common import (EXIT_FAIL, EXIT_OK, WORKERS, add_backend_args, add_format_arg, existing_paths, int_range, out,
-                     progress_from_args)
+from ..model.errors import UsageError
+from .common import (EXIT_FAIL, EXIT_OK, WORKERS, add_assumed_noise_arg, add_backend_args, add_format_arg,
+                     existing_paths, int_range, out, progress_from_args)
 
 
 def _cameras(text: str) -> tuple[str, ...]:
@@ -39,7 +41,14 @@ def run_demos(args: argparse.Namespace) -> int:
     if args.holdout is not None:
         holdout = [] if args.holdout == ["none"] else existing_paths(args.holdout)
     show = progress_from_args(args)
-    res = make_dataset(args.paths, args.output, PRODUCERS[args.producer], episodes_per_task=args.episodes_per_task,
+    producer = PRODUCERS[args.producer]
+    if args.assumed_noise_mm is not None:
+        if args.producer != "scripted":
+            raise UsageError("--assumed-noise-mm sets the scripted policy's assumed perception noise: use it with "
+                             "--producer scripted")
+        # bound into the producer, so the journal's producer name carries it (a resume with another is refused)
+        producer = functools.partial(producer, assumed_noise_mm=args.assumed_noise_mm)
+    res = make_dataset(args.paths, args.output, producer, episodes_per_task=args.episodes_per_task,
                        cameras=_cameras(args.cameras), size=args.size, fps=args.fps, seed=args.seed,
                        backend=args.backend, workers=args.workers, ray_address=args.ray_address, resume=args.resume,
                        force=args.force, holdout=holdout, allow_overlap=args.allow_overlap, progress=show)
@@ -107,6 +116,7 @@ def register(subparsers) -> None:
                         "$WBM_DATASET, when present; 'none': no held-out set)")
     p.add_argument("--allow-overlap", action="store_true",
                    help="keep tasks whose target is a held-out task's (recorded in meta/wbm_gen/run.json)")
+    add_assumed_noise_arg(p, "the scripted policy")
     p.add_argument("--resume", action="store_true", help="continue an interrupted run (its DIR.partial journal)")
     p.add_argument("--force", action="store_true", help="replace an existing dataset or journal")
     p.add_argument("-q", "--quiet", action="store_true", help="no progress bar")

@@ -18,8 +18,8 @@ from __future__ import annotations
 
 import argparse
 
-from .common import (EXIT_FAIL, EXIT_OK, WORKERS, add_backend_args, add_perception_args, check_perception_args,
-                     int_range, out, progress_from_args)
+from .common import (EXIT_FAIL, EXIT_OK, WORKERS, add_assumed_noise_arg, add_backend_args, add_perception_args,
+                     check_perception_args, int_range, out, progress_from_args)
 
 
 def run(args: argparse.Namespace) -> int:
@@ -31,7 +31,8 @@ def run(args: argparse.Namespace) -> int:
                        workers=args.workers, out_dir=args.output, video=args.video, seed=args.seed, force=args.force,
                        progress=show, image_size=args.image_size, max_steps=args.max_steps,
                        perception=args.perception, pose_noise_mm=args.pose_noise_mm,
-                       yaw_noise_deg=args.yaw_noise_deg, backend=args.backend, ray_address=args.ray_address)
+                       yaw_noise_deg=args.yaw_noise_deg, backend=args.backend, ray_address=args.ray_address,
+                       assumed_noise_mm=args.assumed_noise_mm)
     out(render_report(records, args.format))
     return EXIT_FAIL if any(r.status == ERROR for r in records) else EXIT_OK
 
@@ -64,6 +65,7 @@ def register(subparsers) -> None:
                    help="run seed: each episode's draws and pick-layout jitter come from its own seed, so episode i "
                         "replays episode i of 'wbm-gen demos --seed S' (default: no jitter, draws from 0)")
     add_perception_args(p, "the state observation's brick poses")
+    add_assumed_noise_arg(p, "the scripted policy")
     p.add_argument("--format", choices=("text", "json", "markdown"), default="text",
                    help="output format (default: %(default)s)")
     p.add_argument("--force", action="store_true", help="overwrite existing final states, step logs and videos")

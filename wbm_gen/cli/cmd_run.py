@@ -27,9 +27,9 @@ from __future__ import annotations
 import argparse
 import json
 
-from .common import (EXIT_FAIL, EXIT_OK, WORKERS, add_backend_args, add_perception_args, add_profile_arg,
-                     check_perception_args, existing_paths, int_range, load_option_file, out, profile_from_args,
-                     progress_from_args)
+from .common import (EXIT_FAIL, EXIT_OK, WORKERS, add_assumed_noise_arg, add_backend_args, add_perception_args,
+                     add_profile_arg, check_perception_args, existing_paths, int_range, load_option_file, out,
+                     profile_from_args, progress_from_args)
 
 
 def run(args: argparse.Namespace) -> int:
@@ -52,7 +52,7 @@ def run(args: argparse.Namespace) -> int:
                         seed=args.seed, profile_path=args.profile, force=args.force, progress=show,
                         sim_params_path=args.sim_params, perception=args.perception,
                         pose_noise_mm=args.pose_noise_mm, yaw_noise_deg=args.yaw_noise_deg, robot=args.robot,
-                        backend=args.backend, ray_address=args.ray_address)
+                        backend=args.backend, ray_address=args.ray_address, assumed_noise_mm=args.assumed_noise_mm)
     if args.format == "json":
         out(json.dumps({"tasks": [r.to_dict() for r in records], "tiers": summary_rows(records)}, indent=2))
     else:
@@ -81,6 +81,7 @@ def register(subparsers) -> None:
                    help="what executes the plan: the Franka Panda arm through its 20 Hz delta-pose controller, or "
                         "the mocap-driven idealised hand (faster) (default: %(default)s)")
     add_perception_args(p, "the executor's brick poses")
+    add_assumed_noise_arg(p, "the executor")
     p.add_argument("--format", choices=("text", "json", "markdown"), default="text",
                    help="output format (default: %(default)s)")
     p.add_argument("--sim-params", metavar="FILE", default=None,

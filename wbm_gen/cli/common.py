@@ -114,6 +114,14 @@ def add_perception_args(p: argparse.ArgumentParser, whose: str) -> None:
                    help="noisy perception: standard deviation of the yaw error, deg (default: 1)")
 
 
+def add_assumed_noise_arg(p: argparse.ArgumentParser, who: str) -> None:
+    """``--assumed-noise-mm`` (``run``, ``eval``, ``demos``): the perception noise ``who`` assumes."""
+    p.add_argument("--assumed-noise-mm", type=finite_float(0.0, 100.0), default=None, metavar="S",
+                   help=f"the planar perception noise {who} assumes when it decides how many looks to take and how "
+                        "to weigh them, mm per axis; never the perception's true noise (default: "
+                        "executor.assumed_pose_sigma in sim.yaml, 1 mm)")
+
+
 def check_perception_args(args: argparse.Namespace) -> None:
     """A noise given without ``--perception noisy`` is a usage error (it would be silently ignored)."""
     if args.perception != "noisy" and (args.pose_noise_mm is not None or args.yaw_noise_deg is not None):

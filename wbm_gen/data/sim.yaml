@@ -131,11 +131,23 @@ executor:
                              # within the ~1 mm the stud chamfers centre); two standard deviations of the held brick's place below that
   moved_tol: 0.001           # chosen (a quarter of the scorer's 4 mm): m: a placed brick observed to move farther during a
                              # step is listed as moved (at least 3 sigma of the perception's noise on a difference)
+  assumed_pose_sigma: 0.001  # chosen: m per axis: the perception noise the executor (and the env's scripted policy) ASSUMES
+                             # when it decides how many looks to take and how to weigh them; never the perception's true
+                             # sigma, which a robot does not know. 1 mm: the noisy perception's default, the error a
+                             # calibrated tabletop RGB-D pose estimate of a Duplo brick is usually quoted at (~1 mm)
 
 events:
   max_speed: 1.0             # chosen: m/s: a brick faster than this is an event (transport moves at 0.4 m/s)
   check_every: 5             # chosen: physics steps between checks (10 ms; a brick at 1 m/s moves 1 cm in between)
   merge_gap: 0.1             # chosen: s: detections of one kind and brick closer than this are one event
+
+env:
+  # The Gymnasium environment (wbm_gen/env/assembly.py): what a policy observes and when an episode ends.
+  perception_hz: 5.0         # chosen: Hz at which the state observation's brick poses are refreshed (a tabletop pose
+                             # estimator's usual rate); between updates the last report is repeated, bricks_age says how old
+  success_settle: 1.0        # chosen: s the target must stay built, the robot touching no brick, before an episode ends as a
+                             # success (as executor.settle_time, the runner's wait before it reads the final state: a
+                             # toppling 4x2 falls in ~0.3 s)
 
 controller:
   # The Panda's delta end-effector pose + gripper controller (wbm_gen/sim/controller.py), robosuite's

@@ -17,6 +17,7 @@ often the run was interrupted; the journal is removed once the dataset is in pla
 
 from __future__ import annotations
 
+import functools
 import json
 import re
 import shutil
@@ -49,7 +50,8 @@ EpisodeFn = Callable[[TaskRef, int, tuple, int, int], Episode]
 STATE_KEYS = ("robot0_eef_pos", "robot0_eef_quat", "robot0_gripper_qpos", "robot0_joint_pos", "robot0_joint_vel")
 
 
-def scripted_episode(task_ref: TaskRef, episode_seed: int, cameras: tuple[str, ...], size: int, fps: int) -> Episode:
+def scripted_episode(task_ref: TaskRef, episode_seed: int, cameras: tuple[str, ...], size: int, fps: int,
+                     assumed_noise_mm: float | None = None) -> Episode:
     """One episode of the env's scripted policy on ``task_ref`` (the producer ``wbm-gen demos`` uses).
 
     The task's :class:`wbm_gen.env.AssemblyEnv` (rgb observations at ``size`` px with ``cameras``, else state
@@ -58,13 +60,15 @@ def scripted_episode(task_ref: TaskRef, episode_seed: int, cameras: tuple[str, .
     stepped with :class:`wbm_gen.env.policies.ScriptedPolicy` until it succeeds, the policy has run its plan,
     or the tier's step budget ends, exactly as ``wbm-gen eval --policy scripted`` runs the episode. Row t of
     the episode is the observation the policy chose action t from, and action t (float32, as executed);
-    the episode keeps the final state it left.
+    the episode keeps the final state it left. ``assumed_noise_mm``: the policy's assumed perception noise
+    (:class:`wbm_gen.env.policies.ScriptedPolicy`; bind it with ``functools.partial``).
 
     Raises:
         UsageError: ``fps`` is not the controller's rate (the actions are 20 Hz deltas: a row per action).
     """
     from ..env.assembly import PROPRIO, AssemblyEnv, reset_options
     from ..env.policies import ScriptedPolicy
+    from ..env.rollout import reset_policy, rollout
     from ..sim.world.params import load_sim_params
 
     prm = load_sim_params()
@@ -74,25 +78,23 @@ def scripted_episode(task_ref: TaskRef, episode_seed: int, cameras: tuple[str, .
                          hint=f"use --fps {hz:g}")
     env = AssemblyEnv(task=task_ref.path, obs_mode="rgb" if cameras else "state", image_size=size,
                       brick_poses=True, render_mode=None, sim_params=prm)
-    policy = ScriptedPolicy(params=prm)
+    policy = ScriptedPolicy(params=prm, assumed_noise_mm=assumed_noise_mm)
     try:
         obs, info = env.reset(seed=episode_seed, options=reset_options(episode_seed))
-        policy.reset({**info, "episode_seed": episode_seed})
+        reset_policy(env, policy, episode_seed)  # the task spec, never info
         states, actions, frames = [], [], {c: [] for c in cameras}
-        success, detail = False, ""
-        while True:
-            action = np.asarray(policy.act(obs), dtype=np.float32)
-            states.append(np.concatenate([np.asarray(obs[k], np.float32).reshape(-1) for k in STATE_KEYS]))
+
+        def record(seen, action, _reward, _info) -> None:
+            states.append(np.concatenate([np.asarray(seen[k], np.float32).reshape(-1) for k in STATE_KEYS]))
             actions.append(action)
             for c in cameras:
-                frames[c].append(obs[f"{c}_image"])
-            obs, _, terminated, truncated, step_info = env.step(action)
-            if terminated or truncated or policy.done:
-                success = bool(step_info["success"])
-                if not success:
-                    detail = (f"not built after {len(actions)} steps ({step_info['bricks_placed']} bricks within "
-                              f"tolerance{', step budget spent' if truncated else ''})")
-                break
+                frames[c].append(seen[f"{c}_image"])
+
+        end = rollout(env, policy, obs, record)
+        success, detail = end.terminated, ""
+        if not success:
+            detail = (f"not built after {len(actions)} steps ({end.info['bricks_placed']} bricks within "
+                      f"tolerance{', step budget spent' if end.truncated else ''})")
         names = tuple(f"{k}.{i}" for k in STATE_KEYS for i in range(PROPRIO[k]))
         plan = policy.plan.to_dict() if policy.plan is not None else None
         final = env.final_state("wbm-gen demos (policy scripted, Franka Panda)").to_dict()
@@ -193,6 +195,9 @@ def _check_options(episodes_per_task: int, cameras: Sequence[str], size: int, fp
 
 
 def _producer_name(fn: EpisodeFn) -> str:
+    if isinstance(fn, functools.partial):  # bound options are part of the name: a resume with others is refused
+        bound = ", ".join(f"{k}={v!r}" for k, v in sorted(fn.keywords.items()))
+        return f"{_producer_name(fn.func)}({bound})"
     return f"{getattr(fn, '__module__', '?')}.{getattr(fn, '__qualname__', repr(fn))}"
 
 

@@ -23,30 +23,40 @@ key                      shape          dtype   meaning
 ``bricks_yaw``           (B,)           float64 perceived heading of each brick's x axis, rad (state)
 ``bricks_tilt``          (B,)           float64 perceived angle of its up axis from vertical, rad (state)
 ``bricks_present``       (B,)           int8    1 for a brick of this task, 0 for padding (state)
+``bricks_age``           (B,)           float64 s since the perception reported these poses, 0 when fresh (state)
 ======================== ============== ======= ===========================================================
 
 (``brick_poses=True`` adds the ``bricks_*`` keys in rgb mode too.)
 
-Bricks are in ``info["bricks"]`` order (the task's ``initial_blocks``), padded to ``B`` = ``max_bricks``.
+Bricks are in ``task_spec()["bricks"]`` order (the task's ``initial_blocks``), padded to ``B`` = ``max_bricks``.
 Their poses come from the perception module (``oracle``: exact; ``noisy``: seeded Gaussian errors per
-observation), never from the true state; state mode never renders.
+report), never from the true state, at the perception's own rate (``env.perception_hz`` in ``sim.yaml``,
+5 Hz): between reports the observation repeats the last one, the held brick's too, and ``bricks_age``
+says how old it is. State mode never renders.
 
 Action: ``Box(-1, 1, (7,))`` = ``[dx, dy, dz, dax, day, daz, grip]``, robosuite's OSC_POSE semantics at
 20 Hz (:mod:`wbm_gen.sim.control.arm`): up to 5 cm and 0.5 rad (axis-angle, world frame) per step from
 the commanded fingertip pose; grip -1 open, +1 closed.
 
-Reward: 1.0 on success (every target brick within the scoring tolerances, the product exactly the
-target, the robot not touching it: :func:`wbm_gen.scoring.score_task` on the state now), else 0;
-``reward_type="dense"`` gives the fraction of target connections realised (the scorer's accuracy).
-``terminated`` on success; ``truncated`` at the tier's step budget (``env.max_steps`` in the tier
-profile, ``wbm_gen/data/tiers/released.yaml``).
+Success: the scorer (:func:`wbm_gen.scoring.score_task`) passes the state (every target brick within the
+scoring tolerances, the product exactly the target, the robot touching no brick: it has let go) and has
+passed it at every step for ``env.success_settle`` s (``sim.yaml``, 1 s): a structure that topples right
+after the last brick is let go is no success. ``terminated`` then, and the episode is scored then;
+``truncated`` at the tier's step budget (``env.max_steps`` in the tier profile,
+``wbm_gen/data/tiers/released.yaml``). Reward: 1.0 at that success, else 0; ``reward_type="dense"`` gives
+the fraction of target connections realised (the scorer's accuracy) until then.
 
-``info``: at reset ``instruction`` (the task in plain language), ``task`` (key, tier, target bricks),
-``bricks`` (observation order: name, type, colour), ``robot`` (rates, action scales, gripper stroke,
-wrist range), ``perception``, ``max_steps``; every step also ``step``, ``sim_time``, ``success``,
-``bricks_placed`` (target bricks at their target pose), ``accuracy`` and ``events`` (new this step:
-the controller's joint-limit / unreachable goals and the monitor's fast or lost bricks and robot-brick
-contacts).
+What a policy may know is :meth:`AssemblyEnv.task_spec` (``wbm-gen eval`` hands a policy that and the
+observations, never ``info``): the instruction, the target, the bricks in observation order (name, type,
+colour), the robot's specification, the perception's rate and the step budget. Never the task file, the
+pick layout (the cameras and the perception see it) or the perception's error.
+
+``info`` is for logging: at reset ``instruction``, ``task`` (key, tier, target bricks), ``bricks``,
+``robot``, ``perception`` (its rate), ``max_steps``; every step also ``step``, ``sim_time``, and the
+simulator's truth: ``is_success`` and ``success`` (the same flag, Gymnasium-Robotics' and ManiSkill's
+names: the settled success above), ``bricks_placed`` (target bricks at their target pose), ``accuracy``
+and ``events`` (new this step: the controller's joint-limit / unreachable goals and the monitor's fast or
+lost bricks and robot-brick contacts).
 """
 
 from __future__ import annotations
@@ -61,9 +71,8 @@ import numpy as np
 from gymnasium import spaces
 
 from ..model.errors import UsageError
-from ..model.profile import WorkspaceProfile, load_profile, load_tier_profile
-from ..model.task import Task
-from ..model.taskset import TaskRef, TaskSet, load_taskset, task_key, tier_from_path
+from ..model.profile import WorkspaceProfile, load_profile
+from .tasks import Entry, entries, image_size as _image_size, step_budget  # noqa: F401  (step_budget re-exported)
 
 ENV_ID = "wbm_gen/Assembly-v0"
 OBS_MODES = ("rgb", "state")
@@ -72,71 +81,6 @@ CAMERAS = ("agentview", "eye_in_hand")
 PROPRIO = {"robot0_eef_pos": 3, "robot0_eef_quat": 4, "robot0_gripper_qpos": 2, "robot0_joint_pos": 7,
            "robot0_joint_vel": 7, "robot0_eef_force": 3, "robot0_eef_torque": 3, "robot0_eef_pos_cmd": 3,
            "robot0_eef_quat_cmd": 4, "robot0_joint_pos_cmd": 7}
-
-
-def step_budget(tier: int | None, tier_profile: str | Path = "released") -> int:
-    """The tier's episode step budget (``tiers.N.env.max_steps`` of the tier profile); an untiered task gets
-    the largest budget of the profile.
-
-    Raises:
-        ProfileError: the profile has no budget for that tier.
-    """
-    from ..model.errors import ProfileError
-
-    prof = load_tier_profile(tier_profile)
-    budgets = {k: (v.get("env") or {}).get("max_steps") for k, v in (prof.data.get("tiers") or {}).items()}
-    budgets = {k: int(v) for k, v in budgets.items() if v is not None}
-    if tier is None and budgets:
-        return max(budgets.values())
-    if tier not in budgets:
-        raise ProfileError(f"no step budget for tier {tier}", file=prof.source, path=f"$.tiers.{tier}.env.max_steps",
-                           hint="add 'env: {max_steps: N}' to the tier, or pass max_steps=")
-    return budgets[tier]
-
-
-class _Entry:
-    """One task the environment can lay out: key, tier, and the task (loaded and checked on first use)."""
-
-    def __init__(self, key: str, tier: int | None, path: str | None, task: Task | None = None):
-        self.key, self.tier, self.path, self._task = key, tier, path, task
-
-    def task(self, profile: WorkspaceProfile) -> Task:
-        if self._task is None:
-            from ..validators.precheck import load_checked_task
-
-            self._task = load_checked_task(self.path, profile)
-        if self._task.initial_blocks is None:
-            from ..model.errors import TaskError
-
-            raise TaskError("has no initial_blocks (a target-only solver input): give its ground_truth twin",
-                            file=self.path, path="$")
-        return self._task
-
-
-def _entries(task: Any, tasks: Any, profile: WorkspaceProfile) -> list[_Entry]:
-    if (task is None) == (tasks is None):
-        raise UsageError("give exactly one of task= (a task file or Task) and tasks= (a task set or paths)")
-    if task is not None:
-        if isinstance(task, Task):
-            from ..validators.precheck import check_task
-
-            key = task_key(task.path) if task.path else "task"
-            return [_Entry(key, tier_from_path(task.path) if task.path else None, task.path,
-                           check_task(task, profile))]
-        if isinstance(task, TaskRef):
-            return [_Entry(task.key, task.tier, str(task.path))]
-        tasks = [task]
-    ts = tasks if isinstance(tasks, TaskSet) else load_taskset(tasks)
-    if len(ts) == 0:
-        raise UsageError("the task set is empty")
-    return [_Entry(t.key, t.tier, str(t.path)) for t in ts]
-
-
-def _image_size(image_size: int | Sequence[int]) -> tuple[int, int]:
-    hw = (image_size, image_size) if isinstance(image_size, int) else tuple(image_size)
-    if len(hw) != 2 or not all(isinstance(v, (int, np.integer)) and 8 <= v <= 4096 for v in hw):
-        raise UsageError(f"image_size must be an int or (height, width), each 8..4096 pixels, got {image_size!r}")
-    return int(hw[0]), int(hw[1])
 
 
 class AssemblyEnv(gym.Env):
@@ -194,7 +138,7 @@ class AssemblyEnv(gym.Env):
         self.jitter = bool(jitter)
         self.brick_poses = obs_mode == "state" if brick_poses is None else bool(brick_poses)
         self._max_steps = max_steps
-        self.entries = _entries(task, tasks, self.profile)
+        self.entries = entries(task, tasks, self.profile)
         most = max(len(e.task(self.profile).initial_blocks) for e in self.entries)
         if max_bricks is not None and most > max_bricks:
             raise UsageError(f"max_bricks={max_bricks} is fewer than the {most} bricks of a task given")
@@ -202,7 +146,7 @@ class AssemblyEnv(gym.Env):
         self.action_space = spaces.Box(-1.0, 1.0, (7,), np.float32)
         self.observation_space = self._space()
         self._episode = None
-        self._entry: _Entry | None = None
+        self._entry: Entry | None = None
         self._frame: tuple[int, np.ndarray] | None = None
         # the cameras' renderer outlives an episode: the next one reuses it if its scene renders alike
         self._cameras: Any = None
@@ -224,6 +168,7 @@ class AssemblyEnv(gym.Env):
             b = self.max_bricks
             d["bricks_pos"], d["bricks_yaw"], d["bricks_tilt"] = f(b, 3), f(b), f(b)
             d["bricks_present"] = spaces.Box(0, 1, (b,), np.int8)
+            d["bricks_age"] = spaces.Box(0.0, np.inf, (b,), np.float64)
         return spaces.Dict(d)
 
     # ---------------------------------------------------------------- reset
@@ -261,25 +206,37 @@ class AssemblyEnv(gym.Env):
                                       pose_noise_mm=self.noise[0], yaw_noise_deg=self.noise[1],
                                       width=self.width, height=self.height, renderer=self._cameras)
         self._steps = 0
+        #: simulated time since which the scorer has passed the state at every step (None: it does not now)
+        self._success_since: float | None = None
         self._seen_events = 0
         self._score_key: Any = None
         self._score: Any = None
         self._t0 = time.perf_counter()
         self.max_steps = self._max_steps or step_budget(entry.tier, self.tier_profile)
         obs = self._observe()
-        return obs, self._reset_info(task)
+        spec = self.task_spec()
+        return obs, {**spec, "task": {"key": entry.key, **spec["task"]}, **self._metrics(self._outcome(), [], False)}
 
-    def _reset_info(self, task: Task) -> dict[str, Any]:
+    def task_spec(self) -> dict[str, Any]:
+        """What a policy may know of the episode besides its observations (``wbm-gen eval`` hands it this).
+
+        Returns:
+            ``instruction`` (the target in plain language), ``task`` (``tier``, target ``blocks``), ``bricks``
+            (observation order: name, type, colour), ``robot`` (rates, action scales, gripper stroke, wrist
+            range), ``perception`` (``rate_hz``), ``max_steps``. Not the task file, its key or the pick layout
+            (the cameras see it), nor the perception's error (a robot does not know it).
+        """
         from .instruction import instruction
 
+        if self._episode is None:
+            raise UsageError("call reset() before task_spec()")
         e, ep = self._entry, self._episode
+        task = e.task(self.profile)
         kinds = {b.name: b for b in task.initial_blocks}
-        s = self._outcome()
         return {"instruction": instruction(task, self.profile),
-                "task": {"key": e.key, "tier": e.tier, "path": e.path, "blocks": [b.to_dict() for b in task.blocks]},
+                "task": {"tier": e.tier, "blocks": [b.to_dict() for b in task.blocks]},
                 "bricks": [{"name": n, "type": kinds[n].type, "color": kinds[n].color} for n in ep.bricks],
-                "robot": ep.robot_spec(), "perception": ep.perception.describe(), "max_steps": self.max_steps,
-                **self._metrics(s, [])}
+                "robot": ep.robot_spec(), "perception": {"rate_hz": ep.perception_hz}, "max_steps": self.max_steps}
 
     # ----------------------------------------------------------------- step
     def step(self, action):
@@ -294,14 +251,32 @@ class AssemblyEnv(gym.Env):
         mon = self._episode.monitor.events
         events += [ev.to_dict() for ev in mon[self._seen_events:]]
         self._seen_events = len(mon)
-        reward = 1.0 if s.success else (float(s.accuracy) if self.reward_type == "dense" else 0.0)
-        terminated = bool(s.success)
+        # a success counts once it has held for the settle time: the scorer's verdict (robot let go included) at
+        # every step since; a structure that topples after the last brick is let go never gets there
+        now = self._episode.time
+        if not s.success:
+            self._success_since = None
+        elif self._success_since is None:
+            self._success_since = now
+        terminated = self._success_since is not None and now - self._success_since >= self._settle - 1e-9
+        reward = 1.0 if terminated else (float(s.accuracy) if self.reward_type == "dense" else 0.0)
         truncated = not terminated and self._steps >= self.max_steps
-        return obs, reward, terminated, truncated, self._metrics(s, events)
+        return obs, reward, terminated, truncated, self._metrics(s, events, terminated)
 
-    def _metrics(self, s, events: list[dict[str, Any]]) -> dict[str, Any]:
-        return {"step": self._steps, "sim_time": round(self._episode.time, 4), "success": bool(s.success),
-                "bricks_placed": int(s.bricks_ok), "accuracy": float(s.accuracy), "events": events}
+    @property
+    def _settle(self) -> float:
+        return float(self._episode.params.env_params.success_settle)
+
+    @property
+    def success_pending(self) -> bool:
+        """The scorer passes the state now but it has not held for ``env.success_settle`` yet: an episode whose
+        policy is done is stepped on until it settles or fails (:func:`wbm_gen.env.evaluate.rollout`)."""
+        return self._success_since is not None and self._episode.time - self._success_since < self._settle - 1e-9
+
+    def _metrics(self, s, events: list[dict[str, Any]], success: bool) -> dict[str, Any]:
+        return {"step": self._steps, "sim_time": round(self._episode.time, 4), "is_success": bool(success),
+                "success": bool(success), "bricks_placed": int(s.bricks_ok), "accuracy": float(s.accuracy),
+                "events": events}
 
     def _observe(self) -> dict[str, np.ndarray]:
         ep = self._episode
@@ -313,12 +288,13 @@ class AssemblyEnv(gym.Env):
         if self.brick_poses:
             b = self.max_bricks
             pos, yaw, tilt = np.zeros((b, 3)), np.zeros(b), np.zeros(b)
-            present = np.zeros(b, np.int8)
-            seen = ep.perceived()
+            present, age = np.zeros(b, np.int8), np.zeros(b)
+            seen, old = ep.perceived()
             for k, name in enumerate(ep.bricks):
                 o = seen[name]
                 pos[k], yaw[k], tilt[k], present[k] = o.pos, math.radians(o.yaw), math.radians(o.tilt), 1
-            obs.update(bricks_pos=pos, bricks_yaw=yaw, bricks_tilt=tilt, bricks_present=present)
+                age[k] = round(old, 9)
+            obs.update(bricks_pos=pos, bricks_yaw=yaw, bricks_tilt=tilt, bricks_present=present, bricks_age=age)
         return obs
 
     # -------------------------------------------------------------- outcome

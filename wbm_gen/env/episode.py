@@ -43,12 +43,14 @@ class PolicyEpisode:
         width, height: Camera image size (pixels).
         renderer: The cameras' renderer to draw with (of that size; kept by the caller across episodes, it is not
             closed with this one); default: one of its own, made at the first picture.
+        perception_hz: How often the perception reports (Hz; default ``env.perception_hz`` of ``params``):
+            :meth:`perceived` repeats its last report in between.
     """
 
     def __init__(self, task: Task, profile: WorkspaceProfile | None = None, params: SimParams | None = None, *,
                  perception: str = ORACLE, seed: int | None = None, pose_noise_mm: float = 0.0,
                  yaw_noise_deg: float = 0.0, width: int = 128, height: int = 128,
-                 renderer: CameraRenderer | None = None):
+                 renderer: CameraRenderer | None = None, perception_hz: float | None = None):
         from ..sim.robots import make_robot, make_scene
         from ..sim.run.events import EventMonitor
         from ..sim.run.runner import physics_with
@@ -65,6 +67,15 @@ class PolicyEpisode:
                                           yaw_noise_deg=yaw_noise_deg)
         self.width, self.height = int(width), int(height)
         self._renderer, self._owns_renderer = renderer, renderer is None
+        hz = self.params.env_params.perception_hz if perception_hz is None else float(perception_hz)
+        if not (np.isfinite(hz) and hz > 0):
+            from ..model.errors import UsageError
+
+            raise UsageError(f"the perception rate must be a finite number of Hz > 0, got {perception_hz!r}",
+                             hint="set env.perception_hz in the simulation parameters (sim.yaml)")
+        self.perception_hz = float(hz)
+        #: (the perception's last report, the simulated time it was made at, when the next one is due)
+        self._report: tuple[dict[str, Observed], float, float] | None = None
         #: brick name -> (its pose's bytes, the brick as observed then): see :meth:`observed_bricks`
         self._observed: dict[str, tuple[bytes, Any]] = {}
 
@@ -95,9 +106,21 @@ class PolicyEpisode:
         down), and the controller's commanded pose and joints."""
         return self.robot.proprioception()
 
-    def perceived(self) -> dict[str, Observed]:
-        """Every brick as the perception module reports it now (the true state never leaves this module)."""
-        return self.perception.observe()
+    def perceived(self) -> tuple[dict[str, Observed], float]:
+        """Every brick as the perception module last reported it, and how long ago (s).
+
+        The perception reports at its own rate (:attr:`perception_hz`), on a grid of simulated time (k / rate), not
+        at every control tick: between reports the last one is repeated, the held brick's pose too, so no brick is
+        known better or more often than a camera-based estimator would give. The true state never leaves this
+        module.
+        """
+        now, period = self.time, 1.0 / self.perception_hz
+        if self._report is None or now >= self._report[2] - 1e-9:
+            # the next report is due at the first grid point after now (1e-9 s: float sums of 2 ms physics steps)
+            due = (np.floor(now / period + 1e-9) + 1.0) * period
+            self._report = (self.perception.observe(), now, float(due))
+        seen, at, _ = self._report
+        return seen, now - at
 
     def images(self, cameras: Sequence[str] = CAMERAS, depth: bool = False,
                segmentation: bool = False) -> dict[str, np.ndarray]:

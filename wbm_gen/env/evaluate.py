@@ -2,9 +2,10 @@
 
 Per task and episode ``k`` (``episodes_per_task`` K), the environment is reset with the seed
 :func:`wbm_gen.runtime.seeds.episode_seed` ``(seed, key, k)`` and :func:`~.assembly.reset_options`, the
-policy is reset with the reset's ``info`` (plus ``episode_seed``) and acts (float32 actions, the action
-space's dtype) until the episode terminates (success), is truncated (the tier's step budget) or the policy
-says it is ``done``. Episode ``k`` of a task with ``--seed S`` is episode ``k`` of ``wbm-gen demos --seed
+policy is reset with the task spec (:meth:`~.assembly.AssemblyEnv.task_spec`, plus ``episode_seed``; never the
+env's ``info``) and acts on the observations (float32 actions, the action space's dtype) until the episode
+terminates (a settled success), is truncated (the tier's step budget) or the policy says it is ``done``
+(:func:`.rollout.rollout`: a success still settling then is stepped on until it settles or fails). Episode ``k`` of a task with ``--seed S`` is episode ``k`` of ``wbm-gen demos --seed
 S``: the scripted policy takes the same actions and leaves the same final state. The state at the end is
 scored with the scorer (:func:`wbm_gen.scoring.score_task`) and, with ``out_dir``, written as
 ``<key>.final.yaml`` (the scorer's format: ``wbm-gen score`` reads it), ``<key>.run.json`` (the episode
@@ -38,6 +39,7 @@ from ..runtime.pool import check_backend, completed_jobs
 from ..runtime.seeds import episode_seed
 from .assembly import OBS_MODES, AssemblyEnv, reset_options
 from .policies import policy_name, resolve_policy
+from .rollout import reset_policy, rollout
 
 RAN, ERROR = "ran", "error"
 #: Video frame rate: the control rate, one frame per step.
@@ -140,11 +142,11 @@ def mp4_bytes(frames: Sequence[np.ndarray], fps: int = VIDEO_FPS) -> bytes:
 _POLICIES: dict[Any, Any] = {}
 
 
-def _policy(spec: Any, seed: int | None):
+def _policy(spec: Any, seed: int | None, assumed_noise_mm: float | None = None):
     """The policy of ``spec`` for this process (made once: a learned policy loads its weights once)."""
-    k = spec if isinstance(spec, str) else id(spec)
+    k = (spec if isinstance(spec, str) else id(spec), assumed_noise_mm)
     if k not in _POLICIES:
-        _POLICIES[k] = resolve_policy(spec, seed=seed)
+        _POLICIES[k] = resolve_policy(spec, seed=seed, assumed_noise_mm=assumed_noise_mm)
     return _POLICIES[k]
 
 
@@ -156,32 +158,29 @@ def run_episode(job: dict[str, Any]) -> EpisodeRecord:
                         obs_mode=job["obs_mode"], seed=episode_seed(job["seed"], job["key"], job["episode"]))
     env = policy = None
     try:
-        policy = _policy(job["policy"], job["seed"])
+        policy = _policy(job["policy"], job["seed"], job.get("assumed_noise_mm"))
         env = AssemblyEnv(task=job["path"], obs_mode=job["obs_mode"], image_size=job["image_size"],
                           max_steps=job["max_steps"], perception=job["perception"][0],
                           pose_noise_mm=job["perception"][1], yaw_noise_deg=job["perception"][2],
                           render_mode="rgb_array")
-        obs, info = env.reset(seed=rec.seed, options=reset_options(rec.seed, jitter=job["seed"] is not None))
+        obs, _ = env.reset(seed=rec.seed, options=reset_options(rec.seed, jitter=job["seed"] is not None))
         frames = [env.render()] if job["video"] else []
-        policy.reset({**info, "episode_seed": rec.seed})
-        while True:
-            # the action space's dtype: the env is stepped with exactly what a dataset of the episode records
-            action = np.asarray(policy.act(obs), dtype=np.float32)
-            obs, reward, terminated, truncated, info = env.step(action)
+        reset_policy(env, policy, rec.seed)  # the task spec: the policy never sees info (the simulator's truth)
+
+        def log(_seen, action, reward, info) -> None:
             rec.steps += 1
-            rec.reward += float(reward)
+            rec.reward += reward
             row = {"step": rec.steps, "action": [round(float(v), 6) for v in action.reshape(-1)],
-                   "reward": float(reward), "bricks_placed": info["bricks_placed"]}
+                   "reward": reward, "bricks_placed": info["bricks_placed"]}
             if info["events"]:
                 row["events"] = info["events"]
                 rec.events += info["events"]
             rec.log.append(row)
             if job["video"]:
                 frames.append(env.render())
-            rec.policy_done = bool(getattr(policy, "done", False))
-            if terminated or truncated or rec.policy_done:
-                rec.terminated, rec.truncated = bool(terminated), bool(truncated)
-                break
+
+        end = rollout(env, policy, obs, log)
+        rec.terminated, rec.truncated, rec.policy_done = end.terminated, end.truncated, end.policy_done
         rec.planning_s = getattr(policy, "planning_s", None)
         rec.sim_s = env.episode.time
         rec.wall_s = time.perf_counter() - t0
@@ -229,7 +228,7 @@ def evaluate(paths: Any, policy: Any = "scripted", *, episodes_per_task: int = 1
              force: bool = False, progress: Callable[[int, int], None] | None = None, image_size: int = 128,
              max_steps: int | None = None, perception: str = "oracle", pose_noise_mm: float | None = None,
              yaw_noise_deg: float | None = None, backend: str = "local",
-             ray_address: str | None = None) -> list[EpisodeRecord]:
+             ray_address: str | None = None, assumed_noise_mm: float | None = None) -> list[EpisodeRecord]:
     """Run ``policy`` on every task of ``paths`` for ``episodes_per_task`` episodes each, and score them.
 
     Args:
@@ -250,6 +249,8 @@ def evaluate(paths: Any, policy: Any = "scripted", *, episodes_per_task: int = 1
         perception, pose_noise_mm, yaw_noise_deg: As for ``wbm-gen run``.
         backend, ray_address: ``local`` processes or ``ray`` (one Ray task per episode;
             :mod:`wbm_gen.runtime.pool`).
+        assumed_noise_mm: The scripted policy's assumed perception noise, mm per axis (default:
+            ``executor.assumed_pose_sigma``; never the perception's true noise).
 
     Returns:
         One record per episode, in task order then episode order.
@@ -258,7 +259,8 @@ def evaluate(paths: Any, policy: Any = "scripted", *, episodes_per_task: int = 1
         UsageError: bad arguments, a policy that cannot be loaded, paths that hold no task.
         OutputExistsError: an output exists and ``force`` is False (before anything runs).
     """
-    from ..sim.sensors.perception import check_perception
+    from ..sim.sensors.perception import assumed_sigma, check_perception
+    from ..sim.world.params import load_sim_params
 
     if not (isinstance(episodes_per_task, int) and episodes_per_task >= 1):
         raise UsageError(f"episodes per task must be an integer >= 1, got {episodes_per_task!r}")
@@ -276,7 +278,8 @@ def evaluate(paths: Any, policy: Any = "scripted", *, episodes_per_task: int = 1
         raise UsageError("the scripted policy plans from perceived brick poses, which only state observations "
                          "carry: use --obs state (obs_mode='state')")
     check_perception(perception, pose_noise_mm, yaw_noise_deg)
-    _policy(policy, seed)  # a policy that does not load is one usage error, before anything runs
+    assumed_sigma(assumed_noise_mm, load_sim_params())
+    _policy(policy, seed, assumed_noise_mm)  # a policy that does not load is one usage error, before anything runs
     tasks = paths if isinstance(paths, TaskSet) else load_taskset(paths)
     multi = episodes_per_task > 1
     jobs = []
@@ -287,6 +290,7 @@ def evaluate(paths: Any, policy: Any = "scripted", *, episodes_per_task: int = 1
                          "policy": policy, "policy_name": policy_name(policy), "seed": seed, "obs_mode": obs_mode,
                          "image_size": image_size, "max_steps": max_steps,
                          "perception": (perception, pose_noise_mm, yaw_noise_deg), "video": video,
+                         "assumed_noise_mm": assumed_noise_mm,
                          "out_dir": None if out_dir is None else str(out_dir), "force": force})
     if out_dir is None:
         return _run_jobs(jobs, workers, progress, backend, ray_address)

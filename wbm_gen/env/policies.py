@@ -1,15 +1,18 @@
 """Policies for :class:`~wbm_gen.env.assembly.AssemblyEnv`: the protocol, the shipped ones, and loading one by name.
 
-A policy is any object with ``reset(info)`` (called with the reset's ``info`` before an episode) and
+A policy is any object with ``reset(spec)`` (called before an episode with the task spec,
+:meth:`wbm_gen.env.assembly.AssemblyEnv.task_spec`, plus ``episode_seed``: never the env's ``info``) and
 ``act(obs) -> action`` (a 7-vector in [-1, 1]), or a plain callable ``f(obs) -> action``. A policy may
 set ``done = True`` to end its episode early (the scripted one does when its plan is finished).
 
 - ``scripted``: the honest plan executor (:mod:`wbm_gen.sim.executor`) as a closed-loop policy. It
-  plans from ``info["task"]`` (the target) and drives the executor through the runner's own motion driver
+  plans from ``spec["task"]`` (the target) and drives the executor through the runner's own motion driver
   (:class:`wbm_gen.sim.control.driver.MotionDriver`): each :meth:`ScriptedPolicy.act` hands the driver the
   observation and returns the one action it makes of it, synchronously (no thread). Proprioception and
-  brick poses come from the observation only (state mode).
-- ``random``: uniform actions from a numpy Generator seeded by ``info["episode_seed"]`` (else its own seed).
+  brick poses come from the observation only (state mode); a look the executor takes waits for the
+  perception's next report (``bricks_age`` 0). It assumes a perception noise (``executor.assumed_pose_sigma``
+  or ``assumed_noise_mm``), never the perception's true one.
+- ``random``: uniform actions from a numpy Generator seeded by ``spec["episode_seed"]`` (else its own seed).
 - ``module:attr``: an object, class (instantiated without arguments) or callable on the Python path.
 """
 
@@ -28,9 +31,9 @@ SHIPPED = ("scripted", "random")
 
 @runtime_checkable
 class Policy(Protocol):
-    """What :func:`wbm_gen.env.evaluate` drives: ``reset(info)`` per episode, ``act(obs)`` per step."""
+    """What :func:`wbm_gen.env.evaluate` drives: ``reset(spec)`` per episode, ``act(obs)`` per step."""
 
-    def reset(self, info: Mapping[str, Any]) -> None: ...
+    def reset(self, spec: Mapping[str, Any]) -> None: ...
     def act(self, obs: Mapping[str, np.ndarray]) -> np.ndarray: ...
 
 
@@ -40,7 +43,7 @@ class CallablePolicy:
     def __init__(self, fn: Callable[[Mapping[str, np.ndarray]], Any], name: str = "callable"):
         self.fn, self.name = fn, name
 
-    def reset(self, info: Mapping[str, Any]) -> None:
+    def reset(self, spec: Mapping[str, Any]) -> None:
         pass
 
     def act(self, obs: Mapping[str, np.ndarray]) -> np.ndarray:
@@ -48,10 +51,10 @@ class CallablePolicy:
 
 
 class RandomPolicy:
-    """Uniform actions in [-1, 1]^7 from a numpy Generator (reseeded at each reset from ``info["episode_seed"]``).
+    """Uniform actions in [-1, 1]^7 from a numpy Generator (reseeded at each reset from ``spec["episode_seed"]``).
 
     Args:
-        seed: The Generator's seed when ``info`` carries no ``episode_seed``.
+        seed: The Generator's seed when ``spec`` carries no ``episode_seed``.
     """
 
     name = "random"
@@ -60,8 +63,8 @@ class RandomPolicy:
         self.seed = seed
         self.rng = np.random.default_rng(seed)
 
-    def reset(self, info: Mapping[str, Any]) -> None:
-        self.rng = np.random.default_rng(info.get("episode_seed", self.seed))
+    def reset(self, spec: Mapping[str, Any]) -> None:
+        self.rng = np.random.default_rng(spec.get("episode_seed", self.seed))
 
     def act(self, obs: Mapping[str, np.ndarray]) -> np.ndarray:
         return self.rng.uniform(-1.0, 1.0, 7)
@@ -71,9 +74,16 @@ class ObservedPerception:
     """The perception module's reports as the state observation carries them (``bricks_*``).
 
     Args:
-        names: Brick names in observation order (``info["bricks"]``).
+        names: Brick names in observation order (``spec["bricks"]``).
         latest: Returns the latest observation.
     """
+
+    def fresh(self) -> bool:
+        """The latest observation's brick poses were reported at this tick (``bricks_age`` 0): the motion driver
+        holds still until then before it lets the executor look (a camera's next frame)."""
+        o = self._latest()
+        return "bricks_age" not in o or not np.any(np.asarray(o["bricks_age"]) > 0)
+
 
     def __init__(self, names: Iterable[str], latest: Callable[[], Mapping[str, np.ndarray]]):
         self._names = list(names)
@@ -106,6 +116,8 @@ class ScriptedPolicy:
     Args:
         profile: Workspace profile (default: the shipped one).
         params: Simulation parameters for the executor (default: the shipped ones).
+        assumed_noise_mm: The perception noise (mm per axis) the executor assumes (default:
+            ``executor.assumed_pose_sigma`` of ``params``).
 
     Attributes:
         done: The plan has been run to its end (then each action holds the pose).
@@ -115,12 +127,15 @@ class ScriptedPolicy:
 
     name = "scripted"
 
-    def __init__(self, profile=None, params=None):
+    def __init__(self, profile=None, params=None, assumed_noise_mm: float | None = None):
         from ..model.profile import load_profile
+        from ..sim.sensors.perception import assumed_sigma
         from ..sim.world.params import load_sim_params
 
         self.profile = profile or load_profile()
         self.params = params or load_sim_params()
+        #: The perception noise (m per axis) the executor assumes.
+        self.pose_sigma = assumed_sigma(assumed_noise_mm, self.params)
         self.done = False
         self.outcomes: list = []
         self.plan = None
@@ -128,8 +143,9 @@ class ScriptedPolicy:
         self._driver = None
         self._planner = None
 
-    def reset(self, info: Mapping[str, Any]) -> None:
-        """Solve the new episode's target and start the executor on it."""
+    def reset(self, spec: Mapping[str, Any]) -> None:
+        """Solve the new episode's target (``spec``: :meth:`~wbm_gen.env.assembly.AssemblyEnv.task_spec`) and start
+        the executor on it."""
         import time
 
         from ..model.task import Brick, Task
@@ -139,12 +155,12 @@ class ScriptedPolicy:
         from ..sim.executor.process import Executor
         from ..sim.robots.kinematics import build_robot
 
-        t = info["task"]
+        t = spec["task"]
         task = Task(tuple(Brick(b["name"], b["type"], b["color"], tuple(b["pos"]), tuple(b["rotation"]))
-                          for b in t["blocks"]), None, t.get("path"))
+                          for b in t["blocks"]), None, None)
         self.task = task
         t0 = time.perf_counter()
-        self.plan = solve(task, self.profile, task_path=t.get("path"))
+        self.plan = solve(task, self.profile)
         self.planning_s = time.perf_counter() - t0
         self.done = not self.plan.certified
         self.outcomes = []
@@ -153,11 +169,9 @@ class ScriptedPolicy:
         self._obs: Mapping[str, np.ndarray] = {}
         if self._planner is None:
             self._planner = WristPlanner(build_robot(self.profile), self.params)
-        seen = ObservedPerception([b["name"] for b in info["bricks"]], lambda: self._obs)
-        self._driver = MotionDriver(info["robot"], self.params, seen, self._planner)
-        p = info.get("perception") or {}
-        sigma = float(p.get("pose_noise_mm", 0.0)) / 1000.0 if p.get("name") == "noisy" else 0.0
-        ex = Executor(self._driver.state, task, self.profile, self.params, pose_sigma=sigma)
+        seen = ObservedPerception([b["name"] for b in spec["bricks"]], lambda: self._obs)
+        self._driver = MotionDriver(spec["robot"], self.params, seen, self._planner)
+        ex = Executor(self._driver.state, task, self.profile, self.params, pose_sigma=self.pose_sigma)
         self._driver.start(ex.run_plan(self.plan))
 
     def act(self, obs: Mapping[str, np.ndarray]) -> np.ndarray:
@@ -180,11 +194,13 @@ class ScriptedPolicy:
         """Nothing to stop: the policy runs in the caller's thread."""
 
 
-def resolve_policy(spec: Any, *, seed: int | None = 0, profile=None, params=None):
+def resolve_policy(spec: Any, *, seed: int | None = 0, profile=None, params=None,
+                   assumed_noise_mm: float | None = None):
     """A :class:`Policy` from ``scripted``, ``random``, ``module:attr``, or an object / callable given in code.
 
     ``module:attr`` is imported with importlib; a class is instantiated without arguments; an object with
     ``act`` is used as it is (``reset`` optional), any other callable is wrapped as ``f(obs) -> action``.
+    ``assumed_noise_mm``: the scripted policy's assumed perception noise (see :class:`ScriptedPolicy`).
 
     Raises:
         UsageError: an unknown name, a module that does not import, an attribute that is missing or has no ``act``.
@@ -192,7 +208,7 @@ def resolve_policy(spec: Any, *, seed: int | None = 0, profile=None, params=None
     if not isinstance(spec, str):
         return _as_policy(spec, getattr(spec, "name", type(spec).__name__))
     if spec == "scripted":
-        return ScriptedPolicy(profile, params)
+        return ScriptedPolicy(profile, params, assumed_noise_mm)
     if spec == "random":
         return RandomPolicy(seed)
     if ":" not in spec:
@@ -220,12 +236,12 @@ def resolve_policy(spec: Any, *, seed: int | None = 0, profile=None, params=None
 def _as_policy(obj: Any, name: str):
     if hasattr(obj, "act") and callable(obj.act):
         if not hasattr(obj, "reset"):
-            obj.reset = lambda info: None
+            obj.reset = lambda spec: None
         return obj
     if callable(obj):
         return CallablePolicy(obj, name)
     raise UsageError(f"policy {name!r} has no act(obs) method and is not callable",
-                     hint="give an object with reset(info) and act(obs) -> action, or a function obs -> action")
+                     hint="give an object with reset(spec) and act(obs) -> action, or a function obs -> action")
 
 
 def policy_name(spec: Any) -> str:

@@ -80,7 +80,8 @@ class MotionDriver:
             ``max_opening``).
         params: Simulation parameters (``controller``: move acceleration and tolerances; ``gripper``: grip
             force, finger spring, closing speed).
-        perception: What ``Observe`` commands read (``observe(names) -> {name: Observed}``).
+        perception: What ``Observe`` commands read (``observe(names) -> {name: Observed}``); one with a
+            ``fresh() -> bool`` is waited for, tick by tick, until it says its report is new.
         planner: The robot's heading planner (None: every heading is fine, e.g. the mocap hand).
         on_phase: Called with (state, brick) for each ``Phase`` command (the runner's event monitor).
         on_report: Called with each ``Report``'s outcome (progress, the runner's diagnostics).
@@ -179,6 +180,11 @@ class MotionDriver:
             self._set(cmd.pos, cmd.yaw, None)
             return None
         if isinstance(cmd, Observe):
+            # a perception that reports at its own rate (the environment's, seen through its observations) is
+            # awaited, the hand held as in a Wait: a look is a new report, not the last one again
+            fresh = getattr(self.perception, "fresh", None)
+            while fresh is not None and not fresh():
+                yield self._action()
             return self.perception.observe(None if cmd.names is None else list(cmd.names))
         if isinstance(cmd, Phase):
             if self.on_phase is not None:

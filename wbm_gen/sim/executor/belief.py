@@ -25,7 +25,8 @@ class Belief:
         task: The task (its target).
         profile: Workspace profile.
         params: Simulation parameters (the ``executor`` section).
-        pose_sigma: The perception's planar noise (m per axis) assumed (0: exact).
+        pose_sigma: The perception's planar noise (m per axis) assumed (0: exact): a setting
+            (``executor.assumed_pose_sigma``), never the perception's true noise.
     """
 
     def __init__(self, task: Task, profile: WorkspaceProfile, params: SimParams, pose_sigma: float = 0.0):

@@ -49,7 +49,8 @@ class Executor(Belief):
         profile: Workspace profile.
         params: Simulation parameters (the ``executor`` section).
         pose_sigma: The perception's planar noise (m per axis) the executor assumes: it sets how many looks at a
-            held brick are taken and how they are weighed (0: exact).
+            held brick are taken and how they are weighed (0: exact). A setting (``executor.assumed_pose_sigma``),
+            never the perception's true noise.
 
     Whenever it enters a state it yields ``Phase(state, brick)``, and after each plan step ``Report(outcome)``:
     whoever drives it may watch (the runner's event monitor, progress); the executor holds no callback.

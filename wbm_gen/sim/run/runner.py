@@ -22,7 +22,7 @@ from .record import ERROR, INFEASIBLE, RAN, ROBOT, RunRecord  # noqa: F401  (re-
 from .report import render_table, summary_rows  # noqa: F401  (re-exported)
 from ..robots import DEFAULT, ROBOTS, check_robot, make_robot, make_scene  # noqa: F401  (re-exported)
 from ..world.params import SimParams, load_sim_params
-from ..sensors.perception import KINDS, NOISY, ORACLE, check_perception  # noqa: F401  (re-exported)
+from ..sensors.perception import KINDS, NOISY, ORACLE, assumed_sigma, check_perception  # noqa: F401  (re-exported)
 from ..world.layout import jitter_initial  # noqa: F401  (re-exported)
 from ...runtime.seeds import episode_seed
 
@@ -103,7 +103,8 @@ def run_task(path: str | Path, plan: Plan | str | Path | None = None, *, profile
              seed: int | None = None, score: bool = True, force: bool = False,
              on_step: Callable[[StepOutcome], None] | None = None, key: str | None = None,
              perception: str = ORACLE, pose_noise_mm: float | None = None,
-             yaw_noise_deg: float | None = None, robot: str = ROBOT) -> RunRecord:
+             yaw_noise_deg: float | None = None, robot: str = ROBOT,
+             assumed_noise_mm: float | None = None) -> RunRecord:
     """Run one ground-truth task in simulation and score it.
 
     Args:
@@ -125,6 +126,8 @@ def run_task(path: str | Path, plan: Plan | str | Path | None = None, *, profile
         yaw_noise_deg: Noisy perception's yaw standard deviation (deg; default 1).
         robot: ``hand`` (the mocap hand) or ``panda`` (the Panda scene, driven through
             :class:`..robots.panda.Panda`); the executor is the same.
+        assumed_noise_mm: The planar perception noise (mm per axis) the executor assumes (default:
+            ``executor.assumed_pose_sigma``); never the perception's true one, which a robot does not know.
 
     Returns:
         The run record; user-caused problems (unreadable task, one that fails the checks a run
@@ -142,6 +145,9 @@ def run_task(path: str | Path, plan: Plan | str | Path | None = None, *, profile
         pose_mm, yaw_deg = check_perception(perception, pose_noise_mm, yaw_noise_deg)
         rec.perception = {"name": perception, "pose_noise_mm": pose_mm, "yaw_noise_deg": yaw_deg,
                           "seed": (0 if seed is None else seed) if perception == NOISY else None}
+        # the executor is told an assumed noise, not the perception's true one (a robot does not know its camera's)
+        assumed = assumed_sigma(assumed_noise_mm, prm)
+        rec.perception["assumed_pose_sigma_mm"] = assumed * 1000.0
         if out_dir is not None and not force:
             refuse_existing_outputs(rec.task, out_dir, render)  # before simulating: a refusal costs nothing
         task, plan_obj = _task_and_plan(p, plan, prof, rec)
@@ -166,7 +172,7 @@ def run_task(path: str | Path, plan: Plan | str | Path | None = None, *, profile
 
     seen = make_perception(perception, scene, seed=ep_seed, pose_noise_mm=pose_mm, yaw_noise_deg=yaw_deg)
     rec.perception["note"] = seen.describe()["note"]
-    _execute(scene, task, plan_obj, seen, pose_mm / 1000.0, rec, on_step)
+    _execute(scene, task, plan_obj, seen, assumed, rec, on_step)
     rec.wall_s = time.perf_counter() - t0
     final = final_state_of(scene, rec)
     if score:
@@ -268,7 +274,7 @@ def _worker(job: tuple) -> RunRecord:
     prm = load_sim_params(params_path) if params_path else None
     return run_task(path, plan, profile=prof, params=prm, out_dir=out_dir, render=render, seed=seed, force=force,
                     key=key, perception=seeing[0], pose_noise_mm=seeing[1], yaw_noise_deg=seeing[2],
-                    robot=robot)
+                    robot=robot, assumed_noise_mm=seeing[3])
 
 
 def run_files(paths: Sequence[str | Path] | TaskSet, plans_dir: str | Path | None = None, *, workers: int = 1,
@@ -277,7 +283,7 @@ def run_files(paths: Sequence[str | Path] | TaskSet, plans_dir: str | Path | Non
               progress: Callable[[int, int], None] | None = None,
               sim_params_path: str | None = None, perception: str = ORACLE, pose_noise_mm: float | None = None,
               yaw_noise_deg: float | None = None, robot: str = ROBOT, backend: str = "local",
-              ray_address: str | None = None) -> list[RunRecord]:
+              ray_address: str | None = None, assumed_noise_mm: float | None = None) -> list[RunRecord]:
     """Run every task of a set (its ground-truth files), in ``workers`` processes; records in task order.
 
     ``paths`` are task files, folders, release roots or globs (see
@@ -286,7 +292,7 @@ def run_files(paths: Sequence[str | Path] | TaskSet, plans_dir: str | Path | Non
     workspace profile / simulation-parameter file (None: the shipped ones); each worker loads
     them. A task whose plan file is missing from ``plans_dir`` is an ``error`` record, not a
     silent solve. Outputs are named by task key: ``out_dir/tierN/task_NNN.final.yaml``.
-    ``perception``, ``pose_noise_mm``, ``yaw_noise_deg``, ``robot``: as for :func:`run_task`.
+    ``perception``, ``pose_noise_mm``, ``yaw_noise_deg``, ``robot``, ``assumed_noise_mm``: as for :func:`run_task`.
     ``backend``: ``local`` (processes) or ``ray`` (one Ray task per task, on a local cluster of ``workers``
     CPUs or the one at ``ray_address``; :mod:`wbm_gen.runtime.pool`); the records are the same either way.
 
@@ -302,6 +308,7 @@ def run_files(paths: Sequence[str | Path] | TaskSet, plans_dir: str | Path | Non
         raise UsageError(f"workers must be at least 1, got {workers}")
     check_backend(backend, workers, ray_address)
     check_perception(perception, pose_noise_mm, yaw_noise_deg)
+    assumed_sigma(assumed_noise_mm, load_sim_params())  # a bad value is one usage error, before anything runs
     check_robot(robot)
     if sim_params_path:
         load_sim_params(sim_params_path)
@@ -317,7 +324,7 @@ def run_files(paths: Sequence[str | Path] | TaskSet, plans_dir: str | Path | Non
             plan = find_plan(t.key, Path(plans_dir)) or Path(plans_dir) / (t.key + ".plan.yaml")  # missing: reported
         jobs.append((str(t.ground_truth), t.key, None if plan is None else str(plan),
                      None if out_dir is None else str(out_dir), render, seed, profile_path, force, sim_params_path,
-                     (perception, pose_noise_mm, yaw_noise_deg), robot))
+                     (perception, pose_noise_mm, yaw_noise_deg, assumed_noise_mm), robot))
     out: list[RunRecord | None] = [None] * len(jobs)
     # big tasks first so the last worker is not left with a 12-brick task alone
     order = sorted(range(len(jobs)), key=lambda k: -Path(jobs[k][0]).stat().st_size)

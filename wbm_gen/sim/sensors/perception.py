@@ -133,6 +133,23 @@ def check_perception(perception: str, pose_noise_mm: float | None, yaw_noise_deg
     return out[0], out[1]
 
 
+def assumed_sigma(assumed_noise_mm: float | None, params) -> float:
+    """The planar perception noise (m per axis) an executor is told to assume: ``assumed_noise_mm`` (mm), or the
+    parameters' ``executor.assumed_pose_sigma`` when None. Never the perception's true noise: a robot does not
+    know its camera's error, only what it was calibrated to expect.
+
+    Raises:
+        UsageError: not a finite number in [0, 100] mm.
+    """
+    if assumed_noise_mm is None:
+        return float(params.executor_params.assumed_pose_sigma)
+    v = assumed_noise_mm
+    if not (isinstance(v, (int, float)) and not isinstance(v, bool) and math.isfinite(v) and 0 <= v <= 100):
+        raise UsageError(f"the assumed pose noise (mm) must be a finite number in [0, 100], got {v!r}",
+                         hint="--assumed-noise-mm takes the executor's assumed standard deviation per axis, in mm")
+    return float(v) / 1000.0
+
+
 def make_perception(kind: str, scene, *, seed: int | None = None, pose_noise_mm: float = 1.0,
                     yaw_noise_deg: float = 1.0) -> Perception:
     """A perception of ``kind`` (``oracle`` | ``noisy``) on ``scene``; a noisy one draws from the episode seed

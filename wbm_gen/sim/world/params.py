@@ -13,7 +13,7 @@ from ...model.errors import ProfileError
 from ...model.io import Document, child_path, is_finite_number, load_yaml_file, load_yaml_text
 
 _SECTIONS = ("solver", "contact", "brick", "plate", "pick_plate", "table", "gripper", "executor", "events",
-             "controller", "render")
+             "env", "controller", "render")
 
 # What a value may be, beyond the kind of the shipped value (a user's file is checked against the
 # shipped one). Counts are integers; divisors and masses must be > 0 (a zero speed or timestep
@@ -26,7 +26,7 @@ _POSITIVE = {("solver", "timestep"), ("executor", "speed"), ("executor", "vertic
              ("events", "check_every"), ("events", "max_speed"), ("brick", "density"),
              ("controller", "control_hz"), ("controller", "max_dpos"), ("controller", "max_drot"),
              ("gripper", "hand_mass"), ("gripper", "finger_mass"), ("gripper", "flange_mass"), ("render", "width"), ("render", "height"),
-             ("render", "fovy")}
+             ("render", "fovy"), ("env", "perception_hz")}
 _MINIMUM = {("brick", "stud_segments"): 3}
 _CHOICES = {("solver", "cone"): ("elliptic", "pyramidal"), ("contact", "condim"): (1, 3, 4, 6)}  # MuJoCo's
 
@@ -68,6 +68,11 @@ class SimParams:
     def events_params(self) -> "EventsParams":
         """The ``events`` section, typed."""
         return _typed(EventsParams, self.data["events"])
+
+    @cached_property
+    def env_params(self) -> "EnvParams":
+        """The ``env`` section, typed."""
+        return _typed(EnvParams, self.data["env"])
 
 
 def _typed(cls: type, section: Mapping[str, Any]):
@@ -115,6 +120,7 @@ class ExecutorParams:
     held_look_dt: float
     neighbour_clearance: float
     moved_tol: float
+    assumed_pose_sigma: float
 
 
 _DEFAULT: SimParams | None = None
@@ -273,3 +279,16 @@ class EventsParams:
     max_speed: float
     check_every: int
     merge_gap: float
+
+
+@dataclass(frozen=True)
+class EnvParams:
+    """The Gymnasium environment (``env`` in ``sim.yaml``).
+
+    Attributes:
+        perception_hz: Rate (Hz) of the state observation's brick poses.
+        success_settle: Time (s) the target must stay built, the robot clear, before an episode ends as a success.
+    """
+
+    perception_hz: float
+    success_settle: float
