@@ -95,21 +95,21 @@ def run_trace(path: Path, robot: str) -> dict[str, Any]:
 def env_trace(path: Path) -> dict[str, Any]:
     """The environment's trace of one scripted-policy episode in state mode (seed 0)."""
     from wbm_gen.env import AssemblyEnv, ScriptedPolicy
+    from wbm_gen.env.rollout import reset_policy, rollout
 
     env = AssemblyEnv(task=path, obs_mode="state")
-    obs, info = env.reset(seed=0)
+    obs, _ = env.reset(seed=0)
     policy = ScriptedPolicy()
-    policy.reset(info)
+    reset_policy(env, policy, 0)
     actions, events = [], []
-    while True:
-        a = policy.act(obs)
-        actions.append(np.array(a, dtype=float))
-        obs, _, terminated, truncated, info = env.step(a)
+
+    def each(_seen, action, _reward, info):
+        actions.append(np.array(action, dtype=float))
         events.append(info["events"])
-        if terminated or truncated or policy.done:
-            break
-    out = _trace(actions, env.episode.scene, events, [o.to_dict() for o in policy.outcomes], info["sim_time"])
-    out["success"] = bool(info["success"])
+
+    end = rollout(env, policy, obs, each)
+    out = _trace(actions, env.episode.scene, events, [o.to_dict() for o in policy.outcomes], end.info["sim_time"])
+    out["success"] = bool(end.info["success"])
     env.close()
     return out
 

@@ -219,7 +219,8 @@ def test_typed_sections_are_the_files_keys_with_their_values():
     shipped = yaml.safe_load(resources.files("wbm_gen.data").joinpath("sim.yaml").read_text())
     prm = load_sim_params()
     for section, typed in (("executor", prm.executor_params), ("controller", prm.controller_params),
-                           ("gripper", prm.gripper_params), ("events", prm.events_params)):
+                           ("gripper", prm.gripper_params), ("events", prm.events_params),
+                           ("env", prm.env_params)):
         got = dataclasses.asdict(typed)
         assert set(got) == set(shipped[section]), section
         for k, v in shipped[section].items():
