@@ -80,12 +80,13 @@ def scripted_episode(path: Path, mode: str, size: int, limit: int | None = None)
     t0 = time.perf_counter()
     obs, info = env.reset(seed=0)
     policy = ScriptedPolicy()
-    policy.reset(info)
+    policy.reset(env.task_spec())  # a policy gets the task spec, never info
     n = 0
     while True:
         obs, _, terminated, truncated, info = env.step(policy.act(obs))
         n += 1
-        if terminated or truncated or policy.done or (limit is not None and n >= limit):
+        # a success still settling when the policy is done is stepped on (wbm_gen.env.rollout's rule)
+        if terminated or truncated or (policy.done and not env.success_pending) or (limit is not None and n >= limit):
             break
     wall = time.perf_counter() - t0
     policy.close()

@@ -196,8 +196,9 @@ def evaluate(tasks: "PathLike | Sequence[PathLike] | TaskSet", policy: Any = "sc
 
     Args:
         tasks: Task paths (a release root: each task once, from its ground truth) or a TaskSet.
-        policy: ``scripted`` | ``random`` | ``module:attr`` | an object with ``reset(info)`` and ``act(obs)``,
-            or a callable ``obs -> action`` (objects given in code need ``workers=1``).
+        policy: ``scripted`` | ``random`` | ``module:attr`` | an object with ``reset(spec)`` (the task spec, never
+            the env's ``info``) and ``act(obs)``, or a callable ``obs -> action`` (objects given in code need
+            ``workers=1``).
         episodes_per_task: Episodes per task. obs_mode: ``state`` | ``rgb``.
         out_dir: Write ``<key>.final.yaml``, ``<key>.run.json`` (and with ``video`` ``<key>.mp4``) here.
         workers: Processes. seed: Jitter the layouts and seed every draw. force: Overwrite existing outputs.

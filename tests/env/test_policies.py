@@ -12,12 +12,12 @@ from wbm_gen.model.errors import UsageError
 
 def test_scripted_policy_solves_a_tier1_release_task(tier1):
     env = AssemblyEnv(task=tier1, obs_mode="state")
-    obs, info = env.reset(seed=0)
+    obs, _ = env.reset(seed=0)
     policy = ScriptedPolicy()
-    policy.reset(info)
+    policy.reset(env.task_spec())  # the task spec alone: the target, the bricks, the robot, the perception's rate
     for _ in range(env.max_steps):
         obs, reward, terminated, truncated, info = env.step(policy.act(obs))
-        if terminated or truncated or policy.done:
+        if terminated or truncated or (policy.done and not env.success_pending):
             break
     assert (reward, terminated, truncated) == (1.0, True, False)
     assert info["success"] and info["bricks_placed"] == 2

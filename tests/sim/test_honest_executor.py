@@ -128,9 +128,9 @@ def test_the_scripted_policy_reaches_no_scene(gt, profile):
     from wbm_gen.env.policies import ScriptedPolicy
 
     env = AssemblyEnv(gt(1, "task_001"), obs_mode="state")
-    obs, info = env.reset(seed=0)
+    obs, _ = env.reset(seed=0)
     policy = ScriptedPolicy(profile)
-    policy.reset(info)
+    policy.reset(env.task_spec())
     for _ in range(30):
         obs, *_ = env.step(policy.act(obs))
     found = _reachable_mujoco(policy)
