@@ -201,3 +201,21 @@ def test_a_file_where_the_dataset_goes_is_refused_before_any_episode(tier1_set, 
     with pytest.raises(UsageError, match="is not a folder"):
         make_dataset(tier1_set, tmp_path / "d", _always_fails, cameras=(), holdout=[], force=True)
     assert (tmp_path / "d").read_text() == "mine" and not journal_dir(tmp_path / "d").exists()
+
+
+def test_the_assumed_noise_is_bound_into_the_scripted_producer_and_its_journal_name(tier1_set, tmp_path, capsys):
+    import functools
+
+    from wbm_gen.cli.main import main
+    from wbm_gen.demos.produce import _producer_name, scripted_episode
+
+    # the journal names the producer with the bound noise, so a resume with another is a different run (refused)
+    plain, bound = _producer_name(scripted_episode), _producer_name(functools.partial(scripted_episode,
+                                                                                     assumed_noise_mm=2.0))
+    assert plain == "wbm_gen.demos.produce.scripted_episode" and bound == plain + "(assumed_noise_mm=2.0)"
+    # the synthetic producer assumes nothing: the flag with it is one usage line
+    argv = ["demos", str(tier1_set), "-o", str(tmp_path / "d"), "--producer", "synthetic", "--holdout", "none",
+            "--assumed-noise-mm", "1", "-q"]
+    assert main(argv) == 2
+    err = capsys.readouterr().err.strip().splitlines()
+    assert len(err) == 1 and "--producer scripted" in err[0] and not (tmp_path / "d").exists()
