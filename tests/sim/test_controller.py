@@ -10,7 +10,7 @@ from hypothesis import given, settings
 from hypothesis import strategies as st
 
 from wbm_gen.model.errors import UsageError
-from wbm_gen.sim.control.arm import JOINT_LIMIT, ArmController
+from wbm_gen.sim.control.arm import CUT_BACK, JOINT_LIMIT, ArmController, as_action
 from wbm_gen.sim.world.params import load_sim_params
 from wbm_gen.model.rotation import rotation_angle as _rot_error
 from wbm_gen.sim.robots.kinematics import build_robot
@@ -55,27 +55,36 @@ def test_zero_action_holds_the_pose_with_gravity_on(robot):
     assert _rot_error(R, R0) < 1e-3
 
 
-def test_full_dx_moves_at_most_5_cm_per_step_and_converges_to_a_10_cm_goal(robot):
+def test_full_dx_from_rest_is_cut_back_by_the_arms_limits_and_reaches_a_10_cm_goal(robot):
     ctl, _ = _fresh(robot)
     p0, _ = ctl.measured_pose()
     ctl.step([1.0, 0, 0, 0, 0, 0, -1.0])
-    # the goal is the commanded pose + 1 * 0.05 m along x, exactly
-    assert ctl.cmd_pos - p0 == pytest.approx([0.05, 0.0, 0.0], abs=1e-12)
-    assert np.linalg.norm(ctl.measured_pose()[0] - p0) <= 0.05 + 1e-4  # the servos lag, never lead
-    ctl.step([1.0, 0, 0, 0, 0, 0, -1.0])
-    assert ctl.cmd_pos - p0 == pytest.approx([0.10, 0.0, 0.0], abs=1e-12)
-    for _ in range(30):  # 1.5 s of zero actions: the arm catches up
+    # 5 cm in 50 ms from rest is 1 m/s reached at once: past every joint's acceleration and jerk limit. The step is cut
+    # back (the commanded joints head for the goal's as fast as the limits allow), and the controller says so
+    d = ctl.cmd_pos - p0
+    assert 0.0 < d[0] < 0.05
+    assert np.hypot(d[1], d[2]) < 0.1 * d[0]
+    assert [e.kind for e in ctl.events] == [CUT_BACK]
+    # asked again tick by tick (from the commanded pose, as every caller does), the command gets to 10 cm and stays
+    goal = p0 + [0.10, 0.0, 0.0]
+    for _ in range(60):
+        ctl.step([*np.clip((goal - ctl.cmd_pos) / 0.05, -1, 1), 0, 0, 0, -1.0])
+    assert ctl.cmd_pos == pytest.approx(goal, abs=1e-5)
+    for _ in range(20):
         ctl.step(HOLD_OPEN)
     assert np.linalg.norm(ctl.measured_pose()[0] - (p0 + [0.10, 0.0, 0.0])) < 1e-3
-    assert ctl.events == []
+    assert {e.kind for e in ctl.events} == {CUT_BACK}
 
 
 def test_rotation_delta_turns_about_the_world_axis(robot):
     ctl, _ = _fresh(robot)
     p0, R0 = ctl.measured_pose()
-    ctl.step([0, 0, 0, 0, 0, 0.2, -1.0])
-    # daz = 0.2 * 0.5 rad = 0.1 rad about world z, applied on the left: R = Rz(0.1) R0
-    assert ctl.cmd_rot == pytest.approx(_rz(0.1) @ R0, abs=1e-12)
+    ctl.step([0, 0, 0, 0, 0, 0.02, -1.0])
+    # daz = 0.02 * 0.5 rad = 0.01 rad about world z (small enough to make in one tick from rest), applied on the left:
+    # R = Rz(0.01) R0
+    assert ctl.cmd_rot == pytest.approx(_rz(0.01) @ R0, abs=1e-9)
+    for _ in range(9):  # nine more: 0.1 rad in all
+        ctl.step([0, 0, 0, 0, 0, 0.02, -1.0])
     for _ in range(30):
         ctl.step(HOLD_OPEN)
     p, R = ctl.measured_pose()
@@ -85,11 +94,10 @@ def test_rotation_delta_turns_about_the_world_axis(robot):
 
 
 def test_actions_outside_the_box_are_clipped(robot):
+    # clipped to the box: (3, -7, inf) -> (1, -1, 1); grip 5 -> 1 (closed)
+    assert as_action([3.0, -7.0, math.inf, 0, 0, 0, 5.0]).tolist() == [1.0, -1.0, 1.0, 0.0, 0.0, 0.0, 1.0]
     ctl, _ = _fresh(robot)
-    p0 = ctl.cmd_pos.copy()
     ctl.apply([3.0, -7.0, math.inf, 0, 0, 0, 5.0])
-    # clipped to (1, -1, 1): 5 cm per axis; grip 5 -> 1 (closed)
-    assert ctl.cmd_pos - p0 == pytest.approx([0.05, -0.05, 0.05], abs=1e-12)
     assert ctl.grip == 1.0 and ctl.finger_target(ctl.grip) == 0.0
 
 
@@ -98,8 +106,9 @@ def test_actions_outside_the_box_are_clipped(robot):
 def test_a_translation_goal_is_the_commanded_pose_plus_the_clipped_delta(robot, a):
     ctl, _ = _fresh(robot)
     p0 = ctl.cmd_pos.copy()
-    ctl.apply([*a, 0, 0, 0, -1.0])
-    want = np.clip(a, -1, 1) * 0.05  # at most 5 cm per axis, well inside the reach around the ready pose
+    small = [v / 500 for v in a]  # at most 0.1 mm per axis: a step the arm makes in one tick from rest
+    ctl.apply([*small, 0, 0, 0, -1.0])
+    want = np.clip(small, -1, 1) * 0.05
     assert ctl.cmd_pos - p0 == pytest.approx(want, abs=1e-12)
     # the IK solved it: the robot-only kinematics are at the goal
     assert np.linalg.norm(robot.ee_pose(ctl.ik.config.data)[0] - ctl.cmd_pos) < 1e-4
@@ -120,21 +129,24 @@ def test_a_goal_beyond_reach_stops_at_the_joint_limits_and_says_so(robot):
 
     q = np.zeros(4)
     mj.mju_mat2Quat(q, R0.ravel())
-    res = ctl.move_to(p0 + [2.0, 0.0, 0.0], q, timeout=3.0)  # 2 m away: the Panda reaches ~0.85 m
+    res = ctl.move_to(p0 + [2.0, 0.0, 0.0], q, timeout=6.0)  # 2 m away: the Panda reaches ~0.85 m
     assert not res.reached and res.events
     for _ in range(20):
         ctl.step(HOLD_OPEN)
     assert np.isfinite(data.qpos).all() and np.isfinite(ctl.cmd_pos).all()
     ev = [e for e in ctl.events if e.kind == JOINT_LIMIT and not e.goal_reached]
     assert ev and ev[-1].joints
-    # the joints it names sit at their clamp (limit - limit_margin), within the servo's settling
+    # the joints it names got near their clamp (limit - limit_margin): within the ground the trajectory had left to
+    # cover when the goal was let go (the last steps were cut back); no joint went past its limit
     margin = load_sim_params().controller["limit_margin"]
     names = list(robot.arm_joints)
     for n in ev[-1].joints:
         i = names.index(n)
         v = data.qpos[robot.arm_qpos[i]]
         lo, hi = robot.limits[i]
-        assert min(v - lo, hi - v) == pytest.approx(margin, abs=0.01)
+        assert margin - 0.005 <= min(v - lo, hi - v) <= margin + 0.05
+    q = data.qpos[robot.arm_qpos]
+    assert np.all(q >= robot.limits[:, 0]) and np.all(q <= robot.limits[:, 1])
     # no wind-up: the command stayed where the arm can be (not 2 m out), so stepping back moves the arm back at
     # at once. A wound-up command (2 m out) would leave the arm where it is for 40 steps; here 8 steps of -5 cm
     # bring it >= 4 cm back (measured 5.6: the stretched arm is near a singularity, where the damped IK is slow)
@@ -152,29 +164,23 @@ def test_move_to_converges_within_tolerance(robot):
     goal = p0 + [0.0, 0.1, -0.15]
     res = ctl.move_to(goal, hand_down_quat(30.0), speed=0.3)
     assert res.reached and res.pos_error <= 1e-3 and res.rot_error <= 0.01
-    # at 0.3 m/s, 0.18 m takes 0.6 s = 12 steps of 15 mm; the arm then settles within the move's timeout
-    assert 12 <= res.steps <= 12 + 20
+    # the hand also turns 114 deg (2.0 rad) to the new heading: at the arm's Cartesian rotation speed (0.9 * 2.5 rad/s)
+    # that takes at least 0.89 s = 18 steps (the 0.18 m at 0.3 m/s only 12), more while the limits cut the first steps
+    # back; the arm then settles within the move's timeout
+    assert 18 <= res.steps <= 18 + 20
 
 
-@pytest.mark.parametrize("feedforward", [False, True])
-def test_velocity_feedforward_removes_the_servo_lag(robot, feedforward):
+def test_the_impedance_with_velocity_feedforward_tracks_a_steady_motion(robot):
     import mujoco as mj
 
-    from wbm_gen.sim.world.params import with_overrides
-
-    prm = with_overrides(load_sim_params(), {"controller": {"velocity_feedforward": feedforward}})
     data = mj.MjData(robot.model)
     data.qpos[:] = robot.home
-    ctl = ArmController.on_model(robot.model, data, robot, prm)
-    for _ in range(10):  # 0.5 s at 0.25 m/s along y
-        ctl.step([0.0, 0.25, 0.0, 0.0, 0.0, 0.0, -1.0])
-    lag = ctl.tracking_error()[0]
-    # a position servo with joint damping d lags a ramp by d / kp * speed: 100 / 870 s * 0.25 m/s = 29 mm for the
-    # shoulder and elbow joints (chain.xml, actuator.xml); the lead cancels it
-    if feedforward:
-        assert lag < 0.002
-    else:
-        assert 0.015 < lag < 0.035
+    ctl = ArmController.on_model(robot.model, data, robot)
+    for _ in range(20):  # 1 s at 0.1 m/s along y
+        ctl.step([0.0, 0.1, 0.0, 0.0, 0.0, 0.0, -1.0])
+    # K (q_d - q) + D (dq_d - dq): at a steady speed the error obeys a homogeneous (critically damped) equation and
+    # dies out, so the arm does not lag its command (without the D dq_d lead it would lag by D / K * speed: 5 mm)
+    assert ctl.tracking_error()[0] < 0.001
 
 
 def test_the_ik_step_is_minks_to_the_last_bit(robot):

@@ -246,6 +246,7 @@ class ArmController(Stepping):
         """
         a = as_action(action)
         out: list[ControlEvent] = []
+        pos0 = self.cmd_pos
         dp, w = a[:3] * self.max_dpos, a[3:6] * self.max_drot
         over = max(float(np.linalg.norm(dp)) / self._max_step_pos, float(np.linalg.norm(w)) / self._max_step_rot)
         if over > 1.0:
@@ -275,16 +276,9 @@ class ArmController(Stepping):
         q_from = self.traj.now.q
         self.traj.set_inertia(self._coupled_inertia(q_from))
         frac = self.traj.plan(q, (q - self.q_cmd) / self._dt)
-        self.cartesian.commit()
         if frac < 1.0:
-            # the joint limits cannot get there within the tick: the command is the part of the step they allow
-            miss = float(np.max(np.abs(q - q_from)) * (1.0 - frac))
-            q = q_from + frac * (q - q_from)
-            self.ik.set_arm(q)
-            self.cmd_pos, self.cmd_rot = self._forward(q)
-            out.append(ControlEvent(CUT_BACK, self.time, (), miss,
-                                    f"joint step cut back to {frac:.3f} of itself by the arm's velocity, acceleration"
-                                    f" and jerk limits (up to {miss:.4f} rad short)", True))
+            q = self._cut_back(q, q_from, frac, pos0, out)
+        self.cartesian.commit()
         self.q_cmd = q
         self.grip = float(a[6])
         self.view.ctrl[self._fact] = self.finger_target(self.grip)
@@ -299,6 +293,20 @@ class ArmController(Stepping):
     def grip_for_opening(self, width: float) -> float:
         """The gripper value whose finger targets are ``width`` (m, finger to finger) apart (clipped to the stroke)."""
         return float(np.clip(1.0 - 2.0 * (width / 2.0) / self.finger_max, -1.0, 1.0))
+
+    def _cut_back(self, q: np.ndarray, q_from: np.ndarray, frac: float, pos0: np.ndarray,
+                  out: list[ControlEvent]) -> np.ndarray:
+        """The joint limits cannot make this tick's step: command where the trajectory gets by the tick's end (a
+        fraction ``frac`` of the step). Returns the commanded joints; sets the commanded pose and records the cut."""
+        q = self.traj.at(self._dt).q
+        self.ik.set_arm(q)
+        goal = self.cmd_pos
+        self.cmd_pos, self.cmd_rot = self._forward(q)
+        miss = float(np.linalg.norm(goal - self.cmd_pos))
+        out.append(ControlEvent(CUT_BACK, self.time, (), miss,
+                                f"step cut back to {frac:.3f} of itself by the arm's velocity, acceleration and jerk"
+                                f" limits ({miss * 1000:.1f} mm short)", True))
+        return q
 
     def _coupled_inertia(self, q: np.ndarray) -> np.ndarray:
         """Per arm joint, the row sum of the joint-space inertia's magnitudes (kg m^2) at joints ``q``."""

@@ -94,12 +94,13 @@ class JointTrajectory:
         """Plan from the current set point towards ``goal`` (rad), arriving with ``velocity`` (rad/s, clipped to the
         planned limit) at zero acceleration, in at least one control period.
 
-        If the whole step cannot be made within the period, the largest fraction ``s`` of it that can (the goal
-        ``q + s (goal - q)`` reached at ``s * velocity``, by bisection) is planned instead.
+        If the whole step cannot be made within the period, the plan is ruckig's time-optimal trajectory to the goal
+        (no minimum duration), which the period ends part of the way along.
 
         Returns:
-            ``s``: 1.0 when the goal is reached within the period; less when the limits cut the step back (0.0:
-            not even a sliver of it fits, e.g. while braking from a faster motion; the plan then takes longer).
+            ``s``: 1.0 when the goal is reached within the period; less when the limits cut the step back: how far
+            along the step (its projection) the set point gets in the period (0.0 while it brakes from a motion the
+            other way).
         """
         goal, velocity = np.asarray(goal, float), np.asarray(velocity, float)
         scale, s = 1.0, self._plan(goal, velocity)
@@ -133,29 +134,26 @@ class JointTrajectory:
         """Plan within ``scale`` of the limits (never below the set point's own speed and acceleration: ruckig
         takes no start state outside its limits)."""
         inp, now = self._inp, self.now
-        self._vmax = np.maximum(scale * self.max_velocity, np.abs(now.dq) * 1.001)
+        self._vmax = np.maximum(scale * self.max_velocity, np.minimum(np.abs(now.dq), self.max_velocity))
         inp.max_velocity = self._vmax.tolist()
-        inp.max_acceleration = np.maximum(scale * self.max_acceleration, np.abs(now.ddq) * 1.001).tolist()
+        inp.max_acceleration = np.maximum(scale * self.max_acceleration,
+                                          np.minimum(np.abs(now.ddq), self.max_acceleration)).tolist()
         inp.max_jerk = (scale * self.max_jerk).tolist()
 
     def _plan(self, goal: np.ndarray, velocity: np.ndarray) -> float:
         start = self.now.q
         if self._try(goal, velocity):
             return 1.0
-        lo, hi = 0.0, 1.0
-        for _ in range(12):  # 1/4096 of the step
-            mid = (lo + hi) / 2
-            if self._try(start + mid * (goal - start), mid * velocity):
-                lo = mid
-            else:
-                hi = mid
-        if lo == 0.0:
-            # nothing fits within the period (the set point moves faster, or elsewhere, than the goal allows): brake to
-            # a standstill wherever that ends, all joints together; the next tick's plan goes on from there
+        # the step does not fit in the period: head for the goal as fast as the limits allow, to a stop there (ruckig's
+        # time-optimal trajectory, no minimum duration; arriving at the stream's speed could need a run-up away from
+        # it); the tick gets as far along it as it can, and the next tick's goal lies further on
+        if not self._try(goal, np.zeros_like(velocity), minimum=False):
             self._stop()
-        elif not self._try(start + lo * (goal - start), lo * velocity):
-            self._try(start + lo * (goal - start), lo * velocity)
-        return lo
+        step = goal - start
+        n2 = float(step @ step)
+        if n2 == 0.0:
+            return 0.0
+        return float(np.clip((self.at(self.period).q - start) @ step / n2, 0.0, 1.0))
 
     def _stop(self) -> None:
         ru, inp, now = self._ruckig, self._inp, self.now
@@ -173,15 +171,16 @@ class JointTrajectory:
         self._hold, self._t = None, 0.0
         self.duration = float(self._traj.duration)
 
-    def _try(self, goal: np.ndarray, velocity: np.ndarray) -> bool:
-        """Plan to ``goal`` at ``velocity``; whether it takes no longer than the period."""
+    def _try(self, goal: np.ndarray, velocity: np.ndarray, minimum: bool = True) -> bool:
+        """Plan to ``goal`` at ``velocity`` in at least the period (``minimum``; else as fast as the limits allow);
+        whether it takes no longer than the period (without ``minimum``: whether a plan was found)."""
         inp, now = self._inp, self.now
         inp.current_position, inp.current_velocity, inp.current_acceleration = (
             now.q.tolist(), now.dq.tolist(), now.ddq.tolist())
         inp.target_position = goal.tolist()
         inp.target_velocity = np.clip(velocity, -self._vmax, self._vmax).tolist()
         inp.target_acceleration = [0.0] * self.max_velocity.size
-        inp.minimum_duration = self.period
+        inp.minimum_duration = self.period if minimum else None
         if not self._calculate():
             # a moving target that no trajectory reaches within the limits: come to rest at the goal instead
             inp.target_velocity = [0.0] * self.max_velocity.size
@@ -189,7 +188,7 @@ class JointTrajectory:
                 raise RuntimeError(f"ruckig found no trajectory from {now} to {goal.tolist()}")
         self._hold, self._t = None, 0.0
         self.duration = float(self._traj.duration)
-        return self.duration <= self.period + 1e-9
+        return self.duration <= self.period + 1e-9 or not minimum
 
     def _calculate(self) -> bool:
         """Whether ruckig found a trajectory for the current input (it raises on some inputs, returns errors on others)."""

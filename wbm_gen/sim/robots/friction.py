@@ -9,15 +9,15 @@ fits ``fc * sign(v) + fv * v`` to the sigmoid by least squares over the speeds t
 
 from __future__ import annotations
 
-import math
-
 import numpy as np
 
 
 def sigmoid_friction(v: np.ndarray | float, p1: float, p2: float, p3: float) -> np.ndarray:
     """Gaz et al.'s friction torque (N m) at joint speed ``v`` (rad/s)."""
+    from scipy.special import expit  # the logistic 1 / (1 + exp(-x)), without overflow for a steep sigmoid
+
     v = np.asarray(v, float)
-    return p1 / (1.0 + np.exp(-p2 * (v + p3))) - p1 / (1.0 + math.exp(-p2 * p3))
+    return p1 * expit(p2 * (v + p3)) - p1 * expit(p2 * p3)
 
 
 def coulomb_viscous(p1: float, p2: float, p3: float, max_speed: float, samples: int = 2001) -> tuple[float, float]:

@@ -50,12 +50,13 @@ class LimitsMonitor:
     Args:
         scene: The task scene (its ``params.arm_params`` are the limits).
         controller: The Panda's :class:`~..control.arm.ArmController` (its set point and its handles).
+        arm: Other limits to hold the run to (default the scene's).
     """
 
-    def __init__(self, scene: Any, controller: Any):
+    def __init__(self, scene: Any, controller: Any, arm: Any = None):
         self.model, self.data = scene.model, scene.data
         self.ctl = controller
-        a = scene.params.arm_params
+        a = arm or scene.params.arm_params
         self.names = [n.split("/")[-1] for n in controller.robot.arm_joints]
         self._dofs = np.array([self.model.joint(n).dofadr[0] for n in controller.robot.arm_joints])
         self._acts, self._fingers = controller._act, controller._fact
