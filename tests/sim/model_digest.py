@@ -3,7 +3,9 @@
 ``python tests/sim/model_digest.py --write FILE`` writes the digests of :data:`CASES` from whichever
 ``wbm_gen`` is on the path. tests/data/world_digests.json was written so from commit c99f8b8, whose
 scenes were MJCF text (``scene_xml``), with ``git archive c99f8b8 | tar -x -C /tmp/base`` and
-``PYTHONPATH=/tmp/base``; ``tests/sim/test_world.py`` compares today's scenes with it.
+``PYTHONPATH=/tmp/base``; ``tests/sim/test_world.py`` compares today's scenes with it. Issue 18 gave the Panda a real
+Franka's drives (``sim/robots/drives.py``): its cases were written again from that commit's MjSpec scenes, after
+checking that only the robot's groups (actuator, body, dof, jnt, stat, state) had changed and no hand case had.
 """
 
 from __future__ import annotations

@@ -66,10 +66,14 @@ def test_spawn_initial_needs_initial_blocks(profile):
 # (chosen with benchmarks/brick_physics.py); the rest name an outside source by name, state that the
 # value is an assumption, or that it has no physical effect.
 SOURCE_TAGS = ("notes", "tuned", "datasheet", "dm_control", "MuJoCo", "Franka", "ABS", "standard gravity",
-               "assumed", "visual only", "chosen", "robosuite")
+               "assumed", "visual only", "chosen", "robosuite", "libfranka", "Gaz et al.")
 
 # Per parameter, the source its comment must keep citing (what the file says today, reviewed by hand).
 SOURCES = {
+    "arm.max_joint_velocity": "libfranka", "arm.max_joint_acceleration": "libfranka", "arm.max_joint_jerk": "libfranka",
+    "arm.max_joint_torque": "libfranka", "arm.max_torque_rate": "libfranka", "arm.max_translation": "libfranka",
+    "arm.max_rotation": "libfranka", "arm.joint_stiffness": "libfranka", "arm.friction_p1": "Gaz et al. 2019",
+    "arm.friction_p2": "Gaz et al. 2019", "arm.friction_p3": "Gaz et al. 2019", "arm.armature": "Franka",
     "solver.timestep": "notes", "solver.cone": "notes", "solver.impratio": "notes",
     "solver.iterations": "MuJoCo", "solver.ls_iterations": "MuJoCo", "solver.sleep": "tuned",
     "solver.sleep_tolerance": "MuJoCo", "solver.gravity": "standard gravity",

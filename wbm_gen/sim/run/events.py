@@ -91,7 +91,7 @@ class Event:
     def line(self) -> str:
         """A short human line, e.g. ``brick_fast 2x2_brick_3 2.41 m/s at 12.3 s (straighten)``."""
         unit = {"brick_fast": " m/s", "left_workspace": " m out", "hand_contact": " checks",
-                "joint_limit": " m goal error", "unreachable": " m goal error", "cut_back": " rad short"}.get(self.kind, "")
+                "joint_limit": " m goal error", "unreachable": " m goal error"}.get(self.kind, "")
         where = f" ({self.state})" if self.state else ""
         return f"{self.kind} {self.brick} {self.value:.3g}{unit} at {self.t0:.2f} s{where}"
 
@@ -274,9 +274,8 @@ class EventMonitor:
         for ce in control:
             # a goal missed is ``unreachable`` whatever stopped it (the joints on their limits are named); a joint
             # on its clamp while the goal was still reached is a ``joint_limit`` hit
-            # on its clamp while the goal was still reached is a ``joint_limit`` hit; ``cut_back`` is the arm's motion
-            # limits slowing a step (recorded, never exceeded)
-            kind = ce.kind if ce.kind == "cut_back" else "joint_limit" if ce.goal_reached else "unreachable"
+            # on its clamp while the goal was still reached is a ``joint_limit`` hit
+            kind = "joint_limit" if ce.goal_reached else "unreachable"
             self._note(kind, ",".join(ce.joints), float(ce.time), float(ce.error), self._state_at(float(ce.time)))
         for name, n in sorted(warnings.items()):
             self.events.append(Event("mujoco_warning", name, t, t, float(n), ""))

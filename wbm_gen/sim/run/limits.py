@@ -22,7 +22,7 @@ its value the ratio), never a silent clamp.
 
 from __future__ import annotations
 
-from typing import Any
+from typing import Any, Sequence
 
 import numpy as np
 
@@ -145,8 +145,13 @@ class LimitsMonitor:
         self._open[what] = ev
         self.events.append(ev)
 
-    def report(self) -> dict[str, Any]:
-        """The peaks and their ratios to the limits (rounded for a run record); ``worst`` is the largest checked ratio."""
+    def report(self, cut_backs: Sequence[Any] = ()) -> dict[str, Any]:
+        """The peaks and their ratios to the limits (rounded for a run record); ``worst`` is the largest checked ratio.
+
+        Args:
+            cut_backs: The controller's ``cut_back`` events (:class:`~..control.arm.ControlEvent`): ticks whose step the
+                limits cut back, counted as ``cut_back`` (ticks, and the simulated seconds they span at 20 Hz).
+        """
         self._flush()
         joints = {}
         for j, name in enumerate(self.names):
@@ -162,4 +167,5 @@ class LimitsMonitor:
         return {"joints": joints, "cartesian": cart,
                 "grasp_force": {"peak": round(self.grasp_peak, 3), "ratio": round(self.grasp_peak / self.grasp_limit, 4)},
                 "worst": {"ratio": round(float(worst[0]), 4), "what": worst[1]},
-                "exceeded": len(self.events)}
+                "exceeded": len(self.events),
+                "cut_back": {"ticks": len(cut_backs), "seconds": round(len(cut_backs) * self.ctl.dt, 3)}}

@@ -249,9 +249,11 @@ def _execute(scene, task: Task, plan: Plan, perception, pose_sigma: float, rec: 
     rec.steps = drive(driver, arm.proprioception, arm.step)
     rec.sim_s = scene.time
     rec.physics_warnings = scene.warnings()
-    events = monitor.finish(rec.physics_warnings, arm.events)
+    # a step the arm's limits cut back is the limits at work, not something gone wrong: the limits report counts them
+    cuts = [e for e in arm.events if e.kind == "cut_back"]
+    events = monitor.finish(rec.physics_warnings, [e for e in arm.events if e.kind != "cut_back"])
     if limits is not None:
-        rec.limits = limits.report()
+        rec.limits = limits.report(cuts)
         for ev in limits.events:
             ev.state = monitor.state_at(ev.t0)
         events = sorted(events + limits.events, key=lambda ev: ev.t0)

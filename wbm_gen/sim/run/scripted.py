@@ -40,13 +40,15 @@ def pick_and_place(robot: RobotState, initial: Any, step: Any, profile: Workspac
     yield Move((x, y, clear_z), pick_yaw, e.speed)
     yield Move((x, y, top + e.pregrasp_z), pick_yaw, vs)
     yield Open(float(step.grasp.opening), e.grip_time)
-    yield Move((x, y, top - gd), pick_yaw, vs)
+    # settled to 0.3 mm, not the default 1 mm: the compliant arm may still be moving when the fingers close, and a
+    # brick gripped 1 mm off its centre lands beyond what the stud chamfers correct
+    yield Move((x, y, top - gd), pick_yaw, vs, settle_tol=0.0003, max_settle=1.0)
     grip_width = yield Grip(width, grip_force, e.grip_time + 0.2)
     yield Move((x, y, clear_z), None, vs)
     tx, ty, tz = step.pos
     seat = tz + H - gd
     yield Move((tx, ty, clear_z), place_yaw, e.speed)
-    yield Move((tx, ty, seat + 0.01), place_yaw, vs)
+    yield Move((tx, ty, seat + 0.01), place_yaw, vs, settle_tol=0.0003, max_settle=1.0)
     tare = float(robot.force[2])
     zc, peak = seat + 0.01, 0.0
     while zc > seat - press_depth:
@@ -57,6 +59,8 @@ def pick_and_place(robot: RobotState, initial: Any, step: Any, profile: Workspac
         peak = max(peak, f)
         if f >= e.seat_force and robot.hand_pos[2] - seat < e.seat_check_tol:
             break
+        if f >= e.press_force_max:
+            break  # as the executor's press: pushed harder, a brick slips up the grip instead of going home
     yield Wait(e.press_time)
     above = float(robot.hand_pos[2] - seat)
     yield Open(float(step.grasp.opening), e.grip_time)
