@@ -71,6 +71,10 @@ class JointTrajectory:
         self.duration = 0.0
         self._t = 0.0
         self._hold: SetPoint | None = None
+        # the plan's set points at this tick's physics steps, kept from the Cartesian check that sampled them
+        self._version = 0
+        self._sampled: tuple[int, list[SetPoint]] | None = None
+        self._tick: list[SetPoint] = []
         self.now = SetPoint(np.zeros(n), np.zeros(n), np.zeros(n))
 
     def set_inertia(self, inertia: Sequence[float]) -> None:
@@ -89,6 +93,7 @@ class JointTrajectory:
         self.now = SetPoint(q, np.zeros_like(q), np.zeros_like(q))
         self._hold = self.now
         self.duration, self._t = 0.0, 0.0
+        self._tick = []
 
     def plan(self, goal: Sequence[float], velocity: Sequence[float]) -> float:
         """Plan from the current set point towards ``goal`` (rad), arriving with ``velocity`` (rad/s, clipped to the
@@ -117,13 +122,20 @@ class JointTrajectory:
             except RuntimeError:
                 break  # the set point is already faster than the scaled limits allow: keep the last plan's limits
         self._limits(1.0)
+        n = self.steps_per_period
+        if self._sampled is not None and self._sampled[0] == self._version:
+            self._tick = self._sampled[1][:n]
+        else:
+            self._tick = [self.at(k * self.timestep) for k in range(1, n + 1)]
         return s
 
     def samples(self) -> list[SetPoint]:
         """The current plan's set points at its physics steps: one control period's, and when the plan runs longer
         (a step cut back ends the tick mid-motion), the rest of it up to :data:`_LOOK_AHEAD` periods."""
         n = int(round(min(max(self.duration, self.period), _LOOK_AHEAD * self.period) / self.timestep))
-        return [self.at(k * self.timestep) for k in range(1, n + 1)]
+        out = [self.at(k * self.timestep) for k in range(1, n + 1)]
+        self._sampled = (self._version, out)
+        return out
 
     @property
     def steps_per_period(self) -> int:
@@ -169,6 +181,7 @@ class JointTrajectory:
         finally:
             inp.control_interface = ru.ControlInterface.Position
         self._hold, self._t = None, 0.0
+        self._version += 1
         self.duration = float(self._traj.duration)
 
     def _try(self, goal: np.ndarray, velocity: np.ndarray, minimum: bool = True) -> bool:
@@ -187,6 +200,7 @@ class JointTrajectory:
             if not self._calculate():
                 raise RuntimeError(f"ruckig found no trajectory from {now} to {goal.tolist()}")
         self._hold, self._t = None, 0.0
+        self._version += 1
         self.duration = float(self._traj.duration)
         return self.duration <= self.period + 1e-9 or not minimum
 
@@ -211,14 +225,21 @@ class JointTrajectory:
         Past the plan's end with no new goal (the physics run on between ticks), a goal reached moving is not
         left to drift: the generator brings the set point to rest at it, within the limits.
         """
-        self._t += self.timestep
+        # the plan's clock counts whole physics steps (k * dt, never a running sum of dt: the set points sampled for
+        # the Cartesian check are the very ones the arm gets)
+        k = int(round(self._t / self.timestep)) + 1
+        self._t = k * self.timestep
+        if self._hold is None and 1 <= k <= len(self._tick):
+            self.now = self._tick[k - 1]
+            return self.now
         if self._hold is None and self._t > self.duration + 1e-12:
             end = self.at(self.duration)
             if np.any(end.dq != 0.0):
                 self.now = end
                 self.plan(end.q, np.zeros_like(end.q))
                 self._t = self.timestep
-            else:
-                self._hold = end
+                self.now = self._tick[0] if self._tick else self.at(self._t)
+                return self.now
+            self._hold = end
         self.now = self.at(self._t)
         return self.now

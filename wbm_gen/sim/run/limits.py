@@ -76,31 +76,40 @@ class LimitsMonitor:
         self._fk = self._mj.MjData(controller.robot.model)
         self._fk_qpos = controller.robot.arm_qpos
         self._site = controller.robot.model.site(controller.robot.ee_site).id
-        self._batch = max(1, int(controller.substeps))
-        self._rows: list[tuple] = []
+        self._batch = b = max(1, int(controller.substeps))
+        nj = len(self.names)
+        # one row per physics step of the batch, filled in place (no array made per step)
+        self._t = np.zeros(b)
+        self._qvel, self._q, self._dq, self._ddq, self._tau, self._act_f, self._grav = (np.zeros((b, nj)) for _ in range(7))
+        self._grip = np.zeros((b, len(self._fingers)))
+        self._k = 0
         # the last three steps before the batch (positions, rotations, joint accelerations, torques): differences
         # run on across batches
         self._hp, self._hR = np.zeros((0, 3)), np.zeros((0, 3, 3))
-        self._hddq, self._htau = np.zeros((0, len(self.names))), np.zeros((0, len(self.names)))
+        self._hddq, self._htau = np.zeros((0, nj)), np.zeros((0, nj))
 
     def __call__(self) -> None:
-        d, sp = self.data, self.ctl.setpoint
-        self._rows.append((float(d.time), d.qvel[self._dofs].copy(), sp.q, sp.dq, sp.ddq,
-                           d.qfrc_actuator[self._dofs].copy(),
-                           d.actuator_force[self._acts] + d.qfrc_gravcomp[self._dofs],
-                           float(np.max(np.abs(d.actuator_force[self._fingers])))))
-        if len(self._rows) >= self._batch:
+        d, sp, k = self.data, self.ctl.setpoint, self._k
+        self._t[k] = d.time
+        np.take(d.qvel, self._dofs, out=self._qvel[k])
+        self._q[k], self._dq[k], self._ddq[k] = sp.q, sp.dq, sp.ddq
+        np.take(d.qfrc_actuator, self._dofs, out=self._tau[k])
+        np.take(d.actuator_force, self._acts, out=self._act_f[k])
+        np.take(d.qfrc_gravcomp, self._dofs, out=self._grav[k])
+        np.take(d.actuator_force, self._fingers, out=self._grip[k])
+        self._k = k + 1
+        if self._k >= self._batch:
             self._flush()
 
     def _flush(self) -> None:
-        rows, self._rows = self._rows, []
-        if not rows:
+        n, self._k = self._k, 0
+        if n == 0:
             return
-        t = np.array([r[0] for r in rows])
-        qvel, q, dq, ddq, tau, want = (np.array([r[k] for r in rows]) for k in range(1, 7))
-        grasp = np.array([r[7] for r in rows])
+        t, qvel, q, dq, ddq, tau = self._t[:n], self._qvel[:n], self._q[:n], self._dq[:n], self._ddq[:n], self._tau[:n]
+        want = self._act_f[:n] + self._grav[:n]
+        grasp = np.abs(self._grip[:n]).max(axis=1)
         dt, h = self.dt, len(self._hddq)
-        n, nj = len(rows), len(self.names)
+        nj = len(self.names)
         # joints: (quantity, step, joint)
         vals = np.zeros((len(JOINT_QUANTITIES), n, nj))
         vals[0], vals[1], vals[2], vals[4] = np.abs(qvel), np.abs(dq), np.abs(ddq), np.abs(want)
@@ -111,7 +120,7 @@ class LimitsMonitor:
         if h == 0:
             # a run's first steps start from a command set at rest: no rate across the start
             vals[3, :_WARMUP] = vals[5, :_WARMUP] = 0.0
-        self._hddq, self._htau = all_ddq[-3:], all_tau[-3:]
+        self._hddq, self._htau = all_ddq[-3:].copy(), all_tau[-3:].copy()
         # Cartesian: the fingertips' set point by forward kinematics at each step
         m, f = self.ctl.robot.model, self._fk
         p, R = np.zeros((n, 3)), np.zeros((n, 3, 3))
