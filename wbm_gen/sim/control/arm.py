@@ -212,6 +212,7 @@ class ArmController(Stepping):
         self.q_cmd = self.view.qpos[self.arm_qpos]
         self.traj.reset(self.q_cmd)
         self.cartesian.reset(self.q_cmd)
+        self._write_ctrl = self.view.ctrl.writer(self._act)
         self.cmd_pos, self.cmd_rot = self.measured_pose()
         self._phase = self.substeps
         self.view.ctrl[self._act] = self.q_cmd
@@ -332,7 +333,7 @@ class ArmController(Stepping):
     def substep(self) -> None:
         """Before a physics step: the impedance's set point one step further along the planned trajectory."""
         sp = self.traj.advance()
-        self.view.ctrl[self._act] = sp.q + self._lead * sp.dq
+        self._write_ctrl(sp.q + self._lead * sp.dq)
         self._phase += 1
 
     # ------------------------------------------------------------ move_to

@@ -24,7 +24,7 @@ from ..world.params import ArmParams
 #: The Cartesian check slows a tick's plan to no less than this fraction of the joints' limits.
 _MIN_SCALE = 0.2
 #: The Cartesian check looks this many control periods into a plan that runs past its tick.
-_LOOK_AHEAD = 4
+_LOOK_AHEAD = 2
 
 
 @dataclass(frozen=True)

@@ -91,12 +91,13 @@ class LimitsMonitor:
     def __call__(self) -> None:
         d, sp, k = self.data, self.ctl.setpoint, self._k
         self._t[k] = d.time
-        np.take(d.qvel, self._dofs, out=self._qvel[k])
+        dofs, acts = self._dofs, self._acts
+        d.qvel.take(dofs, out=self._qvel[k])
         self._q[k], self._dq[k], self._ddq[k] = sp.q, sp.dq, sp.ddq
-        np.take(d.qfrc_actuator, self._dofs, out=self._tau[k])
-        np.take(d.actuator_force, self._acts, out=self._act_f[k])
-        np.take(d.qfrc_gravcomp, self._dofs, out=self._grav[k])
-        np.take(d.actuator_force, self._fingers, out=self._grip[k])
+        d.qfrc_actuator.take(dofs, out=self._tau[k])
+        d.actuator_force.take(acts, out=self._act_f[k])
+        d.qfrc_gravcomp.take(dofs, out=self._grav[k])
+        d.actuator_force.take(self._fingers, out=self._grip[k])
         self._k = k + 1
         if self._k >= self._batch:
             self._flush()

@@ -112,6 +112,22 @@ class _Guarded:
         self._check(idx)
         self._array[idx] = value
 
+    def writer(self, idx: Any):
+        """A function that writes ``value`` to the rows ``idx`` (checked once, here): for a controller that writes
+        the same rows every physics step.
+
+        Raises:
+            HonestyError: the array is read-only, or ``idx`` picks a row that is not the robot's.
+        """
+        if not self._writable:
+            raise HonestyError(f"{self._what} is read-only for a robot")
+        self._check(idx)
+        array, rows = self._array, np.array(idx, copy=True)
+
+        def write(value: Any) -> None:
+            array[rows] = value
+        return write
+
     def __len__(self) -> int:
         return len(self._array)
 
