@@ -70,10 +70,12 @@ def main(argv: list[str] | None = None) -> int:
     print(f"largest checked ratio: {worst:.3f}; limit_exceeded events: {sum(crossings.values())}"
           + (f" ({dict(crossings)})" if crossings else ""))
     for r in recs:
+        if r.status != "ran":
+            print(f"  {r.task}: not run ({r.status}{': ' + r.error if r.error else ''})")
+            continue
         ok = bool(r.score and r.score.get("success"))
         rtf = r.sim_s / r.wall_s if r.wall_s else 0.0
-        print(f"  {r.task}: {'success' if ok else 'FAILED'}{'' if r.status == 'ran' else ' (' + r.status + ')'}, "
-              f"{r.sim_s:.1f} s simulated, {rtf:.2f}x real time")
+        print(f"  {r.task}: {'success' if ok else 'FAILED'}, {r.sim_s:.1f} s simulated, {rtf:.2f}x real time")
     return 0 if worst <= 1.0 and not crossings else 1
 
 
