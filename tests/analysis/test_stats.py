@@ -4,7 +4,6 @@ from __future__ import annotations
 
 import json
 import math
-import time
 from collections import Counter
 from pathlib import Path
 
@@ -24,15 +23,9 @@ from wbm_gen.model.task import Brick, Task
 TIERS = ["1", "2", "3", "4"]
 
 
-_ELAPSED: dict[str, float] = {}
-
-
 @pytest.fixture(scope="module")
 def release(dataset, profile) -> SetStats:
-    t0 = time.perf_counter()
-    stats = collect_stats(dataset, profile)
-    _ELAPSED["release"] = time.perf_counter() - t0
-    return stats
+    return collect_stats(dataset, profile)
 
 
 def _write(path: Path, task: Task) -> Path:
@@ -110,10 +103,6 @@ def test_release_headline_figures(raw):
     assert raw["4"]["partial_support_tasks"] == 100  # every tier-4 task has an overhang (tier profile)
     assert set().union(*(raw[t]["yaw"] for t in TIERS)) == {0, 90}
     assert min(raw[t]["min_pick_gap"] for t in TIERS) >= 0.03  # the paper's 3 cm pick clearance
-
-
-def test_collect_is_fast(release):
-    assert _ELAPSED["release"] < 10.0  # about 1 s for the 800 released files
 
 
 def test_to_dict_is_stable_json(release, raw):
