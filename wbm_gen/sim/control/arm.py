@@ -247,7 +247,6 @@ class ArmController(Stepping):
         """
         a = as_action(action)
         out: list[ControlEvent] = []
-        pos0 = self.cmd_pos
         dp, w = a[:3] * self.max_dpos, a[3:6] * self.max_drot
         over = max(float(np.linalg.norm(dp)) / self._max_step_pos, float(np.linalg.norm(w)) / self._max_step_rot)
         if over > 1.0:
@@ -278,7 +277,7 @@ class ArmController(Stepping):
         self.traj.set_inertia(self._coupled_inertia(q_from))
         frac = self.traj.plan(q, (q - self.q_cmd) / self._dt)
         if frac < 1.0:
-            q = self._cut_back(q, q_from, frac, pos0, out)
+            q = self._cut_back(frac, out)
         self.cartesian.commit()
         self.q_cmd = q
         self.grip = float(a[6])
@@ -295,14 +294,13 @@ class ArmController(Stepping):
         """The gripper value whose finger targets are ``width`` (m, finger to finger) apart (clipped to the stroke)."""
         return float(np.clip(1.0 - 2.0 * (width / 2.0) / self.finger_max, -1.0, 1.0))
 
-    def _cut_back(self, q: np.ndarray, q_from: np.ndarray, frac: float, pos0: np.ndarray,
-                  out: list[ControlEvent]) -> np.ndarray:
+    def _cut_back(self, frac: float, out: list[ControlEvent]) -> np.ndarray:
         """The joint limits cannot make this tick's step: command where the trajectory gets by the tick's end (a
         fraction ``frac`` of the step). Returns the commanded joints; sets the commanded pose and records the cut."""
         q = self.traj.at(self._dt).q
         self.ik.set_arm(q)
         goal = self.cmd_pos
-        self.cmd_pos, self.cmd_rot = self._forward(q)
+        self.cmd_pos, self.cmd_rot = self.cartesian.pose(q)
         miss = float(np.linalg.norm(goal - self.cmd_pos))
         out.append(ControlEvent(CUT_BACK, self.time, (), miss,
                                 f"step cut back to {frac:.3f} of itself by the arm's velocity, acceleration and jerk"
@@ -318,12 +316,6 @@ class ArmController(Stepping):
         mj.mj_crb(m, d)
         mj.mj_fullM(m, d, self._M)
         return np.abs(self._M[np.ix_(self._dofs, self._dofs)]).sum(axis=1)
-
-    def _forward(self, q: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
-        """Fingertip pose at arm joints ``q`` on the robot-only kinematics."""
-        self._fk.qpos[self._fk_qpos] = q
-        import_mujoco().mj_kinematics(self.robot.model, self._fk)
-        return self.robot.ee_pose(self._fk)
 
     @property
     def setpoint(self):
