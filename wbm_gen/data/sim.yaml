@@ -213,3 +213,31 @@ render:
                                        # 4-layer product fill the frame, from the side away from the arm's base
   closeup_look_z: 0.03       # chosen: m above the plate the target camera looks at (about a 2-layer product's middle)
   closeup_fovy: 45           # degrees, as fovy (MuJoCo's default camera field of view)
+
+perception:
+  # The camera perception (wbm_gen/sim/sensors/camera_perception.py): brick poses estimated from rendered RGB-D images.
+  # Overhead: an Intel RealSense D415; wrist: a D405 (Intel RealSense D400 series product family datasheet, rev. 2019+,
+  # and the D405 datasheet). RMS depth error (datasheet): z^2 * subpixel / (focal length in pixels * baseline).
+  width: 640                 # D415 depth stream mode used: 640x480
+  height: 480                # as width
+  vfov: 40.0                 # D415 datasheet: depth FOV 65 x 40 deg (16:9); a 4:3 mode keeps the 40 deg vertical, square
+                             # pixels: fx = fy = 240 / tan(20 deg) = 659 px, ~52 deg horizontal
+  baseline: 0.055            # D415 datasheet: 55 mm stereo baseline
+  subpixel: 0.08             # D400 datasheet: subpixel RMS 0.08 in the depth RMS error formula (textured, well-lit scene)
+  depth_unit: 0.001          # D400: z16 depth in 1 mm units (the default depth scale)
+  min_range: 0.3             # D415 datasheet: minimum depth distance ~0.3 m at its full resolution
+  max_range: 10.0            # D415 datasheet: ~10 m maximum range (varies with calibration, scene and lighting)
+  wrist_baseline: 0.018      # D405 datasheet: 18 mm baseline
+  wrist_min_range: 0.07      # D405 datasheet: ideal range 7 cm to 50 cm
+  wrist_max_range: 0.5       # as wrist_min_range
+  edge_jump: 0.01            # chosen: m of depth step between neighbouring pixels taken as a discontinuity; a stereo
+                             # matcher leaves such edge pixels invalid (occluded in one imager), as the datasheet's fill rate notes
+  mount_height: 0.95         # chosen: m the overhead camera looks straight down from, over the middle of the released
+                             # targets and pick layouts: the assembly plate's targets and all four pick columns in view
+  mount_xy: [0.25, -0.03]    # chosen: m, that middle (targets x -0.13..0.14, picks x 0.25..0.63, y -0.31..0.24)
+  calibration_mm: 2.0        # chosen: mm of camera-position error per episode (a typical hand-eye / extrinsic calibration)
+  calibration_deg: 0.2       # chosen: deg of camera-orientation error, as calibration_mm
+  min_pixels: 40             # chosen: a brick blob with fewer valid pixels is not seen (a 2x2 top at 0.9 m is ~450 px)
+  min_saturation: 0.45       # chosen: HSV saturation of a brick pixel (bricks 0.8-0.9 rendered; table 0.44, plates < 0.1)
+  hue_tolerance: 25.0        # chosen: deg a pixel's hue may be from its brick colour's rendered hue
+  above_support: 0.008       # chosen: m a brick pixel lies above its support (a plate's 4.5 mm studs plus 2 sigma of noise)

@@ -47,6 +47,29 @@ def add_policy_cameras(spec: Any, profile: WorkspaceProfile) -> None:
                      quat=[0.0, 1.0, 0.0, 0.0], fovy=EYE_FOVY)
 
 
+#: The camera perception's fixed overhead RGB-D camera (:mod:`.camera_perception`).
+RGBD_OVERHEAD = "rgbd_overhead"
+
+
+def add_perception_camera(spec: Any, profile: WorkspaceProfile, params: Any = None) -> None:
+    """Add the overhead RGB-D camera :data:`RGBD_OVERHEAD` to a scene spec (any robot): ``perception.mount_height``
+    above the table at ``perception.mount_xy``, looking straight down, image x along world x, with the sensor's
+    vertical field of view. Only scenes observed by the camera perception get it (other models stay as they are).
+
+    Args:
+        spec: The composed ``MjSpec`` (pass as ``build_scene(..., edit=lambda s: add_perception_camera(s, prof))``).
+        profile: Workspace profile (the table height is the assembly plate's).
+        params: Simulation parameters; default the shipped ones.
+    """
+    from ..world.params import load_sim_params
+
+    pp = (params or load_sim_params()).perception_params
+    x, y = pp.mount_xy
+    # the identity orientation: a MuJoCo camera looks along its -z, its image x is world x and its up world y
+    spec.worldbody.add_camera(name=RGBD_OVERHEAD, pos=[float(x), float(y), profile.assembly_z + pp.mount_height],
+                              quat=[1.0, 0.0, 0.0, 0.0], fovy=pp.vfov)
+
+
 #: MjModel arrays that differ between two builds of one task with its bricks laid out apart (jittered): initial
 #: placements and what is derived from them. MuJoCo's scene update reads none of them for fixed cameras and
 #: lights (it takes poses from the data), so a renderer made for one such build draws the other exactly alike.

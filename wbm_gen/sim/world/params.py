@@ -13,7 +13,7 @@ from ...model.errors import ProfileError
 from ...model.io import Document, child_path, is_finite_number, load_yaml_file, load_yaml_text
 
 _SECTIONS = ("solver", "contact", "brick", "plate", "pick_plate", "table", "gripper", "executor", "events",
-             "env", "controller", "arm", "render")
+             "env", "controller", "arm", "render", "perception")
 
 # What a value may be, beyond the kind of the shipped value (a user's file is checked against the
 # shipped one). Counts are integers; divisors and masses must be > 0 (a zero speed or timestep
@@ -21,12 +21,16 @@ _SECTIONS = ("solver", "contact", "brick", "plate", "pick_plate", "table", "grip
 _INTEGER = {("solver", "iterations"), ("solver", "ls_iterations"), ("contact", "condim"),
             ("brick", "stud_segments"), ("plate", "collision_margin_studs"), ("executor", "straighten_rounds"),
             ("executor", "retries"), ("executor", "held_looks"), ("executor", "held_looks_between"), ("events", "check_every"), ("controller", "ik_iterations"), ("render", "width"),
-            ("render", "height")}
+            ("render", "height"), ("perception", "width"), ("perception", "height"),
+            ("perception", "min_pixels")}
 _POSITIVE = {("solver", "timestep"), ("arm", "limit_fraction"), ("arm", "friction_fit_speed"), ("executor", "speed"), ("executor", "vertical_speed"),
              ("events", "check_every"), ("events", "max_speed"), ("brick", "density"),
              ("controller", "control_hz"), ("controller", "max_dpos"), ("controller", "max_drot"),
              ("gripper", "hand_mass"), ("gripper", "finger_mass"), ("gripper", "flange_mass"), ("render", "width"), ("render", "height"),
-             ("render", "fovy"), ("env", "perception_hz")}
+             ("render", "fovy"), ("env", "perception_hz"),
+             *((("perception", k) for k in ("width", "height", "vfov", "baseline", "subpixel", "depth_unit", "min_range",
+                                            "max_range", "wrist_baseline", "wrist_min_range", "wrist_max_range",
+                                            "mount_height")))}
 _MINIMUM = {("brick", "stud_segments"): 3}
 _CHOICES = {("solver", "cone"): ("elliptic", "pyramidal"), ("contact", "condim"): (1, 3, 4, 6)}  # MuJoCo's
 
@@ -78,6 +82,11 @@ class SimParams:
     def env_params(self) -> "EnvParams":
         """The ``env`` section, typed."""
         return _typed(EnvParams, self.data["env"])
+
+    @cached_property
+    def perception_params(self) -> "PerceptionParams":
+        """The ``perception`` section, typed."""
+        return _typed(PerceptionParams, self.data["perception"])
 
 
 def _typed(cls: type, section: Mapping[str, Any]):
@@ -319,3 +328,32 @@ class EnvParams:
 
     perception_hz: float
     success_settle: float
+
+
+@dataclass(frozen=True)
+class PerceptionParams:
+    """The camera perception's sensors and segmentation (``perception`` in ``sim.yaml``; origins commented there).
+
+    Lengths m, angles deg; ``width``, ``height`` and ``min_pixels`` in pixels.
+    """
+
+    width: int
+    height: int
+    vfov: float
+    baseline: float
+    subpixel: float
+    depth_unit: float
+    min_range: float
+    max_range: float
+    wrist_baseline: float
+    wrist_min_range: float
+    wrist_max_range: float
+    edge_jump: float
+    mount_height: float
+    mount_xy: tuple[float, ...]
+    calibration_mm: float
+    calibration_deg: float
+    min_pixels: int
+    min_saturation: float
+    hue_tolerance: float
+    above_support: float

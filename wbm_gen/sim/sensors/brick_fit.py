@@ -1,0 +1,209 @@
+"""Bricks found in an RGB-D image: colour and height segmentation, then each brick's known footprint fitted to its top."""
+
+from __future__ import annotations
+
+import colorsys
+import math
+from dataclasses import dataclass
+from typing import Mapping, Sequence
+
+import numpy as np
+from scipy import ndimage
+
+#: Depth band (m) below a brick top's highest points (its studs) that counts as its top: the stud height plus this.
+TOP_BAND = 0.004
+#: Quantiles of the top points along each footprint axis taken as its edges: robust to a stray pixel, and symmetric,
+#: so the centre stays unbiased while the extent shrinks by 1 % per side.
+EDGE_Q = (1.0, 99.0)
+
+
+@dataclass(frozen=True)
+class Detection:
+    """One brick found in an image, in the world frame the camera believes in.
+
+    Attributes:
+        type: Brick type (a catalog name), from the footprint's size.
+        color: Colour name, from the pixels' hue.
+        pos: Footprint centre on the bottom face (m).
+        yaw: Heading of the brick's x axis (deg), in [-45, period - 45) for its symmetry period.
+        tilt: Angle of the top face's normal from vertical (deg).
+        size: Measured footprint (long, short) (m).
+        pixels: Top pixels it was fitted to.
+        confidence: 0..1: the share of its expected top pixels seen, times how well the size fits.
+    """
+
+    type: str
+    color: str
+    pos: np.ndarray
+    yaw: float
+    tilt: float
+    size: tuple[float, float]
+    pixels: int
+    confidence: float
+
+
+def rgb_to_hsv(rgb: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    """Hue (deg), saturation and value (0..1) of an (..., 3) uint8 or 0..1 float RGB array."""
+    c = np.asarray(rgb, float)
+    if np.asarray(rgb).dtype == np.uint8:
+        c = c / 255.0
+    r, g, b = c[..., 0], c[..., 1], c[..., 2]
+    mx, mn = c.max(-1), c.min(-1)
+    d = mx - mn
+    safe = np.where(d > 0, d, 1.0)
+    h = np.where(mx == r, (g - b) / safe % 6, np.where(mx == g, (b - r) / safe + 2, (r - g) / safe + 4)) * 60.0
+    h = np.where(d > 0, h, 0.0)
+    s = np.where(mx > 0, d / np.where(mx > 0, mx, 1.0), 0.0)
+    return h, s, mx
+
+
+def colour_hues(colors: Mapping[str, Sequence[float]]) -> dict[str, float]:
+    """The hue (deg) of each named RGBA colour (a brick's rendered hue: lighting scales its channels alike)."""
+    return {name: colorsys.rgb_to_hsv(*rgba[:3])[0] * 360.0 for name, rgba in colors.items()}
+
+
+def colour_masks(rgb: np.ndarray, hues: Mapping[str, float], min_saturation: float,
+                 hue_tolerance: float) -> dict[str, np.ndarray]:
+    """Per colour name, the (H, W) bool pixels of that hue (within ``hue_tolerance`` deg, nearest of the colours)
+    and saturated enough: the table, plates, floor and robot are greyer than any brick."""
+    h, s, v = rgb_to_hsv(rgb)
+    names = list(hues)
+    dist = np.stack([np.abs((h - hues[n] + 180.0) % 360.0 - 180.0) for n in names])
+    nearest = np.argmin(dist, axis=0)
+    ok = (s >= min_saturation) & (v >= 0.15)
+    return {n: ok & (nearest == k) & (dist[k] <= hue_tolerance) for k, n in enumerate(names)}
+
+
+def top_segments(points: np.ndarray, mask: np.ndarray, min_pixels: int, stud_height: float,
+                 layer_height: float) -> list[np.ndarray]:
+    """Split one colour's pixels into brick tops, highest first.
+
+    Bricks of one colour can touch in the image (one stacked on another): the highest points' band (stud tops down
+    to the top face and :data:`TOP_BAND` below) is taken, its connected components are tops, and everything down to
+    one layer below is removed before the next band; invalid depth (0 at every discontinuity) already cuts most
+    bricks apart.
+
+    Args:
+        points: (H, W, 3) world points of the image (NaN where the depth is invalid).
+        mask: (H, W) bool pixels of the colour (and above their support).
+        min_pixels: A top with fewer pixels is dropped.
+        stud_height, layer_height: The catalog's (m).
+
+    Returns:
+        (H, W) bool masks, one per top.
+    """
+    z = points[..., 2]
+    left = mask & np.isfinite(z)
+    out: list[np.ndarray] = []
+    lab, n = ndimage.label(left)
+    for k in range(1, n + 1):
+        comp = lab == k
+        for _ in range(8):  # at most the released set's five layers, with room
+            if comp.sum() < min_pixels:
+                break
+            top = float(np.percentile(z[comp], 99.0))
+            band = comp & (z >= top - stud_height - TOP_BAND)
+            blab, bn = ndimage.label(band)
+            for j in range(1, bn + 1):
+                piece = blab == j
+                if piece.sum() >= min_pixels:
+                    out.append(piece)
+            # the tops just taken and their side walls, down to the studs of a brick one layer below
+            comp = comp & (z < top - layer_height + TOP_BAND / 2)
+    return out
+
+
+def _extent(uv: np.ndarray, yaw: float) -> tuple[np.ndarray, np.ndarray]:
+    c, s = math.cos(yaw), math.sin(yaw)
+    a = uv @ np.array([[c, -s], [s, c]])
+    lo, hi = np.percentile(a, EDGE_Q, axis=0)
+    return lo, hi
+
+
+def _best_yaw(xy: np.ndarray) -> float:
+    """The heading (rad) of the footprint's first axis, in [0, pi/2): the one whose robust bounding box is smallest.
+
+    A filled rectangle's box grows as |error| times the other side, so the smallest box is the true heading;
+    a coarse search over the quarter turn, then two finer ones around the best.
+    """
+    xy = xy - xy.mean(0)
+
+    def area(t: float) -> float:
+        lo, hi = _extent(xy, t)
+        return float(np.prod(hi - lo))
+
+    best, span = 0.0, math.pi / 2
+    for step in (math.radians(3.0), math.radians(0.3), math.radians(0.03)):
+        cands = np.arange(best - span / 2, best + span / 2 + 1e-12, step)
+        best = float(min(cands, key=area))
+        span = 2 * step
+    return best % (math.pi / 2)
+
+
+def fit_top(points: np.ndarray, types: Mapping[str, tuple[float, float]], color: str, layer_height: float,
+            stud_height: float, pixel_area: float, size_tol: float = 0.006) -> Detection | None:
+    """Fit a brick's known footprint to the world points of its top (face and studs).
+
+    The points' robust bounding box at the heading that makes it smallest gives the yaw, the centre (the middle of
+    its edges) and the size; the catalog type whose (long, short) footprint is nearest names it; the top face
+    (the points below the studs' midway height) gives the height (one layer below it) and, by a plane fit, the tilt.
+
+    Args:
+        points: (N, 3) world points of one top.
+        types: Candidate brick types -> footprint (along x, along y) (m).
+        color: The colour the pixels were segmented as.
+        layer_height, stud_height: The catalog's (m).
+        pixel_area: The area (m^2) one pixel covers at this depth: the expected pixel count of a top is its area
+            over it.
+        size_tol: How far (m) a measured side may be off the type's and still be that type.
+
+    Returns:
+        The detection, or None if no candidate type's footprint fits (a partly hidden brick, two merged).
+    """
+    xy = points[:, :2]
+    t = _best_yaw(xy)
+    lo, hi = _extent(xy, t)
+    ext = hi - lo
+    # the points' quantiles sit inside the edges by 1 % of the side each way: undo it for the size
+    ext = ext / (1.0 - 2 * EDGE_Q[0] / 100.0)
+    mid = (lo + hi) / 2
+    c, s = math.cos(t), math.sin(t)
+    centre = np.array([c * mid[0] - s * mid[1], s * mid[0] + c * mid[1]])
+    long_first = ext[0] >= ext[1]
+    size = (float(max(ext)), float(min(ext)))
+    best, err = None, math.inf
+    for name, (lx, ly) in types.items():
+        e = abs(size[0] - max(lx, ly)) + abs(size[1] - min(lx, ly))
+        if e < err:
+            best, err = name, e
+    if best is None:
+        return None
+    lx, ly = types[best]
+    if abs(size[0] - max(lx, ly)) > size_tol or abs(size[1] - min(lx, ly)) > size_tol:
+        return None
+    # the brick's own x: its longer side when it has one (the catalog's nx >= ny), else either
+    heading = t if (long_first or lx == ly) else t + math.pi / 2
+    if lx < ly:
+        heading += math.pi / 2
+    period = 90.0 if abs(lx - ly) < 1e-9 else 180.0
+    yaw = (math.degrees(heading) + 45.0) % period - 45.0
+    z = points[:, 2]
+    zs = float(np.percentile(z, 95.0))
+    face = points[z < zs - stud_height / 2]
+    if len(face) < 10:
+        face = points
+    top_z = float(np.median(face[:, 2]))
+    tilt = _tilt(face)
+    expected = lx * ly / pixel_area
+    conf = min(1.0, len(points) / expected) * max(0.0, 1.0 - err / (2 * size_tol))
+    pos = np.array([centre[0], centre[1], top_z - layer_height])
+    return Detection(best, color, pos, float(yaw), tilt, size, int(len(points)), float(conf))
+
+
+def _tilt(points: np.ndarray) -> float:
+    """Angle (deg) of a plane fitted to ``points`` (least squares, by SVD) from horizontal."""
+    if len(points) < 3:
+        return 0.0
+    q = points - points.mean(0)
+    normal = np.linalg.svd(q, full_matrices=False)[2][-1]
+    return float(math.degrees(math.acos(min(1.0, abs(normal[2])))))

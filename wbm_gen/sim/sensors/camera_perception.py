@@ -1,0 +1,279 @@
+"""Camera perception: brick poses estimated from rendered RGB-D images of an overhead and a wrist camera."""
+
+from __future__ import annotations
+
+import math
+import time
+from dataclasses import dataclass
+from typing import Iterable
+
+import numpy as np
+from scipy.optimize import linear_sum_assignment
+
+from ...model.errors import UsageError
+from ...scoring.pose import symmetry, wrap
+from ..world.bricks import COLORS, GREY
+from ..world.compose import spawned_bricks
+from .brick_fit import Detection, colour_hues, colour_masks, fit_top, top_segments
+from .cameras import RGBD_OVERHEAD, CameraRenderer
+from .perception import Observed, Perception
+from .rgbd import CalibrationError, DepthSensor, back_project, overhead_sensor, sensor_depth, to_world, wrist_sensor
+
+CAMERA = "camera"
+COLOUR, IDEAL = "colour", "ideal"
+#: The wrist cameras a scene may have, in the order looked for: the Panda's policy camera, the hand robot's.
+WRIST_CAMERAS = ("eye_in_hand", "wrist")
+#: Two detections of one type and colour closer than this (m, in the plane) from two cameras are one brick.
+SAME_BRICK = 0.02
+
+
+@dataclass(frozen=True)
+class CameraSettings:
+    """How the camera perception sees.
+
+    Attributes:
+        sensor: The overhead sensor; None: the D415 of ``sim.yaml``'s ``perception`` section.
+        calibration_mm, calibration_deg: Size of each camera's pose calibration error, drawn once per episode
+            (None: ``perception.calibration_mm`` / ``calibration_deg``; 0 for a perfectly calibrated camera).
+        segmentation: ``colour`` (hue, saturation and height above the support from the images) or ``ideal``
+            (MuJoCo's segmentation buffer names each pixel's brick: an upper bound, said so by :meth:`describe`).
+        wrist: Also look through the scene's wrist camera (``eye_in_hand`` or ``wrist``) when it has one.
+        noise: Apply the sensor's depth noise, edge dropout and quantisation (False: the rendered depth as it is).
+        diagnostics: Record each observation's errors against the simulator's truth in ``diagnostics``.
+    """
+
+    sensor: DepthSensor | None = None
+    calibration_mm: float | None = None
+    calibration_deg: float | None = None
+    segmentation: str = COLOUR
+    wrist: bool = True
+    noise: bool = True
+    diagnostics: bool = True
+
+
+class CameraPerception(Perception):
+    """Brick poses estimated from the overhead RGB-D camera :data:`~.cameras.RGBD_OVERHEAD` (and the wrist camera).
+
+    Each observation renders the cameras through MuJoCo (the sensor), turns the true depth into the sensor's
+    (:func:`.rgbd.sensor_depth`), back-projects it through the camera pose it believes in (the true one moved by a
+    calibration error drawn once), segments bricks by colour and height, fits each brick's footprint to its top
+    (:func:`.brick_fit.fit_top`) and names the fits by type and colour, identical bricks by nearest match to the last
+    estimate of each name. A brick not found (hidden, too few pixels, no footprint fits) is left out of the result.
+    The estimate reads no brick pose from the simulator; :meth:`_diagnostic_truth` does, for ``diagnostics`` only.
+
+    Args:
+        scene: A scene built with the overhead camera (``edit=`` :func:`.cameras.add_perception_camera`).
+        rng: The numpy Generator of every draw (calibration errors, then depth noise per observation).
+        settings: :class:`CameraSettings`.
+
+    Raises:
+        UsageError: the scene has no overhead camera, or an unknown segmentation.
+    """
+
+    name = CAMERA
+
+    def __init__(self, scene, rng: np.random.Generator, settings: CameraSettings = CameraSettings()):
+        super().__init__(scene)
+        if settings.segmentation not in (COLOUR, IDEAL):
+            raise UsageError(f"segmentation must be {COLOUR!r} or {IDEAL!r}, not {settings.segmentation!r}")
+        model = scene.model
+        if _camera_id(model, RGBD_OVERHEAD) < 0:
+            raise UsageError(f"the scene has no {RGBD_OVERHEAD!r} camera",
+                             hint="build it with edit=lambda spec: add_perception_camera(spec, profile)")
+        self.rng, self.settings = rng, settings
+        pp = self._pp = scene.params.perception_params
+        mm = pp.calibration_mm if settings.calibration_mm is None else settings.calibration_mm
+        deg = pp.calibration_deg if settings.calibration_deg is None else settings.calibration_deg
+        self.calibration_mm, self.calibration_deg = float(mm), float(deg)
+        self.sensors: dict[str, DepthSensor] = {RGBD_OVERHEAD: settings.sensor or overhead_sensor(pp)}
+        wrist = next((c for c in WRIST_CAMERAS if _camera_id(model, c) >= 0), None) if settings.wrist else None
+        if wrist is not None:
+            self.sensors[wrist] = wrist_sensor(pp, float(model.cam_fovy[_camera_id(model, wrist)]))
+        self.calibration = {c: CalibrationError.draw(rng, mm, deg) for c in self.sensors}
+        prof = scene.profile
+        self._bricks = {b.name: b for b in spawned_bricks(scene.task, scene.spawn)}
+        self._types = {t: (bt.studs[0] * prof.stud_pitch - prof.body_gap, bt.studs[1] * prof.stud_pitch - prof.body_gap)
+                       for t, bt in prof.brick_types.items()}
+        self._hues = colour_hues({c: COLORS.get(c, GREY) for c in sorted({b.color for b in self._bricks.values()})})
+        self._renderers = {c: CameraRenderer(s.width, s.height) for c, s in self.sensors.items()}
+        self._last: dict[str, Observed] = {}
+        #: Each name's confidence (0..1) at its latest estimate.
+        self.confidence: dict[str, float] = {}
+        #: Diagnostics only (never used to decide): per observation and brick, the error against the simulator.
+        self.diagnostics: list[dict] = []
+        #: Wall time (s) of each observation's estimate (rendering included), diagnostics excluded.
+        self.seconds: list[float] = []
+
+    def observe(self, names: Iterable[str] | None = None) -> dict[str, Observed]:
+        """Estimate the poses of ``names`` (default every brick of the task) from new images; unseen ones are absent.
+
+        Raises:
+            UsageError: a name is not a brick of the scene.
+        """
+        want = self.names if names is None else list(names)
+        unknown = [n for n in want if n not in self._bricks]
+        if unknown:
+            raise UsageError(f"no brick named {', '.join(map(repr, unknown))} in view")
+        self.count += 1
+        t0 = time.perf_counter()
+        found = self._assign(self._merge([d for cam in self.sensors for d in self._detect(cam)]))
+        self._last.update(found)
+        self.seconds.append(time.perf_counter() - t0)
+        if self.settings.diagnostics:
+            self._record(found)
+        return {n: found[n] for n in want if n in found}
+
+    # ---- the estimate: images in, detections out (no simulator pose read) ----
+
+    def _detect(self, cam: str) -> list[Detection]:
+        """The bricks one camera sees, in the world frame it believes in."""
+        sensor, scene = self.sensors[cam], self._scene
+        ideal = self.settings.segmentation == IDEAL
+        img = self._renderers[cam].images(scene.model, scene.data, (cam,), depth=True, segmentation=ideal)
+        true = img[f"{cam}_depth"][..., 0]
+        depth = sensor_depth(true, sensor, self.rng) if self.settings.noise else true.astype(np.float32)
+        k = sensor.intrinsics
+        pos, mat = self.calibration[cam].believed(*self._camera_pose(cam))
+        cam_pts, rc = back_project(depth, k)
+        world = np.full((k.height, k.width, 3), np.nan)
+        world[rc[:, 0], rc[:, 1]] = to_world(cam_pts, pos, mat)
+        prof = scene.profile
+        above = world[..., 2] - self._support(world[..., 0], world[..., 1]) >= self._pp.above_support
+        if ideal:
+            masks = self._ideal_masks(img[f"{cam}_segmentation"][..., 0])
+        else:
+            masks = colour_masks(img[f"{cam}_image"], self._hues, self._pp.min_saturation, self._pp.hue_tolerance)
+        out = []
+        for colour, mask in masks.items():
+            types = {t for b in self._bricks.values() if b.color == colour for t in (b.type,)}
+            cands = {t: self._types[t] for t in types}
+            for top in top_segments(world, mask & above, self._pp.min_pixels, prof.stud_height, prof.layer_height):
+                pts = world[top]
+                dist = float(np.linalg.norm(pos - pts.mean(0)))
+                d = fit_top(pts, cands, colour, prof.layer_height, prof.stud_height, (dist / k.fx) ** 2)
+                if d is not None:
+                    out.append(d)
+        return out
+
+    def _camera_pose(self, cam: str) -> tuple[np.ndarray, np.ndarray]:
+        """A camera's true pose: the overhead's fixed mount; the wrist's stands for the arm's forward kinematics."""
+        i = _camera_id(self._scene.model, cam)
+        return self._scene.data.cam_xpos[i].copy(), self._scene.data.cam_xmat[i].reshape(3, 3).copy()
+
+    def _support(self, x: np.ndarray, y: np.ndarray) -> np.ndarray:
+        """Height (m) of the fixed surface under each (x, y): a pick plate, the assembly plate or the table."""
+        prof = self._scene.profile
+        z = np.full(np.shape(x), prof.assembly_z - float(self._scene.params.plate["thickness"]))
+        ap = prof.assembly_plate
+        with np.errstate(invalid="ignore"):
+            z[(x >= ap.xmin) & (x <= ap.xmax) & (y >= ap.ymin) & (y <= ap.ymax)] = prof.assembly_z
+            for pl in prof.pick_plates:
+                z[(x >= pl.xmin) & (x <= pl.xmax) & (y >= pl.ymin) & (y <= pl.ymax)] = prof.pick_z
+        return z
+
+    def _ideal_masks(self, seg: np.ndarray) -> dict[str, np.ndarray]:
+        """``ideal`` segmentation: per colour, the pixels MuJoCo's segmentation buffer puts on a brick of that colour."""
+        m = self._scene.model
+        owner = np.full(m.ngeom, "", dtype=object)
+        ids = {int(m.body(f"brick:{n}").id): b.color for n, b in self._bricks.items()}
+        for g in range(m.ngeom):
+            owner[g] = ids.get(int(m.geom_bodyid[g]), "")
+        lab = np.where(seg >= 0, owner[np.clip(seg, 0, m.ngeom - 1)], "")
+        return {c: lab == c for c in self._hues}
+
+    def _merge(self, dets: list[Detection]) -> list[Detection]:
+        """One detection per brick: of two of one type and colour within :data:`SAME_BRICK`, the more confident."""
+        out: list[Detection] = []
+        for d in sorted(dets, key=lambda d: -d.confidence):
+            if not any(o.type == d.type and o.color == d.color and np.hypot(*(o.pos[:2] - d.pos[:2])) < SAME_BRICK
+                       for o in out):
+                out.append(d)
+        return out
+
+    def _assign(self, dets: list[Detection]) -> dict[str, Observed]:
+        """Name detections: by type and colour, identical bricks by least total distance to each name's last estimate
+        (a name never estimated yet costs more than any distance, and takes detections in x, y order)."""
+        out: dict[str, Observed] = {}
+        groups: dict[tuple[str, str], list[str]] = {}
+        for n, b in self._bricks.items():
+            groups.setdefault((b.type, b.color), []).append(n)
+        for (typ, colour), names in groups.items():
+            mine = sorted((d for d in dets if d.type == typ and d.color == colour),
+                          key=lambda d: (round(float(d.pos[0]), 3), round(float(d.pos[1]), 3)))
+            if not mine:
+                continue
+            cost = np.empty((len(names), len(mine)))
+            for i, n in enumerate(names):
+                last = self._last.get(n)
+                for j, d in enumerate(mine):
+                    cost[i, j] = (float(np.linalg.norm(last.pos - d.pos)) if last is not None
+                                  else 100.0 + 1e-3 * abs(i - j))
+            sym = symmetry(typ, self._scene.profile)
+            for i, j in zip(*linear_sum_assignment(cost)):
+                d, n = mine[j], names[i]
+                yaw = d.yaw
+                if n in self._last:  # the symmetric equivalent nearest the last estimate: no jump by a period
+                    yaw = self._last[n].yaw + wrap(d.yaw - self._last[n].yaw, sym)
+                out[n] = Observed(d.pos, float(yaw), d.tilt)
+                self.confidence[n] = d.confidence
+        return out
+
+    # ---- diagnostics only ----
+
+    def _diagnostic_truth(self) -> dict[str, tuple[np.ndarray, float]]:
+        """DIAGNOSTICS ONLY: the simulator's (position, yaw) of every brick; never used by the estimate."""
+        from ...model.rotation import yaw_of_quat
+
+        out = {}
+        for n in self._bricks:
+            p, q = self._scene.brick_pose(n)
+            out[n] = (np.asarray(p, float), float(yaw_of_quat(q)))
+        return out
+
+    def _record(self, found: dict[str, Observed]) -> None:
+        """Append, per brick, the error of this observation against the truth (identical bricks matched as the
+        scorer matches them: least total planar distance); a brick not found is recorded as not seen."""
+        truth = self._diagnostic_truth()
+        groups: dict[tuple[str, str], list[str]] = {}
+        for n, b in self._bricks.items():
+            groups.setdefault((b.type, b.color), []).append(n)
+        for (typ, _), names in groups.items():
+            seen = [n for n in names if n in found]
+            sym = symmetry(typ, self._scene.profile)
+            for n in names:
+                if n not in found:
+                    self.diagnostics.append({"observation": self.count, "brick": n, "seen": False})
+            if not seen:
+                continue
+            cost = np.array([[float(np.hypot(*(found[a].pos[:2] - truth[t][0][:2]))) for t in names] for a in seen])
+            for i, j in zip(*linear_sum_assignment(cost)):
+                a, t = seen[i], names[j]
+                e = found[a].pos - truth[t][0]
+                self.diagnostics.append({
+                    "observation": self.count, "brick": a, "seen": True, "matched": t,
+                    "planar_mm": float(math.hypot(e[0], e[1]) * 1000), "z_mm": float(e[2] * 1000),
+                    "yaw_deg": abs(float(wrap(found[a].yaw - truth[t][1], sym))),
+                    "confidence": self.confidence.get(a, 0.0)})
+
+    def describe(self) -> dict:
+        s = self.settings
+        cams = ", ".join(f"{c} ({v.name})" for c, v in self.sensors.items())
+        seg = ("ideal: MuJoCo's segmentation buffer names the brick pixels (an upper bound, not a real sensor)"
+               if s.segmentation == IDEAL else "colour: hue, saturation and height above the support")
+        return {"name": self.name, "cameras": list(self.sensors), "segmentation": s.segmentation,
+                "calibration_mm": self.calibration_mm, "calibration_deg": self.calibration_deg,
+                "depth_noise": s.noise,
+                "note": f"camera: brick poses fitted to rendered RGB-D images of {cams}; segmentation {seg}; "
+                        f"camera poses off by {self.calibration_mm:g} mm / {self.calibration_deg:g} deg"}
+
+    def close(self) -> None:
+        """Free the renderers."""
+        for r in self._renderers.values():
+            r.close()
+
+
+def _camera_id(model, name: str) -> int:
+    """A camera's id in ``model``, -1 if it has none of that name."""
+    from ..world.common import import_mujoco
+
+    return int(import_mujoco().mj_name2id(model, import_mujoco().mjtObj.mjOBJ_CAMERA, name))
