@@ -10,8 +10,9 @@ from typing import Mapping, Sequence
 import numpy as np
 from scipy import ndimage
 
-#: Depth band (m) below a brick top's highest points (its studs) that counts as its top: the stud height plus this.
-TOP_BAND = 0.004
+#: Depth band (m) below a brick top's highest points (its studs) that counts as its top: the stud height plus this,
+#: four times the D415's depth RMS at 0.9 m (1.8 mm), so the noise does not cut the top face into pieces.
+TOP_BAND = 0.007
 #: Quantiles of the top points along each footprint axis taken as its edges: robust to a stray pixel, and symmetric,
 #: so the centre stays unbiased while the extent shrinks by 1 % per side.
 EDGE_Q = (1.0, 99.0)
@@ -62,16 +63,24 @@ def colour_hues(colors: Mapping[str, Sequence[float]]) -> dict[str, float]:
     return {name: colorsys.rgb_to_hsv(*rgba[:3])[0] * 360.0 for name, rgba in colors.items()}
 
 
-def colour_masks(rgb: np.ndarray, hues: Mapping[str, float], min_saturation: float,
-                 hue_tolerance: float) -> dict[str, np.ndarray]:
+def colour_masks(rgb: np.ndarray, hues: Mapping[str, float], min_saturation: float, hue_tolerance: float,
+                 where: np.ndarray | None = None) -> dict[str, np.ndarray]:
     """Per colour name, the (H, W) bool pixels of that hue (within ``hue_tolerance`` deg, nearest of the colours)
-    and saturated enough: the table, plates, floor and robot are greyer than any brick."""
-    h, s, v = rgb_to_hsv(rgb)
+    and saturated enough: the table, plates, floor and robot are greyer than any brick. Only pixels of ``where``
+    (default all) are classified."""
+    rgb = np.asarray(rgb)
+    where = np.ones(rgb.shape[:2], bool) if where is None else where
+    h, s, v = rgb_to_hsv(rgb[where])
     names = list(hues)
     dist = np.stack([np.abs((h - hues[n] + 180.0) % 360.0 - 180.0) for n in names])
     nearest = np.argmin(dist, axis=0)
     ok = (s >= min_saturation) & (v >= 0.15)
-    return {n: ok & (nearest == k) & (dist[k] <= hue_tolerance) for k, n in enumerate(names)}
+    out = {}
+    for k, n in enumerate(names):
+        m = np.zeros(rgb.shape[:2], bool)
+        m[where] = ok & (nearest == k) & (dist[k] <= hue_tolerance)
+        out[n] = m
+    return out
 
 
 def top_segments(points: np.ndarray, mask: np.ndarray, min_pixels: int, stud_height: float,
@@ -101,7 +110,8 @@ def top_segments(points: np.ndarray, mask: np.ndarray, min_pixels: int, stud_hei
         for _ in range(8):  # at most the released set's five layers, with room
             if comp.sum() < min_pixels:
                 break
-            top = float(np.percentile(z[comp], 99.0))
+            # a high quantile, not the maximum: the stud tops (a quarter of a top's pixels), not their noise's tail
+            top = float(np.percentile(z[comp], 95.0))
             band = comp & (z >= top - stud_height - TOP_BAND)
             blab, bn = ndimage.label(band)
             for j in range(1, bn + 1):
@@ -124,7 +134,7 @@ def _best_yaw(xy: np.ndarray) -> float:
     """The heading (rad) of the footprint's first axis, in [0, pi/2): the one whose robust bounding box is smallest.
 
     A filled rectangle's box grows as |error| times the other side, so the smallest box is the true heading;
-    a coarse search over the quarter turn, then two finer ones around the best.
+    a coarse search over the quarter turn, then a finer one around the best.
     """
     xy = xy - xy.mean(0)
 
@@ -133,7 +143,7 @@ def _best_yaw(xy: np.ndarray) -> float:
         return float(np.prod(hi - lo))
 
     best, span = 0.0, math.pi / 2
-    for step in (math.radians(3.0), math.radians(0.3), math.radians(0.03)):
+    for step in (math.radians(5.0), math.radians(0.5)):  # then the outline fit refines it
         cands = np.arange(best - span / 2, best + span / 2 + 1e-12, step)
         best = float(min(cands, key=area))
         span = 2 * step
@@ -141,7 +151,8 @@ def _best_yaw(xy: np.ndarray) -> float:
 
 
 def fit_top(points: np.ndarray, types: Mapping[str, tuple[float, float]], color: str, layer_height: float,
-            stud_height: float, pixel_area: float, size_tol: float = 0.006) -> Detection | None:
+            stud_height: float, pixel_area: float, outline: np.ndarray | None = None,
+            size_tol: float = 0.006) -> Detection | None:
     """Fit a brick's known footprint to the world points of its top (face and studs).
 
     The points' robust bounding box at the heading that makes it smallest gives the yaw, the centre (the middle of
@@ -155,6 +166,8 @@ def fit_top(points: np.ndarray, types: Mapping[str, tuple[float, float]], color:
         layer_height, stud_height: The catalog's (m).
         pixel_area: The area (m^2) one pixel covers at this depth: the expected pixel count of a top is its area
             over it.
+        outline: (M, 2) world x, y of the top's outline pixels: the type's rectangle is then fitted to them
+            (:func:`fit_outline`), which refines the centre and yaw beyond the bounding box's pixel steps.
         size_tol: How far (m) a measured side may be off the type's and still be that type.
 
     Returns:
@@ -186,18 +199,56 @@ def fit_top(points: np.ndarray, types: Mapping[str, tuple[float, float]], color:
     if lx < ly:
         heading += math.pi / 2
     period = 90.0 if abs(lx - ly) < 1e-9 else 180.0
+    if outline is not None and len(outline) >= 12:
+        centre, heading = fit_outline(outline, centre, heading, lx, ly)
     yaw = (math.degrees(heading) + 45.0) % period - 45.0
     z = points[:, 2]
     zs = float(np.percentile(z, 95.0))
     face = points[z < zs - stud_height / 2]
     if len(face) < 10:
         face = points
-    top_z = float(np.median(face[:, 2]))
+    # the mean, not the median: depth comes in 1 mm steps, which the noise dithers for a mean only
+    top_z = float(np.mean(face[:, 2]))
     tilt = _tilt(face)
     expected = lx * ly / pixel_area
     conf = min(1.0, len(points) / expected) * max(0.0, 1.0 - err / (2 * size_tol))
     pos = np.array([centre[0], centre[1], top_z - layer_height])
     return Detection(best, color, pos, float(yaw), tilt, size, int(len(points)), float(conf))
+
+
+def fit_outline(outline: np.ndarray, centre: np.ndarray, heading: float, lx: float, ly: float,
+                pixel: float | None = None) -> tuple[np.ndarray, float]:
+    """The centre and heading (rad) of an ``lx`` x ``ly`` rectangle whose edges best pass through ``outline`` points.
+
+    A robust least-squares fit (soft-L1 loss, so a stretch of outline cut by an occluder or a stray pixel pulls
+    little) of the signed distance of each point to the rectangle's edges, from ``centre`` / ``heading``; the size
+    is the catalog's, so a side whose outline is missing does not shift the centre. Outline pixels' centres lie
+    half a pixel inside the true edge on average, alike on every side, so the centre is unbiased.
+
+    Returns:
+        (centre (2,), heading) refined; the start if the fit does not converge.
+    """
+    from scipy.optimize import least_squares
+
+    hx, hy = lx / 2, ly / 2
+
+    def residual(q: np.ndarray) -> np.ndarray:
+        c, s = math.cos(q[2]), math.sin(q[2])
+        d = outline - q[:2]
+        u, v = np.abs(d[:, 0] * c + d[:, 1] * s), np.abs(-d[:, 0] * s + d[:, 1] * c)
+        ox, oy = u - hx, v - hy
+        outside = np.hypot(np.maximum(ox, 0.0), np.maximum(oy, 0.0))
+        return np.where((ox > 0) | (oy > 0), outside, np.maximum(ox, oy))
+
+    q0 = np.array([centre[0], centre[1], heading])
+    scale = 0.001 if pixel is None else pixel
+    try:
+        res = least_squares(residual, q0, loss="soft_l1", f_scale=scale, x_scale=[0.001, 0.001, 0.01])
+    except (ValueError, np.linalg.LinAlgError):
+        return centre, heading
+    if not res.success or np.hypot(*(res.x[:2] - q0[:2])) > min(hx, hy):
+        return centre, heading
+    return res.x[:2], float(res.x[2])
 
 
 def _tilt(points: np.ndarray) -> float:

@@ -8,6 +8,7 @@ from dataclasses import dataclass
 from typing import Iterable
 
 import numpy as np
+from scipy import ndimage
 from scipy.optimize import linear_sum_assignment
 
 from ...model.errors import UsageError
@@ -142,7 +143,8 @@ class CameraPerception(Perception):
         if ideal:
             masks = self._ideal_masks(img[f"{cam}_segmentation"][..., 0])
         else:
-            masks = colour_masks(img[f"{cam}_image"], self._hues, self._pp.min_saturation, self._pp.hue_tolerance)
+            masks = colour_masks(img[f"{cam}_image"], self._hues, self._pp.min_saturation, self._pp.hue_tolerance,
+                                 where=above)
         out = []
         for colour, mask in masks.items():
             types = {t for b in self._bricks.values() if b.color == colour for t in (b.type,)}
@@ -150,7 +152,8 @@ class CameraPerception(Perception):
             for top in top_segments(world, mask & above, self._pp.min_pixels, prof.stud_height, prof.layer_height):
                 pts = world[top]
                 dist = float(np.linalg.norm(pos - pts.mean(0)))
-                d = fit_top(pts, cands, colour, prof.layer_height, prof.stud_height, (dist / k.fx) ** 2)
+                d = fit_top(pts, cands, colour, prof.layer_height, prof.stud_height, (dist / k.fx) ** 2,
+                            outline=world[_rim(top)][:, :2])
                 if d is not None:
                     out.append(d)
         return out
@@ -277,3 +280,15 @@ def _camera_id(model, name: str) -> int:
     from ..world.common import import_mujoco
 
     return int(import_mujoco().mj_name2id(model, import_mujoco().mjtObj.mjOBJ_CAMERA, name))
+
+
+def _rim(top: np.ndarray) -> np.ndarray:
+    """The outer edge pixels of a top's (H, W) mask (holes filled first: the studs' shadows are not its edge)."""
+    out = np.zeros_like(top)
+    sl = ndimage.find_objects(top.astype(np.int8))[0]
+    # one pixel of margin, so the erosion sees the background around the top
+    sl = tuple(slice(max(0, s.start - 1), s.stop + 1) for s in sl)
+    t = top[sl]
+    filled = ndimage.binary_fill_holes(t)
+    out[sl] = t & filled & ~ndimage.binary_erosion(filled, border_value=0)
+    return out

@@ -117,9 +117,10 @@ def sensor_depth(true_depth: np.ndarray, sensor: DepthSensor, rng: np.random.Gen
     """The sensor's depth image of a true (rendered) one: datasheet RMS noise, invalid edges and range, 1 mm steps.
 
     Noise is drawn independently per pixel, Gaussian with the datasheet's RMS at the pixel's true depth (a real
-    matcher's error is spatially correlated; its RMS is what the datasheet states). Pixels at a depth
+    matcher's error is spatially correlated; its RMS is what the datasheet states). Pixels behind a depth
     discontinuity (a step over ``edge_jump`` to a 4-neighbour) and outside the range come out 0 (invalid), as a
-    D400's z16 stream marks them.
+    D400's z16 stream marks them; at a step only the
+    farther pixel (the background a stereo pair sees with one imager only) is lost.
 
     Args:
         true_depth: (H, W) or (H, W, 1) true depth along the optical axis (m), e.g. MuJoCo's depth rendering.
@@ -132,12 +133,13 @@ def sensor_depth(true_depth: np.ndarray, sensor: DepthSensor, rng: np.random.Gen
     z = np.asarray(true_depth, float).reshape(sensor.height, sensor.width)
     edge = np.zeros(z.shape, bool)
     for axis in (0, 1):
-        step = np.abs(np.diff(z, axis=axis)) > sensor.edge_jump
+        step = np.diff(z, axis=axis)
         lo = [slice(None), slice(None)]
         hi = [slice(None), slice(None)]
         lo[axis], hi[axis] = slice(None, -1), slice(1, None)
-        edge[tuple(lo)] |= step
-        edge[tuple(hi)] |= step
+        # the farther pixel of a step is the one a stereo pair's second imager cannot see (its occlusion shadow)
+        edge[tuple(lo)] |= step < -sensor.edge_jump
+        edge[tuple(hi)] |= step > sensor.edge_jump
     noisy = z + rng.standard_normal(z.shape) * sensor.depth_sigma(z)
     out = np.round(noisy / sensor.depth_unit) * sensor.depth_unit
     bad = edge | (z < sensor.min_range) | (z > sensor.max_range) | ~np.isfinite(z)
@@ -178,4 +180,6 @@ class CalibrationError:
 
 def to_world(points: np.ndarray, pos: np.ndarray, mat: np.ndarray) -> np.ndarray:
     """Camera-frame points in the world, for a camera at ``pos`` with camera-to-world rotation ``mat``."""
-    return np.asarray(points, float) @ np.asarray(mat, float).reshape(3, 3).T + np.asarray(pos, float)
+    p, m, t = np.asarray(points, float), np.asarray(mat, float).reshape(3, 3), np.asarray(pos, float)
+    # column by column: a (N, 3) @ (3, 3) matmul goes through BLAS threads, ~20x slower on a busy 2-core machine
+    return np.column_stack([p[:, 0] * m[i, 0] + p[:, 1] * m[i, 1] + p[:, 2] * m[i, 2] + t[i] for i in range(3)])
