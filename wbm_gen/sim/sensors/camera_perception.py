@@ -96,7 +96,9 @@ class CameraPerception(Perception):
         self._types = {t: (bt.studs[0] * prof.stud_pitch - prof.body_gap, bt.studs[1] * prof.stud_pitch - prof.body_gap)
                        for t, bt in prof.brick_types.items()}
         self._hues = colour_hues({c: COLORS.get(c, GREY) for c in sorted({b.color for b in self._bricks.values()})})
-        self._renderers = {c: CameraRenderer(s.width, s.height) for c, s in self.sensors.items()}
+        # one renderer (GL context, uploaded meshes) per picture size, shared by the cameras of that size
+        sizes = {(s.width, s.height): CameraRenderer(s.width, s.height) for s in self.sensors.values()}
+        self._renderers = {c: sizes[(s.width, s.height)] for c, s in self.sensors.items()}
         self._last: dict[str, Observed] = {}
         #: Each name's confidence (0..1) at its latest estimate.
         self.confidence: dict[str, float] = {}
@@ -271,7 +273,7 @@ class CameraPerception(Perception):
 
     def close(self) -> None:
         """Free the renderers."""
-        for r in self._renderers.values():
+        for r in {id(r): r for r in self._renderers.values()}.values():
             r.close()
 
 
