@@ -1,0 +1,89 @@
+"""Benchmark: the camera perception's error on the released initial layouts, per tier, and its cost per observation.
+
+Run: ``python benchmarks/perception.py [--dataset DIR] [--tiers 1,2,3,4] [--limit N] [--looks K] [--seed S]
+[--calibration-mm MM] [--calibration-deg DEG] [--segmentation colour|ideal] [--no-wrist]``.
+
+For each task's initial layout (the hand robot's scene, the overhead RGB-D camera added), ``--looks`` observations
+of every brick; per tier, the median and 95th percentile of the planar (mm), yaw (deg) and height (mm) errors
+against the simulator's truth (identical bricks matched as the scorer matches them), the fraction of bricks not seen,
+and the median wall time of an observation (ms; rendering included, each perception's first, which creates its GL
+context, left out). Calibration errors default to ``sim.yaml``'s (2 mm / 0.2 deg), drawn per task.
+
+Measured on the 2-core dev machine (2026-12-25, shared), first 25 tasks of each tier, 2 looks, seed 0: see the
+camera branch's report (README 'Perception').
+"""
+
+from __future__ import annotations
+
+import argparse
+import statistics
+import sys
+from pathlib import Path
+
+import numpy as np
+
+
+def _q(values: list[float], q: float) -> float:
+    return float(np.percentile(values, q)) if values else float("nan")
+
+
+def main(argv: list[str] | None = None) -> int:
+    from wbm_gen.model import load_profile, load_task
+    from wbm_gen.model.dataset import default_dataset
+    from wbm_gen.sim import build_scene
+    from wbm_gen.sim.sensors.camera_perception import CameraPerception, CameraSettings
+    from wbm_gen.sim.sensors.cameras import add_perception_camera
+
+    ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    ap.add_argument("--dataset", default=None, help="the released set (default: the usual place)")
+    ap.add_argument("--tiers", default="1,2,3,4", help="comma-separated tiers")
+    ap.add_argument("--limit", type=int, default=None, help="only the first N tasks of each tier")
+    ap.add_argument("--looks", type=int, default=2, help="observations per task")
+    ap.add_argument("--seed", type=int, default=0)
+    ap.add_argument("--calibration-mm", type=float, default=None)
+    ap.add_argument("--calibration-deg", type=float, default=None)
+    ap.add_argument("--segmentation", default="colour", choices=("colour", "ideal"))
+    ap.add_argument("--no-wrist", action="store_true", help="the overhead camera only")
+    a = ap.parse_args(argv)
+    root = Path(a.dataset) if a.dataset else default_dataset()
+    prof = load_profile()
+    settings = CameraSettings(calibration_mm=a.calibration_mm, calibration_deg=a.calibration_deg,
+                              segmentation=a.segmentation, wrist=not a.no_wrist)
+    print(f"camera perception on released initial layouts: {a.looks} looks per task, seed {a.seed}, "
+          f"segmentation {a.segmentation}, calibration {settings.calibration_mm or 'sim.yaml'} mm / "
+          f"{settings.calibration_deg or 'sim.yaml'} deg")
+    print(f"{'tier':>4} {'tasks':>5} {'bricks':>6} {'unseen':>7} {'planar mm med/p95':>18} {'yaw deg med/p95':>16} "
+          f"{'|z| mm med/p95':>15} {'ms/obs':>7}")
+    every: list[float] = []
+    for tier in (int(t) for t in a.tiers.split(",")):
+        files = sorted((root / "ground_truth" / f"tier{tier}").glob("task_*.yaml"))[: a.limit]
+        planar, yaw, z, ms = [], [], [], []
+        unseen = total = 0
+        for k, f in enumerate(files):
+            task = load_task(f)
+            scene = build_scene(task, prof, edit=lambda spec: add_perception_camera(spec, prof))
+            p = CameraPerception(scene, np.random.default_rng([a.seed, tier, k]), settings)
+            for _ in range(a.looks):
+                p.observe()
+            p.close()
+            ms += [s * 1000 for s in p.seconds[1:]]
+            for r in p.diagnostics:
+                total += 1
+                if not r["seen"]:
+                    unseen += 1
+                    continue
+                planar.append(r["planar_mm"])
+                yaw.append(r["yaw_deg"])
+                z.append(abs(r["z_mm"]))
+        every += ms
+        print(f"{tier:>4} {len(files):>5} {total // max(1, a.looks):>6} {unseen / max(1, total):>7.1%} "
+              f"{_q(planar, 50):>8.2f} / {_q(planar, 95):<7.2f} {_q(yaw, 50):>6.2f} / {_q(yaw, 95):<7.2f} "
+              f"{_q(z, 50):>5.2f} / {_q(z, 95):<7.2f} {statistics.median(ms) if ms else float('nan'):>7.0f}")
+        sys.stdout.flush()
+    if every:
+        print(f"median {statistics.median(every):.0f} ms per observation (overhead + wrist camera, rendering included)")
+    return 0
+
+
+if __name__ == "__main__":
+    raise SystemExit(main())
