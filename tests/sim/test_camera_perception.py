@@ -193,3 +193,27 @@ def test_a_scene_without_the_camera_or_a_bad_setting_is_refused(gt, profile, sce
         CameraPerception(scenes[(1, "task_001")], np.random.default_rng(0), CameraSettings(segmentation="magic"))
     with pytest.raises(UsageError, match="'nope'"):
         CameraPerception(scenes[(1, "task_001")], np.random.default_rng(0)).observe(["nope"])
+
+
+def test_a_brick_held_under_the_palm_is_seen_by_the_wrist_camera_only(gt, profile):
+    from wbm_gen.sim.world.common import import_mujoco
+
+    scene = _scene(gt, profile, 1, "task_001")
+    mj, m, d = import_mujoco(), scene.model, scene.data
+    name, lift = "4x2_brick_1", 0.1
+    pos = scene.brick_pose(name)[0]
+    # the hand put where it holds the brick 10 cm up: its fingertips grip_depth below the brick's top
+    hand = m.jnt_qposadr[m.joint("hand").id]
+    d.qpos[hand:hand + 3] = pos + (0.0, 0.0, profile.layer_height - profile.gripper.grip_depth + lift)
+    brick = m.jnt_qposadr[m.body_jntadr[scene.bricks[name]]]
+    d.qpos[brick + 2] += lift
+    mj.mj_forward(m, d)
+    held = scene.brick_pose(name)[0]
+    overhead = CameraPerception(scene, np.random.default_rng(6), CameraSettings(calibration_mm=0, calibration_deg=0,
+                                                                                wrist=False))
+    assert name not in overhead.observe()  # the palm hides it from above
+    both = CameraPerception(scene, np.random.default_rng(6), CameraSettings(calibration_mm=0, calibration_deg=0))
+    assert list(both.sensors) == [RGBD_OVERHEAD, "wrist"]
+    o = both.observe()[name]
+    assert np.hypot(*(o.pos[:2] - held[:2])) < 0.002 and abs(o.pos[2] - held[2]) < 0.001
+    assert "RealSense D405" in both.describe()["note"]

@@ -230,6 +230,7 @@ perception:
   wrist_baseline: 0.018      # D405 datasheet: 18 mm baseline
   wrist_min_range: 0.07      # D405 datasheet: ideal range 7 cm to 50 cm
   wrist_max_range: 0.5       # as wrist_min_range
+  wrist_depth_unit: 0.0001   # D405: default depth unit 0.1 mm (librealsense; the D415's is 1 mm)
   edge_jump: 0.01            # chosen: m of depth step between neighbouring pixels taken as a discontinuity; a stereo
                              # matcher leaves such edge pixels invalid (occluded in one imager), as the datasheet's fill rate notes
   mount_height: 0.95         # chosen: m the overhead camera looks straight down from, over the middle of the released

@@ -151,7 +151,7 @@ def _best_yaw(xy: np.ndarray) -> float:
 
 
 def fit_top(points: np.ndarray, types: Mapping[str, tuple[float, float]], color: str, layer_height: float,
-            stud_height: float, pixel_area: float, outline: np.ndarray | None = None,
+            stud_height: float, pixel_area: float, outline: np.ndarray | None = None, depth_sigma: float = 0.002,
             size_tol: float = 0.006) -> Detection | None:
     """Fit a brick's known footprint to the world points of its top (face and studs).
 
@@ -168,6 +168,7 @@ def fit_top(points: np.ndarray, types: Mapping[str, tuple[float, float]], color:
             over it.
         outline: (M, 2) world x, y of the top's outline pixels: the type's rectangle is then fitted to them
             (:func:`fit_outline`), which refines the centre and yaw beyond the bounding box's pixel steps.
+        depth_sigma: The sensor's depth RMS (m) at this range: how wide the top face's band of heights is.
         size_tol: How far (m) a measured side may be off the type's and still be that type.
 
     Returns:
@@ -202,11 +203,7 @@ def fit_top(points: np.ndarray, types: Mapping[str, tuple[float, float]], color:
     if outline is not None and len(outline) >= 12:
         centre, heading = fit_outline(outline, centre, heading, lx, ly)
     yaw = (math.degrees(heading) + 45.0) % period - 45.0
-    z = points[:, 2]
-    zs = float(np.percentile(z, 95.0))
-    face = points[z < zs - stud_height / 2]
-    if len(face) < 10:
-        face = points
+    face = _face(points, stud_height, depth_sigma)
     # the mean, not the median: depth comes in 1 mm steps, which the noise dithers for a mean only
     top_z = float(np.mean(face[:, 2]))
     tilt = _tilt(face)
@@ -249,6 +246,34 @@ def fit_outline(outline: np.ndarray, centre: np.ndarray, heading: float, lx: flo
     if not res.success or np.hypot(*(res.x[:2] - q0[:2])) > min(hx, hy):
         return centre, heading
     return res.x[:2], float(res.x[2])
+
+
+def _face(points: np.ndarray, stud_height: float, sigma: float) -> np.ndarray:
+    """The points of a top's face: its densest height near the top, within 2.5 sigma (0.5 mm at least).
+
+    The face is three quarters of a top's area, the stud tops the rest, so it is the densest level; a side wall's
+    upper part, which a near camera (the wrist's) sees in the top's band, spreads over many heights. Stud tops
+    may be missing (nearer than a sensor's minimum range), so the face is not looked for below them.
+    """
+    z = points[:, 2]
+    width = max(0.0005, 2.5 * sigma)
+    near = points[z >= float(np.percentile(z, 95.0)) - stud_height - 2 * width]
+    zb = near[:, 2]
+    bins = np.arange(zb.min(), zb.max() + width, width / 2)
+    if len(near) < 10 or len(bins) < 2:
+        return points
+    hist, edges = np.histogram(zb, bins=bins)
+    peak = float(edges[int(np.argmax(hist))] + width / 4)
+    # a window symmetric about the face, short of the stud tops (a wider one takes stud points and biases it up);
+    # re-centred twice on its mean, past the histogram's bin steps
+    half = max(0.0005, min(width, stud_height / 2))
+    face = near
+    for _ in range(3):
+        face = near[np.abs(zb - peak) <= half]
+        if len(face) < 10:
+            return points
+        peak = float(face[:, 2].mean())
+    return face
 
 
 def _tilt(points: np.ndarray) -> float:

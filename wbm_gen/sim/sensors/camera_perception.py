@@ -155,7 +155,8 @@ class CameraPerception(Perception):
                 pts = world[top]
                 dist = float(np.linalg.norm(pos - pts.mean(0)))
                 d = fit_top(pts, cands, colour, prof.layer_height, prof.stud_height, (dist / k.fx) ** 2,
-                            outline=world[_rim(top)][:, :2])
+                            outline=world[_rim(top)][:, :2],
+                            depth_sigma=math.hypot(float(sensor.depth_sigma(dist)), sensor.depth_unit / math.sqrt(12)))
                 if d is not None:
                     out.append(d)
         return out

@@ -53,7 +53,7 @@ def overhead_sensor(pp) -> DepthSensor:
 
 def wrist_sensor(pp, vfov: float) -> DepthSensor:
     """The wrist D405 of a ``PerceptionParams``, at the wrist camera's field of view ``vfov`` (deg, the scene's)."""
-    return DepthSensor("RealSense D405", pp.width, pp.height, vfov, pp.wrist_baseline, pp.subpixel, pp.depth_unit,
+    return DepthSensor("RealSense D405", pp.width, pp.height, vfov, pp.wrist_baseline, pp.subpixel, pp.wrist_depth_unit,
                        pp.wrist_min_range, pp.wrist_max_range, pp.edge_jump)
 
 

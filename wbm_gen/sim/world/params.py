@@ -29,7 +29,7 @@ _POSITIVE = {("solver", "timestep"), ("arm", "limit_fraction"), ("arm", "frictio
              ("gripper", "hand_mass"), ("gripper", "finger_mass"), ("gripper", "flange_mass"), ("render", "width"), ("render", "height"),
              ("render", "fovy"), ("env", "perception_hz"),
              *((("perception", k) for k in ("width", "height", "vfov", "baseline", "subpixel", "depth_unit", "min_range",
-                                            "max_range", "wrist_baseline", "wrist_min_range", "wrist_max_range",
+                                            "max_range", "wrist_baseline", "wrist_min_range", "wrist_max_range", "wrist_depth_unit",
                                             "mount_height")))}
 _MINIMUM = {("brick", "stud_segments"): 3}
 _CHOICES = {("solver", "cone"): ("elliptic", "pyramidal"), ("contact", "condim"): (1, 3, 4, 6)}  # MuJoCo's
@@ -348,6 +348,7 @@ class PerceptionParams:
     wrist_baseline: float
     wrist_min_range: float
     wrist_max_range: float
+    wrist_depth_unit: float
     edge_jump: float
     mount_height: float
     mount_xy: tuple[float, ...]
