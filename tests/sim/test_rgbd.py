@@ -91,3 +91,17 @@ def test_the_calibration_error_has_the_set_size_and_moves_the_world_points():
     # 2 mm of offset plus 0.2 deg at 1 m (3.5 mm), at most
     assert 0 < np.linalg.norm(seen - true) <= 0.002 + math.radians(0.2) + 1e-9
     assert CalibrationError.draw(np.random.default_rng(3), 2.0, 0.2).offset.tolist() == e.offset.tolist()
+
+
+def test_the_perception_section_is_typed_as_the_file_has_it():
+    import dataclasses
+    from importlib import resources
+
+    import yaml
+
+    shipped = yaml.safe_load(resources.files("wbm_gen.data").joinpath("sim.yaml").read_text())["perception"]
+    got = dataclasses.asdict(load_sim_params().perception_params)
+    assert set(got) == set(shipped)
+    for k, v in shipped.items():
+        assert got[k] == (tuple(v) if isinstance(v, list) else v), k
+    assert type(got["width"]) is int and type(got["vfov"]) is float and type(got["baseline"]) is float

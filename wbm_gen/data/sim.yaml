@@ -218,19 +218,19 @@ perception:
   # The camera perception (wbm_gen/sim/sensors/camera_perception.py): brick poses estimated from rendered RGB-D images.
   # Overhead: an Intel RealSense D415; wrist: a D405 (Intel RealSense D400 series product family datasheet, rev. 2019+,
   # and the D405 datasheet). RMS depth error (datasheet): z^2 * subpixel / (focal length in pixels * baseline).
-  width: 640                 # D415 depth stream mode used: 640x480
-  height: 480                # as width
+  width: 640                 # datasheet: a D415 depth stream mode, 640x480
+  height: 480                # datasheet: as width
   vfov: 40.0                 # D415 datasheet: depth FOV 65 x 40 deg (16:9); a 4:3 mode keeps the 40 deg vertical, square
                              # pixels: fx = fy = 240 / tan(20 deg) = 659 px, ~52 deg horizontal
   baseline: 0.055            # D415 datasheet: 55 mm stereo baseline
   subpixel: 0.08             # D400 datasheet: subpixel RMS 0.08 in the depth RMS error formula (textured, well-lit scene)
-  depth_unit: 0.001          # D400: z16 depth in 1 mm units (the default depth scale)
+  depth_unit: 0.001          # datasheet: D400 z16 depth in 1 mm units (the default depth scale)
   min_range: 0.3             # D415 datasheet: minimum depth distance ~0.3 m at its full resolution
   max_range: 10.0            # D415 datasheet: ~10 m maximum range (varies with calibration, scene and lighting)
   wrist_baseline: 0.018      # D405 datasheet: 18 mm baseline
   wrist_min_range: 0.07      # D405 datasheet: ideal range 7 cm to 50 cm
-  wrist_max_range: 0.5       # as wrist_min_range
-  wrist_depth_unit: 0.0001   # D405: default depth unit 0.1 mm (librealsense; the D415's is 1 mm)
+  wrist_max_range: 0.5       # D405 datasheet: as wrist_min_range
+  wrist_depth_unit: 0.0001   # datasheet: the D405's default depth unit is 0.1 mm (the D415's 1 mm)
   edge_jump: 0.01            # chosen: m of depth step between neighbouring pixels taken as a discontinuity; a stereo
                              # matcher leaves such edge pixels invalid (occluded in one imager), as the datasheet's fill rate notes
   mount_height: 0.95         # chosen: m the overhead camera looks straight down from, over the middle of the released
