@@ -45,7 +45,7 @@ def _errors(scene, seen, truth):
     kinds = {b.name: (b.type, b.color) for b in spawned_bricks(scene.task, scene.spawn)}
     out = {}
     for n, o in seen.items():
-        t = min(truth, key=lambda m: np.hypot(*(truth[m][0][:2] - o.pos[:2])))
+        t = min(truth, key=lambda m: np.linalg.norm(truth[m][0] - o.pos))  # in 3-D: a stack shares its x, y
         e = o.pos - truth[t][0]
         sym = symmetry(kinds[n][0], scene.profile)
         out[n] = (math.hypot(e[0], e[1]) * 1000, abs(wrap(o.yaw - truth[t][1], sym)), abs(e[2]) * 1000,
@@ -217,3 +217,21 @@ def test_a_brick_held_under_the_palm_is_seen_by_the_wrist_camera_only(gt, profil
     o = both.observe()[name]
     assert np.hypot(*(o.pos[:2] - held[:2])) < 0.002 and abs(o.pos[2] - held[2]) < 0.001
     assert "RealSense D405" in both.describe()["note"]
+
+
+def test_a_partly_covered_brick_of_a_built_target_is_fitted_and_a_covered_one_left_out(gt, profile):
+    from wbm_gen.sim.world.scene import TARGET
+
+    # tier3/task_004's target: blue 2x2_brick_1 and red 2x2_brick_2 side by side on the plate, red 2x2_brick_3
+    # across both (half of each hidden), yellow 2x2_brick_4 exactly on brick_3 (which is then hidden whole)
+    task = load_task(gt(3, "task_004"))
+    scene = build_scene(task, profile, spawn=TARGET, edit=lambda spec: add_perception_camera(spec, profile))
+    p = CameraPerception(scene, np.random.default_rng(7), CameraSettings(calibration_mm=0, calibration_deg=0))
+    truth = _truth(scene)
+    seen = p.observe()
+    assert "2x2_brick_3" not in seen  # covered whole: not seen, not guessed
+    assert {"2x2_brick_1", "2x2_brick_4"} <= set(seen)
+    e = _errors(scene, seen, truth)
+    assert e["2x2_brick_1"][0] <= PLANAR_P95_MM and e["2x2_brick_1"][3]  # half hidden: the known footprint fitted
+    assert e["2x2_brick_1"][2] <= Z_MAX_MM and e["2x2_brick_4"][2] <= Z_MAX_MM
+    assert p.confidence["2x2_brick_1"] < p.confidence["2x2_brick_4"]

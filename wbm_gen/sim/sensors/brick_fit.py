@@ -5,7 +5,7 @@ from __future__ import annotations
 import colorsys
 import math
 from dataclasses import dataclass
-from typing import Mapping, Sequence
+from typing import Callable, Mapping, Sequence
 
 import numpy as np
 from scipy import ndimage
@@ -152,12 +152,15 @@ def _best_yaw(xy: np.ndarray) -> float:
 
 def fit_top(points: np.ndarray, types: Mapping[str, tuple[float, float]], color: str, layer_height: float,
             stud_height: float, pixel_area: float, outline: np.ndarray | None = None, depth_sigma: float = 0.002,
+            free: np.ndarray | None = None, explains: Callable[..., bool] | None = None,
             size_tol: float = 0.006) -> Detection | None:
     """Fit a brick's known footprint to the world points of its top (face and studs).
 
     The points' robust bounding box at the heading that makes it smallest gives the yaw, the centre (the middle of
     its edges) and the size; the catalog type whose (long, short) footprint is nearest names it; the top face
-    (the points below the studs' midway height) gives the height (one layer below it) and, by a plane fit, the tilt.
+    (its densest height) gives the height (one layer below it) and, by a plane fit, the tilt. A top smaller than
+    every type, with part of its outline against something higher (``free`` False there), is a partly hidden
+    brick: see :func:`_fit_partial`.
 
     Args:
         points: (N, 3) world points of one top.
@@ -169,48 +172,84 @@ def fit_top(points: np.ndarray, types: Mapping[str, tuple[float, float]], color:
         outline: (M, 2) world x, y of the top's outline pixels: the type's rectangle is then fitted to them
             (:func:`fit_outline`), which refines the centre and yaw beyond the bounding box's pixel steps.
         depth_sigma: The sensor's depth RMS (m) at this range: how wide the top face's band of heights is.
+        free: (M,) bool: the outline pixels that are the brick's own edge (not against an occluder).
+        explains: ``explains(centre, heading, lx, ly, top_z)``: whether the images agree with a whole brick there
+            (its hidden part under something higher); needed for a partly hidden brick.
         size_tol: How far (m) a measured side may be off the type's and still be that type.
 
     Returns:
-        The detection, or None if no candidate type's footprint fits (a partly hidden brick, two merged).
+        The detection, or None if no candidate type's footprint fits (a hidden part that cannot be told, two merged).
     """
     xy = points[:, :2]
     t = _best_yaw(xy)
     lo, hi = _extent(xy, t)
-    ext = hi - lo
     # the points' quantiles sit inside the edges by 1 % of the side each way: undo it for the size
-    ext = ext / (1.0 - 2 * EDGE_Q[0] / 100.0)
+    ext = (hi - lo) / (1.0 - 2 * EDGE_Q[0] / 100.0)
     mid = (lo + hi) / 2
     c, s = math.cos(t), math.sin(t)
     centre = np.array([c * mid[0] - s * mid[1], s * mid[0] + c * mid[1]])
-    long_first = ext[0] >= ext[1]
     size = (float(max(ext)), float(min(ext)))
-    best, err = None, math.inf
-    for name, (lx, ly) in types.items():
-        e = abs(size[0] - max(lx, ly)) + abs(size[1] - min(lx, ly))
-        if e < err:
-            best, err = name, e
-    if best is None:
-        return None
-    lx, ly = types[best]
-    if abs(size[0] - max(lx, ly)) > size_tol or abs(size[1] - min(lx, ly)) > size_tol:
-        return None
-    # the brick's own x: its longer side when it has one (the catalog's nx >= ny), else either
-    heading = t if (long_first or lx == ly) else t + math.pi / 2
-    if lx < ly:
-        heading += math.pi / 2
-    period = 90.0 if abs(lx - ly) < 1e-9 else 180.0
-    if outline is not None and len(outline) >= 12:
-        centre, heading = fit_outline(outline, centre, heading, lx, ly)
-    yaw = (math.degrees(heading) + 45.0) % period - 45.0
     face = _face(points, stud_height, depth_sigma)
     # the mean, not the median: depth comes in 1 mm steps, which the noise dithers for a mean only
     top_z = float(np.mean(face[:, 2]))
     tilt = _tilt(face)
-    expected = lx * ly / pixel_area
-    conf = min(1.0, len(points) / expected) * max(0.0, 1.0 - err / (2 * size_tol))
+    errs = {name: abs(size[0] - max(lx, ly)) + abs(size[1] - min(lx, ly)) for name, (lx, ly) in types.items()}
+    best = min(errs, key=errs.get) if errs else None
+    if best is not None and all(abs(m - n) <= size_tol for m, n in zip(size, sorted(types[best], reverse=True))):
+        lx, ly = types[best]
+        # the brick's own x: its longer side when it has one (the catalog's nx >= ny), else either
+        heading = t if (ext[0] >= ext[1]) == (lx >= ly) else t + math.pi / 2
+        if outline is not None and len(outline) >= 12:
+            centre, heading = fit_outline(outline, centre, heading, lx, ly)
+        conf = min(1.0, len(points) / (lx * ly / pixel_area)) * max(0.0, 1.0 - errs[best] / (2 * size_tol))
+    elif free is not None and explains is not None and outline is not None and not free.all():
+        fit = _fit_partial(xy, outline[free], t, ext, centre, types, top_z, explains, size_tol)
+        if fit is None:
+            return None
+        best, centre, heading = fit
+        lx, ly = types[best]
+        # a partly hidden brick: the share seen, halved (its hidden part is inferred)
+        conf = 0.5 * min(1.0, len(points) / (lx * ly / pixel_area))
+    else:
+        return None
+    period = 90.0 if abs(lx - ly) < 1e-9 else 180.0
+    yaw = (math.degrees(heading) + 45.0) % period - 45.0
     pos = np.array([centre[0], centre[1], top_z - layer_height])
     return Detection(best, color, pos, float(yaw), tilt, size, int(len(points)), float(conf))
+
+
+def _fit_partial(xy: np.ndarray, free: np.ndarray, t: float, ext: np.ndarray, start: np.ndarray,
+                 types: Mapping[str, tuple[float, float]], top_z: float, explains: Callable[..., bool],
+                 size_tol: float) -> tuple[str, np.ndarray, float] | None:
+    """A partly hidden top: the one type and placement whose rectangle, fitted to the free outline (the brick's own
+    edges), has own edges seen across both of its axes, holds every seen point and is explained by the images
+    where it is hidden. Two types (or two placements) that pass are ambiguous: None, not a guess."""
+    found: dict[str, tuple[np.ndarray, float]] = {}
+    for name, (lx, ly) in types.items():
+        for heading, (ex, ey) in ((t, ext), (t + math.pi / 2, ext[::-1])):
+            if ex > lx + size_tol or ey > ly + size_tol or len(free) < 12:
+                continue
+            centre, h = fit_outline(free, start, heading, lx, ly)
+            c, s = math.cos(h), math.sin(h)
+            d = free - centre
+            u, v = np.abs(d[:, 0] * c + d[:, 1] * s), np.abs(-d[:, 0] * s + d[:, 1] * c)
+            # its own edges seen on both axes, else the fit slides along the one not seen
+            on_x = (np.abs(u - lx / 2) < 0.0015) & (v < ly / 2 - 0.002)
+            on_y = (np.abs(v - ly / 2) < 0.0015) & (u < lx / 2 - 0.002)
+            if on_x.sum() < 5 or on_y.sum() < 5:
+                continue
+            dp = xy - centre
+            pu, pv = np.abs(dp[:, 0] * c + dp[:, 1] * s), np.abs(-dp[:, 0] * s + dp[:, 1] * c)
+            inside = (pu <= lx / 2 + 0.002) & (pv <= ly / 2 + 0.002)
+            if inside.mean() < 0.98 or not explains(centre, h, lx, ly, top_z):
+                continue
+            if name in found and np.hypot(*(found[name][0] - centre)) > 0.002:
+                return None  # two placements of one type
+            found[name] = (centre, h)
+    if len(found) != 1:
+        return None
+    name, (centre, h) = next(iter(found.items()))
+    return name, centre, h
 
 
 def fit_outline(outline: np.ndarray, centre: np.ndarray, heading: float, lx: float, ly: float,

@@ -18,7 +18,8 @@ from ..world.compose import spawned_bricks
 from .brick_fit import Detection, colour_hues, colour_masks, fit_top, top_segments
 from .cameras import RGBD_OVERHEAD, CameraRenderer
 from .perception import Observed, Perception
-from .rgbd import CalibrationError, DepthSensor, back_project, overhead_sensor, sensor_depth, to_world, wrist_sensor
+from .rgbd import (CalibrationError, DepthSensor, back_project, overhead_sensor, project, sensor_depth, to_world,
+                   wrist_sensor)
 
 CAMERA = "camera"
 COLOUR, IDEAL = "colour", "ideal"
@@ -126,6 +127,10 @@ class CameraPerception(Perception):
             self._record(found)
         return {n: found[n] for n in want if n in found}
 
+    def _true(self, name: str) -> Observed:
+        # the oracle's path (the simulator's pose) is not this perception's: refuse it rather than fall back on it
+        raise NotImplementedError("the camera perception estimates poses from images; it reads no simulator pose")
+
     # ---- the estimate: images in, detections out (no simulator pose read) ----
 
     def _detect(self, cam: str) -> list[Detection]:
@@ -154,8 +159,10 @@ class CameraPerception(Perception):
             for top in top_segments(world, mask & above, self._pp.min_pixels, prof.stud_height, prof.layer_height):
                 pts = world[top]
                 dist = float(np.linalg.norm(pos - pts.mean(0)))
+                rim, free = _rim(top, world[..., 2])
                 d = fit_top(pts, cands, colour, prof.layer_height, prof.stud_height, (dist / k.fx) ** 2,
-                            outline=world[_rim(top)][:, :2],
+                            outline=world[rim][:, :2], free=free,
+                            explains=lambda *rect, top=top: _explains(rect, top, world[..., 2], pos, mat, k),
                             depth_sigma=math.hypot(float(sensor.depth_sigma(dist)), sensor.depth_unit / math.sqrt(12)))
                 if d is not None:
                     out.append(d)
@@ -285,13 +292,38 @@ def _camera_id(model, name: str) -> int:
     return int(import_mujoco().mj_name2id(model, import_mujoco().mjtObj.mjOBJ_CAMERA, name))
 
 
-def _rim(top: np.ndarray) -> np.ndarray:
-    """The outer edge pixels of a top's (H, W) mask (holes filled first: the studs' shadows are not its edge)."""
+def _rim(top: np.ndarray, z: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    """The outer edge pixels of a top's (H, W) mask (holes filled first: the studs' shadows are not its edge), and
+    per edge pixel whether it is the brick's own edge: nothing higher than its studs within 3 pixels (an occluder
+    standing on it or beside it is; its edge there is the occluder's, not the brick's)."""
     out = np.zeros_like(top)
     sl = ndimage.find_objects(top.astype(np.int8))[0]
-    # one pixel of margin, so the erosion sees the background around the top
-    sl = tuple(slice(max(0, s.start - 1), s.stop + 1) for s in sl)
-    t = top[sl]
+    # a margin around the top: the erosion sees the background, the occluder search 3 pixels out
+    sl = tuple(slice(max(0, s.start - 4), s.stop + 4) for s in sl)
+    t, zz = top[sl], z[sl]
     filled = ndimage.binary_fill_holes(t)
-    out[sl] = t & filled & ~ndimage.binary_erosion(filled, border_value=0)
-    return out
+    rim = t & filled & ~ndimage.binary_erosion(filled, border_value=0)
+    out[sl] = rim
+    level = float(np.median(zz[t]))
+    other = np.where(np.isfinite(zz) & ~t, zz, -np.inf)
+    higher = ndimage.maximum_filter(other, size=7, mode="constant", cval=-np.inf) > level + 0.006
+    return out, ~higher[rim]
+
+
+def _explains(rect: tuple, top: np.ndarray, z: np.ndarray, pos: np.ndarray, mat: np.ndarray, k) -> bool:
+    """Whether a whole brick footprint ``rect`` = (centre, heading, lx, ly, top_z) agrees with the image: each point
+    of its top (a 2 mm grid, 2 mm inside its edges) is seen on this top, or hidden under something higher, or in
+    invalid depth; at most 5 % show something lower (where the brick would be, the camera sees past it)."""
+    centre, heading, lx, ly, top_z = rect
+    u, v = np.meshgrid(np.arange(-lx / 2 + 0.002, lx / 2 - 0.0019, 0.002), np.arange(-ly / 2 + 0.002, ly / 2 - 0.0019, 0.002))
+    c, s = math.cos(heading), math.sin(heading)
+    world = np.column_stack([centre[0] + c * u.ravel() - s * v.ravel(), centre[1] + s * u.ravel() + c * v.ravel(),
+                             np.full(u.size, top_z)])
+    uv, depth = project((world - pos) @ np.asarray(mat).reshape(3, 3), k)
+    cols, rows = np.floor(uv[:, 0]).astype(int), np.floor(uv[:, 1]).astype(int)
+    inside = (depth > 0) & (cols >= 0) & (cols < k.width) & (rows >= 0) & (rows < k.height)
+    rows, cols = rows[inside], cols[inside]
+    zz = z[rows, cols]
+    with np.errstate(invalid="ignore"):
+        lower = ~top[rows, cols] & np.isfinite(zz) & (zz < top_z - 0.005)
+    return bool(lower.mean() <= 0.05) if len(lower) else False
