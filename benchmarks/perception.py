@@ -1,9 +1,10 @@
 """Benchmark: the camera perception's error on the released initial layouts, per tier, and its cost per observation.
 
 Run: ``python benchmarks/perception.py [--dataset DIR] [--tiers 1,2,3,4] [--limit N] [--looks K] [--seed S]
-[--calibration-mm MM] [--calibration-deg DEG] [--segmentation colour|ideal] [--no-wrist]``.
+[--calibration-mm MM] [--calibration-deg DEG] [--segmentation colour|ideal] [--no-wrist] [--spawn initial|target]``.
 
-For each task's initial layout (the hand robot's scene, the overhead RGB-D camera added), ``--looks`` observations
+For each task's initial layout (``--spawn target``: its target built on the plate, where a brick under another is
+hidden), in the hand robot's scene with the overhead RGB-D camera added, ``--looks`` observations
 of every brick; per tier, the median and 95th percentile of the planar (mm), yaw (deg) and height (mm) errors
 against the simulator's truth (identical bricks matched as the scorer matches them), the fraction of bricks not seen,
 and the median wall time of an observation (ms; rendering included, each perception's first, which creates its GL
@@ -44,12 +45,13 @@ def main(argv: list[str] | None = None) -> int:
     ap.add_argument("--calibration-deg", type=float, default=None)
     ap.add_argument("--segmentation", default="colour", choices=("colour", "ideal"))
     ap.add_argument("--no-wrist", action="store_true", help="the overhead camera only")
+    ap.add_argument("--spawn", default="initial", choices=("initial", "target"))
     a = ap.parse_args(argv)
     root = Path(a.dataset) if a.dataset else default_dataset()
     prof = load_profile()
     settings = CameraSettings(calibration_mm=a.calibration_mm, calibration_deg=a.calibration_deg,
                               segmentation=a.segmentation, wrist=not a.no_wrist)
-    print(f"camera perception on released initial layouts: {a.looks} looks per task, seed {a.seed}, "
+    print(f"camera perception on released {a.spawn} layouts: {a.looks} looks per task, seed {a.seed}, "
           f"segmentation {a.segmentation}, calibration {settings.calibration_mm or 'sim.yaml'} mm / "
           f"{settings.calibration_deg or 'sim.yaml'} deg")
     print(f"{'tier':>4} {'tasks':>5} {'bricks':>6} {'unseen':>7} {'planar mm med/p95':>18} {'yaw deg med/p95':>16} "
@@ -61,7 +63,7 @@ def main(argv: list[str] | None = None) -> int:
         unseen = total = 0
         for k, f in enumerate(files):
             task = load_task(f)
-            scene = build_scene(task, prof, edit=lambda spec: add_perception_camera(spec, prof))
+            scene = build_scene(task, prof, spawn=a.spawn, edit=lambda spec: add_perception_camera(spec, prof))
             p = CameraPerception(scene, np.random.default_rng([a.seed, tier, k]), settings)
             for _ in range(a.looks):
                 p.observe()

@@ -16,6 +16,10 @@ TOP_BAND = 0.007
 #: Quantiles of the top points along each footprint axis taken as its edges: robust to a stray pixel, and symmetric,
 #: so the centre stays unbiased while the extent shrinks by 1 % per side.
 EDGE_Q = (1.0, 99.0)
+#: A top with more of its outline than this against something higher may be part of a bigger brick of its colour.
+HIDDEN_RIM = 0.1
+#: The least share of a partly hidden brick's top that must be seen to fit it (less is a sliver: not seen).
+MIN_SEEN = 0.25
 
 
 @dataclass(frozen=True)
@@ -195,7 +199,10 @@ def fit_top(points: np.ndarray, types: Mapping[str, tuple[float, float]], color:
     tilt = _tilt(face)
     errs = {name: abs(size[0] - max(lx, ly)) + abs(size[1] - min(lx, ly)) for name, (lx, ly) in types.items()}
     best = min(errs, key=errs.get) if errs else None
-    if best is not None and all(abs(m - n) <= size_tol for m, n in zip(size, sorted(types[best], reverse=True))):
+    # a tenth of the outline against something higher: the top may be part of a bigger brick of this colour
+    hidden = free is not None and len(free) > 0 and float(np.mean(~free)) > HIDDEN_RIM
+    if (best is not None and all(abs(m - n) <= size_tol for m, n in zip(size, sorted(types[best], reverse=True)))
+            and not (hidden and len(types) > 1)):
         lx, ly = types[best]
         # the brick's own x: its longer side when it has one (the catalog's nx >= ny), else either
         heading = t if (ext[0] >= ext[1]) == (lx >= ly) else t + math.pi / 2
@@ -203,7 +210,7 @@ def fit_top(points: np.ndarray, types: Mapping[str, tuple[float, float]], color:
             centre, heading = fit_outline(outline, centre, heading, lx, ly)
         conf = min(1.0, len(points) / (lx * ly / pixel_area)) * max(0.0, 1.0 - errs[best] / (2 * size_tol))
     elif free is not None and explains is not None and outline is not None and not free.all():
-        fit = _fit_partial(xy, outline[free], t, ext, centre, types, top_z, explains, size_tol)
+        fit = _fit_partial(xy, outline[free], t, ext, centre, types, top_z, explains, size_tol, pixel_area)
         if fit is None:
             return None
         best, centre, heading = fit
@@ -220,40 +227,56 @@ def fit_top(points: np.ndarray, types: Mapping[str, tuple[float, float]], color:
 
 def _fit_partial(xy: np.ndarray, free: np.ndarray, t: float, ext: np.ndarray, start: np.ndarray,
                  types: Mapping[str, tuple[float, float]], top_z: float, explains: Callable[..., bool],
-                 size_tol: float) -> tuple[str, np.ndarray, float] | None:
+                 size_tol: float, pixel_area: float) -> tuple[str, np.ndarray, float] | None:
     """A partly hidden top: the one type and placement whose rectangle, fitted to the free outline (the brick's own
     edges), has own edges seen across both of its axes, holds every seen point and is explained by the images
-    where it is hidden. Two types (or two placements) that pass are ambiguous: None, not a guess."""
+    where it is hidden, a quarter of it seen at least. Two types (or two placements) that pass are ambiguous: None,
+    not a guess."""
     found: dict[str, tuple[np.ndarray, float]] = {}
+    enough: dict[str, bool] = {}
+    starts = []
     for name, (lx, ly) in types.items():
         for heading, (ex, ey) in ((t, ext), (t + math.pi / 2, ext[::-1])):
             if ex > lx + size_tol or ey > ly + size_tol or len(free) < 12:
                 continue
-            centre, h = fit_outline(free, start, heading, lx, ly)
-            c, s = math.cos(h), math.sin(h)
-            d = free - centre
-            u, v = np.abs(d[:, 0] * c + d[:, 1] * s), np.abs(-d[:, 0] * s + d[:, 1] * c)
-            # its own edges seen on both axes, else the fit slides along the one not seen
-            on_x = (np.abs(u - lx / 2) < 0.0015) & (v < ly / 2 - 0.002)
-            on_y = (np.abs(v - ly / 2) < 0.0015) & (u < lx / 2 - 0.002)
-            if on_x.sum() < 5 or on_y.sum() < 5:
-                continue
-            dp = xy - centre
-            pu, pv = np.abs(dp[:, 0] * c + dp[:, 1] * s), np.abs(-dp[:, 0] * s + dp[:, 1] * c)
-            inside = (pu <= lx / 2 + 0.002) & (pv <= ly / 2 + 0.002)
-            if inside.mean() < 0.98 or not explains(centre, h, lx, ly, top_z):
-                continue
-            if name in found and np.hypot(*(found[name][0] - centre)) > 0.002:
-                return None  # two placements of one type
-            found[name] = (centre, h)
-    if len(found) != 1:
+            # the hidden part lies to one side along each axis: start from each of the four, the seen part in a corner
+            du, dv = max(0.0, lx - ex) / 2, max(0.0, ly - ey) / 2
+            c, s = math.cos(heading), math.sin(heading)
+            for su, sv in ((1, 1), (1, -1), (-1, 1), (-1, -1)):
+                starts.append((name, lx, ly, heading, start + (c * su * du - s * sv * dv, s * su * du + c * sv * dv)))
+    for name, lx, ly, heading, c0 in starts:
+        centre, h = fit_outline(free, c0, heading, lx, ly, max_move=0.004)
+        # the seen part's own box gives the heading to a degree: a fit turned farther went astray
+        if abs((h - heading + math.pi / 4) % (math.pi / 2) - math.pi / 4) > math.radians(3.0):
+            continue
+        c, s = math.cos(h), math.sin(h)
+        d = free - centre
+        u, v = np.abs(d[:, 0] * c + d[:, 1] * s), np.abs(-d[:, 0] * s + d[:, 1] * c)
+        if np.median(np.abs(_signed_distance(u, v, lx / 2, ly / 2))) > 0.001:
+            continue  # its own edges are not where the rectangle's are
+        # its own edges seen on both axes, else the fit slides along the one not seen
+        on_x = (np.abs(u - lx / 2) < 0.0015) & (v < ly / 2 - 0.002)
+        on_y = (np.abs(v - ly / 2) < 0.0015) & (u < lx / 2 - 0.002)
+        if on_x.sum() < 5 or on_y.sum() < 5:
+            continue
+        dp = xy - centre
+        pu, pv = np.abs(dp[:, 0] * c + dp[:, 1] * s), np.abs(-dp[:, 0] * s + dp[:, 1] * c)
+        inside = (pu <= lx / 2 + 0.002) & (pv <= ly / 2 + 0.002)
+        if inside.mean() < 0.98 or not explains(centre, h, lx, ly, top_z):
+            continue
+        if name in found and np.hypot(*(found[name][0] - centre)) > 0.002:
+            return None  # two placements of one type
+        found[name] = (centre, h)
+        enough[name] = len(xy) * pixel_area >= MIN_SEEN * lx * ly
+    # every type the images allow counts, enough of it seen or not: two are ambiguous
+    if len(found) != 1 or not all(enough.values()):
         return None
     name, (centre, h) = next(iter(found.items()))
     return name, centre, h
 
 
 def fit_outline(outline: np.ndarray, centre: np.ndarray, heading: float, lx: float, ly: float,
-                pixel: float | None = None) -> tuple[np.ndarray, float]:
+                pixel: float | None = None, max_move: float | None = None) -> tuple[np.ndarray, float]:
     """The centre and heading (rad) of an ``lx`` x ``ly`` rectangle whose edges best pass through ``outline`` points.
 
     A robust least-squares fit (soft-L1 loss, so a stretch of outline cut by an occluder or a stray pixel pulls
@@ -262,7 +285,8 @@ def fit_outline(outline: np.ndarray, centre: np.ndarray, heading: float, lx: flo
     half a pixel inside the true edge on average, alike on every side, so the centre is unbiased.
 
     Returns:
-        (centre (2,), heading) refined; the start if the fit does not converge.
+        (centre (2,), heading) refined; the start if the fit does not converge or moves farther than ``max_move``
+        (m; default half the short side).
     """
     from scipy.optimize import least_squares
 
@@ -271,10 +295,7 @@ def fit_outline(outline: np.ndarray, centre: np.ndarray, heading: float, lx: flo
     def residual(q: np.ndarray) -> np.ndarray:
         c, s = math.cos(q[2]), math.sin(q[2])
         d = outline - q[:2]
-        u, v = np.abs(d[:, 0] * c + d[:, 1] * s), np.abs(-d[:, 0] * s + d[:, 1] * c)
-        ox, oy = u - hx, v - hy
-        outside = np.hypot(np.maximum(ox, 0.0), np.maximum(oy, 0.0))
-        return np.where((ox > 0) | (oy > 0), outside, np.maximum(ox, oy))
+        return _signed_distance(np.abs(d[:, 0] * c + d[:, 1] * s), np.abs(-d[:, 0] * s + d[:, 1] * c), hx, hy)
 
     q0 = np.array([centre[0], centre[1], heading])
     scale = 0.001 if pixel is None else pixel
@@ -282,7 +303,7 @@ def fit_outline(outline: np.ndarray, centre: np.ndarray, heading: float, lx: flo
         res = least_squares(residual, q0, loss="soft_l1", f_scale=scale, x_scale=[0.001, 0.001, 0.01])
     except (ValueError, np.linalg.LinAlgError):
         return centre, heading
-    if not res.success or np.hypot(*(res.x[:2] - q0[:2])) > min(hx, hy):
+    if not res.success or np.hypot(*(res.x[:2] - q0[:2])) > (min(hx, hy) if max_move is None else max_move):
         return centre, heading
     return res.x[:2], float(res.x[2])
 
@@ -313,6 +334,13 @@ def _face(points: np.ndarray, stud_height: float, sigma: float) -> np.ndarray:
             return points
         peak = float(face[:, 2].mean())
     return face
+
+
+def _signed_distance(u: np.ndarray, v: np.ndarray, hx: float, hy: float) -> np.ndarray:
+    """Signed distance (m; < 0 inside) of points at |u|, |v| in a rectangle's frame to its edges (half sizes hx, hy)."""
+    ox, oy = u - hx, v - hy
+    outside = np.hypot(np.maximum(ox, 0.0), np.maximum(oy, 0.0))
+    return np.where((ox > 0) | (oy > 0), outside, np.maximum(ox, oy))
 
 
 def _tilt(points: np.ndarray) -> float:

@@ -162,7 +162,8 @@ class CameraPerception(Perception):
                 rim, free = _rim(top, world[..., 2])
                 d = fit_top(pts, cands, colour, prof.layer_height, prof.stud_height, (dist / k.fx) ** 2,
                             outline=world[rim][:, :2], free=free,
-                            explains=lambda *rect, top=top: _explains(rect, top, world[..., 2], pos, mat, k),
+                            explains=lambda *rect, top=top, mask=mask: _explains(rect, top, mask, world[..., 2],
+                                                                                 pos, mat, k),
                             depth_sigma=math.hypot(float(sensor.depth_sigma(dist)), sensor.depth_unit / math.sqrt(12)))
                 if d is not None:
                     out.append(d)
@@ -245,7 +246,7 @@ class CameraPerception(Perception):
 
     def _record(self, found: dict[str, Observed]) -> None:
         """Append, per brick, the error of this observation against the truth (identical bricks matched as the
-        scorer matches them: least total planar distance); a brick not found is recorded as not seen."""
+        scorer matches them: least total distance); a brick not found is recorded as not seen."""
         truth = self._diagnostic_truth()
         groups: dict[tuple[str, str], list[str]] = {}
         for n, b in self._bricks.items():
@@ -258,7 +259,8 @@ class CameraPerception(Perception):
                     self.diagnostics.append({"observation": self.count, "brick": n, "seen": False})
             if not seen:
                 continue
-            cost = np.array([[float(np.hypot(*(found[a].pos[:2] - truth[t][0][:2]))) for t in names] for a in seen])
+            # in 3-D: the bricks of a stack share their x, y
+            cost = np.array([[float(np.linalg.norm(found[a].pos - truth[t][0])) for t in names] for a in seen])
             for i, j in zip(*linear_sum_assignment(cost)):
                 a, t = seen[i], names[j]
                 e = found[a].pos - truth[t][0]
@@ -310,10 +312,12 @@ def _rim(top: np.ndarray, z: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
     return out, ~higher[rim]
 
 
-def _explains(rect: tuple, top: np.ndarray, z: np.ndarray, pos: np.ndarray, mat: np.ndarray, k) -> bool:
+def _explains(rect: tuple, top: np.ndarray, colour: np.ndarray, z: np.ndarray, pos: np.ndarray, mat: np.ndarray,
+              k) -> bool:
     """Whether a whole brick footprint ``rect`` = (centre, heading, lx, ly, top_z) agrees with the image: each point
-    of its top (a 2 mm grid, 2 mm inside its edges) is seen on this top, or hidden under something higher, or in
-    invalid depth; at most 5 % show something lower (where the brick would be, the camera sees past it)."""
+    of its top (a 2 mm grid, 2 mm inside its edges) is seen on this top, or on its colour at its height (another
+    seen part of it), or hidden under something higher, or in invalid depth; at most 5 % show anything else (where
+    the brick would be, the camera sees past it, or sees another brick at its height)."""
     centre, heading, lx, ly, top_z = rect
     u, v = np.meshgrid(np.arange(-lx / 2 + 0.002, lx / 2 - 0.0019, 0.002), np.arange(-ly / 2 + 0.002, ly / 2 - 0.0019, 0.002))
     c, s = math.cos(heading), math.sin(heading)
@@ -325,5 +329,6 @@ def _explains(rect: tuple, top: np.ndarray, z: np.ndarray, pos: np.ndarray, mat:
     rows, cols = rows[inside], cols[inside]
     zz = z[rows, cols]
     with np.errstate(invalid="ignore"):
-        lower = ~top[rows, cols] & np.isfinite(zz) & (zz < top_z - 0.005)
-    return bool(lower.mean() <= 0.05) if len(lower) else False
+        ok = (top[rows, cols] | ~np.isfinite(zz) | (zz > top_z + 0.005)
+              | (colour[rows, cols] & (np.abs(zz - top_z) <= 0.005)))
+    return bool(ok.mean() >= 0.95) if len(ok) else False
