@@ -235,6 +235,12 @@ def _fit_partial(xy: np.ndarray, free: np.ndarray, t: float, ext: np.ndarray, st
     found: dict[str, tuple[np.ndarray, float]] = {}
     enough: dict[str, bool] = {}
     starts = []
+    # a ragged seen part's smallest box can lie at any heading: its own straight edges give the heading
+    t = _edge_heading(free, t)
+    lo, hi = _extent(xy, t)
+    ext = (hi - lo) / (1.0 - 2 * EDGE_Q[0] / 100.0)
+    mid = (lo + hi) / 2
+    start = np.array([math.cos(t) * mid[0] - math.sin(t) * mid[1], math.sin(t) * mid[0] + math.cos(t) * mid[1]])
     for name, (lx, ly) in types.items():
         for heading, (ex, ey) in ((t, ext), (t + math.pi / 2, ext[::-1])):
             if ex > lx + size_tol or ey > ly + size_tol or len(free) < 12:
@@ -334,6 +340,20 @@ def _face(points: np.ndarray, stud_height: float, sigma: float) -> np.ndarray:
             return points
         peak = float(face[:, 2].mean())
     return face
+
+
+def _edge_heading(points: np.ndarray, fallback: float) -> float:
+    """The heading (rad, modulo a quarter turn) of the straight edges ``points`` lie on: the mean of four times the
+    direction between point pairs 4-10 mm apart (edges of a rectangle are a quarter turn apart, so they agree)."""
+    if len(points) < 6:
+        return fallback
+    d = points[None, :, :] - points[:, None, :]
+    dist = np.hypot(d[..., 0], d[..., 1])
+    pick = (dist >= 0.004) & (dist <= 0.010)
+    if pick.sum() < 10:
+        return fallback
+    a = 4 * np.arctan2(d[..., 1][pick], d[..., 0][pick])
+    return float(np.arctan2(np.sin(a).sum(), np.cos(a).sum()) / 4) % (math.pi / 2)
 
 
 def _signed_distance(u: np.ndarray, v: np.ndarray, hx: float, hy: float) -> np.ndarray:
