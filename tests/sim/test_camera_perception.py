@@ -160,7 +160,7 @@ def test_the_overhead_camera_sees_the_plates_where_the_profile_puts_them(scenes)
     p = CameraPerception(scene, np.random.default_rng(0), CameraSettings(calibration_mm=0, calibration_deg=0))
     img = p._renderers[RGBD_OVERHEAD].images(scene.model, scene.data, (RGBD_OVERHEAD,), depth=True)
     k = p.sensors[RGBD_OVERHEAD].intrinsics
-    pts, rc = back_project(img[f"{RGBD_OVERHEAD}_depth"][..., 0], k)
+    pts, _ = back_project(img[f"{RGBD_OVERHEAD}_depth"][..., 0], k)
     world = to_world(pts, *p._camera_pose(RGBD_OVERHEAD))
     # the true depth back-projected through the intrinsics puts the first pick plate's left edge where it is: its
     # top at pick_z within 3 mm inside the edge, the table (4 mm below the assembly plate's top) 3 mm outside it

@@ -222,7 +222,7 @@ def fit_top(points: np.ndarray, types: Mapping[str, tuple[float, float]], color:
     period = 90.0 if abs(lx - ly) < 1e-9 else 180.0
     yaw = (math.degrees(heading) + 45.0) % period - 45.0
     pos = np.array([centre[0], centre[1], top_z - layer_height])
-    return Detection(best, color, pos, float(yaw), tilt, size, int(len(points)), float(conf))
+    return Detection(best, color, pos, float(yaw), tilt, size, len(points), float(conf))
 
 
 def _fit_partial(xy: np.ndarray, free: np.ndarray, t: float, ext: np.ndarray, start: np.ndarray,

@@ -154,8 +154,8 @@ class CameraPerception(Perception):
                                  where=above)
         out = []
         for colour, mask in masks.items():
-            types = {t for b in self._bricks.values() if b.color == colour for t in (b.type,)}
-            cands = {t: self._types[t] for t in types}
+            # the types a brick of this colour can be: the task's bricks of it
+            cands = {b.type: self._types[b.type] for b in self._bricks.values() if b.color == colour}
             for top in top_segments(world, mask & above, self._pp.min_pixels, prof.stud_height, prof.layer_height):
                 pts = world[top]
                 dist = float(np.linalg.norm(pos - pts.mean(0)))
