@@ -235,3 +235,19 @@ def test_a_partly_covered_brick_of_a_built_target_is_fitted_and_a_covered_one_le
     assert e["2x2_brick_1"][0] <= PLANAR_P95_MM and e["2x2_brick_1"][3]  # half hidden: the known footprint fitted
     assert e["2x2_brick_1"][2] <= Z_MAX_MM and e["2x2_brick_4"][2] <= Z_MAX_MM
     assert p.confidence["2x2_brick_1"] < p.confidence["2x2_brick_4"]
+
+
+def test_on_the_panda_the_policy_wrist_camera_is_used_and_the_pick_area_found(gt, profile):
+    from wbm_gen.sim.robots.panda_model import build_panda_scene
+    from wbm_gen.sim.sensors.cameras import EYE_IN_HAND, add_policy_cameras
+
+    def edit(spec):
+        add_policy_cameras(spec, profile)
+        add_perception_camera(spec, profile)
+
+    scene = build_panda_scene(load_task(gt(4, "task_007")), profile, edit=edit)
+    p = CameraPerception(scene, np.random.default_rng(8), CameraSettings())  # sim.yaml's 2 mm / 0.2 deg
+    assert list(p.sensors) == [RGBD_OVERHEAD, EYE_IN_HAND]
+    e = _errors(scene, p.observe(), _truth(scene))
+    assert len(e) == len(scene.bricks) and all(x[3] for x in e.values())
+    assert max(x[0] for x in e.values()) <= 2.0 + 1000 * math.radians(0.2) + PLANAR_P95_MM
