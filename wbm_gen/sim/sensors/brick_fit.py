@@ -35,6 +35,7 @@ class Detection:
         size: Measured footprint (long, short) (m).
         pixels: Top pixels it was fitted to.
         confidence: 0..1: the share of its expected top pixels seen, times how well the size fits.
+        spread: The error (m) one of its points carries: the sensor's depth RMS and the pixel's size at its range.
     """
 
     type: str
@@ -45,6 +46,7 @@ class Detection:
     size: tuple[float, float]
     pixels: int
     confidence: float
+    spread: float = 0.0
 
 
 def rgb_to_hsv(rgb: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
@@ -141,6 +143,8 @@ def _best_yaw(xy: np.ndarray) -> float:
     a coarse search over the quarter turn, then a finer one around the best.
     """
     xy = xy - xy.mean(0)
+    # every k-th point of a large top: the search only starts the outline fit, a few hundred points place it
+    xy = xy[:: max(1, len(xy) // 300)]
 
     def area(t: float) -> float:
         lo, hi = _extent(xy, t)
@@ -222,7 +226,8 @@ def fit_top(points: np.ndarray, types: Mapping[str, tuple[float, float]], color:
     period = 90.0 if abs(lx - ly) < 1e-9 else 180.0
     yaw = (math.degrees(heading) + 45.0) % period - 45.0
     pos = np.array([centre[0], centre[1], top_z - layer_height])
-    return Detection(best, color, pos, float(yaw), tilt, size, len(points), float(conf))
+    spread = math.hypot(depth_sigma, math.sqrt(pixel_area))
+    return Detection(best, color, pos, float(yaw), tilt, size, len(points), float(conf), spread)
 
 
 def _fit_partial(xy: np.ndarray, free: np.ndarray, t: float, ext: np.ndarray, start: np.ndarray,
@@ -315,31 +320,41 @@ def fit_outline(outline: np.ndarray, centre: np.ndarray, heading: float, lx: flo
 
 
 def _face(points: np.ndarray, stud_height: float, sigma: float) -> np.ndarray:
-    """The points of a top's face: its densest height near the top, within 2.5 sigma (0.5 mm at least).
+    """The points of a top's face, its height fitted as a mixture: the face at f, the stud tops at f + the stud
+    height, both blurred by the depth noise ``sigma``, and a uniform part (stud and side walls, which spread over
+    many heights). Started at the densest level near the top; the face points are those more likely on it.
 
-    The face is three quarters of a top's area, the stud tops the rest, so it is the densest level; a side wall's
-    upper part, which a near camera (the wrist's) sees in the top's band, spreads over many heights. Stud tops
-    may be missing (nearer than a sensor's minimum range), so the face is not looked for below them.
+    A mixture, not a mean of a band: the studs' tops are a quarter of a top and sit 4.5 mm up, which at the
+    overhead's 1.8 mm noise overlap the face; stud tops nearer than a sensor's minimum range may be missing.
     """
     z = points[:, 2]
-    width = max(0.0005, 2.5 * sigma)
-    near = points[z >= float(np.percentile(z, 95.0)) - stud_height - 2 * width]
+    sig = max(sigma, 0.0003)  # the stud mesh's chamfer and the face's own unevenness: not sharper than 0.3 mm
+    near = points[z >= float(np.percentile(z, 95.0)) - stud_height - 4 * sig]
     zb = near[:, 2]
-    bins = np.arange(zb.min(), zb.max() + width, width / 2)
-    if len(near) < 10 or len(bins) < 2:
+    if len(near) < 10:
         return points
+    bins = np.arange(zb.min(), zb.max() + sig, sig)
+    if len(bins) < 2:
+        return near
     hist, edges = np.histogram(zb, bins=bins)
-    peak = float(edges[int(np.argmax(hist))] + width / 4)
-    # a window symmetric about the face, short of the stud tops (a wider one takes stud points and biases it up);
-    # re-centred twice on its mean, past the histogram's bin steps
-    half = max(0.0005, min(width, stud_height / 2))
-    face = near
-    for _ in range(3):
-        face = near[np.abs(zb - peak) <= half]
-        if len(face) < 10:
-            return points
-        peak = float(face[:, 2].mean())
-    return face
+    f = float(edges[int(np.argmax(hist))] + sig / 2)
+    span = max(float(zb.max() - zb.min()), 4 * sig)
+    w = np.array([0.6, 0.25, 0.15])
+    for _ in range(20):
+        dens = np.column_stack([w[0] * np.exp(-0.5 * ((zb - f) / sig) ** 2) / sig,
+                                w[1] * np.exp(-0.5 * ((zb - f - stud_height) / sig) ** 2) / sig,
+                                np.full(len(zb), w[2] * math.sqrt(2 * math.pi) / span)])
+        r = dens / np.maximum(dens.sum(1, keepdims=True), 1e-300)
+        tot = r[:, 0].sum() + r[:, 1].sum()
+        if tot < 1e-9:
+            return near
+        f = float((r[:, 0] @ zb + r[:, 1] @ (zb - stud_height)) / tot)
+        w = r.mean(0)
+    face = near[r[:, 0] > 0.5]
+    if len(face) < 10:
+        return near
+    # the face's own points, re-centred on the fitted height (the mean of the points on it is f)
+    return face - np.array([0.0, 0.0, float(face[:, 2].mean()) - f])
 
 
 def _edge_heading(points: np.ndarray, fallback: float) -> float:

@@ -196,9 +196,11 @@ class CameraPerception(Perception):
         return {c: lab == c for c in self._hues}
 
     def _merge(self, dets: list[Detection]) -> list[Detection]:
-        """One detection per brick: of two of one type and colour within :data:`SAME_BRICK`, the more confident."""
+        """One detection per brick: of two of one type and colour within :data:`SAME_BRICK`, the one of the most
+        confidence per spread (a camera near the brick sees it sharper: the wrist's a held brick, the overhead's a
+        brick on the plates beyond the wrist camera's best range)."""
         out: list[Detection] = []
-        for d in sorted(dets, key=lambda d: -d.confidence):
+        for d in sorted(dets, key=lambda d: -d.confidence / max(d.spread, 1e-6)):
             if not any(o.type == d.type and o.color == d.color and np.hypot(*(o.pos[:2] - d.pos[:2])) < SAME_BRICK
                        for o in out):
                 out.append(d)
