@@ -18,6 +18,8 @@ TOP_BAND = 0.007
 EDGE_Q = (1.0, 99.0)
 #: A top with more of its outline than this against something higher may be part of a bigger brick of its colour.
 HIDDEN_RIM = 0.1
+#: The least share of a top's points the fitted brick model (face, stud tops) must place within 3 sigma + 0.5 mm.
+MIN_MODEL_FIT = 0.7
 #: The least share of a partly hidden brick's top that must be seen to fit it (less is a sliver: not seen).
 MIN_SEEN = 0.25
 
@@ -161,7 +163,7 @@ def _best_yaw(xy: np.ndarray) -> float:
 def fit_top(points: np.ndarray, types: Mapping[str, tuple[float, float]], color: str, layer_height: float,
             stud_height: float, pixel_area: float, outline: np.ndarray | None = None, depth_sigma: float = 0.002,
             free: np.ndarray | None = None, explains: Callable[..., bool] | None = None,
-            size_tol: float = 0.006) -> Detection | None:
+            studs: tuple[float, float] | None = None, size_tol: float = 0.006) -> Detection | None:
     """Fit a brick's known footprint to the world points of its top (face and studs).
 
     The points' robust bounding box at the heading that makes it smallest gives the yaw, the centre (the middle of
@@ -183,6 +185,8 @@ def fit_top(points: np.ndarray, types: Mapping[str, tuple[float, float]], color:
         free: (M,) bool: the outline pixels that are the brick's own edge (not against an occluder).
         explains: ``explains(centre, heading, lx, ly, top_z)``: whether the images agree with a whole brick there
             (its hidden part under something higher); needed for a partly hidden brick.
+        studs: (stud pitch, stud radius) (m): the fitted brick's face and stud tops must then hold the points'
+            heights (:func:`model_fit`), else the points were not one brick's top.
         size_tol: How far (m) a measured side may be off the type's and still be that type.
 
     Returns:
@@ -222,6 +226,9 @@ def fit_top(points: np.ndarray, types: Mapping[str, tuple[float, float]], color:
         # a partly hidden brick: the share seen, halved (its hidden part is inferred)
         conf = 0.5 * min(1.0, len(points) / (lx * ly / pixel_area))
     else:
+        return None
+    if studs is not None and model_fit(points, centre, heading, lx, ly, top_z, stud_height, *studs,
+                                       depth_sigma) < MIN_MODEL_FIT:
         return None
     period = 90.0 if abs(lx - ly) < 1e-9 else 180.0
     yaw = (math.degrees(heading) + 45.0) % period - 45.0
@@ -355,6 +362,29 @@ def _face(points: np.ndarray, stud_height: float, sigma: float) -> np.ndarray:
         return near
     # the face's own points, re-centred on the fitted height (the mean of the points on it is f)
     return face - np.array([0.0, 0.0, float(face[:, 2].mean()) - f])
+
+
+def model_fit(points: np.ndarray, centre: np.ndarray, heading: float, lx: float, ly: float, top_z: float,
+              stud_height: float, pitch: float, stud_radius: float, sigma: float) -> float:
+    """The share of a top's points whose height the brick's model explains: a point over a stud (the fitted
+    rectangle's stud grid) at the stud top, one clear of every stud at the face, within 3 sigma + 0.5 mm (points on
+    a stud's side, or where a stud top is missing, are not judged)."""
+    c, s = math.cos(heading), math.sin(heading)
+    d = points[:, :2] - centre
+    u, v = d[:, 0] * c + d[:, 1] * s, -d[:, 0] * s + d[:, 1] * c
+    nx, ny = max(1, round(lx / pitch)), max(1, round(ly / pitch))
+    # distance to the nearest stud centre, the grid's (i + 1/2 - n/2) * pitch, clamped to the grid
+    iu = np.clip(np.floor(u / pitch + nx / 2), 0, nx - 1)
+    iv = np.clip(np.floor(v / pitch + ny / 2), 0, ny - 1)
+    ds = np.hypot(u - (iu + 0.5 - nx / 2) * pitch, v - (iv + 0.5 - ny / 2) * pitch)
+    z = points[:, 2]
+    tol = 3 * sigma + 0.0005
+    on_stud = ds < stud_radius - 0.001
+    on_face = ds > stud_radius + 0.0015
+    ok = (on_stud & (np.abs(z - top_z - stud_height) < tol)) | (on_face & (np.abs(z - top_z) < tol))
+    # a stud point at the face height is a stud top out of the sensor's range or hidden: not judged either way
+    judged = on_face | (on_stud & (z > top_z + stud_height / 2))
+    return float(ok[judged].mean()) if judged.any() else 0.0
 
 
 def _edge_heading(points: np.ndarray, fallback: float) -> float:

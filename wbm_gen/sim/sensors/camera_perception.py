@@ -153,6 +153,9 @@ class CameraPerception(Perception):
             masks = colour_masks(img[f"{cam}_image"], self._hues, self._pp.min_saturation, self._pp.hue_tolerance,
                                  where=above)
         out = []
+        # a partly hidden brick is inferred from the overhead only: its occluders are what stands higher, which from
+        # straight above is what is nearer; the wrist camera looks at a slant, close by
+        overhead = cam == RGBD_OVERHEAD
         for colour, mask in masks.items():
             # the types a brick of this colour can be: the task's bricks of it
             cands = {b.type: self._types[b.type] for b in self._bricks.values() if b.color == colour}
@@ -161,9 +164,9 @@ class CameraPerception(Perception):
                 dist = float(np.linalg.norm(pos - pts.mean(0)))
                 rim, free = _rim(top, world[..., 2])
                 d = fit_top(pts, cands, colour, prof.layer_height, prof.stud_height, (dist / k.fx) ** 2,
-                            outline=world[rim][:, :2], free=free,
-                            explains=lambda *rect, top=top, mask=mask: _explains(rect, top, mask, world[..., 2],
-                                                                                 pos, mat, k),
+                            outline=world[rim][:, :2], free=free, studs=(prof.stud_pitch, prof.stud_radius),
+                            explains=(lambda *rect, top=top, mask=mask: _explains(rect, top, mask, world[..., 2],
+                                                                                  pos, mat, k)) if overhead else None,
                             depth_sigma=math.hypot(float(sensor.depth_sigma(dist)), sensor.depth_unit / math.sqrt(12)))
                 if d is not None:
                     out.append(d)
