@@ -18,6 +18,8 @@ TOP_BAND = 0.007
 EDGE_Q = (1.0, 99.0)
 #: A top with more of its outline than this against something higher may be part of a bigger brick of its colour.
 HIDDEN_RIM = 0.1
+#: The most (rad) an outline fit may turn from its start: the seen part's own box gives the heading to a degree.
+MAX_TURN = math.radians(3.0)
 #: The least share of a top's points the fitted brick model (face, stud tops) must place within 3 sigma + 0.5 mm.
 MIN_MODEL_FIT = 0.7
 #: The least share of a partly hidden brick's top that must be seen to fit it (less is a sliver: not seen).
@@ -215,7 +217,12 @@ def fit_top(points: np.ndarray, types: Mapping[str, tuple[float, float]], color:
         # the brick's own x: its longer side when it has one (the catalog's nx >= ny), else either
         heading = t if (ext[0] >= ext[1]) == (lx >= ly) else t + math.pi / 2
         if outline is not None and len(outline) >= 12:
+            box = heading
             centre, heading = fit_outline(outline, centre, heading, lx, ly)
+            if _turn(heading, box) > MAX_TURN:
+                return None  # the outline is not the box's rectangle: something stands on or beside it
+        if explains is not None and not explains(centre, heading, lx, ly, top_z):
+            return None  # where the brick would be, the camera sees past it
         conf = min(1.0, len(points) / (lx * ly / pixel_area)) * max(0.0, 1.0 - errs[best] / (2 * size_tol))
     elif free is not None and explains is not None and outline is not None and not free.all():
         fit = _fit_partial(xy, outline[free], t, ext, centre, types, top_z, explains, size_tol, pixel_area)
@@ -265,7 +272,7 @@ def _fit_partial(xy: np.ndarray, free: np.ndarray, t: float, ext: np.ndarray, st
     for name, lx, ly, heading, c0 in starts:
         centre, h = fit_outline(free, c0, heading, lx, ly, max_move=0.004)
         # the seen part's own box gives the heading to a degree: a fit turned farther went astray
-        if abs((h - heading + math.pi / 4) % (math.pi / 2) - math.pi / 4) > math.radians(3.0):
+        if _turn(h, heading) > MAX_TURN:
             continue
         c, s = math.cos(h), math.sin(h)
         d = free - centre
@@ -399,6 +406,11 @@ def _edge_heading(points: np.ndarray, fallback: float) -> float:
         return fallback
     a = 4 * np.arctan2(d[..., 1][pick], d[..., 0][pick])
     return float(np.arctan2(np.sin(a).sum(), np.cos(a).sum()) / 4) % (math.pi / 2)
+
+
+def _turn(a: float, b: float) -> float:
+    """The angle (rad) between two headings, modulo a quarter turn."""
+    return abs((a - b + math.pi / 4) % (math.pi / 2) - math.pi / 4)
 
 
 def _signed_distance(u: np.ndarray, v: np.ndarray, hx: float, hy: float) -> np.ndarray:
