@@ -15,11 +15,12 @@ from ...model.errors import UsageError
 from ...scoring.pose import symmetry, wrap
 from ..world.bricks import COLORS, GREY
 from ..world.compose import spawned_bricks
-from .brick_fit import Detection, colour_hues, colour_masks, fit_top, top_segments
+from .brick_fit import Detection, fit_top
 from .cameras import RGBD_OVERHEAD, CameraRenderer
 from .perception import Observed, Perception
 from .rgbd import (CalibrationError, DepthSensor, back_project, overhead_sensor, project, sensor_depth, to_world,
                    wrist_sensor)
+from .segment import colour_hues, colour_masks, top_segments
 
 CAMERA = "camera"
 COLOUR, IDEAL = "colour", "ideal"
@@ -59,7 +60,7 @@ class CameraPerception(Perception):
     Each observation renders the cameras through MuJoCo (the sensor), turns the true depth into the sensor's
     (:func:`.rgbd.sensor_depth`), back-projects it through the camera pose it believes in (the true one moved by a
     calibration error drawn once), segments bricks by colour and height, fits each brick's footprint to its top
-    (:func:`.brick_fit.fit_top`) and names the fits by type and colour, identical bricks by nearest match to the last
+    (:func:`.brick_fit.fit_top`; tops from :mod:`.segment`) and names the fits by type and colour, identical bricks by nearest match to the last
     estimate of each name. A brick not found (hidden, too few pixels, no footprint fits) is left out of the result.
     The estimate reads no brick pose from the simulator; :meth:`_diagnostic_truth` does, for ``diagnostics`` only.
 
