@@ -251,3 +251,20 @@ def test_on_the_panda_the_policy_wrist_camera_is_used_and_the_pick_area_found(gt
     e = _errors(scene, p.observe(), _truth(scene))
     assert len(e) == len(scene.bricks) and all(x[3] for x in e.values())
     assert max(x[0] for x in e.values()) <= 2.0 + 1000 * math.radians(0.2) + PLANAR_P95_MM
+
+
+def test_colour_segmentation_agrees_with_the_renderer_s_own(scenes):
+    from wbm_gen.sim.sensors.segment import colour_masks
+
+    scene = scenes[(4, "task_007")]
+    p = CameraPerception(scene, np.random.default_rng(9), CameraSettings(segmentation="ideal"))
+    img = p._renderers[RGBD_OVERHEAD].images(scene.model, scene.data, (RGBD_OVERHEAD,), segmentation=True)
+    truth = p._ideal_masks(img[f"{RGBD_OVERHEAD}_segmentation"][..., 0])  # MuJoCo's: which brick each pixel shows
+    mine = colour_masks(img[f"{RGBD_OVERHEAD}_image"], p._hues, p._pp.min_saturation, p._pp.hue_tolerance)
+    brick = np.any(list(truth.values()), axis=0)
+    for colour, m in mine.items():
+        t = truth[colour]
+        # by colour alone (no height yet), most of each brick (measured 86-96 %: its edge pixels blend with the
+        # background, its shaded sides are greyer)
+        assert (m & t).sum() >= 0.8 * t.sum(), colour
+        assert (m & ~brick).sum() <= 0.001 * (~brick).sum(), colour  # and next to nothing else

@@ -239,6 +239,7 @@ perception:
   calibration_mm: 2.0        # chosen: mm of camera-position error per episode (a typical hand-eye / extrinsic calibration)
   calibration_deg: 0.2       # chosen: deg of camera-orientation error, as calibration_mm
   min_pixels: 40             # chosen: a brick blob with fewer valid pixels is not seen (a 2x2 top at 0.9 m is ~450 px)
-  min_saturation: 0.45       # chosen: HSV saturation of a brick pixel (bricks 0.8-0.9 rendered; table 0.44, plates < 0.1)
+  min_saturation: 0.45       # chosen: HSV saturation of a brick pixel. notes: rendered by the overhead camera, brick pixels
+                             # have a median of 0.64 (5th percentile 0.47-0.56), everything else at most 0.43 (the table)
   hue_tolerance: 25.0        # chosen: deg a pixel's hue may be from its brick colour's rendered hue
   above_support: 0.008       # chosen: m a brick pixel lies above its support (a plate's 4.5 mm studs plus 2 sigma of noise)
