@@ -83,7 +83,8 @@ def main(argv: list[str] | None = None) -> int:
               f"{_q(z, 50):>5.2f} / {_q(z, 95):<7.2f} {statistics.median(ms) if ms else float('nan'):>7.0f}")
         sys.stdout.flush()
     if every:
-        print(f"median {statistics.median(every):.0f} ms per observation (overhead + wrist camera, rendering included)")
+        cams = "overhead camera" if a.no_wrist else "overhead + wrist camera"
+        print(f"median {statistics.median(every):.0f} ms per observation ({cams}, rendering included)")
     return 0
 
 

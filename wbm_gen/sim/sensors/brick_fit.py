@@ -126,20 +126,16 @@ def fit_top(points: np.ndarray, types: Mapping[str, tuple[float, float]], color:
     best = min(errs, key=errs.get) if errs else None
     # a tenth of the outline against something higher: the top may be part of a bigger brick of this colour
     hidden = free is not None and len(free) > 0 and float(np.mean(~free)) > HIDDEN_RIM
+    fit = None
     if (best is not None and all(abs(m - n) <= size_tol for m, n in zip(size, sorted(types[best], reverse=True)))
             and not (hidden and len(types) > 1)):
-        lx, ly = types[best]
-        # the brick's own x: its longer side when it has one (the catalog's nx >= ny), else either
-        heading = t if (ext[0] >= ext[1]) == (lx >= ly) else t + math.pi / 2
-        if outline is not None and len(outline) >= 12:
-            box = heading
-            centre, heading = fit_outline(outline, centre, heading, lx, ly)
-            if _turn(heading, box) > MAX_TURN:
-                return None  # the outline is not the box's rectangle: something stands on or beside it
-        if explains is not None and not explains(centre, heading, lx, ly, top_z):
-            return None  # where the brick would be, the camera sees past it
-        conf = min(1.0, len(points) / (lx * ly / pixel_area)) * max(0.0, 1.0 - errs[best] / (2 * size_tol))
-    elif free is not None and explains is not None and outline is not None and not free.all():
+        fit = _fit_whole(types[best], t, ext, centre, outline, free, top_z, explains)
+        if fit is not None:
+            lx, ly = types[best]
+            centre, heading = fit
+            conf = min(1.0, len(points) / (lx * ly / pixel_area)) * max(0.0, 1.0 - errs[best] / (2 * size_tol))
+    if fit is None and free is not None and explains is not None and outline is not None and not free.all():
+        # partly hidden (by a brick or the robot): the type's rectangle on the brick's own edges
         fit = _fit_partial(xy, outline[free], t, ext, centre, types, top_z, explains, size_tol, pixel_area)
         if fit is None:
             return None
@@ -147,7 +143,7 @@ def fit_top(points: np.ndarray, types: Mapping[str, tuple[float, float]], color:
         lx, ly = types[best]
         # a partly hidden brick: the share seen, halved (its hidden part is inferred)
         conf = 0.5 * min(1.0, len(points) / (lx * ly / pixel_area))
-    else:
+    if fit is None:
         return None
     if studs is not None and model_fit(points, centre, heading, lx, ly, top_z, stud_height, *studs,
                                        depth_sigma) < MIN_MODEL_FIT:
@@ -157,6 +153,26 @@ def fit_top(points: np.ndarray, types: Mapping[str, tuple[float, float]], color:
     pos = np.array([centre[0], centre[1], top_z - layer_height])
     spread = math.hypot(depth_sigma, math.sqrt(pixel_area))
     return Detection(best, color, pos, float(yaw), tilt, size, len(points), float(conf), spread)
+
+
+def _fit_whole(size: tuple[float, float], t: float, ext: np.ndarray, centre: np.ndarray, outline: np.ndarray | None,
+               free: np.ndarray | None, top_z: float, explains: Callable[..., bool] | None
+               ) -> tuple[np.ndarray, float] | None:
+    """A top of a whole brick's size: its (centre, heading) refined on the outline (the brick's own edges only when
+    part of it is against something higher), or None if the fit turns away from the box or the images disagree."""
+    lx, ly = size
+    # the brick's own x: its longer side when it has one (the catalog's nx >= ny), else either
+    heading = t if (ext[0] >= ext[1]) == (lx >= ly) else t + math.pi / 2
+    if outline is not None:
+        own = outline if free is None or free.sum() < 12 else outline[free]
+        if len(own) >= 12:
+            box = heading
+            centre, heading = fit_outline(own, centre, heading, lx, ly)
+            if _turn(heading, box) > MAX_TURN:
+                return None  # the outline is not the box's rectangle: something stands on or beside it
+    if explains is not None and not explains(centre, heading, lx, ly, top_z):
+        return None  # where the brick would be, the camera sees past it
+    return centre, heading
 
 
 def _fit_partial(xy: np.ndarray, free: np.ndarray, t: float, ext: np.ndarray, start: np.ndarray,
@@ -169,6 +185,9 @@ def _fit_partial(xy: np.ndarray, free: np.ndarray, t: float, ext: np.ndarray, st
     found: dict[str, tuple[np.ndarray, float]] = {}
     enough: dict[str, bool] = {}
     starts = []
+    # how near its edge an outline pixel lies: its centre is up to a pixel inside (the edge pixel behind a step is
+    # dropped), plus half a millimetre of noise
+    near = math.sqrt(pixel_area) + 0.0005
     # a ragged seen part's smallest box can lie at any heading: its own straight edges give the heading
     t = _edge_heading(free, t)
     lo, hi = _extent(xy, t)
@@ -192,11 +211,11 @@ def _fit_partial(xy: np.ndarray, free: np.ndarray, t: float, ext: np.ndarray, st
         c, s = math.cos(h), math.sin(h)
         d = free - centre
         u, v = np.abs(d[:, 0] * c + d[:, 1] * s), np.abs(-d[:, 0] * s + d[:, 1] * c)
-        if np.median(np.abs(_signed_distance(u, v, lx / 2, ly / 2))) > 0.001:
+        if np.median(np.abs(_signed_distance(u, v, lx / 2, ly / 2))) > near:
             continue  # its own edges are not where the rectangle's are
         # its own edges seen on both axes, else the fit slides along the one not seen
-        on_x = (np.abs(u - lx / 2) < 0.0015) & (v < ly / 2 - 0.002)
-        on_y = (np.abs(v - ly / 2) < 0.0015) & (u < lx / 2 - 0.002)
+        on_x = (np.abs(u - lx / 2) < near) & (v < ly / 2 - 0.002)
+        on_y = (np.abs(v - ly / 2) < near) & (u < lx / 2 - 0.002)
         if on_x.sum() < 5 or on_y.sum() < 5:
             continue
         dp = xy - centre

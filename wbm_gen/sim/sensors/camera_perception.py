@@ -302,8 +302,9 @@ def _camera_id(model, name: str) -> int:
 
 def _rim(top: np.ndarray, z: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
     """The outer edge pixels of a top's (H, W) mask (holes filled first: the studs' shadows are not its edge), and
-    per edge pixel whether it is the brick's own edge: nothing higher than its studs within 3 pixels (an occluder
-    standing on it or beside it is; its edge there is the occluder's, not the brick's)."""
+    per edge pixel whether it is the brick's own edge: nothing higher than its studs within 3 pixels, and no wide
+    patch without depth within 4 (an occluder standing on it, beside it or above it is; its edge there is the
+    occluder's, not the brick's)."""
     out = np.zeros_like(top)
     sl = ndimage.find_objects(top.astype(np.int8))[0]
     # a margin around the top: the erosion sees the background, the occluder search 3 pixels out
@@ -315,6 +316,10 @@ def _rim(top: np.ndarray, z: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
     level = float(np.median(zz[t]))
     other = np.where(np.isfinite(zz) & ~t, zz, -np.inf)
     higher = ndimage.maximum_filter(other, size=7, mode="constant", cval=-np.inf) > level + 0.006
+    # no depth over a wide patch is an occluder too (nearer than the sensor's range: the robot close to the camera);
+    # the one-pixel dropout along every depth step is not
+    blind = ndimage.binary_erosion(~np.isfinite(zz) & ~t, np.ones((3, 3)), border_value=0)
+    higher |= ndimage.binary_dilation(blind, np.ones((9, 9)))
     return out, ~higher[rim]
 
 
