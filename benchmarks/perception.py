@@ -10,8 +10,20 @@ against the simulator's truth (identical bricks matched as the scorer matches th
 and the median wall time of an observation (ms; rendering included, each perception's first, which creates its GL
 context, left out). Calibration errors default to ``sim.yaml``'s (2 mm / 0.2 deg), drawn per task.
 
-Measured on the 2-core dev machine (2026-12-25, shared), first 25 tasks of each tier, 2 looks, seed 0: see the
-camera branch's report (README 'Perception').
+Measured on the 2-core dev machine (2026-12-25, shared with other work), 2 looks per task, seed 0, hand robot at its
+home pose (its wrist camera looks down on the plates), planar / yaw / |z| as median / p95:
+
+- all 400 initial layouts, sim.yaml's 2 mm / 0.2 deg calibration: tier 1 1.96 / 3.85 mm, 0.14 / 0.55 deg,
+  1.08 / 2.08 mm; tier 2 2.28 / 4.37 mm, 0.15 / 0.58 deg; tier 3 2.49 / 4.64 mm, 0.15 / 0.68 deg; tier 4 2.58 /
+  4.98 mm, 0.17 / 0.72 deg, 1.0 / 2.3 mm; not seen 0 % (tiers 1-3), 0.1 % (tier 4); 217 ms per observation
+  (169-388 ms by tier: more bricks, more fits);
+- the first 25 of each tier, calibration 0 (the estimate's own error): 0.51-0.60 / 0.84-0.94 mm, 0.08-0.14 /
+  0.48-0.68 deg, 0.10-0.13 / 0.30-0.45 mm, none missed: the calibration error dominates;
+- the first 25 targets of each tier, built (``--spawn target``): not seen 49 / 31 / 55 / 69 % (bricks under others;
+  MuJoCo's own segmentation, ``--segmentation ideal``, misses as many), the seen 2.6-3.2 / 4.6-5.3 mm,
+  0.2-0.3 / 0.7-1.4 deg;
+- the overhead camera alone (``--no-wrist``, first 25): 2.4-3.1 / 4.5-5.4 mm, not seen 0-2.3 % (bricks under the
+  hand's palm), 132 ms per observation.
 """
 
 from __future__ import annotations
