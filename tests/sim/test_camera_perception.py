@@ -268,3 +268,16 @@ def test_colour_segmentation_agrees_with_the_renderer_s_own(scenes):
         # background, its shaded sides are greyer)
         assert (m & t).sum() >= 0.8 * t.sum(), colour
         assert (m & ~brick).sum() <= 0.001 * (~brick).sum(), colour  # and next to nothing else
+
+
+def test_the_same_seed_sees_the_same_and_another_seed_not(scenes):
+    scene = scenes[(1, "task_001")]
+
+    def looks(seed):
+        p = CameraPerception(scene, np.random.default_rng(seed), CameraSettings(diagnostics=False))
+        return [(n, o.pos.tolist(), o.yaw) for _ in range(2) for n, o in sorted(p.observe().items())], p.calibration
+
+    (a, ca), (b, cb), (c, cc) = looks(11), looks(11), looks(12)
+    assert a == b and np.array_equal(ca["rgbd_overhead"].offset, cb["rgbd_overhead"].offset)
+    assert a != c and not np.array_equal(ca["rgbd_overhead"].offset, cc["rgbd_overhead"].offset)
+    assert a[:2] != a[2:]  # each observation draws its depth noise afresh
