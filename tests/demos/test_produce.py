@@ -211,11 +211,11 @@ def test_the_assumed_noise_is_bound_into_the_scripted_producer_and_its_journal_n
 
     # the journal names the producer with the bound noise, so a resume with another is a different run (refused)
     plain, bound = _producer_name(scripted_episode), _producer_name(functools.partial(scripted_episode,
-                                                                                     assumed_noise_mm=2.0))
-    assert plain == "wbm_gen.demos.produce.scripted_episode" and bound == plain + "(assumed_noise_mm=2.0)"
+                                                                                     assumed=(0.002, 0.0)))
+    assert plain == "wbm_gen.demos.produce.scripted_episode" and bound == plain + "(assumed=(0.002, 0.0))"
     # the synthetic producer assumes nothing: the flag with it is one usage line
     argv = ["demos", str(tier1_set), "-o", str(tmp_path / "d"), "--producer", "synthetic", "--holdout", "none",
-            "--assumed-noise-mm", "1", "-q"]
+            "--assumed-bias-mm", "1", "-q"]
     assert main(argv) == 2
     err = capsys.readouterr().err.strip().splitlines()
     assert len(err) == 1 and "--producer scripted" in err[0] and not (tmp_path / "d").exists()

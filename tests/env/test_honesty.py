@@ -5,7 +5,7 @@
 - a success counts only once the robot has let go and the structure has stood for ``env.success_settle``; a
   structure knocked over right after the last brick is let go is no success;
 - brick poses come at the perception's rate (5 Hz), the held brick's too, not at every 20 Hz step;
-- the executor and the scripted policy are told an assumed noise, never the perception's true one.
+- the executor and the scripted policy are told assumed errors, never the perception's true ones.
 """
 
 from __future__ import annotations
@@ -22,11 +22,12 @@ from wbm_gen.env.assembly import AssemblyEnv
 from wbm_gen.env.policies import ScriptedPolicy
 from wbm_gen.env.rollout import reset_policy, rollout
 from wbm_gen.sim import with_overrides
+from wbm_gen.sim.sensors.perception import perception_spec
 from wbm_gen.sim.world.params import load_sim_params
 
 #: sim.yaml's documented defaults, stated here on their own: 5 Hz perception, 1 s settle, the 20 Hz controller,
-#: the 1 mm assumed noise
-PERCEPTION_HZ, SETTLE_S, CONTROL_HZ, ASSUMED_M = 5.0, 1.0, 20.0, 0.001
+#: the assumed 1 mm bias and 0.3 mm jitter
+PERCEPTION_HZ, SETTLE_S, CONTROL_HZ, ASSUMED_M = 5.0, 1.0, 20.0, (0.001, 0.0003)
 
 
 def _leaves(obj: Any) -> Iterator[Any]:
@@ -118,7 +119,7 @@ def test_wbm_gen_eval_hands_a_policy_the_spec_and_observations_only(tier1, groun
 
     path, layout = ground_truth
     policy = Recorder()
-    [rec] = evaluate(str(tier1), policy, max_steps=5, perception="noisy", pose_noise_mm=3.0)
+    [rec] = evaluate(str(tier1), policy, max_steps=5, perception=perception_spec("noisy", bias_mm=3.0))
     assert rec.status == "ran" and rec.steps == 5
     [spec] = policy.specs
     assert set(spec) == {"instruction", "task", "bricks", "robot", "perception", "max_steps", "episode_seed"}
@@ -229,16 +230,16 @@ def test_the_held_brick_is_reported_as_stale_as_the_others(tier1):
     env.close()
 
 
-def _sigmas(monkeypatch) -> list[float]:
-    """The pose_sigma every Executor is made with (the real constructor runs)."""
+def _sigmas(monkeypatch) -> list[tuple[float, float]]:
+    """The assumed (bias, jitter) every Executor is made with (the real constructor runs)."""
     from wbm_gen.sim.executor.process import Executor
 
-    got: list[float] = []
+    got: list[tuple[float, float]] = []
     init = Executor.__init__
 
-    def spy(self, *args, pose_sigma=0.0, **kwargs):
-        got.append(pose_sigma)
-        init(self, *args, pose_sigma=pose_sigma, **kwargs)
+    def spy(self, *args, noise=(0.0, 0.0), **kwargs):
+        got.append(tuple(noise))
+        init(self, *args, noise=noise, **kwargs)
 
     monkeypatch.setattr(Executor, "__init__", spy)
     return got
@@ -260,27 +261,29 @@ def test_the_runner_tells_the_executor_the_assumed_noise_not_the_true_one(tier1,
 
     monkeypatch.setattr(driver, "drive", stop)
     with pytest.raises(_Stop):
-        run_task(tier1, robot="hand", perception="noisy", pose_noise_mm=3.0)
+        run_task(tier1, robot="hand", perception=perception_spec("noisy", bias_mm=3.0, jitter_mm=2.0))
     with pytest.raises(_Stop):
         run_task(tier1, robot="hand", perception="oracle")
     with pytest.raises(_Stop):
-        main(["run", str(tier1), "--robot", "hand", "--perception", "noisy", "--pose-noise-mm", "3",
-              "--assumed-noise-mm", "2.5", "-q"])
-    assert got == [ASSUMED_M, ASSUMED_M, 0.0025]
-    assert main(["run", str(tier1), "--assumed-noise-mm", "-1", "-q"]) == 2
+        main(["run", str(tier1), "--robot", "hand", "--perception", "noisy", "--pose-bias-mm", "3",
+              "--assumed-bias-mm", "2.5", "-q"])
+    with pytest.raises(_Stop):
+        main(["run", str(tier1), "--robot", "hand", "--assumed-jitter-mm", "0.5", "-q"])
+    assert got == [ASSUMED_M, ASSUMED_M, (0.0025, ASSUMED_M[1]), (ASSUMED_M[0], 0.0005)]
+    assert main(["run", str(tier1), "--assumed-bias-mm", "-1", "-q"]) == 2
 
 
 def test_the_scripted_policy_assumes_the_setting_not_the_perceptions_noise(tier1, monkeypatch, capsys):
     from wbm_gen.cli.main import main
 
     got = _sigmas(monkeypatch)
-    env = AssemblyEnv(task=tier1, obs_mode="state", perception="noisy", pose_noise_mm=3.0)
+    env = AssemblyEnv(task=tier1, obs_mode="state", perception=perception_spec("noisy", bias_mm=3.0))
     env.reset(seed=0)
     ScriptedPolicy().reset({**env.task_spec(), "episode_seed": 0})
-    ScriptedPolicy(assumed_noise_mm=2.5).reset({**env.task_spec(), "episode_seed": 0})
+    ScriptedPolicy(assumed=(0.0025, 0.001)).reset({**env.task_spec(), "episode_seed": 0})
     env.close()
-    # wbm-gen eval's flag reaches the policy it runs
-    assert main(["eval", str(tier1), "--perception", "noisy", "--pose-noise-mm", "3", "--assumed-noise-mm", "0.5",
+    # wbm-gen eval's flags reach the policy it runs
+    assert main(["eval", str(tier1), "--perception", "noisy", "--pose-bias-mm", "3", "--assumed-bias-mm", "0.5",
                  "--max-steps", "2", "-q"]) == 0
     capsys.readouterr()
-    assert got == [ASSUMED_M, 0.0025, 0.0005]
+    assert got == [ASSUMED_M, (0.0025, 0.001), (0.0005, ASSUMED_M[1])]

@@ -26,7 +26,7 @@ class Wired:
     ``on_phase(scene, state, brick)`` is called at every phase change too (a test's hook).
     """
 
-    def __init__(self, task, profile=None, on_phase=None, scene=None, perception=None, pose_sigma=0.0):
+    def __init__(self, task, profile=None, on_phase=None, scene=None, perception=None, noise=(0.0, 0.0)):
         profile = profile or load_profile()
         params = load_sim_params()
         self.scene = scene or build_scene(task, profile)
@@ -40,7 +40,7 @@ class Wired:
 
         self.driver = MotionDriver(self.robot.spec(), params, perception or Perception(self.scene),
                                    self.robot.planner(), on_phase=phase)
-        self.ex = Executor(self.driver.state, task, profile, params, pose_sigma=pose_sigma)
+        self.ex = Executor(self.driver.state, task, profile, params, noise=noise)
 
     def run(self, process):
         """Drive ``process`` (a generator of the executor's) to its end; its return value."""

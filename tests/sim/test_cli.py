@@ -160,25 +160,32 @@ def test_a_run_whose_outputs_cannot_be_written_leaves_none_of_them(gt, tmp_path,
 
 
 def test_run_with_noisy_perception_records_it_and_says_so(gt, capsys):
-    rc = main(["run", str(gt(1, "task_001")), "--perception", "noisy", "--pose-noise-mm", "0.5",
-               "--yaw-noise-deg", "0.5", "--format", "json", "-q"])
+    rc = main(["run", str(gt(1, "task_001")), "--perception", "noisy", "--pose-bias-mm", "0.5",
+               "--yaw-bias-deg", "0.4", "--pose-jitter-mm", "0.2", "--format", "json", "-q"])
     doc = json.loads(capsys.readouterr().out)
     (task,) = doc["tasks"]
     assert rc == 0 and task["robot"] == "panda"  # the default robot
     p = task["perception"]
-    assert (p["name"], p["pose_noise_mm"], p["yaw_noise_deg"], p["seed"]) == ("noisy", 0.5, 0.5, 0)
+    # what is not given takes the defaults: a 0.3 deg yaw jitter
+    assert (p["name"], p["bias_mm"], p["yaw_bias_deg"], p["jitter_mm"], p["yaw_jitter_deg"], p["seed"]) == \
+        ("noisy", 0.5, 0.4, 0.2, 0.3, 0)
+    # the perception's accuracy is recorded (a diagnostic): every report's error, summarised
+    acc = p["accuracy"]
+    assert acc["reports"] > 0 and 0.0 < acc["planar_mm"]["median"] <= acc["planar_mm"]["p95"]
     rc = main(["run", str(gt(1, "task_001")), "--perception", "noisy", "-q"])
     text = capsys.readouterr().out
-    assert rc == 0 and "perception: noisy: exact poses plus seeded Gaussian errors, 1 mm per axis and 1 deg" in text
+    assert rc == 0 and "perception: noisy: a per-brick bias of 1 mm per axis and 1 deg" in text
+    assert "perception mm p50/p95" in text
 
 
 def test_noise_without_the_noisy_perception_or_out_of_range_is_a_usage_error(gt, capsys):
     task = str(gt(1, "task_001"))
-    assert main(["run", task, "--pose-noise-mm", "1", "-q"]) == 2
+    assert main(["run", task, "--pose-bias-mm", "1", "-q"]) == 2
     assert "add --perception noisy" in capsys.readouterr().err
-    for bad in ("nan", "-1", "inf", "101"):
-        assert main(["run", task, "--perception", "noisy", "--yaw-noise-deg", bad, "-q"]) == 2
-    assert main(["run", task, "--perception", "camera", "-q"]) == 2
+    for flag in ("--pose-bias-mm", "--yaw-bias-deg", "--pose-jitter-mm", "--yaw-jitter-deg"):
+        for bad in ("nan", "-1", "inf", "101"):
+            assert main(["run", task, "--perception", "noisy", flag, bad, "-q"]) == 2
+    assert main(["run", task, "--perception", "sonar", "-q"]) == 2
 
 
 def test_the_robot_options_of_run_and_render_are_the_runners_robots():

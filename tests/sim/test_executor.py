@@ -97,13 +97,13 @@ def test_a_tipped_cantilever_is_pressed_back_down_where_it_rests(gt, profile):
     assert rec.score["success"] is True, rec.score["failures"]
 
 
-def _executor(task, profile, sigma: float = 0.0):
+def _executor(task, profile, noise=(0.0, 0.0)):
     """An executor on a fresh scene of ``task`` (its robot state never updated: these tests drive no robot)."""
     from wbm_gen.sim import Executor, build_scene, load_sim_params
     from wbm_gen.sim.control.driver import RobotState
 
     scene = build_scene(task, profile)
-    return Executor(RobotState(0.05, 0.08), task, profile, load_sim_params(), pose_sigma=sigma), scene
+    return Executor(RobotState(0.05, 0.08), task, profile, load_sim_params(), noise=noise), scene
 
 
 def _observe(ex, perception) -> None:
@@ -171,15 +171,15 @@ def test_with_noisy_perception_a_supporter_shift_counts_only_beyond_four_standar
     import numpy as np
 
     from wbm_gen.runtime.seeds import perception_generator
-    from wbm_gen.sim.sensors.perception import NoisyPerception
+    from wbm_gen.sim.sensors.perception import NoisyPerception, perception_spec
 
     task = load_task(gt(2, "task_079"))
     plan = solve(task, profile)
-    ex, scene = _executor(task, profile, sigma=0.001)
+    ex, scene = _executor(task, profile, noise=(0.0, 0.001))  # a jitter alone: looks average it away
     steps = {s.name: s for s in plan.steps}
     sup = task.blocks[1]  # 2x2_brick_2, what 4x2_brick_3 rests on
     ex.placed = {sup.name: sup}
-    _observe(ex, NoisyPerception(scene, perception_generator(0), 1.0, 1.0))
+    _observe(ex, NoisyPerception(scene, perception_generator(0), perception_spec("noisy")))
     # one look 1.5 mm off: within 4 standard errors (4 x 1 mm): noise, not a sag
     ex.tracked[sup.name] = (np.add(sup.pos[:2], (0.0, 0.0015)), 1)
     assert ex._support_shift(steps["4x2_brick_3"]) == (0.0, 0.0)
@@ -187,6 +187,10 @@ def test_with_noisy_perception_a_supporter_shift_counts_only_beyond_four_standar
     ex.tracked[sup.name] = (np.add(sup.pos[:2], (0.0, 0.0006)), 100)
     sx, sy = ex._support_shift(steps["4x2_brick_3"])
     assert sx == 0.0 and abs(sy - 0.0006) < 1e-12
+    # an assumed 1 mm bias does not average away: 4 standard errors are 4 mm, beyond any sag (and the cap)
+    biased, _ = _executor(task, profile, noise=(0.001, 0.0003))
+    biased.placed, biased.seen, biased.tracked = ex.placed, ex.seen, ex.tracked
+    assert biased._support_shift(steps["4x2_brick_3"]) == (0.0, 0.0)
 
 
 def test_the_set_down_aims_away_from_placed_neighbours_on_its_layer(gt, profile):
@@ -201,10 +205,10 @@ def test_the_set_down_aims_away_from_placed_neighbours_on_its_layer(gt, profile)
     state = RobotState(0.05, 0.08)
     # exact perception: the looks at the held brick leave nothing to clear
     assert Executor(state, task, profile, prm)._neighbour_shift("2x2_brick_1") == (0.0, 0.0)
-    # 1 mm noise, 20 looks: 0.224 mm averaged, with the grasp's 1 mm estimate 0.218 mm; twice that tops the 0.4 mm
+    # 1 mm jitter, 20 looks: 0.224 mm averaged, with the grasp's 1 mm estimate 0.218 mm; twice that tops the 0.4 mm
     c = float(prm.executor["neighbour_clearance"])
     assert 2 * 0.218e-3 > c
-    ex = Executor(state, task, profile, prm, pose_sigma=0.001)
+    ex = Executor(state, task, profile, prm, noise=(0.0, 0.001))
     targets = {b.name: b for b in task.blocks}
     assert ex._neighbour_shift("2x2_brick_1") == (0.0, 0.0)  # nothing placed yet
     ex.placed["2x2_brick_2"] = targets["2x2_brick_2"]
@@ -214,7 +218,7 @@ def test_the_set_down_aims_away_from_placed_neighbours_on_its_layer(gt, profile)
     assert ex._neighbour_shift("2x2_brick_3") == (0.0, 0.0)
     # a brick between two placed ones along x: the pushes cancel; with one of them only, it is pushed away from it
     row = [Brick(f"b{i}", "brick_2x2", "red", (0.032 * i, 0.148, 0.0), (0, 0, 0)) for i in range(3)]
-    ex = Executor(state, Task(tuple(row), None, None), profile, prm, pose_sigma=0.001)
+    ex = Executor(state, Task(tuple(row), None, None), profile, prm, noise=(0.0, 0.001))
     ex.placed = {"b0": row[0], "b2": row[2]}
     assert ex._neighbour_shift("b1") == (0.0, 0.0)
     # between two neighbours there is no side to aim away from: the held brick is looked at longer
@@ -222,7 +226,7 @@ def test_the_set_down_aims_away_from_placed_neighbours_on_its_layer(gt, profile)
     assert between > looks and ex._looks("b1") == between
     del ex.placed["b2"]
     assert ex._neighbour_shift("b1") == (c, 0.0) and ex._looks("b1") == looks
-    # with exact perception the looks do not depend on the neighbours
+    # with exact perception one look is as good as many, neighbours or not
     exact = Executor(state, Task(tuple(row), None, None), profile, prm)
     exact.placed = {"b0": row[0], "b2": row[2]}
-    assert exact._looks("b1") == looks
+    assert exact._looks("b1") == 1

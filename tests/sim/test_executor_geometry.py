@@ -9,7 +9,7 @@ import pytest
 
 from wbm_gen.model.task import Brick
 from wbm_gen.sim.executor import geometry as geo
-from wbm_gen.sim.sensors.perception import Observed
+from wbm_gen.sim.sensors.perception import AssumedNoise as N, Observed
 
 
 def _b(name, x, y, z=0.0, kind="brick_2x2", yaw=0):
@@ -18,25 +18,46 @@ def _b(name, x, y, z=0.0, kind="brick_2x2", yaw=0):
 
 def test_held_sigma_is_the_inverse_variance_combination():
     # two equal estimates of 1 mm: 1 / sqrt(1/1 + 1/1) = 0.7071 mm
-    assert geo.held_sigma(0.001, 0.001, 1) == pytest.approx(0.001 / math.sqrt(2))
-    # 20 looks at 1 mm are 1 / sqrt(20) mm; with the grasp's 1 mm: 1 / sqrt(20 + 1) mm = 0.2182 mm
-    assert geo.held_sigma(0.001, 0.001, 20) == pytest.approx(0.001 / math.sqrt(21))
-    assert geo.held_sigma(0.0, 0.001, 20) == 0.0  # exact looks know the place exactly
-    assert geo.held_sigma(0.001, 0.0, 4) == pytest.approx(0.0005)  # no grasp estimate: the looks alone
+    assert geo.held_sigma(N(0.0, 0.001), 0.001, 1) == pytest.approx(0.001 / math.sqrt(2))
+    # 20 looks with a 1 mm jitter are 1 / sqrt(20) mm; with the grasp's 1 mm: 1 / sqrt(20 + 1) mm = 0.2182 mm
+    assert geo.held_sigma(N(0.0, 0.001), 0.001, 20) == pytest.approx(0.001 / math.sqrt(21))
+    # a 1 mm bias stays however many looks: the looks' mean is 1 mm off, with the grasp's 1 mm 0.7071 mm
+    assert geo.held_sigma(N(0.001, 0.0), 0.001, 20) == pytest.approx(0.001 / math.sqrt(2))
+    assert geo.held_sigma(N(), 0.001, 20) == 0.0  # exact looks know the place exactly
+    assert geo.held_sigma(N(0.0, 0.001), 0.0, 4) == pytest.approx(0.0005)  # no grasp estimate: the looks alone
 
 
 def test_look_weight():
-    assert geo.look_weight(0.0, 0.001, 1) == 1.0  # exact looks: all weight on them
-    assert geo.look_weight(0.001, 0.0, 1) == 0.0  # no creep: the grasp's estimate holds
-    assert geo.look_weight(0.001, 0.001, 1) == pytest.approx(0.5)
-    # 4 looks halve the looks' sigma: weights 1 / 0.25 against 1 / 1 -> 0.8
-    assert geo.look_weight(0.001, 0.001, 4) == pytest.approx(0.8)
+    assert geo.look_weight(N(), 0.001, 1) == 1.0  # exact looks: all weight on them
+    assert geo.look_weight(N(0.0, 0.001), 0.0, 1) == 0.0  # no creep: the grasp's estimate holds
+    assert geo.look_weight(N(0.0, 0.001), 0.001, 1) == pytest.approx(0.5)
+    # 4 looks halve the jitter: weights 1 / 0.25 against 1 / 1 -> 0.8
+    assert geo.look_weight(N(0.0, 0.001), 0.001, 4) == pytest.approx(0.8)
+    # ... but not a bias: 1 mm bias and 1 mm jitter over 4 looks is 1.118 mm: 1 / (1 + 1.25) = 0.444
+    assert geo.look_weight(N(0.001, 0.001), 0.001, 4) == pytest.approx(1 / 2.25)
+
+
+@pytest.mark.parametrize("bias,jitter", [(0.001, 0.0003), (0.0005, 0.001), (0.0001, 0.002), (0.002, 0.0)])
+def test_useful_looks_is_the_fewest_within_five_percent_of_the_bias(bias, jitter):
+    cap = 500
+    # brute force: the first k whose mean's error hypot(b, j / sqrt(k)) is within 5 % of the bias alone
+    want = next((k for k in range(1, cap + 1) if math.hypot(bias, jitter / math.sqrt(k)) <= 1.05 * bias), cap)
+    assert geo.useful_looks(N(bias, jitter), cap) == want
+    assert geo.useful_looks(N(bias, jitter), 3) == min(3, want)
+
+
+def test_useful_looks_without_bias_or_noise():
+    assert geo.useful_looks(N(), 20) == 1  # exact looks (the oracle assumed): one look is as good as many
+    assert geo.useful_looks(N(0.0, 0.001), 20) == 20  # jitter alone: every look helps, up to the cap
+    assert geo.useful_looks(N(0.001, 0.0), 20) == 1  # a bias alone: more looks change nothing
 
 
 def test_moved_limit():
-    assert geo.moved_limit(0.0, 0.001) == 0.001
-    # the difference of two looks at 1 mm has sigma sqrt(2) mm; three of those: 4.243 mm
-    assert geo.moved_limit(0.001, 0.001) == pytest.approx(0.0042426, abs=1e-7)
+    assert geo.moved_limit(N(), 0.001) == 0.001
+    # the difference of two looks with 1 mm jitter has sigma sqrt(2) mm; three of those: 4.243 mm
+    assert geo.moved_limit(N(0.0, 0.001), 0.001) == pytest.approx(0.0042426, abs=1e-7)
+    # a still brick keeps its bias: only the jitter makes two looks differ
+    assert geo.moved_limit(N(0.005, 0.001), 0.001) == pytest.approx(0.0042426, abs=1e-7)
 
 
 def test_top_of_structure(profile):

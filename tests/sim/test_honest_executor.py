@@ -317,13 +317,15 @@ def test_the_executed_seat_press_is_the_plans_press_location(gt, profile, tmp_pa
 
 def test_placed_bricks_are_tracked_over_noisy_observations_and_reset_when_they_move(gt, profile):
     from wbm_gen.runtime.seeds import perception_generator
-    from wbm_gen.sim.sensors.perception import NoisyPerception
+    from wbm_gen.sim.sensors.perception import NoisyPerception, perception_spec
 
     mujoco = import_mujoco()
     task = load_task(gt(1, "task_001"))
     scene = build_scene(task, profile)
-    seen = NoisyPerception(scene, perception_generator(1), 1.0, 1.0)
-    ex = Wired(task, profile, scene=scene, perception=seen, pose_sigma=0.001).ex
+    # a jitter without bias: the tracked mean converges to the truth
+    spec = perception_spec("noisy", bias_mm=0.0, yaw_bias_deg=0.0, jitter_mm=1.0, yaw_jitter_deg=1.0)
+    seen = NoisyPerception(scene, perception_generator(1), spec)
+    ex = Wired(task, profile, scene=scene, perception=seen, noise=(0.0, 0.001)).ex
     name = "4x2_brick_1"
     ex.placed = {name: task.blocks[0]}
     true = scene.brick_pose(name)[0][:2]

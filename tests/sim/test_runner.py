@@ -43,7 +43,7 @@ def test_two_workers_give_the_one_worker_records_in_input_order(gt, tmp_path):
 def test_a_noisy_run_repeats_exactly_for_its_seed(gt):
     from wbm_gen.sim import run_task
 
-    a, b, c = (run_task(gt(1, "task_001"), perception="noisy", pose_noise_mm=1.0, yaw_noise_deg=1.0, seed=s).to_dict()
+    a, b, c = (run_task(gt(1, "task_001"), perception="noisy", seed=s).to_dict()
                for s in (5, 5, 6))
     assert _simulated(a) == _simulated(b)
     # another seed draws other errors (and jitters the layout otherwise): the executor aimed elsewhere
@@ -56,7 +56,11 @@ def test_a_perception_option_that_does_not_fit_is_refused_before_running(gt):
     from wbm_gen.model import UsageError
     from wbm_gen.sim import run_task
 
-    rec = run_task(gt(1, "task_001"), perception="noisy", pose_noise_mm=float("nan"))
-    assert rec.status == "error" and "pose noise (mm) must be a finite number" in rec.error and rec.sim_s == 0.0
+    from wbm_gen.sim.sensors.perception import PerceptionSpec
+
+    rec = run_task(gt(1, "task_001"), perception=PerceptionSpec("noisy", bias_mm=float("nan")))
+    assert rec.status == "error" and "bias mm must be a finite number" in rec.error and rec.sim_s == 0.0
     with pytest.raises(UsageError, match="add --perception noisy"):
-        run_files([gt(1, "task_001")], pose_noise_mm=1.0)
+        run_files([gt(1, "task_001")], perception=PerceptionSpec("oracle", jitter_mm=1.0))
+    with pytest.raises(UsageError, match="oracle, noisy, camera"):
+        run_files([gt(1, "task_001")], perception="sonar")

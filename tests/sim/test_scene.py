@@ -232,5 +232,6 @@ def test_typed_sections_are_the_files_keys_with_their_values():
             assert type(got[k]) is (tuple if isinstance(v, list) else float if type(v) is int and
                                     not isinstance(v, bool) and k not in ("retries", "straighten_rounds",
                                                                           "held_looks", "held_looks_between",
-                                                                          "check_every", "ik_iterations")
+                                                                          "check_every", "ik_iterations",
+                                                                          "search_tries")
                                     else type(v)), (section, k)

@@ -24,6 +24,7 @@ import json
 
 from ..model.errors import UsageError
 from .common import (EXIT_FAIL, EXIT_OK, WORKERS, add_assumed_noise_arg, add_backend_args, add_format_arg,
+                     assumed_from_args,
                      existing_paths, int_range, out, progress_from_args)
 
 
@@ -42,12 +43,13 @@ def run_demos(args: argparse.Namespace) -> int:
         holdout = [] if args.holdout == ["none"] else existing_paths(args.holdout)
     show = progress_from_args(args)
     producer = PRODUCERS[args.producer]
-    if args.assumed_noise_mm is not None:
+    assumed = assumed_from_args(args)
+    if assumed is not None:
         if args.producer != "scripted":
-            raise UsageError("--assumed-noise-mm sets the scripted policy's assumed perception noise: use it with "
-                             "--producer scripted")
+            raise UsageError("--assumed-bias-mm and --assumed-jitter-mm set the scripted policy's assumed perception "
+                             "errors: use them with --producer scripted")
         # bound into the producer, so the journal's producer name carries it (a resume with another is refused)
-        producer = functools.partial(producer, assumed_noise_mm=args.assumed_noise_mm)
+        producer = functools.partial(producer, assumed=tuple(assumed))
     res = make_dataset(args.paths, args.output, producer, episodes_per_task=args.episodes_per_task,
                        cameras=_cameras(args.cameras), size=args.size, fps=args.fps, seed=args.seed,
                        backend=args.backend, workers=args.workers, ray_address=args.ray_address, resume=args.resume,

@@ -18,21 +18,19 @@ from __future__ import annotations
 
 import argparse
 
-from .common import (EXIT_FAIL, EXIT_OK, WORKERS, add_assumed_noise_arg, add_backend_args, add_perception_args,
-                     check_perception_args, int_range, out, progress_from_args)
+from .common import (EXIT_FAIL, EXIT_OK, WORKERS, add_assumed_noise_arg, add_backend_args, add_perception_args, assumed_from_args,
+                     perception_from_args, int_range, out, progress_from_args)
 
 
 def run(args: argparse.Namespace) -> int:
     from ..env.evaluate import ERROR, evaluate, render_report
 
     show = progress_from_args(args)
-    check_perception_args(args)
+    spec, assumed = perception_from_args(args), assumed_from_args(args)
     records = evaluate(args.paths, args.policy, episodes_per_task=args.episodes_per_task, obs_mode=args.obs,
                        workers=args.workers, out_dir=args.output, video=args.video, seed=args.seed, force=args.force,
                        progress=show, image_size=args.image_size, max_steps=args.max_steps,
-                       perception=args.perception, pose_noise_mm=args.pose_noise_mm,
-                       yaw_noise_deg=args.yaw_noise_deg, backend=args.backend, ray_address=args.ray_address,
-                       assumed_noise_mm=args.assumed_noise_mm)
+                       perception=spec, backend=args.backend, ray_address=args.ray_address, assumed=assumed)
     out(render_report(records, args.format))
     return EXIT_FAIL if any(r.status == ERROR for r in records) else EXIT_OK
 

@@ -5,8 +5,8 @@ Each task (a release root, ``tierN`` folder, files or globs: a task's ``benchmar
 its plan (from ``--plans``, else solved on the fly) is executed by the Franka Panda
 arm (``--robot panda``, the default) or the idealised mocap hand (``--robot hand``),
 whose executor sees brick poses only through a perception module
-(``--perception oracle``: exact; ``noisy``: seeded Gaussian errors of
-``--pose-noise-mm`` per axis and ``--yaw-noise-deg``, per observation), the scene
+(``--perception oracle``: exact; ``noisy``: a seeded bias per brick plus per-look
+jitter, ``--pose-bias-mm`` etc.; ``camera``: from rendered RGB-D images), the scene
 settles, and ``<out>/<tierN>/<task>.final.yaml`` (scoring format) and
 ``<task>.run.json`` (per-step outcomes, sim/planning/wall time) are written and
 scored. Tasks certified infeasible are reported, not run.
@@ -27,8 +27,8 @@ from __future__ import annotations
 import argparse
 import json
 
-from .common import (EXIT_FAIL, EXIT_OK, WORKERS, add_assumed_noise_arg, add_backend_args, add_perception_args,
-                     add_profile_arg, check_perception_args, existing_paths, int_range, load_option_file, out,
+from .common import (EXIT_FAIL, EXIT_OK, WORKERS, add_assumed_noise_arg, add_backend_args, add_perception_args, assumed_from_args,
+                     add_profile_arg, perception_from_args, existing_paths, int_range, load_option_file, out,
                      profile_from_args, progress_from_args)
 
 
@@ -46,13 +46,12 @@ def run(args: argparse.Namespace) -> int:
         load_option_file("--sim-params", load_sim_params, args.sim_params)  # exit 2 before any task runs
     if args.render and not args.output:
         raise UsageError("--render writes pictures next to the final states: give -o DIR")
-    check_perception_args(args)
+    spec, assumed = perception_from_args(args), assumed_from_args(args)
     show = progress_from_args(args)
     records = run_files(args.paths, args.plans, workers=args.workers, out_dir=args.output, render=args.render,
                         seed=args.seed, profile_path=args.profile, force=args.force, progress=show,
-                        sim_params_path=args.sim_params, perception=args.perception,
-                        pose_noise_mm=args.pose_noise_mm, yaw_noise_deg=args.yaw_noise_deg, robot=args.robot,
-                        backend=args.backend, ray_address=args.ray_address, assumed_noise_mm=args.assumed_noise_mm)
+                        sim_params_path=args.sim_params, perception=spec, robot=args.robot,
+                        backend=args.backend, ray_address=args.ray_address, assumed=assumed)
     if args.format == "json":
         out(json.dumps({"tasks": [r.to_dict() for r in records], "tiers": summary_rows(records)}, indent=2))
     else:

@@ -103,30 +103,56 @@ def add_format_arg(p: argparse.ArgumentParser, choices=("text", "json")) -> None
 
 
 def add_perception_args(p: argparse.ArgumentParser, whose: str) -> None:
-    """``--perception oracle|noisy``, ``--pose-noise-mm``, ``--yaw-noise-deg`` (``run``, ``eval``); ``whose``
-    says what the brick poses are for (e.g. "the executor's brick poses")."""
-    p.add_argument("--perception", choices=("oracle", "noisy"), default="oracle",
-                   help=f"where {whose} come from: exact (oracle) or with seeded Gaussian errors per observation "
-                        "(noisy; drawn from --seed, default 0, and the task key) (default: %(default)s)")
-    p.add_argument("--pose-noise-mm", type=finite_float(0.0, 100.0), default=None, metavar="S",
-                   help="noisy perception: standard deviation of the x and of the y error, mm (default: 1)")
-    p.add_argument("--yaw-noise-deg", type=finite_float(0.0, 100.0), default=None, metavar="D",
-                   help="noisy perception: standard deviation of the yaw error, deg (default: 1)")
+    """``--perception oracle|noisy|camera`` and the noisy one's ``--pose-bias-mm``, ``--yaw-bias-deg``,
+    ``--pose-jitter-mm``, ``--yaw-jitter-deg`` (``run``, ``eval``); ``whose`` says what the brick poses are for
+    (e.g. "the executor's brick poses")."""
+    p.add_argument("--perception", choices=("oracle", "noisy", "camera"), default="oracle",
+                   help=f"where {whose} come from: exact (oracle); with a pose estimator's errors, a bias per brick "
+                        "held while it stays put plus per-look jitter (noisy; drawn from --seed, default 0, and the "
+                        "task key); or estimated from rendered RGB-D images (camera) (default: %(default)s)")
+    for flag, what, unit, default in (("--pose-bias-mm", "bias per brick, per planar axis", "mm", 1),
+                                      ("--yaw-bias-deg", "bias per brick of the yaw", "deg", 1),
+                                      ("--pose-jitter-mm", "per-look jitter, per planar axis", "mm", 0.3),
+                                      ("--yaw-jitter-deg", "per-look jitter of the yaw", "deg", 0.3)):
+        p.add_argument(flag, type=finite_float(0.0, 100.0), default=None, metavar=unit.upper()[0],
+                       help=f"noisy perception: standard deviation of the {what}, {unit} (default: {default:g})")
+
+
+def perception_from_args(args: argparse.Namespace):
+    """The :class:`~wbm_gen.sim.sensors.perception.PerceptionSpec` the flags ask for; an error given without
+    ``--perception noisy`` is a usage error (it would be silently ignored)."""
+    from ..sim.sensors.perception import perception_spec
+
+    errors = {"bias_mm": args.pose_bias_mm, "yaw_bias_deg": args.yaw_bias_deg, "jitter_mm": args.pose_jitter_mm,
+              "yaw_jitter_deg": args.yaw_jitter_deg}
+    if args.perception != "noisy" and any(v is not None for v in errors.values()):
+        raise UsageError("--pose-bias-mm, --yaw-bias-deg, --pose-jitter-mm and --yaw-jitter-deg set the noisy "
+                         "perception's errors: add --perception noisy")
+    return perception_spec(args.perception, **errors)
 
 
 def add_assumed_noise_arg(p: argparse.ArgumentParser, who: str) -> None:
-    """``--assumed-noise-mm`` (``run``, ``eval``, ``demos``): the perception noise ``who`` assumes."""
-    p.add_argument("--assumed-noise-mm", type=finite_float(0.0, 100.0), default=None, metavar="S",
-                   help=f"the planar perception noise {who} assumes when it decides how many looks to take and how "
-                        "to weigh them, mm per axis; never the perception's true noise (default: "
-                        "executor.assumed_pose_sigma in sim.yaml, 1 mm)")
+    """``--assumed-bias-mm`` and ``--assumed-jitter-mm`` (``run``, ``eval``, ``demos``): the perception errors
+    ``who`` assumes."""
+    p.add_argument("--assumed-bias-mm", type=finite_float(0.0, 100.0), default=None, metavar="B",
+                   help=f"the perception bias per brick {who} assumes (an error more looks do not average away), mm "
+                        "per axis; never the perception's true one (default: executor.assumed_pose_bias in "
+                        "sim.yaml, 1 mm)")
+    p.add_argument("--assumed-jitter-mm", type=finite_float(0.0, 100.0), default=None, metavar="J",
+                   help=f"the per-look jitter {who} assumes, mm per axis: it decides how many looks to take and how "
+                        "to weigh them (default: executor.assumed_pose_jitter in sim.yaml, 0.3 mm)")
 
 
-def check_perception_args(args: argparse.Namespace) -> None:
-    """A noise given without ``--perception noisy`` is a usage error (it would be silently ignored)."""
-    if args.perception != "noisy" and (args.pose_noise_mm is not None or args.yaw_noise_deg is not None):
-        raise UsageError("--pose-noise-mm and --yaw-noise-deg set the noisy perception's errors: "
-                         "add --perception noisy")
+def assumed_from_args(args: argparse.Namespace):
+    """The :class:`~wbm_gen.sim.sensors.perception.AssumedNoise` the flags give (what is not given from the
+    simulation parameters, ``--sim-params`` or the shipped ones), or None when neither flag is given."""
+    if args.assumed_bias_mm is None and args.assumed_jitter_mm is None:
+        return None
+    from ..sim.sensors.perception import assumed_noise
+    from ..sim.world.params import load_sim_params
+
+    params = load_option_file("--sim-params", load_sim_params, getattr(args, "sim_params", None))
+    return assumed_noise(params, args.assumed_bias_mm, args.assumed_jitter_mm)
 
 
 def profile_from_args(args: argparse.Namespace):

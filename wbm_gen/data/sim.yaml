@@ -131,10 +131,17 @@ executor:
                              # within the ~1 mm the stud chamfers centre); two standard deviations of the held brick's place below that
   moved_tol: 0.001           # chosen (a quarter of the scorer's 4 mm): m: a placed brick observed to move farther during a
                              # step is listed as moved (at least 3 sigma of the perception's noise on a difference)
-  assumed_pose_sigma: 0.001  # chosen: m per axis: the perception noise the executor (and the env's scripted policy) ASSUMES
-                             # when it decides how many looks to take and how to weigh them; never the perception's true
-                             # sigma, which a robot does not know. 1 mm: the noisy perception's default, the error a
-                             # calibrated tabletop RGB-D pose estimate of a Duplo brick is usually quoted at (~1 mm)
+  search_high: 0.0015        # chosen: m: a held brick pressed or set down with its hand higher above the seat than a stud
+                             # (4.5 mm) less this has not gone in among the studs: it stalled on their tops, and is searched
+  search_step: 0.0012        # chosen: m each search try sets the brick down aside of the last aim: the stud chamfers centre
+                             # within about 1 mm, so steps of 1.2 mm along and across the grid leave no gap a 1 mm bias falls in
+  search_tries: 8            # chosen: tries of the seat search (the four grid directions, then the four diagonals)
+  assumed_pose_bias: 0.001   # chosen: m per axis: the perception BIAS the executor (and the env's scripted policy) ASSUMES: an
+                             # error per brick that more looks do not average away; never the perception's true one, which a
+                             # robot does not know. 1 mm: the noisy perception's default, what a calibrated tabletop RGB-D
+                             # pose estimate of a Duplo brick is usually quoted at (~1 mm)
+  assumed_pose_jitter: 0.0003  # chosen: m per axis: the per-look jitter it assumes (averaged away over looks; the noisy
+                             # perception's default). Looks at a held brick are taken while they still shrink the error
 
 events:
   max_speed: 1.0             # chosen: m/s: a brick faster than this is an event (transport moves at 0.4 m/s)

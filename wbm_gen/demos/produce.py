@@ -51,7 +51,7 @@ STATE_KEYS = ("robot0_eef_pos", "robot0_eef_quat", "robot0_gripper_qpos", "robot
 
 
 def scripted_episode(task_ref: TaskRef, episode_seed: int, cameras: tuple[str, ...], size: int, fps: int,
-                     assumed_noise_mm: float | None = None) -> Episode:
+                     assumed=None) -> Episode:
     """One episode of the env's scripted policy on ``task_ref`` (the producer ``wbm-gen demos`` uses).
 
     The task's :class:`wbm_gen.env.AssemblyEnv` (rgb observations at ``size`` px with ``cameras``, else state
@@ -60,8 +60,9 @@ def scripted_episode(task_ref: TaskRef, episode_seed: int, cameras: tuple[str, .
     stepped with :class:`wbm_gen.env.policies.ScriptedPolicy` until it succeeds, the policy has run its plan,
     or the tier's step budget ends, exactly as ``wbm-gen eval --policy scripted`` runs the episode. Row t of
     the episode is the observation the policy chose action t from, and action t (float32, as executed);
-    the episode keeps the final state it left. ``assumed_noise_mm``: the policy's assumed perception noise
-    (:class:`wbm_gen.env.policies.ScriptedPolicy`; bind it with ``functools.partial``).
+    the episode keeps the final state it left. ``assumed``: the policy's assumed perception errors (an
+    :class:`~wbm_gen.sim.sensors.perception.AssumedNoise`, :class:`wbm_gen.env.policies.ScriptedPolicy`; bind it
+    with ``functools.partial``).
 
     Raises:
         UsageError: ``fps`` is not the controller's rate (the actions are 20 Hz deltas: a row per action).
@@ -78,7 +79,7 @@ def scripted_episode(task_ref: TaskRef, episode_seed: int, cameras: tuple[str, .
                          hint=f"use --fps {hz:g}")
     env = AssemblyEnv(task=task_ref.path, obs_mode="rgb" if cameras else "state", image_size=size,
                       brick_poses=True, render_mode=None, sim_params=prm)
-    policy = ScriptedPolicy(params=prm, assumed_noise_mm=assumed_noise_mm)
+    policy = ScriptedPolicy(params=prm, assumed=assumed)
     try:
         obs, info = env.reset(seed=episode_seed, options=reset_options(episode_seed))
         reset_policy(env, policy, episode_seed)  # the task spec, never info

@@ -22,15 +22,15 @@ key                      shape          dtype   meaning
 ``bricks_pos``           (B, 3)         float64 perceived footprint centre, bottom face, m (``obs_mode="state"``)
 ``bricks_yaw``           (B,)           float64 perceived heading of each brick's x axis, rad (state)
 ``bricks_tilt``          (B,)           float64 perceived angle of its up axis from vertical, rad (state)
-``bricks_present``       (B,)           int8    1 for a brick of this task, 0 for padding (state)
+``bricks_present``       (B,)           int8    1 for a brick of this task the last report saw, 0 for padding or unseen
 ``bricks_age``           (B,)           float64 s since the perception reported these poses, 0 when fresh (state)
 ======================== ============== ======= ===========================================================
 
 (``brick_poses=True`` adds the ``bricks_*`` keys in rgb mode too.)
 
 Bricks are in ``task_spec()["bricks"]`` order (the task's ``initial_blocks``), padded to ``B`` = ``max_bricks``.
-Their poses come from the perception module (``oracle``: exact; ``noisy``: seeded Gaussian errors per
-report), never from the true state, at the perception's own rate (``env.perception_hz`` in ``sim.yaml``,
+Their poses come from the perception module (``oracle``: exact; ``noisy``: a seeded bias per brick plus jitter
+per report; ``camera``: estimated from rendered RGB-D images), never from the true state, at the perception's own rate (``env.perception_hz`` in ``sim.yaml``,
 5 Hz): between reports the observation repeats the last one, the held brick's too, and ``bricks_age``
 says how old it is. State mode never renders.
 
@@ -97,7 +97,8 @@ class AssemblyEnv(gym.Env):
         reward_type: ``sparse`` (1 on success) or ``dense`` (fraction of target connections realised).
         max_steps: Step budget (default: the tier's, :func:`step_budget`).
         max_bricks: Rows of the brick arrays (default: the most bricks of any task given).
-        perception: ``oracle`` | ``noisy``; ``pose_noise_mm`` / ``yaw_noise_deg`` its errors (default 1 / 1).
+        perception: ``oracle`` | ``noisy`` | ``camera``, or a :class:`~wbm_gen.sim.sensors.perception.PerceptionSpec`
+            (a noisy one's bias and jitter; a name takes the defaults, 1 mm / 1 deg bias, 0.3 / 0.3 jitter).
         brick_poses: Add the perceived brick poses (``bricks_*``) to the observation (default: in state mode
             only; with rgb, e.g. to record a scripted policy's demonstrations with images).
         jitter: Jitter each reset's pick layout by up to 1 mm / 1 deg, seeded by the environment's generator
@@ -113,11 +114,11 @@ class AssemblyEnv(gym.Env):
     def __init__(self, task: Any = None, tasks: Any = None, *, obs_mode: str = "rgb",
                  image_size: int | Sequence[int] = 128, depth: bool = False, segmentation: bool = False,
                  reward_type: str = "sparse", max_steps: int | None = None, max_bricks: int | None = None,
-                 perception: str = "oracle", pose_noise_mm: float | None = None, yaw_noise_deg: float | None = None,
+                 perception: Any = "oracle",
                  jitter: bool = False, brick_poses: bool | None = None, profile: WorkspaceProfile | None = None,
                  sim_params: Any = None,
                  tier_profile: str | Path = "released", render_mode: str | None = "rgb_array"):
-        from ..sim.sensors.perception import check_perception
+        from ..sim.sensors.perception import perception_spec
 
         if obs_mode not in OBS_MODES:
             raise UsageError(f"obs_mode must be one of {', '.join(OBS_MODES)}, not {obs_mode!r}")
@@ -133,8 +134,7 @@ class AssemblyEnv(gym.Env):
         self.profile = profile or load_profile()
         self.sim_params = sim_params
         self.tier_profile = tier_profile
-        self.perception = perception
-        self.noise = check_perception(perception, pose_noise_mm, yaw_noise_deg)
+        self.perception = perception_spec(perception)
         self.jitter = bool(jitter)
         self.brick_poses = obs_mode == "state" if brick_poses is None else bool(brick_poses)
         self._max_steps = max_steps
@@ -203,7 +203,6 @@ class AssemblyEnv(gym.Env):
             self._cameras = CameraRenderer(self.width, self.height)
         self._episode = PolicyEpisode(jitter_initial(task, layout, self.profile), self.profile, self.sim_params,
                                       perception=self.perception, seed=seen_seed,
-                                      pose_noise_mm=self.noise[0], yaw_noise_deg=self.noise[1],
                                       width=self.width, height=self.height, renderer=self._cameras)
         self._steps = 0
         #: simulated time since which the scorer has passed the state at every step (None: it does not now)
@@ -291,7 +290,9 @@ class AssemblyEnv(gym.Env):
             present, age = np.zeros(b, np.int8), np.zeros(b)
             seen, old = ep.perceived()
             for k, name in enumerate(ep.bricks):
-                o = seen[name]
+                o = seen.get(name)
+                if o is None:  # not seen (a camera perception's occluded brick): no pose, not present
+                    continue
                 pos[k], yaw[k], tilt[k], present[k] = o.pos, math.radians(o.yaw), math.radians(o.tilt), 1
                 age[k] = round(old, 9)
             obs.update(bricks_pos=pos, bricks_yaw=yaw, bricks_tilt=tilt, bricks_present=present, bricks_age=age)

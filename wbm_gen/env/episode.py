@@ -38,8 +38,8 @@ class PolicyEpisode:
     Args:
         task: The task (with ``initial_blocks``: the bricks start on the pick plates).
         profile, params: Workspace profile and simulation parameters (default: the shipped ones).
-        perception: ``oracle`` | ``noisy`` (:mod:`wbm_gen.sim.sensors.perception`), seeded from the episode seed ``seed``.
-        seed, pose_noise_mm, yaw_noise_deg: As for :func:`.perception.make_perception`.
+        perception: ``oracle`` | ``noisy`` | ``camera`` or a spec (:func:`wbm_gen.sim.sensors.perception.make_perception`),
+            seeded from the episode seed ``seed``.
         width, height: Camera image size (pixels).
         renderer: The cameras' renderer to draw with (of that size; kept by the caller across episodes, it is not
             closed with this one); default: one of its own, made at the first picture.
@@ -48,8 +48,7 @@ class PolicyEpisode:
     """
 
     def __init__(self, task: Task, profile: WorkspaceProfile | None = None, params: SimParams | None = None, *,
-                 perception: str = ORACLE, seed: int | None = None, pose_noise_mm: float = 0.0,
-                 yaw_noise_deg: float = 0.0, width: int = 128, height: int = 128,
+                 perception: Any = ORACLE, seed: int | None = None, width: int = 128, height: int = 128,
                  renderer: CameraRenderer | None = None, perception_hz: float | None = None):
         from ..sim.robots import make_robot, make_scene
         from ..sim.run.events import EventMonitor
@@ -63,8 +62,7 @@ class PolicyEpisode:
         # the monitor cannot know which brick a policy means to handle: every robot-brick contact is an event
         self.monitor.phase("policy", "")
         self.robot = make_robot(self.scene, physics_with(self.scene, self.monitor))
-        self.perception = make_perception(perception, self.scene, seed=seed, pose_noise_mm=pose_noise_mm,
-                                          yaw_noise_deg=yaw_noise_deg)
+        self.perception = make_perception(perception, self.scene, seed=seed)
         self.width, self.height = int(width), int(height)
         self._renderer, self._owns_renderer = renderer, renderer is None
         hz = self.params.env_params.perception_hz if perception_hz is None else float(perception_hz)

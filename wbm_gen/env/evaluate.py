@@ -142,11 +142,12 @@ def mp4_bytes(frames: Sequence[np.ndarray], fps: int = VIDEO_FPS) -> bytes:
 _POLICIES: dict[Any, Any] = {}
 
 
-def _policy(spec: Any, seed: int | None, assumed_noise_mm: float | None = None):
+def _policy(spec: Any, seed: int | None, assumed=None):
     """The policy of ``spec`` for this process (made once: a learned policy loads its weights once)."""
-    k = (spec if isinstance(spec, str) else id(spec), assumed_noise_mm)
+    assumed = None if assumed is None else tuple(assumed)
+    k = (spec if isinstance(spec, str) else id(spec), assumed)
     if k not in _POLICIES:
-        _POLICIES[k] = resolve_policy(spec, seed=seed, assumed_noise_mm=assumed_noise_mm)
+        _POLICIES[k] = resolve_policy(spec, seed=seed, assumed=assumed)
     return _POLICIES[k]
 
 
@@ -158,11 +159,9 @@ def run_episode(job: dict[str, Any]) -> EpisodeRecord:
                         obs_mode=job["obs_mode"], seed=episode_seed(job["seed"], job["key"], job["episode"]))
     env = policy = None
     try:
-        policy = _policy(job["policy"], job["seed"], job.get("assumed_noise_mm"))
+        policy = _policy(job["policy"], job["seed"], job.get("assumed"))
         env = AssemblyEnv(task=job["path"], obs_mode=job["obs_mode"], image_size=job["image_size"],
-                          max_steps=job["max_steps"], perception=job["perception"][0],
-                          pose_noise_mm=job["perception"][1], yaw_noise_deg=job["perception"][2],
-                          render_mode="rgb_array")
+                          max_steps=job["max_steps"], perception=job["perception"], render_mode="rgb_array")
         obs, _ = env.reset(seed=rec.seed, options=reset_options(rec.seed, jitter=job["seed"] is not None))
         frames = [env.render()] if job["video"] else []
         reset_policy(env, policy, rec.seed)  # the task spec: the policy never sees info (the simulator's truth)
@@ -226,9 +225,8 @@ def _write(rec: EpisodeRecord, final, frames: list[np.ndarray], out: Path, force
 def evaluate(paths: Any, policy: Any = "scripted", *, episodes_per_task: int = 1, obs_mode: str = "state",
              workers: int = 1, out_dir: str | Path | None = None, video: bool = False, seed: int | None = None,
              force: bool = False, progress: Callable[[int, int], None] | None = None, image_size: int = 128,
-             max_steps: int | None = None, perception: str = "oracle", pose_noise_mm: float | None = None,
-             yaw_noise_deg: float | None = None, backend: str = "local",
-             ray_address: str | None = None, assumed_noise_mm: float | None = None) -> list[EpisodeRecord]:
+             max_steps: int | None = None, perception: Any = "oracle", backend: str = "local",
+             ray_address: str | None = None, assumed=None) -> list[EpisodeRecord]:
     """Run ``policy`` on every task of ``paths`` for ``episodes_per_task`` episodes each, and score them.
 
     Args:
@@ -246,11 +244,13 @@ def evaluate(paths: Any, policy: Any = "scripted", *, episodes_per_task: int = 1
         progress: Called with (done, total) after each episode.
         image_size: Camera image size (rgb mode, video).
         max_steps: Step budget per episode (default: the tier's).
-        perception, pose_noise_mm, yaw_noise_deg: As for ``wbm-gen run``.
+        perception: As for :func:`wbm_gen.sim.run.runner.run_task` (a kind or a
+            :class:`~wbm_gen.sim.sensors.perception.PerceptionSpec`).
         backend, ray_address: ``local`` processes or ``ray`` (one Ray task per episode;
             :mod:`wbm_gen.runtime.pool`).
-        assumed_noise_mm: The scripted policy's assumed perception noise, mm per axis (default:
-            ``executor.assumed_pose_sigma``; never the perception's true noise).
+        assumed: The scripted policy's assumed perception errors (an
+            :class:`~wbm_gen.sim.sensors.perception.AssumedNoise`; default: ``executor.assumed_pose_bias`` and
+            ``assumed_pose_jitter``; never the perception's true ones).
 
     Returns:
         One record per episode, in task order then episode order.
@@ -259,8 +259,7 @@ def evaluate(paths: Any, policy: Any = "scripted", *, episodes_per_task: int = 1
         UsageError: bad arguments, a policy that cannot be loaded, paths that hold no task.
         OutputExistsError: an output exists and ``force`` is False (before anything runs).
     """
-    from ..sim.sensors.perception import assumed_sigma, check_perception
-    from ..sim.world.params import load_sim_params
+    from ..sim.sensors.perception import perception_spec
 
     if not (isinstance(episodes_per_task, int) and episodes_per_task >= 1):
         raise UsageError(f"episodes per task must be an integer >= 1, got {episodes_per_task!r}")
@@ -277,9 +276,8 @@ def evaluate(paths: Any, policy: Any = "scripted", *, episodes_per_task: int = 1
     if policy == "scripted" and obs_mode != "state":
         raise UsageError("the scripted policy plans from perceived brick poses, which only state observations "
                          "carry: use --obs state (obs_mode='state')")
-    check_perception(perception, pose_noise_mm, yaw_noise_deg)
-    assumed_sigma(assumed_noise_mm, load_sim_params())
-    _policy(policy, seed, assumed_noise_mm)  # a policy that does not load is one usage error, before anything runs
+    spec = perception_spec(perception)
+    _policy(policy, seed, assumed)  # a policy that does not load is one usage error, before anything runs
     tasks = paths if isinstance(paths, TaskSet) else load_taskset(paths)
     multi = episodes_per_task > 1
     jobs = []
@@ -289,8 +287,7 @@ def evaluate(paths: Any, policy: Any = "scripted", *, episodes_per_task: int = 1
             jobs.append({"key": t.key, "tier": t.tier, "path": str(t.path), "episode": k, "name": name,
                          "policy": policy, "policy_name": policy_name(policy), "seed": seed, "obs_mode": obs_mode,
                          "image_size": image_size, "max_steps": max_steps,
-                         "perception": (perception, pose_noise_mm, yaw_noise_deg), "video": video,
-                         "assumed_noise_mm": assumed_noise_mm,
+                         "perception": spec, "video": video, "assumed": None if assumed is None else tuple(assumed),
                          "out_dir": None if out_dir is None else str(out_dir), "force": force})
     if out_dir is None:
         return _run_jobs(jobs, workers, progress, backend, ray_address)

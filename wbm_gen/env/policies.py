@@ -10,8 +10,8 @@ set ``done = True`` to end its episode early (the scripted one does when its pla
   (:class:`wbm_gen.sim.control.driver.MotionDriver`): each :meth:`ScriptedPolicy.act` hands the driver the
   observation and returns the one action it makes of it, synchronously (no thread). Proprioception and
   brick poses come from the observation only (state mode); a look the executor takes waits for the
-  perception's next report (``bricks_age`` 0). It assumes a perception noise (``executor.assumed_pose_sigma``
-  or ``assumed_noise_mm``), never the perception's true one.
+  perception's next report (``bricks_age`` 0). It assumes perception errors (``executor.assumed_pose_bias`` and
+  ``assumed_pose_jitter``, or ``assumed``), never the perception's true ones.
 - ``random``: uniform actions from a numpy Generator seeded by ``spec["episode_seed"]`` (else its own seed).
 - ``module:attr``: an object, class (instantiated without arguments) or callable on the Python path.
 """
@@ -91,7 +91,8 @@ class ObservedPerception:
         self._latest = latest
 
     def observe(self, names: Iterable[str] | None = None) -> dict:
-        """The latest observation's poses of ``names`` (default: every brick in view).
+        """The latest observation's poses of ``names`` (default: every brick); a brick the report did not see
+        (``bricks_present`` 0) is left out.
 
         Raises:
             UsageError: a name is not in view, or the observation has no brick poses (not state mode).
@@ -106,8 +107,10 @@ class ObservedPerception:
         if unknown:
             raise UsageError(f"no brick named {', '.join(map(repr, unknown))} in view")
         idx = self._index
+        seen = o.get("bricks_present")
         return {n: Observed(np.array(o["bricks_pos"][idx[n]], float), math.degrees(float(o["bricks_yaw"][idx[n]])),
-                            math.degrees(float(o["bricks_tilt"][idx[n]]))) for n in want}
+                            math.degrees(float(o["bricks_tilt"][idx[n]])))
+                for n in want if seen is None or seen[idx[n]]}
 
 
 class ScriptedPolicy:
@@ -116,8 +119,9 @@ class ScriptedPolicy:
     Args:
         profile: Workspace profile (default: the shipped one).
         params: Simulation parameters for the executor (default: the shipped ones).
-        assumed_noise_mm: The perception noise (mm per axis) the executor assumes (default:
-            ``executor.assumed_pose_sigma`` of ``params``).
+        assumed: The perception errors the executor assumes (an
+            :class:`~wbm_gen.sim.sensors.perception.AssumedNoise`; default: ``executor.assumed_pose_bias`` and
+            ``assumed_pose_jitter`` of ``params``).
 
     Attributes:
         done: The plan has been run to its end (then each action holds the pose).
@@ -127,15 +131,15 @@ class ScriptedPolicy:
 
     name = "scripted"
 
-    def __init__(self, profile=None, params=None, assumed_noise_mm: float | None = None):
+    def __init__(self, profile=None, params=None, assumed=None):
         from ..model.profile import load_profile
-        from ..sim.sensors.perception import assumed_sigma
+        from ..sim.sensors.perception import AssumedNoise, assumed_noise
         from ..sim.world.params import load_sim_params
 
         self.profile = profile or load_profile()
         self.params = params or load_sim_params()
-        #: The perception noise (m per axis) the executor assumes.
-        self.pose_sigma = assumed_sigma(assumed_noise_mm, self.params)
+        #: The perception errors the executor assumes.
+        self.assumed = assumed_noise(self.params) if assumed is None else AssumedNoise(*assumed)
         self.done = False
         self.outcomes: list = []
         self.plan = None
@@ -171,7 +175,7 @@ class ScriptedPolicy:
             self._planner = WristPlanner(build_robot(self.profile), self.params)
         seen = ObservedPerception([b["name"] for b in spec["bricks"]], lambda: self._obs)
         self._driver = MotionDriver(spec["robot"], self.params, seen, self._planner)
-        ex = Executor(self._driver.state, task, self.profile, self.params, pose_sigma=self.pose_sigma)
+        ex = Executor(self._driver.state, task, self.profile, self.params, noise=self.assumed)
         self._driver.start(ex.run_plan(self.plan))
 
     def act(self, obs: Mapping[str, np.ndarray]) -> np.ndarray:
@@ -195,12 +199,12 @@ class ScriptedPolicy:
 
 
 def resolve_policy(spec: Any, *, seed: int | None = 0, profile=None, params=None,
-                   assumed_noise_mm: float | None = None):
+                   assumed=None):
     """A :class:`Policy` from ``scripted``, ``random``, ``module:attr``, or an object / callable given in code.
 
     ``module:attr`` is imported with importlib; a class is instantiated without arguments; an object with
     ``act`` is used as it is (``reset`` optional), any other callable is wrapped as ``f(obs) -> action``.
-    ``assumed_noise_mm``: the scripted policy's assumed perception noise (see :class:`ScriptedPolicy`).
+    ``assumed``: the scripted policy's assumed perception errors (see :class:`ScriptedPolicy`).
 
     Raises:
         UsageError: an unknown name, a module that does not import, an attribute that is missing or has no ``act``.
@@ -208,7 +212,7 @@ def resolve_policy(spec: Any, *, seed: int | None = 0, profile=None, params=None
     if not isinstance(spec, str):
         return _as_policy(spec, getattr(spec, "name", type(spec).__name__))
     if spec == "scripted":
-        return ScriptedPolicy(profile, params, assumed_noise_mm)
+        return ScriptedPolicy(profile, params, assumed)
     if spec == "random":
         return RandomPolicy(seed)
     if ":" not in spec:

@@ -12,7 +12,7 @@ from ...model.plan import PlanStep
 from ...model.profile import WorkspaceProfile
 from ...model.task import Brick, Task
 from ...scoring.tolerances import load_tolerances
-from ..sensors.perception import Observed
+from ..sensors.perception import AssumedNoise, Observed
 from ..world.params import ExecutorParams, SimParams
 from . import geometry as geo
 from .outcome import StepOutcome
@@ -25,11 +25,12 @@ class Belief:
         task: The task (its target).
         profile: Workspace profile.
         params: Simulation parameters (the ``executor`` section).
-        pose_sigma: The perception's planar noise (m per axis) assumed (0: exact): a setting
-            (``executor.assumed_pose_sigma``), never the perception's true noise.
+        noise: The perception errors assumed (:class:`AssumedNoise`; zero: exact looks): a setting
+            (``executor.assumed_pose_bias`` / ``assumed_pose_jitter``), never the perception's true ones.
     """
 
-    def __init__(self, task: Task, profile: WorkspaceProfile, params: SimParams, pose_sigma: float = 0.0):
+    def __init__(self, task: Task, profile: WorkspaceProfile, params: SimParams,
+                 noise: AssumedNoise = AssumedNoise()):
         self.e: ExecutorParams = params.executor_params
         self.prof = profile
         self.tol = load_tolerances()
@@ -42,12 +43,12 @@ class Belief:
         #: Placed bricks' planar position averaged over the observations since they last moved (mean, count):
         #: a still brick seen again and again is known better than any one noisy look at it.
         self.tracked: dict[str, tuple[np.ndarray, int]] = {}
-        self._sigma = float(pose_sigma)
+        self.noise = AssumedNoise(*noise)
 
     def take(self, seen: dict[str, Observed]) -> None:
         """A new observation of every brick in view (kept as :attr:`seen`; placed bricks also in :attr:`tracked`)."""
         self.seen = seen
-        lim = geo.moved_limit(self._sigma, self.e.moved_tol)
+        lim = geo.moved_limit(self.noise, self.e.moved_tol)
         for n in self.placed:
             o = seen.get(n)
             if o is not None:
@@ -79,16 +80,18 @@ class Belief:
         if target is None:
             return 0.0, 0.0
         push, _ = geo.neighbours(target, self.placed.values(), self.prof)
-        c = min(self.e.neighbour_clearance, 2.0 * geo.held_sigma(self._sigma, self.e.held_creep, self._looks(name)))
+        c = min(self.e.neighbour_clearance, 2.0 * geo.held_sigma(self.noise, self.e.held_creep, self._looks(name)))
         return tuple(c * float(np.clip(v, -1.0, 1.0)) for v in push)
 
     def _looks(self, name: str) -> int:
-        """Looks at the held brick above its target: ``held_looks``, or ``held_looks_between`` for a brick that
-        goes between placed neighbours (no side to aim away from: the body gap alone, 0.1 mm each side)."""
+        """Looks at the held brick above its target: as many as still shrink the error (:func:`.geometry.useful_looks`:
+        one with exact looks or when the assumed bias dominates), at most ``held_looks``, or ``held_looks_between``
+        for a brick that goes between placed neighbours (no side to aim away from: the body gap alone, 0.1 mm each
+        side)."""
         target = self._targets.get(name)
-        between = (self._sigma > 0 and target is not None
+        between = (not self.noise.exact and target is not None
                    and geo.neighbours(target, self.placed.values(), self.prof)[1])
-        return max(1, self.e.held_looks_between if between else self.e.held_looks)
+        return geo.useful_looks(self.noise, self.e.held_looks_between if between else self.e.held_looks)
 
     def _errors(self, step: PlanStep) -> tuple[float, float, float, float]:
         o = self.seen[step.name]
@@ -110,7 +113,7 @@ class Belief:
 
     def _record_moves(self, out: StepOutcome, before: dict[str, Observed]) -> None:
         """Which bricks placed before this step moved during it (observed), and which left their tolerances."""
-        lim = geo.moved_limit(self._sigma, self.e.moved_tol)
+        lim = geo.moved_limit(self.noise, self.e.moved_tol)
         for n, b in before.items():
             a = self.seen.get(n)
             if a is None:
@@ -133,15 +136,17 @@ class Belief:
         stud tops. Capped at ``support_shift_max``. With a noisy perception the supporters' averaged positions
         (:attr:`tracked`) are used, and a component within four standard errors of zero is taken as zero: the
         noise, not a sag (a sag is a fraction of a millimetre, and an aim 1.4 mm off lands on the stud tops: at
-        three standard errors that happened once in 40 tasks at 1 mm noise, tier3/task_002).
+        three standard errors that happened once in 40 tasks at 1 mm noise, tier3/task_002). A bias does not
+        average away: with the assumed 1 mm bias no shift is ever significant, and the seat search finds the studs.
         """
         names = [n for n in self._placed_supporters(step.name) if n in self.seen]
         if not names:
             return 0.0, 0.0
-        if self._sigma > 0:
+        if not self.noise.exact:
             shifts = [self.tracked[n][0] - np.asarray(self.placed[n].pos[:2]) for n in names]
-            # the mean of k tracked means, each of n_i looks: sigma / k * sqrt(sum 1 / n_i)
-            se = self._sigma / len(names) * math.sqrt(sum(1.0 / self.tracked[n][1] for n in names))
+            # the mean of k tracked means, each of n_i looks sharing a bias: sqrt(sum(b^2 + j^2 / n_i)) / k
+            b, j = self.noise
+            se = math.sqrt(sum(b * b + j * j / self.tracked[n][1] for n in names)) / len(names)
         else:
             shifts = [self.seen[n].pos[:2] - np.asarray(self.placed[n].pos[:2]) for n in names]
             se = 0.0

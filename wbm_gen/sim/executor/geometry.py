@@ -92,25 +92,37 @@ def support_point(brick: Brick, supporters: Sequence[Brick], above: Iterable[Bri
     return x, y, top
 
 
-def held_sigma(sigma: float, creep: float, looks: int) -> float:
-    """Standard deviation (m, per axis) of a held brick's place estimated from ``looks`` averaged observations of
-    noise ``sigma`` and the grasp's estimate, off by up to ``creep`` (the inverse-variance combination)."""
-    s = sigma / math.sqrt(looks)
+def held_sigma(noise, creep: float, looks: int) -> float:
+    """Standard deviation (m, per axis) of a held brick's place estimated from ``looks`` averaged observations
+    with the assumed ``noise`` (an :class:`~wbm_gen.sim.sensors.perception.AssumedNoise`) and the grasp's
+    estimate, off by up to ``creep`` (the inverse-variance combination)."""
+    s = noise.of_mean(looks)
     if s == 0.0 or creep == 0.0:
         return min(s, creep) if creep > 0 else s
     return creep * s / math.hypot(creep, s)
 
 
-def look_weight(sigma: float, creep: float, looks: int) -> float:
+def look_weight(noise, creep: float, looks: int) -> float:
     """The weight of the averaged looks against the grasp's estimate (inverse variances; 1 with exact looks)."""
-    s = sigma / math.sqrt(looks)
+    s = noise.of_mean(looks)
     return creep ** 2 / (creep ** 2 + s ** 2) if creep > 0 else 0.0
 
 
-def moved_limit(sigma: float, moved_tol: float) -> float:
-    """How far (m) a still brick may seem to move between two observations: 3 sigma of a difference
-    (sigma * sqrt(2) per axis), at least ``moved_tol``."""
-    return max(float(moved_tol), 3 * math.sqrt(2) * sigma)
+def useful_looks(noise, cap: int) -> int:
+    """How many looks at a still brick are worth taking: one with exact looks; else until the jitter's share of
+    the mean's error is within 5 % of the bias (``cap`` with no bias: then every look helps)."""
+    if noise.exact or noise.jitter == 0.0:
+        return 1
+    if noise.bias == 0.0:
+        return max(1, int(cap))
+    # hypot(b, j / sqrt(k)) <= 1.05 b  <=>  k >= j^2 / ((1.05^2 - 1) b^2)
+    return max(1, min(int(cap), math.ceil(noise.jitter ** 2 / ((1.05 ** 2 - 1.0) * noise.bias ** 2))))
+
+
+def moved_limit(noise, moved_tol: float) -> float:
+    """How far (m) a still brick may seem to move between two observations: 3 sigma of a difference of two
+    looks (the jitter's, sqrt(2) per axis: a still brick keeps its bias), at least ``moved_tol``."""
+    return max(float(moved_tol), 3 * math.sqrt(2) * noise.jitter)
 
 
 def within(errors: Sequence[float], tol) -> bool:

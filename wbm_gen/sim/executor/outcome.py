@@ -25,6 +25,7 @@ class StepOutcome:
         tilt: Observed tilt of the brick (deg), if placed.
         repressed: Whether a press with closed fingers at the press location was needed.
         straightened: Placed bricks found tilted after the step and pressed back down where they rest.
+        searches: Tries of the seat search (the held brick stalled on the stud tops and set down again aside).
         presses: Every push applied: ``{"why": set_down|seat|repress|straighten, "at": [x, y, z], "through_grip",
             "force_n": peak wrist force, "seated": stopped by force at the seat height}``; ``seat`` is at the
             plan's press location (``set_down``: the held brick set on its studs with a push of at most
@@ -48,6 +49,7 @@ class StepOutcome:
     tilt: float | None = None
     repressed: bool = False
     straightened: list[str] = field(default_factory=list)
+    searches: int = 0
     presses: list[dict[str, Any]] = field(default_factory=list)
     moved: dict[str, dict[str, float]] = field(default_factory=dict)
     disturbed: list[str] = field(default_factory=list)

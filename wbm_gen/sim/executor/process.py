@@ -30,7 +30,7 @@ from ...model.task import Task
 from ...scoring.pose import planar_distance, wrap
 from ..control.commands import Close, Grip, Move, Observe, Open, Phase, Report, SetTarget, Wait
 from ..control.driver import RobotState
-from ..sensors.perception import Observed
+from ..sensors.perception import AssumedNoise, Observed
 from ..world.params import SimParams
 from . import geometry as geo
 from .belief import Belief
@@ -48,17 +48,17 @@ class Executor(Belief):
         task: The task (its target; the plan's steps name its bricks).
         profile: Workspace profile.
         params: Simulation parameters (the ``executor`` section).
-        pose_sigma: The perception's planar noise (m per axis) the executor assumes: it sets how many looks at a
-            held brick are taken and how they are weighed (0: exact). A setting (``executor.assumed_pose_sigma``),
-            never the perception's true noise.
+        noise: The perception errors the executor assumes (:class:`AssumedNoise`, bias and jitter): they set how
+            many looks at a held brick are taken and how they are weighed (zero: exact). A setting
+            (``executor.assumed_pose_bias`` / ``assumed_pose_jitter``), never the perception's true errors.
 
     Whenever it enters a state it yields ``Phase(state, brick)``, and after each plan step ``Report(outcome)``:
     whoever drives it may watch (the runner's event monitor, progress); the executor holds no callback.
     """
 
     def __init__(self, robot: RobotState, task: Task, profile: WorkspaceProfile, params: SimParams,
-                 pose_sigma: float = 0.0):
-        super().__init__(task, profile, params, pose_sigma)
+                 noise: AssumedNoise = AssumedNoise()):
+        super().__init__(task, profile, params, noise)
         self.robot = robot
 
     # ----------------------------------------------------------------- helpers
@@ -84,7 +84,7 @@ class Executor(Belief):
             yield Move((here[0], here[1], z), None, self.e.vertical_speed * 2)
         yield Move((xy[0], xy[1], z), yaw, self.e.speed)
 
-    def _lower_until_seated(self, xy, seat_z: float, depth: float) -> Process:
+    def _lower_until_seated(self, xy, seat_z: float, depth: float, stall_force: float | None = None) -> Process:
         """Lower the hand at a quarter of the vertical speed until the wrist force says the studs are home.
 
         Seated means the push from below reached ``seat_force`` while the hand is within ``seat_check_tol`` of
@@ -93,6 +93,9 @@ class Executor(Belief):
         never past ``press_force_max`` (a brick that will not go in is not forced: pushed harder it slips in the
         grip or flies off). Stopping at the seat keeps the force at what seating needs: a press held deeper
         pushes on the structure below, and a cantilever under it tilts. The force is read once per control tick.
+        With ``stall_force`` (a search's try), a push of that much with the brick not yet among the studs (the
+        hand more than a stud height less ``search_high`` above the seat) ends the press at once: the next try
+        moves aside instead of pushing on.
 
         Returns (from the generator):
             (peak press force N, seated).
@@ -114,6 +117,8 @@ class Executor(Belief):
                 break
             if f >= e.press_force_max:
                 break
+            if stall_force is not None and f >= stall_force and self._on_stud_tops(seat_z):
+                return peak, False
         yield Wait(e.press_time)
         return max(peak, self.robot.push_since(tare)), seated
 
@@ -304,10 +309,14 @@ class Executor(Belief):
         yield from self._enter(out, "press")
         if through_grip:
             force, seated = yield from self._lower_until_seated((hx, hy), seat_hand_z, e.press_depth)
-            out.presses.append(press_record("seat", (*aim, top_z), True, force, seated))
         else:
-            force, home = yield from self._lower_until_engaged((hx, hy), seat_hand_z)
-            out.presses.append(press_record("set_down", (*aim, top_z), True, force, home))
+            force, seated = yield from self._lower_until_engaged((hx, hy), seat_hand_z)
+        if not seated and self._on_stud_tops(seat_hand_z):
+            found = yield from self._search_seat(out, (hx, hy), seat_hand_z, through_grip)
+            if found is not None:
+                (hx, hy), force, seated = found
+                aim = (aim[0] + hx - hand_xy[0], aim[1] + hy - hand_xy[1])
+        out.presses.append(press_record("seat" if through_grip else "set_down", (*aim, top_z), True, force, seated))
         yield from self._enter(out, "release")
         yield Open(opening, e.grip_time)
         yield Move((hx, hy, seat_hand_z + 0.02), None, e.vertical_speed)
@@ -352,6 +361,45 @@ class Executor(Belief):
         self._judge(out, *errors)
         self._record_moves(out, before)
 
+    def _on_stud_tops(self, seat_z: float) -> bool:
+        """Whether the held brick has not gone in among the studs: the hand is higher above its seat height
+        ``seat_z`` than a stud's height less ``search_high`` (a brick pressed in is lower, even if not home)."""
+        return float(self.robot.hand_pos[2]) - seat_z > self.prof.stud_height - self.e.search_high
+
+    def _search_seat(self, out: StepOutcome, xy, seat_z: float, through_grip: bool) -> Process:
+        """A held brick stalled on the stud tops: lift it clear, shift it ``search_step`` along each grid axis,
+        then diagonally, and set it down again, until it drops onto its studs (a peg-in-hole search).
+
+        A perception bias does not average away, so the aim can be a millimetre or two off; the stud chamfers
+        centre a brick that comes down within about a millimetre of its seat. Each try is a light press that
+        stops at ``engage_force`` while the hand is still on the stud tops.
+
+        Returns (from the generator):
+            ((hand x, y), peak force N, seated) of the try that seated, or None when none did (the brick set
+            back on the stud tops at the first aim, for the press after the release).
+        """
+        e, r = self.e, self.robot
+        clear_z = seat_z + self.prof.stud_height + 0.002
+        d = e.search_step
+        tries = [(d, 0.0), (-d, 0.0), (0.0, d), (0.0, -d), (d, d), (-d, d), (d, -d), (-d, -d)][: e.search_tries]
+        yield from self._enter(out, "search")
+        for dx, dy in tries:
+            here = (xy[0] + dx, xy[1] + dy)
+            yield Move((float(r.target[0]), float(r.target[1]), clear_z), None, e.vertical_speed)
+            yield Move((*here, clear_z), None, e.vertical_speed)
+            # lowered from just clear of the stud tops by the press loop itself, which stops at the first push
+            if through_grip:
+                force, seated = yield from self._lower_until_seated(here, seat_z, e.press_depth, e.engage_force)
+            else:
+                force, seated = yield from self._lower_until_engaged(here, seat_z)
+            out.searches += 1
+            if seated or not (through_grip or self._on_stud_tops(seat_z)):
+                return here, force, seated
+        yield Move((float(r.target[0]), float(r.target[1]), clear_z), None, e.vertical_speed)
+        yield Move((*xy, clear_z), None, e.vertical_speed)
+        yield from self._lower_until_engaged(xy, seat_z)
+        return None
+
     def _held_offset(self, name: str, prior: np.ndarray) -> Process:
         """Where the held brick sits below the measured hand (m), from new observations and the grasp's estimate.
 
@@ -369,7 +417,7 @@ class Executor(Belief):
                 yield Wait(self.e.held_look_dt)
             seen = (yield Observe([name]))[name]
             measured += (np.asarray(seen.pos, float) - self.robot.hand_pos) / looks
-        w = geo.look_weight(self._sigma, self.e.held_creep, looks)
+        w = geo.look_weight(self.noise, self.e.held_creep, looks)
         return (1.0 - w) * np.asarray(prior, float) + w * measured
 
     def _centre(self, out: StepOutcome, step: PlanStep, local: str, above, pick_yaw: float) -> Process:

@@ -51,7 +51,7 @@ from ..world.compose import TABLE_X
 from ..world.scene import import_mujoco
 
 #: Executor states that press a brick (the one the state names): the robot's push on it is recorded.
-PRESSING = ("press", "repress", "straighten")
+PRESSING = ("press", "search", "repress", "straighten")
 #: Executor states in which the robot handles no brick: any robot-brick contact is an event.
 HANDS_OFF = ("observe", "park")
 

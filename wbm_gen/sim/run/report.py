@@ -6,7 +6,8 @@ from typing import Any, Sequence
 
 from ...model import table
 from ..robots import ROBOTS
-from ..sensors.perception import NOISY, ORACLE
+from ..sensors.accuracy import pool_accuracy
+from ..sensors.perception import CAMERA, NOISY, ORACLE
 from .record import ERROR, INFEASIBLE, RAN, ROBOT, RunRecord
 
 def _as_dicts(records: Sequence[RunRecord | dict[str, Any]]) -> list[dict[str, Any]]:
@@ -34,7 +35,8 @@ def _row(tier, rs):
             "success": mean([1.0 if s["success"] else 0.0 for s in scored]),
             "accuracy": mean([s["accuracy"] for s in scored]),
             "violations": mean([s["stability_violation_rate"] for s in scored]),
-            "sim_s": sum(r["sim_s"] for r in rs), "wall_s": sum(r["wall_s"] for r in rs)}
+            "sim_s": sum(r["sim_s"] for r in rs), "wall_s": sum(r["wall_s"] for r in rs),
+            "perception": pool_accuracy((r.get("perception") or {}).get("accuracy") for r in rs if r["status"] == RAN)}
 
 
 def render_table(records: Sequence[RunRecord | dict[str, Any]], fmt: str = "text") -> str:
@@ -50,6 +52,14 @@ def render_table(records: Sequence[RunRecord | dict[str, Any]], fmt: str = "text
     body = [[str(r["tier"]), str(r["tasks"]), str(r["ran"]), str(r["infeasible"]), str(r["errors"]),
              pct(r["success"]), num(r["accuracy"]), num(r["violations"]), f"{r['sim_s']:.1f}", f"{r['wall_s']:.1f}"]
             for r in rows]
+    if any((r.get("perception") or {}).get("name", ORACLE) != ORACLE for r in records):
+        # the perception's error against the truth (a diagnostic): median / p95 over every pose it reported
+        head += ["perception mm p50/p95", "yaw deg p50/p95"]
+        for row, r in zip(body, rows):
+            a = r["perception"]
+            row += (["-", "-"] if a is None else
+                    [f"{a['planar_mm']['median']:.2f}/{a['planar_mm']['p95']:.2f}",
+                     f"{a['yaw_deg']['median']:.2f}/{a['yaw_deg']['p95']:.2f}"])
     lines = table.render_table(head, body, fmt, align="r")
     notes = []
     for r in records:
@@ -88,6 +98,9 @@ def _event_line(e: dict[str, Any]) -> str:
 def _perception_line(r: dict[str, Any]) -> str:
     p = r.get("perception") or {"name": ORACLE}
     if p.get("name") == NOISY:
-        return (f"noisy: exact poses plus seeded Gaussian errors, {p['pose_noise_mm']:g} mm per axis and "
-                f"{p['yaw_noise_deg']:g} deg, per observation (seed {p.get('seed')})")
+        return (f"noisy: a per-brick bias of {p['bias_mm']:g} mm per axis and {p['yaw_bias_deg']:g} deg held while a "
+                f"brick stays put, plus a per-look jitter of {p['jitter_mm']:g} mm and {p['yaw_jitter_deg']:g} deg "
+                f"(seed {p.get('seed')})")
+    if p.get("name") == CAMERA:
+        return f"{p.get('note', 'camera')} (seed {p.get('seed')})"
     return "oracle: exact brick poses read from the simulator (through the perception module)"

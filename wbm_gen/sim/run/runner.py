@@ -22,7 +22,8 @@ from .record import ERROR, INFEASIBLE, RAN, ROBOT, RunRecord  # noqa: F401  (re-
 from .report import render_table, summary_rows  # noqa: F401  (re-exported)
 from ..robots import DEFAULT, ROBOTS, check_robot, make_robot, make_scene  # noqa: F401  (re-exported)
 from ..world.params import SimParams, load_sim_params
-from ..sensors.perception import KINDS, NOISY, ORACLE, assumed_sigma, check_perception  # noqa: F401  (re-exported)
+from ..sensors.perception import (KINDS, NOISY, ORACLE, AssumedNoise, PerceptionSpec,  # noqa: F401  (re-exported)
+                                  assumed_noise, perception_spec)
 from ..world.layout import jitter_initial  # noqa: F401  (re-exported)
 from ...runtime.seeds import episode_seed
 
@@ -86,25 +87,38 @@ def find_plan(key: str, plans_dir: Path) -> Path | None:
     return hits[0] if len(hits) == 1 else None
 
 
-def final_state_of(scene, record: RunRecord, blocks: Sequence[Brick] | None = None) -> FinalState:
+def final_state_of(scene, record: RunRecord, blocks: Sequence[Brick] | None = None,
+                   perceived: Sequence[Brick] | None = None) -> FinalState:
     """The observed end state: every brick's simulated pose, the times, and whether the hand touches a brick.
 
-    ``blocks``: the bricks as :meth:`Scene.brick_observed` gives them now, if the caller has them already.
+    ``blocks``: the bricks as :meth:`Scene.brick_observed` gives them now, if the caller has them already;
+    ``perceived``: the initial layout as the perception first reported it (the scorer's ``perceived_initial``).
     """
     blocks = [scene.brick_observed(n) for n in scene.bricks] if blocks is None else list(blocks)
     return FinalState.from_bricks(record.task, blocks, planning_s=None if record.planning_s is None else round(record.planning_s, 6),
                                   wall_s=round(record.wall_s, 3), robot_contact=bool(scene.hand_touches()),
                                   system=system_name(record.perception.get("name", ORACLE), record.robot),
-                                  sim_s=round(float(scene.time), 3))
+                                  sim_s=round(float(scene.time), 3), perceived_initial=perceived)
+
+
+def perceived_layout(scene, seen) -> list[Brick] | None:
+    """The perception's first full report as bricks (type and colour from the scene, rotation from the perceived
+    yaw), or None before it reported."""
+    if not seen:
+        return None
+    from ..world.compose import spawned_bricks
+
+    src = {b.name: b for b in spawned_bricks(scene.task, scene.spawn)}
+    return [Brick(n, src[n].type, src[n].color, tuple(round(float(v), 6) for v in o.pos),
+                  (0.0, 0.0, round(float(o.yaw), 4))) for n, o in seen.items()]
 
 
 def run_task(path: str | Path, plan: Plan | str | Path | None = None, *, profile: WorkspaceProfile | None = None,
              params: SimParams | None = None, out_dir: str | Path | None = None, render: bool = False,
              seed: int | None = None, score: bool = True, force: bool = False,
              on_step: Callable[[StepOutcome], None] | None = None, key: str | None = None,
-             perception: str = ORACLE, pose_noise_mm: float | None = None,
-             yaw_noise_deg: float | None = None, robot: str = ROBOT,
-             assumed_noise_mm: float | None = None) -> RunRecord:
+             perception: str | PerceptionSpec = ORACLE, robot: str = ROBOT,
+             assumed: AssumedNoise | None = None) -> RunRecord:
     """Run one ground-truth task in simulation and score it.
 
     Args:
@@ -120,14 +134,13 @@ def run_task(path: str | Path, plan: Plan | str | Path | None = None, *, profile
         force: Overwrite existing outputs (default: refuse, before simulating).
         on_step: Called with each step's outcome.
         key: Task key naming the outputs (default: :func:`wbm_gen.model.taskset.task_key` of ``path``).
-        perception: ``oracle`` (exact poses) or ``noisy`` (see :mod:`..sensors.perception`); its generator
-            comes from ``seed`` (0 when None) and the task key.
-        pose_noise_mm: Noisy perception's planar standard deviation per axis (mm; default 1).
-        yaw_noise_deg: Noisy perception's yaw standard deviation (deg; default 1).
+        perception: ``oracle`` (exact poses), ``noisy`` or ``camera``, or a :class:`PerceptionSpec` (a noisy one's
+            bias and jitter; see :mod:`..sensors.perception`); its generator comes from ``seed`` (0 when None) and
+            the task key.
         robot: ``hand`` (the mocap hand) or ``panda`` (the Panda scene, driven through
             :class:`..robots.panda.Panda`); the executor is the same.
-        assumed_noise_mm: The planar perception noise (mm per axis) the executor assumes (default:
-            ``executor.assumed_pose_sigma``); never the perception's true one, which a robot does not know.
+        assumed: The perception errors the executor assumes (default: ``executor.assumed_pose_bias`` and
+            ``assumed_pose_jitter`` of ``params``); never the perception's true ones, which a robot does not know.
 
     Returns:
         The run record; user-caused problems (unreadable task, one that fails the checks a run
@@ -142,12 +155,12 @@ def run_task(path: str | Path, plan: Plan | str | Path | None = None, *, profile
     prm = params or load_sim_params()
     try:
         check_robot(robot)
-        pose_mm, yaw_deg = check_perception(perception, pose_noise_mm, yaw_noise_deg)
-        rec.perception = {"name": perception, "pose_noise_mm": pose_mm, "yaw_noise_deg": yaw_deg,
-                          "seed": (0 if seed is None else seed) if perception == NOISY else None}
-        # the executor is told an assumed noise, not the perception's true one (a robot does not know its camera's)
-        assumed = assumed_sigma(assumed_noise_mm, prm)
-        rec.perception["assumed_pose_sigma_mm"] = assumed * 1000.0
+        spec = perception_spec(perception)
+        rec.perception = {**spec.to_dict(), "seed": (0 if seed is None else seed) if spec.kind != ORACLE else None}
+        # the executor is told assumed errors, not the perception's true ones (a robot does not know its camera's)
+        assumed = AssumedNoise(*assumed) if assumed is not None else assumed_noise(prm)
+        rec.perception["assumed_bias_mm"] = round(assumed.bias * 1000.0, 6)
+        rec.perception["assumed_jitter_mm"] = round(assumed.jitter * 1000.0, 6)
         if out_dir is not None and not force:
             refuse_existing_outputs(rec.task, out_dir, render)  # before simulating: a refusal costs nothing
         task, plan_obj = _task_and_plan(p, plan, prof, rec)
@@ -170,11 +183,15 @@ def run_task(path: str | Path, plan: Plan | str | Path | None = None, *, profile
         images.append(render_image(scene, BEFORE_CAMERA))
     from ..sensors.perception import make_perception
 
-    seen = make_perception(perception, scene, seed=ep_seed, pose_noise_mm=pose_mm, yaw_noise_deg=yaw_deg)
+    from ..sensors.accuracy import summarise_errors
+
+    seen = make_perception(spec, scene, seed=ep_seed)
     rec.perception["note"] = seen.describe()["note"]
     _execute(scene, task, plan_obj, seen, assumed, rec, on_step)
+    # a diagnostic of the perception against the truth, never decided on
+    rec.perception["accuracy"] = summarise_errors(seen.errors)
     rec.wall_s = time.perf_counter() - t0
-    final = final_state_of(scene, rec)
+    final = final_state_of(scene, rec, perceived=perceived_layout(scene, seen.first))
     if score:
         from ...scoring import score_task
 
@@ -217,7 +234,7 @@ def _task_and_plan(p: Path, plan: Plan | str | Path | None, prof: WorkspaceProfi
     return task, plan_obj
 
 
-def _execute(scene, task: Task, plan: Plan, perception, pose_sigma: float, rec: RunRecord,
+def _execute(scene, task: Task, plan: Plan, perception, assumed: AssumedNoise, rec: RunRecord,
              on_step: Callable[[StepOutcome], None] | None) -> None:
     """The executor through the motion driver on the scene's robot, the event monitor watching every physics step;
     fills ``rec``'s steps (with the true state's diagnostics), simulated time, warnings and events."""
@@ -245,7 +262,7 @@ def _execute(scene, task: Task, plan: Plan, perception, pose_sigma: float, rec: 
             on_step(o)
 
     driver = MotionDriver(arm.spec(), prm, perception, arm.planner(), on_phase=monitor.phase, on_report=after_step)
-    driver.start(Executor(driver.state, task, prof, prm, pose_sigma=pose_sigma).run_plan(plan))
+    driver.start(Executor(driver.state, task, prof, prm, noise=assumed).run_plan(plan))
     rec.steps = drive(driver, arm.proprioception, arm.step)
     rec.sim_s = scene.time
     rec.physics_warnings = scene.warnings()
@@ -289,17 +306,16 @@ def _worker(job: tuple) -> RunRecord:
     prof = load_profile(profile_path) if profile_path else None
     prm = load_sim_params(params_path) if params_path else None
     return run_task(path, plan, profile=prof, params=prm, out_dir=out_dir, render=render, seed=seed, force=force,
-                    key=key, perception=seeing[0], pose_noise_mm=seeing[1], yaw_noise_deg=seeing[2],
-                    robot=robot, assumed_noise_mm=seeing[3])
+                    key=key, perception=seeing[0], robot=robot, assumed=seeing[1])
 
 
 def run_files(paths: Sequence[str | Path] | TaskSet, plans_dir: str | Path | None = None, *, workers: int = 1,
               out_dir: str | Path | None = None, render: bool = False, seed: int | None = None,
               profile_path: str | None = None, force: bool = False,
               progress: Callable[[int, int], None] | None = None,
-              sim_params_path: str | None = None, perception: str = ORACLE, pose_noise_mm: float | None = None,
-              yaw_noise_deg: float | None = None, robot: str = ROBOT, backend: str = "local",
-              ray_address: str | None = None, assumed_noise_mm: float | None = None) -> list[RunRecord]:
+              sim_params_path: str | None = None, perception: str | PerceptionSpec = ORACLE, robot: str = ROBOT,
+              backend: str = "local", ray_address: str | None = None,
+              assumed: AssumedNoise | None = None) -> list[RunRecord]:
     """Run every task of a set (its ground-truth files), in ``workers`` processes; records in task order.
 
     ``paths`` are task files, folders, release roots or globs (see
@@ -308,14 +324,14 @@ def run_files(paths: Sequence[str | Path] | TaskSet, plans_dir: str | Path | Non
     workspace profile / simulation-parameter file (None: the shipped ones); each worker loads
     them. A task whose plan file is missing from ``plans_dir`` is an ``error`` record, not a
     silent solve. Outputs are named by task key: ``out_dir/tierN/task_NNN.final.yaml``.
-    ``perception``, ``pose_noise_mm``, ``yaw_noise_deg``, ``robot``, ``assumed_noise_mm``: as for :func:`run_task`.
+    ``perception``, ``robot``, ``assumed``: as for :func:`run_task`.
     ``backend``: ``local`` (processes) or ``ray`` (one Ray task per task, on a local cluster of ``workers``
     CPUs or the one at ``ray_address``; :mod:`wbm_gen.runtime.pool`); the records are the same either way.
 
     Raises:
         UsageError: a path is missing, two inputs are the same task, a task is known only from a
             target-only (``benchmark_tasks``) file, ``workers`` < 1, or a perception option that
-            does not fit (see :func:`check_perception`), an unknown ``robot``.
+            does not fit (see :func:`perception_spec`), an unknown ``robot``.
         OutputExistsError: an output of some task exists and ``force`` is False (before anything runs).
         LoadError, ProfileError: ``sim_params_path`` cannot be read or lacks a section (checked
             before any task runs).
@@ -323,8 +339,7 @@ def run_files(paths: Sequence[str | Path] | TaskSet, plans_dir: str | Path | Non
     if workers < 1:
         raise UsageError(f"workers must be at least 1, got {workers}")
     check_backend(backend, workers, ray_address)
-    check_perception(perception, pose_noise_mm, yaw_noise_deg)
-    assumed_sigma(assumed_noise_mm, load_sim_params())  # a bad value is one usage error, before anything runs
+    spec = perception_spec(perception)  # a bad choice is one usage error, before anything runs
     check_robot(robot)
     if sim_params_path:
         load_sim_params(sim_params_path)
@@ -340,7 +355,7 @@ def run_files(paths: Sequence[str | Path] | TaskSet, plans_dir: str | Path | Non
             plan = find_plan(t.key, Path(plans_dir)) or Path(plans_dir) / (t.key + ".plan.yaml")  # missing: reported
         jobs.append((str(t.ground_truth), t.key, None if plan is None else str(plan),
                      None if out_dir is None else str(out_dir), render, seed, profile_path, force, sim_params_path,
-                     (perception, pose_noise_mm, yaw_noise_deg, assumed_noise_mm), robot))
+                     (spec, None if assumed is None else tuple(assumed)), robot))
     out: list[RunRecord | None] = [None] * len(jobs)
     # big tasks first so the last worker is not left with a 12-brick task alone
     order = sorted(range(len(jobs)), key=lambda k: -Path(jobs[k][0]).stat().st_size)

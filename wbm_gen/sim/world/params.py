@@ -20,7 +20,7 @@ _SECTIONS = ("solver", "contact", "brick", "plate", "pick_plate", "table", "grip
 # divides by zero mid-run, a zero mass fails MuJoCo's compiler); a stud polygon needs 3 sides.
 _INTEGER = {("solver", "iterations"), ("solver", "ls_iterations"), ("contact", "condim"),
             ("brick", "stud_segments"), ("plate", "collision_margin_studs"), ("executor", "straighten_rounds"),
-            ("executor", "retries"), ("executor", "held_looks"), ("executor", "held_looks_between"), ("events", "check_every"), ("controller", "ik_iterations"), ("render", "width"),
+            ("executor", "retries"), ("executor", "held_looks"), ("executor", "held_looks_between"), ("executor", "search_tries"), ("events", "check_every"), ("controller", "ik_iterations"), ("render", "width"),
             ("render", "height")}
 _POSITIVE = {("solver", "timestep"), ("arm", "limit_fraction"), ("arm", "friction_fit_speed"), ("executor", "speed"), ("executor", "vertical_speed"),
              ("events", "check_every"), ("events", "max_speed"), ("brick", "density"),
@@ -125,7 +125,11 @@ class ExecutorParams:
     held_look_dt: float
     neighbour_clearance: float
     moved_tol: float
-    assumed_pose_sigma: float
+    search_high: float
+    search_step: float
+    search_tries: int
+    assumed_pose_bias: float
+    assumed_pose_jitter: float
 
 
 _DEFAULT: SimParams | None = None

@@ -111,6 +111,20 @@ class Scene:
                 out.add(inv[b1])
         return sorted(out)
 
+    def held_bricks(self) -> list[str]:
+        """Brick names in the robot's grip now: touched by two of its bodies at once (the two fingers)."""
+        m, d = self.model, self.data
+        robot = set(self.robot_body_ids())
+        inv = {v: k for k, v in self.bricks.items()}
+        touching: dict[str, set[int]] = {}
+        for k in range(d.ncon):
+            b1, b2 = int(m.geom_bodyid[d.contact[k].geom1]), int(m.geom_bodyid[d.contact[k].geom2])
+            if b1 in robot and b2 in inv:
+                touching.setdefault(inv[b2], set()).add(b1)
+            elif b2 in robot and b1 in inv:
+                touching.setdefault(inv[b1], set()).add(b2)
+        return sorted(n for n, bodies in touching.items() if len(bodies) >= 2)
+
 
 def scene_type(robot: str | type[Scene]) -> type[Scene]:
     """The :class:`Scene` subclass of a robot named in the robots' registry (:data:`wbm_gen.sim.robots.ROBOTS`; a
