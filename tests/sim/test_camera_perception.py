@@ -104,6 +104,7 @@ def test_the_estimate_reads_no_simulated_brick_pose(scenes, monkeypatch):
     monkeypatch.setattr(scene, "brick_pose", refuse)
     monkeypatch.setattr(scene, "brick_observed", refuse)
     monkeypatch.setattr(p, "_diagnostic_truth", refuse)
+    monkeypatch.setattr(p, "_true", refuse)  # the base class's truth (its own diagnostics' source)
     # the bricks' body poses and joint positions garbled: only the rendered geometry (geom poses) stays
     d = scene.data
     saved = d.xpos.copy(), d.xquat.copy(), d.qpos.copy()
@@ -281,3 +282,18 @@ def test_the_same_seed_sees_the_same_and_another_seed_not(scenes):
     assert a == b and np.array_equal(ca["rgbd_overhead"].offset, cb["rgbd_overhead"].offset)
     assert a != c and not np.array_equal(ca["rgbd_overhead"].offset, cc["rgbd_overhead"].offset)
     assert a[:2] != a[2:]  # each observation draws its depth noise afresh
+
+
+def test_make_perception_makes_it_and_the_base_protocol_holds(scenes):
+    from wbm_gen.sim import make_perception
+
+    scene = scenes[(1, "task_001")]
+    p = make_perception("camera", scene, seed=3)
+    assert isinstance(p, CameraPerception) and p.describe()["name"] == "camera"
+    seen = p.observe()
+    assert p.first is not None and sorted(p.first) == sorted(scene.bricks)
+    assert all(0.0 < o.confidence <= 1.0 for o in seen.values())
+    # the base class's diagnostic: (planar m, yaw deg) per reported pose, identical bricks matched
+    assert len(p.errors) == len(seen) and max(e[0] for e in p.errors) < 0.01
+    one = p.observe(["4x2_brick_1"])
+    assert list(one) == ["4x2_brick_1"] and len(p.errors) == len(seen) + 1

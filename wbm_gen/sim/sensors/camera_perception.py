@@ -5,7 +5,6 @@ from __future__ import annotations
 import math
 import time
 from dataclasses import dataclass
-from typing import Iterable
 
 import numpy as np
 from scipy import ndimage
@@ -17,12 +16,11 @@ from ..world.bricks import COLORS, GREY
 from ..world.compose import spawned_bricks
 from .brick_fit import Detection, fit_top
 from .cameras import RGBD_OVERHEAD, CameraRenderer
-from .perception import Observed, Perception
+from .perception import CAMERA, Observed, Perception, PerceptionSpec
 from .rgbd import (CalibrationError, DepthSensor, back_project, overhead_sensor, project, sensor_depth, to_world,
                    wrist_sensor)
 from .segment import colour_hues, colour_masks, top_segments
 
-CAMERA = "camera"
 COLOUR, IDEAL = "colour", "ideal"
 #: The wrist cameras a scene may have, in the order looked for: the Panda's policy camera, the hand robot's.
 WRIST_CAMERAS = ("eye_in_hand", "wrist")
@@ -109,28 +107,18 @@ class CameraPerception(Perception):
         #: Wall time (s) of each observation's estimate (rendering included), diagnostics excluded.
         self.seconds: list[float] = []
 
-    def observe(self, names: Iterable[str] | None = None) -> dict[str, Observed]:
-        """Estimate the poses of ``names`` (default every brick of the task) from new images; unseen ones are absent.
+    def _estimate(self, names: list[str]) -> dict[str, Observed]:
+        """Every brick found in new images, named; ``names``' ones returned (an unseen one is absent).
 
-        Raises:
-            UsageError: a name is not a brick of the scene.
+        :class:`.perception.Perception`'s ``observe`` checks the names, counts the look, calls this, then
+        :meth:`_diagnose`.
         """
-        want = self.names if names is None else list(names)
-        unknown = [n for n in want if n not in self._bricks]
-        if unknown:
-            raise UsageError(f"no brick named {', '.join(map(repr, unknown))} in view")
-        self.count += 1
         t0 = time.perf_counter()
         found = self._assign(self._merge([d for cam in self.sensors for d in self._detect(cam)]))
         self._last.update(found)
         self.seconds.append(time.perf_counter() - t0)
-        if self.settings.diagnostics:
-            self._record(found)
-        return {n: found[n] for n in want if n in found}
-
-    def _true(self, name: str) -> Observed:
-        # the oracle's path (the simulator's pose) is not this perception's: refuse it rather than fall back on it
-        raise NotImplementedError("the camera perception estimates poses from images; it reads no simulator pose")
+        self._look = (found, list(names))
+        return {n: found[n] for n in names if n in found}
 
     # ---- the estimate: images in, detections out (no simulator pose read) ----
 
@@ -234,7 +222,7 @@ class CameraPerception(Perception):
                 yaw = d.yaw
                 if n in self._last:  # the symmetric equivalent nearest the last estimate: no jump by a period
                     yaw = self._last[n].yaw + wrap(d.yaw - self._last[n].yaw, sym)
-                out[n] = Observed(d.pos, float(yaw), d.tilt)
+                out[n] = Observed(d.pos, float(yaw), d.tilt, d.confidence)
                 self.confidence[n] = d.confidence
         return out
 
@@ -250,9 +238,23 @@ class CameraPerception(Perception):
             out[n] = (np.asarray(p, float), float(yaw_of_quat(q)))
         return out
 
-    def _record(self, found: dict[str, Observed]) -> None:
-        """Append, per brick, the error of this observation against the truth (identical bricks matched as the
-        scorer matches them: least total distance); a brick not found is recorded as not seen."""
+    def _diagnose(self, seen: dict[str, Observed]) -> None:
+        """DIAGNOSTICS ONLY (with ``settings.diagnostics``): each asked-for brick's error against the truth, in
+        ``diagnostics`` and (planar m, yaw deg) in ``errors``; identical bricks matched as the scorer matches them
+        (least total distance), a brick not found recorded as not seen."""
+        if not self.settings.diagnostics:
+            return
+        found, want = self._look
+        asked = set(want)
+        for r in self._record(found):
+            if r["brick"] in asked:
+                self.diagnostics.append(r)
+                if r["seen"]:
+                    self.errors.append((r["planar_mm"] / 1000.0, r["yaw_deg"]))
+
+    def _record(self, found: dict[str, Observed]) -> list[dict]:
+        """Per brick, the error of this observation against the truth (see :meth:`_diagnose`)."""
+        out: list[dict] = []
         truth = self._diagnostic_truth()
         groups: dict[tuple[str, str], list[str]] = {}
         for n, b in self._bricks.items():
@@ -262,7 +264,7 @@ class CameraPerception(Perception):
             sym = symmetry(typ, self._scene.profile)
             for n in names:
                 if n not in found:
-                    self.diagnostics.append({"observation": self.count, "brick": n, "seen": False})
+                    out.append({"observation": self.count, "brick": n, "seen": False})
             if not seen:
                 continue
             # in 3-D: the bricks of a stack share their x, y
@@ -270,18 +272,19 @@ class CameraPerception(Perception):
             for i, j in zip(*linear_sum_assignment(cost)):
                 a, t = seen[i], names[j]
                 e = found[a].pos - truth[t][0]
-                self.diagnostics.append({
+                out.append({
                     "observation": self.count, "brick": a, "seen": True, "matched": t,
                     "planar_mm": float(math.hypot(e[0], e[1]) * 1000), "z_mm": float(e[2] * 1000),
                     "yaw_deg": abs(float(wrap(found[a].yaw - truth[t][1], sym))),
                     "confidence": self.confidence.get(a, 0.0)})
+        return out
 
     def describe(self) -> dict:
         s = self.settings
         cams = ", ".join(f"{c} ({v.name})" for c, v in self.sensors.items())
         seg = ("ideal: MuJoCo's segmentation buffer names the brick pixels (an upper bound, not a real sensor)"
                if s.segmentation == IDEAL else "colour: hue, saturation and height above the support")
-        return {"name": self.name, "cameras": list(self.sensors), "segmentation": s.segmentation,
+        return {**PerceptionSpec(CAMERA).to_dict(), "cameras": list(self.sensors), "segmentation": s.segmentation,
                 "calibration_mm": self.calibration_mm, "calibration_deg": self.calibration_deg,
                 "depth_noise": s.noise,
                 "note": f"camera: brick poses fitted to rendered RGB-D images of {cams}; segmentation {seg}; "
@@ -343,3 +346,21 @@ def _explains(rect: tuple, top: np.ndarray, colour: np.ndarray, z: np.ndarray, p
         ok = (top[rows, cols] | ~np.isfinite(zz) | (zz > top_z + 0.005)
               | (colour[rows, cols] & (np.abs(zz - top_z) <= 0.005)))
     return bool(ok.mean() >= 0.95) if len(ok) else False
+
+
+def make_camera_perception(scene, rng: np.random.Generator, spec: PerceptionSpec | None = None,
+                           settings: CameraSettings | None = None) -> CameraPerception:
+    """The ``camera`` perception of :func:`.perception.make_perception`: :class:`CameraPerception` with
+    ``settings`` (default :class:`CameraSettings`'s: ``sim.yaml``'s sensors and calibration error).
+
+    Args:
+        scene: A scene built with the overhead camera (:func:`.cameras.add_perception_camera` as its ``edit``).
+        rng: The episode's perception stream.
+        spec: The perception spec (kind ``camera``; it carries no error model: the camera's errors are its own).
+
+    Raises:
+        UsageError: the spec is not a camera one, or as :class:`CameraPerception`.
+    """
+    if spec is not None and spec.kind != CAMERA:
+        raise UsageError(f"a {spec.kind} spec does not make the camera perception")
+    return CameraPerception(scene, rng, settings or CameraSettings())
