@@ -7,8 +7,8 @@ import math
 import numpy as np
 import pytest
 
-from wbm_gen.sim.sensors.rgbd import (CalibrationError, DepthSensor, back_project, intrinsics, overhead_sensor,
-                                      project, sensor_depth, to_world)
+from wbm_gen.sim.sensors.rgbd import (CalibrationError, DepthSensor, back_project, intrinsics, min_z,
+                                      overhead_sensor, project, sensor_depth, to_world)
 from wbm_gen.sim.world.params import load_sim_params
 
 
@@ -19,7 +19,11 @@ def d415() -> DepthSensor:
 
 def test_the_d415_is_the_datasheet_one(d415):
     assert (d415.width, d415.height, d415.vfov, d415.baseline, d415.subpixel) == (640, 480, 40.0, 0.055, 0.08)
-    assert (d415.depth_unit, d415.min_range) == (0.001, 0.3)
+    # Min-Z = f_px * baseline / 126 (the disparity search): 659.39 * 0.055 / 126 = 0.288 m here, and at the
+    # datasheet's 1280x720 (f = 640 / tan(32.5 deg) = 1004.6 px) 0.439 m: its stated ~0.45 m
+    assert d415.depth_unit == 0.001 and d415.min_range == pytest.approx(0.2878, abs=1e-4)
+    assert min_z(1280, 720, 2 * math.degrees(math.atan(360 / (640 / math.tan(math.radians(32.5))))), 0.055,
+                 126) == pytest.approx(0.4385, abs=1e-3)
     # 4:3 at the datasheet's 40 deg vertical, square pixels: f = 240 / tan(20 deg) = 659.4 px, ~51.8 deg across
     k = d415.intrinsics
     assert k.fx == k.fy == pytest.approx(659.39, abs=0.01)
@@ -48,7 +52,7 @@ def test_depth_noise_has_the_datasheet_rms_on_a_flat_image(d415, z):
 def test_depth_is_invalid_behind_a_discontinuity_and_out_of_range(d415):
     img = np.full((480, 640), 0.9, np.float32)
     img[:, 320:] = 1.2  # a 30 cm step between columns 319 and 320
-    img[:10, :10] = 0.2  # nearer than the D415's 0.3 m
+    img[:10, :10] = 0.2  # nearer than the D415's 0.29 m
     out = sensor_depth(img, d415, np.random.default_rng(0))
     assert np.all(out[20:, 320] == 0)  # the farther side of the step is lost
     assert np.all(out[20:, 319] > 0) and np.all(out[20:, 321] > 0)  # the nearer side and beyond are kept

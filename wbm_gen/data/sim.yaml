@@ -232,11 +232,12 @@ perception:
   baseline: 0.055            # D415 datasheet: 55 mm stereo baseline
   subpixel: 0.08             # D400 datasheet: subpixel RMS 0.08 in the depth RMS error formula (textured, well-lit scene)
   depth_unit: 0.001          # datasheet: D400 z16 depth in 1 mm units (the default depth scale)
-  min_range: 0.3             # D415 datasheet: minimum depth distance ~0.3 m at its full resolution
+  disparity_search: 126      # datasheet: the D400 stereo matcher's disparity search range (pixels, default). Min-Z is
+                             # f_px * baseline / 126: the D415 at 1280x720 0.44 m (datasheet ~0.45 m), here (f 659 px)
+                             # 0.29 m; the D405 at the hand's wrist camera (f 343 px) 4.9 cm
   max_range: 10.0            # D415 datasheet: ~10 m maximum range (varies with calibration, scene and lighting)
   wrist_baseline: 0.018      # D405 datasheet: 18 mm baseline
-  wrist_min_range: 0.07      # D405 datasheet: ideal range 7 cm to 50 cm
-  wrist_max_range: 0.5       # D405 datasheet: as wrist_min_range
+  wrist_max_range: 0.5       # D405 datasheet: ideal range 7 cm to 50 cm (the near end is Min-Z at its full resolution)
   wrist_depth_unit: 0.0001   # datasheet: the D405's default depth unit is 0.1 mm (the D415's 1 mm)
   edge_jump: 0.01            # chosen: m of depth step between neighbouring pixels taken as a discontinuity; a stereo
                              # matcher leaves such edge pixels invalid (occluded in one imager), as the datasheet's fill rate notes

@@ -45,16 +45,24 @@ class DepthSensor:
         return np.square(z) * self.subpixel / (self.intrinsics.fx * self.baseline)
 
 
+def min_z(width: int, height: int, vfov: float, baseline: float, disparity_search: float) -> float:
+    """A stereo camera's minimum depth (m): ``f_px * baseline / disparity_search`` (D400 datasheet: the nearest
+    depth the matcher's disparity search reaches, so it shrinks with the resolution)."""
+    return intrinsics(width, height, vfov).fx * baseline / disparity_search
+
+
 def overhead_sensor(pp) -> DepthSensor:
     """The overhead D415 of a :class:`wbm_gen.sim.world.params.PerceptionParams`."""
+    near = min_z(pp.width, pp.height, pp.vfov, pp.baseline, pp.disparity_search)
     return DepthSensor("RealSense D415", pp.width, pp.height, pp.vfov, pp.baseline, pp.subpixel, pp.depth_unit,
-                       pp.min_range, pp.max_range, pp.edge_jump)
+                       near, pp.max_range, pp.edge_jump)
 
 
 def wrist_sensor(pp, vfov: float) -> DepthSensor:
     """The wrist D405 of a ``PerceptionParams``, at the wrist camera's field of view ``vfov`` (deg, the scene's)."""
+    near = min_z(pp.width, pp.height, vfov, pp.wrist_baseline, pp.disparity_search)
     return DepthSensor("RealSense D405", pp.width, pp.height, vfov, pp.wrist_baseline, pp.subpixel, pp.wrist_depth_unit,
-                       pp.wrist_min_range, pp.wrist_max_range, pp.edge_jump)
+                       near, pp.wrist_max_range, pp.edge_jump)
 
 
 class Intrinsics(NamedTuple):

@@ -28,8 +28,8 @@ _POSITIVE = {("solver", "timestep"), ("arm", "limit_fraction"), ("arm", "frictio
              ("controller", "control_hz"), ("controller", "max_dpos"), ("controller", "max_drot"),
              ("gripper", "hand_mass"), ("gripper", "finger_mass"), ("gripper", "flange_mass"), ("render", "width"), ("render", "height"),
              ("render", "fovy"), ("env", "perception_hz"),
-             *((("perception", k) for k in ("width", "height", "vfov", "baseline", "subpixel", "depth_unit", "min_range",
-                                            "max_range", "wrist_baseline", "wrist_min_range", "wrist_max_range", "wrist_depth_unit",
+             *((("perception", k) for k in ("width", "height", "vfov", "baseline", "subpixel", "depth_unit", "disparity_search",
+                                            "max_range", "wrist_baseline", "wrist_max_range", "wrist_depth_unit",
                                             "mount_height")))}
 _MINIMUM = {("brick", "stud_segments"): 3}
 _CHOICES = {("solver", "cone"): ("elliptic", "pyramidal"), ("contact", "condim"): (1, 3, 4, 6)}  # MuJoCo's
@@ -347,10 +347,9 @@ class PerceptionParams:
     baseline: float
     subpixel: float
     depth_unit: float
-    min_range: float
+    disparity_search: float
     max_range: float
     wrist_baseline: float
-    wrist_min_range: float
     wrist_max_range: float
     wrist_depth_unit: float
     edge_jump: float
