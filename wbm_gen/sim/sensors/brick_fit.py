@@ -127,8 +127,10 @@ def fit_top(points: np.ndarray, types: Mapping[str, tuple[float, float]], color:
     # a tenth of the outline against something higher: the top may be part of a bigger brick of this colour
     hidden = free is not None and len(free) > 0 and float(np.mean(~free)) > HIDDEN_RIM
     fit = None
+    # a type whose footprint holds the best one's and more: the top could be the seen part of such a brick
+    bigger = best is not None and any(_holds(types[o], types[best], size_tol) for o in types if o != best)
     if (best is not None and all(abs(m - n) <= size_tol for m, n in zip(size, sorted(types[best], reverse=True)))
-            and not (hidden and len(types) > 1)):
+            and not (hidden and bigger)):
         fit = _fit_whole(types[best], t, ext, centre, outline, free, top_z, explains)
         if fit is not None:
             lx, ly = types[best]
@@ -340,6 +342,12 @@ def _edge_heading(points: np.ndarray, fallback: float) -> float:
         return fallback
     a = 4 * np.arctan2(d[..., 1][pick], d[..., 0][pick])
     return float(np.arctan2(np.sin(a).sum(), np.cos(a).sum()) / 4) % (math.pi / 2)
+
+
+def _holds(big: tuple[float, float], small: tuple[float, float], tol: float) -> bool:
+    """Whether a ``big`` footprint holds a ``small`` one (each side, within ``tol``) and is larger."""
+    (bl, bs), (sl, ss) = sorted(big, reverse=True), sorted(small, reverse=True)
+    return bl >= sl - tol and bs >= ss - tol and bl * bs > sl * ss + tol * tol
 
 
 def _turn(a: float, b: float) -> float:

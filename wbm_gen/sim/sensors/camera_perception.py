@@ -132,6 +132,7 @@ class CameraPerception(Perception):
         k = sensor.intrinsics
         pos, mat = self.calibration[cam].believed(*self._camera_pose(cam))
         cam_pts, rc = back_project(depth, k)
+        seen = np.where(depth > 0, depth, np.nan)  # the depth image, NaN where invalid
         world = np.full((k.height, k.width, 3), np.nan)
         world[rc[:, 0], rc[:, 1]] = to_world(cam_pts, pos, mat)
         prof = scene.profile
@@ -142,8 +143,6 @@ class CameraPerception(Perception):
             masks = colour_masks(img[f"{cam}_image"], self._hues, self._pp.min_saturation, self._pp.hue_tolerance,
                                  where=above)
         out = []
-        # a partly hidden brick is inferred from the overhead only: its occluders are what stands higher, which from
-        # straight above is what is nearer; the wrist camera looks at a slant, close by
         overhead = cam == RGBD_OVERHEAD
         for colour, mask in masks.items():
             # the types a brick of this colour can be: the task's bricks of it
@@ -151,11 +150,15 @@ class CameraPerception(Perception):
             for top in top_segments(world, mask & above, self._pp.min_pixels, prof.stud_height, prof.layer_height):
                 pts = world[top]
                 dist = float(np.linalg.norm(pos - pts.mean(0)))
-                rim, free = _rim(top, world[..., 2])
+                rim, free, cut = _rim(top, seen)
+                # a brick partly hidden behind another is inferred from the overhead only (straight down, nearer is
+                # higher; the wrist camera, close and at a slant, sees side walls that pass for tops); one cut by the
+                # frame or a blind patch (the held brick under the palm) from either
+                partial = overhead or not cut
                 d = fit_top(pts, cands, colour, prof.layer_height, prof.stud_height, (dist / k.fx) ** 2,
                             outline=world[rim][:, :2], free=free, studs=(prof.stud_pitch, prof.stud_radius),
-                            explains=(lambda *rect, top=top, mask=mask: _explains(rect, top, mask, world[..., 2],
-                                                                                  pos, mat, k)) if overhead else None,
+                            explains=(lambda *rect, top=top, mask=mask: _explains(rect, top, mask, seen, pos, mat, k))
+                            if partial else None,
                             depth_sigma=math.hypot(float(sensor.depth_sigma(dist)), sensor.depth_unit / math.sqrt(12)))
                 if d is not None:
                     out.append(d)
@@ -303,48 +306,62 @@ def _camera_id(model, name: str) -> int:
     return int(import_mujoco().mj_name2id(model, import_mujoco().mjtObj.mjOBJ_CAMERA, name))
 
 
-def _rim(top: np.ndarray, z: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+def _rim(top: np.ndarray, depth: np.ndarray) -> tuple[np.ndarray, np.ndarray, bool]:
     """The outer edge pixels of a top's (H, W) mask (holes filled first: the studs' shadows are not its edge), and
-    per edge pixel whether it is the brick's own edge: nothing higher than its studs within 3 pixels, and no wide
-    patch without depth within 4 (an occluder standing on it, beside it or above it is; its edge there is the
-    occluder's, not the brick's)."""
+    per edge pixel whether it is the brick's own edge: nothing nearer the camera than its studs within 3 pixels, no
+    wide patch without depth within 4, not the image's border (an occluder on it, beside it or over it, or the
+    frame's edge, cuts it there: that edge is not the brick's).
+
+    Args:
+        top: (H, W) bool pixels of the top.
+        depth: (H, W) depth along the optical axis (m), NaN where invalid.
+
+    Returns:
+        The rim mask, its pixels' own-edge flags, and whether a seen surface nearer the camera (a brick, not the
+        frame's edge or a blind patch) cuts it.
+    """
     out = np.zeros_like(top)
     sl = ndimage.find_objects(top.astype(np.int8))[0]
     # a margin around the top: the erosion sees the background, the occluder search 3 pixels out
     sl = tuple(slice(max(0, s.start - 4), s.stop + 4) for s in sl)
-    t, zz = top[sl], z[sl]
+    t, dd = top[sl], depth[sl]
     filled = ndimage.binary_fill_holes(t)
     rim = t & filled & ~ndimage.binary_erosion(filled, border_value=0)
     out[sl] = rim
-    level = float(np.median(zz[t]))
-    other = np.where(np.isfinite(zz) & ~t, zz, -np.inf)
-    higher = ndimage.maximum_filter(other, size=7, mode="constant", cval=-np.inf) > level + 0.006
+    level = float(np.median(dd[t]))
+    other = np.where(np.isfinite(dd) & ~t, dd, np.inf)
+    nearer = ndimage.minimum_filter(other, size=7, mode="constant", cval=np.inf) < level - 0.006
+    by_surface = bool(nearer[rim].any())
     # no depth over a wide patch is an occluder too (nearer than the sensor's range: the robot close to the camera);
     # the one-pixel dropout along every depth step is not
-    blind = ndimage.binary_erosion(~np.isfinite(zz) & ~t, np.ones((3, 3)), border_value=0)
-    higher |= ndimage.binary_dilation(blind, np.ones((9, 9)))
-    return out, ~higher[rim]
+    blind = ndimage.binary_erosion(~np.isfinite(dd) & ~t, np.ones((3, 3)), border_value=0)
+    nearer |= ndimage.binary_dilation(blind, np.ones((9, 9)))
+    edge = np.zeros(top.shape, bool)
+    edge[:2, :] = edge[-2:, :] = edge[:, :2] = edge[:, -2:] = True
+    nearer |= edge[sl]
+    return out, ~nearer[rim], by_surface
 
 
-def _explains(rect: tuple, top: np.ndarray, colour: np.ndarray, z: np.ndarray, pos: np.ndarray, mat: np.ndarray,
+def _explains(rect: tuple, top: np.ndarray, colour: np.ndarray, depth: np.ndarray, pos: np.ndarray, mat: np.ndarray,
               k) -> bool:
     """Whether a whole brick footprint ``rect`` = (centre, heading, lx, ly, top_z) agrees with the image: each point
-    of its top (a 2 mm grid, 2 mm inside its edges) is seen on this top, or on its colour at its height (another
-    seen part of it), or hidden under something higher, or in invalid depth; at most 5 % show anything else (where
-    the brick would be, the camera sees past it, or sees another brick at its height)."""
+    of its top (a 2 mm grid, 2 mm inside its edges) is seen on this top, or on its colour at its depth (another
+    seen part of it), or hidden behind something nearer the camera, or in invalid depth or out of the frame; at most
+    5 % show anything else (where the brick would be, the camera sees past it, or another brick at its depth)."""
     centre, heading, lx, ly, top_z = rect
-    u, v = np.meshgrid(np.arange(-lx / 2 + 0.002, lx / 2 - 0.0019, 0.002), np.arange(-ly / 2 + 0.002, ly / 2 - 0.0019, 0.002))
+    u, v = np.meshgrid(np.arange(-lx / 2 + 0.002, lx / 2 - 0.0019, 0.002),
+                       np.arange(-ly / 2 + 0.002, ly / 2 - 0.0019, 0.002))
     c, s = math.cos(heading), math.sin(heading)
     world = np.column_stack([centre[0] + c * u.ravel() - s * v.ravel(), centre[1] + s * u.ravel() + c * v.ravel(),
                              np.full(u.size, top_z)])
-    uv, depth = project((world - pos) @ np.asarray(mat).reshape(3, 3), k)
+    uv, want = project((world - pos) @ np.asarray(mat).reshape(3, 3), k)
     cols, rows = np.floor(uv[:, 0]).astype(int), np.floor(uv[:, 1]).astype(int)
-    inside = (depth > 0) & (cols >= 0) & (cols < k.width) & (rows >= 0) & (rows < k.height)
-    rows, cols = rows[inside], cols[inside]
-    zz = z[rows, cols]
+    inside = (want > 0) & (cols >= 0) & (cols < k.width) & (rows >= 0) & (rows < k.height)
+    rows, cols, want = rows[inside], cols[inside], want[inside]
+    seen = depth[rows, cols]
     with np.errstate(invalid="ignore"):
-        ok = (top[rows, cols] | ~np.isfinite(zz) | (zz > top_z + 0.005)
-              | (colour[rows, cols] & (np.abs(zz - top_z) <= 0.005)))
+        ok = (top[rows, cols] | ~np.isfinite(seen) | (seen < want - 0.005)
+              | (colour[rows, cols] & (np.abs(seen - want) <= 0.005)))
     return bool(ok.mean() >= 0.95) if len(ok) else False
 
 
