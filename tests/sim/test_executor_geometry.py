@@ -103,3 +103,27 @@ def test_pose_errors_modulo_symmetry(profile):
     # a 4x2 only half-turn symmetric: 90 deg is 90 deg off
     assert geo.pose_errors(_b("t", 0, 0.148, kind="brick_4x2"), (0, 0.148, 0), 90.0, 0.0, profile)[2] == \
         pytest.approx(90.0)
+
+
+def test_search_tries_move_away_from_neighbours_and_finely_between_two():
+    s, f = 0.0012, 0.00015
+    # no neighbour: each way along x, then y, then the four diagonals
+    assert geo.search_tries([0.0, 0.0], (False, False), s, f, 8) == [
+        (s, 0.0), (-s, 0.0), (0.0, s), (0.0, -s), (s, s), (-s, s), (s, -s), (-s, -s)]
+    assert len(geo.search_tries([0.0, 0.0], (False, False), s, f, 3)) == 3
+    # a neighbour on the low x side (push +1): along x only away from it, and so the diagonals
+    assert geo.search_tries([1.0, 0.0], (False, False), s, f, 8) == [
+        (s, 0.0), (0.0, s), (0.0, -s), (s, s), (s, -s)]
+    # between two along x: fine steps there, coarse along y, no diagonal (no coarse move along x)
+    assert geo.search_tries([0.0, 0.0], (True, False), s, f, 8) == [
+        (f, 0.0), (-f, 0.0), (2 * f, 0.0), (-2 * f, 0.0), (0.0, s), (0.0, -s)]
+
+
+def test_between_axes(profile):
+    row = [_b(f"b{i}", 0.032 * i, 0.148) for i in range(3)]  # 2x2 bricks a body gap apart along x
+    assert geo.between_axes(row[1], [row[0], row[2]], profile) == (True, False)
+    assert geo.between_axes(row[1], [row[0]], profile) == (False, False)
+    col = [_b(f"c{i}", 0.0, 0.032 * i) for i in range(3)]
+    assert geo.between_axes(col[1], [col[0], col[2]], profile) == (False, True)
+    above = _b("up", 0.032, 0.148, z=profile.layer_height)
+    assert geo.between_axes(above, [row[0], row[2]], profile) == (False, False)  # another layer is not beside

@@ -119,9 +119,10 @@ executor:
                              # and 3 mm aside on tier3/task_008; sliding a brick on the plate needs ~0.04 N)
   pick_margin: 0.005         # chosen: m per side an open finger keeps beyond the brick face and the clearance at a pick:
                              # room for 5 sigma of a 1 mm perception error (a 4x2's long side then needs 77.8 of the 80 mm stroke)
-  held_creep: 0.001          # notes: m: how far a held brick creeps in the grip on the way to its target (Panda: 0.4-0.8 mm over a
-                             # 0.6 m transit, tier3/task_004, tier4/task_010); weighs the looks at the held brick against the
-                             # grasp's estimate
+  held_creep: 0.0004         # measured: m: how far a held brick creeps in the grip on the way to its target (the compliant Panda:
+                             # 0.11 / 0.25 mm rms along / across, at most 0.73 mm, over 15 carries of tier4/task_011 and
+                             # tier3/task_005, oracle looks against the grasp's estimate); weighs the looks at the held brick
+                             # against the grasp's estimate (a look with a 1 mm bias gets 0.13 of the weight)
   held_looks: 20             # chosen: observations of the held brick averaged above its target (a camera's frames; with the
                              # noisy perception's independent draws per look, 1 mm noise becomes 0.22 mm)
   held_looks_between: 80     # chosen: as held_looks, for a brick going between two placed neighbours (0.1 mm each side:
@@ -135,6 +136,8 @@ executor:
                              # (4.5 mm) less this has not gone in among the studs: it stalled on their tops, and is searched
   search_step: 0.0012        # chosen: m each search try sets the brick down aside of the last aim: the stud chamfers centre
                              # within about 1 mm, so steps of 1.2 mm along and across the grid leave no gap a 1 mm bias falls in
+  search_fine: 0.00015       # chosen: m: the search step along an axis between two placed neighbours (the 0.2 mm body gap leaves
+                             # 0.1 mm a side; a brick 0.12 mm off wedged between two on tier3/task_005 with a 1 mm bias)
   search_tries: 8            # chosen: tries of the seat search (the four grid directions, then the four diagonals)
   assumed_pose_bias: 0.001   # chosen: m per axis: the perception BIAS the executor (and the env's scripted policy) ASSUMES: an
                              # error per brick that more looks do not average away; never the perception's true one, which a

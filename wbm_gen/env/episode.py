@@ -52,12 +52,20 @@ class PolicyEpisode:
                  renderer: CameraRenderer | None = None, perception_hz: float | None = None):
         from ..sim.robots import make_robot, make_scene
         from ..sim.run.events import EventMonitor
-        from ..sim.run.runner import physics_with
+        from ..sim.run.runner import perception_cameras, physics_with
+        from ..sim.sensors.perception import perception_spec
 
         self.profile = profile or load_profile()
         self.params = params or load_sim_params()
-        self.scene = make_scene(task, self.profile, self.params, "panda",
-                                edit=lambda spec: add_policy_cameras(spec, self.profile))
+        perception = perception_spec(perception)
+        more = perception_cameras(perception, self.profile, self.params)
+
+        def cameras(spec) -> None:
+            add_policy_cameras(spec, self.profile)
+            if more is not None:  # the camera perception's overhead RGB-D camera
+                more(spec)
+
+        self.scene = make_scene(task, self.profile, self.params, "panda", edit=cameras)
         self.monitor = EventMonitor(self.scene)
         # the monitor cannot know which brick a policy means to handle: every robot-brick contact is an event
         self.monitor.phase("policy", "")

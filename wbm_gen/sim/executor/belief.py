@@ -94,7 +94,11 @@ class Belief:
         return geo.useful_looks(self.noise, self.e.held_looks_between if between else self.e.held_looks)
 
     def _errors(self, step: PlanStep) -> tuple[float, float, float, float]:
-        o = self.seen[step.name]
+        """The step's brick's (planar, height, yaw, tilt) errors as observed; a brick the perception did not see
+        (hidden) is taken as where the plan put it (nothing to correct from)."""
+        o = self.seen.get(step.name)
+        if o is None:
+            return 0.0, 0.0, 0.0, 0.0
         return geo.pose_errors(step, o.pos, o.yaw, o.tilt, self.prof)
 
     def _judge(self, out: StepOutcome, exy: float, ez: float, eyaw: float, tilt: float) -> None:

@@ -48,6 +48,17 @@ def neighbours(target: Brick, placed: Iterable[Brick], profile: WorkspaceProfile
         (the push away from them per axis: +1 for each on the low side, -1 for each on the high side;
         whether some axis has neighbours on both sides).
     """
+    push, sides = _beside(target, placed, profile)
+    return push, any(len(sd) == 2 for sd in sides)
+
+
+def between_axes(target: Brick, placed: Iterable[Brick], profile: WorkspaceProfile) -> tuple[bool, bool]:
+    """Per grid axis, whether ``target`` goes between placed neighbours on its layer (one on each side)."""
+    _, sides = _beside(target, placed, profile)
+    return len(sides[0]) == 2, len(sides[1]) == 2
+
+
+def _beside(target: Brick, placed: Iterable[Brick], profile: WorkspaceProfile) -> tuple[list[float], list[set]]:
     H = profile.layer_height
     me = footprint(target, profile)
     push, sides = [0.0, 0.0], [set(), set()]
@@ -62,7 +73,36 @@ def neighbours(target: Brick, placed: Iterable[Brick], profile: WorkspaceProfile
             if overlap > 0 and -BESIDE < gap < BESIDE:
                 push[axis] += 1.0 if low else -1.0
                 sides[axis].add(low)
-    return push, any(len(sd) == 2 for sd in sides)
+    return push, sides
+
+
+def search_tries(push: Sequence[float], between: Sequence[bool], step: float, fine: float, count: int
+                 ) -> list[tuple[float, float]]:
+    """The seat search's offsets (m), in order: along each grid axis, then diagonally, at most ``count``.
+
+    Along an axis with a placed neighbour on one side the search only moves away from it (``push``'s sign), one
+    ``step``; along an axis between two neighbours (``between``: the body gap leaves 0.1 mm a side) it moves by
+    ``fine`` and twice that each way: a step towards a neighbour lands on its top edge. Diagonals combine the
+    coarse moves of two axes.
+
+    Args:
+        push: Per axis, the push away from placed neighbours on the brick's layer (:func:`neighbours`).
+        between: Per axis, whether there are neighbours on both sides.
+        step, fine: The coarse and the fine search step (m).
+        count: At most this many offsets.
+    """
+    moves: list[list[float]] = []
+    for axis in (0, 1):
+        if between[axis]:
+            moves.append([fine, -fine, 2 * fine, -2 * fine])
+        elif push[axis] != 0.0:
+            moves.append([math.copysign(step, push[axis])])
+        else:
+            moves.append([step, -step])
+    out = [(m, 0.0) for m in moves[0]] + [(0.0, m) for m in moves[1]]
+    coarse = [[m for m in ms if abs(m) >= step] for ms in moves]
+    out += [(mx, my) for my in coarse[1] for mx in coarse[0]]
+    return out[: max(0, int(count))]
 
 
 def support_point(brick: Brick, supporters: Sequence[Brick], above: Iterable[Brick], on_plate: bool,

@@ -231,7 +231,10 @@ class Executor(Belief):
             if attempt > 1:
                 yield from self._enter(out, "observe")
                 yield from self.observe()
-            o = self.seen[step.name]
+            o = self.seen.get(step.name)
+            if o is None:
+                out.status, out.detail = "missing", f"{step.name!r} not seen before grasp attempt {attempt}"
+                return None
             pick_yaw = o.yaw + (0.0 if local == "x" else 90.0)
             # the hand is symmetric under a half turn: take the pick yaw that turns least on the way
             turn = wrap(target_hand_yaw - pick_yaw, 180.0)
@@ -312,9 +315,9 @@ class Executor(Belief):
         else:
             force, seated = yield from self._lower_until_engaged((hx, hy), seat_hand_z)
         if not seated and self._on_stud_tops(seat_hand_z):
-            found = yield from self._search_seat(out, (hx, hy), seat_hand_z, through_grip)
+            found = yield from self._search_seat(out, step, (hx, hy), seat_hand_z, through_grip)
             if found is not None:
-                (hx, hy), force, seated = found
+                (hx, hy), force, seated, seat_hand_z = found
                 aim = (aim[0] + hx - hand_xy[0], aim[1] + hy - hand_xy[1])
         out.presses.append(press_record("seat" if through_grip else "set_down", (*aim, top_z), True, force, seated))
         yield from self._enter(out, "release")
@@ -366,23 +369,34 @@ class Executor(Belief):
         ``seat_z`` than a stud's height less ``search_high`` (a brick pressed in is lower, even if not home)."""
         return float(self.robot.hand_pos[2]) - seat_z > self.prof.stud_height - self.e.search_high
 
-    def _search_seat(self, out: StepOutcome, xy, seat_z: float, through_grip: bool) -> Process:
-        """A held brick stalled on the stud tops: lift it clear, shift it ``search_step`` along each grid axis,
-        then diagonally, and set it down again, until it drops onto its studs (a peg-in-hole search).
+    def _search_seat(self, out: StepOutcome, step: PlanStep, xy, seat_z: float, through_grip: bool) -> Process:
+        """A held brick stalled on the stud tops: lift it clear, look how deep it sits in the grip, shift it
+        ``search_step`` along each grid axis, then diagonally, and set it down again, until it drops onto its
+        studs (a peg-in-hole search).
 
         A perception bias does not average away, so the aim can be a millimetre or two off; the stud chamfers
-        centre a brick that comes down within about a millimetre of its seat. Each try is a light press that
-        stops at ``engage_force`` while the hand is still on the stud tops.
+        centre a brick that comes down within about a millimetre of its seat. A press on the stud tops can push
+        the brick up the grip (3-4 mm at 30 N), so the hand's height at the seat is taken again from a look at
+        the brick (its height, not its planar place, is what the look adds). Each try is a light press that stops
+        at ``engage_force`` while the brick is still on the stud tops.
 
         Returns (from the generator):
-            ((hand x, y), peak force N, seated) of the try that seated, or None when none did (the brick set
-            back on the stud tops at the first aim, for the press after the release).
+            ((hand x, y), peak force N, seated, the hand's seat height) of the try that seated, or None when none
+            did (the brick set back on the stud tops at the first aim, for the press after the release).
         """
         e, r = self.e, self.robot
         clear_z = seat_z + self.prof.stud_height + 0.002
-        d = e.search_step
-        tries = [(d, 0.0), (-d, 0.0), (0.0, d), (0.0, -d), (d, d), (-d, d), (d, -d), (-d, -d)][: e.search_tries]
         yield from self._enter(out, "search")
+        yield Move((float(r.target[0]), float(r.target[1]), clear_z + 0.004), None, e.vertical_speed)
+        seen = (yield Observe([step.name])).get(step.name)
+        if seen is not None:
+            seat_z = float(step.pos[2]) - (float(seen.pos[2]) - float(r.hand_pos[2]))
+            clear_z = seat_z + self.prof.stud_height + 0.002
+        target = self._targets.get(step.name)
+        placed = list(self.placed.values())
+        push, _ = geo.neighbours(target, placed, self.prof) if target else ([0.0, 0.0], False)
+        between = geo.between_axes(target, placed, self.prof) if target else (False, False)
+        tries = geo.search_tries(push, between, e.search_step, e.search_fine, e.search_tries)
         for dx, dy in tries:
             here = (xy[0] + dx, xy[1] + dy)
             yield Move((float(r.target[0]), float(r.target[1]), clear_z), None, e.vertical_speed)
@@ -394,7 +408,7 @@ class Executor(Belief):
                 force, seated = yield from self._lower_until_engaged(here, seat_z)
             out.searches += 1
             if seated or not (through_grip or self._on_stud_tops(seat_z)):
-                return here, force, seated
+                return here, force, seated, seat_z
         yield Move((float(r.target[0]), float(r.target[1]), clear_z), None, e.vertical_speed)
         yield Move((*xy, clear_z), None, e.vertical_speed)
         yield from self._lower_until_engaged(xy, seat_z)
@@ -411,14 +425,21 @@ class Executor(Belief):
         observation alone).
         """
         looks = self._looks(name)
-        measured = np.zeros(3)
+        got = []
         for k in range(looks):
             if k:
                 yield Wait(self.e.held_look_dt)
-            seen = (yield Observe([name]))[name]
-            measured += (np.asarray(seen.pos, float) - self.robot.hand_pos) / looks
-        w = geo.look_weight(self.noise, self.e.held_creep, looks)
-        return (1.0 - w) * np.asarray(prior, float) + w * measured
+            seen = (yield Observe([name])).get(name)
+            if seen is not None:  # a camera may not see it (hidden by the fingers): that look adds nothing
+                got.append(np.asarray(seen.pos, float) - self.robot.hand_pos)
+        if not got:
+            return np.asarray(prior, float)
+        measured = np.mean(got, axis=0)
+        w = geo.look_weight(self.noise, self.e.held_creep, len(got))
+        off = (1.0 - w) * np.asarray(prior, float) + w * measured
+        # the errors assumed are planar: how deep the brick sits in the grip is what the look says
+        off[2] = measured[2]
+        return off
 
     def _centre(self, out: StepOutcome, step: PlanStep, local: str, above, pick_yaw: float) -> Process:
         """Squeeze the brick across the grasp axis and let go: it slides to the hand's centre line, square to it.

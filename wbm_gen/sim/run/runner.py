@@ -22,7 +22,7 @@ from .record import ERROR, INFEASIBLE, RAN, ROBOT, RunRecord  # noqa: F401  (re-
 from .report import render_table, summary_rows  # noqa: F401  (re-exported)
 from ..robots import DEFAULT, ROBOTS, check_robot, make_robot, make_scene  # noqa: F401  (re-exported)
 from ..world.params import SimParams, load_sim_params
-from ..sensors.perception import (KINDS, NOISY, ORACLE, AssumedNoise, PerceptionSpec,  # noqa: F401  (re-exported)
+from ..sensors.perception import (CAMERA, KINDS, NOISY, ORACLE, AssumedNoise, PerceptionSpec,  # noqa: F401  (re-exported)
                                   assumed_noise, perception_spec)
 from ..world.layout import jitter_initial  # noqa: F401  (re-exported)
 from ...runtime.seeds import episode_seed
@@ -101,6 +101,15 @@ def final_state_of(scene, record: RunRecord, blocks: Sequence[Brick] | None = No
                                   sim_s=round(float(scene.time), 3), perceived_initial=perceived)
 
 
+def perception_cameras(spec: PerceptionSpec, profile: WorkspaceProfile, params: SimParams):
+    """The scene edit a perception needs: the camera perception's overhead RGB-D camera, else None."""
+    if spec.kind != CAMERA:
+        return None
+    from ..sensors.cameras import add_perception_camera
+
+    return lambda s: add_perception_camera(s, profile, params)
+
+
 def perceived_layout(scene, seen) -> list[Brick] | None:
     """The perception's first full report as bricks (type and colour from the scene, rotation from the perceived
     yaw), or None before it reported."""
@@ -175,7 +184,8 @@ def run_task(path: str | Path, plan: Plan | str | Path | None = None, *, profile
         return rec
     # the run's episode 0 of the task: its pick-layout jitter and perception draws are eval's episode 0 with --seed
     ep_seed = episode_seed(seed, rec.task)
-    scene = make_scene(jitter_initial(task, None if seed is None else ep_seed, prof), prof, prm, robot)
+    scene = make_scene(jitter_initial(task, None if seed is None else ep_seed, prof), prof, prm, robot,
+                       edit=perception_cameras(spec, prof, prm))
     images = []
     if render:
         from ..world.render import render_image

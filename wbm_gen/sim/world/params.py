@@ -136,6 +136,7 @@ class ExecutorParams:
     moved_tol: float
     search_high: float
     search_step: float
+    search_fine: float
     search_tries: int
     assumed_pose_bias: float
     assumed_pose_jitter: float
