@@ -4,7 +4,6 @@ until it drops onto its studs; a bias in the look at the held brick is what puts
 from __future__ import annotations
 
 import numpy as np
-import pytest
 
 from wbm_gen.sim import load_sim_params, run_task, with_overrides
 from wbm_gen.sim.sensors import perception as per
