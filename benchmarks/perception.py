@@ -16,12 +16,12 @@ home pose (its wrist camera looks down on the plates), planar / yaw / |z| as med
 - all 400 initial layouts, sim.yaml's 2 mm / 0.2 deg calibration: tier 1 1.96 / 3.85 mm, 0.14 / 0.55 deg,
   1.08 / 2.08 mm; tier 2 2.28 / 4.37 mm, 0.15 / 0.58 deg; tier 3 2.49 / 4.64 mm, 0.15 / 0.68 deg; tier 4 2.58 /
   4.98 mm, 0.17 / 0.72 deg, 1.0 / 2.3 mm; not seen 0 % (tiers 1-3), 0.1 % (tier 4); 217 ms per observation
-  (169-388 ms by tier: more bricks, more fits);
+  (169-388 ms by tier: more bricks, more fits; 310 ms, 230-438, with the machine's load at 4 on its 2 cores);
 - the first 25 of each tier, calibration 0 (the estimate's own error): 0.51-0.60 / 0.84-0.94 mm, 0.08-0.14 /
   0.48-0.68 deg, 0.10-0.13 / 0.30-0.45 mm, none missed: the calibration error dominates;
 - the first 25 targets of each tier, built (``--spawn target``): not seen 49 / 31 / 55 / 69 % (bricks under others;
   MuJoCo's own segmentation, ``--segmentation ideal``, misses as many), the seen 2.6-3.2 / 4.6-5.3 mm,
-  0.2-0.3 / 0.7-1.4 deg;
+  0.2-0.3 / 0.7-1.3 deg, 1.1-1.2 / 2.1-2.9 mm;
 - the overhead camera alone (``--no-wrist``, first 25): 2.4-3.1 / 4.5-5.4 mm, not seen 0-2.3 % (bricks under the
   hand's palm), 132 ms per observation.
 """
