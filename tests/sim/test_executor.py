@@ -205,10 +205,10 @@ def test_the_set_down_aims_away_from_placed_neighbours_on_its_layer(gt, profile)
     state = RobotState(0.05, 0.08)
     # exact perception: the looks at the held brick leave nothing to clear
     assert Executor(state, task, profile, prm)._neighbour_shift("2x2_brick_1") == (0.0, 0.0)
-    # 1 mm jitter, 20 looks: 0.224 mm averaged, with the grasp's 1 mm estimate 0.218 mm; twice that tops the 0.4 mm
+    # 2 mm jitter, 20 looks: 0.447 mm averaged, with the grasp's 0.4 mm estimate 0.298 mm; twice that tops the 0.4 mm
     c = float(prm.executor["neighbour_clearance"])
-    assert 2 * 0.218e-3 > c
-    ex = Executor(state, task, profile, prm, noise=(0.0, 0.001))
+    assert float(prm.executor["held_creep"]) == 0.0004 and 2 * 0.298e-3 > c
+    ex = Executor(state, task, profile, prm, noise=(0.0, 0.002))
     targets = {b.name: b for b in task.blocks}
     assert ex._neighbour_shift("2x2_brick_1") == (0.0, 0.0)  # nothing placed yet
     ex.placed["2x2_brick_2"] = targets["2x2_brick_2"]
@@ -218,7 +218,7 @@ def test_the_set_down_aims_away_from_placed_neighbours_on_its_layer(gt, profile)
     assert ex._neighbour_shift("2x2_brick_3") == (0.0, 0.0)
     # a brick between two placed ones along x: the pushes cancel; with one of them only, it is pushed away from it
     row = [Brick(f"b{i}", "brick_2x2", "red", (0.032 * i, 0.148, 0.0), (0, 0, 0)) for i in range(3)]
-    ex = Executor(state, Task(tuple(row), None, None), profile, prm, noise=(0.0, 0.001))
+    ex = Executor(state, Task(tuple(row), None, None), profile, prm, noise=(0.0, 0.002))
     ex.placed = {"b0": row[0], "b2": row[2]}
     assert ex._neighbour_shift("b1") == (0.0, 0.0)
     # between two neighbours there is no side to aim away from: the held brick is looked at longer

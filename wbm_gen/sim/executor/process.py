@@ -36,6 +36,9 @@ from . import geometry as geo
 from .belief import Belief
 from .outcome import Grasp, StepOutcome, press_record
 
+#: A search try's press has stalled when, pushing, the hand went down less than this (m) over this many control
+#: ticks: a brick entering its studs goes down as the push grows, one on the stud tops stays.
+STALL_DROP, STALL_TICKS = 0.0002, 3
 #: A generator of motion commands (what the executor's phases are); its return value is the phase's result.
 Process = Generator[Any, Any, Any]
 
@@ -94,8 +97,8 @@ class Executor(Belief):
         grip or flies off). Stopping at the seat keeps the force at what seating needs: a press held deeper
         pushes on the structure below, and a cantilever under it tilts. The force is read once per control tick.
         With ``stall_force`` (a search's try), a push of that much with the brick not yet among the studs (the
-        hand more than a stud height less ``search_high`` above the seat) ends the press at once: the next try
-        moves aside instead of pushing on.
+        hand more than a stud height less ``search_high`` above the seat) and not going down (:data:`STALL_DROP`
+        over :data:`STALL_TICKS` ticks) ends the press: the next try moves aside instead of pushing on.
 
         Returns (from the generator):
             (peak press force N, seated).
@@ -106,18 +109,22 @@ class Executor(Belief):
         z_min = seat_z - depth
         dz = e.vertical_speed / 4 * r.dt
         peak, seated = 0.0, False
+        heights: list[float] = []
         while z > z_min:
             z = max(z_min, z - dz)
             yield SetTarget((xy[0], xy[1], z))
             yield Wait(r.dt)
             f = self.robot.push_since(tare)
             peak = max(peak, f)
+            heights.append(float(r.hand_pos[2]))
             if f >= e.seat_force and r.hand_pos[2] - seat_z < e.seat_check_tol:
                 seated = True
                 break
             if f >= e.press_force_max:
                 break
-            if stall_force is not None and f >= stall_force and self._on_stud_tops(seat_z):
+            # stalled: pushing, still on the stud tops, and not going down (a brick entering its studs does)
+            if (stall_force is not None and f >= stall_force and self._on_stud_tops(seat_z)
+                    and len(heights) > STALL_TICKS and heights[-1 - STALL_TICKS] - heights[-1] < STALL_DROP):
                 return peak, False
         yield Wait(e.press_time)
         return max(peak, self.robot.push_since(tare)), seated
@@ -407,7 +414,8 @@ class Executor(Belief):
             else:
                 force, seated = yield from self._lower_until_engaged(here, seat_z)
             out.searches += 1
-            if seated or not (through_grip or self._on_stud_tops(seat_z)):
+            # among its studs: the search is done (a press that stopped short of home is finished by the re-press)
+            if seated or not self._on_stud_tops(seat_z):
                 return here, force, seated, seat_z
         yield Move((float(r.target[0]), float(r.target[1]), clear_z), None, e.vertical_speed)
         yield Move((*xy, clear_z), None, e.vertical_speed)
