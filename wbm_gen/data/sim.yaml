@@ -119,7 +119,7 @@ executor:
                              # and 3 mm aside on tier3/task_008; sliding a brick on the plate needs ~0.04 N)
   pick_margin: 0.005         # chosen: m per side an open finger keeps beyond the brick face and the clearance at a pick:
                              # room for 5 sigma of a 1 mm perception error (a 4x2's long side then needs 77.8 of the 80 mm stroke)
-  held_creep: 0.0004         # measured: m: how far a held brick creeps in the grip on the way to its target (the compliant Panda:
+  held_creep: 0.0004         # notes (measured here): m: how far a held brick creeps in the grip on the way to its target (the compliant Panda:
                              # 0.11 / 0.25 mm rms along / across, at most 0.73 mm, over 15 carries of tier4/task_011 and
                              # tier3/task_005, oracle looks against the grasp's estimate); weighs the looks at the held brick
                              # against the grasp's estimate (a look with a 1 mm bias gets 0.13 of the weight)
