@@ -11,6 +11,12 @@ Panda, <= 30 min with the hand) and the real-time factor (simulated / wall secon
 run alone (targets: >= 2x Panda, >= 3x hand). Records go to ``-o`` (default a temp folder) as
 ``<tier>/<task>.final.yaml`` and ``.run.json``; ``summary.json`` holds all of them.
 
+The oracle run configures the executor to trust its looks (assumed bias and jitter 0, ``--assumed-bias-mm`` /
+``--assumed-jitter-mm``): with ``wbm-gen run``'s default assumption (a 1 mm bias) it weighs an exact look at a held
+brick at 0.13 against the grasp's estimate, and bricks set between two neighbours wedge (measured 2026-12-25 on
+the first 165 tasks run, all of tier 4 and 65 of tier 3: 9 executor failures, 8 of them tilted bricks; the whole
+release at daaddae, whose executor took 20 looks at nearly full weight, had 3).
+
 Measured (2026-12-16, ``--robot panda``, whole release, 2 workers, 2-core machine): 17.9 min wall (34,796 s
 simulated); success 100 / 99 / 100 / 99 % of the certified tasks per tier; failures by triage class: planner 3
 (tier3/079, tier4/001, tier4/051 certified infeasible), executor 2 (tier2/090, tier4/066); 12-brick
@@ -51,14 +57,19 @@ def main() -> int:
     ap.add_argument("--limit", type=int, default=None, help="first N tasks per tier")
     ap.add_argument("--skip-rtf", action="store_true")
     ap.add_argument("--robot", choices=("panda", "hand"), default="panda")
+    ap.add_argument("--assumed-bias-mm", type=float, default=0.0,
+                    help="the executor's assumed perception bias (default 0: the perception is the oracle, and the "
+                         "benchmark measures manipulation with it; wbm-gen run's default assumes 1 mm)")
+    ap.add_argument("--assumed-jitter-mm", type=float, default=0.0, help="its assumed per-look jitter (default 0)")
     a = ap.parse_args()
+    assumed = (a.assumed_bias_mm / 1000.0, a.assumed_jitter_mm / 1000.0)
     out = Path(a.output or tempfile.mkdtemp(prefix="wbm-run-"))
     files = []
     for t in a.tiers.split(","):
         fs = sorted((Path(a.dataset) / "ground_truth" / f"tier{t}").glob("task_*.yaml"))
         files += fs[: a.limit] if a.limit else fs
     t0 = time.perf_counter()
-    records = run_files(files, workers=a.workers, out_dir=out, robot=a.robot,
+    records = run_files(files, workers=a.workers, out_dir=out, robot=a.robot, assumed=assumed,
                         progress=lambda d, n: print(f"\r{d}/{n}", end="", file=sys.stderr, flush=True))
     wall = time.perf_counter() - t0
     print(file=sys.stderr)
@@ -67,13 +78,14 @@ def main() -> int:
     classes = Counter(c for c, _ in filter(None, (triage(r.to_dict()) for r in records)))
     print("\nfailures by triage class: " + (", ".join(f"{c} {classes[c]}" for c in CLASSES if classes[c]) or "none"))
     target = 45 if a.robot == "panda" else 30
+    print(f"executor's assumed perception errors: bias {a.assumed_bias_mm:g} mm, jitter {a.assumed_jitter_mm:g} mm")
     print(f"{len(files)} tasks, {a.workers} workers, {a.robot}: {wall / 60:.1f} min wall "
           f"(target <= {target} min for 400); records in {out}")
     if not a.skip_rtf:
         big = [f for f in sorted((Path(a.dataset) / "ground_truth").glob("tier*/task_*.yaml"))
                if len(load_task(f).blocks) == 12]
         for f in big:
-            r = run_task(f, score=False, robot=a.robot)
+            r = run_task(f, score=False, robot=a.robot, assumed=assumed)
             if r.status == "ran":
                 print(f"real-time factor, 12-brick {r.task} alone: {r.sim_s:.1f} s simulated in {r.wall_s:.1f} s "
                       f"wall = {r.sim_s / r.wall_s:.2f}x (target >= {2 if a.robot == 'panda' else 3}x)")
