@@ -12,6 +12,12 @@ success rate over the tasks certified feasible, the mean accuracy, and the perce
 (median / p95, planar mm and yaw deg, over every pose it reported: a diagnostic). The perception's draws come
 from seed 0 and the task key, so a level is the same draw every time. Issue 19's target: >= 90 % of the
 certified tasks of each tier at bias 1 mm / 1 deg with jitter 0.3 mm / 0.3 deg.
+
+Measured (2026-12-25, 2-core machine, 2 workers, Panda), ``--levels 1``: 10/10, 10/10, 17/20, 19/19 (tier4/task_001
+infeasible) = 100 / 100 / 85.0 / 100 %, perception error p50 / p95 1.17-1.41 / 2.25-2.81 mm, 11 min wall; the
+three tier-3 failures are bricks set between two placed neighbours. ``--levels camera --limit 3 --sample-12 3
+--workers 1``: 2/3, 3/3, 2/3, 2/2. The oracle level uses ``wbm-gen run``'s default assumed errors (1 mm bias);
+``benchmarks/run_release.py`` runs the oracle with the looks trusted.
 """
 
 from __future__ import annotations

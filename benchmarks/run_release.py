@@ -11,11 +11,15 @@ Panda, <= 30 min with the hand) and the real-time factor (simulated / wall secon
 run alone (targets: >= 2x Panda, >= 3x hand). Records go to ``-o`` (default a temp folder) as
 ``<tier>/<task>.final.yaml`` and ``.run.json``; ``summary.json`` holds all of them.
 
-The oracle run configures the executor to trust its looks (assumed bias and jitter 0, ``--assumed-bias-mm`` /
-``--assumed-jitter-mm``): with ``wbm-gen run``'s default assumption (a 1 mm bias) it weighs an exact look at a held
-brick at 0.13 against the grasp's estimate, and bricks set between two neighbours wedge (measured 2026-12-25 on
-the first 165 tasks run, all of tier 4 and 65 of tier 3: 9 executor failures, 8 of them tilted bricks; the whole
-release at daaddae, whose executor took 20 looks at nearly full weight, had 3).
+``--assumed-bias-mm`` / ``--assumed-jitter-mm`` set the executor's assumed perception errors (default: ``wbm-gen
+run``'s, a 1 mm bias and a 0.3 mm jitter). Measured 2026-12-25 on this session's final executor (seat search,
+looks weighed by an assumed bias), cut short: with the default assumption 9 executor failures in the first 165
+tasks run (all of tier 4, 65 of tier 3), with the looks trusted (0 / 0) 12 in the first 149, nearly all a brick
+tilted after a search. The release at daaddae (below, 2026-12-25) had 3 in all 400.
+
+Measured (2026-12-25, daaddae, ``--robot panda``, whole release, 2 workers, idle 2-core machine): 31.8 min wall
+(42,598 s simulated); success 100 / 100 / 98 / 99 % of the certified tasks per tier; failures: planner 3
+(certified infeasible), executor 3 (tier3/036, tier3/039, tier4/066); tier4/task_007 alone 15.5x real time.
 
 Measured (2026-12-16, ``--robot panda``, whole release, 2 workers, 2-core machine): 17.9 min wall (34,796 s
 simulated); success 100 / 99 / 100 / 99 % of the certified tasks per tier; failures by triage class: planner 3
@@ -57,12 +61,17 @@ def main() -> int:
     ap.add_argument("--limit", type=int, default=None, help="first N tasks per tier")
     ap.add_argument("--skip-rtf", action="store_true")
     ap.add_argument("--robot", choices=("panda", "hand"), default="panda")
-    ap.add_argument("--assumed-bias-mm", type=float, default=0.0,
-                    help="the executor's assumed perception bias (default 0: the perception is the oracle, and the "
-                         "benchmark measures manipulation with it; wbm-gen run's default assumes 1 mm)")
-    ap.add_argument("--assumed-jitter-mm", type=float, default=0.0, help="its assumed per-look jitter (default 0)")
+    ap.add_argument("--assumed-bias-mm", type=float, default=None,
+                    help="the executor's assumed perception bias, mm (default: wbm-gen run's, 1 mm)")
+    ap.add_argument("--assumed-jitter-mm", type=float, default=None,
+                    help="its assumed per-look jitter, mm (default: wbm-gen run's, 0.3 mm)")
     a = ap.parse_args()
-    assumed = (a.assumed_bias_mm / 1000.0, a.assumed_jitter_mm / 1000.0)
+    assumed = None
+    if a.assumed_bias_mm is not None or a.assumed_jitter_mm is not None:
+        from wbm_gen.sim.sensors.perception import assumed_noise
+        from wbm_gen.sim.world.params import load_sim_params
+
+        assumed = assumed_noise(load_sim_params(), a.assumed_bias_mm, a.assumed_jitter_mm)
     out = Path(a.output or tempfile.mkdtemp(prefix="wbm-run-"))
     files = []
     for t in a.tiers.split(","):
@@ -78,7 +87,8 @@ def main() -> int:
     classes = Counter(c for c, _ in filter(None, (triage(r.to_dict()) for r in records)))
     print("\nfailures by triage class: " + (", ".join(f"{c} {classes[c]}" for c in CLASSES if classes[c]) or "none"))
     target = 45 if a.robot == "panda" else 30
-    print(f"executor's assumed perception errors: bias {a.assumed_bias_mm:g} mm, jitter {a.assumed_jitter_mm:g} mm")
+    print("executor's assumed perception errors: " + ("wbm-gen run's defaults" if assumed is None else
+                                                      f"bias {assumed[0] * 1000:g} mm, jitter {assumed[1] * 1000:g} mm"))
     print(f"{len(files)} tasks, {a.workers} workers, {a.robot}: {wall / 60:.1f} min wall "
           f"(target <= {target} min for 400); records in {out}")
     if not a.skip_rtf:
