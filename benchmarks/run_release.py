@@ -11,8 +11,10 @@ Panda, <= 30 min with the hand) and the real-time factor (simulated / wall secon
 run alone (targets: >= 2x Panda, >= 3x hand). Records go to ``-o`` (default a temp folder) as
 ``<tier>/<task>.final.yaml`` and ``.run.json``; ``summary.json`` holds all of them.
 
-``--assumed-bias-mm`` / ``--assumed-jitter-mm`` set the executor's assumed perception errors (default: ``wbm-gen
-run``'s, a 1 mm bias and a 0.3 mm jitter). Measured 2026-12-25 on this session's final executor (seat search,
+``--assumed-bias-mm`` / ``--assumed-jitter-mm`` set the executor's assumed perception errors (default 0 / 1 mm: no
+bias, 1 mm of independent jitter per look, what the executor assumed before issue 19; ``wbm-gen run``'s defaults
+are a 1 mm bias and a 0.3 mm jitter). With 0 / 1 the final executor's whole release, cut short by the session's
+end at 12:02 with 268 of 400 tasks run: 100 % of tier 2 so far, tier 3 99/99, tier 4 97/98 (tier4/066). Measured 2026-12-25 on this session's final executor (seat search,
 looks weighed by an assumed bias), cut short: with the default assumption 9 executor failures in the first 165
 tasks run (all of tier 4, 65 of tier 3), with the looks trusted (0 / 0) 12 in the first 149, nearly all a brick
 tilted after a search. The release at daaddae (below, 2026-12-25) had 3 in all 400.
@@ -61,10 +63,11 @@ def main() -> int:
     ap.add_argument("--limit", type=int, default=None, help="first N tasks per tier")
     ap.add_argument("--skip-rtf", action="store_true")
     ap.add_argument("--robot", choices=("panda", "hand"), default="panda")
-    ap.add_argument("--assumed-bias-mm", type=float, default=None,
-                    help="the executor's assumed perception bias, mm (default: wbm-gen run's, 1 mm)")
-    ap.add_argument("--assumed-jitter-mm", type=float, default=None,
-                    help="its assumed per-look jitter, mm (default: wbm-gen run's, 0.3 mm)")
+    ap.add_argument("--assumed-bias-mm", type=float, default=0.0,
+                    help="the executor's assumed perception bias, mm (default 0: the oracle has none)")
+    ap.add_argument("--assumed-jitter-mm", type=float, default=1.0,
+                    help="its assumed per-look jitter, mm (default 1, what the executor assumed before issue 19; "
+                         "wbm-gen run's defaults are 1 and 0.3)")
     a = ap.parse_args()
     assumed = None
     if a.assumed_bias_mm is not None or a.assumed_jitter_mm is not None:
