@@ -13,8 +13,8 @@ run alone (targets: >= 2x Panda, >= 3x hand). Records go to ``-o`` (default a te
 
 ``--assumed-bias-mm`` / ``--assumed-jitter-mm`` set the executor's assumed perception errors (default 0 / 1 mm: no
 bias, 1 mm of independent jitter per look, what the executor assumed before issue 19; ``wbm-gen run``'s defaults
-are a 1 mm bias and a 0.3 mm jitter). With 0 / 1 the final executor's whole release, cut short by the session's
-end at 12:02 with 268 of 400 tasks run: 100 % of tier 2 so far, tier 3 99/99, tier 4 97/98 (tier4/066). Measured 2026-12-25 on this session's final executor (seat search,
+are a 1 mm bias and a 0.3 mm jitter). With 0 / 1 (2026-12-25, 3b45df5's executor, whole release, 2 workers): 31.3 min wall,
+100 / 100 / 100 / 99.0 % of the certified tasks per tier; one executor failure, tier4/task_066. Measured 2026-12-25 on this session's final executor (seat search,
 looks weighed by an assumed bias), cut short: with the default assumption 9 executor failures in the first 165
 tasks run (all of tier 4, 65 of tier 3), with the looks trusted (0 / 0) 12 in the first 149, nearly all a brick
 tilted after a search. The release at daaddae (below, 2026-12-25) had 3 in all 400.
